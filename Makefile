@@ -1,0 +1,61 @@
+# impulso: the commands of the README. `make test` builds everything from scratch and runs every test.
+PY      ?= python3
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.deps-stamp
+CORE_SRC := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.lock pyproject.toml
+BUILT   := $(VENV)/.core-stamp
+
+.PHONY: all venv build test test-rust test-python test-web schema schema-check run bench lock clean
+
+all: build
+
+$(STAMP): constraints.txt pyproject.toml
+	test -x $(BIN)/python || $(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich \
+	    fastapi uvicorn sse-starlette "dask[distributed]" pandas pytest hypothesis scipy httpx playwright import-linter
+	touch $@
+
+venv: $(STAMP)
+
+# Release build of the Rust core into the virtualenv (editable: python/ is imported in place).
+$(BUILT): $(STAMP) $(CORE_SRC)
+	$(BIN)/maturin develop --release -q
+	touch $@
+
+build: $(BUILT)
+
+test: build test-rust schema-check test-python test-web
+
+test-rust:
+	cargo test --release -p impulso-core
+
+test-python: build
+	$(BIN)/python -m pytest -q tests
+
+test-web:
+	@if [ -f web/package.json ]; then $(MAKE) -C web test; fi
+
+schema: build
+	$(BIN)/python -m impulso.scenario.schema_export schema
+
+schema-check: build
+	$(BIN)/python -m impulso.scenario.schema_export --check schema
+
+run: build
+	mkdir -p out
+	$(BIN)/impulso new --preset thesis > out/thesis.yaml
+	$(BIN)/impulso run out/thesis.yaml --out out/thesis
+
+bench: build
+	cargo bench -p impulso-core --bench day
+	$(BIN)/python benches/thesis_end_to_end.py
+
+lock:
+	$(BIN)/python -m pip freeze --exclude-editable | grep -v '^impulso' > constraints.txt.new
+	( echo "# Pinned Python dependencies (a constraints file: pip install -c constraints.txt). Regenerate with 'make lock'."; cat constraints.txt.new ) > constraints.txt
+	rm constraints.txt.new
+
+clean:
+	rm -rf target $(VENV)

@@ -1,0 +1,92 @@
+//! The day scenario (issue 2): a 3U CubeSat (4 kg, 0.1 × 0.1 × 0.34 m, long axis body z) on a
+//! circular 500 km orbit at 51.6°, starting LVLH-aligned with zero inertial rate, J2 and gravity
+//! gradient, cube8 thrusters of 0.01 N: 1+6 for 0.5 s every 600 s from t = 0, 2+5 for 0.5 s
+//! starting 60 s after each; 86400 s, output every 10 s. RK4 at 0.1 s, then dop853 at 1e-10.
+//! Prints ns per step; `cargo bench -p impulso-core --bench day`.
+
+use std::time::Instant;
+
+use impulso_core::constants::{MU_EARTH, R_EARTH};
+use impulso_core::frames::{dcm_eci_from_b, Reference};
+use impulso_core::spec::{AttitudeModel, CentralBody, FiringSpec, IntegratorSpec, Method, Problem};
+use impulso_core::{attitude, elements, propagate, propagate::Control, thrusters::cube8};
+
+fn day_problem(method: Method) -> Problem {
+    let (m, x, y, z) = (4.0, 0.1, 0.1, 0.34);
+    let inertia_b = [
+        [m / 12.0 * (y * y + z * z), 0.0, 0.0],
+        [0.0, m / 12.0 * (x * x + z * z), 0.0],
+        [0.0, 0.0, m / 12.0 * (x * x + y * y)],
+    ];
+    let (r, v) = elements::to_state(MU_EARTH, R_EARTH + 500e3, 0.0, 51.6f64.to_radians(), 0.0, 0.0, 0.0).unwrap();
+    let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
+    // Zero inertial rate: the body holds its initial inertial attitude until the pulses act.
+    let mut firings = Vec::new();
+    let mut t = 0.0;
+    while t < 86400.0 {
+        firings.push(FiringSpec { thruster: 0, start: t, end: t + 0.5 });
+        firings.push(FiringSpec { thruster: 5, start: t, end: t + 0.5 });
+        firings.push(FiringSpec { thruster: 1, start: t + 60.0, end: t + 60.5 });
+        firings.push(FiringSpec { thruster: 4, start: t + 60.0, end: t + 60.5 });
+        t += 600.0;
+    }
+    let (step, rtol) = match method {
+        Method::Rk4 => (Some(0.1), 0.0),
+        _ => (None, 1e-10),
+    };
+    Problem {
+        duration: 86400.0,
+        output_step: 10.0,
+        body: CentralBody::default(),
+        zonal_degree: 2,
+        gravity_gradient: true,
+        mass: m,
+        inertia_b,
+        inertia_scales_with_mass: true,
+        com_b: [0.0; 3],
+        thrusters: cube8([x, y, z], 0.01, None),
+        firings,
+        r_eci: r.into(),
+        v_eci: v.into(),
+        q_eci_from_b: attitude::quat_to_array(&q),
+        omega_b: [0.0; 3],
+        model: AttitudeModel::Nonlinear,
+        integrator: IntegratorSpec { method, step, rtol, max_step: None, max_steps: 50_000_000 },
+        min_altitude: 0.0,
+    }
+}
+
+fn main() {
+    let runs = std::env::var("IMPULSO_BENCH_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(5usize);
+    for method in [Method::Rk4, Method::Dop853] {
+        let p = day_problem(method);
+        let mut best = f64::INFINITY;
+        let mut walls = Vec::new();
+        let mut last = None;
+        for _ in 0..runs {
+            let started = Instant::now();
+            let out = propagate(&p, &mut Control::default()).expect("the day scenario runs");
+            let wall = started.elapsed().as_secs_f64();
+            best = best.min(wall);
+            walls.push(wall);
+            last = Some(out);
+        }
+        walls.sort_by(f64::total_cmp);
+        let out = last.unwrap();
+        let s = out.stats;
+        let a = out.table.column("a_m").unwrap();
+        println!(
+            "day/{:<6} steps {:>8}  rejected {:>5}  evaluations {:>9}  rows {:>5}  wall min {:>7.3} s  median {:>7.3} s  {:>6.1} ns/step  {:>5.1} ns/evaluation  final a {:.3} m",
+            method.name(),
+            s.steps,
+            s.rejected,
+            s.evaluations,
+            out.table.len(),
+            best,
+            walls[walls.len() / 2],
+            best * 1e9 / s.steps as f64,
+            best * 1e9 / s.evaluations as f64,
+            a[a.len() - 1],
+        );
+    }
+}

@@ -1,0 +1,107 @@
+//! Gravitational acceleration: point mass and zonal harmonics J2..J6.
+//!
+//! With `s = z/r` and the potential energy per unit mass
+//! `Φ = −μ/r + Σₙ μ Jₙ Rⁿ Pₙ(s) / rⁿ⁺¹`, the acceleration `a = −∇Φ` is
+//! `a = −μ r̂/r² − Σₙ μ Jₙ Rⁿ / rⁿ⁺² · [Pₙ'(s)(ẑ − s r̂) − (n+1) Pₙ(s) r̂]`
+//! (Vallado, *Fundamentals of Astrodynamics*, §8.6.1). The Legendre polynomials and their
+//! derivatives come from Bonnet's recursion, which has no singularity at the poles.
+
+use nalgebra::Vector3;
+
+/// Two-body acceleration, m/s².
+#[inline]
+pub fn accel_point_mass(mu: f64, r: &Vector3<f64>) -> Vector3<f64> {
+    let r2 = r.norm_squared();
+    let rn = r2.sqrt();
+    -mu / (r2 * rn) * r
+}
+
+/// Zonal-harmonic acceleration of degrees 2..=degree (excluding the point mass), m/s².
+/// `j[0]` is J2.
+#[inline]
+pub fn accel_zonal(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
+    let rn = r.norm();
+    let r_hat = r / rn;
+    let s = r_hat.z;
+    // P_{n-1}, P_n and their derivatives, starting at n = 1.
+    let (mut p_prev, mut p) = (1.0, s);
+    let (mut dp_prev, mut dp) = (0.0, 1.0);
+    let ratio = radius / rn;
+    let mut ratio_n = ratio; // (R/r)^n
+    let mut radial = 0.0;
+    let mut polar = 0.0;
+    for n in 1..degree {
+        // Advance to degree n + 1.
+        let nf = n as f64;
+        let p_next = ((2.0 * nf + 1.0) * s * p - nf * p_prev) / (nf + 1.0);
+        let dp_next = dp_prev + (2.0 * nf + 1.0) * p;
+        p_prev = p;
+        p = p_next;
+        dp_prev = dp;
+        dp = dp_next;
+        ratio_n *= ratio;
+        let deg = n + 1;
+        let jn = j[deg - 2];
+        radial += jn * ratio_n * (-dp * s - (deg as f64 + 1.0) * p);
+        polar += jn * ratio_n * dp;
+    }
+    let k = -mu / (rn * rn);
+    k * (radial * r_hat + polar * Vector3::z())
+}
+
+/// Total gravity: point mass plus zonal terms when `degree ≥ 2`.
+#[inline]
+pub fn accel_gravity(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
+    let a = accel_point_mass(mu, r);
+    if degree >= 2 {
+        a + accel_zonal(mu, radius, j, degree, r)
+    } else {
+        a
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::constants::{J_EARTH, MU_EARTH, R_EARTH};
+
+    /// The closed-form J2 acceleration (Vallado eq. 8-30).
+    #[test]
+    fn j2_matches_closed_form() {
+        let r: Vector3<f64> = Vector3::new(4.1e6, -3.3e6, 4.4e6);
+        let rn = r.norm();
+        let k = -1.5 * J_EARTH[0] * MU_EARTH * R_EARTH * R_EARTH / rn.powi(5);
+        let z2 = (r.z / rn).powi(2);
+        let expect = Vector3::new(k * r.x * (1.0 - 5.0 * z2), k * r.y * (1.0 - 5.0 * z2), k * r.z * (3.0 - 5.0 * z2));
+        let got = accel_zonal(MU_EARTH, R_EARTH, &J_EARTH, 2, &r);
+        assert!((got - expect).norm() < 1e-12 * expect.norm(), "{got} vs {expect}");
+    }
+
+    /// Every degree is the gradient of its potential term (central differences).
+    #[test]
+    fn zonal_is_gradient_of_potential() {
+        let phi = |r: &Vector3<f64>, deg: usize| -> f64 {
+            let rn = r.norm();
+            let s = r.z / rn;
+            let p = [1.0, s, 0.5 * (3.0 * s * s - 1.0), 0.5 * (5.0 * s.powi(3) - 3.0 * s),
+                (35.0 * s.powi(4) - 30.0 * s * s + 3.0) / 8.0,
+                (63.0 * s.powi(5) - 70.0 * s.powi(3) + 15.0 * s) / 8.0,
+                (231.0 * s.powi(6) - 315.0 * s.powi(4) + 105.0 * s * s - 5.0) / 16.0];
+            (2..=deg).map(|n| MU_EARTH * J_EARTH[n - 2] * R_EARTH.powi(n as i32) * p[n] / rn.powi(n as i32 + 1)).sum()
+        };
+        let r: Vector3<f64> = Vector3::new(3.9e6, 2.1e6, -5.2e6);
+        for deg in 2..=6 {
+            let a = accel_zonal(MU_EARTH, R_EARTH, &J_EARTH, deg, &r);
+            let h = 10.0;
+            let mut num = Vector3::zeros();
+            for k in 0..3 {
+                let mut dp = r;
+                let mut dm = r;
+                dp[k] += h;
+                dm[k] -= h;
+                num[k] = -(phi(&dp, deg) - phi(&dm, deg)) / (2.0 * h);
+            }
+            assert!((a - num).norm() < 1e-7 * a.norm(), "degree {deg}: {a} vs {num}");
+        }
+    }
+}

@@ -1,0 +1,226 @@
+//! Explicit Runge–Kutta integration with dense output: fixed-step RK4, adaptive Dormand–Prince
+//! 5(4) and 8(5,3).
+//!
+//! One engine ([`engine`]) steps every method; the methods are data ([`tableau`], [`rk4`],
+//! [`dopri5`], [`dop853`]). The state is a fixed-size `[f64; N]`, the system is a type parameter
+//! (static dispatch), and every buffer lives in a workspace allocated once per [`Integrator`]:
+//! the step loop does not allocate.
+//!
+//! A call to [`Integrator::integrate`] covers one segment on which the right-hand side is
+//! smooth; the caller splits a run at its discontinuities (thruster edges). Each segment's last
+//! step lands on its end exactly, and the adaptive step size is carried to the next segment.
+//!
+//! Evaluations of the right-hand side, per segment (what [`Stats::evaluations`] counts):
+//! - rk4: `1 + 4·steps` (the first stage, then 3 stages and `f(t1, y1)` per step, which is the
+//!   next step's first stage and the Hermite interpolant's end slope);
+//! - dopri5: `1 + 6·(steps + rejected)`, plus 1 for the automatic initial step;
+//! - dop853: `1 + 11·(steps + rejected) + steps`, plus 1 for the automatic initial step, plus 3
+//!   for each step whose dense output is evaluated (the extra stages are computed lazily).
+//!
+//! The automatic initial step is computed only when no step size is known yet (first segment,
+//! [`Settings::step`] is `None`).
+
+mod dense;
+mod dop853;
+mod dopri5;
+mod engine;
+mod rk4;
+mod tableau;
+
+pub use dense::DenseStep;
+
+use crate::error::{Error, Result};
+use crate::spec::Method;
+use engine::Workspace;
+
+/// An ODE `dy/dt = f(t, y)` with a state of `N` components.
+pub trait OdeSystem<const N: usize> {
+    /// dy/dt at (t, y).
+    fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
+    /// Called on every accepted step's new state (e.g. renormalise a quaternion). Default: nothing.
+    ///
+    /// For dopri5 the derivative at the step's end (FSAL stage, needed by the error test) is
+    /// taken before this correction and reused as the next first stage: the mismatch is of the
+    /// order of the correction, i.e. of the local error. rk4 and dop853 evaluate it after.
+    fn post_step(&self, _y: &mut [f64; N]) {}
+}
+
+/// How to integrate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings<const N: usize> {
+    pub method: Method,
+    /// rk4: the largest step (required). Adaptive: first-step guess (None: Hairer's automatic initial step).
+    pub step: Option<f64>,
+    /// Relative tolerance of the adaptive methods (unused by rk4).
+    pub rtol: f64,
+    /// Absolute tolerance per component (the caller scales it per state component); each must be
+    /// positive. Unused by rk4.
+    pub atol: [f64; N],
+    /// Largest step of the adaptive methods (None: unbounded).
+    pub max_step: Option<f64>,
+    /// Accepted steps allowed in total before IntegrationFailed("runaway step count").
+    pub max_steps: u64,
+}
+
+/// Work done, cumulative over all segments of one [`Integrator`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Stats {
+    /// Accepted steps.
+    pub steps: u64,
+    /// Rejected step attempts (adaptive methods).
+    pub rejected: u64,
+    /// Evaluations of the right-hand side (see the module documentation for the exact count).
+    pub evaluations: u64,
+}
+
+/// Integrates segment after segment with one method, carrying the step size between them.
+pub struct Integrator<const N: usize> {
+    settings: Settings<N>,
+    ws: Box<Workspace<N>>,
+    /// The step size the controller proposes next (adaptive methods), carried across segments.
+    h: Option<f64>,
+    stats: Stats,
+}
+
+impl<const N: usize> Integrator<N> {
+    pub fn new(settings: Settings<N>) -> Self {
+        Integrator {
+            settings,
+            ws: Box::new(Workspace::new()),
+            h: None,
+            stats: Stats::default(),
+        }
+    }
+
+    /// Integrate y from t0 to exactly t_end (a segment with a smooth right-hand side: the caller
+    /// splits the run at discontinuities). Never steps past t_end; the last step lands on t_end
+    /// exactly. After each accepted step calls `on_step(&DenseStep)`; an Err from it stops the
+    /// integration and is returned. The adaptive step size is carried from one segment to the
+    /// next (restart: the first stage is re-evaluated since the RHS changed at the edge; the step
+    /// guess is kept, clipped to the segment). y is updated in place to the state at t_end.
+    ///
+    /// On an error, y holds the state of the last accepted step (t0's state if none was).
+    /// `t_end == t0` does nothing; `t_end < t0` (backward integration) is refused.
+    pub fn integrate<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>>(
+        &mut self,
+        sys: &S,
+        t0: f64,
+        y: &mut [f64; N],
+        t_end: f64,
+        mut on_step: F,
+    ) -> Result<()> {
+        self.check(t0, t_end)?;
+        if t_end == t0 {
+            return Ok(());
+        }
+        if !y.iter().all(|v| v.is_finite()) {
+            return Err(Error::IntegrationFailed {
+                t: t0,
+                reason: "non-finite initial state".into(),
+            });
+        }
+        let ws = &mut *self.ws;
+        ws.y0 = *y;
+        // A segment starts afresh: its right-hand side may differ from the previous one's.
+        sys.rhs(t0, &ws.y0, &mut ws.k[0]);
+        self.stats.evaluations += 1;
+        let result = match self.settings.method {
+            Method::Rk4 => engine::run_fixed(
+                &rk4::RK4,
+                &self.settings,
+                ws,
+                &mut self.stats,
+                sys,
+                t0,
+                t_end,
+                &mut on_step,
+            ),
+            Method::Dopri5 | Method::Dop853 => {
+                let tab = if self.settings.method == Method::Dopri5 {
+                    &dopri5::DOPRI5
+                } else {
+                    &dop853::DOP853
+                };
+                engine::run_adaptive(
+                    tab,
+                    &self.settings,
+                    ws,
+                    &mut self.stats,
+                    &mut self.h,
+                    sys,
+                    t0,
+                    t_end,
+                    &mut on_step,
+                )
+            }
+        };
+        *y = ws.y0;
+        result
+    }
+
+    /// Work done so far, cumulative over all segments.
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    pub fn settings(&self) -> &Settings<N> {
+        &self.settings
+    }
+
+    /// The step size the adaptive controller will try next (None before the first step, and
+    /// always for rk4).
+    pub fn next_step(&self) -> Option<f64> {
+        self.h
+    }
+
+    /// Refuse settings or a segment the engine cannot honour, before any evaluation.
+    fn check(&self, t0: f64, t_end: f64) -> Result<()> {
+        let s = &self.settings;
+        if !(t0.is_finite() && t_end.is_finite()) {
+            return Err(Error::invalid(
+                "integrator.t_end",
+                format!("segment [{t0}, {t_end}] is not finite"),
+            ));
+        }
+        if t_end < t0 {
+            return Err(Error::invalid(
+                "integrator.t_end",
+                format!("t_end = {t_end} is before t0 = {t0}"),
+            ));
+        }
+        let positive = |h: Option<f64>| h.map_or(true, |h| h.is_finite() && h > 0.0);
+        if !positive(s.step) {
+            return Err(Error::invalid(
+                "integrator.step",
+                "must be positive and finite",
+            ));
+        }
+        if !positive(s.max_step) {
+            return Err(Error::invalid(
+                "integrator.max_step",
+                "must be positive and finite",
+            ));
+        }
+        match s.method {
+            Method::Rk4 if s.step.is_none() => {
+                Err(Error::invalid("integrator.step", "rk4 needs a step"))
+            }
+            Method::Rk4 => Ok(()),
+            Method::Dopri5 | Method::Dop853 => {
+                if !(s.rtol.is_finite() && s.rtol >= 0.0) {
+                    return Err(Error::invalid(
+                        "integrator.rtol",
+                        "must be finite and non-negative",
+                    ));
+                }
+                match s.atol.iter().position(|a| !(a.is_finite() && *a > 0.0)) {
+                    Some(i) => Err(Error::invalid(
+                        format!("integrator.atol[{i}]"),
+                        "must be positive and finite",
+                    )),
+                    None => Ok(()),
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,25 @@
+//! impulso-core: coupled orbit and attitude propagation of thruster-actuated small satellites.
+//!
+//! Numbers in, numbers out: a fully resolved [`spec::Problem`] goes in, sampled time series
+//! come out. No Python here; the bindings live in `impulso-py`.
+
+pub mod attitude;
+pub mod batch;
+pub mod constants;
+pub mod dynamics;
+pub mod elements;
+pub mod error;
+pub mod frames;
+pub mod gravity;
+pub mod integrators;
+pub mod model;
+pub mod output;
+pub mod propagate;
+pub mod spec;
+pub mod thesis_linear;
+pub mod thrusters;
+pub mod torques;
+
+pub use error::{Error, Result};
+pub use propagate::{propagate, Control, Output};
+pub use spec::Problem;

@@ -1,0 +1,103 @@
+//! The sampled time series: one row per output time, the columns of DESIGN.md.
+
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+
+use crate::attitude::{euler321_from_dcm, quat_from_dcm};
+use crate::elements;
+use crate::frames::dcm_lvlh_from_eci;
+
+/// The float columns, in order (`thrusters_on` is kept apart as integers).
+pub const COLUMNS: [&str; 24] = [
+    "t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "qw", "qx", "qy", "qz", "wx_rad_s", "wy_rad_s",
+    "wz_rad_s", "roll_deg", "pitch_deg", "yaw_deg", "mass_kg", "radius_m", "altitude_m", "speed_m_s", "a_m", "e",
+    "i_deg",
+];
+
+/// A model's state at one instant, in the terms every model can report.
+#[derive(Debug, Clone, Copy)]
+pub struct Sample {
+    pub r_eci: Vector3<f64>,
+    pub v_eci: Vector3<f64>,
+    pub q_eci_from_b: UnitQuaternion<f64>,
+    /// Body rate relative to ECI (the thesis model reports its Euler-angle rates).
+    pub omega_b: Vector3<f64>,
+    /// 3-2-1 angles of the body relative to LVLH, rad.
+    pub yaw: f64,
+    pub pitch: f64,
+    pub roll: f64,
+    pub mass: f64,
+}
+
+impl Sample {
+    /// Roll, pitch and yaw of `q_eci_from_b` relative to the LVLH frame of (r, v).
+    pub fn euler_lvlh(r_eci: &Vector3<f64>, v_eci: &Vector3<f64>, dcm_eci_from_b: &Matrix3<f64>) -> (f64, f64, f64) {
+        let dcm_b_from_lvlh = dcm_eci_from_b.transpose() * dcm_lvlh_from_eci(r_eci, v_eci).transpose();
+        euler321_from_dcm(&dcm_b_from_lvlh)
+    }
+
+    pub fn from_dcm(r_eci: Vector3<f64>, v_eci: Vector3<f64>, dcm_eci_from_b: &Matrix3<f64>, omega_b: Vector3<f64>, mass: f64) -> Self {
+        let (yaw, pitch, roll) = Self::euler_lvlh(&r_eci, &v_eci, dcm_eci_from_b);
+        Sample { r_eci, v_eci, q_eci_from_b: quat_from_dcm(dcm_eci_from_b), omega_b, yaw, pitch, roll, mass }
+    }
+}
+
+/// Column-major table, preallocated for the known number of rows.
+#[derive(Debug, Clone, Default)]
+pub struct Table {
+    pub columns: Vec<Vec<f64>>,
+    pub thrusters_on: Vec<u64>,
+}
+
+impl Table {
+    pub fn with_capacity(rows: usize) -> Self {
+        Table { columns: (0..COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect(), thrusters_on: Vec::with_capacity(rows) }
+    }
+
+    pub fn len(&self) -> usize {
+        self.thrusters_on.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.thrusters_on.is_empty()
+    }
+
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        COLUMNS.iter().position(|c| *c == name).map(|k| self.columns[k].as_slice())
+    }
+
+    pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64) {
+        let el = elements::from_state(mu, &s.r_eci, &s.v_eci);
+        let radius = s.r_eci.norm();
+        let q = s.q_eci_from_b;
+        let row: [f64; 24] = [
+            t,
+            s.r_eci.x,
+            s.r_eci.y,
+            s.r_eci.z,
+            s.v_eci.x,
+            s.v_eci.y,
+            s.v_eci.z,
+            q.w,
+            q.i,
+            q.j,
+            q.k,
+            s.omega_b.x,
+            s.omega_b.y,
+            s.omega_b.z,
+            s.roll.to_degrees(),
+            s.pitch.to_degrees(),
+            s.yaw.to_degrees(),
+            s.mass,
+            radius,
+            radius - body_radius,
+            s.v_eci.norm(),
+            el.a,
+            el.e,
+            el.i.to_degrees(),
+        ];
+        for (col, x) in self.columns.iter_mut().zip(row) {
+            col.push(x);
+        }
+        self.thrusters_on.push(mask);
+    }
+}

@@ -1,0 +1,60 @@
+//! The core's structured errors as a Python exception hierarchy.
+
+use impulso_core::Error;
+use pyo3::create_exception;
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+
+create_exception!(_core, ImpulsoError, PyException, "Base class of impulso's errors.");
+create_exception!(_core, SpecError, ImpulsoError, "The problem breaks a rule; `.field` names it.");
+create_exception!(_core, IntegrationError, ImpulsoError, "The propagation could not go on; `.t` is when.");
+create_exception!(_core, ReentryError, IntegrationError, "The vehicle went below the surface; `.t`, `.altitude_m`.");
+create_exception!(_core, CancelledError, ImpulsoError, "The run was cancelled; `.t` is when.");
+
+/// A Python exception carrying the error's fields as attributes.
+pub fn to_py(err: Error) -> PyErr {
+    Python::attach(|py| {
+        let msg = err.to_string();
+        let (exc, attrs): (PyErr, Vec<(&str, Py<PyAny>)>) = match &err {
+            Error::InvalidSpec { field, reason } => (
+                SpecError::new_err(msg),
+                vec![
+                    ("field", field.clone().into_pyobject(py).unwrap().into_any().unbind()),
+                    ("reason", reason.clone().into_pyobject(py).unwrap().into_any().unbind()),
+                ],
+            ),
+            Error::IntegrationFailed { t, reason } => (
+                IntegrationError::new_err(msg),
+                vec![
+                    ("t", t.into_pyobject(py).unwrap().into_any().unbind()),
+                    ("reason", reason.clone().into_pyobject(py).unwrap().into_any().unbind()),
+                ],
+            ),
+            Error::Reentry { t, altitude } => (
+                ReentryError::new_err(msg),
+                vec![
+                    ("t", t.into_pyobject(py).unwrap().into_any().unbind()),
+                    ("altitude_m", altitude.into_pyobject(py).unwrap().into_any().unbind()),
+                ],
+            ),
+            Error::Cancelled { t } => {
+                (CancelledError::new_err(msg), vec![("t", t.into_pyobject(py).unwrap().into_any().unbind())])
+            }
+        };
+        let value = exc.value(py);
+        for (name, v) in attrs {
+            let _ = value.setattr(name, v);
+        }
+        exc
+    })
+}
+
+pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = m.py();
+    m.add("ImpulsoError", py.get_type::<ImpulsoError>())?;
+    m.add("SpecError", py.get_type::<SpecError>())?;
+    m.add("IntegrationError", py.get_type::<IntegrationError>())?;
+    m.add("ReentryError", py.get_type::<ReentryError>())?;
+    m.add("CancelledError", py.get_type::<CancelledError>())?;
+    Ok(())
+}

@@ -1,0 +1,180 @@
+//! `impulso._core`: a thin layer over impulso-core. Arrays in and out through numpy; the GIL
+//! is released while propagating; progress comes back through a callback; a cancel token and
+//! Ctrl-C stop a run.
+
+mod convert;
+mod errors;
+
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+
+use impulso_core::frames::{self, Reference};
+use impulso_core::{attitude, batch, elements, propagate::Control, Problem};
+use nalgebra::Vector3;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use errors::to_py;
+
+/// A flag another thread raises to stop a running propagation.
+#[pyclass(module = "impulso._core", frozen)]
+#[derive(Default)]
+struct CancelToken {
+    flag: Arc<AtomicBool>,
+}
+
+#[pymethods]
+impl CancelToken {
+    #[new]
+    fn new() -> Self {
+        Self::default()
+    }
+
+    fn cancel(&self) {
+        self.flag.store(true, Ordering::Relaxed);
+    }
+
+    #[getter]
+    fn cancelled(&self) -> bool {
+        self.flag.load(Ordering::Relaxed)
+    }
+}
+
+/// Reports progress to Python, and turns Ctrl-C or an exception in the callback into a
+/// cancel of the run; the Python error is kept to be raised instead of `CancelledError`.
+struct Reporter<'a> {
+    callback: Option<&'a Py<PyAny>>,
+    flag: &'a AtomicBool,
+    error: &'a Mutex<Option<PyErr>>,
+}
+
+impl Reporter<'_> {
+    fn report(&self, fraction: f64) {
+        Python::attach(|py| {
+            let outcome = py.check_signals().and_then(|_| match self.callback {
+                Some(cb) => cb.call1(py, (fraction,)).map(|_| ()),
+                None => Ok(()),
+            });
+            if let Err(e) = outcome {
+                self.flag.store(true, Ordering::Relaxed);
+                self.error.lock().unwrap().get_or_insert(e);
+            }
+        });
+    }
+}
+
+fn parse(problem_json: &str) -> PyResult<Problem> {
+    Problem::from_json(problem_json).map_err(to_py)
+}
+
+/// Propagates one problem (JSON of `impulso_core::spec::Problem`).
+/// Returns `(columns, stats)`: a dict of numpy arrays named as DESIGN.md's time series, and
+/// the solver's figures.
+#[pyfunction]
+#[pyo3(signature = (problem_json, progress=None, cancel=None))]
+fn propagate<'py>(
+    py: Python<'py>,
+    problem_json: &str,
+    progress: Option<Py<PyAny>>,
+    cancel: Option<PyRef<'py, CancelToken>>,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+    let problem = parse(problem_json)?;
+    let flag = cancel.map(|c| c.flag.clone()).unwrap_or_default();
+    let error = Mutex::new(None);
+    let result = py.detach(|| {
+        let reporter = Reporter { callback: progress.as_ref(), flag: &flag, error: &error };
+        let mut report = |f: f64| reporter.report(f);
+        let mut ctl = Control { cancel: Some(&flag), progress: Some(&mut report) };
+        impulso_core::propagate(&problem, &mut ctl)
+    });
+    if let Some(e) = error.into_inner().unwrap() {
+        return Err(e);
+    }
+    convert::output_to_py(py, result.map_err(to_py)?)
+}
+
+/// Propagates many problems in parallel (rayon). Returns a list of `(columns, stats)` or of
+/// exception instances, one per problem, in order. `progress(fraction)` follows the count done.
+#[pyfunction]
+#[pyo3(signature = (problem_jsons, progress=None, cancel=None))]
+fn propagate_many<'py>(
+    py: Python<'py>,
+    problem_jsons: Vec<String>,
+    progress: Option<Py<PyAny>>,
+    cancel: Option<PyRef<'py, CancelToken>>,
+) -> PyResult<Bound<'py, PyList>> {
+    let problems = problem_jsons.iter().map(|s| parse(s)).collect::<PyResult<Vec<_>>>()?;
+    let flag = cancel.map(|c| c.flag.clone()).unwrap_or_default();
+    let error = Mutex::new(None);
+    let total = problems.len().max(1) as f64;
+    let results = py.detach(|| {
+        let reporter = Reporter { callback: progress.as_ref(), flag: &flag, error: &error };
+        let on_done = |n: usize| reporter.report(n as f64 / total);
+        batch::propagate_many(&problems, Some(&flag), &on_done)
+    });
+    if let Some(e) = error.into_inner().unwrap() {
+        return Err(e);
+    }
+    let list = PyList::empty(py);
+    for r in results {
+        match r {
+            Ok(out) => list.append(convert::output_to_py(py, out)?)?,
+            Err(e) => list.append(to_py(e).into_value(py))?,
+        }
+    }
+    Ok(list)
+}
+
+/// `(r_eci, v_eci)` from classical elements (SI, radians).
+#[pyfunction]
+fn keplerian_to_state(mu: f64, a: f64, e: f64, i: f64, raan: f64, argp: f64, nu: f64) -> PyResult<([f64; 3], [f64; 3])> {
+    let (r, v) = elements::to_state(mu, a, e, i, raan, argp, nu).map_err(to_py)?;
+    Ok((r.into(), v.into()))
+}
+
+/// Osculating elements of a state (SI, radians), defined at e → 0, i → 0 and e ≥ 1.
+#[pyfunction]
+fn state_to_elements<'py>(py: Python<'py>, mu: f64, r_eci: [f64; 3], v_eci: [f64; 3]) -> PyResult<Bound<'py, PyDict>> {
+    let r = Vector3::from(r_eci);
+    let v = Vector3::from(v_eci);
+    if !(r.norm() > 0.0) || !(r.cross(&v).norm() > 0.0) {
+        return Err(PyValueError::new_err("the state must have a non-zero position and angular momentum"));
+    }
+    convert::elements_to_py(py, &elements::from_state(mu, &r, &v))
+}
+
+/// `q_eci_from_b` `[w, x, y, z]` of a body at 3-2-1 angles (radians) relative to
+/// `reference` ("lvlh" or "eci") for the state (r, v).
+#[pyfunction]
+fn q_eci_from_b(r_eci: [f64; 3], v_eci: [f64; 3], reference: &str, yaw: f64, pitch: f64, roll: f64) -> PyResult<[f64; 4]> {
+    let reference = match reference {
+        "lvlh" => Reference::Lvlh,
+        "eci" => Reference::Eci,
+        other => return Err(PyValueError::new_err(format!("reference: must be 'lvlh' or 'eci', not {other:?}"))),
+    };
+    let dcm = frames::dcm_eci_from_b(reference, &Vector3::from(r_eci), &Vector3::from(v_eci), yaw, pitch, roll);
+    Ok(attitude::quat_to_array(&attitude::quat_from_dcm(&dcm)))
+}
+
+/// 3-2-1 angles `(yaw, pitch, roll)` (radians) of the body relative to LVLH.
+#[pyfunction]
+fn euler321_lvlh(r_eci: [f64; 3], v_eci: [f64; 3], q_eci_from_b: [f64; 4]) -> (f64, f64, f64) {
+    let dcm = attitude::quat_from_array(&q_eci_from_b).to_rotation_matrix().into_inner();
+    impulso_core::output::Sample::euler_lvlh(&Vector3::from(r_eci), &Vector3::from(v_eci), &dcm)
+}
+
+#[pymodule]
+fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("COLUMNS", impulso_core::output::COLUMNS.to_vec())?;
+    m.add_class::<CancelToken>()?;
+    m.add_function(wrap_pyfunction!(propagate, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_many, m)?)?;
+    m.add_function(wrap_pyfunction!(keplerian_to_state, m)?)?;
+    m.add_function(wrap_pyfunction!(state_to_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(q_eci_from_b, m)?)?;
+    m.add_function(wrap_pyfunction!(euler321_lvlh, m)?)?;
+    errors::register(m)?;
+    Ok(())
+}
