@@ -12,13 +12,13 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::attitude::{quat_rate, rotation_from_quat_raw};
-use crate::gravity::accel_gravity;
+use crate::gravity::accel_gravity_with;
 use crate::integrators::OdeSystem;
 use crate::model::Model;
 use crate::output::Sample;
 use crate::spec::Problem;
 use crate::thrusters::Loads;
-use crate::torques::torque_gravity_gradient;
+use crate::torques::torque_gravity_gradient_with;
 
 pub const N: usize = 18;
 
@@ -43,7 +43,13 @@ impl Environment {
 
     #[inline]
     pub fn gravity(&self, r_eci: &Vector3<f64>) -> Vector3<f64> {
-        accel_gravity(self.mu, self.radius, &self.j, self.zonal_degree, r_eci)
+        self.gravity_with(r_eci, 1.0 / r_eci.norm())
+    }
+
+    /// Gravity with 1/|r| given.
+    #[inline]
+    pub fn gravity_with(&self, r_eci: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
+        accel_gravity_with(self.mu, self.radius, &self.j, self.zonal_degree, r_eci, inv_r)
     }
 }
 
@@ -89,31 +95,35 @@ impl OdeSystem<N> for Coupled {
         let r = Vector3::new(y[0], y[1], y[2]);
         let q = [y[6], y[7], y[8], y[9]];
         let w = Vector3::new(y[10], y[11], y[12]);
-        let m = y[13];
+        let inv_m = 1.0 / y[13];
+        // One square root and one division serve gravity and the gravity gradient.
+        let inv_r = 1.0 / r.norm();
         let dcm_eci_from_b = rotation_from_quat_raw(q[0], q[1], q[2], q[3]);
 
-        let mut a = self.env.gravity(&r);
-        let k = self.mass.scale(m);
-        let inertia_b = self.mass.inertia0_b * k;
-        let mut torque_b = self.loads.torque_b;
+        let mut a = self.env.gravity_with(&r, inv_r);
         if !self.loads.is_none() {
-            let a_thr = dcm_eci_from_b * self.loads.force_b / m;
+            let a_thr = dcm_eci_from_b * (self.loads.force_b * inv_m);
             a += a_thr;
             dy[14] = a_thr.x;
             dy[15] = a_thr.y;
             dy[16] = a_thr.z;
-            dy[17] = self.loads.thrust_sum / m;
+            dy[17] = self.loads.thrust_sum * inv_m;
         } else {
             dy[14] = 0.0;
             dy[15] = 0.0;
             dy[16] = 0.0;
             dy[17] = 0.0;
         }
+        // With I = k·I0, Euler's equation divided by k needs only I0:
+        // I0 ω̇ = τ_thr/k + τ_gg(I0) − ω × (I0 ω).
+        let i0 = &self.mass.inertia0_b;
+        let inv_k = if self.mass.scales_with_mass { self.mass.mass0 * inv_m } else { 1.0 };
+        let mut torque = self.loads.torque_b * inv_k - w.cross(&(i0 * w));
         if self.env.gravity_gradient {
-            let r_b = dcm_eci_from_b.transpose() * r;
-            torque_b += torque_gravity_gradient(self.env.mu, &r_b, &inertia_b);
+            let r_b = dcm_eci_from_b.tr_mul(&r);
+            torque += torque_gravity_gradient_with(self.env.mu, &r_b, i0, inv_r);
         }
-        let w_dot = self.mass.inertia0_inv_b * ((torque_b - w.cross(&(inertia_b * w))) / k);
+        let w_dot = self.mass.inertia0_inv_b * torque;
         let q_dot = quat_rate(q, &w);
 
         dy[0] = y[3];

@@ -11,50 +11,59 @@ use nalgebra::Vector3;
 /// Two-body acceleration, m/s².
 #[inline]
 pub fn accel_point_mass(mu: f64, r: &Vector3<f64>) -> Vector3<f64> {
-    let r2 = r.norm_squared();
-    let rn = r2.sqrt();
-    -mu / (r2 * rn) * r
+    let inv_r = 1.0 / r.norm();
+    -mu * inv_r * inv_r * inv_r * r
 }
 
+/// 1/(n+1) for the recursion from degree n to n + 1 (n = 1..5): no division in the loop.
+const INV_NEXT: [f64; 5] = [1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0, 1.0 / 6.0];
+
 /// Zonal-harmonic acceleration of degrees 2..=degree (excluding the point mass), m/s².
-/// `j[0]` is J2.
+/// `j[0]` is J2; `inv_r` is 1/|r|, which the caller has at hand.
 #[inline]
-pub fn accel_zonal(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
-    let rn = r.norm();
-    let r_hat = r / rn;
+pub fn accel_zonal_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
+    let r_hat = r * inv_r;
     let s = r_hat.z;
     // P_{n-1}, P_n and their derivatives, starting at n = 1.
     let (mut p_prev, mut p) = (1.0, s);
     let (mut dp_prev, mut dp) = (0.0, 1.0);
-    let ratio = radius / rn;
+    let ratio = radius * inv_r;
     let mut ratio_n = ratio; // (R/r)^n
     let mut radial = 0.0;
     let mut polar = 0.0;
-    for n in 1..degree {
-        // Advance to degree n + 1.
+    for n in 1..degree.min(6) {
+        // Advance to degree n + 1 (Bonnet; and P'_{n+1} = P'_{n-1} + (2n+1) P_n).
         let nf = n as f64;
-        let p_next = ((2.0 * nf + 1.0) * s * p - nf * p_prev) / (nf + 1.0);
+        let p_next = ((2.0 * nf + 1.0) * s * p - nf * p_prev) * INV_NEXT[n - 1];
         let dp_next = dp_prev + (2.0 * nf + 1.0) * p;
         p_prev = p;
         p = p_next;
         dp_prev = dp;
         dp = dp_next;
         ratio_n *= ratio;
-        let deg = n + 1;
-        let jn = j[deg - 2];
-        radial += jn * ratio_n * (-dp * s - (deg as f64 + 1.0) * p);
+        let jn = j[n - 1];
+        radial += jn * ratio_n * (-dp * s - (nf + 2.0) * p);
         polar += jn * ratio_n * dp;
     }
-    let k = -mu / (rn * rn);
+    let k = -mu * inv_r * inv_r;
     k * (radial * r_hat + polar * Vector3::z())
 }
 
-/// Total gravity: point mass plus zonal terms when `degree ≥ 2`.
+/// Zonal-harmonic acceleration of degrees 2..=degree, m/s² (`j[0]` is J2, up to J6).
+pub fn accel_zonal(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
+    let mut jj = [0.0; 5];
+    for (d, s) in jj.iter_mut().zip(j) {
+        *d = *s;
+    }
+    accel_zonal_with(mu, radius, &jj, degree, r, 1.0 / r.norm())
+}
+
+/// Total gravity: point mass plus zonal terms when `degree ≥ 2`; `inv_r` = 1/|r|.
 #[inline]
-pub fn accel_gravity(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
-    let a = accel_point_mass(mu, r);
+pub fn accel_gravity_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
+    let a = -mu * inv_r * inv_r * inv_r * r;
     if degree >= 2 {
-        a + accel_zonal(mu, radius, j, degree, r)
+        a + accel_zonal_with(mu, radius, j, degree, r, inv_r)
     } else {
         a
     }

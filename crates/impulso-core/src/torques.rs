@@ -10,3 +10,10 @@ pub fn torque_gravity_gradient(mu: f64, r_b: &Vector3<f64>, inertia_b: &Matrix3<
     let k = 3.0 * mu / (r2 * r2 * r2.sqrt());
     k * r_b.cross(&(inertia_b * r_b))
 }
+
+/// The same with 1/|r| given: `3μ/|r|⁵ · r_b × (I r_b)`.
+#[inline]
+pub fn torque_gravity_gradient_with(mu: f64, r_b: &Vector3<f64>, inertia_b: &Matrix3<f64>, inv_r: f64) -> Vector3<f64> {
+    let inv_r2 = inv_r * inv_r;
+    (3.0 * mu * inv_r2 * inv_r2 * inv_r) * r_b.cross(&(inertia_b * r_b))
+}
