@@ -49,6 +49,7 @@ run: build
 	$(BIN)/impulso run out/thesis.yaml --out out/thesis
 
 bench: build
+	cc -O2 -o target/plain_loop benches/plain_loop.c -lm && target/plain_loop
 	cargo bench -p impulso-core --bench day
 	$(BIN)/python benches/thesis_end_to_end.py
 

@@ -120,7 +120,13 @@ impl OdeSystem<N> for Coupled {
         let inv_k = if self.mass.scales_with_mass { self.mass.mass0 * inv_m } else { 1.0 };
         let mut torque = self.loads.torque_b * inv_k - w.cross(&(i0 * w));
         if self.env.gravity_gradient {
-            let r_b = dcm_eci_from_b.tr_mul(&r);
+            let c = &dcm_eci_from_b;
+            // r_b = C_eci←bᵀ r, written out: nalgebra's generic tr_mul does not unroll here.
+            let r_b = Vector3::new(
+                c[(0, 0)] * r.x + c[(1, 0)] * r.y + c[(2, 0)] * r.z,
+                c[(0, 1)] * r.x + c[(1, 1)] * r.y + c[(2, 1)] * r.z,
+                c[(0, 2)] * r.x + c[(1, 2)] * r.y + c[(2, 2)] * r.z,
+            );
             torque += torque_gravity_gradient_with(self.env.mu, &r_b, i0, inv_r);
         }
         let w_dot = self.mass.inertia0_inv_b * torque;

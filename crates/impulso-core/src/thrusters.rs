@@ -97,7 +97,14 @@ pub fn segments(firings: &[FiringSpec], duration: f64) -> Vec<Segment> {
         }
     }
     edges.sort_by(f64::total_cmp);
-    edges.dedup();
+    // Edges a few ulps apart would make a segment no step can resolve: merge them (the
+    // sliver's impulse is below 1e-15 of a second's worth).
+    edges.dedup_by(|b, a| *b - *a <= 8.0 * f64::EPSILON * b.abs().max(1.0));
+    if edges.len() < 2 {
+        edges = vec![0.0, duration];
+    }
+    let n = edges.len();
+    edges[n - 1] = duration;
     edges
         .windows(2)
         .map(|w| {
@@ -133,6 +140,13 @@ mod tests {
             masks,
             vec![(0.0, 1.0, 0), (1.0, 2.0, 1), (2.0, 2.5, 1), (2.5, 2.6, 3), (2.6, 3.0, 1), (3.0, 4.0, 1), (4.0, 10.0, 0)]
         );
+    }
+
+    #[test]
+    fn edges_closer_than_a_few_ulps_merge() {
+        let s = segments(&[firing(0, 1.7e-288, 1.0), firing(1, 1.0 + 1e-16, 2.0)], 10.0);
+        assert!(s.iter().all(|s| s.t1 - s.t0 > 1e-15), "{s:?}");
+        assert_eq!(s[0], Segment { t0: 0.0, t1: 1.0, mask: 1 });
     }
 
     #[test]

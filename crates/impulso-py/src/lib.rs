@@ -164,6 +164,23 @@ fn euler321_lvlh(r_eci: [f64; 3], v_eci: [f64; 3], q_eci_from_b: [f64; 4]) -> (f
     impulso_core::output::Sample::euler_lvlh(&Vector3::from(r_eci), &Vector3::from(v_eci), &dcm)
 }
 
+/// The thesis's 8-thruster layout (PHYSICS.md §5) on a box of edges `size_m`: a list of
+/// `{position_b, direction_b, thrust, isp}` dicts, thruster k at index k − 1.
+#[pyfunction]
+#[pyo3(signature = (size_m, thrust, isp=None))]
+fn cube8<'py>(py: Python<'py>, size_m: [f64; 3], thrust: f64, isp: Option<f64>) -> PyResult<Bound<'py, PyList>> {
+    let list = PyList::empty(py);
+    for t in impulso_core::thrusters::cube8(size_m, thrust, isp) {
+        let d = PyDict::new(py);
+        d.set_item("position_b", t.position_b)?;
+        d.set_item("direction_b", t.direction_b)?;
+        d.set_item("thrust", t.thrust)?;
+        d.set_item("isp", t.isp)?;
+        list.append(d)?;
+    }
+    Ok(list)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -175,6 +192,12 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(state_to_elements, m)?)?;
     m.add_function(wrap_pyfunction!(q_eci_from_b, m)?)?;
     m.add_function(wrap_pyfunction!(euler321_lvlh, m)?)?;
+    m.add_function(wrap_pyfunction!(cube8, m)?)?;
+    m.add("MU_EARTH", impulso_core::constants::MU_EARTH)?;
+    m.add("R_EARTH", impulso_core::constants::R_EARTH)?;
+    m.add("J_EARTH", impulso_core::constants::J_EARTH.to_vec())?;
+    m.add("OMEGA_EARTH", impulso_core::constants::OMEGA_EARTH)?;
+    m.add("G0", impulso_core::constants::G0)?;
     errors::register(m)?;
     Ok(())
 }

@@ -242,7 +242,7 @@ fn closed_form_gravity_gradient_pitch_libration() {
     }
     assert!(crossings.len() >= 2, "{crossings:?}");
     let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
-    // Small-angle theory: the finite amplitude lengthens the period by θ²/16 ≈ 6e-6.
+    // Small-angle theory: τ ∝ sin 2θ, so the finite amplitude lengthens the period by θ0²/4 ≈ 2.5e-5.
     assert!(((measured - period) / period).abs() < 1e-4, "period {measured} vs {period}");
     let amplitude = pitch.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
     assert!((amplitude - pitch0.to_degrees()).abs() < 1e-3 * pitch0.to_degrees());

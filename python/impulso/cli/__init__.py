@@ -1,0 +1,40 @@
+"""The `impulso` command (typer + rich). Entry point: `impulso.cli:main`."""
+
+from __future__ import annotations
+
+import sys
+
+import typer
+
+from impulso.cli import commands
+from impulso.cli.run import run
+
+app = typer.Typer(
+    name="impulso",
+    help="Orbit and attitude of small satellites actuated by micro-thrusters.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+app.command("new")(commands.new)
+app.command("presets")(commands.presets_cmd)
+app.command("run")(run)
+app.command("maneuver")(commands.maneuver)
+app.command("validate")(commands.validate)
+app.command("serve")(commands.serve)
+
+
+@app.callback(invoke_without_command=True)
+def _root(
+    version: bool = typer.Option(False, "--version", help="Print the version and exit.", is_eager=True),
+) -> None:
+    if version:
+        import impulso
+
+        typer.echo(f"impulso {impulso.__version__}")
+        raise typer.Exit(0)
+
+
+def main(argv: list[str] | None = None) -> None:
+    app(args=argv if argv is not None else sys.argv[1:], prog_name="impulso")

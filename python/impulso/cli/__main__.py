@@ -1,0 +1,3 @@
+from impulso.cli import main
+
+main()

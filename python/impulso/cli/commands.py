@@ -1,0 +1,166 @@
+"""The small commands: new, presets, maneuver, validate, serve."""
+
+from __future__ import annotations
+
+import importlib
+import importlib.util
+import json
+import math
+from pathlib import Path
+from typing import Optional
+
+import typer
+from rich.markup import escape
+from rich.table import Table
+
+from impulso.cli.common import BAD_INPUT, FAILURE, err, fail, handle_errors, out
+
+
+@handle_errors
+def new(
+    preset: str = typer.Option("thesis", "--preset", "-p", help="Preset to start from (see `impulso presets`)."),
+    name: Optional[str] = typer.Option(None, "--name", help="Give the scenario this name."),
+) -> None:
+    """Print a scenario (YAML) to start from."""
+    from impulso import presets
+
+    text = presets.text(preset)
+    if name is not None:
+        s = presets.get(preset).model_copy(update={"name": name})
+        text = type(s).from_dict(s.to_dict()).to_yaml()
+    typer.echo(text, nl=not text.endswith("\n"))
+
+
+@handle_errors
+def presets_cmd() -> None:
+    """List the presets."""
+    from impulso import presets
+
+    t = Table(title="presets (impulso new --preset NAME)", show_lines=True)
+    t.add_column("name", no_wrap=True)
+    t.add_column("what it is")
+    for n in presets.names():
+        s = presets.get(n)
+        sc, th, o = s.spacecraft, s.thrusters, s.orbit
+        size = " × ".join(f"{x:g}" for x in sc.size_m)
+        thr = (
+            f"cube8 {th.thrust_N:g} N" + (f", Isp {th.isp_s:g} s" if th.isp_s else "")
+            if th.custom is None
+            else f"{len(th.custom)} custom thrusters"
+        )
+        if o.circular is not None:
+            orbit = f"{o.circular.altitude_km:g} km circular, i {o.circular.inclination_deg:g}°"
+        elif o.keplerian is not None:
+            orbit = f"a {o.keplerian.a_km:g} km, e {o.keplerian.e:g}"
+        else:
+            orbit = "state vector"
+        details = f"{s.duration_s:g} s · {sc.mass_kg:g} kg, {size} m · {thr} · {orbit} · {len(s.firings)} firings"
+        t.add_row(n, f"{escape(presets.description(n))}\n[dim]{escape(details)}[/]")
+    out().print(t)
+
+
+@handle_errors
+def maneuver(
+    altitude_km: float = typer.Option(1000.0, "--altitude-km", help="Altitude of the circular orbit, km."),
+    dv_m_s: float = typer.Option(0.01, "--dv-m-s", help="Impulse magnitude, m/s."),
+    angle_deg: float = typer.Option(
+        0.0, "--angle-deg", help="Angle χ of the impulse to the velocity, in the orbit plane, deg (+: away from Earth)."
+    ),
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
+) -> None:
+    """The orbit after an impulse (PHYSICS.md §7), beside the thesis's formulas as published."""
+    from impulso.maneuver import from_altitude
+
+    for flag, value, ok, rule in (
+        ("--altitude-km", altitude_km, altitude_km > 0, "must be greater than 0"),
+        ("--dv-m-s", dv_m_s, dv_m_s >= 0, "must not be negative"),
+        ("--angle-deg", angle_deg, True, ""),
+    ):
+        if not math.isfinite(value):
+            raise fail(f"{flag}: must be a finite number", BAD_INPUT)
+        if not ok:
+            raise fail(f"{flag}: {rule}", BAD_INPUT)
+    fixed = from_altitude(altitude_km * 1e3, dv_m_s, math.radians(angle_deg))
+    thesis = from_altitude(altitude_km * 1e3, dv_m_s, math.radians(angle_deg), thesis_published=True)
+    if as_json:
+        typer.echo(json.dumps({"corrected": fixed.to_dict(), "thesis_published": thesis.to_dict()}, indent=2))
+        return
+    t = Table(title=f"impulse of {dv_m_s:g} m/s at {angle_deg:g}° on a {altitude_km:g} km circular orbit")
+    t.add_column("quantity")
+    t.add_column("corrected (PHYSICS.md §7)", justify="right")
+    t.add_column("thesis as published", justify="right")
+
+    def f(x, spec, scale=1.0):
+        return "∞" if not math.isfinite(x) else f"{x * scale:{spec}}"
+
+    for label, key, spec, scale in (
+        ("initial speed V0 (m/s)", "v0_m_s", ".4f", 1.0),
+        ("final speed Vf (m/s)", "vf_m_s", ".4f", 1.0),
+        ("flight-path angle γ (deg)", "gamma_deg", ".6g", 1.0),
+        ("semi-major axis a (km)", "a_m", ".6f", 1e-3),
+        ("Δa (m)", "delta_a_m", ".6g", 1.0),
+        ("eccentricity e", "e", ".6g", 1.0),
+        ("apogee altitude (km)", "apogee_altitude_m", ".4f", 1e-3),
+        ("perigee altitude (km)", "perigee_altitude_m", ".4f", 1e-3),
+        ("period T (s)", "period_s", ".3f", 1.0),
+    ):
+        t.add_row(label, f(getattr(fixed, key), spec, scale), f(getattr(thesis, key), spec, scale))
+    t.add_row("orbit", fixed.kind, thesis.kind)
+    console = out()
+    console.print(t)
+    if fixed.escape:
+        console.print(fixed.note, markup=False)
+    console.print(
+        "thesis as published: μ = 398600.4 km³/s², h = r·Vf·cos χ (should be cos γ), "
+        "e = 1 + 2εh²/μ² (should be its square root).",
+        markup=False,
+    )
+
+
+@handle_errors
+def validate(
+    as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
+) -> None:
+    """Run the closed-form validation cases; exit 1 if any fails."""
+    from impulso.validation import run_cases
+
+    checks = run_cases()
+    if as_json:
+        typer.echo(json.dumps([c.to_dict() for c in checks], indent=2))
+    else:
+        t = Table(title="validation against closed-form answers (PHYSICS.md §8, §9)")
+        for col, just in (("case", "left"), ("expected", "right"), ("got", "right"), ("|error|", "right"),
+                          ("tolerance", "right"), ("unit", "left"), ("pass", "center")):  # fmt: skip
+            t.add_column(col, justify=just, overflow="fold")
+        for c in checks:
+            t.add_row(
+                escape(c.name),
+                f"{c.expected:.8g}",
+                f"{c.got:.8g}",
+                f"{c.error:.2g}",
+                f"{c.tolerance:.2g}",
+                escape(c.unit),
+                "[green]yes[/]" if c.passed else "[bold red]NO[/]",
+            )
+        out().print(t)
+    failed = [c for c in checks if not c.passed]
+    if failed:
+        raise fail(f"{len(failed)} of {len(checks)} checks failed: {', '.join(c.name for c in failed)}", FAILURE)
+
+
+@handle_errors
+def serve(
+    host: str = typer.Option("127.0.0.1", "--host", help="Interface to listen on."),
+    port: int = typer.Option(8000, "--port", help="TCP port."),
+    data_dir: Path = typer.Option(Path("impulso-data"), "--data-dir", help="Where runs and results are kept."),
+) -> None:
+    """Serve the web app and its HTTP API."""
+    if importlib.util.find_spec("impulso.server") is None:
+        raise fail("the web server (impulso.server) is not part of this installation yet", FAILURE)
+    try:
+        server = importlib.import_module("impulso.server")
+    except ModuleNotFoundError as e:
+        raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
+    if not 0 < port < 65536:
+        raise fail("--port: must be from 1 to 65535", BAD_INPUT)
+    server.serve(host=host, port=port, data_dir=data_dir)

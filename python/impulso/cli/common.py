@@ -1,0 +1,90 @@
+"""What every command shares: consoles, scenario loading, and the error policy.
+
+Exit codes (DESIGN.md): 0 ok, 2 bad input (the message names the field and the rule), 1 anything
+else. No traceback reaches the user unless IMPULSO_DEBUG=1.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import sys
+from typing import Callable
+
+import typer
+from rich.console import Console
+
+from impulso.errors import (
+    CancelledError,
+    CoreMissingError,
+    ImpulsoError,
+    IntegrationError,
+    ReentryError,
+    ScenarioError,
+    SpecError,
+)
+
+BAD_INPUT = 2
+FAILURE = 1
+
+
+def out() -> Console:
+    return Console(highlight=False)
+
+
+def err() -> Console:
+    return Console(stderr=True, highlight=False)
+
+
+def fail(message: str, code: int) -> "typer.Exit":
+    err().print(f"error: {message}", markup=False, soft_wrap=True)
+    return typer.Exit(code)
+
+
+def handle_errors(fn: Callable) -> Callable:
+    """Map every exception to a message and an exit code."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except (typer.Exit, typer.Abort, SystemExit):
+            raise
+        except ScenarioError as e:
+            console = err()
+            for issue in e.issues:
+                console.print(f"error: {issue}", markup=False, soft_wrap=True)
+            raise typer.Exit(BAD_INPUT) from None
+        except SpecError as e:
+            raise fail(f"problem.{e.field}: {e.reason}" if getattr(e, "field", None) else str(e), BAD_INPUT) from None
+        except CancelledError as e:
+            raise fail(f"cancelled at t = {getattr(e, 't', float('nan')):.6g} s", FAILURE) from None
+        except ReentryError as e:
+            raise fail(
+                f"reentry at t = {e.t:.6g} s: altitude {getattr(e, 'altitude_m', float('nan')):.6g} m is below the surface",
+                FAILURE,
+            ) from None
+        except IntegrationError as e:
+            raise fail(f"integration failed: {e}", FAILURE) from None
+        except CoreMissingError as e:
+            raise fail(str(e), FAILURE) from None
+        except ImpulsoError as e:
+            raise fail(str(e), FAILURE) from None
+        except KeyboardInterrupt:
+            raise fail("interrupted", FAILURE) from None
+        except Exception as e:  # a bug: say so, briefly
+            if os.environ.get("IMPULSO_DEBUG"):
+                raise
+            raise fail(f"{type(e).__name__}: {e} (set IMPULSO_DEBUG=1 for the traceback)", FAILURE) from None
+
+    return wrapper
+
+
+def load_scenario(source: str):
+    """A scenario from a file path, or from standard input when `source` is '-'."""
+    from impulso.scenario import Scenario
+    from impulso.scenario.io import scenario_from_text
+
+    if source == "-":
+        return scenario_from_text(sys.stdin.read(), source="<stdin>")
+    return Scenario.from_file(source)

@@ -1,0 +1,156 @@
+"""report.png: the thesis's plots (seed Figures 33–41), made better; and the model comparison
+(its section 4.5.2, Figures 43–51) as differences against the reference model.
+
+Uses matplotlib's object API on an Agg canvas, never pyplot's global state, so reports can be
+drawn from several threads at once (the server does).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+MAX_POINTS = 20_000  # per line; longer series are decimated (the files keep every row)
+FIRING_COLOR = "#f4a261"
+
+
+def _time_axis(t: np.ndarray) -> tuple[np.ndarray, str]:
+    span = float(t[-1] - t[0]) if len(t) else 0.0
+    for limit, scale, unit in ((2e3, 1.0, "s"), (3 * 3600, 60.0, "min"), (3 * 86400, 3600.0, "h")):
+        if span <= limit:
+            return t / scale, unit
+    return t / 86400.0, "days"
+
+
+def _decimate(n: int) -> slice:
+    return slice(None, None, max(1, n // MAX_POINTS))
+
+
+def firing_intervals(result) -> list[tuple[float, float, int]]:
+    """(start, end, thruster id) of every firing, clipped to the run."""
+    s = result.scenario
+    return [(f.start_s, min(f.end_s, s.duration_s), f.thruster) for f in s.firings]
+
+
+def _shade(ax, intervals, scale: float) -> None:
+    for k, (a, b, _) in enumerate(intervals):
+        ax.axvspan(a / scale, b / scale, color=FIRING_COLOR, alpha=0.35, lw=0, label="firing" if k == 0 else None)
+
+
+def _label_firings(ax, intervals, scale: float) -> None:
+    """Thruster numbers above the shaded spans of the top panel (merged when they coincide)."""
+    groups: dict[tuple[float, float], list[int]] = {}
+    for a, b, tid in intervals:
+        groups.setdefault((a, b), []).append(tid)
+    if len(groups) > 12:
+        return
+    for (a, b), ids in groups.items():
+        ax.annotate(
+            "Th" + "+".join(map(str, sorted(ids))),
+            xy=((a + b) / 2 / scale, 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(0, 2),
+            textcoords="offset points",
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            color="#9c4a00",
+        )
+
+
+def _scale_of(unit: str) -> float:
+    return {"s": 1.0, "min": 60.0, "h": 3600.0, "days": 86400.0}[unit]
+
+
+def _new_figure(rows: int) -> tuple[Figure, list]:
+    fig = Figure(figsize=(10, 2.6 * rows), dpi=110, layout="constrained")
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(rows, 1, sharex=True)
+    return fig, list(np.atleast_1d(axes))
+
+
+def _plot_triplet(ax, t, series, labels, ylabel, sl) -> None:
+    # Distinct dashes too: equal series (pitch and yaw after thruster 1) stay visible.
+    styles = (("#1f77b4", "-"), ("#2ca02c", "--"), ("#d62728", ":"))
+    for y, lab, (color, ls) in zip(series, labels, styles):
+        ax.plot(t[sl], np.asarray(y)[sl], lw=1.4, ls=ls, label=lab, color=color)
+    ax.set_ylabel(ylabel)
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8, ncols=4)
+
+
+def render_report(result, path: str | Path) -> Path:
+    """Rates (deg/s), roll/pitch/yaw (deg), radius and speed change against time."""
+    c = result.columns
+    t, unit = _time_axis(np.asarray(c["t_s"]))
+    scale = _scale_of(unit)
+    sl = _decimate(len(t))
+    intervals = firing_intervals(result)
+    fig, ax = _new_figure(4)
+
+    rates = [np.degrees(np.asarray(c[k])) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
+    _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", sl)
+    _plot_triplet(ax[1], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", sl)
+
+    r = np.asarray(c["radius_m"])
+    v = np.asarray(c["speed_m_s"])
+    ax[2].plot(t[sl], (r - r[0])[sl], lw=1.2, color="#6a3d9a")
+    ax[2].set_ylabel(f"radius − {r[0] / 1e3:.3f} km\n(m)")
+    ax[3].plot(t[sl], (v - v[0])[sl], lw=1.2, color="#b15928")
+    ax[3].set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
+    for a in ax:
+        _shade(a, intervals, scale)
+        a.grid(True, alpha=0.3)
+    _label_firings(ax[0], intervals, scale)
+    ax[-1].set_xlabel(f"time ({unit})")
+
+    s = result.summary
+    f = s["final"]
+    model = result.scenario.model.attitude
+    fig.suptitle(
+        f"{result.scenario.name} · {model} · Δv {s['delta_v_m_s']:.4g} m/s · "
+        f"a {f['a_m'] / 1e3:.4f} km · e {f['e']:.3g}",
+        fontsize=11,
+    )
+    out = Path(path)
+    fig.savefig(out)
+    return out
+
+
+def render_comparison(comparison, path: str | Path) -> Path:
+    """The thesis's section 4.5.2 plots: `other − reference` for rates, angles, radius, speed."""
+    d = comparison.differences()
+    ref_model, other_model = comparison.models
+    t, unit = _time_axis(d["t_s"])
+    scale = _scale_of(unit)
+    sl = _decimate(len(t))
+    intervals = firing_intervals(comparison.reference)
+    fig, ax = _new_figure(4)
+    _plot_triplet(
+        ax[0], t, [d["wx_deg_s"], d["wy_deg_s"], d["wz_deg_s"]], ["Δωx", "Δωy", "Δωz"], "rate difference\n(deg/s)", sl
+    )
+    _plot_triplet(
+        ax[1], t, [d["roll_deg"], d["pitch_deg"], d["yaw_deg"]], ["Δroll", "Δpitch", "Δyaw"], "angle difference\n(deg)", sl
+    )
+    ax[2].plot(t[sl], d["radius_m"][sl], lw=1.2, color="#6a3d9a")
+    ax[2].set_ylabel("radius difference\n(m)")
+    ax[3].plot(t[sl], d["speed_m_s"][sl], lw=1.2, color="#b15928")
+    ax[3].set_ylabel("speed difference\n(m/s)")
+    for a in ax:
+        _shade(a, intervals, scale)
+        a.grid(True, alpha=0.3)
+    _label_firings(ax[0], intervals, scale)
+    ax[-1].set_xlabel(f"time ({unit})")
+    m = comparison.max_abs()
+    fig.suptitle(
+        f"{comparison.reference.scenario.name}: {other_model} − {ref_model} · "
+        f"max |Δroll| {m['roll_deg']:.3g}°, |Δpitch| {m['pitch_deg']:.3g}°, |Δyaw| {m['yaw_deg']:.3g}°, "
+        f"|Δr| {m['radius_m']:.3g} m",
+        fontsize=10,
+    )
+    out = Path(path)
+    fig.savefig(out)
+    return out

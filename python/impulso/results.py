@@ -1,0 +1,255 @@
+"""What a run returns: the time series (DESIGN.md's columns), the summary, and the files.
+
+`Result.summary` is the content of `summary.json`: the final osculating state, the propellant
+and impulse, the §7 analytic cross-check from the accumulated Δv, solver statistics, the resolved
+scenario and provenance (versions, hashes).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from datetime import datetime, timezone
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyarrow as pa
+
+from impulso.constants import MU_EARTH, R_EARTH
+
+COLUMNS = (
+    "t_s",
+    "x_m", "y_m", "z_m",
+    "vx_m_s", "vy_m_s", "vz_m_s",
+    "qw", "qx", "qy", "qz",
+    "wx_rad_s", "wy_rad_s", "wz_rad_s",
+    "roll_deg", "pitch_deg", "yaw_deg",
+    "mass_kg", "radius_m", "altitude_m", "speed_m_s",
+    "a_m", "e", "i_deg",
+    "thrusters_on",
+)  # fmt: skip
+
+
+def _version() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version("impulso")
+    except PackageNotFoundError:
+        return "0+unknown"
+
+
+def jsonable(x: Any) -> Any:
+    """numpy scalars to Python, non-finite floats to None (JSON has no NaN or infinity)."""
+    if isinstance(x, dict):
+        return {k: jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [jsonable(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return jsonable(x.tolist())
+    if isinstance(x, (np.bool_, bool)):
+        return bool(x)
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, (float, np.floating)):
+        return float(x) if math.isfinite(x) else None
+    return x
+
+
+def in_plane_impulse(r0: np.ndarray, v0: np.ndarray, dv: np.ndarray) -> tuple[float, float, float]:
+    """(in-plane |Δv|, out-of-plane Δv, χ): χ from the initial velocity toward the outward radial."""
+    h = np.cross(r0, v0)
+    n = h / np.linalg.norm(h)
+    out = float(dv @ n)
+    dv_in = dv - out * n
+    vhat = v0 / np.linalg.norm(v0)
+    radial = np.cross(vhat, n)  # in the plane, perpendicular to v, away from the Earth
+    mag = float(np.linalg.norm(dv_in))
+    chi = math.atan2(float(dv_in @ radial), float(dv_in @ vhat)) if mag > 0 else 0.0
+    return mag, out, chi
+
+
+class Result:
+    """One run: `scenario` (resolved), `problem` (compiled), `columns` (numpy), `stats` (solver)."""
+
+    def __init__(self, scenario, problem: dict, columns: dict[str, np.ndarray], stats: dict):
+        missing = [c for c in COLUMNS if c not in columns]
+        if missing:
+            raise ValueError(f"the core returned no column(s) {', '.join(missing)}")
+        self.scenario = scenario
+        self.problem = problem
+        self.columns = columns
+        self.stats = dict(stats)
+
+    def __repr__(self) -> str:
+        return f"<Result {self.scenario.name!r}: {len(self)} rows, {self.stats.get('method')}>"
+
+    def __len__(self) -> int:
+        return len(self.columns["t_s"])
+
+    def __getitem__(self, column: str) -> np.ndarray:
+        return self.columns[column]
+
+    @cached_property
+    def timeseries(self) -> pa.Table:
+        arrays = [
+            pa.array(np.asarray(self.columns[c], dtype=np.uint64 if c == "thrusters_on" else np.float64))
+            for c in COLUMNS
+        ]
+        return pa.Table.from_arrays(arrays, names=list(COLUMNS))
+
+    def to_pandas(self):
+        return self.timeseries.to_pandas()
+
+    # ------------------------------------------------------------ summary
+
+    def final_state(self) -> dict:
+        row = {c: (int(self.columns[c][-1]) if c == "thrusters_on" else float(self.columns[c][-1])) for c in COLUMNS}
+        from impulso.native import core
+
+        mu = self.problem.get("body", {}).get("mu", MU_EARTH)
+        radius = self.problem.get("body", {}).get("radius", R_EARTH)
+        r = [row["x_m"], row["y_m"], row["z_m"]]
+        v = [row["vx_m_s"], row["vy_m_s"], row["vz_m_s"]]
+        el = core().state_to_elements(mu, r, v)
+        row.update(
+            raan_deg=math.degrees(el["raan"]),
+            argp_deg=math.degrees(el["argp"]),
+            nu_deg=math.degrees(el["nu"]),
+            arg_latitude_deg=math.degrees(el["arg_latitude"]),
+            true_longitude_deg=math.degrees(el["true_longitude"]),
+            apogee_altitude_m=el["apoapsis"] - radius,
+            perigee_altitude_m=el["periapsis"] - radius,
+            period_s=el["period"],
+            p_m=el["p"],
+            energy_J_kg=el["energy"],
+            orbit_kind=el["kind"],
+            circular=bool(el["circular"]),
+            equatorial=bool(el["equatorial"]),
+        )
+        return row
+
+    def analytic(self) -> dict:
+        """PHYSICS.md §7 from the accumulated Δv, as if it were one impulse at t = 0."""
+        from impulso.maneuver import post_impulse_orbit
+
+        r0 = np.array(self.problem["r_eci"], dtype=float)
+        v0 = np.array(self.problem["v_eci"], dtype=float)
+        dv = np.array(self.stats.get("delta_v_eci_m_s", [0.0, 0.0, 0.0]), dtype=float)
+        mu = self.problem.get("body", {}).get("mu", MU_EARTH)
+        radius = self.problem.get("body", {}).get("radius", R_EARTH)
+        mag, out_of_plane, chi = in_plane_impulse(r0, v0, dv)
+        orbit = post_impulse_orbit(
+            float(np.linalg.norm(r0)), mag, chi, v0_m_s=float(np.linalg.norm(v0)), mu=mu, body_radius_m=radius
+        )
+        d = orbit.to_dict()
+        d.update(
+            delta_v_eci_m_s=dv.tolist(),
+            delta_v_in_plane_m_s=mag,
+            delta_v_out_of_plane_m_s=out_of_plane,
+            assumes="one impulse at the initial state, on a circular orbit, in its plane",
+        )
+        return d
+
+    @cached_property
+    def summary(self) -> dict:
+        st = self.stats
+        return jsonable(
+            {
+                "name": self.scenario.name,
+                "final": self.final_state(),
+                "delta_v_m_s": st.get("delta_v_m_s"),
+                "delta_v_eci_m_s": st.get("delta_v_eci_m_s"),
+                "impulse_N_s": st.get("impulse_N_s"),
+                "propellant_kg": st.get("propellant_kg"),
+                "analytic": self.analytic(),
+                "solver": {
+                    k: st.get(k) for k in ("method", "steps", "rejected", "evaluations", "wall_time_s")
+                },
+                "rows": len(self),
+                "scenario": self.scenario.to_dict(),
+                "provenance": self.provenance(),
+            }
+        )
+
+    def provenance(self) -> dict:
+        from impulso.scenario.io import canonical_json
+        from impulso.native import core
+
+        import hashlib
+
+        return {
+            "impulso_version": _version(),
+            "core_version": getattr(core(), "__version__", "unknown"),
+            "scenario_sha256": self.scenario.sha256(),
+            "problem_sha256": hashlib.sha256(canonical_json(jsonable(self.problem)).encode()).hexdigest(),
+            "created_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        }
+
+    # ------------------------------------------------------------ files
+
+    def save(self, directory: str | Path, *, csv: bool = False, report: bool = True) -> dict[str, Path]:
+        """Write timeseries.parquet (+ .csv), summary.json and report.png; return their paths."""
+        import pyarrow.parquet as pq
+
+        d = Path(directory)
+        d.mkdir(parents=True, exist_ok=True)
+        paths = {"timeseries": d / "timeseries.parquet", "summary": d / "summary.json"}
+        pq.write_table(self.timeseries, paths["timeseries"], compression="zstd")
+        if csv:
+            import pyarrow.csv as pcsv
+
+            paths["csv"] = d / "timeseries.csv"
+            pcsv.write_csv(self.timeseries, paths["csv"])
+        paths["summary"].write_text(json.dumps(self.summary, indent=2, allow_nan=False) + "\n", encoding="utf-8")
+        if report:
+            from impulso.report import render_report
+
+            paths["report"] = render_report(self, d / "report.png")
+        return paths
+
+
+def _wrap_deg(x: np.ndarray) -> np.ndarray:
+    return (x + 180.0) % 360.0 - 180.0
+
+
+class Comparison:
+    """The same scenario under two attitude models; differences are `other − reference`."""
+
+    def __init__(self, reference: Result, other: Result):
+        if len(reference) != len(other):
+            raise ValueError("the two runs have different output times")
+        self.reference = reference
+        self.other = other
+
+    @property
+    def models(self) -> tuple[str, str]:
+        return self.reference.scenario.model.attitude, self.other.scenario.model.attitude
+
+    def differences(self) -> dict[str, np.ndarray]:
+        a, b = self.reference.columns, self.other.columns
+        out = {"t_s": np.asarray(a["t_s"])}
+        for c in ("wx_rad_s", "wy_rad_s", "wz_rad_s"):
+            out[c.replace("_rad_s", "_deg_s")] = np.degrees(np.asarray(b[c]) - np.asarray(a[c]))
+        for c in ("roll_deg", "pitch_deg", "yaw_deg"):
+            out[c] = _wrap_deg(np.asarray(b[c]) - np.asarray(a[c]))
+        for c in ("radius_m", "speed_m_s", "a_m", "e"):
+            out[c] = np.asarray(b[c]) - np.asarray(a[c])
+        return out
+
+    def max_abs(self) -> dict[str, float]:
+        return {k: float(np.max(np.abs(v))) for k, v in self.differences().items() if k != "t_s"}
+
+    def save(self, directory: str | Path, *, csv: bool = False, report: bool = True) -> dict[str, Path]:
+        d = Path(directory)
+        paths = self.reference.save(d, csv=csv, report=report)
+        sub = d / f"compare-{self.models[1]}"
+        for k, p in self.other.save(sub, csv=csv, report=report).items():
+            paths[f"compare_{k}"] = p
+        if report:
+            from impulso.report import render_comparison
+
+            paths["compare_report"] = render_comparison(self, d / "compare.png")
+        return paths

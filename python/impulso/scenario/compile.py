@@ -1,0 +1,123 @@
+"""Scenario -> the core's resolved numeric problem (`crates/impulso-core/src/spec.rs`).
+
+The one translation point between what users write (units in names, presets, layouts) and what
+the engine takes (SI, body-axis vectors, 0-based thruster indices). Everything here is a plain
+function of the scenario, so the same scenario always compiles to the same problem.
+"""
+
+from __future__ import annotations
+
+import math
+
+from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
+from impulso.scenario.models import Scenario
+
+MAX_STEPS = 50_000_000
+
+
+def snap(t: float) -> float:
+    """Firing edges rounded to the nanosecond (decimal rounding: 5.05 stays 5.05). Distinct edges
+    are then at least 1 ns apart, and no segment is so short that the first step underflows."""
+    return round(t, 9)
+
+
+def _core():
+    from impulso.native import core  # at call time: the scenario layer imports without the core
+
+    return core()
+
+
+def thrusters_b(s: Scenario) -> list[dict]:
+    """Thruster k (1-based id) lands at index k-1, so `thrusters_on` bit k-1 is thruster k.
+
+    Gaps in custom ids are filled with zero-thrust placeholders that never fire."""
+    th = s.thrusters
+    if th.custom is None:
+        # PHYSICS.md §5, from the core's one copy of the table.
+        return [dict(t) for t in _core().cube8(list(s.spacecraft.size_m), float(th.thrust_N), th.isp_s)]
+    by_id = {t.id: t for t in th.custom}
+    out = []
+    for tid in range(1, max(by_id, default=0) + 1):
+        t = by_id.get(tid)
+        if t is None:
+            out.append({"position_b": [0.0, 0.0, 0.0], "direction_b": [1.0, 0.0, 0.0], "thrust": 0.0, "isp": None})
+        else:
+            out.append(
+                {"position_b": list(t.position_m), "direction_b": t.unit_direction(), "thrust": t.thrust_N, "isp": t.isp_s}
+            )
+    return out
+
+
+def initial_state(s: Scenario) -> tuple[list[float], list[float]]:
+    """Initial ECI position and velocity, m and m/s."""
+    o = s.orbit
+    if o.state is not None:
+        return [float(x) for x in o.state.r_m], [float(x) for x in o.state.v_m_s]
+    core = _core()
+    if o.circular is not None:
+        c = o.circular
+        # e = 0, argp = 0: the true anomaly is the argument of latitude, speed sqrt(mu/r).
+        r, v = core.keplerian_to_state(
+            MU_EARTH,
+            R_EARTH + c.altitude_km * 1e3,
+            0.0,
+            math.radians(c.inclination_deg),
+            math.radians(c.raan_deg),
+            0.0,
+            math.radians(c.arg_latitude_deg),
+        )
+    else:
+        k = o.keplerian
+        r, v = core.keplerian_to_state(
+            MU_EARTH,
+            k.a_km * 1e3,
+            k.e,
+            math.radians(k.i_deg),
+            math.radians(k.raan_deg),
+            math.radians(k.argp_deg),
+            math.radians(k.nu_deg),
+        )
+    return [float(x) for x in r], [float(x) for x in v]
+
+
+def compile_scenario(s: Scenario) -> dict:
+    r_eci, v_eci = initial_state(s)
+    att = s.attitude
+    q = _core().q_eci_from_b(
+        r_eci,
+        v_eci,
+        att.reference,
+        math.radians(att.yaw_deg),
+        math.radians(att.pitch_deg),
+        math.radians(att.roll_deg),
+    )
+    it = s.integrator
+    return {
+        "duration": s.duration_s,
+        "output_step": s.output_step_s,
+        "body": {"mu": MU_EARTH, "radius": R_EARTH, "j": list(J_EARTH)},
+        "zonal_degree": s.environment.zonal_degree(),
+        "gravity_gradient": s.environment.gravity_gradient,
+        "mass": s.spacecraft.mass_kg,
+        "inertia_b": s.spacecraft.inertia_b().tolist(),
+        "inertia_scales_with_mass": True,
+        "com_b": [0.0, 0.0, 0.0],
+        "thrusters": thrusters_b(s),
+        "firings": [
+            {"thruster": f.thruster - 1, "start": snap(f.start_s), "end": min(snap(f.end_s), s.duration_s)}
+            for f in sorted(s.firings, key=lambda f: (f.start_s, f.thruster))
+        ],
+        "r_eci": r_eci,
+        "v_eci": v_eci,
+        "q_eci_from_b": [float(x) for x in q],
+        "omega_b": [float(x) for x in att.rate_rad_s],
+        "model": s.model.attitude,
+        "integrator": {
+            "method": it.method,
+            "step": it.step_s,
+            "rtol": it.rtol,
+            "max_step": it.max_step_s,
+            "max_steps": MAX_STEPS,
+        },
+        "min_altitude": 0.0,
+    }

@@ -1,0 +1,130 @@
+"""Reading and writing scenarios: YAML or JSON text, files, canonical hashing.
+
+Every failure becomes a `ScenarioError` naming what is wrong and where (a YAML syntax error
+names the line; a duplicated key names the key), never a traceback.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from impulso.errors import FieldIssue, ScenarioError
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """SafeLoader that refuses a key given twice (PyYAML silently keeps the last one)."""
+
+
+def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+    loader.flatten_mapping(node)
+    out: dict = {}
+    for key_node, value_node in node.value:
+        key = loader.construct_object(key_node, deep=deep)
+        if key in out:
+            raise yaml.constructor.ConstructorError(
+                None, None, f"key {key!r} is given twice", key_node.start_mark
+            )
+        out[key] = loader.construct_object(value_node, deep=deep)
+    return out
+
+
+_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+
+
+def load_yaml(text: str, source: str = "scenario") -> Any:
+    try:
+        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(e, "problem", None) or str(e)
+        raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
+
+
+def scenario_from_data(data: Any):
+    from impulso.scenario.models import Scenario
+
+    if isinstance(data, Scenario):
+        return data
+    if data is None:
+        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+    if not isinstance(data, dict):
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+    try:
+        return Scenario.model_validate(data)
+    except ValidationError as e:
+        raise ScenarioError.from_validation_error(e) from None
+
+
+def scenario_from_text(text: str, source: str = "scenario"):
+    return scenario_from_data(load_yaml(text, source))  # JSON is YAML
+
+
+def scenario_from_file(path: Any):
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError(FieldIssue("", f"{p}: no such file")) from None
+    except IsADirectoryError:
+        raise ScenarioError(FieldIssue("", f"{p}: is a directory, not a scenario file")) from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(FieldIssue("", f"{p}: cannot be read ({e})")) from None
+    if p.suffix.lower() == ".json":
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as e:
+            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
+        return scenario_from_data(data)
+    return scenario_from_text(text, source=str(p))
+
+
+class _Dumper(yaml.SafeDumper):
+    """Mappings as blocks, lists of numbers on one line, firings one per line."""
+
+
+def _represent_list(dumper: yaml.SafeDumper, data: list):
+    flow = all(not isinstance(x, (list, dict)) for x in data) or all(isinstance(x, list) for x in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+def _represent_dict(dumper: yaml.SafeDumper, data: dict):
+    # Short mappings of scalars inside a list (firings, custom thrusters) read best on one line.
+    return dumper.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=False)
+
+
+_Dumper.add_representer(list, _represent_list)
+_Dumper.add_representer(dict, _represent_dict)
+
+
+def scenario_to_yaml(scenario) -> str:
+    """YAML a user can read and edit: model order, no nulls (absent means default)."""
+    data = scenario.model_dump(mode="json", exclude_none=True)
+    for key in ("firings",):
+        data[key] = [_FlowDict(d) for d in data.get(key, [])]
+    if "custom" in data.get("thrusters", {}):
+        data["thrusters"]["custom"] = [_FlowDict(d) for d in data["thrusters"]["custom"]]
+    return yaml.dump(data, Dumper=_Dumper, sort_keys=False, width=110, allow_unicode=True)
+
+
+class _FlowDict(dict):
+    pass
+
+
+_Dumper.add_representer(
+    _FlowDict, lambda d, data: d.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=True)
+)
+
+
+def canonical_json(data: Any) -> str:
+    return json.dumps(data, sort_keys=True, separators=(",", ":"), allow_nan=False)
+
+
+def scenario_hash(scenario) -> str:
+    return hashlib.sha256(canonical_json(scenario.to_dict()).encode()).hexdigest()

@@ -1,0 +1,502 @@
+"""The scenario: what a user writes (DESIGN.md "Scenario file"), validated.
+
+This module is the one source of truth for the scenario's fields, defaults (the thesis app's,
+seed chapter 5), units and rules; the JSON Schema in `schema/scenario.schema.json` is generated
+from it. Every model forbids unknown keys, every number must be finite, and every rule that
+fails names the field it concerns. A scenario that validates compiles and runs.
+
+Decisions worth knowing:
+- A firing that starts at or after `duration_s` (less 1 µs) is rejected (it would never happen: almost
+  surely a typo); one that ends after `duration_s` is clipped at compile time (the run ends
+  mid-burn). Firings may overlap, also two of the same thruster: the thruster is then on over
+  their union (its force is not doubled).
+- Firing times are rounded to the nanosecond when compiled (a firing lasts at least 1 µs).
+- A custom thruster's `direction` may have any non-zero length; it is normalised when compiled.
+- With an `isp_s`, the scheduled propellant must be less than the vehicle's mass.
+"""
+
+from __future__ import annotations
+
+import math
+from datetime import datetime, timezone
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from impulso.constants import MU_EARTH, R_EARTH, G0
+from impulso.scenario.issues import Rule
+
+# Limits that keep an accepted scenario runnable on a laptop.
+MAX_DURATION_S = 30 * 86400.0
+MAX_OUTPUT_ROWS = 2_000_000
+MAX_RK4_STEPS = 20_000_000
+MAX_RATE_RAD_S = 10.0
+MAX_FIRINGS = 10_000
+MIN_FIRING_S = 1e-6
+# rk4's fixed step must resolve the orbit: at most this fraction of the local circular period.
+RK4_MAX_STEP_PER_PERIOD = 1.0 / 100.0
+MAX_THRUSTERS = 64  # `thrusters_on` is a 64-bit mask
+# Adaptive steps per radian of rotation (or of orbit) ≈ C · rtol^(−1/order): fitted to the core's
+# dop853 and dopri5 on tumbling bodies (1.7 and 15 steps/rad at rtol 1e-10). The estimate keeps
+# accepted runs well inside the core's 50,000,000-step limit (about 1 µs per step).
+STEPS_PER_RAD = {"dop853": (0.095, 8), "dopri5": (0.151, 5)}
+MAX_ADAPTIVE_STEPS = 20_000_000
+
+Finite = Annotated[float, Field(allow_inf_nan=False)]
+Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
+Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
+PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
+Angle = Annotated[float, Field(allow_inf_nan=False, ge=-360.0, le=360.0)]
+Inclination = Annotated[float, Field(allow_inf_nan=False, ge=0.0, le=180.0)]
+
+DEFAULT_EPOCH = datetime(2026, 1, 1, tzinfo=timezone.utc)
+
+
+class Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_default=True)
+
+
+# ---------------------------------------------------------------- spacecraft
+
+
+class Spacecraft(Strict):
+    """The rigid vehicle: a uniform box unless `inertia_kgm2` is given."""
+
+    mass_kg: Positive = Field(5.0, description="Initial (wet) mass, kg.")
+    size_m: PositiveVec3 = Field(
+        default_factory=lambda: [0.1, 0.1, 0.1],
+        description="Box edges along body x, y, z, m. Places the cube8 thrusters and gives the box inertia.",
+    )
+    inertia_kgm2: list[Finite] | list[Vec3] | None = Field(
+        None,
+        description="Principal moments [Ixx, Iyy, Izz] or a symmetric 3x3 tensor about the centre of mass, "
+        "body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used.",
+    )
+
+    @field_validator("inertia_kgm2", mode="before")
+    @classmethod
+    def _inertia_shape(cls, v: Any) -> Any:
+        if v is None:
+            return v
+        shape_msg = "must be 3 principal moments [Ixx, Iyy, Izz] or a 3x3 tensor"
+        if not isinstance(v, (list, tuple)) or len(v) != 3:
+            raise Rule(shape_msg)
+        rows = v if all(isinstance(x, (list, tuple)) for x in v) else None
+        flat = [x for row in rows for x in row] if rows else list(v)
+        if rows and any(len(r) != 3 for r in rows):
+            raise Rule(shape_msg)
+        for x in flat:
+            if isinstance(x, bool) or not isinstance(x, (int, float)):
+                raise Rule(shape_msg)
+            if not math.isfinite(x):
+                raise Rule("must contain finite numbers only")
+        return [list(map(float, r)) for r in rows] if rows else [float(x) for x in v]
+
+    @field_validator("inertia_kgm2")
+    @classmethod
+    def _inertia_physical(cls, v: Any) -> Any:
+        if v is None:
+            return v
+        m = np.diag(v) if not isinstance(v[0], list) else np.array(v, dtype=float)
+        scale = float(np.max(np.abs(m)))
+        if scale == 0 or not np.allclose(m, m.T, rtol=0, atol=1e-9 * scale):
+            raise Rule("must be symmetric with non-zero moments" if scale else "must not be zero")
+        eig = np.linalg.eigvalsh(m)
+        if eig[0] <= 0:
+            raise Rule("must be positive definite (all principal moments greater than 0)")
+        l1, l2, l3 = eig
+        if l1 + l2 < l3 * (1 - 1e-9):
+            raise Rule(
+                "principal moments must satisfy the triangle inequality "
+                f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them"
+            )
+        return v
+
+    def inertia_b(self) -> np.ndarray:
+        """Inertia tensor, kg·m², body axes, at `mass_kg`."""
+        if self.inertia_kgm2 is None:
+            x, y, z = self.size_m
+            return self.mass_kg / 12.0 * np.diag([y * y + z * z, x * x + z * z, x * x + y * y])
+        v = self.inertia_kgm2
+        return np.array(v, dtype=float) if isinstance(v[0], list) else np.diag(np.array(v, dtype=float))
+
+
+# ---------------------------------------------------------------- thrusters
+
+
+class CustomThruster(Strict):
+    id: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number used by `firings` (1..64).")
+    position_m: Vec3 = Field(description="Nozzle position from the centre of mass, body axes, m.")
+    direction: Vec3 = Field(
+        description="Direction of the force on the vehicle, body axes (Basilisk's thrDir_B); normalised."
+    )
+    thrust_N: Positive = Field(description="Thrust while firing, N.")
+    isp_s: Positive | None = Field(None, description="Specific impulse, s; null: no propellant use.")
+
+    @field_validator("direction")
+    @classmethod
+    def _nonzero(cls, v: list[float]) -> list[float]:
+        if math.sqrt(sum(x * x for x in v)) < 1e-9:
+            raise Rule("must be a non-zero vector")
+        return v
+
+    def unit_direction(self) -> list[float]:
+        n = math.sqrt(sum(x * x for x in self.direction))
+        return [x / n for x in self.direction]
+
+
+class Thrusters(Strict):
+    """Either the thesis's eight corner thrusters (`layout: cube8`) or a `custom` list."""
+
+    layout: Literal["cube8"] | None = Field(
+        None, description="cube8: PHYSICS.md §5, scaled to spacecraft.size_m (the default)."
+    )
+    thrust_N: Positive | None = Field(None, description="cube8: every thruster's thrust, N (default 1).")
+    isp_s: Positive | None = Field(None, description="cube8: specific impulse, s; null: no propellant use.")
+    custom: list[CustomThruster] | None = Field(None, description="Thrusters in any layout.")
+
+    @model_validator(mode="after")
+    def _one_layout(self) -> "Thrusters":
+        if self.custom is not None:
+            for name in ("layout", "thrust_N", "isp_s"):
+                if getattr(self, name) is not None:
+                    raise Rule("give either layout (with thrust_N and isp_s) or custom, not both", name)
+            seen: dict[int, int] = {}
+            for k, t in enumerate(self.custom):
+                if t.id in seen:
+                    raise Rule(f"duplicate id {t.id} (also custom[{seen[t.id]}])", "custom", k, "id")
+                seen[t.id] = k
+        else:
+            if self.layout is None:
+                self.layout = "cube8"
+            if self.thrust_N is None:
+                self.thrust_N = 1.0
+        return self
+
+    def ids(self) -> list[int]:
+        return [t.id for t in self.custom] if self.custom is not None else list(range(1, 9))
+
+    def describe_ids(self) -> str:
+        if self.custom is None:
+            return "cube8 has thrusters 1..8"
+        ids = self.ids()
+        return f"custom thrusters are {', '.join(map(str, ids))}" if ids else "there are no thrusters"
+
+    def by_id(self, tid: int) -> tuple[float, float | None]:
+        """(thrust_N, isp_s) of thruster `tid`."""
+        if self.custom is None:
+            return float(self.thrust_N), self.isp_s
+        t = next(t for t in self.custom if t.id == tid)
+        return t.thrust_N, t.isp_s
+
+
+class Firing(Strict):
+    thruster: int = Field(ge=1, description="Thruster number (1..8 for cube8).")
+    start_s: Annotated[float, Field(ge=0.0, allow_inf_nan=False)] = Field(description="Valve opens, s.")
+    end_s: Finite = Field(description="Valve closes, s (clipped to duration_s).")
+
+    @model_validator(mode="after")
+    def _ordered(self) -> "Firing":
+        if not self.end_s > self.start_s:
+            raise Rule("must be greater than start_s", "end_s")
+        if self.end_s - self.start_s < MIN_FIRING_S:
+            raise Rule(f"must be at least {MIN_FIRING_S:g} s after start_s", "end_s")
+        return self
+
+
+# ---------------------------------------------------------------- orbit
+
+
+class Circular(Strict):
+    altitude_km: Positive = Field(1000.0, description="Height above the equatorial radius, km.")
+    inclination_deg: Inclination = 0.0
+    raan_deg: Angle = 0.0
+    arg_latitude_deg: Angle = Field(
+        0.0,
+        description="Position on the circle from the ascending node (from +X if equatorial), "
+        "in the direction of motion, deg: the thesis app's 'initial trajectory'.",
+    )
+
+
+class Keplerian(Strict):
+    a_km: Positive = Field(description="Semi-major axis, km.")
+    e: Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)] = Field(
+        0.0, description="Eccentricity, 0 <= e < 1 (use `state` for escape trajectories)."
+    )
+    i_deg: Inclination = 0.0
+    raan_deg: Angle = 0.0
+    argp_deg: Angle = 0.0
+    nu_deg: Angle = 0.0
+
+
+class StateVector(Strict):
+    r_m: Vec3 = Field(description="Position, ECI, m.")
+    v_m_s: Vec3 = Field(description="Velocity, ECI, m/s.")
+
+
+class Orbit(Strict):
+    """Exactly one of `circular`, `keplerian`, `state`; plus the epoch."""
+
+    circular: Circular | None = None
+    keplerian: Keplerian | None = None
+    state: StateVector | None = None
+    epoch: datetime = Field(DEFAULT_EPOCH, description="UTC epoch of t = 0 (ISO 8601).")
+
+    @field_validator("epoch")
+    @classmethod
+    def _utc(cls, v: datetime) -> datetime:
+        return v.replace(tzinfo=timezone.utc) if v.tzinfo is None else v.astimezone(timezone.utc)
+
+    @model_validator(mode="after")
+    def _exactly_one(self) -> "Orbit":
+        given = [k for k in ("circular", "keplerian", "state") if getattr(self, k) is not None]
+        if len(given) != 1:
+            what = "none" if not given else " and ".join(given)
+            raise Rule(f"give exactly one of circular, keplerian, state (got {what})")
+        if self.keplerian is not None:
+            k = self.keplerian
+            rp = k.a_km * 1e3 * (1 - k.e)
+            if rp <= R_EARTH:
+                raise Rule(
+                    f"periapsis a_km·(1 − e) = {rp / 1e3:.3f} km is below the Earth's surface "
+                    f"({R_EARTH / 1e3:.3f} km)",
+                    "keplerian",
+                )
+        if self.state is not None:
+            r = np.array(self.state.r_m)
+            v = np.array(self.state.v_m_s)
+            if np.linalg.norm(r) <= R_EARTH:
+                raise Rule(
+                    f"|r_m| = {np.linalg.norm(r):.6g} m is below the Earth's surface ({R_EARTH:.0f} m)",
+                    "state",
+                    "r_m",
+                )
+            h = np.linalg.norm(np.cross(r, v))
+            if h <= 1e-9 * np.linalg.norm(r) * max(np.linalg.norm(v), 1e-300):
+                raise Rule("must not be zero or parallel to r_m (no orbit plane, LVLH undefined)", "state", "v_m_s")
+        return self
+
+    def initial_radius(self) -> float:
+        """|r| at t = 0, m."""
+        if self.circular is not None:
+            return R_EARTH + self.circular.altitude_km * 1e3
+        if self.keplerian is not None:
+            k = self.keplerian
+            p = k.a_km * 1e3 * (1 - k.e * k.e)
+            return p / (1 + k.e * math.cos(math.radians(k.nu_deg)))
+        return float(np.linalg.norm(self.state.r_m))
+
+    def local_period(self) -> float:
+        """Circular period at the initial radius, s: the orbit's own time scale."""
+        return 2 * math.pi * math.sqrt(self.initial_radius() ** 3 / MU_EARTH)
+
+
+# ---------------------------------------------------------------- attitude, environment, model, integrator
+
+
+class Attitude(Strict):
+    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the initial angles are relative to.")
+    yaw_deg: Angle = 0.0
+    pitch_deg: Angle = 0.0
+    roll_deg: Angle = 0.0
+    rate_rad_s: Vec3 = Field(
+        default_factory=lambda: [0.0, 0.0, 0.0],
+        description="Initial body rate relative to ECI, body axes, rad/s.",
+    )
+
+    @field_validator("rate_rad_s")
+    @classmethod
+    def _bounded(cls, v: list[float]) -> list[float]:
+        for k, x in enumerate(v):
+            if abs(x) > MAX_RATE_RAD_S:
+                raise Rule(f"must be at most {MAX_RATE_RAD_S:g} rad/s in magnitude", k)
+        return v
+
+
+class Zonal(Strict):
+    zonal: int = Field(ge=2, le=6, description="Zonal harmonics J2..Jn up to this degree.")
+
+
+class Environment(Strict):
+    gravity: Literal["point_mass"] | Zonal = Field("point_mass", description="point_mass or {zonal: 2..6}.")
+    gravity_gradient: bool = Field(True, description="Gravity-gradient torque.")
+
+    @field_validator("gravity", mode="before")
+    @classmethod
+    def _gravity(cls, v: Any) -> Any:
+        # Checked here so the message does not list both branches of the union.
+        if v == "point_mass" or isinstance(v, Zonal):
+            return v
+        if isinstance(v, dict):
+            extra = set(v) - {"zonal"}
+            if extra:
+                raise Rule("unknown field", sorted(extra)[0])
+            n = v.get("zonal")
+            if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= 6:
+                raise Rule("must be an integer from 2 to 6", "zonal")
+            return v
+        raise Rule("must be point_mass or {zonal: 2..6}")
+
+    def zonal_degree(self) -> int:
+        return 0 if self.gravity == "point_mass" else self.gravity.zonal
+
+
+class Model(Strict):
+    attitude: Literal["nonlinear", "thesis_linear"] = Field(
+        "nonlinear", description="nonlinear: coupled rigid body; thesis_linear: the thesis's model as published."
+    )
+
+
+class Integrator(Strict):
+    method: Literal["dop853", "dopri5", "rk4"] = "dop853"
+    rtol: Annotated[float, Field(ge=1e-14, le=1e-3, allow_inf_nan=False)] = Field(
+        1e-10, description="Relative tolerance of the adaptive methods."
+    )
+    step_s: Positive | None = Field(None, description="rk4: the fixed step (required); adaptive: first step.")
+    max_step_s: Positive | None = Field(None, description="Largest adaptive step, s (null: unbounded).")
+
+    @model_validator(mode="after")
+    def _rk4_step(self) -> "Integrator":
+        if self.method == "rk4" and self.step_s is None:
+            raise Rule("rk4 needs step_s (its fixed step, s)", "step_s")
+        return self
+
+
+# ---------------------------------------------------------------- the scenario
+
+
+class Scenario(Strict):
+    """A complete simulation: vehicle, thrusters, firings, initial orbit and attitude, models."""
+
+    name: Annotated[str, Field(min_length=1, max_length=120)] = "untitled"
+    duration_s: Annotated[float, Field(gt=0, le=MAX_DURATION_S, allow_inf_nan=False)] = Field(
+        10.0, description="Simulated time, s (at most 30 days)."
+    )
+    output_step_s: Positive = Field(0.01, description="Time between output rows, s.")
+    spacecraft: Spacecraft = Field(default_factory=Spacecraft)
+    thrusters: Thrusters = Field(default_factory=Thrusters)
+    firings: Annotated[list[Firing], Field(max_length=MAX_FIRINGS)] = Field(default_factory=list)
+    orbit: Orbit = Field(default_factory=lambda: Orbit(circular=Circular()))
+    attitude: Attitude = Field(default_factory=Attitude)
+    environment: Environment = Field(default_factory=Environment)
+    model: Model = Field(default_factory=Model)
+    integrator: Integrator = Field(default_factory=Integrator)
+
+    @model_validator(mode="after")
+    def _cross_field(self) -> "Scenario":
+        if self.output_step_s > self.duration_s:
+            raise Rule("must not exceed duration_s", "output_step_s")
+        rows = self.duration_s / self.output_step_s
+        if rows > MAX_OUTPUT_ROWS:
+            raise Rule(
+                f"gives {rows:,.0f} output rows; at most {MAX_OUTPUT_ROWS:,} (raise output_step_s)",
+                "output_step_s",
+            )
+        self._check_firings()
+        self._check_integrator()
+        return self
+
+    def _check_firings(self) -> None:
+        ids = set(self.thrusters.ids())
+        on: dict[int, list[tuple[float, float]]] = {}
+        for k, f in sorted(enumerate(self.firings), key=lambda kf: kf[1].start_s):
+            if f.thruster not in ids:
+                raise Rule(f"thruster {f.thruster} does not exist ({self.thrusters.describe_ids()})", "firings", k, "thruster")
+            if f.start_s > self.duration_s - MIN_FIRING_S:
+                raise Rule(
+                    f"starts at or after the end of the run (duration_s = {self.duration_s:g}; "
+                    f"a firing must start at least {MIN_FIRING_S:g} s before it)",
+                    "firings",
+                    k,
+                    "start_s",
+                )
+            # Sorted by start: a firing that starts before the last one of its thruster ends
+            # extends it (overlaps merge).
+            spans = on.setdefault(f.thruster, [])
+            end = min(f.end_s, self.duration_s)
+            if spans and f.start_s <= spans[-1][1]:
+                spans[-1] = (spans[-1][0], max(spans[-1][1], end))
+            else:
+                spans.append((f.start_s, end))
+        propellant = 0.0
+        for tid, spans in on.items():
+            thrust, isp = self.thrusters.by_id(tid)
+            if isp is not None:
+                propellant += thrust * sum(b - a for a, b in spans) / (isp * G0)
+        if propellant >= self.spacecraft.mass_kg:
+            raise Rule(
+                f"would burn {propellant:.4g} kg of propellant, not less than spacecraft.mass_kg = "
+                f"{self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
+                "firings",
+            )
+
+    def _check_integrator(self) -> None:
+        it = self.integrator
+        if it.method != "rk4":
+            c, order = STEPS_PER_RAD[it.method]
+            spin = math.sqrt(sum(w * w for w in self.attitude.rate_rad_s))
+            radians = (spin + 2 * math.pi / self.orbit.local_period()) * self.duration_s
+            steps = c * it.rtol ** (-1.0 / order) * radians
+            if steps > MAX_ADAPTIVE_STEPS:
+                raise Rule(
+                    f"turning at {spin:.3g} rad/s for this long needs about {steps:,.0f} {it.method} steps "
+                    f"(at most {MAX_ADAPTIVE_STEPS:,}): shorten duration_s, slow attitude.rate_rad_s "
+                    "or loosen integrator.rtol",
+                    "duration_s",
+                )
+            return
+        steps = self.duration_s / it.step_s
+        if steps > MAX_RK4_STEPS:
+            raise Rule(f"rk4 would take {steps:,.0f} steps; at most {MAX_RK4_STEPS:,}", "integrator", "step_s")
+        limit = self.orbit.local_period() * RK4_MAX_STEP_PER_PERIOD
+        if it.step_s > limit:
+            raise Rule(
+                f"must be at most {limit:.4g} s (1/100 of the orbit's period) for rk4 to follow the orbit",
+                "integrator",
+                "step_s",
+            )
+
+    # -------------------------------------------------------------- I/O and compilation
+
+    @classmethod
+    def from_dict(cls, data: Any) -> "Scenario":
+        from impulso.scenario.io import scenario_from_data
+
+        return scenario_from_data(data)
+
+    @classmethod
+    def from_yaml(cls, text: str) -> "Scenario":
+        from impulso.scenario.io import scenario_from_text
+
+        return scenario_from_text(text)
+
+    @classmethod
+    def from_file(cls, path: Any) -> "Scenario":
+        from impulso.scenario.io import scenario_from_file
+
+        return scenario_from_file(path)
+
+    def to_dict(self) -> dict:
+        """Plain JSON-ready data with every field, defaults included (the resolved scenario)."""
+        return self.model_dump(mode="json")
+
+    def to_yaml(self) -> str:
+        from impulso.scenario.io import scenario_to_yaml
+
+        return scenario_to_yaml(self)
+
+    def to_json(self, indent: int | None = 2) -> str:
+        return self.model_dump_json(indent=indent)
+
+    def sha256(self) -> str:
+        """Hash of the resolved scenario's canonical JSON: the same scenario, the same hash."""
+        from impulso.scenario.io import scenario_hash
+
+        return scenario_hash(self)
+
+    def compile(self) -> dict:
+        """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec.rs)."""
+        from impulso.scenario.compile import compile_scenario
+
+        return compile_scenario(self)

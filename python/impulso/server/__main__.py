@@ -1,0 +1,26 @@
+"""`python -m impulso.server [--host H] [--port P] [--data-dir D] [--no-build]`: the web app."""
+
+from __future__ import annotations
+
+import argparse
+
+from impulso.server.limits import Limits
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(prog="python -m impulso.server", description="impulso's web app")
+    p.add_argument("--host", default="127.0.0.1", help="address to bind (default: loopback only)")
+    p.add_argument("--port", type=int, default=8000)
+    p.add_argument("--data-dir", default=None, help="runs and results (default: the user's data directory)")
+    p.add_argument("--no-build", action="store_true", help="do not build the web app if it is missing")
+    p.add_argument("--workers", type=int, default=0, help="runs at once (default: one per CPU, at least 2)")
+    p.add_argument("--max-active-runs", type=int, default=Limits.max_active_runs)
+    args = p.parse_args(argv)
+    from impulso.server import serve
+
+    serve(host=args.host, port=args.port, data_dir=args.data_dir, build=not args.no_build,
+          limits=Limits(workers=args.workers, max_active_runs=args.max_active_runs))
+
+
+if __name__ == "__main__":
+    main()

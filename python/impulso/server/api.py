@@ -1,0 +1,533 @@
+"""The HTTP API of DESIGN.md, plus what the web app needs (rename, cancel, compare, YAML).
+
+Handlers validate, store and hand work to the RunManager; none of them computes physics.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import copy
+import json
+import math
+import re
+import time
+import uuid
+from typing import Any, Literal
+
+import numpy as np
+from fastapi import APIRouter, HTTPException, Query, Request, Response
+from fastapi.responses import FileResponse, JSONResponse
+from pydantic import ValidationError
+from sse_starlette.sse import EventSourceResponse
+
+from impulso import errors as impulso_errors
+from impulso.scenario import Scenario
+from impulso.server import errors
+from impulso.server.limits import Limits, check_scenario, output_points
+from impulso.server.models import (
+    CompareCreated,
+    Health,
+    PresetInfo,
+    Problem,
+    RunCreated,
+    RunDetail,
+    RunInfo,
+    RunPatch,
+    ValidationFailure,
+    ValidationOk,
+)
+from impulso.server.runner import Busy, RunManager
+from impulso.store import TERMINAL, RunRecord, Store
+
+
+def _presets() -> Any:
+    import impulso.presets
+
+    return impulso.presets
+
+
+def _version() -> str:
+    try:
+        from importlib.metadata import version
+
+        return version("impulso")
+    except Exception:
+        return "0"
+
+router = APIRouter(prefix="/api")
+
+SSE_MIN_INTERVAL_S = 0.02
+SSE_WAIT_S = 10.0
+
+_UNPROCESSABLE = {422: {"model": ValidationFailure, "description": "invalid scenario: each entry names its field"}}
+_NOT_FOUND = {404: {"model": Problem, "description": "no such run"}}
+_BUSY = {429: {"model": Problem, "description": "too many runs queued or running"}}
+
+
+def _store(request: Request) -> Store:
+    return request.app.state.store
+
+
+def _manager(request: Request) -> RunManager:
+    return request.app.state.manager
+
+
+def _limits(request: Request) -> Limits:
+    return request.app.state.limits
+
+
+def scenario_json(scenario: Any) -> dict[str, Any]:
+    """The scenario as the JSON body POST /api/runs takes (round-trips through Scenario)."""
+    return scenario.model_dump(mode="json")
+
+
+def _attitude_model(scenario: dict[str, Any]) -> str | None:
+    model = scenario.get("model")
+    return model.get("attitude") if isinstance(model, dict) else None
+
+
+def _info(rec: RunRecord, manager: RunManager) -> dict[str, Any]:
+    d = rec.to_dict(with_scenario=True)
+    live = manager.live(rec.id)
+    if live is not None:
+        d.update(status=live.status, progress=live.progress, error=live.error)
+    d["duration_s"] = rec.scenario.get("duration_s")
+    return d
+
+
+def _get(request: Request, run_id: str) -> RunRecord:
+    rec = _store(request).get(run_id)
+    if rec is None:
+        raise HTTPException(404, f"no run {run_id!r}")
+    return rec
+
+
+def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
+    """Checks beyond the schema: the server's limits and the scenario's own compile step."""
+    issues = check_scenario(scenario, limits)
+    if issues:
+        return errors.unprocessable(issues)
+    compile_ = getattr(scenario, "compile", None)
+    if callable(compile_):
+        try:
+            compile_()
+        except (impulso_errors.ScenarioError, impulso_errors.SpecError) as exc:
+            return errors.unprocessable(errors.from_scenario_error(exc))
+        except impulso_errors.CoreMissingError:
+            pass  # the run will fail with that message; the scenario itself is fine
+    return None
+
+
+def _busy(exc: Busy) -> JSONResponse:
+    return JSONResponse(status_code=429, content={"detail": str(exc)}, headers={"Retry-After": "2"})
+
+
+# -- service ----------------------------------------------------------------------------------
+
+
+@router.get("/health", response_model=Health)
+def health(request: Request) -> dict[str, Any]:
+    try:
+        import impulso._core  # noqa: F401
+
+        core = True
+    except ImportError:
+        core = False
+    manager, limits = _manager(request), _limits(request)
+    return {
+        "status": "ok",
+        "version": _version(),
+        "core": core,
+        "workers": manager.workers,
+        "active_runs": manager.active_count(),
+        "max_active_runs": limits.max_active_runs,
+    }
+
+
+@router.get("/presets", response_model=list[PresetInfo])
+def list_presets() -> list[dict[str, Any]]:
+    presets = _presets()
+    out = []
+    for name in presets.names():
+        title = None
+        describe = getattr(presets, "describe", None)
+        if callable(describe):
+            try:
+                title = describe(name)
+            except Exception:
+                title = None
+        out.append({"name": name, "title": title})
+    return out
+
+
+@router.get("/presets/{name}", response_model=Scenario, responses=_NOT_FOUND)
+def get_preset(name: str) -> Any:
+    presets = _presets()
+    if name not in presets.names():
+        raise HTTPException(404, f"no preset {name!r}; presets: {', '.join(presets.names())}")
+    return scenario_json(presets.get(name))
+
+
+# -- runs -------------------------------------------------------------------------------------
+
+
+@router.post("/runs", status_code=202, response_model=RunCreated, responses={**_UNPROCESSABLE, **_BUSY})
+def create_run(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+    limits, manager, store = _limits(request), _manager(request), _store(request)
+    problem = _prepare(scenario, limits)
+    if problem is not None:
+        return problem
+    try:
+        manager.reserve(1)
+    except Busy as exc:
+        return _busy(exc)
+    body = scenario_json(scenario)
+    rec = store.create(body, model=_attitude_model(body))
+    try:
+        manager.submit(rec.id, scenario)
+    except Busy as exc:
+        store.delete(rec.id)
+        return _busy(exc)
+    return {"id": rec.id}
+
+
+@router.get("/runs", response_model=list[RunInfo])
+def list_runs(request: Request, limit: int = Query(200, ge=1, le=1000), offset: int = Query(0, ge=0)) -> Any:
+    manager = _manager(request)
+    return [_info(r, manager) for r in _store(request).list(limit=limit, offset=offset)]
+
+
+@router.get("/runs/{run_id}", response_model=RunDetail, responses=_NOT_FOUND)
+def get_run(run_id: str, request: Request) -> Any:
+    return _info(_get(request, run_id), _manager(request))
+
+
+@router.patch("/runs/{run_id}", response_model=RunInfo, responses={**_NOT_FOUND, **_UNPROCESSABLE})
+def rename_run(run_id: str, patch: RunPatch, request: Request) -> Any:
+    _get(request, run_id)
+    name = patch.name.strip()
+    if not name:
+        return errors.unprocessable([errors.issue("name", "must not be blank")])
+    rec = _store(request).rename(run_id, name)
+    if rec is None:
+        raise HTTPException(404, f"no run {run_id!r}")
+    return _info(rec, _manager(request))
+
+
+@router.post("/runs/{run_id}/cancel", response_model=RunInfo, responses=_NOT_FOUND)
+def cancel_run(run_id: str, request: Request) -> Any:
+    """Stop a queued or running run; it stays in the history as cancelled."""
+    _get(request, run_id)
+    manager = _manager(request)
+    if manager.cancel(run_id):
+        manager.wait(run_id, timeout=10)
+    return _info(_get(request, run_id), manager)
+
+
+@router.delete("/runs/{run_id}", status_code=204, responses=_NOT_FOUND)
+def delete_run(run_id: str, request: Request) -> Response:
+    _get(request, run_id)
+    manager = _manager(request)
+    if manager.cancel(run_id):
+        manager.wait(run_id, timeout=10)
+    _store(request).delete(run_id)
+    manager.forget(run_id)
+    return Response(status_code=204)
+
+
+@router.get(
+    "/runs/{run_id}/events",
+    responses={200: {"content": {"text/event-stream": {"schema": {"$ref": "#/components/schemas/ProgressEvent"}}},
+                     "description": "server-sent events named `progress`, data as ProgressEvent; "
+                                    "the stream ends after a terminal status"}, **_NOT_FOUND},
+)
+async def run_events(run_id: str, request: Request) -> EventSourceResponse:
+    store, manager = _store(request), _manager(request)
+    rec = store.get(run_id)
+    if rec is None:
+        raise HTTPException(404, f"no run {run_id!r}")
+    loop = asyncio.get_running_loop()
+    wake = asyncio.Event()
+
+    async def stream():
+        listening = manager.listen(run_id, loop, wake)
+        last = None
+        try:
+            while True:
+                wake.clear()
+                live = manager.live(run_id) if listening else None
+                if live is not None:
+                    snap = live.snapshot()
+                else:
+                    r = store.get(run_id)
+                    if r is None:
+                        return
+                    snap = {"id": r.id, "status": r.status, "progress": r.progress, "error": r.error}
+                if snap != last:
+                    last = snap
+                    yield {"event": "progress", "data": json.dumps(snap)}
+                if snap["status"] in TERMINAL or live is None:
+                    return
+                await asyncio.sleep(SSE_MIN_INTERVAL_S)
+                if not wake.is_set():
+                    try:
+                        await asyncio.wait_for(wake.wait(), SSE_WAIT_S)
+                    except asyncio.TimeoutError:
+                        pass
+        finally:
+            if listening:
+                manager.unlisten(run_id, loop, wake)
+
+    return EventSourceResponse(stream(), ping=15, headers={"Cache-Control": "no-store"})
+
+
+def _require_done(request: Request, run_id: str) -> RunRecord:
+    rec = _get(request, run_id)
+    live = _manager(request).live(run_id)
+    status = live.status if live is not None else rec.status
+    if status != "done":
+        raise HTTPException(409, f"run {run_id} is {status}: results exist once it is done")
+    return rec
+
+
+def _safe_name(name: str) -> str:
+    return re.sub(r"[^A-Za-z0-9._-]+", "-", name).strip("-._") or "run"
+
+
+@router.get("/runs/{run_id}/summary", responses={**_NOT_FOUND, 409: {"model": Problem}})
+def run_summary(run_id: str, request: Request, download: bool = False) -> Response:
+    """summary.json as DESIGN.md describes it; `download=1` makes it an attachment."""
+    rec = _require_done(request, run_id)
+    headers = {"Content-Disposition": f'attachment; filename="{_safe_name(rec.name)}-summary.json"'} if download else None
+    cached = _manager(request).result(run_id)
+    if cached is not None and not download:
+        from impulso.store import clean_json
+
+        return JSONResponse(clean_json(cached.summary))
+    path = _store(request).result_file(run_id, "summary.json")
+    if path is None:
+        raise HTTPException(404, "summary.json is missing from this run's folder")
+    return FileResponse(path, media_type="application/json", headers=headers)
+
+
+def _load_table(request: Request, run_id: str):
+    cached = _manager(request).result(run_id)
+    if cached is not None:
+        return cached.timeseries
+    import pyarrow.parquet as pq
+
+    path = _store(request).result_file(run_id, "timeseries.parquet")
+    if path is None:
+        raise HTTPException(404, "timeseries.parquet is missing from this run's folder")
+    return pq.read_table(path)
+
+
+def _column_json(values: np.ndarray) -> list[Any]:
+    if values.dtype.kind == "f" and not np.isfinite(values).all():
+        return [float(v) if math.isfinite(v) else None for v in values.tolist()]
+    return values.tolist()
+
+
+@router.get(
+    "/runs/{run_id}/timeseries",
+    responses={200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
+                                 "text/csv": {}, "application/vnd.apache.parquet": {}},
+                     "description": "the time series in the format asked for"},
+               **_NOT_FOUND, 409: {"model": Problem}},
+)
+def run_timeseries(
+    run_id: str,
+    request: Request,
+    format: Literal["json", "csv", "parquet"] = "json",
+    columns: str | None = Query(None, description="json only: comma-separated column names"),
+    max_points: int | None = Query(None, ge=2, le=10_000_000, description="json only: keep about this many rows"),
+    download: bool = False,
+) -> Response:
+    rec = _require_done(request, run_id)
+    store = _store(request)
+    stem = _safe_name(rec.name)
+    if format == "parquet":
+        path = store.result_file(run_id, "timeseries.parquet")
+        if path is None:
+            raise HTTPException(404, "timeseries.parquet is missing from this run's folder")
+        return FileResponse(path, media_type="application/vnd.apache.parquet", filename=f"{stem}-timeseries.parquet")
+    if format == "csv":
+        path = store.result_file(run_id, "timeseries.csv")
+        if path is None:
+            import pyarrow.csv as pacsv
+
+            table = _load_table(request, run_id)
+            target = store.run_dir(run_id) / "timeseries.csv"
+            tmp = target.with_suffix(".csv.tmp")
+            pacsv.write_csv(table, tmp)
+            tmp.replace(target)
+            path = target
+        return FileResponse(path, media_type="text/csv", filename=f"{stem}-timeseries.csv")
+    table = _load_table(request, run_id)
+    names = table.column_names
+    if columns:
+        wanted = [c.strip() for c in columns.split(",") if c.strip()]
+        unknown = [c for c in wanted if c not in names]
+        if unknown:
+            return errors.unprocessable([{"loc": ["query", "columns"], "field": "columns", "type": "value_error",
+                                          "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
+        names = wanted
+    n = table.num_rows
+    index = None
+    if max_points and n > max_points:
+        stride = math.ceil(n / max_points)
+        index = np.arange(0, n, stride)
+        if index[-1] != n - 1:
+            index = np.append(index, n - 1)
+    data = {}
+    for name in names:
+        values = table.column(name).to_numpy()
+        if index is not None:
+            values = values[index]
+        data[name] = _column_json(values)
+    body = {"columns": names, "rows": int(len(index)) if index is not None else n, "total_rows": n, "data": data}
+    headers = {"Content-Disposition": f'attachment; filename="{stem}-timeseries.json"'} if download else None
+    return Response(json.dumps(body, separators=(",", ":")), media_type="application/json", headers=headers)
+
+
+def _rebuild_result(request: Request, rec: RunRecord) -> Any:
+    """An impulso.Result from a run's files (after a restart the worker's object is gone)."""
+    import pyarrow.parquet as pq
+
+    from impulso.results import Result
+
+    cached = _manager(request).result(rec.id)
+    if cached is not None and cached.result is not None:
+        return cached.result
+    store = _store(request)
+    ts, sm = store.result_file(rec.id, "timeseries.parquet"), store.result_file(rec.id, "summary.json")
+    if ts is None or sm is None:
+        raise HTTPException(404, "this run's result files are missing")
+    scenario = Scenario.model_validate(rec.scenario)
+    table = pq.read_table(ts)
+    summary = json.loads(sm.read_text())
+    stats = {**(summary.get("solver") or {})}
+    for key in ("delta_v_m_s", "delta_v_eci_m_s", "impulse_N_s", "propellant_kg"):
+        stats[key] = summary.get(key)
+    columns = {name: table.column(name).to_numpy() for name in table.column_names}
+    return Result(scenario, scenario.compile(), columns, stats)
+
+
+@router.get(
+    "/runs/{run_id}/report.png",
+    responses={200: {"content": {"image/png": {}}, "description": "the report figure (rates, angles, radius, speed)"},
+               **_NOT_FOUND, 409: {"model": Problem}},
+)
+def run_report(run_id: str, request: Request) -> Response:
+    """report.png as `impulso run` writes it, drawn on first request."""
+    import shutil
+    import tempfile
+
+    rec = _require_done(request, run_id)
+    store = _store(request)
+    path = store.result_file(run_id, "report.png")
+    if path is None:
+        result = _rebuild_result(request, rec)
+        with tempfile.TemporaryDirectory(dir=store.data_dir) as tmp:
+            made = result.save(tmp, report=True).get("report")
+            if made is None:
+                raise HTTPException(404, "no report could be drawn for this run")
+            target = store.run_dir(run_id) / "report.png"
+            shutil.move(str(made), target)
+        path = target
+    return FileResponse(path, media_type="image/png", filename=f"{_safe_name(rec.name)}-report.png")
+
+
+# -- compare ----------------------------------------------------------------------------------
+
+
+@router.post("/compare", status_code=202, response_model=CompareCreated, responses={**_UNPROCESSABLE, **_BUSY})
+def create_compare(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+    """Run the scenario twice, with model.attitude nonlinear and thesis_linear (PHYSICS.md §6)."""
+    limits, manager, store = _limits(request), _manager(request), _store(request)
+    body = scenario_json(scenario)
+    variants = {}
+    for model in ("nonlinear", "thesis_linear"):
+        d = copy.deepcopy(body)
+        d.setdefault("model", {})
+        d["model"]["attitude"] = model
+        try:
+            variants[model] = Scenario.model_validate(d)
+        except ValidationError as exc:
+            return errors.unprocessable(errors.from_pydantic_errors(exc.errors()))
+        problem = _prepare(variants[model], limits)
+        if problem is not None:
+            return problem
+    try:
+        manager.reserve(2)
+    except Busy as exc:
+        return _busy(exc)
+    group = uuid.uuid4().hex
+    base = body.get("name") or "run"
+    ids = {}
+    for model, sc in variants.items():
+        rec = store.create(scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group)
+        try:
+            manager.submit(rec.id, sc)
+        except Busy as exc:
+            store.delete(rec.id)
+            for other in ids.values():
+                manager.cancel(other)
+            return _busy(exc)
+        ids[model] = rec.id
+    return {"group_id": group, **ids}
+
+
+# -- scenarios: validate, YAML in and out -----------------------------------------------------
+
+
+@router.post("/scenarios/validate", response_model=ValidationOk, responses=_UNPROCESSABLE)
+def validate_scenario(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+    """What POST /api/runs would say about this scenario, without running it."""
+    problem = _prepare(scenario, _limits(request))
+    if problem is not None:
+        return problem
+    return {"ok": True, "output_points": output_points(scenario.duration_s, getattr(scenario, "output_step_s", None))}
+
+
+@router.post(
+    "/scenarios/import",
+    response_model=Scenario,
+    responses=_UNPROCESSABLE,
+    openapi_extra={"requestBody": {"required": True, "content": {
+        "application/yaml": {"schema": {"type": "string"}}, "text/plain": {"schema": {"type": "string"}}}}},
+)
+async def import_yaml(request: Request) -> Any:
+    """A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes."""
+    from impulso.scenario.io import scenario_from_text
+
+    raw = await request.body()
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        return errors.unprocessable([errors.issue("", "the file is not UTF-8 text")])
+    try:
+        scenario = scenario_from_text(text, source="file")
+    except impulso_errors.ScenarioError as exc:
+        return errors.unprocessable(errors.from_scenario_error(exc))
+    return scenario_json(scenario)
+
+
+@router.post(
+    "/scenarios/export",
+    responses={200: {"content": {"application/yaml": {"schema": {"type": "string"}}}, "description": "YAML"},
+               **_UNPROCESSABLE},
+)
+def export_yaml(scenario: Scenario) -> Response:  # type: ignore[valid-type]
+    """The scenario as a YAML file (`impulso run FILE` takes it)."""
+    to_yaml = getattr(scenario, "to_yaml", None)
+    if callable(to_yaml):
+        text = to_yaml()
+    else:  # pragma: no cover - Scenario has to_yaml
+        import yaml
+
+        text = yaml.safe_dump(scenario_json(scenario), sort_keys=False, allow_unicode=True)
+    text = f"# impulso scenario, exported {time.strftime('%Y-%m-%d %H:%M:%S')}\n" + text
+    name = _safe_name(getattr(scenario, "name", None) or "scenario")
+    return Response(text, media_type="application/yaml",
+                    headers={"Content-Disposition": f'attachment; filename="{name}.yaml"'})

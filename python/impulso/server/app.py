@@ -1,0 +1,116 @@
+"""The FastAPI application: `create_app(data_dir)` builds one; `serve()` runs it.
+
+One app owns one data directory (SQLite file and result folders, impulso.store) and one worker
+pool. On creation it marks the runs a previous process left unfinished as failed (with a reason);
+on shutdown it cancels the active runs, which then end the same way.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from contextlib import asynccontextmanager
+from pathlib import Path
+from typing import Any
+
+from fastapi import FastAPI
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import HTMLResponse
+from fastapi.staticfiles import StaticFiles
+
+from impulso.server.errors import request_validation_handler
+from impulso.server.limits import BodySizeLimit, Limits
+from impulso.server.runner import RunManager
+from impulso.store import Store
+
+log = logging.getLogger("impulso.server")
+
+STATIC_DIR = Path(__file__).resolve().parent / "static"
+
+_NOT_BUILT = """<!doctype html><html lang="en"><meta charset="utf-8"><title>impulso</title>
+<body style="font-family:sans-serif;max-width:40em;margin:4em auto">
+<h1>impulso</h1><p>The API is running (<a href="/docs">/docs</a>), but the web app is not built.
+Build it with <code>make -C web build</code> (needs Node.js and npm) or start the server with
+<code>impulso serve</code>, which builds it when it can.</p></body></html>"""
+
+
+def create_app(
+    data_dir: str | os.PathLike[str] | None = None,
+    *,
+    limits: Limits | None = None,
+    static_dir: str | os.PathLike[str] | None = None,
+    warm_up: bool = True,
+) -> FastAPI:
+    """The impulso web server for `data_dir` (default: the user's data directory)."""
+    from impulso.server import api
+
+    limits = limits or Limits()
+    store = Store(data_dir)
+    recovered = store.recover()
+    if recovered:
+        log.warning("marked %d run(s) left unfinished by a previous server as failed", len(recovered))
+    manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
+    if warm_up:
+        manager.warm_up()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI):
+        yield
+        manager.shutdown(wait=True)
+
+    try:
+        from importlib.metadata import version
+
+        app_version = version("impulso")
+    except Exception:
+        app_version = "0"
+    app = FastAPI(
+        title="impulso",
+        version=app_version,
+        summary="Orbit and attitude of small satellites actuated by micro-thrusters",
+        description="Submit a scenario, follow its progress, fetch its results. "
+        "Every 422 names the scenario field it is about (`field`, e.g. `firings[0].end_s`).",
+        lifespan=lifespan,
+    )
+    app.state.store = store
+    app.state.manager = manager
+    app.state.limits = limits
+    app.state.recovered = recovered
+    app.add_exception_handler(RequestValidationError, request_validation_handler)  # type: ignore[arg-type]
+    app.add_middleware(BodySizeLimit, max_bytes=limits.max_body_bytes)
+    app.include_router(api.router)
+    app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+
+    static = Path(static_dir) if static_dir else STATIC_DIR
+    if (static / "index.html").is_file():
+        app.mount("/", StaticFiles(directory=static, html=True), name="web")
+    else:
+
+        @app.get("/", include_in_schema=False)
+        def not_built() -> HTMLResponse:
+            return HTMLResponse(_NOT_BUILT)
+
+    return app
+
+
+def _openapi(app: FastAPI) -> dict[str, Any]:
+    """FastAPI's schema plus the shapes of the event stream and the JSON time series, which no
+    route returns as a model (so that the web app's generated types include them)."""
+    if app.openapi_schema:
+        return app.openapi_schema
+    from fastapi.openapi.utils import get_openapi
+
+    from impulso.server.models import ProgressEvent, Timeseries
+
+    schema = get_openapi(title=app.title, version=app.version, summary=app.summary,
+                         description=app.description, routes=app.routes)
+    comps = schema.setdefault("components", {}).setdefault("schemas", {})
+    for model in (ProgressEvent, Timeseries):
+        comps[model.__name__] = model.model_json_schema(ref_template="#/components/schemas/{model}")
+    app.openapi_schema = schema
+    return schema
+
+
+def app_from_env() -> Any:
+    """For `uvicorn --factory impulso.server.app:app_from_env` (reads IMPULSO_DATA_DIR)."""
+    return create_app(os.environ.get("IMPULSO_DATA_DIR") or None)

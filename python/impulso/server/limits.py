@@ -1,0 +1,112 @@
+"""What one server accepts: limits that keep a shared machine responsive, with clear answers.
+
+Too long a run or too many output points: 422 naming the field. Too large a request body: 422
+on `body`. Too many runs queued or running at once: 429 with `Retry-After`.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from dataclasses import dataclass
+from typing import Any
+
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+
+def _cpus() -> int:
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        return os.cpu_count() or 1
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_duration_s: float = 30 * 86400.0
+    max_output_points: int = 200_000
+    max_body_bytes: int = 1_000_000
+    max_active_runs: int = 16
+    workers: int = 0  # 0: one per CPU, at least 2
+
+    def worker_count(self) -> int:
+        return self.workers if self.workers > 0 else max(2, _cpus())
+
+
+def output_points(duration_s: float, output_step_s: float | None) -> int:
+    if not output_step_s or output_step_s <= 0:
+        return 2
+    steps = math.floor(duration_s / output_step_s + 1e-9)
+    partial = duration_s - steps * output_step_s > 1e-9 * max(1.0, duration_s)
+    return int(steps) + 1 + int(partial)  # both ends, and a shorter last step if any
+
+
+def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
+    """Issues (errors.issue dicts) for a validated Scenario that exceeds the limits."""
+    from impulso.server.errors import issue
+
+    out = []
+    duration = float(getattr(scenario, "duration_s", 0.0) or 0.0)
+    if duration > limits.max_duration_s:
+        out.append(issue("duration_s", f"{duration:g} s is longer than this server's limit of "
+                                        f"{limits.max_duration_s:g} s", "limit"))
+    step = getattr(scenario, "output_step_s", None)
+    points = output_points(duration, step)
+    if points > limits.max_output_points:
+        out.append(issue("output_step_s", f"gives {points} output points; this server's limit is "
+                                          f"{limits.max_output_points}: use a larger output step or a shorter duration",
+                         "limit"))
+    return out
+
+
+class BodySizeLimit:
+    """ASGI middleware: a request body over `max_bytes` gets a 422 before anyone parses it."""
+
+    def __init__(self, app: ASGIApp, max_bytes: int):
+        self.app = app
+        self.max_bytes = max_bytes
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http" or scope["method"] in ("GET", "HEAD", "OPTIONS", "DELETE"):
+            await self.app(scope, receive, send)
+            return
+        length = next((v for k, v in scope.get("headers", []) if k == b"content-length"), None)
+        if length is not None and length.isdigit() and int(length) > self.max_bytes:
+            await self._reject(send, int(length))
+            return
+        received = 0
+        too_big = False
+        rejected = False
+
+        async def limited_receive() -> Message:
+            nonlocal received, too_big
+            if too_big:
+                return {"type": "http.request", "body": b"", "more_body": False}
+            message = await receive()
+            if message["type"] == "http.request":
+                received += len(message.get("body", b""))
+                if received > self.max_bytes:
+                    too_big = True  # stop reading; whatever the app answers is replaced below
+                    return {"type": "http.request", "body": b"", "more_body": False}
+            return message
+
+        async def guarded_send(message: Message) -> None:
+            nonlocal rejected
+            if too_big:
+                if not rejected:
+                    rejected = True
+                    await self._reject(send, received)
+                return
+            await send(message)
+
+        await self.app(scope, limited_receive, guarded_send)
+
+    async def _reject(self, send: Send, size: int) -> None:
+        body = json.dumps({"detail": [{
+            "loc": ["body"], "field": "", "type": "limit",
+            "msg": f"request body of {size} bytes is larger than this server's limit of {self.max_bytes} bytes",
+        }]}).encode()
+        await send({"type": "http.response.start", "status": 422,
+                    "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
+        await send({"type": "http.response.body", "body": body})

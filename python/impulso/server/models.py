@@ -1,0 +1,93 @@
+"""The shapes the HTTP API answers with (the scenario itself is impulso.Scenario)."""
+
+from __future__ import annotations
+
+from typing import Any, Literal
+
+from pydantic import BaseModel, Field
+
+RunStatus = Literal["queued", "running", "done", "failed", "cancelled"]
+
+
+class Health(BaseModel):
+    status: Literal["ok"] = "ok"
+    version: str
+    core: bool = Field(description="whether the compiled core is importable")
+    workers: int
+    active_runs: int
+    max_active_runs: int
+
+
+class PresetInfo(BaseModel):
+    name: str
+    title: str | None = None
+
+
+class RunCreated(BaseModel):
+    id: str
+
+
+class CompareCreated(BaseModel):
+    group_id: str
+    nonlinear: str = Field(description="id of the run with model.attitude = nonlinear")
+    thesis_linear: str = Field(description="id of the run with model.attitude = thesis_linear")
+
+
+class RunInfo(BaseModel):
+    id: str
+    name: str
+    status: RunStatus
+    progress: float = Field(ge=0, le=1)
+    error: str | None = None
+    model: str | None = Field(None, description="the attitude model of the run's scenario")
+    group_id: str | None = Field(None, description="runs started together by /api/compare share it")
+    created_at: float = Field(description="seconds since the Unix epoch")
+    started_at: float | None = None
+    finished_at: float | None = None
+    duration_s: float | None = Field(None, description="the scenario's simulated duration")
+
+
+class RunDetail(RunInfo):
+    scenario: dict[str, Any] = Field(description="the scenario as validated (the body POST /api/runs took)")
+
+
+class RunPatch(BaseModel):
+    name: str = Field(min_length=1, max_length=200)
+
+
+class ProgressEvent(BaseModel):
+    """The data of each server-sent event of /api/runs/{id}/events (event name: `progress`)."""
+
+    id: str
+    status: RunStatus
+    progress: float
+    error: str | None = None
+
+
+class Timeseries(BaseModel):
+    """format=json: one array per column (null where a value is not finite)."""
+
+    columns: list[str]
+    rows: int = Field(description="rows returned (after max_points thinning)")
+    total_rows: int
+    data: dict[str, list[float | int | None]]
+
+
+class ValidationOk(BaseModel):
+    ok: Literal[True] = True
+    output_points: int
+
+
+class ValidationIssue(BaseModel):
+    loc: list[str | int]
+    field: str = Field(description="the path in the scenario, e.g. firings[0].end_s")
+    msg: str
+    type: str
+
+
+class ValidationFailure(BaseModel):
+    detail: list[ValidationIssue]
+
+
+class Problem(BaseModel):
+    detail: str

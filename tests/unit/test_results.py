@@ -1,0 +1,135 @@
+"""Result: the DESIGN.md columns, summary.json's content, files, and thread safety."""
+
+from __future__ import annotations
+
+import json
+import math
+import threading
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+import impulso
+from impulso import COLUMNS, presets
+
+
+def test_timeseries_has_exactly_the_design_columns(preset_result):
+    t = preset_result("thesis").timeseries
+    assert t.column_names == list(COLUMNS)
+    assert str(t.schema.field("thrusters_on").type) == "uint64"
+    assert all(str(t.schema.field(c).type) == "double" for c in COLUMNS if c != "thrusters_on")
+
+
+def test_thrusters_on_bits(preset_result):
+    c = preset_result("thesis-opposite").columns
+    t, on = c["t_s"], c["thrusters_on"]
+    assert set(on[(t > 2.0) & (t < 2.05)]) == {(1 << 0) | (1 << 5)}  # thrusters 1 and 6
+    assert set(on[(t > 3.0) & (t < 3.05)]) == {(1 << 1) | (1 << 4)}  # thrusters 2 and 5
+    assert set(on[t > 3.1]) == {0}
+
+
+def test_summary_content(preset_result):
+    r = preset_result("thesis")
+    s = r.summary
+    f = s["final"]
+    for key in ("a_m", "e", "i_deg", "roll_deg", "pitch_deg", "yaw_deg", "raan_deg", "argp_deg", "nu_deg",
+                "apogee_altitude_m", "perigee_altitude_m", "period_s", "speed_m_s"):  # fmt: skip
+        assert isinstance(f[key], float), key
+    assert f["t_s"] == 10.0 and f["a_m"] == r.columns["a_m"][-1]
+    assert s["delta_v_m_s"] == pytest.approx(0.01, rel=1e-9)
+    assert s["impulse_N_s"] == pytest.approx(0.05, rel=1e-9) and s["propellant_kg"] == 0.0
+    assert s["analytic"]["delta_a_m"] == pytest.approx(20.076, abs=1e-3)
+    assert abs(s["analytic"]["chi_deg"]) < 0.5
+    assert set(s["solver"]) == {"method", "steps", "rejected", "evaluations", "wall_time_s"}
+    assert s["scenario"] == presets.get("thesis").to_dict()
+    p = s["provenance"]
+    assert len(p["scenario_sha256"]) == 64 and p["impulso_version"] and p["core_version"]
+    json.dumps(s, allow_nan=False)
+
+
+def test_summary_of_an_escape_has_no_nan(tmp_path):
+    s = presets.get("thesis").model_copy(update={"name": "escape"})
+    s = impulso.Scenario.from_dict(
+        {**s.to_dict(), "thrusters": {"layout": "cube8", "thrust_N": 2e5}, "firings": [
+            {"thruster": 1, "start_s": 0.0, "end_s": 0.05}, {"thruster": 2, "start_s": 0.0, "end_s": 0.05}]}
+    )  # fmt: skip
+    r = impulso.simulate(s)
+    f = r.summary["final"]
+    assert f["orbit_kind"] == "hyperbolic" and f["period_s"] is None and f["apogee_altitude_m"] is None
+    assert r.summary["analytic"]["escape"] is True
+    r.save(tmp_path, report=False)
+    json.loads((tmp_path / "summary.json").read_text())
+
+
+def test_save_writes_every_file(tmp_path, preset_result):
+    r = preset_result("thesis-single")
+    paths = r.save(tmp_path / "out", csv=True)
+    assert {p.name for p in paths.values()} == {"timeseries.parquet", "timeseries.csv", "summary.json", "report.png"}
+    table = pq.read_table(paths["timeseries"])
+    assert table.column_names == list(COLUMNS) and table.num_rows == len(r)
+    header = paths["csv"].read_text().splitlines()[0]
+    assert header.replace('"', "").split(",") == list(COLUMNS)
+    assert paths["report"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert json.loads(paths["summary"].read_text())["name"] == "thesis-single"
+
+
+def test_simulate_accepts_dicts_text_and_paths(tmp_path):
+    s = presets.get("thesis")
+    p = tmp_path / "s.yaml"
+    p.write_text(s.to_yaml())
+    a = impulso.simulate(s.to_dict()).columns["a_m"][-1]
+    assert impulso.simulate(str(p)).columns["a_m"][-1] == a
+    assert impulso.simulate(p).columns["a_m"][-1] == a
+    assert impulso.simulate(s.to_yaml()).columns["a_m"][-1] == a
+
+
+def test_simulate_from_threads_is_safe_and_deterministic():
+    names = ["thesis", "thesis-single", "thesis-opposite", "thesis-collinear"] * 2
+    out: dict[int, float] = {}
+
+    def work(k: int) -> None:
+        out[k] = float(impulso.simulate(presets.get(names[k])).summary["final"]["a_m"])
+
+    threads = [threading.Thread(target=work, args=(k,)) for k in range(len(names))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert len(out) == len(names)
+    for k in range(4):
+        assert out[k] == out[k + 4]
+
+
+def test_progress_and_cancel():
+    seen: list[float] = []
+    impulso.simulate(presets.get("cubesat-3u"), progress=seen.append)
+    assert seen and 0 <= min(seen) and max(seen) <= 1 and seen == sorted(seen)
+    token = impulso.CancelToken()
+    token.cancel()
+    with pytest.raises(impulso.CancelledError):
+        impulso.simulate(presets.get("cubesat-3u"), cancel=token)
+
+
+def test_in_plane_impulse_angle():
+    from impulso.results import in_plane_impulse
+
+    r0, v0 = np.array([7e6, 0, 0]), np.array([0, 7.5e3, 0])
+    mag, out, chi = in_plane_impulse(r0, v0, np.array([0.01, 0.01, 0.002]))
+    assert mag == pytest.approx(math.sqrt(2) * 0.01) and out == pytest.approx(0.002)
+    assert chi == pytest.approx(math.pi / 4)  # half-way between along-track and outward
+
+
+def test_simulate_many_keeps_order_and_reports_failures():
+    ok = presets.get("thesis-collinear")
+    down = ok.to_dict() | {
+        "duration_s": 4000.0,
+        "output_step_s": 10.0,
+        "thrusters": {"layout": "cube8", "thrust_N": 2e4},
+        "firings": [{"thruster": 5, "start_s": 0.0, "end_s": 0.05}, {"thruster": 6, "start_s": 0.0, "end_s": 0.05}],
+    }
+    out = impulso.simulate_many([ok, down, presets.get("thesis")], return_exceptions=True)
+    assert out[0].scenario.name == "thesis-collinear" and out[2].scenario.name == "thesis"
+    assert isinstance(out[1], impulso.ReentryError) and out[1].t > 0
+    with pytest.raises(impulso.ReentryError):
+        impulso.simulate_many([ok, down])
