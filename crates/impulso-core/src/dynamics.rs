@@ -18,7 +18,7 @@ use crate::model::Model;
 use crate::output::Sample;
 use crate::spec::Problem;
 use crate::thrusters::Loads;
-use crate::torques::torque_gravity_gradient_with;
+use crate::torques::torque_gravity_gradient_of;
 
 pub const N: usize = 18;
 
@@ -60,13 +60,39 @@ pub struct MassProperties {
     pub inertia0_b: Matrix3<f64>,
     pub inertia0_inv_b: Matrix3<f64>,
     pub scales_with_mass: bool,
+    /// Principal axes are body axes (the common case): products of inertia vanish and the
+    /// matrix products shrink to three multiplications, off the RHS's critical path.
+    pub diagonal: bool,
 }
 
 impl MassProperties {
     pub fn of(p: &Problem) -> Self {
         let inertia0_b = Matrix3::from(p.inertia_b).transpose();
         let inertia0_inv_b = inertia0_b.try_inverse().expect("validated positive definite");
-        MassProperties { mass0: p.mass, inertia0_b, inertia0_inv_b, scales_with_mass: p.inertia_scales_with_mass }
+        let diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia0_b[(i, j)] == 0.0));
+        MassProperties { mass0: p.mass, inertia0_b, inertia0_inv_b, scales_with_mass: p.inertia_scales_with_mass, diagonal }
+    }
+
+    /// `I0 v`.
+    #[inline]
+    pub fn apply(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        if self.diagonal {
+            let i = &self.inertia0_b;
+            Vector3::new(i[(0, 0)] * v.x, i[(1, 1)] * v.y, i[(2, 2)] * v.z)
+        } else {
+            self.inertia0_b * v
+        }
+    }
+
+    /// `I0⁻¹ v`.
+    #[inline]
+    pub fn solve(&self, v: &Vector3<f64>) -> Vector3<f64> {
+        if self.diagonal {
+            let i = &self.inertia0_inv_b;
+            Vector3::new(i[(0, 0)] * v.x, i[(1, 1)] * v.y, i[(2, 2)] * v.z)
+        } else {
+            self.inertia0_inv_b * v
+        }
     }
 
     /// Factor applied to the initial inertia at mass `m`.
@@ -116,9 +142,8 @@ impl OdeSystem<N> for Coupled {
         }
         // With I = k·I0, Euler's equation divided by k needs only I0:
         // I0 ω̇ = τ_thr/k + τ_gg(I0) − ω × (I0 ω).
-        let i0 = &self.mass.inertia0_b;
         let inv_k = if self.mass.scales_with_mass { self.mass.mass0 * inv_m } else { 1.0 };
-        let mut torque = self.loads.torque_b * inv_k - w.cross(&(i0 * w));
+        let mut torque = self.loads.torque_b * inv_k - w.cross(&self.mass.apply(&w));
         if self.env.gravity_gradient {
             let c = &dcm_eci_from_b;
             // r_b = C_eci←bᵀ r, written out: nalgebra's generic tr_mul does not unroll here.
@@ -127,9 +152,9 @@ impl OdeSystem<N> for Coupled {
                 c[(0, 1)] * r.x + c[(1, 1)] * r.y + c[(2, 1)] * r.z,
                 c[(0, 2)] * r.x + c[(1, 2)] * r.y + c[(2, 2)] * r.z,
             );
-            torque += torque_gravity_gradient_with(self.env.mu, &r_b, i0, inv_r);
+            torque += torque_gravity_gradient_of(self.env.mu, &r_b, &self.mass.apply(&r_b), inv_r);
         }
-        let w_dot = self.mass.inertia0_inv_b * torque;
+        let w_dot = self.mass.solve(&torque);
         let q_dot = quat_rate(q, &w);
 
         dy[0] = y[3];
@@ -146,9 +171,9 @@ impl OdeSystem<N> for Coupled {
     }
 
     fn post_step(&self, y: &mut [f64; N]) {
-        let n = (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
+        let inv_n = 1.0 / (y[6] * y[6] + y[7] * y[7] + y[8] * y[8] + y[9] * y[9]).sqrt();
         for x in &mut y[6..10] {
-            *x /= n;
+            *x *= inv_n;
         }
     }
 }

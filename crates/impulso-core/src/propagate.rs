@@ -96,6 +96,8 @@ fn run<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control
     let mu = p.body.mu;
     let body_radius = p.body.radius;
     let min_radius = body_radius + p.min_altitude;
+    let min_radius_sq = min_radius * min_radius;
+    let inv_duration = 1.0 / p.duration;
     let mut table = Table::with_capacity(times.len());
     let mut next = 0usize;
     let mut y = model.initial_state(p);
@@ -120,12 +122,9 @@ fn run<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control
         integrator.integrate(model_ref, seg.t0, &mut y, seg.t1, |step| {
             let t1 = step.t1();
             let y1 = step.y1();
-            if !y1.iter().all(|x| x.is_finite()) {
-                return Err(Error::IntegrationFailed { t: t1, reason: "the state became non-finite".into() });
-            }
-            let radius = model_ref.radius(y1);
-            if radius < min_radius {
-                return Err(Error::Reentry { t: t1, altitude: radius - body_radius });
+            // The integrator has checked y1 is finite. Compare squares: no root per step.
+            if model_ref.radius_squared(y1) < min_radius_sq {
+                return Err(Error::Reentry { t: t1, altitude: model_ref.radius_squared(y1).sqrt() - body_radius });
             }
             // Rows inside this step; a row on the segment end waits for the next segment
             // (whose thruster state it has), except at the very end of the run.
@@ -151,7 +150,7 @@ fn run<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control
                     }
                 }
             }
-            let frac = t1 / p.duration;
+            let frac = t1 * inv_duration;
             if frac >= next_progress {
                 if let Some(cb) = progress.as_mut() {
                     cb(frac.min(1.0));

@@ -7,7 +7,7 @@
 //! index 12 is `f(t1, y1)`, 13–15 are the dense-output stages 14–16.
 #![allow(clippy::excessive_precision)] // the published digits are kept as published
 
-use super::tableau::{Controller, DenseKind, ErrorEstimate, Tableau};
+use super::tableau::{Controller, DenseKind, ErrorEstimate, Scheme, Tableau};
 
 const B: [f64; 12] = [
     5.42937341165687622380535766363e-2,
@@ -31,7 +31,7 @@ const BHH: [f64; 3] = [
     0.220588235294117647058823529412e-1,
 ];
 
-pub(crate) static DOP853: Tableau = Tableau {
+pub(crate) const DOP853: Tableau = Tableau {
     stages: 12,
     c: &[
         0.0,
@@ -307,3 +307,10 @@ pub(crate) static DOP853: Tableau = Tableau {
         expo: 1.0 / 8.0,
     },
 };
+
+/// DOP853 as a type, for the engine's per-method monomorphisation.
+pub(crate) struct Dop853;
+
+impl Scheme for Dop853 {
+    const TAB: &'static Tableau = &DOP853;
+}

@@ -2,9 +2,9 @@
 //! 5th-order solution, embedded 4th-order error estimate using the FSAL stage, and Shampine's
 //! 4th-order continuous extension (coefficients `d1..d7` of Hairer's code).
 
-use super::tableau::{Controller, DenseKind, ErrorEstimate, Tableau};
+use super::tableau::{Controller, DenseKind, ErrorEstimate, Scheme, Tableau};
 
-pub(crate) static DOPRI5: Tableau = Tableau {
+pub(crate) const DOPRI5: Tableau = Tableau {
     stages: 6,
     c: &[0.0, 1.0 / 5.0, 3.0 / 10.0, 4.0 / 5.0, 8.0 / 9.0, 1.0],
     a: &[
@@ -64,3 +64,10 @@ pub(crate) static DOPRI5: Tableau = Tableau {
         expo: 0.2 - 0.75 * 0.04,
     },
 };
+
+/// DOPRI5 as a type, for the engine's per-method monomorphisation.
+pub(crate) struct Dopri5;
+
+impl Scheme for Dopri5 {
+    const TAB: &'static Tableau = &DOPRI5;
+}

@@ -1,10 +1,20 @@
 //! The one Runge–Kutta engine: stages from a tableau, error norm, step-size control, segment
 //! edges. Method-specific parts are a `match` on the tableau's data.
+//!
+//! Why the code is shaped as it is (`benches/engine_overhead.rs` measures the engine alone):
+//! - every function is generic over the method (`M: Scheme`, whose tableau is a constant) and
+//!   inlined into one loop per method, so the stage loops unroll over constant rows and the
+//!   `match`es on the tableau's data fold away: no loop over a runtime row length, no bounds
+//!   check, no multiplication by a zero coefficient, no copy through `memmove`;
+//! - a stage argument is built component by component, `y0[n] + h Σ_j a_ij k_j[n]`, in
+//!   registers: no accumulator array to zero and re-read;
+//! - an accepted state is scanned for non-finite values once, without early exit;
+//! - the error norm's sum runs over four partial sums rather than one chain of N additions.
 
 use std::cell::RefCell;
 
 use super::dense::{DenseCache, DenseStep};
-use super::tableau::{accumulate, Controller, ErrorEstimate, Tableau, MAX_K};
+use super::tableau::{dot, Controller, ErrorEstimate, Scheme, Tableau, MAX_K};
 use super::{OdeSystem, Settings, Stats};
 use crate::error::{Error, Result};
 
@@ -34,6 +44,7 @@ impl<const N: usize> Workspace<N> {
     }
 }
 
+#[cold]
 fn failed(t: f64, reason: impl Into<String>) -> Error {
     Error::IntegrationFailed {
         t,
@@ -41,6 +52,7 @@ fn failed(t: f64, reason: impl Into<String>) -> Error {
     }
 }
 
+#[inline(always)]
 fn check_runaway<const N: usize>(settings: &Settings<N>, stats: &Stats, t: f64) -> Result<()> {
     if stats.steps >= settings.max_steps {
         return Err(failed(
@@ -51,47 +63,99 @@ fn check_runaway<const N: usize>(settings: &Settings<N>, stats: &Stats, t: f64) 
     Ok(())
 }
 
-fn check_finite<const N: usize>(y: &[f64; N], t: f64, what: &str) -> Result<()> {
-    match y.iter().position(|v| !v.is_finite()) {
-        Some(i) => Err(failed(
-            t,
-            format!("non-finite state{what} (component {i} = {})", y[i]),
-        )),
-        None => Ok(()),
+/// Whether every component is finite. No early exit: on all but the last step of a failing
+/// run the state is finite, and without the exit the scan is a few vector compares.
+#[inline(always)]
+fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
+    y.iter().fold(true, |ok, v| ok & v.is_finite())
+}
+
+#[cold]
+fn non_finite<const N: usize>(y: &[f64; N], t: f64, what: &str) -> Error {
+    let i = y.iter().position(|v| !v.is_finite()).unwrap_or(0);
+    failed(
+        t,
+        format!("non-finite state{what} (component {i} = {})", y[i]),
+    )
+}
+
+/// `out = y0 + h Σ_j coeffs[j] k[j]`, component by component (see [`dot`]).
+#[inline(always)]
+fn combine<const N: usize>(
+    out: &mut [f64; N],
+    y0: &[f64; N],
+    h: f64,
+    coeffs: &[f64],
+    k: &[[f64; N]; MAX_K],
+) {
+    for n in 0..N {
+        out[n] = y0[n] + h * dot(coeffs, k, n);
+    }
+}
+
+/// Σ v over four partial sums: one running sum would be a chain of N dependent additions,
+/// the longest latency of an error norm; four chains overlap (and pair into vector adds).
+#[inline(always)]
+fn sum<const N: usize>(v: &[f64; N]) -> f64 {
+    let mut s = [0.0; 4];
+    for (n, x) in v.iter().enumerate() {
+        s[n % 4] += x;
+    }
+    (s[0] + s[1]) + (s[2] + s[3])
+}
+
+/// Stage `I` (`1 ≤ I < s`): `k[I] = f(t + c[I] h, y0 + h Σ_j a[I][j] k[j])`; nothing for a stage
+/// index past the method's. `I` is a const parameter so that the row is a compile-time constant
+/// (`const { }`), which guarantees what a loop over the stages only invites: LLVM does not
+/// unroll a loop of 11 stages with a call in each, and a row indexed at run time leaves a loop
+/// with a zero test per coefficient, bounds checks and no vectorisation (measured: dopri5 2.7×,
+/// dop853 4.7× slower per step).
+#[inline(always)]
+fn stage<M: Scheme, S: OdeSystem<N>, const N: usize, const I: usize>(
+    sys: &S,
+    t: f64,
+    h: f64,
+    ws: &mut Workspace<N>,
+) {
+    if const { I < M::TAB.stages } {
+        let Workspace { y0, ytmp, k, .. } = ws;
+        // (`const` blocks are evaluated even where dead: hence the guarded accessors.)
+        combine(ytmp, y0, h, const { M::TAB.row(I) }, k);
+        sys.rhs(t + const { M::TAB.node(I) } * h, ytmp, &mut k[I]);
     }
 }
 
 /// Stages `k[1..s]` and `y1` of a step of size `h` from `(t, y0)`; `k[0]` holds `f(t, y0)`.
-#[inline]
-fn stages<S: OdeSystem<N>, const N: usize>(
-    tab: &Tableau,
+#[inline(always)]
+fn stages<M: Scheme, S: OdeSystem<N>, const N: usize>(
     sys: &S,
     t: f64,
     h: f64,
     ws: &mut Workspace<N>,
     stats: &mut Stats,
 ) {
-    let s = tab.stages;
-    for i in 1..s {
-        let mut acc = [0.0; N];
-        accumulate(&mut acc, tab.a[i], &ws.k[..i]);
-        for ((y, &y0), &d) in ws.ytmp.iter_mut().zip(&ws.y0).zip(&acc) {
-            *y = y0 + h * d;
-        }
-        sys.rhs(t + tab.c[i] * h, &ws.ytmp, &mut ws.k[i]);
-    }
-    let mut acc = [0.0; N];
-    accumulate(&mut acc, tab.b, &ws.k[..s]);
-    for ((y, &y0), &d) in ws.y1.iter_mut().zip(&ws.y0).zip(&acc) {
-        *y = y0 + h * d;
-    }
-    stats.evaluations += (s - 1) as u64;
+    // Up to the largest method's stage count (DOP853: 12, i.e. stages 1..=11).
+    const { assert!(M::TAB.stages <= 12) };
+    stage::<M, S, N, 1>(sys, t, h, ws);
+    stage::<M, S, N, 2>(sys, t, h, ws);
+    stage::<M, S, N, 3>(sys, t, h, ws);
+    stage::<M, S, N, 4>(sys, t, h, ws);
+    stage::<M, S, N, 5>(sys, t, h, ws);
+    stage::<M, S, N, 6>(sys, t, h, ws);
+    stage::<M, S, N, 7>(sys, t, h, ws);
+    stage::<M, S, N, 8>(sys, t, h, ws);
+    stage::<M, S, N, 9>(sys, t, h, ws);
+    stage::<M, S, N, 10>(sys, t, h, ws);
+    stage::<M, S, N, 11>(sys, t, h, ws);
+    let Workspace { y0, y1, k, .. } = ws;
+    combine(y1, y0, h, const { M::TAB.b }, k);
+    stats.evaluations += (M::TAB.stages - 1) as u64;
 }
 
 /// Hairer's scaled error norm of the step just computed (≤ 1: accept). Evaluates the FSAL
 /// stage `k[s] = f(t1, y1)` first when the estimator needs it.
-fn error_norm<S: OdeSystem<N>, const N: usize>(
-    tab: &Tableau,
+#[inline(always)]
+fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
     settings: &Settings<N>,
     sys: &S,
     t1: f64,
@@ -99,30 +163,32 @@ fn error_norm<S: OdeSystem<N>, const N: usize>(
     ws: &mut Workspace<N>,
     stats: &mut Stats,
 ) -> f64 {
+    let tab = M::TAB;
     let s = tab.stages;
-    let scale = |ws: &Workspace<N>, i: usize| {
-        settings.atol[i] + settings.rtol * ws.y0[i].abs().max(ws.y1[i].abs())
-    };
+    let (atol, rtol) = (&settings.atol, settings.rtol);
+    let scale = |ws: &Workspace<N>, n: usize| atol[n] + rtol * ws.y0[n].abs().max(ws.y1[n].abs());
     match tab.error {
         ErrorEstimate::None => 0.0,
         ErrorEstimate::Embedded(e) => {
             sys.rhs(t1, &ws.y1, &mut ws.k[s]);
             stats.evaluations += 1;
-            let mut d = [0.0; N];
-            accumulate(&mut d, e, &ws.k[..=s]);
-            let sum: f64 = (0..N).map(|i| (d[i] / scale(ws, i)).powi(2)).sum();
-            h.abs() * (sum / N as f64).sqrt()
+            let mut q = [0.0; N];
+            for (n, q) in q.iter_mut().enumerate() {
+                let d = dot(e, &ws.k, n) / scale(ws, n);
+                *q = d * d;
+            }
+            h.abs() * (sum(&q) / N as f64).sqrt()
         }
         ErrorEstimate::Combined53 { e5, e3 } => {
-            let (mut d5, mut d3) = ([0.0; N], [0.0; N]);
-            accumulate(&mut d5, e5, &ws.k[..s]);
-            accumulate(&mut d3, e3, &ws.k[..s]);
-            let (mut sum5, mut sum3) = (0.0, 0.0);
-            for i in 0..N {
-                let sk = scale(ws, i);
-                sum5 += (d5[i] / sk).powi(2);
-                sum3 += (d3[i] / sk).powi(2);
+            let (mut q5, mut q3) = ([0.0; N], [0.0; N]);
+            for n in 0..N {
+                // One division for both estimates.
+                let w = 1.0 / scale(ws, n);
+                let (d5, d3) = (dot(e5, &ws.k, n) * w, dot(e3, &ws.k, n) * w);
+                q5[n] = d5 * d5;
+                q3[n] = d3 * d3;
             }
+            let (sum5, sum3) = (sum(&q5), sum(&q3));
             // The 3rd-order estimate keeps the 5th-order one honest when it is accidentally
             // small; the ratio behaves like an 8th-order estimate (HNW I, §II.10).
             let deno = if sum5 + 0.01 * sum3 > 0.0 {
@@ -138,8 +204,8 @@ fn error_norm<S: OdeSystem<N>, const N: usize>(
 /// An accepted step: correct the state, complete `k[s] = f(t1, y1)`, show the step to the
 /// caller, then make its end the next step's start. The callback's result is returned after
 /// the commit, so that on an error the workspace holds the state the caller last saw.
-fn accept<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize>(
-    tab: &'static Tableau,
+#[inline(always)]
+fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize>(
     sys: &S,
     t0: f64,
     t1: f64,
@@ -147,10 +213,15 @@ fn accept<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize
     stats: &mut Stats,
     on_step: &mut F,
 ) -> Result<()> {
+    let tab = M::TAB;
     let s = tab.stages;
-    check_finite(&ws.y1, t1, "")?;
     sys.post_step(&mut ws.y1);
-    check_finite(&ws.y1, t1, " after post_step")?;
+    // One scan, of the state the caller will see and the next step will start from: a
+    // non-finite step stays non-finite through a correction (a renormalisation of NaN is NaN),
+    // and a correction that breaks a finite state is caught too.
+    if !all_finite(&ws.y1) {
+        return Err(non_finite(&ws.y1, t1, ""));
+    }
     if !matches!(tab.error, ErrorEstimate::Embedded(_)) {
         sys.rhs(t1, &ws.y1, &mut ws.k[s]);
         stats.evaluations += 1;
@@ -169,17 +240,26 @@ fn accept<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize
         };
         on_step(&step)
     };
+    // `get_mut`: no borrow flag to check; the cache is only touched if the step was sampled.
     stats.evaluations += ws.dense.get_mut().reset();
-    ws.y0 = ws.y1;
-    ws.k[0] = ws.k[s];
+    // Swaps, not copies: what lands in `y1` and `k[s]` is overwritten before it is read again.
+    // Slice swaps because they stay inline: an assignment or `mem::swap` of 144 bytes (N = 18)
+    // becomes calls to libc `memcpy` on the SSE2 baseline, dearer than the moves themselves.
+    ws.y0.swap_with_slice(&mut ws.y1);
+    let (k0, rest) = ws.k.split_at_mut(1);
+    k0[0].swap_with_slice(&mut rest[s - 1]);
     result
 }
 
 /// rk4 over `[t0, t_end]`: `n = ceil(L/h − 1e-9)` equal steps, so the segment's end is a step's
 /// end and no sliver step is left.
 #[allow(clippy::too_many_arguments)]
-pub(crate) fn run_fixed<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize>(
-    tab: &'static Tableau,
+pub(crate) fn run_fixed<
+    M: Scheme,
+    S: OdeSystem<N>,
+    F: FnMut(&DenseStep<N>) -> Result<()>,
+    const N: usize,
+>(
     settings: &Settings<N>,
     ws: &mut Workspace<N>,
     stats: &mut Stats,
@@ -200,8 +280,8 @@ pub(crate) fn run_fixed<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, 
         } else {
             t0 + len * (i as f64 / n)
         };
-        stages(tab, sys, t, t1 - t, ws, stats);
-        accept(tab, sys, t, t1, ws, stats, on_step)?;
+        stages::<M, S, N>(sys, t, t1 - t, ws, stats);
+        accept::<M, S, F, N>(sys, t, t1, ws, stats, on_step)?;
         t = t1;
     }
     Ok(())
@@ -211,11 +291,11 @@ pub(crate) fn run_fixed<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, 
 /// controller proposes next, kept across segments.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn run_adaptive<
+    M: Scheme,
     S: OdeSystem<N>,
     F: FnMut(&DenseStep<N>) -> Result<()>,
     const N: usize,
 >(
-    tab: &'static Tableau,
     settings: &Settings<N>,
     ws: &mut Workspace<N>,
     stats: &mut Stats,
@@ -225,6 +305,7 @@ pub(crate) fn run_adaptive<
     t_end: f64,
     on_step: &mut F,
 ) -> Result<()> {
+    let tab = M::TAB;
     let ctl: &Controller = &tab.control;
     let max_step = settings.max_step.unwrap_or(f64::INFINITY);
     let mut h = match h_carry.or(settings.step) {
@@ -239,8 +320,11 @@ pub(crate) fn run_adaptive<
             stats,
         ),
     };
-    // Hairer's facold, the previous accepted error: his initial 1e-4 at each segment start.
-    let mut err_old: f64 = 1e-4;
+    // Hairer's facold, the previous accepted error (his initial 1e-4 at each segment start),
+    // kept raised to Lund's beta. It is raised when the step is accepted, not when the next
+    // error is known: the `pow` then overlaps the next step's stages instead of adding its
+    // latency to the next step-size decision.
+    let mut err_old_beta: f64 = pow_ctl(1e-4, ctl.beta);
     let mut rejected_last = false;
     let mut t = t0;
     loop {
@@ -255,16 +339,18 @@ pub(crate) fn run_adaptive<
             return Err(failed(t, format!("step size underflow (h = {h_try:e})")));
         }
         let t1 = if last { t_end } else { t + h_try };
-        stages(tab, sys, t, h_try, ws, stats);
-        let err = error_norm(tab, settings, sys, t1, h_try, ws, stats);
+        stages::<M, S, N>(sys, t, h_try, ws, stats);
+        let err = error_norm::<M, S, N>(settings, sys, t1, h_try, ws, stats);
         if !err.is_finite() {
-            check_finite(&ws.y1, t, " in a trial step")?;
+            if !all_finite(&ws.y1) {
+                return Err(non_finite(&ws.y1, t, " in a trial step"));
+            }
             return Err(failed(t, "non-finite state: non-finite error estimate"));
         }
-        let fac11 = err.powf(ctl.expo);
+        let fac11 = pow_ctl(err, ctl.expo);
         if err <= 1.0 {
             // Lund stabilisation: divide by the previous error^beta; clamp the ratio.
-            let fac = fac11 / err_old.powf(ctl.beta) / ctl.safety;
+            let fac = fac11 / err_old_beta / ctl.safety;
             let mut h_new = h_try / fac.clamp(1.0 / ctl.fac_max, 1.0 / ctl.fac_min);
             if rejected_last {
                 h_new = h_new.min(h_try);
@@ -274,9 +360,9 @@ pub(crate) fn run_adaptive<
                 // step the controller wanted, so keep that one unless the error argues lower.
                 h_new = h_new.max(h.min(h_try / fac));
             }
-            err_old = err.max(1e-4);
+            err_old_beta = pow_ctl(err.max(1e-4), ctl.beta);
             rejected_last = false;
-            accept(tab, sys, t, t1, ws, stats, on_step)?;
+            accept::<M, S, F, N>(sys, t, t1, ws, stats, on_step)?;
             *h_carry = Some(h_new.min(max_step));
             if last {
                 return Ok(());
@@ -288,6 +374,21 @@ pub(crate) fn run_adaptive<
             rejected_last = true;
             h = h_try / (fac11 / ctl.safety).min(1.0 / ctl.fac_min);
         }
+    }
+}
+
+/// `x^e` for a controller exponent `e`, a constant of the tableau: `pow` for DOPRI5's 0.17 and
+/// 0.04, three square roots for DOP853's 1/8 (a shorter latency than `pow`'s, ~20 vs ~28 ns
+/// here, on the critical path from one step's error to the next step's size; equal to within
+/// an ulp or two), and 1 for DOP853's beta of 0.
+#[inline(always)]
+fn pow_ctl(x: f64, e: f64) -> f64 {
+    if e == 0.0 {
+        1.0
+    } else if e == 0.125 {
+        x.sqrt().sqrt().sqrt()
+    } else {
+        x.powf(e)
     }
 }
 

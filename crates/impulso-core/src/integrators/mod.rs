@@ -38,6 +38,8 @@ pub trait OdeSystem<const N: usize> {
     /// dy/dt at (t, y).
     fn rhs(&self, t: f64, y: &[f64; N], dydt: &mut [f64; N]);
     /// Called on every accepted step's new state (e.g. renormalise a quaternion). Default: nothing.
+    /// The state is checked for non-finite values after this call (once per step), so it may
+    /// see a non-finite state, which then fails the integration.
     ///
     /// For dopri5 the derivative at the step's end (FSAL stage, needed by the error test) is
     /// taken before this correction and reused as the next first stage: the mismatch is of the
@@ -124,35 +126,39 @@ impl<const N: usize> Integrator<N> {
         // A segment starts afresh: its right-hand side may differ from the previous one's.
         sys.rhs(t0, &ws.y0, &mut ws.k[0]);
         self.stats.evaluations += 1;
-        let result = match self.settings.method {
-            Method::Rk4 => engine::run_fixed(
-                &rk4::RK4,
-                &self.settings,
+        // One monomorphised engine loop per method (see `engine`): the tableau is a constant
+        // inside each.
+        let (settings, stats, h) = (&self.settings, &mut self.stats, &mut self.h);
+        let result = match settings.method {
+            Method::Rk4 => engine::run_fixed::<rk4::Rk4, _, _, N>(
+                settings,
                 ws,
-                &mut self.stats,
+                stats,
                 sys,
                 t0,
                 t_end,
                 &mut on_step,
             ),
-            Method::Dopri5 | Method::Dop853 => {
-                let tab = if self.settings.method == Method::Dopri5 {
-                    &dopri5::DOPRI5
-                } else {
-                    &dop853::DOP853
-                };
-                engine::run_adaptive(
-                    tab,
-                    &self.settings,
-                    ws,
-                    &mut self.stats,
-                    &mut self.h,
-                    sys,
-                    t0,
-                    t_end,
-                    &mut on_step,
-                )
-            }
+            Method::Dopri5 => engine::run_adaptive::<dopri5::Dopri5, _, _, N>(
+                settings,
+                ws,
+                stats,
+                h,
+                sys,
+                t0,
+                t_end,
+                &mut on_step,
+            ),
+            Method::Dop853 => engine::run_adaptive::<dop853::Dop853, _, _, N>(
+                settings,
+                ws,
+                stats,
+                h,
+                sys,
+                t0,
+                t_end,
+                &mut on_step,
+            ),
         };
         *y = ws.y0;
         result

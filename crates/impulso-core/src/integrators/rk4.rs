@@ -1,9 +1,9 @@
 //! The classic fixed-step Runge–Kutta method of order 4 (Kutta 1901; HNW I, Table II.1.2),
 //! with cubic Hermite dense output.
 
-use super::tableau::{Controller, DenseKind, ErrorEstimate, Tableau};
+use super::tableau::{Controller, DenseKind, ErrorEstimate, Scheme, Tableau};
 
-pub(crate) static RK4: Tableau = Tableau {
+pub(crate) const RK4: Tableau = Tableau {
     stages: 4,
     c: &[0.0, 0.5, 0.5, 1.0],
     a: &[&[], &[0.5], &[0.0, 0.5], &[0.0, 0.0, 1.0]],
@@ -20,3 +20,10 @@ pub(crate) static RK4: Tableau = Tableau {
         expo: 0.0,
     },
 };
+
+/// RK4 as a type, for the engine's per-method monomorphisation.
+pub(crate) struct Rk4;
+
+impl Scheme for Rk4 {
+    const TAB: &'static Tableau = &RK4;
+}

@@ -23,6 +23,26 @@ pub(crate) struct Tableau {
     pub control: Controller,
 }
 
+impl Tableau {
+    /// Row `i` of `a`, empty past the last stage.
+    pub const fn row(&self, i: usize) -> &'static [f64] {
+        if i < self.a.len() {
+            self.a[i]
+        } else {
+            &[]
+        }
+    }
+
+    /// Node `c[i]`, 0 past the last stage.
+    pub const fn node(&self, i: usize) -> f64 {
+        if i < self.c.len() {
+            self.c[i]
+        } else {
+            0.0
+        }
+    }
+}
+
 /// How the local error of a step is estimated.
 pub(crate) enum ErrorEstimate {
     /// Fixed step (rk4): no estimate, every step is accepted.
@@ -82,7 +102,34 @@ pub(crate) struct Controller {
     pub expo: f64,
 }
 
+/// A method as a type whose tableau is a compile-time constant. The engine is generic over it
+/// (one monomorphised copy per method, chosen by a `match` in [`Integrator`]), so its stage
+/// loops run over constant rows: LLVM unrolls them, folds the coefficients into the code and
+/// drops the zero ones, leaving the stage combinations a hand-written method would have.
+///
+/// [`Integrator`]: super::Integrator
+pub(crate) trait Scheme {
+    const TAB: &'static Tableau;
+}
+
+/// `Σ_j coeffs[j] · k[j][n]` in ascending `j`, skipping zero coefficients (the tableaux are
+/// sparse). Inlined with a constant row it unrolls into the row's non-zero products only.
+///
+/// The sum starts from `-0.0`, the identity of floating-point addition (`-0.0 + x == x` for
+/// every `x`; `0.0 + (-0.0)` is `0.0`), so the compiler can drop the first addition.
+#[inline(always)]
+pub(crate) fn dot<const N: usize>(coeffs: &[f64], k: &[[f64; N]; MAX_K], n: usize) -> f64 {
+    let mut acc = -0.0;
+    for (j, &a) in coeffs.iter().enumerate() {
+        if a != 0.0 {
+            acc += a * k[j][n];
+        }
+    }
+    acc
+}
+
 /// Σ_j coeffs[j] · k[j] added into `acc`, skipping zero coefficients (the tableaux are sparse).
+/// For the dense output, whose tableau is not a constant (see [`dot`] for the engine's).
 #[inline(always)]
 pub(crate) fn accumulate<const N: usize>(acc: &mut [f64; N], coeffs: &[f64], k: &[[f64; N]]) {
     for (&a, kj) in coeffs.iter().zip(k) {
