@@ -6,7 +6,7 @@ STAMP   := $(VENV)/.deps-stamp
 CORE_SRC := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.lock pyproject.toml
 BUILT   := $(VENV)/.core-stamp
 
-.PHONY: all venv build test test-rust test-python test-web schema schema-check run bench lock clean
+.PHONY: all venv build test test-rust test-python test-web schema schema-check run thesis bench lock clean
 
 all: build
 
@@ -39,11 +39,20 @@ test-web:
 
 schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema
+	$(BIN)/python -m impulso.server.openapi_export schema
+	$(MAKE) -C web gen
 
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
+	$(BIN)/python -m impulso.server.openapi_export --check schema
 
+# The web app on http://127.0.0.1:8000 (builds the front end first).
 run: build
+	$(MAKE) -C web build
+	$(BIN)/impulso serve
+
+# The thesis scenario from the command line, results in out/thesis.
+thesis: build
 	mkdir -p out
 	$(BIN)/impulso new --preset thesis > out/thesis.yaml
 	$(BIN)/impulso run out/thesis.yaml --out out/thesis
@@ -52,6 +61,8 @@ bench: build
 	cc -O2 -o target/plain_loop benches/plain_loop.c -lm && target/plain_loop
 	cargo bench -p impulso-core --bench day
 	$(BIN)/python benches/thesis_end_to_end.py
+	$(MAKE) -C web build
+	$(BIN)/python benches/web_click_to_result.py
 
 lock:
 	$(BIN)/python -m pip freeze --exclude-editable | grep -v '^impulso' > constraints.txt.new
@@ -59,4 +70,4 @@ lock:
 	rm constraints.txt.new
 
 clean:
-	rm -rf target $(VENV)
+	rm -rf target $(VENV) web/node_modules python/impulso/server/static

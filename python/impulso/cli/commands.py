@@ -150,17 +150,18 @@ def validate(
 
 @handle_errors
 def serve(
-    host: str = typer.Option("127.0.0.1", "--host", help="Interface to listen on."),
+    host: str = typer.Option("127.0.0.1", "--host", help="Interface to listen on (loopback by default)."),
     port: int = typer.Option(8000, "--port", help="TCP port."),
-    data_dir: Path = typer.Option(Path("impulso-data"), "--data-dir", help="Where runs and results are kept."),
+    data_dir: Optional[Path] = typer.Option(
+        None, "--data-dir", help="Where runs and results are kept (default: the user's data directory)."
+    ),
+    build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
 ) -> None:
     """Serve the web app and its HTTP API."""
-    if importlib.util.find_spec("impulso.server") is None:
-        raise fail("the web server (impulso.server) is not part of this installation yet", FAILURE)
     try:
         server = importlib.import_module("impulso.server")
     except ModuleNotFoundError as e:
         raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
     if not 0 < port < 65536:
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
-    server.serve(host=host, port=port, data_dir=data_dir)
+    server.serve(host=host, port=port, data_dir=data_dir, build=build)

@@ -118,6 +118,11 @@ def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
     return None
 
 
+def _core_missing(exc: ImportError) -> JSONResponse:
+    return JSONResponse(status_code=503, content={"detail": f"the compiled core is not available ({exc}); "
+                                                            "build it with `make build`"})
+
+
 def _busy(exc: Busy) -> JSONResponse:
     return JSONResponse(status_code=429, content={"detail": str(exc)}, headers={"Retry-After": "2"})
 
@@ -188,6 +193,9 @@ def create_run(scenario: Scenario, request: Request) -> Any:  # type: ignore[val
     except Busy as exc:
         store.delete(rec.id)
         return _busy(exc)
+    except ImportError as exc:
+        store.delete(rec.id)
+        return _core_missing(exc)
     return {"id": rec.id}
 
 
@@ -469,11 +477,11 @@ def create_compare(scenario: Scenario, request: Request) -> Any:  # type: ignore
         rec = store.create(scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group)
         try:
             manager.submit(rec.id, sc)
-        except Busy as exc:
+        except (Busy, ImportError) as exc:
             store.delete(rec.id)
             for other in ids.values():
                 manager.cancel(other)
-            return _busy(exc)
+            return _busy(exc) if isinstance(exc, Busy) else _core_missing(exc)
         ids[model] = rec.id
     return {"group_id": group, **ids}
 

@@ -25,7 +25,7 @@ def serve(
     if build and not frontend.is_built():
         frontend.build()
     app = create_app(data_dir, **app_kwargs)
-    shown = "localhost" if host in ("127.0.0.1", "::1") else host
+    shown = f"[{host}]" if ":" in host else host
     where = data_dir or default_data_dir()
     print(f"impulso is running at http://{shown}:{port}/  (data: {where}; Ctrl-C stops it)", flush=True)
     if host not in ("127.0.0.1", "localhost", "::1"):

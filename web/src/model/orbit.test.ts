@@ -1,0 +1,24 @@
+import { describe, expect, it } from "vitest";
+import { MU_EARTH, conicFromState, conicPoints } from "./orbit";
+
+describe("conics", () => {
+  const r = 7378137;
+  const vc = Math.sqrt(MU_EARTH / r);
+  it("a circular orbit is a circle of its radius", () => {
+    const c = conicFromState([r, 0, 0], [0, vc, 0]);
+    expect(c.e).toBeLessThan(1e-12);
+    expect(c.a).toBeCloseTo(r, 3);
+    for (const p of conicPoints(c, 16)) expect(Math.hypot(...p)).toBeCloseTo(r, 3);
+  });
+  it("a 0.01 m/s along-track impulse raises a by 20.076 m (PHYSICS.md §8)", () => {
+    const c = conicFromState([r, 0, 0], [0, vc + 0.01, 0]);
+    expect(c.a - r).toBeCloseTo(20.076, 2);
+    expect(c.e).toBeCloseTo(2.721e-6, 8);
+  });
+  it("an escape trajectory is drawn open, out to the radius asked", () => {
+    const c = conicFromState([r, 0, 0], [0, vc * 1.6, 0]);
+    expect(c.e).toBeGreaterThan(1);
+    const pts = conicPoints(c, 64, 5 * r);
+    for (const p of pts) expect(Math.hypot(...p)).toBeLessThanOrEqual(5 * r * 1.0001);
+  });
+});

@@ -1,0 +1,108 @@
+// A run's time series as the API returns it (format=json: one array per column), and what the
+// views ask of it: the row at a time, the orientation between rows, differences of two runs.
+
+import { type Quat, type Vec3, qLvlhFromBody, slerp } from "./attitude";
+
+export interface Series {
+  columns: string[];
+  rows: number;
+  data: Record<string, (number | null)[]>;
+}
+
+export function col(s: Series, name: string): number[] {
+  const c = s.data[name];
+  if (!c) throw new Error(`the time series has no column ${name}`);
+  return c as number[];
+}
+
+/** index i with t[i] <= t < t[i+1] (clamped), and the fraction of the way to i+1 */
+export function locate(times: number[], t: number): { i: number; f: number } {
+  const n = times.length;
+  if (n === 0) return { i: 0, f: 0 };
+  if (t <= times[0]) return { i: 0, f: 0 };
+  if (t >= times[n - 1]) return { i: n - 1, f: 0 };
+  let lo = 0;
+  let hi = n - 1;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (times[mid] <= t) lo = mid;
+    else hi = mid;
+  }
+  const span = times[hi] - times[lo];
+  return { i: lo, f: span > 0 ? (t - times[lo]) / span : 0 };
+}
+
+export function stateAt(s: Series, i: number): { r: Vec3; v: Vec3; q: Quat } {
+  const g = (c: string) => col(s, c)[i];
+  return {
+    r: [g("x_m"), g("y_m"), g("z_m")],
+    v: [g("vx_m_s"), g("vy_m_s"), g("vz_m_s")],
+    q: [g("qw"), g("qx"), g("qy"), g("qz")],
+  };
+}
+
+/** orientation of the body relative to LVLH at row i */
+export function bodyInLvlhAt(s: Series, i: number): Quat {
+  const { r, v, q } = stateAt(s, i);
+  return qLvlhFromBody(r, v, q);
+}
+
+/** orientation of the body relative to LVLH at time t, interpolated between rows */
+export function bodyInLvlh(s: Series, t: number): Quat {
+  const times = col(s, "t_s");
+  const { i, f } = locate(times, t);
+  const a = bodyInLvlhAt(s, i);
+  if (f === 0 || i + 1 >= times.length) return a;
+  return slerp(a, bodyInLvlhAt(s, i + 1), f);
+}
+
+/** the `thrusters_on` mask in force at time t (a firing holds from its row to the next) */
+export function maskAt(s: Series, t: number): number {
+  const times = col(s, "t_s");
+  const { i } = locate(times, t);
+  return col(s, "thrusters_on")[i] ?? 0;
+}
+
+export const wrapDeg = (x: number) => ((((x + 180) % 360) + 360) % 360) - 180;
+
+export interface Differences {
+  t_s: number[];
+  [name: string]: number[];
+}
+
+/** other − reference, column by column, on the reference's times (angles wrapped to ±180°,
+ * rates in deg/s); the two runs of a comparison share their output times */
+export function differences(reference: Series, other: Series): Differences {
+  const t = col(reference, "t_s");
+  const tOther = col(other, "t_s");
+  const at = (s: Series, times: number[], name: string) => {
+    const y = col(s, name);
+    return t.map((ti) => {
+      const { i, f } = locate(times, ti);
+      return f === 0 || i + 1 >= y.length ? y[i] : y[i] + f * (y[i + 1] - y[i]);
+    });
+  };
+  const out: Differences = { t_s: t.slice() };
+  for (const c of ["roll_deg", "pitch_deg", "yaw_deg"]) {
+    const a = col(reference, c);
+    const b = at(other, tOther, c);
+    out[c] = a.map((ai, k) => wrapDeg(b[k] - ai));
+  }
+  for (const c of ["wx_rad_s", "wy_rad_s", "wz_rad_s"]) {
+    const a = col(reference, c);
+    const b = at(other, tOther, c);
+    out[c.replace("_rad_s", "_deg_s")] = a.map((ai, k) => ((b[k] - ai) * 180) / Math.PI);
+  }
+  for (const c of ["radius_m", "speed_m_s", "a_m"]) {
+    const a = col(reference, c);
+    const b = at(other, tOther, c);
+    out[c] = a.map((ai, k) => b[k] - ai);
+  }
+  return out;
+}
+
+export function maxAbs(values: number[]): number {
+  let m = 0;
+  for (const v of values) if (Number.isFinite(v) && Math.abs(v) > m) m = Math.abs(v);
+  return m;
+}

@@ -1,0 +1,93 @@
+// Pieces shared by the 3D views: a renderer that may be missing (no WebGL), number labels,
+// arrows and triads.
+
+import * as THREE from "three";
+
+export const AXIS_COLORS = [0xe5484d, 0x30a46c, 0x3e63dd];
+
+export function makeRenderer(host: HTMLElement): THREE.WebGLRenderer | null {
+  try {
+    const canvas = document.createElement("canvas");
+    const gl = canvas.getContext("webgl2", { antialias: true, preserveDrawingBuffer: true });
+    if (!gl) throw new Error("no WebGL");
+    const renderer = new THREE.WebGLRenderer({ canvas, context: gl as WebGL2RenderingContext, antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    host.append(renderer.domElement);
+    return renderer;
+  } catch {
+    const note = document.createElement("p");
+    note.className = "no-webgl";
+    note.textContent = "3D needs WebGL, which this browser does not offer.";
+    host.append(note);
+    return null;
+  }
+}
+
+/** a sprite with text (a thruster number, an axis name) that always faces the camera */
+export function label(text: string, color = "#ffffff", size = 0.02, background = "rgba(20,24,33,0.75)"): THREE.Sprite {
+  const canvas = document.createElement("canvas");
+  canvas.width = 128;
+  canvas.height = 64;
+  const ctx = canvas.getContext("2d")!;
+  ctx.fillStyle = background;
+  const w = Math.max(64, ctx.measureText(text).width * 4 + 24);
+  ctx.beginPath();
+  ctx.roundRect?.((128 - w) / 2, 6, w, 52, 14);
+  if (background !== "transparent") ctx.fill();
+  ctx.fillStyle = color;
+  ctx.font = "bold 40px system-ui, sans-serif";
+  ctx.textAlign = "center";
+  ctx.textBaseline = "middle";
+  ctx.fillText(text, 64, 33);
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
+  sprite.scale.set(size * 2, size, 1);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+export function arrow(dir: THREE.Vector3, origin: THREE.Vector3, length: number, color: number, head = 0.25): THREE.ArrowHelper {
+  return new THREE.ArrowHelper(dir.clone().normalize(), origin, length, color, length * head, length * head * 0.6);
+}
+
+/** three axes (x red, y green, z blue) with labels; `thin` for a reference frame */
+export function triad(length: number, names: [string, string, string], thin = false): THREE.Group {
+  const g = new THREE.Group();
+  const dirs = [new THREE.Vector3(1, 0, 0), new THREE.Vector3(0, 1, 0), new THREE.Vector3(0, 0, 1)];
+  dirs.forEach((d, k) => {
+    if (thin) {
+      const geom = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), d.clone().multiplyScalar(length)]);
+      const mat = new THREE.LineDashedMaterial({ color: AXIS_COLORS[k], dashSize: length / 20, gapSize: length / 40 });
+      const line = new THREE.Line(geom, mat);
+      line.computeLineDistances();
+      g.add(line);
+    } else {
+      g.add(arrow(d, new THREE.Vector3(), length, AXIS_COLORS[k], 0.12));
+    }
+    const l = label(names[k], thin ? "#c9cdd6" : "#ffffff", length * 0.09, thin ? "transparent" : "rgba(20,24,33,0.75)");
+    l.position.copy(d.clone().multiplyScalar(length * 1.08));
+    g.add(l);
+  });
+  return g;
+}
+
+export function disposeTree(obj: THREE.Object3D): void {
+  obj.traverse((o) => {
+    const m = o as THREE.Mesh;
+    m.geometry?.dispose?.();
+    const mat = m.material as THREE.Material | THREE.Material[] | undefined;
+    if (Array.isArray(mat)) mat.forEach((x) => x.dispose());
+    else mat?.dispose?.();
+  });
+}
+
+/** keep a renderer's canvas the size of its host */
+export function watchSize(host: HTMLElement, onResize: (w: number, h: number) => void): void {
+  const ro = new ResizeObserver(() => {
+    const w = host.clientWidth;
+    const h = host.clientHeight;
+    if (w > 0 && h > 0) onResize(w, h);
+  });
+  ro.observe(host);
+}

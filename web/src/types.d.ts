@@ -1,0 +1,9 @@
+declare module "plotly.js-basic-dist-min" {
+  // eslint-disable-next-line @typescript-eslint/no-explicit-any
+  const Plotly: any;
+  export default Plotly;
+}
+
+interface Window {
+  __impulso?: Record<string, unknown>;
+}

@@ -1,0 +1,149 @@
+// The parameters panel: the thesis app's eleven fields, then an Advanced part.
+
+import type { Key } from "../i18n";
+import { ADVANCED_FIELDS, BASIC_FIELDS, type FieldId, type FormValues } from "../model/form";
+import { h } from "./dom";
+
+interface Choice {
+  value: string;
+  key: Key;
+  args?: Record<string, string | number>;
+}
+
+const CHOICES: Partial<Record<FieldId, Choice[]>> = {
+  orbitKind: [
+    { value: "circular", key: "orbitCircular" },
+    { value: "keplerian", key: "orbitKeplerian" },
+  ],
+  reference: [
+    { value: "lvlh", key: "refLvlh" },
+    { value: "eci", key: "refEci" },
+  ],
+  gravity: [
+    { value: "point_mass", key: "gravityPoint" },
+    ...[2, 3, 4, 5, 6].map((n) => ({ value: String(n), key: "gravityZonal" as Key, args: { n } })),
+  ],
+  model: [
+    { value: "nonlinear", key: "modelNonlinear" },
+    { value: "thesis_linear", key: "modelThesis" },
+  ],
+  method: [
+    { value: "dop853", key: "method" as Key },
+    { value: "dopri5", key: "method" as Key },
+    { value: "rk4", key: "method" as Key },
+  ],
+};
+
+const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint" };
+const TEXT_FIELDS: FieldId[] = ["name"];
+const KEPLER_ONLY: FieldId[] = ["aKm", "ecc", "argp", "nu"];
+const CIRCULAR_ONLY: FieldId[] = ["altitude", "position"];
+
+export class ParamsPanel {
+  readonly el: HTMLElement;
+  private inputs = new Map<FieldId, HTMLInputElement | HTMLSelectElement>();
+  private errors = new Map<FieldId, HTMLElement>();
+  private rows = new Map<FieldId, HTMLElement>();
+
+  constructor(onChange: () => void, onRestore: () => void) {
+    const basic = h("div", { class: "fields" }, ...BASIC_FIELDS.map((f) => this.field(f, onChange)));
+    const advanced = h(
+      "details",
+      { class: "advanced" },
+      h("summary", { i18n: "advanced" }),
+      h("div", { class: "fields" }, ...ADVANCED_FIELDS.map((f) => this.field(f, onChange))),
+      h("button", { type: "button", class: "secondary", i18n: "restoreDefaults", onclick: onRestore }),
+    );
+    this.el = h(
+      "section",
+      { class: "panel params", "aria-labelledby": "params-title" },
+      h("h2", { id: "params-title", i18n: "paramsTitle" }),
+      h("form", { novalidate: true, onsubmit: (e: Event) => e.preventDefault() }, basic, advanced),
+    );
+    this.inputs.get("orbitKind")!.addEventListener("change", () => this.syncOrbitKind());
+  }
+
+  private field(id: FieldId, onChange: () => void): HTMLElement {
+    const inputId = `f-${id}`;
+    const errId = `${inputId}-err`;
+    const hintId = `${inputId}-hint`;
+    let input: HTMLInputElement | HTMLSelectElement;
+    const choices = CHOICES[id];
+    if (id === "gravityGradient") {
+      input = h("input", { id: inputId, type: "checkbox", "aria-describedby": errId });
+    } else if (choices) {
+      input = h(
+        "select",
+        { id: inputId, "aria-describedby": errId },
+        ...choices.map((c) =>
+          id === "method"
+            ? h("option", { value: c.value }, c.value)
+            : h("option", { value: c.value, i18n: c.key, args: c.args }),
+        ),
+      );
+    } else {
+      const text = TEXT_FIELDS.includes(id);
+      input = h("input", {
+        id: inputId,
+        type: text ? "text" : "number",
+        step: text ? undefined : "any",
+        inputmode: text ? undefined : "decimal",
+        autocomplete: "off",
+        "aria-describedby": HINTS[id] ? `${errId} ${hintId}` : errId,
+      });
+    }
+    input.addEventListener("change", onChange);
+    input.addEventListener("input", () => this.setError(id, null));
+    this.inputs.set(id, input);
+    const error = h("p", { id: errId, class: "error", "aria-live": "polite" });
+    this.errors.set(id, error);
+    const hint = HINTS[id] ? h("p", { id: hintId, class: "hint", i18n: HINTS[id] }) : null;
+    const row =
+      id === "gravityGradient"
+        ? h("div", { class: "field check" }, input, h("label", { for: inputId, i18n: id as Key }), error)
+        : h("div", { class: "field" }, h("label", { for: inputId, i18n: id as Key }), input, hint, error);
+    this.rows.set(id, row);
+    return row;
+  }
+
+  setValues(values: FormValues): void {
+    for (const [id, input] of this.inputs) {
+      if (input instanceof HTMLInputElement && input.type === "checkbox") input.checked = values[id] !== "false";
+      else input.value = values[id] ?? "";
+    }
+    this.syncOrbitKind();
+    this.clearErrors();
+  }
+
+  values(): FormValues {
+    const out = {} as FormValues;
+    for (const [id, input] of this.inputs) {
+      out[id] = input instanceof HTMLInputElement && input.type === "checkbox" ? String(input.checked) : input.value;
+    }
+    return out;
+  }
+
+  private syncOrbitKind(): void {
+    const kepler = this.inputs.get("orbitKind")!.value === "keplerian";
+    for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = !kepler;
+    for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kepler;
+  }
+
+  setError(id: FieldId, msg: string | null): void {
+    const input = this.inputs.get(id);
+    const err = this.errors.get(id);
+    if (!input || !err) return;
+    err.textContent = msg ?? "";
+    if (msg) input.setAttribute("aria-invalid", "true");
+    else input.removeAttribute("aria-invalid");
+    if (msg && ADVANCED_FIELDS.includes(id as never)) (this.el.querySelector("details") as HTMLDetailsElement).open = true;
+  }
+
+  clearErrors(): void {
+    for (const id of this.inputs.keys()) this.setError(id, null);
+  }
+
+  focus(id: FieldId): void {
+    this.inputs.get(id)?.focus();
+  }
+}
