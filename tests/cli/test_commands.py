@@ -99,16 +99,22 @@ def test_serve_calls_the_server(cli, monkeypatch, tmp_path):
     monkeypatch.setattr(impulso.server, "serve", lambda **kw: seen.update(kw))
     r = cli("serve", "--host", "0.0.0.0", "--port", "8123", "--data-dir", tmp_path)
     assert r.exit_code == 0, r.output
-    assert seen == {"host": "0.0.0.0", "port": 8123, "data_dir": tmp_path}
+    assert seen == {"host": "0.0.0.0", "port": 8123, "data_dir": tmp_path, "build": True}
 
 
-def test_serve_without_a_server_says_so(cli, monkeypatch):
-    import importlib.util
+def test_serve_without_the_server_extras_says_so(cli, monkeypatch):
+    import importlib
 
-    real = importlib.util.find_spec
-    monkeypatch.setattr(importlib.util, "find_spec", lambda name, *a: None if name == "impulso.server" else real(name, *a))
+    real = importlib.import_module
+
+    def missing_fastapi(name, *a):
+        if name == "impulso.server":
+            raise ModuleNotFoundError("No module named 'fastapi'", name="fastapi")
+        return real(name, *a)
+
+    monkeypatch.setattr(importlib, "import_module", missing_fastapi)
     r = cli("serve")
-    assert r.exit_code == 1 and "impulso.server" in r.stderr
+    assert r.exit_code == 1 and "fastapi" in r.stderr and "impulso[server]" in r.stderr
 
 
 def test_reentry_exits_1_with_a_message(cli, tmp_path):
