@@ -4,10 +4,9 @@
 // body's quaternion relative to LVLH is the object's quaternion.
 
 import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Quat, Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, disposeTree, label, makeRenderer, triad, watchSize } from "./common";
+import { arrow, attachControls, disposeTree, label, makeRenderer, triad } from "./common";
 
 export class AttitudeView {
   private renderer: THREE.WebGLRenderer | null;
@@ -32,17 +31,7 @@ export class AttitudeView {
     this.scene.add(triad(1.25, ["x LVLH", "y LVLH", "z LVLH"], true));
     this.scene.add(this.body);
     this.setBox([0.1, 0.1, 0.1]);
-    if (this.renderer) {
-      const controls = new OrbitControls(this.camera, this.renderer.domElement);
-      controls.enablePan = false;
-      controls.addEventListener("change", () => this.render());
-      watchSize(host, (w, h) => {
-        this.renderer!.setSize(w, h);
-        this.camera.aspect = w / h;
-        this.camera.updateProjectionMatrix();
-        this.render();
-      });
-    }
+    if (this.renderer) attachControls(this.renderer, this.camera, host, () => this.render(), { pan: false });
   }
 
   /** rebuild the box for edges x, y, z (m), scaled so the longest is 1 */

@@ -2,6 +2,7 @@
 // arrows and triads.
 
 import * as THREE from "three";
+import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
 export const AXIS_COLORS = [0xe5484d, 0x30a46c, 0x3e63dd];
 
@@ -90,4 +91,24 @@ export function watchSize(host: HTMLElement, onResize: (w: number, h: number) =>
     if (w > 0 && h > 0) onResize(w, h);
   });
   ro.observe(host);
+}
+
+/** mouse/touch orbiting of `camera`, and a canvas that follows its host's size; redraws on both */
+export function attachControls(
+  renderer: THREE.WebGLRenderer,
+  camera: THREE.PerspectiveCamera,
+  host: HTMLElement,
+  render: () => void,
+  options: { pan?: boolean; zoom?: boolean } = {},
+): void {
+  const controls = new OrbitControls(camera, renderer.domElement);
+  controls.enablePan = options.pan ?? true;
+  controls.enableZoom = options.zoom ?? true;
+  controls.addEventListener("change", render);
+  watchSize(host, (w, h) => {
+    renderer.setSize(w, h);
+    camera.aspect = w / h;
+    camera.updateProjectionMatrix();
+    render();
+  });
 }

@@ -2,10 +2,9 @@
 // the force it applies, green when its switch is on.
 
 import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, disposeTree, label, makeRenderer, triad, watchSize } from "./common";
+import { arrow, attachControls, disposeTree, label, makeRenderer, triad } from "./common";
 
 export class LayoutSketch {
   private renderer: THREE.WebGLRenderer | null;
@@ -26,18 +25,7 @@ export class LayoutSketch {
     const light = new THREE.DirectionalLight(0xffffff, 2);
     light.position.set(-2, 3, -4);
     this.scene.add(light, this.group);
-    if (this.renderer) {
-      const controls = new OrbitControls(this.camera, this.renderer.domElement);
-      controls.enablePan = false;
-      controls.enableZoom = false;
-      controls.addEventListener("change", () => this.render());
-      watchSize(host, (w, h) => {
-        this.renderer!.setSize(w, h);
-        this.camera.aspect = w / h;
-        this.camera.updateProjectionMatrix();
-        this.render();
-      });
-    }
+    if (this.renderer) attachControls(this.renderer, this.camera, host, () => this.render(), { pan: false, zoom: false });
     this.rebuild();
   }
 

@@ -3,11 +3,10 @@
 // exaggerated, and the view says by how much.
 
 import * as THREE from "three";
-import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 import type { Vec3 } from "../model/attitude";
 import { type Conic, R_EARTH, conicFromState, conicPoints } from "../model/orbit";
 import { type Series, col, stateAt } from "../model/timeseries";
-import { disposeTree, makeRenderer, triad, watchSize } from "./common";
+import { attachControls, disposeTree, makeRenderer, triad } from "./common";
 
 export class OrbitView {
   private renderer: THREE.WebGLRenderer | null;
@@ -40,16 +39,7 @@ export class OrbitView {
     );
     grid.rotation.x = Math.PI / 2;
     this.scene.add(grid, triad(1.6, ["X ECI", "Y ECI", "Z ECI"], true), this.content);
-    if (this.renderer) {
-      const controls = new OrbitControls(this.camera, this.renderer.domElement);
-      controls.addEventListener("change", () => this.render());
-      watchSize(host, (w, h) => {
-        this.renderer!.setSize(w, h);
-        this.camera.aspect = w / h;
-        this.camera.updateProjectionMatrix();
-        this.render();
-      });
-    }
+    if (this.renderer) attachControls(this.renderer, this.camera, host, () => this.render());
   }
 
   setExaggeration(k: number): void {
