@@ -95,6 +95,16 @@ mod tests {
     use super::*;
 
     #[test]
+    fn raw_rotation_of_a_scaled_quaternion_is_the_same_rotation() {
+        let q = UnitQuaternion::from_euler_angles(1.1, 0.2, -2.3);
+        let m = q.to_rotation_matrix().into_inner();
+        for scale in [1.0 + 4e-5, 1.0 - 4e-5, 1.0 + 2e-4, 0.5] {
+            let r = rotation_from_quat_raw(q.w * scale, q.i * scale, q.j * scale, q.k * scale);
+            assert!((r - m).abs().max() < 1e-15, "scale {scale}: {}", (r - m).abs().max());
+        }
+    }
+
+    #[test]
     fn raw_rotation_matches_nalgebra() {
         let q = UnitQuaternion::from_euler_angles(0.3, -0.7, 1.9);
         let m = rotation_from_quat_raw(q.w, q.i, q.j, q.k);
