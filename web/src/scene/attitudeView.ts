@@ -6,7 +6,7 @@
 import * as THREE from "three";
 import type { Quat, Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, attachControls, disposeTree, label, makeRenderer, triad } from "./common";
+import { arrow, attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
 
 export class AttitudeView {
   private renderer: THREE.WebGLRenderer | null;
@@ -15,7 +15,7 @@ export class AttitudeView {
   private body = new THREE.Group();
   private plumes = new Map<number, THREE.Object3D>();
   private q: Quat = [1, 0, 0, 0];
-  private frame = 0;
+  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
   private size = "";
 
   constructor(private host: HTMLElement) {
@@ -110,17 +110,11 @@ export class AttitudeView {
   }
 
   render(): void {
-    if (!this.renderer || this.frame) return;
-    this.frame = requestAnimationFrame(() => {
-      this.frame = 0;
-      this.renderer!.render(this.scene, this.camera);
-    });
+    this.frames.request();
   }
 
   /** draw now (for measurements: the frame is on screen when this returns) */
   renderNow(): void {
-    if (this.frame) cancelAnimationFrame(this.frame);
-    this.frame = 0;
-    this.renderer?.render(this.scene, this.camera);
+    this.frames.now();
   }
 }

@@ -112,3 +112,26 @@ export function attachControls(
     render();
   });
 }
+
+/** draws a scene at most once per animation frame, however often it is asked to */
+export class FrameScheduler {
+  private frame = 0;
+
+  constructor(private readonly draw: () => void) {}
+
+  /** draw on the next animation frame */
+  request(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.draw();
+    });
+  }
+
+  /** draw now, dropping a pending frame */
+  now(): void {
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.frame = 0;
+    this.draw();
+  }
+}

@@ -4,7 +4,7 @@
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, attachControls, disposeTree, label, makeRenderer, triad } from "./common";
+import { arrow, attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
 
 export class LayoutSketch {
   private renderer: THREE.WebGLRenderer | null;
@@ -13,7 +13,7 @@ export class LayoutSketch {
   private group = new THREE.Group();
   private size: Vec3 = [0.1, 0.1, 0.1];
   private enabled: number[] = [];
-  private frame = 0;
+  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
 
   constructor(host: HTMLElement) {
     this.renderer = makeRenderer(host);
@@ -62,10 +62,6 @@ export class LayoutSketch {
   }
 
   private render(): void {
-    if (!this.renderer || this.frame) return;
-    this.frame = requestAnimationFrame(() => {
-      this.frame = 0;
-      this.renderer!.render(this.scene, this.camera);
-    });
+    this.frames.request();
   }
 }

@@ -6,7 +6,7 @@ import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
 import { type Conic, R_EARTH, conicFromState, conicPoints } from "../model/orbit";
 import { type Series, col, stateAt } from "../model/timeseries";
-import { attachControls, disposeTree, makeRenderer, triad } from "./common";
+import { attachControls, disposeTree, FrameScheduler, makeRenderer, triad } from "./common";
 
 export class OrbitView {
   private renderer: THREE.WebGLRenderer | null;
@@ -15,7 +15,7 @@ export class OrbitView {
   private content = new THREE.Group();
   private series: Series | null = null;
   private exaggeration = 1;
-  private frame = 0;
+  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
 
   constructor(private host: HTMLElement) {
     this.renderer = makeRenderer(host);
@@ -92,10 +92,6 @@ export class OrbitView {
   }
 
   render(): void {
-    if (!this.renderer || this.frame) return;
-    this.frame = requestAnimationFrame(() => {
-      this.frame = 0;
-      this.renderer!.render(this.scene, this.camera);
-    });
+    this.frames.request();
   }
 }
