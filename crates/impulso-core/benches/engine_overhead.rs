@@ -85,7 +85,7 @@ fn main() {
             let mut seen = 0u64;
             let started = Instant::now();
             integ
-                .integrate(black_box(&sys), 0.0, &mut y, t_end, |step| {
+                .integrate_all(black_box(&sys), 0.0, &mut y, t_end, |step| {
                     seen += 1;
                     black_box(step.t1());
                     Ok(())

@@ -4,7 +4,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
-use crate::error::Result;
+use crate::error::{catch_panic, Result};
 use crate::propagate::{propagate, Control, Output};
 use crate::spec::Problem;
 
@@ -20,7 +20,7 @@ pub fn propagate_many(
         .par_iter()
         .map(|p| {
             let mut ctl = Control { cancel, progress: None };
-            let out = propagate(p, &mut ctl);
+            let out = catch_panic(|| propagate(p, &mut ctl));
             on_done(finished.fetch_add(1, Ordering::Relaxed) + 1);
             out
         })

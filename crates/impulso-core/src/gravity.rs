@@ -69,6 +69,69 @@ pub fn accel_gravity_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: 
     }
 }
 
+/// A gravity field as the propagator's right-hand side uses it, chosen once per run so that the
+/// stepper calls a specialised, inlined acceleration (no branch on the degree, no loop for J2).
+/// `inv_r` and `inv_r2` are 1/|r| and 1/|r|², which the caller has at hand.
+pub trait Gravity: Copy {
+    fn accel(&self, r: &Vector3<f64>, inv_r: f64, inv_r2: f64) -> Vector3<f64>;
+}
+
+/// The point mass: `a = −μ r/|r|³`.
+#[derive(Debug, Clone, Copy)]
+pub struct PointMass {
+    pub mu: f64,
+}
+
+impl Gravity for PointMass {
+    #[inline(always)]
+    fn accel(&self, r: &Vector3<f64>, inv_r: f64, inv_r2: f64) -> Vector3<f64> {
+        (-self.mu * inv_r * inv_r2) * r
+    }
+}
+
+/// Point mass and J2 in closed form (Vallado eq. 8-30):
+/// `a = −μ r/|r|³ + k (x (1 − 5s²), y (1 − 5s²), z (3 − 5s²))`, `k = −3/2 J2 μ R² / |r|⁵`, `s = z/|r|`.
+#[derive(Debug, Clone, Copy)]
+pub struct J2 {
+    pub mu: f64,
+    /// `−3/2 J2 μ R²`, m⁵/s².
+    pub c2: f64,
+}
+
+impl J2 {
+    pub fn new(mu: f64, radius: f64, j2: f64) -> Self {
+        J2 { mu, c2: -1.5 * j2 * mu * radius * radius }
+    }
+}
+
+impl Gravity for J2 {
+    #[inline(always)]
+    fn accel(&self, r: &Vector3<f64>, inv_r: f64, inv_r2: f64) -> Vector3<f64> {
+        let inv_r3 = inv_r * inv_r2;
+        let k = self.c2 * inv_r2 * inv_r3;
+        let s2 = r.z * r.z * inv_r2;
+        // x and y share one factor; z's differs by 2k.
+        let fxy = k * (1.0 - 5.0 * s2) - self.mu * inv_r3;
+        Vector3::new(fxy * r.x, fxy * r.y, (fxy + 2.0 * k) * r.z)
+    }
+}
+
+/// Point mass and zonal terms J2..J`degree` (degree 2..=6) through the Legendre recursion.
+#[derive(Debug, Clone, Copy)]
+pub struct Zonal {
+    pub mu: f64,
+    pub radius: f64,
+    pub j: [f64; 5],
+    pub degree: usize,
+}
+
+impl Gravity for Zonal {
+    #[inline(always)]
+    fn accel(&self, r: &Vector3<f64>, inv_r: f64, _inv_r2: f64) -> Vector3<f64> {
+        accel_gravity_with(self.mu, self.radius, &self.j, self.degree, r, inv_r)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -84,6 +147,19 @@ mod tests {
         let expect = Vector3::new(k * r.x * (1.0 - 5.0 * z2), k * r.y * (1.0 - 5.0 * z2), k * r.z * (3.0 - 5.0 * z2));
         let got = accel_zonal(MU_EARTH, R_EARTH, &J_EARTH, 2, &r);
         assert!((got - expect).norm() < 1e-12 * expect.norm(), "{got} vs {expect}");
+    }
+
+    /// The specialised fields agree with the general recursion to rounding.
+    #[test]
+    fn specialised_fields_match_the_recursion() {
+        let r: Vector3<f64> = Vector3::new(-2.7e6, 5.1e6, 3.3e6);
+        let (inv_r, inv_r2) = (1.0 / r.norm(), 1.0 / r.norm_squared());
+        let j2 = J2::new(MU_EARTH, R_EARTH, J_EARTH[0]).accel(&r, inv_r, inv_r2);
+        let rec = Zonal { mu: MU_EARTH, radius: R_EARTH, j: J_EARTH, degree: 2 }.accel(&r, inv_r, inv_r2);
+        assert!((j2 - rec).norm() < 1e-14 * rec.norm(), "{j2} vs {rec}");
+        let pm = PointMass { mu: MU_EARTH }.accel(&r, inv_r, inv_r2);
+        let rec0 = Zonal { mu: MU_EARTH, radius: R_EARTH, j: J_EARTH, degree: 0 }.accel(&r, inv_r, inv_r2);
+        assert!((pm - rec0).norm() < 1e-15 * rec0.norm(), "{pm} vs {rec0}");
     }
 
     /// Every degree is the gradient of its potential term (central differences).

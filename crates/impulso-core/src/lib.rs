@@ -6,11 +6,13 @@
 pub mod attitude;
 pub mod batch;
 pub mod constants;
+pub mod coupled;
 pub mod dynamics;
 pub mod elements;
 pub mod error;
 pub mod frames;
 pub mod gravity;
+pub mod inertia;
 pub mod integrators;
 pub mod model;
 pub mod output;

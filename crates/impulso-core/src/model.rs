@@ -16,9 +16,4 @@ pub trait Model<const N: usize>: OdeSystem<N> {
     fn sample(&self, y: &[f64; N]) -> Sample;
     /// `(∫ a_thrust dt in ECI, ∫ |a_thrust| dt)`, m/s.
     fn delta_v(&self, y: &[f64; N]) -> (Vector3<f64>, f64);
-    /// |r|², for the reentry check: r is the first three components in every model.
-    #[inline]
-    fn radius_squared(&self, y: &[f64; N]) -> f64 {
-        y[0] * y[0] + y[1] * y[1] + y[2] * y[2]
-    }
 }

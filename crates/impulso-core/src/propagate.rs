@@ -1,22 +1,27 @@
 //! Piecewise propagation: the run is cut at every thruster edge, each segment integrated with
 //! a smooth right-hand side, and the solution sampled at `output_step` by dense output.
+//!
+//! The model is chosen once per run: [`propagate`] picks the gravity field, the inertia's shape
+//! and the gravity-gradient switch, and calls a loop monomorphised for them, whose stepper
+//! inlines the right-hand side. Within the run each segment takes the coasting (13 states) or
+//! the firing (18 states) system.
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
-use crate::dynamics::{self, Coupled};
+use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::error::{Error, Result};
-use crate::integrators::{Integrator, Settings, Stats};
+use crate::gravity::{Gravity, PointMass, Zonal, J2};
+use crate::inertia::{Diagonal, Full, Inertia};
+use crate::integrators::{DenseStep, Integrator, Settings, Stats, Wake};
 use crate::model::Model;
-use crate::output::Table;
+use crate::output::{Sample, Table};
 use crate::spec::{AttitudeModel, Method, Problem};
 use crate::thesis_linear::{self, ThesisLinear};
-use crate::thrusters::{segments, total_impulse, Loads, Thruster, MAX_THRUSTERS};
+use crate::thrusters::{segments, total_impulse, Loads, Segment, Thruster, MAX_THRUSTERS};
 
-/// How often (accepted steps) the cancel flag is read.
-const CANCEL_EVERY: u64 = 256;
 /// Progress is reported each time the run advances this fraction of its duration.
 const PROGRESS_QUANTUM: f64 = 0.005;
 
@@ -51,8 +56,8 @@ pub fn propagate(p: &Problem, ctl: &mut Control) -> Result<Output> {
         return Err(Error::invalid("thrusters", format!("at most {MAX_THRUSTERS} thrusters")));
     }
     match p.model {
-        AttitudeModel::Nonlinear => run::<{ dynamics::N }, _>(p, Coupled::new(p), ctl),
-        AttitudeModel::ThesisLinear => run::<{ thesis_linear::N }, _>(p, ThesisLinear::new(p), ctl),
+        AttitudeModel::Nonlinear => coupled(p, ctl),
+        AttitudeModel::ThesisLinear => run_model::<{ thesis_linear::N }, _>(p, ThesisLinear::new(p)?, ctl),
     }
 }
 
@@ -68,108 +73,237 @@ pub fn output_times(duration: f64, output_step: f64) -> Vec<f64> {
     times
 }
 
-fn run<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control) -> Result<Output> {
-    let started = Instant::now();
-    let com_b = Vector3::from(p.com_b);
-    let thrusters: Vec<Thruster> = p.thrusters.iter().map(|t| Thruster::from_spec(t, &com_b)).collect();
-    let segs = segments(&p.firings, p.duration);
-    let times = output_times(p.duration, p.output_step);
+/// The output table, progress and cancel: what the propagation shows its caller, behind the
+/// integrator's wake time so that the step loop holds none of it.
+struct Recorder<'c, 'a> {
+    table: Table,
+    times: Vec<f64>,
+    next: usize,
+    mu: f64,
+    body_radius: f64,
+    duration: f64,
+    next_progress: f64,
+    ctl: &'c mut Control<'a>,
+}
 
-    let scales = model.scales(p);
-    let rtol = match p.integrator.method {
-        Method::Rk4 => 0.0,
-        _ => p.integrator.rtol,
-    };
+impl<'c, 'a> Recorder<'c, 'a> {
+    fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Self {
+        let times = output_times(p.duration, p.output_step);
+        Recorder {
+            table: Table::with_capacity(times.len()),
+            times,
+            next: 0,
+            mu: p.body.mu,
+            body_radius: p.body.radius,
+            duration: p.duration,
+            next_progress: PROGRESS_QUANTUM,
+            ctl,
+        }
+    }
+
+    /// The next time anything is due: a row or a progress report.
+    fn wake_at(&self) -> f64 {
+        let row = self.times.get(self.next).copied().unwrap_or(f64::INFINITY);
+        row.min(self.next_progress * self.duration)
+    }
+
+    /// Rows exactly at a segment's start belong to its thruster state.
+    fn rows_at_start(&mut self, seg: &Segment, sample: impl Fn() -> Sample) {
+        while self.next < self.times.len() && self.times[self.next] <= seg.t0 {
+            self.table.push(self.times[self.next], &sample(), seg.mask, self.mu, self.body_radius);
+            self.next += 1;
+        }
+    }
+
+    /// An observed step: its rows, the cancel flag, progress; returns the next wake time.
+    fn observe<const N: usize>(
+        &mut self,
+        step: &DenseStep<N>,
+        seg: &Segment,
+        is_last: bool,
+        sample: impl Fn(&[f64; N]) -> Sample,
+    ) -> Result<f64> {
+        let t1 = step.t1();
+        let mut scratch = [0.0; N];
+        // A row on the segment end waits for the next segment (whose thruster state it has),
+        // except at the very end of the run.
+        while self.next < self.times.len() {
+            let t = self.times[self.next];
+            if t > t1 || (t == seg.t1 && !is_last) {
+                break;
+            }
+            let s = if t == t1 {
+                sample(step.y1())
+            } else {
+                step.eval(t, &mut scratch);
+                sample(&scratch)
+            };
+            self.table.push(t, &s, seg.mask, self.mu, self.body_radius);
+            self.next += 1;
+        }
+        self.check_cancel(t1)?;
+        let frac = t1 / self.duration;
+        if frac >= self.next_progress {
+            if let Some(cb) = self.ctl.progress.as_mut() {
+                cb(frac.min(1.0));
+            }
+            self.next_progress = (frac / PROGRESS_QUANTUM).floor() * PROGRESS_QUANTUM + PROGRESS_QUANTUM;
+        }
+        Ok(self.wake_at())
+    }
+
+    fn check_cancel(&self, t: f64) -> Result<()> {
+        match self.ctl.cancel {
+            Some(flag) if flag.load(Ordering::Relaxed) => Err(Error::Cancelled { t }),
+            _ => Ok(()),
+        }
+    }
+}
+
+fn settings<const N: usize>(p: &Problem, rtol: f64, scales: &[f64; N]) -> Settings<N> {
     let mut atol = [0.0; N];
     for k in 0..N {
         atol[k] = rtol * scales[k];
     }
-    let mut integrator = Integrator::<N>::new(Settings {
-        method: p.integrator.method,
-        step: p.integrator.step,
-        rtol,
-        atol,
-        max_step: p.integrator.max_step,
-        max_steps: p.integrator.max_steps,
-    });
+    Settings { method: p.integrator.method, step: p.integrator.step, rtol, atol, max_step: p.integrator.max_step, max_steps: p.integrator.max_steps }
+}
 
-    let mu = p.body.mu;
-    let body_radius = p.body.radius;
-    let min_radius = body_radius + p.min_altitude;
-    let min_radius_sq = min_radius * min_radius;
-    let inv_duration = 1.0 / p.duration;
-    let mut table = Table::with_capacity(times.len());
-    let mut next = 0usize;
-    let mut y = model.initial_state(p);
-    let mut steps_seen = 0u64;
-    let mut next_progress = PROGRESS_QUANTUM;
-    let mut scratch = [0.0; N];
+fn rtol_of(p: &Problem) -> f64 {
+    match p.integrator.method {
+        Method::Rk4 => 0.0,
+        _ => p.integrator.rtol,
+    }
+}
+
+fn thrusters_of(p: &Problem) -> Vec<Thruster> {
+    let com_b = Vector3::from(p.com_b);
+    p.thrusters.iter().map(|t| Thruster::from_spec(t, &com_b)).collect()
+}
+
+/// The coupled model: pick the field, the inertia and the gravity-gradient switch once.
+fn coupled(p: &Problem, ctl: &mut Control) -> Result<Output> {
+    let inertia0 = Matrix3::from(p.inertia_b).transpose();
+    let diagonal = (0..3).all(|i| (0..3).all(|j| i == j || inertia0[(i, j)] == 0.0));
+    let (mu, radius) = (p.body.mu, p.body.radius);
+    let mut j = [0.0; 5];
+    for (d, s) in j.iter_mut().zip(&p.body.j) {
+        *d = *s;
+    }
+    if diagonal {
+        let inertia = Diagonal::new([inertia0[(0, 0)], inertia0[(1, 1)], inertia0[(2, 2)]])?;
+        match p.zonal_degree {
+            0 | 1 => with_gradient(p, ctl, PointMass { mu }, inertia),
+            2 => with_gradient(p, ctl, J2::new(mu, radius, j[0]), inertia),
+            degree => with_gradient(p, ctl, Zonal { mu, radius, j, degree }, inertia),
+        }
+    } else {
+        // Products of inertia are rare: one general path serves every field.
+        with_gradient(p, ctl, Zonal { mu, radius, j, degree: p.zonal_degree }, Full::new(inertia0)?)
+    }
+}
+
+fn with_gradient<G: Gravity, I: Inertia>(p: &Problem, ctl: &mut Control, gravity: G, inertia: I) -> Result<Output> {
+    let r0 = Vector3::from(p.r_eci);
+    let min_radius = p.body.radius + p.min_altitude;
+    let body = Body {
+        gravity,
+        inertia,
+        mu3: 3.0 * p.body.mu,
+        min_radius_sq: min_radius * min_radius,
+        body_radius: p.body.radius,
+        omega_floor: Vector3::from(p.v_eci).norm() / r0.norm(),
+    };
+    if p.gravity_gradient {
+        run_coupled::<G, I, true>(p, body, ctl)
+    } else {
+        run_coupled::<G, I, false>(p, body, ctl)
+    }
+}
+
+fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
+    let started = Instant::now();
+    let thrusters = thrusters_of(p);
+    let segs = segments(&p.firings, p.duration);
+    let rtol = rtol_of(p);
+    // The coupled systems weigh their errors by blocks (`coupled`): atol is not read.
+    let mut coast_int = Integrator::<N_COAST>::new(settings(p, rtol, &[1.0; N_COAST]));
+    let mut burn_int = Integrator::<N_BURN>::new(settings(p, rtol, &[1.0; N_BURN]));
+
+    let mut y = [0.0; N_BURN];
+    y[0..3].copy_from_slice(&p.r_eci);
+    y[3..6].copy_from_slice(&p.v_eci);
+    let qn = p.q_eci_from_b.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for k in 0..4 {
+        y[6 + k] = p.q_eci_from_b[k] / qn;
+    }
+    y[10..13].copy_from_slice(&p.omega_b);
+    y[13] = p.mass;
+
+    let mut rec = Recorder::new(p, ctl);
+    let mut wake = Wake::at(rec.wake_at());
+    // The adaptive step size, handed from one system to the other across edges.
+    let mut h: Option<f64> = None;
     let last = segs.len() - 1;
+    for (k, seg) in segs.iter().enumerate() {
+        let is_last = k == last;
+        if seg.mask == 0 {
+            let sys = Coast::<G, I, GG> { body, mass: y[13] };
+            let mut yc = [0.0; N_COAST];
+            yc.copy_from_slice(&y[..N_COAST]);
+            rec.rows_at_start(seg, || sys.sample(&yc));
+            coast_int.set_next_step(h);
+            let result = coast_int.integrate(&sys, seg.t0, &mut yc, seg.t1, &mut wake, |step| {
+                rec.observe(step, seg, is_last, |y| sys.sample(y))
+            });
+            y[..N_COAST].copy_from_slice(&yc);
+            result?;
+            h = coast_int.next_step();
+        } else {
+            let loads = Loads::of(&thrusters, seg.mask);
+            let sys = Burn::<G, I, GG>::new(body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
+            rec.rows_at_start(seg, || sys.sample(&y));
+            burn_int.set_next_step(h);
+            burn_int.integrate(&sys, seg.t0, &mut y, seg.t1, &mut wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)))?;
+            h = burn_int.next_step();
+        }
+    }
+    rec.check_cancel(p.duration)?;
+    debug_assert_eq!(rec.table.len(), rec.times.len());
+    let (c, b) = (coast_int.stats(), burn_int.stats());
+    Ok(Output {
+        table: rec.table,
+        method: p.integrator.method,
+        stats: Stats { steps: c.steps + b.steps, rejected: c.rejected + b.rejected, evaluations: c.evaluations + b.evaluations },
+        wall_time: started.elapsed().as_secs_f64(),
+        delta_v: y[17],
+        delta_v_eci: Vector3::new(y[14], y[15], y[16]),
+        impulse: total_impulse(&thrusters, &segs),
+        propellant: p.mass - y[13],
+    })
+}
 
+/// A model with one state layout throughout (the thesis's).
+fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control) -> Result<Output> {
+    let started = Instant::now();
+    let thrusters = thrusters_of(p);
+    let segs = segments(&p.firings, p.duration);
+    let mut integrator = Integrator::<N>::new(settings(p, rtol_of(p), &model.scales(p)));
+    let mut y = model.initial_state(p);
+    let mut rec = Recorder::new(p, ctl);
+    let mut wake = Wake::at(rec.wake_at());
+    let last = segs.len() - 1;
     for (k, seg) in segs.iter().enumerate() {
         model.set_loads(Loads::of(&thrusters, seg.mask));
-        // Rows exactly at the segment start belong to this segment's thruster state.
-        while next < times.len() && times[next] <= seg.t0 {
-            table.push(times[next], &model.sample(&y), seg.mask, mu, body_radius);
-            next += 1;
-        }
-        let is_last = k == last;
-        let model_ref = &model;
-        let table_ref = &mut table;
-        let next_ref = &mut next;
-        let progress = &mut ctl.progress;
-        let cancel = ctl.cancel;
-        integrator.integrate(model_ref, seg.t0, &mut y, seg.t1, |step| {
-            let t1 = step.t1();
-            let y1 = step.y1();
-            // The integrator has checked y1 is finite. Compare squares: no root per step.
-            if model_ref.radius_squared(y1) < min_radius_sq {
-                return Err(Error::Reentry { t: t1, altitude: model_ref.radius_squared(y1).sqrt() - body_radius });
-            }
-            // Rows inside this step; a row on the segment end waits for the next segment
-            // (whose thruster state it has), except at the very end of the run.
-            while *next_ref < times.len() {
-                let t = times[*next_ref];
-                if t > t1 || (t == seg.t1 && !is_last) {
-                    break;
-                }
-                let sample = if t == t1 {
-                    model_ref.sample(y1)
-                } else {
-                    step.eval(t, &mut scratch);
-                    model_ref.sample(&scratch)
-                };
-                table_ref.push(t, &sample, seg.mask, mu, body_radius);
-                *next_ref += 1;
-            }
-            steps_seen += 1;
-            if steps_seen % CANCEL_EVERY == 0 {
-                if let Some(flag) = cancel {
-                    if flag.load(Ordering::Relaxed) {
-                        return Err(Error::Cancelled { t: t1 });
-                    }
-                }
-            }
-            let frac = t1 * inv_duration;
-            if frac >= next_progress {
-                if let Some(cb) = progress.as_mut() {
-                    cb(frac.min(1.0));
-                }
-                next_progress = (frac / PROGRESS_QUANTUM).floor() * PROGRESS_QUANTUM + PROGRESS_QUANTUM;
-            }
-            Ok(())
-        })?;
+        rec.rows_at_start(seg, || model.sample(&y));
+        let m = &model;
+        integrator.integrate(m, seg.t0, &mut y, seg.t1, &mut wake, |step| rec.observe(step, seg, k == last, |y| m.sample(y)))?;
     }
-    if let Some(flag) = ctl.cancel {
-        if flag.load(Ordering::Relaxed) {
-            return Err(Error::Cancelled { t: p.duration });
-        }
-    }
-    debug_assert_eq!(table.len(), times.len());
+    rec.check_cancel(p.duration)?;
+    debug_assert_eq!(rec.table.len(), rec.times.len());
     let (delta_v_eci, delta_v) = model.delta_v(&y);
     let mass_end = model.sample(&y).mass;
     Ok(Output {
-        table,
+        table: rec.table,
         method: p.integrator.method,
         stats: integrator.stats(),
         wall_time: started.elapsed().as_secs_f64(),

@@ -196,6 +196,10 @@ impl Problem {
             return Err(Error::invalid("inertia_b", "must be positive definite"));
         }
         let (l1, l2, l3) = (eig[0], eig[1], eig[2]);
+        let (lo, hi) = (l1.min(l2).min(l3), l1.max(l2).max(l3));
+        if !(1.0 / lo).is_finite() || hi > 1e12 * lo {
+            return Err(Error::invalid("inertia_b", format!("is ill-conditioned (principal moments {lo:e} to {hi:e} kg·m²)")));
+        }
         let tol = 1e-9 * (l1 + l2 + l3);
         if l1 + l2 < l3 - tol || l2 + l3 < l1 - tol || l1 + l3 < l2 - tol {
             return Err(Error::invalid("inertia_b", "principal moments must satisfy the triangle inequality"));

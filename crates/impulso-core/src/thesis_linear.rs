@@ -17,6 +17,7 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::attitude::dcm_from_euler321;
 use crate::dynamics::{Environment, MassProperties};
+use crate::error::{Error, Result};
 use crate::frames::dcm_lvlh_from_eci;
 use crate::integrators::OdeSystem;
 use crate::model::Model;
@@ -37,22 +38,26 @@ pub struct ThesisLinear {
     /// The orbital frame frozen at t = 0.
     pub dcm_eci_from_orbit0: Matrix3<f64>,
     pub loads: Loads,
+    /// Below this |r|² the run stops with `Reentry`.
+    pub min_radius_sq: f64,
 }
 
 impl ThesisLinear {
-    pub fn new(p: &Problem) -> Self {
+    pub fn new(p: &Problem) -> Result<Self> {
         let env = Environment::of(p);
         let r0 = Vector3::from(p.r_eci);
         let v0 = Vector3::from(p.v_eci);
         let rn = r0.norm();
-        ThesisLinear {
+        let min_radius = p.body.radius + p.min_altitude;
+        Ok(ThesisLinear {
             env,
             mass: MassProperties::of(p),
             moments0: Vector3::new(p.inertia_b[0][0], p.inertia_b[1][1], p.inertia_b[2][2]),
             g: 1.5 * env.mu / (rn * rn * rn),
             dcm_eci_from_orbit0: dcm_lvlh_from_eci(&r0, &v0).transpose(),
             loads: Loads::NONE,
-        }
+            min_radius_sq: min_radius * min_radius,
+        })
     }
 
     /// `C_orbit0←b = (R1(φ) R2(θ) R3(ψ))ᵀ = Rz(ψ) Ry(θ) Rx(φ)` as active rotations.
@@ -97,6 +102,15 @@ impl OdeSystem<N> for ThesisLinear {
         dy[10] = (g * (iz - ix) * theta + (iz - ix) * dphi * dpsi + tau.y) / iy;
         dy[11] = ((ix - iy) * dphi * dtheta + tau.z) / iz;
         dy[12] = -self.loads.mdot;
+    }
+
+    #[inline(always)]
+    fn admissible(&self, y: &[f64; N]) -> bool {
+        y[0] * y[0] + y[1] * y[1] + y[2] * y[2] >= self.min_radius_sq
+    }
+
+    fn inadmissible(&self, t: f64, y: &[f64; N]) -> Error {
+        Error::Reentry { t, altitude: (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt() - self.env.radius }
     }
 }
 

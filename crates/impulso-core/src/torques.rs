@@ -1,4 +1,6 @@
-//! External torques on the rigid body.
+//! External torques on the rigid body, in their reference form. The propagator evaluates the
+//! same torque inside Euler's equation, specialised per inertia shape (`inertia`); the tests
+//! check the two against each other.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -11,23 +13,22 @@ pub fn torque_gravity_gradient(mu: f64, r_b: &Vector3<f64>, inertia_b: &Matrix3<
     k * r_b.cross(&(inertia_b * r_b))
 }
 
-/// The same from `I r_b` and 1/|r|, which the caller has at hand: `3μ/|r|⁵ · r_b × (I r_b)`.
-#[inline]
-pub fn torque_gravity_gradient_of(mu: f64, r_b: &Vector3<f64>, inertia_r_b: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
-    let inv_r2 = inv_r * inv_r;
-    (3.0 * mu * inv_r2 * inv_r2 * inv_r) * r_b.cross(inertia_r_b)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::inertia::{Full, Inertia};
 
+    /// Euler's equation's gravity-gradient term is `I⁻¹ τ_gg` for a full tensor.
     #[test]
-    fn both_forms_agree() {
-        let r_b = Vector3::new(6.9e6, -1.2e6, 0.4e6);
+    fn the_propagators_term_is_the_reference_torque() {
+        let mu: f64 = 3.986004418e14;
+        let r_b: Vector3<f64> = Vector3::new(6.9e6, -1.2e6, 0.4e6);
         let i = Matrix3::new(0.05, 0.001, 0.0, 0.001, 0.04, 0.002, 0.0, 0.002, 0.02);
-        let a = torque_gravity_gradient(3.986004418e14, &r_b, &i);
-        let b = torque_gravity_gradient_of(3.986004418e14, &r_b, &(i * r_b), 1.0 / r_b.norm());
-        assert!((a - b).norm() < 1e-15 * a.norm().max(1e-30) + 1e-22, "{a} vs {b}");
+        let full = Full::new(i).unwrap();
+        let g = 3.0 * mu / r_b.norm().powi(5);
+        let w = Vector3::zeros();
+        let got = full.euler::<true>(&w, &r_b, g);
+        let expected = i.try_inverse().unwrap() * torque_gravity_gradient(mu, &r_b, &i);
+        assert!((got - expected).norm() < 1e-13 * expected.norm(), "{got} vs {expected}");
     }
 }

@@ -58,7 +58,7 @@ impl Reporter<'_> {
             });
             if let Err(e) = outcome {
                 self.flag.store(true, Ordering::Relaxed);
-                self.error.lock().unwrap().get_or_insert(e);
+                self.error.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(e);
             }
         });
     }
@@ -86,9 +86,11 @@ fn propagate<'py>(
         let reporter = Reporter { callback: progress.as_ref(), flag: &flag, error: &error };
         let mut report = |f: f64| reporter.report(f);
         let mut ctl = Control { cancel: Some(&flag), progress: Some(&mut report) };
-        impulso_core::propagate(&problem, &mut ctl)
+        // A panic is a defect of ours: it reaches Python as an ImpulsoError, not as PyO3's
+        // PanicException (a BaseException that `except Exception` lets through).
+        impulso_core::error::catch_panic(|| impulso_core::propagate(&problem, &mut ctl))
     });
-    if let Some(e) = error.into_inner().unwrap() {
+    if let Some(e) = error.into_inner().unwrap_or_else(|p| p.into_inner()) {
         return Err(e);
     }
     convert::output_to_py(py, result.map_err(to_py)?)
@@ -113,7 +115,7 @@ fn propagate_many<'py>(
         let on_done = |n: usize| reporter.report(n as f64 / total);
         batch::propagate_many(&problems, Some(&flag), &on_done)
     });
-    if let Some(e) = error.into_inner().unwrap() {
+    if let Some(e) = error.into_inner().unwrap_or_else(|p| p.into_inner()) {
         return Err(e);
     }
     let list = PyList::empty(py);
@@ -181,6 +183,13 @@ fn cube8<'py>(py: Python<'py>, size_m: [f64; 3], thrust: f64, isp: Option<f64>) 
     Ok(list)
 }
 
+/// Raises what a panic in the core becomes (for the tests of that path: the core has no
+/// panic left to trigger on purpose).
+#[pyfunction]
+fn _panic_probe() -> PyResult<()> {
+    impulso_core::error::catch_panic(|| -> impulso_core::Result<()> { panic!("probe") }).map_err(to_py)
+}
+
 #[pymodule]
 fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
@@ -193,6 +202,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(q_eci_from_b, m)?)?;
     m.add_function(wrap_pyfunction!(euler321_lvlh, m)?)?;
     m.add_function(wrap_pyfunction!(cube8, m)?)?;
+    m.add_function(wrap_pyfunction!(_panic_probe, m)?)?;
     m.add("MU_EARTH", impulso_core::constants::MU_EARTH)?;
     m.add("R_EARTH", impulso_core::constants::R_EARTH)?;
     m.add("J_EARTH", impulso_core::constants::J_EARTH.to_vec())?;

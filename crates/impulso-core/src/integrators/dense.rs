@@ -8,7 +8,7 @@
 
 use std::cell::RefCell;
 
-use super::tableau::{accumulate, DenseKind, Tableau, MAX_K};
+use super::tableau::{accumulate, DenseKind, Tableau};
 use super::OdeSystem;
 
 /// Interpolation coefficients of the current step (Hairer's `rcont`), built lazily.
@@ -46,7 +46,11 @@ pub struct DenseStep<'a, const N: usize> {
     pub(super) t1: f64,
     pub(super) y0: &'a [f64; N],
     pub(super) y1: &'a [f64; N],
-    pub(super) k: &'a [[f64; N]; MAX_K],
+    /// f(t0, y0) and f(t1, y1), the Hermite interpolant's end slopes.
+    pub(super) f0: &'a [f64; N],
+    pub(super) f1: &'a [f64; N],
+    /// The step's stages `k[0..=s]` (unused by the Hermite interpolant: rk4 passes none).
+    pub(super) k: &'a [[f64; N]],
     pub(super) tab: &'static Tableau,
     pub(super) sys: &'a dyn OdeSystem<N>,
     pub(super) cache: &'a RefCell<DenseCache<N>>,
@@ -103,7 +107,7 @@ impl<'a, const N: usize> DenseStep<'a, N> {
     fn prepare(&self, cache: &mut DenseCache<N>) {
         let h = self.t1 - self.t0;
         let s = self.tab.stages;
-        let (k, y0, y1) = (self.k, self.y0, self.y1);
+        let (k, y0, y1, f0, f1) = (self.k, self.y0, self.y1, self.f0, self.f1);
         let DenseCache {
             r,
             extra,
@@ -113,11 +117,11 @@ impl<'a, const N: usize> DenseStep<'a, N> {
         } = cache;
         for i in 0..N {
             let dy = y1[i] - y0[i];
-            let bspl = h * k[0][i] - dy;
+            let bspl = h * f0[i] - dy;
             r[0][i] = y0[i];
             r[1][i] = dy;
             r[2][i] = bspl;
-            r[3][i] = dy - h * k[s][i] - bspl;
+            r[3][i] = dy - h * f1[i] - bspl;
         }
         match self.tab.dense {
             DenseKind::Hermite => {}

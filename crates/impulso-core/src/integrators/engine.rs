@@ -15,7 +15,7 @@ use std::cell::RefCell;
 
 use super::dense::{DenseCache, DenseStep};
 use super::tableau::{dot, Controller, ErrorEstimate, Scheme, Tableau, MAX_K};
-use super::{OdeSystem, Settings, Stats};
+use super::{OdeSystem, Settings, Stats, Wake};
 use crate::error::{Error, Result};
 
 /// Every buffer a step needs, allocated once per integrator.
@@ -52,21 +52,15 @@ fn failed(t: f64, reason: impl Into<String>) -> Error {
     }
 }
 
-#[inline(always)]
-fn check_runaway<const N: usize>(settings: &Settings<N>, stats: &Stats, t: f64) -> Result<()> {
-    if stats.steps >= settings.max_steps {
-        return Err(failed(
-            t,
-            format!("runaway step count: more than {} steps", settings.max_steps),
-        ));
-    }
-    Ok(())
+#[cold]
+pub(super) fn runaway<const N: usize>(settings: &Settings<N>, t: f64) -> Error {
+    failed(t, format!("runaway step count: more than {} steps", settings.max_steps))
 }
 
 /// Whether every component is finite. No early exit: on all but the last step of a failing
 /// run the state is finite, and without the exit the scan is a few vector compares.
 #[inline(always)]
-fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
+pub(super) fn all_finite<const N: usize>(y: &[f64; N]) -> bool {
     y.iter().fold(true, |ok, v| ok & v.is_finite())
 }
 
@@ -165,8 +159,8 @@ fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
 ) -> f64 {
     let tab = M::TAB;
     let s = tab.stages;
-    let (atol, rtol) = (&settings.atol, settings.rtol);
-    let scale = |ws: &Workspace<N>, n: usize| atol[n] + rtol * ws.y0[n].abs().max(ws.y1[n].abs());
+    let mut w = [0.0; N];
+    sys.error_weights(&ws.y0, &ws.y1, settings.rtol, &settings.atol, &mut w);
     match tab.error {
         ErrorEstimate::None => 0.0,
         ErrorEstimate::Embedded(e) => {
@@ -174,7 +168,7 @@ fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
             stats.evaluations += 1;
             let mut q = [0.0; N];
             for (n, q) in q.iter_mut().enumerate() {
-                let d = dot(e, &ws.k, n) / scale(ws, n);
+                let d = dot(e, &ws.k, n) * w[n];
                 *q = d * d;
             }
             h.abs() * (sum(&q) / N as f64).sqrt()
@@ -182,9 +176,7 @@ fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
         ErrorEstimate::Combined53 { e5, e3 } => {
             let (mut q5, mut q3) = ([0.0; N], [0.0; N]);
             for n in 0..N {
-                // One division for both estimates.
-                let w = 1.0 / scale(ws, n);
-                let (d5, d3) = (dot(e5, &ws.k, n) * w, dot(e3, &ws.k, n) * w);
+                let (d5, d3) = (dot(e5, &ws.k, n) * w[n], dot(e3, &ws.k, n) * w[n]);
                 q5[n] = d5 * d5;
                 q3[n] = d3 * d3;
             }
@@ -201,47 +193,44 @@ fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
     }
 }
 
-/// An accepted step: correct the state, complete `k[s] = f(t1, y1)`, show the step to the
-/// caller, then make its end the next step's start. The callback's result is returned after
-/// the commit, so that on an error the workspace holds the state the caller last saw.
+/// Steps between two calls of the observer at most, whatever its wake time: the caller's cancel
+/// flag is read there, so a run of tiny steps still stops within milliseconds.
+pub const POLL_STEPS: u32 = 4096;
+
+/// An accepted step: correct the state, check it, complete `k[s] = f(t1, y1)`, show the step to
+/// the observer if it wants it, then make its end the next step's start. The observer's result
+/// is returned after the commit, so that on an error the workspace holds the state the caller
+/// last saw.
 #[inline(always)]
-fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, const N: usize>(
+fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const N: usize>(
     sys: &S,
     t0: f64,
     t1: f64,
     ws: &mut Workspace<N>,
     stats: &mut Stats,
+    wake: &mut Wake,
     on_step: &mut F,
 ) -> Result<()> {
     let tab = M::TAB;
     let s = tab.stages;
     sys.post_step(&mut ws.y1);
-    // One scan, of the state the caller will see and the next step will start from: a
+    // One test, of the state the caller will see and the next step will start from: a
     // non-finite step stays non-finite through a correction (a renormalisation of NaN is NaN),
-    // and a correction that breaks a finite state is caught too.
-    if !all_finite(&ws.y1) {
-        return Err(non_finite(&ws.y1, t1, ""));
+    // and a correction that breaks a finite state is caught too. The failures are out of line.
+    if !(all_finite(&ws.y1) & sys.admissible(&ws.y1)) {
+        return Err(rejected_state(sys, &ws.y1, t1));
     }
     if !matches!(tab.error, ErrorEstimate::Embedded(_)) {
         sys.rhs(t1, &ws.y1, &mut ws.k[s]);
         stats.evaluations += 1;
     }
     stats.steps += 1;
-    let result = {
-        let step = DenseStep {
-            t0,
-            t1,
-            y0: &ws.y0,
-            y1: &ws.y1,
-            k: &ws.k,
-            tab,
-            sys,
-            cache: &ws.dense,
-        };
-        on_step(&step)
-    };
-    // `get_mut`: no borrow flag to check; the cache is only touched if the step was sampled.
-    stats.evaluations += ws.dense.get_mut().reset();
+    let mut result = Ok(());
+    wake.countdown -= 1;
+    if t1 >= wake.at || wake.countdown == 0 {
+        let step = DenseStep { t0, t1, y0: &ws.y0, y1: &ws.y1, f0: &ws.k[0], f1: &ws.k[s], k: &ws.k[..=s], tab, sys, cache: &ws.dense };
+        result = observe(&step, stats, wake, on_step);
+    }
     // Swaps, not copies: what lands in `y1` and `k[s]` is overwritten before it is read again.
     // Slice swaps because they stay inline: an assignment or `mem::swap` of 144 bytes (N = 18)
     // becomes calls to libc `memcpy` on the SSE2 baseline, dearer than the moves themselves.
@@ -251,40 +240,28 @@ fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>, con
     result
 }
 
-/// rk4 over `[t0, t_end]`: `n = ceil(L/h − 1e-9)` equal steps, so the segment's end is a step's
-/// end and no sliver step is left.
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn run_fixed<
-    M: Scheme,
-    S: OdeSystem<N>,
-    F: FnMut(&DenseStep<N>) -> Result<()>,
-    const N: usize,
->(
-    settings: &Settings<N>,
-    ws: &mut Workspace<N>,
+/// Show a step to the observer (out of line: most steps are not shown).
+#[inline(never)]
+pub(super) fn observe<F: FnMut(&DenseStep<N>) -> Result<f64>, const N: usize>(
+    step: &DenseStep<N>,
     stats: &mut Stats,
-    sys: &S,
-    t0: f64,
-    t_end: f64,
+    wake: &mut Wake,
     on_step: &mut F,
 ) -> Result<()> {
-    let h_max = settings.step.expect("checked by Integrator::check");
-    let len = t_end - t0;
-    let n = (len / h_max - 1e-9).ceil().max(1.0);
-    let count = n as u64; // saturating; a count that large is a runaway anyway
-    let mut t = t0;
-    for i in 1..=count {
-        check_runaway(settings, stats, t)?;
-        let t1 = if i == count {
-            t_end
-        } else {
-            t0 + len * (i as f64 / n)
-        };
-        stages::<M, S, N>(sys, t, t1 - t, ws, stats);
-        accept::<M, S, F, N>(sys, t, t1, ws, stats, on_step)?;
-        t = t1;
+    wake.countdown = POLL_STEPS;
+    let result = on_step(step).map(|at| wake.at = at);
+    stats.evaluations += step.cache.borrow_mut().reset();
+    result
+}
+
+#[cold]
+#[inline(never)]
+pub(super) fn rejected_state<S: OdeSystem<N>, const N: usize>(sys: &S, y: &[f64; N], t: f64) -> Error {
+    if !all_finite(y) {
+        non_finite(y, t, "")
+    } else {
+        sys.inadmissible(t, y)
     }
-    Ok(())
 }
 
 /// Adaptive stepping over `[t0, t_end]` with Hairer's controller. `h_carry` holds the step the
@@ -293,12 +270,13 @@ pub(crate) fn run_fixed<
 pub(crate) fn run_adaptive<
     M: Scheme,
     S: OdeSystem<N>,
-    F: FnMut(&DenseStep<N>) -> Result<()>,
+    F: FnMut(&DenseStep<N>) -> Result<f64>,
     const N: usize,
 >(
     settings: &Settings<N>,
     ws: &mut Workspace<N>,
     stats: &mut Stats,
+    wake: &mut Wake,
     h_carry: &mut Option<f64>,
     sys: &S,
     t0: f64,
@@ -328,7 +306,9 @@ pub(crate) fn run_adaptive<
     let mut rejected_last = false;
     let mut t = t0;
     loop {
-        check_runaway(settings, stats, t)?;
+        if stats.steps >= settings.max_steps {
+            return Err(runaway(settings, t));
+        }
         h = h.min(max_step);
         let remaining = t_end - t;
         // Stretch by up to 1% rather than leave a sliver before the edge (Hairer's rule).
@@ -362,7 +342,7 @@ pub(crate) fn run_adaptive<
             }
             err_old_beta = pow_ctl(err.max(1e-4), ctl.beta);
             rejected_last = false;
-            accept::<M, S, F, N>(sys, t, t1, ws, stats, on_step)?;
+            accept::<M, S, F, N>(sys, t, t1, ws, stats, wake, on_step)?;
             *h_carry = Some(h_new.min(max_step));
             if last {
                 return Ok(());

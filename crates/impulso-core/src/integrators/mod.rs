@@ -28,10 +28,27 @@ mod rk4;
 mod tableau;
 
 pub use dense::DenseStep;
+pub use engine::POLL_STEPS;
 
 use crate::error::{Error, Result};
 use crate::spec::Method;
 use engine::Workspace;
+
+/// When the caller's observer wants to see a step: at the first accepted step that ends at or
+/// after `at`, and in any case every [`POLL_STEPS`] steps (so that a cancel flag read there is
+/// read often). The observer returns the next `at`. Kept by the caller across segments and
+/// integrators.
+#[derive(Debug, Clone, Copy)]
+pub struct Wake {
+    pub at: f64,
+    pub(crate) countdown: u32,
+}
+
+impl Wake {
+    pub fn at(at: f64) -> Self {
+        Wake { at, countdown: POLL_STEPS }
+    }
+}
 
 /// An ODE `dy/dt = f(t, y)` with a state of `N` components.
 pub trait OdeSystem<const N: usize> {
@@ -45,6 +62,29 @@ pub trait OdeSystem<const N: usize> {
     /// taken before this correction and reused as the next first stage: the mismatch is of the
     /// order of the correction, i.e. of the local error. rk4 and dop853 evaluate it after.
     fn post_step(&self, _y: &mut [f64; N]) {}
+
+    /// Whether an accepted state lies in the model's domain (e.g. above the surface): tested on
+    /// every accepted step with the finiteness scan, so keep it a compare or two. Default: yes.
+    #[inline(always)]
+    fn admissible(&self, _y: &[f64; N]) -> bool {
+        true
+    }
+
+    /// The error that stops the integration at a state outside the domain.
+    fn inadmissible(&self, t: f64, _y: &[f64; N]) -> Error {
+        Error::IntegrationFailed { t, reason: "the state left the model's domain".into() }
+    }
+
+    /// Inverse error scales per component for the adaptive methods' error norm, the mean of
+    /// whose squares over the N components is tested against 1. Default: Hairer's
+    /// component-wise `1/(atol_i + rtol·max(|y0_i|, |y1_i|))`. A system whose components form
+    /// vectors may weigh each vector as a whole instead.
+    #[inline(always)]
+    fn error_weights(&self, y0: &[f64; N], y1: &[f64; N], rtol: f64, atol: &[f64; N], w: &mut [f64; N]) {
+        for n in 0..N {
+            w[n] = 1.0 / (atol[n] + rtol * y0[n].abs().max(y1[n].abs()));
+        }
+    }
 }
 
 /// How to integrate.
@@ -96,19 +136,20 @@ impl<const N: usize> Integrator<N> {
 
     /// Integrate y from t0 to exactly t_end (a segment with a smooth right-hand side: the caller
     /// splits the run at discontinuities). Never steps past t_end; the last step lands on t_end
-    /// exactly. After each accepted step calls `on_step(&DenseStep)`; an Err from it stops the
-    /// integration and is returned. The adaptive step size is carried from one segment to the
+    /// exactly. After an accepted step that `wake` asks for, calls `on_step(&DenseStep)`, which
+    /// returns the next wake time; an Err from it stops the integration and is returned. The adaptive step size is carried from one segment to the
     /// next (restart: the first stage is re-evaluated since the RHS changed at the edge; the step
     /// guess is kept, clipped to the segment). y is updated in place to the state at t_end.
     ///
     /// On an error, y holds the state of the last accepted step (t0's state if none was).
     /// `t_end == t0` does nothing; `t_end < t0` (backward integration) is refused.
-    pub fn integrate<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>>(
+    pub fn integrate<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>>(
         &mut self,
         sys: &S,
         t0: f64,
         y: &mut [f64; N],
         t_end: f64,
+        wake: &mut Wake,
         mut on_step: F,
     ) -> Result<()> {
         self.check(t0, t_end)?;
@@ -129,11 +170,13 @@ impl<const N: usize> Integrator<N> {
         // One monomorphised engine loop per method (see `engine`): the tableau is a constant
         // inside each.
         let (settings, stats, h) = (&self.settings, &mut self.stats, &mut self.h);
+
         let result = match settings.method {
-            Method::Rk4 => engine::run_fixed::<rk4::Rk4, _, _, N>(
+            Method::Rk4 => rk4::run::<_, _, N>(
                 settings,
                 ws,
                 stats,
+                wake,
                 sys,
                 t0,
                 t_end,
@@ -143,6 +186,7 @@ impl<const N: usize> Integrator<N> {
                 settings,
                 ws,
                 stats,
+                wake,
                 h,
                 sys,
                 t0,
@@ -153,6 +197,7 @@ impl<const N: usize> Integrator<N> {
                 settings,
                 ws,
                 stats,
+                wake,
                 h,
                 sys,
                 t0,
@@ -162,6 +207,19 @@ impl<const N: usize> Integrator<N> {
         };
         *y = ws.y0;
         result
+    }
+
+    /// [`integrate`](Self::integrate) showing every accepted step to `on_step`.
+    pub fn integrate_all<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<()>>(
+        &mut self,
+        sys: &S,
+        t0: f64,
+        y: &mut [f64; N],
+        t_end: f64,
+        mut on_step: F,
+    ) -> Result<()> {
+        let mut wake = Wake::at(f64::NEG_INFINITY);
+        self.integrate(sys, t0, y, t_end, &mut wake, |step| on_step(step).map(|_| f64::NEG_INFINITY))
     }
 
     /// Work done so far, cumulative over all segments.
@@ -177,6 +235,14 @@ impl<const N: usize> Integrator<N> {
     /// always for rk4).
     pub fn next_step(&self) -> Option<f64> {
         self.h
+    }
+
+    /// Hand over the step size another integrator of the same run proposed (the coasting and
+    /// the firing systems of one propagation take turns).
+    pub fn set_next_step(&mut self, h: Option<f64>) {
+        if h.is_some() {
+            self.h = h;
+        }
     }
 
     /// Refuse settings or a segment the engine cannot honour, before any evaluation.

@@ -1,7 +1,19 @@
 //! The classic fixed-step Runge–Kutta method of order 4 (Kutta 1901; HNW I, Table II.1.2),
-//! with cubic Hermite dense output.
+//! with cubic Hermite dense output, on its own loop.
+//!
+//! The tableau below documents the method and is checked against the order conditions; the
+//! loop writes it out by hand as a careful C loop would: `h/2`, `h/6` and `h/3` once per
+//! segment, one multiplication and one addition per component of a stage argument, and two
+//! state buffers that take turns (step `a → b`, then `b → a`), so that no state or slope is
+//! copied between steps. What is left per step besides the four evaluations is one test of the
+//! new state (finite, in the model's domain) and integer counters; rows, progress and cancel
+//! live behind the observer's wake time.
 
-use super::tableau::{Controller, DenseKind, ErrorEstimate, Scheme, Tableau};
+use super::dense::DenseStep;
+use super::engine::{all_finite, observe, rejected_state, runaway, Workspace};
+use super::tableau::{Controller, DenseKind, ErrorEstimate, Tableau};
+use super::{OdeSystem, Settings, Stats, Wake};
+use crate::error::{Error, Result};
 
 pub(crate) const RK4: Tableau = Tableau {
     stages: 4,
@@ -21,9 +33,121 @@ pub(crate) const RK4: Tableau = Tableau {
     },
 };
 
-/// RK4 as a type, for the engine's per-method monomorphisation.
-pub(crate) struct Rk4;
+/// The step's constant factors.
+#[derive(Clone, Copy)]
+struct Step {
+    h: f64,
+    half: f64,
+    sixth: f64,
+    third: f64,
+}
 
-impl Scheme for Rk4 {
-    const TAB: &'static Tableau = &RK4;
+/// Stage buffers of one step.
+struct Stages<'a, const N: usize> {
+    k2: &'a mut [f64; N],
+    k3: &'a mut [f64; N],
+    k4: &'a mut [f64; N],
+    tmp: &'a mut [f64; N],
+}
+
+/// One step from `(y, f = f(t, y))` to `(y_out, f_out = f(t + h, y_out))`; Err with the new
+/// state (in `y_out`) non-finite or outside the model's domain, before `f_out` is evaluated.
+#[inline(always)]
+fn step<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    t: f64,
+    c: Step,
+    y: &[f64; N],
+    f: &[f64; N],
+    st: &mut Stages<N>,
+    y_out: &mut [f64; N],
+    f_out: &mut [f64; N],
+) -> Result<()> {
+    let Stages { k2, k3, k4, tmp } = st;
+    for n in 0..N {
+        tmp[n] = y[n] + c.half * f[n];
+    }
+    sys.rhs(t + c.half, tmp, k2);
+    for n in 0..N {
+        tmp[n] = y[n] + c.half * k2[n];
+    }
+    sys.rhs(t + c.half, tmp, k3);
+    for n in 0..N {
+        tmp[n] = y[n] + c.h * k3[n];
+    }
+    sys.rhs(t + c.h, tmp, k4);
+    for n in 0..N {
+        y_out[n] = y[n] + (c.sixth * (f[n] + k4[n]) + c.third * (k2[n] + k3[n]));
+    }
+    sys.post_step(y_out);
+    if !(all_finite(y_out) & sys.admissible(y_out)) {
+        return Err(rejected_state(sys, y_out, t + c.h));
+    }
+    sys.rhs(t + c.h, y_out, f_out);
+    Ok(())
+}
+
+/// rk4 over `[t0, t_end]`: `n = ceil(L/h − 1e-9)` equal steps of `L/n`, so that the segment's
+/// end is a step's end and no sliver step is left; the last step is stamped `t_end`. On entry
+/// `ws.y0` holds the state and `ws.k[0]` its slope; on return (also on an error) `ws.y0` holds
+/// the last accepted state and `ws.k[0]` its slope.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const N: usize>(
+    settings: &Settings<N>,
+    ws: &mut Workspace<N>,
+    stats: &mut Stats,
+    wake: &mut Wake,
+    sys: &S,
+    t0: f64,
+    t_end: f64,
+    on_step: &mut F,
+) -> Result<()> {
+    let Some(h_max) = settings.step else {
+        return Err(Error::invalid("integrator.step", "rk4 needs a step"));
+    };
+    let len = t_end - t0;
+    let n = (len / h_max - 1e-9).ceil().max(1.0);
+    // Saturating; a count that large is refused here, before the first step.
+    let count = n as u64;
+    if stats.steps.saturating_add(count) > settings.max_steps {
+        return Err(runaway(settings, t0));
+    }
+    let h = len / n;
+    let c = Step { h, half: 0.5 * h, sixth: h / 6.0, third: h / 3.0 };
+    let Workspace { y0: ya, y1: yb, ytmp, k, dense } = ws;
+    let [fa, k2, k3, k4, fb, ..] = k;
+    let mut st = Stages { k2, k3, k4, tmp: ytmp };
+    let mut t = t0;
+    let mut i = 0u64;
+    // Even steps a → b, odd steps b → a; `in_b` says where the last accepted state is.
+    let mut in_b = false;
+    let result = loop {
+        if i == count {
+            break Ok(());
+        }
+        i += 1;
+        let t1 = if i == count { t_end } else { t0 + i as f64 * h };
+        let stepped = if in_b { step(sys, t, c, yb, fb, &mut st, ya, fa) } else { step(sys, t, c, ya, fa, &mut st, yb, fb) };
+        if let Err(e) = stepped {
+            stats.evaluations += 3;
+            break Err(e);
+        }
+        in_b = !in_b;
+        stats.steps += 1;
+        stats.evaluations += 4;
+        wake.countdown -= 1;
+        if t1 >= wake.at || wake.countdown == 0 {
+            let (y0, y1, f0, f1) = if in_b { (&*ya, &*yb, &*fa, &*fb) } else { (&*yb, &*ya, &*fb, &*fa) };
+            let shown = DenseStep { t0: t, t1, y0, y1, f0, f1, k: &[], tab: &RK4, sys, cache: dense };
+            if let Err(e) = observe(&shown, stats, wake, on_step) {
+                break Err(e);
+            }
+        }
+        t = t1;
+    };
+    if in_b {
+        ya.copy_from_slice(yb);
+        fa.copy_from_slice(fb);
+    }
+    result
 }

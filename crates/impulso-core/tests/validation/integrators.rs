@@ -47,7 +47,7 @@ fn oscillator_run(s: Settings<2>, t_end: f64, samples: usize) -> (f64, f64, f64,
     let mut y = [1.0, 0.0];
     let (mut dense_err, mut end_err) = (0.0_f64, 0.0_f64);
     integ
-        .integrate(&Oscillator, 0.0, &mut y, t_end, |step: &DenseStep<2>| {
+        .integrate_all(&Oscillator, 0.0, &mut y, t_end, |step: &DenseStep<2>| {
             end_err = end_err.max(err2(step.y1(), &oscillator_exact(step.t1())));
             let mut out = [0.0; 2];
             for j in 1..=samples {
@@ -163,7 +163,7 @@ fn integrators_segment_edges_are_hit_exactly() {
         for (a, b) in [(0.0, 0.37), (0.37, 1.0)] {
             let mut last_t1 = f64::NAN;
             integ
-                .integrate(&Constant, a, &mut y, b, |step: &DenseStep<1>| {
+                .integrate_all(&Constant, a, &mut y, b, |step: &DenseStep<1>| {
                     // Contiguous steps, none straddling an edge.
                     assert_eq!(step.t0(), t_prev, "{method:?}");
                     assert!(
@@ -193,7 +193,7 @@ fn integrators_adaptive_step_is_carried_across_segments() {
     let mut whole = Integrator::new(s);
     let mut y = [1.0, 0.0];
     whole
-        .integrate(&Oscillator, 0.0, &mut y, FIVE_PERIODS, |_| Ok(()))
+        .integrate_all(&Oscillator, 0.0, &mut y, FIVE_PERIODS, |_| Ok(()))
         .unwrap();
     let mut split = Integrator::new(s);
     let mut z = [1.0, 0.0];
@@ -203,7 +203,7 @@ fn integrators_adaptive_step_is_carried_across_segments() {
             FIVE_PERIODS * (i + 1) as f64 / 10.0,
         );
         split
-            .integrate(&Oscillator, a, &mut z, b, |_| Ok(()))
+            .integrate_all(&Oscillator, a, &mut z, b, |_| Ok(()))
             .unwrap();
     }
     let (w, p) = (whole.stats(), split.stats());
@@ -251,7 +251,7 @@ fn integrators_dop853_closes_a_circular_orbit() {
     let mut integ = Integrator::new(settings(Method::Dop853, None, rtol, atol));
     let mut y = y0;
     integ
-        .integrate(&Kepler { mu }, 0.0, &mut y, period, |_| Ok(()))
+        .integrate_all(&Kepler { mu }, 0.0, &mut y, period, |_| Ok(()))
         .unwrap();
     let st = integ.stats();
     let dr = ((y[0] - y0[0]).powi(2) + (y[1] - y0[1]).powi(2) + (y[2] - y0[2]).powi(2)).sqrt();
@@ -286,7 +286,7 @@ fn integrators_blow_up_fails_cleanly() {
         let mut integ = Integrator::new(settings(method, step, 1e-8, [1e-8]));
         let mut y = [1.0];
         let err = integ
-            .integrate(&BlowUp, 0.0, &mut y, 2.0, |_| Ok(()))
+            .integrate_all(&BlowUp, 0.0, &mut y, 2.0, |_| Ok(()))
             .unwrap_err();
         let Error::IntegrationFailed { t, reason } = &err else {
             panic!("{method:?}: {err:?}")
@@ -319,7 +319,7 @@ fn integrators_runaway_step_count_is_refused() {
         let mut y = [1.0, 0.0];
         let mut seen = 0;
         let err = integ
-            .integrate(&Oscillator, 0.0, &mut y, FIVE_PERIODS, |_| {
+            .integrate_all(&Oscillator, 0.0, &mut y, FIVE_PERIODS, |_| {
                 seen += 1;
                 Ok(())
             })
@@ -331,7 +331,9 @@ fn integrators_runaway_step_count_is_refused() {
             reason, "runaway step count: more than 10 steps",
             "{method:?}"
         );
-        assert_eq!((seen, integ.stats().steps), (10, 10), "{method:?}");
+        // A fixed-step segment knows its step count: it is refused before the first step.
+        let expected = if method == Method::Rk4 { 0 } else { 10 };
+        assert_eq!((seen, integ.stats().steps), (expected, expected), "{method:?}");
     }
 }
 
@@ -342,7 +344,7 @@ fn integrators_callback_error_stops_the_run() {
         let mut y = [1.0, 0.0];
         let (mut seen, mut y_seen) = (0, [0.0; 2]);
         let err = integ
-            .integrate(
+            .integrate_all(
                 &Oscillator,
                 0.0,
                 &mut y,
@@ -392,7 +394,7 @@ fn integrators_bad_settings_are_refused() {
     ];
     for (s, field) in cases {
         let err = Integrator::new(s)
-            .integrate(&Oscillator, 0.0, &mut y, 1.0, |_| Ok(()))
+            .integrate_all(&Oscillator, 0.0, &mut y, 1.0, |_| Ok(()))
             .unwrap_err();
         assert!(
             matches!(&err, Error::InvalidSpec { field: f, .. } if f == field),
@@ -400,7 +402,7 @@ fn integrators_bad_settings_are_refused() {
         );
     }
     let err = Integrator::new(settings(Method::Dopri5, None, 1e-9, [1e-9; 2]))
-        .integrate(&Oscillator, 1.0, &mut y, 0.0, |_| Ok(()))
+        .integrate_all(&Oscillator, 1.0, &mut y, 0.0, |_| Ok(()))
         .unwrap_err();
     assert!(
         matches!(err, Error::InvalidSpec { .. }),
@@ -415,7 +417,7 @@ fn integrators_evaluation_counts_are_exact() {
         let mut y = [1.0, 0.0];
         for (a, b) in [(0.0, 3.0), (3.0, 7.0)] {
             integ
-                .integrate(&Oscillator, a, &mut y, b, |step: &DenseStep<2>| {
+                .integrate_all(&Oscillator, a, &mut y, b, |step: &DenseStep<2>| {
                     if sample {
                         // Twice inside the step: the second evaluation reuses the first's stages.
                         let mut out = [0.0; 2];
@@ -478,7 +480,7 @@ fn integrators_post_step_corrects_every_accepted_state() {
         let mut integ = Integrator::new(settings(method, Some(0.3), 1e-6, [1e-6; 2]));
         let mut y = [1.0, 0.0];
         integ
-            .integrate(
+            .integrate_all(
                 &Projected,
                 0.0,
                 &mut y,

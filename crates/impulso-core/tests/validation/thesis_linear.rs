@@ -13,7 +13,7 @@ fn thesis_linear_right_hand_side_is_eqs_4_6_to_4_8() {
     let mut p = thesis(&[]);
     p.inertia_b = diag(0.02, 0.03, 0.045);
     p.model = AttitudeModel::ThesisLinear;
-    let mut m = ThesisLinear::new(&p);
+    let mut m = ThesisLinear::new(&p).unwrap();
     let tau = Vector3::new(0.01, -0.02, 0.03);
     m.loads = Loads { force_b: Vector3::zeros(), torque_b: tau, mdot: 0.0, thrust_sum: 0.0 };
     let mut y = [0.0; N];
