@@ -7,10 +7,11 @@ scenario and provenance (versions, hashes).
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 from datetime import datetime, timezone
-from functools import cached_property
+from functools import cache, cached_property
 from pathlib import Path
 from typing import Any
 
@@ -32,7 +33,21 @@ COLUMNS = (
 )  # fmt: skip
 
 
+# Rows per Parquet row group (64 Ki rows of 200 bytes: about 13 MB before compression).
+PARQUET_ROW_GROUP = 65536
+
+
+def _arrow_view(values: np.ndarray, name: str) -> pa.Array:
+    """A pyarrow array over a numpy column's buffer: `pa.array` would copy a float column."""
+    dtype = np.uint64 if name == "thrusters_on" else np.float64
+    arr = np.ascontiguousarray(values, dtype=dtype)
+    kind = pa.uint64() if name == "thrusters_on" else pa.float64()
+    return pa.Array.from_buffers(kind, len(arr), [None, pa.py_buffer(arr)])
+
+
+@cache
 def _version() -> str:
+    # Reading the installed metadata costs more than a whole small run: once per process.
     from importlib.metadata import PackageNotFoundError, version
 
     try:
@@ -43,6 +58,15 @@ def _version() -> str:
 
 def jsonable(x: Any) -> Any:
     """numpy scalars to Python, non-finite floats to None (JSON has no NaN or infinity)."""
+    t = type(x)  # exact types first: a summary is mostly plain floats, dicts and lists
+    if t is float:
+        return x if math.isfinite(x) else None
+    if t is dict:
+        return {k: jsonable(v) for k, v in x.items()}
+    if t is list or t is tuple:
+        return [jsonable(v) for v in x]
+    if x is None or t is str or t is int or t is bool:
+        return x
     if isinstance(x, dict):
         return {k: jsonable(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):
@@ -58,16 +82,29 @@ def jsonable(x: Any) -> Any:
     return x
 
 
-def in_plane_impulse(r0: np.ndarray, v0: np.ndarray, dv: np.ndarray) -> tuple[float, float, float]:
-    """(in-plane |Δv|, out-of-plane Δv, χ): χ from the initial velocity toward the outward radial."""
-    h = np.cross(r0, v0)
-    n = h / np.linalg.norm(h)
-    out = float(dv @ n)
-    dv_in = dv - out * n
-    vhat = v0 / np.linalg.norm(v0)
-    radial = np.cross(vhat, n)  # in the plane, perpendicular to v, away from the Earth
-    mag = float(np.linalg.norm(dv_in))
-    chi = math.atan2(float(dv_in @ radial), float(dv_in @ vhat)) if mag > 0 else 0.0
+def _cross(a, b) -> tuple[float, float, float]:
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _dot(a, b) -> float:
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+
+
+def in_plane_impulse(r0, v0, dv) -> tuple[float, float, float]:
+    """(in-plane |Δv|, out-of-plane Δv, χ): χ from the initial velocity toward the outward radial.
+
+    Plain floats: on 3-vectors numpy's call overhead is most of the cost."""
+    r0, v0, dv = (tuple(map(float, x)) for x in (r0, v0, dv))
+    h = _cross(r0, v0)
+    hn = math.sqrt(_dot(h, h))
+    n = tuple(x / hn for x in h)
+    out = _dot(dv, n)
+    dv_in = tuple(d - out * k for d, k in zip(dv, n))
+    vn = math.sqrt(_dot(v0, v0))
+    vhat = tuple(x / vn for x in v0)
+    radial = _cross(vhat, n)  # in the plane, perpendicular to v, away from the Earth
+    mag = math.sqrt(_dot(dv_in, dv_in))
+    chi = math.atan2(_dot(dv_in, radial), _dot(dv_in, vhat)) if mag > 0 else 0.0
     return mag, out, chi
 
 
@@ -94,11 +131,8 @@ class Result:
 
     @cached_property
     def timeseries(self) -> pa.Table:
-        arrays = [
-            pa.array(np.asarray(self.columns[c], dtype=np.uint64 if c == "thrusters_on" else np.float64))
-            for c in COLUMNS
-        ]
-        return pa.Table.from_arrays(arrays, names=list(COLUMNS))
+        """The columns as a pyarrow table over the same memory (no copy of the core's arrays)."""
+        return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in COLUMNS], names=list(COLUMNS))
 
     def to_pandas(self):
         return self.timeseries.to_pandas()
@@ -135,18 +169,16 @@ class Result:
         """PHYSICS.md §7 from the accumulated Δv, as if it were one impulse at t = 0."""
         from impulso.maneuver import post_impulse_orbit
 
-        r0 = np.array(self.problem["r_eci"], dtype=float)
-        v0 = np.array(self.problem["v_eci"], dtype=float)
-        dv = np.array(self.stats.get("delta_v_eci_m_s", [0.0, 0.0, 0.0]), dtype=float)
+        r0 = [float(x) for x in self.problem["r_eci"]]
+        v0 = [float(x) for x in self.problem["v_eci"]]
+        dv = [float(x) for x in self.stats.get("delta_v_eci_m_s", [0.0, 0.0, 0.0])]
         mu = self.problem.get("body", {}).get("mu", MU_EARTH)
         radius = self.problem.get("body", {}).get("radius", R_EARTH)
         mag, out_of_plane, chi = in_plane_impulse(r0, v0, dv)
-        orbit = post_impulse_orbit(
-            float(np.linalg.norm(r0)), mag, chi, v0_m_s=float(np.linalg.norm(v0)), mu=mu, body_radius_m=radius
-        )
+        orbit = post_impulse_orbit(math.sqrt(_dot(r0, r0)), mag, chi, v0_m_s=math.sqrt(_dot(v0, v0)), mu=mu, body_radius_m=radius)
         d = orbit.to_dict()
         d.update(
-            delta_v_eci_m_s=dv.tolist(),
+            delta_v_eci_m_s=dv,
             delta_v_in_plane_m_s=mag,
             delta_v_out_of_plane_m_s=out_of_plane,
             assumes="one impulse at the initial state, on a circular orbit, in its plane",
@@ -178,13 +210,15 @@ class Result:
         from impulso.scenario.io import canonical_json
         from impulso.native import core
 
-        import hashlib
-
+        try:  # a compiled problem is plain JSON data already
+            problem_json = canonical_json(self.problem)
+        except (TypeError, ValueError):
+            problem_json = canonical_json(jsonable(self.problem))
         return {
             "impulso_version": _version(),
             "core_version": getattr(core(), "__version__", "unknown"),
             "scenario_sha256": self.scenario.sha256(),
-            "problem_sha256": hashlib.sha256(canonical_json(jsonable(self.problem)).encode()).hexdigest(),
+            "problem_sha256": hashlib.sha256(problem_json.encode()).hexdigest(),
             "created_utc": datetime.now(timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
         }
 
@@ -197,7 +231,15 @@ class Result:
         d = Path(directory)
         d.mkdir(parents=True, exist_ok=True)
         paths = {"timeseries": d / "timeseries.parquet", "summary": d / "summary.json"}
-        pq.write_table(self.timeseries, paths["timeseries"], compression="zstd")
+        table = self.timeseries
+        # Row groups of a bounded size: the writer's buffers stay small beside the table.
+        # Dictionaries only where values repeat (the thruster mask): on floats they cost time
+        # and make the file larger.
+        with pq.ParquetWriter(
+            paths["timeseries"], table.schema, compression="zstd", use_dictionary=["thrusters_on"]
+        ) as writer:
+            for start in range(0, max(len(table), 1), PARQUET_ROW_GROUP):
+                writer.write_table(table.slice(start, PARQUET_ROW_GROUP))
         if csv:
             import pyarrow.csv as pcsv
 

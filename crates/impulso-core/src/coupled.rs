@@ -21,7 +21,7 @@
 //! right-hand side, whose exact flow still keeps `|q|` constant: the method keeps its order,
 //! and a division leaves the critical path.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 use crate::attitude::quat_rate;
 use crate::error::Error;
@@ -74,11 +74,6 @@ fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     let t = qv.cross(v);
     let u = qv.cross(&t);
     v + 2.0 * (u + w * t)
-}
-
-/// `C_eci←b` of a quaternion of any norm (for samples, off the hot path).
-fn dcm_of(q: [f64; 4]) -> Matrix3<f64> {
-    crate::attitude::rotation_from_quat_raw(q[0], q[1], q[2], q[3])
 }
 
 impl<G: Gravity, I: Inertia> Body<G, I> {
@@ -288,8 +283,7 @@ fn normalise_quaternion(y: &mut [f64]) {
 fn sample_of(y: &[f64], mass: f64) -> Sample {
     let r = Vector3::new(y[0], y[1], y[2]);
     let v = Vector3::new(y[3], y[4], y[5]);
-    let dcm = dcm_of([y[6], y[7], y[8], y[9]]);
-    Sample::from_dcm(r, v, &dcm, Vector3::new(y[10], y[11], y[12]), mass)
+    Sample::from_quat(r, v, [y[6], y[7], y[8], y[9]], Vector3::new(y[10], y[11], y[12]), mass)
 }
 
 #[cfg(test)]

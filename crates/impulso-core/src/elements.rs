@@ -120,6 +120,19 @@ pub fn from_state(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Elements {
     }
 }
 
+/// `(a, e, i)` of the state, as [`from_state`] gives them, without the angles in the plane: what
+/// every output row carries (the full set is for the final state).
+#[inline]
+pub fn size_shape_tilt(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> (f64, f64, f64) {
+    let rn = r.norm();
+    let h = r.cross(v);
+    let v2 = v.norm_squared();
+    let e = (((v2 - mu / rn) * r - r.dot(v) * v) / mu).norm();
+    let i = (h.x * h.x + h.y * h.y).sqrt().atan2(h.z);
+    let a = if (e - 1.0).abs() < 1e-12 { f64::INFINITY } else { -mu / (2.0 * (0.5 * v2 - mu / rn)) };
+    (a, e, i)
+}
+
 /// State from classical elements (radians). `a` is negative for a hyperbola; parabolas are
 /// not representable by `a` and are refused.
 pub fn to_state(

@@ -1,6 +1,6 @@
 //! The sampled time series: one row per output time, the columns of DESIGN.md.
 
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 use crate::attitude::{euler321_from_dcm, quat_from_dcm};
 use crate::elements;
@@ -39,6 +39,14 @@ impl Sample {
         let (yaw, pitch, roll) = Self::euler_lvlh(&r_eci, &v_eci, dcm_eci_from_b);
         Sample { r_eci, v_eci, q_eci_from_b: quat_from_dcm(dcm_eci_from_b), omega_b, yaw, pitch, roll, mass }
     }
+
+    /// From a quaternion state `[w, x, y, z]` of any norm (normalised here).
+    pub fn from_quat(r_eci: Vector3<f64>, v_eci: Vector3<f64>, q: [f64; 4], omega_b: Vector3<f64>, mass: f64) -> Self {
+        let q_eci_from_b = UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3]));
+        let dcm = q_eci_from_b.to_rotation_matrix().into_inner();
+        let (yaw, pitch, roll) = Self::euler_lvlh(&r_eci, &v_eci, &dcm);
+        Sample { r_eci, v_eci, q_eci_from_b, omega_b, yaw, pitch, roll, mass }
+    }
 }
 
 /// Column-major table, preallocated for the known number of rows.
@@ -66,7 +74,7 @@ impl Table {
     }
 
     pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64) {
-        let el = elements::from_state(mu, &s.r_eci, &s.v_eci);
+        let (a, e, i) = elements::size_shape_tilt(mu, &s.r_eci, &s.v_eci);
         let radius = s.r_eci.norm();
         let q = s.q_eci_from_b;
         let row: [f64; 24] = [
@@ -91,9 +99,9 @@ impl Table {
             radius,
             radius - body_radius,
             s.v_eci.norm(),
-            el.a,
-            el.e,
-            el.i.to_degrees(),
+            a,
+            e,
+            i.to_degrees(),
         ];
         for (col, x) in self.columns.iter_mut().zip(row) {
             col.push(x);

@@ -64,3 +64,21 @@ fn elements_escape_is_reported_not_crashed() {
     assert!(el.a < 0.0 && el.e > 1.0);
     assert!(to_state(MU_EARTH, 7e6, 1.0, 0.0, 0.0, 0.0, 0.0).is_err());
 }
+
+#[test]
+fn elements_row_subset_matches_the_full_set() {
+    use impulso_core::constants::MU_EARTH;
+    use impulso_core::elements::{from_state, size_shape_tilt};
+    use nalgebra::Vector3;
+    for (r, v) in [
+        (Vector3::new(7.0e6, 1.0e5, -3.0e5), Vector3::new(-100.0, 7.4e3, 1.2e3)),
+        (Vector3::new(-4.2e6, 5.1e6, 2.0e6), Vector3::new(-6.1e3, -3.0e3, 4.5e3)),
+        (Vector3::new(7.0e6, 0.0, 0.0), Vector3::new(0.0, 12.0e3, 0.0)),
+    ] {
+        let full = from_state(MU_EARTH, &r, &v);
+        let (a, e, i) = size_shape_tilt(MU_EARTH, &r, &v);
+        assert_eq!((a, e), (full.a, full.e));
+        // The same angle from an unnormalised h: equal to an ulp or two.
+        assert!((i - full.i).abs() <= 4.0 * f64::EPSILON * full.i.abs().max(1.0), "{i} vs {}", full.i);
+    }
+}
