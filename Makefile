@@ -58,9 +58,11 @@ thesis: build
 	$(BIN)/impulso run out/thesis.yaml --out out/thesis
 
 bench: build
-	cc -O2 -o target/plain_loop benches/plain_loop.c -lm && target/plain_loop
+	$(BIN)/python benches/day_vs_c.py
 	cargo bench -p impulso-core --bench day
+	cargo bench -p impulso-core --bench engine_overhead
 	$(BIN)/python benches/thesis_end_to_end.py
+	$(BIN)/python benches/day_memory.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
 

@@ -3,8 +3,9 @@
     python benches/thesis_end_to_end.py [REPEATS]
 
 Prints median and minimum over REPEATS runs of: compile (scenario -> problem), propagate (the
-core), table (pyarrow), summary (elements, §7, provenance), the three together, and save
-(Parquet + summary.json + report.png).
+core), table (pyarrow), summary (elements, the post-impulse cross-check, provenance), the four
+together, and save (Parquet + summary.json + report.png); then what a user calls,
+`impulso.simulate` of the preset (from its file, and from a Scenario), against the core's call.
 """
 
 from __future__ import annotations
@@ -44,6 +45,20 @@ def main(repeats: int) -> None:
     print(f"{'stage':12} {'median ms':>10} {'min ms':>10}")
     for key, v in rows.items():
         print(f"{key:12} {statistics.median(v) * 1e3:10.3f} {min(v) * 1e3:10.3f}")
+    # Warm, one after the other (the stages above alternate with drawing a report).
+    problem_json = json.dumps(s.compile())
+    core_ms = min(timed(lambda: core().propagate(problem_json))[1] for _ in range(repeats)) * 1e3
+    path = impulso.presets.path("thesis")
+    calls = {
+        "impulso.simulate(preset file)": lambda: impulso.simulate(path),
+        "impulso.simulate(preset file) + summary": lambda: impulso.simulate(path).summary,
+        "impulso.simulate(presets.get)": lambda: impulso.simulate(impulso.presets.get("thesis")),
+        "impulso.simulate(Scenario)": lambda: impulso.simulate(s),
+    }
+    print(f"\nthe call a user makes, min of {repeats}, against the core's own call ({core_ms:.3f} ms):")
+    for name, fn in calls.items():
+        best = min(timed(fn)[1] for _ in range(repeats)) * 1e3
+        print(f"{name:42} {best:8.3f} ms  {best / core_ms:5.2f}x the core")
 
 
 if __name__ == "__main__":

@@ -10,7 +10,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use impulso_core::integrators::{Integrator, OdeSystem, Settings};
+use impulso_core::integrators::{Integrator, OdeSystem, Settings, Wake, POLL_STEPS};
 use impulso_core::spec::Method;
 
 const N: usize = 18;
@@ -84,15 +84,18 @@ fn main() {
             let mut y = y0();
             let mut seen = 0u64;
             let started = Instant::now();
+            // As the propagator uses it: the observer sees the steps its wake time asks for (none
+            // here) and every POLL_STEPS-th, where a run reads its cancel flag.
+            let mut wake = Wake::at(f64::INFINITY);
             integ
-                .integrate_all(black_box(&sys), 0.0, &mut y, t_end, |step| {
+                .integrate(black_box(&sys), 0.0, &mut y, t_end, &mut wake, |step| {
                     seen += 1;
                     black_box(step.t1());
-                    Ok(())
+                    Ok(f64::INFINITY)
                 })
                 .expect("the decay integrates");
             best = best.min(started.elapsed().as_secs_f64());
-            assert_eq!(seen, integ.stats().steps);
+            assert_eq!(seen, integ.stats().steps / u64::from(POLL_STEPS));
             stats = Some(integ.stats());
             y_end = y;
         }
