@@ -1,4 +1,4 @@
-"""What a run returns: the time series (DESIGN.md's columns), the summary, and the files.
+"""What a run returns: the time series (the README's "Files and columns"), the summary, and the files.
 
 `Result.summary` is the content of `summary.json`: the final osculating state, the propellant
 and impulse, the §7 analytic cross-check from the accumulated Δv, solver statistics, the resolved
@@ -166,7 +166,7 @@ class Result:
         return row
 
     def analytic(self) -> dict:
-        """PHYSICS.md §7 from the accumulated Δv, as if it were one impulse at t = 0."""
+        """The corrected post-impulse orbit (docs/models.md) from the accumulated Δv, as if it were one impulse at t = 0."""
         from impulso.maneuver import post_impulse_orbit
 
         r0 = [float(x) for x in self.problem["r_eci"]]

@@ -1,5 +1,5 @@
 //! Attitude math: 3-2-1 Euler angles, direction cosine matrices and quaternions
-//! (PHYSICS.md §3). A DCM `dcm_b_from_r` maps reference-frame components to body components;
+//! (docs/conventions.md, "Attitude"). A DCM `dcm_b_from_r` maps reference-frame components to body components;
 //! a quaternion `q_eci_from_b` rotates body vectors into ECI (scalar first, Hamilton product).
 
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};

@@ -1,4 +1,4 @@
-//! Osculating orbital elements from a state vector and back (PHYSICS.md §7). Defined
+//! Osculating orbital elements from a state vector and back (docs/conventions.md, "Orbital elements"). Defined
 //! everywhere: at e → 0 and i → 0 the undefined angles are set to 0 and the argument of
 //! latitude / true longitude carry the position; e ≥ 1 is reported as parabolic or hyperbolic.
 

@@ -1,4 +1,4 @@
-//! Reference frames (PHYSICS.md §2). LVLH: z toward Earth's centre, y opposite the orbit
+//! Reference frames (docs/conventions.md, "Frames"). LVLH: z toward Earth's centre, y opposite the orbit
 //! angular momentum, x = y × z (along the velocity on a circular orbit).
 
 use nalgebra::{Matrix3, Vector3};

@@ -1,4 +1,4 @@
-//! The sampled time series: one row per output time, the columns of DESIGN.md.
+//! The sampled time series: one row per output time, the columns of the README's "Files and columns".
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 

@@ -9,9 +9,9 @@ use crate::error::{Error, Result};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum AttitudeModel {
-    /// Coupled nonlinear rigid body with quaternion kinematics (PHYSICS.md §4).
+    /// Coupled nonlinear rigid body with quaternion kinematics (docs/models.md, "The reference model").
     Nonlinear,
-    /// The thesis's linearised Euler-angle model, as published (PHYSICS.md §6).
+    /// The thesis's linearised Euler-angle model, as published (docs/models.md, "The thesis's model").
     ThesisLinear,
 }
 

@@ -1,4 +1,4 @@
-//! The thesis's own attitude model, reproduced as published (PHYSICS.md §6; thesis eqs.
+//! The thesis's own attitude model, reproduced as published (docs/models.md, "The thesis's model"; thesis eqs.
 //! 3-53 to 3-55, Simulink eqs. 4-6 to 4-8). With `g = 3μ/(2R³)` at the initial radius R:
 //!
 //! ```text

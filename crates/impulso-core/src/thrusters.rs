@@ -60,7 +60,7 @@ impl Loads {
     }
 }
 
-/// The thesis's 8-thruster layout (PHYSICS.md §5) on a box of edges `size_b`: thruster k+1 at
+/// The thesis's 8-thruster layout (docs/conventions.md, "Thrusters") on a box of edges `size_b`: thruster k+1 at
 /// index k, each at a corner, pushing along ±x or ±z.
 pub fn cube8(size_b: [f64; 3], thrust: f64, isp: Option<f64>) -> Vec<ThrusterSpec> {
     let (a, b, c) = (0.5 * size_b[0], 0.5 * size_b[1], 0.5 * size_b[2]);

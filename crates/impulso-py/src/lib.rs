@@ -69,7 +69,7 @@ fn parse(problem_json: &str) -> PyResult<Problem> {
 }
 
 /// Propagates one problem (JSON of `impulso_core::spec::Problem`).
-/// Returns `(columns, stats)`: a dict of numpy arrays named as DESIGN.md's time series, and
+/// Returns `(columns, stats)`: a dict of numpy arrays named as the time-series columns (README, "Files and columns"), and
 /// the solver's figures.
 #[pyfunction]
 #[pyo3(signature = (problem_json, progress=None, cancel=None))]
@@ -166,7 +166,7 @@ fn euler321_lvlh(r_eci: [f64; 3], v_eci: [f64; 3], q_eci_from_b: [f64; 4]) -> (f
     impulso_core::output::Sample::euler_lvlh(&Vector3::from(r_eci), &Vector3::from(v_eci), &dcm)
 }
 
-/// The thesis's 8-thruster layout (PHYSICS.md §5) on a box of edges `size_m`: a list of
+/// The thesis's 8-thruster layout (docs/conventions.md, "Thrusters") on a box of edges `size_m`: a list of
 /// `{position_b, direction_b, thrust, isp}` dicts, thruster k at index k − 1.
 #[pyfunction]
 #[pyo3(signature = (size_m, thrust, isp=None))]

@@ -1,4 +1,4 @@
-//! 3-2-1 Euler angles, DCMs and quaternions (PHYSICS.md §3).
+//! 3-2-1 Euler angles, DCMs and quaternions (docs/conventions.md, "Attitude").
 
 use impulso_core::attitude::*;
 use impulso_core::frames::dcm_lvlh_from_eci;

@@ -1,4 +1,4 @@
-//! Orbital elements: round trips, and the degenerate cases (PHYSICS.md §7).
+//! Orbital elements: round trips, and the degenerate cases (docs/conventions.md, "Orbital elements").
 
 use impulso_core::constants::MU_EARTH;
 use impulso_core::elements::{from_state, to_state, Conic};

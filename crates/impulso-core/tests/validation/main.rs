@@ -1,5 +1,5 @@
-//! One test binary: validation of the core against closed forms (PHYSICS.md §9) and the
-//! thesis's documented behaviour (PHYSICS.md §5, §8).
+//! One test binary: validation of the core against closed forms (docs/validation.md) and the
+//! thesis's documented behaviour (docs/conventions.md, "Thrusters"; docs/validation.md).
 
 mod attitude;
 mod closed_forms;

@@ -1,4 +1,4 @@
-//! The thesis's documented behaviour (PHYSICS.md §5) and numbers (§8) with the reference model.
+//! The thesis's documented behaviour (docs/conventions.md, "Thrusters") and numbers (docs/validation.md) with the reference model.
 //!
 //! Tolerances: dop853 at rtol 1e-10 on a rate state scaled by 1e-3 rad/s gives an absolute
 //! rate error near 1e-13 rad/s per step over ~10² steps; 1e-9 rad/s leaves room for rounding
@@ -72,7 +72,7 @@ fn thesis_thruster_1_pitches_and_yaws_negative_and_raises_the_orbit() {
     assert!((out.impulse - 0.05).abs() < 1e-15);
     let a0 = col(t, "a_m")[0];
     let da = last(t, "a_m") - a0;
-    // §8: +20.076 m for an along-track impulse; the body turns by ~0.0075 rad during the
+    // docs/validation.md: +20.076 m for an along-track impulse; the body turns by ~0.0075 rad during the
     // pulse, which costs a relative 1e-5 of the along-track part.
     assert!((da - 20.076).abs() < 2e-3, "Δa = {da}");
     assert!((last(t, "e") - 2.721e-6).abs() < 2e-9, "e = {}", last(t, "e"));

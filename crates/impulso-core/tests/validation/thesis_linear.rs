@@ -1,4 +1,4 @@
-//! The thesis's model as published (PHYSICS.md §6), and where it departs from the reference.
+//! The thesis's model as published (docs/models.md, "The thesis's model"), and where it departs from the reference.
 
 use impulso_core::integrators::OdeSystem;
 use impulso_core::spec::AttitudeModel;
@@ -37,7 +37,7 @@ fn thesis_linear_right_hand_side_is_eqs_4_6_to_4_8() {
 fn thesis_linear_agrees_on_rates_and_differs_in_roll() {
     // Thruster 1: both models give −0.3 rad/s in pitch and yaw rate. The linear model keeps
     // roll at zero, while a real rotation about two axes at once moves the 3-2-1 roll angle
-    // (the thesis saw ~3° of roll error against Spacecraft Dynamics; deviation 1 of §6).
+    // (the thesis saw ~3° of roll error against Spacecraft Dynamics, its section 4.5.2; deviation 1 in docs/models.md).
     let mut p = thesis(&[(1, 2.0, 2.05), (2, 3.0, 3.05)]);
     let reference = run(&p);
     p.model = AttitudeModel::ThesisLinear;
