@@ -3,7 +3,7 @@
 use impulso_core::constants::{J_EARTH, MU_EARTH, R_EARTH};
 use impulso_core::elements::{from_state, to_state};
 use impulso_core::output::Table;
-use impulso_core::spec::Problem;
+use impulso_core::spec::{FiringSpec, Problem};
 use nalgebra::{Matrix3, UnitQuaternion, Quaternion, Vector3};
 use std::f64::consts::TAU;
 
@@ -248,4 +248,65 @@ fn closed_form_gravity_gradient_pitch_libration() {
     assert!((amplitude - pitch0.to_degrees()).abs() < 1e-3 * pitch0.to_degrees());
     // Pitch does not leak into roll or yaw.
     assert!(col(t, "roll_deg").iter().all(|x| x.abs() < 1e-8));
+}
+
+/// A 500 km orbit at 51.6° under J2, one revolution.
+fn j2_orbit(firings: &[FiringSpec], duration: f64) -> Problem {
+    let (r, v) = circular(500e3, 51.6f64.to_radians(), 0.3);
+    let mut p = thesis(&[]);
+    p.thrusters = vec![central_thruster([1.0, 0.0, 0.0], 1.0, None)];
+    p.firings = firings.to_vec();
+    p.zonal_degree = 2;
+    p.r_eci = r;
+    p.v_eci = v;
+    p.q_eci_from_b = q_lvlh(r, v, 0.0, 0.0, 0.0);
+    // Body x along the velocity, held: the body turns with the orbit (rate = orbit rate).
+    let n = (MU_EARTH / Vector3::from(r).norm().powi(3)).sqrt();
+    p.omega_b = [0.0, -n, 0.0];
+    p.gravity_gradient = false;
+    p.duration = duration;
+    p.output_step = 10.0;
+    p.integrator = dop853(1e-12);
+    p
+}
+
+fn mean_a_of_rows(t: &Table) -> Vec<f64> {
+    (0..t.len())
+        .map(|k| {
+            let r = Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
+            let v = Vector3::new(col(t, "vx_m_s")[k], col(t, "vy_m_s")[k], col(t, "vz_m_s")[k]);
+            impulso_core::elements::mean_semi_major_axis(MU_EARTH, R_EARTH, J_EARTH[0], &r, &v)
+        })
+        .collect()
+}
+
+/// The osculating a swings by kilometres twice a revolution under J2; Kozai's first-order
+/// short-period term takes that out, leaving the second order, J2² a ≈ 8 m (tolerance 5×).
+#[test]
+fn closed_form_mean_semi_major_axis_is_steady_under_j2() {
+    let out = run(&j2_orbit(&[], 5700.0));
+    let osc = col(&out.table, "a_m");
+    let mean = mean_a_of_rows(&out.table);
+    let spread = |x: &[f64]| x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(spread(osc) > 10e3, "osculating spread {} m", spread(osc));
+    let tol = 5.0 * J_EARTH[0] * J_EARTH[0] * 6.878e6;
+    assert!(spread(&mean) < tol, "mean spread {} m > {tol} m", spread(&mean));
+}
+
+/// An along-track burn of Δv from a circular orbit raises a by 2 a^{3/2} Δv/√μ to first order,
+/// with J2 or without (the J2 correction to that is of order J2 Δa, a few metres). The mean Δa
+/// finds it a quarter revolution later; the osculating Δa is off by kilometres there.
+#[test]
+fn closed_form_mean_delta_a_matches_the_impulse_under_j2() {
+    // 1 N on 5 kg for 5 s: Δv = 1 m/s.
+    let burn = [FiringSpec { thruster: 0, start: 100.0, end: 105.0 }];
+    let out = run(&j2_orbit(&burn, 100.0 + 5700.0 / 4.0));
+    let mean = mean_a_of_rows(&out.table);
+    let a0 = mean[0];
+    let expected = 2.0 * a0.powf(1.5) * 1.0 / MU_EARTH.sqrt();
+    let mean_da = mean[mean.len() - 1] - a0;
+    let osc = col(&out.table, "a_m");
+    let osc_da = osc[osc.len() - 1] - osc[0];
+    assert!((mean_da - expected).abs() < 40.0, "mean Δa {mean_da} m vs {expected} m");
+    assert!((osc_da - expected).abs() > 1e3, "osculating Δa {osc_da} m is not far from {expected} m");
 }
