@@ -44,8 +44,8 @@ CUSTOM = {
 
 # (case id, scenario data or raw text, field path expected in the message, words of the rule)
 CASES = [
-    ("negative mass", with_("spacecraft.mass_kg", -5), "spacecraft.mass_kg", "greater than 0"),
-    ("zero size", with_("spacecraft.size_m", [0.1, 0.0, 0.1]), "spacecraft.size_m[1]", "greater than 0"),
+    ("negative mass", with_("spacecraft.mass_kg", -5), "spacecraft.mass_kg", "at least 0.001"),
+    ("zero size", with_("spacecraft.size_m", [0.1, 0.0, 0.1]), "spacecraft.size_m[1]", "at least 0.001"),
     ("short vector", with_("spacecraft.size_m", [0.1, 0.1]), "spacecraft.size_m", "3 numbers"),
     ("mass not a number", with_("spacecraft.mass_kg", "heavy"), "spacecraft.mass_kg", "number"),
     ("end not after start", with_("firings[0].end_s", 5.0), "firings[0].end_s", "greater than start_s"),
@@ -96,10 +96,12 @@ CASES = [
         "spacecraft.inertia_kgm2",
         "symmetric",
     ),
-    ("isp zero", with_("thrusters.isp_s", 0), "thrusters.isp_s", "greater than 0"),
+    ("isp zero", with_("thrusters.isp_s", 0), "thrusters.isp_s", "at least 1"),
     (
         "propellant beyond the mass",
-        with_("thrusters", {"layout": "cube8", "thrust_N": 100.0, "isp_s": 0.05}),
+        # 10 N at Isp 1 s for 5 s: 5.1 kg of the 5 kg vehicle
+        {**with_("thrusters", {"layout": "cube8", "thrust_N": 10.0, "isp_s": 1.0}),
+         "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 5.0}]},
         "firings",
         "propellant",
     ),
@@ -110,6 +112,19 @@ CASES = [
     ("rate too high", with_("attitude.rate_rad_s", [50, 0, 0]), "attitude.rate_rad_s[0]", "at most"),
     ("empty name", with_("name", ""), "name", "empty"),
     ("missing firing field", with_("firings", [{"thruster": 1, "start_s": 1}]), "firings[0].end_s", "required"),
+    # Issue 6: values that passed validation and then crashed the core or the compiled problem.
+    ("mass 1e-308", with_("spacecraft.mass_kg", 1e-308), "spacecraft.mass_kg", "at least 0.001"),
+    ("inertia 1e-200", with_("spacecraft.inertia_kgm2", [1e-200] * 3), "spacecraft.inertia_kgm2", "below 1e-10"),
+    ("size 1e308", with_("spacecraft.size_m", [1e308, 0.1, 0.1]), "spacecraft.size_m[0]", "at most 100"),
+    ("altitude 1e308", with_("orbit.circular.altitude_km", 1e308), "orbit.circular.altitude_km", "at most"),
+    ("epoch overflows in UTC", with_("orbit.epoch", "0001-01-01T00:00:00+14:00"), "orbit.epoch", "1900-01-01"),
+    (
+        "50 N on 1 kg for 6000 s",
+        {**with_("spacecraft.mass_kg", 1.0), "duration_s": 6000.0, "output_step_s": 1.0,
+         "thrusters": {"layout": "cube8", "thrust_N": 50.0}, "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 6000.0}]},
+        "firings",
+        "spin the vehicle up to",
+    ),  # fmt: skip
     ("YAML syntax error", "name: x\nfirings: [\n", "", "not valid YAML at line 3"),
     ("a list, not a mapping", "- 1\n- 2\n", "", "mapping"),
     ("duplicated key", "name: a\nname: b\n", "", "given twice"),
@@ -165,3 +180,37 @@ def test_unknown_option_is_a_usage_error(cli):
 def test_maneuver_bad_input(cli, args):
     r = cli("maneuver", *args)
     assert r.exit_code == 2 and args[0] in r.stderr
+
+
+class PanicException(BaseException):
+    """What PyO3 raises for a panic in the core: a BaseException, not an Exception."""
+
+
+@pytest.mark.parametrize("error", [PanicException("validated positive definite"), RuntimeError("boom\nmore")])
+def test_an_unexpected_error_is_one_line_and_exit_1(cli, tmp_path, monkeypatch, error):
+    import sys
+
+    def boom(*args, **kwargs):
+        raise error
+
+    monkeypatch.setattr(sys.modules["impulso.simulate"], "simulate", boom)
+    p = tmp_path / "s.yaml"
+    p.write_text(presets.text("thesis"))
+    r = cli("run", p)
+    assert r.exit_code == 1 and "Traceback" not in r.output
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: internal error") and type(error).__name__ in lines[0], r.stderr
+
+
+def test_an_error_outside_the_commands_is_one_line_and_exit_1(monkeypatch, capsys):
+    from impulso import cli as cli_module
+
+    def broken(*args, **kwargs):
+        raise PanicException("inside typer")
+
+    monkeypatch.setattr(cli_module, "app", broken)
+    with pytest.raises(SystemExit) as e:
+        cli_module.main(["--version"])
+    assert e.value.code == 1
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "internal error (PanicException: inside typer)" in err

@@ -122,9 +122,9 @@ def test_reentry_exits_1_with_a_message(cli, tmp_path):
     s.update(
         duration_s=4000.0,
         output_step_s=10.0,
-        thrusters={"layout": "cube8", "thrust_N": 2e4},
-        firings=[{"thruster": 5, "start_s": 0.0, "end_s": 0.05}, {"thruster": 6, "start_s": 0.0, "end_s": 0.05}],
-    )  # 5 + 6: 400 m/s retrograde, perigee inside the Earth
+        thrusters={"layout": "cube8", "thrust_N": 250.0},
+        firings=[{"thruster": 5, "start_s": 0.0, "end_s": 4.0}, {"thruster": 6, "start_s": 0.0, "end_s": 4.0}],
+    )  # 5 + 6 at 100 m/s² (the bound) for 4 s: 400 m/s retrograde, perigee inside the Earth
     p = tmp_path / "down.yaml"
     p.write_text(yaml.safe_dump(s))
     r = cli("run", p)

@@ -51,8 +51,10 @@ def test_summary_content(preset_result):
 def test_summary_of_an_escape_has_no_nan(tmp_path):
     s = presets.get("thesis").model_copy(update={"name": "escape"})
     s = impulso.Scenario.from_dict(
-        {**s.to_dict(), "thrusters": {"layout": "cube8", "thrust_N": 2e5}, "firings": [
-            {"thruster": 1, "start_s": 0.0, "end_s": 0.05}, {"thruster": 2, "start_s": 0.0, "end_s": 0.05}]}
+        # 1+2 push along +x without torque at 100 m/s² (the bound) for 40 s: Δv 4 km/s, beyond
+        # the 3.05 km/s escape needs at 1000 km.
+        {**s.to_dict(), "duration_s": 60.0, "output_step_s": 0.1, "thrusters": {"layout": "cube8", "thrust_N": 250.0},
+         "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 40.0}, {"thruster": 2, "start_s": 0.0, "end_s": 40.0}]}
     )  # fmt: skip
     r = impulso.simulate(s)
     f = r.summary["final"]
@@ -125,8 +127,8 @@ def test_simulate_many_keeps_order_and_reports_failures():
     down = ok.to_dict() | {
         "duration_s": 4000.0,
         "output_step_s": 10.0,
-        "thrusters": {"layout": "cube8", "thrust_N": 2e4},
-        "firings": [{"thruster": 5, "start_s": 0.0, "end_s": 0.05}, {"thruster": 6, "start_s": 0.0, "end_s": 0.05}],
+        "thrusters": {"layout": "cube8", "thrust_N": 250.0},  # 5 + 6 at 100 m/s² for 4 s: 400 m/s retrograde
+        "firings": [{"thruster": 5, "start_s": 0.0, "end_s": 4.0}, {"thruster": 6, "start_s": 0.0, "end_s": 4.0}],
     }
     out = impulso.simulate_many([ok, down, presets.get("thesis")], return_exceptions=True)
     assert out[0].scenario.name == "thesis-collinear" and out[2].scenario.name == "thesis"

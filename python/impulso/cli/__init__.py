@@ -37,4 +37,17 @@ def _root(
 
 
 def main(argv: list[str] | None = None) -> None:
-    app(args=argv if argv is not None else sys.argv[1:], prog_name="impulso")
+    # Every command maps its errors (common.handle_errors); this catches what escapes them
+    # (an import, typer itself), so that no traceback reaches the user.
+    try:
+        app(args=argv if argv is not None else sys.argv[1:], prog_name="impulso")
+    except (SystemExit, KeyboardInterrupt):
+        raise
+    except BaseException as e:
+        import os
+
+        from impulso.cli.common import FAILURE, fail, unexpected
+
+        if os.environ.get("IMPULSO_DEBUG"):
+            raise
+        raise SystemExit(fail(unexpected(e), FAILURE).exit_code) from None

@@ -1,7 +1,8 @@
 """What every command shares: consoles, scenario loading, and the error policy.
 
-Exit codes (DESIGN.md): 0 ok, 2 bad input (the message names the field and the rule), 1 anything
-else. No traceback reaches the user unless IMPULSO_DEBUG=1.
+Exit codes (README.md, "The command line"): 0 ok, 2 bad input (the message names the field and
+the rule), 1 anything else. No traceback reaches the user unless IMPULSO_DEBUG=1, not even for a
+panic in the core (PyO3's PanicException is a BaseException).
 """
 
 from __future__ import annotations
@@ -72,12 +73,20 @@ def handle_errors(fn: Callable) -> Callable:
             raise fail(str(e), FAILURE) from None
         except KeyboardInterrupt:
             raise fail("interrupted", FAILURE) from None
-        except Exception as e:  # a bug: say so, briefly
-            if os.environ.get("IMPULSO_DEBUG"):
+        except BaseException as e:  # a bug: say so, briefly
+            # BaseException too: PyO3's PanicException (a panic in the core) derives from it.
+            if os.environ.get("IMPULSO_DEBUG") or isinstance(e, GeneratorExit):
                 raise
-            raise fail(f"{type(e).__name__}: {e} (set IMPULSO_DEBUG=1 for the traceback)", FAILURE) from None
+            raise fail(unexpected(e), FAILURE) from None
 
     return wrapper
+
+
+def unexpected(e: BaseException) -> str:
+    """One line for an error that is a bug of ours: its type and first line, and what to do."""
+    first = str(e).strip().splitlines()[0] if str(e).strip() else ""
+    what = f"{type(e).__name__}: {first}" if first else type(e).__name__
+    return f"internal error ({what}); please report it (set IMPULSO_DEBUG=1 for the traceback)"
 
 
 def load_scenario(source: str):

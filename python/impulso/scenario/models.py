@@ -1,9 +1,10 @@
-"""The scenario: what a user writes (DESIGN.md "Scenario file"), validated.
+"""The scenario: what a user writes (docs/scenario.md), validated.
 
 This module is the one source of truth for the scenario's fields, defaults (the thesis app's,
-seed chapter 5), units and rules; the JSON Schema in `schema/scenario.schema.json` is generated
-from it. Every model forbids unknown keys, every number must be finite, and every rule that
-fails names the field it concerns. A scenario that validates compiles and runs.
+chapter 5 of the thesis), units and rules; the JSON Schema in `schema/scenario.schema.json` is
+generated from it. Every model forbids unknown keys, every number must be finite and within a
+physical bound (`limits.py`, each with its reason), and every rule that fails names the field it
+concerns. A scenario that validates compiles and runs within the core's step limit (`cost.py`).
 
 Decisions worth knowing:
 - A firing that starts at or after `duration_s` (less 1 µs) is rejected (it would never happen: almost
@@ -12,7 +13,9 @@ Decisions worth knowing:
   their union (its force is not doubled).
 - Firing times are rounded to the nanosecond when compiled (a firing lasts at least 1 µs).
 - A custom thruster's `direction` may have any non-zero length; it is normalised when compiled.
-- With an `isp_s`, the scheduled propellant must be less than the vehicle's mass.
+- With an `isp_s`, the scheduled propellant must leave at least 1 g (MIN_MASS_KG) of vehicle.
+- The inertia tensor, given or the box's, must be invertible in double precision: principal
+  moments within 1e-10..1e9 kg·m² and a condition number (largest / smallest) of at most 1e12.
 """
 
 from __future__ import annotations
@@ -25,30 +28,59 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
 from impulso.constants import MU_EARTH, R_EARTH, G0
+from impulso.scenario import cost
 from impulso.scenario.issues import Rule
+from impulso.scenario.limits import (
+    MAX_ALTITUDE_KM,
+    MAX_DURATION_S,
+    MAX_EPOCH,
+    MAX_FIRINGS,
+    MAX_INERTIA_CONDITION,
+    MAX_ISP_S,
+    MAX_MASS_KG,
+    MAX_MOMENT_KGM2,
+    MAX_OUTPUT_ROWS,
+    MAX_POSITION_M,
+    MAX_RADIUS_KM,
+    MAX_RADIUS_M,
+    MAX_RATE_RAD_S,
+    MAX_SIZE_M,
+    MAX_SPEED_PER_ESCAPE,
+    MAX_THRUST_N,
+    MAX_THRUSTERS,
+    MIN_DURATION_S,
+    MIN_EPOCH,
+    MIN_FIRING_S,
+    MIN_ISP_S,
+    MIN_MASS_KG,
+    MIN_MOMENT_KGM2,
+    MIN_SIZE_M,
+    MIN_THRUST_N,
+    MIN_TIME_STEP_S,
+)
 
-# Limits that keep an accepted scenario runnable on a laptop.
-MAX_DURATION_S = 30 * 86400.0
-MAX_OUTPUT_ROWS = 2_000_000
-MAX_RK4_STEPS = 20_000_000
-MAX_RATE_RAD_S = 10.0
-MAX_FIRINGS = 10_000
-MIN_FIRING_S = 1e-6
-# rk4's fixed step must resolve the orbit: at most this fraction of the local circular period.
-RK4_MAX_STEP_PER_PERIOD = 1.0 / 100.0
-MAX_THRUSTERS = 64  # `thrusters_on` is a 64-bit mask
-# Adaptive steps per radian of rotation (or of orbit) ≈ C · rtol^(−1/order): fitted to the core's
-# dop853 and dopri5 on tumbling bodies (1.7 and 15 steps/rad at rtol 1e-10). The estimate keeps
-# accepted runs well inside the core's 50,000,000-step limit (about 1 µs per step).
-STEPS_PER_RAD = {"dop853": (0.095, 8), "dopri5": (0.151, 5)}
-MAX_ADAPTIVE_STEPS = 20_000_000
+
+def _bounded(lo: float | None, hi: float | None, *, gt: bool = False) -> Any:
+    kw: dict[str, Any] = {"allow_inf_nan": False}
+    if lo is not None:
+        kw["gt" if gt else "ge"] = lo
+    if hi is not None:
+        kw["le"] = hi
+    return Annotated[float, Field(**kw)]
+
 
 Finite = Annotated[float, Field(allow_inf_nan=False)]
-Positive = Annotated[float, Field(gt=0, allow_inf_nan=False)]
 Vec3 = Annotated[list[Finite], Field(min_length=3, max_length=3)]
-PositiveVec3 = Annotated[list[Positive], Field(min_length=3, max_length=3)]
-Angle = Annotated[float, Field(allow_inf_nan=False, ge=-360.0, le=360.0)]
-Inclination = Annotated[float, Field(allow_inf_nan=False, ge=0.0, le=180.0)]
+Angle = _bounded(-360.0, 360.0)
+Inclination = _bounded(0.0, 180.0)
+Mass = _bounded(MIN_MASS_KG, MAX_MASS_KG)
+Size = _bounded(MIN_SIZE_M, MAX_SIZE_M)
+Thrust = _bounded(MIN_THRUST_N, MAX_THRUST_N)
+Isp = _bounded(MIN_ISP_S, MAX_ISP_S)
+Time = _bounded(0.0, MAX_DURATION_S)
+Step = _bounded(MIN_TIME_STEP_S, MAX_DURATION_S)
+Position = _bounded(-MAX_POSITION_M, MAX_POSITION_M)
+Radius = _bounded(-MAX_RADIUS_M, MAX_RADIUS_M)
 
 DEFAULT_EPOCH = datetime(2026, 1, 1, tzinfo=timezone.utc)
 
@@ -63,15 +95,20 @@ class Strict(BaseModel):
 class Spacecraft(Strict):
     """The rigid vehicle: a uniform box unless `inertia_kgm2` is given."""
 
-    mass_kg: Positive = Field(5.0, description="Initial (wet) mass, kg.")
-    size_m: PositiveVec3 = Field(
+    mass_kg: Mass = Field(
+        5.0, description=f"Initial (wet) mass, kg, from {MIN_MASS_KG:g} (a chip-sat) to {MAX_MASS_KG:g}."
+    )
+    size_m: Annotated[list[Size], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [0.1, 0.1, 0.1],
-        description="Box edges along body x, y, z, m. Places the cube8 thrusters and gives the box inertia.",
+        description="Box edges along body x, y, z, m, each from 0.001 to 100. Places the cube8 thrusters "
+        "and gives the box inertia.",
     )
     inertia_kgm2: list[Finite] | list[Vec3] | None = Field(
         None,
         description="Principal moments [Ixx, Iyy, Izz] or a symmetric 3x3 tensor about the centre of mass, "
-        "body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used.",
+        "body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used. "
+        f"Principal moments from {MIN_MOMENT_KGM2:g} to {MAX_MOMENT_KGM2:g} kg·m², largest/smallest at most "
+        f"{MAX_INERTIA_CONDITION:g} (the core inverts it).",
     )
 
     @field_validator("inertia_kgm2", mode="before")
@@ -100,6 +137,8 @@ class Spacecraft(Strict):
             return v
         m = np.diag(v) if not isinstance(v[0], list) else np.array(v, dtype=float)
         scale = float(np.max(np.abs(m)))
+        if scale > MAX_MOMENT_KGM2:
+            raise Rule(f"components must be at most {MAX_MOMENT_KGM2:g} kg·m² in magnitude (got {scale:.4g})")
         if scale == 0 or not np.allclose(m, m.T, rtol=0, atol=1e-9 * scale):
             raise Rule("must be symmetric with non-zero moments" if scale else "must not be zero")
         eig = np.linalg.eigvalsh(m)
@@ -111,15 +150,55 @@ class Spacecraft(Strict):
                 "principal moments must satisfy the triangle inequality "
                 f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them"
             )
+        check_invertible(eig)
         return v
+
+    @model_validator(mode="after")
+    def _box_invertible(self) -> "Spacecraft":
+        # The bounds on mass and size keep the box within these limits; checked all the same,
+        # since the core inverts whatever it is given.
+        if self.inertia_kgm2 is None:
+            try:
+                check_invertible(sorted(self.box_moments()))
+            except Rule as e:
+                raise Rule(f"the box inertia of size_m and mass_kg: {e.reason}", "size_m") from None
+        return self
+
+    def box_moments(self) -> list[float]:
+        """Principal moments of the uniform box of `size_m` and `mass_kg`, kg·m²."""
+        x, y, z = self.size_m
+        return [self.mass_kg / 12.0 * q for q in (y * y + z * z, x * x + z * z, x * x + y * y)]
+
+    def diagonal_inertia(self) -> list[float] | None:
+        """[Ixx, Iyy, Izz] when the inertia is diagonal in body axes (the box, or moments given)."""
+        v = self.inertia_kgm2
+        if v is None:
+            return self.box_moments()
+        return None if isinstance(v[0], list) else list(v)
 
     def inertia_b(self) -> np.ndarray:
         """Inertia tensor, kg·m², body axes, at `mass_kg`."""
         if self.inertia_kgm2 is None:
-            x, y, z = self.size_m
-            return self.mass_kg / 12.0 * np.diag([y * y + z * z, x * x + z * z, x * x + y * y])
+            return np.diag(self.box_moments())
         v = self.inertia_kgm2
         return np.array(v, dtype=float) if isinstance(v[0], list) else np.diag(np.array(v, dtype=float))
+
+
+def check_invertible(eig: np.ndarray) -> None:
+    """Principal moments (ascending) the core can invert, with physical magnitudes."""
+    lo, hi = float(eig[0]), float(eig[-1])  # ascending
+    if lo < MIN_MOMENT_KGM2:
+        raise Rule(
+            f"smallest principal moment {lo:.4g} kg·m² is below {MIN_MOMENT_KGM2:g} kg·m² "
+            "(a 1 g, 1 mm body has 1.7e-10): check the units"
+        )
+    if hi > MAX_MOMENT_KGM2:
+        raise Rule(f"largest principal moment {hi:.4g} kg·m² is above {MAX_MOMENT_KGM2:g} kg·m²: check the units")
+    if hi / lo > MAX_INERTIA_CONDITION:
+        raise Rule(
+            f"inertia is ill-conditioned (condition number {hi / lo:.3g}, at most {MAX_INERTIA_CONDITION:g}): "
+            "its inverse would lose every significant digit; no rigid body is that thin"
+        )
 
 
 # ---------------------------------------------------------------- thrusters
@@ -127,22 +206,24 @@ class Spacecraft(Strict):
 
 class CustomThruster(Strict):
     id: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number used by `firings` (1..64).")
-    position_m: Vec3 = Field(description="Nozzle position from the centre of mass, body axes, m.")
+    position_m: Annotated[list[Position], Field(min_length=3, max_length=3)] = Field(
+        description="Nozzle position from the centre of mass, body axes, m (each within ±100)."
+    )
     direction: Vec3 = Field(
         description="Direction of the force on the vehicle, body axes (Basilisk's thrDir_B); normalised."
     )
-    thrust_N: Positive = Field(description="Thrust while firing, N.")
-    isp_s: Positive | None = Field(None, description="Specific impulse, s; null: no propellant use.")
+    thrust_N: Thrust = Field(description="Thrust while firing, N, from 1e-9 to 1e6.")
+    isp_s: Isp | None = Field(None, description="Specific impulse, s, from 1 to 1e5; null: no propellant use.")
 
     @field_validator("direction")
     @classmethod
     def _nonzero(cls, v: list[float]) -> list[float]:
-        if math.sqrt(sum(x * x for x in v)) < 1e-9:
+        if math.hypot(*v) < 1e-9:
             raise Rule("must be a non-zero vector")
         return v
 
     def unit_direction(self) -> list[float]:
-        n = math.sqrt(sum(x * x for x in self.direction))
+        n = math.hypot(*self.direction)  # hypot: no overflow for components near 1e308
         return [x / n for x in self.direction]
 
 
@@ -150,10 +231,13 @@ class Thrusters(Strict):
     """Either the thesis's eight corner thrusters (`layout: cube8`) or a `custom` list."""
 
     layout: Literal["cube8"] | None = Field(
-        None, description="cube8: PHYSICS.md §5, scaled to spacecraft.size_m (the default)."
+        None, description="cube8: the thesis's eight corner thrusters (docs/conventions.md), scaled to "
+        "spacecraft.size_m (the default)."
     )
-    thrust_N: Positive | None = Field(None, description="cube8: every thruster's thrust, N (default 1).")
-    isp_s: Positive | None = Field(None, description="cube8: specific impulse, s; null: no propellant use.")
+    thrust_N: Thrust | None = Field(None, description="cube8: every thruster's thrust, N, from 1e-9 to 1e6 (default 1).")
+    isp_s: Isp | None = Field(
+        None, description="cube8: specific impulse, s, from 1 to 1e5; null: no propellant use."
+    )
     custom: list[CustomThruster] | None = Field(None, description="Thrusters in any layout.")
 
     @model_validator(mode="after")
@@ -192,9 +276,9 @@ class Thrusters(Strict):
 
 
 class Firing(Strict):
-    thruster: int = Field(ge=1, description="Thruster number (1..8 for cube8).")
-    start_s: Annotated[float, Field(ge=0.0, allow_inf_nan=False)] = Field(description="Valve opens, s.")
-    end_s: Finite = Field(description="Valve closes, s (clipped to duration_s).")
+    thruster: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number (1..8 for cube8).")
+    start_s: Time = Field(description="Valve opens, s.")
+    end_s: Time = Field(description="Valve closes, s (clipped to duration_s; at most 30 days).")
 
     @model_validator(mode="after")
     def _ordered(self) -> "Firing":
@@ -209,7 +293,11 @@ class Firing(Strict):
 
 
 class Circular(Strict):
-    altitude_km: Positive = Field(1000.0, description="Height above the equatorial radius, km.")
+    altitude_km: _bounded(0.0, MAX_ALTITUDE_KM, gt=True) = Field(
+        1000.0,
+        description="Height above the equatorial radius, km, at most 1.49 million km (the radius stays "
+        "inside the Earth's Hill sphere, 1.5 million km).",
+    )
     inclination_deg: Inclination = 0.0
     raan_deg: Angle = 0.0
     arg_latitude_deg: Angle = Field(
@@ -220,7 +308,9 @@ class Circular(Strict):
 
 
 class Keplerian(Strict):
-    a_km: Positive = Field(description="Semi-major axis, km.")
+    a_km: _bounded(0.0, MAX_RADIUS_KM, gt=True) = Field(
+        description="Semi-major axis, km; the apoapsis a·(1 + e) at most 1.5 million km (the Earth's Hill sphere)."
+    )
     e: Annotated[float, Field(ge=0.0, lt=1.0, allow_inf_nan=False)] = Field(
         0.0, description="Eccentricity, 0 <= e < 1 (use `state` for escape trajectories)."
     )
@@ -231,8 +321,10 @@ class Keplerian(Strict):
 
 
 class StateVector(Strict):
-    r_m: Vec3 = Field(description="Position, ECI, m.")
-    v_m_s: Vec3 = Field(description="Velocity, ECI, m/s.")
+    r_m: Annotated[list[Radius], Field(min_length=3, max_length=3)] = Field(
+        description="Position, ECI, m: above the surface, |r| at most 1.5e9 (the Earth's Hill sphere)."
+    )
+    v_m_s: Vec3 = Field(description="Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|.")
 
 
 class Orbit(Strict):
@@ -241,12 +333,22 @@ class Orbit(Strict):
     circular: Circular | None = None
     keplerian: Keplerian | None = None
     state: StateVector | None = None
-    epoch: datetime = Field(DEFAULT_EPOCH, description="UTC epoch of t = 0 (ISO 8601).")
+    epoch: datetime = Field(
+        DEFAULT_EPOCH,
+        description="UTC epoch of t = 0 (ISO 8601; no offset means UTC), from 1900-01-01 to 2200-01-01 UTC.",
+    )
 
     @field_validator("epoch")
     @classmethod
     def _utc(cls, v: datetime) -> datetime:
-        return v.replace(tzinfo=timezone.utc) if v.tzinfo is None else v.astimezone(timezone.utc)
+        # The year first: converting 0001-01-01T00:00+14:00 to UTC would overflow `datetime`.
+        rule = f"must be from {MIN_EPOCH:%Y-%m-%d} to {MAX_EPOCH:%Y-%m-%d} UTC"
+        if not MIN_EPOCH.year <= v.year <= MAX_EPOCH.year:
+            raise Rule(f"{rule} (got year {v.year})")
+        v = v.replace(tzinfo=timezone.utc) if v.tzinfo is None else v.astimezone(timezone.utc)
+        if not MIN_EPOCH <= v <= MAX_EPOCH:
+            raise Rule(f"{rule} (got {v.isoformat()})")
+        return v
 
     @model_validator(mode="after")
     def _exactly_one(self) -> "Orbit":
@@ -263,17 +365,37 @@ class Orbit(Strict):
                     f"({R_EARTH / 1e3:.3f} km)",
                     "keplerian",
                 )
-        if self.state is not None:
-            r = np.array(self.state.r_m)
-            v = np.array(self.state.v_m_s)
-            if np.linalg.norm(r) <= R_EARTH:
+            ra = k.a_km * 1e3 * (1 + k.e)
+            if ra > MAX_RADIUS_M:
                 raise Rule(
-                    f"|r_m| = {np.linalg.norm(r):.6g} m is below the Earth's surface ({R_EARTH:.0f} m)",
+                    f"apoapsis a_km·(1 + e) = {ra / 1e3:.6g} km is beyond the Earth's Hill sphere "
+                    f"({MAX_RADIUS_KM:g} km), where the Sun, not the Earth, holds the vehicle",
+                    "keplerian",
+                )
+        if self.state is not None:
+            rn = math.hypot(*self.state.r_m)
+            if rn <= R_EARTH:
+                raise Rule(f"|r_m| = {rn:.6g} m is below the Earth's surface ({R_EARTH:.0f} m)", "state", "r_m")
+            if rn > MAX_RADIUS_M:
+                raise Rule(
+                    f"|r_m| = {rn:.6g} m is beyond the Earth's Hill sphere ({MAX_RADIUS_M:g} m), "
+                    "where the Sun, not the Earth, holds the vehicle",
                     "state",
                     "r_m",
                 )
+            vn = math.hypot(*self.state.v_m_s)
+            v_max = MAX_SPEED_PER_ESCAPE * math.sqrt(2 * MU_EARTH / rn)
+            if vn > v_max:
+                raise Rule(
+                    f"|v_m_s| = {vn:.6g} m/s is more than {MAX_SPEED_PER_ESCAPE:g} times the escape speed at |r_m| "
+                    f"(at most {v_max:.6g} m/s): check the units (m/s)",
+                    "state",
+                    "v_m_s",
+                )
+            r = np.array(self.state.r_m)
+            v = np.array(self.state.v_m_s)
             h = np.linalg.norm(np.cross(r, v))
-            if h <= 1e-9 * np.linalg.norm(r) * max(np.linalg.norm(v), 1e-300):
+            if h <= 1e-9 * rn * max(vn, 1e-300):
                 raise Rule("must not be zero or parallel to r_m (no orbit plane, LVLH undefined)", "state", "v_m_s")
         return self
 
@@ -353,8 +475,12 @@ class Integrator(Strict):
     rtol: Annotated[float, Field(ge=1e-14, le=1e-3, allow_inf_nan=False)] = Field(
         1e-10, description="Relative tolerance of the adaptive methods."
     )
-    step_s: Positive | None = Field(None, description="rk4: the fixed step (required); adaptive: first step.")
-    max_step_s: Positive | None = Field(None, description="Largest adaptive step, s (null: unbounded).")
+    step_s: Step | None = Field(
+        None, description="rk4: the fixed step (required); adaptive: first step. s, from 1e-6 to 30 days."
+    )
+    max_step_s: Step | None = Field(
+        None, description="Largest adaptive step, s, from 1e-6 (null: unbounded)."
+    )
 
     @model_validator(mode="after")
     def _rk4_step(self) -> "Integrator":
@@ -370,10 +496,12 @@ class Scenario(Strict):
     """A complete simulation: vehicle, thrusters, firings, initial orbit and attitude, models."""
 
     name: Annotated[str, Field(min_length=1, max_length=120)] = "untitled"
-    duration_s: Annotated[float, Field(gt=0, le=MAX_DURATION_S, allow_inf_nan=False)] = Field(
-        10.0, description="Simulated time, s (at most 30 days)."
+    duration_s: _bounded(MIN_DURATION_S, MAX_DURATION_S) = Field(
+        10.0, description="Simulated time, s, from 0.001 to 30 days."
     )
-    output_step_s: Positive = Field(0.01, description="Time between output rows, s.")
+    output_step_s: Step = Field(
+        0.01, description="Time between output rows, s, from 1e-6 to duration_s (at most 2,000,000 rows)."
+    )
     spacecraft: Spacecraft = Field(default_factory=Spacecraft)
     thrusters: Thrusters = Field(default_factory=Thrusters)
     firings: Annotated[list[Firing], Field(max_length=MAX_FIRINGS)] = Field(default_factory=list)
@@ -393,11 +521,13 @@ class Scenario(Strict):
                 f"gives {rows:,.0f} output rows; at most {MAX_OUTPUT_ROWS:,} (raise output_step_s)",
                 "output_step_s",
             )
-        self._check_firings()
-        self._check_integrator()
+        spans = self._check_firings()
+        # The thrust and spin bounds, then the step estimate (cost.py).
+        cost.check(self, cost.motion(self, spans))
         return self
 
-    def _check_firings(self) -> None:
+    def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
+        """The merged firing spans of each thruster."""
         ids = set(self.thrusters.ids())
         on: dict[int, list[tuple[float, float]]] = {}
         for k, f in sorted(enumerate(self.firings), key=lambda kf: kf[1].start_s):
@@ -424,38 +554,14 @@ class Scenario(Strict):
             thrust, isp = self.thrusters.by_id(tid)
             if isp is not None:
                 propellant += thrust * sum(b - a for a, b in spans) / (isp * G0)
-        if propellant >= self.spacecraft.mass_kg:
+        final_mass = self.spacecraft.mass_kg - propellant
+        if final_mass < MIN_MASS_KG:
             raise Rule(
-                f"would burn {propellant:.4g} kg of propellant, not less than spacecraft.mass_kg = "
-                f"{self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
+                f"would burn {propellant:.4g} kg of propellant, leaving less than {MIN_MASS_KG:g} kg of the "
+                f"spacecraft.mass_kg = {self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
                 "firings",
             )
-
-    def _check_integrator(self) -> None:
-        it = self.integrator
-        if it.method != "rk4":
-            c, order = STEPS_PER_RAD[it.method]
-            spin = math.sqrt(sum(w * w for w in self.attitude.rate_rad_s))
-            radians = (spin + 2 * math.pi / self.orbit.local_period()) * self.duration_s
-            steps = c * it.rtol ** (-1.0 / order) * radians
-            if steps > MAX_ADAPTIVE_STEPS:
-                raise Rule(
-                    f"turning at {spin:.3g} rad/s for this long needs about {steps:,.0f} {it.method} steps "
-                    f"(at most {MAX_ADAPTIVE_STEPS:,}): shorten duration_s, slow attitude.rate_rad_s "
-                    "or loosen integrator.rtol",
-                    "duration_s",
-                )
-            return
-        steps = self.duration_s / it.step_s
-        if steps > MAX_RK4_STEPS:
-            raise Rule(f"rk4 would take {steps:,.0f} steps; at most {MAX_RK4_STEPS:,}", "integrator", "step_s")
-        limit = self.orbit.local_period() * RK4_MAX_STEP_PER_PERIOD
-        if it.step_s > limit:
-            raise Rule(
-                f"must be at most {limit:.4g} s (1/100 of the orbit's period) for rk4 to follow the orbit",
-                "integrator",
-                "step_s",
-            )
+        return on
 
     # -------------------------------------------------------------- I/O and compilation
 

@@ -300,7 +300,7 @@ export interface components {
         Circular: {
             /**
              * Altitude Km
-             * @description Height above the equatorial radius, km.
+             * @description Height above the equatorial radius, km, at most 1.49 million km (the radius stays inside the Earth's Hill sphere, 1.5 million km).
              * @default 1000
              */
             altitude_km: number;
@@ -345,7 +345,7 @@ export interface components {
             id: number;
             /**
              * Position M
-             * @description Nozzle position from the centre of mass, body axes, m.
+             * @description Nozzle position from the centre of mass, body axes, m (each within ±100).
              */
             position_m: number[];
             /**
@@ -355,12 +355,12 @@ export interface components {
             direction: number[];
             /**
              * Thrust N
-             * @description Thrust while firing, N.
+             * @description Thrust while firing, N, from 1e-9 to 1e6.
              */
             thrust_N: number;
             /**
              * Isp S
-             * @description Specific impulse, s; null: no propellant use.
+             * @description Specific impulse, s, from 1 to 1e5; null: no propellant use.
              */
             isp_s?: number | null;
         };
@@ -393,7 +393,7 @@ export interface components {
             start_s: number;
             /**
              * End S
-             * @description Valve closes, s (clipped to duration_s).
+             * @description Valve closes, s (clipped to duration_s; at most 30 days).
              */
             end_s: number;
         };
@@ -440,12 +440,12 @@ export interface components {
             rtol: number;
             /**
              * Step S
-             * @description rk4: the fixed step (required); adaptive: first step.
+             * @description rk4: the fixed step (required); adaptive: first step. s, from 1e-6 to 30 days.
              */
             step_s?: number | null;
             /**
              * Max Step S
-             * @description Largest adaptive step, s (null: unbounded).
+             * @description Largest adaptive step, s, from 1e-6 (null: unbounded).
              */
             max_step_s?: number | null;
         };
@@ -453,7 +453,7 @@ export interface components {
         Keplerian: {
             /**
              * A Km
-             * @description Semi-major axis, km.
+             * @description Semi-major axis, km; the apoapsis a·(1 + e) at most 1.5 million km (the Earth's Hill sphere).
              */
             a_km: number;
             /**
@@ -504,7 +504,7 @@ export interface components {
             /**
              * Epoch
              * Format: date-time
-             * @description UTC epoch of t = 0 (ISO 8601).
+             * @description UTC epoch of t = 0 (ISO 8601; no offset means UTC), from 1900-01-01 to 2200-01-01 UTC.
              * @default 2026-01-01T00:00:00Z
              */
             epoch: string;
@@ -630,13 +630,13 @@ export interface components {
             name: string;
             /**
              * Duration S
-             * @description Simulated time, s (at most 30 days).
+             * @description Simulated time, s, from 0.001 to 30 days.
              * @default 10
              */
             duration_s: number;
             /**
              * Output Step S
-             * @description Time between output rows, s.
+             * @description Time between output rows, s, from 1e-6 to duration_s (at most 2,000,000 rows).
              * @default 0.01
              */
             output_step_s: number;
@@ -657,18 +657,18 @@ export interface components {
         Spacecraft: {
             /**
              * Mass Kg
-             * @description Initial (wet) mass, kg.
+             * @description Initial (wet) mass, kg, from 0.001 (a chip-sat) to 100000.
              * @default 5
              */
             mass_kg: number;
             /**
              * Size M
-             * @description Box edges along body x, y, z, m. Places the cube8 thrusters and gives the box inertia.
+             * @description Box edges along body x, y, z, m, each from 0.001 to 100. Places the cube8 thrusters and gives the box inertia.
              */
             size_m?: number[];
             /**
              * Inertia Kgm2
-             * @description Principal moments [Ixx, Iyy, Izz] or a symmetric 3x3 tensor about the centre of mass, body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used.
+             * @description Principal moments [Ixx, Iyy, Izz] or a symmetric 3x3 tensor about the centre of mass, body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used. Principal moments from 1e-10 to 1e+09 kg·m², largest/smallest at most 1e+12 (the core inverts it).
              */
             inertia_kgm2?: number[] | number[][] | null;
         };
@@ -676,12 +676,12 @@ export interface components {
         StateVector: {
             /**
              * R M
-             * @description Position, ECI, m.
+             * @description Position, ECI, m: above the surface, |r| at most 1.5e9 (the Earth's Hill sphere).
              */
             r_m: number[];
             /**
              * V M S
-             * @description Velocity, ECI, m/s.
+             * @description Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|.
              */
             v_m_s: number[];
         };
@@ -692,17 +692,17 @@ export interface components {
         Thrusters: {
             /**
              * Layout
-             * @description cube8: PHYSICS.md §5, scaled to spacecraft.size_m (the default).
+             * @description cube8: the thesis's eight corner thrusters (docs/conventions.md), scaled to spacecraft.size_m (the default).
              */
             layout?: "cube8" | null;
             /**
              * Thrust N
-             * @description cube8: every thruster's thrust, N (default 1).
+             * @description cube8: every thruster's thrust, N, from 1e-9 to 1e6 (default 1).
              */
             thrust_N?: number | null;
             /**
              * Isp S
-             * @description cube8: specific impulse, s; null: no propellant use.
+             * @description cube8: specific impulse, s, from 1 to 1e5; null: no propellant use.
              */
             isp_s?: number | null;
             /**
