@@ -1,12 +1,18 @@
-"""report.png: the thesis's plots (seed Figures 33–41), made better; and the model comparison
+"""report.png: the thesis's plots (its Figures 33–41), made better; and the model comparison
 (its section 4.5.2, Figures 43–51) as differences against the reference model.
 
 Uses matplotlib's object API on an Agg canvas, never pyplot's global state, so reports can be
-drawn from several threads at once (the server does).
+drawn from several threads at once (the server does). User text (the scenario's name) is drawn
+as plain text, never parsed as mathtext: `$` in a name is a dollar sign. A report is rendered
+in memory and then written under a temporary name and renamed, so a failure leaves no half-written
+image behind.
 """
 
 from __future__ import annotations
 
+import io
+import os
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -65,6 +71,27 @@ def _scale_of(unit: str) -> float:
     return {"s": 1.0, "min": 60.0, "h": 3600.0, "days": 86400.0}[unit]
 
 
+def _save(fig: Figure, path: str | Path) -> Path:
+    """Render, then write atomically: `path` is either the whole image or untouched."""
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png")
+    out = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=".tmp", dir=out.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(buf.getbuffer())
+        os.replace(tmp, out)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return out
+
+
+def _title(fig: Figure, text: str, fontsize: float) -> None:
+    # Plain text: a name like `bad $\frac{$` must not reach the mathtext parser.
+    fig.suptitle(text, fontsize=fontsize, usetex=False, parse_math=False)
+
+
 def _new_figure(rows: int) -> tuple[Figure, list]:
     fig = Figure(figsize=(10, 2.6 * rows), dpi=110, layout="constrained")
     FigureCanvasAgg(fig)
@@ -110,14 +137,13 @@ def render_report(result, path: str | Path) -> Path:
     s = result.summary
     f = s["final"]
     model = result.scenario.model.attitude
-    fig.suptitle(
+    _title(
+        fig,
         f"{result.scenario.name} · {model} · Δv {s['delta_v_m_s']:.4g} m/s · "
         f"a {f['a_m'] / 1e3:.4f} km · e {f['e']:.3g}",
-        fontsize=11,
+        11,
     )
-    out = Path(path)
-    fig.savefig(out)
-    return out
+    return _save(fig, path)
 
 
 def render_comparison(comparison, path: str | Path) -> Path:
@@ -145,12 +171,11 @@ def render_comparison(comparison, path: str | Path) -> Path:
     _label_firings(ax[0], intervals, scale)
     ax[-1].set_xlabel(f"time ({unit})")
     m = comparison.max_abs()
-    fig.suptitle(
+    _title(
+        fig,
         f"{comparison.reference.scenario.name}: {other_model} − {ref_model} · "
         f"max |Δroll| {m['roll_deg']:.3g}°, |Δpitch| {m['pitch_deg']:.3g}°, |Δyaw| {m['yaw_deg']:.3g}°, "
         f"|Δr| {m['radius_m']:.3g} m",
-        fontsize=10,
+        10,
     )
-    out = Path(path)
-    fig.savefig(out)
-    return out
+    return _save(fig, path)

@@ -49,3 +49,17 @@ def test_core_accepts_every_compiled_preset():
     """The core's own checks (spec.rs `validate`) agree with the scenario's."""
     for name in EXPECTED:
         _core.propagate(json.dumps({**presets.get(name).compile(), "duration": 0.01, "output_step": 0.01}))
+
+
+@pytest.mark.parametrize("name", EXPECTED)
+def test_every_preset_has_a_short_distinct_title(name):
+    # GET /api/presets lists these (the server calls presets.describe); they were all null.
+    t = presets.title(name)
+    assert t and len(t) <= 60 and "\n" not in t
+    assert presets.describe(name) == t
+    assert len({presets.title(n) for n in EXPECTED}) == len(EXPECTED)
+
+
+def test_title_of_an_unknown_preset_names_the_choices():
+    with pytest.raises(ScenarioError, match="unknown preset 'nope'"):
+        presets.title("nope")
