@@ -51,6 +51,14 @@ class CoreMissingError(ImpulsoError):
     """The compiled extension `impulso._core` is not importable (not built yet)."""
 
 
+class MissingExtraError(ImpulsoError):
+    """An optional dependency is not installed; the message says `pip install 'impulso[extra]'`."""
+
+    def __init__(self, message: str, extra: str = "", module: str = ""):
+        super().__init__(message)
+        self.extra, self.module = extra, module
+
+
 @dataclass(frozen=True)
 class FieldIssue:
     """One broken rule: `field` is the path in the scenario (`thrusters.custom[2].direction`)."""
@@ -94,6 +102,7 @@ __all__ = [
     "FieldIssue",
     "ImpulsoError",
     "IntegrationError",
+    "MissingExtraError",
     "ReentryError",
     "ScenarioError",
     "SpecError",

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import json
 import math
 from pathlib import Path
@@ -158,10 +157,10 @@ def serve(
     build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
 ) -> None:
     """Serve the web app and its HTTP API."""
-    try:
-        server = importlib.import_module("impulso.server")
-    except ModuleNotFoundError as e:
-        raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
+    from impulso.extras import require
+
     if not 0 < port < 65536:
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
+    require("server")  # a missing extra says what to install, not ModuleNotFoundError
+    server = importlib.import_module("impulso.server")
     server.serve(host=host, port=port, data_dir=data_dir, build=build)
