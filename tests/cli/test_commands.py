@@ -102,19 +102,7 @@ def test_serve_calls_the_server(cli, monkeypatch, tmp_path):
     assert seen == {"host": "0.0.0.0", "port": 8123, "data_dir": tmp_path, "build": True}
 
 
-def test_serve_without_the_server_extras_says_so(cli, monkeypatch):
-    import importlib
-
-    real = importlib.import_module
-
-    def missing_fastapi(name, *a):
-        if name == "impulso.server":
-            raise ModuleNotFoundError("No module named 'fastapi'", name="fastapi")
-        return real(name, *a)
-
-    monkeypatch.setattr(importlib, "import_module", missing_fastapi)
-    r = cli("serve")
-    assert r.exit_code == 1 and "fastapi" in r.stderr and "impulso[server]" in r.stderr
+# serve without the server extra: tests/cli/test_extras.py (a real missing module, in a subprocess).
 
 
 def test_reentry_exits_1_with_a_message(cli, tmp_path):

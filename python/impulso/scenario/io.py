@@ -21,7 +21,16 @@ class _UniqueKeyLoader(yaml.SafeLoader):
     """SafeLoader that refuses a key given twice (PyYAML silently keeps the last one)."""
 
 
-def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: bool = False) -> dict:
+# libyaml's parser, where PyYAML was built with it: the same safe constructor (ours, in Python)
+# and resolver on a C scanner and parser, about 8 times faster on a preset.
+_FastLoader = (
+    type("_UniqueKeyCLoader", (yaml.CSafeLoader,), {"__doc__": "_UniqueKeyLoader on libyaml's parser."})
+    if hasattr(yaml, "CSafeLoader")
+    else _UniqueKeyLoader
+)
+
+
+def _construct_mapping(loader, node: yaml.MappingNode, deep: bool = False) -> dict:
     loader.flatten_mapping(node)
     out: dict = {}
     for key_node, value_node in node.value:
@@ -34,17 +43,26 @@ def _construct_mapping(loader: _UniqueKeyLoader, node: yaml.MappingNode, deep: b
     return out
 
 
-_UniqueKeyLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+for _loader in {_UniqueKeyLoader, _FastLoader}:
+    _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
 
 
 def load_yaml(text: str, source: str = "scenario") -> Any:
     try:
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 (a SafeLoader subclass)
-    except yaml.YAMLError as e:
-        mark = getattr(e, "problem_mark", None) or getattr(e, "context_mark", None)
-        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
-        problem = getattr(e, "problem", None) or str(e)
-        raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
+        return yaml.load(text, Loader=_FastLoader)  # noqa: S506 (a SafeLoader subclass)
+    except yaml.YAMLError as fast_error:
+        error = fast_error
+    # The message comes from the pure-Python parser, whose wording and marks users (and tests)
+    # know; libyaml words some errors differently. Only bad input pays for the second parse.
+    if _FastLoader is not _UniqueKeyLoader:
+        try:
+            yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506
+        except yaml.YAMLError as e:
+            error = e
+    mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
+    where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+    problem = getattr(error, "problem", None) or str(error)
+    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
 
 
 def scenario_from_data(data: Any):
