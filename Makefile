@@ -5,8 +5,13 @@ BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.deps-stamp
 CORE_SRC := $(shell find crates -name '*.rs' -o -name Cargo.toml) Cargo.lock pyproject.toml
 BUILT   := $(VENV)/.core-stamp
+WHEELS  := target/wheels
+HOST    ?= 127.0.0.1
+PORT    ?= 8000
+# maturin installs through pip, which lists every requirement it already has: keep that quiet.
+export PIP_QUIET := 1
 
-.PHONY: all venv build test test-rust test-python test-web schema schema-check run thesis bench lock clean
+.PHONY: all venv build wheel test test-rust test-python test-web schema schema-check run thesis bench lock clean
 
 all: build
 
@@ -26,7 +31,15 @@ $(BUILT): $(STAMP) $(CORE_SRC)
 
 build: $(BUILT)
 
-test: build test-rust schema-check test-python test-web
+# The wheel in target/wheels, front end included (pyproject.toml's [tool.maturin] include): the
+# release core is reused from target/, so after `make build` this takes seconds.
+wheel: $(STAMP)
+	$(MAKE) -C web build
+	rm -f $(WHEELS)/impulso-*.whl
+	$(BIN)/maturin build --release -q --out $(WHEELS)
+
+# The wheel before the Python tests: tests/packaging installs it and serves the page from it.
+test: build test-rust schema-check wheel test-python test-web
 
 test-rust:
 	cargo test --release -p impulso-core
@@ -46,10 +59,10 @@ schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
 
-# The web app on http://127.0.0.1:8000 (builds the front end first).
+# The web app on http://$(HOST):$(PORT) (builds the front end first): make run PORT=8080.
 run: build
 	$(MAKE) -C web build
-	$(BIN)/impulso serve
+	$(BIN)/impulso serve --host $(HOST) --port $(PORT)
 
 # The thesis scenario from the command line, results in out/thesis.
 thesis: build
