@@ -1,11 +1,11 @@
 """Sweep the direction of a 0.02 m/s pulse in the orbit plane and compare the simulated change of
-semi-major axis with the analytic post-impulse orbit (PHYSICS.md §7).
+semi-major axis with the analytic post-impulse orbit (docs/models.md).
 
     python examples/angle_sweep.py [OUT_DIR]
 
 Setup: the thesis's cube with the collinear pair 1+2 (pure force along body +x, no torque),
 pitched by θ in LVLH so the force points θ away from the velocity, in the orbit plane.
-Action: all runs in one parallel call. Validation: each Δa matches §7 within what a finite pulse
+Action: all runs in one parallel call. Validation: each Δa matches the impulse's within what a finite pulse
 of T = 0.05 s explains: gravity turns the velocity by g·t during it, so a thrust at χ does work
 ΔV·g·T/2·sin χ that an impulse would not, and Δa = (2a²/μ)·Δε gives |δΔa| ≈ ΔV·T·|sin χ|.
 """
@@ -27,7 +27,7 @@ def scenario(pitch_deg: float) -> impulso.Scenario:
     s = impulso.presets.get("thesis-collinear").to_dict()
     s["name"] = f"sweep-{pitch_deg:g}"
     s["attitude"]["pitch_deg"] = pitch_deg
-    # Fire at t = 0: §7 takes the impulse at the initial state (later, the velocity has turned
+    # Fire at t = 0: the analytic orbit takes the impulse at the initial state (later, the velocity has turned
     # by n·t while the unpowered body has not).
     s["firings"] = [{"thruster": k, "start_s": 0.0, "end_s": PULSE_S} for k in (1, 2)]
     return impulso.Scenario.from_dict(s)

@@ -22,7 +22,7 @@ def main(out_dir: Path | None) -> None:
         m = c.max_abs()
         print(f"{name:18} {m['roll_deg']:12.4g} {m['pitch_deg']:13.4g} {m['yaw_deg']:11.4g} {m['radius_m']:10.3g}")
         # The linear model takes Euler-angle rates for body rates: the roll error appears only
-        # when pitch and yaw turn together (PHYSICS.md §6, deviation 1).
+        # when pitch and yaw turn together (docs/models.md, the thesis's model, deviation 1).
         if name == "thesis-single":
             assert m["roll_deg"] > 1.0
         if out_dir is not None:

@@ -1,8 +1,9 @@
-"""The orbit after an impulse at radius r (PHYSICS.md §7): the thesis's calculator, corrected.
+"""The orbit after an impulse at radius r (docs/models.md, "The post-impulse orbit"): the
+thesis's calculator, corrected.
 
 Inputs are the radius and speed before the impulse, the impulse's magnitude and its angle χ to
 the velocity, in the orbit plane (χ > 0 tilts the velocity away from the Earth). The initial
-orbit is taken as circular at r (flight-path angle 0), as in the thesis (seed §2.7, §4.4.3).
+orbit is taken as circular at r (flight-path angle 0), as in the thesis (sections 2.7, 4.4.3).
 
     Vf = sqrt(V0² + ΔV² + 2 V0 ΔV cos χ)
     γ  = atan2(ΔV sin χ, V0 + ΔV cos χ)       new flight-path angle (the thesis's α)
@@ -12,7 +13,7 @@ orbit is taken as circular at r (flight-path angle 0), as in the thesis (seed §
 which has no cancellation when ΔV is tiny. An e ≥ 1 result is an escape: it is reported as such
 (no apoapsis, no period), not an error.
 
-`thesis_published=True` reproduces the formulas as printed (seed eqs. 2-38 to 4-47), to show what
+`thesis_published=True` reproduces the formulas as printed (thesis eqs. 2-38 to 4-47), to show what
 they got wrong: μ = 398600.4 km³/s², α = atan(…) (loses the quadrant), h = r Vf cos χ (should be
 cos γ), and e = 1 + 2 ε h²/μ² (missing the square root: it yields e²).
 """
@@ -79,7 +80,7 @@ def post_impulse_orbit(
 ) -> PostImpulseOrbit:
     """The osculating orbit right after an impulse `dv_m_s` at angle `chi_rad` to the velocity.
 
-    `v0_m_s` defaults to the circular speed sqrt(mu/r); `mu` to PHYSICS.md's value (or the thesis's
+    `v0_m_s` defaults to the circular speed sqrt(mu/r); `mu` to docs/conventions.md's value (or the thesis's
     when `thesis_published`)."""
     if not (r_m > 0 and math.isfinite(r_m)):
         raise ValueError("r_m must be a positive finite number")

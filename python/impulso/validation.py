@@ -1,4 +1,5 @@
-"""Validation cases with closed-form answers (PHYSICS.md §8, §9), run through `simulate`.
+"""Validation cases with closed-form answers (docs/validation.md: the thesis's numbers and the
+closed-form cases), run through `simulate`.
 
 Each case builds small scenarios, runs them (all cases together, in parallel, in one core call)
 and compares a measured figure with its closed form. Tolerances follow from the integrator's
@@ -63,7 +64,7 @@ def scenario(name: str, **sections) -> Scenario:
     return Scenario.from_dict(data)
 
 
-# ---------------------------------------------------------------- §8: the thesis's pulse
+# ---------------------------------------------------------------- the thesis's numbers: its pulse
 
 
 def thesis_pulse() -> Case:
@@ -86,21 +87,22 @@ def thesis_pulse() -> Case:
             Check("thesis pulse: yaw rate change", -0.3, float(c["wz_rad_s"][-1]), rate_tol, "rad/s", "1e3·rtol"),
             Check("thesis pulse: roll rate (none)", 0.0, float(c["wx_rad_s"][-1]), rate_tol, "rad/s", "1e3·rtol"),
             Check("thesis pulse: Δv", 0.01, float(r.stats["delta_v_m_s"]), GROWTH * RTOL * 0.01, "m/s", "1e3·rtol"),
-            Check("thesis pulse: V0", 7350.1386, float(c["speed_m_s"][0]), 5e-5, "m/s", "§8 rounding"),
-            Check("thesis pulse: period T", 6307.119, t0, 5e-4, "s", "§8 rounding"),
+            Check("thesis pulse: V0", 7350.1386, float(c["speed_m_s"][0]), 5e-5, "m/s", "printed rounding"),
+            Check("thesis pulse: period T", 6307.119, t0, 5e-4, "s", "printed rounding"),
             Check("thesis pulse: Δa", ref.delta_a_m, da, 1e-3, "m", "thrust turns ≤ 0.0075 rad"),
             Check("thesis pulse: e", ref.e, float(c["e"][-1]), 2e-4 * ref.e, "", "thrust turns ≤ 0.0075 rad"),
-            # §8 prints 1000.0402 km and 1000.0000 km; §7 gives the unrounded values. Apogee and
-            # perigee move by 2·Δa's and by e·a's error, so 2e-3 m bounds both.
+            # The thesis prints 1000.0402 km and 1000.0000 km; the corrected post-impulse orbit
+            # (docs/models.md) gives the unrounded values. Apogee and perigee move by 2·Δa's
+            # and by e·a's error, so 2e-3 m bounds both.
             Check("thesis pulse: apogee altitude", ref.apogee_altitude_m, float(f["apogee_altitude_m"]), 2e-3, "m", "2 × Δa's"),
             Check("thesis pulse: perigee altitude", ref.perigee_altitude_m, float(f["perigee_altitude_m"]), 2e-3, "m", "2 × Δa's"),
-            Check("thesis pulse: apogee altitude (§8)", 1000.0402, float(f["apogee_altitude_m"]) / 1e3, 5e-5, "km", "§8 rounding"),
+            Check("thesis pulse: apogee altitude (printed)", 1000.0402, float(f["apogee_altitude_m"]) / 1e3, 5e-5, "km", "printed rounding"),
         ]
 
     return Case("thesis pulse", [s], evaluate)
 
 
-# ---------------------------------------------------------------- §9: attitude, torque-free
+# ---------------------------------------------------------------- closed forms: attitude, torque-free
 
 
 def torque_free_axisymmetric() -> Case:
@@ -163,7 +165,7 @@ def torque_free_conservation() -> Case:
     return Case("torque-free conservation", [s], evaluate)
 
 
-# ---------------------------------------------------------------- §9: orbit
+# ---------------------------------------------------------------- closed forms: orbit
 
 
 def kepler_solve(m: np.ndarray, e: float) -> np.ndarray:

@@ -41,7 +41,7 @@ def thesis_example(page: Page) -> None:
 
 
 def test_thesis_example(page: Page):
-    # the thesis app's defaults (seed §5.2)
+    # the thesis app's defaults (thesis section 5.2)
     for label, value in [("Duration (s)", "10"), ("Thruster force (N)", "1"), ("Altitude (km)", "1000"),
                          ("Mass (kg)", "5"), ("Length X (m)", "0.1"), ("Length Y (m)", "0.1"),
                          ("Length Z (m)", "0.1"), ("Initial yaw (deg)", "0"), ("Initial pitch (deg)", "0"),
@@ -52,7 +52,7 @@ def test_thesis_example(page: Page):
     expect(page.get_by_role("img", name="Thruster 1 disabled")).to_be_visible()
     thesis_example(page)
     expect(page.get_by_role("img", name="Thruster 1 enabled")).to_be_visible()
-    # the orbit grew by about 20 m (PHYSICS.md §8: 20.076 m); pitch and yaw turned negative
+    # the orbit grew by about 20 m (docs/validation.md, the thesis's numbers: 20.076 m); pitch and yaw turned negative
     assert abs(number(page, "da") - 20.076) < 0.5
     assert number(page, "pitch") < 0 and number(page, "yaw") < 0
     assert abs(number(page, "apogee") - 1000.0402) < 1e-3
@@ -184,7 +184,7 @@ def test_compare_models(page: Page):
     page.get_by_role("button", name="Compare models", exact=True).click()
     chip = page.locator('[data-diff="Δroll"]')
     expect(chip).to_be_visible(timeout=15000)
-    # the thesis's linear model drifts in roll once pitch and yaw are both non-zero (PHYSICS.md §6)
+    # the thesis's linear model drifts in roll once pitch and yaw are both non-zero (docs/models.md, deviation 1)
     assert float(chip.inner_text().split()[1].rstrip("°")) > 0.01
     expect(page.locator("#cmp-angles .main-svg").first).to_be_visible()
 

@@ -1,4 +1,4 @@
-"""A scenario that validates runs (DESIGN.md): random valid scenarios through `simulate`."""
+"""A scenario that validates runs (docs/scenario.md): random valid scenarios through `simulate`."""
 
 from __future__ import annotations
 

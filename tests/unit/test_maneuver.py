@@ -1,4 +1,5 @@
-"""PHYSICS.md §7 (corrected) and §8 (numbers), and the thesis's formulas as published."""
+"""The post-impulse orbit (docs/models.md, corrected), the thesis's numbers (docs/validation.md),
+and the thesis's formulas as published."""
 
 from __future__ import annotations
 
@@ -29,7 +30,7 @@ def test_section_8_numbers():
 
 @pytest.mark.parametrize("dv, chi_deg", [(0.01, 0), (1.0, 30), (50.0, 120), (200.0, -75), (3.0, 90), (10.0, 180)])
 def test_agrees_with_the_osculating_elements_of_the_kicked_state(dv, chi_deg):
-    """§7 is exact for an impulse on a circular orbit: compare with the core's element conversion."""
+    """The corrected orbit is exact for an impulse on a circular orbit: compare with the core's element conversion."""
     chi = math.radians(chi_deg)
     o = post_impulse_orbit(R, dv, chi)
     v0 = math.sqrt(MU_EARTH / R)

@@ -1,4 +1,4 @@
-"""Result: the DESIGN.md columns, summary.json's content, files, and thread safety."""
+"""Result: the columns of docs/scenario.md, summary.json's content, files, and thread safety."""
 
 from __future__ import annotations
 

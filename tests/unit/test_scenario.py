@@ -71,7 +71,7 @@ def test_compiled_keys_are_the_cores_problem():
 
 
 def test_cube8_matches_physics_table():
-    """PHYSICS.md §5: positions, forces and torques p × F of thrusters 1..8."""
+    """docs/conventions.md, cube8: positions, forces and torques p × F of thrusters 1..8."""
     x, y, z = 0.1, 0.2, 0.3
     s = Scenario.from_dict({"spacecraft": {"size_m": [x, y, z]}, "thrusters": {"thrust_N": 2.0}})
     a, b, c, F = x / 2, y / 2, z / 2, 2.0
@@ -89,7 +89,7 @@ def test_cube8_matches_physics_table():
 
 def test_box_inertia_and_override():
     p = presets.get("thesis").compile()
-    np.testing.assert_allclose(np.diag(p["inertia_b"]), [5 / 12 * 0.02] * 3)  # 8.3333e-3 (§8)
+    np.testing.assert_allclose(np.diag(p["inertia_b"]), [5 / 12 * 0.02] * 3)  # 8.3333e-3 (docs/validation.md)
     s = Scenario.from_dict({"spacecraft": {"inertia_kgm2": [0.1, 0.2, 0.25]}})
     np.testing.assert_allclose(s.compile()["inertia_b"], np.diag([0.1, 0.2, 0.25]))
 
@@ -119,7 +119,7 @@ def _rotate(q, v):
 
 
 def test_lvlh_attitude_at_zero_angles():
-    """PHYSICS.md §2: body x along the velocity, z to the Earth's centre, y against r × v."""
+    """docs/conventions.md, LVLH: body x along the velocity, z to the Earth's centre, y against r × v."""
     p = Scenario().compile()  # r along +X, v along +Y
     q = p["q_eci_from_b"]
     np.testing.assert_allclose(_rotate(q, [1, 0, 0]), [0, 1, 0], atol=1e-12)

@@ -13,7 +13,7 @@ def test_single_thruster_roll_error_grows_when_pitch_and_yaw_both_turn(tmp_path)
     c = impulso.compare(presets.get("thesis-single"), "thesis_linear")
     assert c.models == ("nonlinear", "thesis_linear")
     d = c.differences()
-    # PHYSICS.md §6 deviation 1: the thesis saw about 3° of roll error against Spacecraft Dynamics.
+    # docs/models.md, the thesis's model, deviation 1: the thesis saw about 3° of roll error against Spacecraft Dynamics.
     assert 1.0 < np.max(np.abs(d["roll_deg"])) < 10.0
     # Rates agree: both models integrate the same torque on a cube.
     assert np.max(np.abs(d["wy_deg_s"])) < 1e-9

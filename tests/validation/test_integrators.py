@@ -1,5 +1,5 @@
 """A pulse gives the same impulse at every integrator and step size: thruster edges are segment
-boundaries, so no step straddles one (PHYSICS.md §4)."""
+boundaries, so no step straddles one (docs/models.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Firing schedules: overlapping pulses, many pulses per thruster (DESIGN.md, issue 2)."""
+"""Firing schedules: overlapping pulses, many pulses per thruster (docs/scenario.md, issue 2)."""
 
 import pytest
 

@@ -1,4 +1,4 @@
-"""PHYSICS.md §5: what the thesis states about its eight thrusters, confirmed through `simulate`.
+"""docs/conventions.md, cube8: what the thesis states about its eight thrusters, confirmed through `simulate`.
 
 A 0.1 m cube has equal principal moments, so neither gyroscopic nor gravity-gradient torque
 acts: between pulses the body rate is constant to rounding (tolerances of 1e-12 rad/s), and a

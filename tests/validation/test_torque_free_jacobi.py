@@ -1,4 +1,4 @@
-"""Torque-free triaxial body against its Jacobi elliptic solution (PHYSICS.md §9;
+"""Torque-free triaxial body against its Jacobi elliptic solution (docs/validation.md;
 Landau & Lifshitz, *Mechanics*, §37), through the whole product: scenario, core, time series."""
 
 import numpy as np

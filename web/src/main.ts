@@ -1,4 +1,4 @@
-// impulso's web app: the thesis's MATLAB app (seed chapter 5) in the browser, and more.
+// impulso's web app: the thesis's MATLAB app (its chapter 5) in the browser, and more.
 // Parameters and thrusters on the left; Simulate, progress, results and the 3D orientation on
 // the right; plots, the orbit, the model comparison and the run history below.
 
@@ -275,7 +275,7 @@ class App {
 
   async start(): Promise<void> {
     try {
-      // the thesis app's defaults: its parameters, every thruster off (seed §5.2-5.3)
+      // the thesis app's defaults: its parameters, every thruster off (thesis sections 5.2-5.3)
       this.defaults = { ...(await api.preset("thesis")), firings: [] } as Scenario;
       void this.listPresets();
     } catch {

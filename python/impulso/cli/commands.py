@@ -67,7 +67,7 @@ def maneuver(
     ),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
-    """The orbit after an impulse (PHYSICS.md §7), beside the thesis's formulas as published."""
+    """The orbit after an impulse (docs/models.md, corrected), beside the thesis's formulas as published."""
     from impulso.maneuver import from_altitude
 
     for flag, value, ok, rule in (
@@ -86,7 +86,7 @@ def maneuver(
         return
     t = Table(title=f"impulse of {dv_m_s:g} m/s at {angle_deg:g}° on a {altitude_km:g} km circular orbit")
     t.add_column("quantity")
-    t.add_column("corrected (PHYSICS.md §7)", justify="right")
+    t.add_column("corrected (docs/models.md)", justify="right")
     t.add_column("thesis as published", justify="right")
 
     def f(x, spec, scale=1.0):
@@ -127,7 +127,7 @@ def validate(
     if as_json:
         typer.echo(json.dumps([c.to_dict() for c in checks], indent=2))
     else:
-        t = Table(title="validation against closed-form answers (PHYSICS.md §8, §9)")
+        t = Table(title="validation against closed-form answers (docs/validation.md)")
         for col, just in (("case", "left"), ("expected", "right"), ("got", "right"), ("|error|", "right"),
                           ("tolerance", "right"), ("unit", "left"), ("pass", "center")):  # fmt: skip
             t.add_column(col, justify=just, overflow="fold")

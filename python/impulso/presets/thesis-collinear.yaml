@@ -1,5 +1,5 @@
-# Collinear pair (seed Figs. 39-41): 1+2 push along +x with no torque, twice one thruster's delta-v.
-# Seed §4.5.1: the thesis's Simulink experiments, with its app's defaults (see thesis.yaml).
+# Collinear pair (thesis Figs. 39-41): 1+2 push along +x with no torque, twice one thruster's delta-v.
+# Thesis section 4.5.1: its Simulink experiments, with its app's defaults (see thesis.yaml).
 name: thesis-collinear
 duration_s: 10.0
 output_step_s: 0.01

@@ -1,5 +1,5 @@
-# Opposite pair (seed Figs. 36-38): 1+6 turn the vehicle in pitch only with no net force; 2+5 stop the turn.
-# Seed §4.5.1: the thesis's Simulink experiments, with its app's defaults (see thesis.yaml).
+# Opposite pair (thesis Figs. 36-38): 1+6 turn the vehicle in pitch only with no net force; 2+5 stop the turn.
+# Thesis section 4.5.1: its Simulink experiments, with its app's defaults (see thesis.yaml).
 name: thesis-opposite
 duration_s: 10.0
 output_step_s: 0.01

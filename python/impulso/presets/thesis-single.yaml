@@ -1,5 +1,5 @@
-# Single thruster (seed Figs. 33-35): thruster 1 turns the vehicle in pitch and yaw, thruster 2 stops it.
-# Seed §4.5.1: the thesis's Simulink experiments, with its app's defaults (see thesis.yaml).
+# Single thruster (thesis Figs. 33-35): thruster 1 turns the vehicle in pitch and yaw, thruster 2 stops it.
+# Thesis section 4.5.1: its Simulink experiments, with its app's defaults (see thesis.yaml).
 name: thesis-single
 duration_s: 10.0
 output_step_s: 0.01

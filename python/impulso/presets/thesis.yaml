@@ -1,5 +1,7 @@
-# The thesis app's defaults and its worked example (seed §5.2, §5.4.2): thruster 1 for 0.05 s at t = 5 s.
-# Values: seed §4.5.1 (10 s, 1 N, 1000 km circular equatorial, 5 kg, 0.1 m cube, angles 0).
+# The thesis app's defaults and its worked example (thesis sections 5.2, 5.4.2): thruster 1 for 0.05 s at t = 5 s.
+# Values: thesis section 4.5.1 (10 s, 1 N, 1000 km circular equatorial, 5 kg, 0.1 m cube, angles 0).
+# The thesis: J. A. Gutiérrez Silva, "Cálculo orbital y de actitud de satélites actuados con
+# microimpulsores", Trabajo de Fin de Grado, Universidad de Sevilla, 2024.
 name: thesis
 duration_s: 10.0
 output_step_s: 0.01

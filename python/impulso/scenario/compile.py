@@ -33,7 +33,7 @@ def thrusters_b(s: Scenario) -> list[dict]:
     Gaps in custom ids are filled with zero-thrust placeholders that never fire."""
     th = s.thrusters
     if th.custom is None:
-        # PHYSICS.md §5, from the core's one copy of the table.
+        # docs/conventions.md's cube8 table, from the core's one copy of it.
         return [dict(t) for t in _core().cube8(list(s.spacecraft.size_m), float(th.thrust_N), th.isp_s)]
     by_id = {t.id: t for t in th.custom}
     out = []

@@ -12,7 +12,7 @@ export type CompareCreated = S["CompareCreated"];
 export type ProgressEvent = S["ProgressEvent"];
 export type ValidationIssue = S["ValidationIssue"];
 export type PresetInfo = S["PresetInfo"];
-// summary.json's shape is DESIGN.md's; the server passes it through as JSON
+// summary.json's shape is docs/scenario.md's; the server passes it through as JSON
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type Summary = Record<string, any>;
 

@@ -6,7 +6,7 @@ describe("i18n", () => {
   it("has every key in both languages", () => {
     expect(Object.keys(STRINGS.es).sort()).toEqual(Object.keys(STRINGS.en).sort());
   });
-  it("keeps DESIGN.md's accessible names and the thesis's Spanish words", () => {
+  it("keeps the accessible names the browser tests use and the thesis's Spanish words", () => {
     expect(t("duration", {}, "en")).toBe("Duration (s)");
     expect(t("start", { n: 3 }, "en")).toBe("Start time Th3 (s)");
     expect(t("end", { n: 8 }, "en")).toBe("End time Th8 (s)");

@@ -1,6 +1,6 @@
 // The app's words in English and Spanish. The Spanish labels of the thesis's fields are the
-// thesis app's own (seed chapter 5: "Tiempo (s)", "Fuerza Thrusters (N)", "Simular", ...);
-// the English accessible names are DESIGN.md's and tests find controls by them.
+// thesis app's own (thesis chapter 5: "Tiempo (s)", "Fuerza Thrusters (N)", "Simular", ...);
+// the English accessible names are fixed: the browser tests (tests/e2e) find controls by them.
 
 export type Lang = "en" | "es";
 

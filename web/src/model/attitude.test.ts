@@ -3,7 +3,7 @@ import { angleBetween, eulerToQuat, lvlhAxes, qLvlhFromBody, qLvlhFromEci, qmul,
 
 const close = (a: number[], b: number[], tol = 1e-9) => a.forEach((x, k) => expect(x).toBeCloseTo(b[k], -Math.log10(tol)));
 
-describe("3-2-1 angles (PHYSICS.md §3)", () => {
+describe("3-2-1 angles (docs/conventions.md, Attitude)", () => {
   it.each([
     [0, 0, 0],
     [30, -20, 10],
@@ -24,7 +24,7 @@ describe("3-2-1 angles (PHYSICS.md §3)", () => {
   });
 });
 
-describe("LVLH (PHYSICS.md §2)", () => {
+describe("LVLH (docs/conventions.md, Frames)", () => {
   const r: Vec3 = [7378137, 0, 0];
   const v: Vec3 = [0, 7350.14, 0];
   it("x along track, y against the orbit normal, z to Earth", () => {

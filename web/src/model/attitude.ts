@@ -1,4 +1,4 @@
-// Quaternion and frame math for the views (PHYSICS.md §2-§3): scalar-first Hamilton quaternions,
+// Quaternion and frame math for the views (docs/conventions.md, Frames and Attitude): scalar-first Hamilton quaternions,
 // q_a_from_b rotates body vectors into frame a: v_a = q ⊗ v_b ⊗ q*.
 
 export type Quat = [number, number, number, number];
@@ -66,7 +66,7 @@ export function cross(a: Vec3, b: Vec3): Vec3 {
   return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 }
 
-/** LVLH axes in ECI (PHYSICS.md §2): z toward Earth, y against the orbit normal, x = y × z */
+/** LVLH axes in ECI (docs/conventions.md): z toward Earth, y against the orbit normal, x = y × z */
 export function lvlhAxes(r: Vec3, v: Vec3): [Vec3, Vec3, Vec3] {
   const z = scale(r, -1 / norm(r));
   const h = cross(r, v);
@@ -94,7 +94,7 @@ export function eulerToQuat(yawDeg: number, pitchDeg: number, rollDeg: number): 
   return qmul(qmul(qz, qy), qx);
 }
 
-/** 3-2-1 angles [yaw, pitch, roll] in degrees of q_ref_from_b (PHYSICS.md §3 extraction) */
+/** 3-2-1 angles [yaw, pitch, roll] in degrees of q_ref_from_b (docs/conventions.md's extraction) */
 export function quatToEuler(q: Quat): [number, number, number] {
   const m = quatToMatrix(q); // M = C_ref←b, so C_b←ref[i][j] = m[j][i]
   const c02 = m[2][0];

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { cube8, firingIds, torque } from "./layout";
 
-describe("cube8 (PHYSICS.md §5)", () => {
+describe("cube8 (docs/conventions.md)", () => {
   const F = 1;
   const [a, b, c] = [0.05, 0.05, 0.05];
   const table: [number, number[]][] = [

@@ -1,4 +1,4 @@
-// The thesis's eight corner thrusters (`cube8`, PHYSICS.md §5), scaled to the box.
+// The thesis's eight corner thrusters (`cube8`, docs/conventions.md), scaled to the box.
 
 export type Vec3 = [number, number, number];
 

@@ -10,7 +10,7 @@ describe("conics", () => {
     expect(c.a).toBeCloseTo(r, 3);
     for (const p of conicPoints(c, 16)) expect(Math.hypot(...p)).toBeCloseTo(r, 3);
   });
-  it("a 0.01 m/s along-track impulse raises a by 20.076 m (PHYSICS.md §8)", () => {
+  it("a 0.01 m/s along-track impulse raises a by 20.076 m (docs/validation.md)", () => {
     const c = conicFromState([r, 0, 0], [0, vc + 0.01, 0]);
     expect(c.a - r).toBeCloseTo(20.076, 2);
     expect(c.e).toBeCloseTo(2.721e-6, 8);

@@ -1,4 +1,4 @@
-// A small 3D sketch of the thruster layout (PHYSICS.md §5): the box, each thruster's number and
+// A small 3D sketch of the thruster layout (docs/conventions.md): the box, each thruster's number and
 // the force it applies, green when its switch is on.
 
 import * as THREE from "three";

@@ -1,5 +1,5 @@
 // The results: the final orbit and attitude from the propagated state, with the analytic
-// post-impulse estimate (PHYSICS.md §7) beside them, and the downloads.
+// post-impulse estimate (docs/models.md) beside them, and the downloads.
 
 import type { Key } from "../i18n";
 import type { Summary } from "../api/client";
