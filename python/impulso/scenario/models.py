@@ -424,7 +424,7 @@ class Attitude(Strict):
     roll_deg: Angle = 0.0
     rate_rad_s: Vec3 = Field(
         default_factory=lambda: [0.0, 0.0, 0.0],
-        description="Initial body rate relative to ECI, body axes, rad/s.",
+        description="Initial body rate relative to ECI, body axes, rad/s, at most 10 per axis.",
     )
 
     @field_validator("rate_rad_s")
@@ -504,7 +504,13 @@ class Scenario(Strict):
     )
     spacecraft: Spacecraft = Field(default_factory=Spacecraft)
     thrusters: Thrusters = Field(default_factory=Thrusters)
-    firings: Annotated[list[Firing], Field(max_length=MAX_FIRINGS)] = Field(default_factory=list)
+    firings: Annotated[list[Firing], Field(max_length=MAX_FIRINGS)] = Field(
+        default_factory=list,
+        description="When each thruster fires (at most 10,000 firings). Over the schedule the thrusters on at "
+        "once may push the vehicle at most 100 m/s² (thrust / mass), the Δv is at most 100 km/s, the propellant "
+        "leaves at least 0.001 kg, and the spin they add must keep the run within the step estimate "
+        "(docs/scenario.md).",
+    )
     orbit: Orbit = Field(default_factory=lambda: Orbit(circular=Circular()))
     attitude: Attitude = Field(default_factory=Attitude)
     environment: Environment = Field(default_factory=Environment)

@@ -292,7 +292,7 @@ export interface components {
             roll_deg: number;
             /**
              * Rate Rad S
-             * @description Initial body rate relative to ECI, body axes, rad/s.
+             * @description Initial body rate relative to ECI, body axes, rad/s, at most 10 per axis.
              */
             rate_rad_s?: number[];
         };
@@ -642,7 +642,10 @@ export interface components {
             output_step_s: number;
             spacecraft?: components["schemas"]["Spacecraft"];
             thrusters?: components["schemas"]["Thrusters"];
-            /** Firings */
+            /**
+             * Firings
+             * @description When each thruster fires (at most 10,000 firings). Over the schedule the thrusters on at once may push the vehicle at most 100 m/s² (thrust / mass), the Δv is at most 100 km/s, the propellant leaves at least 0.001 kg, and the spin they add must keep the run within the step estimate (docs/scenario.md).
+             */
             firings?: components["schemas"]["Firing"][];
             orbit?: components["schemas"]["Orbit"];
             attitude?: components["schemas"]["Attitude"];
