@@ -8,6 +8,8 @@ import copy
 import math
 
 import pytest
+from hypothesis import HealthCheck, event, given, settings
+from hypothesis import strategies as st
 
 import impulso
 from impulso import presets
@@ -264,3 +266,54 @@ def test_bounds_hold_the_box_of_every_allowed_mass_and_size():
     thin = (limits.MIN_SIZE_M**2 + limits.MAX_SIZE_M**2) / (2 * limits.MIN_SIZE_M**2)
     assert limits.MIN_MOMENT_KGM2 <= lo and hi <= limits.MAX_MOMENT_KGM2 and thin <= limits.MAX_INERTIA_CONDITION
     assert R_EARTH / 1e3 + limits.MAX_ALTITUDE_KM <= limits.MAX_RADIUS_KM
+
+
+def test_a_huge_custom_direction_is_normalised_not_zeroed():
+    # sqrt(x² + y²) overflowed to inf for components near 1e308: the thruster compiled to a zero force.
+    data = scenario(
+        thrusters={"custom": [{"id": 1, "position_m": [0, 0, -0.05], "direction": [1e308, 1e308, 0], "thrust_N": 1.0}],
+                   "_replace": True},
+    )  # fmt: skip
+    p = impulso.Scenario.from_dict(data).compile()
+    assert p["thrusters"][0]["direction_b"] == pytest.approx([math.sqrt(0.5), math.sqrt(0.5), 0.0], rel=1e-15)
+
+
+def _log(lo: float, hi: float):
+    return st.floats(math.log10(lo), math.log10(hi)).map(lambda x: 10.0**x)
+
+
+@st.composite
+def anywhere(draw):
+    """A scenario with every bounded number drawn over its whole range (log-uniform)."""
+    duration = draw(_log(1e-3, 50.0))
+    firings = []
+    for _ in range(draw(st.integers(1, 3))):
+        start = draw(st.floats(0.0, duration * 0.99))
+        firings.append(firing(draw(st.integers(1, 8)), start, start + draw(_log(1e-6, duration))))
+    return scenario(
+        **box(draw(_log(1e-3, 1e5)), [draw(_log(1e-3, 100.0)) for _ in range(3)]),
+        duration_s=duration,
+        output_step_s=duration / draw(st.integers(1, 200)),
+        thrusters={"thrust_N": draw(_log(1e-9, 1e6)), "isp_s": draw(st.none() | _log(1.0, 1e5))},
+        firings=firings,
+        attitude={"rate_rad_s": draw(st.lists(st.floats(-10, 10), min_size=3, max_size=3))},
+        integrator=draw(st.sampled_from([{"method": "dop853"}, {"method": "dopri5", "rtol": 1e-8},
+                                         {"method": "rk4", "step_s": 1e-3}])),
+    )  # fmt: skip
+
+
+@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@given(data=anywhere())
+def test_accepted_scenarios_across_the_bounds_run_within_the_step_limit(data):
+    """Random scenarios over the whole range of each bound: rejected naming a field, or run."""
+    from impulso.scenario import cost
+
+    try:
+        impulso.Scenario.from_dict(data)
+    except ScenarioError as e:
+        assert e.field and e.reason
+        event(f"rejected: {e.field}")
+        return
+    event("accepted")
+    r = runs(data)
+    assert r.stats["steps"] <= cost.MAX_ADAPTIVE_STEPS
