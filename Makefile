@@ -36,7 +36,7 @@ build: $(BUILT)
 wheel: $(STAMP)
 	$(MAKE) -C web build
 	rm -f $(WHEELS)/impulso-*.whl
-	$(BIN)/maturin build --release -q --out $(WHEELS)
+	$(BIN)/maturin build --release -q --interpreter $(BIN)/python --out $(WHEELS)
 
 # The wheel before the Python tests: tests/packaging installs it and serves the page from it.
 test: build test-rust schema-check wheel test-python test-web
