@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import importlib
-import importlib.util
 import json
 import math
 from pathlib import Path
@@ -68,7 +67,7 @@ def maneuver(
     ),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
-    """The orbit after an impulse (PHYSICS.md §7), beside the thesis's formulas as published."""
+    """The orbit after an impulse (docs/models.md, corrected), beside the thesis's formulas as published."""
     from impulso.maneuver import from_altitude
 
     for flag, value, ok, rule in (
@@ -87,7 +86,7 @@ def maneuver(
         return
     t = Table(title=f"impulse of {dv_m_s:g} m/s at {angle_deg:g}° on a {altitude_km:g} km circular orbit")
     t.add_column("quantity")
-    t.add_column("corrected (PHYSICS.md §7)", justify="right")
+    t.add_column("corrected (docs/models.md)", justify="right")
     t.add_column("thesis as published", justify="right")
 
     def f(x, spec, scale=1.0):
@@ -128,7 +127,7 @@ def validate(
     if as_json:
         typer.echo(json.dumps([c.to_dict() for c in checks], indent=2))
     else:
-        t = Table(title="validation against closed-form answers (PHYSICS.md §8, §9)")
+        t = Table(title="validation against closed-form answers (docs/validation.md)")
         for col, just in (("case", "left"), ("expected", "right"), ("got", "right"), ("|error|", "right"),
                           ("tolerance", "right"), ("unit", "left"), ("pass", "center")):  # fmt: skip
             t.add_column(col, justify=just, overflow="fold")
@@ -158,10 +157,10 @@ def serve(
     build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
 ) -> None:
     """Serve the web app and its HTTP API."""
-    try:
-        server = importlib.import_module("impulso.server")
-    except ModuleNotFoundError as e:
-        raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
+    from impulso.extras import require
+
     if not 0 < port < 65536:
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
+    require("server")  # a missing extra says what to install, not ModuleNotFoundError
+    server = importlib.import_module("impulso.server")
     server.serve(host=host, port=port, data_dir=data_dir, build=build)
