@@ -1,7 +1,7 @@
-"""What a run returns: the time series (the README's "Files and columns"), the summary, and the files.
+"""What a run returns: the time series (docs/scenario.md, "Results"), the summary, and the files.
 
 `Result.summary` is the content of `summary.json`: the final osculating state, the propellant
-and impulse, the §7 analytic cross-check from the accumulated Δv, solver statistics, the resolved
+and impulse, the corrected post-impulse orbit (docs/models.md) as a cross-check from the accumulated Δv, solver statistics, the resolved
 scenario and provenance (versions, hashes).
 """
 
@@ -185,6 +185,32 @@ class Result:
         )
         return d
 
+    def mean_elements(self) -> dict | None:
+        """With zonal harmonics on, the mean semi-major axis at the start and the end: the
+        osculating one swings by kilometres twice a revolution under J2 (docs/models.md, "Mean
+        elements"), which hides what a burn did; the mean one shows it."""
+        if int(self.problem.get("zonal_degree", 0)) < 2:
+            return None
+        from impulso.native import core
+
+        body = self.problem.get("body", {})
+        mu, radius = body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
+        j2 = body.get("j", [0.0])[0] if body.get("j") else core().J_EARTH[0]
+
+        def mean_a(k: int) -> float:
+            c = self.columns
+            r = [float(c["x_m"][k]), float(c["y_m"][k]), float(c["z_m"][k])]
+            v = [float(c["vx_m_s"][k]), float(c["vy_m_s"][k]), float(c["vz_m_s"][k])]
+            return core().mean_semi_major_axis(mu, radius, j2, r, v)
+
+        a0, a1 = mean_a(0), mean_a(len(self) - 1)
+        return {
+            "theory": "J2 first-order short-period term removed (Kozai 1959)",
+            "initial_a_m": a0,
+            "final_a_m": a1,
+            "delta_a_m": a1 - a0,
+        }
+
     @cached_property
     def summary(self) -> dict:
         st = self.stats
@@ -192,6 +218,7 @@ class Result:
             {
                 "name": self.scenario.name,
                 "final": self.final_state(),
+                "mean": self.mean_elements(),
                 "delta_v_m_s": st.get("delta_v_m_s"),
                 "delta_v_eci_m_s": st.get("delta_v_eci_m_s"),
                 "impulse_N_s": st.get("impulse_N_s"),

@@ -1,4 +1,4 @@
-//! Default physical constants (docs/conventions.md, "Units"). A problem carries its own copies.
+//! Default physical constants (docs/conventions.md, "Units and constants"). A problem carries its own copies.
 
 /// Earth's gravitational parameter, m³/s² (EGM96).
 pub const MU_EARTH: f64 = 3.986004418e14;

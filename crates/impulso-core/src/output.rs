@@ -1,4 +1,4 @@
-//! The sampled time series: one row per output time, the columns of the README's "Files and columns".
+//! The sampled time series: one row per output time, the columns of docs/scenario.md, "Results".
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 

@@ -69,7 +69,7 @@ fn parse(problem_json: &str) -> PyResult<Problem> {
 }
 
 /// Propagates one problem (JSON of `impulso_core::spec::Problem`).
-/// Returns `(columns, stats)`: a dict of numpy arrays named as the time-series columns (README, "Files and columns"), and
+/// Returns `(columns, stats)`: a dict of numpy arrays named as the time-series columns (docs/scenario.md, "Results"), and
 /// the solver's figures.
 #[pyfunction]
 #[pyo3(signature = (problem_json, progress=None, cancel=None))]
@@ -146,6 +146,18 @@ fn state_to_elements<'py>(py: Python<'py>, mu: f64, r_eci: [f64; 3], v_eci: [f64
     convert::elements_to_py(py, &elements::from_state(mu, &r, &v))
 }
 
+/// The mean semi-major axis under J2 (Kozai's first-order short-period term removed), m; NaN
+/// for an escape orbit.
+#[pyfunction]
+fn mean_semi_major_axis(mu: f64, radius: f64, j2: f64, r_eci: [f64; 3], v_eci: [f64; 3]) -> PyResult<f64> {
+    let r = Vector3::from(r_eci);
+    let v = Vector3::from(v_eci);
+    if !(r.norm() > 0.0) || !(r.cross(&v).norm() > 0.0) {
+        return Err(PyValueError::new_err("the state must have a non-zero position and angular momentum"));
+    }
+    Ok(elements::mean_semi_major_axis(mu, radius, j2, &r, &v))
+}
+
 /// `q_eci_from_b` `[w, x, y, z]` of a body at 3-2-1 angles (radians) relative to
 /// `reference` ("lvlh" or "eci") for the state (r, v).
 #[pyfunction]
@@ -199,6 +211,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(propagate_many, m)?)?;
     m.add_function(wrap_pyfunction!(keplerian_to_state, m)?)?;
     m.add_function(wrap_pyfunction!(state_to_elements, m)?)?;
+    m.add_function(wrap_pyfunction!(mean_semi_major_axis, m)?)?;
     m.add_function(wrap_pyfunction!(q_eci_from_b, m)?)?;
     m.add_function(wrap_pyfunction!(euler321_lvlh, m)?)?;
     m.add_function(wrap_pyfunction!(cube8, m)?)?;

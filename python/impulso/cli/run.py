@@ -72,7 +72,12 @@ def summary_table(result) -> Table:
     rows = [
         ("semi-major axis", _fmt(km(f["a_m"]), ".6f", "km")),
         ("Δa (simulated)", _fmt(f["a_m"] - float(result.columns["a_m"][0]), ".6g", "m")),
-        ("Δa (§7 analytic)", _fmt(a["delta_a_m"], ".6g", "m")),
+        *(
+            [("Δa (mean, J2 short period removed)", _fmt(s["mean"]["delta_a_m"], ".6g", "m"))]
+            if s.get("mean")
+            else []
+        ),
+        ("Δa (impulse estimate)", _fmt(a["delta_a_m"], ".6g", "m")),
         ("eccentricity", _fmt(f["e"], ".6g")),
         ("inclination", _fmt(f["i_deg"], ".6g", "deg")),
         ("apogee altitude", _fmt(km(f["apogee_altitude_m"]), ".4f", "km")),

@@ -1,4 +1,4 @@
-//! Closed-form validation cases (docs/validation.md).
+//! Closed-form validation cases (docs/validation.md, "Closed-form cases").
 
 use impulso_core::constants::{J_EARTH, MU_EARTH, R_EARTH};
 use impulso_core::elements::{from_state, to_state};

@@ -37,7 +37,7 @@ pub fn q_lvlh(r: [f64; 3], v: [f64; 3], yaw: f64, pitch: f64, roll: f64) -> [f64
     attitude::quat_to_array(&attitude::quat_from_dcm(&dcm))
 }
 
-/// The thesis app's defaults (docs/validation.md): 5 kg, 0.1 m cube, 1 N cube8, 1000 km circular
+/// The thesis app's defaults (docs/validation.md, "The thesis's numbers"): 5 kg, 0.1 m cube, 1 N cube8, 1000 km circular
 /// equatorial, LVLH-aligned at rest in ECI, 10 s, output every 0.01 s. `firings` use the
 /// thesis's numbering (1..8).
 pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {

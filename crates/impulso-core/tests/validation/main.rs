@@ -1,5 +1,5 @@
-//! One test binary: validation of the core against closed forms (docs/validation.md) and the
-//! thesis's documented behaviour (docs/conventions.md, "Thrusters"; docs/validation.md).
+//! One test binary: validation of the core against closed forms (docs/validation.md, "Closed-form cases") and the
+//! thesis's documented behaviour (docs/conventions.md, "Thrusters"; docs/validation.md, "The thesis's numbers").
 
 mod attitude;
 mod closed_forms;

@@ -1,4 +1,4 @@
-//! The thesis's documented behaviour (docs/conventions.md, "Thrusters") and numbers (docs/validation.md) with the reference model.
+//! The thesis's documented behaviour (docs/conventions.md, "Thrusters") and numbers (docs/validation.md, "The thesis's numbers") with the reference model.
 //!
 //! Tolerances: dop853 at rtol 1e-10 on a rate state scaled by 1e-3 rad/s gives an absolute
 //! rate error near 1e-13 rad/s per step over ~10² steps; 1e-9 rad/s leaves room for rounding
