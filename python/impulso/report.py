@@ -111,14 +111,17 @@ def _plot_triplet(ax, t, series, labels, ylabel, sl) -> None:
 
 def render_report(result, path: str | Path) -> Path:
     """Rates (deg/s), roll/pitch/yaw (deg), radius and speed change against time."""
-    c = result.columns
-    t, unit = _time_axis(np.asarray(c["t_s"]))
+    # Decimate before any arithmetic: a day at 0.1 s is 864 001 rows, the figure needs a few
+    # thousand, and every derived full-length array would be another 7 MB.
+    sl = _decimate(len(result.columns["t_s"]))
+    c = {k: np.asarray(v)[sl] for k, v in result.columns.items()}
+    sl = slice(None)
+    t, unit = _time_axis(c["t_s"])
     scale = _scale_of(unit)
-    sl = _decimate(len(t))
     intervals = firing_intervals(result)
     fig, ax = _new_figure(4)
 
-    rates = [np.degrees(np.asarray(c[k])) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
+    rates = [np.degrees(c[k]) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
     _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", sl)
     _plot_triplet(ax[1], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", sl)
 

@@ -252,31 +252,47 @@ class Result:
     # ------------------------------------------------------------ files
 
     def save(self, directory: str | Path, *, csv: bool = False, report: bool = True) -> dict[str, Path]:
-        """Write timeseries.parquet (+ .csv), summary.json and report.png; return their paths."""
+        """Write timeseries.parquet (+ .csv), summary.json and report.png; return their paths.
+
+        All or nothing: every file is written under a temporary name (`.NAME.tmp.EXT`) and
+        renamed only once all of them are complete, so a failure (a full disk, a figure that
+        cannot be drawn) leaves no half of a result beside an older one."""
         import pyarrow.parquet as pq
 
         d = Path(directory)
         d.mkdir(parents=True, exist_ok=True)
         paths = {"timeseries": d / "timeseries.parquet", "summary": d / "summary.json"}
-        table = self.timeseries
-        # Row groups of a bounded size: the writer's buffers stay small beside the table.
-        # Dictionaries only where values repeat (the thruster mask): on floats they cost time
-        # and make the file larger.
-        with pq.ParquetWriter(
-            paths["timeseries"], table.schema, compression="zstd", use_dictionary=["thrusters_on"]
-        ) as writer:
-            for start in range(0, max(len(table), 1), PARQUET_ROW_GROUP):
-                writer.write_table(table.slice(start, PARQUET_ROW_GROUP))
         if csv:
-            import pyarrow.csv as pcsv
-
             paths["csv"] = d / "timeseries.csv"
-            pcsv.write_csv(self.timeseries, paths["csv"])
-        paths["summary"].write_text(json.dumps(self.summary, indent=2, allow_nan=False) + "\n", encoding="utf-8")
         if report:
-            from impulso.report import render_report
+            paths["report"] = d / "report.png"
+        staged = {k: p.with_name(f".{p.stem}.tmp{p.suffix}") for k, p in paths.items()}
+        try:
+            summary_text = json.dumps(self.summary, indent=2, allow_nan=False) + "\n"
+            table = self.timeseries
+            # Row groups of a bounded size: the writer's buffers stay small beside the table.
+            # Dictionaries only where values repeat (the thruster mask): on floats they cost
+            # time and make the file larger.
+            with pq.ParquetWriter(
+                staged["timeseries"], table.schema, compression="zstd", use_dictionary=["thrusters_on"]
+            ) as writer:
+                for start in range(0, max(len(table), 1), PARQUET_ROW_GROUP):
+                    writer.write_table(table.slice(start, PARQUET_ROW_GROUP))
+            if csv:
+                import pyarrow.csv as pcsv
 
-            paths["report"] = render_report(self, d / "report.png")
+                pcsv.write_csv(table, staged["csv"])
+            staged["summary"].write_text(summary_text, encoding="utf-8")
+            if report:
+                from impulso.report import render_report
+
+                render_report(self, staged["report"])
+            for k, tmp in staged.items():
+                tmp.replace(paths[k])
+        except BaseException:
+            for tmp in staged.values():
+                tmp.unlink(missing_ok=True)
+            raise
         return paths
 
 

@@ -135,3 +135,22 @@ def test_simulate_many_keeps_order_and_reports_failures():
     assert isinstance(out[1], impulso.ReentryError) and out[1].t > 0
     with pytest.raises(impulso.ReentryError):
         impulso.simulate_many([ok, down])
+
+
+def test_save_is_all_or_nothing(tmp_path, monkeypatch):
+    """A failure while saving (here the figure) leaves neither new files nor temporary ones."""
+    import impulso
+    import impulso.report
+
+    res = impulso.simulate(impulso.presets.get("thesis"))
+
+    def broken(result, path):
+        raise RuntimeError("cannot draw")
+
+    monkeypatch.setattr(impulso.report, "render_report", broken)
+    with pytest.raises(RuntimeError, match="cannot draw"):
+        res.save(tmp_path, csv=True)
+    assert list(tmp_path.iterdir()) == []
+    paths = res.save(tmp_path / "ok", csv=True, report=False)
+    assert sorted(p.name for p in (tmp_path / "ok").iterdir()) == ["summary.json", "timeseries.csv", "timeseries.parquet"]
+    assert set(paths) == {"timeseries", "summary", "csv"}

@@ -8,6 +8,7 @@ file's first comment line.
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 from impulso.errors import FieldIssue, ScenarioError
@@ -43,6 +44,13 @@ def text(name: str) -> str:
 
 
 def get(name: str) -> Scenario:
+    """A fresh, validated copy (the caller may change it)."""
+    return _parsed(name).model_copy(deep=True)
+
+
+@functools.cache
+def _parsed(name: str) -> Scenario:
+    # Presets are package data: parsed and validated once per process, not on every call.
     return Scenario.from_yaml(text(name))
 
 
