@@ -151,3 +151,12 @@ def test_ctrl_c_cancels_cleanly(tmp_path):
     assert proc.returncode == 1, err
     assert "cancelled at t =" in err and "Traceback" not in err
     assert not (tmp_path / "o").exists()
+
+
+def test_run_warns_about_a_low_orbit_and_still_runs(cli):
+    text = presets.text("thesis").replace("altitude_km: 1000.0", "altitude_km: 50.0")
+    assert "altitude_km: 50.0" in text
+    r = cli("run", "-", input=text)
+    assert r.exit_code == 0, r.output
+    assert "warning: orbit.circular.altitude_km: the perigee is 50 km high" in r.stderr
+    assert "semi-major axis" in r.stdout

@@ -142,6 +142,8 @@ def run(
     if compare is not None and compare not in MODELS:
         raise fail(f"--compare: must be one of {', '.join(MODELS)} (got {compare!r})", BAD_INPUT)
     s = load_scenario(scenario)
+    for w in s.warnings():
+        err().print(f"[yellow]warning:[/] {w}", markup=True, highlight=False, soft_wrap=True)
     with Progress(
         TextColumn("[bold]{task.description}"),
         BarColumn(),

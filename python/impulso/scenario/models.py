@@ -607,6 +607,12 @@ class Scenario(Strict):
 
         return scenario_hash(self)
 
+    def warnings(self) -> list:
+        """What the run will not model although the scenario is valid (`FieldIssue`s)."""
+        from impulso.scenario.warnings import scenario_warnings
+
+        return scenario_warnings(self)
+
     def compile(self) -> dict:
         """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec.rs)."""
         from impulso.scenario.compile import compile_scenario
