@@ -65,9 +65,10 @@ pub fn propagate(p: &Problem, ctl: &mut Control) -> Result<Output> {
 pub fn output_times(duration: f64, output_step: f64) -> Vec<f64> {
     let n = (duration / output_step + 1e-9).floor() as usize;
     let mut times: Vec<f64> = (0..=n).map(|k| k as f64 * output_step).collect();
-    if (times[n] - duration).abs() <= 1e-9 * output_step {
+    // The last row lands on `duration`; the first stays at 0 however short the run.
+    if n > 0 && (times[n] - duration).abs() <= 1e-9 * output_step {
         times[n] = duration;
-    } else {
+    } else if duration > times[n] {
         times.push(duration);
     }
     times

@@ -136,6 +136,9 @@ pub struct Problem {
     pub min_altitude: f64,
 }
 
+/// The most output rows a problem may ask for (4 GB of table).
+pub const MAX_OUTPUT_ROWS: usize = 20_000_000;
+
 fn yes() -> bool {
     true
 }
@@ -174,6 +177,14 @@ impl Problem {
     pub fn validate(&self) -> Result<()> {
         positive("duration", self.duration)?;
         positive("output_step", self.output_step)?;
+        // The table is allocated up front: bound it (200 bytes a row) before anything else.
+        let rows = self.duration / self.output_step;
+        if !(rows <= MAX_OUTPUT_ROWS as f64) {
+            return Err(Error::invalid(
+                "output_step",
+                format!("gives {rows:.3e} output rows; at most {MAX_OUTPUT_ROWS} (raise output_step or shorten duration)"),
+            ));
+        }
         positive("body.mu", self.body.mu)?;
         positive("body.radius", self.body.radius)?;
         finite_all("body.j", &self.body.j)?;

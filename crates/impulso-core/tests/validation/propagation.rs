@@ -41,6 +41,8 @@ fn propagation_a_pulse_is_exact_at_every_integrator_and_step() {
 #[test]
 fn propagation_output_grid_lands_on_duration() {
     assert_eq!(output_times(1.0, 0.25), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
+    // However short the run, its first row is at 0 and its last at the end.
+    assert_eq!(output_times(1e-78, 0.25), vec![0.0, 1e-78]);
     assert_eq!(output_times(1.0, 0.3), vec![0.0, 0.3, 0.6, 0.8999999999999999, 1.0]);
     let ts = output_times(10.0, 0.01);
     assert_eq!(ts.len(), 1001);
