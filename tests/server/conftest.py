@@ -6,9 +6,7 @@ from pathlib import Path
 from typing import Any, Iterator
 
 import pytest
-from serverkit import make_client
-
-from fastapi.testclient import TestClient
+from serverkit import LiveClient, make_client
 
 
 @pytest.fixture
@@ -17,14 +15,14 @@ def data_dir(tmp_path: Path) -> Path:
 
 
 @pytest.fixture
-def client(data_dir: Path) -> Iterator[TestClient]:
+def client(data_dir: Path) -> Iterator[LiveClient]:
     with make_client(data_dir) as c:
         yield c
 
 
 @pytest.fixture
-def thesis(client: TestClient) -> dict[str, Any]:
-    """The thesis app's defaults with thruster 1 on from 5 to 5.05 s (thesis §5.4.2)."""
+def thesis(client: LiveClient) -> dict[str, Any]:
+    """The thesis app's defaults with thruster 1 on from 5 to 5.05 s (the thesis, section 5.4.2)."""
     r = client.get("/api/presets/thesis")
     assert r.status_code == 200, r.text
     sc = r.json()

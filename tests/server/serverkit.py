@@ -1,22 +1,65 @@
-"""Helpers of the HTTP tests (imported by them; fixtures are in conftest.py)."""
+"""Helpers of the HTTP tests (imported by them; fixtures are in conftest.py).
+
+`make_client` serves the app with uvicorn on a free 127.0.0.1 port in a thread of this process
+and talks to it with httpx: the real HTTP stack, and monkeypatching the server still works
+(Starlette's TestClient is not used: it warns that it is moving to another httpx).
+"""
 
 from __future__ import annotations
 
 import copy
+import socket
+import threading
 import time
 from pathlib import Path
 from typing import Any, Callable
 
-from fastapi.testclient import TestClient
+import httpx
 
 from impulso.server.app import create_app
 from impulso.server.limits import Limits
 
 TERMINAL = ("done", "failed", "cancelled")
+START_TIMEOUT_S = 30.0
 
 
-def make_client(data_dir: Path, **limits: Any) -> TestClient:
-    return TestClient(create_app(data_dir, limits=Limits(**limits), static_dir=data_dir / "no-static"))
+class LiveClient(httpx.Client):
+    """An httpx client of an app served in a background thread; a context manager that starts
+    the server (and its lifespan) on enter and stops it on exit."""
+
+    def __init__(self, app: Any, **kwargs: Any):
+        import uvicorn
+
+        self.app = app
+        self._sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+        self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
+        self._sock.bind(("127.0.0.1", 0))
+        self.port = self._sock.getsockname()[1]
+        config = uvicorn.Config(app, log_level="warning", lifespan="on", timeout_graceful_shutdown=10)
+        self._server = uvicorn.Server(config)
+        self._thread = threading.Thread(target=self._server.run, kwargs={"sockets": [self._sock]}, daemon=True)
+        super().__init__(base_url=f"http://127.0.0.1:{self.port}", timeout=60.0, **kwargs)
+
+    def __enter__(self) -> "LiveClient":
+        self._thread.start()
+        deadline = time.monotonic() + START_TIMEOUT_S
+        while not self._server.started:
+            if not self._thread.is_alive() or time.monotonic() > deadline:
+                raise RuntimeError("the test server did not start")
+            time.sleep(0.01)
+        super().__enter__()
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        super().__exit__(*exc)
+        self._server.should_exit = True
+        self._thread.join(30)
+        self._sock.close()
+
+
+def make_client(data_dir: Path, *, app_kwargs: dict[str, Any] | None = None, **limits: Any) -> LiveClient:
+    app = create_app(data_dir, limits=Limits(**limits), static_dir=data_dir / "no-static", **(app_kwargs or {}))
+    return LiveClient(app)
 
 
 def slow(scenario: dict[str, Any], seconds_of_work: float = 3.0) -> dict[str, Any]:
@@ -32,7 +75,7 @@ def slow(scenario: dict[str, Any], seconds_of_work: float = 3.0) -> dict[str, An
     return sc
 
 
-def wait_for(client: TestClient, run_id: str, pred: Callable[[dict], bool], timeout: float = 30.0) -> dict:
+def wait_for(client: httpx.Client, run_id: str, pred: Callable[[dict], bool], timeout: float = 30.0) -> dict:
     deadline = time.monotonic() + timeout
     while True:
         r = client.get(f"/api/runs/{run_id}")
@@ -45,11 +88,11 @@ def wait_for(client: TestClient, run_id: str, pred: Callable[[dict], bool], time
         time.sleep(0.02)
 
 
-def wait_terminal(client: TestClient, run_id: str, timeout: float = 30.0) -> dict:
+def wait_terminal(client: httpx.Client, run_id: str, timeout: float = 30.0) -> dict:
     return wait_for(client, run_id, lambda r: r["status"] in TERMINAL, timeout)
 
 
-def submit(client: TestClient, scenario: dict[str, Any]) -> str:
+def submit(client: httpx.Client, scenario: dict[str, Any]) -> str:
     r = client.post("/api/runs", json=scenario)
     assert r.status_code == 202, r.text
     return r.json()["id"]

@@ -1,4 +1,4 @@
-"""The HTTP API of DESIGN.md: status codes, shapes, results, history, rename, delete."""
+"""The HTTP API of docs/web.md: status codes, shapes, results, history, rename, delete."""
 
 from __future__ import annotations
 
@@ -22,8 +22,10 @@ def test_presets(client):
     assert r.status_code == 200
     names = [p["name"] for p in r.json()]
     assert "thesis" in names
+    # every preset has a title: its file's first comment line
+    assert all(isinstance(p["title"], str) and p["title"] for p in r.json()), r.json()
     thesis = client.get("/api/presets/thesis").json()
-    # the thesis app's defaults (seed §5.2)
+    # the thesis app's defaults (the thesis, section 5.2)
     assert thesis["duration_s"] == 10
     assert thesis["spacecraft"]["mass_kg"] == 5
     assert thesis["spacecraft"]["size_m"] == [0.1, 0.1, 0.1]
@@ -49,7 +51,7 @@ def test_run_thesis_single_thruster(client, thesis):
 
     summary = client.get(f"/api/runs/{run_id}/summary").json()
     a0 = 6378137.0 + 1000e3
-    # PHYSICS.md §8: one along-track 0.01 m/s impulse raises a by 20.076 m
+    # docs/validation.md, thesis pulse: one along-track 0.01 m/s impulse raises a by 20.076 m
     assert summary["final"]["a_m"] - a0 == pytest.approx(20.076, abs=0.05)
     assert summary["delta_v_m_s"] == pytest.approx(0.01, rel=1e-6)
 
@@ -139,7 +141,7 @@ def test_compare_models(client, thesis):
         assert run["status"] == "done", run
         assert run["model"] == model and run["group_id"] == body["group_id"]
         assert run["scenario"]["model"]["attitude"] == model
-    # both models agree on the orbit; they differ in attitude (PHYSICS.md §6)
+    # both models agree on the orbit; they differ in attitude (docs/models.md)
     a = {m: client.get(f"/api/runs/{body[m]}/summary").json()["final"]["a_m"] for m in runs}
     assert a["nonlinear"] == pytest.approx(a["thesis_linear"], abs=1.0)
 

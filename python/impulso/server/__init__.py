@@ -1,4 +1,4 @@
-"""impulso's web server: the HTTP API of DESIGN.md and the web app, for `impulso serve`.
+"""impulso's web server: the HTTP API of docs/web.md and the web app, for `impulso serve`.
 
 `create_app(data_dir)` builds the FastAPI application; `serve(host, port, data_dir)` builds the
 front end if its files are missing, prints the address and runs it.

@@ -1,4 +1,5 @@
-"""The HTTP API of DESIGN.md, plus what the web app needs (rename, cancel, compare, YAML).
+"""The HTTP API of docs/web.md: runs, results, presets, and what the web app needs (rename, cancel,
+compare, YAML).
 
 Handlers validate, store and hand work to the RunManager; none of them computes physics.
 """
@@ -152,17 +153,8 @@ def health(request: Request) -> dict[str, Any]:
 @router.get("/presets", response_model=list[PresetInfo])
 def list_presets() -> list[dict[str, Any]]:
     presets = _presets()
-    out = []
-    for name in presets.names():
-        title = None
-        describe = getattr(presets, "describe", None)
-        if callable(describe):
-            try:
-                title = describe(name)
-            except Exception:
-                title = None
-        out.append({"name": name, "title": title})
-    return out
+    # the title is the preset file's first comment line (impulso.presets.description)
+    return [{"name": name, "title": presets.description(name) or None} for name in presets.names()]
 
 
 @router.get("/presets/{name}", response_model=Scenario, responses=_NOT_FOUND)
@@ -304,7 +296,7 @@ def _safe_name(name: str) -> str:
 
 @router.get("/runs/{run_id}/summary", responses={**_NOT_FOUND, 409: {"model": Problem}})
 def run_summary(run_id: str, request: Request, download: bool = False) -> Response:
-    """summary.json as DESIGN.md describes it; `download=1` makes it an attachment."""
+    """summary.json of a done run (docs/web.md); `download=1` makes it an attachment."""
     rec = _require_done(request, run_id)
     headers = {"Content-Disposition": f'attachment; filename="{_safe_name(rec.name)}-summary.json"'} if download else None
     cached = _manager(request).result(run_id)
@@ -451,7 +443,7 @@ def run_report(run_id: str, request: Request) -> Response:
 
 @router.post("/compare", status_code=202, response_model=CompareCreated, responses={**_UNPROCESSABLE, **_BUSY})
 def create_compare(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
-    """Run the scenario twice, with model.attitude nonlinear and thesis_linear (PHYSICS.md §6)."""
+    """Run the scenario twice, with model.attitude nonlinear and thesis_linear (docs/models.md)."""
     limits, manager, store = _limits(request), _manager(request), _store(request)
     body = scenario_json(scenario)
     variants = {}

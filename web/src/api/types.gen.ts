@@ -134,7 +134,7 @@ export interface paths {
         };
         /**
          * Run Summary
-         * @description summary.json as DESIGN.md describes it; `download=1` makes it an attachment.
+         * @description summary.json of a done run (docs/web.md); `download=1` makes it an attachment.
          */
         get: operations["run_summary_api_runs__run_id__summary_get"];
         put?: never;
@@ -193,7 +193,7 @@ export interface paths {
         put?: never;
         /**
          * Create Compare
-         * @description Run the scenario twice, with model.attitude nonlinear and thesis_linear (PHYSICS.md §6).
+         * @description Run the scenario twice, with model.attitude nonlinear and thesis_linear (docs/models.md).
          */
         post: operations["create_compare_api_compare_post"];
         delete?: never;
