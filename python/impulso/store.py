@@ -14,6 +14,7 @@ The store holds no physics and knows nothing of HTTP: the server and the command
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
@@ -35,6 +36,17 @@ RESULT_FILES = ("timeseries.parquet", "timeseries.csv", "summary.json", "report.
 INTERRUPTED_REASON = "interrupted: the server stopped while this run was {status}; submit it again"
 
 _ID = re.compile(r"^[0-9a-f]{32}$")
+
+DISK_FULL_REASON = "the disk of the data directory is full: delete runs or free space, then try again"
+
+
+def is_disk_full(exc: BaseException) -> bool:
+    """An OSError for no space (ENOSPC) or quota (EDQUOT), or SQLite's "database or disk is full"."""
+    if isinstance(exc, OSError):
+        return exc.errno in (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC))
+    if isinstance(exc, sqlite3.Error):
+        return getattr(exc, "sqlite_errorcode", None) == sqlite3.SQLITE_FULL or "disk is full" in str(exc)
+    return False
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS runs (

@@ -15,11 +15,12 @@ import threading
 import time
 import traceback
 from collections import OrderedDict
+from concurrent import futures
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any, Callable
 
-from impulso.store import INTERRUPTED_REASON, TERMINAL, Store
+from impulso.store import DISK_FULL_REASON, INTERRUPTED_REASON, TERMINAL, Store, is_disk_full
 
 log = logging.getLogger("impulso.server")
 
@@ -143,10 +144,8 @@ class RunManager:
     def wait(self, run_id: str, timeout: float | None = None) -> None:
         live = self.live(run_id)
         if live is not None and live.future is not None:
-            try:
-                live.future.result(timeout=timeout)
-            except Exception:  # cancelled futures and the like: the status says what happened
-                pass
+            # futures.wait never raises what the run raised (a panic is a BaseException)
+            futures.wait([live.future], timeout=timeout)
 
     def forget(self, run_id: str) -> None:
         with self._lock:
@@ -196,6 +195,18 @@ class RunManager:
     # -- the work ------------------------------------------------------------------------------
 
     def _execute(self, live: LiveRun, scenario: Any) -> None:
+        """Whatever the run raises, it ends in a terminal state, so its slot is freed."""
+        try:
+            self._run(live, scenario)
+        except BaseException as exc:  # noqa: BLE001 - a core panic is a BaseException (PyO3)
+            log.error("run %s failed:\n%s", live.id, traceback.format_exc())
+            self._finish(live, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}")
+            # in a worker thread these come from code, not from a signal; the pool keeps them
+            # on the future, so re-raising stops nothing but keeps their meaning
+            if isinstance(exc, (KeyboardInterrupt, SystemExit)):
+                raise
+
+    def _run(self, live: LiveRun, scenario: Any) -> None:
         from impulso import errors
 
         live.status = "running"
@@ -225,9 +236,10 @@ class RunManager:
             self._finish(live, "failed", error=_message(exc))
         except ValueError as exc:  # pydantic.ValidationError is a ValueError
             self._finish(live, "failed", error=_message(exc))
-        except Exception as exc:  # a bug: say so, keep the trace in the log
-            log.error("run %s failed:\n%s", live.id, traceback.format_exc())
-            self._finish(live, "failed", error=f"internal error: {type(exc).__name__}: {exc}")
+        except OSError as exc:
+            if not is_disk_full(exc):
+                raise
+            self._finish(live, "failed", error=f"the results could not be saved: {DISK_FULL_REASON} ({exc})")
         else:
             self._finish(live, "done", progress=1.0)
 
@@ -251,7 +263,10 @@ class RunManager:
             if progress is not None:
                 live.progress = progress
             live.error = error
-        self.store.set_status(live.id, status, progress=live.progress, error=error)
+        try:
+            self.store.set_status(live.id, status, progress=live.progress, error=error)
+        except Exception:  # a full disk, say: the live state (and so the slot) is already right
+            log.error("could not record run %s as %s:\n%s", live.id, status, traceback.format_exc())
         self._notify(live)
 
     # -- shutdown ------------------------------------------------------------------------------
