@@ -143,8 +143,9 @@ class RunManager:
 
     def wait(self, run_id: str, timeout: float | None = None) -> None:
         live = self.live(run_id)
-        if live is not None and live.future is not None:
-            # futures.wait never raises what the run raised (a panic is a BaseException)
+        # futures.wait never raises what the run raised (a panic is a BaseException); a future
+        # cancelled before it started counts as done only once a worker reaches it: skip it
+        if live is not None and live.future is not None and not live.future.cancelled():
             futures.wait([live.future], timeout=timeout)
 
     def forget(self, run_id: str) -> None:
