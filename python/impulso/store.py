@@ -3,6 +3,7 @@
 ```
 DATA_DIR/impulso.sqlite3      runs: id, name, status, progress, error, scenario (JSON), times
 DATA_DIR/runs/<id>/           timeseries.parquet, summary.json (written when the run is done)
+DATA_DIR/space-reserve        1 MiB given up when a delete meets a full disk (Store.delete)
 ```
 Runs survive a restart. A run that was queued or running when the process that owned it died
 cannot be resumed (its worker is gone): `Store.recover()` marks it failed with a reason, so it
@@ -36,6 +37,10 @@ RESULT_FILES = ("timeseries.parquet", "timeseries.csv", "summary.json", "report.
 INTERRUPTED_REASON = "interrupted: the server stopped while this run was {status}; submit it again"
 
 _ID = re.compile(r"^[0-9a-f]{32}$")
+
+# deleted to let a delete through when the disk is full (Store.delete); recreated at start-up
+RESERVE_FILE = "space-reserve"
+RESERVE_BYTES = 1 << 20
 
 DISK_FULL_REASON = "the disk of the data directory is full: delete runs or free space, then try again"
 
@@ -112,6 +117,7 @@ class Store:
         self.runs_dir = self.data_dir / "runs"
         self.runs_dir.mkdir(exist_ok=True)
         self.db_path = self.data_dir / "impulso.sqlite3"
+        self.reserve_path = self.data_dir / RESERVE_FILE
         self._lock = threading.Lock()
         self._db = sqlite3.connect(self.db_path, check_same_thread=False, isolation_level=None)
         self._db.row_factory = sqlite3.Row
@@ -119,6 +125,7 @@ class Store:
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
             self._db.executescript(_SCHEMA)
+        self._ensure_reserve()
 
     def close(self) -> None:
         with self._lock:
@@ -208,14 +215,41 @@ class Store:
         return self.get(run_id) if cur.rowcount else None
 
     def delete(self, run_id: str) -> bool:
+        """Files first, then the row: on a full disk the files free space for SQLite's journal;
+        if it is still full, the reserve file goes and the delete is tried once more."""
         if not is_run_id(run_id):
             return False
-        with self._lock:
-            cur = self._db.execute("DELETE FROM runs WHERE id = ?", (run_id,))
         folder = self.runs_dir / run_id
         if folder.is_dir():
             shutil.rmtree(folder, ignore_errors=True)
+        try:
+            return self._delete_row(run_id)
+        except sqlite3.Error as exc:
+            if not is_disk_full(exc) or not self._release_reserve():
+                raise
+            return self._delete_row(run_id)
+
+    def _delete_row(self, run_id: str) -> bool:
+        with self._lock:
+            cur = self._db.execute("DELETE FROM runs WHERE id = ?", (run_id,))
         return bool(cur.rowcount)
+
+    def _ensure_reserve(self) -> None:
+        """A small file kept so that a delete can free space on a full disk (see delete)."""
+        if self.reserve_path.is_file():
+            return
+        try:
+            with open(self.reserve_path, "wb") as f:
+                f.write(b"\0" * RESERVE_BYTES)
+        except OSError:  # no space now: the next start tries again
+            self.reserve_path.unlink(missing_ok=True)
+
+    def _release_reserve(self) -> bool:
+        try:
+            self.reserve_path.unlink()
+            return True
+        except OSError:
+            return False
 
     def recover(self) -> list[str]:
         """Mark every run left queued or running by a previous process as failed, with a reason.

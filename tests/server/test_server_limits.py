@@ -1,4 +1,4 @@
-"""Limits of one server: duration, output points, body size, runs at once. Clear 422 and 429."""
+"""Limits of one server: duration, output points, body size, runs at once. Clear 422, 413 and 429."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ def test_body_size_limit(tmp_path, thesis):
         big["name"] = "x" * 100
         big["firings"] = [{"thruster": 1 + k % 8, "start_s": 0.01 * k, "end_s": 0.01 * k + 0.005} for k in range(200)]
         r = c.post("/api/runs", json=big)
-        assert r.status_code == 422
+        assert r.status_code == 413
         detail = r.json()["detail"][0]
         assert detail["loc"] == ["body"] and "2000 bytes" in detail["msg"]
         # chunked upload without Content-Length is cut off the same way
@@ -45,7 +45,7 @@ def test_body_size_limit(tmp_path, thesis):
                 yield data[i:i + 500]
 
         r = c.post("/api/runs", content=chunks(), headers={"content-type": "application/json"})
-        assert r.status_code == 422 and "limit" in r.json()["detail"][0]["msg"]
+        assert r.status_code == 413 and "limit" in r.json()["detail"][0]["msg"]
         assert c.post("/api/runs", json=thesis).status_code == 202
 
 
@@ -54,7 +54,7 @@ def test_too_many_runs_at_once(tmp_path, thesis):
         ids = [submit(c, slow(thesis)), submit(c, slow(thesis))]
         r = c.post("/api/runs", json=thesis)
         assert r.status_code == 429
-        assert "limit is 2" in r.json()["detail"] and r.headers["retry-after"]
+        assert "limit is 2" in r.json()["detail"][0]["msg"] and r.headers["retry-after"]
         assert c.post("/api/compare", json=thesis).status_code == 429
         for i in ids:
             assert c.delete(f"/api/runs/{i}").status_code == 204

@@ -16,7 +16,7 @@ import uuid
 from typing import Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, HTTPException, Query, Request, Response
+from fastapi import APIRouter, Query, Request, Response
 from fastapi.responses import FileResponse, JSONResponse
 from pydantic import ValidationError
 from sse_starlette.sse import EventSourceResponse
@@ -29,7 +29,6 @@ from impulso.server.models import (
     CompareCreated,
     Health,
     PresetInfo,
-    Problem,
     RunCreated,
     RunDetail,
     RunInfo,
@@ -61,8 +60,9 @@ SSE_MIN_INTERVAL_S = 0.02
 SSE_WAIT_S = 10.0
 
 _UNPROCESSABLE = {422: {"model": ValidationFailure, "description": "invalid scenario: each entry names its field"}}
-_NOT_FOUND = {404: {"model": Problem, "description": "no such run"}}
-_BUSY = {429: {"model": Problem, "description": "too many runs queued or running"}}
+_NOT_FOUND = {404: {"model": ValidationFailure, "description": "no such run"}}
+_BUSY = {429: {"model": ValidationFailure, "description": "too many runs queued or running"}}
+_CONFLICT = {409: {"model": ValidationFailure, "description": "the run is not done"}}
 
 
 def _store(request: Request) -> Store:
@@ -99,7 +99,7 @@ def _info(rec: RunRecord, manager: RunManager) -> dict[str, Any]:
 def _get(request: Request, run_id: str) -> RunRecord:
     rec = _store(request).get(run_id)
     if rec is None:
-        raise HTTPException(404, f"no run {run_id!r}")
+        raise errors.not_found(f"no run {run_id!r}")
     return rec
 
 
@@ -120,12 +120,12 @@ def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
 
 
 def _core_missing(exc: ImportError) -> JSONResponse:
-    return JSONResponse(status_code=503, content={"detail": f"the compiled core is not available ({exc}); "
-                                                            "build it with `make build`"})
+    return errors.problem(503, f"the compiled core is not available ({exc}); build it with `make build`",
+                          type_="core_missing")
 
 
 def _busy(exc: Busy) -> JSONResponse:
-    return JSONResponse(status_code=429, content={"detail": str(exc)}, headers={"Retry-After": "2"})
+    return errors.problem(429, str(exc), type_="busy", headers={"Retry-After": "2"})
 
 
 # -- service ----------------------------------------------------------------------------------
@@ -161,7 +161,7 @@ def list_presets() -> list[dict[str, Any]]:
 def get_preset(name: str) -> Any:
     presets = _presets()
     if name not in presets.names():
-        raise HTTPException(404, f"no preset {name!r}; presets: {', '.join(presets.names())}")
+        raise errors.not_found(f"no preset {name!r}; presets: {', '.join(presets.names())}", field="name")
     return scenario_json(presets.get(name))
 
 
@@ -210,7 +210,7 @@ def rename_run(run_id: str, patch: RunPatch, request: Request) -> Any:
         return errors.unprocessable([errors.issue("name", "must not be blank")])
     rec = _store(request).rename(run_id, name)
     if rec is None:
-        raise HTTPException(404, f"no run {run_id!r}")
+        raise errors.not_found(f"no run {run_id!r}")
     return _info(rec, _manager(request))
 
 
@@ -245,7 +245,7 @@ async def run_events(run_id: str, request: Request) -> EventSourceResponse:
     store, manager = _store(request), _manager(request)
     rec = store.get(run_id)
     if rec is None:
-        raise HTTPException(404, f"no run {run_id!r}")
+        raise errors.not_found(f"no run {run_id!r}")
     loop = asyncio.get_running_loop()
     wake = asyncio.Event()
 
@@ -286,7 +286,7 @@ def _require_done(request: Request, run_id: str) -> RunRecord:
     live = _manager(request).live(run_id)
     status = live.status if live is not None else rec.status
     if status != "done":
-        raise HTTPException(409, f"run {run_id} is {status}: results exist once it is done")
+        raise errors.ApiError(409, f"run {run_id} is {status}: results exist once it is done", type_="conflict")
     return rec
 
 
@@ -294,7 +294,7 @@ def _safe_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "-", name).strip("-._") or "run"
 
 
-@router.get("/runs/{run_id}/summary", responses={**_NOT_FOUND, 409: {"model": Problem}})
+@router.get("/runs/{run_id}/summary", responses={**_NOT_FOUND, **_CONFLICT})
 def run_summary(run_id: str, request: Request, download: bool = False) -> Response:
     """summary.json of a done run (docs/web.md); `download=1` makes it an attachment."""
     rec = _require_done(request, run_id)
@@ -306,7 +306,7 @@ def run_summary(run_id: str, request: Request, download: bool = False) -> Respon
         return JSONResponse(clean_json(cached.summary))
     path = _store(request).result_file(run_id, "summary.json")
     if path is None:
-        raise HTTPException(404, "summary.json is missing from this run's folder")
+        raise errors.ApiError(404, "summary.json is missing from this run's folder", type_="not_found")
     return FileResponse(path, media_type="application/json", headers=headers)
 
 
@@ -318,7 +318,7 @@ def _load_table(request: Request, run_id: str):
 
     path = _store(request).result_file(run_id, "timeseries.parquet")
     if path is None:
-        raise HTTPException(404, "timeseries.parquet is missing from this run's folder")
+        raise errors.ApiError(404, "timeseries.parquet is missing from this run's folder", type_="not_found")
     return pq.read_table(path)
 
 
@@ -333,7 +333,7 @@ def _column_json(values: np.ndarray) -> list[Any]:
     responses={200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
                                  "text/csv": {}, "application/vnd.apache.parquet": {}},
                      "description": "the time series in the format asked for"},
-               **_NOT_FOUND, 409: {"model": Problem}},
+               **_NOT_FOUND, **_CONFLICT},
 )
 def run_timeseries(
     run_id: str,
@@ -349,7 +349,7 @@ def run_timeseries(
     if format == "parquet":
         path = store.result_file(run_id, "timeseries.parquet")
         if path is None:
-            raise HTTPException(404, "timeseries.parquet is missing from this run's folder")
+            raise errors.ApiError(404, "timeseries.parquet is missing from this run's folder", type_="not_found")
         return FileResponse(path, media_type="application/vnd.apache.parquet", filename=f"{stem}-timeseries.parquet")
     if format == "csv":
         path = store.result_file(run_id, "timeseries.csv")
@@ -402,7 +402,7 @@ def _rebuild_result(request: Request, rec: RunRecord) -> Any:
     store = _store(request)
     ts, sm = store.result_file(rec.id, "timeseries.parquet"), store.result_file(rec.id, "summary.json")
     if ts is None or sm is None:
-        raise HTTPException(404, "this run's result files are missing")
+        raise errors.ApiError(404, "this run's result files are missing", type_="not_found")
     scenario = Scenario.model_validate(rec.scenario)
     table = pq.read_table(ts)
     summary = json.loads(sm.read_text())
@@ -416,7 +416,7 @@ def _rebuild_result(request: Request, rec: RunRecord) -> Any:
 @router.get(
     "/runs/{run_id}/report.png",
     responses={200: {"content": {"image/png": {}}, "description": "the report figure (rates, angles, radius, speed)"},
-               **_NOT_FOUND, 409: {"model": Problem}},
+               **_NOT_FOUND, **_CONFLICT},
 )
 def run_report(run_id: str, request: Request) -> Response:
     """report.png as `impulso run` writes it, drawn on first request."""
@@ -431,7 +431,7 @@ def run_report(run_id: str, request: Request) -> Response:
         with tempfile.TemporaryDirectory(dir=store.data_dir) as tmp:
             made = result.save(tmp, report=True).get("report")
             if made is None:
-                raise HTTPException(404, "no report could be drawn for this run")
+                raise errors.ApiError(404, "no report could be drawn for this run", type_="not_found")
             target = store.run_dir(run_id) / "report.png"
             shutil.move(str(made), target)
         path = target

@@ -14,11 +14,10 @@ from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI
-from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 
-from impulso.server.errors import request_validation_handler
+from impulso.server import errors
 from impulso.server.limits import BodySizeLimit, Limits
 from impulso.server.runner import RunManager
 from impulso.store import Store
@@ -69,15 +68,17 @@ def create_app(
         version=app_version,
         summary="Orbit and attitude of small satellites actuated by micro-thrusters",
         description="Submit a scenario, follow its progress, fetch its results. "
-        "Every 422 names the scenario field it is about (`field`, e.g. `firings[0].end_s`).",
+        "Every error answer has one shape, `{detail: [{loc, field, msg, type}]}`: `field` names the "
+        "scenario field it is about (e.g. `firings[0].end_s`), or is empty when `msg` is about the "
+        "request as a whole.",
         lifespan=lifespan,
     )
     app.state.store = store
     app.state.manager = manager
     app.state.limits = limits
     app.state.recovered = recovered
-    app.add_exception_handler(RequestValidationError, request_validation_handler)  # type: ignore[arg-type]
     app.add_middleware(BodySizeLimit, max_bytes=limits.max_body_bytes)
+    errors.install(app)
     app.include_router(api.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
 

@@ -1,19 +1,30 @@
-"""Error answers: every 422 names the field, as the scenario does (`firings[0].end_s`).
+"""Error answers: every error names the field or the reason, in one shape.
 
-The body of a 422 is FastAPI's usual shape, each entry with one more key, `field`, the path in
-the scenario as a person writes it:
+Every 4xx and 5xx body is FastAPI's 422 shape, each entry with one more key, `field`, the path
+in the scenario as a person writes it (empty when the error is about the request as a whole):
 `{"detail": [{"loc": ["body", "firings", 0, "end_s"], "field": "firings[0].end_s",
-"msg": "must be greater than start_s", "type": "value_error"}]}`.
+"msg": "must be greater than start_s", "type": "value_error"}]}`. `type` says what kind of
+error it is (`not_found`, `busy`, `limit`, `disk_full`, `internal`, ...). No traceback is ever
+sent: an unexpected exception is a 500 whose message names the exception, and the trace goes to
+the server's log.
 """
 
 from __future__ import annotations
 
+import logging
 import re
+import sqlite3
 from typing import Any, Iterable
 
-from fastapi import Request
+from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from impulso.store import DISK_FULL_REASON, is_disk_full
+
+log = logging.getLogger("impulso.server")
 
 # pydantic puts validator and union labels into `loc` ("function-after[...]", "tagged-union[...]");
 # they are not fields a person typed
@@ -49,6 +60,37 @@ def issue(field: str, msg: str, type_: str = "value_error") -> dict[str, Any]:
 
 def unprocessable(issues: list[dict[str, Any]]) -> JSONResponse:
     return JSONResponse(status_code=422, content={"detail": issues})
+
+
+def error_body(msg: str, *, field: str = "", type_: str = "error", loc: list[Any] | None = None) -> dict[str, Any]:
+    return {"detail": [{"loc": loc if loc is not None else ([] if not field else loc_from_path(field)),
+                        "field": field, "msg": msg, "type": type_}]}
+
+
+def problem(status: int, msg: str, *, field: str = "", type_: str = "error", loc: list[Any] | None = None,
+            headers: dict[str, str] | None = None) -> JSONResponse:
+    return JSONResponse(status_code=status, content=error_body(msg, field=field, type_=type_, loc=loc),
+                        headers=headers)
+
+
+class ApiError(Exception):
+    """Raised by a handler for an answer other than 2xx: `problem(...)` with these arguments."""
+
+    def __init__(self, status: int, msg: str, *, field: str = "", type_: str = "error",
+                 loc: list[Any] | None = None, headers: dict[str, str] | None = None):
+        super().__init__(msg)
+        self.status, self.msg, self.field, self.type, self.loc, self.headers = status, msg, field, type_, loc, headers
+
+    def response(self) -> JSONResponse:
+        return problem(self.status, self.msg, field=self.field, type_=self.type, loc=self.loc, headers=self.headers)
+
+
+def not_found(msg: str, field: str = "run_id") -> ApiError:
+    return ApiError(404, msg, field=field, type_="not_found", loc=["path", field])
+
+
+_STATUS_TYPES = {400: "bad_request", 404: "not_found", 405: "method_not_allowed", 409: "conflict",
+                 413: "too_large", 415: "unsupported_media_type"}
 
 
 def _clean_msg(msg: str) -> str:
@@ -121,3 +163,66 @@ def from_scenario_error(exc: Any) -> list[dict[str, Any]]:
 
 async def request_validation_handler(request: Request, exc: RequestValidationError) -> JSONResponse:
     return unprocessable(from_pydantic_errors(exc.errors()))
+
+
+async def api_error_handler(request: Request, exc: ApiError) -> JSONResponse:
+    return exc.response()
+
+
+async def http_exception_handler(request: Request, exc: StarletteHTTPException) -> JSONResponse:
+    """Starlette's own 404 (no such route), 405 and the like, in the shape of every error."""
+    msg = exc.detail if isinstance(exc.detail, str) and exc.detail else f"HTTP {exc.status_code}"
+    if exc.status_code == 404 and msg == "Not Found":
+        msg = f"no such path: {request.url.path}"
+    elif exc.status_code == 405 and msg == "Method Not Allowed":
+        msg = f"{request.method} is not allowed on {request.url.path}"
+    return problem(exc.status_code, msg, type_=_STATUS_TYPES.get(exc.status_code, "error"),
+                   headers=getattr(exc, "headers", None))
+
+
+def internal_error(exc: BaseException) -> JSONResponse:
+    if is_disk_full(exc):
+        return problem(507, f"{DISK_FULL_REASON} ({exc})", type_="disk_full")
+    log.error("internal error", exc_info=exc)
+    text = str(exc).strip()
+    return problem(500, f"internal error: {type(exc).__name__}" + (f": {text}" if text else ""), type_="internal")
+
+
+async def storage_error_handler(request: Request, exc: Exception) -> JSONResponse:
+    """OSError and sqlite3.Error: 507 when the disk is full, else a 500 with the reason."""
+    return internal_error(exc)
+
+
+class CatchAll:
+    """ASGI middleware: anything else a handler raised becomes a JSON 500 naming the exception
+    (Starlette's own 500 handler re-raises, and the server then drops the connection)."""
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        started = False
+
+        async def watched(message: Message) -> None:
+            nonlocal started
+            started = started or message["type"] == "http.response.start"
+            await send(message)
+
+        try:
+            await self.app(scope, receive, watched)
+        except Exception as exc:
+            if started:  # too late for an answer: the server closes the connection
+                raise
+            await internal_error(exc)(scope, receive, send)
+
+
+def install(app: FastAPI) -> None:
+    app.add_exception_handler(RequestValidationError, request_validation_handler)  # type: ignore[arg-type]
+    app.add_exception_handler(ApiError, api_error_handler)  # type: ignore[arg-type]
+    app.add_exception_handler(StarletteHTTPException, http_exception_handler)  # type: ignore[arg-type]
+    app.add_exception_handler(OSError, storage_error_handler)
+    app.add_exception_handler(sqlite3.Error, storage_error_handler)
+    app.add_middleware(CatchAll)  # call install() after every other add_middleware: outermost

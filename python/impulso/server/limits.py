@@ -1,6 +1,6 @@
 """What one server accepts: limits that keep a shared machine responsive, with clear answers.
 
-Too long a run or too many output points: 422 naming the field. Too large a request body: 422
+Too long a run or too many output points: 422 naming the field. Too large a request body: 413
 on `body`. Too many runs queued or running at once: 429 with `Retry-After`.
 """
 
@@ -61,7 +61,7 @@ def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
 
 
 class BodySizeLimit:
-    """ASGI middleware: a request body over `max_bytes` gets a 422 before anyone parses it."""
+    """ASGI middleware: a request body over `max_bytes` gets a 413 before anyone parses it."""
 
     def __init__(self, app: ASGIApp, max_bytes: int):
         self.app = app
@@ -104,9 +104,9 @@ class BodySizeLimit:
 
     async def _reject(self, send: Send, size: int) -> None:
         body = json.dumps({"detail": [{
-            "loc": ["body"], "field": "", "type": "limit",
+            "loc": ["body"], "field": "", "type": "too_large",
             "msg": f"request body of {size} bytes is larger than this server's limit of {self.max_bytes} bytes",
         }]}).encode()
-        await send({"type": "http.response.start", "status": 422,
+        await send({"type": "http.response.start", "status": 413,
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
         await send({"type": "http.response.body", "body": body})

@@ -88,6 +88,3 @@ class ValidationIssue(BaseModel):
 class ValidationFailure(BaseModel):
     detail: list[ValidationIssue]
 
-
-class Problem(BaseModel):
-    detail: str

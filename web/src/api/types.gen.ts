@@ -516,11 +516,6 @@ export interface components {
             /** Title */
             title?: string | null;
         };
-        /** Problem */
-        Problem: {
-            /** Detail */
-            detail: string;
-        };
         /** RunCreated */
         RunCreated: {
             /** Id */
@@ -876,7 +871,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -959,7 +954,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
         };
@@ -990,7 +985,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1028,7 +1023,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1072,7 +1067,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description invalid scenario: each entry names its field */
@@ -1112,7 +1107,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1153,7 +1148,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1195,16 +1190,16 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
-            /** @description Conflict */
+            /** @description the run is not done */
             409: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1253,16 +1248,16 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
-            /** @description Conflict */
+            /** @description the run is not done */
             409: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1303,16 +1298,16 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
-            /** @description Conflict */
+            /** @description the run is not done */
             409: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1363,7 +1358,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
         };
