@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import copy
+import json
 
 import pytest
 
@@ -55,3 +56,49 @@ def test_not_json(client):
 def test_validate_ok(client, thesis):
     r = client.post("/api/scenarios/validate", json=thesis)
     assert r.status_code == 200 and r.json() == {"ok": True, "output_points": 1001}
+
+
+@pytest.mark.parametrize(
+    "edit, field",
+    [
+        (lambda s: s.__setitem__("duration_s", "10"), "duration_s"),
+        (lambda s: s["spacecraft"].__setitem__("mass_kg", "5"), "spacecraft.mass_kg"),
+        (lambda s: s["firings"][0].__setitem__("thruster", True), "firings[0].thruster"),
+        (lambda s: s["firings"][0].__setitem__("thruster", 1.0), "firings[0].thruster"),
+        (lambda s: s["spacecraft"].__setitem__("size_m", ["0.1", 0.1, 0.1]), "spacecraft.size_m[0]"),
+    ],
+)
+def test_types_are_strict(client, thesis, edit, field):
+    bad = copy.deepcopy(thesis)
+    edit(bad)
+    for path in ("/api/runs", "/api/scenarios/validate", "/api/compare", "/api/scenarios/export"):
+        assert field in _fields(client.post(path, json=bad)), path
+    assert client.get("/api/runs").json() == []
+    # a whole number is a number: 10 for 10.0 is fine
+    ok = copy.deepcopy(thesis)
+    ok["duration_s"] = 10
+    assert client.post("/api/scenarios/validate", json=ok).status_code == 200
+
+
+def test_duplicate_keys_are_refused_with_their_path(client, thesis):
+    text = json.dumps(thesis)
+    twice = text.replace('"thruster": 1,', '"thruster": 1, "thruster": 2,', 1)
+    assert twice != text
+    r = client.post("/api/runs", content=twice, headers={"content-type": "application/json"})
+    fields = _fields(r)
+    assert "firings[0].thruster" in fields and "twice" in fields["firings[0].thruster"]
+    top = text.replace('"duration_s":', '"duration_s": 3, "duration_s":', 1)
+    assert "duration_s" in _fields(client.post("/api/scenarios/validate", content=top,
+                                               headers={"content-type": "application/json"}))
+    r = client.patch("/api/runs/" + "0" * 32, content=b'{"name": "a", "name": "b"}',
+                     headers={"content-type": "application/json"})
+    assert "name" in _fields(r)
+
+
+def test_deep_nesting_and_other_media_types(client):
+    deep = b"[" * 100_000 + b"]" * 100_000
+    r = client.post("/api/runs", content=deep, headers={"content-type": "application/json"})
+    assert r.status_code == 422 and r.json()["detail"][0]["msg"], r.text
+    r = client.post("/api/runs", content=b"name: x\n", headers={"content-type": "application/yaml"})
+    assert r.status_code == 415 and r.json()["detail"][0]["field"] == "content-type"
+    assert "application/json" in r.json()["detail"][0]["msg"]

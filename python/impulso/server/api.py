@@ -16,7 +16,7 @@ import uuid
 from typing import Any, Literal
 
 import numpy as np
-from fastapi import APIRouter, Query, Request, Response
+from fastapi import APIRouter, Depends, Query, Request, Response
 from fastapi.responses import FileResponse, JSONResponse
 from pydantic import ValidationError
 from sse_starlette.sse import EventSourceResponse
@@ -24,6 +24,7 @@ from sse_starlette.sse import EventSourceResponse
 from impulso import errors as impulso_errors
 from impulso.scenario import Scenario
 from impulso.server import errors
+from impulso.server.body import openapi_body, strict_body
 from impulso.server.limits import Limits, check_scenario, output_points
 from impulso.server.models import (
     CompareCreated,
@@ -63,6 +64,18 @@ _UNPROCESSABLE = {422: {"model": ValidationFailure, "description": "invalid scen
 _NOT_FOUND = {404: {"model": ValidationFailure, "description": "no such run"}}
 _BUSY = {429: {"model": ValidationFailure, "description": "too many runs queued or running"}}
 _CONFLICT = {409: {"model": ValidationFailure, "description": "the run is not done"}}
+
+
+async def scenario_body(request: Request) -> Scenario:  # type: ignore[valid-type]
+    """The scenario of a JSON body, strictly (impulso.server.body)."""
+    return await strict_body(request, Scenario)
+
+
+async def patch_body(request: Request) -> RunPatch:
+    return await strict_body(request, RunPatch)
+
+
+_SCENARIO_BODY = openapi_body("Scenario")
 
 
 def _store(request: Request) -> Store:
@@ -168,8 +181,9 @@ def get_preset(name: str) -> Any:
 # -- runs -------------------------------------------------------------------------------------
 
 
-@router.post("/runs", status_code=202, response_model=RunCreated, responses={**_UNPROCESSABLE, **_BUSY})
-def create_run(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+@router.post("/runs", status_code=202, response_model=RunCreated, responses={**_UNPROCESSABLE, **_BUSY},
+             openapi_extra=_SCENARIO_BODY)
+def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
     limits, manager, store = _limits(request), _manager(request), _store(request)
     problem = _prepare(scenario, limits)
     if problem is not None:
@@ -202,8 +216,9 @@ def get_run(run_id: str, request: Request) -> Any:
     return _info(_get(request, run_id), _manager(request))
 
 
-@router.patch("/runs/{run_id}", response_model=RunInfo, responses={**_NOT_FOUND, **_UNPROCESSABLE})
-def rename_run(run_id: str, patch: RunPatch, request: Request) -> Any:
+@router.patch("/runs/{run_id}", response_model=RunInfo, responses={**_NOT_FOUND, **_UNPROCESSABLE},
+              openapi_extra=openapi_body("RunPatch"))
+def rename_run(run_id: str, request: Request, patch: RunPatch = Depends(patch_body)) -> Any:
     _get(request, run_id)
     name = patch.name.strip()
     if not name:
@@ -441,8 +456,9 @@ def run_report(run_id: str, request: Request) -> Response:
 # -- compare ----------------------------------------------------------------------------------
 
 
-@router.post("/compare", status_code=202, response_model=CompareCreated, responses={**_UNPROCESSABLE, **_BUSY})
-def create_compare(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+@router.post("/compare", status_code=202, response_model=CompareCreated, responses={**_UNPROCESSABLE, **_BUSY},
+             openapi_extra=_SCENARIO_BODY)
+def create_compare(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
     """Run the scenario twice, with model.attitude nonlinear and thesis_linear (docs/models.md)."""
     limits, manager, store = _limits(request), _manager(request), _store(request)
     body = scenario_json(scenario)
@@ -481,8 +497,9 @@ def create_compare(scenario: Scenario, request: Request) -> Any:  # type: ignore
 # -- scenarios: validate, YAML in and out -----------------------------------------------------
 
 
-@router.post("/scenarios/validate", response_model=ValidationOk, responses=_UNPROCESSABLE)
-def validate_scenario(scenario: Scenario, request: Request) -> Any:  # type: ignore[valid-type]
+@router.post("/scenarios/validate", response_model=ValidationOk, responses=_UNPROCESSABLE,
+             openapi_extra=_SCENARIO_BODY)
+def validate_scenario(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
     """What POST /api/runs would say about this scenario, without running it."""
     problem = _prepare(scenario, _limits(request))
     if problem is not None:
@@ -517,8 +534,9 @@ async def import_yaml(request: Request) -> Any:
     "/scenarios/export",
     responses={200: {"content": {"application/yaml": {"schema": {"type": "string"}}}, "description": "YAML"},
                **_UNPROCESSABLE},
+    openapi_extra=_SCENARIO_BODY,
 )
-def export_yaml(scenario: Scenario) -> Response:  # type: ignore[valid-type]
+def export_yaml(scenario: Scenario = Depends(scenario_body)) -> Response:  # type: ignore[valid-type]
     """The scenario as a YAML file (`impulso run FILE` takes it)."""
     to_yaml = getattr(scenario, "to_yaml", None)
     if callable(to_yaml):

@@ -95,18 +95,18 @@ def create_app(
 
 
 def _openapi(app: FastAPI) -> dict[str, Any]:
-    """FastAPI's schema plus the shapes of the event stream and the JSON time series, which no
-    route returns as a model (so that the web app's generated types include them)."""
+    """FastAPI's schema plus the shapes of the event stream, the JSON time series and the rename
+    body, which no route declares as a model (so that the web app's generated types include them)."""
     if app.openapi_schema:
         return app.openapi_schema
     from fastapi.openapi.utils import get_openapi
 
-    from impulso.server.models import ProgressEvent, Timeseries
+    from impulso.server.models import ProgressEvent, RunPatch, Timeseries
 
     schema = get_openapi(title=app.title, version=app.version, summary=app.summary,
                          description=app.description, routes=app.routes)
     comps = schema.setdefault("components", {}).setdefault("schemas", {})
-    for model in (ProgressEvent, Timeseries):
+    for model in (ProgressEvent, RunPatch, Timeseries):
         comps[model.__name__] = model.model_json_schema(ref_template="#/components/schemas/{model}")
     app.openapi_schema = schema
     return schema

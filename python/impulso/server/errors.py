@@ -77,11 +77,15 @@ class ApiError(Exception):
     """Raised by a handler for an answer other than 2xx: `problem(...)` with these arguments."""
 
     def __init__(self, status: int, msg: str, *, field: str = "", type_: str = "error",
-                 loc: list[Any] | None = None, headers: dict[str, str] | None = None):
+                 loc: list[Any] | None = None, headers: dict[str, str] | None = None,
+                 issues: list[dict[str, Any]] | None = None):
         super().__init__(msg)
         self.status, self.msg, self.field, self.type, self.loc, self.headers = status, msg, field, type_, loc, headers
+        self.issues = issues  # several entries (a 422 of a scenario), instead of msg and field
 
     def response(self) -> JSONResponse:
+        if self.issues:
+            return JSONResponse(status_code=self.status, content={"detail": self.issues}, headers=self.headers)
         return problem(self.status, self.msg, field=self.field, type_=self.type, loc=self.loc, headers=self.headers)
 
 

@@ -608,11 +608,6 @@ export interface components {
              */
             duration_s?: number | null;
         };
-        /** RunPatch */
-        RunPatch: {
-            /** Name */
-            name: string;
-        };
         /**
          * Scenario
          * @description A complete simulation: vehicle, thrusters, firings, initial orbit and attitude, models.
@@ -776,6 +771,11 @@ export interface components {
              * @default null
              */
             error: string | null;
+        };
+        /** RunPatch */
+        RunPatch: {
+            /** Name */
+            name: string;
         };
         /**
          * Timeseries
