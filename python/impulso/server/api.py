@@ -508,29 +508,6 @@ def validate_scenario(request: Request, scenario: Scenario = Depends(scenario_bo
 
 
 @router.post(
-    "/scenarios/import",
-    response_model=Scenario,
-    responses=_UNPROCESSABLE,
-    openapi_extra={"requestBody": {"required": True, "content": {
-        "application/yaml": {"schema": {"type": "string"}}, "text/plain": {"schema": {"type": "string"}}}}},
-)
-async def import_yaml(request: Request) -> Any:
-    """A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes."""
-    from impulso.scenario.io import scenario_from_text
-
-    raw = await request.body()
-    try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError:
-        return errors.unprocessable([errors.issue("", "the file is not UTF-8 text")])
-    try:
-        scenario = scenario_from_text(text, source="file")
-    except impulso_errors.ScenarioError as exc:
-        return errors.unprocessable(errors.from_scenario_error(exc))
-    return scenario_json(scenario)
-
-
-@router.post(
     "/scenarios/export",
     responses={200: {"content": {"application/yaml": {"schema": {"type": "string"}}}, "description": "YAML"},
                **_UNPROCESSABLE},

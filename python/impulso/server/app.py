@@ -7,6 +7,7 @@ on shutdown it cancels the active runs, which then end the same way.
 
 from __future__ import annotations
 
+import asyncio
 import logging
 import os
 from contextlib import asynccontextmanager
@@ -41,7 +42,7 @@ def create_app(
     warm_up: bool = True,
 ) -> FastAPI:
     """The impulso web server for `data_dir` (default: the user's data directory)."""
-    from impulso.server import api
+    from impulso.server import api, scenario_import
 
     limits = limits or Limits()
     store = Store(data_dir)
@@ -79,7 +80,9 @@ def create_app(
     app.state.recovered = recovered
     app.add_middleware(BodySizeLimit, max_bytes=limits.max_body_bytes)
     errors.install(app)
+    app.state.import_slots = asyncio.Semaphore(limits.max_concurrent_imports)
     app.include_router(api.router)
+    app.include_router(scenario_import.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
 
     static = Path(static_dir) if static_dir else STATIC_DIR

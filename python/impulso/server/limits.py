@@ -28,6 +28,11 @@ class Limits:
     max_output_points: int = 200_000
     max_body_bytes: int = 1_000_000
     max_active_runs: int = 16
+    # a scenario file to import: a scenario nests about 4 deep; 10 000 firings take as many lines
+    max_import_lines: int = 20_000
+    max_import_depth: int = 32
+    max_import_values: int = 200_000
+    max_concurrent_imports: int = 2
     workers: int = 0  # 0: one per CPU, at least 2
 
     def worker_count(self) -> int:

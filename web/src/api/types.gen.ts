@@ -222,26 +222,6 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/scenarios/import": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        get?: never;
-        put?: never;
-        /**
-         * Import Yaml
-         * @description A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes.
-         */
-        post: operations["import_yaml_api_scenarios_import_post"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
     "/api/scenarios/export": {
         parameters: {
             query?: never;
@@ -256,6 +236,26 @@ export interface paths {
          * @description The scenario as a YAML file (`impulso run FILE` takes it).
          */
         post: operations["export_yaml_api_scenarios_export_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/scenarios/import": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Import Yaml
+         * @description A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes.
+         */
+        post: operations["import_yaml_api_scenarios_import_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -1396,40 +1396,6 @@ export interface operations {
             };
         };
     };
-    import_yaml_api_scenarios_import_post: {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody: {
-            content: {
-                "application/yaml": string;
-                "text/plain": string;
-            };
-        };
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Scenario"];
-                };
-            };
-            /** @description invalid scenario: each entry names its field */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ValidationFailure"];
-                };
-            };
-        };
-    };
     export_yaml_api_scenarios_export_post: {
         parameters: {
             query?: never;
@@ -1454,6 +1420,58 @@ export interface operations {
                 };
             };
             /** @description invalid scenario: each entry names its field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+        };
+    };
+    import_yaml_api_scenarios_import_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/yaml": string;
+                "text/plain": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            /** @description larger than the body limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description not a YAML or JSON media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description not a valid scenario file: the reason, or the field */
             422: {
                 headers: {
                     [name: string]: unknown;
