@@ -8,7 +8,11 @@ and talks to it with httpx: the real HTTP stack, and monkeypatching the server s
 from __future__ import annotations
 
 import copy
+import os
+import signal
 import socket
+import subprocess
+import sys
 import threading
 import time
 from pathlib import Path
@@ -96,3 +100,42 @@ def submit(client: httpx.Client, scenario: dict[str, Any]) -> str:
     r = client.post("/api/runs", json=scenario)
     assert r.status_code == 202, r.text
     return r.json()["id"]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def server_command(data_dir: Path, port: int, *extra: str) -> list[str]:
+    return [sys.executable, "-m", "impulso.server", "--no-build", "--port", str(port),
+            "--data-dir", str(data_dir), *extra]
+
+
+def start_server(data_dir: Path, port: int, *extra: str) -> subprocess.Popen:
+    """`python -m impulso.server` in a subprocess, once its health answers."""
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen(server_command(data_dir, port, *extra), env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True)
+    deadline = time.monotonic() + START_TIMEOUT_S
+    while time.monotonic() < deadline:
+        if proc.poll() is not None:
+            raise AssertionError(f"server exited: {proc.stdout.read()}")
+        try:
+            if httpx.get(f"http://127.0.0.1:{port}/api/health", timeout=1).status_code == 200:
+                return proc
+        except httpx.HTTPError:
+            time.sleep(0.1)
+    proc.kill()
+    raise AssertionError("server did not start")
+
+
+def stop_server(proc: subprocess.Popen, sig: int = signal.SIGTERM) -> None:
+    if proc.poll() is None:
+        proc.send_signal(sig)
+        try:
+            proc.wait(15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait(5)

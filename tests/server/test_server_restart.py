@@ -2,49 +2,19 @@
 
 from __future__ import annotations
 
-import os
 import signal
-import socket
-import subprocess
-import sys
 import time
-from pathlib import Path
 
 import httpx
-from serverkit import make_client, slow, submit, wait_for, wait_terminal
+from serverkit import free_port, make_client, slow, start_server, submit, wait_for, wait_terminal
 
 from impulso.store import Store
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def _start(data_dir: Path, port: int) -> subprocess.Popen:
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen(
-        [sys.executable, "-m", "impulso.server", "--no-build", "--port", str(port), "--data-dir", str(data_dir)],
-        env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-    )
-    deadline = time.monotonic() + 30
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            raise AssertionError(f"server exited: {proc.stdout.read()}")
-        try:
-            if httpx.get(f"http://127.0.0.1:{port}/api/health", timeout=1).status_code == 200:
-                return proc
-        except httpx.HTTPError:
-            time.sleep(0.1)
-    proc.kill()
-    raise AssertionError("server did not start")
-
-
 def test_killed_server_marks_running_run_failed(tmp_path, thesis):
     data = tmp_path / "data"
-    port = _start_port = _free_port()
-    proc = _start(data, port)
+    port = _start_port = free_port()
+    proc = start_server(data, port)
     base = f"http://127.0.0.1:{port}"
     try:
         done = httpx.post(f"{base}/api/runs", json=thesis).json()["id"]
@@ -60,7 +30,7 @@ def test_killed_server_marks_running_run_failed(tmp_path, thesis):
         proc.send_signal(signal.SIGKILL)  # a crash: no shutdown code runs
         proc.wait(10)
     assert _start_port == port
-    proc = _start(data, port)
+    proc = start_server(data, port)
     try:
         runs = {r["id"]: r for r in httpx.get(f"{base}/api/runs").json()}
         assert runs[done]["status"] == "done"

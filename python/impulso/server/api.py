@@ -9,15 +9,13 @@ from __future__ import annotations
 import asyncio
 import copy
 import json
-import math
 import re
 import time
 import uuid
-from typing import Any, Literal
+from typing import Any
 
-import numpy as np
 from fastapi import APIRouter, Depends, Query, Request, Response
-from fastapi.responses import FileResponse, JSONResponse
+from fastapi.responses import JSONResponse
 from pydantic import ValidationError
 from sse_starlette.sse import EventSourceResponse
 
@@ -296,161 +294,8 @@ async def run_events(run_id: str, request: Request) -> EventSourceResponse:
     return EventSourceResponse(stream(), ping=15, headers={"Cache-Control": "no-store"})
 
 
-def _require_done(request: Request, run_id: str) -> RunRecord:
-    rec = _get(request, run_id)
-    live = _manager(request).live(run_id)
-    status = live.status if live is not None else rec.status
-    if status != "done":
-        raise errors.ApiError(409, f"run {run_id} is {status}: results exist once it is done", type_="conflict")
-    return rec
-
-
 def _safe_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9._-]+", "-", name).strip("-._") or "run"
-
-
-@router.get("/runs/{run_id}/summary", responses={**_NOT_FOUND, **_CONFLICT})
-def run_summary(run_id: str, request: Request, download: bool = False) -> Response:
-    """summary.json of a done run (docs/web.md); `download=1` makes it an attachment."""
-    rec = _require_done(request, run_id)
-    headers = {"Content-Disposition": f'attachment; filename="{_safe_name(rec.name)}-summary.json"'} if download else None
-    cached = _manager(request).result(run_id)
-    if cached is not None and not download:
-        from impulso.store import clean_json
-
-        return JSONResponse(clean_json(cached.summary))
-    path = _store(request).result_file(run_id, "summary.json")
-    if path is None:
-        raise errors.ApiError(404, "summary.json is missing from this run's folder", type_="not_found")
-    return FileResponse(path, media_type="application/json", headers=headers)
-
-
-def _load_table(request: Request, run_id: str):
-    cached = _manager(request).result(run_id)
-    if cached is not None:
-        return cached.timeseries
-    import pyarrow.parquet as pq
-
-    path = _store(request).result_file(run_id, "timeseries.parquet")
-    if path is None:
-        raise errors.ApiError(404, "timeseries.parquet is missing from this run's folder", type_="not_found")
-    return pq.read_table(path)
-
-
-def _column_json(values: np.ndarray) -> list[Any]:
-    if values.dtype.kind == "f" and not np.isfinite(values).all():
-        return [float(v) if math.isfinite(v) else None for v in values.tolist()]
-    return values.tolist()
-
-
-@router.get(
-    "/runs/{run_id}/timeseries",
-    responses={200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
-                                 "text/csv": {}, "application/vnd.apache.parquet": {}},
-                     "description": "the time series in the format asked for"},
-               **_NOT_FOUND, **_CONFLICT},
-)
-def run_timeseries(
-    run_id: str,
-    request: Request,
-    format: Literal["json", "csv", "parquet"] = "json",
-    columns: str | None = Query(None, description="json only: comma-separated column names"),
-    max_points: int | None = Query(None, ge=2, le=10_000_000, description="json only: keep about this many rows"),
-    download: bool = False,
-) -> Response:
-    rec = _require_done(request, run_id)
-    store = _store(request)
-    stem = _safe_name(rec.name)
-    if format == "parquet":
-        path = store.result_file(run_id, "timeseries.parquet")
-        if path is None:
-            raise errors.ApiError(404, "timeseries.parquet is missing from this run's folder", type_="not_found")
-        return FileResponse(path, media_type="application/vnd.apache.parquet", filename=f"{stem}-timeseries.parquet")
-    if format == "csv":
-        path = store.result_file(run_id, "timeseries.csv")
-        if path is None:
-            import pyarrow.csv as pacsv
-
-            table = _load_table(request, run_id)
-            target = store.run_dir(run_id) / "timeseries.csv"
-            tmp = target.with_suffix(".csv.tmp")
-            pacsv.write_csv(table, tmp)
-            tmp.replace(target)
-            path = target
-        return FileResponse(path, media_type="text/csv", filename=f"{stem}-timeseries.csv")
-    table = _load_table(request, run_id)
-    names = table.column_names
-    if columns:
-        wanted = [c.strip() for c in columns.split(",") if c.strip()]
-        unknown = [c for c in wanted if c not in names]
-        if unknown:
-            return errors.unprocessable([{"loc": ["query", "columns"], "field": "columns", "type": "value_error",
-                                          "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
-        names = wanted
-    n = table.num_rows
-    index = None
-    if max_points and n > max_points:
-        stride = math.ceil(n / max_points)
-        index = np.arange(0, n, stride)
-        if index[-1] != n - 1:
-            index = np.append(index, n - 1)
-    data = {}
-    for name in names:
-        values = table.column(name).to_numpy()
-        if index is not None:
-            values = values[index]
-        data[name] = _column_json(values)
-    body = {"columns": names, "rows": int(len(index)) if index is not None else n, "total_rows": n, "data": data}
-    headers = {"Content-Disposition": f'attachment; filename="{stem}-timeseries.json"'} if download else None
-    return Response(json.dumps(body, separators=(",", ":")), media_type="application/json", headers=headers)
-
-
-def _rebuild_result(request: Request, rec: RunRecord) -> Any:
-    """An impulso.Result from a run's files (after a restart the worker's object is gone)."""
-    import pyarrow.parquet as pq
-
-    from impulso.results import Result
-
-    cached = _manager(request).result(rec.id)
-    if cached is not None and cached.result is not None:
-        return cached.result
-    store = _store(request)
-    ts, sm = store.result_file(rec.id, "timeseries.parquet"), store.result_file(rec.id, "summary.json")
-    if ts is None or sm is None:
-        raise errors.ApiError(404, "this run's result files are missing", type_="not_found")
-    scenario = Scenario.model_validate(rec.scenario)
-    table = pq.read_table(ts)
-    summary = json.loads(sm.read_text())
-    stats = {**(summary.get("solver") or {})}
-    for key in ("delta_v_m_s", "delta_v_eci_m_s", "impulse_N_s", "propellant_kg"):
-        stats[key] = summary.get(key)
-    columns = {name: table.column(name).to_numpy() for name in table.column_names}
-    return Result(scenario, scenario.compile(), columns, stats)
-
-
-@router.get(
-    "/runs/{run_id}/report.png",
-    responses={200: {"content": {"image/png": {}}, "description": "the report figure (rates, angles, radius, speed)"},
-               **_NOT_FOUND, **_CONFLICT},
-)
-def run_report(run_id: str, request: Request) -> Response:
-    """report.png as `impulso run` writes it, drawn on first request."""
-    import shutil
-    import tempfile
-
-    rec = _require_done(request, run_id)
-    store = _store(request)
-    path = store.result_file(run_id, "report.png")
-    if path is None:
-        result = _rebuild_result(request, rec)
-        with tempfile.TemporaryDirectory(dir=store.data_dir) as tmp:
-            made = result.save(tmp, report=True).get("report")
-            if made is None:
-                raise errors.ApiError(404, "no report could be drawn for this run", type_="not_found")
-            target = store.run_dir(run_id) / "report.png"
-            shutil.move(str(made), target)
-        path = target
-    return FileResponse(path, media_type="image/png", filename=f"{_safe_name(rec.name)}-report.png")
 
 
 # -- compare ----------------------------------------------------------------------------------

@@ -42,7 +42,7 @@ def create_app(
     warm_up: bool = True,
 ) -> FastAPI:
     """The impulso web server for `data_dir` (default: the user's data directory)."""
-    from impulso.server import api, scenario_import
+    from impulso.server import api, results_api, scenario_import
 
     limits = limits or Limits()
     store = Store(data_dir)
@@ -81,7 +81,9 @@ def create_app(
     app.add_middleware(BodySizeLimit, max_bytes=limits.max_body_bytes)
     errors.install(app)
     app.state.import_slots = asyncio.Semaphore(limits.max_concurrent_imports)
+    app.state.download_slots = asyncio.Semaphore(limits.max_concurrent_serialisations)
     app.include_router(api.router)
+    app.include_router(results_api.router)
     app.include_router(scenario_import.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
 

@@ -33,6 +33,7 @@ class Limits:
     max_import_depth: int = 32
     max_import_values: int = 200_000
     max_concurrent_imports: int = 2
+    max_concurrent_serialisations: int = 4  # slices of JSON time series being made at once
     workers: int = 0  # 0: one per CPU, at least 2
 
     def worker_count(self) -> int:

@@ -26,6 +26,7 @@ log = logging.getLogger("impulso.server")
 
 PERSIST_EVERY_S = 0.5
 RESULT_CACHE_SIZE = 16
+RESULT_CACHE_BYTES = 64 << 20
 
 
 class Busy(Exception):
@@ -161,11 +162,19 @@ class RunManager:
             return cached
 
     def cache_result(self, run_id: str, cached: CachedResult) -> None:
+        """Keep the latest results in memory, at most RESULT_CACHE_SIZE of them and
+        RESULT_CACHE_BYTES of tables (a big run is read back from its files instead)."""
+        size = getattr(cached.timeseries, "nbytes", 0)
         with self._lock:
+            if size > RESULT_CACHE_BYTES:
+                return
             self._results[run_id] = cached
             self._results.move_to_end(run_id)
-            while len(self._results) > RESULT_CACHE_SIZE:
+            while len(self._results) > RESULT_CACHE_SIZE or self._cached_bytes() > RESULT_CACHE_BYTES:
                 self._results.popitem(last=False)
+
+    def _cached_bytes(self) -> int:
+        return sum(getattr(c.timeseries, "nbytes", 0) for c in self._results.values())
 
     # -- listeners (server-sent events) --------------------------------------------------------
 
