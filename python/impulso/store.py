@@ -5,9 +5,9 @@ DATA_DIR/impulso.sqlite3      runs: id, name, status, progress, error, scenario 
 DATA_DIR/runs/<id>/           timeseries.parquet, summary.json (written when the run is done)
 DATA_DIR/space-reserve        1 MiB given up when a delete meets a full disk (Store.delete)
 ```
-Runs survive a restart. A run that was queued or running when the process that owned it died
-cannot be resumed (its worker is gone): `Store.recover()` marks it failed with a reason, so it
-is never lost silently. Run ids are 32 lowercase hex digits; every path this module hands out
+Runs survive a restart. A run that was running when the process that owned it died cannot be
+resumed (its work is gone): `Store.recover()` marks it failed with a reason, so it is never lost
+silently; a run that was still queued is handed back to be submitted again. Run ids are 32 lowercase hex digits; every path this module hands out
 is checked to lie inside the data directory, so a crafted id cannot reach other files.
 
 The store holds no physics and knows nothing of HTTP: the server and the command line share it.
@@ -37,6 +37,8 @@ RESULT_FILES = ("timeseries.parquet", "timeseries.csv", "summary.json", "report.
 INTERRUPTED_REASON = "interrupted: the server stopped while this run was {status}; submit it again"
 
 _ID = re.compile(r"^[0-9a-f]{32}$")
+
+TMP_DIR_PREFIX = "report-tmp-"  # folders where a report is drawn; a killed server can leave one
 
 # deleted to let a delete through when the disk is full (Store.delete); recreated at start-up
 RESERVE_FILE = "space-reserve"
@@ -84,6 +86,15 @@ def default_data_dir() -> Path:
 
 def is_run_id(value: str) -> bool:
     return bool(_ID.match(value or ""))
+
+
+@dataclass
+class Recovery:
+    """What Store.recover found: runs marked failed, runs still queued, partial files removed."""
+
+    failed: list[str]
+    queued: list["RunRecord"]
+    removed: int
 
 
 @dataclass
@@ -251,18 +262,32 @@ class Store:
         except OSError:
             return False
 
-    def recover(self) -> list[str]:
-        """Mark every run left queued or running by a previous process as failed, with a reason.
-        Call once at start-up, before any worker runs. Returns the ids it marked."""
+    def recover(self) -> Recovery:
+        """What a previous process left, put right; call once at start-up, before any worker runs.
+        A run it left running is marked failed with the reason (its work is lost); a run it left
+        queued stays queued, returned for the caller to submit again (its scenario is stored);
+        half-written files (`*.tmp`, report folders) are removed."""
         with self._lock:
-            rows = self._db.execute("SELECT id, status FROM runs WHERE status IN ('queued','running')").fetchall()
+            rows = self._db.execute("SELECT id FROM runs WHERE status = 'running'").fetchall()
             now = time.time()
             for row in rows:
                 self._db.execute(
                     "UPDATE runs SET status = 'failed', error = ?, finished_at = ? WHERE id = ?",
-                    (INTERRUPTED_REASON.format(status=row["status"]), now, row["id"]),
+                    (INTERRUPTED_REASON.format(status="running"), now, row["id"]),
                 )
-        return [r["id"] for r in rows]
+            queued = self._db.execute("SELECT * FROM runs WHERE status = 'queued' ORDER BY created_at").fetchall()
+        return Recovery(failed=[r["id"] for r in rows], queued=[_record(r) for r in queued],
+                        removed=self._remove_partial_files())
+
+    def _remove_partial_files(self) -> int:
+        removed = 0
+        for tmp in self.runs_dir.glob("*/*.tmp"):
+            tmp.unlink(missing_ok=True)
+            removed += 1
+        for folder in self.data_dir.glob(TMP_DIR_PREFIX + "*"):
+            shutil.rmtree(folder, ignore_errors=True)
+            removed += 1
+        return removed
 
     # -- result files -------------------------------------------------------------------------
 

@@ -1,4 +1,5 @@
-"""Runs survive a restart; a run that was running when the server died is marked failed."""
+"""Runs survive a restart; a run that was running when the server died is marked failed, one that
+was queued runs when the next server starts."""
 
 from __future__ import annotations
 
@@ -12,7 +13,7 @@ from impulso.store import Store
 
 
 def test_killed_server_marks_running_run_failed(tmp_path, thesis):
-    data = tmp_path / "data"
+    data = tmp_path / "served"  # not the data_dir of the client fixture: that one is locked
     port = _start_port = free_port()
     proc = start_server(data, port)
     base = f"http://127.0.0.1:{port}"
@@ -46,7 +47,7 @@ def test_killed_server_marks_running_run_failed(tmp_path, thesis):
 
 
 def test_restart_in_process(tmp_path, thesis):
-    data = tmp_path / "data"
+    data = tmp_path / "served"  # not the data_dir of the client fixture: that one is locked
     with make_client(data) as c:
         kept = submit(c, thesis)
         wait_terminal(c, kept)
@@ -58,7 +59,7 @@ def test_restart_in_process(tmp_path, thesis):
 
 
 def test_graceful_shutdown_fails_active_runs_with_reason(tmp_path, thesis):
-    data = tmp_path / "data"
+    data = tmp_path / "served"  # not the data_dir of the client fixture: that one is locked
     with make_client(data) as c:
         run_id = submit(c, slow(thesis, 30.0))
         wait_for(c, run_id, lambda r: r["status"] == "running")
@@ -66,15 +67,44 @@ def test_graceful_shutdown_fails_active_runs_with_reason(tmp_path, thesis):
     assert rec.status == "failed" and "interrupted" in rec.error
 
 
-def test_store_recover_marks_queued_and_running(tmp_path):
+def test_store_recover_fails_running_keeps_queued_and_removes_partial_files(tmp_path):
     store = Store(tmp_path)
     a = store.create({"name": "a"})
     b = store.create({"name": "b"})
     c = store.create({"name": "c"})
     store.set_status(b.id, "running", progress=0.3)
     store.set_status(c.id, "done", progress=1.0)
-    assert sorted(Store(tmp_path).recover()) == sorted([a.id, b.id])
+    folder = store.run_dir(c.id, create=True)
+    (folder / "summary.json").write_text("{}")
+    (folder / "timeseries.parquet.tmp").write_bytes(b"half")
+    (folder / "timeseries.csv.tmp").write_bytes(b"half")
+    (tmp_path / "report-tmp-x1y2").mkdir()
+    (tmp_path / "report-tmp-x1y2" / "report.png").write_bytes(b"half")
+    store.close()
+    recovery = Store(tmp_path).recover()
+    assert recovery.failed == [b.id] and [r.id for r in recovery.queued] == [a.id] and recovery.removed == 3
     again = Store(tmp_path)
-    assert again.get(a.id).status == "failed" and "queued" in again.get(a.id).error
+    assert again.get(a.id).status == "queued"
     assert again.get(b.id).status == "failed" and "running" in again.get(b.id).error
     assert again.get(c.id).status == "done" and again.get(c.id).error is None
+    assert sorted(p.name for p in folder.iterdir()) == ["summary.json"]
+    assert not (tmp_path / "report-tmp-x1y2").exists()
+
+
+def test_queued_runs_are_submitted_again(tmp_path, thesis):
+    data = tmp_path / "served"
+    with make_client(data, workers=1) as c:
+        first = submit(c, slow(thesis, 20.0))
+        queued = [submit(c, {**thesis, "name": f"q{k}"}) for k in range(2)]
+        wait_for(c, first, lambda r: r["status"] == "running")
+    store = Store(data)
+    assert store.get(first).status == "failed" and "interrupted" in store.get(first).error
+    assert [store.get(q).status for q in queued] == ["queued", "queued"]
+    bad = store.create({**thesis, "name": "too long", "duration_s": 500.0})
+    store.close()
+    with make_client(data, max_duration_s=100.0) as c:
+        for q in queued:
+            run = wait_terminal(c, q)
+            assert run["status"] == "done" and run["progress"] == 1.0, run
+        run = c.get(f"/api/runs/{bad.id}").json()
+        assert run["status"] == "failed" and "duration_s" in run["error"] and "submit it again" in run["error"], run

@@ -156,6 +156,9 @@ def serve(
         None, "--data-dir", help="Where runs and results are kept (default: the user's data directory)."
     ),
     build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
+    allow_host: list[str] = typer.Option(
+        [], "--allow-host", metavar="NAME", help="Also answer to this host name (repeatable; '*' for any). Loopback names always."
+    ),
 ) -> None:
     """Serve the web app and its HTTP API."""
     try:
@@ -164,4 +167,4 @@ def serve(
         raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
     if not 0 < port < 65536:
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
-    server.serve(host=host, port=port, data_dir=data_dir, build=build)
+    server.serve(host=host, port=port, data_dir=data_dir, build=build, allow_hosts=allow_host)

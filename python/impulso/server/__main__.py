@@ -1,4 +1,5 @@
-"""`python -m impulso.server [--host H] [--port P] [--data-dir D] [--no-build]`: the web app."""
+"""`python -m impulso.server [--host H] [--port P] [--data-dir D] [--no-build] [--allow-host NAME]...`:
+the web app (exit 1 when the data directory is in use or the address cannot be bound)."""
 
 from __future__ import annotations
 
@@ -15,10 +16,13 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--no-build", action="store_true", help="do not build the web app if it is missing")
     p.add_argument("--workers", type=int, default=0, help="runs at once (default: one per CPU, at least 2)")
     p.add_argument("--max-active-runs", type=int, default=Limits.max_active_runs)
+    p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
+                   help="also answer to this host name (repeatable; '*' for any); loopback names always")
     args = p.parse_args(argv)
     from impulso.server import serve
 
     serve(host=args.host, port=args.port, data_dir=args.data_dir, build=not args.no_build,
+          allow_hosts=args.allow_host,
           limits=Limits(workers=args.workers, max_active_runs=args.max_active_runs))
 
 

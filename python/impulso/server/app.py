@@ -1,8 +1,10 @@
 """The FastAPI application: `create_app(data_dir)` builds one; `serve()` runs it.
 
-One app owns one data directory (SQLite file and result folders, impulso.store) and one worker
-pool. On creation it marks the runs a previous process left unfinished as failed (with a reason);
-on shutdown it cancels the active runs, which then end the same way.
+One app owns one data directory (SQLite file and result folders, impulso.store), locked for its
+life (server.datalock), and one worker pool. On creation it marks the runs a previous process
+left running as failed (with a reason) and submits the ones it left queued again
+(server.recovery); on shutdown it cancels the running runs, which then end the same way, and
+leaves the queued ones queued for the next server.
 """
 
 from __future__ import annotations
@@ -12,16 +14,19 @@ import logging
 import os
 from contextlib import asynccontextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterable
 
 from fastapi import FastAPI
 from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 
 from impulso.server import errors
+from impulso.server.datalock import DataDirLock
+from impulso.server.hosts import HostGuard, allowed_hosts
 from impulso.server.limits import BodySizeLimit, Limits
+from impulso.server.recovery import requeue
 from impulso.server.runner import RunManager
-from impulso.store import Store
+from impulso.store import Store, default_data_dir
 
 log = logging.getLogger("impulso.server")
 
@@ -40,23 +45,33 @@ def create_app(
     limits: Limits | None = None,
     static_dir: str | os.PathLike[str] | None = None,
     warm_up: bool = True,
+    lock: DataDirLock | None = None,
+    allow_hosts: Iterable[str] = (),
+    bound_host: str | None = None,
 ) -> FastAPI:
-    """The impulso web server for `data_dir` (default: the user's data directory)."""
+    """The impulso web server for `data_dir` (default: the user's data directory). Takes the
+    directory's lock (or uses `lock`, already taken) and holds it until close(app); raises
+    datalock.DataDirLocked if another server has it. Requests must name a loopback host, the
+    bound host or one of `allow_hosts` (server.hosts)."""
     from impulso.server import api, results_api, scenario_import
 
     limits = limits or Limits()
-    store = Store(data_dir)
-    recovered = store.recover()
-    if recovered:
-        log.warning("marked %d run(s) left unfinished by a previous server as failed", len(recovered))
-    manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
+    lock = lock or DataDirLock(data_dir or default_data_dir()).acquire()  # first: before any change
+    try:
+        store = Store(data_dir)
+        recovered = store.recover()
+        manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
+        requeue(store, manager, limits, recovered)
+    except BaseException:
+        lock.release()
+        raise
     if warm_up:
         manager.warm_up()
 
     @asynccontextmanager
     async def lifespan(app: FastAPI):
         yield
-        manager.shutdown(wait=True)
+        close(app)
 
     try:
         from importlib.metadata import version
@@ -78,7 +93,9 @@ def create_app(
     app.state.manager = manager
     app.state.limits = limits
     app.state.recovered = recovered
+    app.state.lock = lock
     app.add_middleware(BodySizeLimit, max_bytes=limits.max_body_bytes)
+    app.add_middleware(HostGuard, allowed=allowed_hosts(bound_host, allow_hosts))
     errors.install(app)
     app.state.import_slots = asyncio.Semaphore(limits.max_concurrent_imports)
     app.state.download_slots = asyncio.Semaphore(limits.max_concurrent_serialisations)
@@ -97,6 +114,13 @@ def create_app(
             return HTMLResponse(_NOT_BUILT)
 
     return app
+
+
+def close(app: FastAPI, *, wait: bool = True) -> None:
+    """Stop the app's workers, close its store and release its data directory."""
+    app.state.manager.shutdown(wait=wait)
+    app.state.store.close()
+    app.state.lock.release()
 
 
 def _openapi(app: FastAPI) -> dict[str, Any]:

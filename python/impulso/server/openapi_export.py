@@ -17,13 +17,12 @@ FILENAME = "openapi.json"
 
 
 def render() -> str:
-    from impulso.server.app import create_app
+    from impulso.server.app import close, create_app
 
     with tempfile.TemporaryDirectory() as tmp:
         app = create_app(tmp, static_dir=tmp, warm_up=False)
         schema = app.openapi()
-        app.state.manager.shutdown(wait=False)
-        app.state.store.close()
+        close(app, wait=False)
     schema["info"]["version"] = "0"  # the package version would churn the file at every release
     return json.dumps(schema, indent=2, sort_keys=False, ensure_ascii=False) + "\n"
 

@@ -21,11 +21,10 @@ from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _get, _manager, _safe_name, _store
 from impulso.server.timeseries import Columns, Damaged, in_threads, json_chunks, thinning
-from impulso.store import RunRecord, clean_json
+from impulso.store import TMP_DIR_PREFIX, RunRecord, clean_json
 
 router = APIRouter(prefix="/api")
 
-REPORT_TMP_PREFIX = "report-tmp-"  # Store.recover removes such folders a killed server left
 _csv_lock = threading.Lock()  # one CSV conversion at a time: they share the .tmp name
 _report_lock = threading.Lock()  # matplotlib is not thread-safe, and a report is heavy
 
@@ -197,7 +196,7 @@ def run_report(run_id: str, request: Request) -> Response:
         path = store.result_file(run_id, "report.png")
         if path is None:
             result = _rebuild_result(request, rec)
-            with tempfile.TemporaryDirectory(dir=store.data_dir, prefix=REPORT_TMP_PREFIX) as tmp:
+            with tempfile.TemporaryDirectory(dir=store.data_dir, prefix=TMP_DIR_PREFIX) as tmp:
                 made = result.save(tmp, report=True).get("report")
                 if made is None:
                     raise errors.ApiError(404, "no report could be drawn for this run", type_="not_found")

@@ -282,15 +282,16 @@ class RunManager:
     # -- shutdown ------------------------------------------------------------------------------
 
     def shutdown(self, *, wait: bool = True) -> None:
-        """Stop taking runs, cancel the active ones (they end as failed: interrupted), wait."""
+        """Stop taking runs, cancel the running ones (they end as failed: interrupted), wait.
+        Queued runs stay queued in the store: the next server submits them again."""
         with self._lock:
             self._closed = True
             active = [r for r in self._live.values() if r.status not in TERMINAL]
         for live in active:
             live.stopping = True
-            live.token.cancel()
             if live.future is not None and live.future.cancel():
-                self._finish(live, "failed", error=INTERRUPTED_REASON.format(status="queued"))
+                continue  # never started: left queued
+            live.token.cancel()
         self._pool.shutdown(wait=wait, cancel_futures=True)
 
 
