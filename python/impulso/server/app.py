@@ -20,7 +20,7 @@ from fastapi import FastAPI
 from fastapi.responses import HTMLResponse
 from fastapi.staticfiles import StaticFiles
 
-from impulso.server import errors
+from impulso.server import apidocs, errors
 from impulso.server.datalock import DataDirLock
 from impulso.server.hosts import HostGuard, allowed_hosts
 from impulso.server.limits import BodySizeLimit, Limits
@@ -88,6 +88,8 @@ def create_app(
         "scenario field it is about (e.g. `firings[0].end_s`), or is empty when `msg` is about the "
         "request as a whole.",
         lifespan=lifespan,
+        docs_url=None,  # apidocs: pages whose scripts are served here, not from a CDN
+        redoc_url=None,
     )
     app.state.store = store
     app.state.manager = manager
@@ -103,6 +105,7 @@ def create_app(
     app.include_router(results_api.router)
     app.include_router(scenario_import.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
+    apidocs.install(app)
 
     static = Path(static_dir) if static_dir else STATIC_DIR
     if (static / "index.html").is_file():
