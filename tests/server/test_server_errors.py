@@ -114,3 +114,20 @@ def test_delete_works_on_a_full_disk(client, thesis, monkeypatch):
     assert client.get(f"/api/runs/{done}").status_code == 404
     assert client.get(f"/api/runs/{cancelled}").status_code == 404
     assert client.get("/api/runs").json() == []
+
+
+def test_arithmetic_error_while_validating_is_a_422(client, thesis, monkeypatch):
+    # e.g. an epoch whose conversion to UTC overflows the year range: the input's fault
+    from impulso.scenario import Scenario
+
+    def overflow(cls, *args, **kwargs):
+        raise OverflowError("date value out of range")
+
+    monkeypatch.setattr(Scenario, "model_validate_json", classmethod(overflow))
+    for path in ("/api/runs", "/api/scenarios/validate", "/api/compare"):
+        e = _entry(client.post(path, json=thesis), 422)
+        assert e["type"] == "out_of_range" and "date value out of range" in e["msg"], e
+    monkeypatch.undo()
+    monkeypatch.setattr(Scenario, "compile", lambda self: 1 / 0)
+    e = _entry(client.post("/api/scenarios/validate", json=thesis), 422)
+    assert "ZeroDivisionError" in e["msg"]

@@ -127,6 +127,8 @@ def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
             return errors.unprocessable(errors.from_scenario_error(exc))
         except impulso_errors.CoreMissingError:
             pass  # the run will fail with that message; the scenario itself is fine
+        except ArithmeticError as exc:
+            return errors.out_of_range(exc).response()
     return None
 
 

@@ -98,6 +98,8 @@ def validate_strict(model: type[M], raw: bytes) -> M:
         return model.model_validate_json(raw, strict=True)
     except ValidationError as exc:
         raise errors.ApiError(422, "invalid body", issues=errors.from_pydantic_errors(exc.errors())) from None
+    except ArithmeticError as exc:  # raised inside a validator, not wrapped by pydantic
+        raise errors.out_of_range(exc) from None
 
 
 async def strict_body(request: Request, model: type[M]) -> M:

@@ -93,6 +93,13 @@ def not_found(msg: str, field: str = "run_id") -> ApiError:
     return ApiError(404, msg, field=field, type_="not_found", loc=["path", field])
 
 
+def out_of_range(exc: ArithmeticError) -> ApiError:
+    """A number the scenario's own checks could not handle (a date past year 9999, say): the
+    input's fault, so a 422 with the reason, not a 500."""
+    return ApiError(422, f"a value is out of range ({type(exc).__name__}: {exc})", type_="out_of_range",
+                    loc=["body"])
+
+
 _STATUS_TYPES = {400: "bad_request", 404: "not_found", 405: "method_not_allowed", 409: "conflict",
                  413: "too_large", 415: "unsupported_media_type"}
 

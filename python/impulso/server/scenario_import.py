@@ -91,6 +91,8 @@ def parse(raw: bytes, limits: Limits) -> dict[str, Any]:
         scenario = scenario_from_text(text, source="file")
     except impulso_errors.ScenarioError as exc:
         raise errors.ApiError(422, str(exc), issues=errors.from_scenario_error(exc)) from None
+    except ArithmeticError as exc:
+        raise errors.out_of_range(exc) from None
     except RecursionError:  # the depth check should make this unreachable; belt and braces
         raise _too("the file nests too deeply", "too_deep") from None
     return scenario.model_dump(mode="json")
