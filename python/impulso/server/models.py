@@ -80,11 +80,14 @@ class ValidationOk(BaseModel):
 
 class ValidationIssue(BaseModel):
     loc: list[str | int]
-    field: str = Field(description="the path in the scenario, e.g. firings[0].end_s")
+    field: str = Field(description="the path in the scenario, e.g. firings[0].end_s, or the parameter or header "
+                                   "(run_id, host); empty when msg is about the request as a whole")
     msg: str
-    type: str
+    type: str = Field(description="the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...")
 
 
 class ValidationFailure(BaseModel):
+    """The body of every error answer, 4xx or 5xx."""
+
     detail: list[ValidationIssue]
 

@@ -714,7 +714,10 @@ export interface components {
             /** Context */
             ctx?: Record<string, never>;
         };
-        /** ValidationFailure */
+        /**
+         * ValidationFailure
+         * @description The body of every error answer, 4xx or 5xx.
+         */
         ValidationFailure: {
             /** Detail */
             detail: components["schemas"]["ValidationIssue"][];
@@ -725,12 +728,15 @@ export interface components {
             loc: (string | number)[];
             /**
              * Field
-             * @description the path in the scenario, e.g. firings[0].end_s
+             * @description the path in the scenario, e.g. firings[0].end_s, or the parameter or header (run_id, host); empty when msg is about the request as a whole
              */
             field: string;
             /** Msg */
             msg: string;
-            /** Type */
+            /**
+             * Type
+             * @description the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...
+             */
             type: string;
         };
         /** ValidationOk */
