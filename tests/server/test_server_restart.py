@@ -4,6 +4,7 @@ was queued runs when the next server starts."""
 from __future__ import annotations
 
 import signal
+import sqlite3
 import time
 
 import httpx
@@ -108,3 +109,19 @@ def test_queued_runs_are_submitted_again(tmp_path, thesis):
             assert run["status"] == "done" and run["progress"] == 1.0, run
         run = c.get(f"/api/runs/{bad.id}").json()
         assert run["status"] == "failed" and "duration_s" in run["error"] and "submit it again" in run["error"], run
+
+
+def test_server_starts_on_a_full_disk(tmp_path, monkeypatch):
+    data = tmp_path / "served"
+    store = Store(data)
+    rec = store.create({"name": "left running"})
+    store.set_status(rec.id, "running")
+    store.close()
+
+    def full(self):
+        raise sqlite3.OperationalError("database or disk is full")
+
+    monkeypatch.setattr(Store, "recover", full)
+    with make_client(data) as c:
+        assert c.get("/api/health").status_code == 200
+        assert c.delete(f"/api/runs/{rec.id}").status_code == 204

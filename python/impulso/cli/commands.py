@@ -167,4 +167,5 @@ def serve(
         raise fail(f"the web server needs {e.name!r}: pip install 'impulso[server]'", FAILURE) from None
     if not 0 < port < 65536:
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
-    server.serve(host=host, port=port, data_dir=data_dir, build=build, allow_hosts=allow_host)
+    extra = {"allow_hosts": allow_host} if allow_host else {}
+    server.serve(host=host, port=port, data_dir=data_dir, build=build, **extra)

@@ -24,7 +24,7 @@ from impulso.server import apidocs, errors
 from impulso.server.datalock import DataDirLock
 from impulso.server.hosts import HostGuard, allowed_hosts
 from impulso.server.limits import BodySizeLimit, Limits
-from impulso.server.recovery import requeue
+from impulso.server.recovery import recover, requeue
 from impulso.server.runner import RunManager
 from impulso.store import Store, default_data_dir
 
@@ -59,7 +59,7 @@ def create_app(
     lock = lock or DataDirLock(data_dir or default_data_dir()).acquire()  # first: before any change
     try:
         store = Store(data_dir)
-        recovered = store.recover()
+        recovered = recover(store)
         manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
         requeue(store, manager, limits, recovered)
     except BaseException:

@@ -5,15 +5,28 @@ Runs it left running were marked failed by Store.recover (their work is lost).""
 from __future__ import annotations
 
 import logging
+import sqlite3
 
 from impulso.scenario import Scenario
 from impulso.server.limits import Limits, check_scenario
 from impulso.server.runner import Busy, RunManager
-from impulso.store import Recovery, Store
+from impulso.store import Recovery, Store, is_disk_full
 
 log = logging.getLogger("impulso.server")
 
 NOT_REQUEUED = "not run: queued when the previous server stopped, and {why}; submit it again"
+
+
+def recover(store: Store) -> Recovery:
+    """Store.recover, except that a full disk only postpones it (to the next start), so that the
+    server still starts and runs can be deleted to free space."""
+    try:
+        return store.recover()
+    except (OSError, sqlite3.Error) as exc:
+        if not is_disk_full(exc):
+            raise
+        log.warning("the disk is full: the previous server's runs are left as they are (%s)", exc)
+        return Recovery(failed=[], queued=[], removed=0)
 
 
 def requeue(store: Store, manager: RunManager, limits: Limits, recovery: Recovery) -> list[str]:
