@@ -131,3 +131,20 @@ def test_arithmetic_error_while_validating_is_a_422(client, thesis, monkeypatch)
     monkeypatch.setattr(Scenario, "compile", lambda self: 1 / 0)
     e = _entry(client.post("/api/scenarios/validate", json=thesis), 422)
     assert "ZeroDivisionError" in e["msg"]
+
+
+def test_compare_is_all_or_nothing(client, thesis, monkeypatch):
+    store = client.app.state.store
+    real = store.create
+    calls = []
+
+    def second_fails(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise sqlite3.OperationalError("database or disk is full")
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(store, "create", second_fails)
+    _entry(client.post("/api/compare", json=thesis), 507)
+    assert client.get("/api/runs").json() == []
+    assert client.get("/api/health").json()["active_runs"] == 0

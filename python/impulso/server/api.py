@@ -327,18 +327,30 @@ def create_compare(request: Request, scenario: Scenario = Depends(scenario_body)
         return _busy(exc)
     group = uuid.uuid4().hex
     base = body.get("name") or "run"
-    ids = {}
-    for model, sc in variants.items():
-        rec = store.create(scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group)
-        try:
-            manager.submit(rec.id, sc)
-        except (Busy, ImportError) as exc:
-            store.delete(rec.id)
-            for other in ids.values():
-                manager.cancel(other)
-            return _busy(exc) if isinstance(exc, Busy) else _core_missing(exc)
-        ids[model] = rec.id
+    ids: dict[str, str] = {}
+    try:
+        for model, sc in variants.items():
+            ids[model] = store.create(scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group).id
+            manager.submit(ids[model], sc)
+    except Exception as exc:  # all or nothing: a half-made comparison is undone
+        _undo(store, manager, list(ids.values()))
+        if isinstance(exc, Busy):
+            return _busy(exc)
+        if isinstance(exc, ImportError):
+            return _core_missing(exc)
+        raise
     return {"group_id": group, **ids}
+
+
+def _undo(store: Store, manager: RunManager, run_ids: list[str]) -> None:
+    for run_id in run_ids:
+        if manager.cancel(run_id):
+            manager.wait(run_id, timeout=10)
+        try:
+            store.delete(run_id)
+        except Exception:  # a full disk, say: the run stays in the history, cancelled
+            pass
+        manager.forget(run_id)
 
 
 # -- scenarios: validate, YAML in and out -----------------------------------------------------
