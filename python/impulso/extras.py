@@ -17,7 +17,7 @@ from impulso.errors import MissingExtraError
 
 # extra -> (what it gives, the modules it installs)
 EXTRAS: dict[str, tuple[str, tuple[str, ...]]] = {
-    "server": ("the web server", ("fastapi", "uvicorn", "sse_starlette")),
+    "server": ("the web server", ("fastapi", "uvicorn", "sse_starlette", "fastapi_offline")),
     "campaign": ("campaigns", ("dask", "distributed")),
 }
 

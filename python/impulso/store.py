@@ -3,10 +3,11 @@
 ```
 DATA_DIR/impulso.sqlite3      runs: id, name, status, progress, error, scenario (JSON), times
 DATA_DIR/runs/<id>/           timeseries.parquet, summary.json (written when the run is done)
+DATA_DIR/space-reserve        1 MiB given up when a delete meets a full disk (Store.delete)
 ```
-Runs survive a restart. A run that was queued or running when the process that owned it died
-cannot be resumed (its worker is gone): `Store.recover()` marks it failed with a reason, so it
-is never lost silently. Run ids are 32 lowercase hex digits; every path this module hands out
+Runs survive a restart. A run that was running when the process that owned it died cannot be
+resumed (its work is gone): `Store.recover()` marks it failed with a reason, so it is never lost
+silently; a run that was still queued is handed back to be submitted again. Run ids are 32 lowercase hex digits; every path this module hands out
 is checked to lie inside the data directory, so a crafted id cannot reach other files.
 
 The store holds no physics and knows nothing of HTTP: the server and the command line share it.
@@ -14,6 +15,7 @@ The store holds no physics and knows nothing of HTTP: the server and the command
 
 from __future__ import annotations
 
+import errno
 import json
 import math
 import os
@@ -35,6 +37,23 @@ RESULT_FILES = ("timeseries.parquet", "timeseries.csv", "summary.json", "report.
 INTERRUPTED_REASON = "interrupted: the server stopped while this run was {status}; submit it again"
 
 _ID = re.compile(r"^[0-9a-f]{32}$")
+
+TMP_DIR_PREFIX = "report-tmp-"  # folders where a report is drawn; a killed server can leave one
+
+# deleted to let a delete through when the disk is full (Store.delete); recreated at start-up
+RESERVE_FILE = "space-reserve"
+RESERVE_BYTES = 1 << 20
+
+DISK_FULL_REASON = "the disk of the data directory is full: delete runs or free space, then try again"
+
+
+def is_disk_full(exc: BaseException) -> bool:
+    """An OSError for no space (ENOSPC) or quota (EDQUOT), or SQLite's "database or disk is full"."""
+    if isinstance(exc, OSError):
+        return exc.errno in (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC))
+    if isinstance(exc, sqlite3.Error):
+        return getattr(exc, "sqlite_errorcode", None) == sqlite3.SQLITE_FULL or "disk is full" in str(exc)
+    return False
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS runs (
@@ -70,6 +89,15 @@ def is_run_id(value: str) -> bool:
 
 
 @dataclass
+class Recovery:
+    """What Store.recover found: runs marked failed, runs still queued, partial files removed."""
+
+    failed: list[str]
+    queued: list["RunRecord"]
+    removed: int
+
+
+@dataclass
 class RunRecord:
     id: str
     name: str
@@ -100,6 +128,7 @@ class Store:
         self.runs_dir = self.data_dir / "runs"
         self.runs_dir.mkdir(exist_ok=True)
         self.db_path = self.data_dir / "impulso.sqlite3"
+        self.reserve_path = self.data_dir / RESERVE_FILE
         self._lock = threading.Lock()
         self._db = sqlite3.connect(self.db_path, check_same_thread=False, isolation_level=None)
         self._db.row_factory = sqlite3.Row
@@ -107,6 +136,7 @@ class Store:
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")
             self._db.executescript(_SCHEMA)
+        self._ensure_reserve()
 
     def close(self) -> None:
         with self._lock:
@@ -196,27 +226,68 @@ class Store:
         return self.get(run_id) if cur.rowcount else None
 
     def delete(self, run_id: str) -> bool:
+        """Files first, then the row: on a full disk the files free space for SQLite's journal;
+        if it is still full, the reserve file goes and the delete is tried once more."""
         if not is_run_id(run_id):
             return False
-        with self._lock:
-            cur = self._db.execute("DELETE FROM runs WHERE id = ?", (run_id,))
         folder = self.runs_dir / run_id
         if folder.is_dir():
             shutil.rmtree(folder, ignore_errors=True)
+        try:
+            return self._delete_row(run_id)
+        except sqlite3.Error as exc:
+            if not is_disk_full(exc) or not self._release_reserve():
+                raise
+            return self._delete_row(run_id)
+
+    def _delete_row(self, run_id: str) -> bool:
+        with self._lock:
+            cur = self._db.execute("DELETE FROM runs WHERE id = ?", (run_id,))
         return bool(cur.rowcount)
 
-    def recover(self) -> list[str]:
-        """Mark every run left queued or running by a previous process as failed, with a reason.
-        Call once at start-up, before any worker runs. Returns the ids it marked."""
+    def _ensure_reserve(self) -> None:
+        """A small file kept so that a delete can free space on a full disk (see delete)."""
+        if self.reserve_path.is_file():
+            return
+        try:
+            with open(self.reserve_path, "wb") as f:
+                f.write(b"\0" * RESERVE_BYTES)
+        except OSError:  # no space now: the next start tries again
+            self.reserve_path.unlink(missing_ok=True)
+
+    def _release_reserve(self) -> bool:
+        try:
+            self.reserve_path.unlink()
+            return True
+        except OSError:
+            return False
+
+    def recover(self) -> Recovery:
+        """What a previous process left, put right; call once at start-up, before any worker runs.
+        A run it left running is marked failed with the reason (its work is lost); a run it left
+        queued stays queued, returned for the caller to submit again (its scenario is stored);
+        half-written files (`*.tmp`, report folders) are removed."""
         with self._lock:
-            rows = self._db.execute("SELECT id, status FROM runs WHERE status IN ('queued','running')").fetchall()
+            rows = self._db.execute("SELECT id FROM runs WHERE status = 'running'").fetchall()
             now = time.time()
             for row in rows:
                 self._db.execute(
                     "UPDATE runs SET status = 'failed', error = ?, finished_at = ? WHERE id = ?",
-                    (INTERRUPTED_REASON.format(status=row["status"]), now, row["id"]),
+                    (INTERRUPTED_REASON.format(status="running"), now, row["id"]),
                 )
-        return [r["id"] for r in rows]
+            queued = self._db.execute("SELECT * FROM runs WHERE status = 'queued' ORDER BY created_at").fetchall()
+        return Recovery(failed=[r["id"] for r in rows], queued=[_record(r) for r in queued],
+                        removed=self._remove_partial_files())
+
+    def _remove_partial_files(self) -> int:
+        removed = 0
+        for tmp in self.runs_dir.glob("*/*.tmp"):
+            tmp.unlink(missing_ok=True)
+            removed += 1
+        for folder in self.data_dir.glob(TMP_DIR_PREFIX + "*"):
+            shutil.rmtree(folder, ignore_errors=True)
+            removed += 1
+        return removed
 
     # -- result files -------------------------------------------------------------------------
 

@@ -155,6 +155,9 @@ def serve(
         None, "--data-dir", help="Where runs and results are kept (default: the user's data directory)."
     ),
     build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
+    allow_host: list[str] = typer.Option(
+        [], "--allow-host", metavar="NAME", help="Also answer to this host name (repeatable; '*' for any). Loopback names always."
+    ),
 ) -> None:
     """Serve the web app and its HTTP API."""
     from impulso.extras import require
@@ -163,4 +166,5 @@ def serve(
         raise fail("--port: must be from 1 to 65535", BAD_INPUT)
     require("server")  # a missing extra says what to install, not ModuleNotFoundError
     server = importlib.import_module("impulso.server")
-    server.serve(host=host, port=port, data_dir=data_dir, build=build)
+    extra = {"allow_hosts": allow_host} if allow_host else {}
+    server.serve(host=host, port=port, data_dir=data_dir, build=build, **extra)

@@ -125,6 +125,66 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/compare": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Compare
+         * @description Run the scenario twice, with model.attitude nonlinear and thesis_linear (docs/models.md).
+         */
+        post: operations["create_compare_api_compare_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/scenarios/validate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Validate Scenario
+         * @description What POST /api/runs would say about this scenario, without running it.
+         */
+        post: operations["validate_scenario_api_scenarios_validate_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/scenarios/export": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Export Yaml
+         * @description The scenario as a YAML file (`impulso run FILE` takes it).
+         */
+        post: operations["export_yaml_api_scenarios_export_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/runs/{run_id}/summary": {
         parameters: {
             query?: never;
@@ -134,7 +194,7 @@ export interface paths {
         };
         /**
          * Run Summary
-         * @description summary.json as DESIGN.md describes it; `download=1` makes it an attachment.
+         * @description summary.json of a done run (docs/web.md); `download=1` makes it an attachment.
          */
         get: operations["run_summary_api_runs__run_id__summary_get"];
         put?: never;
@@ -182,46 +242,6 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/compare": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        get?: never;
-        put?: never;
-        /**
-         * Create Compare
-         * @description Run the scenario twice, with model.attitude nonlinear and thesis_linear (PHYSICS.md §6).
-         */
-        post: operations["create_compare_api_compare_post"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
-    "/api/scenarios/validate": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        get?: never;
-        put?: never;
-        /**
-         * Validate Scenario
-         * @description What POST /api/runs would say about this scenario, without running it.
-         */
-        post: operations["validate_scenario_api_scenarios_validate_post"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
     "/api/scenarios/import": {
         parameters: {
             query?: never;
@@ -236,26 +256,6 @@ export interface paths {
          * @description A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes.
          */
         post: operations["import_yaml_api_scenarios_import_post"];
-        delete?: never;
-        options?: never;
-        head?: never;
-        patch?: never;
-        trace?: never;
-    };
-    "/api/scenarios/export": {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        get?: never;
-        put?: never;
-        /**
-         * Export Yaml
-         * @description The scenario as a YAML file (`impulso run FILE` takes it).
-         */
-        post: operations["export_yaml_api_scenarios_export_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -516,11 +516,6 @@ export interface components {
             /** Title */
             title?: string | null;
         };
-        /** Problem */
-        Problem: {
-            /** Detail */
-            detail: string;
-        };
         /** RunCreated */
         RunCreated: {
             /** Id */
@@ -612,11 +607,6 @@ export interface components {
              * @description the scenario's simulated duration
              */
             duration_s?: number | null;
-        };
-        /** RunPatch */
-        RunPatch: {
-            /** Name */
-            name: string;
         };
         /**
          * Scenario
@@ -727,7 +717,10 @@ export interface components {
             /** Context */
             ctx?: Record<string, never>;
         };
-        /** ValidationFailure */
+        /**
+         * ValidationFailure
+         * @description The body of every error answer, 4xx or 5xx.
+         */
         ValidationFailure: {
             /** Detail */
             detail: components["schemas"]["ValidationIssue"][];
@@ -738,12 +731,15 @@ export interface components {
             loc: (string | number)[];
             /**
              * Field
-             * @description the path in the scenario, e.g. firings[0].end_s
+             * @description the path in the scenario, e.g. firings[0].end_s, or the parameter or header (run_id, host); empty when msg is about the request as a whole
              */
             field: string;
             /** Msg */
             msg: string;
-            /** Type */
+            /**
+             * Type
+             * @description the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...
+             */
             type: string;
         };
         /** ValidationOk */
@@ -784,6 +780,11 @@ export interface components {
              * @default null
              */
             error: string | null;
+        };
+        /** RunPatch */
+        RunPatch: {
+            /** Name */
+            name: string;
         };
         /**
          * Timeseries
@@ -879,7 +880,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -962,7 +963,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
         };
@@ -993,7 +994,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1031,7 +1032,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1075,7 +1076,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description invalid scenario: each entry names its field */
@@ -1115,7 +1116,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1156,166 +1157,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Validation Error */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
-                };
-            };
-        };
-    };
-    run_summary_api_runs__run_id__summary_get: {
-        parameters: {
-            query?: {
-                download?: boolean;
-            };
-            header?: never;
-            path: {
-                run_id: string;
-            };
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": unknown;
-                };
-            };
-            /** @description no such run */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Conflict */
-            409: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Validation Error */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
-                };
-            };
-        };
-    };
-    run_timeseries_api_runs__run_id__timeseries_get: {
-        parameters: {
-            query?: {
-                format?: "json" | "csv" | "parquet";
-                /** @description json only: comma-separated column names */
-                columns?: string | null;
-                /** @description json only: keep about this many rows */
-                max_points?: number | null;
-                download?: boolean;
-            };
-            header?: never;
-            path: {
-                run_id: string;
-            };
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description the time series in the format asked for */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Timeseries"];
-                    "text/csv": unknown;
-                    "application/vnd.apache.parquet": unknown;
-                };
-            };
-            /** @description no such run */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Conflict */
-            409: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Validation Error */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
-                };
-            };
-        };
-    };
-    run_report_api_runs__run_id__report_png_get: {
-        parameters: {
-            query?: never;
-            header?: never;
-            path: {
-                run_id: string;
-            };
-            cookie?: never;
-        };
-        requestBody?: never;
-        responses: {
-            /** @description the report figure (rates, angles, radius, speed) */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": unknown;
-                    "image/png": unknown;
-                };
-            };
-            /** @description no such run */
-            404: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
-                };
-            };
-            /** @description Conflict */
-            409: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
             /** @description Validation Error */
@@ -1366,7 +1208,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["Problem"];
+                    "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
         };
@@ -1404,40 +1246,6 @@ export interface operations {
             };
         };
     };
-    import_yaml_api_scenarios_import_post: {
-        parameters: {
-            query?: never;
-            header?: never;
-            path?: never;
-            cookie?: never;
-        };
-        requestBody: {
-            content: {
-                "application/yaml": string;
-                "text/plain": string;
-            };
-        };
-        responses: {
-            /** @description Successful Response */
-            200: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["Scenario"];
-                };
-            };
-            /** @description invalid scenario: each entry names its field */
-            422: {
-                headers: {
-                    [name: string]: unknown;
-                };
-                content: {
-                    "application/json": components["schemas"]["ValidationFailure"];
-                };
-            };
-        };
-    };
     export_yaml_api_scenarios_export_post: {
         parameters: {
             query?: never;
@@ -1462,6 +1270,217 @@ export interface operations {
                 };
             };
             /** @description invalid scenario: each entry names its field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+        };
+    };
+    run_summary_api_runs__run_id__summary_get: {
+        parameters: {
+            query?: {
+                download?: boolean;
+            };
+            header?: never;
+            path: {
+                run_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                };
+            };
+            /** @description no such run */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the run is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    run_timeseries_api_runs__run_id__timeseries_get: {
+        parameters: {
+            query?: {
+                format?: "json" | "csv" | "parquet";
+                /** @description json only: comma-separated column names */
+                columns?: string | null;
+                /** @description json only: keep about this many rows */
+                max_points?: number | null;
+                download?: boolean;
+            };
+            header?: never;
+            path: {
+                run_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description the time series in the format asked for */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Timeseries"];
+                    "text/csv": unknown;
+                    "application/vnd.apache.parquet": unknown;
+                };
+            };
+            /** @description no such run */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the run is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    run_report_api_runs__run_id__report_png_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                run_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description the report figure (rates, angles, radius, speed) */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "image/png": unknown;
+                };
+            };
+            /** @description no such run */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the run is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    import_yaml_api_scenarios_import_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/yaml": string;
+                "text/plain": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            /** @description larger than the body limit */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description not a YAML or JSON media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description not a valid scenario file: the reason, or the field */
             422: {
                 headers: {
                     [name: string]: unknown;
