@@ -67,15 +67,17 @@ def make_client(data_dir: Path, *, app_kwargs: dict[str, Any] | None = None, **l
 
 
 def slow(scenario: dict[str, Any], seconds_of_work: float = 3.0) -> dict[str, Any]:
-    """A copy of `scenario` that keeps a worker busy for about `seconds_of_work` (rk4 with a small
-    fixed step over a long arc; output sparse so the files stay small)."""
+    """A copy of `scenario` that keeps a worker busy for about `seconds_of_work`, up to about
+    10 s: a body spinning at 9 rad/s under dop853 at rtol 1e-12, about 2.7 steps a radian,
+    16 µs of work a simulated second on this machine kind (the scenario's cost estimate allows
+    some 700,000 s of it); output sparse so the files stay small."""
     sc = copy.deepcopy(scenario)
     sc["name"] = "slow"
-    # rk4 runs about 3.6 million steps a second here; the scenario allows 20 million at most
-    sc["duration_s"] = min(10_000.0, 1800.0 * seconds_of_work)
+    sc["duration_s"] = min(700_000.0, 60_000.0 * seconds_of_work)
     sc["output_step_s"] = 10.0
     sc["firings"] = [{"thruster": 1, "start_s": 5.0, "end_s": 5.05}]
-    sc["integrator"] = {"method": "rk4", "step_s": 0.0005}
+    sc["attitude"]["rate_rad_s"] = [0.0, 0.0, 9.0]
+    sc["integrator"] = {"method": "dop853", "rtol": 1e-12}
     return sc
 
 

@@ -15,8 +15,9 @@ def test_eight_concurrent_runs(client, thesis):
         sc = copy.deepcopy(thesis)
         sc["name"] = f"thrust-{k}"
         sc["thrusters"]["thrust_N"] = thrust
-        # long enough (about 0.3 s of rk4 each) that the runs overlap in the pool and the queue
-        sc["duration_s"] = 600.0
+        # long enough (about 0.5 s of rk4 each, 6 million steps) that the runs overlap in the
+        # pool and the queue
+        sc["duration_s"] = 3000.0
         sc["output_step_s"] = 1.0
         sc["integrator"] = {"method": "rk4", "step_s": 0.0005}
         ids.append(submit(client, sc))
