@@ -211,6 +211,19 @@ class Result:
             "delta_a_m": a1 - a0,
         }
 
+    def control_summary(self) -> dict | None:
+        """With `control:`, what the controller did: pulses and on-time per thruster (numbered
+        as in the scenario), and the attitude error at the last tick of a hold."""
+        c = self.stats.get("control")
+        if c is None:
+            return None
+        ids = self.scenario.thrusters.ids()
+        return {
+            "pulses": {str(i): int(n) for i, n in zip(ids, c["pulses"])},
+            "on_time_s": {str(i): float(t) for i, t in zip(ids, c["on_time_s"])},
+            "last_attitude_error_deg": float(c["last_attitude_error_deg"]),
+        }
+
     @cached_property
     def summary(self) -> dict:
         st = self.stats
@@ -219,6 +232,7 @@ class Result:
                 "name": self.scenario.name,
                 "final": self.final_state(),
                 "mean": self.mean_elements(),
+                "control": self.control_summary(),
                 "delta_v_m_s": st.get("delta_v_m_s"),
                 "delta_v_eci_m_s": st.get("delta_v_eci_m_s"),
                 "impulse_N_s": st.get("impulse_N_s"),

@@ -64,6 +64,7 @@ fn day_problem(method: Method) -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: IntegratorSpec { method, step, rtol, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
+        control: None,
     }
 }
 

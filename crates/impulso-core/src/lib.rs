@@ -6,6 +6,7 @@
 pub mod attitude;
 pub mod batch;
 pub mod constants;
+pub mod control;
 pub mod coupled;
 pub mod dynamics;
 pub mod elements;

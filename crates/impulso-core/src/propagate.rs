@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::control::{ControlReport, Controller};
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::error::{Error, Result};
 use crate::gravity::{Gravity, PointMass, Zonal, J2};
@@ -47,6 +48,8 @@ pub struct Output {
     /// Σ thrust × firing time within the run, N·s.
     pub impulse: f64,
     pub propellant: f64,
+    /// What the attitude controller did, when the problem has one.
+    pub control: Option<ControlReport>,
 }
 
 /// Propagates a problem: validates it, then runs the model it names.
@@ -221,66 +224,170 @@ fn with_gradient<G: Gravity, I: Inertia>(p: &Problem, ctl: &mut Control, gravity
     }
 }
 
-fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
-    let started = Instant::now();
-    let thrusters = thrusters_of(p);
-    let segs = segments(&p.firings, p.duration);
-    let rtol = rtol_of(p);
-    // The coupled systems weigh their errors by blocks (`coupled`): atol is not read.
-    let mut coast_int = Integrator::<N_COAST>::new(settings(p, rtol, &[1.0; N_COAST]));
-    let mut burn_int = Integrator::<N_BURN>::new(settings(p, rtol, &[1.0; N_BURN]));
+/// One propagation of the reference model: both systems' integrators, the full state, and what
+/// is recorded, advanced segment by segment.
+struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
+    p: &'c Problem,
+    body: Body<G, I>,
+    thrusters: Vec<Thruster>,
+    coast_int: Integrator<N_COAST>,
+    burn_int: Integrator<N_BURN>,
+    /// The adaptive step size, handed from one system to the other across edges.
+    h: Option<f64>,
+    wake: Wake,
+    rec: Recorder<'c, 'a>,
+    y: [f64; N_BURN],
+    /// Σ thrust × time of the segments run, N·s.
+    impulse: f64,
+}
 
-    let mut y = [0.0; N_BURN];
-    y[0..3].copy_from_slice(&p.r_eci);
-    y[3..6].copy_from_slice(&p.v_eci);
-    let qn = p.q_eci_from_b.iter().map(|x| x * x).sum::<f64>().sqrt();
-    for k in 0..4 {
-        y[6 + k] = p.q_eci_from_b[k] / qn;
+impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
+    fn new(p: &'c Problem, body: Body<G, I>, ctl: &'c mut Control<'a>) -> Self {
+        let rtol = rtol_of(p);
+        let mut y = [0.0; N_BURN];
+        y[0..3].copy_from_slice(&p.r_eci);
+        y[3..6].copy_from_slice(&p.v_eci);
+        let qn = p.q_eci_from_b.iter().map(|x| x * x).sum::<f64>().sqrt();
+        for k in 0..4 {
+            y[6 + k] = p.q_eci_from_b[k] / qn;
+        }
+        y[10..13].copy_from_slice(&p.omega_b);
+        y[13] = p.mass;
+        let rec = Recorder::new(p, ctl);
+        let wake = Wake::at(rec.wake_at());
+        Coupled {
+            p,
+            body,
+            thrusters: thrusters_of(p),
+            // The coupled systems weigh their errors by blocks (`coupled`): atol is not read.
+            coast_int: Integrator::new(settings(p, rtol, &[1.0; N_COAST])),
+            burn_int: Integrator::new(settings(p, rtol, &[1.0; N_BURN])),
+            h: None,
+            wake,
+            rec,
+            y,
+            impulse: 0.0,
+        }
     }
-    y[10..13].copy_from_slice(&p.omega_b);
-    y[13] = p.mass;
 
-    let mut rec = Recorder::new(p, ctl);
-    let mut wake = Wake::at(rec.wake_at());
-    // The adaptive step size, handed from one system to the other across edges.
-    let mut h: Option<f64> = None;
-    let last = segs.len() - 1;
-    for (k, seg) in segs.iter().enumerate() {
-        let is_last = k == last;
+    /// Integrate one segment with the system its thrusters call for.
+    fn segment(&mut self, seg: &Segment, is_last: bool) -> Result<()> {
+        let Coupled { p, body, coast_int, burn_int, h, wake, rec, y, .. } = self;
         if seg.mask == 0 {
-            let sys = Coast::<G, I, GG> { body, mass: y[13] };
+            let sys = Coast::<G, I, GG> { body: *body, mass: y[13] };
             let mut yc = [0.0; N_COAST];
             yc.copy_from_slice(&y[..N_COAST]);
             rec.rows_at_start(seg, || sys.sample(&yc));
-            coast_int.set_next_step(h);
-            let result = coast_int.integrate(&sys, seg.t0, &mut yc, seg.t1, &mut wake, |step| {
-                rec.observe(step, seg, is_last, |y| sys.sample(y))
-            });
+            coast_int.set_next_step(*h);
+            let result = coast_int.integrate(&sys, seg.t0, &mut yc, seg.t1, wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)));
             y[..N_COAST].copy_from_slice(&yc);
             result?;
-            h = coast_int.next_step();
+            *h = coast_int.next_step();
         } else {
-            let loads = Loads::of(&thrusters, seg.mask);
-            let sys = Burn::<G, I, GG>::new(body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
-            rec.rows_at_start(seg, || sys.sample(&y));
-            burn_int.set_next_step(h);
-            burn_int.integrate(&sys, seg.t0, &mut y, seg.t1, &mut wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)))?;
-            h = burn_int.next_step();
+            let loads = Loads::of(&self.thrusters, seg.mask);
+            self.impulse += loads.thrust_sum * (seg.t1 - seg.t0);
+            let sys = Burn::<G, I, GG>::new(*body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
+            rec.rows_at_start(seg, || sys.sample(y));
+            burn_int.set_next_step(*h);
+            burn_int.integrate(&sys, seg.t0, y, seg.t1, wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)))?;
+            *h = burn_int.next_step();
+        }
+        Ok(())
+    }
+
+    fn finish(self, started: Instant, control: Option<ControlReport>) -> Result<Output> {
+        self.rec.check_cancel(self.p.duration)?;
+        debug_assert_eq!(self.rec.table.len(), self.rec.times.len());
+        let (c, b) = (self.coast_int.stats(), self.burn_int.stats());
+        let y = self.y;
+        Ok(Output {
+            table: self.rec.table,
+            method: self.p.integrator.method,
+            stats: Stats { steps: c.steps + b.steps, rejected: c.rejected + b.rejected, evaluations: c.evaluations + b.evaluations },
+            wall_time: started.elapsed().as_secs_f64(),
+            delta_v: y[17],
+            delta_v_eci: Vector3::new(y[14], y[15], y[16]),
+            impulse: self.impulse,
+            propellant: self.p.mass - y[13],
+            control,
+        })
+    }
+}
+
+fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
+    let started = Instant::now();
+    let segs = segments(&p.firings, p.duration);
+    let mut run = Coupled::<G, I, GG>::new(p, body, ctl);
+    match &p.control {
+        None => {
+            let last = segs.len() - 1;
+            for (k, seg) in segs.iter().enumerate() {
+                run.segment(seg, k == last)?;
+            }
+            run.finish(started, None)
+        }
+        Some(spec) => {
+            let mut controller = Controller::new(spec, &run.thrusters)?;
+            controlled(&mut run, &mut controller, &segs)?;
+            let report = controller.report.clone();
+            run.finish(started, Some(report))
         }
     }
-    rec.check_cancel(p.duration)?;
-    debug_assert_eq!(rec.table.len(), rec.times.len());
-    let (c, b) = (coast_int.stats(), burn_int.stats());
-    Ok(Output {
-        table: rec.table,
-        method: p.integrator.method,
-        stats: Stats { steps: c.steps + b.steps, rejected: c.rejected + b.rejected, evaluations: c.evaluations + b.evaluations },
-        wall_time: started.elapsed().as_secs_f64(),
-        delta_v: y[17],
-        delta_v_eci: Vector3::new(y[14], y[15], y[16]),
-        impulse: total_impulse(&thrusters, &segs),
-        propellant: p.mass - y[13],
-    })
+}
+
+/// The closed loop: a control period at a time, the valve edges of the period merged with the
+/// scheduled firings' into the period's segments.
+fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG>, controller: &mut Controller, scheduled: &[Segment]) -> Result<()> {
+    let p = run.p;
+    let period = controller.period();
+    let periods = ((p.duration / period) - 1e-9).ceil().max(1.0) as u64;
+    let inertia0 = Matrix3::from(p.inertia_b).transpose();
+    let mut edges: Vec<f64> = Vec::with_capacity(p.thrusters.len() + 8);
+    let mut on_until: Vec<f64> = vec![0.0; p.thrusters.len()];
+    let mut s = 0usize; // the scheduled segment the period starts in
+    for k in 0..periods {
+        let t0 = k as f64 * period;
+        let t1 = if k + 1 == periods { p.duration } else { (k + 1) as f64 * period };
+        let scale = if p.inertia_scales_with_mass { run.y[13] / p.mass } else { 1.0 };
+        let on = controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?;
+        edges.clear();
+        edges.push(t0);
+        for (until, &o) in on_until.iter_mut().zip(on) {
+            *until = t0 + o;
+            if o > 0.0 && *until < t1 {
+                edges.push(*until);
+            }
+        }
+        while s + 1 < scheduled.len() && scheduled[s].t1 <= t0 {
+            s += 1;
+        }
+        let mut j = s;
+        while j < scheduled.len() && scheduled[j].t0 < t1 {
+            if scheduled[j].t0 > t0 {
+                edges.push(scheduled[j].t0);
+            }
+            j += 1;
+        }
+        edges.push(t1);
+        edges.sort_by(f64::total_cmp);
+        edges.dedup_by(|b, a| *b - *a <= 8.0 * f64::EPSILON * b.abs().max(1.0));
+        let n = edges.len();
+        edges[n - 1] = t1;
+        for w in 0..n - 1 {
+            let (a, b) = (edges[w], edges[w + 1]);
+            let mid = 0.5 * (a + b);
+            let mut mask = on_until.iter().enumerate().fold(0u64, |m, (i, &u)| if mid < u { m | (1 << i) } else { m });
+            let mut i = s;
+            while i < scheduled.len() && scheduled[i].t0 <= mid {
+                if mid < scheduled[i].t1 {
+                    mask |= scheduled[i].mask;
+                }
+                i += 1;
+            }
+            run.segment(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
+        }
+    }
+    Ok(())
 }
 
 /// A model with one state layout throughout (the thesis's).
@@ -312,5 +419,6 @@ fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut C
         delta_v_eci,
         impulse: total_impulse(&thrusters, &segs),
         propellant: p.mass - mass_end,
+        control: None,
     })
 }

@@ -134,6 +134,9 @@ pub struct Problem {
     /// The run stops with `Reentry` below this altitude, m.
     #[serde(default)]
     pub min_altitude: f64,
+    /// Closed-loop attitude control with the thrusters (on top of `firings`).
+    #[serde(default)]
+    pub control: Option<crate::control::ControlSpec>,
 }
 
 /// The most output rows a problem may ask for (4 GB of table).
@@ -284,6 +287,12 @@ impl Problem {
         }
         if it.max_steps == 0 {
             return Err(Error::invalid("integrator.max_steps", "must be greater than 0"));
+        }
+        if let Some(c) = &self.control {
+            if self.model != AttitudeModel::Nonlinear {
+                return Err(Error::invalid("control", "needs the nonlinear attitude model"));
+            }
+            c.validate(self.duration, self.thrusters.len())?;
         }
         Ok(())
     }

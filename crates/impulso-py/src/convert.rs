@@ -24,6 +24,13 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
     stats.set_item("delta_v_eci_m_s", [out.delta_v_eci.x, out.delta_v_eci.y, out.delta_v_eci.z])?;
     stats.set_item("impulse_N_s", out.impulse)?;
     stats.set_item("propellant_kg", out.propellant)?;
+    if let Some(c) = &out.control {
+        let d = PyDict::new(py);
+        d.set_item("pulses", c.pulses.clone())?;
+        d.set_item("on_time_s", c.on_time.clone())?;
+        d.set_item("last_attitude_error_deg", c.last_error.to_degrees())?;
+        stats.set_item("control", d)?;
+    }
     Ok((columns, stats))
 }
 

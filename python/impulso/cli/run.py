@@ -94,6 +94,18 @@ def summary_table(result) -> Table:
         ("impulse", _fmt(s["impulse_N_s"], ".6g", "N·s")),
         ("propellant", _fmt(s["propellant_kg"], ".6g", "kg")),
         ("final mass", _fmt(f["mass_kg"], ".6g", "kg")),
+        *(
+            [
+                (
+                    "control",
+                    f"{sum(s['control']['pulses'].values())} pulses, "
+                    f"{sum(s['control']['on_time_s'].values()):.4g} s on; last hold error "
+                    f"{s['control']['last_attitude_error_deg']:.3g} deg",
+                )
+            ]
+            if s.get("control")
+            else []
+        ),
         (
             "solver",
             f"{sol['method']}: {sol['steps']} steps ({sol['rejected']} rejected), "

@@ -120,4 +120,29 @@ def compile_scenario(s: Scenario) -> dict:
             "max_steps": MAX_STEPS,
         },
         "min_altitude": 0.0,
+        "control": _control(s),
+    }
+
+
+def _control(s: Scenario) -> dict | None:
+    c = s.control
+    if c is None:
+        return None
+    modes = []
+    for m in c.modes:
+        spec = {"start": snap(m.at_s), "mode": m.mode}
+        if m.mode == "hold":
+            # The target relative to its frame, as the quaternion of a body at those 3-2-1 angles.
+            q = _core().q_eci_from_b(
+                [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], "eci",
+                math.radians(m.yaw_deg), math.radians(m.pitch_deg), math.radians(m.roll_deg),
+            )  # fmt: skip
+            spec.update(reference=m.reference, q_ref_from_target=[float(x) for x in q])
+        modes.append(spec)
+    return {
+        "period": c.period_s(),
+        "natural_frequency": 2.0 * math.pi * c.gains.bandwidth_hz,
+        "damping": c.gains.damping,
+        "min_on_time": s.thrusters.min_on_time_s,
+        "modes": modes,
     }

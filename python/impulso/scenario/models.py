@@ -29,6 +29,7 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
+from impulso.scenario.control import Control
 from impulso.scenario.issues import Rule
 from impulso.scenario.limits import (
     MAX_ALTITUDE_KM,
@@ -239,6 +240,11 @@ class Thrusters(Strict):
         None, description="cube8: specific impulse, s, from 1 to 1e5; null: no propellant use."
     )
     custom: list[CustomThruster] | None = Field(None, description="Thrusters in any layout.")
+    min_on_time_s: Annotated[float, Field(ge=0.0, le=1.0, allow_inf_nan=False)] = Field(
+        0.0,
+        description="Shortest valve opening the controller commands, s (the minimum impulse bit; 0: ideal "
+        "valves). Used by `control`; hand-written firings are taken as written.",
+    )
 
     @model_validator(mode="after")
     def _one_layout(self) -> "Thrusters":
@@ -516,6 +522,7 @@ class Scenario(Strict):
     environment: Environment = Field(default_factory=Environment)
     model: Model = Field(default_factory=Model)
     integrator: Integrator = Field(default_factory=Integrator)
+    control: Control | None = Field(None, description="Closed-loop attitude control with the thrusters (docs/control.md).")
 
     @model_validator(mode="after")
     def _cross_field(self) -> "Scenario":
@@ -530,7 +537,28 @@ class Scenario(Strict):
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))
+        if self.control is not None:
+            self._check_control()
         return self
+
+    def _check_control(self) -> None:
+        c = self.control
+        if self.model.attitude != "nonlinear":
+            raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control")
+        if self.thrusters.min_on_time_s > c.period_s():
+            raise Rule(
+                f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s"
+            )
+        # Every period cuts the run at its start and at each valve's close: the integrator restarts
+        # at each edge, so their number bounds the work as the step estimate does.
+        segments = self.duration_s * c.rate_hz * (len(self.thrusters.ids()) + 1)
+        if segments > cost.MAX_ADAPTIVE_STEPS:
+            raise Rule(
+                f"gives up to {segments:,.0f} segments (duration_s × rate_hz × (thrusters + 1)); at most "
+                f"{cost.MAX_ADAPTIVE_STEPS:,}: shorten duration_s or lower rate_hz",
+                "control",
+                "rate_hz",
+            )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
         """The merged firing spans of each thruster."""

@@ -336,6 +336,31 @@ export interface components {
              */
             thesis_linear: string;
         };
+        /**
+         * Control
+         * @description Closed-loop attitude control with the thrusters (docs/control.md).
+         */
+        Control: {
+            /**
+             * Rate Hz
+             * @description Control rate, Hz: the law is sampled and its command held for 1/rate_hz s.
+             * @default 10
+             */
+            rate_hz: number;
+            /**
+             * Law
+             * @description pd: quaternion-feedback PD with gyroscopic compensation.
+             * @default pd
+             * @constant
+             */
+            law: "pd";
+            gains?: components["schemas"]["Gains"];
+            /**
+             * Modes
+             * @description Modes by start time: {at_s, mode: detumble} or {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}.
+             */
+            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"])[];
+        };
         /** CustomThruster */
         CustomThruster: {
             /**
@@ -363,6 +388,19 @@ export interface components {
              * @description Specific impulse, s, from 1 to 1e5; null: no propellant use.
              */
             isp_s?: number | null;
+        };
+        /** Detumble */
+        Detumble: {
+            /**
+             * At S
+             * @description When the mode starts, s.
+             */
+            at_s: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "detumble";
         };
         /** Environment */
         Environment: {
@@ -397,6 +435,21 @@ export interface components {
              */
             end_s: number;
         };
+        /** Gains */
+        Gains: {
+            /**
+             * Bandwidth Hz
+             * @description The attitude loop's natural frequency, Hz (ωn = 2π · bandwidth_hz).
+             * @default 0.05
+             */
+            bandwidth_hz: number;
+            /**
+             * Damping
+             * @description The attitude loop's damping ratio.
+             * @default 0.9
+             */
+            damping: number;
+        };
         /** HTTPValidationError */
         HTTPValidationError: {
             /** Detail */
@@ -423,6 +476,41 @@ export interface components {
             active_runs: number;
             /** Max Active Runs */
             max_active_runs: number;
+        };
+        /** Hold */
+        Hold: {
+            /**
+             * At S
+             * @description When the mode starts, s.
+             */
+            at_s: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hold";
+            /**
+             * Reference
+             * @description Frame the target angles are relative to.
+             * @default lvlh
+             * @enum {string}
+             */
+            reference: "lvlh" | "eci";
+            /**
+             * Yaw Deg
+             * @default 0
+             */
+            yaw_deg: number;
+            /**
+             * Pitch Deg
+             * @default 0
+             */
+            pitch_deg: number;
+            /**
+             * Roll Deg
+             * @default 0
+             */
+            roll_deg: number;
         };
         /** Integrator */
         Integrator: {
@@ -642,6 +730,8 @@ export interface components {
             environment?: components["schemas"]["Environment"];
             model?: components["schemas"]["Model"];
             integrator?: components["schemas"]["Integrator"];
+            /** @description Closed-loop attitude control with the thrusters (docs/control.md). */
+            control?: components["schemas"]["Control"] | null;
         };
         /**
          * Spacecraft
@@ -703,6 +793,12 @@ export interface components {
              * @description Thrusters in any layout.
              */
             custom?: components["schemas"]["CustomThruster"][] | null;
+            /**
+             * Min On Time S
+             * @description Shortest valve opening the controller commands, s (the minimum impulse bit; 0: ideal valves). Used by `control`; hand-written firings are taken as written.
+             * @default 0
+             */
+            min_on_time_s: number;
         };
         /** ValidationError */
         ValidationError: {

@@ -61,6 +61,7 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: dop853(1e-10),
         min_altitude: 0.0,
+        control: None,
     }
 }
 

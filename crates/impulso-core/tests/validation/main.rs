@@ -3,6 +3,7 @@
 
 mod attitude;
 mod closed_forms;
+mod control;
 mod common;
 mod elements;
 mod integrators;

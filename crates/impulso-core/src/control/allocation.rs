@@ -1,0 +1,177 @@
+//! Thruster allocation: the valve duty cycles that deliver a commanded torque with thrusts that
+//! are never negative, at least propellant, and as little net force as the layout allows.
+//!
+//! One linear programme a control period (Clarabel, an interior-point solver), on duties
+//! `u ∈ [0, 1]ⁿ` (the fraction of the period each valve is open):
+//!
+//! ```text
+//! minimise   Σ wᵢ uᵢ  +  M Σ (s⁺ + s⁻)  +  W Σ (f⁺ + f⁻)
+//! subject to Σ uᵢ τᵢ + s⁺ − s⁻ = τ_cmd     (torque, with a heavily weighted shortfall)
+//!            Σ uᵢ Fᵢ + f⁺ − f⁻ = 0         (net force, weighted: pure couples where they exist)
+//!            0 ≤ u ≤ 1,  s, f ≥ 0
+//! ```
+//! `wᵢ` is thruster i's propellant flow (its thrust where no Isp is given), relative to the
+//! largest. The shortfall makes every command feasible: a torque the layout cannot reach gives
+//! the nearest one it can (in the L1 sense). The matrix is fixed per layout, so each period only
+//! updates the right-hand side: no allocation, no new factorisation pattern.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::Vector3;
+
+use crate::error::{Error, Result};
+
+/// Weight of a unit of normalised torque shortfall against a full-period pulse of the most
+/// propellant-hungry thruster: the torque comes first.
+const SHORTFALL_WEIGHT: f64 = 100.0;
+/// Weight of a unit of normalised net force: below the torque, above the propellant of one
+/// thruster's pulse, so that a pure couple is preferred to a cheaper pulse that pushes.
+const FORCE_WEIGHT: f64 = 2.0;
+
+pub struct Allocator {
+    n: usize,
+    torque_scale: f64,
+    solver: DefaultSolver<f64>,
+    b: Vec<f64>,
+    /// Duties of the last solve.
+    pub duty: Vec<f64>,
+}
+
+impl Allocator {
+    /// `torques_b`, `forces_b`: each thruster's torque and force at full thrust; `flow`: its
+    /// propellant flow or thrust (the cost of a unit of duty).
+    pub fn new(torques_b: &[Vector3<f64>], forces_b: &[Vector3<f64>], flow: &[f64]) -> Result<Self> {
+        let n = torques_b.len();
+        if n == 0 {
+            return Err(Error::invalid("control", "needs thrusters to allocate"));
+        }
+        let torque_scale = torques_b.iter().map(|t| t.amax()).fold(0.0, f64::max);
+        let force_scale = forces_b.iter().map(|f| f.amax()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        if !(torque_scale > 0.0) {
+            return Err(Error::invalid("control", "no thruster produces a torque about the centre of mass"));
+        }
+        let flow_scale = flow.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        // Variables: u (n), s⁺ s⁻ (3 + 3), f⁺ f⁻ (3 + 3).
+        let nv = n + 12;
+        let mut q = vec![0.0; nv];
+        for i in 0..n {
+            q[i] = flow[i] / flow_scale;
+        }
+        q[n..n + 6].fill(SHORTFALL_WEIGHT);
+        q[n + 6..n + 12].fill(FORCE_WEIGHT);
+        // Rows: 3 torque equalities, 3 force equalities (zero cone), then u ≤ 1 (n), −x ≤ 0 (nv).
+        let rows = 6 + n + nv;
+        let mut dense = vec![vec![0.0; nv]; rows];
+        for i in 0..n {
+            for k in 0..3 {
+                dense[k][i] = torques_b[i][k] / torque_scale;
+                dense[3 + k][i] = forces_b[i][k] / force_scale;
+            }
+            dense[6 + i][i] = 1.0;
+        }
+        for k in 0..3 {
+            dense[k][n + k] = 1.0;
+            dense[k][n + 3 + k] = -1.0;
+            dense[3 + k][n + 6 + k] = 1.0;
+            dense[3 + k][n + 9 + k] = -1.0;
+        }
+        for j in 0..nv {
+            dense[6 + n + j][j] = -1.0;
+        }
+        let a = CscMatrix::from(&dense);
+        let mut b = vec![0.0; rows];
+        b[6..6 + n].fill(1.0);
+        let p = CscMatrix::<f64>::zeros((nv, nv));
+        let cones = [SupportedConeT::ZeroConeT(6), SupportedConeT::NonnegativeConeT(n + nv)];
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .presolve_enable(false)
+            .input_sparse_dropzeros(false)
+            .max_iter(60)
+            .tol_gap_abs(1e-10)
+            .tol_gap_rel(1e-10)
+            .tol_feas(1e-10)
+            .build()
+            .map_err(|e| Error::invalid("control", format!("allocation solver settings: {e}")))?;
+        let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
+            .map_err(|e| Error::invalid("control", format!("allocation problem: {e}")))?;
+        Ok(Allocator { n, torque_scale, solver, b, duty: vec![0.0; n] })
+    }
+
+    /// Duties (each in [0, 1]) for the torque `tau_b` averaged over the period, N·m.
+    pub fn solve(&mut self, tau_b: &Vector3<f64>) -> Result<&[f64]> {
+        for k in 0..3 {
+            self.b[k] = tau_b[k] / self.torque_scale;
+        }
+        if tau_b.iter().all(|v| *v == 0.0) {
+            self.duty.fill(0.0);
+            return Ok(&self.duty);
+        }
+        self.solver
+            .update_b(&self.b)
+            .map_err(|e| Error::IntegrationFailed { t: f64::NAN, reason: format!("allocation update: {e}") })?;
+        self.solver.solve();
+        match self.solver.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+            other => {
+                return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("thruster allocation found no solution ({other:?})") })
+            }
+        }
+        for (d, x) in self.duty.iter_mut().zip(&self.solver.solution.x[..self.n]) {
+            // Interior-point answers sit a hair inside the bounds: clamp the rounding.
+            *d = x.clamp(0.0, 1.0);
+            if *d < 1e-9 {
+                *d = 0.0;
+            }
+        }
+        Ok(&self.duty)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::thrusters::{cube8, Thruster};
+
+    fn cube8_allocator() -> (Allocator, Vec<Thruster>) {
+        let specs = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0));
+        let ts: Vec<Thruster> = specs.iter().map(|s| Thruster::from_spec(s, &Vector3::zeros())).collect();
+        let torques: Vec<_> = ts.iter().map(|t| t.torque_b).collect();
+        let forces: Vec<_> = ts.iter().map(|t| t.force_b).collect();
+        let flow: Vec<_> = ts.iter().map(|t| t.mdot).collect();
+        (Allocator::new(&torques, &forces, &flow).unwrap(), ts)
+    }
+
+    fn delivered(ts: &[Thruster], u: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
+        ts.iter().zip(u).fold((Vector3::zeros(), Vector3::zeros()), |(t, f), (th, &d)| (t + d * th.torque_b, f + d * th.force_b))
+    }
+
+    /// A reachable torque is delivered exactly, by pure couples (no net force), with duties in [0, 1].
+    #[test]
+    fn cube8_delivers_a_reachable_torque_with_couples() {
+        let (mut a, ts) = cube8_allocator();
+        for tau in [Vector3::new(1e-4, -2e-4, 3e-4), Vector3::new(-5e-4, 0.0, 0.0), Vector3::new(0.0, 0.0, -1e-4)] {
+            let u = a.solve(&tau).unwrap().to_vec();
+            assert!(u.iter().all(|d| (0.0..=1.0).contains(d)), "{u:?}");
+            let (t, f) = delivered(&ts, &u);
+            assert!((t - tau).norm() < 1e-7 * tau.norm() + 1e-12, "{t} vs {tau}");
+            assert!(f.norm() < 1e-9, "net force {f}");
+        }
+    }
+
+    /// Beyond what the layout can give, the nearest torque it can: every thruster that turns the
+    /// body about +y, at full duty: 2+5 (2 c F) and 4+7 (2 a F), their x and z parts cancelling.
+    #[test]
+    fn cube8_saturates_instead_of_failing() {
+        let (mut a, ts) = cube8_allocator();
+        let tau = Vector3::new(0.0, 1.0, 0.0);
+        let u = a.solve(&tau).unwrap().to_vec();
+        let (t, _) = delivered(&ts, &u);
+        let most = 2.0 * 0.01 * (0.17 + 0.05);
+        // To the solver's tolerance: 1e-6 of a duty is 0.1 µs of a 0.1 s period.
+        assert!((t.y - most).abs() < 1e-6 * most && t.x.abs() < 1e-9 && t.z.abs() < 1e-9, "{t}");
+        for k in [1, 3, 4, 6] {
+            assert!((u[k] - 1.0).abs() < 1e-6, "{u:?}");
+        }
+    }
+}

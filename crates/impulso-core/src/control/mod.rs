@@ -1,0 +1,217 @@
+//! Closed-loop attitude control with the thrusters: at every control period the law turns the
+//! sampled state into a torque command (held for the period), the allocator into valve duties,
+//! the modulator into on-times; every valve edge becomes a segment edge of the propagation, so
+//! the delivered impulse is exact under any integrator (docs/control.md).
+//!
+//! Modes, each from its start time until the next: `detumble` (rate damping) and `hold` (a
+//! target attitude relative to LVLH or ECI).
+
+pub mod allocation;
+pub mod law;
+pub mod modulation;
+
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::frames::dcm_lvlh_from_eci;
+use crate::thrusters::Thruster;
+use allocation::Allocator;
+use law::{Gains, Goal};
+use modulation::Modulator;
+
+/// ωn·T above which a sampled PD loop is refused: the hold of one period then adds too much
+/// phase lag (at ωn·T = 0.5 the zero-order hold alone costs 14° of margin at crossover).
+pub const MAX_WN_PERIOD: f64 = 0.5;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ModeKind {
+    Detumble,
+    Hold,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum TargetFrame {
+    #[default]
+    Lvlh,
+    Eci,
+}
+
+fn identity() -> [f64; 4] {
+    [1.0, 0.0, 0.0, 0.0]
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModeSpec {
+    /// When the mode starts, s.
+    pub start: f64,
+    pub mode: ModeKind,
+    /// `hold`: the frame the target is given in.
+    #[serde(default)]
+    pub reference: TargetFrame,
+    /// `hold`: the target attitude relative to `reference`, scalar first (the body in the target).
+    #[serde(default = "identity")]
+    pub q_ref_from_target: [f64; 4],
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ControlSpec {
+    /// The control period (1 / rate), s.
+    pub period: f64,
+    /// The attitude loop's natural frequency ωn, rad/s, and damping ratio.
+    pub natural_frequency: f64,
+    pub damping: f64,
+    /// A valve opens for at least this long, s (its minimum impulse bit).
+    #[serde(default)]
+    pub min_on_time: f64,
+    pub modes: Vec<ModeSpec>,
+}
+
+impl ControlSpec {
+    pub fn validate(&self, duration: f64, thrusters: usize) -> Result<()> {
+        let finite_pos = |x: f64| x.is_finite() && x > 0.0;
+        if !finite_pos(self.period) || self.period > duration {
+            return Err(Error::invalid("control.period", "must be positive and at most the duration"));
+        }
+        if !(self.min_on_time.is_finite() && self.min_on_time >= 0.0 && self.min_on_time <= self.period) {
+            return Err(Error::invalid("control.min_on_time", "must be from 0 to the control period"));
+        }
+        if !finite_pos(self.natural_frequency) || !finite_pos(self.damping) {
+            return Err(Error::invalid("control.natural_frequency", "and damping must be positive"));
+        }
+        if self.natural_frequency * self.period > MAX_WN_PERIOD {
+            return Err(Error::invalid(
+                "control.natural_frequency",
+                format!("ωn·T = {:.3} exceeds {MAX_WN_PERIOD}: the loop is too fast for the control rate", self.natural_frequency * self.period),
+            ));
+        }
+        if thrusters == 0 {
+            return Err(Error::invalid("control", "needs thrusters"));
+        }
+        if self.modes.is_empty() {
+            return Err(Error::invalid("control.modes", "must list at least one mode"));
+        }
+        let mut last = 0.0;
+        for (k, m) in self.modes.iter().enumerate() {
+            if !(m.start.is_finite() && m.start >= last) {
+                return Err(Error::invalid(format!("control.modes[{k}].start"), "must be at least 0 and in order"));
+            }
+            last = m.start;
+            let n = m.q_ref_from_target.iter().map(|x| x * x).sum::<f64>().sqrt();
+            if !((n - 1.0).abs() < 1e-9) {
+                return Err(Error::invalid(format!("control.modes[{k}].q_ref_from_target"), "must be a unit quaternion"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What the controller did over the run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ControlReport {
+    /// Valve openings per thruster.
+    pub pulses: Vec<u64>,
+    /// Total on-time per thruster, s.
+    pub on_time: Vec<f64>,
+    /// The attitude error at the last tick of a `hold`, rad (0 if none).
+    pub last_error: f64,
+}
+
+pub struct Controller {
+    spec: ControlSpec,
+    gains: Gains,
+    allocator: Allocator,
+    modulator: Modulator,
+    duty: Vec<f64>,
+    on: Vec<f64>,
+    mode: Option<usize>,
+    pub report: ControlReport,
+    /// The torque command held over the current period, N·m, body axes.
+    pub torque_cmd: Vector3<f64>,
+}
+
+impl Controller {
+    pub fn new(spec: &ControlSpec, thrusters: &[Thruster]) -> Result<Self> {
+        let torques: Vec<_> = thrusters.iter().map(|t| t.torque_b).collect();
+        let forces: Vec<_> = thrusters.iter().map(|t| t.force_b).collect();
+        // The cost of a unit of duty: propellant flow, or thrust where no Isp is given.
+        let flow: Vec<_> = thrusters.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+        let n = thrusters.len();
+        Ok(Controller {
+            spec: spec.clone(),
+            gains: Gains { natural_frequency: spec.natural_frequency, damping: spec.damping },
+            allocator: Allocator::new(&torques, &forces, &flow)?,
+            modulator: Modulator::new(n, spec.min_on_time),
+            duty: vec![0.0; n],
+            on: vec![0.0; n],
+            mode: None,
+            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0 },
+            torque_cmd: Vector3::zeros(),
+        })
+    }
+
+    pub fn period(&self) -> f64 {
+        self.spec.period
+    }
+
+    /// On-times, s, of every thruster for the period that starts at `t` and lasts `span` (the
+    /// control period, or what is left of the run), from the state (r_eci, v_eci, q_eci_from_b,
+    /// ω_b) there; `inertia_b` is the inertia at the current mass.
+    pub fn tick(&mut self, t: f64, span: f64, y: &[f64], inertia_b: &Matrix3<f64>) -> Result<&[f64]> {
+        let current = self.spec.modes.iter().rposition(|m| m.start <= t);
+        if current != self.mode {
+            self.modulator.reset();
+            self.mode = current;
+        }
+        let Some(k) = current else {
+            self.on.fill(0.0);
+            self.torque_cmd = Vector3::zeros();
+            return Ok(&self.on);
+        };
+        let r = Vector3::new(y[0], y[1], y[2]);
+        let v = Vector3::new(y[3], y[4], y[5]);
+        let q = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
+        let w = Vector3::new(y[10], y[11], y[12]);
+        let m = &self.spec.modes[k];
+        let goal = match m.mode {
+            ModeKind::Detumble => Goal::Detumble,
+            ModeKind::Hold => {
+                let [qw, qx, qy, qz] = m.q_ref_from_target;
+                let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
+                match m.reference {
+                    TargetFrame::Eci => Goal::Hold { q_eci_from_target: q_ref_from_target, omega_target_eci: Vector3::zeros() },
+                    TargetFrame::Lvlh => {
+                        let dcm_eci_from_lvlh = dcm_lvlh_from_eci(&r, &v).transpose();
+                        let q_eci_from_lvlh = crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh);
+                        Goal::Hold { q_eci_from_target: q_eci_from_lvlh * q_ref_from_target, omega_target_eci: r.cross(&v) / r.norm_squared() }
+                    }
+                }
+            }
+        };
+        let (tau, error) = law::command(&goal, &self.gains, inertia_b, &q, &w);
+        self.torque_cmd = tau;
+        if m.mode == ModeKind::Hold {
+            self.report.last_error = error;
+        }
+        let duty = self.allocator.solve(&tau).map_err(|e| match e {
+            Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
+            other => other,
+        })?;
+        self.duty.copy_from_slice(duty);
+        self.modulator.on_times(&self.duty, self.spec.period, &mut self.on);
+        for o in &mut self.on {
+            *o = o.min(span); // the run ends mid-pulse
+        }
+        for (i, &o) in self.on.iter().enumerate() {
+            if o > 0.0 {
+                self.report.pulses[i] += 1;
+                self.report.on_time[i] += o;
+            }
+        }
+        Ok(&self.on)
+    }
+}

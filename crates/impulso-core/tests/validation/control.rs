@@ -1,0 +1,103 @@
+//! Closed-loop attitude control (docs/control.md): a 3U CubeSat with the cube8 thrusters of
+//! 10 mN, Isp 60 s, at 10 Hz, detumbling and holding LVLH.
+
+use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::constants::G0;
+use impulso_core::spec::Problem;
+use impulso_core::thrusters::cube8;
+
+use crate::common::*;
+
+const THRUST: f64 = 0.01;
+const ISP: f64 = 60.0;
+const SIZE: [f64; 3] = [0.1, 0.1, 0.34];
+
+fn mode(start: f64, mode: ModeKind) -> ModeSpec {
+    ModeSpec { start, mode, reference: TargetFrame::Lvlh, q_ref_from_target: [1.0, 0.0, 0.0, 0.0] }
+}
+
+fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem {
+    let (r, v) = circular(500e3, 51.6f64.to_radians(), 0.0);
+    let mut p = thesis(&[]);
+    p.mass = 4.0;
+    p.inertia_b = box_inertia(4.0, SIZE);
+    p.thrusters = cube8(SIZE, THRUST, Some(ISP));
+    p.zonal_degree = 2;
+    p.r_eci = r;
+    p.v_eci = v;
+    p.q_eci_from_b = q_lvlh(r, v, 0.0, 0.0, 0.0);
+    p.omega_b = omega_b;
+    p.duration = duration;
+    p.output_step = 1.0;
+    p.control = Some(control);
+    p
+}
+
+fn control(min_on_time: f64, natural_frequency: f64, modes: Vec<ModeSpec>) -> ControlSpec {
+    ControlSpec { period: 0.1, natural_frequency, damping: 0.9, min_on_time, modes }
+}
+
+fn rates_at_end(out: &impulso_core::Output) -> [f64; 3] {
+    [last(&out.table, "wx_rad_s"), last(&out.table, "wy_rad_s"), last(&out.table, "wz_rad_s")]
+}
+
+/// With ideal valves the rate decays without a floor: from 10°/s per axis to below 0.01°/s.
+#[test]
+fn control_detumbles_from_ten_degrees_a_second() {
+    let w0 = 10f64.to_radians();
+    let out = run(&cubesat_3u([w0, -w0, w0], 60.0, control(0.0, 1.0, vec![mode(0.0, ModeKind::Detumble)])));
+    let w = rates_at_end(&out);
+    let norm = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt().to_degrees();
+    assert!(norm < 0.01, "final rate {norm} deg/s");
+}
+
+/// With a 10 ms minimum on-time the rate settles at the floor the smallest pulse allows: about
+/// each axis, one minimum pulse of the weakest couple changes the rate by τ·t_min/I.
+#[test]
+fn control_detumble_floor_is_the_minimum_impulse_bit() {
+    let t_min = 0.01;
+    let w0 = 10f64.to_radians();
+    let out = run(&cubesat_3u([w0, -w0, w0], 120.0, control(t_min, 1.0, vec![mode(0.0, ModeKind::Detumble)])));
+    let (a, b, c) = (0.5 * SIZE[0], 0.5 * SIZE[1], 0.5 * SIZE[2]);
+    let i = box_inertia(4.0, SIZE);
+    // The weakest pure couples about x (3+4: 2bF), y (1+6: 2cF) and z (1+5: 2bF).
+    let floor = [2.0 * b * THRUST * t_min / i[0][0], 2.0 * c * THRUST * t_min / i[1][1], 2.0 * b * THRUST * t_min / i[2][2]];
+    let _ = a;
+    let w = rates_at_end(&out);
+    for k in 0..3 {
+        assert!(w[k].abs() <= 1.5 * floor[k], "axis {k}: {} rad/s against a pulse of {} rad/s", w[k], floor[k]);
+    }
+}
+
+/// Propellant is the sum of on-times times the mass flow, and the impulse the sum of on-times
+/// times the thrust, to rounding: every valve edge is a segment edge.
+#[test]
+fn control_propellant_and_impulse_are_the_pulses() {
+    let w0 = 5f64.to_radians();
+    let out = run(&cubesat_3u([w0, 0.0, -w0], 30.0, control(0.01, 1.0, vec![mode(0.0, ModeKind::Detumble)])));
+    let report = out.control.as_ref().expect("a control report");
+    let on: f64 = report.on_time.iter().sum();
+    let mdot = THRUST / (ISP * G0);
+    assert!(on > 0.0);
+    assert!((out.propellant - on * mdot).abs() < 1e-12 * out.propellant.max(1e-30) + 1e-15, "{} vs {}", out.propellant, on * mdot);
+    assert!((out.impulse - on * THRUST).abs() < 1e-12 * out.impulse, "{} vs {}", out.impulse, on * THRUST);
+    for (&n, &t) in report.pulses.iter().zip(&report.on_time) {
+        assert!(t >= n as f64 * 0.01 * (1.0 - 1e-12), "{n} pulses in {t} s: one shorter than 10 ms");
+    }
+}
+
+/// Detumble, then hold LVLH under J2 and gravity gradient: the attitude to LVLH stays within 0.1°.
+#[test]
+fn control_holds_lvlh_within_a_tenth_of_a_degree() {
+    let modes = vec![mode(0.0, ModeKind::Detumble), mode(20.0, ModeKind::Hold)];
+    let out = run(&cubesat_3u([0.02, -0.01, 0.015], 900.0, control(0.01, 0.3, modes)));
+    let t = &out.table;
+    let (ts, roll, pitch, yaw) = (col(t, "t_s"), col(t, "roll_deg"), col(t, "pitch_deg"), col(t, "yaw_deg"));
+    let mut worst: f64 = 0.0;
+    for k in 0..ts.len() {
+        if ts[k] >= 200.0 {
+            worst = worst.max((roll[k] * roll[k] + pitch[k] * pitch[k] + yaw[k] * yaw[k]).sqrt());
+        }
+    }
+    assert!(worst < 0.1, "worst attitude to LVLH after settling: {worst} deg");
+}

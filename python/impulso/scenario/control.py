@@ -1,0 +1,89 @@
+"""The scenario's `control:` section: closed-loop attitude control with the thrusters.
+
+At `rate_hz` the core samples the state, turns it into a torque command with a quaternion-
+feedback PD law whose natural frequency is `2π · gains.bandwidth_hz` and damping
+`gains.damping`, allocates it to valve duties (least propellant, no negative thrust, pure
+couples where the layout has them) and modulates them into pulses no shorter than
+`thrusters.min_on_time_s` (docs/control.md). Modes run from their `at_s` to the next one's:
+`detumble` (rate damping) and `hold` (3-2-1 angles relative to LVLH or ECI). Hand-written
+`firings` still apply on top.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, Union
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from impulso.scenario.issues import Rule
+
+# A sampled PD loop is refused above ωn·T = 0.5 (the core's bound; crates/.../control/mod.rs).
+MAX_WN_PERIOD = 0.5
+MAX_RATE_HZ = 1000.0
+
+_Angle = Annotated[float, Field(ge=-360.0, le=360.0, allow_inf_nan=False)]
+_Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_default=True)
+
+
+class Detumble(_Strict):
+    at_s: _Time = Field(description="When the mode starts, s.")
+    mode: Literal["detumble"]
+
+
+class Hold(_Strict):
+    at_s: _Time = Field(description="When the mode starts, s.")
+    mode: Literal["hold"]
+    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the target angles are relative to.")
+    yaw_deg: _Angle = 0.0
+    pitch_deg: _Angle = 0.0
+    roll_deg: _Angle = 0.0
+
+
+Mode = Annotated[Union[Detumble, Hold], Field(discriminator="mode")]
+
+
+class Gains(_Strict):
+    bandwidth_hz: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = Field(
+        0.05, description="The attitude loop's natural frequency, Hz (ωn = 2π · bandwidth_hz)."
+    )
+    damping: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = Field(
+        0.9, description="The attitude loop's damping ratio."
+    )
+
+
+class Control(_Strict):
+    """Closed-loop attitude control with the thrusters (docs/control.md)."""
+
+    rate_hz: Annotated[float, Field(gt=0.0, le=MAX_RATE_HZ, allow_inf_nan=False)] = Field(
+        10.0, description="Control rate, Hz: the law is sampled and its command held for 1/rate_hz s."
+    )
+    law: Literal["pd"] = Field("pd", description="pd: quaternion-feedback PD with gyroscopic compensation.")
+    gains: Gains = Field(default_factory=Gains)
+    modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
+        description="Modes by start time: {at_s, mode: detumble} or {at_s, mode: hold, reference, yaw_deg, "
+        "pitch_deg, roll_deg}."
+    )
+
+    @model_validator(mode="after")
+    def _consistent(self) -> "Control":
+        wn_t = 2.0 * math.pi * self.gains.bandwidth_hz / self.rate_hz
+        if wn_t > MAX_WN_PERIOD:
+            fastest = MAX_WN_PERIOD * self.rate_hz / (2.0 * math.pi)
+            raise Rule(
+                f"is too fast for rate_hz = {self.rate_hz:g}: ωn/rate = {wn_t:.3g}, at most {MAX_WN_PERIOD:g} "
+                f"(bandwidth_hz at most {fastest:.4g}, or a higher rate_hz)",
+                "gains",
+                "bandwidth_hz",
+            )
+        for k in range(1, len(self.modes)):
+            if self.modes[k].at_s < self.modes[k - 1].at_s:
+                raise Rule("must not start before the mode above it", "modes", k, "at_s")
+        return self
+
+    def period_s(self) -> float:
+        return 1.0 / self.rate_hz

@@ -1,0 +1,84 @@
+"""The `control:` section through the product: scenario, compile, core, summary.
+
+The closed-loop physics is checked in the core (crates/impulso-core/tests/validation/control.rs:
+detumble, the minimum-impulse floor, propellant = Σ on-time × flow, LVLH hold within 0.1°);
+these check that a user's scenario reaches it and that bad settings are refused by name."""
+
+import pytest
+
+import impulso
+from impulso.errors import ScenarioError
+
+BASE = {
+    "name": "control",
+    "duration_s": 120.0,
+    "output_step_s": 1.0,
+    "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+    "thrusters": {"layout": "cube8", "thrust_N": 0.01, "isp_s": 60.0, "min_on_time_s": 0.01},
+    "orbit": {"circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
+    "attitude": {"rate_rad_s": [0.1745, -0.1745, 0.1745]},
+    "control": {
+        "rate_hz": 10.0,
+        "gains": {"bandwidth_hz": 0.1, "damping": 0.9},
+        "modes": [{"at_s": 0.0, "mode": "detumble"}, {"at_s": 60.0, "mode": "hold", "reference": "lvlh"}],
+    },
+}
+
+
+def _scenario(**changes):
+    import copy
+
+    d = copy.deepcopy(BASE)
+    for path, value in changes.items():
+        node = d
+        *head, last = path.split(".")
+        for key in head:
+            node = node[key]
+        node[last] = value
+    return impulso.Scenario.from_dict(d)
+
+
+def test_a_detumbled_then_held_cubesat_ends_near_lvlh_with_its_pulses_reported():
+    res = impulso.simulate(_scenario())
+    s = res.summary
+    c = s["control"]
+    assert set(c["pulses"]) == {str(k) for k in range(1, 9)}
+    on = sum(c["on_time_s"].values())
+    mdot = 0.01 / (60.0 * 9.80665)
+    assert s["propellant_kg"] == pytest.approx(on * mdot, rel=1e-9)
+    assert c["last_attitude_error_deg"] < 0.5
+    f = s["final"]
+    assert max(abs(f["roll_deg"]), abs(f["pitch_deg"]), abs(f["yaw_deg"])) < 0.5
+
+
+@pytest.mark.parametrize(
+    "changes, field",
+    [
+        ({"control.gains": {"bandwidth_hz": 2.0, "damping": 0.9}}, "control.gains.bandwidth_hz"),
+        ({"thrusters.min_on_time_s": 0.2}, "thrusters.min_on_time_s"),
+        ({"control.modes": []}, "control.modes"),
+        ({"control.modes": [{"at_s": 5.0, "mode": "detumble"}, {"at_s": 1.0, "mode": "hold"}]}, "control.modes[1].at_s"),
+        ({"control.modes": [{"at_s": 0.0, "mode": "spin"}]}, "control.modes[0]"),
+        ({"duration_s": 30 * 86400.0, "output_step_s": 100.0}, "control.rate_hz"),
+    ],
+)
+def test_bad_control_settings_are_refused_by_name(changes, field):
+    with pytest.raises(ScenarioError) as info:
+        _scenario(**changes)
+    fields = [i.field for i in info.value.issues]
+    assert any(f.startswith(field) for f in fields), fields
+
+
+def test_control_needs_the_nonlinear_model():
+    with pytest.raises(ScenarioError) as info:
+        _scenario(**{"model": {"attitude": "thesis_linear"}})
+    assert any(i.field == "control" for i in info.value.issues)
+
+
+def test_the_cli_table_reports_the_controller():
+    from impulso.cli.run import summary_table
+
+    table = summary_table(impulso.simulate(_scenario(duration_s=20.0)))
+    labels = list(table.columns[0]._cells)
+    value = list(table.columns[1]._cells)[labels.index("control")]
+    assert "pulses" in value and "s on" in value
