@@ -74,6 +74,7 @@ bench: build
 	$(BIN)/python benches/day_vs_c.py
 	cargo bench -p impulso-core --bench day
 	cargo bench -p impulso-core --bench engine_overhead
+	cargo bench -p impulso-core --bench control_hold
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
 	$(MAKE) -C web build
