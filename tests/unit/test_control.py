@@ -82,3 +82,15 @@ def test_the_cli_table_reports_the_controller():
     labels = list(table.columns[0]._cells)
     value = list(table.columns[1]._cells)[labels.index("control")]
     assert "pulses" in value and "s on" in value
+
+
+def test_a_slew_turns_the_body_to_its_target():
+    modes = [
+        {"at_s": 0.0, "mode": "hold", "reference": "lvlh"},
+        {"at_s": 5.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 30.0, "max_rate_deg_s": 2.0},
+    ]
+    res = impulso.simulate(
+        _scenario(**{"attitude.rate_rad_s": [0.0, -0.0011, 0.0], "control.modes": modes, "duration_s": 100.0})
+    )
+    f = res.summary["final"]
+    assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f

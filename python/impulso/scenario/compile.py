@@ -131,13 +131,15 @@ def _control(s: Scenario) -> dict | None:
     modes = []
     for m in c.modes:
         spec = {"start": snap(m.at_s), "mode": m.mode}
-        if m.mode == "hold":
+        if m.mode in ("hold", "slew"):
             # The target relative to its frame, as the quaternion of a body at those 3-2-1 angles.
             q = _core().q_eci_from_b(
                 [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], "eci",
                 math.radians(m.yaw_deg), math.radians(m.pitch_deg), math.radians(m.roll_deg),
             )  # fmt: skip
             spec.update(reference=m.reference, q_ref_from_target=[float(x) for x in q])
+        if m.mode == "slew":
+            spec["max_rate"] = math.radians(m.max_rate_deg_s)
         modes.append(spec)
     return {
         "period": c.period_s(),

@@ -5,7 +5,8 @@ feedback PD law whose natural frequency is `2π · gains.bandwidth_hz` and dampi
 `gains.damping`, allocates it to valve duties (least propellant, no negative thrust, pure
 couples where the layout has them) and modulates them into pulses no shorter than
 `thrusters.min_on_time_s` (docs/control.md). Modes run from their `at_s` to the next one's:
-`detumble` (rate damping) and `hold` (3-2-1 angles relative to LVLH or ECI). Hand-written
+`detumble` (rate damping), `hold` (3-2-1 angles relative to LVLH or ECI) and `slew` (the same
+target, reached by a reference turning at most `max_rate_deg_s` about one axis). Hand-written
 `firings` still apply on top.
 """
 
@@ -44,7 +45,19 @@ class Hold(_Strict):
     roll_deg: _Angle = 0.0
 
 
-Mode = Annotated[Union[Detumble, Hold], Field(discriminator="mode")]
+class Slew(_Strict):
+    at_s: _Time = Field(description="When the mode starts, s.")
+    mode: Literal["slew"]
+    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the target angles are relative to.")
+    yaw_deg: _Angle = 0.0
+    pitch_deg: _Angle = 0.0
+    roll_deg: _Angle = 0.0
+    max_rate_deg_s: Annotated[float, Field(gt=0.0, le=600.0, allow_inf_nan=False)] = Field(
+        1.0, description="The reference turns from the attitude at the mode's start towards the target at most this fast, deg/s."
+    )
+
+
+Mode = Annotated[Union[Detumble, Hold, Slew], Field(discriminator="mode")]
 
 
 class Gains(_Strict):
@@ -65,8 +78,8 @@ class Control(_Strict):
     law: Literal["pd"] = Field("pd", description="pd: quaternion-feedback PD with gyroscopic compensation.")
     gains: Gains = Field(default_factory=Gains)
     modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
-        description="Modes by start time: {at_s, mode: detumble} or {at_s, mode: hold, reference, yaw_deg, "
-        "pitch_deg, roll_deg}."
+        description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
+        "pitch_deg, roll_deg} or {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s}."
     )
 
     @model_validator(mode="after")

@@ -357,9 +357,9 @@ export interface components {
             gains?: components["schemas"]["Gains"];
             /**
              * Modes
-             * @description Modes by start time: {at_s, mode: detumble} or {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}.
+             * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg} or {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s}.
              */
-            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"])[];
+            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"])[];
         };
         /** CustomThruster */
         CustomThruster: {
@@ -732,6 +732,47 @@ export interface components {
             integrator?: components["schemas"]["Integrator"];
             /** @description Closed-loop attitude control with the thrusters (docs/control.md). */
             control?: components["schemas"]["Control"] | null;
+        };
+        /** Slew */
+        Slew: {
+            /**
+             * At S
+             * @description When the mode starts, s.
+             */
+            at_s: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "slew";
+            /**
+             * Reference
+             * @description Frame the target angles are relative to.
+             * @default lvlh
+             * @enum {string}
+             */
+            reference: "lvlh" | "eci";
+            /**
+             * Yaw Deg
+             * @default 0
+             */
+            yaw_deg: number;
+            /**
+             * Pitch Deg
+             * @default 0
+             */
+            pitch_deg: number;
+            /**
+             * Roll Deg
+             * @default 0
+             */
+            roll_deg: number;
+            /**
+             * Max Rate Deg S
+             * @description The reference turns from the attitude at the mode's start towards the target at most this fast, deg/s.
+             * @default 1
+             */
+            max_rate_deg_s: number;
         };
         /**
          * Spacecraft

@@ -3,8 +3,9 @@
 //! the modulator into on-times; every valve edge becomes a segment edge of the propagation, so
 //! the delivered impulse is exact under any integrator (docs/control.md).
 //!
-//! Modes, each from its start time until the next: `detumble` (rate damping) and `hold` (a
-//! target attitude relative to LVLH or ECI).
+//! Modes, each from its start time until the next: `detumble` (rate damping), `hold` (a target
+//! attitude relative to LVLH or ECI) and `slew` (the same target, reached by a reference that
+//! turns from the attitude at the mode's start at no more than a rate limit, about one axis).
 
 pub mod allocation;
 pub mod law;
@@ -29,6 +30,7 @@ pub const MAX_WN_PERIOD: f64 = 0.5;
 pub enum ModeKind {
     Detumble,
     Hold,
+    Slew,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -52,9 +54,12 @@ pub struct ModeSpec {
     /// `hold`: the frame the target is given in.
     #[serde(default)]
     pub reference: TargetFrame,
-    /// `hold`: the target attitude relative to `reference`, scalar first (the body in the target).
+    /// `hold`, `slew`: the target attitude relative to `reference`, scalar first (the body in the target).
     #[serde(default = "identity")]
     pub q_ref_from_target: [f64; 4],
+    /// `slew`: the reference turns at most this fast, rad/s.
+    #[serde(default)]
+    pub max_rate: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -101,6 +106,9 @@ impl ControlSpec {
                 return Err(Error::invalid(format!("control.modes[{k}].start"), "must be at least 0 and in order"));
             }
             last = m.start;
+            if m.mode == ModeKind::Slew && !(m.max_rate.is_finite() && m.max_rate > 0.0) {
+                return Err(Error::invalid(format!("control.modes[{k}].max_rate"), "a slew needs a positive rate limit"));
+            }
             let n = m.q_ref_from_target.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !((n - 1.0).abs() < 1e-9) {
                 return Err(Error::invalid(format!("control.modes[{k}].q_ref_from_target"), "must be a unit quaternion"));
@@ -129,6 +137,8 @@ pub struct Controller {
     duty: Vec<f64>,
     on: Vec<f64>,
     mode: Option<usize>,
+    /// `slew`: the body's attitude in the reference frame when the mode began.
+    slew_start: Option<UnitQuaternion<f64>>,
     pub report: ControlReport,
     /// The torque command held over the current period, N·m, body axes.
     pub torque_cmd: Vector3<f64>,
@@ -149,6 +159,7 @@ impl Controller {
             duty: vec![0.0; n],
             on: vec![0.0; n],
             mode: None,
+            slew_start: None,
             report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0 },
             torque_cmd: Vector3::zeros(),
         })
@@ -166,6 +177,7 @@ impl Controller {
         if current != self.mode {
             self.modulator.reset();
             self.mode = current;
+            self.slew_start = None;
         }
         let Some(k) = current else {
             self.on.fill(0.0);
@@ -177,24 +189,38 @@ impl Controller {
         let q = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
         let w = Vector3::new(y[10], y[11], y[12]);
         let m = &self.spec.modes[k];
+        let [qw, qx, qy, qz] = m.q_ref_from_target;
+        let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
+        // The reference frame's attitude and rate in ECI.
+        let (q_eci_from_ref, omega_ref_eci) = match m.reference {
+            TargetFrame::Eci => (UnitQuaternion::identity(), Vector3::zeros()),
+            TargetFrame::Lvlh => {
+                let dcm_eci_from_lvlh = dcm_lvlh_from_eci(&r, &v).transpose();
+                (crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh), r.cross(&v) / r.norm_squared())
+            }
+        };
         let goal = match m.mode {
             ModeKind::Detumble => Goal::Detumble,
-            ModeKind::Hold => {
-                let [qw, qx, qy, qz] = m.q_ref_from_target;
-                let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
-                match m.reference {
-                    TargetFrame::Eci => Goal::Hold { q_eci_from_target: q_ref_from_target, omega_target_eci: Vector3::zeros() },
-                    TargetFrame::Lvlh => {
-                        let dcm_eci_from_lvlh = dcm_lvlh_from_eci(&r, &v).transpose();
-                        let q_eci_from_lvlh = crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh);
-                        Goal::Hold { q_eci_from_target: q_eci_from_lvlh * q_ref_from_target, omega_target_eci: r.cross(&v) / r.norm_squared() }
-                    }
-                }
+            ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
+            ModeKind::Slew => {
+                let start = *self.slew_start.get_or_insert_with(|| q_eci_from_ref.inverse() * q);
+                // One rotation about a fixed axis from the start to the target, taken at the
+                // rate limit: the reference is where that rotation has got to.
+                let delta = start.inverse() * q_ref_from_target;
+                let (axis, total) = match delta.axis_angle() {
+                    Some((axis, angle)) => (axis.into_inner(), angle),
+                    None => (Vector3::x(), 0.0),
+                };
+                let done = (m.max_rate * (t - m.start)).min(total);
+                let q_ref = start * UnitQuaternion::from_scaled_axis(axis * done);
+                let turning = if done < total { m.max_rate } else { 0.0 };
+                let q_eci_from_target = q_eci_from_ref * q_ref;
+                Goal::Hold { q_eci_from_target, omega_target_eci: omega_ref_eci + q_eci_from_target.transform_vector(&(axis * turning)) }
             }
         };
         let (tau, error) = law::command(&goal, &self.gains, inertia_b, &q, &w);
         self.torque_cmd = tau;
-        if m.mode == ModeKind::Hold {
+        if m.mode != ModeKind::Detumble {
             self.report.last_error = error;
         }
         let duty = self.allocator.solve(&tau).map_err(|e| match e {

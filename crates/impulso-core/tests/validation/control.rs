@@ -13,7 +13,7 @@ const ISP: f64 = 60.0;
 const SIZE: [f64; 3] = [0.1, 0.1, 0.34];
 
 fn mode(start: f64, mode: ModeKind) -> ModeSpec {
-    ModeSpec { start, mode, reference: TargetFrame::Lvlh, q_ref_from_target: [1.0, 0.0, 0.0, 0.0] }
+    ModeSpec { start, mode, reference: TargetFrame::Lvlh, q_ref_from_target: [1.0, 0.0, 0.0, 0.0], max_rate: 0.0 }
 }
 
 fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem {
@@ -100,4 +100,32 @@ fn control_holds_lvlh_within_a_tenth_of_a_degree() {
         }
     }
     assert!(worst < 0.1, "worst attitude to LVLH after settling: {worst} deg");
+}
+
+/// A 90° yaw slew relative to LVLH at 1.5°/s: the reference takes 60 s; when it stops, the body's
+/// overshoot (its rate meets a reference at rest) decays as e^(−ζωn t), and within the loop's 1 %
+/// settling time ln(100)/(ζωn) = 51 s (ωn = 0.1 rad/s, ζ = 0.9) the body is within 0.5° of the
+/// target for good; and the slew never runs ahead of the rate limit.
+#[test]
+fn control_slews_at_the_rate_limit_and_settles_when_the_bandwidth_says() {
+    let n = (impulso_core::constants::MU_EARTH / (impulso_core::constants::R_EARTH + 500e3).powi(3)).sqrt();
+    let target = impulso_core::attitude::quat_from_dcm(&impulso_core::attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose());
+    let slew = ModeSpec { start: 10.0, mode: ModeKind::Slew, reference: TargetFrame::Lvlh, q_ref_from_target: impulso_core::attitude::quat_to_array(&target), max_rate: 1.5f64.to_radians() };
+    let modes = vec![mode(0.0, ModeKind::Hold), slew];
+    let out = run(&cubesat_3u([0.0, -n, 0.0], 220.0, control(0.01, 0.1, modes)));
+    let t = &out.table;
+    let (ts, roll, pitch, yaw) = (col(t, "t_s"), col(t, "roll_deg"), col(t, "pitch_deg"), col(t, "yaw_deg"));
+    let settle = 10.0 + 60.0 + 100f64.ln() / (0.9 * 0.1);
+    let mut worst: f64 = 0.0;
+    for k in 0..ts.len() {
+        let err = (roll[k] * roll[k] + pitch[k] * pitch[k] + (yaw[k] - 90.0).powi(2)).sqrt();
+        if ts[k] >= settle {
+            worst = worst.max(err);
+        }
+        // The rate limit: the yaw cannot run ahead of the reference by more than the loop's lag.
+        if ts[k] > 10.0 && ts[k] < 60.0 {
+            assert!(yaw[k] <= 1.5 * (ts[k] - 10.0) + 1.0, "t = {}: yaw {} ahead of the rate limit", ts[k], yaw[k]);
+        }
+    }
+    assert!(worst < 0.5, "worst error after {settle} s: {worst} deg");
 }
