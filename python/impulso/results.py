@@ -31,6 +31,8 @@ COLUMNS = (
     "a_m", "e", "i_deg",
     "thrusters_on",
 )  # fmt: skip
+# Added after those by a run under `control` (docs/control.md).
+CONTROL_COLUMNS = ("torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode")
 
 
 # Rows per Parquet row group (64 Ki rows of 200 bytes: about 13 MB before compression).
@@ -132,7 +134,8 @@ class Result:
     @cached_property
     def timeseries(self) -> pa.Table:
         """The columns as a pyarrow table over the same memory (no copy of the core's arrays)."""
-        return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in COLUMNS], names=list(COLUMNS))
+        names = list(COLUMNS) + [c for c in CONTROL_COLUMNS if c in self.columns]
+        return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in names], names=names)
 
     def to_pandas(self):
         return self.timeseries.to_pandas()

@@ -94,3 +94,25 @@ def test_a_slew_turns_the_body_to_its_target():
     )
     f = res.summary["final"]
     assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f
+
+
+def test_the_time_series_carries_the_control_columns():
+    import math
+
+    from impulso.results import COLUMNS, CONTROL_COLUMNS
+
+    res = impulso.simulate(_scenario(duration_s=80.0))
+    names = res.timeseries.column_names
+    assert names == list(COLUMNS) + list(CONTROL_COLUMNS)
+    t = res.columns["t_s"]
+    mode, err = res.columns["mode"], res.columns["attitude_error_deg"]
+    # detumble until 60 s (no target: NaN), hold after
+    assert all(m == 0 for m, ti in zip(mode, t) if ti < 60.0) and all(m == 1 for m, ti in zip(mode, t) if ti >= 60.0)
+    assert all(math.isnan(e) for e, ti in zip(err, t) if ti < 60.0)
+    assert err[-1] == pytest.approx(
+        math.sqrt(res.columns["roll_deg"][-1] ** 2 + res.columns["pitch_deg"][-1] ** 2 + res.columns["yaw_deg"][-1] ** 2),
+        rel=0.05,
+    )
+    # without control, the table is as before
+    plain = impulso.simulate(impulso.presets.get("thesis"))
+    assert plain.timeseries.column_names == list(COLUMNS)

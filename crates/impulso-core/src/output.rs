@@ -49,16 +49,42 @@ impl Sample {
     }
 }
 
+/// The columns a run under `control` adds, in order.
+pub const CONTROL_COLUMNS: [&str; 5] = ["torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode"];
+
 /// Column-major table, preallocated for the known number of rows.
 #[derive(Debug, Clone, Default)]
 pub struct Table {
     pub columns: Vec<Vec<f64>>,
     pub thrusters_on: Vec<u64>,
+    /// With `control`: the commanded torque held over the period (body axes), the attitude error
+    /// to the mode's target (NaN while detumbling or before the first mode) and the mode (0
+    /// detumble, 1 hold, 2 slew, NaN none), one value a row (CONTROL_COLUMNS).
+    pub control: Option<Vec<Vec<f64>>>,
 }
 
 impl Table {
     pub fn with_capacity(rows: usize) -> Self {
-        Table { columns: (0..COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect(), thrusters_on: Vec::with_capacity(rows) }
+        Table {
+            columns: (0..COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect(),
+            thrusters_on: Vec::with_capacity(rows),
+            control: None,
+        }
+    }
+
+    /// Make room for the control columns (before the first row).
+    pub fn with_control(mut self, rows: usize) -> Self {
+        self.control = Some((0..CONTROL_COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect());
+        self
+    }
+
+    /// One row of the control columns (call once per `push` on a table `with_control`).
+    pub fn push_control(&mut self, row: [f64; 5]) {
+        if let Some(cols) = self.control.as_mut() {
+            for (c, x) in cols.iter_mut().zip(row) {
+                c.push(x);
+            }
+        }
     }
 
     pub fn len(&self) -> usize {

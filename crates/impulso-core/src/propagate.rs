@@ -11,7 +11,7 @@ use std::time::Instant;
 
 use nalgebra::{Matrix3, Vector3};
 
-use crate::control::{ControlReport, Controller};
+use crate::control::{ActiveMode, ControlReport, Controller};
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::error::{Error, Result};
 use crate::gravity::{Gravity, PointMass, Zonal, J2};
@@ -88,6 +88,8 @@ struct Recorder<'c, 'a> {
     duration: f64,
     next_progress: f64,
     ctl: &'c mut Control<'a>,
+    /// Under `control`: the torque command and the mode in force, for the control columns.
+    control_row: Option<(Vector3<f64>, Option<ActiveMode>)>,
 }
 
 impl<'c, 'a> Recorder<'c, 'a> {
@@ -102,6 +104,18 @@ impl<'c, 'a> Recorder<'c, 'a> {
             duration: p.duration,
             next_progress: PROGRESS_QUANTUM,
             ctl,
+            control_row: None,
+        }
+    }
+
+    fn push(&mut self, t: f64, s: &Sample, mask: u64) {
+        self.table.push(t, s, mask, self.mu, self.body_radius);
+        if let Some((torque, active)) = &self.control_row {
+            let (error, mode) = match active {
+                Some(a) => (a.error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b).to_degrees(), a.index()),
+                None => (f64::NAN, f64::NAN),
+            };
+            self.table.push_control([torque.x, torque.y, torque.z, error, mode]);
         }
     }
 
@@ -114,7 +128,8 @@ impl<'c, 'a> Recorder<'c, 'a> {
     /// Rows exactly at a segment's start belong to its thruster state.
     fn rows_at_start(&mut self, seg: &Segment, sample: impl Fn() -> Sample) {
         while self.next < self.times.len() && self.times[self.next] <= seg.t0 {
-            self.table.push(self.times[self.next], &sample(), seg.mask, self.mu, self.body_radius);
+            let s = sample();
+            self.push(self.times[self.next], &s, seg.mask);
             self.next += 1;
         }
     }
@@ -142,7 +157,7 @@ impl<'c, 'a> Recorder<'c, 'a> {
                 step.eval(t, &mut scratch);
                 sample(&scratch)
             };
-            self.table.push(t, &s, seg.mask, self.mu, self.body_radius);
+            self.push(t, &s, seg.mask);
             self.next += 1;
         }
         self.check_cancel(t1)?;
@@ -328,6 +343,8 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
         }
         Some(spec) => {
             let mut controller = Controller::new(spec, &run.thrusters)?;
+            let rows = run.rec.times.len();
+            run.rec.table = std::mem::take(&mut run.rec.table).with_control(rows);
             controlled(&mut run, &mut controller, &segs)?;
             let report = controller.report.clone();
             run.finish(started, Some(report))
@@ -349,10 +366,11 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
         let t0 = k as f64 * period;
         let t1 = if k + 1 == periods { p.duration } else { (k + 1) as f64 * period };
         let scale = if p.inertia_scales_with_mass { run.y[13] / p.mass } else { 1.0 };
-        let on = controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?;
+        controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?;
+        run.rec.control_row = Some((controller.torque_cmd, controller.active));
         edges.clear();
         edges.push(t0);
-        for (until, &o) in on_until.iter_mut().zip(on) {
+        for (until, &o) in on_until.iter_mut().zip(controller.on_times()) {
             *until = t0 + o;
             if o > 0.0 && *until < t1 {
                 edges.push(*until);

@@ -14,6 +14,11 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
         columns.set_item(*name, col.into_pyarray(py))?;
     }
     columns.set_item("thrusters_on", out.table.thrusters_on.into_pyarray(py))?;
+    if let Some(control) = out.table.control {
+        for (name, col) in impulso_core::output::CONTROL_COLUMNS.iter().zip(control) {
+            columns.set_item(*name, col.into_pyarray(py))?;
+        }
+    }
     let stats = PyDict::new(py);
     stats.set_item("method", out.method.name())?;
     stats.set_item("steps", out.stats.steps)?;

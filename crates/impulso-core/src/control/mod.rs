@@ -45,7 +45,7 @@ fn identity() -> [f64; 4] {
     [1.0, 0.0, 0.0, 0.0]
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ModeSpec {
     /// When the mode starts, s.
@@ -139,6 +139,8 @@ pub struct Controller {
     mode: Option<usize>,
     /// `slew`: the body's attitude in the reference frame when the mode began.
     slew_start: Option<UnitQuaternion<f64>>,
+    /// The mode in force, for the time series.
+    pub active: Option<ActiveMode>,
     pub report: ControlReport,
     /// The torque command held over the current period, N·m, body axes.
     pub torque_cmd: Vector3<f64>,
@@ -160,6 +162,7 @@ impl Controller {
             on: vec![0.0; n],
             mode: None,
             slew_start: None,
+            active: None,
             report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0 },
             torque_cmd: Vector3::zeros(),
         })
@@ -167,6 +170,11 @@ impl Controller {
 
     pub fn period(&self) -> f64 {
         self.spec.period
+    }
+
+    /// The on-times of the last tick, s.
+    pub fn on_times(&self) -> &[f64] {
+        &self.on
     }
 
     /// On-times, s, of every thruster for the period that starts at `t` and lasts `span` (the
@@ -182,42 +190,21 @@ impl Controller {
         let Some(k) = current else {
             self.on.fill(0.0);
             self.torque_cmd = Vector3::zeros();
+            self.active = None;
             return Ok(&self.on);
         };
         let r = Vector3::new(y[0], y[1], y[2]);
         let v = Vector3::new(y[3], y[4], y[5]);
         let q = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
         let w = Vector3::new(y[10], y[11], y[12]);
-        let m = &self.spec.modes[k];
-        let [qw, qx, qy, qz] = m.q_ref_from_target;
-        let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
-        // The reference frame's attitude and rate in ECI.
-        let (q_eci_from_ref, omega_ref_eci) = match m.reference {
-            TargetFrame::Eci => (UnitQuaternion::identity(), Vector3::zeros()),
-            TargetFrame::Lvlh => {
-                let dcm_eci_from_lvlh = dcm_lvlh_from_eci(&r, &v).transpose();
-                (crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh), r.cross(&v) / r.norm_squared())
-            }
-        };
-        let goal = match m.mode {
-            ModeKind::Detumble => Goal::Detumble,
-            ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
-            ModeKind::Slew => {
-                let start = *self.slew_start.get_or_insert_with(|| q_eci_from_ref.inverse() * q);
-                // One rotation about a fixed axis from the start to the target, taken at the
-                // rate limit: the reference is where that rotation has got to.
-                let delta = start.inverse() * q_ref_from_target;
-                let (axis, total) = match delta.axis_angle() {
-                    Some((axis, angle)) => (axis.into_inner(), angle),
-                    None => (Vector3::x(), 0.0),
-                };
-                let done = (m.max_rate * (t - m.start)).min(total);
-                let q_ref = start * UnitQuaternion::from_scaled_axis(axis * done);
-                let turning = if done < total { m.max_rate } else { 0.0 };
-                let q_eci_from_target = q_eci_from_ref * q_ref;
-                Goal::Hold { q_eci_from_target, omega_target_eci: omega_ref_eci + q_eci_from_target.transform_vector(&(axis * turning)) }
-            }
-        };
+        let m = self.spec.modes[k];
+        let m = &m;
+        if m.mode == ModeKind::Slew && self.slew_start.is_none() {
+            self.slew_start = Some(reference_frame(m, &r, &v).0.inverse() * q);
+        }
+        let active = ActiveMode { spec: *m, slew_start: self.slew_start };
+        self.active = Some(active);
+        let goal = active.goal(t, &r, &v);
         let (tau, error) = law::command(&goal, &self.gains, inertia_b, &q, &w);
         self.torque_cmd = tau;
         if m.mode != ModeKind::Detumble {
@@ -239,5 +226,68 @@ impl Controller {
             }
         }
         Ok(&self.on)
+    }
+}
+
+/// The reference frame's attitude and rate in ECI.
+fn reference_frame(m: &ModeSpec, r: &Vector3<f64>, v: &Vector3<f64>) -> (UnitQuaternion<f64>, Vector3<f64>) {
+    match m.reference {
+        TargetFrame::Eci => (UnitQuaternion::identity(), Vector3::zeros()),
+        TargetFrame::Lvlh => {
+            let dcm_eci_from_lvlh = dcm_lvlh_from_eci(r, v).transpose();
+            (crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh), r.cross(v) / r.norm_squared())
+        }
+    }
+}
+
+/// A mode in force: what it aims at any time, for the law and for the time series.
+#[derive(Debug, Clone, Copy)]
+pub struct ActiveMode {
+    pub spec: ModeSpec,
+    slew_start: Option<UnitQuaternion<f64>>,
+}
+
+impl ActiveMode {
+    /// 0 detumble, 1 hold, 2 slew (the time series' `mode` column).
+    pub fn index(&self) -> f64 {
+        match self.spec.mode {
+            ModeKind::Detumble => 0.0,
+            ModeKind::Hold => 1.0,
+            ModeKind::Slew => 2.0,
+        }
+    }
+
+    pub fn goal(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Goal {
+        let m = &self.spec;
+        let [qw, qx, qy, qz] = m.q_ref_from_target;
+        let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
+        let (q_eci_from_ref, omega_ref_eci) = reference_frame(m, r, v);
+        match m.mode {
+            ModeKind::Detumble => Goal::Detumble,
+            ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
+            ModeKind::Slew => {
+                let start = self.slew_start.unwrap_or(q_ref_from_target);
+                // One rotation about a fixed axis from the start to the target, taken at the
+                // rate limit: the reference is where that rotation has got to.
+                let delta = start.inverse() * q_ref_from_target;
+                let (axis, total) = match delta.axis_angle() {
+                    Some((axis, angle)) => (axis.into_inner(), angle),
+                    None => (Vector3::x(), 0.0),
+                };
+                let done = (m.max_rate * (t - m.start)).clamp(0.0, total);
+                let q_ref = start * UnitQuaternion::from_scaled_axis(axis * done);
+                let turning = if done < total { m.max_rate } else { 0.0 };
+                let q_eci_from_target = q_eci_from_ref * q_ref;
+                Goal::Hold { q_eci_from_target, omega_target_eci: omega_ref_eci + q_eci_from_target.transform_vector(&(axis * turning)) }
+            }
+        }
+    }
+
+    /// The attitude error at `t`, rad (NaN while detumbling: there is no target).
+    pub fn error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> f64 {
+        match self.goal(t, r, v) {
+            Goal::Detumble => f64::NAN,
+            Goal::Hold { q_eci_from_target, .. } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
+        }
     }
 }
