@@ -9,7 +9,7 @@ import pytest
 from impulso import _core, presets
 from impulso.errors import ScenarioError
 
-EXPECTED = ["thesis", "thesis-single", "thesis-opposite", "thesis-collinear", "cubesat-1u", "cubesat-3u", "cubesat-6u"]
+EXPECTED = ["thesis", "thesis-single", "thesis-opposite", "thesis-collinear", "cubesat-1u", "cubesat-3u", "cubesat-6u", "cubesat-3u-control"]
 
 
 def test_names_in_order():
@@ -30,7 +30,7 @@ def test_thesis_preset_is_the_app_example():
     assert [(f.thruster, f.start_s, f.end_s) for f in s.firings] == [(1, 5.0, 5.05)]
 
 
-@pytest.mark.parametrize("name", ["cubesat-1u", "cubesat-3u", "cubesat-6u"])
+@pytest.mark.parametrize("name", ["cubesat-1u", "cubesat-3u", "cubesat-6u", "cubesat-3u-control"])
 def test_cubesats_use_propellant_and_j2(name, preset_result):
     s = presets.get(name)
     assert s.thrusters.isp_s and s.environment.zonal_degree() == 2 and s.environment.gravity_gradient

@@ -292,7 +292,7 @@ impl Problem {
             if self.model != AttitudeModel::Nonlinear {
                 return Err(Error::invalid("control", "needs the nonlinear attitude model"));
             }
-            c.validate(self.duration, self.thrusters.len())?;
+            c.validate(self.thrusters.len())?;
         }
         Ok(())
     }

@@ -15,7 +15,16 @@ from impulso.errors import FieldIssue, ScenarioError
 from impulso.scenario import Scenario
 
 HERE = Path(__file__).parent
-ORDER = ("thesis", "thesis-single", "thesis-opposite", "thesis-collinear", "cubesat-1u", "cubesat-3u", "cubesat-6u")
+ORDER = (
+    "thesis",
+    "thesis-single",
+    "thesis-opposite",
+    "thesis-collinear",
+    "cubesat-1u",
+    "cubesat-3u",
+    "cubesat-6u",
+    "cubesat-3u-control",
+)
 TITLES = {
     "thesis": "Thesis app example: thruster 1 for 0.05 s",
     "thesis-single": "Thesis: single thruster (1, then 2)",
@@ -24,6 +33,7 @@ TITLES = {
     "cubesat-1u": "1U CubeSat, 1 mN MEMS cold gas, 500 km",
     "cubesat-3u": "3U CubeSat, 10 mN cold gas, 500 km",
     "cubesat-6u": "6U CubeSat, 25 mN cold gas, 500 km",
+    "cubesat-3u-control": "3U CubeSat under closed-loop control: detumble, hold, slew",
 }
 
 

@@ -77,10 +77,11 @@ pub struct ControlSpec {
 }
 
 impl ControlSpec {
-    pub fn validate(&self, duration: f64, thrusters: usize) -> Result<()> {
+    pub fn validate(&self, thrusters: usize) -> Result<()> {
         let finite_pos = |x: f64| x.is_finite() && x > 0.0;
-        if !finite_pos(self.period) || self.period > duration {
-            return Err(Error::invalid("control.period", "must be positive and at most the duration"));
+        // A run shorter than one period has one tick, whose command holds to the end.
+        if !finite_pos(self.period) {
+            return Err(Error::invalid("control.period", "must be positive"));
         }
         if !(self.min_on_time.is_finite() && self.min_on_time >= 0.0 && self.min_on_time <= self.period) {
             return Err(Error::invalid("control.min_on_time", "must be from 0 to the control period"));
