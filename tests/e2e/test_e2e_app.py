@@ -127,7 +127,7 @@ def test_bad_values_show_their_messages(page: Page):
     expect(page.locator("#f-mass-err")).to_have_text("must be greater than 0")
     end = page.get_by_label("End time Th2 (s)")
     expect(end).to_have_attribute("aria-invalid", "true")
-    expect(page.locator("#th2-p0-end-err")).to_have_text("must be greater than start_s")
+    expect(page.locator("#th2-p0-end-err")).to_have_text("must be later than the start time")
     expect(page.get_by_role("status").first).to_have_text("Check the highlighted fields")
     # fixing the value clears its message
     mass.fill("5")
@@ -248,4 +248,7 @@ def test_progress_and_cancel_a_long_run(page: Page):
     assert int(bar.get_attribute("aria-valuenow")) < 100
     expect(page.get_by_role("button", name="Simulate", exact=True)).to_be_enabled()
     page.get_by_role("tab", name="History").click()
-    expect(page.locator(".history-list li").first.locator(".status")).to_have_text("cancelled")
+    row = page.locator(".history-list li").first
+    expect(row.locator(".status")).to_have_text("cancelled")
+    text = row.inner_text()
+    assert text.lower().count("cancelled") == 1, f"the row says cancelled more than once: {text!r}"

@@ -102,45 +102,59 @@ export const api = {
   },
 };
 
-/** Follow a run's progress (server-sent events) until it ends; resolves with the last event. */
+/** Follow a run's progress (server-sent events) until it ends; resolves with the last event.
+ * Read with fetch to the stream's end (the server ends it after a terminal status): closing an
+ * EventSource mid-stream logs "net::ERR_ABORTED" on every run. */
 export function follow(id: string, onProgress: (e: ProgressEvent) => void): { done: Promise<ProgressEvent>; close: () => void } {
-  let source: EventSource | null = null;
+  const abort = new AbortController();
   let closed = false;
-  const done = new Promise<ProgressEvent>((resolve, reject) => {
-    const terminal = (e: ProgressEvent) => e.status === "done" || e.status === "failed" || e.status === "cancelled";
-    source = new EventSource(`/api/runs/${id}/events`);
-    source.addEventListener("progress", (msg) => {
-      const e = JSON.parse((msg as MessageEvent).data) as ProgressEvent;
-      onProgress(e);
-      if (terminal(e)) {
-        source?.close();
-        resolve(e);
-      }
-    });
-    source.onerror = async () => {
-      // the stream broke (server restarted, proxy): ask once where the run stands
-      if (closed) return;
-      source?.close();
+  const terminal = (e: ProgressEvent) => e.status === "done" || e.status === "failed" || e.status === "cancelled";
+  const done = (async (): Promise<ProgressEvent> => {
+    for (let attempt = 0; ; attempt++) {
+      let last: ProgressEvent | null = null;
       try {
-        const run = await api.run(id);
-        const e = { id, status: run.status, progress: run.progress, error: run.error } as ProgressEvent;
-        if (terminal(e)) {
-          onProgress(e);
-          resolve(e);
-        } else {
-          const again = follow(id, onProgress);
-          again.done.then(resolve, reject);
+        const res = await fetch(`/api/runs/${id}/events`, { signal: abort.signal, headers: { accept: "text/event-stream" } });
+        await check(res);
+        const reader = res.body!.pipeThrough(new TextDecoderStream()).getReader();
+        let buffer = "";
+        for (;;) {
+          const { value, done: end } = await reader.read();
+          if (end) break;
+          buffer += value;
+          let cut: number;
+          while ((cut = buffer.search(/\r?\n\r?\n/)) >= 0) {
+            const block = buffer.slice(0, cut);
+            buffer = buffer.slice(cut).replace(/^\r?\n\r?\n/, "");
+            const data = block
+              .split(/\r?\n/)
+              .filter((l) => l.startsWith("data:"))
+              .map((l) => l.slice(5).trimStart())
+              .join("\n");
+            if (!data || !/^event:\s*progress/m.test(block)) continue;
+            last = JSON.parse(data) as ProgressEvent;
+            onProgress(last);
+          }
         }
       } catch (err) {
-        reject(err);
+        if (closed) throw err;
+        if (err instanceof ApiError && err.status === 404) throw err;
       }
-    };
-  });
+      if (last && terminal(last)) return last;
+      // the stream broke (server restarted, proxy): ask where the run stands
+      const run = await api.run(id);
+      const e = { id, status: run.status, progress: run.progress, error: run.error } as ProgressEvent;
+      if (terminal(e)) {
+        onProgress(e);
+        return e;
+      }
+      await new Promise((r) => setTimeout(r, Math.min(2000, 100 * 2 ** attempt)));
+    }
+  })();
   return {
     done,
     close: () => {
       closed = true;
-      source?.close();
+      abort.abort();
     },
   };
 }

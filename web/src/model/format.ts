@@ -1,18 +1,35 @@
 // Numbers for people: fixed digits where the physics needs them (Δa of 20 m on 7378 km).
 
-export function fmt(x: number | null | undefined, digits = 3): string {
+export function fmt(x: number | null | undefined, digits = 3, locale = "en"): string {
   if (x === null || x === undefined || Number.isNaN(x)) return "—";
   if (!Number.isFinite(x)) return x > 0 ? "∞" : "−∞";
-  return x.toFixed(digits).replace("-", "−");
+  const text = x.toFixed(digits).replace("-", "−");
+  // the locale's decimal mark, no grouping: columns of figures stay aligned and copyable
+  return decimalMark(locale) === "." ? text : text.replace(".", decimalMark(locale));
+}
+
+export function decimalMark(locale: string): string {
+  return new Intl.NumberFormat(locale).formatToParts(1.5).find((p) => p.type === "decimal")?.value ?? ".";
+}
+
+/** a count in the locale (12,345 / 12.345) */
+export function fmtCount(n: number | null | undefined, locale = "en"): string {
+  return n === null || n === undefined ? "?" : new Intl.NumberFormat(locale).format(n);
+}
+
+/** a date and time in the locale */
+export function fmtDate(epochSeconds: number, locale = "en"): string {
+  return new Intl.DateTimeFormat(locale, { dateStyle: "medium", timeStyle: "medium" }).format(new Date(epochSeconds * 1000));
 }
 
 /** small numbers (eccentricity) in scientific notation */
-export function fmtSci(x: number | null | undefined, digits = 4): string {
+export function fmtSci(x: number | null | undefined, digits = 4, locale = "en"): string {
   if (x === null || x === undefined || Number.isNaN(x)) return "—";
   if (!Number.isFinite(x)) return x > 0 ? "∞" : "−∞";
   if (x === 0) return "0";
-  if (Math.abs(x) >= 1e-2 && Math.abs(x) < 1e4) return x.toPrecision(digits + 1).replace("-", "−");
-  return x.toExponential(digits).replace("-", "−");
+  const text = Math.abs(x) >= 1e-2 && Math.abs(x) < 1e4 ? x.toPrecision(digits + 1) : x.toExponential(digits);
+  const mark = decimalMark(locale);
+  return text.replace("-", "−").replace(".", mark);
 }
 
 export function fmtDuration(seconds: number): string {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { differences, locate, maskAt, maxAbs, wrapDeg, type Series } from "./timeseries";
+import { differences, locate, maskAt, maxAbs, numericalFloor, sameShape, wrapDeg, type Series } from "./timeseries";
 
 function series(n: number, f: (t: number) => Record<string, number>): Series {
   const rows: Record<string, number>[] = Array.from({ length: n }, (_, i) => ({ t_s: i * 0.5, ...f(i * 0.5) }));
@@ -42,5 +42,18 @@ describe("differences", () => {
     expect(wrapDeg(190)).toBeCloseTo(-170);
     expect(wrapDeg(-190)).toBeCloseTo(170);
     expect(wrapDeg(45)).toBe(45);
+  });
+});
+
+describe("coincident traces", () => {
+  it("finds two traces of one shape on different scales", () => {
+    const r = [7378137, 7378137.5, 7378140];
+    expect(sameShape(r.map((v) => v - r[0]), r.map((v) => (v - 6378137) / 1000))).toBe(true);
+    expect(sameShape([0, 1, 2], [0, 2, 1])).toBe(false);
+    expect(sameShape([1, 1, 1], [1, 1, 1])).toBe(true);
+    expect(sameShape([1, 1, 1], [0, 0, 0])).toBe(false);
+  });
+  it("puts the floor of a radius at micrometres", () => {
+    expect(numericalFloor([7.4e6, -7.4e6])).toBeCloseTo(7.4e-6, 12);
   });
 });

@@ -106,3 +106,33 @@ export function maxAbs(values: number[]): number {
   for (const v of values) if (Number.isFinite(v) && Math.abs(v) > m) m = Math.abs(v);
   return m;
 }
+
+/** two traces draw as one curve (the same shape once each is scaled to its own range, as
+ * autoranged axes do): say so, or one hides under the other */
+export function sameShape(a: number[], b: number[], tol = 1e-3): boolean {
+  if (a.length !== b.length || a.length === 0) return false;
+  const norm = (y: number[]) => {
+    let lo = Infinity;
+    let hi = -Infinity;
+    for (const v of y) {
+      if (v < lo) lo = v;
+      if (v > hi) hi = v;
+    }
+    const span = hi - lo;
+    return { lo, span };
+  };
+  const na = norm(a);
+  const nb = norm(b);
+  // two flat lines coincide only when they are the same value
+  if (na.span === 0 || nb.span === 0) return na.span === nb.span && Math.abs(na.lo - nb.lo) <= tol * Math.max(1, Math.abs(na.lo));
+  for (let k = 0; k < a.length; k++) {
+    if (Math.abs((a[k] - na.lo) / na.span - (b[k] - nb.lo) / nb.span) > tol) return false;
+  }
+  return true;
+}
+
+/** the smallest difference of two runs that is more than floating-point round-off: a relative
+ * 1e-12 of the quantity's size (ten thousand ulps) */
+export function numericalFloor(values: number[]): number {
+  return 1e-12 * maxAbs(values);
+}

@@ -1,10 +1,12 @@
 // Plots against time (Plotly, loaded on first use): speed, radius and altitude, roll/pitch/yaw,
 // body rates, the thruster timeline; and the difference plots of a model comparison.
-// Plotly brings zoom, hover and export (the camera icon) with it.
+// Plotly brings zoom and hover; its toolbar keeps PNG, SVG, zoom and reset axes (nothing that
+// talks to a network), out of the tab order: the keyboard reaches the same through each plot's
+// one tools button (ui/plotFrame.ts).
 
 import { type Key, t } from "../i18n";
 import type { Differences, Series } from "../model/timeseries";
-import { col } from "../model/timeseries";
+import { col, maxAbs, sameShape } from "../model/timeseries";
 import { THRUSTER_IDS } from "../model/layout";
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
@@ -18,6 +20,9 @@ export function loadPlotly(): Promise<Plotly> {
 
 const COLORS = ["#e5484d", "#30a46c", "#3e63dd", "#f5a524", "#8e4ec6", "#12a594", "#d6409f", "#6e56cf"];
 
+const DASHES = ["solid", "dash", "dot"];
+let revision = 0;
+
 function layout(titleKey: Key, yKey: Key, extra: Record<string, unknown> = {}) {
   return {
     title: { text: t(titleKey), font: { size: 14 }, x: 0.02 },
@@ -27,18 +32,94 @@ function layout(titleKey: Key, yKey: Key, extra: Record<string, unknown> = {}) {
     paper_bgcolor: "rgba(0,0,0,0)",
     plot_bgcolor: "rgba(0,0,0,0)",
     font: { color: "#d8dde8", size: 11 },
-    xaxis: { title: { text: t("axisTime") }, gridcolor: "#2a3142", zerolinecolor: "#3a4356" },
-    yaxis: { title: { text: t(yKey) }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", exponentformat: "power" },
+    // automargin: the axis titles move clear of long tick labels (7350.12 m/s)
+    xaxis: { title: { text: t("axisTime") }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", automargin: true },
+    yaxis: { title: { text: t(yKey), standoff: 8 }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", exponentformat: "power", automargin: true },
     legend: { orientation: "h", y: 1.12, x: 1, xanchor: "right" },
     hovermode: "x unified",
+    // a new revision on every draw: data arrays Plotly has seen before are drawn again, not
+    // autoranged from nothing (a language switch reused them and left [-1, 6] x [-1, 4])
+    datarevision: ++revision,
     ...extra,
   };
 }
 
-const CONFIG = { responsive: true, displaylogo: false, toImageButtonOptions: { format: "png", scale: 2 } };
+/** a note in the plot's top-left corner (two traces coincide, a difference is round-off) */
+function notes(texts: string[]) {
+  return texts.map((text, k) => ({
+    text,
+    xref: "paper",
+    yref: "paper",
+    x: 0,
+    y: 1 - k * 0.09,
+    xanchor: "left",
+    yanchor: "top",
+    showarrow: false,
+    font: { size: 10, color: "#ffd166" },
+    bgcolor: "rgba(15,19,29,0.8)",
+  }));
+}
 
-function line(x: number[], y: number[], name: string, color: string, extra: Record<string, unknown> = {}) {
-  return { x, y, name, type: "scatter", mode: "lines", line: { color, width: 1.8 }, ...extra };
+function config(P: Plotly) {
+  const svg = {
+    name: "downloadSvg",
+    title: t("downloadSvg"),
+    icon: P.Icons?.disk ?? P.Icons?.camera,
+    click: (gd: HTMLElement) => void exportPlot(gd, "svg"),
+  };
+  return {
+    responsive: true,
+    displaylogo: false,
+    showSendToCloud: false,
+    showEditInChartStudio: false,
+    showLink: false,
+    plotlyServerURL: "",
+    showTips: false,
+    // only what helps: PNG, SVG, zoom, reset axes
+    modeBarButtons: [["toImage", svg, "zoom2d", "resetScale2d"]],
+    toImageButtonOptions: { format: "png", scale: 2 },
+  };
+}
+
+/** draw, then keep the toolbar's buttons out of the tab order (the tools button has them) */
+async function draw(P: Plotly, host: HTMLElement, data: unknown[], lay: unknown): Promise<void> {
+  await P.react(host, data, lay, config(P));
+  const untab = () => host.querySelectorAll(".modebar-btn").forEach((b) => b.setAttribute("tabindex", "-1"));
+  untab();
+  const gd = host as HTMLElement & { on?: (ev: string, fn: () => void) => void; _untab?: boolean };
+  if (!gd._untab && gd.on) {
+    gd.on("plotly_afterplot", untab);
+    gd._untab = true;
+  }
+}
+
+function fileName(host: HTMLElement): string {
+  return `impulso-${host.id.replace(/^(plot|cmp)-/, "")}`;
+}
+
+export async function exportPlot(host: HTMLElement, format: "png" | "svg"): Promise<void> {
+  const P = await loadPlotly();
+  await P.downloadImage(host, { format, filename: fileName(host), scale: format === "png" ? 2 : 1, width: host.clientWidth || 700, height: 260 });
+}
+
+export async function resetAxes(host: HTMLElement): Promise<void> {
+  const P = await loadPlotly();
+  await P.relayout(host, { "xaxis.autorange": true, "yaxis.autorange": true, "yaxis2.autorange": true });
+}
+
+function line(x: number[], y: number[], name: string, color: string, extra: Record<string, unknown> = {}, k = 0) {
+  return { x, y, name, type: "scatter", mode: "lines", line: { color, width: 1.8, dash: DASHES[k % DASHES.length] }, ...extra };
+}
+
+/** the notes for traces that coincide ("ωy and ωz coincide") */
+function coincidences(traces: { name: string; y: number[] }[]): string[] {
+  const out: string[] = [];
+  for (let i = 0; i < traces.length; i++) {
+    for (let j = i + 1; j < traces.length; j++) {
+      if (sameShape(traces[i].y, traces[j].y)) out.push(t("coincide", { a: traces[i].name, b: traces[j].name }));
+    }
+  }
+  return out;
 }
 
 export interface PlotHosts {
@@ -56,43 +137,56 @@ export async function plotRun(hosts: PlotHosts, s: Series): Promise<void> {
   const km = (c: string) => col(s, c).map((v) => v / 1000);
   const r = col(s, "radius_m");
   const dr = r.map((v) => v - r[0]);
-  const jobs = [
-    P.react(hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false }), CONFIG),
-    P.react(
+  const alt = km("altitude_m");
+  const altName = t("altitudeWord");
+  const angles = [
+    { name: "roll", y: col(s, "roll_deg") },
+    { name: "pitch", y: col(s, "pitch_deg") },
+    { name: "yaw", y: col(s, "yaw_deg") },
+  ];
+  const rates = [
+    { name: "ωx", y: deg("wx_rad_s") },
+    { name: "ωy", y: deg("wy_rad_s") },
+    { name: "ωz", y: deg("wz_rad_s") },
+  ];
+  // a zero rate (ωx of a pitch-yaw burn) is no news; only moving traces that coincide are
+  const moving = (tr: { name: string; y: number[] }[]) => tr.filter((x) => maxAbs(x.y) > 0);
+  const radiusNotes = sameShape(dr, alt) ? [t("coincide", { a: "Δr", b: altName })] : [];
+  await Promise.all([
+    draw(P, hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false })),
+    draw(
+      P,
       hosts.radius,
       [
         line(time, dr, "Δr", COLORS[3], {
           customdata: km("radius_m"),
           hovertemplate: `Δr %{y:.4f} m · r %{customdata:.6f} km<extra></extra>`,
         }),
-        line(time, km("altitude_m"), t("altitudeWord"), COLORS[5], { yaxis: "y2", hovertemplate: `%{y:.6f} km<extra></extra>` }),
+        // the altitude is drawn dotted and wider: on its own axis it lies on Δr
+        line(time, alt, altName, COLORS[5], { yaxis: "y2", hovertemplate: `%{y:.6f} km<extra></extra>`, line: { color: COLORS[5], width: 3, dash: "dot" } }),
       ],
       layout("plotRadius", "axisRadius", {
-        yaxis: { title: { text: t("axisRadius") }, gridcolor: "#2a3142", zerolinecolor: "#3a4356" },
-        yaxis2: { title: { text: t("axisAltitude") }, overlaying: "y", side: "right", showgrid: false, tickformat: ".4f" },
-        margin: { l: 62, r: 78, t: 36, b: 40 },
+        yaxis: { title: { text: t("axisRadius"), standoff: 8 }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", automargin: true },
+        // no fixed format: ticks get the digits that tell them apart (not 1000.0000 five times)
+        yaxis2: { title: { text: t("axisAltitude"), standoff: 8 }, overlaying: "y", side: "right", showgrid: false, automargin: true, exponentformat: "none", hoverformat: ".6f" },
+        margin: { l: 62, r: 30, t: 36, b: 40 },
+        annotations: notes(radiusNotes),
       }),
-      CONFIG,
     ),
-    P.react(
+    draw(
+      P,
       hosts.angles,
-      [
-        line(time, col(s, "roll_deg"), "roll", COLORS[0]),
-        line(time, col(s, "pitch_deg"), "pitch", COLORS[1]),
-        line(time, col(s, "yaw_deg"), "yaw", COLORS[2]),
-      ],
-      layout("plotAngles", "axisAngle"),
-      CONFIG,
+      angles.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
+      layout("plotAngles", "axisAngle", { annotations: notes(coincidences(moving(angles))) }),
     ),
-    P.react(
+    draw(
+      P,
       hosts.rates,
-      [line(time, deg("wx_rad_s"), "ωx", COLORS[0]), line(time, deg("wy_rad_s"), "ωy", COLORS[1]), line(time, deg("wz_rad_s"), "ωz", COLORS[2])],
-      layout("plotRates", "axisRate"),
-      CONFIG,
+      rates.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
+      layout("plotRates", "axisRate", { annotations: notes(coincidences(moving(rates))) }),
     ),
-    P.react(hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), thrusterLayout(), CONFIG),
-  ];
-  await Promise.all(jobs);
+    draw(P, hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), thrusterLayout()),
+  ]);
 }
 
 /** the plots before any run (thesis: "Resetear" returns the graphs to this state); drawing them
@@ -108,20 +202,20 @@ export async function plotEmpty(hosts: PlotHosts, duration = 10): Promise<void> 
   const th = thrusterLayout() as Record<string, unknown> & { xaxis: object };
   th.xaxis = { ...th.xaxis, range: [0, duration] };
   await Promise.all([
-    P.react(hosts.speed, [], empty("plotSpeed", "axisSpeed"), CONFIG),
-    P.react(hosts.radius, [], empty("plotRadius", "axisRadius"), CONFIG),
-    P.react(hosts.angles, [], empty("plotAngles", "axisAngle"), CONFIG),
-    P.react(hosts.rates, [], empty("plotRates", "axisRate"), CONFIG),
-    P.react(hosts.thrusters, [], th, CONFIG),
+    draw(P, hosts.speed, [], empty("plotSpeed", "axisSpeed")),
+    draw(P, hosts.radius, [], empty("plotRadius", "axisRadius")),
+    draw(P, hosts.angles, [], empty("plotAngles", "axisAngle")),
+    draw(P, hosts.rates, [], empty("plotRates", "axisRate")),
+    draw(P, hosts.thrusters, [], th),
   ]);
 }
 
 export async function compareEmpty(hosts: CompareHosts): Promise<void> {
   const P = await loadPlotly();
   await Promise.all([
-    P.react(hosts.angles, [], layout("compareAngles", "axisAngle"), CONFIG),
-    P.react(hosts.rates, [], layout("compareRates", "axisRate"), CONFIG),
-    P.react(hosts.orbit, [], layout("compareOrbit", "axisRadius"), CONFIG),
+    draw(P, hosts.angles, [], layout("compareAngles", "axisAngle")),
+    draw(P, hosts.rates, [], layout("compareRates", "axisRate")),
+    draw(P, hosts.orbit, [], layout("compareOrbit", "axisRadius")),
   ]);
 }
 
@@ -157,31 +251,36 @@ export interface CompareHosts {
   orbit: HTMLElement;
 }
 
-export async function plotCompare(hosts: CompareHosts, d: Differences): Promise<void> {
+/** the numerical floors of the orbit differences: below them a difference is round-off */
+export interface Floors {
+  radius_m: number;
+  speed_m_s: number;
+}
+
+export async function plotCompare(hosts: CompareHosts, d: Differences, floors: Floors): Promise<void> {
   const P = await loadPlotly();
   const x = d.t_s;
+  const tri = (names: [string, number[]][]) => names.map(([n, y], k) => line(x, y, n, COLORS[k], {}, k));
+  const orbitNotes: string[] = [];
+  if (maxAbs(d.radius_m) < floors.radius_m) orbitNotes.push(t("belowFloor", { name: "Δr", floor: `${floors.radius_m.toExponential(0)} m` }));
+  if (maxAbs(d.speed_m_s) < floors.speed_m_s) orbitNotes.push(t("belowFloor", { name: "Δ|v|", floor: `${floors.speed_m_s.toExponential(0)} m/s` }));
   await Promise.all([
-    P.react(
-      hosts.angles,
-      [line(x, d.roll_deg, "Δroll", COLORS[0]), line(x, d.pitch_deg, "Δpitch", COLORS[1]), line(x, d.yaw_deg, "Δyaw", COLORS[2])],
-      layout("compareAngles", "axisAngle"),
-      CONFIG,
-    ),
-    P.react(
-      hosts.rates,
-      [line(x, d.wx_deg_s, "Δωx", COLORS[0]), line(x, d.wy_deg_s, "Δωy", COLORS[1]), line(x, d.wz_deg_s, "Δωz", COLORS[2])],
-      layout("compareRates", "axisRate"),
-      CONFIG,
-    ),
-    P.react(
+    draw(P, hosts.angles, tri([["Δroll", d.roll_deg], ["Δpitch", d.pitch_deg], ["Δyaw", d.yaw_deg]]), layout("compareAngles", "axisAngle")),
+    draw(P, hosts.rates, tri([["Δωx", d.wx_deg_s], ["Δωy", d.wy_deg_s], ["Δωz", d.wz_deg_s]]), layout("compareRates", "axisRate")),
+    draw(
+      P,
       hosts.orbit,
-      [line(x, d.radius_m, "Δr (m)", COLORS[3]), line(x, d.speed_m_s, "Δ|v| (m/s)", COLORS[5], { yaxis: "y2" })],
+      // round-off is drawn faint: it is there to be seen, not to be read as a finding
+      [
+        line(x, d.radius_m, "Δr (m)", COLORS[3], { opacity: maxAbs(d.radius_m) < floors.radius_m ? 0.35 : 1 }),
+        line(x, d.speed_m_s, "Δ|v| (m/s)", COLORS[5], { yaxis: "y2", opacity: maxAbs(d.speed_m_s) < floors.speed_m_s ? 0.35 : 1 }, 1),
+      ],
       layout("compareOrbit", "axisRadius", {
-        yaxis: { title: { text: "Δr (m)" }, gridcolor: "#2a3142", exponentformat: "power" },
-        yaxis2: { title: { text: "Δ|v| (m/s)" }, overlaying: "y", side: "right", showgrid: false, exponentformat: "power" },
-        margin: { l: 62, r: 62, t: 36, b: 40 },
+        yaxis: { title: { text: "Δr (m)", standoff: 8 }, gridcolor: "#2a3142", exponentformat: "power", automargin: true },
+        yaxis2: { title: { text: "Δ|v| (m/s)", standoff: 8 }, overlaying: "y", side: "right", showgrid: false, exponentformat: "power", automargin: true },
+        margin: { l: 62, r: 30, t: 36, b: 40 },
+        annotations: notes(orbitNotes),
       }),
-      CONFIG,
     ),
   ]);
 }

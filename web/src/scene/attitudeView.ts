@@ -113,6 +113,21 @@ export class AttitudeView {
     this.frames.request();
   }
 
+  /** the scene's text labels and whether each fits its texture (for tests: "y pitch" once
+   * showed as "/ pitcł") */
+  labels(): { text: string; fits: boolean }[] {
+    const out: { text: string; fits: boolean }[] = [];
+    this.scene.traverse((o) => {
+      const text = o.userData.label?.text as string | undefined;
+      const image = ((o as THREE.Sprite).material as THREE.SpriteMaterial | undefined)?.map?.image as HTMLCanvasElement | undefined;
+      if (!text || !image) return;
+      const ctx = document.createElement("canvas").getContext("2d")!;
+      ctx.font = "bold 40px system-ui, sans-serif";
+      out.push({ text, fits: ctx.measureText(text).width <= image.width - 8 });
+    });
+    return out;
+  }
+
   /** draw now (for measurements: the frame is on screen when this returns) */
   renderNow(): void {
     this.frames.now();

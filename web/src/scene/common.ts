@@ -12,7 +12,10 @@ export function makeRenderer(host: HTMLElement): THREE.WebGLRenderer | null {
     const gl = canvas.getContext("webgl2", { antialias: true, preserveDrawingBuffer: true });
     if (!gl) throw new Error("no WebGL");
     const renderer = new THREE.WebGLRenderer({ canvas, context: gl as WebGL2RenderingContext, antialias: true, preserveDrawingBuffer: true });
-    renderer.setPixelRatio(Math.min(2, window.devicePixelRatio || 1));
+    // drawn at the screen's pixel ratio, sized by the host: the canvas never widens its column
+    // (three's setPixelRatio alone would make a 300 px canvas 600 CSS px wide at ratio 2)
+    renderer.setPixelRatio(Math.min(3, window.devicePixelRatio || 1));
+    renderer.setSize(Math.max(1, host.clientWidth), Math.max(1, host.clientHeight));
     host.append(renderer.domElement);
     return renderer;
   } catch {
@@ -27,24 +30,28 @@ export function makeRenderer(host: HTMLElement): THREE.WebGLRenderer | null {
 /** a sprite with text (a thruster number, an axis name) that always faces the camera */
 export function label(text: string, color = "#ffffff", size = 0.02, background = "rgba(20,24,33,0.75)"): THREE.Sprite {
   const canvas = document.createElement("canvas");
-  canvas.width = 128;
+  const font = "bold 40px system-ui, sans-serif";
+  const measure = canvas.getContext("2d")!;
+  measure.font = font; // measure in the font it is drawn in, or long labels are clipped
+  const w = Math.max(64, Math.ceil(measure.measureText(text).width) + 28);
+  canvas.width = w;
   canvas.height = 64;
   const ctx = canvas.getContext("2d")!;
   ctx.fillStyle = background;
-  const w = Math.max(64, ctx.measureText(text).width * 4 + 24);
   ctx.beginPath();
-  ctx.roundRect?.((128 - w) / 2, 6, w, 52, 14);
+  ctx.roundRect?.(2, 6, w - 4, 52, 14);
   if (background !== "transparent") ctx.fill();
   ctx.fillStyle = color;
-  ctx.font = "bold 40px system-ui, sans-serif";
+  ctx.font = font;
   ctx.textAlign = "center";
   ctx.textBaseline = "middle";
-  ctx.fillText(text, 64, 33);
+  ctx.fillText(text, w / 2, 33);
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
   const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
-  sprite.scale.set(size * 2, size, 1);
+  sprite.scale.set((size * w) / 64, size, 1);
   sprite.renderOrder = 10;
+  sprite.userData.label = { text, width: w, fits: measure.measureText(text).width <= w - 8 };
   return sprite;
 }
 
@@ -106,6 +113,7 @@ export function attachControls(
   controls.enableZoom = options.zoom ?? true;
   controls.addEventListener("change", render);
   watchSize(host, (w, h) => {
+    renderer.setPixelRatio(Math.min(3, window.devicePixelRatio || 1));
     renderer.setSize(w, h);
     camera.aspect = w / h;
     camera.updateProjectionMatrix();

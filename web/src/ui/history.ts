@@ -1,7 +1,8 @@
 // Run history: every run the server keeps, newest first; open, rename, delete.
 
 import type { RunInfo } from "../api/client";
-import { t } from "../i18n";
+import { type Key, lang, t } from "../i18n";
+import { fmtDate } from "../model/format";
 import { clear, h } from "./dom";
 
 export interface HistoryActions {
@@ -34,8 +35,10 @@ export class HistoryPanel {
       return;
     }
     for (const run of this.runs) {
-      const when = new Date(run.created_at * 1000).toLocaleString();
-      const status = h("span", { class: `status status-${run.status}` }, run.status);
+      const when = fmtDate(run.created_at, lang() === "es" ? "es-ES" : "en-GB");
+      const status = h("span", { class: `status status-${run.status}`, "data-status": run.status }, t(`run_${run.status}` as Key));
+      // a cancelled run's error is the word "cancelled" again: the status says it already
+      const error = run.error && run.status !== "cancelled" && run.error.trim().toLowerCase() !== run.status ? run.error : null;
       const nameCell =
         this.editing === run.id
           ? this.editor(run)
@@ -43,7 +46,7 @@ export class HistoryPanel {
       const li = h(
         "li",
         { "data-run": run.id, class: run.group_id ? "grouped" : "" },
-        h("div", { class: "run-main" }, nameCell, h("span", { class: "meta" }, `${when} · ${run.model ?? ""}${run.group_id ? " · " + t("historyCompareGroup") : ""}`), run.error ? h("span", { class: "meta error-text" }, run.error) : null),
+        h("div", { class: "run-main" }, nameCell, h("span", { class: "meta" }, `${when} · ${run.model ?? ""}${run.group_id ? " · " + t("historyCompareGroup") : ""}`), error ? h("span", { class: "meta error-text" }, error) : null),
         status,
         h(
           "div",

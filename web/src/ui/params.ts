@@ -83,11 +83,13 @@ export class ParamsPanel {
       );
     } else {
       const text = TEXT_FIELDS.includes(id);
+      // numbers in a text input: a number input would drop "abc" and turn "1x5" into 15
       input = h("input", {
         id: inputId,
-        type: text ? "text" : "number",
-        step: text ? undefined : "any",
+        type: "text",
+        class: text ? undefined : "num",
         inputmode: text ? undefined : "decimal",
+        spellcheck: text ? undefined : "false",
         autocomplete: "off",
         "aria-describedby": HINTS[id] ? `${errId} ${hintId}` : errId,
       });

@@ -1,9 +1,9 @@
 // The results: the final orbit and attitude from the propagated state, with the analytic
 // post-impulse estimate (PHYSICS.md §7) beside them, and the downloads.
 
-import type { Key } from "../i18n";
+import { type Key, lang, t } from "../i18n";
 import type { Summary } from "../api/client";
-import { fmt, fmtSci } from "../model/format";
+import { fmt as fmtEn, fmtCount, fmtSci as fmtSciEn } from "../model/format";
 import { clear, h } from "./dom";
 
 interface Row {
@@ -13,6 +13,9 @@ interface Row {
   analytic?: (s: Summary, a0: number) => string;
 }
 
+const locale = () => (lang() === "es" ? "es-ES" : "en-US");
+const fmt = (x: number | null | undefined, d = 3) => fmtEn(x, d, locale());
+const fmtSci = (x: number | null | undefined, d = 4) => fmtSciEn(x, d, locale());
 const km = (m: number | null | undefined, d = 4) => fmt(m === null || m === undefined ? m : m / 1000, d);
 
 const ROWS: Row[] = [
@@ -65,7 +68,8 @@ export class ResultsPanel {
     this.el.dataset.state = "empty";
   }
 
-  show(summary: Summary, a0: number, urls: { csv: string; parquet: string; summary: string; report: string }, tr: (k: Key) => string): void {
+  show(summary: Summary, a0: number, urls: { csv: string; parquet: string; summary: string; report: string }): void {
+    const tr = (k: Key) => t(k);
     clear(this.body);
     const table = h(
       "table",
@@ -88,9 +92,12 @@ export class ResultsPanel {
     this.body.append(table);
     if (summary.analytic?.escape) this.body.append(h("p", { class: "hint", i18n: "escape" }, tr("escape")));
     const sv = summary.solver ?? {};
-    this.solver.textContent = `${sv.method ?? ""} · ${sv.steps ?? "?"} steps · ${sv.evaluations ?? "?"} evaluations · ${
-      sv.wall_time_s !== undefined ? (sv.wall_time_s * 1000).toFixed(1) + " ms" : ""
-    }`;
+    this.solver.textContent = t("solverLine", {
+      method: sv.method ?? "",
+      steps: fmtCount(sv.steps, locale()),
+      evals: fmtCount(sv.evaluations, locale()),
+      ms: sv.wall_time_s !== undefined && sv.wall_time_s !== null ? fmt(sv.wall_time_s * 1000, 1) : "?",
+    });
     clear(this.downloads);
     this.downloads.append(
       h("span", { i18n: "downloads" }, tr("downloads")),

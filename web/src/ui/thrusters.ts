@@ -26,8 +26,9 @@ export class ThrustersPanel {
       const card = this.card(n);
       this.cards.push(card);
     }
-    // thesis layout: column 1 holds 1-4, column 2 holds 5-8
-    for (let row = 0; row < 4; row++) grid.append(this.cards[row].root, this.cards[row + 4].root);
+    // thesis layout: column 1 holds 1-4, column 2 holds 5-8; the DOM (and so the tab order)
+    // goes 1..8 down each column, the grid flows by columns (style.css)
+    for (const card of this.cards) grid.append(card.root);
     this.sketchHost = h("div", { class: "sketch", role: "img", "data-i18n-label": "layoutHint" });
     this.el = h(
       "section",
@@ -139,9 +140,10 @@ export class ThrustersPanel {
         const args = { n, p: p + 1 };
         const input = h("input", {
           id,
-          type: "number",
-          step: "any",
+          type: "text",
+          class: "num",
           inputmode: "decimal",
+          spellcheck: "false",
           autocomplete: "off",
           value: pulse[which],
           "data-pulse": p,

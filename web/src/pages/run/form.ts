@@ -1,0 +1,177 @@
+// The form of the run page: the parameters and thrusters panels, the scenario they edit (a
+// preset, an imported file, a past run), and their messages: the page's own checks first (not a
+// number, a pulse ending before it starts), the server's once those pass.
+
+import { InvalidScenario, type Scenario, api } from "../../api/client";
+import { lang, t } from "../../i18n";
+import { localIssues, type LocalIssue } from "../../model/checks";
+import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
+import { SHORT, defaultRunName } from "../../model/runName";
+import { LayoutSketch } from "../../scene/layoutSketch";
+import { clear, h } from "../../ui/dom";
+import { ParamsPanel } from "../../ui/params";
+import { ThrustersPanel } from "../../ui/thrusters";
+import type { RunStore } from "./state";
+
+export class RunForm {
+  readonly params: ParamsPanel;
+  readonly thrusters: ThrustersPanel;
+  /** messages that belong to no field */
+  readonly issues = h("ul", { class: "issues", "aria-live": "polite" });
+  private base: Scenario = {} as Scenario;
+  private defaults: Scenario = {} as Scenario;
+  /** the form as loaded, before the user's changes (for default run names) */
+  private loadedForm: FormState | null = null;
+  private presetName = "";
+  private sketch: LayoutSketch;
+  private validateTimer = 0;
+  /** controls the user has changed: live validation speaks only about those */
+  private touched = new Set<string>();
+
+  constructor(private store: RunStore) {
+    this.params = new ParamsPanel(
+      () => this.changed(),
+      () => this.restoreDefaults(),
+    );
+    this.thrusters = new ThrustersPanel(() => this.changed());
+    this.sketch = new LayoutSketch(this.thrusters.sketchHost);
+    for (const el of [this.params.el, this.thrusters.el]) {
+      el.addEventListener("change", (e) => {
+        const id = (e.target as HTMLElement | null)?.id;
+        if (id) this.touched.add(id);
+      });
+    }
+    store.on(["firing"], (s) => this.thrusters.showFiring(s.firing));
+    store.on(["lang"], () => this.thrusters.set(this.thrusters.get()));
+  }
+
+  setDefaults(scenario: Scenario): void {
+    this.defaults = scenario;
+  }
+
+  load(scenario: Scenario, preset = ""): void {
+    this.base = structuredClone(scenario);
+    this.presetName = preset;
+    void this.store.set({ preset });
+    const form = formFromScenario(this.base);
+    this.loadedForm = structuredClone(form);
+    this.touched.clear();
+    this.params.setValues(form.values);
+    this.thrusters.set(form.thrusters);
+    this.clearIssues();
+    this.changed(false);
+  }
+
+  restoreDefaults(): void {
+    this.load(this.defaults);
+  }
+
+  state(): FormState {
+    return { values: this.params.values(), thrusters: this.thrusters.get() };
+  }
+
+  duration(): number {
+    const d = Number(this.params.values().duration);
+    return Number.isFinite(d) && d > 0 ? d : 10;
+  }
+
+  /** the scenario to send; a run the user did not name is named after its preset, changes and time */
+  built(forRun = false): Built {
+    const form = this.state();
+    const built = scenarioFromForm(form, this.base);
+    const loadedName = this.loadedForm?.values.name ?? "";
+    if (forRun && this.loadedForm && form.values.name.trim() === loadedName.trim()) {
+      (built.scenario as { name?: string }).name = defaultRunName(form, this.loadedForm, {
+        preset: this.presetName || loadedName || "untitled",
+        short: SHORT,
+        at: new Date(),
+        locale: lang() === "es" ? "es-ES" : "en-GB",
+      });
+    }
+    return built;
+  }
+
+  private changed(validate = true): void {
+    const v = this.params.values();
+    this.sketch.update([Number(v.lx), Number(v.ly), Number(v.lz)], this.thrusters.enabledIds());
+    void this.store.set({ formRev: this.store.get().formRev + 1 });
+    if (validate) {
+      clearTimeout(this.validateTimer);
+      this.validateTimer = window.setTimeout(() => void this.validate(), 250);
+    }
+  }
+
+  /** the page's own checks; shows those of `only` (every one when absent); true when there are none */
+  checkLocally(only?: Set<string>): boolean {
+    const found = localIssues(this.state());
+    for (const issue of found) {
+      if (only && !only.has(issue.control)) continue;
+      this.showLocal(issue);
+    }
+    return found.length === 0;
+  }
+
+  /** before a run: true when the page finds nothing; otherwise every message, the page's own
+   * and the server's for the other fields, is shown */
+  async checkAll(): Promise<boolean> {
+    this.clearIssues();
+    if (localIssues(this.state()).length === 0) return true;
+    const built = this.built();
+    try {
+      await api.validate(built.scenario);
+    } catch (err) {
+      if (err instanceof InvalidScenario) this.showIssues(err, built);
+    }
+    this.checkLocally();
+    return false;
+  }
+
+  private showLocal(issue: LocalIssue): void {
+    const msg = t(issue.kind === "notNumber" ? "notNumber" : "endAfterStart");
+    const p = /^th(\d)-p(\d+)-(start|end)$/.exec(issue.control);
+    if (p) this.thrusters.setPulseError(Number(p[1]), Number(p[2]), p[3] as "start" | "end", msg);
+    else this.params.setError(issue.control.slice(2) as FieldId, msg);
+  }
+
+  private async validate(): Promise<void> {
+    this.clearIssues();
+    // a request that can only fail would log a 422: ask the server once the page's checks pass
+    if (!this.checkLocally(this.touched)) return;
+    const built = this.built();
+    try {
+      await api.validate(built.scenario);
+      this.clearIssues();
+    } catch (err) {
+      if (err instanceof InvalidScenario) this.showIssues(err, built, this.touched);
+    }
+  }
+
+  clearIssues(): void {
+    this.params.clearErrors();
+    this.thrusters.clearErrors();
+    clear(this.issues);
+  }
+
+  showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
+    this.clearIssues();
+    const orbitKind = this.params.values().orbitKind;
+    for (const issue of err.issues) {
+      const ref = controlForField(issue.field, built, orbitKind);
+      if (only) {
+        const control =
+          ref?.kind === "field" ? `f-${ref.id}` : ref?.kind === "pulse" ? `th${ref.thruster}-p${ref.pulse}-${ref.end}` : null;
+        if (!control || !only.has(control)) continue;
+      }
+      if (ref?.kind === "field") this.params.setError(ref.id, issue.msg);
+      else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, issue.msg);
+      else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, issue.msg);
+      else this.issues.append(h("li", {}, issue.field ? `${issue.field}: ${issue.msg}` : issue.msg));
+    }
+  }
+
+  /** a message list for an import that failed */
+  listIssues(err: InvalidScenario): void {
+    this.clearIssues();
+    for (const i of err.issues) this.issues.append(h("li", {}, i.field ? `${i.field}: ${i.msg}` : i.msg));
+  }
+}

@@ -1,0 +1,42 @@
+// The Plots tab: the run's five plots against time, empty (as the thesis's "Resetear" leaves
+// them) before a run. Drawn when shown: a hidden tab is drawn when it is opened.
+
+import { plotEmpty, plotRun } from "../../plots/plots";
+import { h } from "../../ui/dom";
+import { plotFrame } from "../../ui/plotFrame";
+import type { RunForm } from "./form";
+import type { RunStore } from "./state";
+
+export class PlotsPanel {
+  readonly el: HTMLElement;
+  readonly hosts = {
+    speed: h("div", { class: "plot", id: "plot-speed" }),
+    radius: h("div", { class: "plot", id: "plot-radius" }),
+    angles: h("div", { class: "plot", id: "plot-angles" }),
+    rates: h("div", { class: "plot", id: "plot-rates" }),
+    thrusters: h("div", { class: "plot", id: "plot-thrusters" }),
+  };
+  private dirty = true;
+
+  constructor(
+    private store: RunStore,
+    private form: RunForm,
+  ) {
+    this.el = h("div", { class: "plots-grid" }, ...(["speed", "radius", "angles", "rates", "thrusters"] as const).map((k) =>
+        plotFrame(this.hosts[k], (({ speed: "plotSpeed", radius: "plotRadius", angles: "plotAngles", rates: "plotRates", thrusters: "plotThrusters" }) as const)[k]),
+      ));
+    store.on(["loaded", "lang", "plotlyReady"], () => {
+      this.dirty = true;
+      return this.draw();
+    });
+    store.on(["tab"], () => this.draw());
+  }
+
+  private async draw(): Promise<void> {
+    const s = this.store.get();
+    if (!this.dirty || s.tab !== "plots" || !s.plotlyReady) return;
+    this.dirty = false;
+    if (s.loaded) await plotRun(this.hosts, s.loaded.series);
+    else await plotEmpty(this.hosts, this.form.duration());
+  }
+}

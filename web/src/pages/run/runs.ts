@@ -1,0 +1,29 @@
+// Fetching a finished run's results into the store; what every panel then shows follows from it.
+
+import { api } from "../../api/client";
+import type { RunStore } from "./state";
+
+export interface Timing {
+  run: string;
+  post_ms: number;
+  progress_ms: number;
+  fetch_ms: number;
+  numbers_ms: number;
+  total_ms: number;
+}
+
+/** fetch a run's summary and time series and show them; resolves once every panel has drawn */
+export async function loadRun(store: RunStore, id: string, t0: number): Promise<Omit<Timing, "post_ms" | "progress_ms">> {
+  const tf = performance.now();
+  const [summary, series] = await Promise.all([api.summary(id), api.timeseries(id)]);
+  const tFetched = performance.now();
+  let tNumbers = tFetched;
+  // the results and the 3D view draw synchronously, the plots resolve when Plotly has drawn
+  const unsub = store.on(["loaded"], () => void (tNumbers = performance.now()));
+  const drawn = store.set({ loaded: { id, series, summary } });
+  unsub();
+  await drawn;
+  await new Promise((r) => requestAnimationFrame(() => r(null)));
+  document.body.dataset.results = id;
+  return { run: id, fetch_ms: tFetched - tf, numbers_ms: tNumbers - tFetched, total_ms: performance.now() - t0 };
+}
