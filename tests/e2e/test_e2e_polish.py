@@ -263,3 +263,32 @@ def test_runs_get_names_a_user_can_tell_apart(page: Page):
     assert first != second
     assert re.search(r"Th1 5–5\.05 s · \d\d:\d\d:\d\d$", second), second
     assert number(page, "da") > 0
+
+
+# 16 ---------------------------------------------------------------------------------------------
+
+def test_links_reopen_the_run_and_the_unrun_scenario(page: Page, browser, server):
+    thesis_example(page)
+    run_id = page.evaluate("window.__impulso.loadedRun()")
+    page.wait_for_function(f"location.hash.includes('run={run_id}')")
+    page.reload()
+    page.wait_for_selector(f'body[data-results="{run_id}"]')
+    expect(page.get_by_role("switch", name="Thruster 1")).to_have_attribute("aria-checked", "true")
+    assert abs(number(page, "da") - 20.076) < 0.5
+    # a scenario that has not run yet travels in the link too
+    page.get_by_role("button", name="Reset", exact=True).click()
+    page.wait_for_function("location.hash.includes('s=') && !location.hash.includes('run=')")
+    after_reset = page.evaluate("location.hash")
+    mass = page.get_by_label("Mass (kg)", exact=True)
+    mass.fill("7")
+    mass.press("Tab")
+    page.wait_for_function(f"location.hash !== {after_reset!r}")
+    link = page.url
+    other = browser.new_context(viewport={"width": 1280, "height": 800}).new_page()
+    other.goto(link)
+    other.wait_for_selector("body[data-ready=true]")
+    expect(other.get_by_label("Mass (kg)", exact=True)).to_have_value("7")
+    expect(other.get_by_role("switch", name="Thruster 1")).to_have_attribute("aria-checked", "true")
+    expect(other.get_by_label("End time Th1 (s)")).to_have_value("5.05")
+    assert other.evaluate("window.__impulso.loadedRun()") is None
+    other.context.close()

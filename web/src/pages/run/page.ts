@@ -18,6 +18,7 @@ import { OrbitPanel } from "./orbitPanel";
 import { PlotsPanel } from "./plotsPanel";
 import { type RunStore, type TabId, runStore } from "./state";
 import { Toolbar } from "./toolbar";
+import { UrlState } from "./urlState";
 import { ViewCard } from "./viewCard";
 
 export class RunPage implements Page {
@@ -28,6 +29,7 @@ export class RunPage implements Page {
   private actions = new ActionsPanel(this.store, this.form);
   private viewCard = new ViewCard(this.store, this.form);
   private toolbar = new Toolbar(this.store, this.form, this.actions);
+  private url = new UrlState(this.store, this.form);
 
   constructor() {
     const results = new ResultsPanel();
@@ -67,6 +69,7 @@ export class RunPage implements Page {
       this.form.setDefaults(defaults);
       this.form.load(defaults);
       void this.toolbar.listPresets();
+      await this.url.restore();
     } catch {
       this.actions.setStatus("offline");
       return false;
