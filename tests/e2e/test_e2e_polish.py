@@ -292,3 +292,34 @@ def test_links_reopen_the_run_and_the_unrun_scenario(page: Page, browser, server
     expect(other.get_by_label("End time Th1 (s)")).to_have_value("5.05")
     assert other.evaluate("window.__impulso.loadedRun()") is None
     other.context.close()
+
+
+# 15 ---------------------------------------------------------------------------------------------
+
+def test_compare_any_two_runs(page: Page):
+    thesis_example(page)
+    first = page.evaluate("window.__impulso.loadedRun()")
+    mass = page.get_by_label("Mass (kg)", exact=True)
+    mass.fill("6")
+    mass.press("Tab")
+    page.get_by_role("button", name="Simulate", exact=True).click()
+    page.wait_for_function(f"window.__impulso.loadedRun() && window.__impulso.loadedRun() !== {first!r}")
+    second = page.evaluate("window.__impulso.loadedRun()")
+    # from History: "Compare" picks the run as A
+    page.get_by_role("tab", name="History").click()
+    page.locator(f'li[data-run="{first}"]').get_by_role("button", name=re.compile("^Compare")).click()
+    expect(page.get_by_role("tab", name="Compare models")).to_have_attribute("aria-selected", "true")
+    expect(page.get_by_label("Run A")).to_have_value(first)
+    page.get_by_label("Run B").select_option(second)
+    page.get_by_role("button", name="Compare runs", exact=True).click()
+    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text("5 → 6", timeout=15000)
+    expect(page.locator("#pair-diff li")).to_have_count(1)  # the names are not a difference
+    expect(page.locator("#pair-speed .scatterlayer .trace")).to_have_count(2)
+    expect(page.locator("#pair-angles .scatterlayer .trace")).to_have_count(6)
+    expect(page.locator("#pair-d-orbit .main-svg").first).to_be_visible()
+    # a run and the current form: the form is run first
+    mass.fill("7")
+    mass.press("Tab")
+    page.get_by_label("Run B").select_option(label="Current form (run it)")
+    page.get_by_role("button", name="Compare runs", exact=True).click()
+    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text("5 → 7", timeout=15000)

@@ -167,6 +167,18 @@ const en = {
   printReport: "Print report",
   resetAxes: "Reset axes",
   plotTools: "Plot tools:",
+  pairTitle: "Compare two runs",
+  pairIntro: "Pick two runs (or a run and the current form, which is run first): their parameter differences, both on every plot (A solid, B dashed) and B − A.",
+  pairA: "Run A",
+  pairB: "Run B",
+  pairForm: "Current form (run it)",
+  pairRun: "Compare runs",
+  pairSame: "The two scenarios are the same.",
+  pairShown: "A: {a} · B: {b}",
+  pairAngles: "Angle differences (B − A)",
+  pairRates: "Rate differences (B − A)",
+  pairOrbit: "Orbit differences (B − A)",
+  historyCompare: "Compare",
 };
 
 export type Key = keyof typeof en;
@@ -334,6 +346,18 @@ const es: Record<Key, string> = {
   printReport: "Imprimir informe",
   resetAxes: "Restablecer ejes",
   plotTools: "Herramientas del gráfico:",
+  pairTitle: "Comparar dos simulaciones",
+  pairIntro: "Elige dos simulaciones (o una y el formulario actual, que se simula antes): sus diferencias de parámetros, ambas en cada gráfico (A continua, B discontinua) y B − A.",
+  pairA: "Simulación A",
+  pairB: "Simulación B",
+  pairForm: "Formulario actual (simularlo)",
+  pairRun: "Comparar simulaciones",
+  pairSame: "Los dos escenarios son iguales.",
+  pairShown: "A: {a} · B: {b}",
+  pairAngles: "Diferencias de ángulos (B − A)",
+  pairRates: "Diferencias de velocidades angulares (B − A)",
+  pairOrbit: "Diferencias de órbita (B − A)",
+  historyCompare: "Comparar",
 };
 
 

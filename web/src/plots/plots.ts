@@ -4,7 +4,7 @@
 // talks to a network), out of the tab order: the keyboard reaches the same through each plot's
 // one tools button (ui/plotFrame.ts).
 
-import { type Key, t } from "../i18n";
+import { type Key, lang, t } from "../i18n";
 import type { Differences, Series } from "../model/timeseries";
 import { col, maxAbs, sameShape } from "../model/timeseries";
 import { THRUSTER_IDS } from "../model/layout";
@@ -37,6 +37,8 @@ function layout(titleKey: Key, yKey: Key, extra: Record<string, unknown> = {}) {
     yaxis: { title: { text: t(yKey), standoff: 8 }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", exponentformat: "power", automargin: true },
     legend: { orientation: "h", y: 1.12, x: 1, xanchor: "right" },
     hovermode: "x unified",
+    // the locale's decimal and thousands marks (7.350,148 in Spanish)
+    separators: lang() === "es" ? ",." : ".,",
     // a new revision on every draw: data arrays Plotly has seen before are drawn again, not
     // autoranged from nothing (a language switch reused them and left [-1, 6] x [-1, 4])
     datarevision: ++revision,
@@ -210,15 +212,6 @@ export async function plotEmpty(hosts: PlotHosts, duration = 10): Promise<void> 
   ]);
 }
 
-export async function compareEmpty(hosts: CompareHosts): Promise<void> {
-  const P = await loadPlotly();
-  await Promise.all([
-    draw(P, hosts.angles, [], layout("compareAngles", "axisAngle")),
-    draw(P, hosts.rates, [], layout("compareRates", "axisRate")),
-    draw(P, hosts.orbit, [], layout("compareOrbit", "axisRadius")),
-  ]);
-}
-
 /** one step trace per thruster: at height n while thruster n fires */
 export function thrusterTraces(time: number[], mask: number[]) {
   return THRUSTER_IDS.map((n, k) => {
@@ -257,7 +250,12 @@ export interface Floors {
   speed_m_s: number;
 }
 
-export async function plotCompare(hosts: CompareHosts, d: Differences, floors: Floors): Promise<void> {
+export async function plotCompare(
+  hosts: CompareHosts,
+  d: Differences,
+  floors: Floors,
+  titles: [Key, Key, Key] = ["compareAngles", "compareRates", "compareOrbit"],
+): Promise<void> {
   const P = await loadPlotly();
   const x = d.t_s;
   const tri = (names: [string, number[]][]) => names.map(([n, y], k) => line(x, y, n, COLORS[k], {}, k));
@@ -265,8 +263,8 @@ export async function plotCompare(hosts: CompareHosts, d: Differences, floors: F
   if (maxAbs(d.radius_m) < floors.radius_m) orbitNotes.push(t("belowFloor", { name: "Δr", floor: `${floors.radius_m.toExponential(0)} m` }));
   if (maxAbs(d.speed_m_s) < floors.speed_m_s) orbitNotes.push(t("belowFloor", { name: "Δ|v|", floor: `${floors.speed_m_s.toExponential(0)} m/s` }));
   await Promise.all([
-    draw(P, hosts.angles, tri([["Δroll", d.roll_deg], ["Δpitch", d.pitch_deg], ["Δyaw", d.yaw_deg]]), layout("compareAngles", "axisAngle")),
-    draw(P, hosts.rates, tri([["Δωx", d.wx_deg_s], ["Δωy", d.wy_deg_s], ["Δωz", d.wz_deg_s]]), layout("compareRates", "axisRate")),
+    draw(P, hosts.angles, tri([["Δroll", d.roll_deg], ["Δpitch", d.pitch_deg], ["Δyaw", d.yaw_deg]]), layout(titles[0], "axisAngle")),
+    draw(P, hosts.rates, tri([["Δωx", d.wx_deg_s], ["Δωy", d.wy_deg_s], ["Δωz", d.wz_deg_s]]), layout(titles[1], "axisRate")),
     draw(
       P,
       hosts.orbit,
@@ -275,12 +273,59 @@ export async function plotCompare(hosts: CompareHosts, d: Differences, floors: F
         line(x, d.radius_m, "Δr (m)", COLORS[3], { opacity: maxAbs(d.radius_m) < floors.radius_m ? 0.35 : 1 }),
         line(x, d.speed_m_s, "Δ|v| (m/s)", COLORS[5], { yaxis: "y2", opacity: maxAbs(d.speed_m_s) < floors.speed_m_s ? 0.35 : 1 }, 1),
       ],
-      layout("compareOrbit", "axisRadius", {
+      layout(titles[2], "axisRadius", {
         yaxis: { title: { text: "Δr (m)", standoff: 8 }, gridcolor: "#2a3142", exponentformat: "power", automargin: true },
         yaxis2: { title: { text: "Δ|v| (m/s)", standoff: 8 }, overlaying: "y", side: "right", showgrid: false, exponentformat: "power", automargin: true },
         margin: { l: 62, r: 30, t: 36, b: 40 },
         annotations: notes(orbitNotes),
       }),
+    ),
+  ]);
+}
+
+/** two runs on the five plots of a run: A solid, B dashed, one colour per quantity */
+export async function plotOverlay(hosts: PlotHosts, a: Series, b: Series, names: [string, string]): Promise<void> {
+  const P = await loadPlotly();
+  const runs: [Series, string, string][] = [
+    [a, names[0], "solid"],
+    [b, names[1], "dash"],
+  ];
+  const per = (f: (s: Series) => number[], label: string, color: string) =>
+    runs.map(([s, name, dash]) => ({ x: col(s, "t_s"), y: f(s), name: `${label} ${name}`, type: "scatter", mode: "lines", line: { color, width: 1.8, dash } }));
+  const deg = (c: string) => (s: Series) => col(s, c).map((v) => (v * 180) / Math.PI);
+  const dr = (s: Series) => {
+    const r = col(s, "radius_m");
+    return r.map((v) => v - r[0]);
+  };
+  await Promise.all([
+    draw(P, hosts.speed, per((s) => col(s, "speed_m_s"), "|v|", COLORS[2]), layout("plotSpeed", "axisSpeed")),
+    draw(P, hosts.radius, per(dr, "Δr", COLORS[3]), layout("plotRadius", "axisRadius")),
+    draw(
+      P,
+      hosts.angles,
+      [...per((s) => col(s, "roll_deg"), "roll", COLORS[0]), ...per((s) => col(s, "pitch_deg"), "pitch", COLORS[1]), ...per((s) => col(s, "yaw_deg"), "yaw", COLORS[2])],
+      layout("plotAngles", "axisAngle", { legend: { orientation: "h", y: -0.3 }, height: 300 }),
+    ),
+    draw(
+      P,
+      hosts.rates,
+      [...per(deg("wx_rad_s"), "ωx", COLORS[0]), ...per(deg("wy_rad_s"), "ωy", COLORS[1]), ...per(deg("wz_rad_s"), "ωz", COLORS[2])],
+      layout("plotRates", "axisRate", { legend: { orientation: "h", y: -0.3 }, height: 300 }),
+    ),
+    // each thruster's bar split in two: A just below its line, B just above
+    draw(
+      P,
+      hosts.thrusters,
+      runs.flatMap(([s, name], k) =>
+        thrusterTraces(col(s, "t_s"), col(s, "thrusters_on")).map((tr) => ({
+          ...tr,
+          name: `${tr.name} ${name}`,
+          y: tr.y.map((v) => (v === null ? null : v + (k ? 0.18 : -0.18))),
+          line: { ...tr.line, width: 4 },
+          opacity: k ? 0.6 : 1,
+        })),
+      ),
+      thrusterLayout(),
     ),
   ]);
 }

@@ -9,6 +9,8 @@ export interface HistoryActions {
   open(run: RunInfo): void;
   rename(run: RunInfo, name: string): Promise<void>;
   remove(run: RunInfo): Promise<void>;
+  /** pick the run for "Compare two runs" */
+  compare(run: RunInfo): void;
 }
 
 export class HistoryPanel {
@@ -52,6 +54,7 @@ export class HistoryPanel {
           "div",
           { class: "run-actions" },
           h("button", { type: "button", class: "secondary", disabled: run.status !== "done", "aria-label": `${t("historyOpen")} ${run.name}`, onclick: () => this.actions.open(run) }, t("historyOpen")),
+          h("button", { type: "button", class: "secondary", disabled: run.status !== "done", "aria-label": `${t("historyCompare")} ${run.name}`, onclick: () => this.actions.compare(run) }, t("historyCompare")),
           h("button", { type: "button", class: "secondary", "aria-label": `${t("historyRename")} ${run.name}`, onclick: () => this.startEdit(run) }, t("historyRename")),
           h("button", { type: "button", class: "danger", "aria-label": `${t("historyDelete")} ${run.name}`, onclick: () => this.actions.remove(run) }, t("historyDelete")),
         ),

@@ -2,7 +2,7 @@
 // and reset axes for the keyboard; the mouse has the same in Plotly's toolbar.
 
 import type { Key } from "../i18n";
-import { exportPlot, resetAxes } from "../plots/plots";
+import { type PlotHosts, exportPlot, resetAxes } from "../plots/plots";
 import { h } from "./dom";
 
 /** `title`: the plot's title key, for the tools button's name ("Plot tools Orbital speed") */
@@ -45,4 +45,21 @@ export function plotFrame(host: HTMLElement, title: Key): HTMLElement {
     }
   });
   return h("figure", { class: "plot-frame" }, host, h("div", { class: "plot-toolbar" }, names, toggle, menu));
+}
+
+/** the five plots of a run, with ids `${prefix}-speed` ... */
+export function runPlotHosts(prefix: string): PlotHosts {
+  const host = (name: string) => h("div", { class: "plot", id: `${prefix}-${name}` });
+  return { speed: host("speed"), radius: host("radius"), angles: host("angles"), rates: host("rates"), thrusters: host("thrusters") };
+}
+
+/** the frames of a run's five plots, titled for their tools buttons */
+export function runPlotFrames(hosts: PlotHosts): HTMLElement[] {
+  return [
+    plotFrame(hosts.speed, "plotSpeed"),
+    plotFrame(hosts.radius, "plotRadius"),
+    plotFrame(hosts.angles, "plotAngles"),
+    plotFrame(hosts.rates, "plotRates"),
+    plotFrame(hosts.thrusters, "plotThrusters"),
+  ];
 }

@@ -4,7 +4,7 @@
 import { InvalidScenario, api, follow } from "../../api/client";
 import { t } from "../../i18n";
 import { type Series, col, differences, maxAbs, numericalFloor } from "../../model/timeseries";
-import { compareEmpty, plotCompare } from "../../plots/plots";
+import { plotCompare } from "../../plots/plots";
 import { clear, h } from "../../ui/dom";
 import { plotFrame } from "../../ui/plotFrame";
 import type { RunForm } from "./form";
@@ -21,6 +21,8 @@ export class ComparePanel {
     orbit: h("div", { class: "plot", id: "cmp-orbit" }),
   };
   private data: [Series, Series] | null = null;
+  /** hidden until there is a comparison: empty frames say nothing */
+  private grid = h("div", { class: "plots-grid", hidden: true });
 
   constructor(
     private store: RunStore,
@@ -34,19 +36,18 @@ export class ComparePanel {
       h("div", { class: "buttons" }, this.btn),
       this.status,
       this.max,
-      h("div", { class: "plots-grid" }, plotFrame(this.hosts.angles, "compareAngles"),
-        plotFrame(this.hosts.rates, "compareRates"),
-        plotFrame(this.hosts.orbit, "compareOrbit"),),
+      this.grid,
     );
+    this.grid.append(plotFrame(this.hosts.angles, "compareAngles"), plotFrame(this.hosts.rates, "compareRates"), plotFrame(this.hosts.orbit, "compareOrbit"));
     store.on(["busy"], (s) => void (this.btn.disabled = s.busy));
     store.on(["tab", "lang"], (s) => (s.tab === "compare" && this.data ? this.draw() : undefined));
     store.on(["loaded"], (s) => {
       if (s.loaded) return;
       // Reset empties the comparison too
       this.data = null;
+      this.grid.hidden = true;
       clear(this.max);
       this.status.textContent = "";
-      if (s.plotlyReady) void compareEmpty(this.hosts);
     });
   }
 
@@ -87,6 +88,7 @@ export class ComparePanel {
 
   private async draw(): Promise<void> {
     if (!this.data) return;
+    this.grid.hidden = false;
     const d = differences(...this.data);
     const floors = { radius_m: numericalFloor(col(this.data[0], "radius_m")), speed_m_s: numericalFloor(col(this.data[0], "speed_m_s")) };
     clear(this.max);

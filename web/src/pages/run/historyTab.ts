@@ -11,7 +11,7 @@ import type { RunStore } from "./state";
 export class HistoryTab {
   readonly panel: HistoryPanel;
 
-  constructor(store: RunStore, form: RunForm) {
+  constructor(store: RunStore, form: RunForm, compare: (run: RunInfo) => void) {
     this.panel = new HistoryPanel({
       open: async (run: RunInfo) => {
         const detail = await api.run(run.id);
@@ -20,6 +20,7 @@ export class HistoryTab {
         await store.set({ tab: "plots" });
         window.scrollTo({ top: 0, behavior: "smooth" });
       },
+      compare,
       rename: async (run, name) => {
         await api.rename(run.id, name);
         await this.refresh();

@@ -15,6 +15,7 @@ import { ComparePanel } from "./comparePanel";
 import { RunForm } from "./form";
 import { HistoryTab } from "./historyTab";
 import { OrbitPanel } from "./orbitPanel";
+import { PairPanel } from "./pairPanel";
 import { PlotsPanel } from "./plotsPanel";
 import { type RunStore, type TabId, runStore } from "./state";
 import { Toolbar } from "./toolbar";
@@ -44,12 +45,15 @@ export class RunPage implements Page {
         report: api.downloadUrl(id, "report"),
       });
     });
-    const history = new HistoryTab(this.store, this.form);
+    const pair = new PairPanel(this.store, this.form);
+    const history = new HistoryTab(this.store, this.form, (run) => {
+      void this.store.set({ tab: "compare" }).then(() => pair.choose(run.id));
+    });
     const tabs = new Tabs<TabId>(
       [
         { id: "plots", key: "tabPlots", panel: new PlotsPanel(this.store, this.form).el },
         { id: "orbit", key: "tabOrbit", panel: new OrbitPanel(this.store).el },
-        { id: "compare", key: "tabCompare", panel: new ComparePanel(this.store, this.form).el },
+        { id: "compare", key: "tabCompare", panel: h("div", { class: "compare-tab" }, new ComparePanel(this.store, this.form).el, pair.el) },
         { id: "history", key: "tabHistory", panel: history.panel.el },
       ],
       (id) => void this.store.set({ tab: id }),

@@ -3,28 +3,20 @@
 
 import { plotEmpty, plotRun } from "../../plots/plots";
 import { h } from "../../ui/dom";
-import { plotFrame } from "../../ui/plotFrame";
+import { runPlotFrames, runPlotHosts } from "../../ui/plotFrame";
 import type { RunForm } from "./form";
 import type { RunStore } from "./state";
 
 export class PlotsPanel {
   readonly el: HTMLElement;
-  readonly hosts = {
-    speed: h("div", { class: "plot", id: "plot-speed" }),
-    radius: h("div", { class: "plot", id: "plot-radius" }),
-    angles: h("div", { class: "plot", id: "plot-angles" }),
-    rates: h("div", { class: "plot", id: "plot-rates" }),
-    thrusters: h("div", { class: "plot", id: "plot-thrusters" }),
-  };
+  readonly hosts = runPlotHosts("plot");
   private dirty = true;
 
   constructor(
     private store: RunStore,
     private form: RunForm,
   ) {
-    this.el = h("div", { class: "plots-grid" }, ...(["speed", "radius", "angles", "rates", "thrusters"] as const).map((k) =>
-        plotFrame(this.hosts[k], (({ speed: "plotSpeed", radius: "plotRadius", angles: "plotAngles", rates: "plotRates", thrusters: "plotThrusters" }) as const)[k]),
-      ));
+    this.el = h("div", { class: "plots-grid" }, ...runPlotFrames(this.hosts));
     store.on(["loaded", "lang", "plotlyReady"], () => {
       this.dirty = true;
       return this.draw();
