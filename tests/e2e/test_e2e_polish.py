@@ -105,6 +105,13 @@ def test_print_is_one_clean_page(page: Page):
     expect(page.locator(".params")).to_be_hidden()
     expect(page.locator("[data-result=da]")).to_be_visible()
     expect(page.locator("#plot-angles")).to_be_visible()
+    # the plots are redrawn for the paper's columns, the 3D view printed as a picture
+    for left, right in [("plot-speed", "plot-radius"), ("plot-angles", "plot-rates")]:
+        page.wait_for_function(
+            f"() => document.querySelector('#{left} .main-svg').getBoundingClientRect().right"
+            f" <= document.querySelector('#{right} .main-svg').getBoundingClientRect().left + 1"
+            f" && document.querySelector('#{right} .main-svg').getBoundingClientRect().right <= window.innerWidth + 1")
+    assert page.evaluate("document.querySelector('#view3d img.print-snapshot').src").startswith("data:image/png")
     pdf = page.pdf(format="A4", print_background=False)
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     (ARTIFACTS / "print.pdf").write_bytes(pdf)
@@ -317,6 +324,8 @@ def test_compare_any_two_runs(page: Page):
     expect(page.locator("#pair-speed .scatterlayer .trace")).to_have_count(2)
     expect(page.locator("#pair-angles .scatterlayer .trace")).to_have_count(6)
     expect(page.locator("#pair-d-orbit .main-svg").first).to_be_visible()
+    expect(page.get_by_label("Run A")).to_have_value(first)  # the picks stay after the list refreshes
+    expect(page.get_by_label("Run B")).to_have_value(second)
     # a run and the current form: the form is run first
     mass.fill("7")
     mass.press("Tab")

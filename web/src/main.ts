@@ -8,6 +8,7 @@ import type { Page } from "./pages/page";
 import { RunPage } from "./pages/run/page";
 import { h } from "./ui/dom";
 import { languageSelect } from "./ui/languageSelect";
+import { preparePrint } from "./ui/print";
 
 /** the pages by the first part of the hash (#/run...); a new page is one more line */
 const PAGES: Record<string, () => Page> = {
@@ -36,6 +37,7 @@ async function main(root: HTMLElement): Promise<void> {
   document.documentElement.lang = lang();
   apply(document.body);
   window.__impulso = page.probe();
+  preparePrint();
   if (await page.start()) document.body.dataset.ready = "true";
 }
 

@@ -13,10 +13,15 @@ import { THRUSTER_IDS } from "../model/layout";
 type Plotly = any;
 let plotly: Promise<Plotly> | null = null;
 
+let loaded: Plotly | null = null;
+
 export function loadPlotly(): Promise<Plotly> {
-  plotly ??= import("plotly.js-basic-dist-min").then((m) => m.default ?? m);
+  plotly ??= import("plotly.js-basic-dist-min").then((m) => (loaded = m.default ?? m));
   return plotly;
 }
+
+/** Plotly when it has loaded (for work that cannot wait, as a print starting) */
+export const plotlyNow = (): Plotly | null => loaded;
 
 const COLORS = ["#e5484d", "#30a46c", "#3e63dd", "#f5a524", "#8e4ec6", "#12a594", "#d6409f", "#6e56cf"];
 

@@ -34,6 +34,7 @@ export class Toolbar {
       h("button", { type: "button", class: "secondary", i18n: "importYaml", onclick: () => fileInput.click() }),
       fileInput,
       h("button", { type: "button", class: "secondary", i18n: "exportYaml", onclick: () => void this.exportYaml() }),
+      h("button", { type: "button", class: "secondary", i18n: "printReport", id: "print", onclick: () => window.print() }),
     );
   }
 
