@@ -243,6 +243,8 @@ def test_spanish_results_history_and_presets(page: Page):
     expect(page.locator("[data-result=perigee] th")).to_have_text("Altura del perigeo (km)")
     da = page.locator('[data-result="da"] td.sim').inner_text()
     assert re.fullmatch(r"20,\d{3}", da), da  # the locale's decimal comma
+    expect(page.locator("#sim-time-value")).to_have_text("10,00 s")
+    expect(page.locator("#status")).to_have_text(re.compile(r"^\S.* (\d+ ms|\d+,\d s)$"))
     expect(page.locator(".solver")).to_contain_text("pasos")
     expect(page.locator(".solver")).to_contain_text("evaluaciones")
     assert "steps" not in page.locator(".solver").inner_text()

@@ -179,6 +179,7 @@ const en = {
   pairRates: "Rate differences (B − A)",
   pairOrbit: "Orbit differences (B − A)",
   historyCompare: "Compare",
+  noWebgl: "3D needs WebGL, which this browser does not offer.",
 };
 
 export type Key = keyof typeof en;
@@ -358,6 +359,7 @@ const es: Record<Key, string> = {
   pairRates: "Diferencias de velocidades angulares (B − A)",
   pairOrbit: "Diferencias de órbita (B − A)",
   historyCompare: "Comparar",
+  noWebgl: "El 3D necesita WebGL, que este navegador no ofrece.",
 };
 
 

@@ -32,15 +32,18 @@ export function fmtSci(x: number | null | undefined, digits = 4, locale = "en"):
   return text.replace("-", "−").replace(".", mark);
 }
 
-export function fmtDuration(seconds: number): string {
+export function fmtDuration(seconds: number, locale = "en"): string {
   if (!Number.isFinite(seconds)) return "—";
   if (seconds < 1) return `${Math.round(seconds * 1000)} ms`;
-  if (seconds < 120) return `${seconds.toFixed(1)} s`;
+  if (seconds < 120) return `${fmt(seconds, 1, locale)} s`;
   return `${Math.floor(seconds / 60)} min ${Math.round(seconds % 60)} s`;
 }
 
 /** the simulation time shown beside the slider */
-export function fmtSimTime(t: number, total: number): string {
+export function fmtSimTime(t: number, total: number, locale = "en"): string {
   const digits = total <= 100 ? 2 : total <= 10000 ? 1 : 0;
-  return `${t.toFixed(digits)} s`;
+  return `${fmt(t, digits, locale)} s`;
 }
+
+/** the locale tag Intl gets for the app's language */
+export const localeOf = (lang: string): string => (lang === "es" ? "es-ES" : "en-US");

@@ -2,6 +2,7 @@
 // arrows and triads.
 
 import * as THREE from "three";
+import { t } from "../i18n";
 import { OrbitControls } from "three/examples/jsm/controls/OrbitControls.js";
 
 export const AXIS_COLORS = [0xe5484d, 0x30a46c, 0x3e63dd];
@@ -21,7 +22,8 @@ export function makeRenderer(host: HTMLElement): THREE.WebGLRenderer | null {
   } catch {
     const note = document.createElement("p");
     note.className = "no-webgl";
-    note.textContent = "3D needs WebGL, which this browser does not offer.";
+    note.setAttribute("data-i18n", "noWebgl");
+    note.textContent = t("noWebgl");
     host.append(note);
     return null;
   }

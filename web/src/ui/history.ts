@@ -2,7 +2,7 @@
 
 import type { RunInfo } from "../api/client";
 import { type Key, lang, t } from "../i18n";
-import { fmtDate } from "../model/format";
+import { fmtDate, localeOf } from "../model/format";
 import { clear, h } from "./dom";
 
 export interface HistoryActions {
@@ -37,7 +37,7 @@ export class HistoryPanel {
       return;
     }
     for (const run of this.runs) {
-      const when = fmtDate(run.created_at, lang() === "es" ? "es-ES" : "en-GB");
+      const when = fmtDate(run.created_at, localeOf(lang()));
       const status = h("span", { class: `status status-${run.status}`, "data-status": run.status }, t(`run_${run.status}` as Key));
       // a cancelled run's error is the word "cancelled" again: the status says it already
       const error = run.error && run.status !== "cancelled" && run.error.trim().toLowerCase() !== run.status ? run.error : null;

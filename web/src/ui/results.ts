@@ -3,7 +3,7 @@
 
 import { type Key, lang, t } from "../i18n";
 import type { Summary } from "../api/client";
-import { fmt as fmtEn, fmtCount, fmtSci as fmtSciEn } from "../model/format";
+import { fmt as fmtEn, fmtCount, fmtSci as fmtSciEn, localeOf } from "../model/format";
 import { clear, h } from "./dom";
 
 interface Row {
@@ -13,7 +13,7 @@ interface Row {
   analytic?: (s: Summary, a0: number) => string;
 }
 
-const locale = () => (lang() === "es" ? "es-ES" : "en-US");
+const locale = () => localeOf(lang());
 const fmt = (x: number | null | undefined, d = 3) => fmtEn(x, d, locale());
 const fmtSci = (x: number | null | undefined, d = 4) => fmtSciEn(x, d, locale());
 const km = (m: number | null | undefined, d = 4) => fmt(m === null || m === undefined ? m : m / 1000, d);

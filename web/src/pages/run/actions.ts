@@ -1,9 +1,9 @@
 // Simulate, Cancel and Reset, the progress bar and the status line.
 
 import { ApiError, InvalidScenario, api, follow } from "../../api/client";
-import { type Key, t } from "../../i18n";
+import { type Key, lang, t } from "../../i18n";
 import type { Built } from "../../model/form";
-import { fmtDuration } from "../../model/format";
+import { fmtDuration, localeOf } from "../../model/format";
 import { h } from "../../ui/dom";
 import type { RunForm } from "./form";
 import { loadRun, type Timing } from "./runs";
@@ -24,6 +24,8 @@ export class ActionsPanel {
   private progressText = h("span", { class: "progress-text", id: "progress-text" }, "0%");
   private status = h("p", { class: "status", role: "status", "aria-live": "polite", id: "status" });
   private statusKey: { key: Key; args?: Record<string, string | number> } | null = null;
+  /** the last run's time (s), formatted in the language of the moment */
+  private took = 0;
   private activeRun: string | null = null;
 
   constructor(
@@ -46,7 +48,7 @@ export class ActionsPanel {
       this.cancelBtn.disabled = !s.busy || !this.activeRun;
     });
     store.on(["lang"], () => {
-      if (this.statusKey) this.status.textContent = t(this.statusKey.key, this.statusKey.args);
+      if (this.statusKey) this.status.textContent = this.statusText(this.statusKey.key, this.statusKey.args);
     });
     store.on(["loaded"], (s) => {
       if (s.loaded) this.setProgress(1);
@@ -66,8 +68,12 @@ export class ActionsPanel {
 
   setStatus(key: Key | null, args?: Record<string, string | number>): void {
     this.statusKey = key ? { key, args } : null;
-    this.status.textContent = key ? t(key, args) : "";
+    this.status.textContent = key ? this.statusText(key, args) : "";
     this.status.dataset.state = key ?? "";
+  }
+
+  private statusText(key: Key, args?: Record<string, string | number>): string {
+    return t(key, key === "statusDone" ? { t: fmtDuration(this.took, localeOf(lang())) } : args);
   }
 
   async simulate(): Promise<void> {
@@ -111,7 +117,8 @@ export class ActionsPanel {
       try {
         const timing = await loadRun(this.store, id, t0);
         this.timings.push({ ...timing, post_ms: tPost - t0, progress_ms: tDone - tPost });
-        this.setStatus("statusDone", { t: fmtDuration((performance.now() - t0) / 1000) });
+        this.took = (performance.now() - t0) / 1000;
+        this.setStatus("statusDone");
       } catch (err) {
         this.failed(err, built);
       }

@@ -2,7 +2,8 @@
 // shows the form's box at its initial angles; after one, the run at the chosen instant.
 
 import { type Quat, eulerToQuat } from "../../model/attitude";
-import { fmtSimTime } from "../../model/format";
+import { lang } from "../../i18n";
+import { fmtSimTime, localeOf } from "../../model/format";
 import { firingIds } from "../../model/layout";
 import { bodyInLvlh, col, maskAt } from "../../model/timeseries";
 import { AttitudeView } from "../../scene/attitudeView";
@@ -46,6 +47,9 @@ export class ViewCard {
     );
     this.view = new AttitudeView(host);
     store.on(["loaded"], (s) => this.show(s.loaded !== null));
+    store.on(["lang"], (s) => {
+      this.timeOut.textContent = fmtSimTime(s.loaded ? s.time : 0, Number(this.slider.max), localeOf(lang()));
+    });
     store.on(["formRev"], (s) => {
       if (!s.loaded) this.showForm();
     });
@@ -59,7 +63,7 @@ export class ViewCard {
       this.slider.max = "10";
       this.slider.disabled = true;
       this.playBtn.disabled = true;
-      this.timeOut.textContent = fmtSimTime(0, 10);
+      this.timeOut.textContent = fmtSimTime(0, 10, localeOf(lang()));
       this.showForm();
       return;
     }
@@ -87,7 +91,7 @@ export class ViewCard {
     const run = this.store.get().loaded;
     if (!run) return;
     this.slider.value = String(time);
-    this.timeOut.textContent = fmtSimTime(time, Number(this.slider.max));
+    this.timeOut.textContent = fmtSimTime(time, Number(this.slider.max), localeOf(lang()));
     this.view.setOrientation(bodyInLvlh(run.series, time));
     const firing = firingIds(maskAt(run.series, time));
     this.view.setFiring(firing);
