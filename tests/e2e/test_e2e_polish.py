@@ -270,8 +270,16 @@ def test_runs_get_names_a_user_can_tell_apart(page: Page):
     expect(names.first).to_contain_text("m=6")
     first, second = names.nth(0).inner_text(), names.nth(1).inner_text()
     assert first != second
-    assert re.search(r"Th1 5–5\.05 s · \d\d:\d\d:\d\d$", second), second
+    assert re.fullmatch(r"thesis · Th1 5–5\.05 s · \d\d:\d\d:\d\d", second), second
     assert number(page, "da") > 0
+    # a past run opened and run again: named after its preset, not after its old name
+    page.locator(".history-list li").nth(1).get_by_role("button", name=re.compile("^Open")).click()
+    expect(page.get_by_label("Mass (kg)", exact=True)).to_have_value("5")
+    runs = page.evaluate("window.__impulso.timings().length")
+    page.get_by_role("button", name="Simulate", exact=True).click()
+    page.wait_for_function(f"window.__impulso.timings().length === {runs + 1}")
+    page.get_by_role("tab", name="History").click()
+    expect(names.first).to_have_text(re.compile(r"^thesis · Th1 5–5\.05 s · \d\d:\d\d:\d\d$"))
 
 
 # 16 ---------------------------------------------------------------------------------------------

@@ -57,7 +57,7 @@ export class ComparePanel {
       this.status.textContent = t("statusInvalid");
       return;
     }
-    const built = this.form.built();
+    const built = this.form.built(true);
     void this.store.set({ busy: true });
     this.status.textContent = t("statusCompare", { p: 0 });
     try {

@@ -20,8 +20,10 @@ export class RunForm {
   readonly issues = h("ul", { class: "issues", "aria-live": "polite" });
   private base: Scenario = {} as Scenario;
   private defaults: Scenario = {} as Scenario;
-  /** the form as loaded, before the user's changes (for default run names) */
+  /** the form as loaded, before the user's changes: an unchanged name field is a default name */
   private loadedForm: FormState | null = null;
+  /** what a run's default name tells its changes against: the preset, or the defaults */
+  private presetForm: FormState | null = null;
   private presetName = "";
   private sketch: LayoutSketch;
   private validateTimer = 0;
@@ -49,12 +51,21 @@ export class RunForm {
     this.defaults = scenario;
   }
 
-  load(scenario: Scenario, preset = ""): void {
+  /** load a scenario; `preset` when it is one ("" for the thesis app's defaults), absent for a
+   * file, a past run or a link, whose changes are then told against the defaults */
+  load(scenario: Scenario, preset?: string): void {
     this.base = structuredClone(scenario);
-    this.presetName = preset;
-    void this.store.set({ preset });
+    void this.store.set({ preset: preset ?? "" });
     const form = formFromScenario(this.base);
     this.loadedForm = structuredClone(form);
+    if (preset !== undefined) {
+      this.presetForm = structuredClone(form);
+      this.presetName = preset || form.values.name;
+    } else {
+      this.presetForm = formFromScenario(this.defaults);
+      // a past run's default name starts with its preset: keep that, not the whole name
+      this.presetName = form.values.name.split(" · ")[0] || "untitled";
+    }
     this.touched.clear();
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
@@ -63,7 +74,7 @@ export class RunForm {
   }
 
   restoreDefaults(): void {
-    this.load(this.defaults);
+    this.load(this.defaults, "");
   }
 
   state(): FormState {
@@ -80,9 +91,9 @@ export class RunForm {
     const form = this.state();
     const built = scenarioFromForm(form, this.base);
     const loadedName = this.loadedForm?.values.name ?? "";
-    if (forRun && this.loadedForm && form.values.name.trim() === loadedName.trim()) {
-      (built.scenario as { name?: string }).name = defaultRunName(form, this.loadedForm, {
-        preset: this.presetName || loadedName || "untitled",
+    if (forRun && this.loadedForm && this.presetForm && form.values.name.trim() === loadedName.trim()) {
+      (built.scenario as { name?: string }).name = defaultRunName(form, this.presetForm, {
+        preset: this.presetName || "untitled",
         short: SHORT,
         at: new Date(),
         locale: lang() === "es" ? "es-ES" : "en-GB",

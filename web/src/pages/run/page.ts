@@ -71,7 +71,7 @@ export class RunPage implements Page {
       // the thesis app's defaults: its parameters, every thruster off (seed §5.2-5.3)
       const defaults = { ...(await api.preset("thesis")), firings: [] } as Scenario;
       this.form.setDefaults(defaults);
-      this.form.load(defaults);
+      this.form.load(defaults, "");
       void this.toolbar.listPresets();
       await this.url.restore();
     } catch {
