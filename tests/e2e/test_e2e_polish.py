@@ -48,7 +48,10 @@ def test_high_dpi_canvases_fit_their_column(browser, server, width, height, scal
     page = context.new_page()
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
-    page.wait_for_timeout(300)  # let the resize observers run
+    # the resize observers have run once the canvases match their hosts
+    page.wait_for_function(
+        "() => [...document.querySelectorAll('#view3d canvas, .sketch canvas')].every("
+        "c => c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2)")
     overflow = page.evaluate("document.documentElement.scrollWidth - window.innerWidth")
     for host in ["#view3d", ".sketch"]:
         canvas = page.locator(f"{host} canvas").bounding_box()
