@@ -1,13 +1,16 @@
 // Run history: every run the server keeps, newest first; open, rename, delete.
 
 import type { RunInfo } from "../api/client";
-import { t } from "../i18n";
+import { type Key, lang, t } from "../i18n";
+import { fmtDate, localeOf } from "../model/format";
 import { clear, h } from "./dom";
 
 export interface HistoryActions {
   open(run: RunInfo): void;
   rename(run: RunInfo, name: string): Promise<void>;
   remove(run: RunInfo): Promise<void>;
+  /** pick the run for "Compare two runs" */
+  compare(run: RunInfo): void;
 }
 
 export class HistoryPanel {
@@ -34,8 +37,10 @@ export class HistoryPanel {
       return;
     }
     for (const run of this.runs) {
-      const when = new Date(run.created_at * 1000).toLocaleString();
-      const status = h("span", { class: `status status-${run.status}` }, run.status);
+      const when = fmtDate(run.created_at, localeOf(lang()));
+      const status = h("span", { class: `status status-${run.status}`, "data-status": run.status }, t(`run_${run.status}` as Key));
+      // a cancelled run's error is the word "cancelled" again: the status says it already
+      const error = run.error && run.status !== "cancelled" && run.error.trim().toLowerCase() !== run.status ? run.error : null;
       const nameCell =
         this.editing === run.id
           ? this.editor(run)
@@ -43,12 +48,13 @@ export class HistoryPanel {
       const li = h(
         "li",
         { "data-run": run.id, class: run.group_id ? "grouped" : "" },
-        h("div", { class: "run-main" }, nameCell, h("span", { class: "meta" }, `${when} · ${run.model ?? ""}${run.group_id ? " · " + t("historyCompareGroup") : ""}`), run.error ? h("span", { class: "meta error-text" }, run.error) : null),
+        h("div", { class: "run-main" }, nameCell, h("span", { class: "meta" }, `${when} · ${run.model ?? ""}${run.group_id ? " · " + t("historyCompareGroup") : ""}`), error ? h("span", { class: "meta error-text" }, error) : null),
         status,
         h(
           "div",
           { class: "run-actions" },
           h("button", { type: "button", class: "secondary", disabled: run.status !== "done", "aria-label": `${t("historyOpen")} ${run.name}`, onclick: () => this.actions.open(run) }, t("historyOpen")),
+          h("button", { type: "button", class: "secondary", disabled: run.status !== "done", "aria-label": `${t("historyCompare")} ${run.name}`, onclick: () => this.actions.compare(run) }, t("historyCompare")),
           h("button", { type: "button", class: "secondary", "aria-label": `${t("historyRename")} ${run.name}`, onclick: () => this.startEdit(run) }, t("historyRename")),
           h("button", { type: "button", class: "danger", "aria-label": `${t("historyDelete")} ${run.name}`, onclick: () => this.actions.remove(run) }, t("historyDelete")),
         ),
