@@ -42,7 +42,14 @@ async function check(r: Response): Promise<Response> {
   }
   const detail = (body as { detail?: unknown } | null)?.detail;
   if (r.status === 422 && Array.isArray(detail)) throw new InvalidScenario(detail as ValidationIssue[]);
-  throw new ApiError(r.status, typeof detail === "string" ? detail : `${r.status} ${r.statusText}`);
+  // Every error answer names its field or reason: `detail` is a string or a list of issues.
+  const message =
+    typeof detail === "string"
+      ? detail
+      : Array.isArray(detail) && detail.length
+        ? (detail as { msg?: string; field?: string }[]).map((d) => (d.field ? `${d.field}: ${d.msg}` : d.msg)).join("; ")
+        : `${r.status} ${r.statusText}`;
+  throw new ApiError(r.status, message);
 }
 
 const json = (body: unknown): RequestInit => ({

@@ -68,7 +68,7 @@ export class RunPage implements Page {
 
   async start(): Promise<boolean> {
     try {
-      // the thesis app's defaults: its parameters, every thruster off (seed §5.2-5.3)
+      // the thesis app's defaults: its parameters, every thruster off (thesis sections 5.2-5.3)
       const defaults = { ...(await api.preset("thesis")), firings: [] } as Scenario;
       this.form.setDefaults(defaults);
       this.form.load(defaults, "");
