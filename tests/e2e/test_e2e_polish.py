@@ -345,3 +345,21 @@ def test_compare_any_two_runs(page: Page):
     page.get_by_label("Run B").select_option(label="Current form (run it)")
     page.get_by_role("button", name="Compare runs", exact=True).click()
     expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text("5 → 7", timeout=15000)
+
+
+# 13 ---------------------------------------------------------------------------------------------
+
+def test_mean_delta_a_beside_the_osculating_one_with_j2(page: Page):
+    """On cubesat-3u (J2 on) the table sets the mean Δa beside the impulse estimate; the thesis
+    preset (point mass) has no such row."""
+    thesis_example(page)
+    expect(page.locator('[data-result="da-mean"]')).to_have_count(0)
+    page.get_by_label("Preset", exact=True).select_option("cubesat-3u")
+    runs = page.evaluate("window.__impulso.timings().length")
+    page.get_by_role("button", name="Simulate", exact=True).click()
+    page.wait_for_function(f"window.__impulso.timings().length === {runs + 1}", timeout=60000)
+    mean = number(page, "da-mean")
+    estimate = float(page.locator('[data-result="da-mean"] td.analytic').inner_text().replace("−", "-").replace(",", ""))
+    osculating = number(page, "da")
+    assert abs(mean - estimate) < 0.1 * abs(estimate), (mean, estimate)
+    assert abs(osculating - estimate) > 1000, (osculating, estimate)

@@ -22,7 +22,7 @@ def test_presets(client):
     assert r.status_code == 200
     names = [p["name"] for p in r.json()]
     assert "thesis" in names
-    # every preset has a title: its file's first comment line
+    # every preset has a short title for the menu (impulso.presets.title)
     assert all(isinstance(p["title"], str) and p["title"] for p in r.json()), r.json()
     thesis = client.get("/api/presets/thesis").json()
     # the thesis app's defaults (the thesis, section 5.2)

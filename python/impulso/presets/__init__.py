@@ -33,7 +33,7 @@ TITLES = {
     "cubesat-1u": "1U CubeSat, 1 mN MEMS cold gas, 500 km",
     "cubesat-3u": "3U CubeSat, 10 mN cold gas, 500 km",
     "cubesat-6u": "6U CubeSat, 25 mN cold gas, 500 km",
-    "cubesat-3u-control": "3U CubeSat under closed-loop control: detumble, hold, slew",
+    "cubesat-3u-control": "3U CubeSat, closed-loop control",
 }
 
 

@@ -166,8 +166,8 @@ def health(request: Request) -> dict[str, Any]:
 @router.get("/presets", response_model=list[PresetInfo])
 def list_presets() -> list[dict[str, Any]]:
     presets = _presets()
-    # the title is the preset file's first comment line (impulso.presets.description)
-    return [{"name": name, "title": presets.description(name) or None} for name in presets.names()]
+    # a short label for menus (impulso.presets.title: at most 60 characters)
+    return [{"name": name, "title": presets.title(name)} for name in presets.names()]
 
 
 @router.get("/presets/{name}", response_model=Scenario, responses=_NOT_FOUND)

@@ -11,6 +11,8 @@ interface Row {
   label: Key;
   sim: (s: Summary, a0: number) => string;
   analytic?: (s: Summary, a0: number) => string;
+  /** Shown only when this holds (e.g. mean elements exist only with zonal harmonics). */
+  when?: (s: Summary) => boolean;
 }
 
 const locale = () => localeOf(lang());
@@ -26,6 +28,15 @@ const ROWS: Row[] = [
     label: "rDa",
     sim: (s, a0) => fmt(s.final?.a_m - a0, 3),
     analytic: (s) => fmt(s.analytic?.delta_a_m, 3),
+  },
+  // With J2 the osculating a swings by kilometres twice a revolution: the mean change is the
+  // one to set beside the impulse estimate (docs/models.md, "Mean elements").
+  {
+    key: "da-mean",
+    label: "rDaMean",
+    sim: (s) => fmt(s.mean?.delta_a_m, 3),
+    analytic: (s) => fmt(s.analytic?.delta_a_m, 3),
+    when: (s) => Boolean(s.mean),
   },
   { key: "apogee", label: "rApogee", sim: (s) => km(s.final?.apogee_altitude_m, 4), analytic: (s) => km(s.analytic?.apogee_altitude_m, 4) },
   { key: "perigee", label: "rPerigee", sim: (s) => km(s.final?.perigee_altitude_m, 4), analytic: (s) => km(s.analytic?.perigee_altitude_m, 4) },
@@ -78,6 +89,7 @@ export class ResultsPanel {
     );
     const tbody = h("tbody");
     for (const row of ROWS) {
+      if (row.when && !row.when(summary)) continue;
       tbody.append(
         h(
           "tr",

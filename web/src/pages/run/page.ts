@@ -1,4 +1,4 @@
-// The run page: the thesis's app (seed chapter 5) and more. Parameters and thrusters on the
+// The run page: the thesis's app (thesis chapter 5) and more. Parameters and thrusters on the
 // left; Simulate, progress, results and the 3D orientation on the right; plots, the orbit, the
 // model comparison and the history in tabs below. This file only builds and wires the panels.
 
