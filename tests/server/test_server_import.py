@@ -36,21 +36,21 @@ def test_health_answers_while_big_files_are_parsed(client):
             r = c.post("/api/scenarios/import", content=body, headers=YAML)
             results.append((r.status_code, time.monotonic()))
 
-    threads = [threading.Thread(target=post) for _ in range(3)]
+    # Eight posts (two are parsed at a time); health is asked all the while they are in flight.
+    threads = [threading.Thread(target=post) for _ in range(8)]
     for t in threads:
         t.start()
-    time.sleep(0.5)  # the imports are being parsed
-    latencies = []
-    for _ in range(3):
+    latencies, asked = [], []
+    while any(t.is_alive() for t in threads):
         t0 = time.monotonic()
         assert client.get("/api/health", timeout=30).status_code == 200
+        asked.append(t0)
         latencies.append(time.monotonic() - t0)
-        time.sleep(0.1)
-    health_done = time.monotonic()
+        time.sleep(0.02)
     for t in threads:
         t.join(120)
-    assert [code for code, _ in results] == [422, 422, 422]
-    assert min(at for _, at in results) > health_done, "the imports ended before health was asked"
+    assert [code for code, _ in results] == [422] * 8
+    assert min(asked) < min(at for _, at in results), "health was never asked while an import was in flight"
     assert max(latencies) < 2.0, latencies  # liveness, not speed: the loop was not blocked
 
 
