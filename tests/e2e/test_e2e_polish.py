@@ -363,3 +363,16 @@ def test_mean_delta_a_beside_the_osculating_one_with_j2(page: Page):
     osculating = number(page, "da")
     assert abs(mean - estimate) < 0.1 * abs(estimate), (mean, estimate)
     assert abs(osculating - estimate) > 1000, (osculating, estimate)
+
+
+# 12 ---------------------------------------------------------------------------------------------
+
+def test_a_low_orbit_is_warned_about_and_still_runs(page: Page):
+    altitude = page.get_by_label("Altitude (km)", exact=True)
+    altitude.fill("50")
+    altitude.press("Tab")
+    warning = page.locator(".issues li.warning")
+    expect(warning).to_contain_text("orbit.circular.altitude_km")
+    expect(warning).to_contain_text("no drag")
+    thesis_example(page)
+    assert number(page, "da") > 0

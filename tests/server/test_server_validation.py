@@ -102,3 +102,19 @@ def test_deep_nesting_and_other_media_types(client):
     r = client.post("/api/runs", content=b"name: x\n", headers={"content-type": "application/yaml"})
     assert r.status_code == 415 and r.json()["detail"][0]["field"] == "content-type"
     assert "application/json" in r.json()["detail"][0]["msg"]
+
+
+def test_warnings_come_with_the_validation_and_the_run(client, thesis):
+    """A valid scenario the run will not model faithfully (a 50 km orbit: no drag) is accepted,
+    and the answer says so, naming the field (docs/scenario.md, "Warnings")."""
+    import copy
+
+    sc = copy.deepcopy(thesis)
+    sc["orbit"]["circular"]["altitude_km"] = 50.0
+    r = client.post("/api/scenarios/validate", json=sc)
+    assert r.status_code == 200, r.text
+    (w,) = r.json()["warnings"]
+    assert w["field"] == "orbit.circular.altitude_km" and "no drag" in w["msg"]
+    created = client.post("/api/runs", json=sc)
+    assert created.status_code == 202 and created.json()["warnings"] == [w]
+    assert client.post("/api/scenarios/validate", json=thesis).json()["warnings"] == []

@@ -202,7 +202,12 @@ def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) ->
     except ImportError as exc:
         store.delete(rec.id)
         return _core_missing(exc)
-    return {"id": rec.id}
+    return {"id": rec.id, "warnings": _warnings(scenario)}
+
+
+def _warnings(scenario: Any) -> list[dict[str, str]]:
+    """The scenario's warnings (impulso.scenario.warnings): the run goes ahead, the user is told."""
+    return [{"field": w.field, "msg": w.reason} for w in scenario.warnings()]
 
 
 @router.get("/runs", response_model=list[RunInfo])
@@ -363,7 +368,11 @@ def validate_scenario(request: Request, scenario: Scenario = Depends(scenario_bo
     problem = _prepare(scenario, _limits(request))
     if problem is not None:
         return problem
-    return {"ok": True, "output_points": output_points(scenario.duration_s, getattr(scenario, "output_step_s", None))}
+    return {
+        "ok": True,
+        "output_points": output_points(scenario.duration_s, getattr(scenario, "output_step_s", None)),
+        "warnings": _warnings(scenario),
+    }
 
 
 @router.post(

@@ -23,8 +23,14 @@ class PresetInfo(BaseModel):
     title: str | None = None
 
 
+class ScenarioWarning(BaseModel):
+    field: str = Field(description="the path in the scenario the warning concerns")
+    msg: str = Field(description="what the run will not model faithfully, and why")
+
+
 class RunCreated(BaseModel):
     id: str
+    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
 
 
 class CompareCreated(BaseModel):
@@ -76,6 +82,7 @@ class Timeseries(BaseModel):
 class ValidationOk(BaseModel):
     ok: Literal[True] = True
     output_points: int
+    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
 
 
 class ValidationIssue(BaseModel):

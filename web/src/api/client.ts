@@ -15,6 +15,7 @@ export type PresetInfo = S["PresetInfo"];
 // summary.json's shape is docs/scenario.md's; the server passes it through as JSON
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type Summary = Record<string, any>;
+export type ScenarioWarning = components["schemas"]["ScenarioWarning"];
 
 /** a 422: the issues, each naming its field */
 export class InvalidScenario extends Error {
@@ -71,8 +72,10 @@ export const api = {
   async compare(scenario: Scenario): Promise<CompareCreated> {
     return (await check(await fetch("/api/compare", json(scenario)))).json();
   },
-  async validate(scenario: Scenario): Promise<void> {
-    await check(await fetch("/api/scenarios/validate", json(scenario)));
+  /** Resolves with the scenario's warnings (valid, but worth a word); rejects when it is invalid. */
+  async validate(scenario: Scenario): Promise<ScenarioWarning[]> {
+    const body = (await (await check(await fetch("/api/scenarios/validate", json(scenario)))).json()) as { warnings?: ScenarioWarning[] };
+    return body.warnings ?? [];
   },
   async runs(): Promise<RunInfo[]> {
     return (await check(await fetch("/api/runs"))).json();

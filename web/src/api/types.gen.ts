@@ -608,6 +608,11 @@ export interface components {
         RunCreated: {
             /** Id */
             id: string;
+            /**
+             * Warnings
+             * @description valid, but worth a word (docs/scenario.md)
+             */
+            warnings?: components["schemas"]["ScenarioWarning"][];
         };
         /** RunDetail */
         RunDetail: {
@@ -732,6 +737,19 @@ export interface components {
             integrator?: components["schemas"]["Integrator"];
             /** @description Closed-loop attitude control with the thrusters (docs/control.md). */
             control?: components["schemas"]["Control"] | null;
+        };
+        /** ScenarioWarning */
+        ScenarioWarning: {
+            /**
+             * Field
+             * @description the path in the scenario the warning concerns
+             */
+            field: string;
+            /**
+             * Msg
+             * @description what the run will not model faithfully, and why
+             */
+            msg: string;
         };
         /** Slew */
         Slew: {
@@ -889,6 +907,11 @@ export interface components {
             ok: true;
             /** Output Points */
             output_points: number;
+            /**
+             * Warnings
+             * @description valid, but worth a word (docs/scenario.md)
+             */
+            warnings?: components["schemas"]["ScenarioWarning"][];
         };
         /** Zonal */
         Zonal: {

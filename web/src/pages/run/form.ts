@@ -2,7 +2,7 @@
 // preset, an imported file, a past run), and their messages: the page's own checks first (not a
 // number, a pulse ending before it starts), the server's once those pass.
 
-import { InvalidScenario, type Scenario, api } from "../../api/client";
+import { InvalidScenario, type Scenario, type ScenarioWarning, api } from "../../api/client";
 import { lang, t } from "../../i18n";
 import { localIssues, type LocalIssue } from "../../model/checks";
 import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
@@ -150,11 +150,17 @@ export class RunForm {
     if (!this.checkLocally(this.touched)) return;
     const built = this.built();
     try {
-      await api.validate(built.scenario);
+      const warnings = await api.validate(built.scenario);
       this.clearIssues();
+      this.showWarnings(warnings);
     } catch (err) {
       if (err instanceof InvalidScenario) this.showIssues(err, built, this.touched);
     }
+  }
+
+  /** valid, but worth a word (an orbit the atmosphere would end): listed, the run still allowed */
+  showWarnings(warnings: ScenarioWarning[]): void {
+    for (const w of warnings) this.issues.append(h("li", { class: "warning", role: "note" }, `${t("warning")}: ${w.field}: ${w.msg}`));
   }
 
   clearIssues(): void {
