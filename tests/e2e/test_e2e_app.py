@@ -211,7 +211,11 @@ def test_history_survives_a_restart(page: Page, server):
     assert abs(number(page, "da") - 20.076) < 0.5
     expect(page.get_by_role("switch", name="Thruster 1")).to_have_attribute("aria-checked", "true")
     page.once("dialog", lambda d: d.accept())
+    # Opening a run ends by showing the plots: wait for that before going back to History, or
+    # the page's own switch to Plots can land after the click and hide the list.
+    expect(page.get_by_role("tab", name="Plots")).to_have_attribute("aria-selected", "true")
     page.get_by_role("tab", name="History").click()
+    expect(page.get_by_role("tab", name="History")).to_have_attribute("aria-selected", "true")
     page.locator(f'li[data-run="{run_id}"]').get_by_role("button", name=re.compile("^Delete")).click()
     expect(page.locator(f'li[data-run="{run_id}"]')).to_have_count(0)
 

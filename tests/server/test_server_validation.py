@@ -55,7 +55,7 @@ def test_not_json(client):
 
 def test_validate_ok(client, thesis):
     r = client.post("/api/scenarios/validate", json=thesis)
-    assert r.status_code == 200 and r.json() == {"ok": True, "output_points": 1001}
+    assert r.status_code == 200 and r.json() == {"ok": True, "output_points": 1001, "warnings": []}
 
 
 @pytest.mark.parametrize(
