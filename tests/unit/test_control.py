@@ -116,3 +116,22 @@ def test_the_time_series_carries_the_control_columns():
     # without control, the table is as before
     plain = impulso.simulate(impulso.presets.get("thesis"))
     assert plain.timeseries.column_names == list(COLUMNS)
+
+
+def test_point_turns_a_body_axis_to_nadir():
+    import numpy as np
+
+    # body x starts along track (LVLH): a 90° turn; the axis is given unnormalised on purpose
+    modes = [{"at_s": 0.0, "mode": "point", "axis_b": [2.0, 0.0, 0.0], "toward": "nadir"}]
+    res = impulso.simulate(
+        _scenario(**{"attitude.rate_rad_s": [0.0, -0.0011, 0.0], "control.modes": modes, "duration_s": 200.0})
+    )
+    c = res.columns
+    q = [c[k][-1] for k in ("qw", "qx", "qy", "qz")]
+    w, x, y, z = q
+    # body x in ECI: the first column of the rotation matrix of q
+    z_eci = np.array([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)])
+    r = np.array([c["x_m"][-1], c["y_m"][-1], c["z_m"][-1]])
+    off = np.degrees(np.arccos(np.clip(z_eci @ (-r / np.linalg.norm(r)), -1, 1)))
+    assert off < 0.5, off
+    assert c["mode"][-1] == 3 and abs(c["attitude_error_deg"][-1] - off) < 1e-6

@@ -23,7 +23,7 @@ fn problem() -> Problem {
     let (r, v) = elements::to_state(MU_EARTH, a, 0.0, 51.6f64.to_radians(), 0.0, 0.0, 0.0).unwrap();
     let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
     let n = (MU_EARTH / (a * a * a)).sqrt();
-    let hold = ModeSpec { start: 0.0, mode: ModeKind::Hold, reference: TargetFrame::Lvlh, q_ref_from_target: [1.0, 0.0, 0.0, 0.0], max_rate: 0.0 };
+    let hold = ModeSpec { reference: TargetFrame::Lvlh, ..ModeSpec::new(0.0, ModeKind::Hold) };
     Problem {
         duration: 2.0 * std::f64::consts::PI / n,
         output_step: 10.0,

@@ -140,6 +140,9 @@ def _control(s: Scenario) -> dict | None:
             spec.update(reference=m.reference, q_ref_from_target=[float(x) for x in q])
         if m.mode == "slew":
             spec["max_rate"] = math.radians(m.max_rate_deg_s)
+        if m.mode == "point":
+            unit = lambda v: [x / math.hypot(*v) for x in v]  # noqa: E731
+            spec.update(axis_b=unit(m.axis_b), toward=m.toward, direction_eci=unit(m.direction_eci))
         modes.append(spec)
     return {
         "period": c.period_s(),

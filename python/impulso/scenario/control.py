@@ -6,7 +6,8 @@ feedback PD law whose natural frequency is `2π · gains.bandwidth_hz` and dampi
 couples where the layout has them) and modulates them into pulses no shorter than
 `thrusters.min_on_time_s` (docs/control.md). Modes run from their `at_s` to the next one's:
 `detumble` (rate damping), `hold` (3-2-1 angles relative to LVLH or ECI) and `slew` (the same
-target, reached by a reference turning at most `max_rate_deg_s` about one axis). Hand-written
+target, reached by a reference turning at most `max_rate_deg_s` about one axis) and `point` (a
+body axis along the velocity, nadir or an inertial direction, the roll about it left free). Hand-written
 `firings` still apply on top.
 """
 
@@ -57,7 +58,28 @@ class Slew(_Strict):
     )
 
 
-Mode = Annotated[Union[Detumble, Hold, Slew], Field(discriminator="mode")]
+class Point(_Strict):
+    at_s: _Time = Field(description="When the mode starts, s.")
+    mode: Literal["point"]
+    axis_b: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
+        default_factory=lambda: [1.0, 0.0, 0.0], description="The body axis to point (body axes; normalised)."
+    )
+    toward: Literal["velocity", "anti_velocity", "nadir", "zenith", "inertial"] = Field(
+        "velocity", description="What it points at; `inertial` takes `direction_eci`."
+    )
+    direction_eci: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
+        default_factory=lambda: [1.0, 0.0, 0.0], description="`toward: inertial`: the direction in ECI (normalised)."
+    )
+
+    @model_validator(mode="after")
+    def _nonzero(self) -> "Point":
+        for name in ("axis_b", "direction_eci"):
+            if math.hypot(*getattr(self, name)) < 1e-9:
+                raise Rule("must be a non-zero vector", name)
+        return self
+
+
+Mode = Annotated[Union[Detumble, Hold, Slew, Point], Field(discriminator="mode")]
 
 
 class Gains(_Strict):
@@ -79,7 +101,8 @@ class Control(_Strict):
     gains: Gains = Field(default_factory=Gains)
     modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
         description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
-        "pitch_deg, roll_deg} or {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s}."
+        "pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or "
+        "{at_s, mode: point, axis_b, toward, direction_eci}."
     )
 
     @model_validator(mode="after")

@@ -357,9 +357,9 @@ export interface components {
             gains?: components["schemas"]["Gains"];
             /**
              * Modes
-             * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg} or {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s}.
+             * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci}.
              */
-            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"])[];
+            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"] | components["schemas"]["Point"])[];
         };
         /** CustomThruster */
         CustomThruster: {
@@ -596,6 +596,36 @@ export interface components {
              * @default 2026-01-01T00:00:00Z
              */
             epoch: string;
+        };
+        /** Point */
+        Point: {
+            /**
+             * At S
+             * @description When the mode starts, s.
+             */
+            at_s: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "point";
+            /**
+             * Axis B
+             * @description The body axis to point (body axes; normalised).
+             */
+            axis_b?: number[];
+            /**
+             * Toward
+             * @description What it points at; `inertial` takes `direction_eci`.
+             * @default velocity
+             * @enum {string}
+             */
+            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial";
+            /**
+             * Direction Eci
+             * @description `toward: inertial`: the direction in ECI (normalised).
+             */
+            direction_eci?: number[];
         };
         /** PresetInfo */
         PresetInfo: {

@@ -31,6 +31,20 @@ pub enum ModeKind {
     Detumble,
     Hold,
     Slew,
+    Point,
+}
+
+/// `point`: the direction a body axis is turned to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Toward {
+    #[default]
+    Velocity,
+    AntiVelocity,
+    Nadir,
+    Zenith,
+    /// `direction_eci`.
+    Inertial,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -60,6 +74,34 @@ pub struct ModeSpec {
     /// `slew`: the reference turns at most this fast, rad/s.
     #[serde(default)]
     pub max_rate: f64,
+    /// `point`: the body axis (body axes) and what it points at.
+    #[serde(default = "body_x")]
+    pub axis_b: [f64; 3],
+    #[serde(default)]
+    pub toward: Toward,
+    /// `point` toward `inertial`: the direction in ECI.
+    #[serde(default = "body_x")]
+    pub direction_eci: [f64; 3],
+}
+
+fn body_x() -> [f64; 3] {
+    [1.0, 0.0, 0.0]
+}
+
+impl ModeSpec {
+    /// A mode of `kind` from `start`, every other field at its default (as the JSON leaves them).
+    pub fn new(start: f64, mode: ModeKind) -> Self {
+        ModeSpec {
+            start,
+            mode,
+            reference: TargetFrame::Lvlh,
+            q_ref_from_target: identity(),
+            max_rate: 0.0,
+            axis_b: body_x(),
+            toward: Toward::Velocity,
+            direction_eci: body_x(),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -109,6 +151,12 @@ impl ControlSpec {
             last = m.start;
             if m.mode == ModeKind::Slew && !(m.max_rate.is_finite() && m.max_rate > 0.0) {
                 return Err(Error::invalid(format!("control.modes[{k}].max_rate"), "a slew needs a positive rate limit"));
+            }
+            for (name, v) in [("axis_b", m.axis_b), ("direction_eci", m.direction_eci)] {
+                let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if !(n.is_finite() && (n - 1.0).abs() < 1e-9) {
+                    return Err(Error::invalid(format!("control.modes[{k}].{name}"), "must be a unit vector"));
+                }
             }
             let n = m.q_ref_from_target.iter().map(|x| x * x).sum::<f64>().sqrt();
             if !((n - 1.0).abs() < 1e-9) {
@@ -205,7 +253,7 @@ impl Controller {
         }
         let active = ActiveMode { spec: *m, slew_start: self.slew_start };
         self.active = Some(active);
-        let goal = active.goal(t, &r, &v);
+        let goal = active.goal(t, &r, &v, &q);
         let (tau, error) = law::command(&goal, &self.gains, inertia_b, &q, &w);
         self.torque_cmd = tau;
         if m.mode != ModeKind::Detumble {
@@ -255,10 +303,12 @@ impl ActiveMode {
             ModeKind::Detumble => 0.0,
             ModeKind::Hold => 1.0,
             ModeKind::Slew => 2.0,
+            ModeKind::Point => 3.0,
         }
     }
 
-    pub fn goal(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Goal {
+    /// What the law aims at, at `t`, for the state (r, v, q) there.
+    pub fn goal(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> Goal {
         let m = &self.spec;
         let [qw, qx, qy, qz] = m.q_ref_from_target;
         let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
@@ -266,6 +316,25 @@ impl ActiveMode {
         match m.mode {
             ModeKind::Detumble => Goal::Detumble,
             ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
+            ModeKind::Point => {
+                // The attitude nearest the present one with the axis on the direction: the
+                // shortest rotation that takes one to the other. The direction turns with the
+                // orbit (velocity, nadir) or stays (inertial); its rate is fed forward.
+                let (d, omega_d) = match m.toward {
+                    Toward::Inertial => (Vector3::from(m.direction_eci), Vector3::zeros()),
+                    Toward::Velocity => (v.normalize(), r.cross(v) / r.norm_squared()),
+                    Toward::AntiVelocity => (-v.normalize(), r.cross(v) / r.norm_squared()),
+                    Toward::Nadir => (-r.normalize(), r.cross(v) / r.norm_squared()),
+                    Toward::Zenith => (r.normalize(), r.cross(v) / r.norm_squared()),
+                };
+                let axis_eci = q_eci_from_b.transform_vector(&Vector3::from(m.axis_b));
+                let turn = UnitQuaternion::rotation_between(&axis_eci, &d).unwrap_or_else(|| {
+                    // Exactly opposite: a half turn about any perpendicular.
+                    let other = if axis_eci.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
+                    UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis_eci.cross(&other)), std::f64::consts::PI)
+                });
+                Goal::Hold { q_eci_from_target: turn * q_eci_from_b, omega_target_eci: omega_d }
+            }
             ModeKind::Slew => {
                 let start = self.slew_start.unwrap_or(q_ref_from_target);
                 // One rotation about a fixed axis from the start to the target, taken at the
@@ -286,7 +355,7 @@ impl ActiveMode {
 
     /// The attitude error at `t`, rad (NaN while detumbling: there is no target).
     pub fn error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> f64 {
-        match self.goal(t, r, v) {
+        match self.goal(t, r, v, q_eci_from_b) {
             Goal::Detumble => f64::NAN,
             Goal::Hold { q_eci_from_target, .. } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
         }

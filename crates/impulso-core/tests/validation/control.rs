@@ -13,7 +13,7 @@ const ISP: f64 = 60.0;
 const SIZE: [f64; 3] = [0.1, 0.1, 0.34];
 
 fn mode(start: f64, mode: ModeKind) -> ModeSpec {
-    ModeSpec { start, mode, reference: TargetFrame::Lvlh, q_ref_from_target: [1.0, 0.0, 0.0, 0.0], max_rate: 0.0 }
+    ModeSpec::new(start, mode)
 }
 
 fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem {
@@ -110,7 +110,12 @@ fn control_holds_lvlh_within_a_tenth_of_a_degree() {
 fn control_slews_at_the_rate_limit_and_settles_when_the_bandwidth_says() {
     let n = (impulso_core::constants::MU_EARTH / (impulso_core::constants::R_EARTH + 500e3).powi(3)).sqrt();
     let target = impulso_core::attitude::quat_from_dcm(&impulso_core::attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose());
-    let slew = ModeSpec { start: 10.0, mode: ModeKind::Slew, reference: TargetFrame::Lvlh, q_ref_from_target: impulso_core::attitude::quat_to_array(&target), max_rate: 1.5f64.to_radians() };
+    let slew = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        q_ref_from_target: impulso_core::attitude::quat_to_array(&target),
+        max_rate: 1.5f64.to_radians(),
+        ..ModeSpec::new(10.0, ModeKind::Slew)
+    };
     let modes = vec![mode(0.0, ModeKind::Hold), slew];
     let out = run(&cubesat_3u([0.0, -n, 0.0], 220.0, control(0.01, 0.1, modes)));
     let t = &out.table;
@@ -128,4 +133,31 @@ fn control_slews_at_the_rate_limit_and_settles_when_the_bandwidth_says() {
         }
     }
     assert!(worst < 0.5, "worst error after {settle} s: {worst} deg");
+}
+
+/// Point body x at nadir, starting on LVLH (body x along track): a 90° turn, after which the
+/// axis follows nadir round the orbit within 0.5° (the loop's 1 % settling time after a 90° turn
+/// at the bandwidth's pace is well inside the 400 s allowed).
+#[test]
+fn control_points_a_body_axis_at_nadir() {
+    use impulso_core::control::Toward;
+    let n = (impulso_core::constants::MU_EARTH / (impulso_core::constants::R_EARTH + 500e3).powi(3)).sqrt();
+    let point = ModeSpec { axis_b: [1.0, 0.0, 0.0], toward: Toward::Nadir, ..ModeSpec::new(0.0, ModeKind::Point) };
+    let out = run(&cubesat_3u([0.0, -n, 0.0], 600.0, control(0.01, 0.1, vec![point])));
+    let t = &out.table;
+    let ts = col(t, "t_s");
+    let mut worst: f64 = 0.0;
+    for k in 0..ts.len() {
+        let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(col(t, "qw")[k], col(t, "qx")[k], col(t, "qy")[k], col(t, "qz")[k]));
+        let r = nalgebra::Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
+        let x_eci = q.transform_vector(&nalgebra::Vector3::x());
+        let off = x_eci.angle(&(-r)).to_degrees();
+        if ts[k] >= 400.0 {
+            worst = worst.max(off);
+        }
+        // the error column is the same angle
+        let e = t.control.as_ref().expect("control columns")[3][k];
+        assert!((e - off).abs() < 1e-6 * off.max(1.0) + 1e-9, "t = {}: error column {e} vs {off}", ts[k]);
+    }
+    assert!(worst < 0.5, "body x is {worst} deg off nadir after 400 s");
 }
