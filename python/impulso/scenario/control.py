@@ -32,34 +32,35 @@ class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", validate_default=True)
 
 
-class Detumble(_Strict):
+class _Mode(_Strict):
     at_s: _Time = Field(description="When the mode starts, s.")
+
+
+class Detumble(_Mode):
     mode: Literal["detumble"]
 
 
-class Hold(_Strict):
-    at_s: _Time = Field(description="When the mode starts, s.")
+class _Target(_Mode):
+    """A target attitude: 3-2-1 angles relative to LVLH or ECI."""
+
+    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the target angles are relative to.")
+    yaw_deg: _Angle = 0.0
+    pitch_deg: _Angle = 0.0
+    roll_deg: _Angle = 0.0
+
+
+class Hold(_Target):
     mode: Literal["hold"]
-    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the target angles are relative to.")
-    yaw_deg: _Angle = 0.0
-    pitch_deg: _Angle = 0.0
-    roll_deg: _Angle = 0.0
 
 
-class Slew(_Strict):
-    at_s: _Time = Field(description="When the mode starts, s.")
+class Slew(_Target):
     mode: Literal["slew"]
-    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the target angles are relative to.")
-    yaw_deg: _Angle = 0.0
-    pitch_deg: _Angle = 0.0
-    roll_deg: _Angle = 0.0
     max_rate_deg_s: Annotated[float, Field(gt=0.0, le=600.0, allow_inf_nan=False)] = Field(
         1.0, description="The reference turns from the attitude at the mode's start towards the target at most this fast, deg/s."
     )
 
 
-class Point(_Strict):
-    at_s: _Time = Field(description="When the mode starts, s.")
+class Point(_Mode):
     mode: Literal["point"]
     axis_b: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [1.0, 0.0, 0.0], description="The body axis to point (body axes; normalised)."

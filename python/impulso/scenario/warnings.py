@@ -42,18 +42,16 @@ def _orbit_kind(s) -> str:
 
 
 def _perigee_height(s) -> float | None:
+    from impulso.native import core
     from impulso.scenario.compile import initial_state
 
     r, v = initial_state(s)
     rn = math.sqrt(sum(x * x for x in r))
-    v2 = sum(x * x for x in v)
-    energy = 0.5 * v2 - MU_EARTH / rn
-    h = (
-        (r[1] * v[2] - r[2] * v[1]) ** 2 + (r[2] * v[0] - r[0] * v[2]) ** 2 + (r[0] * v[1] - r[1] * v[0]) ** 2
-    ) ** 0.5
-    e = math.sqrt(max(0.0, 1.0 + 2.0 * energy * h * h / (MU_EARTH * MU_EARTH)))
-    outward = sum(a * b for a, b in zip(r, v)) > 0
-    if h == 0 or (e >= 1 and outward):
-        # A radial line, or an escape already past its periapsis: the start is the lowest point.
+    try:
+        el = core().state_to_elements(MU_EARTH, r, v)
+    except ValueError:  # a radial line (no angular momentum): the start is all there is
         return rn - R_EARTH
-    return (h * h / MU_EARTH) / (1.0 + e) - R_EARTH  # p/(1 + e): the periapsis of every conic
+    if el["kind"] != "elliptic" and sum(a * b for a, b in zip(r, v)) > 0:
+        # An escape already past its periapsis: the start is the lowest point.
+        return rn - R_EARTH
+    return el["periapsis"] - R_EARTH

@@ -485,11 +485,6 @@ export interface components {
              */
             at_s: number;
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "hold";
-            /**
              * Reference
              * @description Frame the target angles are relative to.
              * @default lvlh
@@ -511,6 +506,11 @@ export interface components {
              * @default 0
              */
             roll_deg: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "hold";
         };
         /** Integrator */
         Integrator: {
@@ -789,11 +789,6 @@ export interface components {
              */
             at_s: number;
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "slew";
-            /**
              * Reference
              * @description Frame the target angles are relative to.
              * @default lvlh
@@ -815,6 +810,11 @@ export interface components {
              * @default 0
              */
             roll_deg: number;
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "slew";
             /**
              * Max Rate Deg S
              * @description The reference turns from the attitude at the mode's start towards the target at most this fast, deg/s.
