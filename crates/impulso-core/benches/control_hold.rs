@@ -44,7 +44,8 @@ fn problem() -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
-        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold] }),
+        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold], ..Default::default() }),
+        failures: vec![],
     }
 }
 

@@ -11,6 +11,7 @@ pub mod coupled;
 pub mod dynamics;
 pub mod elements;
 pub mod error;
+pub mod failures;
 pub mod frames;
 pub mod gravity;
 pub mod inertia;

@@ -95,8 +95,13 @@ impl Table {
         self.thrusters_on.is_empty()
     }
 
+    /// A column by name, the control columns included when the table has them.
     pub fn column(&self, name: &str) -> Option<&[f64]> {
-        COLUMNS.iter().position(|c| *c == name).map(|k| self.columns[k].as_slice())
+        if let Some(k) = COLUMNS.iter().position(|c| *c == name) {
+            return Some(self.columns[k].as_slice());
+        }
+        let k = CONTROL_COLUMNS.iter().position(|c| *c == name)?;
+        self.control.as_ref().map(|c| c[k].as_slice())
     }
 
     pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64) {

@@ -14,6 +14,7 @@ use nalgebra::{Matrix3, Vector3};
 use crate::control::{ActiveMode, ControlReport, Controller};
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::error::{Error, Result};
+use crate::failures;
 use crate::gravity::{Gravity, PointMass, Zonal, J2};
 use crate::inertia::{Diagonal, Full, Inertia};
 use crate::integrators::{DenseStep, Integrator, Settings, Stats, Wake};
@@ -331,7 +332,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
 
 fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
     let started = Instant::now();
-    let segs = segments(&p.firings, p.duration);
+    let segs = failures::apply(&p.failures, segments(&p.firings, p.duration));
     let mut run = Coupled::<G, I, GG>::new(p, body, ctl);
     match &p.control {
         None => {
@@ -342,7 +343,7 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
             run.finish(started, None)
         }
         Some(spec) => {
-            let mut controller = Controller::new(spec, &run.thrusters)?;
+            let mut controller = Controller::new(spec, &run.thrusters, &Vector3::from(p.com_b), &p.failures)?;
             let rows = run.rec.times.len();
             run.rec.table = std::mem::take(&mut run.rec.table).with_control(rows);
             controlled(&mut run, &mut controller, &segs)?;
@@ -402,6 +403,8 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
                 }
                 i += 1;
             }
+            // The valves as they are, not as they were told (the scheduled part already is).
+            let mask = failures::delivered(&p.failures, mask, mid);
             run.segment(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
         }
     }
@@ -412,7 +415,7 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
 fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control) -> Result<Output> {
     let started = Instant::now();
     let thrusters = thrusters_of(p);
-    let segs = segments(&p.firings, p.duration);
+    let segs = failures::apply(&p.failures, segments(&p.firings, p.duration));
     let mut integrator = Integrator::<N>::new(settings(p, rtol_of(p), &model.scales(p)));
     let mut y = model.initial_state(p);
     let mut rec = Recorder::new(p, ctl);

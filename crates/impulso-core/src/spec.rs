@@ -137,6 +137,9 @@ pub struct Problem {
     /// Closed-loop attitude control with the thrusters (on top of `firings`).
     #[serde(default)]
     pub control: Option<crate::control::ControlSpec>,
+    /// Valves stuck off or on from a given time (on hand-written firings and control alike).
+    #[serde(default)]
+    pub failures: Vec<crate::failures::FailureSpec>,
 }
 
 /// The most output rows a problem may ask for (4 GB of table).
@@ -288,11 +291,12 @@ impl Problem {
         if it.max_steps == 0 {
             return Err(Error::invalid("integrator.max_steps", "must be greater than 0"));
         }
+        crate::failures::validate(&self.failures, self.thrusters.len())?;
         if let Some(c) = &self.control {
             if self.model != AttitudeModel::Nonlinear {
                 return Err(Error::invalid("control", "needs the nonlinear attitude model"));
             }
-            c.validate(self.thrusters.len())?;
+            c.validate(self.thrusters.len(), [self.inertia_b[0][0], self.inertia_b[1][1], self.inertia_b[2][2]])?;
         }
         Ok(())
     }

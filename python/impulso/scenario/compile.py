@@ -11,6 +11,7 @@ import math
 
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
 from impulso.scenario.models import Scenario
+from impulso.scenario.thruster_faults import real_thrusters
 
 MAX_STEPS = 50_000_000
 
@@ -46,6 +47,11 @@ def thrusters_b(s: Scenario) -> list[dict]:
                 {"position_b": list(t.position_m), "direction_b": t.unit_direction(), "thrust": t.thrust_N, "isp": t.isp_s}
             )
     return out
+
+
+def real_thrusters_b(s: Scenario) -> list[dict]:
+    """The thrusters as the hardware has them: the table with each one's magnitude error and misalignment."""
+    return real_thrusters(thrusters_b(s), s.thrusters.errors)
 
 
 def initial_state(s: Scenario) -> tuple[list[float], list[float]]:
@@ -102,7 +108,7 @@ def compile_scenario(s: Scenario) -> dict:
         "inertia_b": s.spacecraft.inertia_b().tolist(),
         "inertia_scales_with_mass": True,
         "com_b": [0.0, 0.0, 0.0],
-        "thrusters": thrusters_b(s),
+        "thrusters": real_thrusters_b(s),
         "firings": [
             {"thruster": f.thruster - 1, "start": snap(f.start_s), "end": min(snap(f.end_s), s.duration_s)}
             for f in sorted(s.firings, key=lambda f: (f.start_s, f.thruster))
@@ -121,6 +127,9 @@ def compile_scenario(s: Scenario) -> dict:
         },
         "min_altitude": 0.0,
         "control": _control(s),
+        "failures": [
+            {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck} for f in s.thrusters.failures
+        ],
     }
 
 
@@ -144,10 +153,27 @@ def _control(s: Scenario) -> dict | None:
             unit = lambda v: [x / math.hypot(*v) for x in v]  # noqa: E731
             spec.update(axis_b=unit(m.axis_b), toward=m.toward, direction_eci=unit(m.direction_eci))
         modes.append(spec)
-    return {
+    spec = {
         "period": c.period_s(),
         "natural_frequency": 2.0 * math.pi * c.gains.bandwidth_hz,
         "damping": c.gains.damping,
         "min_on_time": s.thrusters.min_on_time_s,
         "modes": modes,
+        "knows_failures": c.knows_failures,
     }
+    if c.gains.explicit():
+        spec.update(kp=list(c.gains.kp_N_m_per_rad), kd=list(c.gains.kd_N_m_s_per_rad))
+    if c.modulation.kind == "pwpf":
+        m = c.modulation
+        spec["modulation"] = {"kind": "pwpf", "km": m.km, "tau": m.tau_s, "u_on": m.u_on, "u_off": m.u_off}
+    sn = c.sensors
+    spec["sensors"] = {
+        "attitude_noise": math.radians(sn.attitude_noise_deg),
+        "attitude_bias": [math.radians(x) for x in sn.attitude_bias_deg],
+        "rate_noise": math.radians(sn.rate_noise_deg_s),
+        "rate_bias": [math.radians(x) for x in sn.rate_bias_deg_s],
+        "seed": sn.seed,
+    }
+    if s.thrusters.errors:
+        spec["nominal_thrusters"] = thrusters_b(s)  # the allocation flies the table
+    return spec

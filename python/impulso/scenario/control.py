@@ -83,13 +83,81 @@ class Point(_Mode):
 Mode = Annotated[Union[Detumble, Hold, Slew, Point], Field(discriminator="mode")]
 
 
+_Vec3 = Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)]
+_PerAxis = Annotated[list[Annotated[float, Field(gt=0.0, le=1e6, allow_inf_nan=False)]], Field(min_length=3, max_length=3)]
+
+
 class Gains(_Strict):
+    """A bandwidth and damping (the same closed loop on every axis, whatever the inertia), or
+    explicit gains per body axis."""
+
     bandwidth_hz: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = Field(
         0.05, description="The attitude loop's natural frequency, Hz (ωn = 2π · bandwidth_hz)."
     )
     damping: Annotated[float, Field(gt=0.0, le=10.0, allow_inf_nan=False)] = Field(
         0.9, description="The attitude loop's damping ratio."
     )
+    kp_N_m_per_rad: _PerAxis | None = Field(
+        None, description="Explicit proportional gains about body x, y, z, N·m/rad (with kd_N_m_s_per_rad; "
+        "in place of bandwidth_hz and damping)."
+    )
+    kd_N_m_s_per_rad: _PerAxis | None = Field(
+        None, description="Explicit derivative gains about body x, y, z, N·m·s/rad."
+    )
+
+    @model_validator(mode="after")
+    def _one_form(self) -> "Gains":
+        explicit = (self.kp_N_m_per_rad is not None, self.kd_N_m_s_per_rad is not None)
+        if explicit[0] != explicit[1]:
+            raise Rule("explicit gains need both kp_N_m_per_rad and kd_N_m_s_per_rad",
+                       "kd_N_m_s_per_rad" if explicit[0] else "kp_N_m_per_rad")  # fmt: skip
+        if explicit[0]:
+            for name in ("bandwidth_hz", "damping"):
+                if name in self.model_fields_set:
+                    raise Rule("give either bandwidth_hz and damping or explicit gains, not both", name)
+        return self
+
+    def explicit(self) -> bool:
+        return self.kp_N_m_per_rad is not None
+
+
+class Remainder(_Strict):
+    kind: Literal["remainder"]
+
+
+class Pwpf(_Strict):
+    """Pulse-width pulse-frequency modulation: a first-order filter ahead of a Schmitt trigger."""
+
+    kind: Literal["pwpf"]
+    km: Annotated[float, Field(gt=0.0, le=100.0, allow_inf_nan=False)] = Field(4.5, description="Filter gain.")
+    tau_s: Annotated[float, Field(gt=0.0, le=1000.0, allow_inf_nan=False)] = Field(0.4, description="Filter time constant, s.")
+    u_on: Annotated[float, Field(gt=0.0, allow_inf_nan=False)] = Field(0.45, description="The valve opens at this filter level.")
+    u_off: Annotated[float, Field(ge=0.0, allow_inf_nan=False)] = Field(0.15, description="And closes at this one.")
+
+    @model_validator(mode="after")
+    def _levels(self) -> "Pwpf":
+        if not self.u_off < self.u_on:
+            raise Rule("must be below u_on (the trigger's hysteresis)", "u_off")
+        if not self.u_on < self.km:
+            raise Rule("must be below km (else the valve never opens)", "u_on")
+        return self
+
+
+Modulation = Annotated[Union[Remainder, Pwpf], Field(discriminator="kind")]
+
+
+class Sensors(_Strict):
+    """What the controller sees: the truth off by a constant bias and a white noise drawn at every tick."""
+
+    attitude_noise_deg: Annotated[float, Field(ge=0.0, le=180.0, allow_inf_nan=False)] = Field(
+        0.0, description="Attitude noise, deg, 1σ about each body axis."
+    )
+    attitude_bias_deg: _Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0], description="Attitude bias, deg (a rotation vector, body axes).")
+    rate_noise_deg_s: Annotated[float, Field(ge=0.0, le=1e4, allow_inf_nan=False)] = Field(
+        0.0, description="Rate noise, deg/s, 1σ per body axis."
+    )
+    rate_bias_deg_s: _Vec3 = Field(default_factory=lambda: [0.0, 0.0, 0.0], description="Rate bias, deg/s, body axes.")
+    seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the noise: the same seed gives the same run.")
 
 
 class Control(_Strict):
@@ -100,6 +168,16 @@ class Control(_Strict):
     )
     law: Literal["pd"] = Field("pd", description="pd: quaternion-feedback PD with gyroscopic compensation.")
     gains: Gains = Field(default_factory=Gains)
+    modulation: Modulation = Field(
+        default_factory=lambda: Remainder(kind="remainder"),
+        description="remainder: pulses of the asked length, none shorter than min_on_time_s; pwpf: whole periods "
+        "from a filter and a Schmitt trigger.",
+    )
+    sensors: Sensors = Field(default_factory=Sensors)
+    knows_failures: bool = Field(
+        False, description="The allocation learns of each thrusters.failures entry when it happens (it stops "
+        "using the valve, and counters one stuck on); otherwise it goes on commanding it."
+    )
     modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
         description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
         "pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or "
@@ -109,7 +187,7 @@ class Control(_Strict):
     @model_validator(mode="after")
     def _consistent(self) -> "Control":
         wn_t = 2.0 * math.pi * self.gains.bandwidth_hz / self.rate_hz
-        if wn_t > MAX_WN_PERIOD:
+        if not self.gains.explicit() and wn_t > MAX_WN_PERIOD:
             fastest = MAX_WN_PERIOD * self.rate_hz / (2.0 * math.pi)
             raise Rule(
                 f"is too fast for rate_hz = {self.rate_hz:g}: ωn/rate = {wn_t:.3g}, at most {MAX_WN_PERIOD:g} "
@@ -124,3 +202,20 @@ class Control(_Strict):
 
     def period_s(self) -> float:
         return 1.0 / self.rate_hz
+
+    def check_explicit_gains(self, inertia_diagonal: list[float]) -> None:
+        """Explicit gains close each axis as I θ̈ + Kd θ̇ + Kp θ = 0: its ωn = √(Kp/I) meets the rate's
+        bound. Called by the scenario, which knows the inertia (the path is the scenario's)."""
+        if not self.gains.explicit():
+            return
+        for k, (kp, i) in enumerate(zip(self.gains.kp_N_m_per_rad, inertia_diagonal)):
+            wn_t = math.sqrt(kp / i) / self.rate_hz
+            if wn_t > MAX_WN_PERIOD:
+                most = (MAX_WN_PERIOD * self.rate_hz) ** 2 * i
+                raise Rule(
+                    f"about body {'xyz'[k]} gives ωn/rate = {wn_t:.3g} with the inertia {i:.4g} kg·m², at most "
+                    f"{MAX_WN_PERIOD:g}: the loop is too fast for rate_hz = {self.rate_hz:g} (kp at most {most:.4g})",
+                    "control",
+                    "gains",
+                    "kp_N_m_per_rad",
+                )

@@ -74,10 +74,10 @@ def _angular_acceleration(sc, scale: float):
 def _torques_and_forces(s, ids) -> dict[int, tuple[Vec, Vec]]:
     """Per thruster id that fires: (torque about the centre of mass, N·m; force, N), body axes."""
     from impulso.errors import CoreMissingError
-    from impulso.scenario.compile import thrusters_b
+    from impulso.scenario.compile import real_thrusters_b
 
     try:
-        table = thrusters_b(s)  # cube8 from the core's one copy of the table
+        table = real_thrusters_b(s)  # cube8 from the core's one copy of the table
     except CoreMissingError:
         table = None
     out = {}
@@ -91,7 +91,7 @@ def _torques_and_forces(s, ids) -> dict[int, tuple[Vec, Vec]]:
     # at most F times the half-diagonal; summed over the thrusters on, the bound is conservative.
     half_diagonal = 0.5 * math.sqrt(sum(x * x for x in s.spacecraft.size_m))
     for tid in ids:
-        thrust, _ = s.thrusters.by_id(tid)
+        thrust = s.thrusters.thrust_of(tid)
         out[tid] = ((thrust * half_diagonal, 0.0, 0.0), (thrust, 0.0, 0.0))
     return out
 
@@ -113,7 +113,7 @@ def motion(s, spans: dict[int, list[tuple[float, float]]]) -> Motion:
     table = _torques_and_forces(s, list(spans)) if spans else {}
     flow = {}  # kg/s while each thruster fires
     for tid in spans:
-        thrust, isp = s.thrusters.by_id(tid)
+        thrust, isp = s.thrusters.thrust_of(tid), s.thrusters.by_id(tid)[1]
         flow[tid] = thrust / (isp * G0) if isp is not None else 0.0
     m0 = sc.mass_kg
     alpha_of = _angular_acceleration(sc, 1.0) if spans else None  # at the initial inertia

@@ -31,6 +31,7 @@ from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
 from impulso.scenario.control import Control
 from impulso.scenario.issues import Rule
+from impulso.scenario.thruster_faults import Failure, ThrusterError
 from impulso.scenario.limits import (
     MAX_ALTITUDE_KM,
     MAX_DURATION_S,
@@ -245,6 +246,15 @@ class Thrusters(Strict):
         description="Shortest valve opening the controller commands, s (the minimum impulse bit; 0: ideal "
         "valves). Used by `control`; hand-written firings are taken as written.",
     )
+    errors: Annotated[list[ThrusterError], Field(max_length=MAX_THRUSTERS)] = Field(
+        default_factory=list,
+        description="How the real thrusters differ from the table (thrust_pct, misalignment_deg, azimuth_deg): "
+        "the propagation flies them, a controller allocates with the table.",
+    )
+    failures: Annotated[list[Failure], Field(max_length=MAX_THRUSTERS)] = Field(
+        default_factory=list,
+        description="Valves stuck off or on from at_s, on hand-written firings and control pulses alike.",
+    )
 
     @model_validator(mode="after")
     def _one_layout(self) -> "Thrusters":
@@ -262,7 +272,21 @@ class Thrusters(Strict):
                 self.layout = "cube8"
             if self.thrust_N is None:
                 self.thrust_N = 1.0
+        ids = set(self.ids())
+        for name in ("errors", "failures"):
+            seen: dict[int, int] = {}
+            for k, item in enumerate(getattr(self, name)):
+                if item.thruster not in ids:
+                    raise Rule(f"thruster {item.thruster} does not exist ({self.describe_ids()})", name, k, "thruster")
+                if item.thruster in seen:
+                    raise Rule(f"thruster {item.thruster} is listed twice (also {name}[{seen[item.thruster]}])", name, k, "thruster")
+                seen[item.thruster] = k
         return self
+
+    def thrust_of(self, tid: int) -> float:
+        """The real thrust of thruster `tid`, N (its table value with its magnitude error)."""
+        pct = next((e.thrust_pct for e in self.errors if e.thruster == tid), 0.0)
+        return self.by_id(tid)[0] * (1.0 + pct / 100.0)
 
     def ids(self) -> list[int]:
         return [t.id for t in self.custom] if self.custom is not None else list(range(1, 9))
@@ -545,6 +569,7 @@ class Scenario(Strict):
         c = self.control
         if self.model.attitude != "nonlinear":
             raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control")
+        c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
                 f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s"
@@ -583,9 +608,10 @@ class Scenario(Strict):
                 spans[-1] = (spans[-1][0], max(spans[-1][1], end))
             else:
                 spans.append((f.start_s, end))
+        on = self._failed(on)
         propellant = 0.0
         for tid, spans in on.items():
-            thrust, isp = self.thrusters.by_id(tid)
+            thrust, isp = self.thrusters.thrust_of(tid), self.thrusters.by_id(tid)[1]
             if isp is not None:
                 propellant += thrust * sum(b - a for a, b in spans) / (isp * G0)
         final_mass = self.spacecraft.mass_kg - propellant
@@ -595,6 +621,28 @@ class Scenario(Strict):
                 f"spacecraft.mass_kg = {self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
                 "firings",
             )
+        return on
+
+    def _failed(self, on: dict[int, list[tuple[float, float]]]) -> dict[int, list[tuple[float, float]]]:
+        """The firing spans as failed valves deliver them: cut at a stuck-off valve's time, and
+        a stuck-on valve firing from its time to the end."""
+        for f in self.thrusters.failures:
+            if f.at_s >= self.duration_s:
+                continue
+            spans = [(a, min(b, f.at_s)) for a, b in on.get(f.thruster, []) if a < f.at_s]
+            if f.stuck == "on":
+                spans.append((f.at_s, self.duration_s))
+                merged: list[tuple[float, float]] = []
+                for a, b in sorted(spans):
+                    if merged and a <= merged[-1][1]:
+                        merged[-1] = (merged[-1][0], max(merged[-1][1], b))
+                    else:
+                        merged.append((a, b))
+                spans = merged
+            if spans:
+                on[f.thruster] = spans
+            else:
+                on.pop(f.thruster, None)
         return on
 
     # -------------------------------------------------------------- I/O and compilation

@@ -356,6 +356,18 @@ export interface components {
             law: "pd";
             gains?: components["schemas"]["Gains"];
             /**
+             * Modulation
+             * @description remainder: pulses of the asked length, none shorter than min_on_time_s; pwpf: whole periods from a filter and a Schmitt trigger.
+             */
+            modulation?: components["schemas"]["Remainder"] | components["schemas"]["Pwpf"];
+            sensors?: components["schemas"]["Sensors"];
+            /**
+             * Knows Failures
+             * @description The allocation learns of each thrusters.failures entry when it happens (it stops using the valve, and counters one stuck on); otherwise it goes on commanding it.
+             * @default false
+             */
+            knows_failures: boolean;
+            /**
              * Modes
              * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci}.
              */
@@ -417,6 +429,26 @@ export interface components {
              */
             gravity_gradient: boolean;
         };
+        /** Failure */
+        Failure: {
+            /**
+             * Thruster
+             * @description Thruster number.
+             */
+            thruster: number;
+            /**
+             * Stuck
+             * @description off: never opens again; on: fires at full thrust to the end.
+             * @enum {string}
+             */
+            stuck: "off" | "on";
+            /**
+             * At S
+             * @description From when, s.
+             * @default 0
+             */
+            at_s: number;
+        };
         /** Firing */
         Firing: {
             /**
@@ -435,7 +467,11 @@ export interface components {
              */
             end_s: number;
         };
-        /** Gains */
+        /**
+         * Gains
+         * @description A bandwidth and damping (the same closed loop on every axis, whatever the inertia), or
+         *     explicit gains per body axis.
+         */
         Gains: {
             /**
              * Bandwidth Hz
@@ -449,6 +485,16 @@ export interface components {
              * @default 0.9
              */
             damping: number;
+            /**
+             * Kp N M Per Rad
+             * @description Explicit proportional gains about body x, y, z, N·m/rad (with kd_N_m_s_per_rad; in place of bandwidth_hz and damping).
+             */
+            kp_N_m_per_rad?: number[] | null;
+            /**
+             * Kd N M S Per Rad
+             * @description Explicit derivative gains about body x, y, z, N·m·s/rad.
+             */
+            kd_N_m_s_per_rad?: number[] | null;
         };
         /** HTTPValidationError */
         HTTPValidationError: {
@@ -634,6 +680,49 @@ export interface components {
             /** Title */
             title?: string | null;
         };
+        /**
+         * Pwpf
+         * @description Pulse-width pulse-frequency modulation: a first-order filter ahead of a Schmitt trigger.
+         */
+        Pwpf: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "pwpf";
+            /**
+             * Km
+             * @description Filter gain.
+             * @default 4.5
+             */
+            km: number;
+            /**
+             * Tau S
+             * @description Filter time constant, s.
+             * @default 0.4
+             */
+            tau_s: number;
+            /**
+             * U On
+             * @description The valve opens at this filter level.
+             * @default 0.45
+             */
+            u_on: number;
+            /**
+             * U Off
+             * @description And closes at this one.
+             * @default 0.15
+             */
+            u_off: number;
+        };
+        /** Remainder */
+        Remainder: {
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            kind: "remainder";
+        };
         /** RunCreated */
         RunCreated: {
             /** Id */
@@ -781,6 +870,40 @@ export interface components {
              */
             msg: string;
         };
+        /**
+         * Sensors
+         * @description What the controller sees: the truth off by a constant bias and a white noise drawn at every tick.
+         */
+        Sensors: {
+            /**
+             * Attitude Noise Deg
+             * @description Attitude noise, deg, 1σ about each body axis.
+             * @default 0
+             */
+            attitude_noise_deg: number;
+            /**
+             * Attitude Bias Deg
+             * @description Attitude bias, deg (a rotation vector, body axes).
+             */
+            attitude_bias_deg?: number[];
+            /**
+             * Rate Noise Deg S
+             * @description Rate noise, deg/s, 1σ per body axis.
+             * @default 0
+             */
+            rate_noise_deg_s: number;
+            /**
+             * Rate Bias Deg S
+             * @description Rate bias, deg/s, body axes.
+             */
+            rate_bias_deg_s?: number[];
+            /**
+             * Seed
+             * @description Seed of the noise: the same seed gives the same run.
+             * @default 0
+             */
+            seed: number;
+        };
         /** Slew */
         Slew: {
             /**
@@ -857,6 +980,32 @@ export interface components {
              */
             v_m_s: number[];
         };
+        /** ThrusterError */
+        ThrusterError: {
+            /**
+             * Thruster
+             * @description Thruster number.
+             */
+            thruster: number;
+            /**
+             * Thrust Pct
+             * @description Thrust magnitude error, % of the table's thrust (the propellant flow follows it).
+             * @default 0
+             */
+            thrust_pct: number;
+            /**
+             * Misalignment Deg
+             * @description Angle between the real and the table's direction, deg.
+             * @default 0
+             */
+            misalignment_deg: number;
+            /**
+             * Azimuth Deg
+             * @description Which way the direction tilts, deg about it, from e1 = unit(d × z_b) (or unit(d × x_b) when d is along z_b) towards d × e1.
+             * @default 0
+             */
+            azimuth_deg: number;
+        };
         /**
          * Thrusters
          * @description Either the thesis's eight corner thrusters (`layout: cube8`) or a `custom` list.
@@ -888,6 +1037,16 @@ export interface components {
              * @default 0
              */
             min_on_time_s: number;
+            /**
+             * Errors
+             * @description How the real thrusters differ from the table (thrust_pct, misalignment_deg, azimuth_deg): the propagation flies them, a controller allocates with the table.
+             */
+            errors?: components["schemas"]["ThrusterError"][];
+            /**
+             * Failures
+             * @description Valves stuck off or on from at_s, on hand-written firings and control pulses alike.
+             */
+            failures?: components["schemas"]["Failure"][];
         };
         /** ValidationError */
         ValidationError: {

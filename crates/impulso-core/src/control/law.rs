@@ -9,7 +9,8 @@
 //! ```
 //! so that each axis closes as `θ̈ + 2ζωn θ̇ + ωn² θ = 0` whatever the inertia (Wie,
 //! *Space Vehicle Dynamics and Control*, §7.3; the sign of `q_e,w` takes the short way round).
-//! Rate damping (detumble) is the same without the attitude term: `τ = −2ζωn I ω`.
+//! Rate damping (detumble) is the same without the attitude term: `τ = −2ζωn I ω`. Explicit
+//! gains per body axis replace `I ωn²` and `2 I ζ ωn` by `Kp` and `Kd`: `τ = −(Kp θ + Kd δω) + ω × (I ω)`.
 
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 
@@ -23,10 +24,21 @@ pub enum Goal {
 }
 
 #[derive(Debug, Clone, Copy)]
-pub struct Gains {
-    /// Natural frequency ωn, rad/s.
-    pub natural_frequency: f64,
-    pub damping: f64,
+pub enum Gains {
+    /// Natural frequency ωn, rad/s, and damping ratio: the same closed loop on every axis.
+    Bandwidth { natural_frequency: f64, damping: f64 },
+    /// Per body axis: N·m/rad and N·m·s/rad.
+    Explicit { kp: Vector3<f64>, kd: Vector3<f64> },
+}
+
+impl Gains {
+    /// The proportional and derivative torques for an attitude error `theta` and a rate error `d_omega`.
+    fn pd(&self, inertia_b: &Matrix3<f64>, theta: &Vector3<f64>, d_omega: &Vector3<f64>) -> Vector3<f64> {
+        match *self {
+            Gains::Bandwidth { natural_frequency: wn, damping: zeta } => inertia_b * (wn * wn * theta + 2.0 * zeta * wn * d_omega),
+            Gains::Explicit { kp, kd } => kp.component_mul(theta) + kd.component_mul(d_omega),
+        }
+    }
 }
 
 /// The commanded torque (body axes, N·m) and the attitude error (rad; 0 while detumbling).
@@ -37,16 +49,15 @@ pub fn command(
     q_eci_from_b: &UnitQuaternion<f64>,
     omega_b: &Vector3<f64>,
 ) -> (Vector3<f64>, f64) {
-    let (wn, zeta) = (gains.natural_frequency, gains.damping);
     match goal {
-        Goal::Detumble => (-(2.0 * zeta * wn) * (inertia_b * omega_b), 0.0),
+        Goal::Detumble => (-gains.pd(inertia_b, &Vector3::zeros(), omega_b), 0.0),
         Goal::Hold { q_eci_from_target, omega_target_eci } => {
             let q_e = q_eci_from_target.inverse() * q_eci_from_b;
             let sign = if q_e.w < 0.0 { -1.0 } else { 1.0 };
             let theta = 2.0 * sign * q_e.imag();
             let omega_target_b = q_eci_from_b.inverse_transform_vector(omega_target_eci);
             let d_omega = omega_b - omega_target_b;
-            let tau = -(inertia_b * (wn * wn * theta + 2.0 * zeta * wn * d_omega)) + omega_b.cross(&(inertia_b * omega_b));
+            let tau = -gains.pd(inertia_b, &theta, &d_omega) + omega_b.cross(&(inertia_b * omega_b));
             (tau, q_e.angle())
         }
     }
@@ -59,7 +70,7 @@ mod tests {
     #[test]
     fn a_small_error_is_pushed_back_about_its_own_axis() {
         let i = Matrix3::from_diagonal(&Vector3::new(0.04, 0.04, 0.007));
-        let g = Gains { natural_frequency: 0.3, damping: 0.8 };
+        let g = Gains::Bandwidth { natural_frequency: 0.3, damping: 0.8 };
         let target = UnitQuaternion::identity();
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.01);
         let goal = Goal::Hold { q_eci_from_target: target, omega_target_eci: Vector3::zeros() };
@@ -71,5 +82,24 @@ mod tests {
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 350f64.to_radians());
         let (tau, _) = command(&goal, &g, &i, &q, &Vector3::zeros());
         assert!(tau.z > 0.0, "{tau}");
+    }
+
+    /// Explicit gains equal to the bandwidth's `I ωn²` and `2 I ζ ωn` give the same command.
+    #[test]
+    fn explicit_gains_match_the_bandwidth_form() {
+        let i = Matrix3::from_diagonal(&Vector3::new(0.04, 0.05, 0.007));
+        let (wn, zeta) = (0.3, 0.8);
+        let bw = Gains::Bandwidth { natural_frequency: wn, damping: zeta };
+        let d = i.diagonal();
+        let ex = Gains::Explicit { kp: d * wn * wn, kd: d * 2.0 * zeta * wn };
+        let goal = Goal::Hold { q_eci_from_target: UnitQuaternion::identity(), omega_target_eci: Vector3::new(0.0, 0.001, 0.0) };
+        let q = UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03);
+        let w = Vector3::new(0.003, -0.002, 0.001);
+        let (a, _) = command(&goal, &bw, &i, &q, &w);
+        let (b, _) = command(&goal, &ex, &i, &q, &w);
+        assert!((a - b).norm() < 1e-15, "{a} vs {b}");
+        let (a, _) = command(&Goal::Detumble, &bw, &i, &q, &w);
+        let (b, _) = command(&Goal::Detumble, &ex, &i, &q, &w);
+        assert!((a - b).norm() < 1e-15, "{a} vs {b}");
     }
 }

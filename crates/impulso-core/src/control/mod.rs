@@ -10,16 +10,20 @@
 pub mod allocation;
 pub mod law;
 pub mod modulation;
+pub mod sensors;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
+use crate::failures::{self, FailureSpec};
 use crate::frames::dcm_lvlh_from_eci;
+use crate::spec::ThrusterSpec;
 use crate::thrusters::Thruster;
 use allocation::Allocator;
 use law::{Gains, Goal};
-use modulation::Modulator;
+use modulation::{ModulationSpec, Modulator};
+use sensors::{SensorSpec, Sensors};
 
 /// ωn·T above which a sampled PD loop is refused: the hold of one period then adds too much
 /// phase lag (at ωn·T = 0.5 the zero-order hold alone costs 14° of margin at crossover).
@@ -104,7 +108,7 @@ impl ModeSpec {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ControlSpec {
     /// The control period (1 / rate), s.
@@ -116,10 +120,29 @@ pub struct ControlSpec {
     #[serde(default)]
     pub min_on_time: f64,
     pub modes: Vec<ModeSpec>,
+    /// Explicit gains per body axis, N·m/rad and N·m·s/rad, in place of ωn and ζ.
+    #[serde(default)]
+    pub kp: Option<[f64; 3]>,
+    #[serde(default)]
+    pub kd: Option<[f64; 3]>,
+    #[serde(default)]
+    pub modulation: ModulationSpec,
+    #[serde(default)]
+    pub sensors: SensorSpec,
+    /// The thrusters as the allocation believes them (their nominal table: the problem's
+    /// `thrusters` are the real ones, errors included); None: the real ones.
+    #[serde(default)]
+    pub nominal_thrusters: Option<Vec<ThrusterSpec>>,
+    /// The allocation learns of each failure when it happens: it stops using a valve stuck off
+    /// or on, and counters a stuck-on one's torque. Otherwise it goes on commanding them.
+    #[serde(default)]
+    pub knows_failures: bool,
 }
 
 impl ControlSpec {
-    pub fn validate(&self, thrusters: usize) -> Result<()> {
+    /// `inertia_diagonal`: the moments about the body axes, kg·m² (explicit gains are checked
+    /// against them).
+    pub fn validate(&self, thrusters: usize, inertia_diagonal: [f64; 3]) -> Result<()> {
         let finite_pos = |x: f64| x.is_finite() && x > 0.0;
         // A run shorter than one period has one tick, whose command holds to the end.
         if !finite_pos(self.period) {
@@ -136,6 +159,32 @@ impl ControlSpec {
                 "control.natural_frequency",
                 format!("ωn·T = {:.3} exceeds {MAX_WN_PERIOD}: the loop is too fast for the control rate", self.natural_frequency * self.period),
             ));
+        }
+        match (self.kp, self.kd) {
+            (None, None) => {}
+            (Some(kp), Some(kd)) => {
+                for k in 0..3 {
+                    if !(kp[k].is_finite() && kp[k] > 0.0 && kd[k].is_finite() && kd[k] > 0.0) {
+                        return Err(Error::invalid("control.kp", "and kd must be positive on every axis"));
+                    }
+                    // Each axis closes as I θ̈ + Kd θ̇ + Kp θ = 0: its ωn meets the same bound.
+                    let wn_t = (kp[k] / inertia_diagonal[k]).sqrt() * self.period;
+                    if !(wn_t <= MAX_WN_PERIOD) {
+                        return Err(Error::invalid(
+                            "control.kp",
+                            format!("about body axis {k}: ωn·T = {wn_t:.3} exceeds {MAX_WN_PERIOD}: the loop is too fast for the control rate"),
+                        ));
+                    }
+                }
+            }
+            _ => return Err(Error::invalid("control.kp", "and kd come together")),
+        }
+        self.modulation.validate()?;
+        self.sensors.validate()?;
+        if let Some(nominal) = &self.nominal_thrusters {
+            if nominal.len() != thrusters {
+                return Err(Error::invalid("control.nominal_thrusters", format!("must list the {thrusters} thrusters")));
+            }
         }
         if thrusters == 0 {
             return Err(Error::invalid("control", "needs thrusters"));
@@ -181,8 +230,16 @@ pub struct ControlReport {
 pub struct Controller {
     spec: ControlSpec,
     gains: Gains,
+    /// What the allocation believes: each thruster's torque, force and cost, body axes.
+    nominal: Vec<Thruster>,
     allocator: Allocator,
     modulator: Modulator,
+    sensors: Sensors,
+    failures: Vec<FailureSpec>,
+    /// The valves the allocation has been told are stuck (off | on), and the torque of those
+    /// stuck on, as it believes them.
+    told: u64,
+    stuck_on_torque_b: Vector3<f64>,
     duty: Vec<f64>,
     on: Vec<f64>,
     mode: Option<usize>,
@@ -195,18 +252,44 @@ pub struct Controller {
     pub torque_cmd: Vector3<f64>,
 }
 
+/// The allocation over `thrusters`, those in `excluded` left out (their columns zero: a valve
+/// that delivers nothing and costs propellant is never chosen).
+fn allocator_for(thrusters: &[Thruster], excluded: u64) -> Result<Allocator> {
+    let keep = |i: usize| excluded & (1 << i) == 0;
+    let torques: Vec<_> = thrusters.iter().enumerate().map(|(i, t)| if keep(i) { t.torque_b } else { Vector3::zeros() }).collect();
+    let forces: Vec<_> = thrusters.iter().enumerate().map(|(i, t)| if keep(i) { t.force_b } else { Vector3::zeros() }).collect();
+    // The cost of a unit of duty: propellant flow, or thrust where no Isp is given.
+    let flow: Vec<_> = thrusters.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+    Allocator::new(&torques, &forces, &flow).map_err(|e| match (e, excluded) {
+        (Error::InvalidSpec { reason, .. }, x) if x != 0 => {
+            Error::invalid("failures", format!("the thrusters left after the failures cannot be allocated: {reason}"))
+        }
+        (e, _) => e,
+    })
+}
+
 impl Controller {
-    pub fn new(spec: &ControlSpec, thrusters: &[Thruster]) -> Result<Self> {
-        let torques: Vec<_> = thrusters.iter().map(|t| t.torque_b).collect();
-        let forces: Vec<_> = thrusters.iter().map(|t| t.force_b).collect();
-        // The cost of a unit of duty: propellant flow, or thrust where no Isp is given.
-        let flow: Vec<_> = thrusters.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+    /// `thrusters`: the real ones; `com_b`: the centre of mass the nominal table is taken about.
+    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec]) -> Result<Self> {
+        let nominal: Vec<Thruster> = match &spec.nominal_thrusters {
+            Some(table) => table.iter().map(|t| Thruster::from_spec(t, com_b)).collect(),
+            None => thrusters.to_vec(),
+        };
         let n = thrusters.len();
+        let gains = match (spec.kp, spec.kd) {
+            (Some(kp), Some(kd)) => Gains::Explicit { kp: Vector3::from(kp), kd: Vector3::from(kd) },
+            _ => Gains::Bandwidth { natural_frequency: spec.natural_frequency, damping: spec.damping },
+        };
         Ok(Controller {
             spec: spec.clone(),
-            gains: Gains { natural_frequency: spec.natural_frequency, damping: spec.damping },
-            allocator: Allocator::new(&torques, &forces, &flow)?,
-            modulator: Modulator::new(n, spec.min_on_time),
+            gains,
+            allocator: allocator_for(&nominal, 0)?,
+            nominal,
+            modulator: Modulator::new(n, spec.min_on_time, spec.modulation),
+            sensors: Sensors::new(&spec.sensors),
+            failures: if spec.knows_failures { failures.to_vec() } else { Vec::new() },
+            told: 0,
+            stuck_on_torque_b: Vector3::zeros(),
             duty: vec![0.0; n],
             on: vec![0.0; n],
             mode: None,
@@ -226,6 +309,18 @@ impl Controller {
         &self.on
     }
 
+    /// Tell the allocation of the failures that have happened by `t` (when it is to know).
+    fn learn_failures(&mut self, t: f64) -> Result<()> {
+        let (off, on) = failures::masks_at(&self.failures, t);
+        if off | on != self.told {
+            self.told = off | on;
+            self.allocator = allocator_for(&self.nominal, self.told)?;
+            self.stuck_on_torque_b =
+                self.nominal.iter().enumerate().filter(|(i, _)| on & (1 << i) != 0).map(|(_, th)| th.torque_b).sum();
+        }
+        Ok(())
+    }
+
     /// On-times, s, of every thruster for the period that starts at `t` and lasts `span` (the
     /// control period, or what is left of the run), from the state (r_eci, v_eci, q_eci_from_b,
     /// ω_b) there; `inertia_b` is the inertia at the current mass.
@@ -242,10 +337,13 @@ impl Controller {
             self.active = None;
             return Ok(&self.on);
         };
+        self.learn_failures(t)?;
         let r = Vector3::new(y[0], y[1], y[2]);
         let v = Vector3::new(y[3], y[4], y[5]);
-        let q = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
-        let w = Vector3::new(y[10], y[11], y[12]);
+        let q_true = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
+        let w_true = Vector3::new(y[10], y[11], y[12]);
+        // The law sees what the sensors give; the time series' error is the true one.
+        let (q, w) = self.sensors.measure(&q_true, &w_true);
         let m = self.spec.modes[k];
         let m = &m;
         if m.mode == ModeKind::Slew && self.slew_start.is_none() {
@@ -254,12 +352,12 @@ impl Controller {
         let active = ActiveMode { spec: *m, slew_start: self.slew_start };
         self.active = Some(active);
         let goal = active.goal(t, &r, &v, &q);
-        let (tau, error) = law::command(&goal, &self.gains, inertia_b, &q, &w);
+        let (tau, _) = law::command(&goal, &self.gains, inertia_b, &q, &w);
         self.torque_cmd = tau;
         if m.mode != ModeKind::Detumble {
-            self.report.last_error = error;
+            self.report.last_error = active.error(t, &r, &v, &q_true);
         }
-        let duty = self.allocator.solve(&tau).map_err(|e| match e {
+        let duty = self.allocator.solve(&(tau - self.stuck_on_torque_b)).map_err(|e| match e {
             Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
             other => other,
         })?;

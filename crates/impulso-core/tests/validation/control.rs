@@ -8,15 +8,15 @@ use impulso_core::thrusters::cube8;
 
 use crate::common::*;
 
-const THRUST: f64 = 0.01;
-const ISP: f64 = 60.0;
-const SIZE: [f64; 3] = [0.1, 0.1, 0.34];
+pub const THRUST: f64 = 0.01;
+pub const ISP: f64 = 60.0;
+pub const SIZE: [f64; 3] = [0.1, 0.1, 0.34];
 
-fn mode(start: f64, mode: ModeKind) -> ModeSpec {
+pub fn mode(start: f64, mode: ModeKind) -> ModeSpec {
     ModeSpec::new(start, mode)
 }
 
-fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem {
+pub fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem {
     let (r, v) = circular(500e3, 51.6f64.to_radians(), 0.0);
     let mut p = thesis(&[]);
     p.mass = 4.0;
@@ -33,8 +33,8 @@ fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem
     p
 }
 
-fn control(min_on_time: f64, natural_frequency: f64, modes: Vec<ModeSpec>) -> ControlSpec {
-    ControlSpec { period: 0.1, natural_frequency, damping: 0.9, min_on_time, modes }
+pub fn control(min_on_time: f64, natural_frequency: f64, modes: Vec<ModeSpec>) -> ControlSpec {
+    ControlSpec { period: 0.1, natural_frequency, damping: 0.9, min_on_time, modes, ..Default::default() }
 }
 
 fn rates_at_end(out: &impulso_core::Output) -> [f64; 3] {
@@ -79,7 +79,11 @@ fn control_propellant_and_impulse_are_the_pulses() {
     let on: f64 = report.on_time.iter().sum();
     let mdot = THRUST / (ISP * G0);
     assert!(on > 0.0);
-    assert!((out.propellant - on * mdot).abs() < 1e-12 * out.propellant.max(1e-30) + 1e-15, "{} vs {}", out.propellant, on * mdot);
+    // The propellant is the initial mass less the final one: each segment's mass update rounds
+    // to half an ulp of the 4 kg, and a pulse makes at most two segments.
+    let pulses: u64 = report.pulses.iter().sum();
+    let rounding = 2.0 * pulses as f64 * 0.5 * f64::EPSILON * 4.0;
+    assert!((out.propellant - on * mdot).abs() < 1e-12 * out.propellant + rounding, "{} vs {}", out.propellant, on * mdot);
     assert!((out.impulse - on * THRUST).abs() < 1e-12 * out.impulse, "{} vs {}", out.impulse, on * THRUST);
     for (&n, &t) in report.pulses.iter().zip(&report.on_time) {
         assert!(t >= n as f64 * 0.01 * (1.0 - 1e-12), "{n} pulses in {t} s: one shorter than 10 ms");

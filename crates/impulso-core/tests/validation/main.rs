@@ -4,6 +4,7 @@
 mod attitude;
 mod closed_forms;
 mod control;
+mod control_realism;
 mod common;
 mod elements;
 mod integrators;
