@@ -221,10 +221,16 @@ class Result:
         if c is None:
             return None
         ids = self.scenario.thrusters.ids()
+        burns = [m for m in self.scenario.control.modes if m.mode == "burn"]
         return {
             "pulses": {str(i): int(n) for i, n in zip(ids, c["pulses"])},
             "on_time_s": {str(i): float(t) for i, t in zip(ids, c["on_time_s"])},
             "last_attitude_error_deg": float(c["last_attitude_error_deg"]),
+            # The burns the run reached, with the Δv each asked and gave along its axis (as
+            # the controller counts it: the table's thrust over the current mass).
+            "burns": [
+                {"at_s": m.at_s, "dv_m_s": m.dv_m_s, "given_m_s": float(g)} for m, g in zip(burns, c["burn_dv_m_s"])
+            ],
         }
 
     @cached_property

@@ -180,3 +180,24 @@ def test_explicit_gains_and_pwpf_run_and_hold():
     pwpf = impulso.simulate(impulso.Scenario.from_dict(_controlled(modulation={"kind": "pwpf"})))
     on = pwpf.summary["control"]["on_time_s"].values()
     assert all(abs(t / 0.1 - round(t / 0.1)) < 1e-9 for t in on)
+
+
+def test_a_burn_gives_its_dv_and_reports_it():
+    d = _controlled(modes=[{"at_s": 0.0, "mode": "burn", "toward": "velocity", "dv_m_s": 0.02, "align_deg": 3.0}])
+    d["environment"] = {"gravity_gradient": False}
+    res = impulso.simulate(impulso.Scenario.from_dict(d))
+    (burn,) = res.summary["control"]["burns"]
+    # the remainder modulator delivers the asked on-time to within one minimum pulse (none here)
+    assert burn == {"at_s": 0.0, "dv_m_s": 0.02, "given_m_s": pytest.approx(0.02, rel=1e-9)}
+    a = res.columns["a_m"]
+    v = res.columns["speed_m_s"][0]
+    assert a[-1] - a[0] == pytest.approx(2 * a[0] ** 2 * v * 0.02 / 398600441800000.0, rel=1e-2)
+    assert res.columns["mode"][-1] == 4
+
+
+def test_a_burn_along_an_axis_the_layout_cannot_push_is_named():
+    # cube8 pushes along ±x and ±z only
+    d = _controlled(modes=[{"at_s": 0.0, "mode": "burn", "axis_b": [0, 1, 0], "dv_m_s": 0.01}])
+    with pytest.raises(impulso.ImpulsoError) as info:
+        impulso.simulate(impulso.Scenario.from_dict(d))
+    assert "control.modes[0].axis_b" in str(info.value) and "cannot push" in str(info.value)

@@ -101,7 +101,11 @@ def summary_table(result) -> Table:
                     f"{sum(s['control']['pulses'].values())} pulses, "
                     f"{sum(s['control']['on_time_s'].values()):.4g} s on; last hold error "
                     f"{s['control']['last_attitude_error_deg']:.3g} deg",
-                )
+                ),
+                *(
+                    ("burn", f"at {b['at_s']:g} s: {b['given_m_s']:.6g} of {b['dv_m_s']:g} m/s")
+                    for b in s["control"]["burns"]
+                ),
             ]
             if s.get("control")
             else []

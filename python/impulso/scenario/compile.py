@@ -149,9 +149,11 @@ def _control(s: Scenario) -> dict | None:
             spec.update(reference=m.reference, q_ref_from_target=[float(x) for x in q])
         if m.mode == "slew":
             spec["max_rate"] = math.radians(m.max_rate_deg_s)
-        if m.mode == "point":
+        if m.mode in ("point", "burn"):
             unit = lambda v: [x / math.hypot(*v) for x in v]  # noqa: E731
             spec.update(axis_b=unit(m.axis_b), toward=m.toward, direction_eci=unit(m.direction_eci))
+        if m.mode == "burn":
+            spec.update(dv=m.dv_m_s, align=math.radians(m.align_deg))
         modes.append(spec)
     spec = {
         "period": c.period_s(),

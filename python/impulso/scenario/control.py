@@ -60,8 +60,9 @@ class Slew(_Target):
     )
 
 
-class Point(_Mode):
-    mode: Literal["point"]
+class _Pointing(_Mode):
+    """A body axis turned to a direction, the roll about it left free."""
+
     axis_b: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [1.0, 0.0, 0.0], description="The body axis to point (body axes; normalised)."
     )
@@ -73,14 +74,30 @@ class Point(_Mode):
     )
 
     @model_validator(mode="after")
-    def _nonzero(self) -> "Point":
+    def _nonzero(self) -> "_Pointing":
         for name in ("axis_b", "direction_eci"):
             if math.hypot(*getattr(self, name)) < 1e-9:
                 raise Rule("must be a non-zero vector", name)
         return self
 
 
-Mode = Annotated[Union[Detumble, Hold, Slew, Point], Field(discriminator="mode")]
+class Point(_Pointing):
+    mode: Literal["point"]
+
+
+class Burn(_Pointing):
+    """Point `axis_b` (the way the thrusters can push) at the direction, then push along it."""
+
+    mode: Literal["burn"]
+    dv_m_s: Annotated[float, Field(gt=0.0, le=1000.0, allow_inf_nan=False)] = Field(
+        description="The Δv to give along axis_b, m/s (counted with the table's thrust and the current mass)."
+    )
+    align_deg: Annotated[float, Field(gt=0.0, lt=180.0, allow_inf_nan=False)] = Field(
+        5.0, description="The burn pushes only while axis_b is within this angle of the direction, deg."
+    )
+
+
+Mode = Annotated[Union[Detumble, Hold, Slew, Point, Burn], Field(discriminator="mode")]
 
 
 _Vec3 = Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)]
@@ -181,7 +198,8 @@ class Control(_Strict):
     modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
         description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
         "pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or "
-        "{at_s, mode: point, axis_b, toward, direction_eci}."
+        "{at_s, mode: point, axis_b, toward, direction_eci} or {at_s, mode: burn, axis_b, toward, direction_eci, "
+        "dv_m_s, align_deg}."
     )
 
     @model_validator(mode="after")

@@ -296,6 +296,50 @@ export interface components {
              */
             rate_rad_s?: number[];
         };
+        /**
+         * Burn
+         * @description Point `axis_b` (the way the thrusters can push) at the direction, then push along it.
+         */
+        Burn: {
+            /**
+             * At S
+             * @description When the mode starts, s.
+             */
+            at_s: number;
+            /**
+             * Axis B
+             * @description The body axis to point (body axes; normalised).
+             */
+            axis_b?: number[];
+            /**
+             * Toward
+             * @description What it points at; `inertial` takes `direction_eci`.
+             * @default velocity
+             * @enum {string}
+             */
+            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial";
+            /**
+             * Direction Eci
+             * @description `toward: inertial`: the direction in ECI (normalised).
+             */
+            direction_eci?: number[];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "burn";
+            /**
+             * Dv M S
+             * @description The Δv to give along axis_b, m/s (counted with the table's thrust and the current mass).
+             */
+            dv_m_s: number;
+            /**
+             * Align Deg
+             * @description The burn pushes only while axis_b is within this angle of the direction, deg.
+             * @default 5
+             */
+            align_deg: number;
+        };
         /** Circular */
         Circular: {
             /**
@@ -369,9 +413,9 @@ export interface components {
             knows_failures: boolean;
             /**
              * Modes
-             * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci}.
+             * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci} or {at_s, mode: burn, axis_b, toward, direction_eci, dv_m_s, align_deg}.
              */
-            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"] | components["schemas"]["Point"])[];
+            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"] | components["schemas"]["Point"] | components["schemas"]["Burn"])[];
         };
         /** CustomThruster */
         CustomThruster: {
@@ -651,11 +695,6 @@ export interface components {
              */
             at_s: number;
             /**
-             * @description discriminator enum property added by openapi-typescript
-             * @enum {string}
-             */
-            mode: "point";
-            /**
              * Axis B
              * @description The body axis to point (body axes; normalised).
              */
@@ -672,6 +711,11 @@ export interface components {
              * @description `toward: inertial`: the direction in ECI (normalised).
              */
             direction_eci?: number[];
+            /**
+             * @description discriminator enum property added by openapi-typescript
+             * @enum {string}
+             */
+            mode: "point";
         };
         /** PresetInfo */
         PresetInfo: {

@@ -7,7 +7,7 @@
 //! ```text
 //! minimise   Σ wᵢ uᵢ  +  M Σ (s⁺ + s⁻)  +  W Σ (f⁺ + f⁻)
 //! subject to Σ uᵢ τᵢ + s⁺ − s⁻ = τ_cmd     (torque, with a heavily weighted shortfall)
-//!            Σ uᵢ Fᵢ + f⁺ − f⁻ = 0         (net force, weighted: pure couples where they exist)
+//!            Σ uᵢ Fᵢ + f⁺ − f⁻ = F_cmd     (net force, weighted: 0 outside a burn, so pure couples)
 //!            0 ≤ u ≤ 1,  s, f ≥ 0
 //! ```
 //! `wᵢ` is thruster i's propellant flow (its thrust where no Isp is given), relative to the
@@ -31,6 +31,7 @@ const FORCE_WEIGHT: f64 = 2.0;
 pub struct Allocator {
     n: usize,
     torque_scale: f64,
+    force_scale: f64,
     solver: DefaultSolver<f64>,
     b: Vec<f64>,
     /// Duties of the last solve.
@@ -95,15 +96,22 @@ impl Allocator {
             .map_err(|e| Error::invalid("control", format!("allocation solver settings: {e}")))?;
         let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
             .map_err(|e| Error::invalid("control", format!("allocation problem: {e}")))?;
-        Ok(Allocator { n, torque_scale, solver, b, duty: vec![0.0; n] })
+        Ok(Allocator { n, torque_scale, force_scale, solver, b, duty: vec![0.0; n] })
     }
 
-    /// Duties (each in [0, 1]) for the torque `tau_b` averaged over the period, N·m.
+    /// Duties (each in [0, 1]) for the torque `tau_b` averaged over the period, N·m, with as
+    /// little net force as the layout allows.
     pub fn solve(&mut self, tau_b: &Vector3<f64>) -> Result<&[f64]> {
+        self.solve_with_force(tau_b, &Vector3::zeros())
+    }
+
+    /// Duties for the torque `tau_b` and, below it in priority, the net force `f_b`, N (a burn).
+    pub fn solve_with_force(&mut self, tau_b: &Vector3<f64>, f_b: &Vector3<f64>) -> Result<&[f64]> {
         for k in 0..3 {
             self.b[k] = tau_b[k] / self.torque_scale;
+            self.b[3 + k] = f_b[k] / self.force_scale;
         }
-        if tau_b.iter().all(|v| *v == 0.0) {
+        if tau_b.iter().chain(f_b.iter()).all(|v| *v == 0.0) {
             self.duty.fill(0.0);
             return Ok(&self.duty);
         }

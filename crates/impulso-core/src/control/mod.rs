@@ -5,7 +5,9 @@
 //!
 //! Modes, each from its start time until the next: `detumble` (rate damping), `hold` (a target
 //! attitude relative to LVLH or ECI) and `slew` (the same target, reached by a reference that
-//! turns from the attitude at the mode's start at no more than a rate limit, about one axis).
+//! turns from the attitude at the mode's start at no more than a rate limit, about one axis),
+//! `point` (a body axis at a direction, the roll about it free) and `burn` (point the thrust
+//! axis, then push along it until the Δv is given).
 
 pub mod allocation;
 pub mod law;
@@ -36,6 +38,7 @@ pub enum ModeKind {
     Hold,
     Slew,
     Point,
+    Burn,
 }
 
 /// `point`: the direction a body axis is turned to.
@@ -86,6 +89,12 @@ pub struct ModeSpec {
     /// `point` toward `inertial`: the direction in ECI.
     #[serde(default = "body_x")]
     pub direction_eci: [f64; 3],
+    /// `burn`: the Δv to give along `axis_b`, m/s, once the axis is within `align` of the
+    /// direction, rad.
+    #[serde(default)]
+    pub dv: f64,
+    #[serde(default)]
+    pub align: f64,
 }
 
 fn body_x() -> [f64; 3] {
@@ -104,6 +113,8 @@ impl ModeSpec {
             axis_b: body_x(),
             toward: Toward::Velocity,
             direction_eci: body_x(),
+            dv: 0.0,
+            align: 0.0,
         }
     }
 }
@@ -198,6 +209,14 @@ impl ControlSpec {
                 return Err(Error::invalid(format!("control.modes[{k}].start"), "must be at least 0 and in order"));
             }
             last = m.start;
+            if m.mode == ModeKind::Burn {
+                if !(m.dv.is_finite() && m.dv > 0.0) {
+                    return Err(Error::invalid(format!("control.modes[{k}].dv"), "a burn needs a positive Δv"));
+                }
+                if !(m.align.is_finite() && m.align > 0.0 && m.align < std::f64::consts::PI) {
+                    return Err(Error::invalid(format!("control.modes[{k}].align"), "must be an angle above 0 and below π"));
+                }
+            }
             if m.mode == ModeKind::Slew && !(m.max_rate.is_finite() && m.max_rate > 0.0) {
                 return Err(Error::invalid(format!("control.modes[{k}].max_rate"), "a slew needs a positive rate limit"));
             }
@@ -225,6 +244,9 @@ pub struct ControlReport {
     pub on_time: Vec<f64>,
     /// The attitude error at the last tick of a `hold`, rad (0 if none).
     pub last_error: f64,
+    /// Per `burn` mode, in order: the Δv given along its axis, m/s (as the controller counts
+    /// it: the table's thrust over the current mass).
+    pub burn_dv: Vec<f64>,
 }
 
 pub struct Controller {
@@ -245,6 +267,12 @@ pub struct Controller {
     mode: Option<usize>,
     /// `slew`: the body's attitude in the reference frame when the mode began.
     slew_start: Option<UnitQuaternion<f64>>,
+    /// `burn`: the most force the layout gives along the axis with no torque, N, and the Δv
+    /// given so far, m/s.
+    burn_force: f64,
+    burn_done: f64,
+    /// Per mode: a burn's most force along its axis, N (0 for other modes).
+    burn_forces: Vec<f64>,
     /// The mode in force, for the time series.
     pub active: Option<ActiveMode>,
     pub report: ControlReport,
@@ -268,6 +296,19 @@ fn allocator_for(thrusters: &[Thruster], excluded: u64) -> Result<Allocator> {
     })
 }
 
+/// The most force along `axis_b` the layout gives with no torque, N (one allocation asked for
+/// far more than that); an error naming mode `k` when it gives none.
+fn most_force_along(allocator: &mut Allocator, thrusters: &[Thruster], axis_b: &Vector3<f64>, k: usize) -> Result<f64> {
+    let most: f64 = thrusters.iter().map(|th| th.force_b.norm()).sum();
+    let duty = allocator.solve_with_force(&Vector3::zeros(), &(axis_b * 10.0 * most))?;
+    let f_b: Vector3<f64> = thrusters.iter().zip(duty).map(|(th, &u)| th.force_b * u).sum();
+    let along = f_b.dot(axis_b);
+    if !(along > 1e-6 * most) {
+        return Err(Error::invalid(format!("control.modes[{k}].axis_b"), "the thrusters cannot push along this axis without turning the body"));
+    }
+    Ok(along)
+}
+
 impl Controller {
     /// `thrusters`: the real ones; `com_b`: the centre of mass the nominal table is taken about.
     pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec]) -> Result<Self> {
@@ -280,11 +321,20 @@ impl Controller {
             (Some(kp), Some(kd)) => Gains::Explicit { kp: Vector3::from(kp), kd: Vector3::from(kd) },
             _ => Gains::Bandwidth { natural_frequency: spec.natural_frequency, damping: spec.damping },
         };
+        let mut allocator = allocator_for(&nominal, 0)?;
+        // Every burn's push is known before the run: a burn the layout cannot give fails now.
+        let mut burn_forces = vec![0.0; spec.modes.len()];
+        for (k, m) in spec.modes.iter().enumerate() {
+            if m.mode == ModeKind::Burn {
+                burn_forces[k] = most_force_along(&mut allocator, &nominal, &Vector3::from(m.axis_b), k)?;
+            }
+        }
         Ok(Controller {
             spec: spec.clone(),
             gains,
-            allocator: allocator_for(&nominal, 0)?,
+            allocator,
             nominal,
+            burn_forces,
             modulator: Modulator::new(n, spec.min_on_time, spec.modulation),
             sensors: Sensors::new(&spec.sensors),
             failures: if spec.knows_failures { failures.to_vec() } else { Vec::new() },
@@ -294,8 +344,10 @@ impl Controller {
             on: vec![0.0; n],
             mode: None,
             slew_start: None,
+            burn_force: 0.0,
+            burn_done: 0.0,
             active: None,
-            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0 },
+            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new() },
             torque_cmd: Vector3::zeros(),
         })
     }
@@ -307,6 +359,14 @@ impl Controller {
     /// The on-times of the last tick, s.
     pub fn on_times(&self) -> &[f64] {
         &self.on
+    }
+
+    /// A burn begins: nothing given yet.
+    fn begin_burn(&mut self, k: usize) -> Result<()> {
+        self.burn_force = self.burn_forces[k];
+        self.burn_done = 0.0;
+        self.report.burn_dv.push(0.0);
+        Ok(())
     }
 
     /// Tell the allocation of the failures that have happened by `t` (when it is to know).
@@ -330,6 +390,11 @@ impl Controller {
             self.modulator.reset();
             self.mode = current;
             self.slew_start = None;
+            if let Some(k) = current {
+                if self.spec.modes[k].mode == ModeKind::Burn {
+                    self.begin_burn(k)?;
+                }
+            }
         }
         let Some(k) = current else {
             self.on.fill(0.0);
@@ -357,7 +422,15 @@ impl Controller {
         if m.mode != ModeKind::Detumble {
             self.report.last_error = active.error(t, &r, &v, &q_true);
         }
-        let duty = self.allocator.solve(&(tau - self.stuck_on_torque_b)).map_err(|e| match e {
+        // A burn pushes once the axis is on the direction, no harder than the layout can
+        // without turning the body, and no longer than the Δv asks.
+        let axis_b = Vector3::from(m.axis_b);
+        let mass = y[13];
+        let mut force_b = Vector3::zeros();
+        if m.mode == ModeKind::Burn && self.burn_done < m.dv && active.error(t, &r, &v, &q) <= m.align {
+            force_b = axis_b * self.burn_force.min((m.dv - self.burn_done) * mass / span);
+        }
+        let duty = self.allocator.solve_with_force(&(tau - self.stuck_on_torque_b), &force_b).map_err(|e| match e {
             Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
             other => other,
         })?;
@@ -365,6 +438,13 @@ impl Controller {
         self.modulator.on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {
             *o = o.min(span); // the run ends mid-pulse
+        }
+        if m.mode == ModeKind::Burn {
+            let impulse_b: Vector3<f64> = self.nominal.iter().zip(&self.on).map(|(th, &o)| th.force_b * o).sum();
+            self.burn_done += impulse_b.dot(&axis_b) / mass;
+            if let Some(last) = self.report.burn_dv.last_mut() {
+                *last = self.burn_done;
+            }
         }
         for (i, &o) in self.on.iter().enumerate() {
             if o > 0.0 {
@@ -402,6 +482,7 @@ impl ActiveMode {
             ModeKind::Hold => 1.0,
             ModeKind::Slew => 2.0,
             ModeKind::Point => 3.0,
+            ModeKind::Burn => 4.0,
         }
     }
 
@@ -414,7 +495,7 @@ impl ActiveMode {
         match m.mode {
             ModeKind::Detumble => Goal::Detumble,
             ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
-            ModeKind::Point => {
+            ModeKind::Point | ModeKind::Burn => {
                 // The attitude nearest the present one with the axis on the direction: the
                 // shortest rotation that takes one to the other. The direction turns with the
                 // orbit (velocity, nadir) or stays (inertial); its rate is fed forward.

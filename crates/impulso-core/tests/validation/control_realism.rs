@@ -12,6 +12,7 @@ use impulso_core::thrusters::{Thruster, cube8};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::common::*;
+use impulso_core::constants::MU_EARTH;
 use crate::control::{control, cubesat_3u, mode, ISP, SIZE, THRUST};
 
 const WN: f64 = 0.3;
@@ -159,4 +160,39 @@ fn realism_pwpf_detumbles_in_whole_periods() {
     for k in 0..3 {
         assert!(w[k].abs().to_degrees() < 0.25, "axis {k}: {} deg/s", w[k].to_degrees());
     }
+}
+
+/// A burn along the velocity from an LVLH-aligned start: the controller gives the asked Δv along
+/// its axis (ideal valves: to rounding), the vehicle gets it (the attitude pulses are couples),
+/// and the semi-major axis grows as Gauss's equation says for a tangential push,
+/// Δa = 2 a² v Δv / μ (the 10 s burn is short against the 5 700 s orbit; a point-mass field).
+#[test]
+fn realism_a_burn_gives_its_dv_along_the_velocity() {
+    let dv = 0.05;
+    let mut burn = mode(0.0, ModeKind::Burn);
+    burn.toward = impulso_core::control::Toward::Velocity;
+    burn.dv = dv;
+    burn.align = 2f64.to_radians();
+    let n = mean_motion(500e3);
+    let mut p = cubesat_3u([0.0, -n, 0.0], 60.0, control(0.0, 0.5, vec![burn]));
+    p.zonal_degree = 0;
+    p.gravity_gradient = false;
+    let out = run(&p);
+    let given = out.control.as_ref().unwrap().burn_dv[0];
+    // The last period asks exactly what is left; the allocation meets it to its tolerance (1e-10).
+    assert!((given - dv).abs() < 1e-9 * dv, "{given}");
+    // The axis follows the velocity, which turns at n through the T = 10 s burn (2 × 10 mN on
+    // 4 kg): the vector sum is shorter by the chord, |∫ e dt| = T sinc(nT/2) ≈ T (1 − (nT)²/24).
+    // The controller counts with the mass at each tick, the propagation with the mass falling
+    // through the period: parts in 1e7 more.
+    let burn_time = dv * 4.0 / (2.0 * THRUST);
+    let expected_dv = dv * (1.0 - (n * burn_time).powi(2) / 24.0);
+    let dv_eci = out.delta_v_eci.norm();
+    assert!((dv_eci - expected_dv).abs() < 1e-6 * dv, "{dv_eci} vs {expected_dv}");
+    let (a0, a1) = (col(&out.table, "a_m")[0], last(&out.table, "a_m"));
+    let v = col(&out.table, "speed_m_s")[0];
+    let expected = 2.0 * a0 * a0 * v * dv / MU_EARTH;
+    assert!(((a1 - a0) - expected).abs() < 1e-3 * expected, "Δa {} vs {expected} m", a1 - a0);
+    // The table's burn mode column reads 4.
+    assert_eq!(last(&out.table, "mode"), 4.0);
 }
