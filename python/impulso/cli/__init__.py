@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from impulso.cli import commands
+from impulso.cli import commands, layout
 from impulso.cli.run import run
 
 app = typer.Typer(
@@ -22,6 +22,7 @@ app.command("presets")(commands.presets_cmd)
 app.command("run")(run)
 app.command("maneuver")(commands.maneuver)
 app.command("validate")(commands.validate)
+app.command("layout")(layout.layout)
 app.command("serve")(commands.serve)
 
 

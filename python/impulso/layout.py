@@ -1,0 +1,432 @@
+"""What a thruster layout can do (docs/layouts.md): pure functions of its thrusters.
+
+With the valve duties `u ∈ [0, 1]ⁿ`, the torque is `tau_b = T u` and the force `f_b = F u`, the
+columns of `T` and `F` being each thruster's torque `p × f` and force `f` at full thrust, about the
+centre of mass in body axes. The attainable sets are the images of the unit cube: zonotopes, the
+sums of the segments `[0, t_k]`. Everything below is either exact geometry of those zonotopes
+(vertices from the generators' planes, volume by Shephard's sum of determinants, the inscribed
+ball from the facet normals) or a small linear programme (scipy's HiGHS dual simplex) on `u`.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy.optimize import linprog
+
+from impulso.constants import G0
+from impulso.errors import FieldIssue, ScenarioError
+
+AXES = ("+x", "-x", "+y", "-y", "+z", "-z")
+AXIS_B = dict(zip(AXES, np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)))
+# Decisions (an axis reached, a torque cancelled) compare figures with TOL times the set's scale:
+# the LPs run on columns scaled to unit length with a feasibility tolerance of 1e-10, summed over
+# at most 64 columns (6.4e-9); the exact geometry rounds at n·1e-16.
+TOL = 1e-8
+_LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
+
+
+# ---------------------------------------------------------------- the layout
+
+
+@dataclass(frozen=True, eq=False)
+class Layout:
+    """Thrusters about the centre of mass, body axes: one row each, numbered by `ids`."""
+
+    ids: tuple[int, ...]
+    position_b: np.ndarray  # (n, 3), m
+    direction_b: np.ndarray  # (n, 3), unit
+    thrust: np.ndarray  # (n,), N
+    isp: np.ndarray  # (n,), s; NaN where no propellant is used
+
+    @classmethod
+    def from_thrusters(cls, thrusters: list[dict], ids: list[int] | None = None) -> "Layout":
+        """From dicts with `position_b`, `direction_b`, `thrust`, `isp` (compile.thrusters_b's form)."""
+        ids = list(ids) if ids is not None else list(range(1, len(thrusters) + 1))
+        if not thrusters:
+            raise ScenarioError(FieldIssue("thrusters", "the layout has no thrusters: nothing to analyse"))
+        issues = []
+        for k, (tid, t) in enumerate(zip(ids, thrusters)):
+            thrust, d = float(t["thrust"]), np.asarray(t["direction_b"], float)
+            if not (np.isfinite(thrust) and thrust > 0):
+                issues.append(FieldIssue(f"thrusters[{tid}].thrust_N", f"must be greater than 0 (got {thrust:g})"))
+            if not (np.all(np.isfinite(d)) and np.linalg.norm(d) > 0):
+                issues.append(FieldIssue(f"thrusters[{tid}].direction", "must be a finite, non-zero vector"))
+            if not np.all(np.isfinite(np.asarray(t["position_b"], float))):
+                issues.append(FieldIssue(f"thrusters[{tid}].position_m", "must be finite"))
+        if issues:
+            raise ScenarioError(issues)
+        d = np.array([t["direction_b"] for t in thrusters], float)
+        return cls(
+            ids=tuple(ids),
+            position_b=np.array([t["position_b"] for t in thrusters], float),
+            direction_b=d / np.linalg.norm(d, axis=1, keepdims=True),
+            thrust=np.array([t["thrust"] for t in thrusters], float),
+            isp=np.array([np.nan if t.get("isp") is None else t["isp"] for t in thrusters], float),
+        )
+
+    @property
+    def n(self) -> int:
+        return len(self.ids)
+
+    @property
+    def f_b(self) -> np.ndarray:
+        """(3, n): each thruster's force at full thrust, N."""
+        return (self.direction_b * self.thrust[:, None]).T
+
+    @property
+    def tau_b(self) -> np.ndarray:
+        """(3, n): each thruster's torque about the centre of mass at full thrust, N·m."""
+        return np.cross(self.position_b, self.f_b.T).T
+
+    @property
+    def mass_flow(self) -> np.ndarray:
+        """(n,): propellant flow at full thrust, kg/s (0 where no Isp is given)."""
+        return np.where(np.isnan(self.isp), 0.0, self.thrust / (np.nan_to_num(self.isp, nan=1.0) * G0))
+
+    def __len__(self) -> int:
+        return self.n
+
+
+def layout_of(scenario) -> Layout:
+    """The scenario's thrusters as the engine resolves them (compile.thrusters_b), gaps in custom
+    ids left out."""
+    from impulso.scenario.compile import thrusters_b
+
+    ids = scenario.thrusters.ids()
+    resolved = thrusters_b(scenario)
+    return Layout.from_thrusters([resolved[i - 1] for i in sorted(ids)], sorted(ids))
+
+
+# ---------------------------------------------------------------- zonotope geometry
+
+
+def _scale(g: np.ndarray) -> float:
+    return float(np.max(np.linalg.norm(g, axis=0), initial=0.0))
+
+
+def rank(g: np.ndarray) -> int:
+    s = _scale(g)
+    return 0 if s == 0 else int(np.linalg.matrix_rank(g / s, tol=TOL))
+
+
+def _plane_normals(g: np.ndarray) -> np.ndarray:
+    """Unit normals of the planes spanned by pairs of non-parallel generators, one per plane
+    (up to sign): for a full-rank zonotope these are its facet normals (each gives a facet pair)."""
+    cols = g.T[np.linalg.norm(g, axis=0) > TOL * _scale(g)]
+    if len(cols) < 2:
+        return np.zeros((0, 3))
+    i, j = np.triu_indices(len(cols), 1)
+    c = np.cross(cols[i], cols[j])
+    size = np.linalg.norm(c, axis=1)
+    keep = size > TOL * np.linalg.norm(cols[i], axis=1) * np.linalg.norm(cols[j], axis=1)
+    c = c[keep] / size[keep, None]
+    # One sign per plane (first clearly non-zero component positive), then duplicates merged.
+    first = np.argmax(np.abs(c) > 1e-6, axis=1)
+    c *= np.sign(c[np.arange(len(c)), first])[:, None]
+    _, idx = np.unique(np.round(c, 9), axis=0, return_index=True)
+    return c[np.sort(idx)]
+
+
+def vertex_duties(g: np.ndarray) -> np.ndarray:
+    """(m, n) 0/1 duties whose images `g @ u` are the zonotope's vertices, exactly.
+
+    A vertex is where a direction `w` is supported: `u_k = 1` where `w · g_k > 0`. The sign
+    pattern changes only where `w` crosses a generator's normal plane, so every pattern is met
+    next to a facet normal `v`: there generators off the plane take the sign of `v · g_k` (for
+    `v` and `−v`), and those in it the signs of a direction `w` turning in the plane, one
+    between each pair of the in-plane generators' consecutive critical angles."""
+    n = g.shape[1]
+    s = _scale(g)
+    if s == 0:
+        return np.zeros((1, n))
+    r = rank(g)
+    if r == 1:
+        axis = g[:, np.argmax(np.linalg.norm(g, axis=0))] / s
+        p = axis @ g  # every generator lies along ±axis: the two ends of the segment
+        return np.array([p > TOL * s, -p > TOL * s], float)
+    rows = []
+    for v in _plane_normals(g):
+        p = v @ g
+        in_plane = np.abs(p) <= TOL * s
+        e1 = g[:, np.argmax(np.where(in_plane, np.linalg.norm(g, axis=0), -1))]
+        e1 = e1 / np.linalg.norm(e1)
+        e2 = np.cross(v, e1)
+        theta = np.arctan2(e2 @ g[:, in_plane], e1 @ g[:, in_plane])
+        critical = np.unique(np.mod(np.concatenate([theta + np.pi / 2, theta - np.pi / 2]), 2 * np.pi))
+        mid = (critical + np.diff(np.append(critical, critical[0] + 2 * np.pi)) / 2)[:, None]
+        w = np.cos(mid) * e1 + np.sin(mid) * e2
+        inside = (w @ g[:, in_plane]) > 0
+        for sign in ((1.0,) if r == 2 else (1.0, -1.0)):
+            u = np.zeros((len(mid), n))
+            u[:, in_plane] = inside
+            u[:, ~in_plane] = sign * p[~in_plane] > 0
+            rows.append(u)
+    return np.unique(np.vstack(rows), axis=0)
+
+
+def vertices(g: np.ndarray) -> np.ndarray:
+    """(m, 3) the zonotope's vertices, duplicates merged."""
+    pts = vertex_duties(g) @ g.T
+    s = _scale(g) or 1.0
+    _, idx = np.unique(np.round(pts / s, 9), axis=0, return_index=True)
+    return pts[np.sort(idx)]
+
+
+def volume(g: np.ndarray) -> float:
+    """Shephard's formula: a zonotope's volume is the sum of |det| over triples of generators."""
+    if g.shape[1] < 3:
+        return 0.0
+    triples = np.array(list(itertools.combinations(range(g.shape[1]), 3)))
+    return float(np.abs(np.linalg.det(np.transpose(g[:, triples], (1, 2, 0)))).sum())
+
+
+def support(g: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """h(w) = max over the set of w · x = Σ max(0, w · g_k), for each row of w."""
+    return np.maximum(np.atleast_2d(w) @ g, 0.0).sum(axis=1)
+
+
+def inscribed_radius(g: np.ndarray) -> float:
+    """The largest ball about the origin inside the set: the magnitude available in every
+    direction. It is the least support over the facet normals (0 unless the set is full rank)."""
+    if rank(g) < 3:
+        return 0.0
+    v = _plane_normals(g)
+    return float(max(0.0, min(support(g, v).min(), support(g, -v).min())))
+
+
+# ---------------------------------------------------------------- linear programmes
+
+
+def _solve(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None):
+    r = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs-ds", options=_LP_OPTIONS)
+    return r if r.status == 0 else None
+
+
+def _duty_bounds(n: int, off: int | None = None, on: int | None = None) -> list[tuple[float, float]]:
+    b = [(0.0, 1.0)] * n
+    if off is not None:
+        b[off] = (0.0, 0.0)
+    if on is not None:
+        b[on] = (1.0, 1.0)
+    return b
+
+
+def max_along(g: np.ndarray, axis: np.ndarray, bounds=None, free_of: np.ndarray | None = None) -> float:
+    """The largest s ≥ 0 with `s · axis = g u` for duties within `bounds` (the unit cube by
+    default), and `free_of @ u = 0` when given (e.g. a force with no torque). 0 if none."""
+    n = g.shape[1]
+    s = _scale(g)
+    if s == 0:
+        return 0.0
+    a = np.hstack([g / s, -axis[:, None]])
+    if free_of is not None and _scale(free_of) > 0:
+        a = np.vstack([a, np.hstack([free_of / _scale(free_of), np.zeros((3, 1))])])
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    r = _solve(c, a, np.zeros(len(a)), bounds=(bounds or _duty_bounds(n)) + [(0.0, None)])
+    return 0.0 if r is None else max(0.0, float(r.x[-1] * s))  # max: no -0.0
+
+
+def _l1_block(m: np.ndarray) -> np.ndarray:
+    """Columns [-I, I] that split `m u` into p − q, p, q ≥ 0: then Σ(p + q) = |m u|₁ at the optimum."""
+    k = m.shape[0]
+    return np.hstack([-np.eye(k), np.eye(k)])
+
+
+def min_force_per_torque(tau: np.ndarray, f: np.ndarray, axis: np.ndarray) -> float | None:
+    """min |f u|₁ over u ≥ 0 with `tau u = axis`: the net force (N) per unit pure torque (N·m)
+    along `axis`, for torques small enough that no duty saturates. None if no pure torque."""
+    st, sf = _scale(tau), _scale(f)
+    n = tau.shape[1]
+    if st == 0:
+        return None
+    if sf == 0:
+        return 0.0
+    a_eq = np.vstack([
+        np.hstack([tau / st, np.zeros((3, 6))]),
+        np.hstack([f / sf, _l1_block(f)]),
+    ])  # fmt: skip
+    c = np.concatenate([np.zeros(n), np.ones(6)])
+    r = _solve(c, a_eq, np.concatenate([axis, np.zeros(3)]), bounds=[(0.0, None)] * (n + 6))
+    return None if r is None else float(r.fun * sf / st)
+
+
+def min_propellant_per_torque(tau: np.ndarray, flow: np.ndarray, axis: np.ndarray) -> float | None:
+    """min flow · u over u ≥ 0 with `tau u = axis`: propellant (kg) per unit angular impulse
+    (N·m·s) about `axis`. None if no pure torque, or no thruster uses propellant."""
+    st, sm = _scale(tau), float(np.max(flow, initial=0.0))
+    if st == 0 or sm == 0:
+        return None
+    r = _solve(flow / sm, tau / st, axis, bounds=[(0.0, None)] * tau.shape[1])
+    return None if r is None else float(r.fun * sm / st)
+
+
+def cancel_stuck_on(tau: np.ndarray, f: np.ndarray, k: int) -> tuple[float, np.ndarray, np.ndarray]:
+    """Thruster k at full thrust for good, the others doing their best: first the least residual
+    torque |tau u|₁ (returned, N·m), then, keeping it, the least residual force |f u|₁. Returns
+    that least torque and the residual torque (N·m) and force (N) vectors, body axes."""
+    n = tau.shape[1]
+    st, sf = _scale(tau) or 1.0, _scale(f) or 1.0
+    bounds = _duty_bounds(n, on=k)
+    # Variables: u (n), torque split (6); always feasible, any duties leave some residual.
+    a_tau = np.hstack([tau / st, _l1_block(tau)])
+    best = _solve(np.concatenate([np.zeros(n), np.ones(6)]), a_tau, np.zeros(3), bounds=bounds + [(0.0, None)] * 6).fun
+    # The torque residual held at its least (to the LP's feasibility), then the least force: u, 6, 6.
+    a_eq = np.vstack([
+        np.hstack([a_tau, np.zeros((3, 6))]),
+        np.hstack([f / sf, np.zeros((3, 6)), _l1_block(f)]),
+    ])  # fmt: skip
+    a_ub = np.concatenate([np.zeros(n), np.ones(6), np.zeros(6)])[None, :]
+    c = np.concatenate([np.zeros(n + 6), np.ones(6)])
+    u = _solve(c, a_eq, np.zeros(6), a_ub, [best + 1e-10], bounds=bounds + [(0.0, None)] * 12).x[:n]
+    return float(best * st), tau @ u, f @ u
+
+
+# ---------------------------------------------------------------- the report
+
+
+@dataclass(frozen=True)
+class SetFigures:
+    """An attainable set (torque in N·m or force in N)."""
+
+    rank: int
+    volume: float
+    inscribed_radius: float
+    max_along: dict[str, float]
+    vertices: np.ndarray = field(repr=False)
+
+    @classmethod
+    def of(cls, g: np.ndarray) -> "SetFigures":
+        return cls(
+            rank=rank(g),
+            volume=volume(g),
+            inscribed_radius=inscribed_radius(g),
+            max_along={a: max_along(g, AXIS_B[a]) for a in AXES},
+            vertices=vertices(g),
+        )
+
+    def to_dict(self, unit: str) -> dict:
+        return {
+            "rank": self.rank,
+            f"volume_{unit}3": self.volume,
+            f"inscribed_radius_{unit}": self.inscribed_radius,
+            f"max_{unit}": dict(self.max_along),
+            f"vertices_{unit}": self.vertices.tolist(),
+        }
+
+
+@dataclass(frozen=True)
+class StuckOff:
+    """Thruster `thruster` never fires."""
+
+    thruster: int
+    torque_max: dict[str, float]
+    lost_axes: tuple[str, ...]
+    controllable: bool
+    inscribed_radius: float
+
+
+@dataclass(frozen=True)
+class StuckOn:
+    """Thruster `thruster` fires at full thrust for good."""
+
+    thruster: int
+    cancellable: bool
+    residual_torque_b: np.ndarray
+    residual_force_b: np.ndarray
+    torque_max: dict[str, float]
+
+
+def _reached(value: float, scale: float) -> bool:
+    return value > TOL * scale
+
+
+@dataclass(frozen=True)
+class LayoutReport:
+    """Every figure of docs/layouts.md for one layout."""
+
+    name: str
+    layout: Layout = field(repr=False)
+    torque: SetFigures
+    force: SetFigures
+    controllable: bool
+    axes_controllable: dict[str, bool]
+    force_per_torque: dict[str, float | None]
+    propellant_per_angular_impulse: dict[str, float | None]
+    force_max_torque_free: dict[str, float]
+    stuck_off: tuple[StuckOff, ...]
+    stuck_on: tuple[StuckOn, ...]
+
+    def to_dict(self) -> dict:
+        from impulso.results import jsonable
+
+        lay = self.layout
+        return jsonable({
+            "name": self.name,
+            "thrusters": [
+                {"id": i, "position_m": p, "direction": d, "thrust_N": t, "isp_s": None if np.isnan(s) else s,
+                 "torque_N_m": tau, "force_N": f}
+                for i, p, d, t, s, tau, f in zip(lay.ids, lay.position_b, lay.direction_b, lay.thrust, lay.isp,
+                                                 lay.tau_b.T, lay.f_b.T)
+            ],
+            "controllable": self.controllable,
+            "axes_controllable": self.axes_controllable,
+            "torque": self.torque.to_dict("N_m"),
+            "force": self.force.to_dict("N"),
+            "force_max_torque_free_N": self.force_max_torque_free,
+            "force_per_torque_N_per_N_m": self.force_per_torque,
+            "propellant_per_angular_impulse_kg_per_N_m_s": self.propellant_per_angular_impulse,
+            "stuck_off": [
+                {"thruster": o.thruster, "torque_max_N_m": o.torque_max, "lost_axes": list(o.lost_axes),
+                 "controllable": o.controllable, "inscribed_radius_N_m": o.inscribed_radius}
+                for o in self.stuck_off
+            ],
+            "stuck_on": [
+                {"thruster": o.thruster, "cancellable": o.cancellable, "residual_torque_N_m": o.residual_torque_b,
+                 "residual_force_N": o.residual_force_b, "torque_max_N_m": o.torque_max}
+                for o in self.stuck_on
+            ],
+        })  # fmt: skip
+
+
+def analyse(layout: Layout, name: str = "") -> LayoutReport:
+    tau, f = layout.tau_b, layout.f_b
+    n, scale = layout.n, _scale(tau)
+    torque = SetFigures.of(tau)
+    axes = {a[1]: _reached(torque.max_along["+" + a[1]], scale) and _reached(torque.max_along["-" + a[1]], scale)
+            for a in AXES[::2]}  # fmt: skip
+    stuck_off = []
+    for k, tid in enumerate(layout.ids):
+        rest = np.delete(tau, k, axis=1)
+        most = {a: max_along(tau, AXIS_B[a], _duty_bounds(n, off=k)) for a in AXES}
+        lost = tuple(a for a in AXES if _reached(torque.max_along[a], scale) and not _reached(most[a], scale))
+        r = inscribed_radius(rest)
+        stuck_off.append(StuckOff(tid, most, lost, _reached(r, scale), r))
+    stuck_on = []
+    for k, tid in enumerate(layout.ids):
+        least, tau_left, f_left = cancel_stuck_on(tau, f, k)
+        most = {a: max_along(tau, AXIS_B[a], _duty_bounds(n, on=k)) for a in AXES}
+        stuck_on.append(StuckOn(tid, not _reached(least, scale), tau_left, f_left, most))
+    pure = {a: _reached(torque.max_along[a], scale) for a in AXES}
+    return LayoutReport(
+        name=name,
+        layout=layout,
+        torque=torque,
+        force=SetFigures.of(f),
+        controllable=_reached(torque.inscribed_radius, scale),
+        axes_controllable=axes,
+        force_per_torque={a: min_force_per_torque(tau, f, AXIS_B[a]) if pure[a] else None for a in AXES},
+        propellant_per_angular_impulse={
+            a: min_propellant_per_torque(tau, layout.mass_flow, AXIS_B[a]) if pure[a] else None for a in AXES
+        },
+        force_max_torque_free={a: max_along(f, AXIS_B[a], free_of=tau) for a in AXES},
+        stuck_off=tuple(stuck_off),
+        stuck_on=tuple(stuck_on),
+    )
+
+
+def analyse_scenario(scenario) -> LayoutReport:
+    return analyse(layout_of(scenario), scenario.name)

@@ -1,0 +1,64 @@
+"""`impulso layout`: tables, --json, --out, and bad input with exit code 2."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+import yaml
+
+from impulso import presets
+
+
+def _write(tmp_path, data) -> str:
+    p = tmp_path / "s.yaml"
+    p.write_text(yaml.safe_dump(data))
+    return str(p)
+
+
+def test_layout_of_a_preset_prints_its_tables(cli):
+    r = cli("layout", "-", input=presets.text("cubesat-3u-control"))
+    assert r.exit_code == 0, r.output
+    for text in ("8 thrusters, 3-axis controllable", "largest pure torque", "stuck off", "stuck on"):
+        assert text in r.stdout
+
+
+def test_json_and_out(cli, tmp_path):
+    src = _write(tmp_path, presets.get("cubesat-3u-control").to_dict())
+    r = cli("layout", src, "--json", "--out", tmp_path / "out")
+    assert r.exit_code == 0, r.output
+    data = json.loads(r.stdout)  # stdout holds the JSON alone
+    # 3U: a = b = 0.05 m, c = 0.17 m, F = 10 mN: +y reaches 2(a + c)F (docs/layouts.md).
+    assert data["torque"]["max_N_m"]["+y"] == pytest.approx(2 * 0.22 * 0.01, rel=1e-9)
+    assert data["controllable"] is True and data["stuck_off"][0]["lost_axes"] == []
+    assert json.loads((tmp_path / "out" / "layout.json").read_text()) == data
+    assert (tmp_path / "out" / "layout.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_a_layout_that_cannot_turn_is_reported_as_such(cli, tmp_path):
+    data = presets.get("thesis").to_dict()
+    # Two thrusters through the centre of mass.
+    data["thrusters"] = {"custom": [
+        {"id": 1, "position_m": [-0.05, 0, 0], "direction": [1, 0, 0], "thrust_N": 1.0},
+        {"id": 2, "position_m": [0.05, 0, 0], "direction": [-1, 0, 0], "thrust_N": 1.0},
+    ]}  # fmt: skip
+    data["firings"] = []
+    r = cli("layout", _write(tmp_path, data), "--json")
+    assert r.exit_code == 0, r.output
+    out = json.loads(r.stdout)
+    assert out["controllable"] is False and out["axes_controllable"] == {"x": False, "y": False, "z": False}
+    assert "not 3-axis controllable" in cli("layout", _write(tmp_path, data)).stdout
+
+
+@pytest.mark.parametrize(
+    "thrusters, message",
+    [
+        ({"custom": []}, "error: thrusters: the layout has no thrusters"),
+        ({"layout": "cube8", "thrust_N": 0}, "error: thrusters.thrust_N: must be at least 1e-09"),
+    ],
+)
+def test_bad_layouts_exit_2_with_the_field(cli, tmp_path, thrusters, message):
+    data = presets.get("thesis").to_dict() | {"thrusters": thrusters, "firings": []}
+    r = cli("layout", _write(tmp_path, data))
+    assert r.exit_code == 2
+    assert message in r.stderr and "Traceback" not in r.output
