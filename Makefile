@@ -11,7 +11,7 @@ PORT    ?= 8000
 # maturin installs through pip, which lists every requirement it already has: keep that quiet.
 export PIP_QUIET := 1
 
-.PHONY: all venv build wheel test test-rust test-python test-web schema schema-check run thesis bench lock clean
+.PHONY: all venv build wheel test test-rust test-python test-web schema schema-check layouts run thesis bench lock clean
 
 all: build
 
@@ -58,6 +58,11 @@ schema: build
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
+
+# docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py
+# fails when they are stale).
+layouts: build
+	$(BIN)/python -m impulso.layout_docs docs/layouts
 
 # The web app on http://$(HOST):$(PORT) (builds the front end first): make run PORT=8080.
 run: build

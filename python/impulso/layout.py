@@ -408,6 +408,9 @@ def analyse(layout: Layout, name: str = "") -> LayoutReport:
     stuck_on = []
     for k, tid in enumerate(layout.ids):
         least, tau_left, f_left = cancel_stuck_on(tau, f, k)
+        # Components below the decision tolerance are the solver's rounding: report them as 0.
+        tau_left = np.where(np.abs(tau_left) > TOL * scale, tau_left, 0.0)
+        f_left = np.where(np.abs(f_left) > TOL * _scale(f), f_left, 0.0)
         most = {a: max_along(tau, AXIS_B[a], _duty_bounds(n, on=k)) for a in AXES}
         stuck_on.append(StuckOn(tid, not _reached(least, scale), tau_left, f_left, most))
     pure = {a: _reached(torque.max_along[a], scale) for a in AXES}

@@ -77,11 +77,11 @@ def _draw_bars(ax, report: LayoutReport, scale: float, unit: str) -> None:
     ax.legend(fontsize=7, ncols=min(5, len(rows)), loc="upper center", bbox_to_anchor=(0.5, -0.08))
 
 
-def render_layout(report: LayoutReport, path: str | Path) -> Path:
+def render_layout(report: LayoutReport, path: str | Path, dpi: int = 110) -> Path:
     # Torques of micro-thrusters are mN·m: plot in the unit that keeps the numbers readable.
     top = max(report.torque.max_along.values(), default=0.0)
     scale, unit = next(((s, u) for s, u in ((1e-6, "µN·m"), (1e-3, "mN·m")) if 0 < top < 100 * s), (1.0, "N·m"))
-    fig = Figure(figsize=(12, 5.4), dpi=110, layout="constrained")
+    fig = Figure(figsize=(12, 5.4), dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
     _draw_set(fig.add_subplot(1, 2, 1, projection="3d"), report, scale, unit)
     _draw_bars(fig.add_subplot(1, 2, 2), report, scale, unit)
