@@ -19,6 +19,8 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from impulso.results import CONTROL_COLUMNS
+
 MAX_POINTS = 20_000  # per line; longer series are decimated (the files keep every row)
 FIRING_COLOR = "#f4a261"
 
@@ -92,11 +94,18 @@ def _title(fig: Figure, text: str, fontsize: float) -> None:
     fig.suptitle(text, fontsize=fontsize, usetex=False, parse_math=False)
 
 
-def _new_figure(rows: int) -> tuple[Figure, list]:
-    fig = Figure(figsize=(10, 2.6 * rows), dpi=110, layout="constrained")
+def _new_figure(rows: int, apart: int = 0) -> tuple[Figure, list]:
+    """`rows` panels sharing the time axis, then `apart` panels with axes of their own."""
+    fig = Figure(figsize=(10, 2.6 * (rows + apart)), dpi=110, layout="constrained")
     FigureCanvasAgg(fig)
-    axes = fig.subplots(rows, 1, sharex=True)
-    return fig, list(np.atleast_1d(axes))
+    if not apart:
+        return fig, list(np.atleast_1d(fig.subplots(rows, 1, sharex=True)))
+    grid = fig.add_gridspec(rows + apart, 1)
+    first = fig.add_subplot(grid[0])
+    axes = [first] + [fig.add_subplot(grid[k], sharex=first) for k in range(1, rows)]
+    for a in axes[:-1]:
+        a.tick_params(labelbottom=False)
+    return fig, axes + [fig.add_subplot(grid[rows + k]) for k in range(apart)]
 
 
 def _plot_triplet(ax, t, series, labels, ylabel, sl) -> None:
@@ -109,8 +118,64 @@ def _plot_triplet(ax, t, series, labels, ylabel, sl) -> None:
     ax.legend(loc="best", fontsize=8, ncols=4)
 
 
+def is_controlled(result) -> bool:
+    """A run under `control:` has its columns (docs/control.md) and their panels."""
+    return all(k in result.columns for k in CONTROL_COLUMNS) and result.control_summary() is not None
+
+
+def _plot_control(torque_ax, error_ax, t, c) -> None:
+    """The torque command held over each period, and the attitude error to the mode's target."""
+    tau = [np.asarray(c[f"torque_cmd_{a}_N_m"]) for a in "xyz"]
+    top = float(np.nanmax(np.abs(tau), initial=0.0))
+    scale, unit = (1e-3, "mN·m") if 0 < top < 0.1 else (1.0, "N·m")
+    _plot_triplet(torque_ax, t, [x / scale for x in tau], ["τx", "τy", "τz"], f"commanded torque\n({unit})", slice(None))
+    for line in torque_ax.lines:
+        line.set_drawstyle("steps-post")  # held over the control period
+    err = np.asarray(c["attitude_error_deg"], float)
+    positive = err[np.isfinite(err) & (err > 0)]
+    error_ax.plot(t, np.where(err > 0, err, np.nan), lw=1.2, color="#264653")
+    error_ax.set_yscale("log")
+    if len(positive):
+        # Below a millionth of the largest error is rounding (the error starts at 0 on a target).
+        error_ax.set_ylim(bottom=max(positive.min(), positive.max() * 1e-6))
+    error_ax.set_ylabel("attitude error\n(deg, log)")
+
+
+def _mark_modes(axes, result, scale: float) -> None:
+    """A line where each mode starts, named on the first panel."""
+    s = result.scenario
+    for m in s.control.modes:
+        if m.at_s > s.duration_s:
+            continue
+        for a in axes:
+            a.axvline(m.at_s / scale, color="#6c757d", lw=0.9, ls="-.")
+        axes[0].annotate(
+            m.mode, xy=(m.at_s / scale, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
+            textcoords="offset points", fontsize=7, color="#495057",
+        )  # fmt: skip
+
+
+def _plot_valves(ax, control: dict) -> None:
+    """Per thruster: valve on-time (bars) and pulses (above each bar)."""
+    ids = list(control["on_time_s"])
+    on = [control["on_time_s"][i] for i in ids]
+    bars = ax.bar(ids, on, color="#2a9d8f")
+    ax.bar_label(bars, [f"{control['pulses'][i]} pulses" for i in ids], fontsize=7, padding=2)
+    ax.set_title(
+        f"valves: {sum(control['pulses'].values())} pulses, {sum(on):.4g} s on in all; "
+        f"attitude error at the last tick of a hold {control['last_attitude_error_deg']:.3g}°",
+        fontsize=9,
+    )
+    ax.set_xlabel("thruster")
+    ax.set_ylabel("valve on-time (s)")
+    ax.margins(y=0.15)
+    ax.grid(True, axis="y", alpha=0.3)
+
+
 def render_report(result, path: str | Path) -> Path:
-    """Rates (deg/s), roll/pitch/yaw (deg), radius and speed change against time."""
+    """Rates (deg/s), roll/pitch/yaw (deg), radius and speed change against time; under
+    control, also the commanded torque, the attitude error with the mode changes, and each
+    thruster's on-time and pulses."""
     # Decimate before any arithmetic: a day at 0.1 s is 864 001 rows, the figure needs a few
     # thousand, and every derived full-length array would be another 7 MB.
     sl = _decimate(len(result.columns["t_s"]))
@@ -119,23 +184,30 @@ def render_report(result, path: str | Path) -> Path:
     t, unit = _time_axis(c["t_s"])
     scale = _scale_of(unit)
     intervals = firing_intervals(result)
-    fig, ax = _new_figure(4)
+    controlled = is_controlled(result)
+    fig, ax = _new_figure(6 if controlled else 4, apart=1 if controlled else 0)
+    timed = ax[:6] if controlled else ax
 
     rates = [np.degrees(c[k]) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
     _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", sl)
     _plot_triplet(ax[1], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", sl)
+    if controlled:
+        _plot_control(ax[2], ax[3], t, c)
+        _plot_valves(ax[6], result.control_summary())
+        _mark_modes(ax[2:4], result, scale)
 
     r = np.asarray(c["radius_m"])
     v = np.asarray(c["speed_m_s"])
-    ax[2].plot(t[sl], (r - r[0])[sl], lw=1.2, color="#6a3d9a")
-    ax[2].set_ylabel(f"radius − {r[0] / 1e3:.3f} km\n(m)")
-    ax[3].plot(t[sl], (v - v[0])[sl], lw=1.2, color="#b15928")
-    ax[3].set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
-    for a in ax:
+    radius_ax, speed_ax = timed[-2], timed[-1]
+    radius_ax.plot(t[sl], (r - r[0])[sl], lw=1.2, color="#6a3d9a")
+    radius_ax.set_ylabel(f"radius − {r[0] / 1e3:.3f} km\n(m)")
+    speed_ax.plot(t[sl], (v - v[0])[sl], lw=1.2, color="#b15928")
+    speed_ax.set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
+    for a in timed:
         _shade(a, intervals, scale)
         a.grid(True, alpha=0.3)
     _label_firings(ax[0], intervals, scale)
-    ax[-1].set_xlabel(f"time ({unit})")
+    timed[-1].set_xlabel(f"time ({unit})")
 
     s = result.summary
     f = s["final"]

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 import yaml
 
@@ -59,3 +61,33 @@ def test_a_failed_render_leaves_no_file(result, tmp_path, monkeypatch):
         render_report(result, target)
     assert target.read_bytes() == b"the previous report"
     assert [f.name for f in tmp_path.iterdir()] == ["report.png"]  # no temporary file left
+
+
+CONTROL_PANELS = {"commanded torque\n(mN·m)", "attitude error\n(deg, log)", "valve on-time (s)"}
+
+
+@pytest.mark.parametrize("preset, controlled", [("cubesat-3u-control", True), ("thesis", False)])
+def test_control_panels_appear_exactly_when_the_run_is_controlled(cli, tmp_path, monkeypatch, preset, controlled):
+    import impulso.report as report
+
+    drawn = []
+    save = report._save
+    monkeypatch.setattr(report, "_save", lambda fig, path: drawn.append(fig) or save(fig, path))
+    r = cli("run", "-", "--out", tmp_path, input=cli("new", "--preset", preset).stdout)
+    assert r.exit_code == 0, r.output
+    (fig,) = drawn
+    axes = {a.get_ylabel(): a for a in fig.axes}
+    if not controlled:
+        assert not CONTROL_PANELS & set(axes) and len(fig.axes) == 4
+        return
+    assert CONTROL_PANELS <= set(axes) and len(fig.axes) == 7
+    assert axes["attitude error\n(deg, log)"].get_yscale() == "log"
+    # Each mode's start is marked and named: detumble, hold, slew.
+    torque = axes["commanded torque\n(mN·m)"]
+    assert [t.get_text() for t in torque.texts] == ["detumble", "hold", "slew"]
+    assert sorted(line.get_xdata()[0] for line in torque.lines if line.get_linestyle() == "-.") == [0.0, 60.0, 150.0]
+    # The bars are summary.json's on-times, labelled with its pulse counts.
+    summary = json.loads((tmp_path / "summary.json").read_text())["control"]
+    valves = axes["valve on-time (s)"]
+    assert [b.get_height() for b in valves.patches] == pytest.approx(list(summary["on_time_s"].values()))
+    assert [t.get_text() for t in valves.texts] == [f"{n} pulses" for n in summary["pulses"].values()]
