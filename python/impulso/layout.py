@@ -25,6 +25,7 @@ AXIS_B = dict(zip(AXES, np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], 
 # the LPs run on columns scaled to unit length with a feasibility tolerance of 1e-10, summed over
 # at most 64 columns (6.4e-9); the exact geometry rounds at n·1e-16.
 TOL = 1e-8
+ANGLE_TOL = 1e-9  # rad: generators closer in direction than this are taken as parallel
 _LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
 
@@ -156,6 +157,11 @@ def vertex_duties(g: np.ndarray) -> np.ndarray:
         e2 = np.cross(v, e1)
         theta = np.arctan2(e2 @ g[:, in_plane], e1 @ g[:, in_plane])
         critical = np.unique(np.mod(np.concatenate([theta + np.pi / 2, theta - np.pi / 2]), 2 * np.pi))
+        # Parallel generators share a critical angle up to rounding: one angle, or a sliver
+        # between them would put w on their common normal, where their signs are arbitrary.
+        critical = critical[np.append(True, np.diff(critical) > ANGLE_TOL)]
+        if len(critical) > 1 and critical[0] + 2 * np.pi - critical[-1] <= ANGLE_TOL:
+            critical = critical[:-1]
         mid = (critical + np.diff(np.append(critical, critical[0] + 2 * np.pi)) / 2)[:, None]
         w = np.cos(mid) * e1 + np.sin(mid) * e2
         inside = (w @ g[:, in_plane]) > 0
@@ -327,6 +333,9 @@ class StuckOff:
     lost_axes: tuple[str, ...]
     controllable: bool
     inscribed_radius: float
+    volume: float
+    force_per_torque: dict[str, float | None]
+    propellant_per_angular_impulse: dict[str, float | None]
 
 
 @dataclass(frozen=True)
@@ -342,6 +351,11 @@ class StuckOn:
 
 def _reached(value: float, scale: float) -> bool:
     return value > TOL * scale
+
+
+def pushing_axes(force_per_torque: dict[str, float | None]) -> dict[str, float]:
+    """The axes about which a pure rotation costs a net force, and that force per torque."""
+    return {a: v for a, v in force_per_torque.items() if v is not None and v > TOL}
 
 
 @dataclass(frozen=True)
@@ -381,7 +395,9 @@ class LayoutReport:
             "propellant_per_angular_impulse_kg_per_N_m_s": self.propellant_per_angular_impulse,
             "stuck_off": [
                 {"thruster": o.thruster, "torque_max_N_m": o.torque_max, "lost_axes": list(o.lost_axes),
-                 "controllable": o.controllable, "inscribed_radius_N_m": o.inscribed_radius}
+                 "controllable": o.controllable, "inscribed_radius_N_m": o.inscribed_radius,
+                 "torque_volume_N_m3": o.volume, "force_per_torque_N_per_N_m": o.force_per_torque,
+                 "propellant_per_angular_impulse_kg_per_N_m_s": o.propellant_per_angular_impulse}
                 for o in self.stuck_off
             ],
             "stuck_on": [
@@ -392,28 +408,37 @@ class LayoutReport:
         })  # fmt: skip
 
 
+def _rotation_costs(tau, f, flow, reach: dict[str, float], scale: float) -> tuple[dict, dict]:
+    """Force per torque and propellant per angular impulse about each axis the layout reaches."""
+    ok = {a: _reached(reach[a], scale) for a in AXES}
+    force = {a: min_force_per_torque(tau, f, AXIS_B[a]) if ok[a] else None for a in AXES}
+    propellant = {a: min_propellant_per_torque(tau, flow, AXIS_B[a]) if ok[a] else None for a in AXES}
+    return force, propellant
+
+
 def analyse(layout: Layout, name: str = "") -> LayoutReport:
-    tau, f = layout.tau_b, layout.f_b
-    n, scale = layout.n, _scale(tau)
+    tau, f, flow = layout.tau_b, layout.f_b, layout.mass_flow
+    scale = _scale(tau)
     torque = SetFigures.of(tau)
     axes = {a[1]: _reached(torque.max_along["+" + a[1]], scale) and _reached(torque.max_along["-" + a[1]], scale)
             for a in AXES[::2]}  # fmt: skip
     stuck_off = []
     for k, tid in enumerate(layout.ids):
-        rest = np.delete(tau, k, axis=1)
-        most = {a: max_along(tau, AXIS_B[a], _duty_bounds(n, off=k)) for a in AXES}
+        rest_tau, rest_f, rest_flow = np.delete(tau, k, axis=1), np.delete(f, k, axis=1), np.delete(flow, k)
+        most = {a: max_along(rest_tau, AXIS_B[a]) for a in AXES}
         lost = tuple(a for a in AXES if _reached(torque.max_along[a], scale) and not _reached(most[a], scale))
-        r = inscribed_radius(rest)
-        stuck_off.append(StuckOff(tid, most, lost, _reached(r, scale), r))
+        r = inscribed_radius(rest_tau)
+        force, propellant = _rotation_costs(rest_tau, rest_f, rest_flow, most, scale)
+        stuck_off.append(StuckOff(tid, most, lost, _reached(r, scale), r, volume(rest_tau), force, propellant))
     stuck_on = []
     for k, tid in enumerate(layout.ids):
         least, tau_left, f_left = cancel_stuck_on(tau, f, k)
         # Components below the decision tolerance are the solver's rounding: report them as 0.
         tau_left = np.where(np.abs(tau_left) > TOL * scale, tau_left, 0.0)
         f_left = np.where(np.abs(f_left) > TOL * _scale(f), f_left, 0.0)
-        most = {a: max_along(tau, AXIS_B[a], _duty_bounds(n, on=k)) for a in AXES}
+        most = {a: max_along(tau, AXIS_B[a], _duty_bounds(layout.n, on=k)) for a in AXES}
         stuck_on.append(StuckOn(tid, not _reached(least, scale), tau_left, f_left, most))
-    pure = {a: _reached(torque.max_along[a], scale) for a in AXES}
+    force, propellant = _rotation_costs(tau, f, flow, torque.max_along, scale)
     return LayoutReport(
         name=name,
         layout=layout,
@@ -421,10 +446,8 @@ def analyse(layout: Layout, name: str = "") -> LayoutReport:
         force=SetFigures.of(f),
         controllable=_reached(torque.inscribed_radius, scale),
         axes_controllable=axes,
-        force_per_torque={a: min_force_per_torque(tau, f, AXIS_B[a]) if pure[a] else None for a in AXES},
-        propellant_per_angular_impulse={
-            a: min_propellant_per_torque(tau, layout.mass_flow, AXIS_B[a]) if pure[a] else None for a in AXES
-        },
+        force_per_torque=force,
+        propellant_per_angular_impulse=propellant,
         force_max_torque_free={a: max_along(f, AXIS_B[a], free_of=tau) for a in AXES},
         stuck_off=tuple(stuck_off),
         stuck_on=tuple(stuck_on),

@@ -202,3 +202,30 @@ def test_bad_layouts_name_the_field():
             {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 1.0},
             {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 0.0},
         ])  # fmt: skip
+
+
+def test_cube8_thruster_1_off_makes_turning_about_minus_z_push_the_orbit():
+    F, isp = 0.01, 60.0
+    a, b, c = 0.05, 0.05, 0.17
+    off = cube8((2 * a, 2 * b, 2 * c), F, isp).stuck_off[0]
+    # Only 1 and 5 turn about -z; without 1, thruster 5 (force -F x, torque (0, cF, -bF)) needs
+    # 3 + 8 at c/2a of its duty to cancel its y torque; their forces cancel, 5's does not.
+    assert off.force_per_torque["-z"] == approx(1 / b)
+    assert off.propellant_per_angular_impulse["-z"] == approx((1 + c / a) / (b * isp * G0))
+    assert all(off.force_per_torque[ax] == pytest.approx(0, abs=1e-12) for ax in AXES if ax != "-z")
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_parallel_generators_turned_add_no_false_vertex(seed):
+    # Two pairs of parallel torques (two thrusters side by side), turned: parallel only to
+    # rounding. A sliver of direction between their normals would fire one of a pair and not
+    # the other, a point inside an edge.
+    from scipy.spatial.transform import Rotation
+
+    rng = np.random.default_rng(seed)
+    g = rng.normal(size=(3, 6))
+    g[:, 1], g[:, 3] = 0.7 * g[:, 0], 0.3 * g[:, 2]
+    g = Rotation.random(random_state=seed).as_matrix() @ g
+    corners = np.array(list(itertools.product((0.0, 1.0), repeat=6))) @ g.T
+    want = {tuple(np.round(p, 9)) for p in corners[ConvexHull(corners).vertices]}
+    assert {tuple(np.round(p, 9)) for p in vertices(g)} == want

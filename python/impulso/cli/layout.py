@@ -28,7 +28,7 @@ def _share(x: float, nominal: float) -> str:
 def tables(report) -> list[Table]:
     import numpy as np
 
-    from impulso.layout import AXES
+    from impulso.layout import AXES, pushing_axes
 
     lay, t, f = report.layout, report.torque, report.force
     verdict = "3-axis controllable" if report.controllable else "[bold red]not 3-axis controllable[/]"
@@ -57,12 +57,14 @@ def tables(report) -> list[Table]:
         off.add_column(a, justify="right")
     off.add_column("axes lost")
     off.add_column("3-axis", justify="center")
+    off.add_column("pushes (N per N·m)")
     for o in report.stuck_off:
         off.add_row(
             str(o.thruster),
             *(_share(o.torque_max[a], t.max_along[a]) for a in AXES),
             ", ".join(o.lost_axes) or "none",
             "yes" if o.controllable else "[bold red]no[/]",
+            ", ".join(f"{a} {v:.3g}" for a, v in pushing_axes(o.force_per_torque).items()) or "none",
         )
     on = Table(title="one thruster stuck on: what the others can cancel")
     for col in ("thruster", "cancelled", "|τ| left (N·m)", "|F| left (N)", *AXES):
