@@ -138,6 +138,8 @@ def _plot_control(torque_ax, error_ax, t, c) -> None:
     if len(positive):
         # Below a millionth of the largest error is rounding (the error starts at 0 on a target).
         error_ax.set_ylim(bottom=max(positive.min(), positive.max() * 1e-6))
+    else:
+        error_ax.text(0.5, 0.5, "no target (detumbling)", transform=error_ax.transAxes, ha="center", color="#6c757d")
     error_ax.set_ylabel("attitude error\n(deg, log)")
 
 
@@ -161,11 +163,7 @@ def _plot_valves(ax, control: dict) -> None:
     on = [control["on_time_s"][i] for i in ids]
     bars = ax.bar(ids, on, color="#2a9d8f")
     ax.bar_label(bars, [f"{control['pulses'][i]} pulses" for i in ids], fontsize=7, padding=2)
-    ax.set_title(
-        f"valves: {sum(control['pulses'].values())} pulses, {sum(on):.4g} s on in all; "
-        f"attitude error at the last tick of a hold {control['last_attitude_error_deg']:.3g}°",
-        fontsize=9,
-    )
+    ax.set_title(f"valves: {sum(control['pulses'].values())} pulses, {sum(on):.4g} s on in all", fontsize=9)
     ax.set_xlabel("thruster")
     ax.set_ylabel("valve on-time (s)")
     ax.margins(y=0.15)
