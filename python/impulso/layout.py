@@ -87,9 +87,6 @@ class Layout:
         """(n,): propellant flow at full thrust, kg/s (0 where no Isp is given)."""
         return np.where(np.isnan(self.isp), 0.0, self.thrust / (np.nan_to_num(self.isp, nan=1.0) * G0))
 
-    def __len__(self) -> int:
-        return self.n
-
 
 def layout_of(scenario) -> Layout:
     """The scenario's thrusters as the engine resolves them (compile.thrusters_b), gaps in custom

@@ -229,3 +229,12 @@ def test_parallel_generators_turned_add_no_false_vertex(seed):
     corners = np.array(list(itertools.product((0.0, 1.0), repeat=6))) @ g.T
     want = {tuple(np.round(p, 9)) for p in corners[ConvexHull(corners).vertices]}
     assert {tuple(np.round(p, 9)) for p in vertices(g)} == want
+
+
+@pytest.mark.parametrize("rows, rank", [(PUSH_ONLY, 0), (SIX_AXIS[:2], 1), (SIX_AXIS[:3], 2), (SIX_AXIS, 3)])
+def test_layout_png_for_every_rank(rows, rank, tmp_path):
+    from impulso.layout_plot import render_layout
+
+    r = analyse(custom(rows), f"rank {rank}")
+    assert r.torque.rank == rank
+    assert render_layout(r, tmp_path / "layout.png").read_bytes()[:4] == b"\x89PNG"
