@@ -122,11 +122,13 @@ def cube8_closed_forms(a: float, b: float, c: float, F: float, isp: float | None
 
 CUBE8_TEXT = """# The `cube8` layout
 
-The thesis's eight corner thrusters (docs/conventions.md has the table of positions, forces and
-torques): box edges `x, y, z`, half-edges `a = x/2, b = y/2, c = z/2`, thrust `F`. Each
-preset's page gives the computed figures: {links}. The closed forms below are counted by hand;
-the table at the end checks them against the computed figures of every preset (the tests,
-`tests/unit/test_layout.py`, check them to 1e-9).
+The thesis's eight corner thrusters ([conventions.md](../conventions.md) has the table of
+positions, forces and torques): box edges `x, y, z`, half-edges `a = x/2, b = y/2, c = z/2`,
+thrust `F`. The closed forms below are counted by hand; the table at the end checks them against
+the computed figures of every preset (the tests, `tests/unit/test_layout.py`, check them to
+1e-9). Each preset's page gives all its figures:
+
+{links}
 
 ## Torque
 
@@ -200,7 +202,7 @@ def cube8_page(reports: dict[str, LayoutReport]) -> str:
         rows,
     )  # fmt: skip
     table += "\n(hand / computed; the check covers every figure of the table above, ±z and propellant too.)\n"
-    links = ", ".join(f"[{n}]({n}.md)" for n in reports)
+    links = ", ".join(f"[{n}]({n}.md)" for n in reports) + "."
     return HEADER + "\n" + CUBE8_TEXT.format(links=links, table=table)
 
 
