@@ -62,3 +62,9 @@ def test_bad_layouts_exit_2_with_the_field(cli, tmp_path, thrusters, message):
     r = cli("layout", _write(tmp_path, data))
     assert r.exit_code == 2
     assert message in r.stderr and "Traceback" not in r.output
+
+
+def test_out_that_is_a_file_exits_2(cli, tmp_path):
+    (tmp_path / "taken").write_text("")
+    r = cli("layout", "-", "--out", tmp_path / "taken", input=presets.text("thesis"))
+    assert r.exit_code == 2 and "--out: " in r.stderr and "is a file, not a directory" in r.stderr
