@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from impulso.cli import commands, layout
+from impulso.cli import commands, layout, plan
 from impulso.cli.run import run
 
 app = typer.Typer(
@@ -23,6 +23,7 @@ app.command("run")(run)
 app.command("maneuver")(commands.maneuver)
 app.command("validate")(commands.validate)
 app.command("layout")(layout.layout)
+app.command("plan")(plan.plan)
 app.command("serve")(commands.serve)
 
 
