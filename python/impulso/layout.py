@@ -88,14 +88,15 @@ class Layout:
         return np.where(np.isnan(self.isp), 0.0, self.thrust / (np.nan_to_num(self.isp, nan=1.0) * G0))
 
 
-def layout_of(scenario) -> Layout:
-    """The scenario's thrusters as the engine resolves them (compile.thrusters_b), gaps in custom
-    ids left out."""
-    from impulso.scenario.compile import thrusters_b
+def layout_of(scenario, real: bool = False) -> Layout:
+    """The scenario's thrusters as the engine resolves them, gaps in custom ids left out: the
+    table (compile.thrusters_b, what the allocation uses), or with `real` the hardware
+    (compile.real_thrusters_b: `thrusters.errors` applied; a thruster at −100 % is left out)."""
+    from impulso.scenario.compile import real_thrusters_b, thrusters_b
 
-    ids = scenario.thrusters.ids()
-    resolved = thrusters_b(scenario)
-    return Layout.from_thrusters([resolved[i - 1] for i in sorted(ids)], sorted(ids))
+    resolved = (real_thrusters_b if real else thrusters_b)(scenario)
+    ids = [i for i in sorted(scenario.thrusters.ids()) if not (real and resolved[i - 1]["thrust"] == 0)]
+    return Layout.from_thrusters([resolved[i - 1] for i in ids], ids)
 
 
 # ---------------------------------------------------------------- zonotope geometry
@@ -451,5 +452,5 @@ def analyse(layout: Layout, name: str = "") -> LayoutReport:
     )
 
 
-def analyse_scenario(scenario) -> LayoutReport:
-    return analyse(layout_of(scenario), scenario.name)
+def analyse_scenario(scenario, real: bool = False) -> LayoutReport:
+    return analyse(layout_of(scenario, real), scenario.name + (" (real thrusters)" if real else ""))

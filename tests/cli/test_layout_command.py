@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import math
 
 import pytest
 import yaml
@@ -68,3 +69,34 @@ def test_out_that_is_a_file_exits_2(cli, tmp_path):
     (tmp_path / "taken").write_text("")
     r = cli("layout", "-", "--out", tmp_path / "taken", input=presets.text("thesis"))
     assert r.exit_code == 2 and "--out: " in r.stderr and "is a file, not a directory" in r.stderr
+
+
+def test_real_applies_the_thruster_errors(cli, tmp_path):
+    data = presets.get("thesis").to_dict()
+    # Thruster 8 10 % strong: 7 + 8 at full give (2.1bF, -0.1aF, 0); a pure y couple takes the
+    # y part away, so +x reaches 2.1bF. Thruster 7 tilted by δ = 1° towards -y (azimuth 0):
+    # its force F(0, -sin δ, -cos δ) makes the torque F(b cos δ + c sin δ, a cos δ, -a sin δ);
+    # 8 at cos δ cancels the y part and the z forces, the couple 2 + 6 the z torque, and
+    # F sin δ along -y is left per (2b cos δ + c sin δ)F of +x torque.
+    data["thrusters"]["errors"] = [{"thruster": 8, "thrust_pct": 10.0}, {"thruster": 7, "misalignment_deg": 1.0}]
+    src = _write(tmp_path, data)
+    table, real = (json.loads(cli("layout", src, "--json", *flag).stdout) for flag in ((), ("--real",)))
+    b = c = 0.05  # the thesis cube
+    F = 1.0
+    assert table["torque"]["max_N_m"]["+x"] == pytest.approx(2 * b * F, rel=1e-9)
+    assert table["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(0, abs=1e-12)
+    assert real["name"] == "thesis (real thrusters)"
+    d = math.radians(1.0)
+    assert real["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(math.sin(d) / (2 * b * math.cos(d) + c * math.sin(d)), rel=1e-9)
+    data["thrusters"]["errors"] = [{"thruster": 8, "thrust_pct": 10.0}]
+    real = json.loads(cli("layout", _write(tmp_path, data), "--json", "--real").stdout)
+    assert real["torque"]["max_N_m"]["+x"] == pytest.approx(2.1 * b * F, rel=1e-9)
+    assert real["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(0, abs=1e-12)
+
+
+def test_real_leaves_a_dead_thruster_out(cli, tmp_path):
+    data = presets.get("thesis").to_dict()
+    data["thrusters"]["errors"] = [{"thruster": 3, "thrust_pct": -100.0}]
+    out = json.loads(cli("layout", _write(tmp_path, data), "--json", "--real").stdout)
+    assert [t["id"] for t in out["thrusters"]] == [1, 2, 4, 5, 6, 7, 8]
+    assert out["torque"]["max_N_m"]["-x"] == pytest.approx(0.05, rel=1e-9)  # 4 alone (bF), as with 3 stuck off

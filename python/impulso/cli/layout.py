@@ -85,13 +85,16 @@ def layout(
     scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON), or - for standard input."),
     as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON instead of tables."),
     out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write layout.json and layout.png here."),
+    real: bool = typer.Option(
+        False, "--real", help="The thrusters as the hardware has them (thrusters.errors applied), not the table."
+    ),
 ) -> None:
     """What the thruster layout can do: torque and force sets, controllability, failures."""
     from impulso.layout import analyse_scenario
 
     if out_dir is not None and out_dir.exists() and not out_dir.is_dir():
         raise fail(f"--out: {out_dir} is a file, not a directory", BAD_INPUT)
-    report = analyse_scenario(load_scenario(scenario))
+    report = analyse_scenario(load_scenario(scenario), real=real)
     data = report.to_dict()
     console = out()
     if as_json:
