@@ -1,8 +1,8 @@
 //! Thruster allocation: the valve duty cycles that deliver a commanded torque with thrusts that
 //! are never negative, at least propellant, and as little net force as the layout allows.
 //!
-//! One linear programme a control period (Clarabel, an interior-point solver), on duties
-//! `u ∈ [0, 1]ⁿ` (the fraction of the period each valve is open):
+//! One linear programme a control period, on duties `u ∈ [0, 1]ⁿ` (the fraction of the period
+//! each valve is open):
 //!
 //! ```text
 //! minimise   Σ wᵢ uᵢ  +  M Σ (s⁺ + s⁻)  +  W Σ (f⁺ + f⁻)
@@ -13,12 +13,18 @@
 //! `wᵢ` is thruster i's propellant flow (its thrust where no Isp is given), relative to the
 //! largest. The shortfall makes every command feasible: a torque the layout cannot reach gives
 //! the nearest one it can (in the L1 sense). The matrix is fixed per layout, so each period only
-//! updates the right-hand side: no allocation, no new factorisation pattern.
+//! updates the right-hand side.
+//!
+//! It is solved exactly by a dual simplex warm-started from the last period's basis
+//! (simplex.rs: about a microsecond, no pivot when the same thrusters stay the answer); should it
+//! fail its own checks, Clarabel (an interior-point solver, the reference of the tests) answers
+//! that period instead, and the fallback is counted.
 
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use nalgebra::Vector3;
 
+use super::simplex::{DualSimplex, ROWS};
 use crate::error::{Error, Result};
 
 /// Weight of a unit of normalised torque shortfall against a full-period pulse of the most
@@ -31,10 +37,18 @@ const FORCE_WEIGHT: f64 = 2.0;
 pub struct Allocator {
     n: usize,
     torque_scale: f64,
+    /// Normalised torque and force of each thruster, and its normalised cost.
+    torque_n: Vec<Vector3<f64>>,
+    force_n: Vec<Vector3<f64>>,
+    cost_n: Vec<f64>,
+    simplex: Option<DualSimplex>,
     solver: DefaultSolver<f64>,
     b: Vec<f64>,
     /// Duties of the last solve.
     pub duty: Vec<f64>,
+    /// Solves, and those the simplex left to Clarabel.
+    pub solves: u64,
+    pub fallbacks: u64,
 }
 
 impl Allocator {
@@ -83,23 +97,92 @@ impl Allocator {
         b[6..6 + n].fill(1.0);
         let p = CscMatrix::<f64>::zeros((nv, nv));
         let cones = [SupportedConeT::ZeroConeT(6), SupportedConeT::NonnegativeConeT(n + nv)];
+        // Tight tolerances: the torque shortfall's weight multiplies any infeasibility left, and
+        // this is the reference the simplex is checked against to 1e-9 of the objective.
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
             .presolve_enable(false)
             .input_sparse_dropzeros(false)
-            .max_iter(60)
-            .tol_gap_abs(1e-10)
-            .tol_gap_rel(1e-10)
-            .tol_feas(1e-10)
+            .max_iter(100)
+            .tol_gap_abs(1e-14)
+            .tol_gap_rel(1e-14)
+            .tol_feas(1e-14)
             .build()
             .map_err(|e| Error::invalid("control", format!("allocation solver settings: {e}")))?;
         let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
             .map_err(|e| Error::invalid("control", format!("allocation problem: {e}")))?;
-        Ok(Allocator { n, torque_scale, solver, b, duty: vec![0.0; n] })
+        // The simplex starts from the basis of the shortfall and force slacks s⁺, f⁺ (the identity).
+        let mut ub = vec![f64::INFINITY; nv];
+        ub[..n].fill(1.0);
+        let start = [n, n + 1, n + 2, n + 6, n + 7, n + 8];
+        let simplex = DualSimplex::new(dense[..ROWS].concat(), q.clone(), ub, start);
+        let torque_n = (0..n).map(|i| torques_b[i] / torque_scale).collect();
+        let force_n = (0..n).map(|i| forces_b[i] / force_scale).collect();
+        Ok(Allocator {
+            n,
+            torque_scale,
+            torque_n,
+            force_n,
+            cost_n: q[..n].to_vec(),
+            simplex,
+            solver,
+            b,
+            duty: vec![0.0; n],
+            solves: 0,
+            fallbacks: 0,
+        })
     }
 
     /// Duties (each in [0, 1]) for the torque `tau_b` averaged over the period, N·m.
     pub fn solve(&mut self, tau_b: &Vector3<f64>) -> Result<&[f64]> {
+        self.solves += 1;
+        if tau_b.iter().all(|v| *v == 0.0) {
+            self.duty.fill(0.0);
+            return Ok(&self.duty);
+        }
+        if let Some(s) = &mut self.simplex {
+            let b = [tau_b.x / self.torque_scale, tau_b.y / self.torque_scale, tau_b.z / self.torque_scale, 0.0, 0.0, 0.0];
+            match s.solve(&b) {
+                Ok(x) => {
+                    self.duty.copy_from_slice(&x[..self.n]);
+                    return Ok(&self.duty);
+                }
+                Err(_) => {
+                    self.fallbacks += 1;
+                    s.reset();
+                }
+            }
+        }
+        self.solve_reference(tau_b)
+    }
+
+    /// The most pivots the simplex may take in one solve (500 by default; fewer forces the
+    /// fallback, as the tests do).
+    pub fn set_max_pivots(&mut self, pivots: usize) {
+        if let Some(s) = &mut self.simplex {
+            s.max_pivots = pivots;
+        }
+    }
+
+    /// The programme's objective at duties `u` for the command `tau_b` (the slacks at their
+    /// least): what the simplex and Clarabel both minimise, to compare them.
+    pub fn objective(&self, tau_b: &Vector3<f64>, u: &[f64]) -> f64 {
+        let (mut t, mut f, mut c) = (-tau_b / self.torque_scale, Vector3::zeros(), 0.0);
+        for i in 0..self.n {
+            t += u[i] * self.torque_n[i];
+            f += u[i] * self.force_n[i];
+            c += u[i] * self.cost_n[i];
+        }
+        c + SHORTFALL_WEIGHT * t.abs().sum() + FORCE_WEIGHT * f.abs().sum()
+    }
+
+    /// Clarabel's own objective at its last solve (its slacks as it found them).
+    pub fn reference_objective(&self) -> f64 {
+        self.solver.solution.obj_val
+    }
+
+    /// The same duties from Clarabel (the fallback, and the reference the tests compare with).
+    pub fn solve_reference(&mut self, tau_b: &Vector3<f64>) -> Result<&[f64]> {
         for k in 0..3 {
             self.b[k] = tau_b[k] / self.torque_scale;
         }

@@ -10,6 +10,7 @@
 pub mod allocation;
 pub mod law;
 pub mod modulation;
+pub mod simplex;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};

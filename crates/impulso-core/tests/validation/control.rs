@@ -79,7 +79,10 @@ fn control_propellant_and_impulse_are_the_pulses() {
     let on: f64 = report.on_time.iter().sum();
     let mdot = THRUST / (ISP * G0);
     assert!(on > 0.0);
-    assert!((out.propellant - on * mdot).abs() < 1e-12 * out.propellant.max(1e-30) + 1e-15, "{} vs {}", out.propellant, on * mdot);
+    // The propellant is the 4 kg mass's drop: each integration step may round the mass by an ulp
+    // of 4 kg (8.9e-16 kg), far more than 1e-12 of the 0.16 mg used.
+    let rounding = out.stats.steps as f64 * f64::EPSILON * 4.0;
+    assert!((out.propellant - on * mdot).abs() < rounding, "{} vs {} (rounding {rounding})", out.propellant, on * mdot);
     assert!((out.impulse - on * THRUST).abs() < 1e-12 * out.impulse, "{} vs {}", out.impulse, on * THRUST);
     for (&n, &t) in report.pulses.iter().zip(&report.on_time) {
         assert!(t >= n as f64 * 0.01 * (1.0 - 1e-12), "{n} pulses in {t} s: one shorter than 10 ms");

@@ -1,6 +1,7 @@
 //! One test binary: validation of the core against closed forms (docs/validation.md, "Closed-form cases") and the
 //! thesis's documented behaviour (docs/conventions.md, "Thrusters"; docs/validation.md, "The thesis's numbers").
 
+mod allocation;
 mod attitude;
 mod closed_forms;
 mod control;
