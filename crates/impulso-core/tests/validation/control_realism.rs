@@ -156,9 +156,16 @@ fn realism_pwpf_detumbles_in_whole_periods() {
         let periods = t / 0.1;
         assert!((periods - periods.round()).abs() < 1e-9, "{t} s is not whole periods");
     }
+    // The dead band: no valve fires on a duty below u_on/Km = 0.1 of the axis's largest pure
+    // torque (2bF, 2(a+c)F, 2bF: docs/layouts/cube8.md), so the damping τ = 2ζωn I ω stops
+    // once |ω| < 0.1 τ_max / (2ζωn I) on each axis, and no sooner.
+    let (a, b, c) = (0.5 * SIZE[0], 0.5 * SIZE[1], 0.5 * SIZE[2]);
+    let tau_max = [2.0 * b * THRUST, 2.0 * (a + c) * THRUST, 2.0 * b * THRUST];
+    let i = box_inertia(4.0, SIZE);
     let w = [last(&out.table, "wx_rad_s"), last(&out.table, "wy_rad_s"), last(&out.table, "wz_rad_s")];
     for k in 0..3 {
-        assert!(w[k].abs().to_degrees() < 0.25, "axis {k}: {} deg/s", w[k].to_degrees());
+        let band = 0.1 * tau_max[k] / (2.0 * ZETA * 1.0 * i[k][k]);
+        assert!(w[k].abs() < band, "axis {k}: {} deg/s, dead band {} deg/s", w[k].to_degrees(), band.to_degrees());
     }
 }
 
