@@ -231,6 +231,8 @@ class Result:
             "burns": [
                 {"at_s": m.at_s, "dv_m_s": m.dv_m_s, "given_m_s": float(g)} for m, g in zip(burns, c["burn_dv_m_s"])
             ],
+            # law: external: the periods exchanged with the flight software, and those late.
+            **({"external": dict(c["external"])} if c.get("external") else {}),
         }
 
     @cached_property

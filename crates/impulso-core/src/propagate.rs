@@ -11,6 +11,7 @@ use std::time::Instant;
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::control::external::External;
 use crate::control::{ActiveMode, ControlReport, Controller};
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::error::{Error, Result};
@@ -363,11 +364,20 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
     let mut edges: Vec<f64> = Vec::with_capacity(p.thrusters.len() + 8);
     let mut on_until: Vec<f64> = vec![0.0; p.thrusters.len()];
     let mut s = 0usize; // the scheduled segment the period starts in
+    let cancel = run.rec.ctl.cancel;
+    let spec = p.control.as_ref().expect("a controlled run has a control spec");
+    let mut external = match &spec.external {
+        Some(e) => Some(External::connect(e, spec.nominal_thrusters.as_deref().unwrap_or(&p.thrusters), period, spec.min_on_time, cancel)?),
+        None => None,
+    };
     for k in 0..periods {
         let t0 = k as f64 * period;
         let t1 = if k + 1 == periods { p.duration } else { (k + 1) as f64 * period };
         let scale = if p.inertia_scales_with_mass { run.y[13] / p.mass } else { 1.0 };
-        controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?;
+        match external.as_mut() {
+            Some(ext) => controller.tick_external(t0, t1 - t0, &run.y, ext, cancel)?,
+            None => controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?,
+        };
         run.rec.control_row = Some((controller.torque_cmd, controller.active));
         edges.clear();
         edges.push(t0);
@@ -407,6 +417,9 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
             let mask = failures::delivered(&p.failures, mask, mid);
             run.segment(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
         }
+    }
+    if let Some(ext) = external.as_mut() {
+        ext.close();
     }
     Ok(())
 }

@@ -35,6 +35,12 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
         d.set_item("on_time_s", c.on_time.clone())?;
         d.set_item("last_attitude_error_deg", c.last_error.to_degrees())?;
         d.set_item("burn_dv_m_s", c.burn_dv.clone())?;
+        if let Some(x) = &c.external {
+            let e = PyDict::new(py);
+            e.set_item("exchanges", x.exchanges)?;
+            e.set_item("late", x.late)?;
+            d.set_item("external", e)?;
+        }
         stats.set_item("control", d)?;
     }
     Ok((columns, stats))

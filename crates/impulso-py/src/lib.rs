@@ -2,6 +2,7 @@
 //! is released while propagating; progress comes back through a callback; a cancel token and
 //! Ctrl-C stop a run.
 
+mod allocation;
 mod convert;
 mod errors;
 
@@ -207,6 +208,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("COLUMNS", impulso_core::output::COLUMNS.to_vec())?;
     m.add_class::<CancelToken>()?;
+    m.add_class::<allocation::Allocator>()?;
     m.add_function(wrap_pyfunction!(propagate, m)?)?;
     m.add_function(wrap_pyfunction!(propagate_many, m)?)?;
     m.add_function(wrap_pyfunction!(keplerian_to_state, m)?)?;

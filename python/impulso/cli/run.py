@@ -106,6 +106,11 @@ def summary_table(result) -> Table:
                     ("burn", f"at {b['at_s']:g} s: {b['given_m_s']:.6g} of {b['dv_m_s']:g} m/s")
                     for b in s["control"]["burns"]
                 ),
+                *(
+                    [("flight software", f"{x['exchanges']} periods exchanged, {x['late']} late")]
+                    if (x := s["control"].get("external"))
+                    else []
+                ),
             ]
             if s.get("control")
             else []

@@ -178,4 +178,8 @@ def _control(s: Scenario) -> dict | None:
     }
     if s.thrusters.errors:
         spec["nominal_thrusters"] = thrusters_b(s)  # the allocation flies the table
+    if c.law == "external":
+        e = c.external
+        spec["external"] = {"listen": e.address(), "realtime": e.realtime, "speed": e.speed,
+                            "timeout": e.timeout_s, "wait": e.wait_s}  # fmt: skip
     return spec

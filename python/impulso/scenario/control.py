@@ -177,13 +177,39 @@ class Sensors(_Strict):
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the noise: the same seed gives the same run.")
 
 
+class External(_Strict):
+    """The `external` law: flight software over TCP decides the valves (docs/sil.md)."""
+
+    listen: Annotated[str, Field(min_length=3, max_length=256, pattern=r"^(tcp://)?[^\s/]+:[0-9]{1,5}$")] = Field(
+        "tcp://127.0.0.1:5555", description="Where impulso listens for the flight software, tcp://HOST:PORT."
+    )
+    realtime: bool = Field(False, description="Paced to the wall clock (late answers hold the last command) "
+                           "instead of waiting for every answer.")  # fmt: skip
+    speed: Annotated[float, Field(gt=0.0, le=1e6, allow_inf_nan=False)] = Field(
+        1.0, description="realtime: simulated seconds per wall-clock second."
+    )
+    timeout_s: Annotated[float, Field(gt=0.0, le=1e6, allow_inf_nan=False)] = Field(
+        10.0, description="Lockstep: the longest wait for an answer, s."
+    )
+    wait_s: Annotated[float, Field(gt=0.0, le=1e6, allow_inf_nan=False)] = Field(
+        60.0, description="The longest wait for the flight software to connect, s."
+    )
+
+    def address(self) -> str:
+        return self.listen.removeprefix("tcp://")
+
+
 class Control(_Strict):
     """Closed-loop attitude control with the thrusters (docs/control.md)."""
 
     rate_hz: Annotated[float, Field(gt=0.0, le=MAX_RATE_HZ, allow_inf_nan=False)] = Field(
         10.0, description="Control rate, Hz: the law is sampled and its command held for 1/rate_hz s."
     )
-    law: Literal["pd"] = Field("pd", description="pd: quaternion-feedback PD with gyroscopic compensation.")
+    law: Literal["pd", "external"] = Field(
+        "pd", description="pd: quaternion-feedback PD with gyroscopic compensation; external: flight software "
+        "over TCP (`impulso sil`, docs/sil.md)."
+    )
+    external: External | None = Field(None, description="law: external: where and how to meet the flight software.")
     gains: Gains = Field(default_factory=Gains)
     modulation: Modulation = Field(
         default_factory=lambda: Remainder(kind="remainder"),
@@ -195,7 +221,8 @@ class Control(_Strict):
         False, description="The allocation learns of each thrusters.failures entry when it happens (it stops "
         "using the valve, and counters one stuck on); otherwise it goes on commanding it."
     )
-    modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
+    modes: Annotated[list[Mode], Field(max_length=1000)] = Field(
+        default_factory=list,
         description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
         "pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or "
         "{at_s, mode: point, axis_b, toward, direction_eci} or {at_s, mode: burn, axis_b, toward, direction_eci, "
@@ -213,6 +240,10 @@ class Control(_Strict):
                 "gains",
                 "bandwidth_hz",
             )
+        if self.law != "external" and not self.modes:
+            raise Rule("must list at least one mode (or law: external)", "modes")
+        if self.law == "external" and self.external is None:
+            self.external = External()
         for k in range(1, len(self.modes)):
             if self.modes[k].at_s < self.modes[k - 1].at_s:
                 raise Rule("must not start before the mode above it", "modes", k, "at_s")

@@ -63,6 +63,11 @@ def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
         out.append(issue("output_step_s", f"gives {points} output points; this server's limit is "
                                           f"{limits.max_output_points}: use a larger output step or a shorter duration",
                          "limit"))
+    control = getattr(scenario, "control", None)
+    if control is not None and control.law == "external":
+        # It would hold a worker waiting on a socket: flight software meets `impulso sil` instead.
+        out.append(issue("control.law", "external runs with `impulso sil SCENARIO --listen tcp://HOST:PORT`, "
+                                        "not on the server", "unsupported"))
     return out
 
 

@@ -393,11 +393,13 @@ export interface components {
             rate_hz: number;
             /**
              * Law
-             * @description pd: quaternion-feedback PD with gyroscopic compensation.
+             * @description pd: quaternion-feedback PD with gyroscopic compensation; external: flight software over TCP (`impulso sil`, docs/sil.md).
              * @default pd
-             * @constant
+             * @enum {string}
              */
-            law: "pd";
+            law: "pd" | "external";
+            /** @description law: external: where and how to meet the flight software. */
+            external?: components["schemas"]["External"] | null;
             gains?: components["schemas"]["Gains"];
             /**
              * Modulation
@@ -415,7 +417,7 @@ export interface components {
              * Modes
              * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci} or {at_s, mode: burn, axis_b, toward, direction_eci, dv_m_s, align_deg}.
              */
-            modes: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"] | components["schemas"]["Point"] | components["schemas"]["Burn"])[];
+            modes?: (components["schemas"]["Detumble"] | components["schemas"]["Hold"] | components["schemas"]["Slew"] | components["schemas"]["Point"] | components["schemas"]["Burn"])[];
         };
         /** CustomThruster */
         CustomThruster: {
@@ -472,6 +474,42 @@ export interface components {
              * @default true
              */
             gravity_gradient: boolean;
+        };
+        /**
+         * External
+         * @description The `external` law: flight software over TCP decides the valves (docs/sil.md).
+         */
+        External: {
+            /**
+             * Listen
+             * @description Where impulso listens for the flight software, tcp://HOST:PORT.
+             * @default tcp://127.0.0.1:5555
+             */
+            listen: string;
+            /**
+             * Realtime
+             * @description Paced to the wall clock (late answers hold the last command) instead of waiting for every answer.
+             * @default false
+             */
+            realtime: boolean;
+            /**
+             * Speed
+             * @description realtime: simulated seconds per wall-clock second.
+             * @default 1
+             */
+            speed: number;
+            /**
+             * Timeout S
+             * @description Lockstep: the longest wait for an answer, s.
+             * @default 10
+             */
+            timeout_s: number;
+            /**
+             * Wait S
+             * @description The longest wait for the flight software to connect, s.
+             * @default 60
+             */
+            wait_s: number;
         };
         /** Failure */
         Failure: {

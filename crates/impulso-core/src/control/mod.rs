@@ -10,10 +10,12 @@
 //! axis, then push along it until the Δv is given).
 
 pub mod allocation;
+pub mod external;
 pub mod law;
 pub mod modulation;
 pub mod sensors;
 pub mod simplex;
+pub mod wire;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
@@ -24,6 +26,7 @@ use crate::frames::dcm_lvlh_from_eci;
 use crate::spec::ThrusterSpec;
 use crate::thrusters::Thruster;
 use allocation::Allocator;
+use external::{External, ExternalSpec};
 use law::{Gains, Goal};
 use modulation::{ModulationSpec, Modulator};
 use sensors::{SensorSpec, Sensors};
@@ -149,6 +152,10 @@ pub struct ControlSpec {
     /// or on, and counters a stuck-on one's torque. Otherwise it goes on commanding them.
     #[serde(default)]
     pub knows_failures: bool,
+    /// The `external` law: flight software over TCP decides the valves (docs/sil.md); the
+    /// modes then only name the target of the error column.
+    #[serde(default)]
+    pub external: Option<ExternalSpec>,
 }
 
 impl ControlSpec {
@@ -201,7 +208,9 @@ impl ControlSpec {
         if thrusters == 0 {
             return Err(Error::invalid("control", "needs thrusters"));
         }
-        if self.modes.is_empty() {
+        if let Some(e) = &self.external {
+            e.validate()?;
+        } else if self.modes.is_empty() {
             return Err(Error::invalid("control.modes", "must list at least one mode"));
         }
         let mut last = 0.0;
@@ -248,6 +257,8 @@ pub struct ControlReport {
     /// Per `burn` mode, in order: the Δv given along its axis, m/s (as the controller counts
     /// it: the table's thrust over the current mass).
     pub burn_dv: Vec<f64>,
+    /// The `external` law's exchanges.
+    pub external: Option<external::ExternalReport>,
 }
 
 pub struct Controller {
@@ -348,7 +359,7 @@ impl Controller {
             burn_force: 0.0,
             burn_done: 0.0,
             active: None,
-            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new() },
+            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new(), external: None },
             torque_cmd: Vector3::zeros(),
         })
     }
@@ -360,6 +371,46 @@ impl Controller {
     /// The on-times of the last tick, s.
     pub fn on_times(&self) -> &[f64] {
         &self.on
+    }
+
+    /// The `external` law's tick: the sensors (with their noise) to the flight software, its
+    /// valve on-times back, checked against the minimum on-time.
+    pub fn tick_external(&mut self, t: f64, span: f64, y: &[f64], ext: &mut External, cancel: Option<&std::sync::atomic::AtomicBool>) -> Result<&[f64]> {
+        let r = Vector3::new(y[0], y[1], y[2]);
+        let v = Vector3::new(y[3], y[4], y[5]);
+        let q_true = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
+        let w_true = Vector3::new(y[10], y[11], y[12]);
+        let (q, w) = self.sensors.measure(&q_true, &w_true);
+        let current = self.spec.modes.iter().rposition(|m| m.start <= t);
+        self.active = current.map(|k| ActiveMode { spec: self.spec.modes[k], slew_start: None });
+        let mode = self.active.map_or(f64::NAN, |a| a.index());
+        let q = q.into_inner();
+        let sensors: [f64; wire::SENSOR_FIELDS] =
+            [t, q.w, q.i, q.j, q.k, w.x, w.y, w.z, r.x, r.y, r.z, v.x, v.y, v.z, f64::NAN, f64::NAN, f64::NAN, y[13], mode];
+        ext.exchange(t, self.spec.period, &sensors, &mut self.on, cancel)?;
+        for (k, &o) in self.on.iter().enumerate() {
+            if o > 0.0 && o < self.spec.min_on_time * (1.0 - 1e-12) {
+                return Err(Error::IntegrationFailed {
+                    t,
+                    reason: format!("flight software: on_time[{k}] = {o} s is shorter than the minimum on-time {} s", self.spec.min_on_time),
+                });
+            }
+        }
+        let period = self.spec.period;
+        self.torque_cmd = self.nominal.iter().zip(&self.on).map(|(th, &o)| th.torque_b * (o / period)).sum();
+        let mut on = std::mem::take(&mut self.on);
+        for o in &mut on {
+            *o = o.min(span);
+        }
+        for (i, &o) in on.iter().enumerate() {
+            if o > 0.0 {
+                self.report.pulses[i] += 1;
+                self.report.on_time[i] += o;
+            }
+        }
+        self.on = on;
+        self.report.external = Some(ext.report.clone());
+        Ok(&self.on)
     }
 
     /// A burn begins: nothing given yet.

@@ -1,0 +1,235 @@
+//! The `external` law: flight software outside the process decides the valves (docs/sil.md).
+//!
+//! impulso listens on a TCP address, takes one connection, says HELLO (the thrusters and the
+//! period), and at every control period sends SENSORS and waits for the COMMAND that answers
+//! them (wire.rs). In lockstep the simulation waits for it (up to `timeout`); in real time it is
+//! paced to the wall clock (`speed` simulated seconds per second), and a COMMAND that has not
+//! come by the end of its period is late: the previous one is held, the late ones are counted,
+//! and answers to past periods are dropped when they come. Every wait also watches the cancel
+//! flag, so a stuck flight software never wedges the caller.
+
+use std::io::{ErrorKind, Read};
+use std::net::{TcpListener, TcpStream};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use serde::{Deserialize, Serialize};
+
+use super::wire::{self, WireError};
+use crate::error::{Error, Result};
+use crate::spec::ThrusterSpec;
+
+/// How often a wait looks at the cancel flag.
+const POLL: Duration = Duration::from_millis(50);
+
+fn one() -> f64 {
+    1.0
+}
+fn ten() -> f64 {
+    10.0
+}
+fn sixty() -> f64 {
+    60.0
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExternalSpec {
+    /// `host:port` to listen on.
+    pub listen: String,
+    /// Paced to the wall clock instead of waiting for every answer.
+    #[serde(default)]
+    pub realtime: bool,
+    /// Real time: simulated seconds per wall-clock second.
+    #[serde(default = "one")]
+    pub speed: f64,
+    /// Lockstep: the longest wait for an answer, s.
+    #[serde(default = "ten")]
+    pub timeout: f64,
+    /// The longest wait for the flight software to connect, s.
+    #[serde(default = "sixty")]
+    pub wait: f64,
+}
+
+impl ExternalSpec {
+    pub fn validate(&self) -> Result<()> {
+        for (name, x) in [("speed", self.speed), ("timeout", self.timeout), ("wait", self.wait)] {
+            if !(x.is_finite() && x > 0.0 && x <= 1e6) {
+                return Err(Error::invalid(format!("control.external.{name}"), "must be a positive number of at most 1e6"));
+            }
+        }
+        if self.listen.is_empty() || self.listen.len() > 256 {
+            return Err(Error::invalid("control.external.listen", "must be host:port"));
+        }
+        Ok(())
+    }
+}
+
+/// What the exchange did over the run.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ExternalReport {
+    pub exchanges: u64,
+    /// Real time: periods whose answer came after their end (the previous command held).
+    pub late: u64,
+}
+
+pub struct External {
+    spec: ExternalSpec,
+    stream: TcpStream,
+    out: Vec<u8>,
+    buf: Vec<u8>,
+    seq: u64,
+    started: Option<Instant>,
+    pub report: ExternalReport,
+}
+
+fn failed(t: f64, what: impl std::fmt::Display) -> Error {
+    Error::IntegrationFailed { t, reason: format!("flight software: {what}") }
+}
+
+fn cancelled(cancel: Option<&AtomicBool>) -> bool {
+    cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+}
+
+impl External {
+    /// Listens, takes one connection (within `wait`), and says HELLO with the thruster table
+    /// the flight software is to believe (`specs`).
+    pub fn connect(spec: &ExternalSpec, specs: &[ThrusterSpec], period: f64, min_on: f64, cancel: Option<&AtomicBool>) -> Result<Self> {
+        let listener = TcpListener::bind(&spec.listen)
+            .map_err(|e| Error::invalid("control.external.listen", format!("cannot listen on {}: {e}", spec.listen)))?;
+        listener.set_nonblocking(true).map_err(|e| failed(0.0, e))?;
+        let until = Instant::now() + Duration::from_secs_f64(spec.wait);
+        let stream = loop {
+            match listener.accept() {
+                Ok((s, _)) => break s,
+                Err(e) if e.kind() == ErrorKind::WouldBlock => {
+                    if cancelled(cancel) {
+                        return Err(Error::Cancelled { t: 0.0 });
+                    }
+                    if Instant::now() > until {
+                        return Err(failed(0.0, format!("nothing connected to {} within {} s", spec.listen, spec.wait)));
+                    }
+                    std::thread::sleep(POLL);
+                }
+                Err(e) => return Err(failed(0.0, e)),
+            }
+        };
+        stream.set_nonblocking(false).map_err(|e| failed(0.0, e))?;
+        stream.set_nodelay(true).map_err(|e| failed(0.0, e))?;
+        stream.set_read_timeout(Some(POLL)).map_err(|e| failed(0.0, e))?;
+        let mut ext = External { spec: spec.clone(), stream, out: Vec::with_capacity(1024), buf: Vec::with_capacity(1024), seq: 0, started: None, report: ExternalReport::default() };
+        wire::frame(&mut ext.out, wire::HELLO, |b| {
+            b.extend_from_slice(&(specs.len() as u32).to_le_bytes());
+            b.extend_from_slice(&0u32.to_le_bytes());
+            wire::put_f64s(b, &[period, min_on]);
+            for t in specs {
+                wire::put_f64s(b, &t.position_b);
+                wire::put_f64s(b, &t.direction_b);
+                wire::put_f64s(b, &[t.thrust, t.isp.unwrap_or(f64::NAN)]);
+            }
+        });
+        wire::write_all(&mut ext.stream, &ext.out).map_err(|e| failed(0.0, e))?;
+        Ok(ext)
+    }
+
+    /// Sends the sensors of the period at `t` and fills `on` with the answer (or, late in real
+    /// time, leaves the previous command in it). `period` is the control period, s.
+    pub fn exchange(&mut self, t: f64, period: f64, sensors: &[f64; wire::SENSOR_FIELDS], on: &mut [f64], cancel: Option<&AtomicBool>) -> Result<()> {
+        self.seq += 1;
+        let seq = self.seq;
+        let now = Instant::now();
+        let deadline = if self.spec.realtime {
+            // Tick k is due at started + t / speed: wait for it, then give the answer a period.
+            let started = *self.started.get_or_insert(now);
+            let due = started + Duration::from_secs_f64(t / self.spec.speed);
+            if due > now {
+                std::thread::sleep(due - now);
+            }
+            due + Duration::from_secs_f64(period / self.spec.speed)
+        } else {
+            now + Duration::from_secs_f64(self.spec.timeout)
+        };
+        wire::frame(&mut self.out, wire::SENSORS, |b| {
+            b.extend_from_slice(&seq.to_le_bytes());
+            wire::put_f64s(b, sensors);
+        });
+        wire::write_all(&mut self.stream, &self.out).map_err(|e| failed(t, e))?;
+        self.report.exchanges += 1;
+        loop {
+            match self.read_until(deadline, cancel) {
+                Ok(Some(wire::COMMAND)) => {}
+                Ok(Some(kind)) => return Err(failed(t, format!("sent a message of kind {kind} where a COMMAND was due"))),
+                Ok(None) if self.spec.realtime => {
+                    self.report.late += 1;
+                    return Ok(()); // the previous command holds
+                }
+                Ok(None) => return Err(failed(t, format!("no COMMAND within {} s", self.spec.timeout))),
+                Err(WireError::Io(e)) if e.kind() == ErrorKind::Interrupted => return Err(Error::Cancelled { t }),
+                Err(WireError::Io(e)) => return Err(failed(t, format!("the connection failed: {e}"))),
+                Err(WireError::Protocol(m)) => return Err(failed(t, m)),
+            }
+            let mut answer = [0.0; crate::thrusters::MAX_THRUSTERS];
+            let answer = &mut answer[..on.len()];
+            let got = wire::parse_command(&self.buf, answer).map_err(|e| match e {
+                WireError::Protocol(m) => failed(t, m),
+                WireError::Io(e) => failed(t, e),
+            })?;
+            if got < seq {
+                continue; // a late answer to a period gone by
+            }
+            if got > seq {
+                return Err(failed(t, format!("answered period {got} before it was sent (this is {seq})")));
+            }
+            for (k, &o) in answer.iter().enumerate() {
+                if !(o.is_finite() && (0.0..=period).contains(&o)) {
+                    return Err(failed(t, format!("on_time[{k}] = {o} is outside 0..{period} s (the control period)")));
+                }
+            }
+            on.copy_from_slice(answer);
+            return Ok(());
+        }
+    }
+
+    /// One whole message into `buf` by `deadline`: its kind, or None when the deadline passed
+    /// first (a message begun is always finished: the stream stays in step).
+    fn read_until(&mut self, deadline: Instant, cancel: Option<&AtomicBool>) -> std::result::Result<Option<u16>, WireError> {
+        let mut h = [0u8; wire::HEADER];
+        if !self.fill(&mut h, Some(deadline), cancel)? {
+            return Ok(None);
+        }
+        let (kind, length) = wire::parse_header(&h)?;
+        let mut payload = std::mem::take(&mut self.buf);
+        payload.resize(length, 0);
+        let done = self.fill(&mut payload, None, cancel);
+        self.buf = payload;
+        done?;
+        Ok(Some(kind))
+    }
+
+    /// Fills `buf` from the stream; false if `deadline` passes before the first byte.
+    fn fill(&mut self, buf: &mut [u8], deadline: Option<Instant>, cancel: Option<&AtomicBool>) -> std::result::Result<bool, WireError> {
+        let mut got = 0;
+        while got < buf.len() {
+            match self.stream.read(&mut buf[got..]) {
+                Ok(0) => return Err(WireError::Io(std::io::Error::new(ErrorKind::UnexpectedEof, "the flight software closed the connection"))),
+                Ok(k) => got += k,
+                Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => {
+                    if cancelled(cancel) {
+                        return Err(WireError::Io(std::io::Error::new(ErrorKind::Interrupted, "cancelled")));
+                    }
+                    if got == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
+                        return Ok(false);
+                    }
+                }
+                Err(e) => return Err(WireError::Io(e)),
+            }
+        }
+        Ok(true)
+    }
+
+    /// Says BYE (the run is over); a flight software already gone is no error.
+    pub fn close(&mut self) {
+        wire::frame(&mut self.out, wire::BYE, |_| {});
+        let _ = wire::write_all(&mut self.stream, &self.out);
+    }
+}
