@@ -7,7 +7,8 @@ broken rule, each naming the field path (`firings[0].end_s`) and the rule.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field as _field
+from typing import Any
 
 try:
     from impulso._core import (
@@ -65,6 +66,10 @@ class FieldIssue:
 
     field: str
     reason: str
+    # A stable name of the rule and its numbers, for a client that words it in its own language
+    # (docs/web.md, "Message codes"); "" when the rule has none and `reason` is all there is.
+    code: str = ""
+    params: dict[str, Any] = _field(default_factory=dict, compare=False, hash=False)
 
     def __str__(self) -> str:
         return f"{self.field}: {self.reason}" if self.field else self.reason

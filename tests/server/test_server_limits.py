@@ -23,7 +23,12 @@ def test_duration_and_points_limits(tmp_path, thesis):
         r = c.post("/api/runs", json=dense)
         assert r.status_code == 422
         d = {e["field"]: e["msg"] for e in r.json()["detail"]}
-        assert "60001 output points" in d["output_step_s"] and "5000" in d["output_step_s"]
+        assert "60,001 output rows" in d["output_step_s"] and "at most 5,000" in d["output_step_s"]
+        entry = next(e for e in r.json()["detail"] if e["field"] == "output_step_s")
+        # one rule, one code, whichever limit is met: the step offered fits this server's
+        assert entry["code"] == "output_rows"
+        assert entry["params"] == {"rows": 60001, "max_rows": 5000, "duration_s": 60.0, "output_step_s": 0.001,
+                                   "fit_step_s": 0.02}
         assert c.get("/api/runs").json() == []
 
 

@@ -131,7 +131,7 @@ BAD = [
     ("step_s below 1 µs", scenario(integrator={"method": "rk4", "step_s": 1e-9}), "integrator.step_s", "at least 1e-06"),
     ("duration below 1 ms", scenario(duration_s=1e-4, output_step_s=1e-5, firings=[]), "duration_s", "at least 0.001"),
     ("output step below 1 µs", scenario(output_step_s=1e-300), "output_step_s", "at least 1e-06"),
-    ("firing end 1e308", scenario(firings=[firing(1, 5.0, 1e308)]), "firings[0].end_s", "at most 2.592e+06"),
+    ("firing end 1e308", scenario(firings=[firing(1, 5.0, 1e308)]), "firings[0].end_s", "at most 2592000 s (30 days)"),
     (
         "altitude 1e308 (inf in the problem)",
         scenario(orbit={"circular": {"altitude_km": 1e308}, "_replace": True}),

@@ -16,7 +16,6 @@ MAX_DURATION_S = 30 * 86400.0  # a month: a laptop run, not a mission
 MIN_DURATION_S = 1e-3  # shorter than any attitude motion a thruster makes visible
 MIN_TIME_STEP_S = 1e-6  # the core's firing resolution (edges at 1 ns, pulses of 1 µs)
 MIN_FIRING_S = 1e-6
-MAX_OUTPUT_ROWS = 2_000_000
 MAX_FIRINGS = 10_000
 # The epoch: a century before the first satellite to two after today. UTC conversion of any
 # offset inside this range cannot overflow `datetime`.

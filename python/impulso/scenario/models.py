@@ -31,6 +31,7 @@ from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
 from impulso.scenario.control import Control
 from impulso.scenario.issues import Rule
+from impulso.scenario.output_rows import too_many_rows
 from impulso.scenario.limits import (
     MAX_ALTITUDE_KM,
     MAX_DURATION_S,
@@ -40,7 +41,6 @@ from impulso.scenario.limits import (
     MAX_ISP_S,
     MAX_MASS_KG,
     MAX_MOMENT_KGM2,
-    MAX_OUTPUT_ROWS,
     MAX_POSITION_M,
     MAX_RADIUS_KM,
     MAX_RADIUS_M,
@@ -289,7 +289,7 @@ class Firing(Strict):
     @model_validator(mode="after")
     def _ordered(self) -> "Firing":
         if not self.end_s > self.start_s:
-            raise Rule("must be greater than start_s", "end_s")
+            raise Rule("must be greater than start_s", "end_s", code="after", params={"other": "start_s"})
         if self.end_s - self.start_s < MIN_FIRING_S:
             raise Rule(f"must be at least {MIN_FIRING_S:g} s after start_s", "end_s")
         return self
@@ -459,7 +459,7 @@ class Environment(Strict):
         if isinstance(v, dict):
             extra = set(v) - {"zonal"}
             if extra:
-                raise Rule("unknown field", sorted(extra)[0])
+                raise Rule("unknown field", sorted(extra)[0], code="unknown_field")
             n = v.get("zonal")
             if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= 6:
                 raise Rule("must be an integer from 2 to 6", "zonal")
@@ -506,7 +506,7 @@ class Scenario(Strict):
         10.0, description="Simulated time, s, from 0.001 to 30 days."
     )
     output_step_s: Step = Field(
-        0.01, description="Time between output rows, s, from 1e-6 to duration_s (at most 2,000,000 rows)."
+        0.01, description="Time between output rows, s, from 1e-6 to duration_s (at most 200,000 rows)."
     )
     spacecraft: Spacecraft = Field(default_factory=Spacecraft)
     thrusters: Thrusters = Field(default_factory=Thrusters)
@@ -527,13 +527,10 @@ class Scenario(Strict):
     @model_validator(mode="after")
     def _cross_field(self) -> "Scenario":
         if self.output_step_s > self.duration_s:
-            raise Rule("must not exceed duration_s", "output_step_s")
-        rows = self.duration_s / self.output_step_s
-        if rows > MAX_OUTPUT_ROWS:
-            raise Rule(
-                f"gives {rows:,.0f} output rows; at most {MAX_OUTPUT_ROWS:,} (raise output_step_s)",
-                "output_step_s",
-            )
+            raise Rule("must not exceed duration_s", "output_step_s", code="at_most_field", params={"other": "duration_s"})
+        too_many = too_many_rows(self.duration_s, self.output_step_s)
+        if too_many is not None:
+            raise too_many
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))

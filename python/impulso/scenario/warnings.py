@@ -31,6 +31,8 @@ def scenario_warnings(s) -> list[FieldIssue]:
                 field,
                 f"the perigee is {perigee / 1e3:.0f} km high: below {LOW_PERIGEE_M / 1e3:.0f} km the atmosphere brings "
                 "a small satellite down within hours (within minutes below 120 km), and this run models no drag",
+                "low_perigee",
+                {"perigee_km": round(perigee / 1e3, 3), "limit_km": LOW_PERIGEE_M / 1e3},
             )
         )
     return out

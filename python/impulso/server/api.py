@@ -34,6 +34,7 @@ from impulso.server.models import (
     RunPatch,
     ValidationFailure,
     ValidationOk,
+    ValidationReport,
 )
 from impulso.server.runner import Busy, RunManager
 from impulso.store import TERMINAL, RunRecord, Store
@@ -114,22 +115,28 @@ def _get(request: Request, run_id: str) -> RunRecord:
     return rec
 
 
-def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
+def _problems(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
     """Checks beyond the schema: the server's limits and the scenario's own compile step."""
     issues = check_scenario(scenario, limits)
     if issues:
-        return errors.unprocessable(issues)
+        return issues
     compile_ = getattr(scenario, "compile", None)
     if callable(compile_):
         try:
             compile_()
         except (impulso_errors.ScenarioError, impulso_errors.SpecError) as exc:
-            return errors.unprocessable(errors.from_scenario_error(exc))
+            return errors.from_scenario_error(exc)
         except impulso_errors.CoreMissingError:
             pass  # the run will fail with that message; the scenario itself is fine
         except ArithmeticError as exc:
-            return errors.out_of_range(exc).response()
-    return None
+            return errors.out_of_range(exc).entries()
+    return []
+
+
+def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
+    """A 422 with _problems, if any."""
+    issues = _problems(scenario, limits)
+    return errors.unprocessable(issues) if issues else None
 
 
 def _core_missing(exc: ImportError) -> JSONResponse:
@@ -205,9 +212,9 @@ def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) ->
     return {"id": rec.id, "warnings": _warnings(scenario)}
 
 
-def _warnings(scenario: Any) -> list[dict[str, str]]:
+def _warnings(scenario: Any) -> list[dict[str, Any]]:
     """The scenario's warnings (impulso.scenario.warnings): the run goes ahead, the user is told."""
-    return [{"field": w.field, "msg": w.reason} for w in scenario.warnings()]
+    return [{"field": w.field, "msg": w.reason, "code": w.code, "params": w.params} for w in scenario.warnings()]
 
 
 @router.get("/runs", response_model=list[RunInfo])
@@ -361,18 +368,40 @@ def _undo(store: Store, manager: RunManager, run_ids: list[str]) -> None:
 # -- scenarios: validate, YAML in and out -----------------------------------------------------
 
 
-@router.post("/scenarios/validate", response_model=ValidationOk, responses=_UNPROCESSABLE,
+async def scenario_or_issues(request: Request) -> Any:
+    """The scenario of a JSON body, or (with ?report=1) the 422's entries when it is invalid."""
+    try:
+        return await strict_body(request, Scenario)
+    except errors.ApiError as exc:
+        if exc.status != 422 or not _report(request):
+            raise
+        return exc.entries()
+
+
+def _report(request: Request) -> bool:
+    return request.query_params.get("report", "").lower() in ("1", "true", "yes")
+
+
+@router.post("/scenarios/validate", response_model=ValidationOk | ValidationReport, responses=_UNPROCESSABLE,
              openapi_extra=_SCENARIO_BODY)
-def validate_scenario(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
+def validate_scenario(
+    request: Request,
+    scenario: Any = Depends(scenario_or_issues),
+    report: bool = Query(False, description="answer 200 with the issues of an invalid scenario, not a 422 "
+                                            "(for a page that validates as the user types)"),
+) -> Any:
     """What POST /api/runs would say about this scenario, without running it."""
-    problem = _prepare(scenario, _limits(request))
-    if problem is not None:
-        return problem
-    return {
+    issues = scenario if isinstance(scenario, list) else _problems(scenario, _limits(request))
+    if issues:
+        if report:
+            return {"ok": False, "output_points": None, "warnings": [], "issues": issues}
+        return errors.unprocessable(issues)
+    out = {
         "ok": True,
         "output_points": output_points(scenario.duration_s, getattr(scenario, "output_step_s", None)),
         "warnings": _warnings(scenario),
     }
+    return {**out, "issues": []} if report else out
 
 
 @router.post(

@@ -54,8 +54,17 @@ def loc_from_path(path: str) -> list[Any]:
     return loc
 
 
-def issue(field: str, msg: str, type_: str = "value_error") -> dict[str, Any]:
-    return {"loc": loc_from_path(field), "field": field, "msg": msg, "type": type_}
+def issue(field: str, msg: str, type_: str = "value_error", *, code: str = "",
+          params: dict[str, Any] | None = None) -> dict[str, Any]:
+    """One entry of an error answer; `code` and `params` name the rule for a client that words
+    it itself (docs/web.md, "Message codes"), `msg` is the English wording."""
+    return {"loc": loc_from_path(field), "field": field, "msg": msg, "type": type_, "code": code,
+            "params": params or {}}
+
+
+def from_field_issue(i: Any, type_: str = "value_error") -> dict[str, Any]:
+    """An impulso.errors.FieldIssue as an entry."""
+    return issue(i.field, i.reason, type_, code=getattr(i, "code", ""), params=getattr(i, "params", None))
 
 
 def unprocessable(issues: list[dict[str, Any]]) -> JSONResponse:
@@ -83,10 +92,14 @@ class ApiError(Exception):
         self.status, self.msg, self.field, self.type, self.loc, self.headers = status, msg, field, type_, loc, headers
         self.issues = issues  # several entries (a 422 of a scenario), instead of msg and field
 
-    def response(self) -> JSONResponse:
+    def entries(self) -> list[dict[str, Any]]:
+        """The entries of the answer's `detail`."""
         if self.issues:
-            return JSONResponse(status_code=self.status, content={"detail": self.issues}, headers=self.headers)
-        return problem(self.status, self.msg, field=self.field, type_=self.type, loc=self.loc, headers=self.headers)
+            return self.issues
+        return error_body(self.msg, field=self.field, type_=self.type, loc=self.loc)["detail"]
+
+    def response(self) -> JSONResponse:
+        return JSONResponse(status_code=self.status, content={"detail": self.entries()}, headers=self.headers)
 
 
 def not_found(msg: str, field: str = "run_id") -> ApiError:
@@ -152,7 +165,7 @@ def from_pydantic_errors(errors: Iterable[dict[str, Any]]) -> list[dict[str, Any
         except ImportError:  # pragma: no cover - the scenario package is part of impulso
             issues_from_pydantic = None
         if issues_from_pydantic is not None:
-            out.extend(issue(i.field, i.reason) for i in issues_from_pydantic(_Errors(body)))  # type: ignore[arg-type]
+            out.extend(from_field_issue(i) for i in issues_from_pydantic(_Errors(body)))  # type: ignore[arg-type]
         else:
             seen = set()
             for err in body:
@@ -168,7 +181,7 @@ def from_scenario_error(exc: Any) -> list[dict[str, Any]]:
     """impulso.errors.ScenarioError (issues with field and reason) or SpecError (field, reason)."""
     issues = getattr(exc, "issues", None)
     if issues:
-        return [issue(i.field, i.reason) for i in issues]
+        return [from_field_issue(i) for i in issues]
     return [issue(getattr(exc, "field", "") or "", getattr(exc, "reason", None) or str(exc))]
 
 

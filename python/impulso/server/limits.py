@@ -7,12 +7,13 @@ on `body`. Too many runs queued or running at once: 429 with `Retry-After`.
 from __future__ import annotations
 
 import json
-import math
 import os
 from dataclasses import dataclass
 from typing import Any
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
+
+from impulso.scenario.output_rows import MAX_OUTPUT_ROWS, output_rows, too_many_rows
 
 
 def _cpus() -> int:
@@ -25,7 +26,8 @@ def _cpus() -> int:
 @dataclass(frozen=True)
 class Limits:
     max_duration_s: float = 30 * 86400.0
-    max_output_points: int = 200_000
+    # the scenario's own limit (impulso.scenario.output_rows): a server may only set it lower
+    max_output_points: int = MAX_OUTPUT_ROWS
     max_body_bytes: int = 1_000_000
     max_active_runs: int = 16
     # a scenario file to import: a scenario nests about 4 deep; 10 000 firings take as many lines
@@ -40,12 +42,9 @@ class Limits:
         return self.workers if self.workers > 0 else max(2, _cpus())
 
 
-def output_points(duration_s: float, output_step_s: float | None) -> int:
-    if not output_step_s or output_step_s <= 0:
-        return 2
-    steps = math.floor(duration_s / output_step_s + 1e-9)
-    partial = duration_s - steps * output_step_s > 1e-9 * max(1.0, duration_s)
-    return int(steps) + 1 + int(partial)  # both ends, and a shorter last step if any
+output_points = output_rows  # the name the API answers with (ValidationOk.output_points)
+
+__all__ = ["Limits", "BodySizeLimit", "check_scenario", "output_points"]
 
 
 def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
@@ -55,14 +54,13 @@ def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
     out = []
     duration = float(getattr(scenario, "duration_s", 0.0) or 0.0)
     if duration > limits.max_duration_s:
-        out.append(issue("duration_s", f"{duration:g} s is longer than this server's limit of "
-                                        f"{limits.max_duration_s:g} s", "limit"))
+        out.append(issue("duration_s", f"must be at most {limits.max_duration_s:g} s (this server's limit)", "limit",
+                         code="less_than_equal", params={"limit": limits.max_duration_s}))
     step = getattr(scenario, "output_step_s", None)
-    points = output_points(duration, step)
-    if points > limits.max_output_points:
-        out.append(issue("output_step_s", f"gives {points} output points; this server's limit is "
-                                          f"{limits.max_output_points}: use a larger output step or a shorter duration",
-                         "limit"))
+    # the scenario refuses more than its own limit already; a server may set a lower one
+    too_many = too_many_rows(duration, step, limits.max_output_points) if step else None
+    if too_many is not None:
+        out.append(issue("output_step_s", too_many.reason, "limit", code=too_many.code, params=too_many.params))
     return out
 
 

@@ -23,9 +23,15 @@ class PresetInfo(BaseModel):
     title: str | None = None
 
 
+_CODE = "a stable name of the rule, for a client that words it itself (docs/web.md, \"Message codes\"); empty when it has none"
+_PARAMS = "the rule's numbers and names, by the names docs/web.md gives for its code"
+
+
 class ScenarioWarning(BaseModel):
     field: str = Field(description="the path in the scenario the warning concerns")
     msg: str = Field(description="what the run will not model faithfully, and why")
+    code: str = Field("", description=_CODE)
+    params: dict[str, Any] = Field(default_factory=dict, description=_PARAMS)
 
 
 class RunCreated(BaseModel):
@@ -89,8 +95,10 @@ class ValidationIssue(BaseModel):
     loc: list[str | int]
     field: str = Field(description="the path in the scenario, e.g. firings[0].end_s, or the parameter or header "
                                    "(run_id, host); empty when msg is about the request as a whole")
-    msg: str
+    msg: str = Field(description="the message in English")
     type: str = Field(description="the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...")
+    code: str = Field("", description=_CODE)
+    params: dict[str, Any] = Field(default_factory=dict, description=_PARAMS)
 
 
 class ValidationFailure(BaseModel):
@@ -98,3 +106,12 @@ class ValidationFailure(BaseModel):
 
     detail: list[ValidationIssue]
 
+
+
+class ValidationReport(BaseModel):
+    """POST /api/scenarios/validate?report=1: valid or not, a 200."""
+
+    ok: bool
+    output_points: int | None = Field(description="the output table's rows; null when the scenario is invalid")
+    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
+    issues: list[ValidationIssue] = Field(default_factory=list, description="what a 422 would list; empty when ok")

@@ -749,7 +749,7 @@ export interface components {
             duration_s: number;
             /**
              * Output Step S
-             * @description Time between output rows, s, from 1e-6 to duration_s (at most 2,000,000 rows).
+             * @description Time between output rows, s, from 1e-6 to duration_s (at most 200,000 rows).
              * @default 0.01
              */
             output_step_s: number;
@@ -780,6 +780,19 @@ export interface components {
              * @description what the run will not model faithfully, and why
              */
             msg: string;
+            /**
+             * Code
+             * @description a stable name of the rule, for a client that words it itself (docs/web.md, "Message codes"); empty when it has none
+             * @default
+             */
+            code: string;
+            /**
+             * Params
+             * @description the rule's numbers and names, by the names docs/web.md gives for its code
+             */
+            params?: {
+                [key: string]: unknown;
+            };
         };
         /** Slew */
         Slew: {
@@ -919,13 +932,29 @@ export interface components {
              * @description the path in the scenario, e.g. firings[0].end_s, or the parameter or header (run_id, host); empty when msg is about the request as a whole
              */
             field: string;
-            /** Msg */
+            /**
+             * Msg
+             * @description the message in English
+             */
             msg: string;
             /**
              * Type
              * @description the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...
              */
             type: string;
+            /**
+             * Code
+             * @description a stable name of the rule, for a client that words it itself (docs/web.md, "Message codes"); empty when it has none
+             * @default
+             */
+            code: string;
+            /**
+             * Params
+             * @description the rule's numbers and names, by the names docs/web.md gives for its code
+             */
+            params?: {
+                [key: string]: unknown;
+            };
         };
         /** ValidationOk */
         ValidationOk: {
@@ -942,6 +971,29 @@ export interface components {
              * @description valid, but worth a word (docs/scenario.md)
              */
             warnings?: components["schemas"]["ScenarioWarning"][];
+        };
+        /**
+         * ValidationReport
+         * @description POST /api/scenarios/validate?report=1: valid or not, a 200.
+         */
+        ValidationReport: {
+            /** Ok */
+            ok: boolean;
+            /**
+             * Output Points
+             * @description the output table's rows; null when the scenario is invalid
+             */
+            output_points: number | null;
+            /**
+             * Warnings
+             * @description valid, but worth a word (docs/scenario.md)
+             */
+            warnings?: components["schemas"]["ScenarioWarning"][];
+            /**
+             * Issues
+             * @description what a 422 would list; empty when ok
+             */
+            issues?: components["schemas"]["ValidationIssue"][];
         };
         /** Zonal */
         Zonal: {
@@ -1405,7 +1457,10 @@ export interface operations {
     };
     validate_scenario_api_scenarios_validate_post: {
         parameters: {
-            query?: never;
+            query?: {
+                /** @description answer 200 with the issues of an invalid scenario, not a 422 (for a page that validates as the user types) */
+                report?: boolean;
+            };
             header?: never;
             path?: never;
             cookie?: never;
@@ -1422,7 +1477,7 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ValidationOk"];
+                    "application/json": components["schemas"]["ValidationOk"] | components["schemas"]["ValidationReport"];
                 };
             };
             /** @description invalid scenario: each entry names its field */
