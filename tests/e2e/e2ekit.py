@@ -76,3 +76,10 @@ class Server:
     def restart(self) -> None:
         self.stop()
         self.start()
+
+
+def fill_and_leave(page, label: str, value: str) -> None:
+    """Type into the field of that label and leave it, as a person does (live validation runs)."""
+    field = page.get_by_label(label, exact=True)
+    field.fill(value)
+    field.press("Tab")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import re
 
 import pytest
-from e2ekit import ARTIFACTS
+from e2ekit import ARTIFACTS, fill_and_leave
 from playwright.sync_api import Page, expect
 from test_e2e_app import number, thesis_example
 
@@ -170,6 +170,14 @@ def test_a_normal_use_leaves_a_clean_console(browser, server):
     page.on("requestfailed", lambda r: messages.append(f"failed: {r.url} {r.failure}") if not r.url.endswith("/events") else None)
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
+    # live validation of what the server refuses (a mass of 0, too many output rows) says so
+    # under the field without a 422 in the console (validate?report=1)
+    for label, value, err, said in [("Mass (kg)", "0", "#f-mass-err", "must be at least"),
+                                    ("Mass (kg)", "5", "#f-mass-err", ""),
+                                    ("Duration (s)", "86400", "#f-outputStep-err", "output rows"),
+                                    ("Duration (s)", "10", "#f-outputStep-err", "")]:
+        fill_and_leave(page, label, value)
+        expect(page.locator(err)).to_contain_text(said) if said else expect(page.locator(err)).to_have_text("")
     thesis_example(page)
     page.get_by_role("button", name="Simulate", exact=True).click()
     page.wait_for_function("window.__impulso.timings().length === 2")
@@ -372,7 +380,7 @@ def test_a_low_orbit_is_warned_about_and_still_runs(page: Page):
     altitude.fill("50")
     altitude.press("Tab")
     warning = page.locator(".issues li.warning")
-    expect(warning).to_contain_text("orbit.circular.altitude_km")
+    expect(warning).to_contain_text("Warning: Altitude: the perigee is 50 km high")
     expect(warning).to_contain_text("no drag")
     thesis_example(page)
     assert number(page, "da") > 0

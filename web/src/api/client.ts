@@ -12,6 +12,7 @@ export type CompareCreated = S["CompareCreated"];
 export type ProgressEvent = S["ProgressEvent"];
 export type ValidationIssue = S["ValidationIssue"];
 export type PresetInfo = S["PresetInfo"];
+export type ValidationReport = S["ValidationReport"];
 // summary.json's shape is docs/scenario.md's; the server passes it through as JSON
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 export type Summary = Record<string, any>;
@@ -72,9 +73,13 @@ export const api = {
   async compare(scenario: Scenario): Promise<CompareCreated> {
     return (await check(await fetch("/api/compare", json(scenario)))).json();
   },
-  /** Resolves with the scenario's warnings (valid, but worth a word); rejects when it is invalid. */
+  /** Resolves with the scenario's warnings (valid, but worth a word); rejects when it is invalid.
+   * Asks for a report (a 200 either way): an invalid scenario as the user types is no error, and
+   * a 422 would be logged in the browser's console. */
   async validate(scenario: Scenario): Promise<ScenarioWarning[]> {
-    const body = (await (await check(await fetch("/api/scenarios/validate", json(scenario)))).json()) as { warnings?: ScenarioWarning[] };
+    const res = await check(await fetch("/api/scenarios/validate?report=1", json(scenario)));
+    const body = (await res.json()) as ValidationReport;
+    if (!body.ok) throw new InvalidScenario(body.issues ?? []);
     return body.warnings ?? [];
   },
   async runs(): Promise<RunInfo[]> {

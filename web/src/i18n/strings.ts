@@ -182,6 +182,20 @@ const en = {
   pairOrbit: "Orbit differences (B − A)",
   historyCompare: "Compare",
   noWebgl: "3D needs WebGL, which this browser does not offer.",
+  msg_required: "is required",
+  msg_unknown_field: "is not a field impulso knows (check the spelling)",
+  msg_not_a_number: "is not a number",
+  msg_not_finite: "must be a finite number",
+  msg_not_an_integer: "must be a whole number",
+  msg_greater_than: "must be greater than {limit}",
+  msg_greater_than_equal: "must be at least {limit}",
+  msg_less_than: "must be less than {limit}",
+  msg_less_than_equal: "must be at most {limit}",
+  msg_after: "must be later than “{other}”",
+  msg_at_most_field: "must not be longer than “{other}”",
+  msg_output_rows: "{step} {stepValue} and {duration} {durationValue} give {rows} output rows, more than the {max} allowed: an output step of {fit} fits.",
+  msg_low_perigee: "the perigee is {perigee} km high: below {limit} km the atmosphere brings a small satellite down within hours (within minutes below 120 km), and this run models no drag",
+  useFitStep: "Use {fit}",
 };
 
 export type Key = keyof typeof en;
@@ -364,6 +378,20 @@ const es: Record<Key, string> = {
   pairOrbit: "Diferencias de órbita (B − A)",
   historyCompare: "Comparar",
   noWebgl: "El 3D necesita WebGL, que este navegador no ofrece.",
+  msg_required: "es obligatorio",
+  msg_unknown_field: "no es un campo que impulso conozca (revisa la ortografía)",
+  msg_not_a_number: "no es un número",
+  msg_not_finite: "debe ser un número finito",
+  msg_not_an_integer: "debe ser un número entero",
+  msg_greater_than: "debe ser mayor que {limit}",
+  msg_greater_than_equal: "debe ser al menos {limit}",
+  msg_less_than: "debe ser menor que {limit}",
+  msg_less_than_equal: "debe ser como máximo {limit}",
+  msg_after: "debe ser posterior a «{other}»",
+  msg_at_most_field: "no debe superar «{other}»",
+  msg_output_rows: "{step} {stepValue} y {duration} {durationValue} dan {rows} filas de salida, más de las {max} permitidas: cabe un paso de salida de {fit}.",
+  msg_low_perigee: "el perigeo está a {perigee} km de altura: por debajo de {limit} km la atmósfera hace caer un satélite pequeño en horas (en minutos por debajo de 120 km), y esta simulación no modela la resistencia",
+  useFitStep: "Usar {fit}",
 };
 
 

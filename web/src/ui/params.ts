@@ -131,14 +131,23 @@ export class ParamsPanel {
     for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kepler;
   }
 
-  setError(id: FieldId, msg: string | null): void {
+  /** the message under a field; `fix` adds a button beside it that puts the field right */
+  setError(id: FieldId, msg: string | null, fix?: { label: string; apply: () => void }): void {
     const input = this.inputs.get(id);
     const err = this.errors.get(id);
     if (!input || !err) return;
     err.textContent = msg ?? "";
+    if (msg && fix) {
+      err.append(" ", h("button", { type: "button", class: "secondary fix", onclick: fix.apply }, fix.label));
+    }
     if (msg) input.setAttribute("aria-invalid", "true");
     else input.removeAttribute("aria-invalid");
     if (msg && ADVANCED_FIELDS.includes(id as never)) (this.el.querySelector("details") as HTMLDetailsElement).open = true;
+  }
+
+  setValue(id: FieldId, value: string): void {
+    const input = this.inputs.get(id);
+    if (input) input.value = value;
   }
 
   clearErrors(): void {

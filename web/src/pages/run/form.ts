@@ -2,8 +2,9 @@
 // preset, an imported file, a past run), and their messages: the page's own checks first (not a
 // number, a pulse ending before it starts), the server's once those pass.
 
-import { InvalidScenario, type Scenario, type ScenarioWarning, api } from "../../api/client";
-import { lang, t } from "../../i18n";
+import { InvalidScenario, type Scenario, type ScenarioWarning, type ValidationIssue, api } from "../../api/client";
+import { type Key, lang, t } from "../../i18n";
+import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
 import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
 import { SHORT, defaultRunName } from "../../model/runName";
@@ -29,6 +30,8 @@ export class RunForm {
   private validateTimer = 0;
   /** controls the user has changed: live validation speaks only about those */
   private touched = new Set<string>();
+  /** the server's messages on screen, worded again when the language changes */
+  private shown: { issues: ValidationIssue[]; built: Built; only?: Set<string>; warnings: ScenarioWarning[] } | null = null;
 
   constructor(private store: RunStore) {
     this.params = new ParamsPanel(
@@ -44,7 +47,10 @@ export class RunForm {
       });
     }
     store.on(["firing"], (s) => this.thrusters.showFiring(s.firing));
-    store.on(["lang"], () => this.thrusters.set(this.thrusters.get()));
+    store.on(["lang"], () => {
+      this.thrusters.set(this.thrusters.get());
+      this.reshow();
+    });
   }
 
   setDefaults(scenario: Scenario): void {
@@ -160,35 +166,90 @@ export class RunForm {
 
   /** valid, but worth a word (an orbit the atmosphere would end): listed, the run still allowed */
   showWarnings(warnings: ScenarioWarning[]): void {
-    for (const w of warnings) this.issues.append(h("li", { class: "warning", role: "note" }, `${t("warning")}: ${w.field}: ${w.msg}`));
+    const built = this.built();
+    this.shown = { issues: [], built, warnings };
+    for (const w of warnings) {
+      this.issues.append(h("li", { class: "warning", role: "note" }, `${t("warning")}: ${this.named(w, built)}`));
+    }
   }
 
   clearIssues(): void {
     this.params.clearErrors();
     this.thrusters.clearErrors();
     clear(this.issues);
+    this.shown = null;
   }
 
   showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
     this.clearIssues();
+    this.shown = { issues: err.issues, built, only, warnings: [] };
     const orbitKind = this.params.values().orbitKind;
     for (const issue of err.issues) {
       const ref = controlForField(issue.field, built, orbitKind);
       if (only) {
         const control =
           ref?.kind === "field" ? `f-${ref.id}` : ref?.kind === "pulse" ? `th${ref.thruster}-p${ref.pulse}-${ref.end}` : null;
-        if (!control || !only.has(control)) continue;
+        // the output-row limit is as much the duration's as the step's
+        const alsoDuration = issue.code === "output_rows" && only.has("f-duration");
+        if (!alsoDuration && (!control || !only.has(control))) continue;
       }
-      if (ref?.kind === "field") this.params.setError(ref.id, issue.msg);
-      else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, issue.msg);
-      else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, issue.msg);
-      else this.issues.append(h("li", {}, issue.field ? `${issue.field}: ${issue.msg}` : issue.msg));
+      const msg = this.wording(issue, built);
+      if (ref?.kind === "field") this.params.setError(ref.id, msg, this.fixFor(issue));
+      else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, msg);
+      else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, msg);
+      else this.issues.append(h("li", {}, this.named(issue, built)));
     }
   }
 
   /** a message list for an import that failed */
   listIssues(err: InvalidScenario): void {
     this.clearIssues();
-    for (const i of err.issues) this.issues.append(h("li", {}, i.field ? `${i.field}: ${i.msg}` : i.msg));
+    for (const i of err.issues) this.issues.append(h("li", {}, this.named(i, null)));
+  }
+
+  private reshow(): void {
+    const shown = this.shown;
+    if (!shown) return;
+    if (shown.issues.length) this.showIssues(new InvalidScenario(shown.issues), shown.built, shown.only);
+    else {
+      clear(this.issues);
+      this.showWarnings(shown.warnings);
+    }
+  }
+
+  /** the form's label of a scenario path, without its unit; null when no control shows it */
+  private label(path: string, built: Built | null): string | null {
+    const ref = controlForField(path, built, this.params.values().orbitKind);
+    if (ref?.kind === "field") return bareLabel(t(ref.id as Key));
+    if (ref?.kind === "pulse") {
+      const key = ref.pulse === 0 ? ref.end : ref.end === "start" ? "startPulse" : "endPulse";
+      return bareLabel(t(key, { n: ref.thruster, p: ref.pulse + 1 }));
+    }
+    return null;
+  }
+
+  private wording(m: CodedMessage, built: Built | null): string {
+    return messageText(m, (path) => this.label(path, built), lang());
+  }
+
+  /** "Label: message" for a message listed apart from its field */
+  private named(m: CodedMessage, built: Built | null): string {
+    const where = m.field ? (this.label(m.field, built) ?? m.field) : "";
+    const msg = this.wording(m, built);
+    return where ? `${where}: ${msg}` : msg;
+  }
+
+  /** the one-click fix an issue offers: the output step that fits the row limit */
+  private fixFor(issue: ValidationIssue): { label: string; apply: () => void } | undefined {
+    const fit = Number(issue.params?.fit_step_s);
+    if (issue.code !== "output_rows" || !(fit > 0)) return undefined;
+    return {
+      label: t("useFitStep", { fit: timeText(fit, lang()) }),
+      apply: () => {
+        this.params.setValue("outputStep", String(fit));
+        this.touched.add("f-outputStep");
+        this.changed();
+      },
+    };
   }
 }
