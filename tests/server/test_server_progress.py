@@ -42,6 +42,7 @@ def test_cancel_mid_run(client, thesis):
     assert r.status_code == 200
     run = wait_terminal(client, run_id, timeout=10)
     assert run["status"] == "cancelled" and run["progress"] < 0.5
+    assert run["error"] is None  # a cancel is no error: the status says it
     assert client.get(f"/api/runs/{run_id}/summary").status_code == 409
     # it stays in the history, and the pool is free for the next run
     assert client.get("/api/runs").json()[0]["status"] == "cancelled"
@@ -65,5 +66,6 @@ def test_cancel_a_queued_run(tmp_path, thesis):
         queued = submit(c, thesis)
         assert c.get(f"/api/runs/{queued}").json()["status"] == "queued"
         assert c.post(f"/api/runs/{queued}/cancel").json()["status"] == "cancelled"
+        assert c.get(f"/api/runs/{queued}").json()["error"] is None
         c.post(f"/api/runs/{first}/cancel")
         assert wait_terminal(c, first)["status"] == "cancelled"

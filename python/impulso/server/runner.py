@@ -139,7 +139,7 @@ class RunManager:
             return False
         live.token.cancel()
         if live.future is not None and live.future.cancel():  # never started: finish it here
-            self._finish(live, "cancelled", error="cancelled before it started")
+            self._finish(live, "cancelled")  # no error: the status says what happened
         return True
 
     def wait(self, run_id: str, timeout: float | None = None) -> None:
@@ -241,7 +241,7 @@ class RunManager:
             if live.stopping:
                 self._finish(live, "failed", error=INTERRUPTED_REASON.format(status="running"))
             else:
-                self._finish(live, "cancelled", error="cancelled")
+                self._finish(live, "cancelled")
         except errors.ImpulsoError as exc:  # bad input the API could not foresee, divergence, reentry
             self._finish(live, "failed", error=_message(exc))
         except ValueError as exc:  # pydantic.ValidationError is a ValueError
