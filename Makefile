@@ -79,6 +79,7 @@ bench: build
 	$(BIN)/python benches/day_memory.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
+	$(BIN)/python benches/web_plot_render.py
 
 lock:
 	$(BIN)/python -m pip freeze --exclude-editable | grep -v '^impulso' > constraints.txt.new

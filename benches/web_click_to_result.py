@@ -15,13 +15,9 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
-import tempfile
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "e2e"))
-
-from e2ekit import ARGS, CHROMIUM, Server, _static_ready  # noqa: E402
+from browser import app_page, plots_ms, require_browser
 
 
 def main() -> int:
@@ -30,41 +26,21 @@ def main() -> int:
     p.add_argument("--width", type=int, default=1280)
     p.add_argument("--height", type=int, default=800)
     args = p.parse_args()
-    if not Path(CHROMIUM).exists():
-        print(f"needs Debian's chromium at {CHROMIUM}")
-        return 1
-    reason = _static_ready()
-    if reason:
-        print(reason)
-        return 1
-    from playwright.sync_api import sync_playwright
-
-    with tempfile.TemporaryDirectory() as tmp:
-        server = Server(Path(tmp))
-        server.start()
-        try:
-            with sync_playwright() as pw:
-                browser = pw.chromium.launch(executable_path=CHROMIUM, args=ARGS)
-                page = browser.new_page(viewport={"width": args.width, "height": args.height})
-                page.goto(server.url + "/")
-                page.wait_for_selector("body[data-ready=true]")
-                page.get_by_label("Preset").select_option("thesis")
-                page.wait_for_function("document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'")
-                page.wait_for_function("window.__impulso.plotlyReady()", timeout=30000)
-                simulate = page.get_by_role("button", name="Simulate", exact=True)
-                outside = []
-                for k in range(args.repeat + 1):  # the first click warms caches: not counted
-                    t0 = time.perf_counter()
-                    simulate.click()
-                    page.wait_for_function(f"window.__impulso.timings().length === {k + 1}")
-                    outside.append((time.perf_counter() - t0) * 1000)
-                    page.wait_for_timeout(150)
-                all_timings = page.evaluate("window.__impulso.timings()")
-                cold, timings = all_timings[0], all_timings[1:]
-                cold_outside, outside = outside[0], outside[1:]
-                browser.close()
-        finally:
-            server.stop()
+    require_browser()
+    with app_page(args.width, args.height) as page:
+        page.get_by_label("Preset").select_option("thesis")
+        page.wait_for_function("document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'")
+        simulate = page.get_by_role("button", name="Simulate", exact=True)
+        outside = []
+        for k in range(args.repeat + 1):  # the first click warms caches: not counted
+            t0 = time.perf_counter()
+            simulate.click()
+            page.wait_for_function(f"window.__impulso.timings().length === {k + 1}")
+            outside.append((time.perf_counter() - t0) * 1000)
+            page.wait_for_timeout(150)
+        all_timings = page.evaluate("window.__impulso.timings()")
+    cold, timings = all_timings[0], all_timings[1:]
+    cold_outside, outside = outside[0], outside[1:]
 
     def row(name: str, values: list[float]) -> None:
         print(f"  {name:<34} median {statistics.median(values):7.1f} ms   min {min(values):7.1f}   max {max(values):7.1f}")
@@ -76,7 +52,7 @@ def main() -> int:
     row("  progress events until done", [t["progress_ms"] for t in timings])
     row("  fetch summary + time series", [t["fetch_ms"] for t in timings])
     row("  numbers and 3D view", [t["numbers_ms"] for t in timings])
-    row("  plots (rest of total)", [t["total_ms"] - t["post_ms"] - t["progress_ms"] - t["fetch_ms"] - t["numbers_ms"] for t in timings])
+    row("  plots (rest of total)", [plots_ms(t) for t in timings])
     row("click to done, seen by Playwright", outside)
     print(f"  first click (cold)                  {cold['total_ms']:7.1f} ms in the page, {cold_outside:7.1f} ms seen by Playwright; "
           + ", ".join(f"{k} {v:.1f}" for k, v in cold.items() if k.endswith('_ms')))
