@@ -7,3 +7,9 @@ declare module "plotly.js-basic-dist-min" {
 interface Window {
   __impulso?: Record<string, unknown>;
 }
+
+// images Vite bundles: the import is the asset's URL (same origin, hashed name)
+declare module "*.jpg" {
+  const url: string;
+  export default url;
+}

@@ -46,12 +46,21 @@ export function conicPoints(c: Conic, n = 256, maxRadius = 10 * R_EARTH): Vec3[]
     nuMax = Math.min(Math.acos(cosNu), Math.acos(-1 / c.e) - 1e-6);
   }
   const pts: Vec3[] = [];
-  for (let k = 0; k <= n; k++) {
-    const nu = -nuMax + (2 * nuMax * k) / n;
-    const radius = c.p / (1 + c.e * Math.cos(nu));
-    const x = radius * Math.cos(nu);
-    const y = radius * Math.sin(nu);
-    pts.push([c.P[0] * x + c.Q[0] * y, c.P[1] * x + c.Q[1] * y, c.P[2] * x + c.Q[2] * y]);
-  }
+  for (let k = 0; k <= n; k++) pts.push(conicPoint(c, -nuMax + (2 * nuMax * k) / n));
   return pts;
+}
+
+/** perigee and apogee heights above the equatorial radius, km (apogee Infinity when open) */
+export function heightsKm(c: Conic): { perigee_km: number; apogee_km: number } {
+  const rp = c.p / (1 + c.e);
+  const ra = c.e < 1 ? c.p / (1 - c.e) : Infinity;
+  return { perigee_km: (rp - R_EARTH) / 1e3, apogee_km: (ra - R_EARTH) / 1e3 };
+}
+
+/** the point of the conic at true anomaly ν (rad), ECI, m */
+export function conicPoint(c: Conic, nu: number): Vec3 {
+  const radius = c.p / (1 + c.e * Math.cos(nu));
+  const x = radius * Math.cos(nu);
+  const y = radius * Math.sin(nu);
+  return [c.P[0] * x + c.Q[0] * y, c.P[1] * x + c.Q[1] * y, c.P[2] * x + c.Q[2] * y];
 }

@@ -1,12 +1,19 @@
 // The orbit view: Earth, the initial orbit, the final osculating orbit and the arc flown, in ECI
 // (Earth radii). A 20 m change of a 7378 km orbit is invisible at scale: the change can be
-// exaggerated, and the view says by how much.
+// exaggerated, and the view says by how much. The Earth is NASA's Blue Marble (docs/web.md, the
+// orbit view), turned by Greenwich sidereal time at the scenario's epoch plus the time on show,
+// so that the ground under the orbit is right; unlit, as no Sun is modelled yet.
 
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
-import { type Conic, R_EARTH, conicFromState, conicPoints } from "../model/orbit";
+import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "../model/orbit";
+import { gmstAtDeg } from "../model/sidereal";
 import { type Series, col, stateAt } from "../model/timeseries";
-import { attachControls, disposeTree, FrameScheduler, makeRenderer, triad } from "./common";
+import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
+import earthImage from "./earth-blue-marble-2048.jpg";
+
+/** the words of the orbit labels, from the page (in its language) */
+export type OrbitLabeler = (which: "initial" | "final", c: Conic) => string;
 
 export class OrbitView {
   private renderer: THREE.WebGLRenderer | null;
@@ -15,6 +22,10 @@ export class OrbitView {
   private content = new THREE.Group();
   private series: Series | null = null;
   private exaggeration = 1;
+  /** the Earth, its poles on ECI z and Greenwich at +x before it is turned by GMST */
+  private earth = new THREE.Group();
+  private epoch = "2026-01-01T00:00:00Z";
+  private labeler: OrbitLabeler = () => "";
   private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
 
   constructor(private host: HTMLElement) {
@@ -23,22 +34,33 @@ export class OrbitView {
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(2.2, -3.2, 2.4);
     this.camera.lookAt(0, 0, 0);
-    this.scene.add(new THREE.AmbientLight(0xffffff, 0.9));
-    const sun = new THREE.DirectionalLight(0xffffff, 2.5);
-    sun.position.set(5, -3, 2);
-    this.scene.add(sun);
-    const earth = new THREE.Mesh(
-      new THREE.SphereGeometry(1, 48, 32),
-      new THREE.MeshStandardMaterial({ color: 0x2d6cdf, roughness: 0.8, metalness: 0.0 }),
+    const material = new THREE.MeshBasicMaterial({ color: 0x2d6cdf });
+    host.dataset.earthTexture = "loading";
+    new THREE.TextureLoader().load(
+      earthImage,
+      (texture) => {
+        texture.colorSpace = THREE.SRGBColorSpace;
+        texture.anisotropy = this.renderer?.capabilities.getMaxAnisotropy() ?? 1;
+        material.map = texture;
+        material.color.set(0xffffff);
+        material.needsUpdate = true;
+        host.dataset.earthTexture = "loaded";
+        this.render();
+      },
+      undefined,
+      () => (host.dataset.earthTexture = "failed"), // the plain blue sphere stays
     );
-    earth.rotation.x = Math.PI / 2; // the sphere's poles on ECI z
-    this.scene.add(earth);
+    // three's sphere has its poles on y and longitude −180° (the image's left edge) on −x: turned
+    // a quarter about x, its poles are on z and Greenwich on +x, as ECEF
+    const globe = new THREE.Mesh(new THREE.SphereGeometry(1, 96, 48), material);
+    globe.rotation.x = Math.PI / 2;
     const grid = new THREE.LineSegments(
       new THREE.WireframeGeometry(new THREE.SphereGeometry(1.002, 12, 8)),
-      new THREE.LineBasicMaterial({ color: 0x9cc3ff, transparent: true, opacity: 0.25 }),
+      new THREE.LineBasicMaterial({ color: 0x9cc3ff, transparent: true, opacity: 0.12 }),
     );
     grid.rotation.x = Math.PI / 2;
-    this.scene.add(grid, triad(1.6, ["X ECI", "Y ECI", "Z ECI"], true), this.content);
+    this.earth.add(globe, grid);
+    this.scene.add(this.earth, triad(1.6, ["X ECI", "Y ECI", "Z ECI"], true), this.content);
     if (this.renderer) attachControls(this.renderer, this.camera, host, () => this.render());
   }
 
@@ -47,9 +69,27 @@ export class OrbitView {
     this.rebuild();
   }
 
-  show(series: Series | null): void {
+  /** the run on show, the UTC epoch of its t = 0 (ISO 8601) and the words of its labels */
+  show(series: Series | null, epoch: string | null, labeler: OrbitLabeler): void {
     this.series = series;
+    if (epoch) this.epoch = epoch;
+    this.labeler = labeler;
     this.rebuild();
+  }
+
+  /** turn the Earth to the instant `t_s` after the epoch */
+  setTime(t_s: number): void {
+    const deg = gmstAtDeg(this.epoch, t_s);
+    this.earth.rotation.z = (deg * Math.PI) / 180;
+    this.host.dataset.earthRotationDeg = String(deg);
+    this.render();
+  }
+
+  private orbitLabel(text: string, at: Vec3, color: string): THREE.Sprite {
+    const tag = label(text, color, 0.09);
+    const k = 1.08 / R_EARTH; // just outside the orbit, toward the point
+    tag.position.set(at[0] * k, at[1] * k, at[2] * k);
+    return tag;
   }
 
   private line(points: Vec3[], color: number, width = 1, dashed = false): THREE.Line {
@@ -75,6 +115,11 @@ export class OrbitView {
       const shown: Conic = { ...c1, p: c0.p + k * (c1.p - c0.p), e: Math.max(0, c0.e + k * (c1.e - c0.e)) };
       this.content.add(this.line(conicPoints(c0), 0x9aa4b8, 1, true));
       this.content.add(this.line(conicPoints(shown), 0xff9f43, 2));
+      // each orbit named with its heights, a quarter turn apart so the two never overlap
+      const texts = [this.labeler("initial", c0), this.labeler("final", c1)];
+      this.content.add(this.orbitLabel(texts[0], conicPoint(c0, Math.PI / 2), "#c9cdd6"));
+      this.content.add(this.orbitLabel(texts[1], conicPoint(shown, -Math.PI / 2), "#ffb86b"));
+      this.host.dataset.orbitLabels = JSON.stringify(texts);
       const x = col(s, "x_m");
       const y = col(s, "y_m");
       const z = col(s, "z_m");

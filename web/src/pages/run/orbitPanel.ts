@@ -1,8 +1,18 @@
 // The Orbit tab: the run's orbit in 3D around the Earth, with a radial exaggeration.
 
+import { lang, t } from "../../i18n";
+import { fmt, localeOf } from "../../model/format";
+import { type Conic, heightsKm } from "../../model/orbit";
 import { OrbitView } from "../../scene/orbitView";
 import { h } from "../../ui/dom";
 import type { RunStore } from "./state";
+
+/** "initial orbit: perigee 1000.0 km · apogee 1000.0 km", in the page's language */
+function orbitWords(which: "initial" | "final", c: Conic): string {
+  const { perigee_km, apogee_km } = heightsKm(c);
+  const locale = localeOf(lang());
+  return t(which === "initial" ? "orbitInitial" : "orbitFinal", { p: fmt(perigee_km, 1, locale), a: fmt(apogee_km, 1, locale) });
+}
 
 export class OrbitPanel {
   readonly el: HTMLElement;
@@ -23,10 +33,14 @@ export class OrbitPanel {
       h("label", { class: "inline" }, h("span", { id: "orbit-exaggeration-label", i18n: "orbitExaggerate" }), exaggerate),
       this.host,
     );
-    store.on(["loaded", "tab"], (s) => {
+    store.on(["loaded", "tab", "lang"], (s) => {
       if (s.tab !== "orbit") return;
       this.view ??= new OrbitView(this.host); // WebGL only once the tab is opened
-      this.view.show(s.loaded?.series ?? null);
+      this.view.show(s.loaded?.series ?? null, s.loaded?.epoch ?? null, orbitWords);
+      this.view.setTime(s.loaded ? s.time : 0);
+    });
+    store.on(["time"], (s) => {
+      if (s.tab === "orbit") this.view?.setTime(s.loaded ? s.time : 0);
     });
   }
 }

@@ -15,12 +15,13 @@ export interface Timing {
 /** fetch a run's summary and time series and show them; resolves once every panel has drawn */
 export async function loadRun(store: RunStore, id: string, t0: number): Promise<Omit<Timing, "post_ms" | "progress_ms">> {
   const tf = performance.now();
-  const [summary, series] = await Promise.all([api.summary(id), api.timeseries(id)]);
+  const [summary, series, run] = await Promise.all([api.summary(id), api.timeseries(id), api.run(id)]);
+  const epoch = (run.scenario as { orbit?: { epoch?: string } }).orbit?.epoch ?? null;
   const tFetched = performance.now();
   let tNumbers = tFetched;
   // the results and the 3D view draw synchronously, the plots resolve when Plotly has drawn
   const unsub = store.on(["loaded"], () => void (tNumbers = performance.now()));
-  const drawn = store.set({ loaded: { id, series, summary } });
+  const drawn = store.set({ loaded: { id, series, summary, epoch } });
   unsub();
   await drawn;
   await new Promise((r) => requestAnimationFrame(() => r(null)));

@@ -10,6 +10,8 @@ export interface Loaded {
   id: string;
   series: Series;
   summary: Summary;
+  /** the UTC epoch of the run's t = 0 (the scenario's orbit.epoch, ISO 8601) */
+  epoch: string | null;
 }
 
 export type TabId = "plots" | "orbit" | "compare" | "history";
