@@ -23,12 +23,12 @@ export function loadPlotly(): Promise<Plotly> {
 /** Plotly when it has loaded (for work that cannot wait, as a print starting) */
 export const plotlyNow = (): Plotly | null => loaded;
 
-const COLORS = ["#e5484d", "#30a46c", "#3e63dd", "#f5a524", "#8e4ec6", "#12a594", "#d6409f", "#6e56cf"];
+export const COLORS = ["#e5484d", "#30a46c", "#3e63dd", "#f5a524", "#8e4ec6", "#12a594", "#d6409f", "#6e56cf"];
 
 const DASHES = ["solid", "dash", "dot"];
 let revision = 0;
 
-function layout(titleKey: Key, yKey: Key, extra: Record<string, unknown> = {}) {
+export function layout(titleKey: Key, yKey: Key, extra: Record<string, unknown> = {}) {
   return {
     title: { text: t(titleKey), font: { size: 14 }, x: 0.02 },
     margin: { l: 62, r: 16, t: 36, b: 40 },
@@ -89,7 +89,7 @@ function config(P: Plotly) {
 }
 
 /** draw, then keep the toolbar's buttons out of the tab order (the tools button has them) */
-async function draw(P: Plotly, host: HTMLElement, data: unknown[], lay: unknown): Promise<void> {
+export async function draw(P: Plotly, host: HTMLElement, data: unknown[], lay: unknown): Promise<void> {
   await P.react(host, data, lay, config(P));
   const untab = () => host.querySelectorAll(".modebar-btn").forEach((b) => b.setAttribute("tabindex", "-1"));
   untab();
@@ -114,7 +114,7 @@ export async function resetAxes(host: HTMLElement): Promise<void> {
   await P.relayout(host, { "xaxis.autorange": true, "yaxis.autorange": true, "yaxis2.autorange": true });
 }
 
-function line(x: number[], y: number[], name: string, color: string, extra: Record<string, unknown> = {}, k = 0) {
+export function line(x: number[], y: number[], name: string, color: string, extra: Record<string, unknown> = {}, k = 0) {
   return { x, y, name, type: "scatter", mode: "lines", line: { color, width: 1.8, dash: DASHES[k % DASHES.length] }, ...extra };
 }
 

@@ -12,7 +12,7 @@ import { LayoutSketch } from "../../scene/layoutSketch";
 import { clear, h } from "../../ui/dom";
 import { ParamsPanel } from "../../ui/params";
 import { ThrustersPanel } from "../../ui/thrusters";
-import type { RunStore } from "./state";
+import type { RunState, RunStore } from "./state";
 
 export class RunForm {
   readonly params: ParamsPanel;
@@ -28,6 +28,8 @@ export class RunForm {
   private presetName = "";
   private sketch: LayoutSketch;
   private validateTimer = 0;
+  /** a scenario is being loaded: the control section it brings is no edit */
+  private loading = false;
   /** controls the user has changed: live validation speaks only about those */
   private touched = new Set<string>();
   /** the server's messages on screen, worded again when the language changes */
@@ -47,6 +49,10 @@ export class RunForm {
       });
     }
     store.on(["firing"], (s) => this.thrusters.showFiring(s.firing));
+    // the Control panel's edits are the form's: validated as the rest is
+    store.on(["control"], () => {
+      if (!this.loading) this.changed();
+    });
     store.on(["lang"], () => {
       this.thrusters.set(this.thrusters.get());
       this.reshow();
@@ -73,6 +79,9 @@ export class RunForm {
       this.presetName = form.values.name.split(" · ")[0] || "untitled";
     }
     this.touched.clear();
+    this.loading = true;
+    void this.store.set({ control: (this.base.control as RunState["control"]) ?? null, controlLoaded: this.store.get().controlLoaded + 1 });
+    this.loading = false;
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
     this.clearIssues();
@@ -96,6 +105,7 @@ export class RunForm {
   built(forRun = false): Built {
     const form = this.state();
     const built = scenarioFromForm(form, this.base);
+    (built.scenario as { control?: unknown }).control = this.store.get().control; // the Control panel's
     const loadedName = this.loadedForm?.values.name ?? "";
     if (forRun && this.loadedForm && this.presetForm && form.values.name.trim() === loadedName.trim()) {
       (built.scenario as { name?: string }).name = defaultRunName(form, this.presetForm, {
@@ -178,13 +188,17 @@ export class RunForm {
     this.thrusters.clearErrors();
     clear(this.issues);
     this.shown = null;
+    void this.store.set({ controlIssues: [] });
   }
 
   showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
     this.clearIssues();
     this.shown = { issues: err.issues, built, only, warnings: [] };
     const orbitKind = this.params.values().orbitKind;
-    for (const issue of err.issues) {
+    // the control section's issues are the Control panel's to show, as the user edits it
+    const isControl = (i: ValidationIssue) => i.field === "control" || i.field.startsWith("control.");
+    void this.store.set({ controlIssues: err.issues.filter(isControl) });
+    for (const issue of err.issues.filter((i) => !isControl(i))) {
       const ref = controlForField(issue.field, built, orbitKind);
       if (only) {
         const control =

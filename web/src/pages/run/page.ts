@@ -12,6 +12,8 @@ import { Tabs } from "../../ui/tabs";
 import type { Page } from "../page";
 import { ActionsPanel } from "./actions";
 import { ComparePanel } from "./comparePanel";
+import { ControlPanel } from "./controlPanel";
+import { ControlPlots } from "./controlPlots";
 import { RunForm } from "./form";
 import { HistoryTab } from "./historyTab";
 import { OrbitPanel } from "./orbitPanel";
@@ -27,6 +29,7 @@ export class RunPage implements Page {
   readonly el: HTMLElement;
   private store: RunStore = runStore(lang());
   private form = new RunForm(this.store);
+  private control = new ControlPanel(this.store);
   private actions = new ActionsPanel(this.store, this.form);
   private viewCard = new ViewCard(this.store, this.form);
   private toolbar = new Toolbar(this.store, this.form, this.actions);
@@ -51,7 +54,7 @@ export class RunPage implements Page {
     });
     const tabs = new Tabs<TabId>(
       [
-        { id: "plots", key: "tabPlots", panel: new PlotsPanel(this.store, this.form).el },
+        { id: "plots", key: "tabPlots", panel: h("div", {}, new PlotsPanel(this.store, this.form).el, new ControlPlots(this.store).el) },
         { id: "orbit", key: "tabOrbit", panel: new OrbitPanel(this.store).el },
         { id: "compare", key: "tabCompare", panel: h("div", { class: "compare-tab" }, new ComparePanel(this.store, this.form).el, pair.el) },
         { id: "history", key: "tabHistory", panel: history.panel.el },
@@ -63,7 +66,7 @@ export class RunPage implements Page {
     onLang((l) => void this.store.set({ lang: l }));
     this.tools = this.toolbar.el;
     const right = h("div", { class: "panel run" }, this.actions.el, results.el, this.viewCard.el);
-    this.el = h("main", { class: "layout", id: "main" }, this.form.params.el, this.form.thrusters.el, right, h("section", { class: "panel bottom" }, tabs.el));
+    this.el = h("main", { class: "layout", id: "main" }, this.form.params.el, h("div", { class: "column" }, this.form.thrusters.el, this.control.el), right, h("section", { class: "panel bottom" }, tabs.el));
   }
 
   async start(): Promise<boolean> {

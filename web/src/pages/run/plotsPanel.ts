@@ -5,30 +5,15 @@ import { plotEmpty, plotRun } from "../../plots/plots";
 import { h } from "../../ui/dom";
 import { runPlotFrames, runPlotHosts } from "../../ui/plotFrame";
 import type { RunForm } from "./form";
+import { drawWhilePlotsShow } from "./plotsShown";
 import type { RunStore } from "./state";
 
 export class PlotsPanel {
   readonly el: HTMLElement;
   readonly hosts = runPlotHosts("plot");
-  private dirty = true;
 
-  constructor(
-    private store: RunStore,
-    private form: RunForm,
-  ) {
+  constructor(store: RunStore, form: RunForm) {
     this.el = h("div", { class: "plots-grid" }, ...runPlotFrames(this.hosts));
-    store.on(["loaded", "lang", "plotlyReady"], () => {
-      this.dirty = true;
-      return this.draw();
-    });
-    store.on(["tab"], () => this.draw());
-  }
-
-  private async draw(): Promise<void> {
-    const s = this.store.get();
-    if (!this.dirty || s.tab !== "plots" || !s.plotlyReady) return;
-    this.dirty = false;
-    if (s.loaded) await plotRun(this.hosts, s.loaded.series);
-    else await plotEmpty(this.hosts, this.form.duration());
+    drawWhilePlotsShow(store, (s) => (s.loaded ? plotRun(this.hosts, s.loaded.series) : plotEmpty(this.hosts, form.duration())));
   }
 }

@@ -1,7 +1,8 @@
 // What the run page's panels share (kept in a Store): the run on show, whether a run is going,
 // the instant on show, the open tab. Each panel keeps the rest of its state to itself.
 
-import type { Summary } from "../../api/client";
+import type { Summary, ValidationIssue } from "../../api/client";
+import type { Control } from "../../model/controlDraft";
 import type { Lang } from "../../i18n";
 import type { Series } from "../../model/timeseries";
 import { Store } from "../../store";
@@ -34,6 +35,12 @@ export interface RunState {
   formRev: number;
   /** bumps when the run history may have changed */
   historyRev: number;
+  /** the scenario's control section as the Control panel has it (null: no control) */
+  control: Control | null;
+  /** bumps when a scenario is loaded into the form: the Control panel shows its section */
+  controlLoaded: number;
+  /** the server's issues about the control section, for the Control panel to show */
+  controlIssues: ValidationIssue[];
 }
 
 export type RunStore = Store<RunState>;
@@ -50,5 +57,8 @@ export function runStore(lang: Lang): RunStore {
     lang,
     formRev: 0,
     historyRev: 0,
+    control: null,
+    controlLoaded: 0,
+    controlIssues: [],
   });
 }
