@@ -83,3 +83,12 @@ def fill_and_leave(page, label: str, value: str) -> None:
     field = page.get_by_label(label, exact=True)
     field.fill(value)
     field.press("Tab")
+
+
+def doc_screenshot(locator, name: str) -> None:
+    """A picture for docs/img, taken when it is missing or IMPULSO_UPDATE_SCREENSHOT is set, so
+    that the tests leave the tree clean."""
+    path = ROOT / "docs" / "img" / name
+    if not path.exists() or os.environ.get("IMPULSO_UPDATE_SCREENSHOT"):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        locator.screenshot(path=str(path))

@@ -4,7 +4,7 @@ edited in the page, the run takes it, and the control columns are plotted."""
 from __future__ import annotations
 
 import httpx
-from e2ekit import ROOT, fill_and_leave
+from e2ekit import doc_screenshot, fill_and_leave
 from playwright.sync_api import Page, expect
 
 
@@ -42,8 +42,8 @@ def test_control_panel_sets_the_section_and_its_plots_show(page: Page, server):
     assert page.evaluate("document.getElementById('plot-atterror').data.length") == 2
     modes = page.evaluate("document.getElementById('plot-atterror').data[1].y.filter((v) => v !== null)")
     assert set(modes) == {0, 1, 2, 3}
-    page.locator(".panel.control").screenshot(path=str(ROOT / "docs" / "img" / "control-panel.png"))
-    page.locator(".control-plots").screenshot(path=str(ROOT / "docs" / "img" / "control-plots.png"))
+    doc_screenshot(page.locator(".panel.control"), "control-panel.png")
+    doc_screenshot(page.locator(".control-plots"), "control-plots.png")
     # control off: the run has no control section, and no control plots
     on.uncheck()
     expect(page.get_by_label("Control rate (Hz)")).to_be_hidden()

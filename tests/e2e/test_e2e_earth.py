@@ -9,7 +9,7 @@ import re
 import time
 
 import httpx
-from e2ekit import ROOT
+from e2ekit import doc_screenshot
 from playwright.sync_api import expect
 
 # Vallado, Fundamentals of Astrodynamics and Applications, example 3-5: 1992-08-20 12:14 UT1
@@ -62,8 +62,7 @@ def test_textured_earth_turned_by_sidereal_time(browser, server):
     assert re.fullmatch(r"final orbit: perigee 1000\.0 km · apogee 1000\.\d km", labels[1]), labels
     page.locator("#orbit-exaggeration").select_option("10000")
     page.wait_for_timeout(300)
-    (ROOT / "docs" / "img").mkdir(exist_ok=True)
-    view.screenshot(path=str(ROOT / "docs" / "img" / "orbit-earth.png"))
+    doc_screenshot(view, "orbit-earth.png")
     page.get_by_label("Language").select_option(label="Español")
     expect(view).to_have_attribute("data-orbit-labels", re.compile("órbita inicial: perigeo 1000,0 km · apogeo 1000,0 km"))
     context.close()
