@@ -76,3 +76,19 @@ class Server:
     def restart(self) -> None:
         self.stop()
         self.start()
+
+
+def fill_and_leave(page, label: str, value: str) -> None:
+    """Type into the field of that label and leave it, as a person does (live validation runs)."""
+    field = page.get_by_label(label, exact=True)
+    field.fill(value)
+    field.press("Tab")
+
+
+def doc_screenshot(locator, name: str) -> None:
+    """A picture for docs/img, taken when it is missing or IMPULSO_UPDATE_SCREENSHOT is set, so
+    that the tests leave the tree clean."""
+    path = ROOT / "docs" / "img" / name
+    if not path.exists() or os.environ.get("IMPULSO_UPDATE_SCREENSHOT"):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        locator.screenshot(path=str(path))

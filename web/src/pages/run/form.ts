@@ -2,8 +2,9 @@
 // preset, an imported file, a past run), and their messages: the page's own checks first (not a
 // number, a pulse ending before it starts), the server's once those pass.
 
-import { InvalidScenario, type Scenario, type ScenarioWarning, api } from "../../api/client";
-import { lang, t } from "../../i18n";
+import { InvalidScenario, type Scenario, type ScenarioWarning, type ValidationIssue, api } from "../../api/client";
+import { type Key, lang, t } from "../../i18n";
+import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
 import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
 import { SHORT, defaultRunName } from "../../model/runName";
@@ -11,7 +12,7 @@ import { LayoutSketch } from "../../scene/layoutSketch";
 import { clear, h } from "../../ui/dom";
 import { ParamsPanel } from "../../ui/params";
 import { ThrustersPanel } from "../../ui/thrusters";
-import type { RunStore } from "./state";
+import type { RunState, RunStore } from "./state";
 
 export class RunForm {
   readonly params: ParamsPanel;
@@ -27,8 +28,12 @@ export class RunForm {
   private presetName = "";
   private sketch: LayoutSketch;
   private validateTimer = 0;
+  /** a scenario is being loaded: the control section it brings is no edit */
+  private loading = false;
   /** controls the user has changed: live validation speaks only about those */
   private touched = new Set<string>();
+  /** the server's messages on screen, worded again when the language changes */
+  private shown: { issues: ValidationIssue[]; built: Built; only?: Set<string>; warnings: ScenarioWarning[] } | null = null;
 
   constructor(private store: RunStore) {
     this.params = new ParamsPanel(
@@ -44,7 +49,14 @@ export class RunForm {
       });
     }
     store.on(["firing"], (s) => this.thrusters.showFiring(s.firing));
-    store.on(["lang"], () => this.thrusters.set(this.thrusters.get()));
+    // the Control panel's edits are the form's: validated as the rest is
+    store.on(["control"], () => {
+      if (!this.loading) this.changed();
+    });
+    store.on(["lang"], () => {
+      this.thrusters.set(this.thrusters.get());
+      this.reshow();
+    });
   }
 
   setDefaults(scenario: Scenario): void {
@@ -67,6 +79,9 @@ export class RunForm {
       this.presetName = form.values.name.split(" · ")[0] || "untitled";
     }
     this.touched.clear();
+    this.loading = true;
+    void this.store.set({ control: (this.base.control as RunState["control"]) ?? null, controlLoaded: this.store.get().controlLoaded + 1 });
+    this.loading = false;
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
     this.clearIssues();
@@ -90,6 +105,7 @@ export class RunForm {
   built(forRun = false): Built {
     const form = this.state();
     const built = scenarioFromForm(form, this.base);
+    (built.scenario as { control?: unknown }).control = this.store.get().control; // the Control panel's
     const loadedName = this.loadedForm?.values.name ?? "";
     if (forRun && this.loadedForm && this.presetForm && form.values.name.trim() === loadedName.trim()) {
       (built.scenario as { name?: string }).name = defaultRunName(form, this.presetForm, {
@@ -160,35 +176,94 @@ export class RunForm {
 
   /** valid, but worth a word (an orbit the atmosphere would end): listed, the run still allowed */
   showWarnings(warnings: ScenarioWarning[]): void {
-    for (const w of warnings) this.issues.append(h("li", { class: "warning", role: "note" }, `${t("warning")}: ${w.field}: ${w.msg}`));
+    const built = this.built();
+    this.shown = { issues: [], built, warnings };
+    for (const w of warnings) {
+      this.issues.append(h("li", { class: "warning", role: "note" }, `${t("warning")}: ${this.named(w, built)}`));
+    }
   }
 
   clearIssues(): void {
     this.params.clearErrors();
     this.thrusters.clearErrors();
     clear(this.issues);
+    this.shown = null;
+    void this.store.set({ controlIssues: [] });
   }
 
   showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
     this.clearIssues();
+    this.shown = { issues: err.issues, built, only, warnings: [] };
     const orbitKind = this.params.values().orbitKind;
-    for (const issue of err.issues) {
+    // the control section's issues are the Control panel's to show, as the user edits it
+    const isControl = (i: ValidationIssue) => i.field === "control" || i.field.startsWith("control.");
+    void this.store.set({ controlIssues: err.issues.filter(isControl) });
+    for (const issue of err.issues.filter((i) => !isControl(i))) {
       const ref = controlForField(issue.field, built, orbitKind);
       if (only) {
         const control =
           ref?.kind === "field" ? `f-${ref.id}` : ref?.kind === "pulse" ? `th${ref.thruster}-p${ref.pulse}-${ref.end}` : null;
-        if (!control || !only.has(control)) continue;
+        // the output-row limit is as much the duration's as the step's
+        const alsoDuration = issue.code === "output_rows" && only.has("f-duration");
+        if (!alsoDuration && (!control || !only.has(control))) continue;
       }
-      if (ref?.kind === "field") this.params.setError(ref.id, issue.msg);
-      else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, issue.msg);
-      else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, issue.msg);
-      else this.issues.append(h("li", {}, issue.field ? `${issue.field}: ${issue.msg}` : issue.msg));
+      const msg = this.wording(issue, built);
+      if (ref?.kind === "field") this.params.setError(ref.id, msg, this.fixFor(issue));
+      else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, msg);
+      else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, msg);
+      else this.issues.append(h("li", {}, this.named(issue, built)));
     }
   }
 
   /** a message list for an import that failed */
   listIssues(err: InvalidScenario): void {
     this.clearIssues();
-    for (const i of err.issues) this.issues.append(h("li", {}, i.field ? `${i.field}: ${i.msg}` : i.msg));
+    for (const i of err.issues) this.issues.append(h("li", {}, this.named(i, null)));
+  }
+
+  private reshow(): void {
+    const shown = this.shown;
+    if (!shown) return;
+    if (shown.issues.length) this.showIssues(new InvalidScenario(shown.issues), shown.built, shown.only);
+    else {
+      clear(this.issues);
+      this.showWarnings(shown.warnings);
+    }
+  }
+
+  /** the form's label of a scenario path, without its unit; null when no control shows it */
+  private label(path: string, built: Built | null): string | null {
+    const ref = controlForField(path, built, this.params.values().orbitKind);
+    if (ref?.kind === "field") return bareLabel(t(ref.id as Key));
+    if (ref?.kind === "pulse") {
+      const key = ref.pulse === 0 ? ref.end : ref.end === "start" ? "startPulse" : "endPulse";
+      return bareLabel(t(key, { n: ref.thruster, p: ref.pulse + 1 }));
+    }
+    return null;
+  }
+
+  private wording(m: CodedMessage, built: Built | null): string {
+    return messageText(m, (path) => this.label(path, built), lang());
+  }
+
+  /** "Label: message" for a message listed apart from its field */
+  private named(m: CodedMessage, built: Built | null): string {
+    const where = m.field ? (this.label(m.field, built) ?? m.field) : "";
+    const msg = this.wording(m, built);
+    return where ? `${where}: ${msg}` : msg;
+  }
+
+  /** the one-click fix an issue offers: the output step that fits the row limit */
+  private fixFor(issue: ValidationIssue): { label: string; apply: () => void } | undefined {
+    const fit = Number(issue.params?.fit_step_s);
+    if (issue.code !== "output_rows" || !(fit > 0)) return undefined;
+    return {
+      label: t("useFitStep", { fit: timeText(fit, lang()) }),
+      apply: () => {
+        this.params.setValue("outputStep", String(fit));
+        this.touched.add("f-outputStep");
+        this.changed();
+      },
+    };
   }
 }
