@@ -45,6 +45,7 @@ fn problem() -> Problem {
         integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
         control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold] }),
+        earth_orientation: None,
     }
 }
 

@@ -65,6 +65,7 @@ fn day_problem(method: Method) -> Problem {
         integrator: IntegratorSpec { method, step, rtol, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
         control: None,
+        earth_orientation: None,
     }
 }
 

@@ -10,6 +10,7 @@ pub mod control;
 pub mod coupled;
 pub mod dynamics;
 pub mod elements;
+pub mod environment;
 pub mod error;
 pub mod frames;
 pub mod gravity;

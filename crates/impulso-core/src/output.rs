@@ -7,10 +7,10 @@ use crate::elements;
 use crate::frames::dcm_lvlh_from_eci;
 
 /// The float columns, in order (`thrusters_on` is kept apart as integers).
-pub const COLUMNS: [&str; 24] = [
+pub const COLUMNS: [&str; 27] = [
     "t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "qw", "qx", "qy", "qz", "wx_rad_s", "wy_rad_s",
     "wz_rad_s", "roll_deg", "pitch_deg", "yaw_deg", "mass_kg", "radius_m", "altitude_m", "speed_m_s", "a_m", "e",
-    "i_deg",
+    "i_deg", "lat_deg", "lon_deg", "height_m",
 ];
 
 /// A model's state at one instant, in the terms every model can report.
@@ -99,11 +99,13 @@ impl Table {
         COLUMNS.iter().position(|c| *c == name).map(|k| self.columns[k].as_slice())
     }
 
-    pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64) {
+    /// One row; `geodetic` is the WGS84 latitude, longitude (rad) and height (m), NaN when the
+    /// problem has no Earth orientation.
+    pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64, geodetic: (f64, f64, f64)) {
         let (a, e, i) = elements::size_shape_tilt(mu, &s.r_eci, &s.v_eci);
         let radius = s.r_eci.norm();
         let q = s.q_eci_from_b;
-        let row: [f64; 24] = [
+        let row: [f64; 27] = [
             t,
             s.r_eci.x,
             s.r_eci.y,
@@ -128,6 +130,9 @@ impl Table {
             a,
             e,
             i.to_degrees(),
+            geodetic.0.to_degrees(),
+            geodetic.1.to_degrees(),
+            geodetic.2,
         ];
         for (col, x) in self.columns.iter_mut().zip(row) {
             col.push(x);

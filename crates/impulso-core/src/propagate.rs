@@ -13,6 +13,8 @@ use nalgebra::{Matrix3, Vector3};
 
 use crate::control::{ActiveMode, ControlReport, Controller};
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::environment::earth_orientation::EarthOrientation;
+use crate::environment::geodetic::geodetic_from_itrf;
 use crate::error::{Error, Result};
 use crate::gravity::{Gravity, PointMass, Zonal, J2};
 use crate::inertia::{Diagonal, Full, Inertia};
@@ -90,12 +92,15 @@ struct Recorder<'c, 'a> {
     ctl: &'c mut Control<'a>,
     /// Under `control`: the torque command and the mode in force, for the control columns.
     control_row: Option<(Vector3<f64>, Option<ActiveMode>)>,
+    /// For the geodetic columns.
+    earth: Option<EarthOrientation>,
 }
 
 impl<'c, 'a> Recorder<'c, 'a> {
-    fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Self {
+    fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Result<Self> {
         let times = output_times(p.duration, p.output_step);
-        Recorder {
+        let earth = p.earth_orientation.as_ref().map(|e| EarthOrientation::new(e, p.duration)).transpose()?;
+        Ok(Recorder {
             table: Table::with_capacity(times.len()),
             times,
             next: 0,
@@ -105,11 +110,16 @@ impl<'c, 'a> Recorder<'c, 'a> {
             next_progress: PROGRESS_QUANTUM,
             ctl,
             control_row: None,
-        }
+            earth,
+        })
     }
 
     fn push(&mut self, t: f64, s: &Sample, mask: u64) {
-        self.table.push(t, s, mask, self.mu, self.body_radius);
+        let geodetic = match &self.earth {
+            Some(earth) => geodetic_from_itrf(&(earth.at(t).dcm_itrf_from_gcrf * s.r_eci)),
+            None => (f64::NAN, f64::NAN, f64::NAN),
+        };
+        self.table.push(t, s, mask, self.mu, self.body_radius, geodetic);
         if let Some((torque, active)) = &self.control_row {
             let (error, mode) = match active {
                 Some(a) => (a.error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b).to_degrees(), a.index()),
@@ -257,7 +267,7 @@ struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
 }
 
 impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
-    fn new(p: &'c Problem, body: Body<G, I>, ctl: &'c mut Control<'a>) -> Self {
+    fn new(p: &'c Problem, body: Body<G, I>, ctl: &'c mut Control<'a>) -> Result<Self> {
         let rtol = rtol_of(p);
         let mut y = [0.0; N_BURN];
         y[0..3].copy_from_slice(&p.r_eci);
@@ -268,9 +278,9 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         }
         y[10..13].copy_from_slice(&p.omega_b);
         y[13] = p.mass;
-        let rec = Recorder::new(p, ctl);
+        let rec = Recorder::new(p, ctl)?;
         let wake = Wake::at(rec.wake_at());
-        Coupled {
+        Ok(Coupled {
             p,
             body,
             thrusters: thrusters_of(p),
@@ -282,7 +292,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
             rec,
             y,
             impulse: 0.0,
-        }
+        })
     }
 
     /// Integrate one segment with the system its thrusters call for.
@@ -332,7 +342,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
 fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
     let started = Instant::now();
     let segs = segments(&p.firings, p.duration);
-    let mut run = Coupled::<G, I, GG>::new(p, body, ctl);
+    let mut run = Coupled::<G, I, GG>::new(p, body, ctl)?;
     match &p.control {
         None => {
             let last = segs.len() - 1;
@@ -415,7 +425,7 @@ fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut C
     let segs = segments(&p.firings, p.duration);
     let mut integrator = Integrator::<N>::new(settings(p, rtol_of(p), &model.scales(p)));
     let mut y = model.initial_state(p);
-    let mut rec = Recorder::new(p, ctl);
+    let mut rec = Recorder::new(p, ctl)?;
     let mut wake = Wake::at(rec.wake_at());
     let last = segs.len() - 1;
     for (k, seg) in segs.iter().enumerate() {

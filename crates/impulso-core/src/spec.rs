@@ -137,6 +137,30 @@ pub struct Problem {
     /// Closed-loop attitude control with the thrusters (on top of `firings`).
     #[serde(default)]
     pub control: Option<crate::control::ControlSpec>,
+    /// The Earth's orientation over the run (GCRF → ITRF); without it the geodetic columns are NaN.
+    #[serde(default)]
+    pub earth_orientation: Option<EarthOrientationSpec>,
+}
+
+/// The Earth's orientation over the run, tabulated at compile time (docs/models.md, "Time and
+/// Earth orientation"); `environment::earth_orientation` interpolates it and checks it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EarthOrientationSpec {
+    /// TT at t = 0: whole days since J2000.0 (JD 2451545.0 TT) and the day's fraction (0..1).
+    pub tt0_days: [f64; 2],
+    /// Run time of the first node, s (at or before 0), and the spacing of the nodes, s.
+    pub t_first: f64,
+    pub step: f64,
+    /// CIP coordinates X, Y and CIO locator s, rad (IAU 2006/2000A), at the nodes.
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub s: Vec<f64>,
+    /// UT1 − TT at the nodes, s.
+    pub ut1_minus_tt: Vec<f64>,
+    /// Polar motion xp, yp at the nodes, rad.
+    pub xp: Vec<f64>,
+    pub yp: Vec<f64>,
 }
 
 /// The most output rows a problem may ask for (4 GB of table).
@@ -293,6 +317,9 @@ impl Problem {
                 return Err(Error::invalid("control", "needs the nonlinear attitude model"));
             }
             c.validate(self.thrusters.len())?;
+        }
+        if let Some(e) = &self.earth_orientation {
+            e.validate(self.duration)?;
         }
         Ok(())
     }

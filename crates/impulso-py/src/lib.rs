@@ -8,7 +8,10 @@ mod errors;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
+use impulso_core::environment::earth_orientation::EarthOrientation;
+use impulso_core::environment::geodetic;
 use impulso_core::frames::{self, Reference};
+use impulso_core::spec::EarthOrientationSpec;
 use impulso_core::{attitude, batch, elements, propagate::Control, Problem};
 use nalgebra::Vector3;
 use pyo3::exceptions::PyValueError;
@@ -195,6 +198,40 @@ fn cube8<'py>(py: Python<'py>, size_m: [f64; 3], thrust: f64, isp: Option<f64>) 
     Ok(list)
 }
 
+fn earth_orientation_of(spec_json: &str, duration: f64) -> PyResult<EarthOrientation> {
+    let spec: EarthOrientationSpec =
+        serde_json::from_str(spec_json).map_err(|e| to_py(impulso_core::Error::invalid("earth_orientation", e.to_string())))?;
+    EarthOrientation::new(&spec, duration).map_err(to_py)
+}
+
+/// `C_itrf←gcrf` (row-major 3x3) at run time `t` (s) of an `earth_orientation` spec (JSON)
+/// that covers `duration` (docs/models.md, "Time and Earth orientation").
+#[pyfunction]
+fn dcm_itrf_from_gcrf(spec_json: &str, duration: f64, t: f64) -> PyResult<[[f64; 3]; 3]> {
+    let m = earth_orientation_of(spec_json, duration)?.at(t).dcm_itrf_from_gcrf;
+    Ok([[m[(0, 0)], m[(0, 1)], m[(0, 2)]], [m[(1, 0)], m[(1, 1)], m[(1, 2)]], [m[(2, 0)], m[(2, 1)], m[(2, 2)]]])
+}
+
+/// An ITRF state (m, m/s relative to the rotating Earth) in GCRF at run time `t` (s).
+#[pyfunction]
+fn state_gcrf_from_itrf(spec_json: &str, duration: f64, t: f64, r_itrf: [f64; 3], v_itrf: [f64; 3]) -> PyResult<([f64; 3], [f64; 3])> {
+    let o = earth_orientation_of(spec_json, duration)?.at(t);
+    let (r, v) = o.state_gcrf(&Vector3::from(r_itrf), &Vector3::from(v_itrf));
+    Ok((r.into(), v.into()))
+}
+
+/// WGS84 `(lat, lon, height)` (rad, rad, m) of an ITRF position (m).
+#[pyfunction]
+fn geodetic_from_itrf(r_itrf: [f64; 3]) -> (f64, f64, f64) {
+    geodetic::geodetic_from_itrf(&Vector3::from(r_itrf))
+}
+
+/// The ITRF position (m) of WGS84 `(lat, lon, height)` (rad, rad, m).
+#[pyfunction]
+fn itrf_from_geodetic(lat: f64, lon: f64, height: f64) -> [f64; 3] {
+    geodetic::itrf_from_geodetic(lat, lon, height).into()
+}
+
 /// Raises what a panic in the core becomes (for the tests of that path: the core has no
 /// panic left to trigger on purpose).
 #[pyfunction]
@@ -215,6 +252,10 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(q_eci_from_b, m)?)?;
     m.add_function(wrap_pyfunction!(euler321_lvlh, m)?)?;
     m.add_function(wrap_pyfunction!(cube8, m)?)?;
+    m.add_function(wrap_pyfunction!(dcm_itrf_from_gcrf, m)?)?;
+    m.add_function(wrap_pyfunction!(state_gcrf_from_itrf, m)?)?;
+    m.add_function(wrap_pyfunction!(geodetic_from_itrf, m)?)?;
+    m.add_function(wrap_pyfunction!(itrf_from_geodetic, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_probe, m)?)?;
     m.add("MU_EARTH", impulso_core::constants::MU_EARTH)?;
     m.add("R_EARTH", impulso_core::constants::R_EARTH)?;

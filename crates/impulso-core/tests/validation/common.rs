@@ -62,6 +62,7 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         integrator: dop853(1e-10),
         min_altitude: 0.0,
         control: None,
+        earth_orientation: None,
     }
 }
 

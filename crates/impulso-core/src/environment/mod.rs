@@ -1,0 +1,7 @@
+//! The Earth the vehicle moves about (docs/models.md, "Time and Earth orientation"): its
+//! orientation in space and its ellipsoid. The further environment models (gravity field,
+//! atmosphere, radiation pressure, third bodies, magnetic field) take their place beside these.
+
+pub mod earth_orientation;
+pub mod geodetic;
+pub mod lagrange;
