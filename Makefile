@@ -18,7 +18,7 @@ all: build
 $(STAMP): constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich \
+	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
 	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter
 	touch $@
 

@@ -29,6 +29,7 @@ COLUMNS = (
     "roll_deg", "pitch_deg", "yaw_deg",
     "mass_kg", "radius_m", "altitude_m", "speed_m_s",
     "a_m", "e", "i_deg",
+    "lat_deg", "lon_deg", "height_m",
     "thrusters_on",
 )  # fmt: skip
 # Added after those by a run under `control` (docs/control.md).

@@ -10,6 +10,7 @@ from __future__ import annotations
 import math
 
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
+from impulso.environment import earth_orientation
 from impulso.scenario.models import Scenario
 
 MAX_STEPS = 50_000_000
@@ -53,6 +54,13 @@ def initial_state(s: Scenario) -> tuple[list[float], list[float]]:
     o = s.orbit
     if o.state is not None:
         return [float(x) for x in o.state.r_m], [float(x) for x in o.state.v_m_s]
+    if o.tle is not None:
+        from impulso.environment.teme import gcrf_from_teme
+        from impulso.scenario.tle import teme_at
+
+        r_teme, v_teme = o._teme or teme_at(*o.tle, o.epoch)
+        r, v = gcrf_from_teme(r_teme, v_teme, o.epoch, s.environment.eop_table())
+        return [float(x) for x in r], [float(x) for x in v]
     core = _core()
     if o.circular is not None:
         c = o.circular
@@ -121,6 +129,7 @@ def compile_scenario(s: Scenario) -> dict:
         },
         "min_altitude": 0.0,
         "control": _control(s),
+        "earth_orientation": earth_orientation.tabulate(s.orbit.epoch, s.duration_s, s.environment.eop_table()),
     }
 
 

@@ -65,7 +65,8 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
     raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
 
 
-def scenario_from_data(data: Any):
+def scenario_from_data(data: Any, base_dir: Path | None = None):
+    """`base_dir`: where relative file paths in the scenario (`environment.eop`) are taken from."""
     from impulso.scenario.models import Scenario
 
     if isinstance(data, Scenario):
@@ -75,13 +76,13 @@ def scenario_from_data(data: Any):
     if not isinstance(data, dict):
         raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
     try:
-        return Scenario.model_validate(data)
+        return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
         raise ScenarioError.from_validation_error(e) from None
 
 
-def scenario_from_text(text: str, source: str = "scenario"):
-    return scenario_from_data(load_yaml(text, source))  # JSON is YAML
+def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | None = None):
+    return scenario_from_data(load_yaml(text, source), base_dir)  # JSON is YAML
 
 
 def scenario_from_file(path: Any):
@@ -99,8 +100,8 @@ def scenario_from_file(path: Any):
             data = json.loads(text)
         except json.JSONDecodeError as e:
             raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
-        return scenario_from_data(data)
-    return scenario_from_text(text, source=str(p))
+        return scenario_from_data(data, p.parent)
+    return scenario_from_text(text, source=str(p), base_dir=p.parent)
 
 
 class _Dumper(yaml.SafeDumper):

@@ -25,7 +25,7 @@ from datetime import datetime, timezone
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
@@ -333,16 +333,33 @@ class StateVector(Strict):
     v_m_s: Vec3 = Field(description="Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|.")
 
 
+ORBIT_FORMS = ("circular", "keplerian", "state", "tle")
+
+
 class Orbit(Strict):
-    """Exactly one of `circular`, `keplerian`, `state`; plus the epoch."""
+    """Exactly one of `circular`, `keplerian`, `state`, `tle`; plus the epoch."""
 
     circular: Circular | None = None
     keplerian: Keplerian | None = None
     state: StateVector | None = None
+    tle: list[Annotated[str, Field(max_length=200)]] | None = Field(
+        None,
+        description="A two-line element set (its two lines, 69 characters each, checksums checked), propagated "
+        "by SGP4 to `epoch` and turned from TEME into GCRF (docs/models.md). Without an `epoch`, the TLE's own.",
+    )
     epoch: datetime = Field(
         DEFAULT_EPOCH,
         description="UTC epoch of t = 0 (ISO 8601; no offset means UTC), from 1900-01-01 to 2200-01-01 UTC.",
     )
+    # SGP4's TEME state at the epoch (m, m/s), kept from validation for the compiler.
+    _teme: tuple[list[float], list[float]] | None = PrivateAttr(None)
+
+    @field_validator("tle")
+    @classmethod
+    def _tle_lines(cls, v: list[str] | None) -> list[str] | None:
+        from impulso.scenario.tle import check_lines
+
+        return None if v is None else list(check_lines(v))
 
     @field_validator("epoch")
     @classmethod
@@ -358,10 +375,21 @@ class Orbit(Strict):
 
     @model_validator(mode="after")
     def _exactly_one(self) -> "Orbit":
-        given = [k for k in ("circular", "keplerian", "state") if getattr(self, k) is not None]
+        given = [k for k in ORBIT_FORMS if getattr(self, k) is not None]
         if len(given) != 1:
             what = "none" if not given else " and ".join(given)
-            raise Rule(f"give exactly one of circular, keplerian, state (got {what})")
+            raise Rule(f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})")
+        if self.tle is not None:
+            from impulso.scenario.tle import epoch_of, teme_at
+
+            if "epoch" not in self.model_fields_set:
+                self.epoch = epoch_of(*self.tle)
+                if not MIN_EPOCH <= self.epoch <= MAX_EPOCH:
+                    raise Rule(f"the TLE's epoch {self.epoch.isoformat()} is outside {MIN_EPOCH:%Y}..{MAX_EPOCH:%Y}", "tle")
+            try:
+                self._teme = teme_at(*self.tle, self.epoch)
+            except Rule as e:
+                raise Rule(e.reason, "tle") from None
         if self.keplerian is not None:
             k = self.keplerian
             rp = k.a_km * 1e3 * (1 - k.e)
@@ -413,6 +441,8 @@ class Orbit(Strict):
             k = self.keplerian
             p = k.a_km * 1e3 * (1 - k.e * k.e)
             return p / (1 + k.e * math.cos(math.radians(k.nu_deg)))
+        if self.tle is not None:
+            return float(np.linalg.norm(self._teme[0]))
         return float(np.linalg.norm(self.state.r_m))
 
     def local_period(self) -> float:
@@ -449,6 +479,43 @@ class Zonal(Strict):
 class Environment(Strict):
     gravity: Literal["point_mass"] | Zonal = Field("point_mass", description="point_mass or {zonal: 2..6}.")
     gravity_gradient: bool = Field(True, description="Gravity-gradient torque.")
+    eop: Annotated[str, Field(min_length=1, max_length=4096)] | None = Field(
+        None,
+        description="An IERS Earth orientation file (finals2000A or EOP 20 C04, at most 16 MB): UT1 − UTC and "
+        "polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and "
+        "polar motion are 0 (docs/models.md says what that costs).",
+    )
+    # The file's values, parsed once at validation for the compiler.
+    _eop: Any = PrivateAttr(None)
+
+    @field_validator("eop")
+    @classmethod
+    def _eop_file(cls, v: str | None, info: ValidationInfo) -> str | None:
+        if v is None:
+            return v
+        from pathlib import Path
+
+        from impulso.environment.eop import EopError, read_eop
+
+        p = Path(v).expanduser()
+        base = (info.context or {}).get("base_dir")
+        if not p.is_absolute() and base is not None:
+            p = Path(base) / p
+        try:
+            read_eop(p)
+        except EopError as e:
+            raise Rule(f"{v}: {e}") from None
+        return str(p.resolve())
+
+    def eop_table(self):
+        """The parsed EOP file, or None."""
+        if self.eop is None:
+            return None
+        if self._eop is None:
+            from impulso.environment.eop import read_eop
+
+            self._eop = read_eop(self.eop)
+        return self._eop
 
     @field_validator("gravity", mode="before")
     @classmethod
@@ -534,12 +601,29 @@ class Scenario(Strict):
                 f"gives {rows:,.0f} output rows; at most {MAX_OUTPUT_ROWS:,} (raise output_step_s)",
                 "output_step_s",
             )
+        self._check_eop_span()
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))
         if self.control is not None:
             self._check_control()
         return self
+
+    def _check_eop_span(self) -> None:
+        eop = self.environment.eop_table()
+        if eop is None:
+            return
+        from impulso.environment.earth_orientation import eop_span_mjd
+
+        lo, hi = eop_span_mjd(self.orbit.epoch, self.duration_s)
+        if not eop.covers(lo, hi):
+            first, last = eop.first_last()
+            raise Rule(
+                f"holds MJD {first:.0f} to {last:.0f}; the run (orbit.epoch and duration_s) needs MJD "
+                f"{lo - 1:.0f} to {hi + 2:.0f}, a few days either side for interpolation",
+                "environment",
+                "eop",
+            )
 
     def _check_control(self) -> None:
         c = self.control

@@ -416,6 +416,11 @@ export interface components {
              * @default true
              */
             gravity_gradient: boolean;
+            /**
+             * Eop
+             * @description An IERS Earth orientation file (finals2000A or EOP 20 C04, at most 16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and polar motion are 0 (docs/models.md says what that costs).
+             */
+            eop?: string | null;
         };
         /** Firing */
         Firing: {
@@ -583,12 +588,17 @@ export interface components {
         };
         /**
          * Orbit
-         * @description Exactly one of `circular`, `keplerian`, `state`; plus the epoch.
+         * @description Exactly one of `circular`, `keplerian`, `state`, `tle`; plus the epoch.
          */
         Orbit: {
             circular?: components["schemas"]["Circular"] | null;
             keplerian?: components["schemas"]["Keplerian"] | null;
             state?: components["schemas"]["StateVector"] | null;
+            /**
+             * Tle
+             * @description A two-line element set (its two lines, 69 characters each, checksums checked), propagated by SGP4 to `epoch` and turned from TEME into GCRF (docs/models.md). Without an `epoch`, the TLE's own.
+             */
+            tle?: string[] | null;
             /**
              * Epoch
              * Format: date-time
