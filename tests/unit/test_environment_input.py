@@ -136,3 +136,9 @@ def test_compiled_earth_orientation_keys_are_the_cores():
     body = text.split("pub struct EarthOrientationSpec {", 1)[1].split("\n}", 1)[0]
     fields = {ln.split(":")[0].split()[-1] for ln in body.splitlines() if ln.strip().startswith("pub ")}
     assert set(Scenario().compile()["earth_orientation"]) == fields
+
+
+def test_a_tle_far_from_its_epoch_is_warned():
+    s = Scenario.from_dict({"orbit": {"tle": ISS, "epoch": "2024-07-01T00:00:00Z"}})
+    assert [w.field for w in s.warnings()] == ["orbit.epoch"]
+    assert Scenario.from_dict({"orbit": {"tle": ISS}}).warnings() == []

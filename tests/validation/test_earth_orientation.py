@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import json
 import math
-from datetime import datetime, timedelta, timezone
+from datetime import datetime, timezone
 from pathlib import Path
 
 import erfa
@@ -41,6 +41,13 @@ def lagrange8(t_first: float, step: float, values: np.ndarray, t: float) -> floa
     return total
 
 
+def worst_against_erfa(epoch: datetime, duration: float, eop: Eop | None, samples: int) -> float:
+    """The largest element difference between the core's matrix and ERFA's c2t06a over the run."""
+    spec = eo.tabulate(epoch, duration, eop)
+    diffs = [np.abs(core_dcm(spec, duration, t) - eo.erfa_dcm_itrf_from_gcrf(epoch, t, eop)).max() for t in np.linspace(0.0, duration, samples)]
+    return float(max(diffs))
+
+
 @pytest.mark.parametrize("year", [1950, 2004, 2026, 2150])
 def test_tables_reproduce_the_cip_series_to_1e_3_mas(year):
     # 30 days at 0.5-day nodes; the brief for the tables is 1e-3 mas (5e-12 rad).
@@ -57,24 +64,14 @@ def test_tables_reproduce_the_cip_series_to_1e_3_mas(year):
 
 @pytest.mark.parametrize("epoch", [datetime(1980, 1, 1), datetime(2004, 4, 6, 7, 51, 28), datetime(2026, 6, 1), datetime(2100, 1, 1)])
 def test_core_matches_erfa_c2t06a(epoch):
-    epoch = epoch.replace(tzinfo=timezone.utc)
-    duration = 10 * DAY
-    spec = eo.tabulate(epoch, duration, None)
-    worst = 0.0
-    for t in np.linspace(0.0, duration, 41):
-        worst = max(worst, float(np.abs(core_dcm(spec, duration, t) - eo.erfa_dcm_itrf_from_gcrf(epoch, t, None)).max()))
-    # The brief: 1e-9 rad (6 mm at 6400 km). Measured: 7e-14 rad.
+    worst = worst_against_erfa(epoch.replace(tzinfo=timezone.utc), 10 * DAY, None, 41)
+    # 1e-9 rad would be 6 mm at 6400 km. Measured: 7e-14 rad.
     assert worst < 1e-12, worst
 
 
 def test_core_matches_erfa_c2t06a_with_an_eop_file():
     eop = read_eop(DATA / "finals2000A-2004-04.txt")
-    epoch = datetime(2004, 4, 6, tzinfo=timezone.utc)
-    duration = 3 * DAY
-    spec = eo.tabulate(epoch, duration, eop)
-    worst = 0.0
-    for t in np.linspace(0.0, duration, 37):
-        worst = max(worst, float(np.abs(core_dcm(spec, duration, t) - eo.erfa_dcm_itrf_from_gcrf(epoch, t, eop)).max()))
+    worst = worst_against_erfa(datetime(2004, 4, 6, tzinfo=timezone.utc), 3 * DAY, eop, 37)
     # The core interpolates the EOP resampled at its nodes; ERFA here gets the IERS 4-point
     # interpolation at each instant. What separates them is well under the EOP's own 1e-9 rad
     # (0.2 mas, 10 µs of UT1) accuracy.

@@ -19,15 +19,40 @@ from impulso.cli.common import BAD_INPUT, FAILURE, err, fail, handle_errors, out
 def new(
     preset: str = typer.Option("thesis", "--preset", "-p", help="Preset to start from (see `impulso presets`)."),
     name: Optional[str] = typer.Option(None, "--name", help="Give the scenario this name."),
+    tle: Optional[Path] = typer.Option(
+        None, "--tle", help="Start from this TLE file's orbit (two lines, or three with the name first) at its epoch."
+    ),
 ) -> None:
     """Print a scenario (YAML) to start from."""
     from impulso import presets
 
     text = presets.text(preset)
-    if name is not None:
-        s = presets.get(preset).model_copy(update={"name": name})
-        text = type(s).from_dict(s.to_dict()).to_yaml()
+    if name is not None or tle is not None:
+        data = presets.get(preset).to_dict()
+        if tle is not None:
+            title, lines = _read_tle(tle)
+            data["orbit"] = {"tle": lines}
+            data["name"] = title or data["name"]
+        if name is not None:
+            data["name"] = name
+        text = presets.get(preset).from_dict(data).to_yaml()
     typer.echo(text, nl=not text.endswith("\n"))
+
+
+def _read_tle(path: Path) -> tuple[str | None, list[str]]:
+    """(the name line or None, the two element lines) of a TLE file."""
+    try:
+        if path.stat().st_size > 64 * 1024:
+            raise fail(f"{path}: a TLE file is a few lines, not {path.stat().st_size:,} bytes", BAD_INPUT)
+        text = path.read_text(encoding="ascii")
+    except (OSError, UnicodeDecodeError) as e:
+        raise fail(f"{path}: cannot be read ({getattr(e, 'strerror', None) or e})", BAD_INPUT) from None
+    lines = [ln.rstrip() for ln in text.splitlines() if ln.strip()]
+    if len(lines) == 3 and not lines[0].startswith("1 "):
+        return lines[0].removeprefix("0 ").strip()[:120] or None, lines[1:]
+    if len(lines) != 2:
+        raise fail(f"{path}: a TLE file has two lines, or three with the name first (got {len(lines)})", BAD_INPUT)
+    return None, lines
 
 
 @handle_errors

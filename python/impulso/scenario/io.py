@@ -129,11 +129,26 @@ def scenario_to_yaml(scenario) -> str:
         data[key] = [_FlowDict(d) for d in data.get(key, [])]
     if "custom" in data.get("thrusters", {}):
         data["thrusters"]["custom"] = [_FlowDict(d) for d in data["thrusters"]["custom"]]
+    if "tle" in data.get("orbit", {}):
+        # One quoted line each, as the TLE prints: a flow list would fold it at the width.
+        data["orbit"]["tle"] = _LineList(data["orbit"]["tle"])
     return yaml.dump(data, Dumper=_Dumper, sort_keys=False, width=110, allow_unicode=True)
 
 
 class _FlowDict(dict):
     pass
+
+
+class _LineList(list):
+    pass
+
+
+_Dumper.add_representer(
+    _LineList,
+    lambda d, data: yaml.SequenceNode(
+        "tag:yaml.org,2002:seq", [yaml.ScalarNode("tag:yaml.org,2002:str", x, style="'") for x in data], flow_style=False
+    ),
+)
 
 
 _Dumper.add_representer(

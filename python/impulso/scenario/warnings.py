@@ -16,6 +16,9 @@ from impulso.errors import FieldIssue
 # about 120 km): the US Standard Atmosphere's density there is 1e-9 kg/m³ and rising tenfold
 # every 20 km. impulso has no drag yet, so such a run keeps an orbit it would not have.
 LOW_PERIGEE_M = 150e3
+# A TLE is a fit over a few days: propagated further than this from its epoch SGP4 is off by
+# tens of kilometres in low orbit (Vallado et al. 2006, "Revisiting Spacetrack Report #3").
+TLE_AGE_DAYS = 14.0
 
 
 def scenario_warnings(s) -> list[FieldIssue]:
@@ -23,9 +26,12 @@ def scenario_warnings(s) -> list[FieldIssue]:
     out: list[FieldIssue] = []
     perigee = _perigee_height(s)
     if perigee is not None and perigee < LOW_PERIGEE_M:
-        field = {"circular": "orbit.circular.altitude_km", "keplerian": "orbit.keplerian", "state": "orbit.state"}[
-            _orbit_kind(s)
-        ]
+        field = {
+            "circular": "orbit.circular.altitude_km",
+            "keplerian": "orbit.keplerian",
+            "state": "orbit.state",
+            "tle": "orbit.tle",
+        }[_orbit_kind(s)]
         out.append(
             FieldIssue(
                 field,
@@ -33,12 +39,24 @@ def scenario_warnings(s) -> list[FieldIssue]:
                 "a small satellite down within hours (within minutes below 120 km), and this run models no drag",
             )
         )
+    if s.orbit.tle is not None:
+        from impulso.scenario.tle import epoch_of
+
+        age_days = abs((s.orbit.epoch - epoch_of(*s.orbit.tle)).total_seconds()) / 86400.0
+        if age_days > TLE_AGE_DAYS:
+            out.append(
+                FieldIssue(
+                    "orbit.epoch",
+                    f"is {age_days:.0f} days from the TLE's epoch: SGP4's error grows by kilometres a day away "
+                    "from it in low orbit, so the initial state is that uncertain",
+                )
+            )
     return out
 
 
 def _orbit_kind(s) -> str:
     o = s.orbit
-    return "state" if o.state is not None else "circular" if o.circular is not None else "keplerian"
+    return next(k for k in ("state", "circular", "tle", "keplerian") if getattr(o, k) is not None)
 
 
 def _perigee_height(s) -> float | None:
