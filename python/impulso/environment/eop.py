@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 import os
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -34,7 +34,7 @@ class EopError(ValueError):
     """What is wrong with an EOP file, in words (the scenario names the field)."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Eop:
     """Daily values at 0 h UTC: `mjd` (consecutive days), UT1 − UTC (s), xp and yp (arcsec)."""
 
@@ -44,10 +44,10 @@ class Eop:
     xp_arcsec: np.ndarray
     yp_arcsec: np.ndarray
 
-    @property
+    @cached_property
     def ut1_minus_tai_s(self) -> np.ndarray:
-        erfa = __import__("erfa")
-        return self.ut1_minus_utc_s - _tai_minus_utc(self.mjd, erfa)
+        """UT1 − TAI at the days, s: UT1 − UTC less the leap seconds of each day."""
+        return self.ut1_minus_utc_s - _tai_minus_utc(self.mjd)
 
     def first_last(self) -> tuple[float, float]:
         return float(self.mjd[0]), float(self.mjd[-1])
@@ -73,7 +73,9 @@ class Eop:
         return out[0], out[1], out[2]
 
 
-def _tai_minus_utc(mjd: np.ndarray, erfa) -> np.ndarray:
+def _tai_minus_utc(mjd: np.ndarray) -> np.ndarray:
+    import erfa
+
     y, m, d, _ = erfa.jd2cal(2400000.5, np.asarray(mjd, dtype=float))
     return quiet(erfa.dat, y, m, d, np.zeros_like(mjd, dtype=float))
 
@@ -99,8 +101,13 @@ def _parse_finals(lines: list[str]) -> tuple[list, list, list, list]:
             raise EopError(f"line {n} has no MJD in columns 8-15 (finals2000A format)")
         if x is None or y is None or u is None:
             break  # the days beyond the predictions: the values end here
-        mjd.append(day), xp.append(x), yp.append(y), dut1.append(u)
+        _append((mjd, dut1, xp, yp), (day, u, x, y))
     return mjd, dut1, xp, yp
+
+
+def _append(columns: tuple[list, ...], values: tuple[float, ...]) -> None:
+    for column, value in zip(columns, values):
+        column.append(value)
 
 
 def _parse_c04(lines: list[str]) -> tuple[list, list, list, list]:
@@ -116,7 +123,7 @@ def _parse_c04(lines: list[str]) -> tuple[list, list, list, list]:
         except ValueError:
             raise EopError(f"line {n} is not in the EOP 20 C04 format (year, month, day, hour, MJD, x, y, "
                            "UT1-UTC, ... separated by spaces)") from None  # fmt: skip
-        mjd.append(day), xp.append(x), yp.append(y), dut1.append(u)
+        _append((mjd, dut1, xp, yp), (day, u, x, y))
     return mjd, dut1, xp, yp
 
 
