@@ -18,7 +18,9 @@ use std::f64::consts::TAU;
 use nalgebra::{Matrix3, Vector3};
 
 use super::lagrange::{Stencil, POINTS};
-use crate::attitude::{r1, r2, r3};
+use crate::attitude::r3;
+#[cfg(test)]
+use crate::attitude::{r1, r2};
 use crate::error::{Error, Result};
 use crate::spec::EarthOrientationSpec;
 
@@ -98,12 +100,27 @@ pub fn dcm_cirs_from_gcrs(x: f64, y: f64, s: f64) -> Matrix3<f64> {
     let a = 1.0 / (1.0 + cos_d);
     // Eq. 5.10 is Q = M R3(s), GCRS ← CIRS: its transpose is R3(−s) Mᵀ.
     let m_t = Matrix3::new(1.0 - a * x * x, -a * x * y, -x, -a * x * y, 1.0 - a * y * y, -y, x, y, 1.0 - a * (x * x + y * y));
-    r3(-s) * m_t
+    let (ss, cs) = small_sin_cos(-s);
+    Matrix3::new(cs, ss, 0.0, -ss, cs, 0.0, 0.0, 0.0, 1.0) * m_t
 }
 
 /// `W`: TIRS → ITRF, `R1(−yp) R2(−xp) R3(s′)` as ERFA's `pom00` (frame rotations).
 pub fn dcm_itrf_from_tirs(xp: f64, yp: f64, sp: f64) -> Matrix3<f64> {
-    r1(-yp) * r2(-xp) * r3(sp)
+    let (sx, cx) = small_sin_cos(-xp);
+    let (sy, cy) = small_sin_cos(-yp);
+    let (ss, cs) = small_sin_cos(sp);
+    let r1_ = Matrix3::new(1.0, 0.0, 0.0, 0.0, cy, sy, 0.0, -sy, cy);
+    let r2_ = Matrix3::new(cx, 0.0, -sx, 0.0, 1.0, 0.0, sx, 0.0, cx);
+    let r3_ = Matrix3::new(cs, ss, 0.0, -ss, cs, 0.0, 0.0, 0.0, 1.0);
+    r1_ * r2_ * r3_
+}
+
+/// sin and cos of an angle of at most 1e-3 rad (the validated bound of s, xp and yp) by their
+/// series to the fifth order: the first term left out, x⁷/5040 < 2e-25, is below the rounding.
+fn small_sin_cos(x: f64) -> (f64, f64) {
+    debug_assert!(x.abs() <= 1e-3);
+    let x2 = x * x;
+    (x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)), 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0)))
 }
 
 impl EarthOrientation {
@@ -188,6 +205,16 @@ impl EarthOrientationSpec {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn small_angles_take_their_series() {
+        for &x in &[0.0, 1e-9, -3e-6, 1e-4, -1e-3] {
+            let (s, c) = small_sin_cos(x);
+            assert!((s - x.sin()).abs() <= 1e-19 && (c - x.cos()).abs() <= 2e-16, "{x}");
+        }
+        let w = dcm_itrf_from_tirs(2e-6, -1.5e-6, 1e-10);
+        assert!((w - r1(1.5e-6) * r2(-2e-6) * r3(1e-10)).abs().max() < 1e-16);
+    }
 
     #[test]
     fn earth_rotation_angle_matches_the_sofa_test_value() {

@@ -45,21 +45,24 @@ impl Stencil {
         let centre = x.floor() - (POINTS / 2 - 1) as f64;
         let first = centre.clamp(0.0, (len - POINTS) as f64) as usize;
         let u = x - first as f64; // position within the stencil, in steps
+        // ℓ_a(u) = ∏_{b≠a} (u − b) / (a − b) from prefix and suffix products (with their
+        // derivatives, by the product rule): no division by u − a, so exact at the nodes.
+        let mut before = [(1.0, 0.0); POINTS]; // ∏_{b<a} (u − b) and its derivative
+        for a in 1..POINTS {
+            let (p, dp) = before[a - 1];
+            let f = u - (a - 1) as f64;
+            before[a] = (p * f, dp * f + p);
+        }
         let mut value = [0.0; POINTS];
         let mut rate = [0.0; POINTS];
-        for a in 0..POINTS {
-            // ℓ_a(u) = ∏_{b≠a} (u − b) / (a − b) and its derivative, by the product rule.
-            let mut p = 1.0;
-            let mut dp = 0.0;
-            for b in 0..POINTS {
-                if b != a {
-                    let f = u - b as f64;
-                    dp = dp * f + p;
-                    p *= f;
-                }
-            }
-            value[a] = p * INV_DENOMINATORS[a];
-            rate[a] = dp * INV_DENOMINATORS[a] / step;
+        let (mut q, mut dq) = (1.0, 0.0); // ∏_{b>a} (u − b) and its derivative
+        for a in (0..POINTS).rev() {
+            let (p, dp) = before[a];
+            value[a] = p * q * INV_DENOMINATORS[a];
+            rate[a] = (dp * q + p * dq) * INV_DENOMINATORS[a] / step;
+            let f = u - a as f64;
+            dq = dq * f + q;
+            q *= f;
         }
         Stencil { first, value, rate }
     }
