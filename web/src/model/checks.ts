@@ -7,7 +7,7 @@ import { THRUSTER_IDS } from "./layout";
 import { type FieldId, type FormState, BASIC_FIELDS, ADVANCED_FIELDS } from "./form";
 
 /** the fields that hold text or a choice, not a number */
-const NOT_NUMERIC = new Set<FieldId>(["name", "orbitKind", "reference", "gravity", "gravityGradient", "model", "method"]);
+const NOT_NUMERIC = new Set<FieldId>(["name", "orbitKind", "tle1", "tle2", "reference", "gravity", "gravityGradient", "model", "method"]);
 export const NUMERIC_FIELDS: FieldId[] = [...BASIC_FIELDS, ...ADVANCED_FIELDS].filter((f) => !NOT_NUMERIC.has(f));
 
 export type LocalIssue =

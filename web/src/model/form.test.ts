@@ -66,6 +66,27 @@ describe("form <-> scenario", () => {
     expect(s.orbit.keplerian).toMatchObject({ a_km: 7000, e: 0.01 });
     expect(s.orbit.circular).toBeUndefined();
   });
+  it("a TLE runs from its own epoch, unless it came with one", () => {
+    const lines = [
+      "1 25544U 98067A   24153.17509025  .00020162  00000+0  35104-3 0  9990",
+      "2 25544  51.6393  34.6631 0005642 260.2910 238.1766 15.50732314456064",
+    ];
+    const form = formFromScenario(thesis);
+    form.values.orbitKind = "tle";
+    form.values.tle1 = lines[0] + "  ";
+    form.values.tle2 = lines[1];
+    // eslint-disable-next-line @typescript-eslint/no-explicit-any
+    const s = scenarioFromForm(form, thesis).scenario as any;
+    expect(s.orbit).toEqual({ tle: lines });
+    const past = { ...thesis, orbit: { tle: lines, epoch: "2024-06-02T00:00:00Z" } } as unknown as Scenario;
+    const again = formFromScenario(past);
+    expect([again.values.orbitKind, again.values.tle1, again.values.tle2]).toEqual(["tle", ...lines]);
+    // eslint-disable-next-line @typescript-eslint/no-explicit-any
+    expect((scenarioFromForm(again, past).scenario as any).orbit).toEqual({ tle: lines, epoch: "2024-06-02T00:00:00Z" });
+    const built = scenarioFromForm(again, past);
+    expect(controlForField("orbit.tle[1]", built, "tle")).toEqual({ kind: "field", id: "tle2" });
+    expect(controlForField("orbit.tle", built, "tle")).toEqual({ kind: "field", id: "tle1" });
+  });
 });
 
 describe("controlForField (422 messages to controls)", () => {

@@ -45,6 +45,8 @@ export const ADVANCED_FIELDS = [
   "ecc",
   "argp",
   "nu",
+  "tle1",
+  "tle2",
   "reference",
   "rateX",
   "rateY",
@@ -91,6 +93,8 @@ export const FIELD_PATHS: Record<FieldId, string> = {
   ecc: "orbit.keplerian.e",
   argp: "orbit.keplerian.argp_deg",
   nu: "orbit.keplerian.nu_deg",
+  tle1: "orbit.tle[0]",
+  tle2: "orbit.tle[1]",
   reference: "attitude.reference",
   rateX: "attitude.rate_rad_s[0]",
   rateY: "attitude.rate_rad_s[1]",
@@ -119,6 +123,7 @@ export function formFromScenario(sc: Scenario): FormState {
   const orbit = s.orbit ?? {};
   const circ = orbit.circular;
   const kep = orbit.keplerian;
+  const tle: string[] | null = Array.isArray(orbit.tle) ? orbit.tle : null;
   const size = s.spacecraft?.size_m ?? [0.1, 0.1, 0.1];
   const rate = s.attitude?.rate_rad_s ?? [0, 0, 0];
   const grav = s.environment?.gravity;
@@ -136,13 +141,15 @@ export function formFromScenario(sc: Scenario): FormState {
     position: str(circ?.arg_latitude_deg ?? 0),
     name: str(s.name, "untitled"),
     outputStep: str(s.output_step_s, "0.01"),
-    orbitKind: kep ? "keplerian" : "circular",
+    orbitKind: tle ? "tle" : kep ? "keplerian" : "circular",
     inclination: str(circ?.inclination_deg ?? kep?.i_deg ?? 0),
     raan: str(circ?.raan_deg ?? kep?.raan_deg ?? 0),
     aKm: str(kep?.a_km ?? 6378.137 + Number(circ?.altitude_km ?? 1000)),
     ecc: str(kep?.e ?? 0),
     argp: str(kep?.argp_deg ?? 0),
     nu: str(kep?.nu_deg ?? 0),
+    tle1: str(tle?.[0], ""),
+    tle2: str(tle?.[1], ""),
     reference: str(s.attitude?.reference, "lvlh"),
     rateX: str(rate[0]),
     rateY: str(rate[1]),
@@ -201,8 +208,14 @@ export function scenarioFromForm(form: FormState, base: Scenario): Built {
   if (!s.thrusters?.custom) {
     s.thrusters = { ...(s.thrusters ?? {}), layout: "cube8", thrust_N: num(v.thrust), isp_s: isp === "" ? null : num(isp) };
   }
-  const epoch = s.orbit?.epoch;
-  if (v.orbitKind === "keplerian") {
+  let epoch = s.orbit?.epoch;
+  if (v.orbitKind === "tle") {
+    const lines = [v.tle1.trimEnd(), v.tle2.trimEnd()];
+    // A TLE runs from its own epoch unless this very TLE came with one (a past run reopened).
+    const same = Array.isArray(s.orbit?.tle) && s.orbit.tle.join("\n") === lines.join("\n");
+    if (!same) epoch = undefined;
+    s.orbit = { tle: lines };
+  } else if (v.orbitKind === "keplerian") {
     s.orbit = {
       keplerian: {
         a_km: num(v.aKm),

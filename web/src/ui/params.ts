@@ -14,6 +14,7 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
   orbitKind: [
     { value: "circular", key: "orbitCircular" },
     { value: "keplerian", key: "orbitKeplerian" },
+    { value: "tle", key: "orbitTle" },
   ],
   reference: [
     { value: "lvlh", key: "refLvlh" },
@@ -35,9 +36,12 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
 };
 
 const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint" };
-const TEXT_FIELDS: FieldId[] = ["name"];
+const TEXT_FIELDS: FieldId[] = ["name", "tle1", "tle2"];
 const KEPLER_ONLY: FieldId[] = ["aKm", "ecc", "argp", "nu"];
+const TLE_ONLY: FieldId[] = ["tle1", "tle2"];
 const CIRCULAR_ONLY: FieldId[] = ["altitude", "position"];
+// A TLE carries its own plane.
+const NOT_WITH_TLE: FieldId[] = ["inclination", "raan"];
 
 export class ParamsPanel {
   readonly el: HTMLElement;
@@ -126,9 +130,11 @@ export class ParamsPanel {
   }
 
   private syncOrbitKind(): void {
-    const kepler = this.inputs.get("orbitKind")!.value === "keplerian";
-    for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = !kepler;
-    for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kepler;
+    const kind = this.inputs.get("orbitKind")!.value;
+    for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = kind !== "keplerian";
+    for (const id of TLE_ONLY) this.rows.get(id)!.hidden = kind !== "tle";
+    for (const id of NOT_WITH_TLE) this.rows.get(id)!.hidden = kind === "tle";
+    for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kind !== "circular";
   }
 
   setError(id: FieldId, msg: string | null): void {
