@@ -89,8 +89,9 @@ impl Orientation {
 /// with the whole days' revolutions dropped before they cost precision (as ERFA's `era00`).
 pub fn earth_rotation_angle(whole: f64, fraction: f64) -> f64 {
     let du = whole + fraction;
-    let turns = fraction.rem_euclid(1.0) + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * du;
-    (TAU * turns).rem_euclid(TAU)
+    // x − floor(x) rather than rem_euclid: the same here, without fmod's cost.
+    let turns = (fraction - fraction.floor()) + 0.779_057_273_264_0 + 0.002_737_811_911_354_48 * du;
+    TAU * (turns - turns.floor())
 }
 
 /// `C(X, Y, s)`: GCRS → CIRS (IERS Conventions 2010 eq. 5.10 transposed, exact in X and Y:

@@ -20,8 +20,10 @@ pub fn geodetic_from_itrf(r_itrf: &Vector3<f64>) -> (f64, f64, f64) {
     let (x, y, z) = (r_itrf.x, r_itrf.y, r_itrf.z);
     let a2 = WGS84_A * WGS84_A;
     let e4 = WGS84_E2 * WGS84_E2;
-    let rho = x.hypot(y);
-    let p = rho * rho / a2;
+    // Plain square roots, not hypot (five times slower): positions are far below overflow.
+    let rho2 = x * x + y * y;
+    let rho = rho2.sqrt();
+    let p = rho2 / a2;
     let q = (1.0 - WGS84_E2) / a2 * z * z;
     let r = (p + q - e4) / 6.0;
     let s = e4 * p * q / (4.0 * r * r * r);
@@ -31,7 +33,7 @@ pub fn geodetic_from_itrf(r_itrf: &Vector3<f64>) -> (f64, f64, f64) {
     let w = WGS84_E2 * (u + v - q) / (2.0 * v);
     let k = (u + v + w * w).sqrt() - w;
     let d = k * rho / (k + WGS84_E2);
-    let dz = d.hypot(z);
+    let dz = (d * d + z * z).sqrt();
     // Half-angle forms: no loss of precision at the poles or the equator.
     let lat = 2.0 * z.atan2(d + dz);
     let lon = y.atan2(x);
