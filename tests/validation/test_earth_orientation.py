@@ -105,6 +105,9 @@ def test_vallado_itrf_to_gcrf():
     # 8 mm here) that his example adds; measured 9 mm and 0.01 mm/s.
     assert np.linalg.norm(np.array(r) - np.array(R_GCRF_KM) * 1e3) < 0.02
     assert np.linalg.norm(np.array(v) - np.array(V_GCRF_KM_S) * 1e3) < 1e-4
+    # And back: his GCRF position through the core's matrix is his ITRF one.
+    r_itrf = core_dcm(spec, 60.0, 0.0) @ (np.array(R_GCRF_KM) * 1e3)
+    assert np.linalg.norm(r_itrf - np.array(R_ITRF_KM) * 1e3) < 0.02
 
 
 def test_vallado_teme_to_gcrf():

@@ -76,6 +76,8 @@ def presets_cmd() -> None:
             orbit = f"{o.circular.altitude_km:g} km circular, i {o.circular.inclination_deg:g}°"
         elif o.keplerian is not None:
             orbit = f"a {o.keplerian.a_km:g} km, e {o.keplerian.e:g}"
+        elif o.tle is not None:
+            orbit = f"TLE of satellite {o.tle[0][2:7].strip()}"
         else:
             orbit = "state vector"
         details = f"{s.duration_s:g} s · {sc.mass_kg:g} kg, {size} m · {thr} · {orbit} · {len(s.firings)} firings"
