@@ -107,7 +107,7 @@ export class ParamsPanel {
     const row =
       id === "gravityGradient"
         ? h("div", { class: "field check" }, input, h("label", { for: inputId, i18n: id as Key }), error)
-        : h("div", { class: "field" }, h("label", { for: inputId, i18n: id as Key }), input, hint, error);
+        : h("div", { class: TLE_ONLY.includes(id) ? "field tle" : "field" }, h("label", { for: inputId, i18n: id as Key }), input, hint, error);
     this.rows.set(id, row);
     return row;
   }
