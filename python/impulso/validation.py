@@ -342,6 +342,72 @@ def impulsive_limit() -> Case:
     return Case("impulsive limit", scenarios, evaluate)
 
 
+def earth_orientation() -> Case:
+    """The geodetic columns of a run against ERFA's own GCRF → ITRF (`c2t06a`, the full IAU
+    2006/2000A series) and geodetic conversion (`gc2gd`); Vallado's published ITRF → GCRF."""
+    s = scenario(
+        "validation-earth-orientation",
+        duration_s=86400.0,
+        output_step_s=3600.0,
+        orbit={"keplerian": {"a_km": 6878.137, "e": 0.001, "i_deg": 97.4, "raan_deg": 30.0, "argp_deg": 0.0, "nu_deg": 0.0},
+               "epoch": "2026-03-20T00:00:00Z"},
+        environment={"gravity": "point_mass", "gravity_gradient": False},
+    )  # fmt: skip
+
+    def evaluate(results) -> list[Check]:
+        import erfa
+
+        from impulso.environment.earth_orientation import erfa_dcm_itrf_from_gcrf
+
+        c = results[0].columns
+        lat_err = lon_err = h_err = 0.0
+        for k in range(len(c["t_s"])):
+            r = erfa_dcm_itrf_from_gcrf(s.orbit.epoch, float(c["t_s"][k]), None) @ np.array([c["x_m"][k], c["y_m"][k], c["z_m"][k]])
+            lon, lat, h = erfa.gc2gd(1, r)
+            lat_err = max(lat_err, abs(c["lat_deg"][k] - math.degrees(lat)))
+            lon_err = max(lon_err, abs(math.remainder(c["lon_deg"][k] - math.degrees(lon), 360.0)))
+            h_err = max(h_err, abs(c["height_m"][k] - h))
+        vallado = _vallado_itrf_to_gcrf_error()
+        return [
+            Check("geodetic latitude vs ERFA (c2t06a, gc2gd)", 0.0, lat_err, 1e-9, "deg", "1e-9° (0.1 mm)"),
+            Check("geodetic longitude vs ERFA (c2t06a, gc2gd)", 0.0, lon_err, 1e-9, "deg", "1e-9° (0.1 mm)"),
+            Check("geodetic height vs ERFA (c2t06a, gc2gd)", 0.0, h_err, 1e-4, "m", "gc2gd's own 0.03 mm"),
+            Check("Vallado 2004: ITRF → GCRF position", 0.0, vallado, 0.02, "m", "his mm; dX, dY left out: 8 mm"),
+        ]
+
+    return Case("Earth orientation", [s], evaluate)
+
+
+# Vallado, Fundamentals of Astrodynamics and Applications (4th ed.), Example 3-14 (IAU-2006/2000,
+# CIO based): the instant, his EOP for it, and the ITRF and GCRF positions he prints (km).
+VALLADO_EPOCH = (2004, 4, 6, 7, 51, 28, 386009)
+VALLADO_R_ITRF_KM = (-1033.4793830, 7901.2952754, 6380.3565958)
+VALLADO_R_GCRF_KM = (5102.508958, 6123.011401, 6378.136928)
+
+
+def vallado_eop():
+    """His UT1 − UTC (−0.4399619 s, falling by the LOD of 1.5563 ms a day) and pole (−0.140682″,
+    0.333309″) over the days around the instant, as an EOP table."""
+    from impulso.environment.eop import Eop
+
+    mjd = np.arange(53090.0, 53112.0)
+    at = 53101.0 + (7 * 3600 + 51 * 60 + 28.386009) / 86400.0
+    return Eop("Vallado", mjd, -0.4399619 - 0.0015563 * (mjd - at), np.full(mjd.size, -0.140682), np.full(mjd.size, 0.333309))
+
+
+def _vallado_itrf_to_gcrf_error() -> float:
+    """|r_gcrf − Vallado's| of his example through the core, m."""
+    import json
+    from datetime import datetime, timezone
+
+    from impulso.environment.earth_orientation import tabulate
+    from impulso.native import core
+
+    spec = json.dumps(tabulate(datetime(*VALLADO_EPOCH, tzinfo=timezone.utc), 60.0, vallado_eop()))
+    r, _ = core().state_gcrf_from_itrf(spec, 60.0, 0.0, [x * 1e3 for x in VALLADO_R_ITRF_KM], [0.0, 0.0, 0.0])
+    return float(np.linalg.norm(np.array(r) - np.array(VALLADO_R_GCRF_KM) * 1e3))
+
+
 CASES: tuple[Callable[[], Case], ...] = (
     thesis_pulse,
     torque_free_axisymmetric,
@@ -351,6 +417,7 @@ CASES: tuple[Callable[[], Case], ...] = (
     gravity_gradient_libration,
     along_track_thrust,
     impulsive_limit,
+    earth_orientation,
 )
 
 

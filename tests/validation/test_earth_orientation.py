@@ -16,6 +16,8 @@ from impulso.environment import earth_orientation as eo
 from impulso.environment.eop import Eop, read_eop
 from impulso.environment.teme import gcrf_from_teme
 from impulso.native import core
+from impulso.validation import VALLADO_EPOCH as VALLADO_EPOCH_PARTS
+from impulso.validation import VALLADO_R_GCRF_KM, VALLADO_R_ITRF_KM, vallado_eop
 
 DATA = Path(__file__).parents[1] / "data" / "eop"
 MAS = math.radians(1 / 3.6e6)
@@ -78,24 +80,14 @@ def test_core_matches_erfa_c2t06a_with_an_eop_file():
     assert worst < 1e-10, worst
 
 
-# Vallado, Fundamentals of Astrodynamics and Applications (4th ed.), Example 3-14 (IAU-2006/2000,
-# CIO based): 2004-04-06 07:51:28.386009 UTC with his EOP for the instant.
-VALLADO_EPOCH = datetime(2004, 4, 6, 7, 51, 28, 386009, tzinfo=timezone.utc)
-VALLADO_DUT1, VALLADO_LOD = -0.4399619, 0.0015563
-VALLADO_XP, VALLADO_YP = -0.140682, 0.333309
-R_ITRF_KM = [-1033.4793830, 7901.2952754, 6380.3565958]
+# Vallado's Example 3-14 (impulso.validation has his instant, EOP and positions).
+VALLADO_EPOCH = datetime(*VALLADO_EPOCH_PARTS, tzinfo=timezone.utc)
+VALLADO_DUT1 = -0.4399619
+R_ITRF_KM, R_GCRF_KM = list(VALLADO_R_ITRF_KM), list(VALLADO_R_GCRF_KM)
 V_ITRF_KM_S = [-3.225636520, -2.872451450, 5.531924446]
-R_GCRF_KM = [5102.508958, 6123.011401, 6378.136928]
 V_GCRF_KM_S = [-4.743220161, 0.790536495, 5.533755724]  # Table 3-6, the digits of the CIO-based column
 R_TEME_KM = [5094.18016210, 6127.64465950, 6380.34453270]  # AIAA 2006-6753, appendix C
 V_TEME_KM_S = [-4.746131487, 0.785818041, 5.531931288]
-
-
-def vallado_eop() -> Eop:
-    # His values at the instant, held over the days around it; UT1 − UTC falls by the LOD per day.
-    mjd = np.arange(53090.0, 53112.0)
-    at = 53101.0 + (7 * 3600 + 51 * 60 + 28.386009) / DAY
-    return Eop("Vallado", mjd, VALLADO_DUT1 - VALLADO_LOD * (mjd - at), np.full(mjd.size, VALLADO_XP), np.full(mjd.size, VALLADO_YP))
 
 
 def test_vallado_itrf_to_gcrf():
