@@ -142,3 +142,12 @@ def test_a_tle_far_from_its_epoch_is_warned():
     s = Scenario.from_dict({"orbit": {"tle": ISS, "epoch": "2024-07-01T00:00:00Z"}})
     assert [w.field for w in s.warnings()] == ["orbit.epoch"]
     assert Scenario.from_dict({"orbit": {"tle": ISS}}).warnings() == []
+
+
+def test_a_run_on_predicted_eop_is_warned():
+    eop = str(DATA / "finals2000A-2026-12.txt")  # observed to MJD 61370, predictions from 61371
+    base = {"duration_s": 60, "output_step_s": 10, "environment": {"eop": eop}}
+    late = Scenario.from_dict({**base, "orbit": {"circular": {}, "epoch": "2026-12-20T00:00:00Z"}})
+    assert [w.field for w in late.warnings()] == ["environment.eop"]
+    final = {**base, "environment": {"eop": str(DATA / "finals2000A-2004-04.txt")}}
+    assert Scenario.from_dict({**final, "orbit": {"circular": {}, "epoch": "2004-04-06T00:00:00Z"}}).warnings() == []

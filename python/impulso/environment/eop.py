@@ -43,6 +43,8 @@ class Eop:
     ut1_minus_utc_s: np.ndarray
     xp_arcsec: np.ndarray
     yp_arcsec: np.ndarray
+    # The first day whose UT1 − UTC is a prediction (finals2000A's flag P), if any.
+    first_predicted_mjd: float | None = None
 
     @cached_property
     def ut1_minus_tai_s(self) -> np.ndarray:
@@ -86,8 +88,9 @@ def _field(line: str, start: int, end: int) -> float | None:
     return float(text) if text else None
 
 
-def _parse_finals(lines: list[str]) -> tuple[list, list, list, list]:
+def _parse_finals(lines: list[str]) -> tuple[list, list, list, list, float | None]:
     mjd, dut1, xp, yp = [], [], [], []
+    predicted = None
     for n, line in enumerate(lines, 1):
         if not line.strip():
             continue
@@ -101,8 +104,10 @@ def _parse_finals(lines: list[str]) -> tuple[list, list, list, list]:
             raise EopError(f"line {n} has no MJD in columns 8-15 (finals2000A format)")
         if x is None or y is None or u is None:
             break  # the days beyond the predictions: the values end here
+        if predicted is None and line[57:58] == "P":
+            predicted = day
         _append((mjd, dut1, xp, yp), (day, u, x, y))
-    return mjd, dut1, xp, yp
+    return mjd, dut1, xp, yp, predicted
 
 
 def _append(columns: tuple[list, ...], values: tuple[float, ...]) -> None:
@@ -110,7 +115,7 @@ def _append(columns: tuple[list, ...], values: tuple[float, ...]) -> None:
         column.append(value)
 
 
-def _parse_c04(lines: list[str]) -> tuple[list, list, list, list]:
+def _parse_c04(lines: list[str]) -> tuple[list, list, list, list, None]:
     mjd, dut1, xp, yp = [], [], [], []
     for n, line in enumerate(lines, 1):
         if not line.strip() or line.lstrip().startswith("#"):
@@ -124,7 +129,7 @@ def _parse_c04(lines: list[str]) -> tuple[list, list, list, list]:
             raise EopError(f"line {n} is not in the EOP 20 C04 format (year, month, day, hour, MJD, x, y, "
                            "UT1-UTC, ... separated by spaces)") from None  # fmt: skip
         _append((mjd, dut1, xp, yp), (day, u, x, y))
-    return mjd, dut1, xp, yp
+    return mjd, dut1, xp, yp, None  # a C04 series holds no predictions
 
 
 def parse_eop(text: str, source: str = "EOP file") -> Eop:
@@ -135,7 +140,7 @@ def parse_eop(text: str, source: str = "EOP file") -> Eop:
     # A C04 line starts with a four-digit year; a finals2000A line with a two-digit one, then
     # month and day in fixed columns.
     c04 = first.split()[0].isdigit() and len(first.split()[0]) == 4
-    mjd, dut1, xp, yp = (_parse_c04 if c04 else _parse_finals)(lines)
+    mjd, dut1, xp, yp, predicted = (_parse_c04 if c04 else _parse_finals)(lines)
     if len(mjd) < 4:
         raise EopError(f"has {len(mjd)} days of values; at least 4 are needed to interpolate")
     arr = [np.array(v, dtype=float) for v in (mjd, dut1, xp, yp)]
@@ -155,7 +160,7 @@ def parse_eop(text: str, source: str = "EOP file") -> Eop:
         if abs(col[worst]) > MAX_POLE_ARCSEC:
             raise EopError(f"polar motion {name} is {col[worst]:g}″ at MJD {arr[0][worst]:.2f}; it stays within "
                            f"±{MAX_POLE_ARCSEC:g}″: check the file (arcseconds expected)")  # fmt: skip
-    return Eop(source, *arr)
+    return Eop(source, *arr, first_predicted_mjd=predicted)
 
 
 @lru_cache(maxsize=8)

@@ -39,6 +39,19 @@ def scenario_warnings(s) -> list[FieldIssue]:
                 "a small satellite down within hours (within minutes below 120 km), and this run models no drag",
             )
         )
+    eop = s.environment.eop_table()
+    if eop is not None and eop.first_predicted_mjd is not None:
+        from impulso.environment.time_scales import mjd, utc_jd
+
+        end = float(mjd(*utc_jd(s.orbit.epoch))) + s.duration_s / 86400.0
+        if end >= eop.first_predicted_mjd - 1:  # the interpolation reads a day ahead
+            out.append(
+                FieldIssue(
+                    "environment.eop",
+                    f"the run reaches the file's predictions (from MJD {eop.first_predicted_mjd:.0f}, flag P): "
+                    "UT1 − UTC and the pole there are forecasts, a few ms and mas off after weeks",
+                )
+            )
     if s.orbit.tle is not None:
         from impulso.scenario.tle import epoch_of
 
