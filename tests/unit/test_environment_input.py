@@ -151,3 +151,20 @@ def test_a_run_on_predicted_eop_is_warned():
     assert [w.field for w in late.warnings()] == ["environment.eop"]
     final = {**base, "environment": {"eop": str(DATA / "finals2000A-2004-04.txt")}}
     assert Scenario.from_dict({**final, "orbit": {"circular": {}, "epoch": "2004-04-06T00:00:00Z"}}).warnings() == []
+
+
+@pytest.mark.parametrize("name", ["finals2000A-2004-04", "finals2000A-2026-12"])
+def test_the_iers_csv_layout_reads_as_the_fixed_width_one(name):
+    from impulso.environment.eop import read_eop
+
+    a, b = read_eop(DATA / f"{name}.txt"), read_eop(DATA / f"{name}.csv")
+    for col in ("mjd", "ut1_minus_utc_s", "xp_arcsec", "yp_arcsec"):
+        assert list(getattr(a, col)) == list(getattr(b, col)), col
+    assert a.first_predicted_mjd == b.first_predicted_mjd
+
+
+def test_a_csv_without_the_columns_is_named(tmp_path):
+    bad = tmp_path / "eop.csv"
+    bad.write_text("MJD;Year;Month;Day;x;y\n53090;2004;03;26;0.1;0.2\n")
+    field, reason = only_issue({"environment": {"eop": str(bad)}})
+    assert field == "environment.eop" and "x_pole, y_pole, UT1-UTC" in reason

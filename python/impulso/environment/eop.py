@@ -1,9 +1,11 @@
 """IERS Earth orientation parameters: UT1 − UTC and polar motion from a file the scenario names
 (`environment.eop`; docs/scenario.md, "Earth orientation").
 
-Two formats, told apart by their lines: the IERS Rapid Service's `finals2000A` (`finals2000A.all`,
-`.data`, `.daily`; the Bulletin A columns, predictions included) and the IERS `EOP 20 C04` series
-(`eopc04.1962-now`, whitespace-separated, `#` comments). Daily values at 0 h UTC, interpolated as
+Three layouts, told apart by their first line: the IERS Rapid Service's fixed-width `finals2000A`
+(`finals2000A.all`, `.data`, `.daily`; the Bulletin A columns, predictions included), the IERS
+`EOP 20 C04` series (`eopc04.1962-now`, whitespace-separated, `#` comments), and the IERS data
+centre's semicolon-separated CSV of either (`finals.all.csv`, `eopc04_...csv`: a header line
+`MJD;Year;Month;Day;Type;x_pole;...;UT1-UTC;...`, the columns found by their names). Daily values at 0 h UTC, interpolated as
 the IERS does, by 4-point Lagrange polynomials; UT1 − UTC is interpolated as UT1 − TAI, which has
 no step at a leap second.
 """
@@ -132,15 +134,48 @@ def _parse_c04(lines: list[str]) -> tuple[list, list, list, list, None]:
     return mjd, dut1, xp, yp, None  # a C04 series holds no predictions
 
 
+CSV_COLUMNS = ("MJD", "x_pole", "y_pole", "UT1-UTC")
+
+
+def _parse_csv(lines: list[str]) -> tuple[list, list, list, list, float | None]:
+    header = lines[0].lstrip("\ufeff").strip().split(";")
+    missing = [c for c in CSV_COLUMNS if c not in header]
+    if missing:
+        raise EopError(f"its CSV header has no {', '.join(missing)} column (the IERS layout: MJD;Year;...;x_pole;...)")
+    k_mjd, k_x, k_y, k_u = (header.index(c) for c in CSV_COLUMNS)
+    k_type = k_u - 1 if header[k_u - 1] == "Type" else None  # final or prediction, for UT1
+    mjd, dut1, xp, yp = [], [], [], []
+    predicted = None
+    for n, line in enumerate(lines[1:], 2):
+        if not line.strip():
+            continue
+        f = line.strip().split(";")
+        if len(f) <= max(k_mjd, k_x, k_y, k_u) or "" in (f[k_x], f[k_y], f[k_u]):
+            break  # the dated rows beyond the predictions carry no values
+        try:
+            day, x, y, u = float(f[k_mjd]), float(f[k_x]), float(f[k_y]), float(f[k_u])
+        except ValueError:
+            raise EopError(f"line {n}: MJD, x_pole, y_pole and UT1-UTC must be numbers") from None
+        if predicted is None and k_type is not None and f[k_type] == "prediction":
+            predicted = day
+        _append((mjd, dut1, xp, yp), (day, u, x, y))
+    return mjd, dut1, xp, yp, predicted
+
+
 def parse_eop(text: str, source: str = "EOP file") -> Eop:
     lines = text.splitlines()
     first = next((ln for ln in lines if ln.strip() and not ln.lstrip().startswith("#")), None)
     if first is None:
         raise EopError("has no data lines")
-    # A C04 line starts with a four-digit year; a finals2000A line with a two-digit one, then
-    # month and day in fixed columns.
-    c04 = first.split()[0].isdigit() and len(first.split()[0]) == 4
-    mjd, dut1, xp, yp, predicted = (_parse_c04 if c04 else _parse_finals)(lines)
+    # A CSV starts with its header; a C04 line with a four-digit year; a finals2000A line with a
+    # two-digit one, then month and day in fixed columns.
+    if first.lstrip("\ufeff").startswith("MJD;"):
+        parse = _parse_csv
+        lines = lines[lines.index(first) :]
+    else:
+        c04 = first.split()[0].isdigit() and len(first.split()[0]) == 4
+        parse = _parse_c04 if c04 else _parse_finals
+    mjd, dut1, xp, yp, predicted = parse(lines)
     if len(mjd) < 4:
         raise EopError(f"has {len(mjd)} days of values; at least 4 are needed to interpolate")
     arr = [np.array(v, dtype=float) for v in (mjd, dut1, xp, yp)]
@@ -165,7 +200,7 @@ def parse_eop(text: str, source: str = "EOP file") -> Eop:
 
 @lru_cache(maxsize=8)
 def _read_cached(path: str, mtime_ns: int, size: int) -> Eop:
-    text = Path(path).read_bytes()[:MAX_EOP_BYTES].decode("ascii", errors="strict")
+    text = Path(path).read_bytes()[:MAX_EOP_BYTES].decode("utf-8-sig", errors="strict")
     return parse_eop(text, path)
 
 
