@@ -5,6 +5,7 @@ mod attitude;
 mod closed_forms;
 mod control;
 mod common;
+mod earth_orientation;
 mod elements;
 mod integrators;
 mod propagation;
