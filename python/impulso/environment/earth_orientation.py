@@ -73,16 +73,30 @@ def orientation_at(epoch: datetime, t: np.ndarray, eop: Eop | None) -> dict[str,
     return {"x": x, "y": y, "s": s, "ut1_minus_tt": ut1_minus_tt, "xp": xp, "yp": yp}
 
 
+# Tables already made, by (epoch, duration, EOP values): the series costs about 0.1 ms a node, and
+# a campaign or a page of edits compiles the same epoch and span again and again.
+_TABLES: dict[tuple, dict] = {}
+_MAX_TABLES = 64
+
+
 def tabulate(epoch: datetime, duration_s: float, eop: Eop | None) -> dict:
     """The `earth_orientation` of the resolved problem (crates/impulso-core/src/spec.rs)."""
-    t = node_times(duration_s)
-    cols = orientation_at(epoch, t, eop)
-    return {
-        "tt0_days": list(tt0_days(epoch)),
-        "t_first": float(t[0]),
-        "step": NODE_STEP_S,
-        **{k: [float(v) for v in cols[k]] for k in ("x", "y", "s", "ut1_minus_tt", "xp", "yp")},
-    }
+    key = (epoch, float(duration_s), None if eop is None else eop.digest)
+    table = _TABLES.get(key)
+    if table is None:
+        t = node_times(duration_s)
+        cols = orientation_at(epoch, t, eop)
+        table = {
+            "tt0_days": list(tt0_days(epoch)),
+            "t_first": float(t[0]),
+            "step": NODE_STEP_S,
+            **{k: [float(v) for v in cols[k]] for k in ("x", "y", "s", "ut1_minus_tt", "xp", "yp")},
+        }
+        if len(_TABLES) >= _MAX_TABLES:
+            _TABLES.clear()
+        _TABLES[key] = table
+    # A copy: the caller owns its problem.
+    return {k: list(v) if isinstance(v, list) else v for k, v in table.items()}
 
 
 def erfa_dcm_itrf_from_gcrf(epoch: datetime, t: float, eop: Eop | None) -> np.ndarray:

@@ -49,6 +49,16 @@ class Eop:
     first_predicted_mjd: float | None = None
 
     @cached_property
+    def digest(self) -> str:
+        """A fingerprint of the values (two tables with the same digest give the same orientation)."""
+        import hashlib
+
+        h = hashlib.sha256()
+        for col in (self.mjd, self.ut1_minus_utc_s, self.xp_arcsec, self.yp_arcsec):
+            h.update(np.ascontiguousarray(col, dtype=float).tobytes())
+        return h.hexdigest()
+
+    @cached_property
     def ut1_minus_tai_s(self) -> np.ndarray:
         """UT1 − TAI at the days, s: UT1 − UTC less the leap seconds of each day."""
         return self.ut1_minus_utc_s - _tai_minus_utc(self.mjd)
