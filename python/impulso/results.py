@@ -36,7 +36,7 @@ COLUMNS = (
 CONTROL_COLUMNS = ("torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode")
 
 
-# Rows per Parquet row group (64 Ki rows of 200 bytes: about 13 MB before compression).
+# Rows per Parquet row group (64 Ki rows of 224 bytes: about 15 MB before compression).
 PARQUET_ROW_GROUP = 65536
 
 
