@@ -4,7 +4,7 @@
 
 Runs `impulso run` on the `cubesat-3u` preset stretched to 86 400 s (864 001 rows) in a child
 process, without the report (whose figure is not the table), and prints the child's peak
-resident memory beside the table's own size (25 columns x 8 bytes a row) and the memory of a
+resident memory beside the table's own size (28 columns x 8 bytes a row) and the memory of a
 Python that has only imported impulso, its plots and pyarrow; then the bytes a row costs in
 memory and in the Parquet file.
 """
@@ -20,7 +20,7 @@ from pathlib import Path
 import impulso
 
 ROWS = 864_001
-ROW_BYTES = 25 * 8
+ROW_BYTES = 28 * 8
 
 
 def peak_mb(args: list[str]) -> float:
