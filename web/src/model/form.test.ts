@@ -66,6 +66,17 @@ describe("form <-> scenario", () => {
     expect(s.orbit.keplerian).toMatchObject({ a_km: 7000, e: 0.01 });
     expect(s.orbit.circular).toBeUndefined();
   });
+  it("a state vector round-trips, and keeps the epoch", () => {
+    const st = { r_m: [7000000, 0, 100], v_m_s: [0, 7500, 10] };
+    const withState = { ...thesis, orbit: { state: st, epoch: "2026-01-01T00:00:00Z" } } as unknown as Scenario;
+    const form = formFromScenario(withState);
+    expect(form.values.orbitKind).toBe("state");
+    expect([form.values.rx, form.values.vy]).toEqual(["7000000", "7500"]);
+    // eslint-disable-next-line @typescript-eslint/no-explicit-any
+    const s = scenarioFromForm(form, withState).scenario as any;
+    expect(s.orbit).toEqual({ state: st, epoch: "2026-01-01T00:00:00Z" });
+    expect(controlForField("orbit.state.v_m_s[2]", scenarioFromForm(form, withState), "state")).toEqual({ kind: "field", id: "vz" });
+  });
   it("a TLE runs from its own epoch, unless it came with one", () => {
     const lines = [
       "1 25544U 98067A   24153.17509025  .00020162  00000+0  35104-3 0  9990",

@@ -47,6 +47,12 @@ export const ADVANCED_FIELDS = [
   "nu",
   "tle1",
   "tle2",
+  "rx",
+  "ry",
+  "rz",
+  "vx",
+  "vy",
+  "vz",
   "reference",
   "rateX",
   "rateY",
@@ -95,6 +101,12 @@ export const FIELD_PATHS: Record<FieldId, string> = {
   nu: "orbit.keplerian.nu_deg",
   tle1: "orbit.tle[0]",
   tle2: "orbit.tle[1]",
+  rx: "orbit.state.r_m[0]",
+  ry: "orbit.state.r_m[1]",
+  rz: "orbit.state.r_m[2]",
+  vx: "orbit.state.v_m_s[0]",
+  vy: "orbit.state.v_m_s[1]",
+  vz: "orbit.state.v_m_s[2]",
   reference: "attitude.reference",
   rateX: "attitude.rate_rad_s[0]",
   rateY: "attitude.rate_rad_s[1]",
@@ -124,6 +136,9 @@ export function formFromScenario(sc: Scenario): FormState {
   const circ = orbit.circular;
   const kep = orbit.keplerian;
   const tle: string[] | null = Array.isArray(orbit.tle) ? orbit.tle : null;
+  const state = orbit.state;
+  const r = state?.r_m ?? [];
+  const vel = state?.v_m_s ?? [];
   const size = s.spacecraft?.size_m ?? [0.1, 0.1, 0.1];
   const rate = s.attitude?.rate_rad_s ?? [0, 0, 0];
   const grav = s.environment?.gravity;
@@ -141,7 +156,7 @@ export function formFromScenario(sc: Scenario): FormState {
     position: str(circ?.arg_latitude_deg ?? 0),
     name: str(s.name, "untitled"),
     outputStep: str(s.output_step_s, "0.01"),
-    orbitKind: tle ? "tle" : kep ? "keplerian" : "circular",
+    orbitKind: tle ? "tle" : state ? "state" : kep ? "keplerian" : "circular",
     inclination: str(circ?.inclination_deg ?? kep?.i_deg ?? 0),
     raan: str(circ?.raan_deg ?? kep?.raan_deg ?? 0),
     aKm: str(kep?.a_km ?? 6378.137 + Number(circ?.altitude_km ?? 1000)),
@@ -150,6 +165,12 @@ export function formFromScenario(sc: Scenario): FormState {
     nu: str(kep?.nu_deg ?? 0),
     tle1: str(tle?.[0], ""),
     tle2: str(tle?.[1], ""),
+    rx: str(r[0], ""),
+    ry: str(r[1], ""),
+    rz: str(r[2], ""),
+    vx: str(vel[0], ""),
+    vy: str(vel[1], ""),
+    vz: str(vel[2], ""),
     reference: str(s.attitude?.reference, "lvlh"),
     rateX: str(rate[0]),
     rateY: str(rate[1]),
@@ -215,6 +236,8 @@ export function scenarioFromForm(form: FormState, base: Scenario): Built {
     const same = Array.isArray(s.orbit?.tle) && s.orbit.tle.join("\n") === lines.join("\n");
     if (!same) epoch = undefined;
     s.orbit = { tle: lines };
+  } else if (v.orbitKind === "state") {
+    s.orbit = { state: { r_m: [num(v.rx), num(v.ry), num(v.rz)], v_m_s: [num(v.vx), num(v.vy), num(v.vz)] } };
   } else if (v.orbitKind === "keplerian") {
     s.orbit = {
       keplerian: {

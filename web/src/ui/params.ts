@@ -14,6 +14,7 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
   orbitKind: [
     { value: "circular", key: "orbitCircular" },
     { value: "keplerian", key: "orbitKeplerian" },
+    { value: "state", key: "orbitState" },
     { value: "tle", key: "orbitTle" },
   ],
   reference: [
@@ -39,9 +40,10 @@ const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint" 
 const TEXT_FIELDS: FieldId[] = ["name", "tle1", "tle2"];
 const KEPLER_ONLY: FieldId[] = ["aKm", "ecc", "argp", "nu"];
 const TLE_ONLY: FieldId[] = ["tle1", "tle2"];
+const STATE_ONLY: FieldId[] = ["rx", "ry", "rz", "vx", "vy", "vz"];
 const CIRCULAR_ONLY: FieldId[] = ["altitude", "position"];
-// A TLE carries its own plane.
-const NOT_WITH_TLE: FieldId[] = ["inclination", "raan"];
+// A TLE or a state vector carries its own plane.
+const WITH_ELEMENTS: FieldId[] = ["inclination", "raan"];
 
 export class ParamsPanel {
   readonly el: HTMLElement;
@@ -133,7 +135,8 @@ export class ParamsPanel {
     const kind = this.inputs.get("orbitKind")!.value;
     for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = kind !== "keplerian";
     for (const id of TLE_ONLY) this.rows.get(id)!.hidden = kind !== "tle";
-    for (const id of NOT_WITH_TLE) this.rows.get(id)!.hidden = kind === "tle";
+    for (const id of STATE_ONLY) this.rows.get(id)!.hidden = kind !== "state";
+    for (const id of WITH_ELEMENTS) this.rows.get(id)!.hidden = kind === "tle" || kind === "state";
     for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kind !== "circular";
   }
 
