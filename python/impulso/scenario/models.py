@@ -481,8 +481,8 @@ class Environment(Strict):
     gravity_gradient: bool = Field(True, description="Gravity-gradient torque.")
     eop: Annotated[str, Field(min_length=1, max_length=4096)] | None = Field(
         None,
-        description="An IERS Earth orientation file (finals2000A or EOP 20 C04, at most 16 MB): UT1 − UTC and "
-        "polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and "
+        description="An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most "
+        "16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and "
         "polar motion are 0 (docs/models.md says what that costs).",
     )
     # The file's values, parsed once at validation for the compiler.

@@ -418,7 +418,7 @@ export interface components {
             gravity_gradient: boolean;
             /**
              * Eop
-             * @description An IERS Earth orientation file (finals2000A or EOP 20 C04, at most 16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and polar motion are 0 (docs/models.md says what that costs).
+             * @description An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most 16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and polar motion are 0 (docs/models.md says what that costs).
              */
             eop?: string | null;
         };
