@@ -6,6 +6,8 @@ core's cancel flag, waits for the worker to stop, and exits cleanly.
 
 from __future__ import annotations
 
+import math
+
 import threading
 from pathlib import Path
 from typing import Any, Callable, Optional
@@ -62,6 +64,14 @@ def _fmt(x: Any, spec: str = ".6g", unit: str = "") -> str:
     return str(x)
 
 
+def _ground(f: dict) -> str:
+    """WGS84 latitude, longitude and height of the last row (NaN without Earth orientation)."""
+    lat, lon, h = f.get("lat_deg"), f.get("lon_deg"), f.get("height_m")
+    if not all(isinstance(x, float) and math.isfinite(x) for x in (lat, lon, h)):
+        return "-"
+    return f"{lat:.4f} / {lon:.4f} deg, {h / 1e3:.4f} km (WGS84)"
+
+
 def summary_table(result) -> Table:
     s = result.summary
     f, a, sol = s["final"], s["analytic"], s["solver"]
@@ -85,6 +95,7 @@ def summary_table(result) -> Table:
         ("orbit", f["orbit_kind"] + ("" if f["orbit_kind"] == "elliptic" else " (escape)")),
         ("period", _fmt(f["period_s"], ".6f", "s")),
         ("orbital speed", _fmt(f["speed_m_s"], ".6f", "m/s")),
+        ("latitude / longitude / height", _ground(f)),
         ("roll / pitch / yaw", f"{f['roll_deg']:.4f} / {f['pitch_deg']:.4f} / {f['yaw_deg']:.4f} deg"),
         (
             "body rate x / y / z",
