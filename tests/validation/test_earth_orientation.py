@@ -114,7 +114,7 @@ def test_teme_route_agrees_with_the_equinox_based_one():
     epoch = datetime(2026, 3, 20, 12, tzinfo=timezone.utc)
     r_teme, v_teme = np.array([6.7e6, 1.2e6, -0.4e6]), np.array([-1.1e3, 6.1e3, 4.3e3])
     r, v = gcrf_from_teme(r_teme, v_teme, epoch, None)
-    tt1, tt2, ut11, ut12, _, _ = eo._instant(epoch, 0.0, None)
+    tt1, tt2, ut11, ut12, _, _ = eo.erfa_instant(epoch, 0.0, None)
     angle = erfa.gmst82(ut11, ut12) - erfa.gst06a(ut11, ut12, tt1, tt2)
     c, s = math.cos(angle), math.sin(angle)
     r3 = np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]])

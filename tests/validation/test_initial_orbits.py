@@ -34,7 +34,7 @@ def test_iss_tle_at_its_epoch_is_sgp4s_teme_state_in_gcrf():
     code, r_km, v_km_s = sat.sgp4(sat.jdsatepoch, sat.jdsatepochF)
     assert code == 0
     # TEME → true of date by GMST82 − GAST, then the equinox-based NPB matrix (UT1 = UTC).
-    tt1, tt2, ut11, ut12, _, _ = eo._instant(s.orbit.epoch, 0.0, None)
+    tt1, tt2, ut11, ut12, _, _ = eo.erfa_instant(s.orbit.epoch, 0.0, None)
     angle = erfa.gmst82(ut11, ut12) - erfa.gst06a(ut11, ut12, tt1, tt2)
     c, sn = math.cos(angle), math.sin(angle)
     m = erfa.pnm06a(tt1, tt2).T @ np.array([[c, sn, 0], [-sn, c, 0], [0, 0, 1]])

@@ -104,11 +104,12 @@ def erfa_dcm_itrf_from_gcrf(epoch: datetime, t: float, eop: Eop | None) -> np.nd
     reference the core is checked against, and what the TLE conversion uses."""
     import erfa
 
-    tt1, tt2, ut11, ut12, xp, yp = _instant(epoch, t, eop)
+    tt1, tt2, ut11, ut12, xp, yp = erfa_instant(epoch, t, eop)
     return erfa.c2t06a(tt1, tt2, ut11, ut12, xp, yp)
 
 
-def _instant(epoch: datetime, t: float, eop: Eop | None):
+def erfa_instant(epoch: datetime, t: float, eop: Eop | None) -> tuple[float, float, float, float, float, float]:
+    """ERFA's arguments at run time `t`: TT and UT1 as two-part Julian dates, xp and yp (rad)."""
     c = orientation_at(epoch, np.array([float(t)]), eop)
     whole, frac = tt0_days(epoch)
     tt1, tt2 = J2000_JD + whole, frac + t / DAY_S

@@ -13,7 +13,7 @@ from datetime import datetime
 
 import numpy as np
 
-from impulso.environment.earth_orientation import _instant
+from impulso.environment.earth_orientation import erfa_instant
 from impulso.environment.eop import Eop
 
 # The Earth rotation angle's rate, rad per UT1 second (IERS Conventions 2010 eq. 5.15).
@@ -28,8 +28,8 @@ def _r3(angle: float) -> np.ndarray:
 def _omega(epoch: datetime, t: float, eop: Eop | None) -> float:
     """The rotation rate of the Earth, ERA_RATE scaled by UT1's rate (the length of day)."""
     h = 3600.0
-    a = _instant(epoch, t - h, eop)
-    b = _instant(epoch, t + h, eop)
+    a = erfa_instant(epoch, t - h, eop)
+    b = erfa_instant(epoch, t + h, eop)
     dut1 = ((b[2] - a[2]) + (b[3] - a[3])) * 86400.0 - 2 * h  # UT1 elapsed minus TT elapsed
     return ERA_RATE * (1.0 + dut1 / (2 * h))
 
@@ -38,7 +38,7 @@ def gcrf_from_teme(r_teme, v_teme, epoch: datetime, eop: Eop | None, t: float = 
     """(r_gcrf, v_gcrf), m and m/s, of a TEME state at run time `t` after `epoch`."""
     import erfa
 
-    tt1, tt2, ut11, ut12, xp, yp = _instant(epoch, t, eop)
+    tt1, tt2, ut11, ut12, xp, yp = erfa_instant(epoch, t, eop)
     omega = np.array([0.0, 0.0, _omega(epoch, t, eop)])
     r_teme, v_teme = np.asarray(r_teme, float), np.asarray(v_teme, float)
     # TEME → PEF: the mean sidereal angle of 1982; the velocity relative to the turning Earth.
