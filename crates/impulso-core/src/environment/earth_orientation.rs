@@ -31,6 +31,7 @@ const CENTURY: f64 = 36525.0;
 /// One microarcsecond, rad.
 const MICROARCSECOND: f64 = std::f64::consts::PI / (180.0 * 3600.0 * 1e6);
 /// The Earth rotation angle's rate, rad per UT1 second (eq. 5.15's 1.00273781191135448 rev/day).
+#[allow(clippy::excessive_precision)] // the digits as the Conventions print them
 pub const ERA_RATE: f64 = TAU * 1.002_737_811_911_354_48 / DAY;
 /// The most nodes a table may have (30 days at 0.5-day nodes need 70).
 pub const MAX_NODES: usize = 100_000;
