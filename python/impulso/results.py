@@ -29,13 +29,14 @@ COLUMNS = (
     "roll_deg", "pitch_deg", "yaw_deg",
     "mass_kg", "radius_m", "altitude_m", "speed_m_s",
     "a_m", "e", "i_deg",
+    "lat_deg", "lon_deg", "height_m",
     "thrusters_on",
 )  # fmt: skip
 # Added after those by a run under `control` (docs/control.md).
 CONTROL_COLUMNS = ("torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode")
 
 
-# Rows per Parquet row group (64 Ki rows of 200 bytes: about 13 MB before compression).
+# Rows per Parquet row group (64 Ki rows of 224 bytes: about 15 MB before compression).
 PARQUET_ROW_GROUP = 65536
 
 

@@ -14,6 +14,8 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
   orbitKind: [
     { value: "circular", key: "orbitCircular" },
     { value: "keplerian", key: "orbitKeplerian" },
+    { value: "state", key: "orbitState" },
+    { value: "tle", key: "orbitTle" },
   ],
   reference: [
     { value: "lvlh", key: "refLvlh" },
@@ -35,9 +37,13 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
 };
 
 const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint" };
-const TEXT_FIELDS: FieldId[] = ["name"];
+const TEXT_FIELDS: FieldId[] = ["name", "tle1", "tle2"];
 const KEPLER_ONLY: FieldId[] = ["aKm", "ecc", "argp", "nu"];
+const TLE_ONLY: FieldId[] = ["tle1", "tle2"];
+const STATE_ONLY: FieldId[] = ["rx", "ry", "rz", "vx", "vy", "vz"];
 const CIRCULAR_ONLY: FieldId[] = ["altitude", "position"];
+// A TLE or a state vector carries its own plane.
+const WITH_ELEMENTS: FieldId[] = ["inclination", "raan"];
 
 export class ParamsPanel {
   readonly el: HTMLElement;
@@ -103,7 +109,7 @@ export class ParamsPanel {
     const row =
       id === "gravityGradient"
         ? h("div", { class: "field check" }, input, h("label", { for: inputId, i18n: id as Key }), error)
-        : h("div", { class: "field" }, h("label", { for: inputId, i18n: id as Key }), input, hint, error);
+        : h("div", { class: TLE_ONLY.includes(id) ? "field tle" : "field" }, h("label", { for: inputId, i18n: id as Key }), input, hint, error);
     this.rows.set(id, row);
     return row;
   }
@@ -126,9 +132,12 @@ export class ParamsPanel {
   }
 
   private syncOrbitKind(): void {
-    const kepler = this.inputs.get("orbitKind")!.value === "keplerian";
-    for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = !kepler;
-    for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kepler;
+    const kind = this.inputs.get("orbitKind")!.value;
+    for (const id of KEPLER_ONLY) this.rows.get(id)!.hidden = kind !== "keplerian";
+    for (const id of TLE_ONLY) this.rows.get(id)!.hidden = kind !== "tle";
+    for (const id of STATE_ONLY) this.rows.get(id)!.hidden = kind !== "state";
+    for (const id of WITH_ELEMENTS) this.rows.get(id)!.hidden = kind === "tle" || kind === "state";
+    for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kind !== "circular";
   }
 
   /** the message under a field; `fix` adds a button beside it that puts the field right */

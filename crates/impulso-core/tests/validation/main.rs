@@ -7,6 +7,7 @@ mod closed_forms;
 mod control;
 mod control_realism;
 mod common;
+mod earth_orientation;
 mod elements;
 mod integrators;
 mod propagation;
