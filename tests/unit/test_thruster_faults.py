@@ -201,3 +201,20 @@ def test_a_burn_along_an_axis_the_layout_cannot_push_is_named():
     with pytest.raises(impulso.ImpulsoError) as info:
         impulso.simulate(impulso.Scenario.from_dict(d))
     assert "control.modes[0].axis_b" in str(info.value) and "cannot push" in str(info.value)
+
+
+@pytest.mark.parametrize("on, expected", [(1.0, 1.0 - 0.05 + 0.1), (0.05, 0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)])
+def test_ramped_valves_deliver_less_on_opening_and_more_on_closing(on, expected):
+    d = copy.deepcopy(CENTRAL)
+    d["firings"] = [{"thruster": 1, "start_s": 1.0, "end_s": 1.0 + on}]
+    res = impulso.simulate(_with(d, ramp_up_s=0.1, ramp_down_s=0.2))
+    assert res.summary["impulse_N_s"] == pytest.approx(expected, rel=1e-12)
+    assert res.summary["propellant_kg"] == pytest.approx(expected / (100.0 * 9.80665), rel=1e-9)
+
+
+def test_ramps_need_the_nonlinear_model():
+    d = copy.deepcopy(CENTRAL)
+    d["model"] = {"attitude": "thesis_linear"}
+    with pytest.raises(ScenarioError) as info:
+        _with(d, ramp_up_s=0.01)
+    assert any(i.field == "thrusters.ramp_up_s" for i in info.value.issues)

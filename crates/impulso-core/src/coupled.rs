@@ -197,6 +197,13 @@ pub struct Burn<G: Gravity, I: Inertia, const GG: bool> {
     pub mass0_scaling: f64,
     /// 1/m while no propellant flows (the mass is then constant).
     pub inv_mass_const: Option<f64>,
+    /// While valves ramp (ramps.rs): the rates of change of the four loads above, per second
+    /// after `t_ref`; zero otherwise.
+    pub force_rate_b: Vector3<f64>,
+    pub alpha_rate_b: Vector3<f64>,
+    pub mdot_rate: f64,
+    pub thrust_sum_rate: f64,
+    pub t_ref: f64,
 }
 
 impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
@@ -209,7 +216,26 @@ impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
             thrust_sum: loads.thrust_sum,
             mass0_scaling: if scales_with_mass { mass0 } else { 0.0 },
             inv_mass_const: (loads.mdot == 0.0).then(|| 1.0 / mass_now),
+            force_rate_b: Vector3::zeros(),
+            alpha_rate_b: Vector3::zeros(),
+            mdot_rate: 0.0,
+            thrust_sum_rate: 0.0,
+            t_ref: 0.0,
         }
+    }
+
+    /// Loads `loads` at `t_ref` changing at `rates` per second (valves ramping).
+    pub fn ramped(body: Body<G, I>, loads: &Loads, rates: &Loads, t_ref: f64, mass_now: f64, mass0: f64, scales_with_mass: bool) -> Self {
+        let mut burn = Self::new(body, loads, mass_now, mass0, scales_with_mass);
+        burn.force_rate_b = rates.force_b;
+        burn.alpha_rate_b = body.inertia.solve(&rates.torque_b);
+        burn.mdot_rate = rates.mdot;
+        burn.thrust_sum_rate = rates.thrust_sum;
+        burn.t_ref = t_ref;
+        if rates.mdot != 0.0 {
+            burn.inv_mass_const = None;
+        }
+        burn
     }
 
     pub fn sample(&self, y: &[f64; N_BURN]) -> Sample {
@@ -219,16 +245,20 @@ impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
 
 impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_BURN> for Burn<G, I, GG> {
     #[inline(always)]
-    fn rhs(&self, _t: f64, y: &[f64; N_BURN], dy: &mut [f64; N_BURN]) {
+    fn rhs(&self, t: f64, y: &[f64; N_BURN], dy: &mut [f64; N_BURN]) {
         let (a, q_dot, w_dot) = self.body.free::<GG>(y);
         let inv_m = match self.inv_mass_const {
             Some(v) => v,
             None => 1.0 / y[13],
         };
-        let a_thr = to_eci(y[6], &Vector3::new(y[7], y[8], y[9]), &(self.force_b * inv_m));
+        // Ramping valves: the loads at t (zero rates otherwise: the same numbers).
+        let dt = t - self.t_ref;
+        let force_b = self.force_b + self.force_rate_b * dt;
+        let alpha_b = self.alpha_b + self.alpha_rate_b * dt;
+        let a_thr = to_eci(y[6], &Vector3::new(y[7], y[8], y[9]), &(force_b * inv_m));
         // τ/k with k = m/m0 when the inertia scales with the mass (see `crate::inertia`).
         let inv_k = if self.mass0_scaling > 0.0 { self.mass0_scaling * inv_m } else { 1.0 };
-        let w_dot = w_dot + self.alpha_b * inv_k;
+        let w_dot = w_dot + alpha_b * inv_k;
         dy[0] = y[3];
         dy[1] = y[4];
         dy[2] = y[5];
@@ -239,11 +269,11 @@ impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_BURN> for Burn<G, I, GG
         dy[10] = w_dot.x;
         dy[11] = w_dot.y;
         dy[12] = w_dot.z;
-        dy[13] = -self.mdot;
+        dy[13] = -(self.mdot + self.mdot_rate * dt);
         dy[14] = a_thr.x;
         dy[15] = a_thr.y;
         dy[16] = a_thr.z;
-        dy[17] = self.thrust_sum * inv_m;
+        dy[17] = (self.thrust_sum + self.thrust_sum_rate * dt) * inv_m;
     }
 
     #[inline(always)]

@@ -20,6 +20,7 @@ pub mod integrators;
 pub mod model;
 pub mod output;
 pub mod propagate;
+pub mod ramps;
 pub mod spec;
 pub mod thesis_linear;
 pub mod thrusters;

@@ -23,6 +23,7 @@ use crate::inertia::{Diagonal, Full, Inertia};
 use crate::integrators::{DenseStep, Integrator, Settings, Stats, Wake};
 use crate::model::Model;
 use crate::output::{Sample, Table};
+use crate::ramps::Valves;
 use crate::spec::{AttitudeModel, Method, Problem};
 use crate::thesis_linear::{self, ThesisLinear};
 use crate::thrusters::{segments, total_impulse, Loads, Segment, Thruster, MAX_THRUSTERS};
@@ -266,6 +267,8 @@ struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
     y: [f64; N_BURN],
     /// Σ thrust × time of the segments run, N·s.
     impulse: f64,
+    /// The valves' throttles when they ramp (None: instant valves).
+    valves: Option<Valves>,
 }
 
 impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
@@ -294,10 +297,40 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
             rec,
             y,
             impulse: 0.0,
+            valves: (!p.valves.is_instant()).then(|| Valves::new(p.valves, p.thrusters.len())),
         })
     }
 
     /// Integrate one segment with the system its thrusters call for.
+    /// A commanded segment: as it is, or through the valves' ramps cut into linear pieces.
+    fn advance(&mut self, seg: &Segment, is_last: bool) -> Result<()> {
+        let Some(mut valves) = self.valves.take() else {
+            return self.segment(seg, is_last);
+        };
+        let result = valves.run(seg.t0, seg.t1, seg.mask, |a, b, level, slope| self.piece(a, b, level, slope, is_last && b >= seg.t1));
+        self.valves = Some(valves);
+        result
+    }
+
+    /// One stretch of ramping valves: throttles `level` at `a`, changing at `slope` per second.
+    fn piece(&mut self, a: f64, b: f64, level: &[f64], slope: &[f64], is_last: bool) -> Result<()> {
+        let mask = level.iter().zip(slope).enumerate().fold(0u64, |m, (i, (&l, &s))| if l > 0.0 || s > 0.0 { m | (1 << i) } else { m });
+        let seg = Segment { t0: a, t1: b, mask };
+        if mask == 0 {
+            return self.segment(&seg, is_last);
+        }
+        let loads = Loads::weighted(&self.thrusters, level);
+        let rates = Loads::weighted(&self.thrusters, slope);
+        self.impulse += (loads.thrust_sum + 0.5 * rates.thrust_sum * (b - a)) * (b - a);
+        let Coupled { p, body, burn_int, h, wake, rec, y, .. } = self;
+        let sys = Burn::<G, I, GG>::ramped(*body, &loads, &rates, a, y[13], p.mass, p.inertia_scales_with_mass);
+        rec.rows_at_start(&seg, || sys.sample(y));
+        burn_int.set_next_step(*h);
+        burn_int.integrate(&sys, a, y, b, wake, |step| rec.observe(step, &seg, is_last, |y| sys.sample(y)))?;
+        *h = burn_int.next_step();
+        Ok(())
+    }
+
     fn segment(&mut self, seg: &Segment, is_last: bool) -> Result<()> {
         let Coupled { p, body, coast_int, burn_int, h, wake, rec, y, .. } = self;
         if seg.mask == 0 {
@@ -349,7 +382,7 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
         None => {
             let last = segs.len() - 1;
             for (k, seg) in segs.iter().enumerate() {
-                run.segment(seg, k == last)?;
+                run.advance(seg, k == last)?;
             }
             run.finish(started, None)
         }
@@ -425,7 +458,7 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
             }
             // The valves as they are, not as they were told (the scheduled part already is).
             let mask = failures::delivered(&p.failures, mask, mid);
-            run.segment(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
+            run.advance(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
         }
     }
     if let Some(ext) = external.as_mut() {

@@ -140,6 +140,9 @@ pub struct Problem {
     /// Valves stuck off or on from a given time (on hand-written firings and control alike).
     #[serde(default)]
     pub failures: Vec<crate::failures::FailureSpec>,
+    /// Valve opening and closing ramps (instant by default).
+    #[serde(default)]
+    pub valves: crate::ramps::ValveSpec,
     /// The Earth's orientation over the run (GCRF → ITRF); without it the geodetic columns are NaN.
     #[serde(default)]
     pub earth_orientation: Option<EarthOrientationSpec>,
@@ -316,6 +319,10 @@ impl Problem {
             return Err(Error::invalid("integrator.max_steps", "must be greater than 0"));
         }
         crate::failures::validate(&self.failures, self.thrusters.len())?;
+        self.valves.validate()?;
+        if !self.valves.is_instant() && self.model != AttitudeModel::Nonlinear {
+            return Err(Error::invalid("valves", "ramps need the nonlinear attitude model"));
+        }
         if let Some(c) = &self.control {
             if self.model != AttitudeModel::Nonlinear {
                 return Err(Error::invalid("control", "needs the nonlinear attitude model"));

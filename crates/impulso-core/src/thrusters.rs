@@ -55,6 +55,20 @@ impl Loads {
         loads
     }
 
+    /// The thrusters at throttles `weights` (0..1 each; or their rates of change, per second).
+    pub fn weighted(thrusters: &[Thruster], weights: &[f64]) -> Loads {
+        let mut loads = Loads::NONE;
+        for (t, &w) in thrusters.iter().zip(weights) {
+            if w != 0.0 {
+                loads.force_b += t.force_b * w;
+                loads.torque_b += t.torque_b * w;
+                loads.mdot += t.mdot * w;
+                loads.thrust_sum += t.force_b.norm() * w;
+            }
+        }
+        loads
+    }
+
     pub fn is_none(&self) -> bool {
         self.thrust_sum == 0.0
     }

@@ -135,6 +135,7 @@ def compile_scenario(s: Scenario) -> dict:
         },
         "min_altitude": 0.0,
         "control": _control(s),
+        "valves": {"ramp_up": s.thrusters.ramp_up_s, "ramp_down": s.thrusters.ramp_down_s},
         "failures": [
             {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck} for f in s.thrusters.failures
         ],

@@ -246,6 +246,12 @@ class Thrusters(Strict):
         description="Shortest valve opening the controller commands, s (the minimum impulse bit; 0: ideal "
         "valves). Used by `control`; hand-written firings are taken as written.",
     )
+    ramp_up_s: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] = Field(
+        0.0, description="A valve's thrust rises from 0 to full over this time after it opens, s (0: at once)."
+    )
+    ramp_down_s: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] = Field(
+        0.0, description="And falls from full to 0 over this time after it closes, s (from wherever it got to)."
+    )
     errors: Annotated[list[ThrusterError], Field(max_length=MAX_THRUSTERS)] = Field(
         default_factory=list,
         description="How the real thrusters differ from the table (thrust_pct, misalignment_deg, azimuth_deg): "
@@ -623,6 +629,8 @@ class Scenario(Strict):
         if too_many is not None:
             raise too_many
         self._check_eop_span()
+        if (self.thrusters.ramp_up_s or self.thrusters.ramp_down_s) and self.model.attitude != "nonlinear":
+            raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s")
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))

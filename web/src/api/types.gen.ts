@@ -1143,6 +1143,18 @@ export interface components {
              */
             min_on_time_s: number;
             /**
+             * Ramp Up S
+             * @description A valve's thrust rises from 0 to full over this time after it opens, s (0: at once).
+             * @default 0
+             */
+            ramp_up_s: number;
+            /**
+             * Ramp Down S
+             * @description And falls from full to 0 over this time after it closes, s (from wherever it got to).
+             * @default 0
+             */
+            ramp_down_s: number;
+            /**
              * Errors
              * @description How the real thrusters differ from the table (thrust_pct, misalignment_deg, azimuth_deg): the propagation flies them, a controller allocates with the table.
              */

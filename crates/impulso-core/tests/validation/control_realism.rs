@@ -203,3 +203,25 @@ fn realism_a_burn_gives_its_dv_along_the_velocity() {
     // The table's burn mode column reads 4.
     assert_eq!(last(&out.table, "mode"), 4.0);
 }
+
+/// Ramped valves: a 1 N central thruster (no torque) fired for 1 s with a 0.1 s opening and a
+/// 0.2 s closing ramp gives 1 − 0.05 + 0.1 N·s, and a 0.05 s pulse, shorter than the opening
+/// ramp, reaches half thrust and gives ½·0.05·0.5 + ½·0.5·0.1 N·s; the Δv is the impulse over
+/// the mass (no Isp: constant mass) to the integrator's tolerance.
+#[test]
+fn realism_ramped_valves_deliver_the_closed_form_impulse() {
+    for (on, expected) in [(1.0, 1.05), (0.05, 0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)] {
+        let mut p = thesis(&[]);
+        p.thrusters = vec![central_thruster([1.0, 0.0, 0.0], 1.0, None)];
+        p.firings = vec![impulso_core::spec::FiringSpec { thruster: 0, start: 2.0, end: 2.0 + on }];
+        p.valves = impulso_core::ramps::ValveSpec { ramp_up: 0.1, ramp_down: 0.2 };
+        let out = run(&p);
+        assert!((out.impulse - expected).abs() < 1e-14, "{} vs {expected}", out.impulse);
+        assert!((out.delta_v - expected / 5.0).abs() < 1e-9 * expected, "{} vs {}", out.delta_v, expected / 5.0);
+        // The valve shows as firing through its tail: until 2 + on + its ramp down.
+        let tail_end = 2.0 + on + 0.2 * (on / 0.1).min(1.0);
+        let t = col(&out.table, "t_s");
+        let firing = |time: f64| out.table.thrusters_on[t.iter().position(|&x| x >= time).unwrap()];
+        assert!(firing(tail_end - 0.02) == 1 && firing(tail_end + 0.02) == 0);
+    }
+}

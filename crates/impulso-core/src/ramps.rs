@@ -1,0 +1,125 @@
+//! Valve opening and closing ramps: a valve's thrust does not jump. Told to open, its throttle
+//! (0..1 of the thrust) rises at `1/ramp_up` until full; told to close, it falls at
+//! `1/ramp_down` from wherever it got to. A pulse shorter than the opening ramp never reaches
+//! full thrust, and every pulse leaves a tail after its command ends.
+//!
+//! Between command edges and the instants a throttle reaches 0 or 1, every throttle is linear
+//! in time: the run is cut there, and each piece is integrated with loads that vary linearly
+//! (coupled.rs, `Burn`), so the delivered impulse stays exact under any integrator. A pulse of
+//! length D ≥ ramp_up delivers F (D − ramp_up/2 + ramp_down/2).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ValveSpec {
+    /// Time from closed to full thrust, s (0: at once).
+    #[serde(default)]
+    pub ramp_up: f64,
+    /// Time from full thrust to closed, s.
+    #[serde(default)]
+    pub ramp_down: f64,
+}
+
+impl ValveSpec {
+    pub fn validate(&self) -> Result<()> {
+        for (name, x) in [("valves.ramp_up", self.ramp_up), ("valves.ramp_down", self.ramp_down)] {
+            if !(x.is_finite() && (0.0..=10.0).contains(&x)) {
+                return Err(Error::invalid(name, "must be from 0 to 10 s"));
+            }
+        }
+        Ok(())
+    }
+
+    pub fn is_instant(&self) -> bool {
+        self.ramp_up == 0.0 && self.ramp_down == 0.0
+    }
+}
+
+/// The throttles of every valve, carried across the run.
+pub struct Valves {
+    spec: ValveSpec,
+    level: Vec<f64>,
+    slope: Vec<f64>,
+}
+
+impl Valves {
+    pub fn new(spec: ValveSpec, thrusters: usize) -> Self {
+        Valves { spec, level: vec![0.0; thrusters], slope: vec![0.0; thrusters] }
+    }
+
+    /// Runs [t0, t1] with the valves in `mask` told to be open: `piece(a, b, levels at a,
+    /// slopes)` for each stretch over which every throttle is linear, in order.
+    pub fn run(&mut self, t0: f64, t1: f64, mask: u64, mut piece: impl FnMut(f64, f64, &[f64], &[f64]) -> Result<()>) -> Result<()> {
+        let (up, down) = (self.spec.ramp_up, self.spec.ramp_down);
+        let mut a = t0;
+        loop {
+            let mut until = t1;
+            for (i, (level, slope)) in self.level.iter_mut().zip(&mut self.slope).enumerate() {
+                let open = mask & (1u64 << i) != 0;
+                *slope = 0.0;
+                if open && *level < 1.0 {
+                    if up == 0.0 {
+                        *level = 1.0;
+                    } else {
+                        *slope = 1.0 / up;
+                        until = until.min(a + (1.0 - *level) * up);
+                    }
+                } else if !open && *level > 0.0 {
+                    if down == 0.0 {
+                        *level = 0.0;
+                    } else {
+                        *slope = -1.0 / down;
+                        until = until.min(a + *level * down);
+                    }
+                }
+            }
+            // A stretch a few ulps long would give the integrator nothing to resolve.
+            let b = if t1 - until <= 8.0 * f64::EPSILON * t1.abs().max(1.0) { t1 } else { until };
+            piece(a, b, &self.level, &self.slope)?;
+            for (level, slope) in self.level.iter_mut().zip(&self.slope) {
+                // Landing on 0 or 1 exactly: no drift across many pulses.
+                *level = (*level + slope * (b - a)).clamp(0.0, 1.0);
+                if (*level - 1.0).abs() < 1e-12 {
+                    *level = 1.0;
+                } else if *level < 1e-12 {
+                    *level = 0.0;
+                }
+            }
+            if b >= t1 {
+                return Ok(());
+            }
+            a = b;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ∫ throttle over a command: full pulses give D − up/2 + down/2; one shorter than the
+    /// opening ramp rises to D/up and falls from there.
+    fn impulse(spec: ValveSpec, on: f64, end: f64) -> f64 {
+        let mut v = Valves::new(spec, 1);
+        let mut total = 0.0;
+        let mut add = |a: f64, b: f64, l: &[f64], s: &[f64]| {
+            total += (l[0] + 0.5 * s[0] * (b - a)) * (b - a);
+            Ok(())
+        };
+        v.run(0.0, on, 1, &mut add).unwrap();
+        v.run(on, end, 0, &mut add).unwrap();
+        total
+    }
+
+    #[test]
+    fn a_ramped_pulse_delivers_its_closed_form() {
+        let spec = ValveSpec { ramp_up: 0.1, ramp_down: 0.2 };
+        assert!((impulse(spec, 1.0, 3.0) - (1.0 - 0.05 + 0.1)).abs() < 1e-15);
+        // 0.05 s: up to 0.5, then down from 0.5 over 0.1 s
+        assert!((impulse(spec, 0.05, 3.0) - (0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)).abs() < 1e-15);
+        assert_eq!(impulse(ValveSpec::default(), 0.3, 1.0), 0.3);
+    }
+}
