@@ -76,6 +76,7 @@ bench: build
 	cargo bench -p impulso-core --bench engine_overhead
 	cargo bench -p impulso-core --bench control_hold
 	cargo bench -p impulso-core --bench allocation
+	cargo bench -p impulso-core --bench control_mpc
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
 	$(MAKE) -C web build

@@ -135,3 +135,45 @@ def test_point_turns_a_body_axis_to_nadir():
     off = np.degrees(np.arccos(np.clip(z_eci @ (-r / np.linalg.norm(r)), -1, 1)))
     assert off < 0.5, off
     assert c["mode"][-1] == 3 and abs(c["attitude_error_deg"][-1] - off) < 1e-6
+
+
+def test_mpc_reaches_the_core_and_slews_the_body():
+    s = _scenario(
+        **{
+            "attitude.rate_rad_s": [0.0, -0.0011, 0.0],
+            "control.law": "mpc",
+            "control.mpc": {"horizon": 10, "propellant_weight_per_g": 2.0},
+            "control.modes": [
+                {"at_s": 0.0, "mode": "hold", "reference": "lvlh"},
+                {"at_s": 5.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 30.0, "max_rate_deg_s": 2.0},
+            ],
+            "duration_s": 100.0,
+        }
+    )
+    law = s.compile()["control"]["law"]
+    assert law == {
+        "mpc": {"horizon": 10, "attitude_weight": 1.0, "rate_weight": 0.0, "propellant_weight": 2000.0, "terminal_weight": 1.0}
+    }
+    f = impulso.simulate(s).summary["final"]
+    assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f
+
+
+def test_pd_is_the_default_law():
+    assert _scenario().compile()["control"]["law"] == "pd"
+
+
+@pytest.mark.parametrize(
+    "mpc, field",
+    [
+        ({"horizon": 0}, "control.mpc.horizon"),
+        ({"horizon": 201}, "control.mpc.horizon"),
+        ({"attitude_weight_per_rad2": 0.0}, "control.mpc.attitude_weight_per_rad2"),
+        ({"propellant_weight_per_g": -1.0}, "control.mpc.propellant_weight_per_g"),
+        ({"horizon_s": 2.0}, "control.mpc.horizon_s"),
+    ],
+)
+def test_bad_mpc_settings_are_refused_by_name(mpc, field):
+    with pytest.raises(ScenarioError) as info:
+        _scenario(**{"control.law": "mpc", "control.mpc": mpc})
+    fields = [i.field for i in info.value.issues]
+    assert any(f.startswith(field) for f in fields), fields

@@ -7,12 +7,12 @@
 use std::time::Instant;
 
 use impulso_core::constants::{MU_EARTH, R_EARTH};
-use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::control::{ControlSpec, Law, ModeKind, ModeSpec, TargetFrame};
 use impulso_core::frames::{dcm_eci_from_b, Reference};
 use impulso_core::spec::{AttitudeModel, CentralBody, IntegratorSpec, Method, Problem};
 use impulso_core::{attitude, elements, propagate, propagate::Control, thrusters::cube8};
 
-fn problem() -> Problem {
+pub fn problem() -> Problem {
     let (m, x, y, z) = (4.0, 0.1, 0.1, 0.34);
     let inertia_b = [
         [m / 12.0 * (y * y + z * z), 0.0, 0.0],
@@ -44,7 +44,7 @@ fn problem() -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
-        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold] }),
+        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold], law: Law::Pd }),
     }
 }
 

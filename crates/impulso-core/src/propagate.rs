@@ -342,7 +342,7 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
             run.finish(started, None)
         }
         Some(spec) => {
-            let mut controller = Controller::new(spec, &run.thrusters)?;
+            let mut controller = Controller::new(spec, &run.thrusters, &Matrix3::from(p.inertia_b).transpose())?;
             let rows = run.rec.times.len();
             run.rec.table = std::mem::take(&mut run.rec.table).with_control(rows);
             controlled(&mut run, &mut controller, &segs)?;

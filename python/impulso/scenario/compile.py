@@ -150,4 +150,20 @@ def _control(s: Scenario) -> dict | None:
         "damping": c.gains.damping,
         "min_on_time": s.thrusters.min_on_time_s,
         "modes": modes,
+        "law": _law(c),
+    }
+
+
+def _law(c) -> str | dict:
+    if c.law == "pd":
+        return "pd"
+    m = c.mpc
+    return {
+        "mpc": {
+            "horizon": m.horizon,
+            "attitude_weight": m.attitude_weight_per_rad2,
+            "rate_weight": m.rate_weight_s2_per_rad2,
+            "propellant_weight": m.propellant_weight_per_g * 1e3,  # per kg
+            "terminal_weight": m.terminal_weight,
+        }
     }

@@ -23,6 +23,8 @@ from impulso.scenario.issues import Rule
 # A sampled PD loop is refused above ωn·T = 0.5 (the core's bound; crates/.../control/mod.rs).
 MAX_WN_PERIOD = 0.5
 MAX_RATE_HZ = 1000.0
+# The longest MPC horizon, control periods (the core's bound; crates/.../control/mpc.rs).
+MAX_HORIZON = 200
 
 _Angle = Annotated[float, Field(ge=-360.0, le=360.0, allow_inf_nan=False)]
 _Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
@@ -92,14 +94,39 @@ class Gains(_Strict):
     )
 
 
+class Mpc(_Strict):
+    """Model predictive control (`law: mpc`, docs/control.md): each period, the valve duties of
+    the next `horizon` periods that minimise the predicted attitude and rate errors plus the
+    propellant; the first period's are applied."""
+
+    horizon: Annotated[int, Field(ge=1, le=MAX_HORIZON)] = Field(20, description="Control periods predicted.")
+    attitude_weight_per_rad2: Annotated[float, Field(gt=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        1.0, description="Cost of the attitude error, per rad² per period."
+    )
+    rate_weight_s2_per_rad2: Annotated[float, Field(ge=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        0.0, description="Cost of the rate error, per (rad/s)² per period."
+    )
+    propellant_weight_per_g: Annotated[float, Field(ge=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        1.0, description="Cost of the propellant, per gram (a net force costs as much as twice the propellant of the pulse that makes it)."
+    )
+    terminal_weight: Annotated[float, Field(ge=0.0, le=1e6, allow_inf_nan=False)] = Field(
+        1.0, description="Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost."
+    )
+
+
 class Control(_Strict):
     """Closed-loop attitude control with the thrusters (docs/control.md)."""
 
     rate_hz: Annotated[float, Field(gt=0.0, le=MAX_RATE_HZ, allow_inf_nan=False)] = Field(
         10.0, description="Control rate, Hz: the law is sampled and its command held for 1/rate_hz s."
     )
-    law: Literal["pd"] = Field("pd", description="pd: quaternion-feedback PD with gyroscopic compensation.")
+    law: Literal["pd", "mpc"] = Field(
+        "pd",
+        description="pd: quaternion-feedback PD with gyroscopic compensation, allocated at least propellant; "
+        "mpc: model predictive control over `mpc.horizon` periods (its terminal cost uses `gains`).",
+    )
     gains: Gains = Field(default_factory=Gains)
+    mpc: Mpc = Field(default_factory=Mpc, description="`law: mpc`: its horizon and weights.")
     modes: Annotated[list[Mode], Field(min_length=1, max_length=1000)] = Field(
         description="Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, "
         "pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or "

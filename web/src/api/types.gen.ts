@@ -349,12 +349,14 @@ export interface components {
             rate_hz: number;
             /**
              * Law
-             * @description pd: quaternion-feedback PD with gyroscopic compensation.
+             * @description pd: quaternion-feedback PD with gyroscopic compensation, allocated at least propellant; mpc: model predictive control over `mpc.horizon` periods (its terminal cost uses `gains`).
              * @default pd
-             * @constant
+             * @enum {string}
              */
-            law: "pd";
+            law: "pd" | "mpc";
             gains?: components["schemas"]["Gains"];
+            /** @description `law: mpc`: its horizon and weights. */
+            mpc?: components["schemas"]["Mpc"];
             /**
              * Modes
              * @description Modes by start time: {at_s, mode: detumble}, {at_s, mode: hold, reference, yaw_deg, pitch_deg, roll_deg}, {at_s, mode: slew, reference, yaw_deg, pitch_deg, roll_deg, max_rate_deg_s} or {at_s, mode: point, axis_b, toward, direction_eci}.
@@ -580,6 +582,44 @@ export interface components {
              * @enum {string}
              */
             attitude: "nonlinear" | "thesis_linear";
+        };
+        /**
+         * Mpc
+         * @description Model predictive control (`law: mpc`, docs/control.md): each period, the valve duties of
+         *     the next `horizon` periods that minimise the predicted attitude and rate errors plus the
+         *     propellant; the first period's are applied.
+         */
+        Mpc: {
+            /**
+             * Horizon
+             * @description Control periods predicted.
+             * @default 20
+             */
+            horizon: number;
+            /**
+             * Attitude Weight Per Rad2
+             * @description Cost of the attitude error, per rad² per period.
+             * @default 1
+             */
+            attitude_weight_per_rad2: number;
+            /**
+             * Rate Weight S2 Per Rad2
+             * @description Cost of the rate error, per (rad/s)² per period.
+             * @default 0
+             */
+            rate_weight_s2_per_rad2: number;
+            /**
+             * Propellant Weight Per G
+             * @description Cost of the propellant, per gram (a net force costs as much as twice the propellant of the pulse that makes it).
+             * @default 1
+             */
+            propellant_weight_per_g: number;
+            /**
+             * Terminal Weight
+             * @description Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost.
+             * @default 1
+             */
+            terminal_weight: number;
         };
         /**
          * Orbit

@@ -29,6 +29,20 @@ pub struct Gains {
     pub damping: f64,
 }
 
+/// The error to the goal: the rotation vector θ of the body relative to the target, rad, and the
+/// rate error δω, rad/s, both in body axes; with no attitude target (detumble) θ = 0 and δω = ω.
+pub fn error_state(goal: &Goal, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    match goal {
+        Goal::Detumble => (Vector3::zeros(), *omega_b),
+        Goal::Hold { q_eci_from_target, omega_target_eci } => {
+            let q_e = q_eci_from_target.inverse() * q_eci_from_b;
+            let sign = if q_e.w < 0.0 { -1.0 } else { 1.0 };
+            let omega_target_b = q_eci_from_b.inverse_transform_vector(omega_target_eci);
+            (2.0 * sign * q_e.imag(), omega_b - omega_target_b)
+        }
+    }
+}
+
 /// The commanded torque (body axes, N·m) and the attitude error (rad; 0 while detumbling).
 pub fn command(
     goal: &Goal,
@@ -38,16 +52,12 @@ pub fn command(
     omega_b: &Vector3<f64>,
 ) -> (Vector3<f64>, f64) {
     let (wn, zeta) = (gains.natural_frequency, gains.damping);
+    let (theta, d_omega) = error_state(goal, q_eci_from_b, omega_b);
     match goal {
         Goal::Detumble => (-(2.0 * zeta * wn) * (inertia_b * omega_b), 0.0),
-        Goal::Hold { q_eci_from_target, omega_target_eci } => {
-            let q_e = q_eci_from_target.inverse() * q_eci_from_b;
-            let sign = if q_e.w < 0.0 { -1.0 } else { 1.0 };
-            let theta = 2.0 * sign * q_e.imag();
-            let omega_target_b = q_eci_from_b.inverse_transform_vector(omega_target_eci);
-            let d_omega = omega_b - omega_target_b;
+        Goal::Hold { q_eci_from_target, .. } => {
             let tau = -(inertia_b * (wn * wn * theta + 2.0 * zeta * wn * d_omega)) + omega_b.cross(&(inertia_b * omega_b));
-            (tau, q_e.angle())
+            (tau, (q_eci_from_target.inverse() * q_eci_from_b).angle())
         }
     }
 }

@@ -10,6 +10,7 @@
 pub mod allocation;
 pub mod law;
 pub mod modulation;
+pub mod mpc;
 pub mod simplex;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
@@ -21,6 +22,8 @@ use crate::thrusters::Thruster;
 use allocation::Allocator;
 use law::{Gains, Goal};
 use modulation::Modulator;
+pub use mpc::{Law, MpcSpec};
+use mpc::Mpc;
 
 /// ωn·T above which a sampled PD loop is refused: the hold of one period then adds too much
 /// phase lag (at ωn·T = 0.5 the zero-order hold alone costs 14° of margin at crossover).
@@ -117,6 +120,9 @@ pub struct ControlSpec {
     #[serde(default)]
     pub min_on_time: f64,
     pub modes: Vec<ModeSpec>,
+    /// The law that turns the error into duties: PD and allocation, or model predictive control.
+    #[serde(default)]
+    pub law: Law,
 }
 
 impl ControlSpec {
@@ -164,6 +170,9 @@ impl ControlSpec {
                 return Err(Error::invalid(format!("control.modes[{k}].q_ref_from_target"), "must be a unit quaternion"));
             }
         }
+        if let Law::Mpc(mpc) = &self.law {
+            mpc.validate()?;
+        }
         Ok(())
     }
 }
@@ -177,12 +186,16 @@ pub struct ControlReport {
     pub on_time: Vec<f64>,
     /// The attitude error at the last tick of a `hold`, rad (0 if none).
     pub last_error: f64,
+    /// Periods a solver left to its fallback: the allocation's simplex to Clarabel, the model
+    /// predictive control to the PD law.
+    pub fallbacks: u64,
 }
 
 pub struct Controller {
     spec: ControlSpec,
     gains: Gains,
     allocator: Allocator,
+    mpc: Option<Mpc>,
     modulator: Modulator,
     duty: Vec<f64>,
     on: Vec<f64>,
@@ -197,23 +210,30 @@ pub struct Controller {
 }
 
 impl Controller {
-    pub fn new(spec: &ControlSpec, thrusters: &[Thruster]) -> Result<Self> {
+    /// `inertia_b`: the inertia at the start (the model predictive control's first model).
+    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], inertia_b: &Matrix3<f64>) -> Result<Self> {
         let torques: Vec<_> = thrusters.iter().map(|t| t.torque_b).collect();
         let forces: Vec<_> = thrusters.iter().map(|t| t.force_b).collect();
         // The cost of a unit of duty: propellant flow, or thrust where no Isp is given.
         let flow: Vec<_> = thrusters.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
         let n = thrusters.len();
+        let gains = Gains { natural_frequency: spec.natural_frequency, damping: spec.damping };
+        let mpc = match &spec.law {
+            Law::Pd => None,
+            Law::Mpc(m) => Some(Mpc::new(m, &gains, spec.period, &torques, &forces, &flow, inertia_b)?),
+        };
         Ok(Controller {
             spec: spec.clone(),
-            gains: Gains { natural_frequency: spec.natural_frequency, damping: spec.damping },
+            gains,
             allocator: Allocator::new(&torques, &forces, &flow)?,
+            mpc,
             modulator: Modulator::new(n, spec.min_on_time),
             duty: vec![0.0; n],
             on: vec![0.0; n],
             mode: None,
             slew_start: None,
             active: None,
-            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0 },
+            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, fallbacks: 0 },
             torque_cmd: Vector3::zeros(),
         })
     }
@@ -260,11 +280,17 @@ impl Controller {
         if m.mode != ModeKind::Detumble {
             self.report.last_error = error;
         }
-        let duty = self.allocator.solve(&tau).map_err(|e| match e {
-            Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
-            other => other,
-        })?;
-        self.duty.copy_from_slice(duty);
+        // MPC: its first period's duties, or (should it fail) the PD law's allocation.
+        if let Some(torque) = self.mpc.as_mut().and_then(|mpc| mpc.tick(&active, &goal, t, &r, &v, &q, &w, inertia_b, self.modulator.owed(), &mut self.duty)) {
+            self.torque_cmd = torque;
+        } else {
+            let duty = self.allocator.solve(&tau).map_err(|e| match e {
+                Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
+                other => other,
+            })?;
+            self.duty.copy_from_slice(duty);
+        }
+        self.report.fallbacks = self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
         self.modulator.on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {
             *o = o.min(span); // the run ends mid-pulse

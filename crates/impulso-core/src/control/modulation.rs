@@ -23,6 +23,11 @@ impl Modulator {
         self.remainder.fill(0.0);
     }
 
+    /// The on-time asked and not yet given, s, per thruster (each below the minimum).
+    pub fn owed(&self) -> &[f64] {
+        &self.remainder
+    }
+
     /// On-times, s, for duties `duty` over a period `period`, written into `on`.
     pub fn on_times(&mut self, duty: &[f64], period: f64, on: &mut [f64]) {
         for ((o, r), &u) in on.iter_mut().zip(&mut self.remainder).zip(duty) {

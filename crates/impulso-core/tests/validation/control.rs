@@ -1,7 +1,7 @@
 //! Closed-loop attitude control (docs/control.md): a 3U CubeSat with the cube8 thrusters of
 //! 10 mN, Isp 60 s, at 10 Hz, detumbling and holding LVLH.
 
-use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::control::{ControlSpec, Law, ModeKind, ModeSpec, TargetFrame};
 use impulso_core::constants::G0;
 use impulso_core::spec::Problem;
 use impulso_core::thrusters::cube8;
@@ -34,7 +34,7 @@ fn cubesat_3u(omega_b: [f64; 3], duration: f64, control: ControlSpec) -> Problem
 }
 
 fn control(min_on_time: f64, natural_frequency: f64, modes: Vec<ModeSpec>) -> ControlSpec {
-    ControlSpec { period: 0.1, natural_frequency, damping: 0.9, min_on_time, modes }
+    ControlSpec { period: 0.1, natural_frequency, damping: 0.9, min_on_time, modes, law: Law::Pd }
 }
 
 fn rates_at_end(out: &impulso_core::Output) -> [f64; 3] {

@@ -8,6 +8,7 @@ mod control;
 mod common;
 mod elements;
 mod integrators;
+mod mpc;
 mod propagation;
 mod thesis;
 mod thesis_linear;

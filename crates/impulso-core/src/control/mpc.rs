@@ -1,0 +1,406 @@
+//! Model predictive control (`law: mpc`): each control period, the valve duties of the next
+//! `horizon` periods that minimise the predicted attitude and rate errors plus the propellant,
+//! within the valves' bounds; the first period's duties are applied (through the modulator) and
+//! the rest discarded (docs/control.md, "Model predictive control").
+//!
+//! The state is the error to the mode's goal, `x = (θ, δω)` (law.rs), linearised per period
+//! about the present state: `θ̇ = δω`, `δω̇ = J⁻¹ Σ uᵢ τᵢ + a_d`, with `a_d = −J⁻¹ (ω × Jω) + ω × ω_t`
+//! (the gyroscopic term and the turn of the target's rate in body axes, held over the horizon)
+//! and the steps of the target's rate (a slew's reference stopping) as known inputs. With the
+//! torque held over a period `T` (zero-order hold) the double integrator is discretised exactly:
+//!
+//! ```text
+//! θₖ₊₁  = θₖ + T δωₖ + T²/2 (J⁻¹ G uₖ + a_d)
+//! δωₖ₊₁ = δωₖ + T (J⁻¹ G uₖ + a_d) − Δω_t,k
+//! ```
+//! One quadratic programme (Clarabel) over `z = (uₖ, g⁺ₖ, g⁻ₖ, xₖ₊₁)ₖ`:
+//!
+//! ```text
+//! minimise  Σₖ₌₁ᴺ (qθ |θₖ|² + qω |δωₖ|²) + x_Nᵀ P_N x_N  +  Σₖ c_p T Σᵢ ṁᵢ uᵢₖ  +  c_F Σₖ (g⁺ₖ + g⁻ₖ)
+//! subject to the dynamics above,  Σᵢ uᵢₖ Fᵢ + g⁺ₖ − g⁻ₖ = 0,  0 ≤ uₖ ≤ 1,  g ≥ 0
+//! ```
+//! The terminal cost `P_N` is what finishing from `x_N` under the PD law of the same gains
+//! would cost (per axis, the Lyapunov solution of `θ̈ + 2ζωn θ̇ + ωn² θ = 0`), times
+//! `terminal_weight`: a short horizon then still values a rate that closes the error. The net
+//! force costs as in the allocation: a unit of the strongest thruster's force as two of its pulses.
+//!
+//! The matrices' sparsity is fixed when the controller is built; a period updates `b` (the
+//! initial error and the known inputs), `A`'s input block when the inertia changes (propellant
+//! used) and `P`'s attitude weights when a mode without an attitude target (detumble) starts.
+
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use super::law::{error_state, Gains, Goal};
+use super::ActiveMode;
+use crate::error::{Error, Result};
+
+pub const MAX_HORIZON: usize = 200;
+
+/// The net force's weight against the strongest thruster's full-period pulse (allocation.rs).
+const FORCE_WEIGHT: f64 = 2.0;
+
+/// The attitude law.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Law {
+    /// Quaternion-feedback PD, allocated by linear programme (law.rs, allocation.rs).
+    #[default]
+    Pd,
+    Mpc(MpcSpec),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MpcSpec {
+    /// Control periods predicted.
+    pub horizon: usize,
+    /// Weight of the attitude error, per rad², per period.
+    pub attitude_weight: f64,
+    /// Weight of the rate error, per (rad/s)², per period.
+    pub rate_weight: f64,
+    /// Weight of the propellant, per kg.
+    pub propellant_weight: f64,
+    /// Multiplier of the terminal cost (the PD law's cost to go).
+    pub terminal_weight: f64,
+}
+
+/// The scenario's defaults (python/impulso/scenario/control.py): a gram of propellant weighs as
+/// much as a radian of error held for a period.
+impl Default for MpcSpec {
+    fn default() -> Self {
+        MpcSpec { horizon: 20, attitude_weight: 1.0, rate_weight: 0.0, propellant_weight: 1e3, terminal_weight: 1.0 }
+    }
+}
+
+impl MpcSpec {
+    pub fn validate(&self) -> Result<()> {
+        if !(1..=MAX_HORIZON).contains(&self.horizon) {
+            return Err(Error::invalid("control.mpc.horizon", format!("must be from 1 to {MAX_HORIZON} control periods")));
+        }
+        if !(self.attitude_weight.is_finite() && self.attitude_weight > 0.0) {
+            return Err(Error::invalid("control.mpc.attitude_weight", "must be positive"));
+        }
+        for (name, w) in [("rate_weight", self.rate_weight), ("propellant_weight", self.propellant_weight), ("terminal_weight", self.terminal_weight)] {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(Error::invalid(format!("control.mpc.{name}"), "must be zero or positive"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Per axis, `[p_θθ, p_θω, p_ωω]` of the cost to go `∫ (a θ² + b θ̇²) dt` of
+/// `θ̈ + 2ζωn θ̇ + ωn² θ = 0` from `(θ, θ̇)`: the solution of `Aᵀ P + P A = −diag(a, b)`. With no
+/// attitude target (`a = 0`, rate damping `θ̈ = −2ζωn θ̇`) only `b / (4ζωn)` remains.
+fn cost_to_go(a: f64, b: f64, gains: &Gains, attitude: bool) -> [f64; 3] {
+    let (w, z) = (gains.natural_frequency, gains.damping);
+    if !attitude {
+        return [0.0, 0.0, b / (4.0 * z * w)];
+    }
+    let p12 = a / (2.0 * w * w);
+    let p22 = (b + 2.0 * p12) / (4.0 * z * w);
+    [w * w * p22 + 2.0 * z * w * p12, p12, p22]
+}
+
+pub struct Mpc {
+    n: usize,
+    horizon: usize,
+    period: f64,
+    spec: MpcSpec,
+    gains: Gains,
+    torques_b: Vec<Vector3<f64>>,
+    solver: DefaultSolver<f64>,
+    b: Vec<f64>,
+    /// Where `A`'s input block sits in its values, and the values to write.
+    a_idx: Vec<usize>,
+    a_val: Vec<f64>,
+    /// Where `P`'s attitude-dependent entries sit, and their values.
+    p_idx: Vec<usize>,
+    p_val: Vec<f64>,
+    inertia_b: Matrix3<f64>,
+    attitude: bool,
+    /// The objective's scale: the cost of the strongest thruster's full-period pulse.
+    scale: f64,
+    /// Duties of the first period of the last solve.
+    pub duty: Vec<f64>,
+    /// Periods it could not solve (the PD law answered them).
+    pub fallbacks: u64,
+}
+
+/// The block of variables of one period: duties, net force slacks g⁺ g⁻, the state at its end.
+fn block(n: usize) -> usize {
+    n + 12
+}
+
+impl Mpc {
+    /// `torques_b`, `forces_b`: each thruster's torque and force at full thrust; `flow`: its
+    /// propellant flow, kg/s (or thrust without an Isp); `inertia_b` the inertia at the start.
+    pub fn new(spec: &MpcSpec, gains: &Gains, period: f64, torques_b: &[Vector3<f64>], forces_b: &[Vector3<f64>], flow: &[f64], inertia_b: &Matrix3<f64>) -> Result<Self> {
+        spec.validate()?;
+        let (n, h, t) = (torques_b.len(), spec.horizon, period);
+        if n == 0 {
+            return Err(Error::invalid("control", "needs thrusters to allocate"));
+        }
+        let nb = block(n);
+        let nv = h * nb;
+        let eq_rows = 9 * h;
+        let ineq_per = 2 * n + 6;
+        let rows = eq_rows + h * ineq_per;
+        let force_scale = forces_b.iter().map(|f| f.amax()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let flow_max = flow.iter().cloned().fold(0.0, f64::max);
+        let pulse = spec.propellant_weight * t * flow_max;
+        let scale = if pulse > 0.0 { pulse } else { 1.0 };
+
+        // Columns as (row, value, input-block tag) lists; tags mark A's entries that depend on J.
+        let mut cols: Vec<Vec<(usize, f64, Option<usize>)>> = vec![Vec::new(); nv];
+        for k in 0..h {
+            let base = k * nb;
+            let ineq = eq_rows + k * ineq_per;
+            for i in 0..n {
+                let c = &mut cols[base + i];
+                for s in 0..6 {
+                    c.push((9 * k + s, 0.0, Some((k * n + i) * 6 + s)));
+                }
+                for s in 0..3 {
+                    c.push((9 * k + 6 + s, forces_b[i][s] / force_scale, None));
+                }
+                c.push((ineq + i, 1.0, None));
+                c.push((ineq + n + i, -1.0, None));
+            }
+            for s in 0..3 {
+                cols[base + n + s].extend([(9 * k + 6 + s, 1.0, None), (ineq + 2 * n + s, -1.0, None)]);
+                cols[base + n + 3 + s].extend([(9 * k + 6 + s, -1.0, None), (ineq + 2 * n + 3 + s, -1.0, None)]);
+            }
+            // x_{k+1}: +1 in its own step's dynamics; −A in the next step's.
+            for s in 0..6 {
+                let c = &mut cols[base + n + 6 + s];
+                c.push((9 * k + s, 1.0, None));
+                if k + 1 < h {
+                    let next = 9 * (k + 1);
+                    c.push((next + s, -1.0, None));
+                    if s >= 3 {
+                        c.push((next + s - 3, -t, None));
+                    }
+                }
+            }
+        }
+        let mut colptr = vec![0usize];
+        let (mut rowval, mut nzval) = (Vec::new(), Vec::new());
+        let mut a_idx = vec![0usize; h * n * 6];
+        for c in &mut cols {
+            c.sort_by_key(|e| e.0);
+            for &(r, v, tag) in c.iter() {
+                if let Some(tag) = tag {
+                    a_idx[tag] = nzval.len();
+                }
+                rowval.push(r);
+                nzval.push(v);
+            }
+            colptr.push(nzval.len());
+        }
+        let a = CscMatrix::new(rows, nv, colptr, rowval, nzval);
+
+        // P (upper triangle): the state weights, and the terminal cost's θ–δω cross terms.
+        let mut p_colptr = vec![0usize];
+        let (mut p_rows, mut p_vals) = (Vec::new(), Vec::new());
+        let mut p_idx = Vec::new();
+        for k in 0..h {
+            for j in 0..nb {
+                if j >= n + 6 {
+                    let s = j - n - 6;
+                    if k + 1 == h && s >= 3 {
+                        p_idx.push(p_vals.len());
+                        p_rows.push(k * nb + n + 6 + s - 3);
+                        p_vals.push(0.0);
+                    }
+                    p_idx.push(p_vals.len());
+                    p_rows.push(k * nb + j);
+                    p_vals.push(0.0);
+                }
+                p_colptr.push(p_vals.len());
+            }
+        }
+        let p = CscMatrix::new(nv, nv, p_colptr, p_rows, p_vals);
+
+        let mut q = vec![0.0; nv];
+        for k in 0..h {
+            for i in 0..n {
+                q[k * nb + i] = spec.propellant_weight * t * flow[i] / scale;
+            }
+            q[k * nb + n..k * nb + n + 6].fill(FORCE_WEIGHT * pulse / scale);
+        }
+        let mut b = vec![0.0; rows];
+        for k in 0..h {
+            b[eq_rows + k * ineq_per..eq_rows + k * ineq_per + n].fill(1.0);
+        }
+        let cones = [SupportedConeT::ZeroConeT(eq_rows), SupportedConeT::NonnegativeConeT(h * ineq_per)];
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .presolve_enable(false)
+            .input_sparse_dropzeros(false)
+            .max_iter(100)
+            .build()
+            .map_err(|e| Error::invalid("control.mpc", format!("solver settings: {e}")))?;
+        let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).map_err(|e| Error::invalid("control.mpc", format!("problem: {e}")))?;
+        let mut mpc = Mpc {
+            n,
+            horizon: h,
+            period,
+            spec: *spec,
+            gains: *gains,
+            torques_b: torques_b.to_vec(),
+            solver,
+            b,
+            a_val: vec![0.0; a_idx.len()],
+            a_idx,
+            p_val: vec![0.0; p_idx.len()],
+            p_idx,
+            inertia_b: Matrix3::zeros(),
+            attitude: false,
+            scale,
+            duty: vec![0.0; n],
+            fallbacks: 0,
+        };
+        mpc.set_inertia(inertia_b)?;
+        mpc.set_weights(true)?;
+        Ok(mpc)
+    }
+
+    /// Writes `A`'s input block, `−(T²/2, T) J⁻¹ τᵢ`, for the inertia `inertia_b`.
+    fn set_inertia(&mut self, inertia_b: &Matrix3<f64>) -> Result<()> {
+        let inv = inertia_b.try_inverse().ok_or_else(|| Error::invalid("inertia_b", "must be invertible"))?;
+        let t = self.period;
+        for k in 0..self.horizon {
+            for i in 0..self.n {
+                let acc = inv * self.torques_b[i];
+                for s in 0..3 {
+                    self.a_val[(k * self.n + i) * 6 + s] = -0.5 * t * t * acc[s];
+                    self.a_val[(k * self.n + i) * 6 + 3 + s] = -t * acc[s];
+                }
+            }
+        }
+        self.solver.update_A(&self.a_idx.iter().zip(self.a_val.iter())).map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
+        self.inertia_b = *inertia_b;
+        Ok(())
+    }
+
+    /// Writes `P` for a mode with (`attitude`) or without an attitude target. Without one the
+    /// attitude weight moves to the rate, as the error `θ ≈ δω/ωn` it would have under the PD
+    /// law. Clarabel minimises ½ zᵀPz: the entries are twice the weights.
+    fn set_weights(&mut self, attitude: bool) -> Result<()> {
+        let (qa, qr) = if attitude {
+            (self.spec.attitude_weight, self.spec.rate_weight)
+        } else {
+            (0.0, self.spec.rate_weight + self.spec.attitude_weight / self.gains.natural_frequency.powi(2))
+        };
+        let [p11, p12, p22] = cost_to_go(qa / self.period, qr / self.period, &self.gains, attitude);
+        let tw = self.spec.terminal_weight;
+        let mut m = 0;
+        for k in 0..self.horizon {
+            for s in 0..6 {
+                let last = k + 1 == self.horizon;
+                if last && s >= 3 {
+                    self.p_val[m] = 2.0 * tw * p12 / self.scale;
+                    m += 1;
+                }
+                let (stage, terminal) = if s < 3 { (qa, p11) } else { (qr, p22) };
+                self.p_val[m] = 2.0 * (stage + if last { tw * terminal } else { 0.0 }) / self.scale;
+                m += 1;
+            }
+        }
+        self.solver.update_P(&self.p_idx.iter().zip(self.p_val.iter())).map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
+        self.attitude = attitude;
+        Ok(())
+    }
+
+    /// Duties for the next period from the error `theta`, `d_omega` (law.rs; `attitude` false
+    /// when the mode has no attitude target), the disturbance acceleration `accel_b` held over
+    /// the horizon, `first_b` an acceleration in the first period only (body axes, rad/s²), and
+    /// `rate_step_b(k)`, the target rate's change (body axes) at the end of period k.
+    pub fn solve(
+        &mut self,
+        theta: &Vector3<f64>,
+        d_omega: &Vector3<f64>,
+        attitude: bool,
+        accel_b: &Vector3<f64>,
+        first_b: &Vector3<f64>,
+        inertia_b: &Matrix3<f64>,
+        rate_step_b: impl Fn(usize) -> Vector3<f64>,
+    ) -> Result<&[f64]> {
+        if *inertia_b != self.inertia_b {
+            self.set_inertia(inertia_b)?;
+        }
+        if attitude != self.attitude {
+            self.set_weights(attitude)?;
+        }
+        let t = self.period;
+        for k in 0..self.horizon {
+            let step = rate_step_b(k);
+            for s in 0..3 {
+                let (mut th, mut om) = (0.5 * t * t * accel_b[s], t * accel_b[s] - step[s]);
+                if k == 0 {
+                    th += theta[s] + t * d_omega[s] + 0.5 * t * t * first_b[s];
+                    om += d_omega[s] + t * first_b[s];
+                }
+                self.b[9 * k + s] = th;
+                self.b[9 * k + 3 + s] = om;
+            }
+        }
+        self.solver.update_b(&self.b).map_err(|e| Error::IntegrationFailed { t: f64::NAN, reason: format!("mpc update: {e}") })?;
+        self.solver.solve();
+        match self.solver.solution.status {
+            SolverStatus::Solved | SolverStatus::AlmostSolved => {}
+            other => return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("model predictive control found no solution ({other:?})") }),
+        }
+        for (d, x) in self.duty.iter_mut().zip(&self.solver.solution.x[..self.n]) {
+            // Interior-point answers sit a hair inside the bounds.
+            *d = if *x < 1e-7 { 0.0 } else { x.min(1.0) };
+        }
+        Ok(&self.duty)
+    }
+
+    /// One control period at `t`: writes the duties into `duty` and returns the torque they
+    /// give (body axes, N·m), or None (counted) when the programme has no answer.
+    #[allow(clippy::too_many_arguments)]
+    pub fn tick(
+        &mut self,
+        active: &ActiveMode,
+        goal: &Goal,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q_eci_from_b: &nalgebra::UnitQuaternion<f64>,
+        omega_b: &Vector3<f64>,
+        inertia_b: &Matrix3<f64>,
+        owed: &[f64],
+        duty: &mut [f64],
+    ) -> Option<Vector3<f64>> {
+        let (theta, d_omega) = error_state(goal, q_eci_from_b, omega_b);
+        let attitude = matches!(goal, Goal::Hold { .. });
+        // The target's rate in body axes at the start of period k (from the present attitude).
+        let period = self.period;
+        let target_b = |k: usize| match active.goal(t + k as f64 * period, r, v, q_eci_from_b) {
+            Goal::Detumble => Vector3::zeros(),
+            Goal::Hold { omega_target_eci, .. } => q_eci_from_b.inverse_transform_vector(&omega_target_eci),
+        };
+        let omega_t = omega_b - d_omega;
+        let Some(inv) = inertia_b.try_inverse() else { return None };
+        let accel_b = -(inv * omega_b.cross(&(inertia_b * omega_b))) + omega_b.cross(&omega_t);
+        // What the modulator owes (on-time asked, below the minimum pulse, to be fired with the
+        // next asks) counts as given in the first period: asked again, it would be given twice.
+        let owed_b = inv * self.torques_b.iter().zip(owed).fold(Vector3::zeros(), |s, (tau, &o)| s + (o / self.period) * tau);
+        match self.solve(&theta, &d_omega, attitude, &accel_b, &owed_b, inertia_b, |k| target_b(k + 1) - target_b(k)) {
+            Ok(u) => {
+                duty.copy_from_slice(u);
+                Some(self.torques_b.iter().zip(duty.iter()).fold(Vector3::zeros(), |s, (tau, &d)| s + d * tau))
+            }
+            Err(_) => {
+                self.fallbacks += 1;
+                None
+            }
+        }
+    }
+}
