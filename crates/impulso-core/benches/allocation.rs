@@ -59,9 +59,10 @@ fn main() {
         clarabel = clarabel.min((cpu_time() - t0) / (taus.len() / 10) as f64);
     }
     println!(
-        "control/allocation cube8, {} torques: dual simplex {:.2} µs/solve ({} fallbacks in {} solves), Clarabel {:.1} µs/solve, {:.0}× faster",
+        "control/allocation cube8, {} torques: dual simplex {:.2} µs/solve ({:.2} pivots a solve, {} fallbacks in {} solves), Clarabel {:.1} µs/solve, {:.0}× faster",
         taus.len(),
         simplex * 1e6,
+        a.pivots as f64 / a.solves as f64,
         a.fallbacks,
         a.solves,
         clarabel * 1e6,

@@ -2,7 +2,8 @@
 //! cube8 thrusters of 10 mN, Isp 60 s, a 10 ms minimum on-time, J2 and gravity gradient, DOP853
 //! at rtol 1e-10. Prints the wall time, ns per integration step, control updates (law,
 //! allocation and modulation) per second, and the propellant and pointing it ends with.
-//! `cargo bench -p impulso-core --bench control_hold` (`IMPULSO_BENCH_RUNS`, default 3).
+//! `cargo bench -p impulso-core --bench control_hold` (`IMPULSO_BENCH_RUNS`, default 3;
+//! `IMPULSO_BENCH_WN`, the loop's natural frequency, default 0.1 rad/s).
 
 use std::time::Instant;
 
@@ -44,7 +45,7 @@ pub fn problem() -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
-        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold], law: Law::Pd }),
+        control: Some(ControlSpec { period: 0.1, natural_frequency: std::env::var("IMPULSO_BENCH_WN").ok().and_then(|s| s.parse().ok()).unwrap_or(0.1), damping: 0.9, min_on_time: 0.01, modes: vec![hold], law: Law::Pd }),
     }
 }
 

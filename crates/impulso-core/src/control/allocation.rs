@@ -46,8 +46,9 @@ pub struct Allocator {
     b: Vec<f64>,
     /// Duties of the last solve.
     pub duty: Vec<f64>,
-    /// Solves, and those the simplex left to Clarabel.
+    /// Solves, the simplex's pivots over them, and the solves it left to Clarabel.
     pub solves: u64,
+    pub pivots: u64,
     pub fallbacks: u64,
 }
 
@@ -129,6 +130,7 @@ impl Allocator {
             b,
             duty: vec![0.0; n],
             solves: 0,
+            pivots: 0,
             fallbacks: 0,
         })
     }
@@ -142,16 +144,14 @@ impl Allocator {
         }
         if let Some(s) = &mut self.simplex {
             let b = [tau_b.x / self.torque_scale, tau_b.y / self.torque_scale, tau_b.z / self.torque_scale, 0.0, 0.0, 0.0];
-            match s.solve(&b) {
-                Ok(x) => {
-                    self.duty.copy_from_slice(&x[..self.n]);
-                    return Ok(&self.duty);
-                }
-                Err(_) => {
-                    self.fallbacks += 1;
-                    s.reset();
-                }
+            let solved = s.solve(&b).is_ok();
+            self.pivots += s.pivots as u64;
+            if solved {
+                self.duty.copy_from_slice(&s.x[..self.n]);
+                return Ok(&self.duty);
             }
+            self.fallbacks += 1;
+            s.reset();
         }
         self.solve_reference(tau_b)
     }
@@ -161,6 +161,14 @@ impl Allocator {
     pub fn set_max_pivots(&mut self, pivots: usize) {
         if let Some(s) = &mut self.simplex {
             s.max_pivots = pivots;
+        }
+    }
+
+    /// Pivots before Bland's smallest-index rule replaces the largest-infeasibility and
+    /// largest-pivot choices (50 by default; 0 tests that rule alone).
+    pub fn set_bland_after(&mut self, pivots: usize) {
+        if let Some(s) = &mut self.simplex {
+            s.bland_after = pivots;
         }
     }
 

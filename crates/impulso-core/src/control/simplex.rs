@@ -28,7 +28,7 @@ const PRIMAL_TOL: f64 = 1e-11;
 /// Reduced costs may have the wrong sign by this much (Harris's tolerance).
 const DUAL_TOL: f64 = 1e-11;
 /// Pivots in one solve before the smallest-index rule takes over.
-const BLAND_AFTER: usize = 50;
+pub const BLAND_AFTER: usize = 50;
 /// Pivots between two rebuilds of the tableau from the basis.
 const REFACTOR_EVERY: usize = 64;
 
@@ -59,8 +59,9 @@ pub struct DualSimplex {
     xb: [f64; ROWS],
     b: [f64; ROWS],
     since_refactor: usize,
-    /// The most pivots one solve may take.
+    /// The most pivots one solve may take, and those before Bland's rule takes over.
     pub max_pivots: usize,
+    pub bland_after: usize,
     /// Pivots of the last solve.
     pub pivots: usize,
     /// The solution of the last successful solve.
@@ -96,6 +97,7 @@ impl DualSimplex {
             b: [0.0; ROWS],
             since_refactor: 0,
             max_pivots: 500,
+            bland_after: BLAND_AFTER,
             pivots: 0,
             x: vec![0.0; cols],
         };
@@ -275,7 +277,7 @@ impl DualSimplex {
                 return Err(Failure::Numerical);
             }
             self.primal();
-            let bland = self.pivots >= BLAND_AFTER;
+            let bland = self.pivots >= self.bland_after;
             let Some((r, up)) = self.leaving(bland) else {
                 if self.check() {
                     return Ok(&self.x);

@@ -87,9 +87,23 @@ fn reach(ts: &[Thruster]) -> Vector3<f64> {
 /// exactly is delivered to 1e-11 of the reach (the simplex's primal tolerance on normalised data).
 #[test]
 fn allocation_simplex_gives_clarabels_optimum() {
+    same_optimum_as_clarabel(None);
+}
+
+/// The same with Bland's smallest-index rule from the first pivot (the rule that cannot cycle,
+/// which the solver otherwise takes only after 50 pivots in one solve).
+#[test]
+fn allocation_simplex_under_blands_rule_gives_clarabels_optimum() {
+    same_optimum_as_clarabel(Some(0));
+}
+
+fn same_optimum_as_clarabel(bland_after: Option<usize>) {
     let mut rng = Rng(2026);
     for (name, specs) in layouts() {
         let (mut a, ts) = allocator(&specs);
+        if let Some(b) = bland_after {
+            a.set_bland_after(b);
+        }
         let scale = reach(&ts);
         let mut tau = Vector3::zeros();
         for k in 0..2000 {
