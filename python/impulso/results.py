@@ -216,7 +216,8 @@ class Result:
 
     def control_summary(self) -> dict | None:
         """With `control:`, what the controller did: pulses and on-time per thruster (numbered
-        as in the scenario), and the attitude error at the last tick of a hold."""
+        as in the scenario), the attitude error at the last tick of a hold, and the periods a
+        solver left to its fallback (the allocation's simplex to Clarabel, MPC to the PD law)."""
         c = self.stats.get("control")
         if c is None:
             return None
@@ -225,6 +226,7 @@ class Result:
             "pulses": {str(i): int(n) for i, n in zip(ids, c["pulses"])},
             "on_time_s": {str(i): float(t) for i, t in zip(ids, c["on_time_s"])},
             "last_attitude_error_deg": float(c["last_attitude_error_deg"]),
+            "solver_fallbacks": int(c["solver_fallbacks"]),
         }
 
     @cached_property

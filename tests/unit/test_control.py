@@ -154,8 +154,10 @@ def test_mpc_reaches_the_core_and_slews_the_body():
     assert law == {
         "mpc": {"horizon": 10, "attitude_weight": 1.0, "rate_weight": 0.0, "propellant_weight": 2000.0, "terminal_weight": 1.0}
     }
-    f = impulso.simulate(s).summary["final"]
+    summary = impulso.simulate(s).summary
+    f = summary["final"]
     assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f
+    assert summary["control"]["solver_fallbacks"] == 0
 
 
 def test_pd_is_the_default_law():

@@ -34,6 +34,7 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
         d.set_item("pulses", c.pulses.clone())?;
         d.set_item("on_time_s", c.on_time.clone())?;
         d.set_item("last_attitude_error_deg", c.last_error.to_degrees())?;
+        d.set_item("solver_fallbacks", c.fallbacks)?;
         stats.set_item("control", d)?;
     }
     Ok((columns, stats))

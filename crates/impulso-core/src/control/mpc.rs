@@ -242,6 +242,10 @@ impl Mpc {
             .presolve_enable(false)
             .input_sparse_dropzeros(false)
             .max_iter(100)
+            // Duties to 1e-6 are 0.1 µs of a 0.1 s period; tighter costs 15 % more time.
+            .tol_gap_abs(1e-6)
+            .tol_gap_rel(1e-6)
+            .tol_feas(1e-6)
             .build()
             .map_err(|e| Error::invalid("control.mpc", format!("solver settings: {e}")))?;
         let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).map_err(|e| Error::invalid("control.mpc", format!("problem: {e}")))?;
