@@ -8,7 +8,8 @@ couples where the layout has them) and modulates them into pulses no shorter tha
 `detumble` (rate damping), `hold` (3-2-1 angles relative to LVLH or ECI) and `slew` (the same
 target, reached by a reference turning at most `max_rate_deg_s` about one axis) and `point` (a
 body axis along the velocity, nadir or an inertial direction, the roll about it left free). Hand-written
-`firings` still apply on top.
+`firings` still apply on top. `law: mpc` replaces the PD law and the allocation with model predictive
+control over `mpc.horizon` periods (docs/control.md, "Model predictive control").
 """
 
 from __future__ import annotations

@@ -360,7 +360,11 @@ impl Mpc {
             other => return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("model predictive control found no solution ({other:?})") }),
         }
         for (d, x) in self.duty.iter_mut().zip(&self.solver.solution.x[..self.n]) {
-            // Interior-point answers sit a hair inside the bounds.
+            // Interior-point answers sit a hair inside (or, to the tolerance, outside) the
+            // bounds: that is rounding; more is a wrong answer.
+            if !(*x > -1e-5 && *x < 1.0 + 1e-5) {
+                return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("model predictive control gave a duty of {x}") });
+            }
             *d = if *x < 1e-7 { 0.0 } else { x.min(1.0) };
         }
         Ok(&self.duty)

@@ -131,9 +131,10 @@ fn cube8_mpc(spec: &MpcSpec) -> (Mpc, Vec<Thruster>, Matrix3<f64>) {
     (Mpc::new(spec, &gains, 0.1, &torques, &forces, &flow, &i).unwrap(), ts, i)
 }
 
-/// From errors of every size and sign, the duties lie in [0, 1], a large error saturates a
-/// valve (the bound is active, not a clamp of an unbounded answer), and the torque they give
-/// turns the body back: its projection on the error is negative.
+/// From errors of every size and sign, the programme's duties lie in [0, 1] (the solve refuses
+/// an answer outside them by more than rounding), a large error saturates a valve (the bound is
+/// active, not a clamp of an unbounded answer), and the torque they give turns the body back:
+/// its projection on the error is negative.
 #[test]
 fn mpc_duties_stay_in_their_bounds_and_push_back() {
     let (mut mpc, ts, i) = cube8_mpc(&mpc_spec());
