@@ -16,7 +16,7 @@
 //! updates the right-hand side.
 //!
 //! It is solved exactly by a dual simplex warm-started from the last period's basis
-//! (simplex.rs: about a microsecond, no pivot when the same thrusters stay the answer); should it
+//! (simplex.rs: a third of a microsecond, no pivot when the same thrusters stay the answer); should it
 //! fail its own checks, Clarabel (an interior-point solver, the reference of the tests) answers
 //! that period instead, and the fallback is counted.
 
@@ -32,7 +32,7 @@ use crate::error::{Error, Result};
 const SHORTFALL_WEIGHT: f64 = 100.0;
 /// Weight of a unit of normalised net force: below the torque, above the propellant of one
 /// thruster's pulse, so that a pure couple is preferred to a cheaper pulse that pushes.
-const FORCE_WEIGHT: f64 = 2.0;
+pub(super) const FORCE_WEIGHT: f64 = 2.0;
 
 pub struct Allocator {
     n: usize,

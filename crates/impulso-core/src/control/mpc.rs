@@ -33,14 +33,13 @@ use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverSt
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use super::allocation::FORCE_WEIGHT;
 use super::law::{error_state, Gains, Goal};
 use super::ActiveMode;
 use crate::error::{Error, Result};
 
 pub const MAX_HORIZON: usize = 200;
 
-/// The net force's weight against the strongest thruster's full-period pulse (allocation.rs).
-const FORCE_WEIGHT: f64 = 2.0;
 
 /// The attitude law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]

@@ -322,9 +322,4 @@ impl DualSimplex {
             self.is_basic[j] || if self.at_upper[j] { self.d[j] <= 10.0 * DUAL_TOL * dnorm } else { self.d[j] >= -10.0 * DUAL_TOL * dnorm }
         })
     }
-
-    /// `cᵀx` of the last solution.
-    pub fn objective(&self) -> f64 {
-        self.c.iter().zip(&self.x).map(|(c, x)| c * x).sum()
-    }
 }
