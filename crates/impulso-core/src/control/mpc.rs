@@ -323,6 +323,7 @@ impl Mpc {
     /// when the mode has no attitude target), the disturbance acceleration `accel_b` held over
     /// the horizon, `first_b` an acceleration in the first period only (body axes, rad/s²), and
     /// `rate_step_b(k)`, the target rate's change (body axes) at the end of period k.
+    #[allow(clippy::too_many_arguments)]
     pub fn solve(
         &mut self,
         theta: &Vector3<f64>,
@@ -394,7 +395,7 @@ impl Mpc {
             Goal::Hold { omega_target_eci, .. } => q_eci_from_b.inverse_transform_vector(&omega_target_eci),
         };
         let omega_t = omega_b - d_omega;
-        let Some(inv) = inertia_b.try_inverse() else { return None };
+        let inv = inertia_b.try_inverse()?;
         let accel_b = -(inv * omega_b.cross(&(inertia_b * omega_b))) + omega_b.cross(&omega_t);
         // What the modulator owes (on-time asked, below the minimum pulse, to be fired with the
         // next asks) counts as given in the first period: asked again, it would be given twice.
