@@ -217,7 +217,8 @@ class Result:
 
     def control_summary(self) -> dict | None:
         """With `control:`, what the controller did: pulses and on-time per thruster (numbered
-        as in the scenario), and the attitude error at the last tick of a hold."""
+        as in the scenario), the attitude error at the last tick of a hold, and the periods a
+        solver left to its fallback (the allocation's simplex to Clarabel, MPC to the PD law)."""
         c = self.stats.get("control")
         if c is None:
             return None
@@ -234,6 +235,7 @@ class Result:
             ],
             # law: external: the periods exchanged with the flight software, and those late.
             **({"external": dict(c["external"])} if c.get("external") else {}),
+            "solver_fallbacks": int(c["solver_fallbacks"]),
         }
 
     @cached_property

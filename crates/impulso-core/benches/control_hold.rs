@@ -2,17 +2,18 @@
 //! cube8 thrusters of 10 mN, Isp 60 s, a 10 ms minimum on-time, J2 and gravity gradient, DOP853
 //! at rtol 1e-10. Prints the wall time, ns per integration step, control updates (law,
 //! allocation and modulation) per second, and the propellant and pointing it ends with.
-//! `cargo bench -p impulso-core --bench control_hold` (`IMPULSO_BENCH_RUNS`, default 3).
+//! `cargo bench -p impulso-core --bench control_hold` (`IMPULSO_BENCH_RUNS`, default 3;
+//! `IMPULSO_BENCH_WN`, the loop's natural frequency, default 0.1 rad/s).
 
 use std::time::Instant;
 
 use impulso_core::constants::{MU_EARTH, R_EARTH};
-use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::control::{ControlSpec, Law, ModeKind, ModeSpec, TargetFrame};
 use impulso_core::frames::{dcm_eci_from_b, Reference};
 use impulso_core::spec::{AttitudeModel, CentralBody, IntegratorSpec, Method, Problem};
 use impulso_core::{attitude, elements, propagate, propagate::Control, thrusters::cube8};
 
-fn problem() -> Problem {
+pub fn problem() -> Problem {
     let (m, x, y, z) = (4.0, 0.1, 0.1, 0.34);
     let inertia_b = [
         [m / 12.0 * (y * y + z * z), 0.0, 0.0],
@@ -44,7 +45,15 @@ fn problem() -> Problem {
         model: AttitudeModel::Nonlinear,
         integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
         min_altitude: 0.0,
-        control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold], ..Default::default() }),
+        control: Some(ControlSpec {
+            period: 0.1,
+            natural_frequency: std::env::var("IMPULSO_BENCH_WN").ok().and_then(|s| s.parse().ok()).unwrap_or(0.1),
+            damping: 0.9,
+            min_on_time: 0.01,
+            modes: vec![hold],
+            law: Law::Pd,
+            ..Default::default()
+        }),
         failures: vec![],
         valves: Default::default(),
         earth_orientation: None,

@@ -41,6 +41,7 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
             e.set_item("late", x.late)?;
             d.set_item("external", e)?;
         }
+        d.set_item("solver_fallbacks", c.fallbacks)?;
         stats.set_item("control", d)?;
     }
     Ok((columns, stats))

@@ -172,6 +172,7 @@ def _control(s: Scenario) -> dict | None:
         "min_on_time": s.thrusters.min_on_time_s,
         "modes": modes,
         "knows_failures": c.knows_failures,
+        "law": _law(c),
     }
     if c.gains.explicit():
         spec.update(kp=list(c.gains.kp_N_m_per_rad), kd=list(c.gains.kd_N_m_s_per_rad))
@@ -193,3 +194,18 @@ def _control(s: Scenario) -> dict | None:
         spec["external"] = {"listen": e.address(), "realtime": e.realtime, "speed": e.speed,
                             "timeout": e.timeout_s, "wait": e.wait_s}  # fmt: skip
     return spec
+
+
+def _law(c) -> str | dict:
+    if c.law != "mpc":  # pd, and external (its own field)
+        return "pd"
+    m = c.mpc
+    return {
+        "mpc": {
+            "horizon": m.horizon,
+            "attitude_weight": m.attitude_weight_per_rad2,
+            "rate_weight": m.rate_weight_s2_per_rad2,
+            "propellant_weight": m.propellant_weight_per_g * 1e3,  # per kg
+            "terminal_weight": m.terminal_weight,
+        }
+    }

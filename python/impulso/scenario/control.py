@@ -8,7 +8,8 @@ couples where the layout has them) and modulates them into pulses no shorter tha
 `detumble` (rate damping), `hold` (3-2-1 angles relative to LVLH or ECI) and `slew` (the same
 target, reached by a reference turning at most `max_rate_deg_s` about one axis) and `point` (a
 body axis along the velocity, nadir or an inertial direction, the roll about it left free). Hand-written
-`firings` still apply on top.
+`firings` still apply on top. `law: mpc` replaces the PD law and the allocation with model predictive
+control over `mpc.horizon` periods (docs/control.md, "Model predictive control").
 """
 
 from __future__ import annotations
@@ -23,6 +24,8 @@ from impulso.scenario.issues import Rule
 # A sampled PD loop is refused above ωn·T = 0.5 (the core's bound; crates/.../control/mod.rs).
 MAX_WN_PERIOD = 0.5
 MAX_RATE_HZ = 1000.0
+# The longest MPC horizon, control periods (the core's bound; crates/.../control/mpc.rs).
+MAX_HORIZON = 200
 
 _Angle = Annotated[float, Field(ge=-360.0, le=360.0, allow_inf_nan=False)]
 _Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
@@ -199,18 +202,41 @@ class External(_Strict):
         return self.listen.removeprefix("tcp://")
 
 
+class Mpc(_Strict):
+    """Model predictive control (`law: mpc`, docs/control.md): each period, the valve duties of
+    the next `horizon` periods that minimise the predicted attitude and rate errors plus the
+    propellant; the first period's are applied."""
+
+    horizon: Annotated[int, Field(ge=1, le=MAX_HORIZON)] = Field(20, description="Control periods predicted.")
+    attitude_weight_per_rad2: Annotated[float, Field(gt=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        1.0, description="Cost of the attitude error, per rad² per period."
+    )
+    rate_weight_s2_per_rad2: Annotated[float, Field(ge=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        0.0, description="Cost of the rate error, per (rad/s)² per period."
+    )
+    propellant_weight_per_g: Annotated[float, Field(ge=0.0, le=1e12, allow_inf_nan=False)] = Field(
+        1.0, description="Cost of the propellant, per gram (a net force costs as much as twice the propellant of the pulse that makes it)."
+    )
+    terminal_weight: Annotated[float, Field(ge=0.0, le=1e6, allow_inf_nan=False)] = Field(
+        1.0, description="Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost."
+    )
+
+
 class Control(_Strict):
     """Closed-loop attitude control with the thrusters (docs/control.md)."""
 
     rate_hz: Annotated[float, Field(gt=0.0, le=MAX_RATE_HZ, allow_inf_nan=False)] = Field(
         10.0, description="Control rate, Hz: the law is sampled and its command held for 1/rate_hz s."
     )
-    law: Literal["pd", "external"] = Field(
-        "pd", description="pd: quaternion-feedback PD with gyroscopic compensation; external: flight software "
-        "over TCP (`impulso sil`, docs/sil.md)."
+    law: Literal["pd", "mpc", "external"] = Field(
+        "pd",
+        description="pd: quaternion-feedback PD with gyroscopic compensation, allocated at least propellant; "
+        "mpc: model predictive control over `mpc.horizon` periods (its terminal cost uses `gains`); external: "
+        "flight software over TCP (`impulso sil`, docs/sil.md).",
     )
     external: External | None = Field(None, description="law: external: where and how to meet the flight software.")
     gains: Gains = Field(default_factory=Gains)
+    mpc: Mpc = Field(default_factory=Mpc, description="`law: mpc`: its horizon and weights.")
     modulation: Modulation = Field(
         default_factory=lambda: Remainder(kind="remainder"),
         description="remainder: pulses of the asked length, none shorter than min_on_time_s; pwpf: whole periods "
@@ -240,6 +266,8 @@ class Control(_Strict):
                 "gains",
                 "bandwidth_hz",
             )
+        if self.law == "mpc" and self.modulation.kind == "pwpf":
+            raise Rule("law: mpc plans pulses for the remainder modulator; PWPF would fire others", "modulation")
         if self.law != "external" and not self.modes:
             raise Rule("must list at least one mode (or law: external)", "modes")
         if self.law == "external" and self.external is None:

@@ -393,14 +393,16 @@ export interface components {
             rate_hz: number;
             /**
              * Law
-             * @description pd: quaternion-feedback PD with gyroscopic compensation; external: flight software over TCP (`impulso sil`, docs/sil.md).
+             * @description pd: quaternion-feedback PD with gyroscopic compensation, allocated at least propellant; mpc: model predictive control over `mpc.horizon` periods (its terminal cost uses `gains`); external: flight software over TCP (`impulso sil`, docs/sil.md).
              * @default pd
              * @enum {string}
              */
-            law: "pd" | "external";
+            law: "pd" | "mpc" | "external";
             /** @description law: external: where and how to meet the flight software. */
             external?: components["schemas"]["External"] | null;
             gains?: components["schemas"]["Gains"];
+            /** @description `law: mpc`: its horizon and weights. */
+            mpc?: components["schemas"]["Mpc"];
             /**
              * Modulation
              * @description remainder: pulses of the asked length, none shorter than min_on_time_s; pwpf: whole periods from a filter and a Schmitt trigger.
@@ -713,6 +715,44 @@ export interface components {
              * @enum {string}
              */
             attitude: "nonlinear" | "thesis_linear";
+        };
+        /**
+         * Mpc
+         * @description Model predictive control (`law: mpc`, docs/control.md): each period, the valve duties of
+         *     the next `horizon` periods that minimise the predicted attitude and rate errors plus the
+         *     propellant; the first period's are applied.
+         */
+        Mpc: {
+            /**
+             * Horizon
+             * @description Control periods predicted.
+             * @default 20
+             */
+            horizon: number;
+            /**
+             * Attitude Weight Per Rad2
+             * @description Cost of the attitude error, per rad² per period.
+             * @default 1
+             */
+            attitude_weight_per_rad2: number;
+            /**
+             * Rate Weight S2 Per Rad2
+             * @description Cost of the rate error, per (rad/s)² per period.
+             * @default 0
+             */
+            rate_weight_s2_per_rad2: number;
+            /**
+             * Propellant Weight Per G
+             * @description Cost of the propellant, per gram (a net force costs as much as twice the propellant of the pulse that makes it).
+             * @default 1
+             */
+            propellant_weight_per_g: number;
+            /**
+             * Terminal Weight
+             * @description Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost.
+             * @default 1
+             */
+            terminal_weight: number;
         };
         /**
          * Orbit

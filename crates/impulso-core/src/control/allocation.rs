@@ -16,7 +16,7 @@
 //! updates the right-hand side.
 //!
 //! It is solved exactly by a dual simplex warm-started from the last period's basis
-//! (simplex.rs: about a microsecond, no pivot when the same thrusters stay the answer); should it
+//! (simplex.rs: a third of a microsecond, no pivot when the same thrusters stay the answer); should it
 //! fail its own checks, Clarabel (an interior-point solver, the reference of the tests) answers
 //! that period instead, and the fallback is counted.
 
@@ -32,7 +32,7 @@ use crate::error::{Error, Result};
 const SHORTFALL_WEIGHT: f64 = 100.0;
 /// Weight of a unit of normalised net force: below the torque, above the propellant of one
 /// thruster's pulse, so that a pure couple is preferred to a cheaper pulse that pushes.
-const FORCE_WEIGHT: f64 = 2.0;
+pub(super) const FORCE_WEIGHT: f64 = 2.0;
 
 pub struct Allocator {
     n: usize,
@@ -47,8 +47,9 @@ pub struct Allocator {
     b: Vec<f64>,
     /// Duties of the last solve.
     pub duty: Vec<f64>,
-    /// Solves, and those the simplex left to Clarabel.
+    /// Solves, the simplex's pivots over them, and the solves it left to Clarabel.
     pub solves: u64,
+    pub pivots: u64,
     pub fallbacks: u64,
 }
 
@@ -131,6 +132,7 @@ impl Allocator {
             b,
             duty: vec![0.0; n],
             solves: 0,
+            pivots: 0,
             fallbacks: 0,
         })
     }
@@ -151,16 +153,14 @@ impl Allocator {
         if let Some(s) = &mut self.simplex {
             let (ts, fs) = (self.torque_scale, self.force_scale);
             let b = [tau_b.x / ts, tau_b.y / ts, tau_b.z / ts, f_b.x / fs, f_b.y / fs, f_b.z / fs];
-            match s.solve(&b) {
-                Ok(x) => {
-                    self.duty.copy_from_slice(&x[..self.n]);
-                    return Ok(&self.duty);
-                }
-                Err(_) => {
-                    self.fallbacks += 1;
-                    s.reset();
-                }
+            let solved = s.solve(&b).is_ok();
+            self.pivots += s.pivots as u64;
+            if solved {
+                self.duty.copy_from_slice(&s.x[..self.n]);
+                return Ok(&self.duty);
             }
+            self.fallbacks += 1;
+            s.reset();
         }
         self.solve_reference_with_force(tau_b, f_b)
     }
@@ -170,6 +170,14 @@ impl Allocator {
     pub fn set_max_pivots(&mut self, pivots: usize) {
         if let Some(s) = &mut self.simplex {
             s.max_pivots = pivots;
+        }
+    }
+
+    /// Pivots before Bland's smallest-index rule replaces the largest-infeasibility and
+    /// largest-pivot choices (50 by default; 0 tests that rule alone).
+    pub fn set_bland_after(&mut self, pivots: usize) {
+        if let Some(s) = &mut self.simplex {
+            s.bland_after = pivots;
         }
     }
 

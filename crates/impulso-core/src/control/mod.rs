@@ -14,6 +14,7 @@ pub mod external;
 pub mod law;
 pub mod modulation;
 pub mod sensors;
+pub mod mpc;
 pub mod simplex;
 pub mod wire;
 
@@ -30,6 +31,8 @@ use external::{External, ExternalSpec};
 use law::{Gains, Goal};
 use modulation::{ModulationSpec, Modulator};
 use sensors::{SensorSpec, Sensors};
+pub use mpc::{Law, MpcSpec};
+use mpc::Mpc;
 
 /// ωn·T above which a sampled PD loop is refused: the hold of one period then adds too much
 /// phase lag (at ωn·T = 0.5 the zero-order hold alone costs 14° of margin at crossover).
@@ -135,6 +138,9 @@ pub struct ControlSpec {
     #[serde(default)]
     pub min_on_time: f64,
     pub modes: Vec<ModeSpec>,
+    /// The law that turns the error into duties: PD and allocation, or model predictive control.
+    #[serde(default)]
+    pub law: Law,
     /// Explicit gains per body axis, N·m/rad and N·m·s/rad, in place of ωn and ζ.
     #[serde(default)]
     pub kp: Option<[f64; 3]>,
@@ -199,6 +205,9 @@ impl ControlSpec {
             _ => return Err(Error::invalid("control.kp", "and kd come together")),
         }
         self.modulation.validate()?;
+        if matches!(self.law, Law::Mpc(_)) && self.modulation != ModulationSpec::Remainder {
+            return Err(Error::invalid("control.modulation", "law: mpc plans pulses for the remainder modulator"));
+        }
         self.sensors.validate()?;
         if let Some(nominal) = &self.nominal_thrusters {
             if nominal.len() != thrusters {
@@ -241,6 +250,9 @@ impl ControlSpec {
                 return Err(Error::invalid(format!("control.modes[{k}].q_ref_from_target"), "must be a unit quaternion"));
             }
         }
+        if let Law::Mpc(mpc) = &self.law {
+            mpc.validate()?;
+        }
         Ok(())
     }
 }
@@ -259,6 +271,9 @@ pub struct ControlReport {
     pub burn_dv: Vec<f64>,
     /// The `external` law's exchanges.
     pub external: Option<external::ExternalReport>,
+    /// Periods a solver left to its fallback: the allocation's simplex to Clarabel, the model
+    /// predictive control to the PD law.
+    pub fallbacks: u64,
 }
 
 pub struct Controller {
@@ -267,6 +282,7 @@ pub struct Controller {
     /// What the allocation believes: each thruster's torque, force and cost, body axes.
     nominal: Vec<Thruster>,
     allocator: Allocator,
+    mpc: Option<Mpc>,
     modulator: Modulator,
     sensors: Sensors,
     failures: Vec<FailureSpec>,
@@ -323,7 +339,8 @@ fn most_force_along(allocator: &mut Allocator, thrusters: &[Thruster], axis_b: &
 
 impl Controller {
     /// `thrusters`: the real ones; `com_b`: the centre of mass the nominal table is taken about.
-    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec]) -> Result<Self> {
+    /// `inertia_b`: the inertia at the start (the model predictive control's first model).
+    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec], inertia_b: &Matrix3<f64>) -> Result<Self> {
         let nominal: Vec<Thruster> = match &spec.nominal_thrusters {
             Some(table) => table.iter().map(|t| Thruster::from_spec(t, com_b)).collect(),
             None => thrusters.to_vec(),
@@ -332,6 +349,16 @@ impl Controller {
         let gains = match (spec.kp, spec.kd) {
             (Some(kp), Some(kd)) => Gains::Explicit { kp: Vector3::from(kp), kd: Vector3::from(kd) },
             _ => Gains::Bandwidth { natural_frequency: spec.natural_frequency, damping: spec.damping },
+        };
+        let mpc = match &spec.law {
+            Law::Pd => None,
+            Law::Mpc(m) => {
+                let torques: Vec<_> = nominal.iter().map(|t| t.torque_b).collect();
+                let forces: Vec<_> = nominal.iter().map(|t| t.force_b).collect();
+                let flow: Vec<_> = nominal.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+                let shape = mpc::Gains { natural_frequency: spec.natural_frequency, damping: spec.damping };
+                Some(Mpc::new(m, &shape, spec.period, &torques, &forces, &flow, inertia_b)?)
+            }
         };
         let mut allocator = allocator_for(&nominal, 0)?;
         // Every burn's push is known before the run: a burn the layout cannot give fails now.
@@ -345,6 +372,7 @@ impl Controller {
             spec: spec.clone(),
             gains,
             allocator,
+            mpc,
             nominal,
             burn_forces,
             modulator: Modulator::new(n, spec.min_on_time, spec.modulation),
@@ -359,7 +387,7 @@ impl Controller {
             burn_force: 0.0,
             burn_done: 0.0,
             active: None,
-            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new(), external: None },
+            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new(), external: None, fallbacks: 0 },
             torque_cmd: Vector3::zeros(),
         })
     }
@@ -482,11 +510,21 @@ impl Controller {
         if m.mode == ModeKind::Burn && self.burn_done < m.dv && active.error(t, &r, &v, &q) <= m.align {
             force_b = axis_b * self.burn_force.min((m.dv - self.burn_done) * mass / span);
         }
-        let duty = self.allocator.solve_with_force(&(tau - self.stuck_on_torque_b), &force_b).map_err(|e| match e {
-            Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
-            other => other,
-        })?;
-        self.duty.copy_from_slice(duty);
+        // MPC: its first period's duties, or (should it fail) the PD law's allocation.
+        let mpc_torque = match self.mpc.as_mut() {
+            Some(mpc) if force_b == Vector3::zeros() => mpc.tick(&active, &goal, t, &r, &v, &q, &w, inertia_b, self.modulator.owed(), &mut self.duty),
+            _ => None,
+        };
+        if let Some(torque) = mpc_torque {
+            self.torque_cmd = torque;
+        } else {
+            let duty = self.allocator.solve_with_force(&(tau - self.stuck_on_torque_b), &force_b).map_err(|e| match e {
+                Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
+                other => other,
+            })?;
+            self.duty.copy_from_slice(duty);
+        }
+        self.report.fallbacks = self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
         self.modulator.on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {
             *o = o.min(span); // the run ends mid-pulse

@@ -63,6 +63,12 @@ impl Modulator {
         self.open.fill(false);
     }
 
+    /// The remainder trigger's on-time asked and not yet given, s, per thruster (each below
+    /// the minimum); the model predictive control counts it as given (it uses no PWPF).
+    pub fn owed(&self) -> &[f64] {
+        &self.state
+    }
+
     /// On-times, s, for duties `duty` over a period `period`, written into `on`.
     pub fn on_times(&mut self, duty: &[f64], period: f64, on: &mut [f64]) {
         match self.spec {

@@ -1,7 +1,7 @@
 //! Closed-loop attitude control (docs/control.md): a 3U CubeSat with the cube8 thrusters of
 //! 10 mN, Isp 60 s, at 10 Hz, detumbling and holding LVLH.
 
-use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::control::{ControlSpec, Law, ModeKind, ModeSpec, TargetFrame};
 use impulso_core::constants::G0;
 use impulso_core::spec::Problem;
 use impulso_core::thrusters::cube8;

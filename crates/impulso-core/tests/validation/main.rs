@@ -10,6 +10,7 @@ mod common;
 mod earth_orientation;
 mod elements;
 mod integrators;
+mod mpc;
 mod propagation;
 mod thesis;
 mod thesis_linear;
