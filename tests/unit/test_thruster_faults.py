@@ -218,3 +218,23 @@ def test_ramps_need_the_nonlinear_model():
     with pytest.raises(ScenarioError) as info:
         _with(d, ramp_up_s=0.01)
     assert any(i.field == "thrusters.ramp_up_s" for i in info.value.issues)
+
+
+def test_point_turns_a_body_axis_to_the_sun():
+    d = _controlled(modes=[{"at_s": 0.0, "mode": "point", "axis_b": [0, 0, -1], "toward": "sun"}])
+    d["duration_s"] = 300.0
+    d["control"]["gains"] = {"bandwidth_hz": 0.05}
+    res = impulso.simulate(impulso.Scenario.from_dict(d))
+    c = res.columns
+    assert c["attitude_error_deg"][-1] < 0.5
+    # independently: body −z in ECI against ERFA's Sun at the run's end
+    erfa = pytest.importorskip("erfa")
+    w, x, y, z = (c[k][-1] for k in ("qw", "qx", "qy", "qz"))
+    minus_z_eci = -np.array([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)])
+    epoch = res.problem["earth_orientation"]["tt0_days"]
+    jd_tt = 2451545.0 + epoch[0] + epoch[1] + c["t_s"][-1] / 86400.0
+    heliocentric, _ = erfa.epv00(jd_tt, 0.0)
+    sun = -np.asarray(heliocentric["p"], float) * 1.495978707e11
+    r = np.array([c["x_m"][-1], c["y_m"][-1], c["z_m"][-1]])
+    to_sun = (sun - r) / np.linalg.norm(sun - r)
+    assert math.degrees(math.acos(np.clip(minus_z_eci @ to_sun, -1, 1))) < 0.5

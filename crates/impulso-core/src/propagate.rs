@@ -387,7 +387,8 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
             run.finish(started, None)
         }
         Some(spec) => {
-            let mut controller = Controller::new(spec, &run.thrusters, &Vector3::from(p.com_b), &p.failures, &Matrix3::from(p.inertia_b).transpose())?;
+            let tt0 = p.earth_orientation.as_ref().map(|e| e.tt0_days);
+            let mut controller = Controller::new(spec, &run.thrusters, &Vector3::from(p.com_b), &p.failures, &Matrix3::from(p.inertia_b).transpose(), tt0)?;
             let rows = run.rec.times.len();
             run.rec.table = std::mem::take(&mut run.rec.table).with_control(rows);
             controlled(&mut run, &mut controller, &segs)?;

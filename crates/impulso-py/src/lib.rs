@@ -235,6 +235,14 @@ fn itrf_from_geodetic(lat: f64, lon: f64, height: f64) -> [f64; 3] {
 
 /// Raises what a panic in the core becomes (for the tests of that path: the core has no
 /// panic left to trigger on purpose).
+/// The Sun from the Earth in GCRF: (unit vector, distance m) at `t_tt_centuries` Julian
+/// centuries of TT since J2000 (the core's analytic series, environment/sun.rs).
+#[pyfunction]
+fn sun_gcrf(t_tt_centuries: f64) -> ([f64; 3], f64) {
+    let (u, r) = impulso_core::environment::sun::sun_gcrf(t_tt_centuries);
+    (u.into(), r)
+}
+
 #[pyfunction]
 fn _panic_probe() -> PyResult<()> {
     impulso_core::error::catch_panic(|| -> impulso_core::Result<()> { panic!("probe") }).map_err(to_py)
@@ -258,6 +266,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(state_gcrf_from_itrf, m)?)?;
     m.add_function(wrap_pyfunction!(geodetic_from_itrf, m)?)?;
     m.add_function(wrap_pyfunction!(itrf_from_geodetic, m)?)?;
+    m.add_function(wrap_pyfunction!(sun_gcrf, m)?)?;
     m.add_function(wrap_pyfunction!(_panic_probe, m)?)?;
     m.add("MU_EARTH", impulso_core::constants::MU_EARTH)?;
     m.add("R_EARTH", impulso_core::constants::R_EARTH)?;

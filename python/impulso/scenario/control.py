@@ -69,8 +69,9 @@ class _Pointing(_Mode):
     axis_b: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [1.0, 0.0, 0.0], description="The body axis to point (body axes; normalised)."
     )
-    toward: Literal["velocity", "anti_velocity", "nadir", "zenith", "inertial"] = Field(
-        "velocity", description="What it points at; `inertial` takes `direction_eci`."
+    toward: Literal["velocity", "anti_velocity", "nadir", "zenith", "inertial", "sun"] = Field(
+        "velocity", description="What it points at; `inertial` takes `direction_eci`; `sun` the Sun seen from the "
+        "vehicle at orbit.epoch plus the run's time (an analytic ephemeris good to an arcminute)."
     )
     direction_eci: Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [1.0, 0.0, 0.0], description="`toward: inertial`: the direction in ECI (normalised)."

@@ -313,11 +313,11 @@ export interface components {
             axis_b?: number[];
             /**
              * Toward
-             * @description What it points at; `inertial` takes `direction_eci`.
+             * @description What it points at; `inertial` takes `direction_eci`; `sun` the Sun seen from the vehicle at orbit.epoch plus the run's time (an analytic ephemeris good to an arcminute).
              * @default velocity
              * @enum {string}
              */
-            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial";
+            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial" | "sun";
             /**
              * Direction Eci
              * @description `toward: inertial`: the direction in ECI (normalised).
@@ -789,11 +789,11 @@ export interface components {
             axis_b?: number[];
             /**
              * Toward
-             * @description What it points at; `inertial` takes `direction_eci`.
+             * @description What it points at; `inertial` takes `direction_eci`; `sun` the Sun seen from the vehicle at orbit.epoch plus the run's time (an analytic ephemeris good to an arcminute).
              * @default velocity
              * @enum {string}
              */
-            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial";
+            toward: "velocity" | "anti_velocity" | "nadir" | "zenith" | "inertial" | "sun";
             /**
              * Direction Eci
              * @description `toward: inertial`: the direction in ECI (normalised).

@@ -23,6 +23,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 use crate::failures::{self, FailureSpec};
+use crate::environment::sun;
 use crate::frames::dcm_lvlh_from_eci;
 use crate::spec::ThrusterSpec;
 use crate::thrusters::Thruster;
@@ -59,6 +60,8 @@ pub enum Toward {
     Zenith,
     /// `direction_eci`.
     Inertial,
+    /// The Sun (environment/sun.rs), seen from the vehicle.
+    Sun,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -301,6 +304,8 @@ pub struct Controller {
     burn_done: f64,
     /// Per mode: a burn's most force along its axis, N (0 for other modes).
     burn_forces: Vec<f64>,
+    /// TT at t = 0, Julian centuries since J2000 (NaN when the problem has no epoch).
+    tt0: f64,
     /// The mode in force, for the time series.
     pub active: Option<ActiveMode>,
     pub report: ControlReport,
@@ -340,7 +345,14 @@ fn most_force_along(allocator: &mut Allocator, thrusters: &[Thruster], axis_b: &
 impl Controller {
     /// `thrusters`: the real ones; `com_b`: the centre of mass the nominal table is taken about.
     /// `inertia_b`: the inertia at the start (the model predictive control's first model).
-    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec], inertia_b: &Matrix3<f64>) -> Result<Self> {
+    /// `tt0_days`: TT at t = 0 as whole days and a fraction since J2000 (the epoch), if known.
+    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec], inertia_b: &Matrix3<f64>, tt0_days: Option<[f64; 2]>) -> Result<Self> {
+        let tt0 = tt0_days.map_or(f64::NAN, |[whole, fraction]| (whole + fraction) / 36_525.0);
+        if let Some(k) = spec.modes.iter().position(|m| m.toward == Toward::Sun && matches!(m.mode, ModeKind::Point | ModeKind::Burn)) {
+            if tt0.is_nan() {
+                return Err(Error::invalid(format!("control.modes[{k}].toward"), "the Sun needs the epoch (the problem's earth_orientation)"));
+            }
+        }
         let nominal: Vec<Thruster> = match &spec.nominal_thrusters {
             Some(table) => table.iter().map(|t| Thruster::from_spec(t, com_b)).collect(),
             None => thrusters.to_vec(),
@@ -375,6 +387,7 @@ impl Controller {
             mpc,
             nominal,
             burn_forces,
+            tt0,
             modulator: Modulator::new(n, spec.min_on_time, spec.modulation),
             sensors: Sensors::new(&spec.sensors),
             failures: if spec.knows_failures { failures.to_vec() } else { Vec::new() },
@@ -410,7 +423,7 @@ impl Controller {
         let w_true = Vector3::new(y[10], y[11], y[12]);
         let (q, w) = self.sensors.measure(&q_true, &w_true);
         let current = self.spec.modes.iter().rposition(|m| m.start <= t);
-        self.active = current.map(|k| ActiveMode { spec: self.spec.modes[k], slew_start: None });
+        self.active = current.map(|k| ActiveMode { spec: self.spec.modes[k], slew_start: None, tt0: self.tt0 });
         let mode = self.active.map_or(f64::NAN, |a| a.index());
         let q = q.into_inner();
         let sensors: [f64; wire::SENSOR_FIELDS] =
@@ -494,7 +507,7 @@ impl Controller {
         if m.mode == ModeKind::Slew && self.slew_start.is_none() {
             self.slew_start = Some(reference_frame(m, &r, &v).0.inverse() * q);
         }
-        let active = ActiveMode { spec: *m, slew_start: self.slew_start };
+        let active = ActiveMode { spec: *m, slew_start: self.slew_start, tt0: self.tt0 };
         self.active = Some(active);
         let goal = active.goal(t, &r, &v, &q);
         let (tau, _) = law::command(&goal, &self.gains, inertia_b, &q, &w);
@@ -562,6 +575,8 @@ fn reference_frame(m: &ModeSpec, r: &Vector3<f64>, v: &Vector3<f64>) -> (UnitQua
 pub struct ActiveMode {
     pub spec: ModeSpec,
     slew_start: Option<UnitQuaternion<f64>>,
+    /// TT at t = 0, Julian centuries since J2000 (NaN without an epoch): for the Sun.
+    tt0: f64,
 }
 
 impl ActiveMode {
@@ -595,6 +610,11 @@ impl ActiveMode {
                     Toward::AntiVelocity => (-v.normalize(), r.cross(v) / r.norm_squared()),
                     Toward::Nadir => (-r.normalize(), r.cross(v) / r.norm_squared()),
                     Toward::Zenith => (r.normalize(), r.cross(v) / r.norm_squared()),
+                    // The Sun turns a degree a day: its rate is not worth feeding forward.
+                    Toward::Sun => {
+                        let (u, distance) = sun::sun_gcrf(self.tt0 + t / (86_400.0 * 36_525.0));
+                        ((u * distance - r).normalize(), Vector3::zeros())
+                    }
                 };
                 let axis_eci = q_eci_from_b.transform_vector(&Vector3::from(m.axis_b));
                 let turn = UnitQuaternion::rotation_between(&axis_eci, &d).unwrap_or_else(|| {

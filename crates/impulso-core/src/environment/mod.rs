@@ -5,3 +5,4 @@
 pub mod earth_orientation;
 pub mod geodetic;
 pub mod lagrange;
+pub mod sun;
