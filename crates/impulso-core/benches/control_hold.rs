@@ -46,6 +46,7 @@ fn problem() -> Problem {
         min_altitude: 0.0,
         control: Some(ControlSpec { period: 0.1, natural_frequency: 0.1, damping: 0.9, min_on_time: 0.01, modes: vec![hold], ..Default::default() }),
         failures: vec![],
+        output_times: None,
     }
 }
 

@@ -66,6 +66,7 @@ fn day_problem(method: Method) -> Problem {
         min_altitude: 0.0,
         control: None,
         failures: vec![],
+        output_times: None,
     }
 }
 

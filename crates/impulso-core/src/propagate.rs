@@ -78,6 +78,15 @@ pub fn output_times(duration: f64, output_step: f64) -> Vec<f64> {
     times
 }
 
+/// The times a caller chose (validated: ascending, within the run), the last one `duration`.
+fn chosen_times(given: &[f64], duration: f64) -> Vec<f64> {
+    let mut times = given.to_vec();
+    if times.last() != Some(&duration) {
+        times.push(duration);
+    }
+    times
+}
+
 /// The output table, progress and cancel: what the propagation shows its caller, behind the
 /// integrator's wake time so that the step loop holds none of it.
 struct Recorder<'c, 'a> {
@@ -95,7 +104,10 @@ struct Recorder<'c, 'a> {
 
 impl<'c, 'a> Recorder<'c, 'a> {
     fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Self {
-        let times = output_times(p.duration, p.output_step);
+        let times = match &p.output_times {
+            Some(given) => chosen_times(given, p.duration),
+            None => output_times(p.duration, p.output_step),
+        };
         Recorder {
             table: Table::with_capacity(times.len()),
             times,

@@ -140,6 +140,10 @@ pub struct Problem {
     /// Valves stuck off or on from a given time (on hand-written firings and control alike).
     #[serde(default)]
     pub failures: Vec<crate::failures::FailureSpec>,
+    /// When given, rows at these times only (ascending, within 0..=duration) and always one at
+    /// `duration`, instead of every `output_step`: a campaign wants the figures, not the series.
+    #[serde(default)]
+    pub output_times: Option<Vec<f64>>,
 }
 
 /// The most output rows a problem may ask for (4 GB of table).
@@ -190,6 +194,20 @@ impl Problem {
                 "output_step",
                 format!("gives {rows:.3e} output rows; at most {MAX_OUTPUT_ROWS} (raise output_step or shorten duration)"),
             ));
+        }
+        if let Some(times) = &self.output_times {
+            if times.len() > MAX_OUTPUT_ROWS {
+                return Err(Error::invalid("output_times", format!("at most {MAX_OUTPUT_ROWS} times")));
+            }
+            finite_all("output_times", times)?;
+            for (k, &t) in times.iter().enumerate() {
+                if !(0.0..=self.duration).contains(&t) {
+                    return Err(Error::invalid(format!("output_times[{k}]"), "must be within 0..=duration"));
+                }
+                if k > 0 && !(t > times[k - 1]) {
+                    return Err(Error::invalid(format!("output_times[{k}]"), "must be greater than the time before it"));
+                }
+            }
         }
         positive("body.mu", self.body.mu)?;
         positive("body.radius", self.body.radius)?;

@@ -130,6 +130,7 @@ def compile_scenario(s: Scenario) -> dict:
         "failures": [
             {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck} for f in s.thrusters.failures
         ],
+        "output_times": None,  # a row every output_step; a campaign asks for a few chosen times instead
     }
 
 

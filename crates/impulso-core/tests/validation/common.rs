@@ -63,6 +63,7 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         min_altitude: 0.0,
         control: None,
         failures: vec![],
+        output_times: None,
     }
 }
 

@@ -58,6 +58,34 @@ fn propagation_output_grid_lands_on_duration() {
 }
 
 #[test]
+fn propagation_chosen_output_times_give_the_grid_rows_at_those_times() {
+    // A campaign asks for a few rows; they are the full grid's rows at the same times (dense
+    // output does not move the steps), and the last one is always at the end of the run.
+    let full = run(&thesis(&[(1, 5.0, 5.05)]));
+    let mut p = thesis(&[(1, 5.0, 5.05)]);
+    p.output_times = Some(vec![0.0, 2.5, 5.02]);
+    let few = run(&p);
+    assert_eq!(col(&few.table, "t_s"), vec![0.0, 2.5, 5.02, 10.0]);
+    assert_eq!(few.table.thrusters_on, vec![0, 0, 1, 0]);
+    let ts = col(&full.table, "t_s");
+    for name in ["wy_rad_s", "x_m", "yaw_deg", "a_m"] {
+        let (a, b) = (col(&full.table, name), col(&few.table, name));
+        for (k, t) in [0.0, 2.5, 5.02, 10.0].iter().enumerate() {
+            let row = ts.iter().position(|x| (x - t).abs() < 1e-12).unwrap();
+            let scale = a[row].abs().max(1e-12);
+            assert!((a[row] - b[k]).abs() <= 1e-12 * scale.max(1.0), "{name} at {t}: {} vs {}", a[row], b[k]);
+        }
+    }
+    assert_eq!(few.delta_v, full.delta_v);
+    for bad in [vec![1.0, 1.0], vec![-1.0], vec![11.0], vec![f64::NAN]] {
+        let mut q = thesis(&[]);
+        q.output_times = Some(bad.clone());
+        let err = propagate(&q, &mut Control::default()).unwrap_err();
+        assert!(err.to_string().contains("output_times"), "{bad:?}: {err}");
+    }
+}
+
+#[test]
 fn propagation_propellant_follows_isp_and_inertia_scales() {
     let mut p = thesis(&[(1, 1.0, 3.0), (6, 1.0, 3.0)]);
     for t in &mut p.thrusters {
