@@ -52,11 +52,13 @@ test-web:
 
 schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema
+	$(BIN)/python -m impulso.campaign.schema_export schema
 	$(BIN)/python -m impulso.server.openapi_export schema
 	$(MAKE) -C web gen
 
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
+	$(BIN)/python -m impulso.campaign.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
 
 # docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py

@@ -84,16 +84,21 @@ def scenario_from_text(text: str, source: str = "scenario"):
     return scenario_from_data(load_yaml(text, source))  # JSON is YAML
 
 
+def read_text(p: Path, kind: str = "scenario", field: str = "") -> str:
+    """A UTF-8 file's text; a missing or unreadable file is a `ScenarioError` at `field`."""
+    try:
+        return p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise ScenarioError(FieldIssue(field, f"{p}: no such file")) from None
+    except IsADirectoryError:
+        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file")) from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e})")) from None
+
+
 def scenario_from_file(path: Any):
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise ScenarioError(FieldIssue("", f"{p}: no such file")) from None
-    except IsADirectoryError:
-        raise ScenarioError(FieldIssue("", f"{p}: is a directory, not a scenario file")) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(FieldIssue("", f"{p}: cannot be read ({e})")) from None
+    text = read_text(p)
     if p.suffix.lower() == ".json":
         try:
             data = json.loads(text)

@@ -31,17 +31,19 @@ def scenario_schema() -> dict:
     return out
 
 
-def render() -> str:
-    return json.dumps(scenario_schema(), indent=2, ensure_ascii=False, sort_keys=False) + "\n"
+def render(make=scenario_schema) -> str:
+    return json.dumps(make(), indent=2, ensure_ascii=False, sort_keys=False) + "\n"
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m impulso.scenario.schema_export", description=__doc__.splitlines()[0])
+def main(argv: list[str] | None = None, *, filename: str = FILENAME, make=scenario_schema, prog: str = __name__) -> int:
+    """Write `filename` in the directory given, or with --check say whether it is stale (the
+    dispersions file's schema takes the same command with its own `make`)."""
+    ap = argparse.ArgumentParser(prog=f"python -m {prog}", description=f"Write or check {filename}.")
     ap.add_argument("--check", action="store_true", help="fail if the file differs from what would be written")
     ap.add_argument("directory", nargs="?", default="schema", type=Path)
     args = ap.parse_args(argv)
-    path = args.directory / FILENAME
-    text = render()
+    path = args.directory / filename
+    text = render(make)
     if args.check:
         current = path.read_text(encoding="utf-8") if path.exists() else ""
         if current != text:

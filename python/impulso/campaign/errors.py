@@ -1,0 +1,18 @@
+"""A dispersions file that breaks a rule: a `ScenarioError` (the commands exit 2 with it) whose
+field is the entry of the dispersions file (`vary.spacecraft.mass_kg`), not of the scenario."""
+
+from __future__ import annotations
+
+from impulso.errors import FieldIssue, ScenarioError
+
+
+class DispersionError(ScenarioError):
+    def __init__(self, where: str, reason: str):
+        super().__init__(FieldIssue(where, reason))
+
+
+class CampaignDirError(ScenarioError):
+    """The output directory cannot take this campaign (another campaign is there, or nothing to resume)."""
+
+    def __init__(self, reason: str):
+        super().__init__(FieldIssue("--out", reason))
