@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from impulso.cli import commands, layout, plan
+from impulso.cli import commands, layout, mc, plan
 from impulso.cli.run import run
 
 app = typer.Typer(
@@ -24,6 +24,7 @@ app.command("maneuver")(commands.maneuver)
 app.command("validate")(commands.validate)
 app.command("layout")(layout.layout)
 app.command("plan")(plan.plan)
+app.command("mc")(mc.mc)
 app.command("serve")(commands.serve)
 
 

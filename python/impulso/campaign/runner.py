@@ -1,0 +1,256 @@
+"""`run_campaign`: the chunks of a campaign on dask.distributed, saved as they finish, then
+assembled into samples.parquet, summary.json and mc_report.png (docs/campaigns.md).
+
+The output directory holds the campaign's identity (`campaign.json`) and one Parquet file per
+finished chunk (`chunks/`), each written under a temporary name and renamed when complete. So:
+- a worker that dies takes only its running chunks with it, and the scheduler runs them again
+  (a chunk is a pure function of its range): nothing lost, nothing twice;
+- an interrupted campaign resumes with `resume=True`, running only the chunks not on disk;
+- the final files are assembled from the chunk files, checked to hold every sample exactly once.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Callable
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+from impulso.campaign.chunk import CampaignSpec, run_chunk, schema
+from impulso.campaign.dispersions import Dispersions, Target
+from impulso.campaign.errors import CampaignDirError
+from impulso.campaign.plan import Plan, build_plan
+from impulso.scenario import Scenario
+
+IDENTITY = "campaign.json"
+CHUNKS = "chunks"
+SAMPLES = "samples.parquet"
+SUMMARY = "summary.json"
+REPORT = "mc_report.png"
+# Chunks per worker thread: enough that a slow or lost chunk is a small part of the work and the
+# progress bar moves, few enough that the scheduler's per-task cost (about 1 ms) stays small.
+CHUNKS_PER_THREAD = 4
+MAX_CHUNK = 2000
+
+
+@dataclass
+class Outcome:
+    out_dir: Path
+    samples: int
+    chunks: int
+    computed_chunks: int  # run by this call (the others were on disk already)
+    wall_time_s: float
+    summary: dict
+
+
+def nominal_target(scenario: Scenario) -> Target:
+    """The undispersed run's final attitude relative to LVLH; its initial attitude when that
+    run fails (a campaign about reentries still measures every sample from one target)."""
+    from impulso.errors import ImpulsoError
+    from impulso.simulate import simulate
+
+    s = Scenario.model_validate({**scenario.to_dict(), "output_step_s": scenario.duration_s})
+    try:
+        row = simulate(s).columns
+    except ImpulsoError:
+        a = scenario.attitude
+        return Target(reference=a.reference, yaw_deg=a.yaw_deg, pitch_deg=a.pitch_deg, roll_deg=a.roll_deg)
+    return Target(reference="lvlh", yaw_deg=float(row["yaw_deg"][-1]), pitch_deg=float(row["pitch_deg"][-1]),
+                  roll_deg=float(row["roll_deg"][-1]))  # fmt: skip
+
+
+def make_spec(scenario: Scenario, dispersions: Dispersions, plan: Plan) -> CampaignSpec:
+    target = dispersions.target or nominal_target(scenario)
+    return CampaignSpec(
+        scenario_json=scenario.model_dump_json(),
+        dispersions_json=dispersions.model_dump_json(),
+        samples=plan.per_point,
+        seed=plan.seed,
+        target_json=target.model_dump_json(),
+    )
+
+
+def chunk_ranges(total: int, size: int) -> list[tuple[int, int]]:
+    return [(a, min(a + size, total)) for a in range(0, total, size)]
+
+
+def chunk_path(out_dir: Path, start: int, stop: int) -> Path:
+    return out_dir / CHUNKS / f"{start:09d}-{stop:09d}.parquet"
+
+
+def _identity(spec: CampaignSpec, total: int, chunk: int) -> dict:
+    return {"format": 1, **asdict(spec), "total_samples": total, "chunk_size": chunk}
+
+
+def _prepare_dir(out_dir: Path, identity: dict, resume: bool) -> dict:
+    """The identity the campaign runs under: this one, or on resume the one on disk (which must
+    describe the same campaign)."""
+    path = out_dir / IDENTITY
+    _check_dir(out_dir, resume)
+    if resume:
+        try:
+            old = json.loads(path.read_text(encoding="utf-8"))
+        except (OSError, ValueError) as e:
+            raise CampaignDirError(f"{path} cannot be read ({e})") from None
+        for key, what in (("scenario_json", "the scenario"), ("dispersions_json", "the dispersions"),
+                          ("samples", "the number of samples"), ("total_samples", "the number of samples"),
+                          ("seed", "the seed"), ("target_json", "the target")):  # fmt: skip
+            if old.get(key) != identity[key]:
+                raise CampaignDirError(f"{out_dir} holds another campaign ({what} differs): resume it with the same inputs")
+        return old
+    (out_dir / CHUNKS).mkdir(parents=True, exist_ok=True)
+    _write_atomic(path, json.dumps(identity, indent=2) + "\n")
+    return identity
+
+
+def _check_dir(out_dir: Path, resume: bool) -> None:
+    """Before any work: a new campaign needs a directory without one, a resumed one its directory."""
+    if out_dir.exists() and not out_dir.is_dir():
+        raise CampaignDirError(f"{out_dir} is a file, not a directory")
+    if resume and not (out_dir / IDENTITY).exists():
+        raise CampaignDirError(f"{out_dir} holds no campaign to resume (no {IDENTITY}); run without --resume")
+    if not resume and ((out_dir / IDENTITY).exists() or (out_dir / CHUNKS).exists()):
+        raise CampaignDirError(f"{out_dir} already holds a campaign: pass --resume to continue it, or choose another --out")
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    tmp.replace(path)
+
+
+def _save_chunk(out_dir: Path, start: int, stop: int, table: pa.Table) -> None:
+    path = chunk_path(out_dir, start, stop)
+    tmp = path.with_name(f".{path.name}.tmp")
+    pq.write_table(table, tmp, compression="zstd")
+    tmp.replace(path)
+
+
+def _done_chunks(out_dir: Path, ranges: list[tuple[int, int]]) -> set[tuple[int, int]]:
+    done = set()
+    for a, b in ranges:
+        p = chunk_path(out_dir, a, b)
+        if p.exists():
+            try:
+                if pq.read_metadata(p).num_rows == b - a:
+                    done.add((a, b))
+            except (OSError, pa.ArrowInvalid):
+                p.unlink(missing_ok=True)  # a torn file (the rename makes this rare): run it again
+    return done
+
+
+def local_cluster(workers: int | None = None):
+    """A LocalCluster of one single-threaded process per core; each process's core batch runs on
+    one thread, so the processes, not threads, share out the machine."""
+    import logging
+
+    from distributed import LocalCluster
+
+    n = workers or os.cpu_count() or 1
+    return LocalCluster(
+        n_workers=n,
+        threads_per_worker=1,
+        processes=True,
+        # A free port: the scheduler serves HTTP even without the dashboard, and 8787 may be taken.
+        dashboard_address=":0",
+        silence_logs=logging.ERROR,
+        env={"RAYON_NUM_THREADS": "1"},
+    )
+
+
+def run_campaign(
+    scenario: Scenario,
+    dispersions: Dispersions,
+    out_dir: str | Path,
+    *,
+    samples: int | None = None,
+    seed: int | None = None,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    chunk_size: int | None = None,
+    resume: bool = False,
+    report: bool = True,
+    progress: Callable[[int, int], None] | None = None,
+    on_chunk: Callable[[int, int], None] | None = None,
+    client=None,
+) -> Outcome:
+    """Run (or resume) a campaign; `progress(done, total)` counts samples, `on_chunk(start,
+    stop)` follows each chunk saved (the tests interrupt and kill workers from it)."""
+    from distributed import Client, as_completed
+
+    started = time.perf_counter()
+    out_dir = Path(out_dir)
+    plan = build_plan(scenario, dispersions, samples=samples, seed=seed)
+    _check_dir(out_dir, resume)
+    spec = make_spec(scenario, dispersions, plan)
+    total = plan.samples
+    own_cluster = own_client = None
+    if client is None:
+        own_cluster = None if scheduler else local_cluster(workers)
+        client = own_client = Client(scheduler or own_cluster, timeout="20s")
+    try:
+        threads = max(1, sum(client.nthreads().values()))
+        size = chunk_size or max(1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD))))
+        identity = _prepare_dir(out_dir, _identity(spec, total, size), resume)
+        size = identity["chunk_size"]  # a resumed campaign keeps its chunks
+        ranges = chunk_ranges(total, size)
+        done = _done_chunks(out_dir, ranges)
+        todo = [r for r in ranges if r not in done]
+        finished = sum(b - a for a, b in done)
+        if progress:
+            progress(finished, total)
+        # The spec is a few kB of JSON: it travels with each task, so a restarted worker has it too.
+        run = f"{os.getpid()}-{time.time_ns()}"
+        futures = {client.submit(run_chunk, spec, a, b, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
+        try:
+            for future in as_completed(futures):
+                a, b = futures[future]
+                table = future.result()
+                _save_chunk(out_dir, a, b, table)
+                finished += b - a
+                future.release()
+                if progress:
+                    progress(finished, total)
+                if on_chunk:
+                    on_chunk(a, b)
+        except BaseException:
+            client.cancel(list(futures))
+            raise
+        result = assemble(out_dir, plan, ranges, report=report, wall_time_s=time.perf_counter() - started,
+                          samples_run=sum(b - a for a, b in todo))
+        return Outcome(out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result)
+    finally:
+        if own_client is not None:
+            own_client.close()
+        if own_cluster is not None:
+            own_cluster.close()
+
+
+def assemble(out_dir: Path, plan: Plan, ranges: list[tuple[int, int]], *, report: bool, wall_time_s: float, samples_run: int) -> dict:
+    """samples.parquet, summary.json and mc_report.png from the chunk files."""
+    from impulso.campaign.summary import summarise
+
+    sch = schema(plan)
+    tables = [pq.read_table(chunk_path(out_dir, a, b), schema=sch) for a, b in ranges]
+    table = pa.concat_tables(tables) if tables else sch.empty_table()
+    samples = table.column("sample").to_numpy()
+    if len(samples) != plan.samples or not (samples == range(plan.samples)).all():
+        raise RuntimeError(f"the chunks hold {len(samples)} rows for {plan.samples} samples: a chunk is missing or doubled")
+    tmp = out_dir / f".{SAMPLES}.tmp"
+    pq.write_table(table, tmp, compression="zstd")
+    tmp.replace(out_dir / SAMPLES)
+    summary = summarise(table, plan, wall_time_s=wall_time_s, samples_run=samples_run)
+    _write_atomic(out_dir / SUMMARY, json.dumps(summary, indent=2, allow_nan=False) + "\n")
+    if report:
+        from impulso.campaign.report import render_report
+
+        tmp = out_dir / f".{REPORT}.tmp.png"
+        render_report(table, plan, summary, tmp)
+        tmp.replace(out_dir / REPORT)
+    return summary

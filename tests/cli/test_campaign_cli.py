@@ -1,0 +1,95 @@
+"""`impulso mc` end to end: the three results, the warning about invalid draws, resume of a
+finished campaign, and bad input (exit 2, naming the entry or the option) before any work."""
+
+from __future__ import annotations
+
+import json
+
+import pyarrow.parquet as pq
+import pytest
+import yaml
+
+from impulso import presets
+
+pytestmark = pytest.mark.timeout(120)
+
+DISPERSIONS = {
+    "samples": 24,
+    "seed": 9,
+    "vary": {
+        "spacecraft.mass_kg": {"normal": {"sigma": 5}},  # wide: about 16 % of the draws are invalid
+        "firings[0].start_s": {"jitter": {"sigma_s": 0.01}},
+    },
+    "grid": {"thrusters.thrust_N": [0.5, 1.0]},
+}
+
+
+@pytest.fixture
+def files(tmp_path):
+    scenario = tmp_path / "thesis.yaml"
+    scenario.write_text(presets.text("thesis"))
+    dispersions = tmp_path / "dispersions.yaml"
+    dispersions.write_text(yaml.safe_dump(DISPERSIONS, sort_keys=False))
+    return scenario, dispersions
+
+
+def test_mc_writes_the_samples_the_summary_and_the_report_then_resumes(cli, files, tmp_path):
+    scenario, dispersions = files
+    out = tmp_path / "mc"
+    r = cli("mc", scenario, "--dispersions", dispersions, "--out", out, "--workers", "2", "--chunk-size", "10")
+    assert r.exit_code == 0, r.output
+    assert "are invalid scenarios and will be recorded as such" in r.stderr and "spacecraft.mass_kg" in r.stderr
+    assert "samples/s" in r.stdout and "attitude_error_deg" in r.stdout
+    t = pq.read_table(out / "samples.parquet")
+    assert t.num_rows == 48  # 2 grid points × 24 samples
+    names = t.column_names
+    assert names[:4] == ["sample", "thrusters.thrust_N", "spacecraft.mass_kg", "firings[0].start_s"]
+    assert names[-2:] == ["status", "error"]
+    for figure in ("attitude_error_deg", "delta_v_m_s", "impulse_N_s", "propellant_kg", "a_m", "e",
+                   "apogee_altitude_m", "perigee_altitude_m", "rate_rad_s"):  # fmt: skip
+        assert figure in names
+    df = t.to_pandas()
+    invalid = df[df.status == "invalid"]
+    assert len(invalid) > 0 and invalid.error.str.contains("spacecraft.mass_kg").all() and invalid.a_m.isna().all()
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["samples"] == 48 and summary["invalid"] == len(invalid) and summary["grid_points"] == 2
+    assert [p["values"] for p in summary["grid"]] == [{"thrusters.thrust_N": 0.5}, {"thrusters.thrust_N": 1.0}]
+    assert set(summary["figures"]["delta_v_m_s"]["percentiles"]) == {"p1", "p5", "p25", "p50", "p75", "p95", "p99"}
+    assert (out / "mc_report.png").read_bytes()[:4] == b"\x89PNG"
+
+    again = cli("mc", scenario, "--dispersions", dispersions, "--out", out)
+    assert again.exit_code == 2 and "--out:" in again.stderr and "--resume" in again.stderr
+    resumed = cli("mc", scenario, "--dispersions", dispersions, "--out", out, "--resume", "--workers", "1", "--no-report")
+    assert resumed.exit_code == 0, resumed.output
+    assert "resumed: 5 of 5 chunks were saved already" in resumed.stdout
+    assert pq.read_table(out / "samples.parquet").to_pandas().equals(df)  # NaN where a sample did not run
+
+
+@pytest.mark.parametrize(
+    "change, args, words",
+    [
+        ({"vary": {"spacecraft.mas_kg": {"uniform": {"low": 1, "high": 2}}}}, [], "vary.spacecraft.mas_kg: spacecraft has no field 'mas_kg'"),
+        ({"vary": {"firings[0].start_s": {"normal": {"sigma": -1}}}}, [], "vary.firings[0].start_s.normal.sigma: must be greater than 0"),
+        ({"vary": {"spacecraft.mass_kg": {"uniform": {"low": -2, "high": -1}}}}, [], "every sample checked is an invalid scenario"),
+        ({}, ["--samples", "0"], "--samples: must be at least 1"),
+        ({}, ["--seed", "-1"], "--seed: must be at least 0"),
+        ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be an address such as tcp://HOST:PORT"),
+        ({}, ["--resume"], "holds no campaign to resume"),
+    ],
+)
+def test_bad_input_exits_2_naming_the_entry(cli, files, tmp_path, change, args, words):
+    scenario, dispersions = files
+    data = {**DISPERSIONS, **change}
+    if "vary" in change:
+        data.pop("grid")
+    dispersions.write_text(yaml.safe_dump(data, sort_keys=False))
+    r = cli("mc", scenario, "--dispersions", dispersions, "--out", tmp_path / "bad", *args)
+    assert r.exit_code == 2, r.output
+    assert words in r.stderr
+    assert "Traceback" not in r.output
+
+
+def test_a_missing_dispersions_file_is_named(cli, files, tmp_path):
+    scenario, _ = files
+    r = cli("mc", scenario, "--dispersions", tmp_path / "nope.yaml", "--out", tmp_path / "o")
+    assert r.exit_code == 2 and "--dispersions:" in r.stderr and "no such file" in r.stderr
