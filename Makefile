@@ -85,6 +85,7 @@ bench: build
 	cargo bench -p impulso-core --bench allocation
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
+	$(BIN)/python benches/campaign.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
 

@@ -79,7 +79,7 @@ def run_chunk(spec: CampaignSpec, start: int, stop: int) -> pa.Table:
                 problem["output_times"] = times
             else:  # one row, at the end: the figures need no series
                 problem["output_step"] = problem["duration"]
-            problems.append(json.dumps(problem))
+            problems.append(json.dumps(problem, separators=(",", ":")))
             pending.append(row)
         except ScenarioError as e:
             row.update(plan.realise(k)[0])

@@ -34,7 +34,7 @@ TIME_FIELDS = ("start_s", "end_s", "at_s")
 # realised as thrusters.errors (thrust_pct, misalignment_deg, azimuth_deg).
 THRUST = ("thrusters", "thrust_N")
 TILT = ("thrusters", "misalignment_deg")
-MAX_CHECK_DRAWS = 2000
+MAX_CHECK_DRAWS = 1000  # a fraction to ±3 % (4 standard errors at 50 %) in a few tenths of a second
 
 
 @dataclass(frozen=True)

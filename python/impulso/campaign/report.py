@@ -17,6 +17,9 @@ from impulso.campaign.plan import Plan
 MAX_HISTOGRAMS = 12
 MAX_SCATTER_FIGURES = 4
 MAX_SCATTER_PATHS = 6
+# A scatter shows the first samples that ran, at most this many: the cloud's shape is there
+# long before, and drawing 10,000 points in each of 24 panels took seconds.
+MAX_SCATTER_POINTS = 2000
 # The figures a scatter shows first, when they vary.
 PREFERRED = ("attitude_error_deg", "rate_rad_s", "delta_v_m_s", "a_m", "propellant_kg", "perigee_altitude_m")
 
@@ -57,9 +60,11 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
     hist_rows = -(-len(hist) // 4)
     rows = hist_rows + len(scatter_figs) + 1
     cols = max(4, len(scatter_paths))
-    figure = Figure(figsize=(2.8 * cols, 2.4 * rows), dpi=90, layout="constrained")
+    # Fixed margins, not the constrained layout: with three dozen panels it took longer than the
+    # drawing itself.
+    figure = Figure(figsize=(2.8 * cols, 2.4 * rows), dpi=90)
     FigureCanvasAgg(figure)
-    grid = figure.add_gridspec(rows, cols)
+    grid = figure.add_gridspec(rows, cols, left=0.05, right=0.99, bottom=0.02, top=1 - 0.35 / rows, wspace=0.45, hspace=0.6)
     figure.suptitle(
         f"{plan.scenario.name}: {summary['samples']} samples, {summary['ok']} ok, {summary['invalid']} invalid, "
         f"{summary['failed']} failed (seed {plan.seed})",
@@ -71,10 +76,11 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
         ax.hist(x[np.isfinite(x)], bins=min(50, max(5, int(np.sqrt(ok.sum())))), color="#3b6ea5")
         ax.set_title(n, fontsize=9)
         ax.tick_params(labelsize=7)
+    shown = np.flatnonzero(ok)[:MAX_SCATTER_POINTS]
     for i, n in enumerate(scatter_figs):
         for j, c in enumerate(scatter_paths):
             ax = figure.add_subplot(grid[hist_rows + i, j])
-            ax.scatter(varied[c][ok], figs[n][ok], s=4, alpha=0.5, color="#a53b3b")
+            ax.plot(varied[c][shown], figs[n][shown], ".", markersize=2, alpha=0.5, color="#a53b3b", rasterized=True)
             ax.set_xlabel(c, fontsize=7)
             ax.set_ylabel(n, fontsize=7)
             ax.tick_params(labelsize=6)

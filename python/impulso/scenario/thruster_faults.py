@@ -58,7 +58,8 @@ def real_thrusters(table: list[dict], errors: list[ThrusterError]) -> list[dict]
     for e in errors:
         t = out[e.thruster - 1]
         t["thrust"] = t["thrust"] * (1.0 + e.thrust_pct / 100.0)
-        t["direction_b"] = tilt(t["direction_b"], e.misalignment_deg, e.azimuth_deg)
+        if e.misalignment_deg != 0.0:  # an untilted direction is the table's (a campaign's hot path)
+            t["direction_b"] = tilt(t["direction_b"], e.misalignment_deg, e.azimuth_deg)
     return out
 
 
