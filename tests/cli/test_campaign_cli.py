@@ -93,3 +93,36 @@ def test_a_missing_dispersions_file_is_named(cli, files, tmp_path):
     scenario, _ = files
     r = cli("mc", scenario, "--dispersions", tmp_path / "nope.yaml", "--out", tmp_path / "o")
     assert r.exit_code == 2 and "--dispersions:" in r.stderr and "no such file" in r.stderr
+
+
+def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, tmp_path):
+    import signal
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    scenario, dispersions = files
+    dispersions.write_text(yaml.safe_dump({"seed": 3, "vary": {"firings[0].start_s": {"jitter": {"sigma_s": 0.01}}}}))
+    out = tmp_path / "mc"
+    args = ["mc", str(scenario), "--dispersions", str(dispersions), "--samples", "3000", "--out", str(out),
+            "--workers", "1", "--chunk-size", "50", "--no-report"]  # fmt: skip
+    p = subprocess.Popen([str(Path(sys.executable).with_name("impulso")), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 60
+        while len(list((out / "chunks").glob("*.parquet"))) < 2 and time.monotonic() < deadline and p.poll() is None:
+            time.sleep(0.05)
+        p.send_signal(signal.SIGINT)
+        _, stderr = p.communicate(timeout=60)
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.wait()
+    saved = len(list((out / "chunks").glob("*.parquet")))
+    assert p.returncode == 1, stderr
+    assert "interrupted" in stderr and "--resume" in stderr and "Traceback" not in stderr
+    assert 2 <= saved < 60 and not (out / "samples.parquet").exists()
+    r = cli(*args[:-5], "--workers", "2", "--resume", "--no-report")
+    assert r.exit_code == 0, r.output
+    assert f"resumed: {saved} of 60 chunks were saved already" in r.stdout
+    assert pq.read_table(out / "samples.parquet").column("sample").to_pylist() == list(range(3000))

@@ -139,21 +139,20 @@ class Plan:
 
 
 def _apply(d: Draw, data: dict, rng: np.random.Generator, values: dict[str, Any]) -> dict:
-    if d.kind == "thrust":
+    if d.kind in ("thrust", "tilt"):
+        errors = {e["thruster"]: dict(e) for e in data["thrusters"]["errors"]}
         for tid in d.thrusters:
-            table = _table_thrust(data, tid)
-            err = _error_of(data, tid)
-            x = draw(d.dist, table * (1.0 + err.get("thrust_pct", 0.0) / 100.0), rng)
-            data = _set_error(data, tid, thrust_pct=(x / table - 1.0) * 100.0)
-            values[f"thrusters.thrust_N[{tid}]"] = x
-        return data
-    if d.kind == "tilt":
-        for tid in d.thrusters:
-            angle, azimuth = draw_tilt(d.dist, rng)
-            data = _set_error(data, tid, misalignment_deg=angle, azimuth_deg=azimuth)
-            values[f"thrusters.misalignment_deg[{tid}]"] = angle
-            values[f"thrusters.azimuth_deg[{tid}]"] = azimuth
-        return data
+            e = errors.setdefault(tid, {"thruster": tid})
+            if d.kind == "thrust":
+                table = _table_thrust(data, tid)
+                x = draw(d.dist, table * (1.0 + e.get("thrust_pct", 0.0) / 100.0), rng)
+                e["thrust_pct"] = (x / table - 1.0) * 100.0
+                values[f"thrusters.thrust_N[{tid}]"] = x
+            else:
+                e["misalignment_deg"], e["azimuth_deg"] = draw_tilt(d.dist, rng)
+                values[f"thrusters.misalignment_deg[{tid}]"] = e["misalignment_deg"]
+                values[f"thrusters.azimuth_deg[{tid}]"] = e["azimuth_deg"]
+        return paths.set_in(data, ("thrusters", "errors"), list(errors.values()))
     for leaf in d.leaves:
         nominal = paths.get_in(data, leaf.parts)
         x = draw(d.dist, nominal, rng)
@@ -170,20 +169,6 @@ def _table_thrust(data: dict, tid: int) -> float:
     if th.get("custom") is not None:
         return next(t["thrust_N"] for t in th["custom"] if t["id"] == tid)
     return th["thrust_N"]
-
-
-def _error_of(data: dict, tid: int) -> dict:
-    return next((e for e in data["thrusters"]["errors"] if e["thruster"] == tid), {})
-
-
-def _set_error(data: dict, tid: int, **fields: float) -> dict:
-    errors = list(data["thrusters"]["errors"])
-    k = next((i for i, e in enumerate(errors) if e["thruster"] == tid), None)
-    if k is None:
-        errors.append({"thruster": tid, **fields})
-    else:
-        errors[k] = {**errors[k], **fields}
-    return paths.set_in(data, ("thrusters", "errors"), errors)
 
 
 # ---------------------------------------------------------------- building the plan
