@@ -142,6 +142,7 @@ def test_a_failing_sample_is_recorded_with_its_error_and_the_rest_run(tmp_path, 
     summary = outcome.summary
     assert summary["failed"] == len(failed) and summary["ok"] == len(ok) and summary["invalid"] == 40 - len(failed) - len(ok)
     assert {f["sample"] for f in summary["failures"]} == set(t[t.status != "ok"]["sample"])
+    assert summary["failure_reasons"] == {"ReentryError": len(failed)}
 
 
 def test_a_worker_killed_mid_campaign_loses_no_sample_and_doubles_none(tmp_path):
@@ -202,3 +203,24 @@ def test_an_interrupted_campaign_resumes_without_redoing_its_saved_chunks(tmp_pa
 def test_resume_needs_a_campaign_to_resume(tmp_path, client):
     with pytest.raises(CampaignDirError, match="no campaign to resume"):
         run_campaign(thesis(), dispersions_from_data(DISPERSIONS), tmp_path / "none", samples=10, client=client, resume=True)
+
+
+def _broken_chunk(spec, start, stop):
+    if start == 20:
+        raise RuntimeError("a bug in a worker")
+    return run_chunk(spec, start, stop)
+
+
+def test_a_chunk_that_raises_stops_the_campaign_naming_its_samples_and_keeps_the_rest(tmp_path, monkeypatch):
+    from distributed import Client, LocalCluster
+
+    from impulso.campaign import runner
+    from impulso.campaign.errors import ChunkError
+
+    monkeypatch.setattr(runner, "run_chunk", _broken_chunk)
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=":0") as cluster, Client(cluster) as c:
+        with pytest.raises(ChunkError, match=r"samples 20 to 29 failed on the cluster \(RuntimeError: a bug in a worker\).*--resume"):
+            run_campaign(thesis(), dispersions_from_data(DISPERSIONS), tmp_path / "bug", samples=60, client=c, chunk_size=10)
+    saved = list((tmp_path / "bug" / CHUNKS).glob("*.parquet"))
+    assert "000000020-000000030.parquet" not in {f.name for f in saved}
+    assert all(pq.read_metadata(f).num_rows == 10 for f in saved)  # what was saved is whole

@@ -3,7 +3,7 @@ field is the entry of the dispersions file (`vary.spacecraft.mass_kg`), not of t
 
 from __future__ import annotations
 
-from impulso.errors import FieldIssue, ScenarioError
+from impulso.errors import FieldIssue, ImpulsoError, ScenarioError
 
 
 class DispersionError(ScenarioError):
@@ -16,3 +16,8 @@ class CampaignDirError(ScenarioError):
 
     def __init__(self, reason: str):
         super().__init__(FieldIssue("--out", reason))
+
+
+class ChunkError(ImpulsoError):
+    """A chunk that the cluster could not run (its task raised, or it killed worker after worker):
+    the campaign stops, the chunks saved stay for `--resume`."""

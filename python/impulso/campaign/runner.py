@@ -24,7 +24,7 @@ import pyarrow.parquet as pq
 
 from impulso.campaign.chunk import CampaignSpec, run_chunk, schema
 from impulso.campaign.dispersions import Dispersions, Target
-from impulso.campaign.errors import CampaignDirError
+from impulso.campaign.errors import CampaignDirError, ChunkError
 from impulso.campaign.plan import Plan, build_plan
 from impulso.scenario import Scenario
 
@@ -211,7 +211,13 @@ def run_campaign(
         try:
             for future in as_completed(futures):
                 a, b = futures[future]
-                table = future.result()
+                try:
+                    table = future.result()
+                except Exception as e:  # a bug in a worker, or dask's KilledWorker: say which samples
+                    raise ChunkError(
+                        f"samples {a} to {b - 1} failed on the cluster ({type(e).__name__}: {e}); the {finished} samples "
+                        f"saved in {out_dir} are kept: fix the cause and run again with --resume"
+                    ) from e
                 _save_chunk(out_dir, a, b, table)
                 finished += b - a
                 future.release()

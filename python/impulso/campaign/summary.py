@@ -67,7 +67,8 @@ def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: i
         "figures": {n: stats(cols[n][ok]) for n in names},
         "varied": {c: stats(table.column(c).to_numpy(zero_copy_only=False).astype(float)) for c, numeric in plan.columns().items() if numeric},
         "failures": failures,
-        "failure_reasons": dict(Counter(e.split(" (")[0] for e, s in zip(errors, status) if s != "ok").most_common(20)),
+        # By what broke: the field of an invalid sample's first rule, the error type of a failed run.
+        "failure_reasons": dict(Counter(e.split(":")[0] for e, s in zip(errors, status) if s != "ok").most_common(20)),
         "worst": {
             "by": rank,
             "cases": [
