@@ -44,6 +44,8 @@ N = {"normal": {"sigma": 0.1}}
         ({"vary": {"control.rate_hz": N}}, "vary.control.rate_hz", "control is not set in the base scenario"),
         ({"vary": {"spacecraft[0]": N}}, "vary.spacecraft[0]", "not a list"),
         ({"vary": {"spacecraft.": N}}, "vary.spacecraft.", "cannot read the path"),
+        ({"vary": {"firings[-1].start_s": N}}, "vary.firings[-1].start_s", "cannot read the path"),
+        ({"vary": {"a..b": N}}, "vary.a..b", "cannot read the path"),
         ({"vary": {"spacecraft": N}}, "vary.spacecraft", "not a number"),
         ({"vary": {"spacecraft.mass_kg": {"cone": {"half_angle_deg": 1}}}}, "vary.spacecraft.mass_kg.cone", "thrusters.misalignment_deg"),
         ({"vary": {"spacecraft.mass_kg": {"jitter": {"sigma_s": 1}}}}, "vary.spacecraft.mass_kg.jitter", "shifts a time"),
@@ -82,6 +84,7 @@ def test_every_wrong_path_is_named_with_its_rule(data, field, words):
         ({"grid": {"firings[0].end_s": []}}, "grid.firings[0].end_s", "1 to"),
         ({"samples": 0, "vary": {}}, "samples", "at least 1"),
         ({"sample": 3}, "sample", "unknown field (check the spelling; see schema/dispersions.schema.json)"),
+        ({"vary": {1: {"normal": {"sigma": 1}}}}, "vary.1", "a path must be text"),
         ({"collect": {"times_s": [2, 1], "columns": ["a_m"]}}, "collect.times_s[1]", "ascending"),
     ],
 )

@@ -104,6 +104,9 @@ def dispersions_from_data(data: Any) -> Dispersions:
         entries = data.get(section)
         if isinstance(entries, dict):
             for key, value in entries.items():
+                if not isinstance(key, str):
+                    issues.append(FieldIssue(f"{section}.{key}", "a path must be text such as spacecraft.mass_kg"))
+                    continue
                 issues += [FieldIssue(f"{section}.{key}" + (f".{i.field}" if i.field else ""), i.reason) for i in check(value)]
     try:
         model = Dispersions.model_validate(data)

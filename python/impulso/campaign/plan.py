@@ -179,13 +179,13 @@ def build_plan(scenario: Scenario, dispersions: Dispersions, *, samples: int | N
     d = dispersions
     if not d.vary and not d.grid:
         raise DispersionError("vary", "nothing to vary: give vary: (distributions) or grid: (a sweep)")
+    sweeps = [_sweep(scenario, key, values) for key, values in d.grid.items()]
+    draws = [_draw(scenario, key, dist) for key, dist in d.vary.items()]
     per_point = samples if samples is not None else d.samples
     if per_point is None:
         if d.vary:
             raise DispersionError("samples", "how many samples? give --samples or samples: in the dispersions file")
         per_point = 1
-    sweeps = [_sweep(scenario, key, values) for key, values in d.grid.items()]
-    draws = [_draw(scenario, key, dist) for key, dist in d.vary.items()]
     root = seed if seed is not None else d.seed if d.seed is not None else 0  # never the OS's entropy: reproducible
     plan = Plan(scenario, sweeps, draws, per_point, root, d.collect, d.target, d)
     if plan.samples > 10_000_000:
