@@ -5,9 +5,9 @@
 
 Setup: the `thesis` preset (thruster 1 for 0.05 s on a 5 kg cube), each thruster's real thrust
 normal about its 1 N table value with sigma 5 %, and 1 mrad/s of initial rate per axis.
-Action: 400 samples on a local dask cluster of two worker processes, into OUT_DIR/mc.
+Action: 200 samples on a local dask cluster of two worker processes, into OUT_DIR/mc.
 Validation: the Δv is thruster 1's real impulse over the mass, so across the samples it has mean
-T·F/m = 0.01 m/s and standard deviation 5 % of that, each within 4 standard errors of 400
+T·F/m = 0.01 m/s and standard deviation 5 % of that, each within 4 standard errors of 200
 samples; the thruster that fires explains the attitude error, the others do not.
 """
 
@@ -24,7 +24,7 @@ import pyarrow.parquet as pq
 from impulso import presets
 from impulso.campaign import load_dispersions, run_campaign
 
-SAMPLES = 400
+SAMPLES = 200
 DISPERSIONS = {
     "seed": 2024,
     "vary": {

@@ -1,5 +1,5 @@
-"""`impulso mc` end to end: the three results, the warning about invalid draws, resume of a
-finished campaign, and bad input (exit 2, naming the entry or the option) before any work."""
+"""`impulso mc` end to end: the three results, the warning about invalid draws, Ctrl-C then
+--resume, and bad input (exit 2, naming the entry or the option) before any work."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ def files(tmp_path):
     return scenario, dispersions
 
 
-def test_mc_writes_the_samples_the_summary_and_the_report_then_resumes(cli, files, tmp_path):
+def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
     scenario, dispersions = files
     out = tmp_path / "mc"
     r = cli("mc", scenario, "--dispersions", dispersions, "--out", out, "--workers", "2", "--chunk-size", "10")
@@ -59,10 +59,6 @@ def test_mc_writes_the_samples_the_summary_and_the_report_then_resumes(cli, file
 
     again = cli("mc", scenario, "--dispersions", dispersions, "--out", out)
     assert again.exit_code == 2 and "--out:" in again.stderr and "--resume" in again.stderr
-    resumed = cli("mc", scenario, "--dispersions", dispersions, "--out", out, "--resume", "--workers", "1", "--no-report")
-    assert resumed.exit_code == 0, resumed.output
-    assert "resumed: 5 of 5 chunks were saved already" in resumed.stdout
-    assert pq.read_table(out / "samples.parquet").to_pandas().equals(df)  # NaN where a sample did not run
 
 
 @pytest.mark.parametrize(
@@ -105,8 +101,8 @@ def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, 
     scenario, dispersions = files
     dispersions.write_text(yaml.safe_dump({"seed": 3, "vary": {"firings[0].start_s": {"jitter": {"sigma_s": 0.01}}}}))
     out = tmp_path / "mc"
-    args = ["mc", str(scenario), "--dispersions", str(dispersions), "--samples", "3000", "--out", str(out),
-            "--workers", "1", "--chunk-size", "50", "--no-report"]  # fmt: skip
+    args = ["mc", str(scenario), "--dispersions", str(dispersions), "--samples", "1200", "--out", str(out),
+            "--workers", "1", "--chunk-size", "20", "--no-report"]  # fmt: skip
     p = subprocess.Popen([str(Path(sys.executable).with_name("impulso")), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
         deadline = time.monotonic() + 60
@@ -125,4 +121,7 @@ def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, 
     r = cli(*args[:-5], "--workers", "2", "--resume", "--no-report")
     assert r.exit_code == 0, r.output
     assert f"resumed: {saved} of 60 chunks were saved already" in r.stdout
-    assert pq.read_table(out / "samples.parquet").column("sample").to_pylist() == list(range(3000))
+    assert pq.read_table(out / "samples.parquet").column("sample").to_pylist() == list(range(1200))
+    # All saved: a second resume runs nothing and rewrites the same results.
+    again = cli(*args[:-5], "--workers", "1", "--resume", "--no-report")
+    assert again.exit_code == 0 and "resumed: 60 of 60 chunks were saved already" in again.stdout

@@ -145,26 +145,19 @@ def test_a_failing_sample_is_recorded_with_its_error_and_the_rest_run(tmp_path, 
     assert summary["failure_reasons"] == {"ReentryError": len(failed)}
 
 
-def test_a_worker_killed_mid_campaign_loses_no_sample_and_doubles_none(tmp_path):
-    from distributed import Client
+def test_a_worker_killed_mid_campaign_loses_no_sample_and_doubles_none(tmp_path, client):
+    pids = client.run(os.getpid)
+    killed: list[int] = []
 
-    cluster = local_cluster(2)
-    try:
-        with Client(cluster) as c:
-            pids = c.run(os.getpid)
-            killed: list[int] = []
+    def kill_one(start: int, stop: int) -> None:
+        if not killed:  # after the first chunk is saved, while the others run
+            pid = next(iter(pids.values()))
+            os.kill(pid, signal.SIGKILL)
+            killed.append(pid)
 
-            def kill_one(start: int, stop: int) -> None:
-                if not killed:  # after the first chunk is saved, while the others run
-                    pid = next(iter(pids.values()))
-                    os.kill(pid, signal.SIGKILL)
-                    killed.append(pid)
-
-            outcome = run_campaign(thesis(), dispersions_from_data(DISPERSIONS), tmp_path / "kill", samples=SAMPLES,
-                                   client=c, chunk_size=4, on_chunk=kill_one, report=False)  # fmt: skip
-            assert killed and killed[0] not in c.run(os.getpid).values()  # it died (the nanny started another)
-    finally:
-        cluster.close()
+    outcome = run_campaign(thesis(), dispersions_from_data(DISPERSIONS), tmp_path / "kill", samples=SAMPLES,
+                           client=client, chunk_size=4, on_chunk=kill_one, report=False)  # fmt: skip
+    assert killed and killed[0] not in client.run(os.getpid).values()  # it died (its nanny starts another)
     t = samples_of(tmp_path / "kill")
     assert t.column("sample").to_pylist() == list(range(SAMPLES))
     assert t.equals(reference())

@@ -42,6 +42,9 @@ def mc(
 ) -> None:
     """Run dispersed copies of a scenario on dask; write the samples, their statistics and a report."""
     from impulso.campaign import build_plan, load_dispersions
+    from impulso.extras import require
+
+    require("campaign")  # dask: say what to install before reading anything
 
     for flag, value, lo in (("--samples", samples, 1), ("--seed", seed, 0), ("--workers", workers, 1), ("--chunk-size", chunk_size, 1)):
         if value is not None and value < lo:
