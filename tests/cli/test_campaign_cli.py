@@ -125,3 +125,20 @@ def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, 
     # All saved: a second resume runs nothing and rewrites the same results.
     again = cli(*args[:-5], "--workers", "1", "--resume", "--no-report")
     assert again.exit_code == 0 and "resumed: 60 of 60 chunks were saved already" in again.stdout
+
+
+def test_sample_k_prints_its_realised_scenario_to_rerun(cli, files, tmp_path):
+    from impulso.campaign import build_plan, load_dispersions
+    from impulso.scenario import Scenario
+
+    scenario, dispersions = files
+    r = cli("mc", scenario, "--dispersions", dispersions, "--sample", "27")
+    assert r.exit_code == 0, r.output
+    printed = Scenario.from_yaml(r.stdout)
+    _, expected = build_plan(presets.get("thesis"), load_dispersions(dispersions)).scenario_of(27)
+    assert printed.name == "thesis-sample-27"
+    assert printed.model_copy(update={"name": expected.name}) == expected  # every realised number, exactly
+    bad = cli("mc", scenario, "--dispersions", dispersions, "--sample", "48")
+    assert bad.exit_code == 2 and "--sample: must be from 0 to 47" in bad.stderr
+    no_out = cli("mc", scenario, "--dispersions", dispersions)
+    assert no_out.exit_code == 2 and "--out:" in no_out.stderr

@@ -1,5 +1,6 @@
 """`impulso mc SCENARIO --dispersions FILE [--samples N] [--seed S] --out DIR [--scheduler
-tcp://HOST:PORT] [--resume]`: a Monte Carlo campaign or a sweep (docs/campaigns.md)."""
+tcp://HOST:PORT] [--resume]`: a Monte Carlo campaign or a sweep (docs/campaigns.md); with
+`--sample K`, sample K's realised scenario instead, to rerun it with `impulso run`."""
 
 from __future__ import annotations
 
@@ -31,7 +32,7 @@ def _summary_table(summary: dict) -> Table:
 def mc(
     scenario: str = typer.Argument(..., help="Base scenario file (YAML or JSON), or - for standard input."),
     dispersions: Path = typer.Option(..., "--dispersions", "-d", help="What to vary (YAML; docs/campaigns.md)."),
-    out_dir: Path = typer.Option(..., "--out", "-o", help="Write samples.parquet, summary.json and mc_report.png here."),
+    out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write samples.parquet, summary.json and mc_report.png here."),
     samples: Optional[int] = typer.Option(None, "--samples", "-n", help="Samples (per grid point with a grid); overrides the file."),
     seed: Optional[int] = typer.Option(None, "--seed", help="Root seed; overrides the file (default 0)."),
     scheduler: Optional[str] = typer.Option(None, "--scheduler", help="An existing dask scheduler, tcp://HOST:PORT (default: a local cluster)."),
@@ -39,6 +40,9 @@ def mc(
     chunk_size: Optional[int] = typer.Option(None, "--chunk-size", help="Samples per task (default: about 4 tasks per worker)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the campaign in --out, running only the chunks not saved."),
     report: bool = typer.Option(True, "--report/--no-report", help="Draw mc_report.png."),
+    show: Optional[int] = typer.Option(
+        None, "--sample", help="Print sample K's realised scenario (YAML, for impulso run) and exit: no campaign runs."
+    ),
 ) -> None:
     """Run dispersed copies of a scenario on dask; write the samples, their statistics and a report."""
     from impulso.campaign import build_plan, load_dispersions
@@ -56,6 +60,14 @@ def mc(
     s = load_scenario(scenario)
     d = load_dispersions(dispersions)
     plan = build_plan(s, d, samples=samples, seed=seed)
+    if show is not None:
+        if not 0 <= show < plan.samples:
+            raise fail(f"--sample: must be from 0 to {plan.samples - 1} (the campaign's samples; got {show})", BAD_INPUT)
+        _, realised = plan.scenario_of(show)  # an invalid one exits 2 with its rule, as impulso run would
+        typer.echo(realised.model_copy(update={"name": f"{s.name}-sample-{show}"}).to_yaml(), nl=False)
+        return
+    if out_dir is None:
+        raise fail("--out: give the directory of the campaign's results", BAD_INPUT)
     bad, checked, reasons = plan.check_draws()
     if bad:
         top = max(reasons, key=reasons.get)
