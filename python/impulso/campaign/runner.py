@@ -133,6 +133,8 @@ def _save_chunk(out_dir: Path, start: int, stop: int, table: pa.Table) -> None:
 
 
 def _done_chunks(out_dir: Path, ranges: list[tuple[int, int]]) -> set[tuple[int, int]]:
+    for stale in (out_dir / CHUNKS).glob(".*.tmp"):  # a write the interruption cut short
+        stale.unlink(missing_ok=True)
     done = set()
     for a, b in ranges:
         p = chunk_path(out_dir, a, b)
