@@ -15,8 +15,8 @@ from impulso.campaign import figures as fig
 from impulso.campaign.plan import Plan
 
 MAX_HISTOGRAMS = 12
-MAX_SCATTER_FIGURES = 4
-MAX_SCATTER_PATHS = 6
+MAX_SCATTER_FIGURES = 3
+MAX_SCATTER_PATHS = 4  # the most telling: each panel costs about 40 ms to draw
 # A scatter shows the first samples that ran, at most this many: the cloud's shape is there
 # long before, and drawing 10,000 points in each of 24 panels took seconds.
 MAX_SCATTER_POINTS = 2000
@@ -73,7 +73,8 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
     for k, n in enumerate(hist):
         ax = figure.add_subplot(grid[k // 4, k % 4])
         x = figs[n][ok]
-        ax.hist(x[np.isfinite(x)], bins=min(50, max(5, int(np.sqrt(ok.sum())))), color="#3b6ea5")
+        # One polygon per histogram (stepfilled), not a patch per bin.
+        ax.hist(x[np.isfinite(x)], bins=min(50, max(5, int(np.sqrt(ok.sum())))), color="#3b6ea5", histtype="stepfilled")
         ax.set_title(n, fontsize=9)
         ax.tick_params(labelsize=7)
     shown = np.flatnonzero(ok)[:MAX_SCATTER_POINTS]
