@@ -60,7 +60,7 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
     hist_rows = -(-len(hist) // 4)
     rows = hist_rows + len(scatter_figs) + 1
     cols = max(4, len(scatter_paths))
-    # Fixed margins, not the constrained layout: with three dozen panels it took longer than the
+    # Fixed margins, not the constrained layout: with two dozen panels it took longer than the
     # drawing itself.
     figure = Figure(figsize=(2.8 * cols, 2.4 * rows), dpi=90)
     FigureCanvasAgg(figure)
