@@ -71,6 +71,7 @@ def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
         ({}, ["--seed", "-1"], "--seed: must be at least 0"),
         ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be an address such as tcp://HOST:PORT"),
         ({}, ["--resume"], "holds no campaign to resume"),
+        ({}, ["--scheduler", "tcp://127.0.0.1:1", "--workers", "2"], "--workers: sizes the local cluster"),
     ],
 )
 def test_bad_input_exits_2_naming_the_entry(cli, files, tmp_path, change, args, words):

@@ -57,6 +57,8 @@ def mc(
         raise fail(f"--seed: must be less than 2**63 (got {seed})", BAD_INPUT)
     if scheduler is not None and "://" not in scheduler:
         raise fail(f"--scheduler: must be an address such as tcp://HOST:PORT (got {scheduler!r})", BAD_INPUT)
+    if scheduler is not None and workers is not None:
+        raise fail("--workers: sizes the local cluster; with --scheduler the cluster's own workers run", BAD_INPUT)
     s = load_scenario(scenario)
     d = load_dispersions(dispersions)
     plan = build_plan(s, d, samples=samples, seed=seed)
