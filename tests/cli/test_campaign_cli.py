@@ -71,6 +71,8 @@ def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
         ({}, ["--seed", "-1"], "--seed: must be at least 0"),
         ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be an address such as tcp://HOST:PORT"),
         ({}, ["--resume"], "holds no campaign to resume"),
+        ({}, ["--series", "3,x"], "--series: must be 'worst' or sample indices"),
+        ({}, ["--series", "48"], "--series: sample 48 does not exist"),
         ({}, ["--scheduler", "tcp://127.0.0.1:1", "--workers", "2"], "--workers: sizes the local cluster"),
     ],
 )
@@ -123,9 +125,16 @@ def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, 
     assert r.exit_code == 0, r.output
     assert f"resumed: {saved} of 60 chunks were saved already" in r.stdout
     assert pq.read_table(out / "samples.parquet").column("sample").to_pylist() == list(range(1200))
-    # All saved: a second resume runs nothing and rewrites the same results.
-    again = cli(*args[:-5], "--workers", "1", "--resume", "--no-report")
+    # All saved: a second resume runs nothing and rewrites the same results; --series adds the
+    # full runs of the samples asked for, whose final state is their row's.
+    again = cli(*args[:-5], "--workers", "1", "--resume", "--no-report", "--series", "7,1199")
     assert again.exit_code == 0 and "resumed: 60 of 60 chunks were saved already" in again.stdout
+    rows = pq.read_table(out / "samples.parquet").to_pandas().set_index("sample")
+    for k in (7, 1199):
+        final = json.loads((out / "series" / f"sample-{k}" / "summary.json").read_text())["final"]
+        assert final["a_m"] == pytest.approx(rows.loc[k, "a_m"], rel=1e-12)
+        assert final["yaw_deg"] == pytest.approx(rows.loc[k, "yaw_deg"], rel=1e-9)
+        assert (out / "series" / f"sample-{k}" / "timeseries.parquet").is_file()
 
 
 def test_sample_k_prints_its_realised_scenario_to_rerun(cli, files, tmp_path):

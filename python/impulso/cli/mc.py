@@ -28,6 +28,22 @@ def _summary_table(summary: dict) -> Table:
     return t
 
 
+def _series(text: str | None, total: int) -> list[int] | None:
+    """--series: None (not asked), [] (the worst cases, known once the campaign ran) or indices."""
+    if text is None:
+        return None
+    if text.strip() == "worst":
+        return []
+    try:
+        ks = [int(x) for x in text.split(",")]
+    except ValueError:
+        raise fail(f"--series: must be 'worst' or sample indices separated by commas (got {text!r})", BAD_INPUT) from None
+    bad = [k for k in ks if not 0 <= k < total]
+    if bad:
+        raise fail(f"--series: sample {bad[0]} does not exist (the campaign has samples 0 to {total - 1})", BAD_INPUT)
+    return ks
+
+
 @handle_errors
 def mc(
     scenario: str = typer.Argument(..., help="Base scenario file (YAML or JSON), or - for standard input."),
@@ -40,6 +56,9 @@ def mc(
     chunk_size: Optional[int] = typer.Option(None, "--chunk-size", help="Samples per task (default: about 4 tasks per worker)."),
     resume: bool = typer.Option(False, "--resume", help="Continue the campaign in --out, running only the chunks not saved."),
     report: bool = typer.Option(True, "--report/--no-report", help="Draw mc_report.png."),
+    series: Optional[str] = typer.Option(
+        None, "--series", help="Also write these samples' full runs to OUT/series/sample-K/: indices (3,17) or 'worst' (the five worst)."
+    ),
     show: Optional[int] = typer.Option(
         None, "--sample", help="Print sample K's realised scenario (YAML, for impulso run) and exit: no campaign runs."
     ),
@@ -70,6 +89,7 @@ def mc(
         return
     if out_dir is None:
         raise fail("--out: give the directory of the campaign's results", BAD_INPUT)
+    chosen = _series(series, plan.samples)
     bad, checked, reasons = plan.check_draws()
     if bad:
         top = max(reasons, key=reasons.get)
@@ -100,5 +120,11 @@ def mc(
     console.print(_summary_table(outcome.summary))
     if outcome.computed_chunks < outcome.chunks:
         console.print(f"resumed: {outcome.chunks - outcome.computed_chunks} of {outcome.chunks} chunks were saved already", markup=False)
+    if chosen is not None:
+        from impulso.campaign.series import write_series
+
+        for k, why in write_series(plan, out_dir, chosen if chosen else [c["sample"] for c in outcome.summary["worst"]["cases"]]):
+            err().print(f"warning: --series: sample {k} has no run to write ({why})", markup=False, soft_wrap=True)
     console.print(f"{outcome.summary['samples_per_s']:.0f} samples/s; wrote {out_dir}/samples.parquet, summary.json"
-                  + (", mc_report.png" if report else ""), markup=False, soft_wrap=True)  # fmt: skip
+                  + (", mc_report.png" if report else "") + (", series/" if chosen is not None else ""),
+                  markup=False, soft_wrap=True)  # fmt: skip
