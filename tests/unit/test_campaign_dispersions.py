@@ -191,3 +191,30 @@ def test_the_dispersions_schema_is_generated_and_current():
     committed = Path(__file__).parents[2] / "schema" / "dispersions.schema.json"
     assert committed.read_text(encoding="utf-8") == render(dispersions_schema), "run `make schema`"
     assert "Generated" in dispersions_schema()["$comment"]
+
+
+def test_custom_thrusters_by_list_index_and_by_thruster_number():
+    from pathlib import Path
+
+    s = Scenario.from_file(Path(__file__).parents[2] / "examples" / "custom-thrusters.yaml")
+    plan = plan_of(
+        {
+            "vary": {
+                "thrusters.custom[2].thrust_N": {"uniform": {"low": 0.009, "high": 0.011}},  # the table of custom[2] (id 3)
+                "thrusters.thrust_N[4]": {"normal": {"sigma_pct": 10}},  # the real thrust of thruster number 4
+                "spacecraft.mass_kg": {"normal": {"sigma_pct": 1}},
+            }
+        },
+        s,
+        samples=4,
+    )
+    assert list(plan.columns()) == ["thrusters.custom[2].thrust_N", "thrusters.thrust_N[4]", "spacecraft.mass_kg"]
+    values, r = plan.scenario_of(1)
+    assert r.thrusters.custom[2].thrust_N == values["thrusters.custom[2].thrust_N"] != 0.01
+    assert r.thrusters.errors[0].thruster == 4
+    assert math.isclose(r.thrusters.thrust_of(4), values["thrusters.thrust_N[4]"], rel_tol=1e-12)
+    assert [t.thrust_N for t in r.thrusters.custom][:2] + [r.thrusters.custom[3].thrust_N] == [0.01, 0.01, 0.01]
+    with pytest.raises(ScenarioError, match="custom thrusters are 1, 2, 3, 4"):
+        plan_of({"vary": {"thrusters.thrust_N[5]": N}, "samples": 2}, s)
+    with pytest.raises(ScenarioError, match="thrusters.custom has 4 item"):
+        plan_of({"vary": {"thrusters.custom[4].thrust_N": N}, "samples": 2}, s)
