@@ -18,6 +18,7 @@ from impulso.results import jsonable
 PERCENTILES = (1, 5, 25, 50, 75, 95, 99)
 MAX_LISTED_FAILURES = 100
 WORST = 5
+WORST_BY = "attitude_error_deg"  # the worst cases are the farthest from the target attitude
 
 
 def stats(x: np.ndarray) -> dict:
@@ -34,11 +35,6 @@ def stats(x: np.ndarray) -> dict:
     }
 
 
-def worst_figure(plan: Plan) -> str:
-    """The figure the worst cases are ranked by: the attitude error (to the target)."""
-    return "attitude_error_deg"
-
-
 def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: int) -> dict:
     from impulso.results import _version
 
@@ -52,7 +48,7 @@ def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: i
         {"sample": int(samples[k]), "status": str(status[k]), "error": errors[k]}
         for k in np.flatnonzero(~ok)[:MAX_LISTED_FAILURES]
     ]
-    rank = worst_figure(plan)
+    rank = WORST_BY
     order = [k for k in np.argsort(-np.nan_to_num(cols[rank], nan=-np.inf)) if ok[k]][:WORST]
     varied = list(plan.columns())
     out = {
