@@ -52,11 +52,13 @@ test-web:
 
 schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema
+	$(BIN)/python -m impulso.campaign.schema_export schema
 	$(BIN)/python -m impulso.server.openapi_export schema
 	$(MAKE) -C web gen
 
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
+	$(BIN)/python -m impulso.campaign.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
 
 # docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py
@@ -85,6 +87,7 @@ bench: build
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
 	$(BIN)/python benches/sil_roundtrip.py
+	$(BIN)/python benches/campaign.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
 	$(BIN)/python benches/web_plot_render.py

@@ -57,6 +57,7 @@ pub fn problem() -> Problem {
         failures: vec![],
         valves: Default::default(),
         earth_orientation: None,
+        output_times: None,
     }
 }
 

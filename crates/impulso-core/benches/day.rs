@@ -68,6 +68,7 @@ fn day_problem(method: Method) -> Problem {
         failures: vec![],
         valves: Default::default(),
         earth_orientation: None,
+        output_times: None,
     }
 }
 

@@ -82,6 +82,15 @@ pub fn output_times(duration: f64, output_step: f64) -> Vec<f64> {
     times
 }
 
+/// The times a caller chose (validated: ascending, within the run), the last one `duration`.
+fn chosen_times(given: &[f64], duration: f64) -> Vec<f64> {
+    let mut times = given.to_vec();
+    if times.last() != Some(&duration) {
+        times.push(duration);
+    }
+    times
+}
+
 /// The output table, progress and cancel: what the propagation shows its caller, behind the
 /// integrator's wake time so that the step loop holds none of it.
 struct Recorder<'c, 'a> {
@@ -101,7 +110,10 @@ struct Recorder<'c, 'a> {
 
 impl<'c, 'a> Recorder<'c, 'a> {
     fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Result<Self> {
-        let times = output_times(p.duration, p.output_step);
+        let times = match &p.output_times {
+            Some(given) => chosen_times(given, p.duration),
+            None => output_times(p.duration, p.output_step),
+        };
         let earth = p.earth_orientation.as_ref().map(|e| EarthOrientation::new(e, p.duration)).transpose()?;
         Ok(Recorder {
             table: Table::with_capacity(times.len()),

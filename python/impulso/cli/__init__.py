@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from impulso.cli import commands, layout, plan, sil
+from impulso.cli import commands, layout, mc, plan, sil
 from impulso.cli.run import run
 
 app = typer.Typer(
@@ -25,6 +25,7 @@ app.command("validate")(commands.validate)
 app.command("layout")(layout.layout)
 app.command("plan")(plan.plan)
 app.command("sil")(sil.sil)
+app.command("mc")(mc.mc)
 app.command("serve")(commands.serve)
 
 

@@ -140,6 +140,7 @@ def compile_scenario(s: Scenario) -> dict:
             {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck} for f in s.thrusters.failures
         ],
         "earth_orientation": earth_orientation.tabulate(s.orbit.epoch, s.duration_s, s.environment.eop_table()),
+        "output_times": None,  # a row every output_step; a campaign asks for a few chosen times instead
     }
 
 

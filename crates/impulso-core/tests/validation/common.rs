@@ -65,6 +65,7 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         failures: vec![],
         valves: Default::default(),
         earth_orientation: None,
+        output_times: None,
     }
 }
 
