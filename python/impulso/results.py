@@ -33,7 +33,11 @@ COLUMNS = (
     "thrusters_on",
 )  # fmt: skip
 # Added after those by a run under `control` (docs/control.md).
-CONTROL_COLUMNS = ("torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode")
+CONTROL_COLUMNS = (
+    "torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode", "rate_error_deg_s",
+    "torque_given_x_N_m", "torque_given_y_N_m", "torque_given_z_N_m", "force_given_x_N", "force_given_y_N",
+    "force_given_z_N",
+)  # fmt: skip
 
 
 # Rows per Parquet row group (64 Ki rows of 224 bytes: about 15 MB before compression).
@@ -233,10 +237,30 @@ class Result:
             "burns": [
                 {"at_s": m.at_s, "dv_m_s": m.dv_m_s, "given_m_s": float(g)} for m, g in zip(burns, c["burn_dv_m_s"])
             ],
+            "pointing": self._pointing(),
             # law: external: the periods exchanged with the flight software, and those late.
             **({"external": dict(c["external"])} if c.get("external") else {}),
             "solver_fallbacks": int(c["solver_fallbacks"]),
         }
+
+    def _pointing(self) -> list[dict]:
+        """Per mode with a target, over the rows of its span: the attitude error's RMS, 95th
+        percentile, largest and last, deg (the slew into it included)."""
+        import numpy as np
+
+        modes = self.scenario.control.modes
+        t = np.asarray(self.columns["t_s"])
+        err = np.asarray(self.columns["attitude_error_deg"])
+        out = []
+        for k, m in enumerate(modes):
+            until = modes[k + 1].at_s if k + 1 < len(modes) else float("inf")
+            e = err[(t >= m.at_s) & (t < until)]
+            e = e[np.isfinite(e)]
+            if m.mode == "detumble" or not len(e):
+                continue
+            out.append({"mode": m.mode, "at_s": m.at_s, "rms_deg": float(np.sqrt(np.mean(e**2))),
+                        "p95_deg": float(np.percentile(e, 95)), "max_deg": float(e.max()), "last_deg": float(e[-1])})  # fmt: skip
+        return out
 
     @cached_property
     def summary(self) -> dict:

@@ -179,3 +179,16 @@ def test_bad_mpc_settings_are_refused_by_name(mpc, field):
         _scenario(**{"control.law": "mpc", "control.mpc": mpc})
     fields = [i.field for i in info.value.issues]
     assert any(f.startswith(field) for f in fields), fields
+
+
+def test_pointing_statistics_per_mode_read_the_error_column():
+    import numpy as np
+
+    res = impulso.simulate(_scenario(duration_s=90.0))
+    (hold,) = res.summary["control"]["pointing"]  # the detumble has no target: not listed
+    t, err = np.asarray(res.columns["t_s"]), np.asarray(res.columns["attitude_error_deg"])
+    span = err[t >= 60.0]
+    assert hold["mode"] == "hold" and hold["at_s"] == 60.0
+    assert hold["max_deg"] == pytest.approx(span.max()) and hold["last_deg"] == pytest.approx(span[-1])
+    assert hold["rms_deg"] == pytest.approx(float(np.sqrt(np.mean(span**2))))
+    assert hold["last_deg"] <= hold["p95_deg"] <= hold["max_deg"]

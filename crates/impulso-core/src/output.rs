@@ -50,7 +50,13 @@ impl Sample {
 }
 
 /// The columns a run under `control` adds, in order.
-pub const CONTROL_COLUMNS: [&str; 5] = ["torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode"];
+pub const CONTROL_COLUMNS: [&str; 12] = [
+    "torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode", "rate_error_deg_s",
+    "torque_given_x_N_m", "torque_given_y_N_m", "torque_given_z_N_m", "force_given_x_N", "force_given_y_N", "force_given_z_N",
+];
+/// The control columns a row is pushed with; the rest (what the thrusters gave over the
+/// period) are known once the period is over (`set_given`).
+const CONTROL_AT_ROW: usize = 6;
 
 /// Column-major table, preallocated for the known number of rows.
 #[derive(Debug, Clone, Default)]
@@ -79,10 +85,29 @@ impl Table {
     }
 
     /// One row of the control columns (call once per `push` on a table `with_control`).
-    pub fn push_control(&mut self, row: [f64; 5]) {
+    pub fn push_control(&mut self, row: [f64; CONTROL_AT_ROW]) {
         if let Some(cols) = self.control.as_mut() {
             for (c, x) in cols.iter_mut().zip(row) {
                 c.push(x);
+            }
+            for c in &mut cols[CONTROL_AT_ROW..] {
+                c.push(f64::NAN);
+            }
+        }
+    }
+
+    /// The torque and force the thrusters gave, averaged over each control period (body axes,
+    /// N·m and N; `given[k]` for the period from k·period), into the rows of that period.
+    pub fn set_given(&mut self, period: f64, given: &[[f64; 6]]) {
+        let times = self.columns[0].clone();
+        if let Some(cols) = self.control.as_mut() {
+            for (row, &t) in times.iter().enumerate() {
+                let k = ((t / period + 1e-9).floor() as usize).min(given.len().saturating_sub(1));
+                if let Some(g) = given.get(k) {
+                    for (j, x) in g.iter().enumerate() {
+                        cols[CONTROL_AT_ROW + j][row] = *x;
+                    }
+                }
             }
         }
     }

@@ -136,11 +136,15 @@ impl<'c, 'a> Recorder<'c, 'a> {
         };
         self.table.push(t, s, mask, self.mu, self.body_radius, geodetic);
         if let Some((torque, active)) = &self.control_row {
-            let (error, mode) = match active {
-                Some(a) => (a.error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b).to_degrees(), a.index()),
-                None => (f64::NAN, f64::NAN),
+            let (error, mode, rate) = match active {
+                Some(a) => (
+                    a.error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b).to_degrees(),
+                    a.index(),
+                    a.rate_error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b, &s.omega_b).to_degrees(),
+                ),
+                None => (f64::NAN, f64::NAN, f64::NAN),
             };
-            self.table.push_control([torque.x, torque.y, torque.z, error, mode]);
+            self.table.push_control([torque.x, torque.y, torque.z, error, mode, rate]);
         }
     }
 
@@ -281,6 +285,9 @@ struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
     impulse: f64,
     /// The valves' throttles when they ramp (None: instant valves).
     valves: Option<Valves>,
+    /// ∫ torque dt and ∫ force dt of the thrusters since `given_from` (body axes): what a
+    /// control period was given.
+    given: [f64; 6],
 }
 
 impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
@@ -310,6 +317,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
             y,
             impulse: 0.0,
             valves: (!p.valves.is_instant()).then(|| Valves::new(p.valves, p.thrusters.len())),
+            given: [0.0; 6],
         })
     }
 
@@ -334,6 +342,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         let loads = Loads::weighted(&self.thrusters, level);
         let rates = Loads::weighted(&self.thrusters, slope);
         self.impulse += (loads.thrust_sum + 0.5 * rates.thrust_sum * (b - a)) * (b - a);
+        give(&mut self.given, &(loads.torque_b + rates.torque_b * (0.5 * (b - a))), &(loads.force_b + rates.force_b * (0.5 * (b - a))), b - a);
         let Coupled { p, body, burn_int, h, wake, rec, y, .. } = self;
         let sys = Burn::<G, I, GG>::ramped(*body, &loads, &rates, a, y[13], p.mass, p.inertia_scales_with_mass);
         rec.rows_at_start(&seg, || sys.sample(y));
@@ -358,6 +367,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         } else {
             let loads = Loads::of(&self.thrusters, seg.mask);
             self.impulse += loads.thrust_sum * (seg.t1 - seg.t0);
+            give(&mut self.given, &loads.torque_b, &loads.force_b, seg.t1 - seg.t0);
             let sys = Burn::<G, I, GG>::new(*body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
             rec.rows_at_start(seg, || sys.sample(y));
             burn_int.set_next_step(*h);
@@ -410,6 +420,14 @@ fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G
     }
 }
 
+/// Adds `torque_b dt` and `force_b dt` to what the thrusters gave.
+fn give(given: &mut [f64; 6], torque_b: &Vector3<f64>, force_b: &Vector3<f64>, dt: f64) {
+    for k in 0..3 {
+        given[k] += torque_b[k] * dt;
+        given[3 + k] += force_b[k] * dt;
+    }
+}
+
 /// The closed loop: a control period at a time, the valve edges of the period merged with the
 /// scheduled firings' into the period's segments.
 fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG>, controller: &mut Controller, scheduled: &[Segment]) -> Result<()> {
@@ -426,9 +444,11 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
         Some(e) => Some(External::connect(e, spec.nominal_thrusters.as_deref().unwrap_or(&p.thrusters), period, spec.min_on_time, cancel)?),
         None => None,
     };
+    let mut given: Vec<[f64; 6]> = Vec::with_capacity(periods as usize);
     for k in 0..periods {
         let t0 = k as f64 * period;
         let t1 = if k + 1 == periods { p.duration } else { (k + 1) as f64 * period };
+        run.given = [0.0; 6];
         let scale = if p.inertia_scales_with_mass { run.y[13] / p.mass } else { 1.0 };
         match external.as_mut() {
             Some(ext) => controller.tick_external(t0, t1 - t0, &run.y, ext, cancel)?,
@@ -473,7 +493,9 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
             let mask = failures::delivered(&p.failures, mask, mid);
             run.advance(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
         }
+        given.push(run.given.map(|x| x / (t1 - t0)));
     }
+    run.rec.table.set_given(period, &given);
     if let Some(ext) = external.as_mut() {
         ext.close();
     }

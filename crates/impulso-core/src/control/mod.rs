@@ -642,6 +642,11 @@ impl ActiveMode {
         }
     }
 
+    /// The rate error at `t`, rad/s: the body rate less the target's (all of it while detumbling).
+    pub fn rate_error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> f64 {
+        law::error_state(&self.goal(t, r, v, q_eci_from_b), q_eci_from_b, omega_b).1.norm()
+    }
+
     /// The attitude error at `t`, rad (NaN while detumbling: there is no target).
     pub fn error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> f64 {
         match self.goal(t, r, v, q_eci_from_b) {

@@ -225,3 +225,31 @@ fn realism_ramped_valves_deliver_the_closed_form_impulse() {
         assert!(firing(tail_end - 0.02) == 1 && firing(tail_end + 0.02) == 0);
     }
 }
+
+/// What the thrusters gave, averaged over each period, is what was commanded when the layout
+/// can give it (ideal valves: each duty is a pulse of u·T, and the allocation meets the torque
+/// to its tolerance), with no net force (cube8's couples); and holding ECI, the rate error is
+/// the body rate.
+#[test]
+fn realism_the_torque_given_is_the_torque_commanded() {
+    let w0 = 0.5f64.to_radians();
+    let mut p = held(20.0, |_| {});
+    p.omega_b = [w0, -w0, w0];
+    let out = run(&p);
+    let t = &out.table;
+    let most = 2.0 * (0.05 + 0.17) * THRUST; // the strongest pure torque, about y
+    let mut compared = 0;
+    for k in 0..t.len() {
+        for (cmd, given) in [("torque_cmd_x_N_m", "torque_given_x_N_m"), ("torque_cmd_y_N_m", "torque_given_y_N_m"), ("torque_cmd_z_N_m", "torque_given_z_N_m")] {
+            let (c, g) = (col(t, cmd)[k], col(t, given)[k]);
+            assert!((c - g).abs() < 1e-9 * most, "row {k}: {cmd} {c} against {g}");
+            compared += (c != 0.0) as usize;
+        }
+        for f in ["force_given_x_N", "force_given_y_N", "force_given_z_N"] {
+            assert!(col(t, f)[k].abs() < 1e-9 * THRUST, "row {k}: {f} = {}", col(t, f)[k]);
+        }
+        let w = (col(t, "wx_rad_s")[k].powi(2) + col(t, "wy_rad_s")[k].powi(2) + col(t, "wz_rad_s")[k].powi(2)).sqrt();
+        assert!((col(t, "rate_error_deg_s")[k] - w.to_degrees()).abs() < 1e-12, "row {k}");
+    }
+    assert!(compared > 10, "the hold commanded torque in {compared} rows");
+}
