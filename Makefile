@@ -87,6 +87,7 @@ bench: build
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
 	$(BIN)/python benches/sil_roundtrip.py
+	$(BIN)/python benches/control_cases.py
 	$(BIN)/python benches/campaign.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
