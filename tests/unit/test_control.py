@@ -192,3 +192,15 @@ def test_pointing_statistics_per_mode_read_the_error_column():
     assert hold["max_deg"] == pytest.approx(span.max()) and hold["last_deg"] == pytest.approx(span[-1])
     assert hold["rms_deg"] == pytest.approx(float(np.sqrt(np.mean(span**2))))
     assert hold["last_deg"] <= hold["p95_deg"] <= hold["max_deg"]
+
+
+def test_a_layout_that_cannot_turn_about_an_axis_is_refused_before_the_run():
+    # two thrusters making a couple about z only: nothing turns the body about x or y
+    thrusters = {"custom": [
+        {"id": 1, "position_m": [0.0, 0.05, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 0.01},
+        {"id": 2, "position_m": [0.0, -0.05, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 0.01},
+    ]}  # fmt: skip
+    with pytest.raises(ScenarioError) as info:
+        _scenario(thrusters=thrusters)
+    (issue,) = [i for i in info.value.issues if i.field == "thrusters"]
+    assert "about body +x, -x, +y, -y:" in issue.reason

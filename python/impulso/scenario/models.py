@@ -659,6 +659,8 @@ class Scenario(Strict):
         if self.model.attitude != "nonlinear":
             raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control")
         c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
+        if c.law != "external":
+            self._check_controllable()
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
                 f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s"
@@ -672,6 +674,27 @@ class Scenario(Strict):
                 f"{cost.MAX_ADAPTIVE_STEPS:,}: shorten duration_s or lower rate_hz",
                 "control",
                 "rate_hz",
+            )
+
+    def _check_controllable(self) -> None:
+        """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
+        without it is refused before the run, naming the axes it cannot turn."""
+        from impulso.errors import CoreMissingError, ScenarioError
+        from impulso.layout import layout_of, max_along
+
+        try:
+            lay = layout_of(self)
+        except CoreMissingError:
+            return  # the run will say the core is missing
+        except ScenarioError:
+            return  # no usable thrusters: the thruster checks name it
+        axes = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
+        lost = [name for name, a in axes.items() if max_along(lay.tau_b, np.array(a, float)) <= 0.0]
+        if lost:
+            raise Rule(
+                f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "
+                "axis (impulso layout SCENARIO shows what this layout can do)",
+                "thrusters",
             )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
