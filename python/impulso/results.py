@@ -130,6 +130,16 @@ class Result:
     def __repr__(self) -> str:
         return f"<Result {self.scenario.name!r}: {len(self)} rows, {self.stats.get('method')}>"
 
+    def _repr_html_(self) -> str:
+        """In a notebook: the command line's summary table (impulso.summary_rows)."""
+        from html import escape
+
+        from impulso.summary_rows import summary_rows, title
+
+        body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in summary_rows(self))
+        return (f"<table><caption>{escape(title(self))}</caption><thead><tr><th>quantity</th><th>value</th></tr></thead>"
+                f"<tbody>{body}</tbody></table>")  # fmt: skip
+
     def __len__(self) -> int:
         return len(self.columns["t_s"])
 

@@ -154,3 +154,34 @@ def test_save_is_all_or_nothing(tmp_path, monkeypatch):
     paths = res.save(tmp_path / "ok", csv=True, report=False)
     assert sorted(p.name for p in (tmp_path / "ok").iterdir()) == ["summary.json", "timeseries.csv", "timeseries.parquet"]
     assert set(paths) == {"timeseries", "summary", "csv"}
+
+
+def test_a_result_displays_in_a_notebook_as_the_cli_summary():
+    from html.parser import HTMLParser
+
+    from impulso.cli.run import summary_table
+    from impulso.summary_rows import summary_rows
+
+    res = impulso.simulate(impulso.presets.get("thesis"))
+    html = res._repr_html_()
+
+    class Cells(HTMLParser):
+        def __init__(self):
+            super().__init__()
+            self.cells, self.inside = [], False
+
+        def handle_starttag(self, tag, attrs):
+            self.inside = tag == "td"
+
+        def handle_data(self, data):
+            if self.inside:
+                self.cells.append(data)
+                self.inside = False
+
+    p = Cells()
+    p.feed(html)
+    rows = summary_rows(res)
+    assert p.cells == [x for row in rows for x in row]
+    cli = summary_table(res)
+    assert list(cli.columns[0]._cells) == [k for k, _ in rows]
+    assert "semi-major axis" in html and "thesis" in html

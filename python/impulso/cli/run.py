@@ -6,7 +6,6 @@ core's cancel flag, waits for the worker to stop, and exits cleanly.
 
 from __future__ import annotations
 
-import math
 
 import threading
 from pathlib import Path
@@ -56,83 +55,13 @@ def run_cancellable(work: Callable[[Any, Callable[[float], None]], Any], progres
     return box["value"]
 
 
-def _fmt(x: Any, spec: str = ".6g", unit: str = "") -> str:
-    if x is None:
-        return "—"
-    if isinstance(x, (int, float)):
-        return f"{x:{spec}}" + (f" {unit}" if unit else "")
-    return str(x)
-
-
-def _ground(f: dict) -> str:
-    """WGS84 latitude, longitude and height of the last row (NaN without Earth orientation)."""
-    lat, lon, h = f.get("lat_deg"), f.get("lon_deg"), f.get("height_m")
-    if not all(isinstance(x, float) and math.isfinite(x) for x in (lat, lon, h)):
-        return "-"
-    return f"{lat:.4f} / {lon:.4f} deg, {h / 1e3:.4f} km (WGS84)"
-
-
 def summary_table(result) -> Table:
-    s = result.summary
-    f, a, sol = s["final"], s["analytic"], s["solver"]
-    km = lambda m: None if m is None else m / 1e3  # noqa: E731
-    t = Table(title=f"{result.scenario.name}: final state at t = {f['t_s']:g} s", show_header=True)
+    from impulso.summary_rows import summary_rows, title
+
+    t = Table(title=title(result), show_header=True)
     t.add_column("quantity")
     t.add_column("value", justify="right")
-    rows = [
-        ("semi-major axis", _fmt(km(f["a_m"]), ".6f", "km")),
-        ("Δa (simulated)", _fmt(f["a_m"] - float(result.columns["a_m"][0]), ".6g", "m")),
-        *(
-            [("Δa (mean, J2 short period removed)", _fmt(s["mean"]["delta_a_m"], ".6g", "m"))]
-            if s.get("mean")
-            else []
-        ),
-        ("Δa (impulse estimate)", _fmt(a["delta_a_m"], ".6g", "m")),
-        ("eccentricity", _fmt(f["e"], ".6g")),
-        ("inclination", _fmt(f["i_deg"], ".6g", "deg")),
-        ("apogee altitude", _fmt(km(f["apogee_altitude_m"]), ".4f", "km")),
-        ("perigee altitude", _fmt(km(f["perigee_altitude_m"]), ".4f", "km")),
-        ("orbit", f["orbit_kind"] + ("" if f["orbit_kind"] == "elliptic" else " (escape)")),
-        ("period", _fmt(f["period_s"], ".6f", "s")),
-        ("orbital speed", _fmt(f["speed_m_s"], ".6f", "m/s")),
-        ("latitude / longitude / height", _ground(f)),
-        ("roll / pitch / yaw", f"{f['roll_deg']:.4f} / {f['pitch_deg']:.4f} / {f['yaw_deg']:.4f} deg"),
-        (
-            "body rate x / y / z",
-            " / ".join(f"{v:.5g}" for v in (f["wx_rad_s"], f["wy_rad_s"], f["wz_rad_s"])) + " rad/s",
-        ),
-        ("Δv (∫|F|/m dt)", _fmt(s["delta_v_m_s"], ".6g", "m/s")),
-        ("impulse", _fmt(s["impulse_N_s"], ".6g", "N·s")),
-        ("propellant", _fmt(s["propellant_kg"], ".6g", "kg")),
-        ("final mass", _fmt(f["mass_kg"], ".6g", "kg")),
-        *(
-            [
-                (
-                    "control",
-                    f"{sum(s['control']['pulses'].values())} pulses, "
-                    f"{sum(s['control']['on_time_s'].values()):.4g} s on; last hold error "
-                    f"{s['control']['last_attitude_error_deg']:.3g} deg",
-                ),
-                *(
-                    ("burn", f"at {b['at_s']:g} s: {b['given_m_s']:.6g} of {b['dv_m_s']:g} m/s")
-                    for b in s["control"]["burns"]
-                ),
-                *(
-                    [("flight software", f"{x['exchanges']} periods exchanged, {x['late']} late")]
-                    if (x := s["control"].get("external"))
-                    else []
-                ),
-            ]
-            if s.get("control")
-            else []
-        ),
-        (
-            "solver",
-            f"{sol['method']}: {sol['steps']} steps ({sol['rejected']} rejected), "
-            f"{sol['evaluations']} evaluations, {sol['wall_time_s'] * 1e3:.1f} ms",
-        ),
-    ]
-    for k, v in rows:
+    for k, v in summary_rows(result):
         t.add_row(k, v)
     return t
 
