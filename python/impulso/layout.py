@@ -351,6 +351,12 @@ def _reached(value: float, scale: float) -> bool:
     return value > TOL * scale
 
 
+def unreached_axes(g: np.ndarray) -> list[str]:
+    """The signed body axes along which `g`'s columns (torques or forces) give nothing."""
+    scale = _scale(g)
+    return [a for a in AXES if not _reached(max_along(g, AXIS_B[a]), scale)]
+
+
 def pushing_axes(force_per_torque: dict[str, float | None]) -> dict[str, float]:
     """The axes about which a pure rotation costs a net force, and that force per torque."""
     return {a: v for a, v in force_per_torque.items() if v is not None and v > TOL}

@@ -18,6 +18,8 @@ import numpy as np
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.layout import AXIS_B, Layout, layout_of, max_along
+from impulso.scenario.control import BURN_MAX_DV_M_S
 
 TARGETS = {
     "delta_a_m": "a change of the semi-major axis, m",
@@ -26,10 +28,9 @@ TARGETS = {
     "delta_i_deg": "a change of the inclination, deg (at a node)",
     "dv_eci_m_s": "a Δv vector in ECI, m/s, at --at-s",
 }
-AXES = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
 # Settling after the burn before the run ends, s; the alignment a burn waits for, deg.
 SETTLE_S = 30.0
-MAX_DV_M_S = 1000.0  # a burn mode's bound (scenario/control.py)
+MAX_DV_M_S = BURN_MAX_DV_M_S
 ALIGN_DEG = 2.0
 
 
@@ -85,10 +86,13 @@ class Plan:
     slew_s: float
     propellant_tsiolkovsky_kg: float
     scenario: object = field(repr=False)
+    # The control loop the plan flies with: rate_hz, bandwidth_hz, damping.
+    loop: tuple[float, float, float] = (10.0, 0.05, 0.9)
 
     def to_dict(self) -> dict:
         d = asdict(self)
         d.pop("scenario")
+        d.pop("loop")
         return d
 
 
@@ -198,25 +202,18 @@ def _plane_change(r, v, delta_i: float) -> np.ndarray:
 # ---------------------------------------------------------------- the burn
 
 
-def best_axis(scenario) -> tuple[str, float]:
+def best_axis(lay: Layout) -> tuple[str, float]:
     """The body axis the thrusters push along hardest with no torque, and that force, N."""
-    from impulso.layout import layout_of, max_along
-
-    lay = layout_of(scenario)
-    pushes = {name: max_along(lay.f_b, np.array(d, float), free_of=lay.tau_b) for name, d in AXES.items()}
+    pushes = {name: max_along(lay.f_b, d, free_of=lay.tau_b) for name, d in AXIS_B.items()}
     name = max(pushes, key=lambda k: pushes[k])
     if pushes[name] <= 0:
         raise _bad("thrusters", "no body axis the layout can push along without turning the body: it cannot burn")
     return name, pushes[name]
 
 
-def _effective_isp(scenario, axis: str) -> float | None:
+def _effective_isp(lay: Layout, axis: str) -> float | None:
     """The thrust-weighted Isp of the thrusters with a component along the axis (None: no propellant use)."""
-    from impulso.layout import layout_of
-
-    lay = layout_of(scenario)
-    along = lay.direction_b @ np.array(AXES[axis], float)
-    use = along > 1e-9
+    use = lay.direction_b @ AXIS_B[axis] > 1e-9
     if np.all(np.isnan(lay.isp[use])):
         return None
     thrust, isp = lay.thrust[use], np.nan_to_num(lay.isp[use], nan=np.inf)
@@ -231,16 +228,11 @@ def _burn_time(mass: float, dv: float, force: float, isp: float | None) -> tuple
     return burnt * isp * G0 / force, burnt
 
 
-def _slew_time(scenario, gains_wn: float, zeta: float) -> float:
+def _slew_time(lay: Layout, inertia_b: np.ndarray, gains_wn: float, zeta: float) -> float:
     """Time to turn the body half round and settle: bang-bang on the weakest axis, plus the loop's
     settling, 2 √(π I / τ) + 8 / (ζ ωn)."""
-    from impulso.layout import layout_of, max_along
-
-    lay = layout_of(scenario)
-    inertia = np.diag(scenario.spacecraft.inertia_b())
-    weakest = min(
-        max_along(lay.tau_b, np.array(d, float)) / inertia[k // 2] for k, d in enumerate(AXES.values())
-    )
+    inertia = np.diag(inertia_b)
+    weakest = min(max_along(lay.tau_b, d) / inertia[k // 2] for k, d in enumerate(AXIS_B.values()))
     if weakest <= 0:
         raise _bad("thrusters", "the layout cannot turn the body about every axis: it cannot point a burn")
     return 2 * math.sqrt(math.pi / weakest) + 8 / (zeta * gains_wn)
@@ -259,9 +251,10 @@ def plan(scenario, target: Target) -> Plan:
     rate_hz = control.rate_hz if control else 10.0
     bandwidth_hz, zeta = (control.gains.bandwidth_hz, control.gains.damping) if control else (0.05, 0.9)
     wn = 2 * math.pi * bandwidth_hz
-    axis, force = best_axis(s)
-    isp = _effective_isp(s, axis)
-    ready = _slew_time(s, wn, zeta)
+    lay = layout_of(s)
+    axis, force = best_axis(lay)
+    isp = _effective_isp(lay, axis)
+    ready = _slew_time(lay, s.spacecraft.inertia_b(), wn, zeta)
     mass = s.spacecraft.mass_kg
 
     def impulse_at(t: float):
@@ -373,7 +366,7 @@ def _planned_scenario(s, axis, toward, direction, dv, start, burn, rate_hz, band
     from impulso.scenario import Scenario
 
     d = s.model_dump(mode="json")
-    pointing = {"axis_b": list(AXES[axis]), "toward": toward, "direction_eci": direction}
+    pointing = {"axis_b": AXIS_B[axis].tolist(), "toward": toward, "direction_eci": direction}
     d["name"] = f"{s.name} (planned)"
     d["duration_s"] = start + burn + SETTLE_S
     rows = d["duration_s"] / d["output_step_s"]

@@ -256,8 +256,6 @@ class Result:
     def _pointing(self) -> list[dict]:
         """Per mode with a target, over the rows of its span: the attitude error's RMS, 95th
         percentile, largest and last, deg (the slew into it included)."""
-        import numpy as np
-
         modes = self.scenario.control.modes
         t = np.asarray(self.columns["t_s"])
         err = np.asarray(self.columns["attitude_error_deg"])

@@ -137,11 +137,10 @@ impl<'c, 'a> Recorder<'c, 'a> {
         self.table.push(t, s, mask, self.mu, self.body_radius, geodetic);
         if let Some((torque, active)) = &self.control_row {
             let (error, mode, rate) = match active {
-                Some(a) => (
-                    a.error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b).to_degrees(),
-                    a.index(),
-                    a.rate_error(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b, &s.omega_b).to_degrees(),
-                ),
+                Some(a) => {
+                    let (attitude, rate) = a.errors(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b, &s.omega_b);
+                    (attitude.to_degrees(), a.index(), rate.to_degrees())
+                }
                 None => (f64::NAN, f64::NAN, f64::NAN),
             };
             self.table.push_control([torque.x, torque.y, torque.z, error, mode, rate]);

@@ -24,6 +24,7 @@ from impulso.scenario.issues import Rule
 # A sampled PD loop is refused above ωn·T = 0.5 (the core's bound; crates/.../control/mod.rs).
 MAX_WN_PERIOD = 0.5
 MAX_RATE_HZ = 1000.0
+BURN_MAX_DV_M_S = 1000.0  # one burn's Δv
 # The longest MPC horizon, control periods (the core's bound; crates/.../control/mpc.rs).
 MAX_HORIZON = 200
 
@@ -93,7 +94,7 @@ class Burn(_Pointing):
     """Point `axis_b` (the way the thrusters can push) at the direction, then push along it."""
 
     mode: Literal["burn"]
-    dv_m_s: Annotated[float, Field(gt=0.0, le=1000.0, allow_inf_nan=False)] = Field(
+    dv_m_s: Annotated[float, Field(gt=0.0, le=BURN_MAX_DV_M_S, allow_inf_nan=False)] = Field(
         description="The Δv to give along axis_b, m/s (counted with the table's thrust and the current mass)."
     )
     align_deg: Annotated[float, Field(gt=0.0, lt=180.0, allow_inf_nan=False)] = Field(

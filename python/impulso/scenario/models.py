@@ -680,7 +680,7 @@ class Scenario(Strict):
         """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
         without it is refused before the run, naming the axes it cannot turn."""
         from impulso.errors import CoreMissingError, ScenarioError
-        from impulso.layout import layout_of, max_along
+        from impulso.layout import layout_of, unreached_axes
 
         try:
             lay = layout_of(self)
@@ -688,8 +688,7 @@ class Scenario(Strict):
             return  # the run will say the core is missing
         except ScenarioError:
             return  # no usable thrusters: the thruster checks name it
-        axes = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
-        lost = [name for name, a in axes.items() if max_along(lay.tau_b, np.array(a, float)) <= 0.0]
+        lost = unreached_axes(lay.tau_b)
         if lost:
             raise Rule(
                 f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "

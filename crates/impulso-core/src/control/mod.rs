@@ -642,16 +642,20 @@ impl ActiveMode {
         }
     }
 
-    /// The rate error at `t`, rad/s: the body rate less the target's (all of it while detumbling).
-    pub fn rate_error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> f64 {
-        law::error_state(&self.goal(t, r, v, q_eci_from_b), q_eci_from_b, omega_b).1.norm()
+    /// The attitude error (rad; NaN while detumbling) and the rate error (rad/s: the body rate
+    /// less the target's, all of it while detumbling) at `t`, for the time series.
+    pub fn errors(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> (f64, f64) {
+        let goal = self.goal(t, r, v, q_eci_from_b);
+        let rate = law::error_state(&goal, q_eci_from_b, omega_b).1.norm();
+        let attitude = match goal {
+            Goal::Detumble => f64::NAN,
+            Goal::Hold { q_eci_from_target, .. } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
+        };
+        (attitude, rate)
     }
 
     /// The attitude error at `t`, rad (NaN while detumbling: there is no target).
     pub fn error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> f64 {
-        match self.goal(t, r, v, q_eci_from_b) {
-            Goal::Detumble => f64::NAN,
-            Goal::Hold { q_eci_from_target, .. } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
-        }
+        self.errors(t, r, v, q_eci_from_b, &Vector3::zeros()).0
     }
 }
