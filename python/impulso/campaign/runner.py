@@ -17,7 +17,7 @@ import os
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterator
 
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -25,6 +25,7 @@ import pyarrow.parquet as pq
 from impulso.campaign.chunk import CampaignSpec, run_chunk, schema
 from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.errors import CampaignDirError, ChunkError
+from impulso.campaign.interrupt import deferred_interrupt
 from impulso.campaign.plan import Plan, build_plan
 from impulso.scenario import Scenario
 
@@ -192,52 +193,67 @@ def run_campaign(
     _check_dir(out_dir, resume)
     spec = make_spec(scenario, dispersions, plan)
     total = plan.samples
-    own_cluster = own_client = None
-    if client is None:
-        own_cluster = None if scheduler else local_cluster(workers)
-        client = own_client = Client(scheduler or own_cluster, timeout="20s")
-    try:
-        threads = max(1, sum(client.nthreads().values()))
-        size = chunk_size or max(1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD))))
-        identity = _prepare_dir(out_dir, _identity(spec, total, size), resume)
-        size = identity["chunk_size"]  # a resumed campaign keeps its chunks
-        ranges = chunk_ranges(total, size)
-        done = _done_chunks(out_dir, ranges)
-        todo = [r for r in ranges if r not in done]
-        finished = sum(b - a for a, b in done)
-        if progress:
-            progress(finished, total)
-        # The spec is a few kB of JSON: it travels with each task, so a restarted worker has it too.
-        run = f"{os.getpid()}-{time.time_ns()}"
-        futures = {client.submit(run_chunk, spec, a, b, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
+    with deferred_interrupt() as interrupted:  # from the cluster's start to its close
+        own_cluster = own_client = None
+        if client is None:
+            own_cluster = None if scheduler else local_cluster(workers)
+            client = own_client = Client(scheduler or own_cluster, timeout="20s")
         try:
-            for future in as_completed(futures):
-                a, b = futures[future]
-                try:
-                    table = future.result()
-                except Exception as e:  # a bug in a worker, or dask's KilledWorker: say which samples
-                    raise ChunkError(
-                        f"samples {a} to {b - 1} failed on the cluster ({type(e).__name__}: {e}); the {finished} samples "
-                        f"saved in {out_dir} are kept: fix the cause and run again with --resume"
-                    ) from e
-                _save_chunk(out_dir, a, b, table)
-                finished += b - a
-                future.release()
-                if progress:
-                    progress(finished, total)
-                if on_chunk:
-                    on_chunk(a, b)
-        except BaseException:
-            client.cancel(list(futures))
-            raise
-        result = assemble(out_dir, plan, ranges, report=report, wall_time_s=time.perf_counter() - started,
-                          samples_run=sum(b - a for a, b in todo))
-        return Outcome(out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result)
-    finally:
-        if own_client is not None:
-            own_client.close()
-        if own_cluster is not None:
-            own_cluster.close()
+            threads = max(1, sum(client.nthreads().values()))
+            size = chunk_size or max(1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD))))
+            identity = _prepare_dir(out_dir, _identity(spec, total, size), resume)
+            size = identity["chunk_size"]  # a resumed campaign keeps its chunks
+            ranges = chunk_ranges(total, size)
+            done = _done_chunks(out_dir, ranges)
+            todo = [r for r in ranges if r not in done]
+            finished = sum(b - a for a, b in done)
+            if progress:
+                progress(finished, total)
+            # The spec is a few kB of JSON: it travels with each task, so a restarted worker has it too.
+            run = f"{os.getpid()}-{time.time_ns()}"
+            futures = {client.submit(run_chunk, spec, a, b, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
+            try:
+                for future in _completed(as_completed(futures), interrupted):
+                    a, b = futures[future]
+                    try:
+                        table = future.result()
+                    except Exception as e:  # a bug in a worker, or dask's KilledWorker: say which samples
+                        raise ChunkError(
+                            f"samples {a} to {b - 1} failed on the cluster ({type(e).__name__}: {e}); the {finished} samples "
+                            f"saved in {out_dir} are kept: fix the cause and run again with --resume"
+                        ) from e
+                    _save_chunk(out_dir, a, b, table)
+                    finished += b - a
+                    future.release()
+                    if progress:
+                        progress(finished, total)
+                    if on_chunk:
+                        on_chunk(a, b)
+            except BaseException:
+                client.cancel(list(futures))
+                raise
+            result = assemble(out_dir, plan, ranges, report=report, wall_time_s=time.perf_counter() - started,
+                              samples_run=sum(b - a for a, b in todo))
+            return Outcome(out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result)
+        finally:
+            if own_client is not None:
+                own_client.close()
+            if own_cluster is not None:
+                own_cluster.close()
+
+
+def _completed(ac, interrupted) -> Iterator:
+    """The futures as they finish, polled, so that a Ctrl-C (`interrupted`) is noticed within
+    50 ms and raised here rather than inside dask's waiting."""
+    while not ac.is_empty():
+        if interrupted.is_set():
+            raise KeyboardInterrupt
+        if ac.has_ready():
+            yield next(ac)
+        else:
+            interrupted.wait(0.05)
+    if interrupted.is_set():
+        raise KeyboardInterrupt
 
 
 def assemble(out_dir: Path, plan: Plan, ranges: list[tuple[int, int]], *, report: bool, wall_time_s: float, samples_run: int) -> dict:
