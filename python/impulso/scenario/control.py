@@ -17,7 +17,9 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import Field, model_validator
+
+from impulso.scenario.strict import Strict
 
 from impulso.scenario.issues import Rule
 
@@ -32,11 +34,9 @@ _Angle = Annotated[float, Field(ge=-360.0, le=360.0, allow_inf_nan=False)]
 _Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_default=True)
 
 
-class _Mode(_Strict):
+class _Mode(Strict):
     at_s: _Time = Field(description="When the mode starts, s.")
 
 
@@ -109,7 +109,7 @@ _Vec3 = Annotated[list[Annotated[float, Field(allow_inf_nan=False)]], Field(min_
 _PerAxis = Annotated[list[Annotated[float, Field(gt=0.0, le=1e6, allow_inf_nan=False)]], Field(min_length=3, max_length=3)]
 
 
-class Gains(_Strict):
+class Gains(Strict):
     """A bandwidth and damping (the same closed loop on every axis, whatever the inertia), or
     explicit gains per body axis."""
 
@@ -143,11 +143,11 @@ class Gains(_Strict):
         return self.kp_N_m_per_rad is not None
 
 
-class Remainder(_Strict):
+class Remainder(Strict):
     kind: Literal["remainder"]
 
 
-class Pwpf(_Strict):
+class Pwpf(Strict):
     """Pulse-width pulse-frequency modulation: a first-order filter ahead of a Schmitt trigger."""
 
     kind: Literal["pwpf"]
@@ -168,7 +168,7 @@ class Pwpf(_Strict):
 Modulation = Annotated[Union[Remainder, Pwpf], Field(discriminator="kind")]
 
 
-class Sensors(_Strict):
+class Sensors(Strict):
     """What the controller sees: the truth off by a constant bias and a white noise drawn at every tick."""
 
     attitude_noise_deg: Annotated[float, Field(ge=0.0, le=180.0, allow_inf_nan=False)] = Field(
@@ -182,7 +182,7 @@ class Sensors(_Strict):
     seed: int = Field(0, ge=0, le=2**63 - 1, description="Seed of the noise: the same seed gives the same run.")
 
 
-class External(_Strict):
+class External(Strict):
     """The `external` law: flight software over TCP decides the valves (docs/sil.md)."""
 
     listen: Annotated[str, Field(min_length=3, max_length=256, pattern=r"^(tcp://)?[^\s/]+:[0-9]{1,5}$")] = Field(
@@ -204,7 +204,7 @@ class External(_Strict):
         return self.listen.removeprefix("tcp://")
 
 
-class Mpc(_Strict):
+class Mpc(Strict):
     """Model predictive control (`law: mpc`, docs/control.md): each period, the valve duties of
     the next `horizon` periods that minimise the predicted attitude and rate errors plus the
     propellant; the first period's are applied."""
@@ -224,7 +224,7 @@ class Mpc(_Strict):
     )
 
 
-class Control(_Strict):
+class Control(Strict):
     """Closed-loop attitude control with the thrusters (docs/control.md)."""
 
     rate_hz: Annotated[float, Field(gt=0.0, le=MAX_RATE_HZ, allow_inf_nan=False)] = Field(

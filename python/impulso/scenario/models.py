@@ -25,12 +25,24 @@ from datetime import datetime, timezone
 from typing import Annotated, Any, Literal
 
 import numpy as np
-from pydantic import BaseModel, ConfigDict, Field, PrivateAttr, ValidationInfo, field_validator, model_validator
+from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
 from impulso.scenario.control import Control
 from impulso.scenario.issues import Rule
+from impulso.scenario.strict import Strict
+from impulso.scenario.environment import (
+    MAX_FACETS,
+    Drag,
+    Facet,
+    GravityField,
+    Magnetic,
+    Output,
+    SpaceWeatherFile,
+    Srp,
+    Surface,
+)
 from impulso.scenario.output_rows import too_many_rows
 from impulso.scenario.thruster_faults import Failure, ThrusterError
 from impulso.scenario.limits import (
@@ -87,10 +99,6 @@ Radius = _bounded(-MAX_RADIUS_M, MAX_RADIUS_M)
 DEFAULT_EPOCH = datetime(2026, 1, 1, tzinfo=timezone.utc)
 
 
-class Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_default=True)
-
-
 # ---------------------------------------------------------------- spacecraft
 
 
@@ -111,6 +119,10 @@ class Spacecraft(Strict):
         "body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used. "
         f"Principal moments from {MIN_MOMENT_KGM2:g} to {MAX_MOMENT_KGM2:g} kg·m², largest/smallest at most "
         f"{MAX_INERTIA_CONDITION:g} (the core inverts it).",
+    )
+    surface: Surface = Field(default_factory=Surface, description="The box's faces' drag and reflection coefficients.")
+    facets: Annotated[list[Facet], Field(max_length=MAX_FACETS)] = Field(
+        default_factory=list, description="Flat plates besides the box's six faces (deployed panels), for drag and SRP."
     )
 
     @field_validator("inertia_kgm2", mode="before")
@@ -507,8 +519,28 @@ class Zonal(Strict):
 
 
 class Environment(Strict):
-    gravity: Literal["point_mass"] | Zonal = Field("point_mass", description="point_mass or {zonal: 2..6}.")
+    gravity: Literal["point_mass"] | Zonal | GravityField = Field(
+        "point_mass", description="point_mass, {zonal: 2..6} (about the inertial z axis, the thesis's world), or "
+        "{field: egm2008, degree: 2..120, order: 0..degree} (in the Earth-fixed frame)."
+    )
     gravity_gradient: bool = Field(True, description="Gravity-gradient torque.")
+    third_bodies: Annotated[list[Literal["sun", "moon"]], Field(max_length=2)] = Field(
+        default_factory=list, description="The Sun and the Moon as point masses (analytic ephemerides)."
+    )
+    drag: Drag | None = Field(None, description="Atmospheric drag, force and torque (null: none).")
+    srp: Srp | None = Field(None, description="Solar radiation pressure, force and torque (null: none).")
+    magnetic: Magnetic | None = Field(None, description="The geomagnetic field: B in body axes and the residual-dipole torque.")
+    update_s: Annotated[float, Field(ge=0.0, le=60.0, allow_inf_nan=False)] = Field(
+        1.0, description="How often the slowly varying terms (the field beyond J2, density, shadow, Sun, Moon, B) are "
+        "evaluated along the orbit, s; between, they are extrapolated (docs/environment.md). 0: every evaluation.",
+    )
+
+    @field_validator("third_bodies")
+    @classmethod
+    def _unique(cls, v: list[str]) -> list[str]:
+        if len(set(v)) != len(v):
+            raise Rule("must not name a body twice")
+        return v
     eop: Annotated[str, Field(min_length=1, max_length=4096)] | None = Field(
         None,
         description="An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most "
@@ -551,8 +583,10 @@ class Environment(Strict):
     @classmethod
     def _gravity(cls, v: Any) -> Any:
         # Checked here so the message does not list both branches of the union.
-        if v == "point_mass" or isinstance(v, Zonal):
+        if v == "point_mass" or isinstance(v, (Zonal, GravityField)):
             return v
+        if isinstance(v, dict) and "zonal" not in v:
+            return GravityField.model_validate(v)
         if isinstance(v, dict):
             extra = set(v) - {"zonal"}
             if extra:
@@ -561,15 +595,24 @@ class Environment(Strict):
             if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= 6:
                 raise Rule("must be an integer from 2 to 6", "zonal")
             return v
-        raise Rule("must be point_mass or {zonal: 2..6}")
+        raise Rule("must be point_mass, {zonal: 2..6} or {field: egm2008, degree, order}")
 
     def zonal_degree(self) -> int:
-        return 0 if self.gravity == "point_mass" else self.gravity.zonal
+        return self.gravity.zonal if isinstance(self.gravity, Zonal) else 0
+
+    def field(self) -> GravityField | None:
+        return self.gravity if isinstance(self.gravity, GravityField) else None
+
+    def is_real(self) -> bool:
+        """Whether any force beyond the thesis's world (point mass, zonal terms, gravity gradient) is on."""
+        return bool(self.field() or self.third_bodies or self.drag or self.srp or self.magnetic)
 
 
 class Model(Strict):
-    attitude: Literal["nonlinear", "thesis_linear"] = Field(
-        "nonlinear", description="nonlinear: coupled rigid body; thesis_linear: the thesis's model as published."
+    attitude: Literal["nonlinear", "thesis_linear", "none"] = Field(
+        "nonlinear",
+        description="nonlinear: coupled rigid body; thesis_linear: the thesis's model as published; none: the orbit "
+        "alone (3 DOF: forces that need no attitude, thrust along the firing thrusters' body axes taken as inertial).",
     )
 
 
@@ -620,6 +663,7 @@ class Scenario(Strict):
     model: Model = Field(default_factory=Model)
     integrator: Integrator = Field(default_factory=Integrator)
     control: Control | None = Field(None, description="Closed-loop attitude control with the thrusters (docs/control.md).")
+    output: Output = Field(default_factory=Output, description="Optional output columns.")
 
     @model_validator(mode="after")
     def _cross_field(self) -> "Scenario":
@@ -629,6 +673,7 @@ class Scenario(Strict):
         if too_many is not None:
             raise too_many
         self._check_eop_span()
+        self._check_environment()
         if (self.thrusters.ramp_up_s or self.thrusters.ramp_down_s) and self.model.attitude != "nonlinear":
             raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s")
         spans = self._check_firings()
@@ -653,6 +698,29 @@ class Scenario(Strict):
                 "environment",
                 "eop",
             )
+
+    def _check_environment(self) -> None:
+        env, orbit_only = self.environment, self.model.attitude == "none"
+        if env.is_real() and self.model.attitude == "thesis_linear":
+            raise Rule("the real environment (field, third bodies, drag, SRP, magnetic) needs model.attitude: nonlinear "
+                       "or none", "model", "attitude")  # fmt: skip
+        for name, force in (("drag", env.drag), ("srp", env.srp)):
+            if orbit_only and force is not None and force.shape == "facets":
+                raise Rule("facets need the attitude: with model.attitude none give {cannonball: {...}}", "environment",
+                           name, "shape")  # fmt: skip
+        if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
+            from impulso.environment.space_weather import run_span_mjd
+
+            lo, hi = run_span_mjd(self.orbit.epoch, self.duration_s)
+            table = env.drag.space_weather.table()
+            if not table.covers(lo, hi):
+                first, last = table.first_last()
+                raise Rule(f"holds MJD {first:.0f} to {last:.0f}; the run needs MJD {lo:.0f} to {hi:.0f} (and the 3 days "
+                           "before, for the Ap history)", "environment", "drag", "space_weather", "file")  # fmt: skip
+        if self.spacecraft.facets and not (env.drag or env.srp):
+            raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets")
+        if orbit_only and self.control is not None:
+            raise Rule("needs the attitude: model.attitude none propagates the orbit alone", "control")
 
     def _check_control(self) -> None:
         c = self.control

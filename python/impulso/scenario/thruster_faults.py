@@ -10,18 +10,18 @@ from __future__ import annotations
 import math
 from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from impulso.scenario.strict import Strict
 
 from impulso.scenario.limits import MAX_THRUSTERS
 
 _Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
 
 
-class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_default=True)
 
 
-class ThrusterError(_Strict):
+class ThrusterError(Strict):
     thruster: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number.")
     thrust_pct: Annotated[float, Field(ge=-100.0, le=100.0, allow_inf_nan=False)] = Field(
         0.0, description="Thrust magnitude error, % of the table's thrust (the propellant flow follows it)."
@@ -36,7 +36,7 @@ class ThrusterError(_Strict):
     )
 
 
-class Failure(_Strict):
+class Failure(Strict):
     thruster: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number.")
     stuck: Literal["off", "on"] = Field(description="off: never opens again; on: fires at full thrust to the end.")
     at_s: _Time = Field(0.0, description="From when, s.")

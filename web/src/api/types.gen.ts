@@ -462,20 +462,81 @@ export interface components {
              */
             mode: "detumble";
         };
+        /** Drag */
+        Drag: {
+            /**
+             * Atmosphere
+             * @description exponential: Vallado's piecewise table; harris_priester: Montenbruck & Gill's, with the diurnal bulge; nrlmsise00: the NRL empirical model with space weather.
+             * @default nrlmsise00
+             * @enum {string}
+             */
+            atmosphere: "exponential" | "harris_priester" | "nrlmsise00";
+            /**
+             * Space Weather
+             * @description {f107, f107a, ap} constants or {file: CSSI file} (nrlmsise00).
+             */
+            space_weather?: components["schemas"]["SpaceWeatherConstant"] | components["schemas"]["SpaceWeatherFile"];
+            /**
+             * Shape
+             * @description facets: the box of spacecraft.size_m and spacecraft.facets; or {cannonball: {area_m2, cd}}.
+             * @default facets
+             */
+            shape: "facets" | components["schemas"]["DragCannonball"];
+            /**
+             * Harris Priester N
+             * @description Harris-Priester's cosine exponent: 2 low inclination to 6 polar (null: from the inclination).
+             */
+            harris_priester_n?: number | null;
+        };
+        /** DragBall */
+        DragBall: {
+            /**
+             * Area M2
+             * @description Cross-section, m².
+             */
+            area_m2: number;
+            /**
+             * Cd
+             * @description Drag coefficient, 0.5 to 5.
+             * @default 2.2
+             */
+            cd: number;
+        };
+        /** DragCannonball */
+        DragCannonball: {
+            cannonball: components["schemas"]["DragBall"];
+        };
         /** Environment */
         Environment: {
             /**
              * Gravity
-             * @description point_mass or {zonal: 2..6}.
+             * @description point_mass, {zonal: 2..6} (about the inertial z axis, the thesis's world), or {field: egm2008, degree: 2..120, order: 0..degree} (in the Earth-fixed frame).
              * @default point_mass
              */
-            gravity: "point_mass" | components["schemas"]["Zonal"];
+            gravity: "point_mass" | components["schemas"]["Zonal"] | components["schemas"]["GravityField"];
             /**
              * Gravity Gradient
              * @description Gravity-gradient torque.
              * @default true
              */
             gravity_gradient: boolean;
+            /**
+             * Third Bodies
+             * @description The Sun and the Moon as point masses (analytic ephemerides).
+             */
+            third_bodies?: ("sun" | "moon")[];
+            /** @description Atmospheric drag, force and torque (null: none). */
+            drag?: components["schemas"]["Drag"] | null;
+            /** @description Solar radiation pressure, force and torque (null: none). */
+            srp?: components["schemas"]["Srp"] | null;
+            /** @description The geomagnetic field: B in body axes and the residual-dipole torque. */
+            magnetic?: components["schemas"]["Magnetic"] | null;
+            /**
+             * Update S
+             * @description How often the slowly varying terms (the field beyond J2, density, shadow, Sun, Moon, B) are evaluated along the orbit, s; between, they are extrapolated (docs/environment.md). 0: every evaluation.
+             * @default 1
+             */
+            update_s: number;
             /**
              * Eop
              * @description An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most 16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and polar motion are 0 (docs/models.md says what that costs).
@@ -517,6 +578,45 @@ export interface components {
              * @default 60
              */
             wait_s: number;
+        };
+        /**
+         * Facet
+         * @description A flat plate (a deployed panel) besides the box's faces.
+         */
+        Facet: {
+            /**
+             * Cd
+             * @description Drag coefficient of each face.
+             * @default 2.2
+             */
+            cd: number;
+            /**
+             * Specular
+             * @description Fraction of light reflected specularly.
+             * @default 0.1
+             */
+            specular: number;
+            /**
+             * Diffuse
+             * @description Fraction reflected diffusely (the rest is absorbed).
+             * @default 0.2
+             */
+            diffuse: number;
+            /**
+             * Area M2
+             * @description Area, m².
+             */
+            area_m2: number;
+            /**
+             * Normal B
+             * @description Outward normal, body axes (any length; normalised).
+             */
+            normal_b: number[];
+            /**
+             * Centre M
+             * @description Centre of pressure, body axes, m.
+             */
+            centre_m: number[];
         };
         /** Failure */
         Failure: {
@@ -584,6 +684,26 @@ export interface components {
              * @description Explicit derivative gains about body x, y, z, N·m·s/rad.
              */
             kd_N_m_s_per_rad?: number[] | null;
+        };
+        /** GravityField */
+        GravityField: {
+            /**
+             * Field
+             * @description EGM2008 (NGA), fully normalised, tide-free.
+             * @default egm2008
+             * @constant
+             */
+            field: "egm2008";
+            /**
+             * Degree
+             * @description Highest degree, 2 to 120.
+             */
+            degree: number;
+            /**
+             * Order
+             * @description Highest order, 0 to degree (null: the degree).
+             */
+            order?: number | null;
         };
         /** HTTPValidationError */
         HTTPValidationError: {
@@ -706,15 +826,30 @@ export interface components {
              */
             nu_deg: number;
         };
+        /** Magnetic */
+        Magnetic: {
+            /**
+             * Model
+             * @description IGRF-14 to degree 13.
+             * @default igrf
+             * @constant
+             */
+            model: "igrf";
+            /**
+             * Residual Dipole A M2
+             * @description The vehicle's residual magnetic dipole, body axes, A·m² (each at most 100).
+             */
+            residual_dipole_A_m2?: number[];
+        };
         /** Model */
         Model: {
             /**
              * Attitude
-             * @description nonlinear: coupled rigid body; thesis_linear: the thesis's model as published.
+             * @description nonlinear: coupled rigid body; thesis_linear: the thesis's model as published; none: the orbit alone (3 DOF: forces that need no attitude, thrust along the firing thrusters' body axes taken as inertial).
              * @default nonlinear
              * @enum {string}
              */
-            attitude: "nonlinear" | "thesis_linear";
+            attitude: "nonlinear" | "thesis_linear" | "none";
         };
         /**
          * Mpc
@@ -774,6 +909,15 @@ export interface components {
              * @default 2026-01-01T00:00:00Z
              */
             epoch: string;
+        };
+        /** Output */
+        Output: {
+            /**
+             * Forces
+             * @description Add one acceleration column triple per force and one torque triple per torque.
+             * @default false
+             */
+            forces: boolean;
         };
         /** Point */
         Point: {
@@ -988,6 +1132,8 @@ export interface components {
             integrator?: components["schemas"]["Integrator"];
             /** @description Closed-loop attitude control with the thrusters (docs/control.md). */
             control?: components["schemas"]["Control"] | null;
+            /** @description Optional output columns. */
+            output?: components["schemas"]["Output"];
         };
         /** ScenarioWarning */
         ScenarioWarning: {
@@ -1090,6 +1236,35 @@ export interface components {
              */
             max_rate_deg_s: number;
         };
+        /** SpaceWeatherConstant */
+        SpaceWeatherConstant: {
+            /**
+             * F107
+             * @description The previous day's 10.7 cm solar flux, sfu (50 to 400).
+             * @default 150
+             */
+            f107: number;
+            /**
+             * F107A
+             * @description Its 81-day centred average, sfu (50 to 400).
+             * @default 150
+             */
+            f107a: number;
+            /**
+             * Ap
+             * @description Daily geomagnetic Ap index (0 to 400).
+             * @default 15
+             */
+            ap: number;
+        };
+        /** SpaceWeatherFile */
+        SpaceWeatherFile: {
+            /**
+             * File
+             * @description A CelesTrak CSSI space-weather file (SpaceWeather-All-v1.2.txt; at most 16 MB). A relative path is taken from the scenario file's folder.
+             */
+            file: string;
+        };
         /**
          * Spacecraft
          * @description The rigid vehicle: a uniform box unless `inertia_kgm2` is given.
@@ -1111,6 +1286,47 @@ export interface components {
              * @description Principal moments [Ixx, Iyy, Izz] or a symmetric 3x3 tensor about the centre of mass, body axes, kg·m²; overrides the uniform box. Scales with the mass as propellant is used. Principal moments from 1e-10 to 1e+09 kg·m², largest/smallest at most 1e+12 (the core inverts it).
              */
             inertia_kgm2?: number[] | number[][] | null;
+            /** @description The box's faces' drag and reflection coefficients. */
+            surface?: components["schemas"]["Surface"];
+            /**
+             * Facets
+             * @description Flat plates besides the box's six faces (deployed panels), for drag and SRP.
+             */
+            facets?: components["schemas"]["Facet"][];
+        };
+        /** Srp */
+        Srp: {
+            /**
+             * Shape
+             * @description facets: the box and the panels, each with its reflection; or {cannonball: {area_m2, cr}}.
+             * @default facets
+             */
+            shape: "facets" | components["schemas"]["SrpCannonball"];
+            /**
+             * Shadow
+             * @description The Earth's shadow: umbra and penumbra (conical), umbra only (cylindrical), or none.
+             * @default conical
+             * @enum {string}
+             */
+            shadow: "conical" | "cylindrical" | "none";
+        };
+        /** SrpBall */
+        SrpBall: {
+            /**
+             * Area M2
+             * @description Cross-section, m².
+             */
+            area_m2: number;
+            /**
+             * Cr
+             * @description Radiation-pressure coefficient, 1 (black) to 2 (mirror).
+             * @default 1.5
+             */
+            cr: number;
+        };
+        /** SrpCannonball */
+        SrpCannonball: {
+            cannonball: components["schemas"]["SrpBall"];
         };
         /** StateVector */
         StateVector: {
@@ -1124,6 +1340,30 @@ export interface components {
              * @description Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|.
              */
             v_m_s: number[];
+        };
+        /**
+         * Surface
+         * @description How the box's faces meet the flow and the light (the panels carry their own).
+         */
+        Surface: {
+            /**
+             * Cd
+             * @description Drag coefficient of each face.
+             * @default 2.2
+             */
+            cd: number;
+            /**
+             * Specular
+             * @description Fraction of light reflected specularly.
+             * @default 0.1
+             */
+            specular: number;
+            /**
+             * Diffuse
+             * @description Fraction reflected diffusely (the rest is absorbed).
+             * @default 0.2
+             */
+            diffuse: number;
         };
         /** ThrusterError */
         ThrusterError: {
