@@ -355,6 +355,12 @@ class Result:
             raise
         return paths
 
+    def export(self, fmt: str, path: str | Path) -> Path:
+        """Write the run as `fmt`: "oem" or "aem" (CCSDS, KVN) or "czml" (docs/exports.md)."""
+        from impulso.exports import export
+
+        return export(self, fmt, path)
+
 
 def _wrap_deg(x: np.ndarray) -> np.ndarray:
     return (x + 180.0) % 360.0 - 180.0

@@ -1,4 +1,4 @@
-"""`impulso run SCENARIO [--out DIR] [--csv] [--compare MODEL]`.
+"""`impulso run SCENARIO [--out DIR] [--csv] [--compare MODEL] [--export oem,aem,czml]`.
 
 The propagation runs in a worker thread so the main thread can take Ctrl-C: it raises the
 core's cancel flag, waits for the worker to stop, and exits cleanly.
@@ -86,6 +86,27 @@ def comparison_table(comparison) -> Table:
     return t
 
 
+def export_formats(value: Optional[str], out_dir: Optional[Path]) -> list[str]:
+    """The formats of `--export` (checked before the run, which may be long)."""
+    from impulso.exports import FORMATS
+
+    if value is None:
+        return []
+    formats = [f.strip().lower() for f in value.split(",") if f.strip()]
+    unknown = [f for f in formats if f not in FORMATS]
+    if unknown or not formats:
+        raise fail(f"--export: must be a comma-separated list of {', '.join(FORMATS)} (got {value!r})", BAD_INPUT)
+    if out_dir is None:
+        raise fail("--export: needs --out DIR to write into", BAD_INPUT)
+    return list(dict.fromkeys(formats))
+
+
+def write_exports(result, formats: list[str], out_dir: Path) -> dict[str, Path]:
+    from impulso.exports import export, file_name
+
+    return {f: export(result, f, Path(out_dir) / file_name(result.scenario.name, f)) for f in formats}
+
+
 @handle_errors
 def run(
     scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON), or - for standard input."),
@@ -95,6 +116,9 @@ def run(
         None, "--compare", help="Also run with this attitude model (nonlinear or thesis_linear) and plot the differences."
     ),
     report: bool = typer.Option(True, "--report/--no-report", help="Draw report.png."),
+    export: Optional[str] = typer.Option(
+        None, "--export", help="Also write these formats into --out, comma-separated: oem, aem, czml (NAME.oem, ...)."
+    ),
 ) -> None:
     """Propagate a scenario; print the final state; write the results with --out."""
     from impulso.simulate import compare as compare_models
@@ -102,6 +126,7 @@ def run(
 
     if compare is not None and compare not in MODELS:
         raise fail(f"--compare: must be one of {', '.join(MODELS)} (got {compare!r})", BAD_INPUT)
+    formats = export_formats(export, out_dir)
     s = load_scenario(scenario)
     for w in s.warnings():
         err().print(f"[yellow]warning:[/] {w}", markup=True, highlight=False, soft_wrap=True)
@@ -125,4 +150,5 @@ def run(
         console.print(comparison_table(value))
     if out_dir is not None:
         paths = value.save(out_dir, csv=csv, report=report)
+        paths.update(write_exports(result, formats, out_dir))
         console.print(f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True)

@@ -53,7 +53,7 @@ def create_app(
     directory's lock (or uses `lock`, already taken) and holds it until close(app); raises
     datalock.DataDirLocked if another server has it. Requests must name a loopback host, the
     bound host or one of `allow_hosts` (server.hosts)."""
-    from impulso.server import api, results_api, scenario_import
+    from impulso.server import api, exports_api, results_api, scenario_import
 
     limits = limits or Limits()
     lock = lock or DataDirLock(data_dir or default_data_dir()).acquire()  # first: before any change
@@ -103,6 +103,7 @@ def create_app(
     app.state.download_slots = asyncio.Semaphore(limits.max_concurrent_serialisations)
     app.include_router(api.router)
     app.include_router(results_api.router)
+    app.include_router(exports_api.router)
     app.include_router(scenario_import.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
     apidocs.install(app)

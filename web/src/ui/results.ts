@@ -3,6 +3,7 @@
 
 import { type Key, lang, t } from "../i18n";
 import type { Summary } from "../api/client";
+import { EXPORT_FORMATS, EXPORT_LABELS, type ExportFormat } from "../api/exports";
 import { fmt as fmtEn, fmtCount, fmtSci as fmtSciEn, localeOf } from "../model/format";
 import { clear, h } from "./dom";
 
@@ -79,7 +80,11 @@ export class ResultsPanel {
     this.el.dataset.state = "empty";
   }
 
-  show(summary: Summary, a0: number, urls: { csv: string; parquet: string; summary: string; report: string }): void {
+  show(
+    summary: Summary,
+    a0: number,
+    urls: { csv: string; parquet: string; summary: string; report: string; exports?: Record<ExportFormat, string> },
+  ): void {
     const tr = (k: Key) => t(k);
     clear(this.body);
     const table = h(
@@ -117,6 +122,11 @@ export class ResultsPanel {
       h("a", { href: urls.parquet, download: "", i18n: "dlParquet", class: "button secondary" }, tr("dlParquet")),
       h("a", { href: urls.summary, download: "", i18n: "dlSummary", class: "button secondary" }, tr("dlSummary")),
       h("a", { href: urls.report, download: "", i18n: "dlReport", class: "button secondary" }, tr("dlReport")),
+      // CCSDS OEM and AEM and CZML (docs/exports.md)
+      ...EXPORT_FORMATS.flatMap((f) => {
+        const href = urls.exports?.[f];
+        return href ? [h("a", { href, download: "", i18n: EXPORT_LABELS[f], class: "button secondary" }, tr(EXPORT_LABELS[f]))] : [];
+      }),
     );
     this.downloads.hidden = false;
     this.el.dataset.state = "shown";

@@ -3,6 +3,7 @@
 // model comparison and the history in tabs below. This file only builds and wires the panels.
 
 import { type Scenario, api } from "../../api/client";
+import { exportUrls } from "../../api/exports";
 import { lang, onLang } from "../../i18n";
 import { col } from "../../model/timeseries";
 import { loadPlotly } from "../../plots/plots";
@@ -46,6 +47,7 @@ export class RunPage implements Page {
         parquet: api.downloadUrl(id, "parquet"),
         summary: api.downloadUrl(id, "summary"),
         report: api.downloadUrl(id, "report"),
+        exports: exportUrls(id),
       });
     });
     const pair = new PairPanel(this.store, this.form);
