@@ -1,6 +1,6 @@
-"""Keyword = value notation, what OEM and AEM share (CCSDS 502.0-B-3 chapter 7, 504.0-B-2
-chapter 6): writing header and metadata lines, and a strict line reader whose every error names
-the line."""
+"""Keyword = value notation, what OEM and AEM share (the KVN syntax chapters of CCSDS 502.0-B-3
+and 504.0-B-2): writing header and metadata lines, and a strict line reader whose every error
+names the line."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from datetime import datetime, timezone
 from pathlib import Path
 from typing import Iterator
 
-MAX_LINE = 254  # KVN lines are at most 254 characters (502.0-B-3 section 7.4.2)
+MAX_LINE = 254  # KVN lines are at most 254 characters (both standards' KVN syntax)
 ORIGINATOR = "impulso"
 
 

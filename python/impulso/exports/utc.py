@@ -6,8 +6,8 @@ only then turned into UTC by ERFA's leap-second table (`taiutc`, `d2dtf`), which
 inserted second as 23:59:60 as UTC itself does. Adding t to the UTC epoch as a calendar would put
 every sample after a leap second one second late.
 
-Format: CCSDS 301.0-B-4 ASCII time code A, `YYYY-MM-DDThh:mm:ss.dddddd` (what OEM and AEM use,
-CCSDS 502.0-B-3 section 7.5.10): microseconds, 7.5 mm along a LEO track.
+Format: the ASCII time code A of CCSDS 301.0-B-4 (Time Code Formats), `YYYY-MM-DDThh:mm:ss.dddddd`,
+which OEM and AEM use: microseconds, 7.5 mm along a LEO track.
 """
 
 from __future__ import annotations
