@@ -59,6 +59,8 @@ export const ADVANCED_FIELDS = [
   "rateZ",
   "isp",
   "gravity",
+  "gravityDegree",
+  "gravityOrder",
   "gravityGradient",
   "model",
   "method",
@@ -113,6 +115,8 @@ export const FIELD_PATHS: Record<FieldId, string> = {
   rateZ: "attitude.rate_rad_s[2]",
   isp: "thrusters.isp_s",
   gravity: "environment.gravity",
+  gravityDegree: "environment.gravity.degree",
+  gravityOrder: "environment.gravity.order",
   gravityGradient: "environment.gravity_gradient",
   model: "model.attitude",
   method: "integrator.method",
@@ -176,7 +180,9 @@ export function formFromScenario(sc: Scenario): FormState {
     rateY: str(rate[1]),
     rateZ: str(rate[2]),
     isp: str(s.thrusters?.isp_s, ""),
-    gravity: grav && typeof grav === "object" ? String(grav.zonal) : "point_mass",
+    gravity: grav && typeof grav === "object" ? ("zonal" in grav ? String(grav.zonal) : "egm2008") : "point_mass",
+    gravityDegree: str(grav?.degree, "20"),
+    gravityOrder: str(grav?.degree !== undefined ? grav.order : 20, ""),
     gravityGradient: s.environment?.gravity_gradient === false ? "false" : "true",
     model: str(s.model?.attitude, "nonlinear"),
     method: str(s.integrator?.method, "dop853"),
@@ -268,11 +274,12 @@ export function scenarioFromForm(form: FormState, base: Scenario): Built {
     roll_deg: num(v.roll),
     rate_rad_s: [num(v.rateX), num(v.rateY), num(v.rateZ)],
   };
-  s.environment = {
-    ...(s.environment ?? {}),
-    gravity: v.gravity === "point_mass" || v.gravity === "" ? "point_mass" : { zonal: Number(v.gravity) },
-    gravity_gradient: v.gravityGradient !== "false",
-  };
+  // a scenario without these keys gets none while they keep their defaults (round-trips unchanged)
+  const env = s.environment && typeof s.environment === "object" ? s.environment : {};
+  const gravity = v.gravity === "point_mass" || v.gravity === "" ? "point_mass" : v.gravity === "egm2008" ? gravityField(v) : { zonal: Number(v.gravity) };
+  if ("gravity" in env || gravity !== "point_mass") env.gravity = gravity;
+  if ("gravity_gradient" in env || v.gravityGradient === "false") env.gravity_gradient = v.gravityGradient !== "false";
+  if (s.environment || Object.keys(env).length) s.environment = env;
   s.model = { ...(s.model ?? {}), attitude: v.model || "nonlinear" };
   const step = v.step.trim();
   s.integrator = { ...(s.integrator ?? {}), method: v.method || "dop853", rtol: num(v.rtol) };
@@ -289,6 +296,12 @@ export function scenarioFromForm(form: FormState, base: Scenario): Built {
   });
   s.firings = firings;
   return { scenario: s as Scenario, firings: sources };
+}
+
+/** the EGM2008 field to the form's degree and order (an empty order: the degree) */
+function gravityField(v: FormValues): Json {
+  const order = v.gravityOrder.trim();
+  return { field: "egm2008", degree: num(v.gravityDegree), order: order === "" ? null : num(order) };
 }
 
 /** the control a server message belongs to: a field id, a pulse's start/end, a switch, or null */

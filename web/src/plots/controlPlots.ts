@@ -4,7 +4,7 @@
 import { type Key, t } from "../i18n";
 import { type Series, col } from "../model/timeseries";
 import { MODE_KINDS } from "../model/controlDraft";
-import { COLORS, draw, layout, line, loadPlotly } from "./plots";
+import { COLORS, draw, eclipseBands, layout, line, loadPlotly } from "./plots";
 
 export const CONTROL_COLUMNS = ["torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode"];
 
@@ -20,8 +20,9 @@ export async function plotControl(hosts: ControlHosts, s: Series): Promise<void>
   const time = col(s, "t_s");
   const torque = ["x", "y", "z"].map((a, k) => line(time, col(s, `torque_cmd_${a}_N_m`), `τ${a}`, COLORS[k], { line: { color: COLORS[k], width: 1.6, shape: "hv" } }, k));
   const modes = MODE_KINDS.map((m) => t(`mode_${m}` as Key));
+  const shapes = eclipseBands(s);
   await Promise.all([
-    draw(P, hosts.torque, torque, layout("plotTorque", "axisTorque")),
+    draw(P, hosts.torque, torque, layout("plotTorque", "axisTorque", { shapes })),
     draw(
       P,
       hosts.error,
@@ -41,6 +42,7 @@ export async function plotControl(hosts: ControlHosts, s: Series): Promise<void>
           automargin: true,
         },
         margin: { l: 62, r: 30, t: 36, b: 40 },
+        shapes,
       }),
     ),
   ]);

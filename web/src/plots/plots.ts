@@ -8,6 +8,7 @@ import { type Key, lang, t } from "../i18n";
 import type { Differences, Series } from "../model/timeseries";
 import { col, maxAbs, sameShape } from "../model/timeseries";
 import { THRUSTER_IDS } from "../model/layout";
+import { eclipseIntervals, eclipseShapes } from "../model/eclipse";
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 type Plotly = any;
@@ -129,6 +130,13 @@ function coincidences(traces: { name: string; y: number[] }[]): string[] {
   return out;
 }
 
+/** the Earth's shadow on a time plot: one shaded band per interval of the run's `eclipse`
+ * column (none without it) */
+export function eclipseBands(s: Series): ReturnType<typeof eclipseShapes> {
+  const e = s.data["eclipse"];
+  return e ? eclipseShapes(eclipseIntervals(col(s, "t_s"), e)) : [];
+}
+
 export interface PlotHosts {
   speed: HTMLElement;
   radius: HTMLElement;
@@ -159,8 +167,9 @@ export async function plotRun(hosts: PlotHosts, s: Series): Promise<void> {
   // a zero rate (ωx of a pitch-yaw burn) is no news; only moving traces that coincide are
   const moving = (tr: { name: string; y: number[] }[]) => tr.filter((x) => maxAbs(x.y) > 0);
   const radiusNotes = sameShape(dr, alt) ? [t("coincide", { a: "Δr", b: altName })] : [];
+  const shapes = eclipseBands(s);
   await Promise.all([
-    draw(P, hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false })),
+    draw(P, hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false, shapes })),
     draw(
       P,
       hosts.radius,
@@ -178,21 +187,22 @@ export async function plotRun(hosts: PlotHosts, s: Series): Promise<void> {
         yaxis2: { title: { text: t("axisAltitude"), standoff: 8 }, overlaying: "y", side: "right", showgrid: false, automargin: true, exponentformat: "none", hoverformat: ".6f" },
         margin: { l: 62, r: 30, t: 36, b: 40 },
         annotations: notes(radiusNotes),
+        shapes,
       }),
     ),
     draw(
       P,
       hosts.angles,
       angles.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
-      layout("plotAngles", "axisAngle", { annotations: notes(coincidences(moving(angles))) }),
+      layout("plotAngles", "axisAngle", { annotations: notes(coincidences(moving(angles))), shapes }),
     ),
     draw(
       P,
       hosts.rates,
       rates.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
-      layout("plotRates", "axisRate", { annotations: notes(coincidences(moving(rates))) }),
+      layout("plotRates", "axisRate", { annotations: notes(coincidences(moving(rates))), shapes }),
     ),
-    draw(P, hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), thrusterLayout()),
+    draw(P, hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), { ...thrusterLayout(), shapes }),
   ]);
 }
 

@@ -10,7 +10,7 @@ import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "..
 import { gmstAtDeg } from "../model/sidereal";
 import { type Series, col, stateAt } from "../model/timeseries";
 import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
-import earthImage from "./earth-blue-marble-2048.jpg";
+import { loadEarthImage } from "./earthImage";
 
 /** the words of the orbit labels, from the page (in its language) */
 export type OrbitLabeler = (which: "initial" | "final", c: Conic) => string;
@@ -36,9 +36,10 @@ export class OrbitView {
     this.camera.lookAt(0, 0, 0);
     const material = new THREE.MeshBasicMaterial({ color: 0x2d6cdf });
     host.dataset.earthTexture = "loading";
-    new THREE.TextureLoader().load(
-      earthImage,
-      (texture) => {
+    loadEarthImage().then(
+      (image) => {
+        const texture = new THREE.Texture(image);
+        texture.needsUpdate = true;
         texture.colorSpace = THREE.SRGBColorSpace;
         texture.anisotropy = this.renderer?.capabilities.getMaxAnisotropy() ?? 1;
         material.map = texture;
@@ -47,7 +48,6 @@ export class OrbitView {
         host.dataset.earthTexture = "loaded";
         this.render();
       },
-      undefined,
       () => (host.dataset.earthTexture = "failed"), // the plain blue sphere stays
     );
     // three's sphere has its poles on y and longitude −180° (the image's left edge) on −x: turned

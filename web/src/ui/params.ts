@@ -24,10 +24,12 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
   gravity: [
     { value: "point_mass", key: "gravityPoint" },
     ...[2, 3, 4, 5, 6].map((n) => ({ value: String(n), key: "gravityZonal" as Key, args: { n } })),
+    { value: "egm2008", key: "gravityEgm" },
   ],
   model: [
     { value: "nonlinear", key: "modelNonlinear" },
     { value: "thesis_linear", key: "modelThesis" },
+    { value: "none", key: "modelNone" },
   ],
   method: [
     { value: "dop853", key: "method" as Key },
@@ -36,7 +38,8 @@ const CHOICES: Partial<Record<FieldId, Choice[]>> = {
   ],
 };
 
-const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint" };
+const HINTS: Partial<Record<FieldId, Key>> = { isp: "ispHint", step: "stepHint", gravityOrder: "gravityOrderHint" };
+const FIELD_ONLY: FieldId[] = ["gravityDegree", "gravityOrder"];
 const TEXT_FIELDS: FieldId[] = ["name", "tle1", "tle2"];
 const KEPLER_ONLY: FieldId[] = ["aKm", "ecc", "argp", "nu"];
 const TLE_ONLY: FieldId[] = ["tle1", "tle2"];
@@ -50,6 +53,8 @@ export class ParamsPanel {
   private inputs = new Map<FieldId, HTMLInputElement | HTMLSelectElement>();
   private errors = new Map<FieldId, HTMLElement>();
   private rows = new Map<FieldId, HTMLElement>();
+  /** where the Advanced part's other sections go (the environment's) */
+  readonly more = h("div", { class: "advanced-more" });
 
   constructor(onChange: () => void, onRestore: () => void) {
     const basic = h("div", { class: "fields" }, ...BASIC_FIELDS.map((f) => this.field(f, onChange)));
@@ -58,6 +63,7 @@ export class ParamsPanel {
       { class: "advanced" },
       h("summary", { i18n: "advanced" }),
       h("div", { class: "fields" }, ...ADVANCED_FIELDS.map((f) => this.field(f, onChange))),
+      this.more,
       h("button", { type: "button", class: "secondary", i18n: "restoreDefaults", onclick: onRestore }),
     );
     this.el = h(
@@ -67,6 +73,7 @@ export class ParamsPanel {
       h("form", { novalidate: true, onsubmit: (e: Event) => e.preventDefault() }, basic, advanced),
     );
     this.inputs.get("orbitKind")!.addEventListener("change", () => this.syncOrbitKind());
+    this.inputs.get("gravity")!.addEventListener("change", () => this.syncGravity());
   }
 
   private field(id: FieldId, onChange: () => void): HTMLElement {
@@ -120,6 +127,7 @@ export class ParamsPanel {
       else input.value = values[id] ?? "";
     }
     this.syncOrbitKind();
+    this.syncGravity();
     this.clearErrors();
   }
 
@@ -138,6 +146,11 @@ export class ParamsPanel {
     for (const id of STATE_ONLY) this.rows.get(id)!.hidden = kind !== "state";
     for (const id of WITH_ELEMENTS) this.rows.get(id)!.hidden = kind === "tle" || kind === "state";
     for (const id of CIRCULAR_ONLY) (this.inputs.get(id) as HTMLInputElement).disabled = kind !== "circular";
+  }
+
+  private syncGravity(): void {
+    const field = this.inputs.get("gravity")!.value === "egm2008";
+    for (const id of FIELD_ONLY) this.rows.get(id)!.hidden = !field;
   }
 
   /** the message under a field; `fix` adds a button beside it that puts the field right */

@@ -6,17 +6,22 @@ import { InvalidScenario, type Scenario, type ScenarioWarning, type ValidationIs
 import { type Key, lang, t } from "../../i18n";
 import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
+import { applyEnvironment, environmentDraft } from "../../model/environmentDraft";
+import { environmentInputId, isEnvironmentPath, pruneBranches } from "../../model/environmentIssues";
 import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
 import { SHORT, defaultRunName } from "../../model/runName";
 import { LayoutSketch } from "../../scene/layoutSketch";
 import { clear, h } from "../../ui/dom";
 import { ParamsPanel } from "../../ui/params";
 import { ThrustersPanel } from "../../ui/thrusters";
+import { EnvironmentPanel } from "./environmentPanel";
 import type { RunState, RunStore } from "./state";
 
 export class RunForm {
   readonly params: ParamsPanel;
   readonly thrusters: ThrustersPanel;
+  /** the real environment's fields, in the parameters' Advanced part */
+  readonly environment: EnvironmentPanel;
   /** messages that belong to no field */
   readonly issues = h("ul", { class: "issues", "aria-live": "polite" });
   private base: Scenario = {} as Scenario;
@@ -41,6 +46,11 @@ export class RunForm {
       () => this.restoreDefaults(),
     );
     this.thrusters = new ThrustersPanel(() => this.changed());
+    this.environment = new EnvironmentPanel((id) => {
+      if (id) this.touched.add(id);
+      this.changed();
+    });
+    this.params.more.append(this.environment.el);
     this.sketch = new LayoutSketch(this.thrusters.sketchHost);
     for (const el of [this.params.el, this.thrusters.el]) {
       el.addEventListener("change", (e) => {
@@ -55,6 +65,7 @@ export class RunForm {
     });
     store.on(["lang"], () => {
       this.thrusters.set(this.thrusters.get());
+      this.environment.relabel();
       this.reshow();
     });
   }
@@ -84,6 +95,7 @@ export class RunForm {
     this.loading = false;
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
+    this.environment.set(environmentDraft(this.base));
     this.clearIssues();
     this.changed(false);
   }
@@ -106,6 +118,7 @@ export class RunForm {
     const form = this.state();
     const built = scenarioFromForm(form, this.base);
     (built.scenario as { control?: unknown }).control = this.store.get().control; // the Control panel's
+    applyEnvironment(this.environment.draft, built.scenario);
     const loadedName = this.loadedForm?.values.name ?? "";
     if (forRun && this.loadedForm && this.presetForm && form.values.name.trim() === loadedName.trim()) {
       (built.scenario as { name?: string }).name = defaultRunName(form, this.presetForm, {
@@ -122,6 +135,7 @@ export class RunForm {
     const v = this.params.values();
     this.sketch.update([Number(v.lx), Number(v.ly), Number(v.lz)], this.thrusters.enabledIds());
     void this.store.set({ formRev: this.store.get().formRev + 1 });
+    this.params.el.dataset.formRev = String(this.store.get().formRev);
     if (validate) {
       clearTimeout(this.validateTimer);
       this.validateTimer = window.setTimeout(() => void this.validate(), 250);
@@ -164,6 +178,7 @@ export class RunForm {
     this.clearIssues();
     // a request that can only fail would log a 422: ask the server once the page's checks pass
     if (!this.checkLocally(this.touched)) return;
+    const rev = this.store.get().formRev;
     const built = this.built();
     try {
       const warnings = await api.validate(built.scenario);
@@ -172,6 +187,8 @@ export class RunForm {
     } catch (err) {
       if (err instanceof InvalidScenario) this.showIssues(err, built, this.touched);
     }
+    // for tests: the server's answer about the form as it was at this edit is on screen
+    this.params.el.dataset.validated = String(rev);
   }
 
   /** valid, but worth a word (an orbit the atmosphere would end): listed, the run still allowed */
@@ -186,6 +203,7 @@ export class RunForm {
   clearIssues(): void {
     this.params.clearErrors();
     this.thrusters.clearErrors();
+    this.environment.showIssues([]);
     clear(this.issues);
     this.shown = null;
     void this.store.set({ controlIssues: [] });
@@ -198,7 +216,10 @@ export class RunForm {
     // the control section's issues are the Control panel's to show, as the user edits it
     const isControl = (i: ValidationIssue) => i.field === "control" || i.field.startsWith("control.");
     void this.store.set({ controlIssues: err.issues.filter(isControl) });
-    for (const issue of err.issues.filter((i) => !isControl(i))) {
+    // the environment's, the Environment part's (of a union's branches, the one sent)
+    const environment = pruneBranches(err.issues.filter((i) => isEnvironmentPath(i.field)));
+    this.environment.showIssues(only ? environment.filter((i) => only.has(environmentInputId(i.field) ?? "")) : environment);
+    for (const issue of err.issues.filter((i) => !isControl(i) && !isEnvironmentPath(i.field))) {
       const ref = controlForField(issue.field, built, orbitKind);
       if (only) {
         const control =
@@ -233,6 +254,7 @@ export class RunForm {
 
   /** the form's label of a scenario path, without its unit; null when no control shows it */
   private label(path: string, built: Built | null): string | null {
+    if (isEnvironmentPath(path)) return this.environment.label(path);
     const ref = controlForField(path, built, this.params.values().orbitKind);
     if (ref?.kind === "field") return bareLabel(t(ref.id as Key));
     if (ref?.kind === "pulse") {

@@ -1,8 +1,10 @@
-// The Orbit tab: the run's orbit in 3D around the Earth, with a radial exaggeration.
+// The Orbit tab: the run's orbit in 3D around the Earth, with a radial exaggeration, and
+// beside it the ground track on a map; both follow the time on show.
 
 import { lang, t } from "../../i18n";
 import { fmt, localeOf } from "../../model/format";
 import { type Conic, heightsKm } from "../../model/orbit";
+import { GroundTrackView } from "../../scene/groundTrackView";
 import { OrbitView } from "../../scene/orbitView";
 import { h } from "../../ui/dom";
 import type { RunStore } from "./state";
@@ -18,6 +20,8 @@ export class OrbitPanel {
   readonly el: HTMLElement;
   private host = h("div", { class: "orbit3d", id: "orbit3d" });
   private view: OrbitView | null = null;
+  private mapHost = h("div", { class: "ground-track", id: "ground-track" });
+  private map: GroundTrackView | null = null;
 
   constructor(store: RunStore) {
     const exaggerate = h(
@@ -31,16 +35,31 @@ export class OrbitPanel {
       { class: "orbit-panel" },
       h("p", { class: "hint", i18n: "orbitHint" }),
       h("label", { class: "inline" }, h("span", { id: "orbit-exaggeration-label", i18n: "orbitExaggerate" }), exaggerate),
-      this.host,
+      h(
+        "div",
+        { class: "orbit-views" },
+        this.host,
+        h(
+          "figure",
+          { class: "ground-track-frame", "aria-labelledby": "ground-track-title" },
+          h("figcaption", {}, h("h3", { id: "ground-track-title", i18n: "groundTrackTitle" }), h("p", { class: "hint", i18n: "groundTrackHint" })),
+          this.mapHost,
+        ),
+      ),
     );
     store.on(["loaded", "tab", "lang"], (s) => {
       if (s.tab !== "orbit") return;
       this.view ??= new OrbitView(this.host); // WebGL only once the tab is opened
       this.view.show(s.loaded?.series ?? null, s.loaded?.epoch ?? null, orbitWords);
       this.view.setTime(s.loaded ? s.time : 0);
+      this.map ??= new GroundTrackView(this.mapHost);
+      this.map.show(s.loaded?.series ?? null);
+      this.map.setTime(s.loaded ? s.time : 0);
     });
     store.on(["time"], (s) => {
-      if (s.tab === "orbit") this.view?.setTime(s.loaded ? s.time : 0);
+      if (s.tab !== "orbit") return;
+      this.view?.setTime(s.loaded ? s.time : 0);
+      this.map?.setTime(s.loaded ? s.time : 0);
     });
   }
 }

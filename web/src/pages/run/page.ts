@@ -14,6 +14,7 @@ import { ActionsPanel } from "./actions";
 import { ComparePanel } from "./comparePanel";
 import { ControlPanel } from "./controlPanel";
 import { ControlPlots } from "./controlPlots";
+import { EnvironmentPlots } from "./environmentPlots";
 import { RunForm } from "./form";
 import { HistoryTab } from "./historyTab";
 import { OrbitPanel } from "./orbitPanel";
@@ -52,9 +53,14 @@ export class RunPage implements Page {
     const history = new HistoryTab(this.store, this.form, (run) => {
       void this.store.set({ tab: "compare" }).then(() => pair.choose(run.id));
     });
+    const environmentPlots = new EnvironmentPlots(this.store);
     const tabs = new Tabs<TabId>(
       [
-        { id: "plots", key: "tabPlots", panel: h("div", {}, new PlotsPanel(this.store, this.form).el, new ControlPlots(this.store).el) },
+        {
+          id: "plots",
+          key: "tabPlots",
+          panel: h("div", {}, environmentPlots.caption, new PlotsPanel(this.store, this.form).el, new ControlPlots(this.store).el, environmentPlots.el),
+        },
         { id: "orbit", key: "tabOrbit", panel: new OrbitPanel(this.store).el },
         { id: "compare", key: "tabCompare", panel: h("div", { class: "compare-tab" }, new ComparePanel(this.store, this.form).el, pair.el) },
         { id: "history", key: "tabHistory", panel: history.panel.el },
@@ -101,6 +107,8 @@ export class RunPage implements Page {
       timings: () => this.actions.timings.slice(),
       loadedRun: () => this.store.get().loaded?.id ?? null,
       plotlyReady: () => this.store.get().plotlyReady,
+      /** the scenario Simulate would send now */
+      scenario: () => this.form.built().scenario,
       lang: () => lang(),
     };
   }
