@@ -171,9 +171,15 @@ def _canvas_pixel(page: Page, lat: float, lon: float) -> list[int]:
         return [...c.getContext('2d').getImageData(x, y, 1, 1).data]; }""", [lat, lon])
 
 
-def test_ground_track_draws_and_follows_the_time(browser, server):
-    run_id = _two_orbits(server)
-    context = browser.new_context(viewport={"width": 1280, "height": 900}, device_scale_factor=2)
+@pytest.fixture(scope="module")
+def two_orbits(server) -> str:
+    return _two_orbits(server)
+
+
+@pytest.mark.parametrize("width,height,scale", [(1280, 900, 2), (390, 844, 3)])
+def test_ground_track_draws_and_follows_the_time(browser, server, two_orbits, width, height, scale):
+    run_id = two_orbits
+    context = browser.new_context(viewport={"width": width, "height": height}, device_scale_factor=scale)
     page = context.new_page()
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
@@ -189,7 +195,7 @@ def test_ground_track_draws_and_follows_the_time(browser, server):
     # sized by its column, drawn at the screen's resolution
     page.wait_for_function(
         "() => { const c = document.querySelector('#ground-track canvas');"
-        " return c.width >= Math.round(c.parentElement.clientWidth * devicePixelRatio) - 2; }")
+        " return c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2; }")
     box, frame = page.locator("#ground-track canvas").bounding_box(), track.bounding_box()
     assert box["width"] <= frame["width"] + 1 and abs(box["height"] - frame["width"] / 2) <= 2
     assert page.evaluate("document.documentElement.scrollWidth - window.innerWidth") <= 1
@@ -209,7 +215,8 @@ def test_ground_track_draws_and_follows_the_time(browser, server):
     lat, lon = (float(x) for x in track.get_attribute("data-current").split(","))
     k = round(6000 / 20)
     assert abs(lat - series["lat_deg"][k]) < 0.05 and abs(math.remainder(lon - series["lon_deg"][k], 360)) < 0.05
-    _doc_picture(page.locator(".orbit-views"), "ground-track.png")
+    if width >= 1000:
+        _doc_picture(page.locator(".orbit-views"), "ground-track.png")
     context.close()
     assert not errors, errors
 

@@ -21,6 +21,13 @@ describe("local checks", () => {
     expect(localIssues(form({ isp: "" }))).toEqual([]); // empty optional: the default
   });
 
+  it("speaks of the field's degree and order only with the EGM2008 field (hidden otherwise)", () => {
+    expect(localIssues(form({ gravity: "4", gravityDegree: "abc", gravityOrder: "" }))).toEqual([]);
+    expect(localIssues(form({ gravity: "egm2008", gravityDegree: "abc", gravityOrder: "" }))).toEqual([
+      { control: "f-gravityDegree", kind: "notNumber", field: "gravityDegree" },
+    ]);
+  });
+
   it("names a pulse that ends before it starts, only for thrusters that are on", () => {
     const f = form();
     expect(localIssues(f)).toEqual([]);

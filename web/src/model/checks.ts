@@ -20,9 +20,16 @@ export function isNumberText(text: string): boolean {
 }
 
 /** the form's problems that need no server; `control` is the id of the input they belong to */
+/** fields the form hides, and does not send, with the choice it has: the field's degree and
+ * order beside any gravity model but EGM2008 */
+function unused(form: FormState, id: FieldId): boolean {
+  return (id === "gravityDegree" || id === "gravityOrder") && form.values.gravity !== "egm2008";
+}
+
 export function localIssues(form: FormState, shown: (id: FieldId) => boolean = () => true): LocalIssue[] {
   const out: LocalIssue[] = [];
   for (const id of NUMERIC_FIELDS) {
+    if (unused(form, id)) continue;
     const text = form.values[id] ?? "";
     // empty optional fields (Isp, step) mean "the default"; the server names required ones
     if (text.trim() !== "" && !isNumberText(text) && shown(id)) out.push({ control: `f-${id}`, kind: "notNumber", field: id });

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { ECLIPSE_FILL, eclipseIntervals, eclipseShapes } from "./eclipse";
+import { ECLIPSE_FILL, eclipseBands, eclipseIntervals, eclipseShapes } from "./eclipse";
 
 describe("eclipse intervals", () => {
   const t = [0, 10, 20, 30, 40, 50, 60, 70];
@@ -37,5 +37,13 @@ describe("eclipse shapes", () => {
     expect(shapes[1]).toMatchObject({ type: "rect", xref: "x", yref: "paper", x0: 25, x1: 45, y0: 0, y1: 1, layer: "below", fillcolor: ECLIPSE_FILL.umbra });
     const alpha = (c: string) => Number(/([\d.]+)\)$/.exec(c)![1]);
     expect(alpha(ECLIPSE_FILL.umbra)).toBeGreaterThan(alpha(ECLIPSE_FILL.penumbra));
+  });
+});
+
+describe("a run's bands", () => {
+  it("come from its eclipse column, and are none without one", () => {
+    const data = { t_s: [0, 1, 2, 3], eclipse: [0, 1, 1, 0] };
+    expect(eclipseBands({ columns: ["t_s", "eclipse"], rows: 4, data })).toMatchObject([{ x0: 0.5, x1: 2.5, fillcolor: ECLIPSE_FILL.umbra }]);
+    expect(eclipseBands({ columns: ["t_s"], rows: 4, data: { t_s: data.t_s } })).toEqual([]);
   });
 });

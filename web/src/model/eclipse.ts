@@ -2,6 +2,8 @@
 // share of the Sun hidden, per row) as intervals of time, and the bands the time plots shade.
 // Pure.
 
+import { type Series, col } from "./timeseries";
+
 /** a stretch of the run in the penumbra or the umbra, [start_s, end_s] */
 export interface EclipseInterval {
   start_s: number;
@@ -50,4 +52,11 @@ export function eclipseShapes(intervals: EclipseInterval[], xref = "x") {
     layer: "below",
     name: iv.kind,
   }));
+}
+
+/** the Earth's shadow on a run's time plots: a band per interval of its `eclipse` column, none
+ * without one */
+export function eclipseBands(s: Series): ReturnType<typeof eclipseShapes> {
+  const e = s.data["eclipse"];
+  return e ? eclipseShapes(eclipseIntervals(col(s, "t_s"), e)) : [];
 }

@@ -4,7 +4,8 @@
 import { type Key, t } from "../i18n";
 import { type Series, col } from "../model/timeseries";
 import { MODE_KINDS } from "../model/controlDraft";
-import { COLORS, draw, eclipseBands, layout, line, loadPlotly } from "./plots";
+import { eclipseBands } from "../model/eclipse";
+import { COLORS, draw, layout, line, loadPlotly } from "./plots";
 
 export const CONTROL_COLUMNS = ["torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode"];
 

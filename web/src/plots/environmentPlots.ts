@@ -3,7 +3,8 @@
 // (nT), and with `output.forces` the size of each force's acceleration (log scale).
 
 import { type Series, col } from "../model/timeseries";
-import { COLORS, draw, eclipseBands, layout, line, loadPlotly } from "./plots";
+import { eclipseBands } from "../model/eclipse";
+import { COLORS, draw, layout, line, loadPlotly } from "./plots";
 import { t } from "../i18n";
 
 export const B_COLUMNS = ["b_x_T", "b_y_T", "b_z_T"];

@@ -8,7 +8,7 @@ import { type Key, lang, t } from "../i18n";
 import type { Differences, Series } from "../model/timeseries";
 import { col, maxAbs, sameShape } from "../model/timeseries";
 import { THRUSTER_IDS } from "../model/layout";
-import { eclipseIntervals, eclipseShapes } from "../model/eclipse";
+import { eclipseBands } from "../model/eclipse";
 
 // eslint-disable-next-line @typescript-eslint/no-explicit-any
 type Plotly = any;
@@ -128,13 +128,6 @@ function coincidences(traces: { name: string; y: number[] }[]): string[] {
     }
   }
   return out;
-}
-
-/** the Earth's shadow on a time plot: one shaded band per interval of the run's `eclipse`
- * column (none without it) */
-export function eclipseBands(s: Series): ReturnType<typeof eclipseShapes> {
-  const e = s.data["eclipse"];
-  return e ? eclipseShapes(eclipseIntervals(col(s, "t_s"), e)) : [];
 }
 
 export interface PlotHosts {
@@ -270,6 +263,7 @@ export async function plotCompare(
   d: Differences,
   floors: Floors,
   titles: [Key, Key, Key] = ["compareAngles", "compareRates", "compareOrbit"],
+  shapes: ReturnType<typeof eclipseBands> = [],
 ): Promise<void> {
   const P = await loadPlotly();
   const x = d.t_s;
@@ -278,8 +272,8 @@ export async function plotCompare(
   if (maxAbs(d.radius_m) < floors.radius_m) orbitNotes.push(t("belowFloor", { name: "Δr", floor: `${floors.radius_m.toExponential(0)} m` }));
   if (maxAbs(d.speed_m_s) < floors.speed_m_s) orbitNotes.push(t("belowFloor", { name: "Δ|v|", floor: `${floors.speed_m_s.toExponential(0)} m/s` }));
   await Promise.all([
-    draw(P, hosts.angles, tri([["Δroll", d.roll_deg], ["Δpitch", d.pitch_deg], ["Δyaw", d.yaw_deg]]), layout(titles[0], "axisAngle")),
-    draw(P, hosts.rates, tri([["Δωx", d.wx_deg_s], ["Δωy", d.wy_deg_s], ["Δωz", d.wz_deg_s]]), layout(titles[1], "axisRate")),
+    draw(P, hosts.angles, tri([["Δroll", d.roll_deg], ["Δpitch", d.pitch_deg], ["Δyaw", d.yaw_deg]]), layout(titles[0], "axisAngle", { shapes })),
+    draw(P, hosts.rates, tri([["Δωx", d.wx_deg_s], ["Δωy", d.wy_deg_s], ["Δωz", d.wz_deg_s]]), layout(titles[1], "axisRate", { shapes })),
     draw(
       P,
       hosts.orbit,
@@ -293,6 +287,7 @@ export async function plotCompare(
         yaxis2: { title: { text: "Δ|v| (m/s)", standoff: 8 }, overlaying: "y", side: "right", showgrid: false, exponentformat: "power", automargin: true },
         margin: { l: 62, r: 30, t: 36, b: 40 },
         annotations: notes(orbitNotes),
+        shapes,
       }),
     ),
   ]);
@@ -301,6 +296,7 @@ export async function plotCompare(
 /** two runs on the five plots of a run: A solid, B dashed, one colour per quantity */
 export async function plotOverlay(hosts: PlotHosts, a: Series, b: Series, names: [string, string]): Promise<void> {
   const P = await loadPlotly();
+  const shapes = eclipseBands(a); // run A's shadow
   const runs: [Series, string, string][] = [
     [a, names[0], "solid"],
     [b, names[1], "dash"],
@@ -313,19 +309,19 @@ export async function plotOverlay(hosts: PlotHosts, a: Series, b: Series, names:
     return r.map((v) => v - r[0]);
   };
   await Promise.all([
-    draw(P, hosts.speed, per((s) => col(s, "speed_m_s"), "|v|", COLORS[2]), layout("plotSpeed", "axisSpeed")),
-    draw(P, hosts.radius, per(dr, "Δr", COLORS[3]), layout("plotRadius", "axisRadius")),
+    draw(P, hosts.speed, per((s) => col(s, "speed_m_s"), "|v|", COLORS[2]), layout("plotSpeed", "axisSpeed", { shapes })),
+    draw(P, hosts.radius, per(dr, "Δr", COLORS[3]), layout("plotRadius", "axisRadius", { shapes })),
     draw(
       P,
       hosts.angles,
       [...per((s) => col(s, "roll_deg"), "roll", COLORS[0]), ...per((s) => col(s, "pitch_deg"), "pitch", COLORS[1]), ...per((s) => col(s, "yaw_deg"), "yaw", COLORS[2])],
-      layout("plotAngles", "axisAngle", { legend: { orientation: "h", y: -0.3 }, height: 300 }),
+      layout("plotAngles", "axisAngle", { legend: { orientation: "h", y: -0.3 }, height: 300, shapes }),
     ),
     draw(
       P,
       hosts.rates,
       [...per(deg("wx_rad_s"), "ωx", COLORS[0]), ...per(deg("wy_rad_s"), "ωy", COLORS[1]), ...per(deg("wz_rad_s"), "ωz", COLORS[2])],
-      layout("plotRates", "axisRate", { legend: { orientation: "h", y: -0.3 }, height: 300 }),
+      layout("plotRates", "axisRate", { legend: { orientation: "h", y: -0.3 }, height: 300, shapes }),
     ),
     // each thruster's bar split in two: A just below its line, B just above
     draw(
@@ -340,7 +336,7 @@ export async function plotOverlay(hosts: PlotHosts, a: Series, b: Series, names:
           opacity: k ? 0.6 : 1,
         })),
       ),
-      thrusterLayout(),
+      { ...thrusterLayout(), shapes },
     ),
   ]);
 }

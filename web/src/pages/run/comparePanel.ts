@@ -4,6 +4,7 @@
 import { InvalidScenario, api, follow } from "../../api/client";
 import { t } from "../../i18n";
 import { type Series, col, differences, maxAbs, numericalFloor } from "../../model/timeseries";
+import { eclipseBands } from "../../model/eclipse";
 import { plotCompare } from "../../plots/plots";
 import { clear, h } from "../../ui/dom";
 import { plotFrame } from "../../ui/plotFrame";
@@ -112,6 +113,6 @@ export class ComparePanel {
         );
       }),
     );
-    await plotCompare(this.hosts, d, floors);
+    await plotCompare(this.hosts, d, floors, undefined, eclipseBands(this.data[0]));
   }
 }

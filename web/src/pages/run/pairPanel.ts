@@ -6,6 +6,7 @@ import { type RunInfo, type Scenario, api, follow } from "../../api/client";
 import { t } from "../../i18n";
 import { scenarioDiff } from "../../model/scenarioDiff";
 import { type Series, col, differences, numericalFloor } from "../../model/timeseries";
+import { eclipseBands } from "../../model/eclipse";
 import { plotCompare, plotOverlay } from "../../plots/plots";
 import { clear, h } from "../../ui/dom";
 import { plotFrame, runPlotFrames, runPlotHosts } from "../../ui/plotFrame";
@@ -135,6 +136,6 @@ export class PairPanel {
     (this.el.querySelector("#pair-plots") as HTMLElement).hidden = false;
     await plotOverlay(this.overlay, a, b, names);
     const floors = { radius_m: numericalFloor(col(a, "radius_m")), speed_m_s: numericalFloor(col(a, "speed_m_s")) };
-    await plotCompare(this.diffs, differences(a, b), floors, ["pairAngles", "pairRates", "pairOrbit"]);
+    await plotCompare(this.diffs, differences(a, b), floors, ["pairAngles", "pairRates", "pairOrbit"], eclipseBands(a));
   }
 }
