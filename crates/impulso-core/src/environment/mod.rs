@@ -2,7 +2,13 @@
 //! orientation in space and its ellipsoid. The further environment models (gravity field,
 //! atmosphere, radiation pressure, third bodies, magnetic field) take their place beside these.
 
+pub mod atmosphere;
 pub mod earth_orientation;
 pub mod geodetic;
 pub mod lagrange;
+pub mod moon;
+pub mod shadow;
+pub mod space_weather;
 pub mod sun;
+pub mod surfaces;
+pub mod third_body;

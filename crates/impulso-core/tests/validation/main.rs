@@ -2,6 +2,7 @@
 //! thesis's documented behaviour (docs/conventions.md, "Thrusters"; docs/validation.md, "The thesis's numbers").
 
 mod allocation;
+mod atmosphere;
 mod attitude;
 mod closed_forms;
 mod control;
@@ -12,5 +13,6 @@ mod elements;
 mod integrators;
 mod mpc;
 mod propagation;
+mod surfaces;
 mod thesis;
 mod thesis_linear;
