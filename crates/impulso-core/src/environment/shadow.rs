@@ -186,4 +186,49 @@ mod tests {
             assert!((disc_overlap(a, b, c) / disc_overlap(b, a, c) - 1.0).abs() < 1e-13, "a {a} b {b} c {c}");
         }
     }
+
+    /// The lit fraction in true 3-D geometry: rays from the vehicle to points spread uniformly
+    /// over the Sun's disc (its great-circle cross-section, 400 × 400), each lit unless it meets
+    /// the Earth's sphere. The planar overlap of the discs differs from it by the curvature of
+    /// the Earth's limb across the Sun (sagitta a²/2 against b's: at most ~1e-3 of the flux in
+    /// a low orbit, less higher up) and the grid's by a few 1e-4: measured 6.2e-4 at worst.
+    #[test]
+    fn the_conical_fraction_against_rays_to_the_sun_s_disc() {
+        let sun = Vector3::new(AU, 0.0, 0.0);
+        let lit_by_rays = |r: &Vector3<f64>| {
+            let (n, mut lit, mut all) = (400, 0usize, 0usize);
+            for i in 0..n {
+                for j in 0..n {
+                    let (y, z) = (-1.0 + (2 * i + 1) as f64 / n as f64, -1.0 + (2 * j + 1) as f64 / n as f64);
+                    if y * y + z * z > 1.0 {
+                        continue;
+                    }
+                    all += 1;
+                    let d = (sun + Vector3::new(0.0, y, z) * R_SUN - r).normalize();
+                    // the ray r + s d meets the sphere |x| = R⊕ for some s > 0?
+                    let b = r.dot(&d);
+                    let disc = b * b - (r.norm_squared() - R_EARTH * R_EARTH);
+                    if !(disc > 0.0 && -b - disc.sqrt() > 0.0) {
+                        lit += 1;
+                    }
+                }
+            }
+            lit as f64 / all as f64
+        };
+        let mut worst = 0.0f64;
+        for x in [6.9e6, 4.2e7] {
+            let alpha_u = ((R_SUN - R_EARTH) / AU).asin();
+            let alpha_p = ((R_SUN + R_EARTH) / AU).asin();
+            let y_u = (R_EARTH / alpha_u.sin() - x) * alpha_u.tan();
+            let y_p = (R_EARTH / alpha_p.sin() + x) * alpha_p.tan();
+            for k in 1..10 {
+                let r = Vector3::new(-x, y_u + (y_p - y_u) * k as f64 / 10.0, 0.0);
+                let (ours, rays) = (shadow_conical(&r, &sun), lit_by_rays(&r));
+                worst = worst.max((ours - rays).abs());
+                assert!((ours - rays).abs() < 2e-3, "{x} m, {k}/10 across: {ours} against {rays} by rays");
+            }
+        }
+        println!("conical against rays: worst {worst:.1e}");
+        assert!(worst > 0.0);
+    }
 }

@@ -103,6 +103,11 @@ impl SpaceWeather {
         Ok(SpaceWeather { epoch_mjd: epoch_mjd_utc, source })
     }
 
+    /// Day of the year and seconds of the day, UTC, `t` s after the epoch (NRLMSISE-00's time).
+    pub fn day_and_seconds(&self, t: f64) -> (i32, f64) {
+        day_of_year_and_seconds(self.epoch_mjd + t / DAY)
+    }
+
     /// The activity `t` s after the epoch. Outside the validated span (an integrator's trial
     /// step past the end) the nearest covered day is used.
     pub fn at(&self, t: f64) -> SolarActivity {

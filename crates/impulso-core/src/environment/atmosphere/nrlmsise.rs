@@ -6,7 +6,7 @@
 
 use nrlmsise00::{Input, MagneticActivity, Model, Output};
 
-use crate::environment::space_weather::SolarActivity;
+use crate::environment::space_weather::{SolarActivity, SpaceWeather};
 
 /// The model with every variation switched on, answering in SI. Building one is cheap (a few
 /// hundred bytes of switches); an evaluation allocates nothing.
@@ -46,6 +46,13 @@ impl Nrlmsise00 {
     pub fn density(&self, day_of_year: i32, ut_seconds: f64, height: f64, lat: f64, lon: f64, activity: &SolarActivity) -> f64 {
         let lst_hours = ut_seconds / 3600.0 + lon.to_degrees() / 15.0;
         self.evaluate(day_of_year, ut_seconds, height, lat, lon, lst_hours, activity).total_mass
+    }
+
+    /// Total mass density, kg/m³, `t` s into a run whose activity and epoch `weather` holds, at
+    /// geodetic `height` (m), `lat`, `lon` (rad): what a right-hand side calls.
+    pub fn density_at(&self, weather: &SpaceWeather, t: f64, height: f64, lat: f64, lon: f64) -> f64 {
+        let (day_of_year, ut_seconds) = weather.day_and_seconds(t);
+        self.density(day_of_year, ut_seconds, height, lat, lon, &weather.at(t))
     }
 }
 
@@ -88,5 +95,12 @@ mod tests {
         let high = SolarActivity::daily(250.0, 250.0, 4.0);
         assert!(m.density(172, 29000.0, 500e3, 0.0, 0.0, &a) < m.density(172, 29000.0, 400e3, 0.0, 0.0, &a));
         assert!(m.density(172, 29000.0, 500e3, 0.0, 0.0, &high) > 3.0 * m.density(172, 29000.0, 500e3, 0.0, 0.0, &a));
+        // through a run's weather: 2015-06-21 (MJD 57194, day 172) from 08:03:20 UTC (29000 s)
+        let spec = crate::environment::space_weather::SpaceWeatherSpec::Constant { f107: 150.0, f107a: 150.0, ap: 4.0 };
+        let weather = SpaceWeather::new(&spec, 57194.0, 86400.0).unwrap();
+        let (lat, lon) = (60f64.to_radians(), (-70f64).to_radians());
+        // (the MJD in f64 carries the time to a microsecond, so equal to 1e-9 rather than to the bit)
+        assert!((m.density_at(&weather, 29000.0, 400e3, lat, lon) / rho - 1.0).abs() < 1e-9);
+        assert_eq!(weather.day_and_seconds(29000.0).0, 172);
     }
 }
