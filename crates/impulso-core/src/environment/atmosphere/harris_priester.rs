@@ -80,16 +80,25 @@ pub fn harris_priester_bounds(height: f64) -> Option<(f64, f64)> {
     if !(h_km >= TABLE[0].0 && h_km <= TABLE[TABLE.len() - 1].0) {
         return None;
     }
-    let mut k = 0;
-    while k + 2 < TABLE.len() && TABLE[k + 1].0 <= h_km {
-        k += 1;
-    }
+    // the band [h_k, h_k+1] holding h (the last one for 1000 km)
+    let k = TABLE[1..TABLE.len() - 1].partition_point(|row| row.0 <= h_km);
     let (h0, min0, max0) = TABLE[k];
-    let (h1, min1, max1) = TABLE[k + 1];
-    // exponential interpolation: ρ = ρ₀ (ρ₁/ρ₀)^((h − h₀)/(h₁ − h₀)), the book's scale heights
-    let u = (h_km - h0) / (h1 - h0);
-    let at = |a: f64, b: f64| a * (b / a).powf(u) * 1e-12;
-    Some((at(min0, min1), at(max0, max1)))
+    // exponential interpolation, ρ = ρ₀ exp(−(h − h₀)/H) with the band's scale height
+    // H = (h₁ − h₀)/ln(ρ₀/ρ₁) (the book's eq. 3.101), here as its inverse, worked out once
+    let [inv_min, inv_max] = inverse_scale_heights()[k];
+    let dh = h_km - h0;
+    Some((min0 * (-dh * inv_min).exp() * 1e-12, max0 * (-dh * inv_max).exp() * 1e-12))
+}
+
+/// 1/H of each band for ρ_min and ρ_max, km⁻¹.
+fn inverse_scale_heights() -> &'static [[f64; 2]; 49] {
+    static INVERSE: std::sync::OnceLock<[[f64; 2]; 49]> = std::sync::OnceLock::new();
+    INVERSE.get_or_init(|| {
+        std::array::from_fn(|k| {
+            let ((h0, min0, max0), (h1, min1, max1)) = (TABLE[k], TABLE[k + 1]);
+            [(min0 / min1).ln() / (h1 - h0), (max0 / max1).ln() / (h1 - h0)]
+        })
+    })
 }
 
 /// Density, kg/m³, at `r_gcrf` (m, GCRF), geodetic height `height` (m), with `sun_gcrf` the unit
@@ -105,7 +114,15 @@ pub fn harris_priester_density(r_gcrf: &Vector3<f64>, sun_gcrf: &Vector3<f64>, h
     let r_norm = r_gcrf.norm();
     let cos_psi = if r_norm > 0.0 { (apex.dot(r_gcrf) / r_norm).clamp(-1.0, 1.0) } else { 0.0 };
     let half = 0.5 * (1.0 + cos_psi);
-    rho_min + (rho_max - rho_min) * half.powf(0.5 * n)
+    // the book's two exponents by multiplication, any other by powf
+    let blend = if n == 2.0 {
+        half
+    } else if n == 6.0 {
+        half * half * half
+    } else {
+        half.powf(0.5 * n)
+    };
+    rho_min + (rho_max - rho_min) * blend
 }
 
 #[cfg(test)]
