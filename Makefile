@@ -19,7 +19,7 @@ $(STAMP): constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
-	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter
+	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter ppigrf
 	touch $@
 
 venv: $(STAMP)

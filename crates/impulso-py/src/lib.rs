@@ -5,6 +5,7 @@
 mod allocation;
 mod convert;
 mod errors;
+mod fields;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -274,5 +275,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("OMEGA_EARTH", impulso_core::constants::OMEGA_EARTH)?;
     m.add("G0", impulso_core::constants::G0)?;
     errors::register(m)?;
+    fields::register(m)?;
     Ok(())
 }

@@ -4,5 +4,8 @@
 
 pub mod earth_orientation;
 pub mod geodetic;
+pub mod gravity_field;
 pub mod lagrange;
+pub mod legendre;
+pub mod magnetic;
 pub mod sun;
