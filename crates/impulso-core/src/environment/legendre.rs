@@ -6,8 +6,8 @@
 //! (Montenbruck & Gill, *Satellite Orbits*, 2000, §3.2.4–3.2.5, eqs. 3.29–3.33), which have no
 //! singularity at the poles. They are carried here in fully normalised form, `V̄ₙₘ = Nₙₘ Vₙₘ`,
 //! `Nₙₘ = √((2 − δₘ₀)(2n + 1)(n − m)!/(n + m)!)`, so that nothing grows like (2m − 1)!! and the
-//! sums stay in range to degree 120 and well beyond (the unnormalised Vₘₘ overflow near degree
-//! 150). Every ratio of normalisations the recursions and the gradient need is precomputed per
+//! sums stay in range to degree 120 and well beyond (the unnormalised Vₘₘ carry (2m − 1)!!,
+//! past 1e300 at m = 148). Every ratio of normalisations the recursions and the gradient need is precomputed per
 //! series, so an evaluation is multiplications and additions only.
 //!
 //! The gradient is M&G eq. 3.33: `∇S = (1/R) Σ (ẍ, ÿ, z̈)ₙₘ`, with the normalised V̄, W̄ of
@@ -219,6 +219,7 @@ impl Series {
 
     /// Column m (≥ 1) from the sectoral term of column m − 1, into slot m % 3.
     #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
     fn next_column<const L: usize>(&self, m: usize, x: f64, y: f64, z: f64, rr: f64, v: &mut [[f64; L]; 3], w: &mut [[f64; L]; 3]) {
         let prev = (m + 2) % 3;
         let (vp, wp) = (v[prev][m - 1], w[prev][m - 1]);
