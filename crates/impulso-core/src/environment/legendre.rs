@@ -13,7 +13,7 @@
 //! The gradient is M&G eq. 3.33: `∇S = (1/R) Σ (ẍ, ÿ, z̈)ₙₘ`, with the normalised V̄, W̄ of
 //! degree n + 1 and orders m − 1, m, m + 1, each scaled by the ratio `Nₙₘ/Nₙ₊₁,ₘ±₁` (folded
 //! into `Term`). The columns of one order are computed in turn (the forward column method,
-//! as in Holmes & Featherstone 2002), three at a time on the stack: no allocation per call.
+//! as in Holmes & Featherstone 2002), four at a time on the stack: no allocation per call.
 //!
 //! Coefficient arrays are triangular, degree-major: `(n, m)` is at `tri(n, m) = n(n+1)/2 + m`.
 
@@ -22,6 +22,21 @@ use nalgebra::Vector3;
 /// The highest degree a series may have (the degree of the shipped gravity field): it sizes
 /// the stack scratch of an evaluation.
 pub const MAX_DEGREE: usize = 120;
+
+/// Columns kept at once in an evaluation: m − 1, m, m + 1 for the sums of order m, and m + 2.
+const SLOTS: usize = 4;
+
+/// The slots of columns m − 1, m, m + 1 (to read) and m + 2 (to fill).
+#[inline(always)]
+fn slots<T>(a: &mut [T; SLOTS], m: usize) -> (&T, &T, &T, &mut T) {
+    let [s0, s1, s2, s3] = a;
+    match m % SLOTS {
+        0 => (s3, s0, s1, s2),
+        1 => (s0, s1, s2, s3),
+        2 => (s1, s2, s3, s0),
+        _ => (s2, s3, s0, s1),
+    }
+}
 
 /// Index of `(n, m)` in a triangular, degree-major coefficient array.
 #[inline]
@@ -162,69 +177,109 @@ impl Series {
     }
 
     fn gradient_with<const L: usize>(&self, radius: f64, r: &Vector3<f64>, skip: usize) -> Vector3<f64> {
+        let (mut v, mut w) = ([[0.0; L]; SLOTS], [[0.0; L]; SLOTS]);
+        let [x, y, z, rr] = self.start(radius, r, &mut v, &mut w);
+        // Order 0; row n uses the functions of degree n + 1. The central term is added last
+        // (see `value`).
+        let terms = &self.terms[self.col_term[0]..self.col_term[1]];
+        let (v0, vp, wp) = (&v[0], &v[1], &w[1]);
+        let central = if skip == 0 { Vector3::new(-terms[0].cp * vp[1], -terms[0].cp * wp[1], -terms[0].cz * v0[1]) } else { Vector3::zeros() };
         let (mut ax, mut ay, mut az) = (0.0, 0.0, 0.0);
-        let mut central = Vector3::zeros();
-        self.sweep::<L>(radius, r, |m, vm, v0, vp, wm, w0, wp| {
+        let first = skip.max(1).min(terms.len());
+        for (t, ((v0, vp), wp)) in terms[first..].iter().zip(v0[first + 1..].iter().zip(&vp[first + 1..]).zip(&wp[first + 1..])) {
+            ax -= t.cp * vp;
+            ay -= t.cp * wp;
+            az -= t.cz * v0;
+        }
+        // Orders m ≥ 1, each with the vertical recursion of column m + 2 in the same loop: its
+        // chain of dependent multiplications then runs beside the sums, which do not read it.
+        for m in 1..=self.order {
+            let (vm, v0, vp, vn) = slots(&mut v, m);
+            let (wm, w0, wp, wn) = slots(&mut w, m);
             let terms = &self.terms[self.col_term[m]..self.col_term[m + 1]];
-            if m == 0 {
-                // Row n uses the functions of degree n + 1. The central term is added last (see
-                // `value`).
-                if skip == 0 {
-                    let t = terms[0];
-                    central = Vector3::new(-t.cp * vp[1], -t.cp * wp[1], -t.cz * v0[1]);
+            let mut done = 0;
+            if m < self.order {
+                let q = m + 2;
+                let f = self.sectoral[q];
+                let (a, b) = (vp[q - 1], wp[q - 1]);
+                let (mut v1, mut w1) = (f * (x * a - y * b), f * (x * b + y * a));
+                vn[q] = v1;
+                wn[q] = w1;
+                let (mut v2, mut w2) = (0.0, 0.0);
+                let rec = &self.rec[self.col_rec[q]..self.col_rec[q + 1]];
+                // Rows q+1..=degree+1 of column q beside the rows m..=degree−2 of order m.
+                let k = rec.len();
+                let (tvn, twn) = (&mut vn[q + 1..q + 1 + k], &mut wn[q + 1..q + 1 + k]);
+                let rows = m + 1..m + 1 + k;
+                let (t, v0, w0, vp, wp, vm, wm) = (&terms[..k], &v0[rows.clone()], &w0[rows.clone()], &vp[rows.clone()], &wp[rows.clone()], &vm[rows.clone()], &wm[rows]);
+                for i in 0..k {
+                    let [ra, rb] = rec[i];
+                    let (za, rrb) = (ra * z, rb * rr);
+                    let vv = za * v1 - rrb * v2;
+                    let ww = za * w1 - rrb * w2;
+                    tvn[i] = vv;
+                    twn[i] = ww;
+                    (v2, w2, v1, w1) = (v1, w1, vv, ww);
+                    let t = &t[i];
+                    ax += t.cm * vm[i] + t.sm * wm[i] - t.cp * vp[i] - t.sp * wp[i];
+                    ay += t.sp * vp[i] + t.sm * vm[i] - t.cp * wp[i] - t.cm * wm[i];
+                    az -= t.cz * v0[i] + t.sz * w0[i];
                 }
-                let first = skip.max(1).min(terms.len());
-                let rows = terms[first..].iter().zip(v0[first + 1..].iter().zip(&vp[first + 1..]).zip(&wp[first + 1..]));
-                for (t, ((v0, vp), wp)) in rows {
-                    ax -= t.cp * vp;
-                    ay -= t.cp * wp;
-                    az -= t.cz * v0;
-                }
-            } else {
-                let rows = terms.iter().zip(v0[m + 1..].iter().zip(&w0[m + 1..])).zip(vp[m + 1..].iter().zip(&wp[m + 1..])).zip(vm[m + 1..].iter().zip(&wm[m + 1..]));
-                for (((t, (v0, w0)), (vp, wp)), (vm, wm)) in rows {
-                    ax += t.cm * vm + t.sm * wm - t.cp * vp - t.sp * wp;
-                    ay += t.sp * vp + t.sm * vm - t.cp * wp - t.cm * wm;
-                    az -= t.cz * v0 + t.sz * w0;
-                }
+                done = k;
             }
-        });
+            let rows = terms[done..].iter().zip(v0[m + 1 + done..].iter().zip(&w0[m + 1 + done..])).zip(vp[m + 1 + done..].iter().zip(&wp[m + 1 + done..])).zip(vm[m + 1 + done..].iter().zip(&wm[m + 1 + done..]));
+            for (((t, (v0, w0)), (vp, wp)), (vm, wm)) in rows {
+                ax += t.cm * vm + t.sm * wm - t.cp * vp - t.sp * wp;
+                ay += t.sp * vp + t.sm * vm - t.cp * wp - t.cm * wm;
+                az -= t.cz * v0 + t.sz * w0;
+            }
+        }
         (Vector3::new(ax, ay, az) + central) * (1.0 / radius)
     }
 
     /// Computes the columns of V̄, W̄ (rows up to degree + 1) order by order and hands
-    /// `visit(m, V̄ₘ₋₁, V̄ₘ, V̄ₘ₊₁, W̄ₘ₋₁, W̄ₘ, W̄ₘ₊₁)` each, the columns indexed by degree (column
-    /// m − 1 is column m's own for m = 0: not to be read).
+    /// `visit(m, V̄ₘ₋₁, V̄ₘ, V̄ₘ₊₁, W̄ₘ₋₁, W̄ₘ, W̄ₘ₊₁)` each, the columns indexed by degree (for
+    /// m = 0 the first of each three is no column: not to be read).
     #[inline(always)]
     #[allow(clippy::type_complexity)]
     fn sweep<const L: usize>(&self, radius: f64, r: &Vector3<f64>, mut visit: impl FnMut(usize, &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L])) {
-        let mut v = [[0.0; L]; 3];
-        let mut w = [[0.0; L]; 3];
-        let inv_r2 = 1.0 / r.norm_squared();
-        let rho = radius * inv_r2;
-        let (x, y, z) = (r.x * rho, r.y * rho, r.z * rho);
-        let rr = radius * rho; // (R/r)²
-        // V̄₀₀ = R/r, W̄₀₀ = 0, then the vertical recursion of column 0.
-        self.column(0, radius * inv_r2.sqrt(), 0.0, z, rr, &mut v[0], &mut w[0]);
-        self.next_column(1, x, y, z, rr, &mut v, &mut w);
+        let (mut v, mut w) = ([[0.0; L]; SLOTS], [[0.0; L]; SLOTS]);
+        let [x, y, z, rr] = self.start(radius, r, &mut v, &mut w);
         for m in 0..=self.order {
-            if m >= 1 {
-                // Column m + 1 takes the slot of m − 2, no longer needed.
-                self.next_column(m + 1, x, y, z, rr, &mut v, &mut w);
+            // Column m + 2 takes the slot of m − 2, no longer needed (column 2 is there already).
+            if m >= 1 && m < self.order {
+                self.next_column(m + 2, x, y, z, rr, &mut v, &mut w);
             }
-            let (a, b, c) = ((m + 2) % 3, m % 3, (m + 1) % 3);
+            let (a, b, c) = ((m + SLOTS - 1) % SLOTS, m % SLOTS, (m + 1) % SLOTS);
             visit(m, &v[a], &v[b], &v[c], &w[a], &w[b], &w[c]);
         }
     }
 
-    /// Column m (≥ 1) from the sectoral term of column m − 1, into slot m % 3.
+    /// Fills columns 0, 1 and (order ≥ 1) 2 of the scratch for an evaluation at r; returns
+    /// the scaled coordinates x R/r², y R/r², z R/r² and (R/r)².
+    #[inline(always)]
+    fn start<const L: usize>(&self, radius: f64, r: &Vector3<f64>, v: &mut [[f64; L]; SLOTS], w: &mut [[f64; L]; SLOTS]) -> [f64; 4] {
+        let inv_r2 = 1.0 / r.norm_squared();
+        let rho = radius * inv_r2;
+        let (x, y, z) = (r.x * rho, r.y * rho, r.z * rho);
+        let rr = radius * rho;
+        // V̄₀₀ = R/r, W̄₀₀ = 0, then the vertical recursion of column 0.
+        self.column(0, radius * inv_r2.sqrt(), 0.0, z, rr, &mut v[0], &mut w[0]);
+        self.next_column(1, x, y, z, rr, v, w);
+        if self.order >= 1 {
+            self.next_column(2, x, y, z, rr, v, w);
+        }
+        [x, y, z, rr]
+    }
+
+    /// Column m (≥ 1) from the sectoral term of column m − 1, into slot m % SLOTS.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn next_column<const L: usize>(&self, m: usize, x: f64, y: f64, z: f64, rr: f64, v: &mut [[f64; L]; 3], w: &mut [[f64; L]; 3]) {
-        let prev = (m + 2) % 3;
+    fn next_column<const L: usize>(&self, m: usize, x: f64, y: f64, z: f64, rr: f64, v: &mut [[f64; L]; SLOTS], w: &mut [[f64; L]; SLOTS]) {
+        let prev = (m - 1) % SLOTS;
         let (vp, wp) = (v[prev][m - 1], w[prev][m - 1]);
         let f = self.sectoral[m];
-        let slot = m % 3;
+        let slot = m % SLOTS;
         self.column(m, f * (x * vp - y * wp), f * (x * wp + y * vp), z, rr, &mut v[slot], &mut w[slot]);
     }
 
