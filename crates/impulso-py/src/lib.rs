@@ -6,6 +6,7 @@ mod allocation;
 mod convert;
 mod errors;
 mod surroundings;
+mod fields;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -276,5 +277,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("G0", impulso_core::constants::G0)?;
     errors::register(m)?;
     surroundings::register(m)?;
+    fields::register(m)?;
     Ok(())
 }

@@ -5,10 +5,13 @@
 pub mod atmosphere;
 pub mod earth_orientation;
 pub mod geodetic;
+pub mod gravity_field;
 pub mod lagrange;
 pub mod moon;
 pub mod shadow;
 pub mod space_weather;
+pub mod legendre;
+pub mod magnetic;
 pub mod sun;
 pub mod surfaces;
 pub mod third_body;
