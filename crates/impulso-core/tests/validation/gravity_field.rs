@@ -193,3 +193,33 @@ fn the_torque_of_the_point_mass_gradient_is_the_classic_one() {
         }
     }
 }
+
+/// The same at full relative precision: a synthetic field of coefficients of order one and no
+/// central term (C̄₀₀ = 0), so that every degree and order weighs alike, to degree 120, by the
+/// fourth-order central difference. With h = 30 m its truncation is (nh/r)⁴/30 ≈ 3e-15 of the
+/// gradient; the potential's rounding (its random-signed terms cancel to ~1e-15 of their
+/// sum) gives ≲ 5e-10 of |a| after the difference: 3e-9 of |a| catches an error of 1e-6 in the
+/// functions of any one order (~1e-8 of |a|).
+#[test]
+fn a_field_without_central_term_is_minus_the_gradient_of_its_potential() {
+    let n = 120;
+    // Values in [−1, 1] of no pattern the recursions could share: sin of k times an irrational.
+    let size = tri(n, n) + 1;
+    let c: Vec<f64> = (0..size).map(|k| if k == 0 { 0.0 } else { (k as f64 * 1.618_033_988_75).sin() }).collect();
+    let s: Vec<f64> = (0..size).map(|k| if (0..=n).any(|d| tri(d, 0) == k) { 0.0 } else { (k as f64 * 2.718_281_828_46).cos() }).collect();
+    let field = GravityField::from_normalised(3.986004415e14, 6378136.3, n, n, &c, &s).unwrap();
+    let h = 30.0;
+    let mut worst = 0.0f64;
+    for r in points(field.radius() * 1.02) {
+        let a = field.accel(&r);
+        let mut fd = Vector3::zeros();
+        for k in 0..3 {
+            let mut e = Vector3::zeros();
+            e[k] = h;
+            let u = |x: Vector3<f64>| field.potential(&x);
+            fd[k] = -(8.0 * (u(r + e) - u(r - e)) - (u(r + 2.0 * e) - u(r - 2.0 * e))) / (12.0 * h);
+        }
+        worst = worst.max((a - fd).norm() / a.norm());
+    }
+    assert!(worst < 3e-9, "{worst:e} of |a|");
+}
