@@ -48,6 +48,30 @@ def _shade(ax, intervals, scale: float) -> None:
         ax.axvspan(a / scale, b / scale, color=FIRING_COLOR, alpha=0.35, lw=0, label="firing" if k == 0 else None)
 
 
+def eclipse_intervals(t: np.ndarray, eclipse: np.ndarray) -> list[tuple[float, float, bool]]:
+    """(start, end, umbra) of the stretches of rows in the Earth's shadow (eclipse > 0), one per
+    stretch of penumbra or umbra, from row to row."""
+    t, e = np.asarray(t), np.asarray(eclipse)
+    kind = np.where(e >= 1.0, 2, np.where(e > 0.0, 1, 0))
+    out, k = [], 0
+    while k < len(t):
+        j = k
+        while j + 1 < len(t) and kind[j + 1] == kind[k]:
+            j += 1
+        if kind[k] > 0:
+            out.append((float(t[k]), float(t[min(j + 1, len(t) - 1)]), bool(kind[k] == 2)))
+        k = j + 1
+    return out
+
+
+def _shade_eclipse(ax, intervals, scale: float) -> None:
+    first = {True: True, False: True}
+    for a, b, umbra in intervals:
+        label = ("umbra" if umbra else "penumbra") if first[umbra] else None
+        first[umbra] = False
+        ax.axvspan(a / scale, b / scale, color="#303030", alpha=0.18 if umbra else 0.08, lw=0, label=label)
+
+
 def _label_firings(ax, intervals, scale: float) -> None:
     """Thruster numbers above the shaded spans of the top panel (merged when they coincide)."""
     groups: dict[tuple[float, float], list[int]] = {}
@@ -201,8 +225,10 @@ def render_report(result, path: str | Path) -> Path:
     radius_ax.set_ylabel(f"radius − {r[0] / 1e3:.3f} km\n(m)")
     speed_ax.plot(t[sl], (v - v[0])[sl], lw=1.2, color="#b15928")
     speed_ax.set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
+    shadow = eclipse_intervals(c["t_s"], c["eclipse"]) if "eclipse" in c else []
     for a in timed:
         _shade(a, intervals, scale)
+        _shade_eclipse(a, shadow, scale)
         a.grid(True, alpha=0.3)
     _label_firings(ax[0], intervals, scale)
     timed[-1].set_xlabel(f"time ({unit})")

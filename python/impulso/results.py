@@ -149,7 +149,9 @@ class Result:
     @cached_property
     def timeseries(self) -> pa.Table:
         """The columns as a pyarrow table over the same memory (no copy of the core's arrays)."""
-        names = list(COLUMNS) + [c for c in CONTROL_COLUMNS if c in self.columns]
+        known = set(COLUMNS) | set(CONTROL_COLUMNS)
+        # The environment's columns (docs/environment.md, "Outputs") follow, in the core's order.
+        names = list(COLUMNS) + [c for c in CONTROL_COLUMNS if c in self.columns] + [c for c in self.columns if c not in known]
         return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in names], names=names)
 
     def to_pandas(self):
@@ -270,6 +272,25 @@ class Result:
                         "p95_deg": float(np.percentile(e, 95)), "max_deg": float(e.max()), "last_deg": float(e[-1])})  # fmt: skip
         return out
 
+    def environment_summary(self) -> dict | None:
+        """With the real environment: the time in shadow, the density and field met, the reentry."""
+        c = self.columns
+        if self.problem.get("environment") is None:
+            return None
+        out: dict = {"reentry_s": self.stats.get("reentry_s")}
+        t = c["t_s"]
+        if "eclipse" in c and len(t) > 1:
+            e = np.asarray(c["eclipse"])
+            out["eclipse"] = {"fraction": float(np.trapezoid(e, t) / (t[-1] - t[0])),
+                              "umbra_fraction": float(np.trapezoid((e >= 1.0).astype(float), t) / (t[-1] - t[0]))}  # fmt: skip
+        if "density_kg_m3" in c:
+            d = np.asarray(c["density_kg_m3"])
+            out["density_kg_m3"] = {"min": float(d.min()), "max": float(d.max()), "mean": float(d.mean())}
+        if "b_x_T" in c:
+            b = np.sqrt(np.asarray(c["b_x_T"]) ** 2 + np.asarray(c["b_y_T"]) ** 2 + np.asarray(c["b_z_T"]) ** 2)
+            out["b_T"] = {"min": float(b.min()), "max": float(b.max())}
+        return out
+
     @cached_property
     def summary(self) -> dict:
         st = self.stats
@@ -279,6 +300,7 @@ class Result:
                 "final": self.final_state(),
                 "mean": self.mean_elements(),
                 "control": self.control_summary(),
+                "environment": self.environment_summary(),
                 "delta_v_m_s": st.get("delta_v_m_s"),
                 "delta_v_eci_m_s": st.get("delta_v_eci_m_s"),
                 "impulse_N_s": st.get("impulse_N_s"),

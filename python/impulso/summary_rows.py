@@ -23,6 +23,24 @@ def _ground(f: dict) -> str:
     return f"{lat:.4f} / {lon:.4f} deg, {h / 1e3:.4f} km (WGS84)"
 
 
+def _environment_rows(env: dict | None) -> list[tuple[str, str]]:
+    if not env:
+        return []
+    rows = []
+    if env.get("reentry_s") is not None:
+        rows.append(("reentry", f"at t = {env['reentry_s']:.6g} s"))
+    if "eclipse" in env:
+        e = env["eclipse"]
+        rows.append(("in the Earth's shadow", f"{100 * e['umbra_fraction']:.3g} % of the run in umbra ({100 * e['fraction']:.3g} % of the light lost)"))
+    if "density_kg_m3" in env:
+        d = env["density_kg_m3"]
+        rows.append(("air density met", f"{d['min']:.3g} to {d['max']:.3g} kg/m³"))
+    if "b_T" in env:
+        b = env["b_T"]
+        rows.append(("geomagnetic field |B|", f"{b['min'] * 1e9:.5g} to {b['max'] * 1e9:.5g} nT"))
+    return rows
+
+
 def title(result) -> str:
     return f"{result.scenario.name}: final state at t = {result.summary['final']['t_s']:g} s"
 
@@ -57,6 +75,7 @@ def summary_rows(result) -> list[tuple[str, str]]:
         ("impulse", fmt(s["impulse_N_s"], ".6g", "N·s")),
         ("propellant", fmt(s["propellant_kg"], ".6g", "kg")),
         ("final mass", fmt(f["mass_kg"], ".6g", "kg")),
+        *_environment_rows(s.get("environment")),
         *(
             [
                 (

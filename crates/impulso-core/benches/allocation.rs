@@ -12,7 +12,10 @@ use impulso_core::thrusters::{cube8, Thruster};
 use nalgebra::Vector3;
 
 fn cpu_time() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: clock_gettime writes the struct it is given.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
@@ -30,16 +33,27 @@ fn torques(count: usize) -> Vec<Vector3<f64>> {
     let mut tau = Vector3::zeros();
     (0..count)
         .map(|k| {
-            let fresh = Vector3::new(next(), next(), next()) * reach * if k % 5 == 0 { 1.5 } else { 0.05 };
-            tau = if k % 100 == 0 { fresh } else { tau * 0.9 + fresh * 0.1 };
+            let fresh =
+                Vector3::new(next(), next(), next()) * reach * if k % 5 == 0 { 1.5 } else { 0.05 };
+            tau = if k % 100 == 0 {
+                fresh
+            } else {
+                tau * 0.9 + fresh * 0.1
+            };
             tau
         })
         .collect()
 }
 
 fn main() {
-    let runs = std::env::var("IMPULSO_BENCH_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(5usize);
-    let ts: Vec<Thruster> = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0)).iter().map(|s| Thruster::from_spec(s, &Vector3::zeros())).collect();
+    let runs = std::env::var("IMPULSO_BENCH_RUNS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5usize);
+    let ts: Vec<Thruster> = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0))
+        .iter()
+        .map(|s| Thruster::from_spec(s, &Vector3::zeros()))
+        .collect();
     let torques_b: Vec<_> = ts.iter().map(|t| t.torque_b).collect();
     let forces_b: Vec<_> = ts.iter().map(|t| t.force_b).collect();
     let flow: Vec<_> = ts.iter().map(|t| t.mdot).collect();

@@ -24,7 +24,10 @@ pub fn problem() -> Problem {
     let (r, v) = elements::to_state(MU_EARTH, a, 0.0, 51.6f64.to_radians(), 0.0, 0.0, 0.0).unwrap();
     let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
     let n = (MU_EARTH / (a * a * a)).sqrt();
-    let hold = ModeSpec { reference: TargetFrame::Lvlh, ..ModeSpec::new(0.0, ModeKind::Hold) };
+    let hold = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        ..ModeSpec::new(0.0, ModeKind::Hold)
+    };
     Problem {
         duration: 2.0 * std::f64::consts::PI / n,
         output_step: 10.0,
@@ -43,11 +46,20 @@ pub fn problem() -> Problem {
         // Already turning with LVLH.
         omega_b: [0.0, -n, 0.0],
         model: AttitudeModel::Nonlinear,
-        integrator: IntegratorSpec { method: Method::Dop853, step: None, rtol: 1e-10, max_step: None, max_steps: 50_000_000 },
+        integrator: IntegratorSpec {
+            method: Method::Dop853,
+            step: None,
+            rtol: 1e-10,
+            max_step: None,
+            max_steps: 50_000_000,
+        },
         min_altitude: 0.0,
         control: Some(ControlSpec {
             period: 0.1,
-            natural_frequency: std::env::var("IMPULSO_BENCH_WN").ok().and_then(|s| s.parse().ok()).unwrap_or(0.1),
+            natural_frequency: std::env::var("IMPULSO_BENCH_WN")
+                .ok()
+                .and_then(|s| s.parse().ok())
+                .unwrap_or(0.1),
             damping: 0.9,
             min_on_time: 0.01,
             modes: vec![hold],
@@ -58,11 +70,16 @@ pub fn problem() -> Problem {
         valves: Default::default(),
         earth_orientation: None,
         output_times: None,
+        environment: None,
+        end_at_reentry: false,
     }
 }
 
 fn main() {
-    let runs = std::env::var("IMPULSO_BENCH_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(3usize);
+    let runs = std::env::var("IMPULSO_BENCH_RUNS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(3usize);
     let p = problem();
     let mut best = f64::INFINITY;
     let mut last = None;
@@ -75,8 +92,19 @@ fn main() {
     let out = last.unwrap();
     let ticks = (p.duration / 0.1).ceil();
     let t = &out.table;
-    let (roll, pitch, yaw) = (t.column("roll_deg").unwrap(), t.column("pitch_deg").unwrap(), t.column("yaw_deg").unwrap());
-    let rms = (roll.iter().zip(pitch).zip(yaw).map(|((r, p), y)| r * r + p * p + y * y).sum::<f64>() / roll.len() as f64).sqrt();
+    let (roll, pitch, yaw) = (
+        t.column("roll_deg").unwrap(),
+        t.column("pitch_deg").unwrap(),
+        t.column("yaw_deg").unwrap(),
+    );
+    let rms = (roll
+        .iter()
+        .zip(pitch)
+        .zip(yaw)
+        .map(|((r, p), y)| r * r + p * p + y * y)
+        .sum::<f64>()
+        / roll.len() as f64)
+        .sqrt();
     let c = out.control.as_ref().unwrap();
     println!(
         "control/hold one orbit ({:.0} s) at 10 Hz: wall {:.3} s, {} steps ({:.0} ns/step), {:.0} control updates/s of wall time, {} pulses, propellant {:.3} g, attitude to LVLH {:.3} deg RMS",

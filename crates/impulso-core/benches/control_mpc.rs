@@ -12,7 +12,10 @@ use impulso_core::control::{Law, MpcSpec};
 use impulso_core::{propagate, propagate::Control, Output};
 
 fn cpu_time() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: clock_gettime writes the struct it is given.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
@@ -20,8 +23,19 @@ fn cpu_time() -> f64 {
 
 fn rms_deg(out: &Output) -> f64 {
     let t = &out.table;
-    let (roll, pitch, yaw) = (t.column("roll_deg").unwrap(), t.column("pitch_deg").unwrap(), t.column("yaw_deg").unwrap());
-    (roll.iter().zip(pitch).zip(yaw).map(|((r, p), y)| r * r + p * p + y * y).sum::<f64>() / roll.len() as f64).sqrt()
+    let (roll, pitch, yaw) = (
+        t.column("roll_deg").unwrap(),
+        t.column("pitch_deg").unwrap(),
+        t.column("yaw_deg").unwrap(),
+    );
+    (roll
+        .iter()
+        .zip(pitch)
+        .zip(yaw)
+        .map(|((r, p), y)| r * r + p * p + y * y)
+        .sum::<f64>()
+        / roll.len() as f64)
+        .sqrt()
 }
 
 fn main() {
@@ -32,7 +46,10 @@ fn main() {
     }
     let horizon = env("IMPULSO_BENCH_HORIZON").map_or(20, |h| h as usize);
     let mut mpc = pd.clone();
-    let spec = MpcSpec { horizon, ..MpcSpec::default() };
+    let spec = MpcSpec {
+        horizon,
+        ..MpcSpec::default()
+    };
     mpc.control.as_mut().unwrap().law = Law::Mpc(spec);
     let ticks = (pd.duration / 0.1).ceil();
     let t0 = cpu_time();

@@ -11,7 +11,10 @@ use std::time::Instant;
 
 /// CPU time of the calling thread, s.
 fn thread_cpu_time() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: `ts` is a valid timespec to write into; the clock id is a constant of the platform.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + 1e-9 * ts.tv_nsec as f64
@@ -29,16 +32,41 @@ fn day_problem(method: Method) -> Problem {
         [0.0, m / 12.0 * (x * x + z * z), 0.0],
         [0.0, 0.0, m / 12.0 * (x * x + y * y)],
     ];
-    let (r, v) = elements::to_state(MU_EARTH, R_EARTH + 500e3, 0.0, 51.6f64.to_radians(), 0.0, 0.0, 0.0).unwrap();
+    let (r, v) = elements::to_state(
+        MU_EARTH,
+        R_EARTH + 500e3,
+        0.0,
+        51.6f64.to_radians(),
+        0.0,
+        0.0,
+        0.0,
+    )
+    .unwrap();
     let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
     // Zero inertial rate: the body holds its initial inertial attitude until the pulses act.
     let mut firings = Vec::new();
     let mut t = 0.0;
     while t < 86400.0 {
-        firings.push(FiringSpec { thruster: 0, start: t, end: t + 0.5 });
-        firings.push(FiringSpec { thruster: 5, start: t, end: t + 0.5 });
-        firings.push(FiringSpec { thruster: 1, start: t + 60.0, end: t + 60.5 });
-        firings.push(FiringSpec { thruster: 4, start: t + 60.0, end: t + 60.5 });
+        firings.push(FiringSpec {
+            thruster: 0,
+            start: t,
+            end: t + 0.5,
+        });
+        firings.push(FiringSpec {
+            thruster: 5,
+            start: t,
+            end: t + 0.5,
+        });
+        firings.push(FiringSpec {
+            thruster: 1,
+            start: t + 60.0,
+            end: t + 60.5,
+        });
+        firings.push(FiringSpec {
+            thruster: 4,
+            start: t + 60.0,
+            end: t + 60.5,
+        });
         t += 600.0;
     }
     let (step, rtol) = match method {
@@ -62,18 +90,29 @@ fn day_problem(method: Method) -> Problem {
         q_eci_from_b: attitude::quat_to_array(&q),
         omega_b: [0.0; 3],
         model: AttitudeModel::Nonlinear,
-        integrator: IntegratorSpec { method, step, rtol, max_step: None, max_steps: 50_000_000 },
+        integrator: IntegratorSpec {
+            method,
+            step,
+            rtol,
+            max_step: None,
+            max_steps: 50_000_000,
+        },
         min_altitude: 0.0,
         control: None,
         failures: vec![],
         valves: Default::default(),
         earth_orientation: None,
         output_times: None,
+        environment: None,
+        end_at_reentry: false,
     }
 }
 
 fn main() {
-    let runs = std::env::var("IMPULSO_BENCH_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(5usize);
+    let runs = std::env::var("IMPULSO_BENCH_RUNS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5usize);
     let only = std::env::var("IMPULSO_BENCH_METHODS").unwrap_or_default();
     for method in [Method::Rk4, Method::Dop853] {
         if !only.is_empty() && !only.split(',').any(|m| m == method.name()) {

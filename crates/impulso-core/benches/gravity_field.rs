@@ -11,7 +11,10 @@ use impulso_core::environment::magnetic::Igrf;
 use nalgebra::Vector3;
 
 fn cpu_time() -> f64 {
-    let mut ts = libc::timespec { tv_sec: 0, tv_nsec: 0 };
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
     // SAFETY: clock_gettime writes the struct it is given.
     unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
     ts.tv_sec as f64 + ts.tv_nsec as f64 * 1e-9
@@ -20,7 +23,10 @@ fn cpu_time() -> f64 {
 fn points(count: usize) -> Vec<Vector3<f64>> {
     (0..count)
         .map(|k| {
-            let (u, inc) = (k as f64 * 0.0137, (k % 97) as f64 / 96.0 * std::f64::consts::PI);
+            let (u, inc) = (
+                k as f64 * 0.0137,
+                (k % 97) as f64 / 96.0 * std::f64::consts::PI,
+            );
             let r = 6.778e6 + 2e5 * (k as f64 * 0.001).sin();
             let (su, cu) = u.sin_cos();
             Vector3::new(r * cu, r * su * inc.cos(), r * su * inc.sin())
@@ -42,16 +48,24 @@ fn time(runs: usize, pts: &[Vector3<f64>], f: impl Fn(&Vector3<f64>) -> Vector3<
 }
 
 fn main() {
-    let runs = std::env::var("IMPULSO_BENCH_RUNS").ok().and_then(|s| s.parse().ok()).unwrap_or(5usize);
+    let runs = std::env::var("IMPULSO_BENCH_RUNS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(5usize);
     let pts = points(10_000);
     let mut figures = Vec::new();
     for degree in [20, 70, 120] {
         let field = GravityField::named("egm2008", degree, degree).expect("shipped");
-        figures.push(format!("{degree}x{degree} {:.0} ns", time(runs, &pts, |r| field.accel(r))));
+        figures.push(format!(
+            "{degree}x{degree} {:.0} ns",
+            time(runs, &pts, |r| field.accel(r))
+        ));
     }
     let field = GravityField::named("egm2008", 20, 20).expect("shipped");
     let beyond = time(runs, &pts, |r| field.accel_beyond_j2(r));
-    let igrf = Igrf::igrf14().at_year(2026.0).expect("in the model's years");
+    let igrf = Igrf::igrf14()
+        .at_year(2026.0)
+        .expect("in the model's years");
     let b = time(runs, &pts, |r| igrf.b_itrf(r));
     println!("environment/gravity_field EGM2008 accel: {}; beyond J2 at 20x20 {beyond:.0} ns; IGRF-14 B (13x13) {b:.0} ns", figures.join(", "));
 }

@@ -71,9 +71,15 @@ pub fn rotation_from_quat_raw(w: f64, x: f64, y: f64, z: f64) -> Matrix3<f64> {
     let (xy, xz, yz) = (x * y * s, x * z * s, y * z * s);
     let (wx, wy, wz) = (w * x * s, w * y * s, w * z * s);
     Matrix3::new(
-        1.0 - yy - zz, xy - wz, xz + wy,
-        xy + wz, 1.0 - xx - zz, yz - wx,
-        xz - wy, yz + wx, 1.0 - xx - yy,
+        1.0 - yy - zz,
+        xy - wz,
+        xz + wy,
+        xy + wz,
+        1.0 - xx - zz,
+        yz - wx,
+        xz - wy,
+        yz + wx,
+        1.0 - xx - yy,
     )
 }
 
@@ -100,7 +106,11 @@ mod tests {
         let m = q.to_rotation_matrix().into_inner();
         for scale in [1.0 + 4e-5, 1.0 - 4e-5, 1.0 + 2e-4, 0.5] {
             let r = rotation_from_quat_raw(q.w * scale, q.i * scale, q.j * scale, q.k * scale);
-            assert!((r - m).abs().max() < 1e-15, "scale {scale}: {}", (r - m).abs().max());
+            assert!(
+                (r - m).abs().max() < 1e-15,
+                "scale {scale}: {}",
+                (r - m).abs().max()
+            );
         }
     }
 

@@ -19,7 +19,10 @@ pub fn propagate_many(
     problems
         .par_iter()
         .map(|p| {
-            let mut ctl = Control { cancel, progress: None };
+            let mut ctl = Control {
+                cancel,
+                progress: None,
+            };
             let out = catch_panic(|| propagate(p, &mut ctl));
             on_done(finished.fetch_add(1, Ordering::Relaxed) + 1);
             out

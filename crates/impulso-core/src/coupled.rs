@@ -29,6 +29,7 @@ use crate::gravity::Gravity;
 use crate::inertia::Inertia;
 use crate::integrators::OdeSystem;
 use crate::output::Sample;
+use crate::perturbations::Perturbations;
 use crate::thrusters::Loads;
 
 /// Coasting state size.
@@ -36,11 +37,15 @@ pub const N_COAST: usize = 13;
 /// Firing state size.
 pub const N_BURN: usize = 18;
 
-/// What both systems share: the field, the body, the checks and the error scales.
+/// What both systems share: the field, the body, the environment, the checks and the error scales.
 #[derive(Debug, Clone, Copy)]
-pub struct Body<G: Gravity, I: Inertia> {
+pub struct Body<G: Gravity, I: Inertia, P: Perturbations> {
     pub gravity: G,
     pub inertia: I,
+    /// The real environment's forces and torques (`()`: none).
+    pub env: P,
+    /// Orbit only (`model.attitude: none`): the attitude is held, the rates stay zero.
+    pub attitude_held: bool,
     /// 3μ, for the gravity-gradient factor 3μ/|r|⁵.
     pub mu3: f64,
     /// Below this |r|² the run stops with `Reentry`.
@@ -76,23 +81,54 @@ fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     v + 2.0 * (u + w * t)
 }
 
-impl<G: Gravity, I: Inertia> Body<G, I> {
-    /// r̈ and ω̇ of the free body (gravity, gravity gradient, gyroscopic) and q̇.
+impl<G: Gravity, I: Inertia, P: Perturbations> Body<G, I, P> {
+    /// r̈ and ω̇ of the free body (gravity, gravity gradient, gyroscopic, the environment's
+    /// loads) and q̇; `inv_k` = m0/m when the inertia scales with the mass (else 1).
     #[inline(always)]
-    fn free<const GG: bool>(&self, y: &[f64]) -> (Vector3<f64>, [f64; 4], Vector3<f64>) {
+    fn free<const GG: bool>(
+        &self,
+        t: f64,
+        y: &[f64],
+        inv_mass: f64,
+        inv_k: f64,
+    ) -> (Vector3<f64>, [f64; 4], Vector3<f64>) {
         let r = Vector3::new(y[0], y[1], y[2]);
         let (inv_r, inv_r2) = inverse_radius(&r);
-        let a = self.gravity.accel(&r, inv_r, inv_r2);
+        let mut a = self.gravity.accel(&r, inv_r, inv_r2);
         let q = [y[6], y[7], y[8], y[9]];
         let w = Vector3::new(y[10], y[11], y[12]);
-        let w_dot = if GG {
+        if self.attitude_held {
+            if P::ANY {
+                a += self
+                    .env
+                    .loads(t, &r, &Vector3::new(y[3], y[4], y[5]), &q, inv_mass, inv_k)
+                    .0;
+            }
+            return (a, [0.0; 4], Vector3::zeros());
+        }
+        let mut w_dot = if GG {
             let r_b = to_body(q[0], &Vector3::new(q[1], q[2], q[3]), &r);
             let g = self.mu3 * inv_r2 * inv_r2 * inv_r;
             self.inertia.euler::<true>(&w, &r_b, g)
         } else {
             self.inertia.euler::<false>(&w, &r, 0.0)
         };
+        if P::ANY {
+            let (a_env, tau_env) =
+                self.env
+                    .loads(t, &r, &Vector3::new(y[3], y[4], y[5]), &q, inv_mass, inv_k);
+            a += a_env;
+            w_dot += self.inertia.solve(&tau_env);
+        }
         (a, quat_rate(q, &w), w_dot)
+    }
+
+    /// An accepted state: the environment's slow terms may take a knot there.
+    #[inline(always)]
+    fn accepted(&self, t: f64, y: &[f64]) {
+        if P::ANY {
+            self.env.accepted(t, &Vector3::new(y[0], y[1], y[2]));
+        }
     }
 
     #[inline(always)]
@@ -102,7 +138,10 @@ impl<G: Gravity, I: Inertia> Body<G, I> {
 
     #[cold]
     fn reentry(&self, t: f64, y: &[f64]) -> Error {
-        Error::Reentry { t, altitude: (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt() - self.body_radius }
+        Error::Reentry {
+            t,
+            altitude: (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt() - self.body_radius,
+        }
     }
 
     /// Error weights of the rigid-body blocks, each weighed as one vector (frame-free): position
@@ -133,16 +172,32 @@ impl<G: Gravity, I: Inertia> Body<G, I> {
 
 /// Between pulses: 13 states, no thrust.
 #[derive(Debug, Clone, Copy)]
-pub struct Coast<G: Gravity, I: Inertia, const GG: bool> {
-    pub body: Body<G, I>,
+pub struct Coast<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> {
+    pub body: Body<G, I, P>,
     /// The (constant) mass, for samples.
     pub mass: f64,
+    /// 1/mass, and m0/m when the inertia scales with the mass (else 1): the environment's loads.
+    pub inv_mass: f64,
+    pub inv_k: f64,
 }
 
-impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_COAST> for Coast<G, I, GG> {
+impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Coast<G, I, P, GG> {
+    pub fn new(body: Body<G, I, P>, mass: f64, mass0: f64, scales_with_mass: bool) -> Self {
+        Coast {
+            body,
+            mass,
+            inv_mass: 1.0 / mass,
+            inv_k: if scales_with_mass { mass0 / mass } else { 1.0 },
+        }
+    }
+}
+
+impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_COAST>
+    for Coast<G, I, P, GG>
+{
     #[inline(always)]
-    fn rhs(&self, _t: f64, y: &[f64; N_COAST], dy: &mut [f64; N_COAST]) {
-        let (a, q_dot, w_dot) = self.body.free::<GG>(y);
+    fn rhs(&self, t: f64, y: &[f64; N_COAST], dy: &mut [f64; N_COAST]) {
+        let (a, q_dot, w_dot) = self.body.free::<GG>(t, y, self.inv_mass, self.inv_k);
         dy[0] = y[3];
         dy[1] = y[4];
         dy[2] = y[5];
@@ -156,8 +211,9 @@ impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_COAST> for Coast<G, I, 
     }
 
     #[inline(always)]
-    fn post_step(&self, y: &mut [f64; N_COAST]) {
+    fn post_step(&self, t: f64, y: &mut [f64; N_COAST]) {
         normalise_quaternion(y);
+        self.body.accepted(t, y);
     }
 
     #[inline(always)]
@@ -170,13 +226,20 @@ impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_COAST> for Coast<G, I, 
     }
 
     #[inline(always)]
-    fn error_weights(&self, y0: &[f64; N_COAST], y1: &[f64; N_COAST], rtol: f64, _atol: &[f64; N_COAST], w: &mut [f64; N_COAST]) {
+    fn error_weights(
+        &self,
+        y0: &[f64; N_COAST],
+        y1: &[f64; N_COAST],
+        rtol: f64,
+        _atol: &[f64; N_COAST],
+        w: &mut [f64; N_COAST],
+    ) {
         // sqrt(13 / 4): the mean over 13 components becomes the mean over 4 blocks.
         self.body.weights(y0, y1, rtol, 1.802_775_637_731_994_6, w);
     }
 }
 
-impl<G: Gravity, I: Inertia, const GG: bool> Coast<G, I, GG> {
+impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Coast<G, I, P, GG> {
     pub fn sample(&self, y: &[f64; N_COAST]) -> Sample {
         sample_of(y, self.mass)
     }
@@ -184,8 +247,8 @@ impl<G: Gravity, I: Inertia, const GG: bool> Coast<G, I, GG> {
 
 /// While thrusters fire: 18 states, the mass and the Δv quadratures included.
 #[derive(Debug, Clone, Copy)]
-pub struct Burn<G: Gravity, I: Inertia, const GG: bool> {
-    pub body: Body<G, I>,
+pub struct Burn<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> {
+    pub body: Body<G, I, P>,
     /// Force of the firing thrusters, body axes, N.
     pub force_b: Vector3<f64>,
     /// `I0⁻¹ τ_thr`: the thrust's angular acceleration at the initial mass, rad/s².
@@ -206,8 +269,14 @@ pub struct Burn<G: Gravity, I: Inertia, const GG: bool> {
     pub t_ref: f64,
 }
 
-impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
-    pub fn new(body: Body<G, I>, loads: &Loads, mass_now: f64, mass0: f64, scales_with_mass: bool) -> Self {
+impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG> {
+    pub fn new(
+        body: Body<G, I, P>,
+        loads: &Loads,
+        mass_now: f64,
+        mass0: f64,
+        scales_with_mass: bool,
+    ) -> Self {
         Burn {
             body,
             force_b: loads.force_b,
@@ -225,7 +294,15 @@ impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
     }
 
     /// Loads `loads` at `t_ref` changing at `rates` per second (valves ramping).
-    pub fn ramped(body: Body<G, I>, loads: &Loads, rates: &Loads, t_ref: f64, mass_now: f64, mass0: f64, scales_with_mass: bool) -> Self {
+    pub fn ramped(
+        body: Body<G, I, P>,
+        loads: &Loads,
+        rates: &Loads,
+        t_ref: f64,
+        mass_now: f64,
+        mass0: f64,
+        scales_with_mass: bool,
+    ) -> Self {
         let mut burn = Self::new(body, loads, mass_now, mass0, scales_with_mass);
         burn.force_rate_b = rates.force_b;
         burn.alpha_rate_b = body.inertia.solve(&rates.torque_b);
@@ -243,22 +320,32 @@ impl<G: Gravity, I: Inertia, const GG: bool> Burn<G, I, GG> {
     }
 }
 
-impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_BURN> for Burn<G, I, GG> {
+impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
+    for Burn<G, I, P, GG>
+{
     #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; N_BURN], dy: &mut [f64; N_BURN]) {
-        let (a, q_dot, w_dot) = self.body.free::<GG>(y);
         let inv_m = match self.inv_mass_const {
             Some(v) => v,
             None => 1.0 / y[13],
         };
+        // τ/k with k = m/m0 when the inertia scales with the mass (see `crate::inertia`).
+        let inv_k = if self.mass0_scaling > 0.0 {
+            self.mass0_scaling * inv_m
+        } else {
+            1.0
+        };
+        let (a, q_dot, w_dot) = self.body.free::<GG>(t, y, inv_m, inv_k);
         // Ramping valves: the loads at t (zero rates otherwise: the same numbers).
         let dt = t - self.t_ref;
         let force_b = self.force_b + self.force_rate_b * dt;
         let alpha_b = self.alpha_b + self.alpha_rate_b * dt;
         let a_thr = to_eci(y[6], &Vector3::new(y[7], y[8], y[9]), &(force_b * inv_m));
-        // τ/k with k = m/m0 when the inertia scales with the mass (see `crate::inertia`).
-        let inv_k = if self.mass0_scaling > 0.0 { self.mass0_scaling * inv_m } else { 1.0 };
-        let w_dot = w_dot + alpha_b * inv_k;
+        let w_dot = if self.body.attitude_held {
+            w_dot
+        } else {
+            w_dot + alpha_b * inv_k
+        };
         dy[0] = y[3];
         dy[1] = y[4];
         dy[2] = y[5];
@@ -277,8 +364,9 @@ impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_BURN> for Burn<G, I, GG
     }
 
     #[inline(always)]
-    fn post_step(&self, y: &mut [f64; N_BURN]) {
+    fn post_step(&self, t: f64, y: &mut [f64; N_BURN]) {
         normalise_quaternion(y);
+        self.body.accepted(t, y);
     }
 
     #[inline(always)]
@@ -291,7 +379,14 @@ impl<G: Gravity, I: Inertia, const GG: bool> OdeSystem<N_BURN> for Burn<G, I, GG
     }
 
     #[inline(always)]
-    fn error_weights(&self, y0: &[f64; N_BURN], y1: &[f64; N_BURN], rtol: f64, _atol: &[f64; N_BURN], w: &mut [f64; N_BURN]) {
+    fn error_weights(
+        &self,
+        y0: &[f64; N_BURN],
+        y1: &[f64; N_BURN],
+        rtol: f64,
+        _atol: &[f64; N_BURN],
+        w: &mut [f64; N_BURN],
+    ) {
         // Seven blocks: the rigid body's four, the mass, the Δv vector and its magnitude.
         const NORM: f64 = 1.603_567_451_474_546_8; // sqrt(18 / 7)
         self.body.weights(y0, y1, rtol, NORM, w);
@@ -313,7 +408,13 @@ fn normalise_quaternion(y: &mut [f64]) {
 fn sample_of(y: &[f64], mass: f64) -> Sample {
     let r = Vector3::new(y[0], y[1], y[2]);
     let v = Vector3::new(y[3], y[4], y[5]);
-    Sample::from_quat(r, v, [y[6], y[7], y[8], y[9]], Vector3::new(y[10], y[11], y[12]), mass)
+    Sample::from_quat(
+        r,
+        v,
+        [y[6], y[7], y[8], y[9]],
+        Vector3::new(y[10], y[11], y[12]),
+        mass,
+    )
 }
 
 #[cfg(test)]
@@ -321,10 +422,12 @@ mod tests {
     use super::*;
     use crate::attitude::rotation_from_quat_raw;
 
-    fn body() -> Body<crate::gravity::PointMass, crate::inertia::Diagonal> {
+    fn body() -> Body<crate::gravity::PointMass, crate::inertia::Diagonal, ()> {
         Body {
             gravity: crate::gravity::PointMass { mu: 3.986004418e14 },
             inertia: crate::inertia::Diagonal::new([0.04, 0.04, 0.007]).unwrap(),
+            env: (),
+            attitude_held: false,
             mu3: 3.0 * 3.986004418e14,
             min_radius_sq: 0.0,
             body_radius: 6378137.0,
@@ -341,7 +444,7 @@ mod tests {
     /// an attitude error of rtol radians (|δq| = rtol/2) rates like a position error of rtol·|r|.
     #[test]
     fn attitude_and_position_errors_weigh_alike() {
-        let coast = Coast::<_, _, true> { body: body(), mass: 4.0 };
+        let coast = Coast::<_, _, _, true>::new(body(), 4.0, 4.0, true);
         let mut y = [0.0; N_COAST];
         y[0] = 6.9e6;
         y[4] = 7.6e3;
@@ -360,7 +463,10 @@ mod tests {
         d[11] = rtol * 0.2;
         let by_rate = rated(&w, &d);
         for r in [by_position, by_attitude, by_rate] {
-            assert!((r - 0.5).abs() < 1e-12, "{by_position} {by_attitude} {by_rate}");
+            assert!(
+                (r - 0.5).abs() < 1e-12,
+                "{by_position} {by_attitude} {by_rate}"
+            );
         }
     }
 

@@ -22,7 +22,13 @@ impl Environment {
         for (dst, src) in j.iter_mut().zip(&p.body.j) {
             *dst = *src;
         }
-        Environment { mu: p.body.mu, radius: p.body.radius, j, zonal_degree: p.zonal_degree, gravity_gradient: p.gravity_gradient }
+        Environment {
+            mu: p.body.mu,
+            radius: p.body.radius,
+            j,
+            zonal_degree: p.zonal_degree,
+            gravity_gradient: p.gravity_gradient,
+        }
     }
 
     #[inline]
@@ -33,7 +39,14 @@ impl Environment {
     /// Gravity with 1/|r| given.
     #[inline]
     pub fn gravity_with(&self, r_eci: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
-        accel_gravity_with(self.mu, self.radius, &self.j, self.zonal_degree, r_eci, inv_r)
+        accel_gravity_with(
+            self.mu,
+            self.radius,
+            &self.j,
+            self.zonal_degree,
+            r_eci,
+            inv_r,
+        )
     }
 }
 
@@ -46,12 +59,19 @@ pub struct MassProperties {
 
 impl MassProperties {
     pub fn of(p: &Problem) -> Self {
-        MassProperties { mass0: p.mass, scales_with_mass: p.inertia_scales_with_mass }
+        MassProperties {
+            mass0: p.mass,
+            scales_with_mass: p.inertia_scales_with_mass,
+        }
     }
 
     /// Factor applied to the initial inertia at mass `m`.
     #[inline]
     pub fn scale(&self, m: f64) -> f64 {
-        if self.scales_with_mass { m / self.mass0 } else { 1.0 }
+        if self.scales_with_mass {
+            m / self.mass0
+        } else {
+            1.0
+        }
     }
 }

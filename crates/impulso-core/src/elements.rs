@@ -58,7 +58,11 @@ pub struct Elements {
 
 fn wrap(angle: f64) -> f64 {
     let a = angle.rem_euclid(TAU);
-    if a >= TAU { 0.0 } else { a }
+    if a >= TAU {
+        0.0
+    } else {
+        a
+    }
 }
 
 /// Elements of the state `(r, v)` about a body of parameter `mu`.
@@ -80,12 +84,20 @@ pub fn from_state(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> Elements {
     } else {
         Vector3::new(-h_hat.y, h_hat.x, 0.0) / sin_i
     };
-    let raan = if equatorial { 0.0 } else { wrap(node.y.atan2(node.x)) };
+    let raan = if equatorial {
+        0.0
+    } else {
+        wrap(node.y.atan2(node.x))
+    };
     // In-plane basis: node, then 90° ahead in the direction of motion.
     let q_axis = h_hat.cross(&node);
     let arg_latitude = wrap(r.dot(&q_axis).atan2(r.dot(&node)));
     let circular = e < CIRCULAR_E;
-    let argp = if circular { 0.0 } else { wrap(e_vec.dot(&q_axis).atan2(e_vec.dot(&node))) };
+    let argp = if circular {
+        0.0
+    } else {
+        wrap(e_vec.dot(&q_axis).atan2(e_vec.dot(&node)))
+    };
     let nu = wrap(arg_latitude - argp);
     let true_longitude = wrap(raan + arg_latitude);
     let (a, conic) = if (e - 1.0).abs() < 1e-12 {
@@ -129,7 +141,11 @@ pub fn size_shape_tilt(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> (f64, f64
     let v2 = v.norm_squared();
     let e = (((v2 - mu / rn) * r - r.dot(v) * v) / mu).norm();
     let i = (h.x * h.x + h.y * h.y).sqrt().atan2(h.z);
-    let a = if (e - 1.0).abs() < 1e-12 { f64::INFINITY } else { -mu / (2.0 * (0.5 * v2 - mu / rn)) };
+    let a = if (e - 1.0).abs() < 1e-12 {
+        f64::INFINITY
+    } else {
+        -mu / (2.0 * (0.5 * v2 - mu / rn))
+    };
     (a, e, i)
 }
 
@@ -143,7 +159,13 @@ pub fn size_shape_tilt(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> (f64, f64
 /// with `u` the argument of latitude. On a low orbit the oscillation is kilometres (±5.9 km at
 /// 500 km and 51.6°, twice per revolution) while a burn changes the mean by metres; what is left
 /// is of order J2² a (about 10 m in LEO). Undefined for an escape orbit (NaN).
-pub fn mean_semi_major_axis(mu: f64, radius: f64, j2: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> f64 {
+pub fn mean_semi_major_axis(
+    mu: f64,
+    radius: f64,
+    j2: f64,
+    r: &Vector3<f64>,
+    v: &Vector3<f64>,
+) -> f64 {
     let el = from_state(mu, r, v);
     if el.conic != Conic::Elliptic {
         return f64::NAN;
@@ -152,7 +174,8 @@ pub fn mean_semi_major_axis(mu: f64, radius: f64, j2: f64, r: &Vector3<f64>, v: 
     let ar3 = (a / r.norm()).powi(3);
     let s2 = i.sin().powi(2);
     let eta3 = (1.0 - e * e).powf(-1.5);
-    let short_period = j2 * radius * radius / a * ((1.0 - 1.5 * s2) * (ar3 - eta3) + 1.5 * s2 * ar3 * (2.0 * el.arg_latitude).cos());
+    let short_period = j2 * radius * radius / a
+        * ((1.0 - 1.5 * s2) * (ar3 - eta3) + 1.5 * s2 * ar3 * (2.0 * el.arg_latitude).cos());
     a - short_period
 }
 
@@ -171,15 +194,24 @@ pub fn to_state(
         return Err(Error::invalid("e", "must be a finite number ≥ 0"));
     }
     if (e - 1.0).abs() < 1e-12 {
-        return Err(Error::invalid("e", "a parabola (e = 1) has no finite semi-major axis"));
+        return Err(Error::invalid(
+            "e",
+            "a parabola (e = 1) has no finite semi-major axis",
+        ));
     }
     if (e < 1.0 && !(a > 0.0)) || (e > 1.0 && !(a < 0.0)) {
-        return Err(Error::invalid("a", "must be > 0 for e < 1 and < 0 for e > 1"));
+        return Err(Error::invalid(
+            "a",
+            "must be > 0 for e < 1 and < 0 for e > 1",
+        ));
     }
     let p = a * (1.0 - e * e);
     let denom = 1.0 + e * nu.cos();
     if !(denom > 0.0) {
-        return Err(Error::invalid("nu", "is beyond the asymptote of the hyperbola"));
+        return Err(Error::invalid(
+            "nu",
+            "is beyond the asymptote of the hyperbola",
+        ));
     }
     let rn = p / denom;
     let (s_nu, c_nu) = nu.sin_cos();

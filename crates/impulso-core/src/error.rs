@@ -23,7 +23,10 @@ pub enum Error {
 
 impl Error {
     pub fn invalid(field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Error::InvalidSpec { field: field.into(), reason: reason.into() }
+        Error::InvalidSpec {
+            field: field.into(),
+            reason: reason.into(),
+        }
     }
 }
 

@@ -19,7 +19,14 @@ pub enum Reference {
 }
 
 /// `C_eci←b` of a body at 3-2-1 angles relative to `reference`, for the state (r, v).
-pub fn dcm_eci_from_b(reference: Reference, r_eci: &Vector3<f64>, v_eci: &Vector3<f64>, yaw: f64, pitch: f64, roll: f64) -> Matrix3<f64> {
+pub fn dcm_eci_from_b(
+    reference: Reference,
+    r_eci: &Vector3<f64>,
+    v_eci: &Vector3<f64>,
+    yaw: f64,
+    pitch: f64,
+    roll: f64,
+) -> Matrix3<f64> {
     let dcm_b_from_ref = crate::attitude::dcm_from_euler321(yaw, pitch, roll);
     match reference {
         Reference::Lvlh => dcm_lvlh_from_eci(r_eci, v_eci).transpose() * dcm_b_from_ref.transpose(),

@@ -21,7 +21,14 @@ const INV_NEXT: [f64; 5] = [1.0 / 2.0, 1.0 / 3.0, 1.0 / 4.0, 1.0 / 5.0, 1.0 / 6.
 /// Zonal-harmonic acceleration of degrees 2..=degree (excluding the point mass), m/s².
 /// `j[0]` is J2; `inv_r` is 1/|r|, which the caller has at hand.
 #[inline]
-pub fn accel_zonal_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
+pub fn accel_zonal_with(
+    mu: f64,
+    radius: f64,
+    j: &[f64; 5],
+    degree: usize,
+    r: &Vector3<f64>,
+    inv_r: f64,
+) -> Vector3<f64> {
     let r_hat = r * inv_r;
     let s = r_hat.z;
     // P_{n-1}, P_n and their derivatives, starting at n = 1.
@@ -50,7 +57,13 @@ pub fn accel_zonal_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: &V
 }
 
 /// Zonal-harmonic acceleration of degrees 2..=degree, m/s² (`j[0]` is J2, up to J6).
-pub fn accel_zonal(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f64>) -> Vector3<f64> {
+pub fn accel_zonal(
+    mu: f64,
+    radius: f64,
+    j: &[f64],
+    degree: usize,
+    r: &Vector3<f64>,
+) -> Vector3<f64> {
     let mut jj = [0.0; 5];
     for (d, s) in jj.iter_mut().zip(j) {
         *d = *s;
@@ -60,7 +73,14 @@ pub fn accel_zonal(mu: f64, radius: f64, j: &[f64], degree: usize, r: &Vector3<f
 
 /// Total gravity: point mass plus zonal terms when `degree ≥ 2`; `inv_r` = 1/|r|.
 #[inline]
-pub fn accel_gravity_with(mu: f64, radius: f64, j: &[f64; 5], degree: usize, r: &Vector3<f64>, inv_r: f64) -> Vector3<f64> {
+pub fn accel_gravity_with(
+    mu: f64,
+    radius: f64,
+    j: &[f64; 5],
+    degree: usize,
+    r: &Vector3<f64>,
+    inv_r: f64,
+) -> Vector3<f64> {
     let a = -mu * inv_r * inv_r * inv_r * r;
     if degree >= 2 {
         a + accel_zonal_with(mu, radius, j, degree, r, inv_r)
@@ -100,7 +120,10 @@ pub struct J2 {
 
 impl J2 {
     pub fn new(mu: f64, radius: f64, j2: f64) -> Self {
-        J2 { mu, c2: -1.5 * j2 * mu * radius * radius }
+        J2 {
+            mu,
+            c2: -1.5 * j2 * mu * radius * radius,
+        }
     }
 }
 
@@ -144,9 +167,16 @@ mod tests {
         let rn = r.norm();
         let k = -1.5 * J_EARTH[0] * MU_EARTH * R_EARTH * R_EARTH / rn.powi(5);
         let z2 = (r.z / rn).powi(2);
-        let expect = Vector3::new(k * r.x * (1.0 - 5.0 * z2), k * r.y * (1.0 - 5.0 * z2), k * r.z * (3.0 - 5.0 * z2));
+        let expect = Vector3::new(
+            k * r.x * (1.0 - 5.0 * z2),
+            k * r.y * (1.0 - 5.0 * z2),
+            k * r.z * (3.0 - 5.0 * z2),
+        );
         let got = accel_zonal(MU_EARTH, R_EARTH, &J_EARTH, 2, &r);
-        assert!((got - expect).norm() < 1e-12 * expect.norm(), "{got} vs {expect}");
+        assert!(
+            (got - expect).norm() < 1e-12 * expect.norm(),
+            "{got} vs {expect}"
+        );
     }
 
     /// The specialised fields agree with the general recursion to rounding.
@@ -155,10 +185,22 @@ mod tests {
         let r: Vector3<f64> = Vector3::new(-2.7e6, 5.1e6, 3.3e6);
         let (inv_r, inv_r2) = (1.0 / r.norm(), 1.0 / r.norm_squared());
         let j2 = J2::new(MU_EARTH, R_EARTH, J_EARTH[0]).accel(&r, inv_r, inv_r2);
-        let rec = Zonal { mu: MU_EARTH, radius: R_EARTH, j: J_EARTH, degree: 2 }.accel(&r, inv_r, inv_r2);
+        let rec = Zonal {
+            mu: MU_EARTH,
+            radius: R_EARTH,
+            j: J_EARTH,
+            degree: 2,
+        }
+        .accel(&r, inv_r, inv_r2);
         assert!((j2 - rec).norm() < 1e-14 * rec.norm(), "{j2} vs {rec}");
         let pm = PointMass { mu: MU_EARTH }.accel(&r, inv_r, inv_r2);
-        let rec0 = Zonal { mu: MU_EARTH, radius: R_EARTH, j: J_EARTH, degree: 0 }.accel(&r, inv_r, inv_r2);
+        let rec0 = Zonal {
+            mu: MU_EARTH,
+            radius: R_EARTH,
+            j: J_EARTH,
+            degree: 0,
+        }
+        .accel(&r, inv_r, inv_r2);
         assert!((pm - rec0).norm() < 1e-15 * rec0.norm(), "{pm} vs {rec0}");
     }
 
@@ -168,11 +210,21 @@ mod tests {
         let phi = |r: &Vector3<f64>, deg: usize| -> f64 {
             let rn = r.norm();
             let s = r.z / rn;
-            let p = [1.0, s, 0.5 * (3.0 * s * s - 1.0), 0.5 * (5.0 * s.powi(3) - 3.0 * s),
+            let p = [
+                1.0,
+                s,
+                0.5 * (3.0 * s * s - 1.0),
+                0.5 * (5.0 * s.powi(3) - 3.0 * s),
                 (35.0 * s.powi(4) - 30.0 * s * s + 3.0) / 8.0,
                 (63.0 * s.powi(5) - 70.0 * s.powi(3) + 15.0 * s) / 8.0,
-                (231.0 * s.powi(6) - 315.0 * s.powi(4) + 105.0 * s * s - 5.0) / 16.0];
-            (2..=deg).map(|n| MU_EARTH * J_EARTH[n - 2] * R_EARTH.powi(n as i32) * p[n] / rn.powi(n as i32 + 1)).sum()
+                (231.0 * s.powi(6) - 315.0 * s.powi(4) + 105.0 * s * s - 5.0) / 16.0,
+            ];
+            (2..=deg)
+                .map(|n| {
+                    MU_EARTH * J_EARTH[n - 2] * R_EARTH.powi(n as i32) * p[n]
+                        / rn.powi(n as i32 + 1)
+                })
+                .sum()
         };
         let r: Vector3<f64> = Vector3::new(3.9e6, 2.1e6, -5.2e6);
         for deg in 2..=6 {
@@ -186,7 +238,10 @@ mod tests {
                 dm[k] -= h;
                 num[k] = -(phi(&dp, deg) - phi(&dm, deg)) / (2.0 * h);
             }
-            assert!((a - num).norm() < 1e-7 * a.norm(), "degree {deg}: {a} vs {num}");
+            assert!(
+                (a - num).norm() < 1e-7 * a.norm(),
+                "degree {deg}: {a} vs {num}"
+            );
         }
     }
 }

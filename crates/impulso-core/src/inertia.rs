@@ -32,9 +32,15 @@ impl Diagonal {
         let [ix, iy, iz] = moments;
         let inv = [1.0 / ix, 1.0 / iy, 1.0 / iz];
         if !inv.iter().all(|v| v.is_finite() && *v > 0.0) {
-            return Err(Error::invalid("inertia_b", "principal moments must be positive and their inverses finite"));
+            return Err(Error::invalid(
+                "inertia_b",
+                "principal moments must be positive and their inverses finite",
+            ));
         }
-        Ok(Diagonal { ratio: [(iz - iy) * inv[0], (ix - iz) * inv[1], (iy - ix) * inv[2]], inv })
+        Ok(Diagonal {
+            ratio: [(iz - iy) * inv[0], (ix - iz) * inv[1], (iy - ix) * inv[2]],
+            inv,
+        })
     }
 }
 
@@ -71,7 +77,10 @@ impl Full {
     pub fn new(inertia: Matrix3<f64>) -> Result<Self> {
         match inertia.try_inverse() {
             Some(inv) if inv.iter().all(|v| v.is_finite()) => Ok(Full { inertia, inv }),
-            _ => Err(Error::invalid("inertia_b", "is singular: its inverse is not finite")),
+            _ => Err(Error::invalid(
+                "inertia_b",
+                "is singular: its inverse is not finite",
+            )),
         }
     }
 }
@@ -102,7 +111,11 @@ mod tests {
         let m = [0.0418, 0.0363, 0.0067];
         let d = Diagonal::new(m).unwrap();
         let f = Full::new(Matrix3::from_diagonal(&Vector3::from(m))).unwrap();
-        let (w, r_b, g) = (Vector3::new(0.3, -1.2, 2.1), Vector3::new(6.1e6, -2.2e6, 1.4e6), 4.1e-35);
+        let (w, r_b, g) = (
+            Vector3::new(0.3, -1.2, 2.1),
+            Vector3::new(6.1e6, -2.2e6, 1.4e6),
+            4.1e-35,
+        );
         let (a, b) = (d.euler::<true>(&w, &r_b, g), f.euler::<true>(&w, &r_b, g));
         assert!((a - b).norm() < 1e-14 * b.norm(), "{a} vs {b}");
         let (a, b) = (d.euler::<false>(&w, &r_b, g), f.euler::<false>(&w, &r_b, g));

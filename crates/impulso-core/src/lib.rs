@@ -19,6 +19,7 @@ pub mod inertia;
 pub mod integrators;
 pub mod model;
 pub mod output;
+pub mod perturbations;
 pub mod propagate;
 pub mod ramps;
 pub mod spec;

@@ -8,9 +8,33 @@ use crate::frames::dcm_lvlh_from_eci;
 
 /// The float columns, in order (`thrusters_on` is kept apart as integers).
 pub const COLUMNS: [&str; 27] = [
-    "t_s", "x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "qw", "qx", "qy", "qz", "wx_rad_s", "wy_rad_s",
-    "wz_rad_s", "roll_deg", "pitch_deg", "yaw_deg", "mass_kg", "radius_m", "altitude_m", "speed_m_s", "a_m", "e",
-    "i_deg", "lat_deg", "lon_deg", "height_m",
+    "t_s",
+    "x_m",
+    "y_m",
+    "z_m",
+    "vx_m_s",
+    "vy_m_s",
+    "vz_m_s",
+    "qw",
+    "qx",
+    "qy",
+    "qz",
+    "wx_rad_s",
+    "wy_rad_s",
+    "wz_rad_s",
+    "roll_deg",
+    "pitch_deg",
+    "yaw_deg",
+    "mass_kg",
+    "radius_m",
+    "altitude_m",
+    "speed_m_s",
+    "a_m",
+    "e",
+    "i_deg",
+    "lat_deg",
+    "lon_deg",
+    "height_m",
 ];
 
 /// A model's state at one instant, in the terms every model can report.
@@ -30,29 +54,74 @@ pub struct Sample {
 
 impl Sample {
     /// Roll, pitch and yaw of `q_eci_from_b` relative to the LVLH frame of (r, v).
-    pub fn euler_lvlh(r_eci: &Vector3<f64>, v_eci: &Vector3<f64>, dcm_eci_from_b: &Matrix3<f64>) -> (f64, f64, f64) {
-        let dcm_b_from_lvlh = dcm_eci_from_b.transpose() * dcm_lvlh_from_eci(r_eci, v_eci).transpose();
+    pub fn euler_lvlh(
+        r_eci: &Vector3<f64>,
+        v_eci: &Vector3<f64>,
+        dcm_eci_from_b: &Matrix3<f64>,
+    ) -> (f64, f64, f64) {
+        let dcm_b_from_lvlh =
+            dcm_eci_from_b.transpose() * dcm_lvlh_from_eci(r_eci, v_eci).transpose();
         euler321_from_dcm(&dcm_b_from_lvlh)
     }
 
-    pub fn from_dcm(r_eci: Vector3<f64>, v_eci: Vector3<f64>, dcm_eci_from_b: &Matrix3<f64>, omega_b: Vector3<f64>, mass: f64) -> Self {
+    pub fn from_dcm(
+        r_eci: Vector3<f64>,
+        v_eci: Vector3<f64>,
+        dcm_eci_from_b: &Matrix3<f64>,
+        omega_b: Vector3<f64>,
+        mass: f64,
+    ) -> Self {
         let (yaw, pitch, roll) = Self::euler_lvlh(&r_eci, &v_eci, dcm_eci_from_b);
-        Sample { r_eci, v_eci, q_eci_from_b: quat_from_dcm(dcm_eci_from_b), omega_b, yaw, pitch, roll, mass }
+        Sample {
+            r_eci,
+            v_eci,
+            q_eci_from_b: quat_from_dcm(dcm_eci_from_b),
+            omega_b,
+            yaw,
+            pitch,
+            roll,
+            mass,
+        }
     }
 
     /// From a quaternion state `[w, x, y, z]` of any norm (normalised here).
-    pub fn from_quat(r_eci: Vector3<f64>, v_eci: Vector3<f64>, q: [f64; 4], omega_b: Vector3<f64>, mass: f64) -> Self {
+    pub fn from_quat(
+        r_eci: Vector3<f64>,
+        v_eci: Vector3<f64>,
+        q: [f64; 4],
+        omega_b: Vector3<f64>,
+        mass: f64,
+    ) -> Self {
         let q_eci_from_b = UnitQuaternion::from_quaternion(Quaternion::new(q[0], q[1], q[2], q[3]));
         let dcm = q_eci_from_b.to_rotation_matrix().into_inner();
         let (yaw, pitch, roll) = Self::euler_lvlh(&r_eci, &v_eci, &dcm);
-        Sample { r_eci, v_eci, q_eci_from_b, omega_b, yaw, pitch, roll, mass }
+        Sample {
+            r_eci,
+            v_eci,
+            q_eci_from_b,
+            omega_b,
+            yaw,
+            pitch,
+            roll,
+            mass,
+        }
     }
 }
 
 /// The columns a run under `control` adds, in order.
 pub const CONTROL_COLUMNS: [&str; 12] = [
-    "torque_cmd_x_N_m", "torque_cmd_y_N_m", "torque_cmd_z_N_m", "attitude_error_deg", "mode", "rate_error_deg_s",
-    "torque_given_x_N_m", "torque_given_y_N_m", "torque_given_z_N_m", "force_given_x_N", "force_given_y_N", "force_given_z_N",
+    "torque_cmd_x_N_m",
+    "torque_cmd_y_N_m",
+    "torque_cmd_z_N_m",
+    "attitude_error_deg",
+    "mode",
+    "rate_error_deg_s",
+    "torque_given_x_N_m",
+    "torque_given_y_N_m",
+    "torque_given_z_N_m",
+    "force_given_x_N",
+    "force_given_y_N",
+    "force_given_z_N",
 ];
 /// The control columns a row is pushed with; the rest (what the thrusters gave over the
 /// period) are known once the period is over (`set_given`).
@@ -67,20 +136,45 @@ pub struct Table {
     /// to the mode's target (NaN while detumbling or before the first mode) and the mode (0
     /// detumble, 1 hold, 2 slew, NaN none), one value a row (CONTROL_COLUMNS).
     pub control: Option<Vec<Vec<f64>>>,
+    /// With the real environment: its columns (`environment`), named in `environment_names`.
+    pub environment: Vec<Vec<f64>>,
+    pub environment_names: Vec<String>,
 }
 
 impl Table {
     pub fn with_capacity(rows: usize) -> Self {
         Table {
-            columns: (0..COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect(),
+            columns: (0..COLUMNS.len())
+                .map(|_| Vec::with_capacity(rows))
+                .collect(),
             thrusters_on: Vec::with_capacity(rows),
             control: None,
+            environment: Vec::new(),
+            environment_names: Vec::new(),
+        }
+    }
+
+    /// Make room for the environment's columns (before the first row).
+    pub fn with_environment(mut self, names: Vec<String>, rows: usize) -> Self {
+        self.environment = names.iter().map(|_| Vec::with_capacity(rows)).collect();
+        self.environment_names = names;
+        self
+    }
+
+    /// One row of the environment's columns, in the order of `environment_names`.
+    pub fn push_environment(&mut self, row: &[f64]) {
+        for (c, x) in self.environment.iter_mut().zip(row) {
+            c.push(*x);
         }
     }
 
     /// Make room for the control columns (before the first row).
     pub fn with_control(mut self, rows: usize) -> Self {
-        self.control = Some((0..CONTROL_COLUMNS.len()).map(|_| Vec::with_capacity(rows)).collect());
+        self.control = Some(
+            (0..CONTROL_COLUMNS.len())
+                .map(|_| Vec::with_capacity(rows))
+                .collect(),
+        );
         self
     }
 
@@ -125,13 +219,24 @@ impl Table {
         if let Some(k) = COLUMNS.iter().position(|c| *c == name) {
             return Some(self.columns[k].as_slice());
         }
+        if let Some(k) = self.environment_names.iter().position(|c| c == name) {
+            return Some(self.environment[k].as_slice());
+        }
         let k = CONTROL_COLUMNS.iter().position(|c| *c == name)?;
         self.control.as_ref().map(|c| c[k].as_slice())
     }
 
     /// One row; `geodetic` is the WGS84 latitude, longitude (rad) and height (m), NaN when the
     /// problem has no Earth orientation.
-    pub fn push(&mut self, t: f64, s: &Sample, mask: u64, mu: f64, body_radius: f64, geodetic: (f64, f64, f64)) {
+    pub fn push(
+        &mut self,
+        t: f64,
+        s: &Sample,
+        mask: u64,
+        mu: f64,
+        body_radius: f64,
+        geodetic: (f64, f64, f64),
+    ) {
         let (a, e, i) = elements::size_shape_tilt(mu, &s.r_eci, &s.v_eci);
         let radius = s.r_eci.norm();
         let q = s.q_eci_from_b;

@@ -23,6 +23,7 @@ use crate::inertia::{Diagonal, Full, Inertia};
 use crate::integrators::{DenseStep, Integrator, Settings, Stats, Wake};
 use crate::model::Model;
 use crate::output::{Sample, Table};
+use crate::perturbations::{Environment, Perturbations};
 use crate::ramps::Valves;
 use crate::spec::{AttitudeModel, Method, Problem};
 use crate::thesis_linear::{self, ThesisLinear};
@@ -55,17 +56,24 @@ pub struct Output {
     pub propellant: f64,
     /// What the attitude controller did, when the problem has one.
     pub control: Option<ControlReport>,
+    /// With `end_at_reentry`: the time the vehicle went below `min_altitude`, s (the rows stop there).
+    pub reentry: Option<f64>,
 }
 
 /// Propagates a problem: validates it, then runs the model it names.
 pub fn propagate(p: &Problem, ctl: &mut Control) -> Result<Output> {
     p.validate()?;
     if p.thrusters.len() > MAX_THRUSTERS {
-        return Err(Error::invalid("thrusters", format!("at most {MAX_THRUSTERS} thrusters")));
+        return Err(Error::invalid(
+            "thrusters",
+            format!("at most {MAX_THRUSTERS} thrusters"),
+        ));
     }
     match p.model {
-        AttitudeModel::Nonlinear => coupled(p, ctl),
-        AttitudeModel::ThesisLinear => run_model::<{ thesis_linear::N }, _>(p, ThesisLinear::new(p)?, ctl),
+        AttitudeModel::Nonlinear | AttitudeModel::None => coupled(p, ctl),
+        AttitudeModel::ThesisLinear => {
+            run_model::<{ thesis_linear::N }, _>(p, ThesisLinear::new(p)?, ctl)
+        }
     }
 }
 
@@ -106,17 +114,28 @@ struct Recorder<'c, 'a> {
     control_row: Option<(Vector3<f64>, Option<ActiveMode>)>,
     /// For the geodetic columns.
     earth: Option<EarthOrientation>,
+    /// The real environment, for its columns (eclipse, density, B, the forces).
+    env: Option<&'c Environment>,
+    env_row: Vec<f64>,
 }
 
 impl<'c, 'a> Recorder<'c, 'a> {
-    fn new(p: &Problem, ctl: &'c mut Control<'a>) -> Result<Self> {
+    fn new(p: &Problem, ctl: &'c mut Control<'a>, env: Option<&'c Environment>) -> Result<Self> {
         let times = match &p.output_times {
             Some(given) => chosen_times(given, p.duration),
             None => output_times(p.duration, p.output_step),
         };
-        let earth = p.earth_orientation.as_ref().map(|e| EarthOrientation::new(e, p.duration)).transpose()?;
+        let earth = p
+            .earth_orientation
+            .as_ref()
+            .map(|e| EarthOrientation::new(e, p.duration))
+            .transpose()?;
+        let mut table = Table::with_capacity(times.len());
+        if let Some(e) = env {
+            table = table.with_environment(e.column_names(), times.len());
+        }
         Ok(Recorder {
-            table: Table::with_capacity(times.len()),
+            table,
             times,
             next: 0,
             mu: p.body.mu,
@@ -126,6 +145,8 @@ impl<'c, 'a> Recorder<'c, 'a> {
             ctl,
             control_row: None,
             earth,
+            env,
+            env_row: Vec::new(),
         })
     }
 
@@ -134,16 +155,31 @@ impl<'c, 'a> Recorder<'c, 'a> {
             Some(earth) => geodetic_from_itrf(&(earth.at(t).dcm_itrf_from_gcrf * s.r_eci)),
             None => (f64::NAN, f64::NAN, f64::NAN),
         };
-        self.table.push(t, s, mask, self.mu, self.body_radius, geodetic);
+        self.table
+            .push(t, s, mask, self.mu, self.body_radius, geodetic);
+        if let Some(env) = self.env {
+            let q = s.q_eci_from_b;
+            env.row(
+                t,
+                &s.r_eci,
+                &s.v_eci,
+                &[q.w, q.i, q.j, q.k],
+                s.mass,
+                &mut self.env_row,
+            );
+            self.table.push_environment(&self.env_row);
+        }
         if let Some((torque, active)) = &self.control_row {
             let (error, mode, rate) = match active {
                 Some(a) => {
-                    let (attitude, rate) = a.errors(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b, &s.omega_b);
+                    let (attitude, rate) =
+                        a.errors(t, &s.r_eci, &s.v_eci, &s.q_eci_from_b, &s.omega_b);
                     (attitude.to_degrees(), a.index(), rate.to_degrees())
                 }
                 None => (f64::NAN, f64::NAN, f64::NAN),
             };
-            self.table.push_control([torque.x, torque.y, torque.z, error, mode, rate]);
+            self.table
+                .push_control([torque.x, torque.y, torque.z, error, mode, rate]);
         }
     }
 
@@ -194,7 +230,8 @@ impl<'c, 'a> Recorder<'c, 'a> {
             if let Some(cb) = self.ctl.progress.as_mut() {
                 cb(frac.min(1.0));
             }
-            self.next_progress = (frac / PROGRESS_QUANTUM).floor() * PROGRESS_QUANTUM + PROGRESS_QUANTUM;
+            self.next_progress =
+                (frac / PROGRESS_QUANTUM).floor() * PROGRESS_QUANTUM + PROGRESS_QUANTUM;
         }
         Ok(self.wake_at())
     }
@@ -212,7 +249,14 @@ fn settings<const N: usize>(p: &Problem, rtol: f64, scales: &[f64; N]) -> Settin
     for k in 0..N {
         atol[k] = rtol * scales[k];
     }
-    Settings { method: p.integrator.method, step: p.integrator.step, rtol, atol, max_step: p.integrator.max_step, max_steps: p.integrator.max_steps }
+    Settings {
+        method: p.integrator.method,
+        step: p.integrator.step,
+        rtol,
+        atol,
+        max_step: p.integrator.max_step,
+        max_steps: p.integrator.max_steps,
+    }
 }
 
 fn rtol_of(p: &Problem) -> f64 {
@@ -224,7 +268,10 @@ fn rtol_of(p: &Problem) -> f64 {
 
 fn thrusters_of(p: &Problem) -> Vec<Thruster> {
     let com_b = Vector3::from(p.com_b);
-    p.thrusters.iter().map(|t| Thruster::from_spec(t, &com_b)).collect()
+    p.thrusters
+        .iter()
+        .map(|t| Thruster::from_spec(t, &com_b))
+        .collect()
 }
 
 /// The coupled model: pick the field, the inertia and the gravity-gradient switch once.
@@ -236,42 +283,108 @@ fn coupled(p: &Problem, ctl: &mut Control) -> Result<Output> {
     for (d, s) in j.iter_mut().zip(&p.body.j) {
         *d = *s;
     }
+    if let Some(spec) = &p.environment {
+        // The real environment: one path per inertia shape; the field's point mass (its own GM)
+        // or the zonal recursion (the thesis's world's terms under the real forces).
+        let env = Environment::new(spec, p)?;
+        let degree = if env.has_field() { 0 } else { p.zonal_degree };
+        let mu = if env.has_field() { env.mu() } else { mu };
+        let gravity = Zonal {
+            mu,
+            radius,
+            j,
+            degree,
+        };
+        return if diagonal {
+            let inertia = Diagonal::new([inertia0[(0, 0)], inertia0[(1, 1)], inertia0[(2, 2)]])?;
+            with_gradient(p, ctl, gravity, inertia, &env)
+        } else {
+            with_gradient(p, ctl, gravity, Full::new(inertia0)?, &env)
+        };
+    }
     if diagonal {
         let inertia = Diagonal::new([inertia0[(0, 0)], inertia0[(1, 1)], inertia0[(2, 2)]])?;
         match p.zonal_degree {
-            0 | 1 => with_gradient(p, ctl, PointMass { mu }, inertia),
-            2 => with_gradient(p, ctl, J2::new(mu, radius, j[0]), inertia),
-            degree => with_gradient(p, ctl, Zonal { mu, radius, j, degree }, inertia),
+            0 | 1 => with_gradient(p, ctl, PointMass { mu }, inertia, ()),
+            2 => with_gradient(p, ctl, J2::new(mu, radius, j[0]), inertia, ()),
+            degree => with_gradient(
+                p,
+                ctl,
+                Zonal {
+                    mu,
+                    radius,
+                    j,
+                    degree,
+                },
+                inertia,
+                (),
+            ),
         }
     } else {
         // Products of inertia are rare: one general path serves every field.
-        with_gradient(p, ctl, Zonal { mu, radius, j, degree: p.zonal_degree }, Full::new(inertia0)?)
+        with_gradient(
+            p,
+            ctl,
+            Zonal {
+                mu,
+                radius,
+                j,
+                degree: p.zonal_degree,
+            },
+            Full::new(inertia0)?,
+            (),
+        )
     }
 }
 
-fn with_gradient<G: Gravity, I: Inertia>(p: &Problem, ctl: &mut Control, gravity: G, inertia: I) -> Result<Output> {
+/// The environment a recorder reports (none for `()`).
+trait Reported: Perturbations {
+    fn environment(&self) -> Option<&Environment>;
+}
+
+impl Reported for () {
+    fn environment(&self) -> Option<&Environment> {
+        None
+    }
+}
+
+impl Reported for &Environment {
+    fn environment(&self) -> Option<&Environment> {
+        Some(self)
+    }
+}
+
+fn with_gradient<G: Gravity, I: Inertia, P: Reported>(
+    p: &Problem,
+    ctl: &mut Control,
+    gravity: G,
+    inertia: I,
+    env: P,
+) -> Result<Output> {
     let r0 = Vector3::from(p.r_eci);
     let min_radius = p.body.radius + p.min_altitude;
     let body = Body {
         gravity,
         inertia,
+        env,
+        attitude_held: p.model == AttitudeModel::None,
         mu3: 3.0 * p.body.mu,
         min_radius_sq: min_radius * min_radius,
         body_radius: p.body.radius,
         omega_floor: Vector3::from(p.v_eci).norm() / r0.norm(),
     };
     if p.gravity_gradient {
-        run_coupled::<G, I, true>(p, body, ctl)
+        run_coupled::<G, I, P, true>(p, body, ctl)
     } else {
-        run_coupled::<G, I, false>(p, body, ctl)
+        run_coupled::<G, I, P, false>(p, body, ctl)
     }
 }
 
 /// One propagation of the reference model: both systems' integrators, the full state, and what
 /// is recorded, advanced segment by segment.
-struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
+struct Coupled<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool> {
     p: &'c Problem,
-    body: Body<G, I>,
+    body: Body<G, I, P>,
     thrusters: Vec<Thruster>,
     coast_int: Integrator<N_COAST>,
     burn_int: Integrator<N_BURN>,
@@ -287,10 +400,18 @@ struct Coupled<'c, 'a, G: Gravity, I: Inertia, const GG: bool> {
     /// ∫ torque dt and ∫ force dt of the thrusters since `given_from` (body axes): what a
     /// control period was given.
     given: [f64; 6],
+    reentry: Option<f64>,
 }
 
-impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
-    fn new(p: &'c Problem, body: Body<G, I>, ctl: &'c mut Control<'a>) -> Result<Self> {
+impl<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool>
+    Coupled<'c, 'a, G, I, P, GG>
+{
+    fn new(
+        p: &'c Problem,
+        body: Body<G, I, P>,
+        ctl: &'c mut Control<'a>,
+        env: Option<&'c Environment>,
+    ) -> Result<Self> {
         let rtol = rtol_of(p);
         let mut y = [0.0; N_BURN];
         y[0..3].copy_from_slice(&p.r_eci);
@@ -301,7 +422,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         }
         y[10..13].copy_from_slice(&p.omega_b);
         y[13] = p.mass;
-        let rec = Recorder::new(p, ctl)?;
+        let rec = Recorder::new(p, ctl, env)?;
         let wake = Wake::at(rec.wake_at());
         Ok(Coupled {
             p,
@@ -317,6 +438,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
             impulse: 0.0,
             valves: (!p.valves.is_instant()).then(|| Valves::new(p.valves, p.thrusters.len())),
             given: [0.0; 6],
+            reentry: None,
         })
     }
 
@@ -326,14 +448,23 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         let Some(mut valves) = self.valves.take() else {
             return self.segment(seg, is_last);
         };
-        let result = valves.run(seg.t0, seg.t1, seg.mask, |a, b, level, slope| self.piece(a, b, level, slope, is_last && b >= seg.t1));
+        let result = valves.run(seg.t0, seg.t1, seg.mask, |a, b, level, slope| {
+            self.piece(a, b, level, slope, is_last && b >= seg.t1)
+        });
         self.valves = Some(valves);
         result
     }
 
     /// One stretch of ramping valves: throttles `level` at `a`, changing at `slope` per second.
     fn piece(&mut self, a: f64, b: f64, level: &[f64], slope: &[f64], is_last: bool) -> Result<()> {
-        let mask = level.iter().zip(slope).enumerate().fold(0u64, |m, (i, (&l, &s))| if l > 0.0 || s > 0.0 { m | (1 << i) } else { m });
+        let mask = level
+            .iter()
+            .zip(slope)
+            .enumerate()
+            .fold(
+                0u64,
+                |m, (i, (&l, &s))| if l > 0.0 || s > 0.0 { m | (1 << i) } else { m },
+            );
         let seg = Segment { t0: a, t1: b, mask };
         if mask == 0 {
             return self.segment(&seg, is_last);
@@ -341,36 +472,80 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
         let loads = Loads::weighted(&self.thrusters, level);
         let rates = Loads::weighted(&self.thrusters, slope);
         self.impulse += (loads.thrust_sum + 0.5 * rates.thrust_sum * (b - a)) * (b - a);
-        give(&mut self.given, &(loads.torque_b + rates.torque_b * (0.5 * (b - a))), &(loads.force_b + rates.force_b * (0.5 * (b - a))), b - a);
-        let Coupled { p, body, burn_int, h, wake, rec, y, .. } = self;
-        let sys = Burn::<G, I, GG>::ramped(*body, &loads, &rates, a, y[13], p.mass, p.inertia_scales_with_mass);
+        give(
+            &mut self.given,
+            &(loads.torque_b + rates.torque_b * (0.5 * (b - a))),
+            &(loads.force_b + rates.force_b * (0.5 * (b - a))),
+            b - a,
+        );
+        let Coupled {
+            p,
+            body,
+            burn_int,
+            h,
+            wake,
+            rec,
+            y,
+            ..
+        } = self;
+        let sys = Burn::<G, I, P, GG>::ramped(
+            *body,
+            &loads,
+            &rates,
+            a,
+            y[13],
+            p.mass,
+            p.inertia_scales_with_mass,
+        );
         rec.rows_at_start(&seg, || sys.sample(y));
         burn_int.set_next_step(*h);
-        burn_int.integrate(&sys, a, y, b, wake, |step| rec.observe(step, &seg, is_last, |y| sys.sample(y)))?;
+        burn_int.integrate(&sys, a, y, b, wake, |step| {
+            rec.observe(step, &seg, is_last, |y| sys.sample(y))
+        })?;
         *h = burn_int.next_step();
         Ok(())
     }
 
     fn segment(&mut self, seg: &Segment, is_last: bool) -> Result<()> {
-        let Coupled { p, body, coast_int, burn_int, h, wake, rec, y, .. } = self;
+        let Coupled {
+            p,
+            body,
+            coast_int,
+            burn_int,
+            h,
+            wake,
+            rec,
+            y,
+            ..
+        } = self;
         if seg.mask == 0 {
-            let sys = Coast::<G, I, GG> { body: *body, mass: y[13] };
+            let sys = Coast::<G, I, P, GG>::new(*body, y[13], p.mass, p.inertia_scales_with_mass);
             let mut yc = [0.0; N_COAST];
             yc.copy_from_slice(&y[..N_COAST]);
             rec.rows_at_start(seg, || sys.sample(&yc));
             coast_int.set_next_step(*h);
-            let result = coast_int.integrate(&sys, seg.t0, &mut yc, seg.t1, wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)));
+            let result = coast_int.integrate(&sys, seg.t0, &mut yc, seg.t1, wake, |step| {
+                rec.observe(step, seg, is_last, |y| sys.sample(y))
+            });
             y[..N_COAST].copy_from_slice(&yc);
             result?;
             *h = coast_int.next_step();
         } else {
             let loads = Loads::of(&self.thrusters, seg.mask);
             self.impulse += loads.thrust_sum * (seg.t1 - seg.t0);
-            give(&mut self.given, &loads.torque_b, &loads.force_b, seg.t1 - seg.t0);
-            let sys = Burn::<G, I, GG>::new(*body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
+            give(
+                &mut self.given,
+                &loads.torque_b,
+                &loads.force_b,
+                seg.t1 - seg.t0,
+            );
+            let sys =
+                Burn::<G, I, P, GG>::new(*body, &loads, y[13], p.mass, p.inertia_scales_with_mass);
             rec.rows_at_start(seg, || sys.sample(y));
             burn_int.set_next_step(*h);
-            burn_int.integrate(&sys, seg.t0, y, seg.t1, wake, |step| rec.observe(step, seg, is_last, |y| sys.sample(y)))?;
+            burn_int.integrate(&sys, seg.t0, y, seg.t1, wake, |step| {
+                rec.observe(step, seg, is_last, |y| sys.sample(y))
+            })?;
             *h = burn_int.next_step();
         }
         Ok(())
@@ -378,38 +553,61 @@ impl<'c, 'a, G: Gravity, I: Inertia, const GG: bool> Coupled<'c, 'a, G, I, GG> {
 
     fn finish(self, started: Instant, control: Option<ControlReport>) -> Result<Output> {
         self.rec.check_cancel(self.p.duration)?;
-        debug_assert_eq!(self.rec.table.len(), self.rec.times.len());
+        debug_assert!(self.reentry.is_some() || self.rec.table.len() == self.rec.times.len());
         let (c, b) = (self.coast_int.stats(), self.burn_int.stats());
         let y = self.y;
         Ok(Output {
             table: self.rec.table,
             method: self.p.integrator.method,
-            stats: Stats { steps: c.steps + b.steps, rejected: c.rejected + b.rejected, evaluations: c.evaluations + b.evaluations },
+            stats: Stats {
+                steps: c.steps + b.steps,
+                rejected: c.rejected + b.rejected,
+                evaluations: c.evaluations + b.evaluations,
+            },
             wall_time: started.elapsed().as_secs_f64(),
             delta_v: y[17],
             delta_v_eci: Vector3::new(y[14], y[15], y[16]),
             impulse: self.impulse,
             propellant: self.p.mass - y[13],
             control,
+            reentry: self.reentry,
         })
     }
 }
 
-fn run_coupled<G: Gravity, I: Inertia, const GG: bool>(p: &Problem, body: Body<G, I>, ctl: &mut Control) -> Result<Output> {
+fn run_coupled<G: Gravity, I: Inertia, P: Reported, const GG: bool>(
+    p: &Problem,
+    body: Body<G, I, P>,
+    ctl: &mut Control,
+) -> Result<Output> {
     let started = Instant::now();
     let segs = failures::apply(&p.failures, segments(&p.firings, p.duration));
-    let mut run = Coupled::<G, I, GG>::new(p, body, ctl)?;
+    let env = body.env;
+    let mut run = Coupled::<G, I, P, GG>::new(p, body, ctl, env.environment())?;
     match &p.control {
         None => {
             let last = segs.len() - 1;
             for (k, seg) in segs.iter().enumerate() {
-                run.advance(seg, k == last)?;
+                match run.advance(seg, k == last) {
+                    Err(Error::Reentry { t, .. }) if p.end_at_reentry => {
+                        run.reentry = Some(t);
+                        break;
+                    }
+                    other => other?,
+                }
             }
             run.finish(started, None)
         }
         Some(spec) => {
             let tt0 = p.earth_orientation.as_ref().map(|e| e.tt0_days);
-            let mut controller = Controller::new(spec, &run.thrusters, &Vector3::from(p.com_b), &p.failures, &Matrix3::from(p.inertia_b).transpose(), tt0)?;
+            let mut controller = Controller::new(
+                spec,
+                &run.thrusters,
+                &Vector3::from(p.com_b),
+                &p.failures,
+                &Matrix3::from(p.inertia_b).transpose(),
+                tt0,
+            )?;
             let rows = run.rec.times.len();
             run.rec.table = std::mem::take(&mut run.rec.table).with_control(rows);
             controlled(&mut run, &mut controller, &segs)?;
@@ -429,7 +627,11 @@ fn give(given: &mut [f64; 6], torque_b: &Vector3<f64>, force_b: &Vector3<f64>, d
 
 /// The closed loop: a control period at a time, the valve edges of the period merged with the
 /// scheduled firings' into the period's segments.
-fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG>, controller: &mut Controller, scheduled: &[Segment]) -> Result<()> {
+fn controlled<G: Gravity, I: Inertia, P: Reported, const GG: bool>(
+    run: &mut Coupled<G, I, P, GG>,
+    controller: &mut Controller,
+    scheduled: &[Segment],
+) -> Result<()> {
     let p = run.p;
     let period = controller.period();
     let periods = ((p.duration / period) - 1e-9).ceil().max(1.0) as u64;
@@ -438,19 +640,43 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
     let mut on_until: Vec<f64> = vec![0.0; p.thrusters.len()];
     let mut s = 0usize; // the scheduled segment the period starts in
     let cancel = run.rec.ctl.cancel;
-    let spec = p.control.as_ref().expect("a controlled run has a control spec");
+    let spec = p
+        .control
+        .as_ref()
+        .expect("a controlled run has a control spec");
     let mut external = match &spec.external {
-        Some(e) => Some(External::connect(e, spec.nominal_thrusters.as_deref().unwrap_or(&p.thrusters), period, spec.min_on_time, cancel)?),
+        Some(e) => Some(External::connect(
+            e,
+            spec.nominal_thrusters.as_deref().unwrap_or(&p.thrusters),
+            period,
+            spec.min_on_time,
+            cancel,
+        )?),
         None => None,
     };
     let mut given: Vec<[f64; 6]> = Vec::with_capacity(periods as usize);
     for k in 0..periods {
         let t0 = k as f64 * period;
-        let t1 = if k + 1 == periods { p.duration } else { (k + 1) as f64 * period };
+        let t1 = if k + 1 == periods {
+            p.duration
+        } else {
+            (k + 1) as f64 * period
+        };
         run.given = [0.0; 6];
-        let scale = if p.inertia_scales_with_mass { run.y[13] / p.mass } else { 1.0 };
+        let scale = if p.inertia_scales_with_mass {
+            run.y[13] / p.mass
+        } else {
+            1.0
+        };
         match external.as_mut() {
-            Some(ext) => controller.tick_external(t0, t1 - t0, &run.y, ext, cancel)?,
+            Some(ext) => {
+                let b_b = run
+                    .body
+                    .env
+                    .environment()
+                    .and_then(|e| e.b_body(t0, &run.y));
+                controller.tick_external(t0, t1 - t0, &run.y, b_b, ext, cancel)?
+            }
             None => controller.tick(t0, t1 - t0, &run.y, &(inertia0 * scale))?,
         };
         run.rec.control_row = Some((controller.torque_cmd, controller.active));
@@ -480,7 +706,11 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
         for w in 0..n - 1 {
             let (a, b) = (edges[w], edges[w + 1]);
             let mid = 0.5 * (a + b);
-            let mut mask = on_until.iter().enumerate().fold(0u64, |m, (i, &u)| if mid < u { m | (1 << i) } else { m });
+            let mut mask =
+                on_until
+                    .iter()
+                    .enumerate()
+                    .fold(0u64, |m, (i, &u)| if mid < u { m | (1 << i) } else { m });
             let mut i = s;
             while i < scheduled.len() && scheduled[i].t0 <= mid {
                 if mid < scheduled[i].t1 {
@@ -490,7 +720,10 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
             }
             // The valves as they are, not as they were told (the scheduled part already is).
             let mask = failures::delivered(&p.failures, mask, mid);
-            run.advance(&Segment { t0: a, t1: b, mask }, k + 1 == periods && w == n - 2)?;
+            run.advance(
+                &Segment { t0: a, t1: b, mask },
+                k + 1 == periods && w == n - 2,
+            )?;
         }
         given.push(run.given.map(|x| x / (t1 - t0)));
     }
@@ -502,20 +735,26 @@ fn controlled<G: Gravity, I: Inertia, const GG: bool>(run: &mut Coupled<G, I, GG
 }
 
 /// A model with one state layout throughout (the thesis's).
-fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut Control) -> Result<Output> {
+fn run_model<const N: usize, M: Model<N>>(
+    p: &Problem,
+    mut model: M,
+    ctl: &mut Control,
+) -> Result<Output> {
     let started = Instant::now();
     let thrusters = thrusters_of(p);
     let segs = failures::apply(&p.failures, segments(&p.firings, p.duration));
     let mut integrator = Integrator::<N>::new(settings(p, rtol_of(p), &model.scales(p)));
     let mut y = model.initial_state(p);
-    let mut rec = Recorder::new(p, ctl)?;
+    let mut rec = Recorder::new(p, ctl, None)?;
     let mut wake = Wake::at(rec.wake_at());
     let last = segs.len() - 1;
     for (k, seg) in segs.iter().enumerate() {
         model.set_loads(Loads::of(&thrusters, seg.mask));
         rec.rows_at_start(seg, || model.sample(&y));
         let m = &model;
-        integrator.integrate(m, seg.t0, &mut y, seg.t1, &mut wake, |step| rec.observe(step, seg, k == last, |y| m.sample(y)))?;
+        integrator.integrate(m, seg.t0, &mut y, seg.t1, &mut wake, |step| {
+            rec.observe(step, seg, k == last, |y| m.sample(y))
+        })?;
     }
     rec.check_cancel(p.duration)?;
     debug_assert_eq!(rec.table.len(), rec.times.len());
@@ -531,5 +770,6 @@ fn run_model<const N: usize, M: Model<N>>(p: &Problem, mut model: M, ctl: &mut C
         impulse: total_impulse(&thrusters, &segs),
         propellant: p.mass - mass_end,
         control: None,
+        reentry: None,
     })
 }

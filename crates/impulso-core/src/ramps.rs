@@ -25,7 +25,10 @@ pub struct ValveSpec {
 
 impl ValveSpec {
     pub fn validate(&self) -> Result<()> {
-        for (name, x) in [("valves.ramp_up", self.ramp_up), ("valves.ramp_down", self.ramp_down)] {
+        for (name, x) in [
+            ("valves.ramp_up", self.ramp_up),
+            ("valves.ramp_down", self.ramp_down),
+        ] {
             if !(x.is_finite() && (0.0..=10.0).contains(&x)) {
                 return Err(Error::invalid(name, "must be from 0 to 10 s"));
             }
@@ -47,12 +50,22 @@ pub struct Valves {
 
 impl Valves {
     pub fn new(spec: ValveSpec, thrusters: usize) -> Self {
-        Valves { spec, level: vec![0.0; thrusters], slope: vec![0.0; thrusters] }
+        Valves {
+            spec,
+            level: vec![0.0; thrusters],
+            slope: vec![0.0; thrusters],
+        }
     }
 
     /// Runs [t0, t1] with the valves in `mask` told to be open: `piece(a, b, levels at a,
     /// slopes)` for each stretch over which every throttle is linear, in order.
-    pub fn run(&mut self, t0: f64, t1: f64, mask: u64, mut piece: impl FnMut(f64, f64, &[f64], &[f64]) -> Result<()>) -> Result<()> {
+    pub fn run(
+        &mut self,
+        t0: f64,
+        t1: f64,
+        mask: u64,
+        mut piece: impl FnMut(f64, f64, &[f64], &[f64]) -> Result<()>,
+    ) -> Result<()> {
         let (up, down) = (self.spec.ramp_up, self.spec.ramp_down);
         let mut a = t0;
         loop {
@@ -77,7 +90,11 @@ impl Valves {
                 }
             }
             // A stretch a few ulps long would give the integrator nothing to resolve.
-            let b = if t1 - until <= 8.0 * f64::EPSILON * t1.abs().max(1.0) { t1 } else { until };
+            let b = if t1 - until <= 8.0 * f64::EPSILON * t1.abs().max(1.0) {
+                t1
+            } else {
+                until
+            };
             piece(a, b, &self.level, &self.slope)?;
             for (level, slope) in self.level.iter_mut().zip(&self.slope) {
                 // Landing on 0 or 1 exactly: no drift across many pulses.
@@ -116,7 +133,10 @@ mod tests {
 
     #[test]
     fn a_ramped_pulse_delivers_its_closed_form() {
-        let spec = ValveSpec { ramp_up: 0.1, ramp_down: 0.2 };
+        let spec = ValveSpec {
+            ramp_up: 0.1,
+            ramp_down: 0.2,
+        };
         assert!((impulse(spec, 1.0, 3.0) - (1.0 - 0.05 + 0.1)).abs() < 1e-15);
         // 0.05 s: up to 0.5, then down from 0.5 over 0.1 s
         assert!((impulse(spec, 0.05, 3.0) - (0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)).abs() < 1e-15);

@@ -13,6 +13,9 @@ pub enum AttitudeModel {
     Nonlinear,
     /// The thesis's linearised Euler-angle model, as published (docs/models.md, "The thesis's model").
     ThesisLinear,
+    /// The orbit alone (docs/environment.md, "Orbit only"): the attitude is held at its initial
+    /// value, the rates stay zero, thrust acts along the thrusters' directions rotated by it.
+    None,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -69,7 +72,11 @@ pub struct CentralBody {
 
 impl Default for CentralBody {
     fn default() -> Self {
-        CentralBody { mu: constants::MU_EARTH, radius: constants::R_EARTH, j: constants::J_EARTH.to_vec() }
+        CentralBody {
+            mu: constants::MU_EARTH,
+            radius: constants::R_EARTH,
+            j: constants::J_EARTH.to_vec(),
+        }
     }
 }
 
@@ -150,6 +157,13 @@ pub struct Problem {
     /// `duration`, instead of every `output_step`: a campaign wants the figures, not the series.
     #[serde(default)]
     pub output_times: Option<Vec<f64>>,
+    /// The real environment (gravity field, third bodies, drag, SRP, magnetic field).
+    #[serde(default)]
+    pub environment: Option<crate::perturbations::EnvironmentSpec>,
+    /// Below `min_altitude`, end the run there with the rows so far (a lifetime), instead of
+    /// failing with `Reentry`. Not with `control`.
+    #[serde(default)]
+    pub end_at_reentry: bool,
 }
 
 /// The Earth's orientation over the run, tabulated at compile time (docs/models.md, "Time and
@@ -197,7 +211,7 @@ fn positive(field: &str, x: f64) -> Result<()> {
     }
 }
 
-fn finite_all(field: &str, xs: &[f64]) -> Result<()> {
+pub(crate) fn finite_all(field: &str, xs: &[f64]) -> Result<()> {
     for (k, &x) in xs.iter().enumerate() {
         finite(&format!("{field}[{k}]"), x)?;
     }
@@ -224,15 +238,24 @@ impl Problem {
         }
         if let Some(times) = &self.output_times {
             if times.len() > MAX_OUTPUT_ROWS {
-                return Err(Error::invalid("output_times", format!("at most {MAX_OUTPUT_ROWS} times")));
+                return Err(Error::invalid(
+                    "output_times",
+                    format!("at most {MAX_OUTPUT_ROWS} times"),
+                ));
             }
             finite_all("output_times", times)?;
             for (k, &t) in times.iter().enumerate() {
                 if !(0.0..=self.duration).contains(&t) {
-                    return Err(Error::invalid(format!("output_times[{k}]"), "must be within 0..=duration"));
+                    return Err(Error::invalid(
+                        format!("output_times[{k}]"),
+                        "must be within 0..=duration",
+                    ));
                 }
                 if k > 0 && !(t > times[k - 1]) {
-                    return Err(Error::invalid(format!("output_times[{k}]"), "must be greater than the time before it"));
+                    return Err(Error::invalid(
+                        format!("output_times[{k}]"),
+                        "must be greater than the time before it",
+                    ));
                 }
             }
         }
@@ -243,7 +266,10 @@ impl Problem {
             return Err(Error::invalid("zonal_degree", "must be at most 6"));
         }
         if self.zonal_degree >= 2 && self.body.j.len() < self.zonal_degree - 1 {
-            return Err(Error::invalid("body.j", format!("needs J2..J{}", self.zonal_degree)));
+            return Err(Error::invalid(
+                "body.j",
+                format!("needs J2..J{}", self.zonal_degree),
+            ));
         }
         positive("mass", self.mass)?;
         for (i, row) in self.inertia_b.iter().enumerate() {
@@ -260,14 +286,25 @@ impl Problem {
         let (l1, l2, l3) = (eig[0], eig[1], eig[2]);
         let (lo, hi) = (l1.min(l2).min(l3), l1.max(l2).max(l3));
         if !(1.0 / lo).is_finite() || hi > 1e12 * lo {
-            return Err(Error::invalid("inertia_b", format!("is ill-conditioned (principal moments {lo:e} to {hi:e} kg·m²)")));
+            return Err(Error::invalid(
+                "inertia_b",
+                format!("is ill-conditioned (principal moments {lo:e} to {hi:e} kg·m²)"),
+            ));
         }
         let tol = 1e-9 * (l1 + l2 + l3);
         if l1 + l2 < l3 - tol || l2 + l3 < l1 - tol || l1 + l3 < l2 - tol {
-            return Err(Error::invalid("inertia_b", "principal moments must satisfy the triangle inequality"));
+            return Err(Error::invalid(
+                "inertia_b",
+                "principal moments must satisfy the triangle inequality",
+            ));
         }
-        if self.model == AttitudeModel::ThesisLinear && (0..3).any(|i| (0..3).any(|j| i != j && self.inertia_b[i][j] != 0.0)) {
-            return Err(Error::invalid("inertia_b", "thesis_linear needs principal body axes (a diagonal inertia)"));
+        if self.model == AttitudeModel::ThesisLinear
+            && (0..3).any(|i| (0..3).any(|j| i != j && self.inertia_b[i][j] != 0.0))
+        {
+            return Err(Error::invalid(
+                "inertia_b",
+                "thesis_linear needs principal body axes (a diagonal inertia)",
+            ));
         }
         finite_all("com_b", &self.com_b)?;
         for (k, t) in self.thrusters.iter().enumerate() {
@@ -275,11 +312,17 @@ impl Problem {
             finite_all(&format!("thrusters[{k}].direction_b"), &t.direction_b)?;
             let n = t.direction_b.iter().map(|x| x * x).sum::<f64>().sqrt();
             if (n - 1.0).abs() > 1e-9 {
-                return Err(Error::invalid(format!("thrusters[{k}].direction_b"), "must be a unit vector"));
+                return Err(Error::invalid(
+                    format!("thrusters[{k}].direction_b"),
+                    "must be a unit vector",
+                ));
             }
             finite(&format!("thrusters[{k}].thrust"), t.thrust)?;
             if t.thrust < 0.0 {
-                return Err(Error::invalid(format!("thrusters[{k}].thrust"), "must not be negative"));
+                return Err(Error::invalid(
+                    format!("thrusters[{k}].thrust"),
+                    "must not be negative",
+                ));
             }
             if let Some(isp) = t.isp {
                 positive(&format!("thrusters[{k}].isp"), isp)?;
@@ -295,10 +338,16 @@ impl Problem {
             finite(&format!("firings[{k}].start"), f.start)?;
             finite(&format!("firings[{k}].end"), f.end)?;
             if f.start < 0.0 {
-                return Err(Error::invalid(format!("firings[{k}].start"), "must not be negative"));
+                return Err(Error::invalid(
+                    format!("firings[{k}].start"),
+                    "must not be negative",
+                ));
             }
             if !(f.end > f.start) {
-                return Err(Error::invalid(format!("firings[{k}].end"), "must be greater than start"));
+                return Err(Error::invalid(
+                    format!("firings[{k}].end"),
+                    "must be greater than start",
+                ));
             }
         }
         finite_all("r_eci", &self.r_eci)?;
@@ -334,18 +383,34 @@ impl Problem {
             positive("integrator.max_step", h)?;
         }
         if it.max_steps == 0 {
-            return Err(Error::invalid("integrator.max_steps", "must be greater than 0"));
+            return Err(Error::invalid(
+                "integrator.max_steps",
+                "must be greater than 0",
+            ));
         }
         crate::failures::validate(&self.failures, self.thrusters.len())?;
         self.valves.validate()?;
         if !self.valves.is_instant() && self.model != AttitudeModel::Nonlinear {
-            return Err(Error::invalid("valves", "ramps need the nonlinear attitude model"));
+            return Err(Error::invalid(
+                "valves",
+                "ramps need the nonlinear attitude model",
+            ));
         }
         if let Some(c) = &self.control {
             if self.model != AttitudeModel::Nonlinear {
-                return Err(Error::invalid("control", "needs the nonlinear attitude model"));
+                return Err(Error::invalid(
+                    "control",
+                    "needs the nonlinear attitude model",
+                ));
             }
-            c.validate(self.thrusters.len(), [self.inertia_b[0][0], self.inertia_b[1][1], self.inertia_b[2][2]])?;
+            c.validate(
+                self.thrusters.len(),
+                [
+                    self.inertia_b[0][0],
+                    self.inertia_b[1][1],
+                    self.inertia_b[2][2],
+                ],
+            )?;
         }
         if let Some(e) = &self.earth_orientation {
             e.validate(self.duration)?;

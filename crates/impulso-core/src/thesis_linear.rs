@@ -74,8 +74,16 @@ impl OdeSystem<N> for ThesisLinear {
         let (dphi, dtheta, dpsi) = (y[9], y[10], y[11]);
         let m = y[12];
         let k = self.mass.scale(m);
-        let (ix, iy, iz) = (self.moments0.x * k, self.moments0.y * k, self.moments0.z * k);
-        let g = if self.env.gravity_gradient { self.g } else { 0.0 };
+        let (ix, iy, iz) = (
+            self.moments0.x * k,
+            self.moments0.y * k,
+            self.moments0.z * k,
+        );
+        let g = if self.env.gravity_gradient {
+            self.g
+        } else {
+            0.0
+        };
         let tau = self.loads.torque_b;
 
         let mut a = self.env.gravity(&r);
@@ -110,7 +118,10 @@ impl OdeSystem<N> for ThesisLinear {
     }
 
     fn inadmissible(&self, t: f64, y: &[f64; N]) -> Error {
-        Error::Reentry { t, altitude: (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt() - self.env.radius }
+        Error::Reentry {
+            t,
+            altitude: (y[0] * y[0] + y[1] * y[1] + y[2] * y[2]).sqrt() - self.env.radius,
+        }
     }
 }
 
@@ -120,7 +131,9 @@ impl Model<N> for ThesisLinear {
         y[0..3].copy_from_slice(&p.r_eci);
         y[3..6].copy_from_slice(&p.v_eci);
         // The initial angles relative to the orbital frame at t = 0.
-        let dcm_eci_from_b = crate::attitude::quat_from_array(&p.q_eci_from_b).to_rotation_matrix().into_inner();
+        let dcm_eci_from_b = crate::attitude::quat_from_array(&p.q_eci_from_b)
+            .to_rotation_matrix()
+            .into_inner();
         let dcm_b_from_orbit0 = dcm_eci_from_b.transpose() * self.dcm_eci_from_orbit0;
         let (psi, theta, phi) = crate::attitude::euler321_from_dcm(&dcm_b_from_orbit0);
         y[6] = phi;

@@ -25,7 +25,11 @@ impl Thruster {
         let force_b = Vector3::from(spec.direction_b) * spec.thrust;
         let arm_b = Vector3::from(spec.position_b) - com_b;
         let mdot = spec.isp.map_or(0.0, |isp| spec.thrust / (isp * G0));
-        Thruster { force_b, torque_b: arm_b.cross(&force_b), mdot }
+        Thruster {
+            force_b,
+            torque_b: arm_b.cross(&force_b),
+            mdot,
+        }
     }
 }
 
@@ -40,7 +44,12 @@ pub struct Loads {
 }
 
 impl Loads {
-    pub const NONE: Loads = Loads { force_b: Vector3::new(0.0, 0.0, 0.0), torque_b: Vector3::new(0.0, 0.0, 0.0), mdot: 0.0, thrust_sum: 0.0 };
+    pub const NONE: Loads = Loads {
+        force_b: Vector3::new(0.0, 0.0, 0.0),
+        torque_b: Vector3::new(0.0, 0.0, 0.0),
+        mdot: 0.0,
+        thrust_sum: 0.0,
+    };
 
     pub fn of(thrusters: &[Thruster], mask: u64) -> Loads {
         let mut loads = Loads::NONE;
@@ -88,7 +97,15 @@ pub fn cube8(size_b: [f64; 3], thrust: f64, isp: Option<f64>) -> Vec<ThrusterSpe
         ([a, -b, c], [0.0, 0.0, -1.0]),
         ([a, b, -c], [0.0, 0.0, 1.0]),
     ];
-    table.iter().map(|&(position_b, direction_b)| ThrusterSpec { position_b, direction_b, thrust, isp }).collect()
+    table
+        .iter()
+        .map(|&(position_b, direction_b)| ThrusterSpec {
+            position_b,
+            direction_b,
+            thrust,
+            isp,
+        })
+        .collect()
 }
 
 /// A time interval with a constant set of firing thrusters (bit k for thruster index k).
@@ -127,14 +144,20 @@ pub fn segments(firings: &[FiringSpec], duration: f64) -> Vec<Segment> {
                 .iter()
                 .filter(|f| f.start <= mid && mid < f.end)
                 .fold(0u64, |m, f| m | (1u64 << f.thruster));
-            Segment { t0: w[0], t1: w[1], mask }
+            Segment {
+                t0: w[0],
+                t1: w[1],
+                mask,
+            }
         })
         .collect()
 }
 
 /// Total impulse of the schedule within [0, duration], N·s (overlaps of one thruster count once).
 pub fn total_impulse(thrusters: &[Thruster], segs: &[Segment]) -> f64 {
-    segs.iter().map(|s| Loads::of(thrusters, s.mask).thrust_sum * (s.t1 - s.t0)).sum()
+    segs.iter()
+        .map(|s| Loads::of(thrusters, s.mask).thrust_sum * (s.t1 - s.t0))
+        .sum()
 }
 
 #[cfg(test)]
@@ -142,30 +165,63 @@ mod tests {
     use super::*;
 
     fn firing(thruster: usize, start: f64, end: f64) -> FiringSpec {
-        FiringSpec { thruster, start, end }
+        FiringSpec {
+            thruster,
+            start,
+            end,
+        }
     }
 
     #[test]
     fn overlapping_pulses_merge_and_edges_split() {
-        let f = [firing(0, 1.0, 3.0), firing(0, 2.0, 4.0), firing(1, 2.5, 2.6)];
+        let f = [
+            firing(0, 1.0, 3.0),
+            firing(0, 2.0, 4.0),
+            firing(1, 2.5, 2.6),
+        ];
         let s = segments(&f, 10.0);
         let masks: Vec<(f64, f64, u64)> = s.iter().map(|s| (s.t0, s.t1, s.mask)).collect();
         assert_eq!(
             masks,
-            vec![(0.0, 1.0, 0), (1.0, 2.0, 1), (2.0, 2.5, 1), (2.5, 2.6, 3), (2.6, 3.0, 1), (3.0, 4.0, 1), (4.0, 10.0, 0)]
+            vec![
+                (0.0, 1.0, 0),
+                (1.0, 2.0, 1),
+                (2.0, 2.5, 1),
+                (2.5, 2.6, 3),
+                (2.6, 3.0, 1),
+                (3.0, 4.0, 1),
+                (4.0, 10.0, 0)
+            ]
         );
     }
 
     #[test]
     fn edges_closer_than_a_few_ulps_merge() {
-        let s = segments(&[firing(0, 1.7e-288, 1.0), firing(1, 1.0 + 1e-16, 2.0)], 10.0);
+        let s = segments(
+            &[firing(0, 1.7e-288, 1.0), firing(1, 1.0 + 1e-16, 2.0)],
+            10.0,
+        );
         assert!(s.iter().all(|s| s.t1 - s.t0 > 1e-15), "{s:?}");
-        assert_eq!(s[0], Segment { t0: 0.0, t1: 1.0, mask: 1 });
+        assert_eq!(
+            s[0],
+            Segment {
+                t0: 0.0,
+                t1: 1.0,
+                mask: 1
+            }
+        );
     }
 
     #[test]
     fn firings_past_the_end_are_clipped() {
         let s = segments(&[firing(2, 8.0, 12.0)], 10.0);
-        assert_eq!(s.last().unwrap(), &Segment { t0: 8.0, t1: 10.0, mask: 4 });
+        assert_eq!(
+            s.last().unwrap(),
+            &Segment {
+                t0: 8.0,
+                t1: 10.0,
+                mask: 4
+            }
+        );
     }
 }

@@ -7,7 +7,11 @@ use nalgebra::{Matrix3, Vector3};
 /// Gravity-gradient torque, N·m, body axes: `τ = 3μ/|r|⁵ · r_b × (I r_b)`, exact to first
 /// order in body size over orbit radius (Hughes, *Spacecraft Attitude Dynamics*, §8.1).
 #[inline]
-pub fn torque_gravity_gradient(mu: f64, r_b: &Vector3<f64>, inertia_b: &Matrix3<f64>) -> Vector3<f64> {
+pub fn torque_gravity_gradient(
+    mu: f64,
+    r_b: &Vector3<f64>,
+    inertia_b: &Matrix3<f64>,
+) -> Vector3<f64> {
     let r2 = r_b.norm_squared();
     let k = 3.0 * mu / (r2 * r2 * r2.sqrt());
     k * r_b.cross(&(inertia_b * r_b))
@@ -29,6 +33,9 @@ mod tests {
         let w = Vector3::zeros();
         let got = full.euler::<true>(&w, &r_b, g);
         let expected = i.try_inverse().unwrap() * torque_gravity_gradient(mu, &r_b, &i);
-        assert!((got - expected).norm() < 1e-13 * expected.norm(), "{got} vs {expected}");
+        assert!(
+            (got - expected).norm() < 1e-13 * expected.norm(),
+            "{got} vs {expected}"
+        );
     }
 }

@@ -8,7 +8,10 @@ use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
 /// `(columns, stats)` as `_core.propagate` returns them.
-pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
+pub fn output_to_py<'py>(
+    py: Python<'py>,
+    out: Output,
+) -> PyResult<(Bound<'py, PyDict>, Bound<'py, PyDict>)> {
     let columns = PyDict::new(py);
     for (name, col) in COLUMNS.iter().zip(out.table.columns) {
         columns.set_item(*name, col.into_pyarray(py))?;
@@ -19,6 +22,14 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
             columns.set_item(*name, col.into_pyarray(py))?;
         }
     }
+    for (name, col) in out
+        .table
+        .environment_names
+        .iter()
+        .zip(out.table.environment)
+    {
+        columns.set_item(name.as_str(), col.into_pyarray(py))?;
+    }
     let stats = PyDict::new(py);
     stats.set_item("method", out.method.name())?;
     stats.set_item("steps", out.stats.steps)?;
@@ -26,9 +37,13 @@ pub fn output_to_py<'py>(py: Python<'py>, out: Output) -> PyResult<(Bound<'py, P
     stats.set_item("evaluations", out.stats.evaluations)?;
     stats.set_item("wall_time_s", out.wall_time)?;
     stats.set_item("delta_v_m_s", out.delta_v)?;
-    stats.set_item("delta_v_eci_m_s", [out.delta_v_eci.x, out.delta_v_eci.y, out.delta_v_eci.z])?;
+    stats.set_item(
+        "delta_v_eci_m_s",
+        [out.delta_v_eci.x, out.delta_v_eci.y, out.delta_v_eci.z],
+    )?;
     stats.set_item("impulse_N_s", out.impulse)?;
     stats.set_item("propellant_kg", out.propellant)?;
+    stats.set_item("reentry_s", out.reentry)?;
     if let Some(c) = &out.control {
         let d = PyDict::new(py);
         d.set_item("pulses", c.pulses.clone())?;

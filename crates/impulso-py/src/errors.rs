@@ -6,11 +6,36 @@ use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
 use pyo3::IntoPyObjectExt;
 
-create_exception!(_core, ImpulsoError, PyException, "Base class of impulso's errors.");
-create_exception!(_core, SpecError, ImpulsoError, "The problem breaks a rule; `.field` names it.");
-create_exception!(_core, IntegrationError, ImpulsoError, "The propagation could not go on; `.t` is when.");
-create_exception!(_core, ReentryError, IntegrationError, "The vehicle went below the surface; `.t`, `.altitude_m`.");
-create_exception!(_core, CancelledError, ImpulsoError, "The run was cancelled; `.t` is when.");
+create_exception!(
+    _core,
+    ImpulsoError,
+    PyException,
+    "Base class of impulso's errors."
+);
+create_exception!(
+    _core,
+    SpecError,
+    ImpulsoError,
+    "The problem breaks a rule; `.field` names it."
+);
+create_exception!(
+    _core,
+    IntegrationError,
+    ImpulsoError,
+    "The propagation could not go on; `.t` is when."
+);
+create_exception!(
+    _core,
+    ReentryError,
+    IntegrationError,
+    "The vehicle went below the surface; `.t`, `.altitude_m`."
+);
+create_exception!(
+    _core,
+    CancelledError,
+    ImpulsoError,
+    "The run was cancelled; `.t` is when."
+);
 
 /// A Python object of a plain value (the conversions of floats and strings cannot fail; a
 /// failure would only leave the attribute out).
@@ -32,21 +57,13 @@ pub fn to_py(err: Error) -> PyErr {
             ),
             Error::IntegrationFailed { t, reason } => (
                 IntegrationError::new_err(msg),
-                vec![
-                    ("t", any(py, t)),
-                    ("reason", any(py, reason.clone())),
-                ],
+                vec![("t", any(py, t)), ("reason", any(py, reason.clone()))],
             ),
             Error::Reentry { t, altitude } => (
                 ReentryError::new_err(msg),
-                vec![
-                    ("t", any(py, t)),
-                    ("altitude_m", any(py, altitude)),
-                ],
+                vec![("t", any(py, t)), ("altitude_m", any(py, altitude))],
             ),
-            Error::Cancelled { t } => {
-                (CancelledError::new_err(msg), vec![("t", any(py, t))])
-            }
+            Error::Cancelled { t } => (CancelledError::new_err(msg), vec![("t", any(py, t))]),
             Error::Internal { reason } => (
                 ImpulsoError::new_err(msg),
                 vec![("reason", any(py, reason.clone()))],

@@ -11,14 +11,24 @@ use crate::errors::to_py;
 /// The acceleration, m/s², Earth-fixed axes, of the shipped gravity field `field` ("egm2008")
 /// to `degree` and `order` at `r_itrf` (m).
 #[pyfunction]
-fn gravity_field_accel(field: &str, degree: usize, order: usize, r_itrf: [f64; 3]) -> PyResult<[f64; 3]> {
+fn gravity_field_accel(
+    field: &str,
+    degree: usize,
+    order: usize,
+    r_itrf: [f64; 3],
+) -> PyResult<[f64; 3]> {
     let f = GravityField::named(field, degree, order).map_err(to_py)?;
     Ok(f.accel(&Vector3::from(r_itrf)).into())
 }
 
 /// The potential energy per unit mass, J/kg (negative), of the same field at `r_itrf` (m).
 #[pyfunction]
-fn gravity_field_potential(field: &str, degree: usize, order: usize, r_itrf: [f64; 3]) -> PyResult<f64> {
+fn gravity_field_potential(
+    field: &str,
+    degree: usize,
+    order: usize,
+    r_itrf: [f64; 3],
+) -> PyResult<f64> {
     let f = GravityField::named(field, degree, order).map_err(to_py)?;
     Ok(f.potential(&Vector3::from(r_itrf)))
 }
@@ -28,7 +38,10 @@ fn gravity_field_potential(field: &str, degree: usize, order: usize, r_itrf: [f6
 #[pyfunction]
 fn igrf_b_itrf(year: f64, r_itrf: Vec<[f64; 3]>) -> PyResult<Vec<[f64; 3]>> {
     let field = Igrf::igrf14().at_year(year).map_err(to_py)?;
-    Ok(r_itrf.iter().map(|r| field.b_itrf(&Vector3::from(*r)).into()).collect())
+    Ok(r_itrf
+        .iter()
+        .map(|r| field.b_itrf(&Vector3::from(*r)).into())
+        .collect())
 }
 
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {

@@ -5,8 +5,8 @@
 mod allocation;
 mod convert;
 mod errors;
-mod surroundings;
 mod fields;
+mod surroundings;
 
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -64,7 +64,10 @@ impl Reporter<'_> {
             });
             if let Err(e) = outcome {
                 self.flag.store(true, Ordering::Relaxed);
-                self.error.lock().unwrap_or_else(|p| p.into_inner()).get_or_insert(e);
+                self.error
+                    .lock()
+                    .unwrap_or_else(|p| p.into_inner())
+                    .get_or_insert(e);
             }
         });
     }
@@ -89,9 +92,16 @@ fn propagate<'py>(
     let flag = cancel.map(|c| c.flag.clone()).unwrap_or_default();
     let error = Mutex::new(None);
     let result = py.detach(|| {
-        let reporter = Reporter { callback: progress.as_ref(), flag: &flag, error: &error };
+        let reporter = Reporter {
+            callback: progress.as_ref(),
+            flag: &flag,
+            error: &error,
+        };
         let mut report = |f: f64| reporter.report(f);
-        let mut ctl = Control { cancel: Some(&flag), progress: Some(&mut report) };
+        let mut ctl = Control {
+            cancel: Some(&flag),
+            progress: Some(&mut report),
+        };
         // A panic is a defect of ours: it reaches Python as an ImpulsoError, not as PyO3's
         // PanicException (a BaseException that `except Exception` lets through).
         impulso_core::error::catch_panic(|| impulso_core::propagate(&problem, &mut ctl))
@@ -112,12 +122,19 @@ fn propagate_many<'py>(
     progress: Option<Py<PyAny>>,
     cancel: Option<PyRef<'py, CancelToken>>,
 ) -> PyResult<Bound<'py, PyList>> {
-    let problems = problem_jsons.iter().map(|s| parse(s)).collect::<PyResult<Vec<_>>>()?;
+    let problems = problem_jsons
+        .iter()
+        .map(|s| parse(s))
+        .collect::<PyResult<Vec<_>>>()?;
     let flag = cancel.map(|c| c.flag.clone()).unwrap_or_default();
     let error = Mutex::new(None);
     let total = problems.len().max(1) as f64;
     let results = py.detach(|| {
-        let reporter = Reporter { callback: progress.as_ref(), flag: &flag, error: &error };
+        let reporter = Reporter {
+            callback: progress.as_ref(),
+            flag: &flag,
+            error: &error,
+        };
         let on_done = |n: usize| reporter.report(n as f64 / total);
         batch::propagate_many(&problems, Some(&flag), &on_done)
     });
@@ -136,18 +153,33 @@ fn propagate_many<'py>(
 
 /// `(r_eci, v_eci)` from classical elements (SI, radians).
 #[pyfunction]
-fn keplerian_to_state(mu: f64, a: f64, e: f64, i: f64, raan: f64, argp: f64, nu: f64) -> PyResult<([f64; 3], [f64; 3])> {
+fn keplerian_to_state(
+    mu: f64,
+    a: f64,
+    e: f64,
+    i: f64,
+    raan: f64,
+    argp: f64,
+    nu: f64,
+) -> PyResult<([f64; 3], [f64; 3])> {
     let (r, v) = elements::to_state(mu, a, e, i, raan, argp, nu).map_err(to_py)?;
     Ok((r.into(), v.into()))
 }
 
 /// Osculating elements of a state (SI, radians), defined at e → 0, i → 0 and e ≥ 1.
 #[pyfunction]
-fn state_to_elements<'py>(py: Python<'py>, mu: f64, r_eci: [f64; 3], v_eci: [f64; 3]) -> PyResult<Bound<'py, PyDict>> {
+fn state_to_elements<'py>(
+    py: Python<'py>,
+    mu: f64,
+    r_eci: [f64; 3],
+    v_eci: [f64; 3],
+) -> PyResult<Bound<'py, PyDict>> {
     let r = Vector3::from(r_eci);
     let v = Vector3::from(v_eci);
     if !(r.norm() > 0.0) || !(r.cross(&v).norm() > 0.0) {
-        return Err(PyValueError::new_err("the state must have a non-zero position and angular momentum"));
+        return Err(PyValueError::new_err(
+            "the state must have a non-zero position and angular momentum",
+        ));
     }
     convert::elements_to_py(py, &elements::from_state(mu, &r, &v))
 }
@@ -155,11 +187,19 @@ fn state_to_elements<'py>(py: Python<'py>, mu: f64, r_eci: [f64; 3], v_eci: [f64
 /// The mean semi-major axis under J2 (Kozai's first-order short-period term removed), m; NaN
 /// for an escape orbit.
 #[pyfunction]
-fn mean_semi_major_axis(mu: f64, radius: f64, j2: f64, r_eci: [f64; 3], v_eci: [f64; 3]) -> PyResult<f64> {
+fn mean_semi_major_axis(
+    mu: f64,
+    radius: f64,
+    j2: f64,
+    r_eci: [f64; 3],
+    v_eci: [f64; 3],
+) -> PyResult<f64> {
     let r = Vector3::from(r_eci);
     let v = Vector3::from(v_eci);
     if !(r.norm() > 0.0) || !(r.cross(&v).norm() > 0.0) {
-        return Err(PyValueError::new_err("the state must have a non-zero position and angular momentum"));
+        return Err(PyValueError::new_err(
+            "the state must have a non-zero position and angular momentum",
+        ));
     }
     Ok(elements::mean_semi_major_axis(mu, radius, j2, &r, &v))
 }
@@ -167,20 +207,40 @@ fn mean_semi_major_axis(mu: f64, radius: f64, j2: f64, r_eci: [f64; 3], v_eci: [
 /// `q_eci_from_b` `[w, x, y, z]` of a body at 3-2-1 angles (radians) relative to
 /// `reference` ("lvlh" or "eci") for the state (r, v).
 #[pyfunction]
-fn q_eci_from_b(r_eci: [f64; 3], v_eci: [f64; 3], reference: &str, yaw: f64, pitch: f64, roll: f64) -> PyResult<[f64; 4]> {
+fn q_eci_from_b(
+    r_eci: [f64; 3],
+    v_eci: [f64; 3],
+    reference: &str,
+    yaw: f64,
+    pitch: f64,
+    roll: f64,
+) -> PyResult<[f64; 4]> {
     let reference = match reference {
         "lvlh" => Reference::Lvlh,
         "eci" => Reference::Eci,
-        other => return Err(PyValueError::new_err(format!("reference: must be 'lvlh' or 'eci', not {other:?}"))),
+        other => {
+            return Err(PyValueError::new_err(format!(
+                "reference: must be 'lvlh' or 'eci', not {other:?}"
+            )))
+        }
     };
-    let dcm = frames::dcm_eci_from_b(reference, &Vector3::from(r_eci), &Vector3::from(v_eci), yaw, pitch, roll);
+    let dcm = frames::dcm_eci_from_b(
+        reference,
+        &Vector3::from(r_eci),
+        &Vector3::from(v_eci),
+        yaw,
+        pitch,
+        roll,
+    );
     Ok(attitude::quat_to_array(&attitude::quat_from_dcm(&dcm)))
 }
 
 /// 3-2-1 angles `(yaw, pitch, roll)` (radians) of the body relative to LVLH.
 #[pyfunction]
 fn euler321_lvlh(r_eci: [f64; 3], v_eci: [f64; 3], q_eci_from_b: [f64; 4]) -> (f64, f64, f64) {
-    let dcm = attitude::quat_from_array(&q_eci_from_b).to_rotation_matrix().into_inner();
+    let dcm = attitude::quat_from_array(&q_eci_from_b)
+        .to_rotation_matrix()
+        .into_inner();
     impulso_core::output::Sample::euler_lvlh(&Vector3::from(r_eci), &Vector3::from(v_eci), &dcm)
 }
 
@@ -188,7 +248,12 @@ fn euler321_lvlh(r_eci: [f64; 3], v_eci: [f64; 3], q_eci_from_b: [f64; 4]) -> (f
 /// `{position_b, direction_b, thrust, isp}` dicts, thruster k at index k − 1.
 #[pyfunction]
 #[pyo3(signature = (size_m, thrust, isp=None))]
-fn cube8<'py>(py: Python<'py>, size_m: [f64; 3], thrust: f64, isp: Option<f64>) -> PyResult<Bound<'py, PyList>> {
+fn cube8<'py>(
+    py: Python<'py>,
+    size_m: [f64; 3],
+    thrust: f64,
+    isp: Option<f64>,
+) -> PyResult<Bound<'py, PyList>> {
     let list = PyList::empty(py);
     for t in impulso_core::thrusters::cube8(size_m, thrust, isp) {
         let d = PyDict::new(py);
@@ -202,8 +267,12 @@ fn cube8<'py>(py: Python<'py>, size_m: [f64; 3], thrust: f64, isp: Option<f64>) 
 }
 
 fn earth_orientation_of(spec_json: &str, duration: f64) -> PyResult<EarthOrientation> {
-    let spec: EarthOrientationSpec =
-        serde_json::from_str(spec_json).map_err(|e| to_py(impulso_core::Error::invalid("earth_orientation", e.to_string())))?;
+    let spec: EarthOrientationSpec = serde_json::from_str(spec_json).map_err(|e| {
+        to_py(impulso_core::Error::invalid(
+            "earth_orientation",
+            e.to_string(),
+        ))
+    })?;
     EarthOrientation::new(&spec, duration).map_err(to_py)
 }
 
@@ -211,13 +280,25 @@ fn earth_orientation_of(spec_json: &str, duration: f64) -> PyResult<EarthOrienta
 /// that covers `duration` (docs/models.md, "Time and Earth orientation").
 #[pyfunction]
 fn dcm_itrf_from_gcrf(spec_json: &str, duration: f64, t: f64) -> PyResult<[[f64; 3]; 3]> {
-    let m = earth_orientation_of(spec_json, duration)?.at(t).dcm_itrf_from_gcrf;
-    Ok([[m[(0, 0)], m[(0, 1)], m[(0, 2)]], [m[(1, 0)], m[(1, 1)], m[(1, 2)]], [m[(2, 0)], m[(2, 1)], m[(2, 2)]]])
+    let m = earth_orientation_of(spec_json, duration)?
+        .at(t)
+        .dcm_itrf_from_gcrf;
+    Ok([
+        [m[(0, 0)], m[(0, 1)], m[(0, 2)]],
+        [m[(1, 0)], m[(1, 1)], m[(1, 2)]],
+        [m[(2, 0)], m[(2, 1)], m[(2, 2)]],
+    ])
 }
 
 /// An ITRF state (m, m/s relative to the rotating Earth) in GCRF at run time `t` (s).
 #[pyfunction]
-fn state_gcrf_from_itrf(spec_json: &str, duration: f64, t: f64, r_itrf: [f64; 3], v_itrf: [f64; 3]) -> PyResult<([f64; 3], [f64; 3])> {
+fn state_gcrf_from_itrf(
+    spec_json: &str,
+    duration: f64,
+    t: f64,
+    r_itrf: [f64; 3],
+    v_itrf: [f64; 3],
+) -> PyResult<([f64; 3], [f64; 3])> {
     let o = earth_orientation_of(spec_json, duration)?.at(t);
     let (r, v) = o.state_gcrf(&Vector3::from(r_itrf), &Vector3::from(v_itrf));
     Ok((r.into(), v.into()))
@@ -247,7 +328,8 @@ fn sun_gcrf(t_tt_centuries: f64) -> ([f64; 3], f64) {
 
 #[pyfunction]
 fn _panic_probe() -> PyResult<()> {
-    impulso_core::error::catch_panic(|| -> impulso_core::Result<()> { panic!("probe") }).map_err(to_py)
+    impulso_core::error::catch_panic(|| -> impulso_core::Result<()> { panic!("probe") })
+        .map_err(to_py)
 }
 
 #[pymodule]

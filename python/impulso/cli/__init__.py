@@ -7,6 +7,7 @@ import sys
 import typer
 
 from impulso.cli import commands, layout, mc, plan, sil
+from impulso.cli.lifetime import lifetime
 from impulso.cli.run import run
 
 app = typer.Typer(
@@ -26,6 +27,7 @@ app.command("layout")(layout.layout)
 app.command("plan")(plan.plan)
 app.command("sil")(sil.sil)
 app.command("mc")(mc.mc)
+app.command("lifetime")(lifetime)
 app.command("serve")(commands.serve)
 
 

@@ -209,3 +209,19 @@ def read_space_weather(path: str | os.PathLike) -> SpaceWeather:
         raise SpaceWeatherError(f"{p}: is not a text file (a CSSI space-weather file is plain ASCII)") from None
     except OSError as e:
         raise SpaceWeatherError(f"{p}: cannot be read ({e.strerror})") from None
+
+
+def run_span_mjd(epoch, duration_s: float) -> tuple[float, float]:
+    """The UTC MJD span of a run (leap seconds within it move the end by at most a few seconds)."""
+    from impulso.environment.time_scales import mjd_utc
+
+    start = mjd_utc(epoch)
+    return start, start + duration_s / 86400.0
+
+
+def compile_space_weather(weather, epoch, duration_s: float) -> dict:
+    """The core's `space_weather` for a scenario's constants or file over the run."""
+    if hasattr(weather, "file"):
+        lo, hi = run_span_mjd(epoch, duration_s)
+        return weather.table().table_spec(lo, hi)
+    return {"constant": {"f107": weather.f107, "f107a": weather.f107a, "ap": weather.ap}}

@@ -73,3 +73,16 @@ def days_since_j2000(d1: float, d2: float) -> tuple[float, float]:
 
 def mjd(d1, d2):
     return (np.asarray(d1) - MJD_ZERO) + d2
+
+
+def mjd_utc(epoch: datetime) -> float:
+    """The UTC modified Julian date of an aware datetime (the atmosphere's clock)."""
+    return float(mjd(*utc_jd(epoch)))
+
+
+def decimal_year(epoch: datetime) -> float:
+    """The year and its elapsed fraction, as geomagnetic models count time (UTC)."""
+    e = epoch.astimezone(timezone.utc)
+    start = datetime(e.year, 1, 1, tzinfo=timezone.utc)
+    end = datetime(e.year + 1, 1, 1, tzinfo=timezone.utc)
+    return e.year + (e - start).total_seconds() / (end - start).total_seconds()

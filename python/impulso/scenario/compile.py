@@ -141,7 +141,75 @@ def compile_scenario(s: Scenario) -> dict:
         ],
         "earth_orientation": earth_orientation.tabulate(s.orbit.epoch, s.duration_s, s.environment.eop_table()),
         "output_times": None,  # a row every output_step; a campaign asks for a few chosen times instead
+        "environment": _environment(s),
+        "end_at_reentry": False,  # impulso lifetime ends its run at reentry instead
     }
+
+
+def _environment(s: Scenario) -> dict | None:
+    """The real environment's part of the problem (crates/impulso-core/src/perturbations.rs), or
+    None in the thesis's world (point mass or zonal terms and the gravity gradient only)."""
+    env = s.environment
+    if not env.is_real():
+        return None
+    from impulso.environment.time_scales import decimal_year, mjd_utc
+
+    f = env.field()
+    sc = s.spacecraft
+    surface = {"cd": sc.surface.cd, "specular": sc.surface.specular, "diffuse": sc.surface.diffuse}
+    panels = [
+        {"area": p.area_m2, "normal_b": p.unit_normal(), "centre_b": [float(x) for x in p.centre_m], "cd": p.cd,
+         "specular": p.specular, "diffuse": p.diffuse}
+        for p in sc.facets
+    ]  # fmt: skip
+    return {
+        "gravity_field": None if f is None else {"name": f.field, "degree": f.degree, "order": f.order},
+        "sun": "sun" in env.third_bodies,
+        "moon": "moon" in env.third_bodies,
+        "drag": _drag(s),
+        "srp": None if env.srp is None else {"shape": _shape(env.srp.shape, "cr"), "shadow": env.srp.shadow},
+        "magnetic": None if env.magnetic is None else {"dipole_b": [float(x) for x in env.magnetic.residual_dipole_A_m2]},
+        "box_size": [float(x) for x in sc.size_m],
+        "surface": surface,
+        "panels": panels,
+        "update": env.update_s,
+        "utc0_mjd": mjd_utc(s.orbit.epoch),
+        "year0": decimal_year(s.orbit.epoch),
+        "force_columns": s.output.forces,
+    }
+
+
+def _shape(shape, coefficient: str) -> str | dict:
+    if shape == "facets":
+        return "facets"
+    ball = shape.cannonball
+    return {"cannonball": {"area": ball.area_m2, "coefficient": getattr(ball, coefficient)}}
+
+
+def _drag(s: Scenario) -> dict | None:
+    d = s.environment.drag
+    if d is None:
+        return None
+    if d.atmosphere == "harris_priester":
+        n = d.harris_priester_n or _harris_priester_n(s)
+        atmosphere: str | dict = {"harris_priester": {"n": n}}
+    else:
+        atmosphere = d.atmosphere
+    from impulso.environment.space_weather import compile_space_weather
+
+    return {"atmosphere": atmosphere, "space_weather": compile_space_weather(d.space_weather, s.orbit.epoch, s.duration_s),
+            "shape": _shape(d.shape, "cd")}  # fmt: skip
+
+
+def _harris_priester_n(s: Scenario) -> int:
+    """Montenbruck & Gill §3.5.2: n = 2 for low inclinations, 6 for polar orbits; between, the
+    nearest integer on a line in the inclination."""
+    from impulso.constants import MU_EARTH
+
+    r, v = initial_state(s)
+    i = _core().state_to_elements(MU_EARTH, r, v)["i"]
+    tilt = min(i, math.pi - i) / (math.pi / 2)
+    return int(round(2 + 4 * tilt))
 
 
 def _control(s: Scenario) -> dict | None:

@@ -711,12 +711,13 @@ class Scenario(Strict):
         if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
             from impulso.environment.space_weather import run_span_mjd
 
+            from impulso.environment.space_weather import SpaceWeatherError
+
             lo, hi = run_span_mjd(self.orbit.epoch, self.duration_s)
-            table = env.drag.space_weather.table()
-            if not table.covers(lo, hi):
-                first, last = table.first_last()
-                raise Rule(f"holds MJD {first:.0f} to {last:.0f}; the run needs MJD {lo:.0f} to {hi:.0f} (and the 3 days "
-                           "before, for the Ap history)", "environment", "drag", "space_weather", "file")  # fmt: skip
+            try:
+                env.drag.space_weather.table().table_spec(lo, hi)
+            except SpaceWeatherError as e:
+                raise Rule(str(e), "environment", "drag", "space_weather", "file") from None
         if self.spacecraft.facets and not (env.drag or env.srp):
             raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets")
         if orbit_only and self.control is not None:

@@ -21,7 +21,9 @@
 //! that period instead, and the fallback is counted.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
 use nalgebra::Vector3;
 
 use super::simplex::{DualSimplex, ROWS};
@@ -56,17 +58,32 @@ pub struct Allocator {
 impl Allocator {
     /// `torques_b`, `forces_b`: each thruster's torque and force at full thrust; `flow`: its
     /// propellant flow or thrust (the cost of a unit of duty).
-    pub fn new(torques_b: &[Vector3<f64>], forces_b: &[Vector3<f64>], flow: &[f64]) -> Result<Self> {
+    pub fn new(
+        torques_b: &[Vector3<f64>],
+        forces_b: &[Vector3<f64>],
+        flow: &[f64],
+    ) -> Result<Self> {
         let n = torques_b.len();
         if n == 0 {
             return Err(Error::invalid("control", "needs thrusters to allocate"));
         }
         let torque_scale = torques_b.iter().map(|t| t.amax()).fold(0.0, f64::max);
-        let force_scale = forces_b.iter().map(|f| f.amax()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let force_scale = forces_b
+            .iter()
+            .map(|f| f.amax())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
         if !(torque_scale > 0.0) {
-            return Err(Error::invalid("control", "no thruster produces a torque about the centre of mass"));
+            return Err(Error::invalid(
+                "control",
+                "no thruster produces a torque about the centre of mass",
+            ));
         }
-        let flow_scale = flow.iter().cloned().fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let flow_scale = flow
+            .iter()
+            .cloned()
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
         // Variables: u (n), s⁺ s⁻ (3 + 3), f⁺ f⁻ (3 + 3).
         let nv = n + 12;
         let mut q = vec![0.0; nv];
@@ -98,7 +115,10 @@ impl Allocator {
         let mut b = vec![0.0; rows];
         b[6..6 + n].fill(1.0);
         let p = CscMatrix::<f64>::zeros((nv, nv));
-        let cones = [SupportedConeT::ZeroConeT(6), SupportedConeT::NonnegativeConeT(n + nv)];
+        let cones = [
+            SupportedConeT::ZeroConeT(6),
+            SupportedConeT::NonnegativeConeT(n + nv),
+        ];
         // Tight tolerances: the torque shortfall's weight multiplies any infeasibility left, and
         // this is the reference the simplex is checked against to 1e-9 of the objective.
         let settings = DefaultSettingsBuilder::default()
@@ -152,7 +172,14 @@ impl Allocator {
         }
         if let Some(s) = &mut self.simplex {
             let (ts, fs) = (self.torque_scale, self.force_scale);
-            let b = [tau_b.x / ts, tau_b.y / ts, tau_b.z / ts, f_b.x / fs, f_b.y / fs, f_b.z / fs];
+            let b = [
+                tau_b.x / ts,
+                tau_b.y / ts,
+                tau_b.z / ts,
+                f_b.x / fs,
+                f_b.y / fs,
+                f_b.z / fs,
+            ];
             let solved = s.solve(&b).is_ok();
             self.pivots += s.pivots as u64;
             if solved {
@@ -203,7 +230,11 @@ impl Allocator {
         self.solve_reference_with_force(tau_b, &Vector3::zeros())
     }
 
-    fn solve_reference_with_force(&mut self, tau_b: &Vector3<f64>, f_b: &Vector3<f64>) -> Result<&[f64]> {
+    fn solve_reference_with_force(
+        &mut self,
+        tau_b: &Vector3<f64>,
+        f_b: &Vector3<f64>,
+    ) -> Result<&[f64]> {
         for k in 0..3 {
             self.b[k] = tau_b[k] / self.torque_scale;
             self.b[3 + k] = f_b[k] / self.force_scale;
@@ -214,12 +245,18 @@ impl Allocator {
         }
         self.solver
             .update_b(&self.b)
-            .map_err(|e| Error::IntegrationFailed { t: f64::NAN, reason: format!("allocation update: {e}") })?;
+            .map_err(|e| Error::IntegrationFailed {
+                t: f64::NAN,
+                reason: format!("allocation update: {e}"),
+            })?;
         self.solver.solve();
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => {
-                return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("thruster allocation found no solution ({other:?})") })
+                return Err(Error::IntegrationFailed {
+                    t: f64::NAN,
+                    reason: format!("thruster allocation found no solution ({other:?})"),
+                })
             }
         }
         for (d, x) in self.duty.iter_mut().zip(&self.solver.solution.x[..self.n]) {
@@ -240,7 +277,10 @@ mod tests {
 
     fn cube8_allocator() -> (Allocator, Vec<Thruster>) {
         let specs = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0));
-        let ts: Vec<Thruster> = specs.iter().map(|s| Thruster::from_spec(s, &Vector3::zeros())).collect();
+        let ts: Vec<Thruster> = specs
+            .iter()
+            .map(|s| Thruster::from_spec(s, &Vector3::zeros()))
+            .collect();
         let torques: Vec<_> = ts.iter().map(|t| t.torque_b).collect();
         let forces: Vec<_> = ts.iter().map(|t| t.force_b).collect();
         let flow: Vec<_> = ts.iter().map(|t| t.mdot).collect();
@@ -248,14 +288,22 @@ mod tests {
     }
 
     fn delivered(ts: &[Thruster], u: &[f64]) -> (Vector3<f64>, Vector3<f64>) {
-        ts.iter().zip(u).fold((Vector3::zeros(), Vector3::zeros()), |(t, f), (th, &d)| (t + d * th.torque_b, f + d * th.force_b))
+        ts.iter()
+            .zip(u)
+            .fold((Vector3::zeros(), Vector3::zeros()), |(t, f), (th, &d)| {
+                (t + d * th.torque_b, f + d * th.force_b)
+            })
     }
 
     /// A reachable torque is delivered exactly, by pure couples (no net force), with duties in [0, 1].
     #[test]
     fn cube8_delivers_a_reachable_torque_with_couples() {
         let (mut a, ts) = cube8_allocator();
-        for tau in [Vector3::new(1e-4, -2e-4, 3e-4), Vector3::new(-5e-4, 0.0, 0.0), Vector3::new(0.0, 0.0, -1e-4)] {
+        for tau in [
+            Vector3::new(1e-4, -2e-4, 3e-4),
+            Vector3::new(-5e-4, 0.0, 0.0),
+            Vector3::new(0.0, 0.0, -1e-4),
+        ] {
             let u = a.solve(&tau).unwrap().to_vec();
             assert!(u.iter().all(|d| (0.0..=1.0).contains(d)), "{u:?}");
             let (t, f) = delivered(&ts, &u);
@@ -274,7 +322,10 @@ mod tests {
         let (t, _) = delivered(&ts, &u);
         let most = 2.0 * 0.01 * (0.17 + 0.05);
         // To the solver's tolerance: 1e-6 of a duty is 0.1 µs of a 0.1 s period.
-        assert!((t.y - most).abs() < 1e-6 * most && t.x.abs() < 1e-9 && t.z.abs() < 1e-9, "{t}");
+        assert!(
+            (t.y - most).abs() < 1e-6 * most && t.x.abs() < 1e-9 && t.z.abs() < 1e-9,
+            "{t}"
+        );
         for k in [1, 3, 4, 6] {
             assert!((u[k] - 1.0).abs() < 1e-6, "{u:?}");
         }

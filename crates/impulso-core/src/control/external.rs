@@ -53,13 +53,23 @@ pub struct ExternalSpec {
 
 impl ExternalSpec {
     pub fn validate(&self) -> Result<()> {
-        for (name, x) in [("speed", self.speed), ("timeout", self.timeout), ("wait", self.wait)] {
+        for (name, x) in [
+            ("speed", self.speed),
+            ("timeout", self.timeout),
+            ("wait", self.wait),
+        ] {
             if !(x.is_finite() && x > 0.0 && x <= 1e6) {
-                return Err(Error::invalid(format!("control.external.{name}"), "must be a positive number of at most 1e6"));
+                return Err(Error::invalid(
+                    format!("control.external.{name}"),
+                    "must be a positive number of at most 1e6",
+                ));
             }
         }
         if self.listen.is_empty() || self.listen.len() > 256 {
-            return Err(Error::invalid("control.external.listen", "must be host:port"));
+            return Err(Error::invalid(
+                "control.external.listen",
+                "must be host:port",
+            ));
         }
         Ok(())
     }
@@ -84,7 +94,10 @@ pub struct External {
 }
 
 fn failed(t: f64, what: impl std::fmt::Display) -> Error {
-    Error::IntegrationFailed { t, reason: format!("flight software: {what}") }
+    Error::IntegrationFailed {
+        t,
+        reason: format!("flight software: {what}"),
+    }
 }
 
 fn cancelled(cancel: Option<&AtomicBool>) -> bool {
@@ -94,9 +107,19 @@ fn cancelled(cancel: Option<&AtomicBool>) -> bool {
 impl External {
     /// Listens, takes one connection (within `wait`), and says HELLO with the thruster table
     /// the flight software is to believe (`specs`).
-    pub fn connect(spec: &ExternalSpec, specs: &[ThrusterSpec], period: f64, min_on: f64, cancel: Option<&AtomicBool>) -> Result<Self> {
-        let listener = TcpListener::bind(&spec.listen)
-            .map_err(|e| Error::invalid("control.external.listen", format!("cannot listen on {}: {e}", spec.listen)))?;
+    pub fn connect(
+        spec: &ExternalSpec,
+        specs: &[ThrusterSpec],
+        period: f64,
+        min_on: f64,
+        cancel: Option<&AtomicBool>,
+    ) -> Result<Self> {
+        let listener = TcpListener::bind(&spec.listen).map_err(|e| {
+            Error::invalid(
+                "control.external.listen",
+                format!("cannot listen on {}: {e}", spec.listen),
+            )
+        })?;
         listener.set_nonblocking(true).map_err(|e| failed(0.0, e))?;
         let until = Instant::now() + Duration::from_secs_f64(spec.wait);
         let stream = loop {
@@ -107,7 +130,13 @@ impl External {
                         return Err(Error::Cancelled { t: 0.0 });
                     }
                     if Instant::now() > until {
-                        return Err(failed(0.0, format!("nothing connected to {} within {} s", spec.listen, spec.wait)));
+                        return Err(failed(
+                            0.0,
+                            format!(
+                                "nothing connected to {} within {} s",
+                                spec.listen, spec.wait
+                            ),
+                        ));
                     }
                     std::thread::sleep(POLL);
                 }
@@ -116,8 +145,18 @@ impl External {
         };
         stream.set_nonblocking(false).map_err(|e| failed(0.0, e))?;
         stream.set_nodelay(true).map_err(|e| failed(0.0, e))?;
-        stream.set_read_timeout(Some(POLL)).map_err(|e| failed(0.0, e))?;
-        let mut ext = External { spec: spec.clone(), stream, out: Vec::with_capacity(1024), buf: Vec::with_capacity(1024), seq: 0, started: None, report: ExternalReport::default() };
+        stream
+            .set_read_timeout(Some(POLL))
+            .map_err(|e| failed(0.0, e))?;
+        let mut ext = External {
+            spec: spec.clone(),
+            stream,
+            out: Vec::with_capacity(1024),
+            buf: Vec::with_capacity(1024),
+            seq: 0,
+            started: None,
+            report: ExternalReport::default(),
+        };
         wire::frame(&mut ext.out, wire::HELLO, |b| {
             b.extend_from_slice(&(specs.len() as u32).to_le_bytes());
             b.extend_from_slice(&0u32.to_le_bytes());
@@ -134,7 +173,14 @@ impl External {
 
     /// Sends the sensors of the period at `t` and fills `on` with the answer (or, late in real
     /// time, leaves the previous command in it). `period` is the control period, s.
-    pub fn exchange(&mut self, t: f64, period: f64, sensors: &[f64; wire::SENSOR_FIELDS], on: &mut [f64], cancel: Option<&AtomicBool>) -> Result<()> {
+    pub fn exchange(
+        &mut self,
+        t: f64,
+        period: f64,
+        sensors: &[f64; wire::SENSOR_FIELDS],
+        on: &mut [f64],
+        cancel: Option<&AtomicBool>,
+    ) -> Result<()> {
         self.seq += 1;
         let seq = self.seq;
         let now = Instant::now();
@@ -158,14 +204,28 @@ impl External {
         loop {
             match self.read_until(deadline, cancel) {
                 Ok(Some(wire::COMMAND)) => {}
-                Ok(Some(kind)) => return Err(failed(t, format!("sent a message of kind {kind} where a COMMAND was due"))),
+                Ok(Some(kind)) => {
+                    return Err(failed(
+                        t,
+                        format!("sent a message of kind {kind} where a COMMAND was due"),
+                    ))
+                }
                 Ok(None) if self.spec.realtime => {
                     self.report.late += 1;
                     return Ok(()); // the previous command holds
                 }
-                Ok(None) => return Err(failed(t, format!("no COMMAND within {} s", self.spec.timeout))),
-                Err(WireError::Io(e)) if e.kind() == ErrorKind::Interrupted => return Err(Error::Cancelled { t }),
-                Err(WireError::Io(e)) => return Err(failed(t, format!("the connection failed: {e}"))),
+                Ok(None) => {
+                    return Err(failed(
+                        t,
+                        format!("no COMMAND within {} s", self.spec.timeout),
+                    ))
+                }
+                Err(WireError::Io(e)) if e.kind() == ErrorKind::Interrupted => {
+                    return Err(Error::Cancelled { t })
+                }
+                Err(WireError::Io(e)) => {
+                    return Err(failed(t, format!("the connection failed: {e}")))
+                }
                 Err(WireError::Protocol(m)) => return Err(failed(t, m)),
             }
             let mut answer = [0.0; crate::thrusters::MAX_THRUSTERS];
@@ -178,11 +238,17 @@ impl External {
                 continue; // a late answer to a period gone by
             }
             if got > seq {
-                return Err(failed(t, format!("answered period {got} before it was sent (this is {seq})")));
+                return Err(failed(
+                    t,
+                    format!("answered period {got} before it was sent (this is {seq})"),
+                ));
             }
             for (k, &o) in answer.iter().enumerate() {
                 if !(o.is_finite() && (0.0..=period).contains(&o)) {
-                    return Err(failed(t, format!("on_time[{k}] = {o} is outside 0..{period} s (the control period)")));
+                    return Err(failed(
+                        t,
+                        format!("on_time[{k}] = {o} is outside 0..{period} s (the control period)"),
+                    ));
                 }
             }
             on.copy_from_slice(answer);
@@ -192,7 +258,11 @@ impl External {
 
     /// One whole message into `buf` by `deadline`: its kind, or None when the deadline passed
     /// first (a message begun is always finished: the stream stays in step).
-    fn read_until(&mut self, deadline: Instant, cancel: Option<&AtomicBool>) -> std::result::Result<Option<u16>, WireError> {
+    fn read_until(
+        &mut self,
+        deadline: Instant,
+        cancel: Option<&AtomicBool>,
+    ) -> std::result::Result<Option<u16>, WireError> {
         let mut h = [0u8; wire::HEADER];
         if !self.fill(&mut h, Some(deadline), cancel)? {
             return Ok(None);
@@ -207,15 +277,28 @@ impl External {
     }
 
     /// Fills `buf` from the stream; false if `deadline` passes before the first byte.
-    fn fill(&mut self, buf: &mut [u8], deadline: Option<Instant>, cancel: Option<&AtomicBool>) -> std::result::Result<bool, WireError> {
+    fn fill(
+        &mut self,
+        buf: &mut [u8],
+        deadline: Option<Instant>,
+        cancel: Option<&AtomicBool>,
+    ) -> std::result::Result<bool, WireError> {
         let mut got = 0;
         while got < buf.len() {
             match self.stream.read(&mut buf[got..]) {
-                Ok(0) => return Err(WireError::Io(std::io::Error::new(ErrorKind::UnexpectedEof, "the flight software closed the connection"))),
+                Ok(0) => {
+                    return Err(WireError::Io(std::io::Error::new(
+                        ErrorKind::UnexpectedEof,
+                        "the flight software closed the connection",
+                    )))
+                }
                 Ok(k) => got += k,
                 Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => {
                     if cancelled(cancel) {
-                        return Err(WireError::Io(std::io::Error::new(ErrorKind::Interrupted, "cancelled")));
+                        return Err(WireError::Io(std::io::Error::new(
+                            ErrorKind::Interrupted,
+                            "cancelled",
+                        )));
                     }
                     if got == 0 && deadline.is_some_and(|d| Instant::now() >= d) {
                         return Ok(false);

@@ -20,22 +20,36 @@ pub enum Goal {
     /// Null the body rate.
     Detumble,
     /// Hold `q_eci_from_target`, which turns at `omega_target_eci` (the LVLH rate, or zero).
-    Hold { q_eci_from_target: UnitQuaternion<f64>, omega_target_eci: Vector3<f64> },
+    Hold {
+        q_eci_from_target: UnitQuaternion<f64>,
+        omega_target_eci: Vector3<f64>,
+    },
 }
 
 #[derive(Debug, Clone, Copy)]
 pub enum Gains {
     /// Natural frequency ωn, rad/s, and damping ratio: the same closed loop on every axis.
-    Bandwidth { natural_frequency: f64, damping: f64 },
+    Bandwidth {
+        natural_frequency: f64,
+        damping: f64,
+    },
     /// Per body axis: N·m/rad and N·m·s/rad.
     Explicit { kp: Vector3<f64>, kd: Vector3<f64> },
 }
 
 impl Gains {
     /// The proportional and derivative torques for an attitude error `theta` and a rate error `d_omega`.
-    fn pd(&self, inertia_b: &Matrix3<f64>, theta: &Vector3<f64>, d_omega: &Vector3<f64>) -> Vector3<f64> {
+    fn pd(
+        &self,
+        inertia_b: &Matrix3<f64>,
+        theta: &Vector3<f64>,
+        d_omega: &Vector3<f64>,
+    ) -> Vector3<f64> {
         match *self {
-            Gains::Bandwidth { natural_frequency: wn, damping: zeta } => inertia_b * (wn * wn * theta + 2.0 * zeta * wn * d_omega),
+            Gains::Bandwidth {
+                natural_frequency: wn,
+                damping: zeta,
+            } => inertia_b * (wn * wn * theta + 2.0 * zeta * wn * d_omega),
             Gains::Explicit { kp, kd } => kp.component_mul(theta) + kd.component_mul(d_omega),
         }
     }
@@ -43,10 +57,17 @@ impl Gains {
 
 /// The error to the goal: the rotation vector θ of the body relative to the target, rad, and the
 /// rate error δω, rad/s, both in body axes; with no attitude target (detumble) θ = 0 and δω = ω.
-pub fn error_state(goal: &Goal, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub fn error_state(
+    goal: &Goal,
+    q_eci_from_b: &UnitQuaternion<f64>,
+    omega_b: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     match goal {
         Goal::Detumble => (Vector3::zeros(), *omega_b),
-        Goal::Hold { q_eci_from_target, omega_target_eci } => {
+        Goal::Hold {
+            q_eci_from_target,
+            omega_target_eci,
+        } => {
             let q_e = q_eci_from_target.inverse() * q_eci_from_b;
             let sign = if q_e.w < 0.0 { -1.0 } else { 1.0 };
             let omega_target_b = q_eci_from_b.inverse_transform_vector(omega_target_eci);
@@ -66,8 +87,11 @@ pub fn command(
     let (theta, d_omega) = error_state(goal, q_eci_from_b, omega_b);
     match goal {
         Goal::Detumble => (-gains.pd(inertia_b, &Vector3::zeros(), &d_omega), 0.0),
-        Goal::Hold { q_eci_from_target, .. } => {
-            let tau = -gains.pd(inertia_b, &theta, &d_omega) + omega_b.cross(&(inertia_b * omega_b));
+        Goal::Hold {
+            q_eci_from_target, ..
+        } => {
+            let tau =
+                -gains.pd(inertia_b, &theta, &d_omega) + omega_b.cross(&(inertia_b * omega_b));
             (tau, (q_eci_from_target.inverse() * q_eci_from_b).angle())
         }
     }
@@ -80,14 +104,25 @@ mod tests {
     #[test]
     fn a_small_error_is_pushed_back_about_its_own_axis() {
         let i = Matrix3::from_diagonal(&Vector3::new(0.04, 0.04, 0.007));
-        let g = Gains::Bandwidth { natural_frequency: 0.3, damping: 0.8 };
+        let g = Gains::Bandwidth {
+            natural_frequency: 0.3,
+            damping: 0.8,
+        };
         let target = UnitQuaternion::identity();
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 0.01);
-        let goal = Goal::Hold { q_eci_from_target: target, omega_target_eci: Vector3::zeros() };
+        let goal = Goal::Hold {
+            q_eci_from_target: target,
+            omega_target_eci: Vector3::zeros(),
+        };
         let (tau, err) = command(&goal, &g, &i, &q, &Vector3::zeros());
         assert!((err - 0.01).abs() < 1e-12);
         // −Iz ωn² θ about z, to first order in θ.
-        assert!((tau.z + 0.007 * 0.09 * 0.01).abs() < 1e-9 && tau.x.abs() < 1e-15 && tau.y.abs() < 1e-15, "{tau}");
+        assert!(
+            (tau.z + 0.007 * 0.09 * 0.01).abs() < 1e-9
+                && tau.x.abs() < 1e-15
+                && tau.y.abs() < 1e-15,
+            "{tau}"
+        );
         // The long way round is never taken: 350° is −10°.
         let q = UnitQuaternion::from_axis_angle(&Vector3::z_axis(), 350f64.to_radians());
         let (tau, _) = command(&goal, &g, &i, &q, &Vector3::zeros());
@@ -99,10 +134,19 @@ mod tests {
     fn explicit_gains_match_the_bandwidth_form() {
         let i = Matrix3::from_diagonal(&Vector3::new(0.04, 0.05, 0.007));
         let (wn, zeta) = (0.3, 0.8);
-        let bw = Gains::Bandwidth { natural_frequency: wn, damping: zeta };
+        let bw = Gains::Bandwidth {
+            natural_frequency: wn,
+            damping: zeta,
+        };
         let d = i.diagonal();
-        let ex = Gains::Explicit { kp: d * wn * wn, kd: d * 2.0 * zeta * wn };
-        let goal = Goal::Hold { q_eci_from_target: UnitQuaternion::identity(), omega_target_eci: Vector3::new(0.0, 0.001, 0.0) };
+        let ex = Gains::Explicit {
+            kp: d * wn * wn,
+            kd: d * 2.0 * zeta * wn,
+        };
+        let goal = Goal::Hold {
+            q_eci_from_target: UnitQuaternion::identity(),
+            omega_target_eci: Vector3::new(0.0, 0.001, 0.0),
+        };
         let q = UnitQuaternion::from_euler_angles(0.02, -0.01, 0.03);
         let w = Vector3::new(0.003, -0.002, 0.001);
         let (a, _) = command(&goal, &bw, &i, &q, &w);

@@ -13,17 +13,17 @@ pub mod allocation;
 pub mod external;
 pub mod law;
 pub mod modulation;
-pub mod sensors;
 pub mod mpc;
+pub mod sensors;
 pub mod simplex;
 pub mod wire;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::environment::sun;
 use crate::error::{Error, Result};
 use crate::failures::{self, FailureSpec};
-use crate::environment::sun;
 use crate::frames::dcm_lvlh_from_eci;
 use crate::spec::ThrusterSpec;
 use crate::thrusters::Thruster;
@@ -31,9 +31,9 @@ use allocation::Allocator;
 use external::{External, ExternalSpec};
 use law::{Gains, Goal};
 use modulation::{ModulationSpec, Modulator};
-use sensors::{SensorSpec, Sensors};
-pub use mpc::{Law, MpcSpec};
 use mpc::Mpc;
+pub use mpc::{Law, MpcSpec};
+use sensors::{SensorSpec, Sensors};
 
 /// ωn·T above which a sampled PD loop is refused: the hold of one period then adds too much
 /// phase lag (at ωn·T = 0.5 the zero-order hold alone costs 14° of margin at crossover).
@@ -176,11 +176,20 @@ impl ControlSpec {
         if !finite_pos(self.period) {
             return Err(Error::invalid("control.period", "must be positive"));
         }
-        if !(self.min_on_time.is_finite() && self.min_on_time >= 0.0 && self.min_on_time <= self.period) {
-            return Err(Error::invalid("control.min_on_time", "must be from 0 to the control period"));
+        if !(self.min_on_time.is_finite()
+            && self.min_on_time >= 0.0
+            && self.min_on_time <= self.period)
+        {
+            return Err(Error::invalid(
+                "control.min_on_time",
+                "must be from 0 to the control period",
+            ));
         }
         if !finite_pos(self.natural_frequency) || !finite_pos(self.damping) {
-            return Err(Error::invalid("control.natural_frequency", "and damping must be positive"));
+            return Err(Error::invalid(
+                "control.natural_frequency",
+                "and damping must be positive",
+            ));
         }
         if self.natural_frequency * self.period > MAX_WN_PERIOD {
             return Err(Error::invalid(
@@ -193,7 +202,10 @@ impl ControlSpec {
             (Some(kp), Some(kd)) => {
                 for k in 0..3 {
                     if !(kp[k].is_finite() && kp[k] > 0.0 && kd[k].is_finite() && kd[k] > 0.0) {
-                        return Err(Error::invalid("control.kp", "and kd must be positive on every axis"));
+                        return Err(Error::invalid(
+                            "control.kp",
+                            "and kd must be positive on every axis",
+                        ));
                     }
                     // Each axis closes as I θ̈ + Kd θ̇ + Kp θ = 0: its ωn meets the same bound.
                     let wn_t = (kp[k] / inertia_diagonal[k]).sqrt() * self.period;
@@ -209,12 +221,18 @@ impl ControlSpec {
         }
         self.modulation.validate()?;
         if matches!(self.law, Law::Mpc(_)) && self.modulation != ModulationSpec::Remainder {
-            return Err(Error::invalid("control.modulation", "law: mpc plans pulses for the remainder modulator"));
+            return Err(Error::invalid(
+                "control.modulation",
+                "law: mpc plans pulses for the remainder modulator",
+            ));
         }
         self.sensors.validate()?;
         if let Some(nominal) = &self.nominal_thrusters {
             if nominal.len() != thrusters {
-                return Err(Error::invalid("control.nominal_thrusters", format!("must list the {thrusters} thrusters")));
+                return Err(Error::invalid(
+                    "control.nominal_thrusters",
+                    format!("must list the {thrusters} thrusters"),
+                ));
             }
         }
         if thrusters == 0 {
@@ -223,34 +241,60 @@ impl ControlSpec {
         if let Some(e) = &self.external {
             e.validate()?;
         } else if self.modes.is_empty() {
-            return Err(Error::invalid("control.modes", "must list at least one mode"));
+            return Err(Error::invalid(
+                "control.modes",
+                "must list at least one mode",
+            ));
         }
         let mut last = 0.0;
         for (k, m) in self.modes.iter().enumerate() {
             if !(m.start.is_finite() && m.start >= last) {
-                return Err(Error::invalid(format!("control.modes[{k}].start"), "must be at least 0 and in order"));
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].start"),
+                    "must be at least 0 and in order",
+                ));
             }
             last = m.start;
             if m.mode == ModeKind::Burn {
                 if !(m.dv.is_finite() && m.dv > 0.0) {
-                    return Err(Error::invalid(format!("control.modes[{k}].dv"), "a burn needs a positive Δv"));
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].dv"),
+                        "a burn needs a positive Δv",
+                    ));
                 }
                 if !(m.align.is_finite() && m.align > 0.0 && m.align < std::f64::consts::PI) {
-                    return Err(Error::invalid(format!("control.modes[{k}].align"), "must be an angle above 0 and below π"));
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].align"),
+                        "must be an angle above 0 and below π",
+                    ));
                 }
             }
             if m.mode == ModeKind::Slew && !(m.max_rate.is_finite() && m.max_rate > 0.0) {
-                return Err(Error::invalid(format!("control.modes[{k}].max_rate"), "a slew needs a positive rate limit"));
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].max_rate"),
+                    "a slew needs a positive rate limit",
+                ));
             }
             for (name, v) in [("axis_b", m.axis_b), ("direction_eci", m.direction_eci)] {
                 let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
                 if !(n.is_finite() && (n - 1.0).abs() < 1e-9) {
-                    return Err(Error::invalid(format!("control.modes[{k}].{name}"), "must be a unit vector"));
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].{name}"),
+                        "must be a unit vector",
+                    ));
                 }
             }
-            let n = m.q_ref_from_target.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let n = m
+                .q_ref_from_target
+                .iter()
+                .map(|x| x * x)
+                .sum::<f64>()
+                .sqrt();
             if !((n - 1.0).abs() < 1e-9) {
-                return Err(Error::invalid(format!("control.modes[{k}].q_ref_from_target"), "must be a unit quaternion"));
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].q_ref_from_target"),
+                    "must be a unit quaternion",
+                ));
             }
         }
         if let Law::Mpc(mpc) = &self.law {
@@ -317,27 +361,63 @@ pub struct Controller {
 /// that delivers nothing and costs propellant is never chosen).
 fn allocator_for(thrusters: &[Thruster], excluded: u64) -> Result<Allocator> {
     let keep = |i: usize| excluded & (1 << i) == 0;
-    let torques: Vec<_> = thrusters.iter().enumerate().map(|(i, t)| if keep(i) { t.torque_b } else { Vector3::zeros() }).collect();
-    let forces: Vec<_> = thrusters.iter().enumerate().map(|(i, t)| if keep(i) { t.force_b } else { Vector3::zeros() }).collect();
+    let torques: Vec<_> = thrusters
+        .iter()
+        .enumerate()
+        .map(|(i, t)| {
+            if keep(i) {
+                t.torque_b
+            } else {
+                Vector3::zeros()
+            }
+        })
+        .collect();
+    let forces: Vec<_> = thrusters
+        .iter()
+        .enumerate()
+        .map(|(i, t)| if keep(i) { t.force_b } else { Vector3::zeros() })
+        .collect();
     // The cost of a unit of duty: propellant flow, or thrust where no Isp is given.
-    let flow: Vec<_> = thrusters.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+    let flow: Vec<_> = thrusters
+        .iter()
+        .map(|t| {
+            if t.mdot > 0.0 {
+                t.mdot
+            } else {
+                t.force_b.norm()
+            }
+        })
+        .collect();
     Allocator::new(&torques, &forces, &flow).map_err(|e| match (e, excluded) {
-        (Error::InvalidSpec { reason, .. }, x) if x != 0 => {
-            Error::invalid("failures", format!("the thrusters left after the failures cannot be allocated: {reason}"))
-        }
+        (Error::InvalidSpec { reason, .. }, x) if x != 0 => Error::invalid(
+            "failures",
+            format!("the thrusters left after the failures cannot be allocated: {reason}"),
+        ),
         (e, _) => e,
     })
 }
 
 /// The most force along `axis_b` the layout gives with no torque, N (one allocation asked for
 /// far more than that); an error naming mode `k` when it gives none.
-fn most_force_along(allocator: &mut Allocator, thrusters: &[Thruster], axis_b: &Vector3<f64>, k: usize) -> Result<f64> {
+fn most_force_along(
+    allocator: &mut Allocator,
+    thrusters: &[Thruster],
+    axis_b: &Vector3<f64>,
+    k: usize,
+) -> Result<f64> {
     let most: f64 = thrusters.iter().map(|th| th.force_b.norm()).sum();
     let duty = allocator.solve_with_force(&Vector3::zeros(), &(axis_b * 10.0 * most))?;
-    let f_b: Vector3<f64> = thrusters.iter().zip(duty).map(|(th, &u)| th.force_b * u).sum();
+    let f_b: Vector3<f64> = thrusters
+        .iter()
+        .zip(duty)
+        .map(|(th, &u)| th.force_b * u)
+        .sum();
     let along = f_b.dot(axis_b);
     if !(along > 1e-6 * most) {
-        return Err(Error::invalid(format!("control.modes[{k}].axis_b"), "the thrusters cannot push along this axis without turning the body"));
+        return Err(Error::invalid(
+            format!("control.modes[{k}].axis_b"),
+            "the thrusters cannot push along this axis without turning the body",
+        ));
     }
     Ok(along)
 }
@@ -346,30 +426,71 @@ impl Controller {
     /// `thrusters`: the real ones; `com_b`: the centre of mass the nominal table is taken about.
     /// `inertia_b`: the inertia at the start (the model predictive control's first model).
     /// `tt0_days`: TT at t = 0 as whole days and a fraction since J2000 (the epoch), if known.
-    pub fn new(spec: &ControlSpec, thrusters: &[Thruster], com_b: &Vector3<f64>, failures: &[FailureSpec], inertia_b: &Matrix3<f64>, tt0_days: Option<[f64; 2]>) -> Result<Self> {
+    pub fn new(
+        spec: &ControlSpec,
+        thrusters: &[Thruster],
+        com_b: &Vector3<f64>,
+        failures: &[FailureSpec],
+        inertia_b: &Matrix3<f64>,
+        tt0_days: Option<[f64; 2]>,
+    ) -> Result<Self> {
         let tt0 = tt0_days.map_or(f64::NAN, |[whole, fraction]| (whole + fraction) / 36_525.0);
-        if let Some(k) = spec.modes.iter().position(|m| m.toward == Toward::Sun && matches!(m.mode, ModeKind::Point | ModeKind::Burn)) {
+        if let Some(k) = spec.modes.iter().position(|m| {
+            m.toward == Toward::Sun && matches!(m.mode, ModeKind::Point | ModeKind::Burn)
+        }) {
             if tt0.is_nan() {
-                return Err(Error::invalid(format!("control.modes[{k}].toward"), "the Sun needs the epoch (the problem's earth_orientation)"));
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].toward"),
+                    "the Sun needs the epoch (the problem's earth_orientation)",
+                ));
             }
         }
         let nominal: Vec<Thruster> = match &spec.nominal_thrusters {
-            Some(table) => table.iter().map(|t| Thruster::from_spec(t, com_b)).collect(),
+            Some(table) => table
+                .iter()
+                .map(|t| Thruster::from_spec(t, com_b))
+                .collect(),
             None => thrusters.to_vec(),
         };
         let n = thrusters.len();
         let gains = match (spec.kp, spec.kd) {
-            (Some(kp), Some(kd)) => Gains::Explicit { kp: Vector3::from(kp), kd: Vector3::from(kd) },
-            _ => Gains::Bandwidth { natural_frequency: spec.natural_frequency, damping: spec.damping },
+            (Some(kp), Some(kd)) => Gains::Explicit {
+                kp: Vector3::from(kp),
+                kd: Vector3::from(kd),
+            },
+            _ => Gains::Bandwidth {
+                natural_frequency: spec.natural_frequency,
+                damping: spec.damping,
+            },
         };
         let mpc = match &spec.law {
             Law::Pd => None,
             Law::Mpc(m) => {
                 let torques: Vec<_> = nominal.iter().map(|t| t.torque_b).collect();
                 let forces: Vec<_> = nominal.iter().map(|t| t.force_b).collect();
-                let flow: Vec<_> = nominal.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
-                let shape = mpc::Gains { natural_frequency: spec.natural_frequency, damping: spec.damping };
-                Some(Mpc::new(m, &shape, spec.period, &torques, &forces, &flow, inertia_b)?)
+                let flow: Vec<_> = nominal
+                    .iter()
+                    .map(|t| {
+                        if t.mdot > 0.0 {
+                            t.mdot
+                        } else {
+                            t.force_b.norm()
+                        }
+                    })
+                    .collect();
+                let shape = mpc::Gains {
+                    natural_frequency: spec.natural_frequency,
+                    damping: spec.damping,
+                };
+                Some(Mpc::new(
+                    m,
+                    &shape,
+                    spec.period,
+                    &torques,
+                    &forces,
+                    &flow,
+                    inertia_b,
+                )?)
             }
         };
         let mut allocator = allocator_for(&nominal, 0)?;
@@ -377,7 +498,8 @@ impl Controller {
         let mut burn_forces = vec![0.0; spec.modes.len()];
         for (k, m) in spec.modes.iter().enumerate() {
             if m.mode == ModeKind::Burn {
-                burn_forces[k] = most_force_along(&mut allocator, &nominal, &Vector3::from(m.axis_b), k)?;
+                burn_forces[k] =
+                    most_force_along(&mut allocator, &nominal, &Vector3::from(m.axis_b), k)?;
             }
         }
         Ok(Controller {
@@ -390,7 +512,11 @@ impl Controller {
             tt0,
             modulator: Modulator::new(n, spec.min_on_time, spec.modulation),
             sensors: Sensors::new(&spec.sensors),
-            failures: if spec.knows_failures { failures.to_vec() } else { Vec::new() },
+            failures: if spec.knows_failures {
+                failures.to_vec()
+            } else {
+                Vec::new()
+            },
             told: 0,
             stuck_on_torque_b: Vector3::zeros(),
             duty: vec![0.0; n],
@@ -400,7 +526,14 @@ impl Controller {
             burn_force: 0.0,
             burn_done: 0.0,
             active: None,
-            report: ControlReport { pulses: vec![0; n], on_time: vec![0.0; n], last_error: 0.0, burn_dv: Vec::new(), external: None, fallbacks: 0 },
+            report: ControlReport {
+                pulses: vec![0; n],
+                on_time: vec![0.0; n],
+                last_error: 0.0,
+                burn_dv: Vec::new(),
+                external: None,
+                fallbacks: 0,
+            },
             torque_cmd: Vector3::zeros(),
         })
     }
@@ -416,18 +549,35 @@ impl Controller {
 
     /// The `external` law's tick: the sensors (with their noise) to the flight software, its
     /// valve on-times back, checked against the minimum on-time.
-    pub fn tick_external(&mut self, t: f64, span: f64, y: &[f64], ext: &mut External, cancel: Option<&std::sync::atomic::AtomicBool>) -> Result<&[f64]> {
+    /// `b_b`: the geomagnetic field in body axes when the environment has one (the packet's
+    /// magnetometer), else NaN.
+    pub fn tick_external(
+        &mut self,
+        t: f64,
+        span: f64,
+        y: &[f64],
+        b_b: Option<Vector3<f64>>,
+        ext: &mut External,
+        cancel: Option<&std::sync::atomic::AtomicBool>,
+    ) -> Result<&[f64]> {
         let r = Vector3::new(y[0], y[1], y[2]);
         let v = Vector3::new(y[3], y[4], y[5]);
         let q_true = UnitQuaternion::from_quaternion(Quaternion::new(y[6], y[7], y[8], y[9]));
         let w_true = Vector3::new(y[10], y[11], y[12]);
         let (q, w) = self.sensors.measure(&q_true, &w_true);
         let current = self.spec.modes.iter().rposition(|m| m.start <= t);
-        self.active = current.map(|k| ActiveMode { spec: self.spec.modes[k], slew_start: None, tt0: self.tt0 });
+        self.active = current.map(|k| ActiveMode {
+            spec: self.spec.modes[k],
+            slew_start: None,
+            tt0: self.tt0,
+        });
         let mode = self.active.map_or(f64::NAN, |a| a.index());
         let q = q.into_inner();
-        let sensors: [f64; wire::SENSOR_FIELDS] =
-            [t, q.w, q.i, q.j, q.k, w.x, w.y, w.z, r.x, r.y, r.z, v.x, v.y, v.z, f64::NAN, f64::NAN, f64::NAN, y[13], mode];
+        let b = b_b.unwrap_or(Vector3::repeat(f64::NAN));
+        let sensors: [f64; wire::SENSOR_FIELDS] = [
+            t, q.w, q.i, q.j, q.k, w.x, w.y, w.z, r.x, r.y, r.z, v.x, v.y, v.z, b.x, b.y, b.z,
+            y[13], mode,
+        ];
         ext.exchange(t, self.spec.period, &sensors, &mut self.on, cancel)?;
         for (k, &o) in self.on.iter().enumerate() {
             if o > 0.0 && o < self.spec.min_on_time * (1.0 - 1e-12) {
@@ -438,7 +588,12 @@ impl Controller {
             }
         }
         let period = self.spec.period;
-        self.torque_cmd = self.nominal.iter().zip(&self.on).map(|(th, &o)| th.torque_b * (o / period)).sum();
+        self.torque_cmd = self
+            .nominal
+            .iter()
+            .zip(&self.on)
+            .map(|(th, &o)| th.torque_b * (o / period))
+            .sum();
         let mut on = std::mem::take(&mut self.on);
         for o in &mut on {
             *o = o.min(span);
@@ -468,8 +623,13 @@ impl Controller {
         if off | on != self.told {
             self.told = off | on;
             self.allocator = allocator_for(&self.nominal, self.told)?;
-            self.stuck_on_torque_b =
-                self.nominal.iter().enumerate().filter(|(i, _)| on & (1 << i) != 0).map(|(_, th)| th.torque_b).sum();
+            self.stuck_on_torque_b = self
+                .nominal
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| on & (1 << i) != 0)
+                .map(|(_, th)| th.torque_b)
+                .sum();
         }
         Ok(())
     }
@@ -477,7 +637,13 @@ impl Controller {
     /// On-times, s, of every thruster for the period that starts at `t` and lasts `span` (the
     /// control period, or what is left of the run), from the state (r_eci, v_eci, q_eci_from_b,
     /// ω_b) there; `inertia_b` is the inertia at the current mass.
-    pub fn tick(&mut self, t: f64, span: f64, y: &[f64], inertia_b: &Matrix3<f64>) -> Result<&[f64]> {
+    pub fn tick(
+        &mut self,
+        t: f64,
+        span: f64,
+        y: &[f64],
+        inertia_b: &Matrix3<f64>,
+    ) -> Result<&[f64]> {
         let current = self.spec.modes.iter().rposition(|m| m.start <= t);
         if current != self.mode {
             self.modulator.reset();
@@ -507,7 +673,11 @@ impl Controller {
         if m.mode == ModeKind::Slew && self.slew_start.is_none() {
             self.slew_start = Some(reference_frame(m, &r, &v).0.inverse() * q);
         }
-        let active = ActiveMode { spec: *m, slew_start: self.slew_start, tt0: self.tt0 };
+        let active = ActiveMode {
+            spec: *m,
+            slew_start: self.slew_start,
+            tt0: self.tt0,
+        };
         self.active = Some(active);
         let goal = active.goal(t, &r, &v, &q);
         let (tau, _) = law::command(&goal, &self.gains, inertia_b, &q, &w);
@@ -520,30 +690,56 @@ impl Controller {
         let axis_b = Vector3::from(m.axis_b);
         let mass = y[13];
         let mut force_b = Vector3::zeros();
-        if m.mode == ModeKind::Burn && self.burn_done < m.dv && active.error(t, &r, &v, &q) <= m.align {
+        if m.mode == ModeKind::Burn
+            && self.burn_done < m.dv
+            && active.error(t, &r, &v, &q) <= m.align
+        {
             force_b = axis_b * self.burn_force.min((m.dv - self.burn_done) * mass / span);
         }
         // MPC: its first period's duties, or (should it fail) the PD law's allocation.
         let mpc_torque = match self.mpc.as_mut() {
-            Some(mpc) if force_b == Vector3::zeros() => mpc.tick(&active, &goal, t, &r, &v, &q, &w, inertia_b, self.modulator.owed(), &mut self.duty),
+            Some(mpc) if force_b == Vector3::zeros() => mpc.tick(
+                &active,
+                &goal,
+                t,
+                &r,
+                &v,
+                &q,
+                &w,
+                inertia_b,
+                self.modulator.owed(),
+                &mut self.duty,
+            ),
             _ => None,
         };
         if let Some(torque) = mpc_torque {
             self.torque_cmd = torque;
         } else {
-            let duty = self.allocator.solve_with_force(&(tau - self.stuck_on_torque_b), &force_b).map_err(|e| match e {
-                Error::IntegrationFailed { reason, .. } => Error::IntegrationFailed { t, reason },
-                other => other,
-            })?;
+            let duty = self
+                .allocator
+                .solve_with_force(&(tau - self.stuck_on_torque_b), &force_b)
+                .map_err(|e| match e {
+                    Error::IntegrationFailed { reason, .. } => {
+                        Error::IntegrationFailed { t, reason }
+                    }
+                    other => other,
+                })?;
             self.duty.copy_from_slice(duty);
         }
-        self.report.fallbacks = self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
-        self.modulator.on_times(&self.duty, self.spec.period, &mut self.on);
+        self.report.fallbacks =
+            self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
+        self.modulator
+            .on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {
             *o = o.min(span); // the run ends mid-pulse
         }
         if m.mode == ModeKind::Burn {
-            let impulse_b: Vector3<f64> = self.nominal.iter().zip(&self.on).map(|(th, &o)| th.force_b * o).sum();
+            let impulse_b: Vector3<f64> = self
+                .nominal
+                .iter()
+                .zip(&self.on)
+                .map(|(th, &o)| th.force_b * o)
+                .sum();
             self.burn_done += impulse_b.dot(&axis_b) / mass;
             if let Some(last) = self.report.burn_dv.last_mut() {
                 *last = self.burn_done;
@@ -560,12 +756,19 @@ impl Controller {
 }
 
 /// The reference frame's attitude and rate in ECI.
-fn reference_frame(m: &ModeSpec, r: &Vector3<f64>, v: &Vector3<f64>) -> (UnitQuaternion<f64>, Vector3<f64>) {
+fn reference_frame(
+    m: &ModeSpec,
+    r: &Vector3<f64>,
+    v: &Vector3<f64>,
+) -> (UnitQuaternion<f64>, Vector3<f64>) {
     match m.reference {
         TargetFrame::Eci => (UnitQuaternion::identity(), Vector3::zeros()),
         TargetFrame::Lvlh => {
             let dcm_eci_from_lvlh = dcm_lvlh_from_eci(r, v).transpose();
-            (crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh), r.cross(v) / r.norm_squared())
+            (
+                crate::attitude::quat_from_dcm(&dcm_eci_from_lvlh),
+                r.cross(v) / r.norm_squared(),
+            )
         }
     }
 }
@@ -592,14 +795,23 @@ impl ActiveMode {
     }
 
     /// What the law aims at, at `t`, for the state (r, v, q) there.
-    pub fn goal(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> Goal {
+    pub fn goal(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q_eci_from_b: &UnitQuaternion<f64>,
+    ) -> Goal {
         let m = &self.spec;
         let [qw, qx, qy, qz] = m.q_ref_from_target;
         let q_ref_from_target = UnitQuaternion::from_quaternion(Quaternion::new(qw, qx, qy, qz));
         let (q_eci_from_ref, omega_ref_eci) = reference_frame(m, r, v);
         match m.mode {
             ModeKind::Detumble => Goal::Detumble,
-            ModeKind::Hold => Goal::Hold { q_eci_from_target: q_eci_from_ref * q_ref_from_target, omega_target_eci: omega_ref_eci },
+            ModeKind::Hold => Goal::Hold {
+                q_eci_from_target: q_eci_from_ref * q_ref_from_target,
+                omega_target_eci: omega_ref_eci,
+            },
             ModeKind::Point | ModeKind::Burn => {
                 // The attitude nearest the present one with the axis on the direction: the
                 // shortest rotation that takes one to the other. The direction turns with the
@@ -619,10 +831,20 @@ impl ActiveMode {
                 let axis_eci = q_eci_from_b.transform_vector(&Vector3::from(m.axis_b));
                 let turn = UnitQuaternion::rotation_between(&axis_eci, &d).unwrap_or_else(|| {
                     // Exactly opposite: a half turn about any perpendicular.
-                    let other = if axis_eci.x.abs() < 0.9 { Vector3::x() } else { Vector3::y() };
-                    UnitQuaternion::from_axis_angle(&nalgebra::Unit::new_normalize(axis_eci.cross(&other)), std::f64::consts::PI)
+                    let other = if axis_eci.x.abs() < 0.9 {
+                        Vector3::x()
+                    } else {
+                        Vector3::y()
+                    };
+                    UnitQuaternion::from_axis_angle(
+                        &nalgebra::Unit::new_normalize(axis_eci.cross(&other)),
+                        std::f64::consts::PI,
+                    )
                 });
-                Goal::Hold { q_eci_from_target: turn * q_eci_from_b, omega_target_eci: omega_d }
+                Goal::Hold {
+                    q_eci_from_target: turn * q_eci_from_b,
+                    omega_target_eci: omega_d,
+                }
             }
             ModeKind::Slew => {
                 let start = self.slew_start.unwrap_or(q_ref_from_target);
@@ -637,25 +859,44 @@ impl ActiveMode {
                 let q_ref = start * UnitQuaternion::from_scaled_axis(axis * done);
                 let turning = if done < total { m.max_rate } else { 0.0 };
                 let q_eci_from_target = q_eci_from_ref * q_ref;
-                Goal::Hold { q_eci_from_target, omega_target_eci: omega_ref_eci + q_eci_from_target.transform_vector(&(axis * turning)) }
+                Goal::Hold {
+                    q_eci_from_target,
+                    omega_target_eci: omega_ref_eci
+                        + q_eci_from_target.transform_vector(&(axis * turning)),
+                }
             }
         }
     }
 
     /// The attitude error (rad; NaN while detumbling) and the rate error (rad/s: the body rate
     /// less the target's, all of it while detumbling) at `t`, for the time series.
-    pub fn errors(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> (f64, f64) {
+    pub fn errors(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q_eci_from_b: &UnitQuaternion<f64>,
+        omega_b: &Vector3<f64>,
+    ) -> (f64, f64) {
         let goal = self.goal(t, r, v, q_eci_from_b);
         let rate = law::error_state(&goal, q_eci_from_b, omega_b).1.norm();
         let attitude = match goal {
             Goal::Detumble => f64::NAN,
-            Goal::Hold { q_eci_from_target, .. } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
+            Goal::Hold {
+                q_eci_from_target, ..
+            } => (q_eci_from_target.inverse() * q_eci_from_b).angle(),
         };
         (attitude, rate)
     }
 
     /// The attitude error at `t`, rad (NaN while detumbling: there is no target).
-    pub fn error(&self, t: f64, r: &Vector3<f64>, v: &Vector3<f64>, q_eci_from_b: &UnitQuaternion<f64>) -> f64 {
+    pub fn error(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q_eci_from_b: &UnitQuaternion<f64>,
+    ) -> f64 {
         self.errors(t, r, v, q_eci_from_b, &Vector3::zeros()).0
     }
 }

@@ -25,18 +25,35 @@ pub enum ModulationSpec {
     #[default]
     Remainder,
     /// PWPF: filter gain and time constant (s), trigger on and off levels (duty units).
-    Pwpf { km: f64, tau: f64, u_on: f64, u_off: f64 },
+    Pwpf {
+        km: f64,
+        tau: f64,
+        u_on: f64,
+        u_off: f64,
+    },
 }
 
 impl ModulationSpec {
     pub fn validate(&self) -> Result<()> {
-        if let ModulationSpec::Pwpf { km, tau, u_on, u_off } = *self {
+        if let ModulationSpec::Pwpf {
+            km,
+            tau,
+            u_on,
+            u_off,
+        } = *self
+        {
             let pos = |x: f64| x.is_finite() && x > 0.0;
             if !pos(km) || !pos(tau) {
-                return Err(Error::invalid("control.modulation", "km and tau must be positive"));
+                return Err(Error::invalid(
+                    "control.modulation",
+                    "km and tau must be positive",
+                ));
             }
             if !(u_off.is_finite() && u_off >= 0.0 && u_off < u_on && u_on < km) {
-                return Err(Error::invalid("control.modulation", "needs 0 ≤ u_off < u_on < km"));
+                return Err(Error::invalid(
+                    "control.modulation",
+                    "needs 0 ≤ u_off < u_on < km",
+                ));
             }
         }
         Ok(())
@@ -54,7 +71,12 @@ pub struct Modulator {
 
 impl Modulator {
     pub fn new(thrusters: usize, min_on: f64, spec: ModulationSpec) -> Self {
-        Modulator { spec, min_on, state: vec![0.0; thrusters], open: vec![false; thrusters] }
+        Modulator {
+            spec,
+            min_on,
+            state: vec![0.0; thrusters],
+            open: vec![false; thrusters],
+        }
     }
 
     /// Forget what was owed (a new mode asks for a new kind of motion).
@@ -73,9 +95,19 @@ impl Modulator {
     pub fn on_times(&mut self, duty: &[f64], period: f64, on: &mut [f64]) {
         match self.spec {
             ModulationSpec::Remainder => self.remainder(duty, period, on),
-            ModulationSpec::Pwpf { km, tau, u_on, u_off } => {
+            ModulationSpec::Pwpf {
+                km,
+                tau,
+                u_on,
+                u_off,
+            } => {
                 let a = (-period / tau).exp();
-                for (((o, f), y), &u) in on.iter_mut().zip(&mut self.state).zip(&mut self.open).zip(duty) {
+                for (((o, f), y), &u) in on
+                    .iter_mut()
+                    .zip(&mut self.state)
+                    .zip(&mut self.open)
+                    .zip(duty)
+                {
                     let held = if *y { 1.0 } else { 0.0 };
                     *f = a * *f + (1.0 - a) * km * (u - held);
                     *y = if *f >= u_on {
@@ -121,7 +153,10 @@ mod tests {
             asked += duty * period;
             given += on[0];
         }
-        assert!((asked - given).abs() <= min_on, "asked {asked}, given {given}");
+        assert!(
+            (asked - given).abs() <= min_on,
+            "asked {asked}, given {given}"
+        );
     }
 
     #[test]
@@ -136,7 +171,12 @@ mod tests {
     /// periods over the window), one below it never fires, and every pulse is whole periods.
     #[test]
     fn pwpf_follows_a_steady_duty_above_its_dead_band() {
-        let spec = ModulationSpec::Pwpf { km: 4.5, tau: 0.4, u_on: 0.45, u_off: 0.15 };
+        let spec = ModulationSpec::Pwpf {
+            km: 4.5,
+            tau: 0.4,
+            u_on: 0.45,
+            u_off: 0.15,
+        };
         let period = 0.1;
         for (duty, fires) in [(0.3, true), (0.6, true), (0.09, false)] {
             let mut m = Modulator::new(1, 0.01, spec);
@@ -151,7 +191,10 @@ mod tests {
             let mean = given / (n as f64 * period);
             if fires {
                 // The filter's steady mean f̄ = Km (u − ȳ) lies between the trigger levels.
-                assert!((mean - duty).abs() <= 0.45 / 4.5 + 1e-3, "duty {duty}: {mean}");
+                assert!(
+                    (mean - duty).abs() <= 0.45 / 4.5 + 1e-3,
+                    "duty {duty}: {mean}"
+                );
             } else {
                 assert_eq!(mean, 0.0);
             }

@@ -29,7 +29,9 @@
 //! used) and `P`'s attitude weights when a mode without an attitude target (detumble) starts.
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
+};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
@@ -46,7 +48,6 @@ use super::ActiveMode;
 use crate::error::{Error, Result};
 
 pub const MAX_HORIZON: usize = 200;
-
 
 /// The attitude law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -77,21 +78,40 @@ pub struct MpcSpec {
 /// much as a radian of error held for a period.
 impl Default for MpcSpec {
     fn default() -> Self {
-        MpcSpec { horizon: 20, attitude_weight: 1.0, rate_weight: 0.0, propellant_weight: 1e3, terminal_weight: 1.0 }
+        MpcSpec {
+            horizon: 20,
+            attitude_weight: 1.0,
+            rate_weight: 0.0,
+            propellant_weight: 1e3,
+            terminal_weight: 1.0,
+        }
     }
 }
 
 impl MpcSpec {
     pub fn validate(&self) -> Result<()> {
         if !(1..=MAX_HORIZON).contains(&self.horizon) {
-            return Err(Error::invalid("control.mpc.horizon", format!("must be from 1 to {MAX_HORIZON} control periods")));
+            return Err(Error::invalid(
+                "control.mpc.horizon",
+                format!("must be from 1 to {MAX_HORIZON} control periods"),
+            ));
         }
         if !(self.attitude_weight.is_finite() && self.attitude_weight > 0.0) {
-            return Err(Error::invalid("control.mpc.attitude_weight", "must be positive"));
+            return Err(Error::invalid(
+                "control.mpc.attitude_weight",
+                "must be positive",
+            ));
         }
-        for (name, w) in [("rate_weight", self.rate_weight), ("propellant_weight", self.propellant_weight), ("terminal_weight", self.terminal_weight)] {
+        for (name, w) in [
+            ("rate_weight", self.rate_weight),
+            ("propellant_weight", self.propellant_weight),
+            ("terminal_weight", self.terminal_weight),
+        ] {
             if !(w.is_finite() && w >= 0.0) {
-                return Err(Error::invalid(format!("control.mpc.{name}"), "must be zero or positive"));
+                return Err(Error::invalid(
+                    format!("control.mpc.{name}"),
+                    "must be zero or positive",
+                ));
             }
         }
         Ok(())
@@ -144,7 +164,15 @@ fn block(n: usize) -> usize {
 impl Mpc {
     /// `torques_b`, `forces_b`: each thruster's torque and force at full thrust; `flow`: its
     /// propellant flow, kg/s (or thrust without an Isp); `inertia_b` the inertia at the start.
-    pub fn new(spec: &MpcSpec, gains: &Gains, period: f64, torques_b: &[Vector3<f64>], forces_b: &[Vector3<f64>], flow: &[f64], inertia_b: &Matrix3<f64>) -> Result<Self> {
+    pub fn new(
+        spec: &MpcSpec,
+        gains: &Gains,
+        period: f64,
+        torques_b: &[Vector3<f64>],
+        forces_b: &[Vector3<f64>],
+        flow: &[f64],
+        inertia_b: &Matrix3<f64>,
+    ) -> Result<Self> {
         spec.validate()?;
         let (n, h, t) = (torques_b.len(), spec.horizon, period);
         if n == 0 {
@@ -155,7 +183,11 @@ impl Mpc {
         let eq_rows = 9 * h;
         let ineq_per = 2 * n + 6;
         let rows = eq_rows + h * ineq_per;
-        let force_scale = forces_b.iter().map(|f| f.amax()).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+        let force_scale = forces_b
+            .iter()
+            .map(|f| f.amax())
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
         let flow_max = flow.iter().cloned().fold(0.0, f64::max);
         let pulse = spec.propellant_weight * t * flow_max;
         let scale = if pulse > 0.0 { pulse } else { 1.0 };
@@ -177,8 +209,12 @@ impl Mpc {
                 c.push((ineq + n + i, -1.0, None));
             }
             for s in 0..3 {
-                cols[base + n + s].extend([(9 * k + 6 + s, 1.0, None), (ineq + 2 * n + s, -1.0, None)]);
-                cols[base + n + 3 + s].extend([(9 * k + 6 + s, -1.0, None), (ineq + 2 * n + 3 + s, -1.0, None)]);
+                cols[base + n + s]
+                    .extend([(9 * k + 6 + s, 1.0, None), (ineq + 2 * n + s, -1.0, None)]);
+                cols[base + n + 3 + s].extend([
+                    (9 * k + 6 + s, -1.0, None),
+                    (ineq + 2 * n + 3 + s, -1.0, None),
+                ]);
             }
             // x_{k+1}: +1 in its own step's dynamics; −A in the next step's.
             for s in 0..6 {
@@ -242,7 +278,10 @@ impl Mpc {
         for k in 0..h {
             b[eq_rows + k * ineq_per..eq_rows + k * ineq_per + n].fill(1.0);
         }
-        let cones = [SupportedConeT::ZeroConeT(eq_rows), SupportedConeT::NonnegativeConeT(h * ineq_per)];
+        let cones = [
+            SupportedConeT::ZeroConeT(eq_rows),
+            SupportedConeT::NonnegativeConeT(h * ineq_per),
+        ];
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
             .presolve_enable(false)
@@ -254,7 +293,8 @@ impl Mpc {
             .tol_feas(1e-6)
             .build()
             .map_err(|e| Error::invalid("control.mpc", format!("solver settings: {e}")))?;
-        let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings).map_err(|e| Error::invalid("control.mpc", format!("problem: {e}")))?;
+        let solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
+            .map_err(|e| Error::invalid("control.mpc", format!("problem: {e}")))?;
         let mut mpc = Mpc {
             n,
             horizon: h,
@@ -281,7 +321,9 @@ impl Mpc {
 
     /// Writes `A`'s input block, `−(T²/2, T) J⁻¹ τᵢ`, for the inertia `inertia_b`.
     fn set_inertia(&mut self, inertia_b: &Matrix3<f64>) -> Result<()> {
-        let inv = inertia_b.try_inverse().ok_or_else(|| Error::invalid("inertia_b", "must be invertible"))?;
+        let inv = inertia_b
+            .try_inverse()
+            .ok_or_else(|| Error::invalid("inertia_b", "must be invertible"))?;
         let t = self.period;
         for k in 0..self.horizon {
             for i in 0..self.n {
@@ -292,7 +334,9 @@ impl Mpc {
                 }
             }
         }
-        self.solver.update_A(&self.a_idx.iter().zip(self.a_val.iter())).map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
+        self.solver
+            .update_A(&self.a_idx.iter().zip(self.a_val.iter()))
+            .map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
         self.inertia_b = *inertia_b;
         Ok(())
     }
@@ -304,7 +348,11 @@ impl Mpc {
         let (qa, qr) = if attitude {
             (self.spec.attitude_weight, self.spec.rate_weight)
         } else {
-            (0.0, self.spec.rate_weight + self.spec.attitude_weight / self.gains.natural_frequency.powi(2))
+            (
+                0.0,
+                self.spec.rate_weight
+                    + self.spec.attitude_weight / self.gains.natural_frequency.powi(2),
+            )
         };
         let [p11, p12, p22] = cost_to_go(qa / self.period, qr / self.period, &self.gains, attitude);
         let tw = self.spec.terminal_weight;
@@ -321,7 +369,9 @@ impl Mpc {
                 m += 1;
             }
         }
-        self.solver.update_P(&self.p_idx.iter().zip(self.p_val.iter())).map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
+        self.solver
+            .update_P(&self.p_idx.iter().zip(self.p_val.iter()))
+            .map_err(|e| Error::invalid("control.mpc", format!("update: {e}")))?;
         self.attitude = attitude;
         Ok(())
     }
@@ -360,17 +410,30 @@ impl Mpc {
                 self.b[9 * k + 3 + s] = om;
             }
         }
-        self.solver.update_b(&self.b).map_err(|e| Error::IntegrationFailed { t: f64::NAN, reason: format!("mpc update: {e}") })?;
+        self.solver
+            .update_b(&self.b)
+            .map_err(|e| Error::IntegrationFailed {
+                t: f64::NAN,
+                reason: format!("mpc update: {e}"),
+            })?;
         self.solver.solve();
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
-            other => return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("model predictive control found no solution ({other:?})") }),
+            other => {
+                return Err(Error::IntegrationFailed {
+                    t: f64::NAN,
+                    reason: format!("model predictive control found no solution ({other:?})"),
+                })
+            }
         }
         for (d, x) in self.duty.iter_mut().zip(&self.solver.solution.x[..self.n]) {
             // Interior-point answers sit a hair inside (or, to the tolerance, outside) the
             // bounds: that is rounding; more is a wrong answer.
             if !(*x > -1e-5 && *x < 1.0 + 1e-5) {
-                return Err(Error::IntegrationFailed { t: f64::NAN, reason: format!("model predictive control gave a duty of {x}") });
+                return Err(Error::IntegrationFailed {
+                    t: f64::NAN,
+                    reason: format!("model predictive control gave a duty of {x}"),
+                });
             }
             *d = if *x < 1e-7 { 0.0 } else { x.min(1.0) };
         }
@@ -399,18 +462,38 @@ impl Mpc {
         let period = self.period;
         let target_b = |k: usize| match active.goal(t + k as f64 * period, r, v, q_eci_from_b) {
             Goal::Detumble => Vector3::zeros(),
-            Goal::Hold { omega_target_eci, .. } => q_eci_from_b.inverse_transform_vector(&omega_target_eci),
+            Goal::Hold {
+                omega_target_eci, ..
+            } => q_eci_from_b.inverse_transform_vector(&omega_target_eci),
         };
         let omega_t = omega_b - d_omega;
         let inv = inertia_b.try_inverse()?;
         let accel_b = -(inv * omega_b.cross(&(inertia_b * omega_b))) + omega_b.cross(&omega_t);
         // What the modulator owes (on-time asked, below the minimum pulse, to be fired with the
         // next asks) counts as given in the first period: asked again, it would be given twice.
-        let owed_b = inv * self.torques_b.iter().zip(owed).fold(Vector3::zeros(), |s, (tau, &o)| s + (o / self.period) * tau);
-        match self.solve(&theta, &d_omega, attitude, &accel_b, &owed_b, inertia_b, |k| target_b(k + 1) - target_b(k)) {
+        let owed_b = inv
+            * self
+                .torques_b
+                .iter()
+                .zip(owed)
+                .fold(Vector3::zeros(), |s, (tau, &o)| s + (o / self.period) * tau);
+        match self.solve(
+            &theta,
+            &d_omega,
+            attitude,
+            &accel_b,
+            &owed_b,
+            inertia_b,
+            |k| target_b(k + 1) - target_b(k),
+        ) {
             Ok(u) => {
                 duty.copy_from_slice(u);
-                Some(self.torques_b.iter().zip(duty.iter()).fold(Vector3::zeros(), |s, (tau, &d)| s + d * tau))
+                Some(
+                    self.torques_b
+                        .iter()
+                        .zip(duty.iter())
+                        .fold(Vector3::zeros(), |s, (tau, &d)| s + d * tau),
+                )
             }
             Err(_) => {
                 self.fallbacks += 1;

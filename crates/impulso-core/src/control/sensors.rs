@@ -32,12 +32,18 @@ pub struct SensorSpec {
 
 impl SensorSpec {
     pub fn validate(&self) -> Result<()> {
-        for (name, x) in [("control.sensors.attitude_noise", self.attitude_noise), ("control.sensors.rate_noise", self.rate_noise)] {
+        for (name, x) in [
+            ("control.sensors.attitude_noise", self.attitude_noise),
+            ("control.sensors.rate_noise", self.rate_noise),
+        ] {
             if !(x.is_finite() && x >= 0.0) {
                 return Err(Error::invalid(name, "must be at least 0"));
             }
         }
-        for (name, v) in [("control.sensors.attitude_bias", self.attitude_bias), ("control.sensors.rate_bias", self.rate_bias)] {
+        for (name, v) in [
+            ("control.sensors.attitude_bias", self.attitude_bias),
+            ("control.sensors.rate_bias", self.rate_bias),
+        ] {
             if !v.iter().all(|x| x.is_finite()) {
                 return Err(Error::invalid(name, "must be finite"));
             }
@@ -46,7 +52,11 @@ impl SensorSpec {
     }
 
     fn is_perfect(&self) -> bool {
-        *self == SensorSpec { seed: self.seed, ..SensorSpec::default() }
+        *self
+            == SensorSpec {
+                seed: self.seed,
+                ..SensorSpec::default()
+            }
     }
 }
 
@@ -58,7 +68,11 @@ pub struct Sensors {
 
 impl Sensors {
     pub fn new(spec: &SensorSpec) -> Self {
-        Sensors { spec: *spec, perfect: spec.is_perfect(), rng: ChaCha8Rng::seed_from_u64(spec.seed) }
+        Sensors {
+            spec: *spec,
+            perfect: spec.is_perfect(),
+            rng: ChaCha8Rng::seed_from_u64(spec.seed),
+        }
     }
 
     fn draw(&mut self, sigma: f64) -> Vector3<f64> {
@@ -70,13 +84,20 @@ impl Sensors {
     }
 
     /// The measured attitude and body rate for the true ones.
-    pub fn measure(&mut self, q_eci_from_b: &UnitQuaternion<f64>, omega_b: &Vector3<f64>) -> (UnitQuaternion<f64>, Vector3<f64>) {
+    pub fn measure(
+        &mut self,
+        q_eci_from_b: &UnitQuaternion<f64>,
+        omega_b: &Vector3<f64>,
+    ) -> (UnitQuaternion<f64>, Vector3<f64>) {
         if self.perfect {
             return (*q_eci_from_b, *omega_b);
         }
         let d_theta = Vector3::from(self.spec.attitude_bias) + self.draw(self.spec.attitude_noise);
         let d_omega = Vector3::from(self.spec.rate_bias) + self.draw(self.spec.rate_noise);
-        (q_eci_from_b * UnitQuaternion::from_scaled_axis(d_theta), omega_b + d_omega)
+        (
+            q_eci_from_b * UnitQuaternion::from_scaled_axis(d_theta),
+            omega_b + d_omega,
+        )
     }
 }
 
@@ -88,9 +109,17 @@ mod tests {
     fn perfect_sensors_see_the_truth_and_noisy_ones_repeat_with_their_seed() {
         let q = UnitQuaternion::from_euler_angles(0.1, 0.2, 0.3);
         let w = Vector3::new(0.01, -0.02, 0.03);
-        let mut perfect = Sensors::new(&SensorSpec { seed: 7, ..Default::default() });
+        let mut perfect = Sensors::new(&SensorSpec {
+            seed: 7,
+            ..Default::default()
+        });
         assert_eq!(perfect.measure(&q, &w), (q, w));
-        let spec = SensorSpec { attitude_noise: 1e-3, rate_noise: 1e-4, seed: 42, ..Default::default() };
+        let spec = SensorSpec {
+            attitude_noise: 1e-3,
+            rate_noise: 1e-4,
+            seed: 42,
+            ..Default::default()
+        };
         let (mut a, mut b) = (Sensors::new(&spec), Sensors::new(&spec));
         let mut c = Sensors::new(&SensorSpec { seed: 43, ..spec });
         let (qa, wa) = a.measure(&q, &w);
@@ -101,7 +130,12 @@ mod tests {
     /// The sample statistics of many draws match the asked bias and σ (to 4 standard errors).
     #[test]
     fn the_rate_error_has_the_asked_bias_and_sigma() {
-        let spec = SensorSpec { rate_noise: 2e-3, rate_bias: [1e-3, 0.0, -5e-4], seed: 1, ..Default::default() };
+        let spec = SensorSpec {
+            rate_noise: 2e-3,
+            rate_bias: [1e-3, 0.0, -5e-4],
+            seed: 1,
+            ..Default::default()
+        };
         let mut s = Sensors::new(&spec);
         let n = 20_000;
         let (mut sum, mut sq) = (Vector3::zeros(), Vector3::zeros());
@@ -113,8 +147,14 @@ mod tests {
         let mean = sum / n as f64;
         for k in 0..3 {
             let var = sq[k] / n as f64 - mean[k] * mean[k];
-            assert!((mean[k] - spec.rate_bias[k]).abs() < 4.0 * 2e-3 / (n as f64).sqrt(), "{mean}");
-            assert!((var.sqrt() / 2e-3 - 1.0).abs() < 4.0 / (2.0 * n as f64).sqrt(), "{var}");
+            assert!(
+                (mean[k] - spec.rate_bias[k]).abs() < 4.0 * 2e-3 / (n as f64).sqrt(),
+                "{mean}"
+            );
+            assert!(
+                (var.sqrt() / 2e-3 - 1.0).abs() < 4.0 / (2.0 * n as f64).sqrt(),
+                "{var}"
+            );
         }
     }
 }

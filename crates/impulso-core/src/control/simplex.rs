@@ -134,7 +134,9 @@ impl DualSimplex {
     fn refactor(&mut self) -> bool {
         let cols = self.cols;
         let bm = SMatrix::<f64, ROWS, ROWS>::from_fn(|i, k| self.a[i * cols + self.basis[k]]);
-        let Some(binv) = bm.try_inverse() else { return false };
+        let Some(binv) = bm.try_inverse() else {
+            return false;
+        };
         if !binv.iter().all(|v| v.is_finite()) {
             return false;
         }
@@ -156,7 +158,11 @@ impl DualSimplex {
         let cb = SVector::<f64, ROWS>::from_fn(|k, _| self.c[self.basis[k]]);
         let y = binv.transpose() * cb;
         for j in 0..cols {
-            self.d[j] = if self.is_basic[j] { 0.0 } else { self.c[j] - (0..ROWS).map(|k| y[k] * self.a[k * cols + j]).sum::<f64>() };
+            self.d[j] = if self.is_basic[j] {
+                0.0
+            } else {
+                self.c[j] - (0..ROWS).map(|k| y[k] * self.a[k * cols + j]).sum::<f64>()
+            };
         }
         self.since_refactor = 0;
         true
@@ -183,10 +189,22 @@ impl DualSimplex {
         let mut score = 0.0;
         for r in 0..ROWS {
             let (x, ub) = (self.xb[r], self.ub[self.basis[r]]);
-            let (infeas, up) = if x < -PRIMAL_TOL { (-x, false) } else if x > ub + PRIMAL_TOL { (x - ub, true) } else { continue };
+            let (infeas, up) = if x < -PRIMAL_TOL {
+                (-x, false)
+            } else if x > ub + PRIMAL_TOL {
+                (x - ub, true)
+            } else {
+                continue;
+            };
             let better = match best {
                 None => true,
-                Some((b, _)) => if bland { self.basis[r] < self.basis[b] } else { infeas > score },
+                Some((b, _)) => {
+                    if bland {
+                        self.basis[r] < self.basis[b]
+                    } else {
+                        infeas > score
+                    }
+                }
             };
             if better {
                 best = Some((r, up));
@@ -231,7 +249,9 @@ impl DualSimplex {
         }
         let mut best: Option<usize> = None;
         for j in (0..self.cols).filter(|&j| eligible(j)) {
-            if self.d[j].abs() / row[j].abs() <= bound && best.map_or(true, |b| row[j].abs() > row[b].abs()) {
+            if self.d[j].abs() / row[j].abs() <= bound
+                && best.map_or(true, |b| row[j].abs() > row[b].abs())
+            {
                 best = Some(j);
             }
         }
@@ -292,7 +312,9 @@ impl DualSimplex {
             if self.pivots >= self.max_pivots {
                 return Err(Failure::PivotLimit);
             }
-            let Some(q) = self.entering(r, up, bland) else { return Err(Failure::NoEntering) };
+            let Some(q) = self.entering(r, up, bland) else {
+                return Err(Failure::NoEntering);
+            };
             let leaving = self.basis[r];
             self.pivot(r, q);
             // The leaving column goes to the bound it violated.
@@ -319,7 +341,12 @@ impl DualSimplex {
         }
         let dnorm = self.c.iter().fold(1.0f64, |m, v| m.max(v.abs()));
         (0..cols).all(|j| {
-            self.is_basic[j] || if self.at_upper[j] { self.d[j] <= 10.0 * DUAL_TOL * dnorm } else { self.d[j] >= -10.0 * DUAL_TOL * dnorm }
+            self.is_basic[j]
+                || if self.at_upper[j] {
+                    self.d[j] <= 10.0 * DUAL_TOL * dnorm
+                } else {
+                    self.d[j] >= -10.0 * DUAL_TOL * dnorm
+                }
         })
     }
 }

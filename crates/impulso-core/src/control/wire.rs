@@ -72,13 +72,19 @@ pub fn parse_header(h: &[u8; HEADER]) -> Result<(u16, usize), WireError> {
     let kind = u16::from_le_bytes(h[6..8].try_into().unwrap());
     let length = u32::from_le_bytes(h[8..12].try_into().unwrap()) as usize;
     if magic != MAGIC {
-        return Err(WireError::Protocol(format!("not an impulso SIL message (magic {magic:#010x})")));
+        return Err(WireError::Protocol(format!(
+            "not an impulso SIL message (magic {magic:#010x})"
+        )));
     }
     if version != VERSION {
-        return Err(WireError::Protocol(format!("wire version {version}; this impulso speaks {VERSION}")));
+        return Err(WireError::Protocol(format!(
+            "wire version {version}; this impulso speaks {VERSION}"
+        )));
     }
     if length > MAX_PAYLOAD {
-        return Err(WireError::Protocol(format!("a {length}-byte payload is over the {MAX_PAYLOAD}-byte bound")));
+        return Err(WireError::Protocol(format!(
+            "a {length}-byte payload is over the {MAX_PAYLOAD}-byte bound"
+        )));
     }
     Ok((kind, length))
 }
@@ -86,15 +92,25 @@ pub fn parse_header(h: &[u8; HEADER]) -> Result<(u16, usize), WireError> {
 /// A COMMAND payload: (seq, on-times written into `on`).
 pub fn parse_command(payload: &[u8], on: &mut [f64]) -> Result<u64, WireError> {
     if payload.len() < 16 {
-        return Err(WireError::Protocol(format!("a COMMAND needs at least 16 bytes, got {}", payload.len())));
+        return Err(WireError::Protocol(format!(
+            "a COMMAND needs at least 16 bytes, got {}",
+            payload.len()
+        )));
     }
     let seq = u64::from_le_bytes(payload[0..8].try_into().unwrap());
     let n = u32::from_le_bytes(payload[8..12].try_into().unwrap()) as usize;
     if n != on.len() {
-        return Err(WireError::Protocol(format!("a COMMAND for {n} thrusters; the vehicle has {}", on.len())));
+        return Err(WireError::Protocol(format!(
+            "a COMMAND for {n} thrusters; the vehicle has {}",
+            on.len()
+        )));
     }
     if payload.len() != 16 + 8 * n {
-        return Err(WireError::Protocol(format!("a COMMAND for {n} thrusters is {} bytes, got {}", 16 + 8 * n, payload.len())));
+        return Err(WireError::Protocol(format!(
+            "a COMMAND for {n} thrusters is {} bytes, got {}",
+            16 + 8 * n,
+            payload.len()
+        )));
     }
     for (k, o) in on.iter_mut().enumerate() {
         let at = 16 + 8 * k;
@@ -138,7 +154,9 @@ mod tests {
         assert_eq!(parse_command(&buf, &mut on).unwrap(), 7);
         assert_eq!(on, [0.01, 0.0]);
         let mut three = [0.0; 3];
-        assert!(matches!(parse_command(&buf, &mut three), Err(WireError::Protocol(m)) if m.contains("3")));
+        assert!(
+            matches!(parse_command(&buf, &mut three), Err(WireError::Protocol(m)) if m.contains("3"))
+        );
         msg[0] = 0;
         assert!(read_message(&mut io::Cursor::new(msg), &mut buf).is_err());
     }

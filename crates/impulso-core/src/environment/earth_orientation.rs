@@ -68,19 +68,33 @@ pub struct Orientation {
 
 impl Orientation {
     /// An inertial (GCRF) state in ITRF: position, and velocity relative to the rotating Earth.
-    pub fn state_itrf(&self, r_gcrf: &Vector3<f64>, v_gcrf: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+    pub fn state_itrf(
+        &self,
+        r_gcrf: &Vector3<f64>,
+        v_gcrf: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
         let dcm_tirs_from_gcrf = self.dcm_itrf_from_tirs.transpose() * self.dcm_itrf_from_gcrf;
         let r_tirs = dcm_tirs_from_gcrf * r_gcrf;
         // v_tirs = C v − ω × r_tirs, ω along the CIP (TIRS z).
-        let v_tirs = dcm_tirs_from_gcrf * v_gcrf - Vector3::new(-self.omega * r_tirs.y, self.omega * r_tirs.x, 0.0);
-        (self.dcm_itrf_from_tirs * r_tirs, self.dcm_itrf_from_tirs * v_tirs)
+        let v_tirs = dcm_tirs_from_gcrf * v_gcrf
+            - Vector3::new(-self.omega * r_tirs.y, self.omega * r_tirs.x, 0.0);
+        (
+            self.dcm_itrf_from_tirs * r_tirs,
+            self.dcm_itrf_from_tirs * v_tirs,
+        )
     }
 
     /// An Earth-fixed (ITRF) state in GCRF: the inverse of [`Orientation::state_itrf`].
-    pub fn state_gcrf(&self, r_itrf: &Vector3<f64>, v_itrf: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
-        let dcm_gcrf_from_tirs = (self.dcm_itrf_from_tirs.transpose() * self.dcm_itrf_from_gcrf).transpose();
+    pub fn state_gcrf(
+        &self,
+        r_itrf: &Vector3<f64>,
+        v_itrf: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let dcm_gcrf_from_tirs =
+            (self.dcm_itrf_from_tirs.transpose() * self.dcm_itrf_from_gcrf).transpose();
         let r_tirs = self.dcm_itrf_from_tirs.transpose() * r_itrf;
-        let v_tirs = self.dcm_itrf_from_tirs.transpose() * v_itrf + Vector3::new(-self.omega * r_tirs.y, self.omega * r_tirs.x, 0.0);
+        let v_tirs = self.dcm_itrf_from_tirs.transpose() * v_itrf
+            + Vector3::new(-self.omega * r_tirs.y, self.omega * r_tirs.x, 0.0);
         (dcm_gcrf_from_tirs * r_tirs, dcm_gcrf_from_tirs * v_tirs)
     }
 }
@@ -101,7 +115,17 @@ pub fn dcm_cirs_from_gcrs(x: f64, y: f64, s: f64) -> Matrix3<f64> {
     let cos_d = (1.0 - x * x - y * y).sqrt();
     let a = 1.0 / (1.0 + cos_d);
     // Eq. 5.10 is Q = M R3(s), GCRS ← CIRS: its transpose is R3(−s) Mᵀ.
-    let m_t = Matrix3::new(1.0 - a * x * x, -a * x * y, -x, -a * x * y, 1.0 - a * y * y, -y, x, y, 1.0 - a * (x * x + y * y));
+    let m_t = Matrix3::new(
+        1.0 - a * x * x,
+        -a * x * y,
+        -x,
+        -a * x * y,
+        1.0 - a * y * y,
+        -y,
+        x,
+        y,
+        1.0 - a * (x * x + y * y),
+    );
     let (ss, cs) = small_sin_cos(-s);
     Matrix3::new(cs, ss, 0.0, -ss, cs, 0.0, 0.0, 0.0, 1.0) * m_t
 }
@@ -122,13 +146,27 @@ pub fn dcm_itrf_from_tirs(xp: f64, yp: f64, sp: f64) -> Matrix3<f64> {
 fn small_sin_cos(x: f64) -> (f64, f64) {
     debug_assert!(x.abs() <= 1e-3);
     let x2 = x * x;
-    (x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)), 1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0)))
+    (
+        x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0)),
+        1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0)),
+    )
 }
 
 impl EarthOrientation {
     pub fn new(spec: &EarthOrientationSpec, duration: f64) -> Result<Self> {
         spec.validate(duration)?;
-        let rows = (0..spec.x.len()).map(|k| [spec.x[k], spec.y[k], spec.s[k], spec.ut1_minus_tt[k], spec.xp[k], spec.yp[k]]).collect();
+        let rows = (0..spec.x.len())
+            .map(|k| {
+                [
+                    spec.x[k],
+                    spec.y[k],
+                    spec.s[k],
+                    spec.ut1_minus_tt[k],
+                    spec.xp[k],
+                    spec.yp[k],
+                ]
+            })
+            .collect();
         Ok(EarthOrientation {
             whole_days: spec.tt0_days[0],
             day_fraction: spec.tt0_days[1],
@@ -149,7 +187,12 @@ impl EarthOrientation {
         let w = dcm_itrf_from_tirs(v(XP), v(YP), sp);
         let dcm_itrf_from_gcrf = w * r3(era) * dcm_cirs_from_gcrs(v(X), v(Y), v(S));
         let omega = ERA_RATE * (1.0 + st.rate_of(&self.rows, UT1_MINUS_TT));
-        Orientation { dcm_itrf_from_gcrf, dcm_itrf_from_tirs: w, omega, era }
+        Orientation {
+            dcm_itrf_from_gcrf,
+            dcm_itrf_from_tirs: w,
+            omega,
+            era,
+        }
     }
 }
 
@@ -159,11 +202,23 @@ impl EarthOrientationSpec {
         let f = "earth_orientation";
         let n = self.x.len();
         if !(POINTS..=MAX_NODES).contains(&n) {
-            return Err(Error::invalid(format!("{f}.x"), format!("needs {POINTS} to {MAX_NODES} nodes (got {n})")));
+            return Err(Error::invalid(
+                format!("{f}.x"),
+                format!("needs {POINTS} to {MAX_NODES} nodes (got {n})"),
+            ));
         }
-        for (name, col) in [("y", &self.y), ("s", &self.s), ("ut1_minus_tt", &self.ut1_minus_tt), ("xp", &self.xp), ("yp", &self.yp)] {
+        for (name, col) in [
+            ("y", &self.y),
+            ("s", &self.s),
+            ("ut1_minus_tt", &self.ut1_minus_tt),
+            ("xp", &self.xp),
+            ("yp", &self.yp),
+        ] {
             if col.len() != n {
-                return Err(Error::invalid(format!("{f}.{name}"), format!("must have as many nodes as x ({n}; got {})", col.len())));
+                return Err(Error::invalid(
+                    format!("{f}.{name}"),
+                    format!("must have as many nodes as x ({n}; got {})", col.len()),
+                ));
             }
         }
         // Bounds a factor of ten or more beyond any value from 1900 to 2200 (X, Y < 0.012 rad;
@@ -179,25 +234,40 @@ impl EarthOrientationSpec {
         for (name, col, bound) in bounds {
             for (k, &value) in col.iter().enumerate() {
                 if !(value.abs() <= bound) {
-                    return Err(Error::invalid(format!("{f}.{name}[{k}]"), format!("must be a finite number within ±{bound:e}")));
+                    return Err(Error::invalid(
+                        format!("{f}.{name}[{k}]"),
+                        format!("must be a finite number within ±{bound:e}"),
+                    ));
                 }
             }
         }
         let [whole, fraction] = self.tt0_days;
         if !(whole.abs() <= 1e6 && whole.fract() == 0.0) {
-            return Err(Error::invalid(format!("{f}.tt0_days[0]"), "must be a whole number of days within ±1e6"));
+            return Err(Error::invalid(
+                format!("{f}.tt0_days[0]"),
+                "must be a whole number of days within ±1e6",
+            ));
         }
         if !(0.0..1.0).contains(&fraction) {
-            return Err(Error::invalid(format!("{f}.tt0_days[1]"), "must be a day fraction, 0 <= f < 1"));
+            return Err(Error::invalid(
+                format!("{f}.tt0_days[1]"),
+                "must be a day fraction, 0 <= f < 1",
+            ));
         }
         if !(self.step.is_finite() && self.step > 0.0) {
-            return Err(Error::invalid(format!("{f}.step"), "must be a finite number greater than 0"));
+            return Err(Error::invalid(
+                format!("{f}.step"),
+                "must be a finite number greater than 0",
+            ));
         }
         let last = self.t_first + (n - 1) as f64 * self.step;
         if !(self.t_first.is_finite() && self.t_first <= 0.0 && last >= duration) {
             return Err(Error::invalid(
                 format!("{f}.t_first"),
-                format!("the nodes ({} to {last} s) must cover the run (0 to {duration} s)", self.t_first),
+                format!(
+                    "the nodes ({} to {last} s) must cover the run (0 to {duration} s)",
+                    self.t_first
+                ),
             ));
         }
         Ok(())
@@ -212,7 +282,10 @@ mod tests {
     fn small_angles_take_their_series() {
         for &x in &[0.0, 1e-9, -3e-6, 1e-4, -1e-3] {
             let (s, c) = small_sin_cos(x);
-            assert!((s - x.sin()).abs() <= 1e-19 && (c - x.cos()).abs() <= 2e-16, "{x}");
+            assert!(
+                (s - x.sin()).abs() <= 1e-19 && (c - x.cos()).abs() <= 2e-16,
+                "{x}"
+            );
         }
         let w = dcm_itrf_from_tirs(2e-6, -1.5e-6, 1e-10);
         assert!((w - r1(1.5e-6) * r2(-2e-6) * r3(1e-10)).abs().max() < 1e-16);
@@ -242,12 +315,17 @@ mod tests {
     #[test]
     fn state_itrf_and_state_gcrf_are_inverses() {
         let o = Orientation {
-            dcm_itrf_from_gcrf: dcm_itrf_from_tirs(1e-6, 2e-6, 0.0) * r3(1.3) * dcm_cirs_from_gcrs(1e-3, 2e-4, 1e-8),
+            dcm_itrf_from_gcrf: dcm_itrf_from_tirs(1e-6, 2e-6, 0.0)
+                * r3(1.3)
+                * dcm_cirs_from_gcrs(1e-3, 2e-4, 1e-8),
             dcm_itrf_from_tirs: dcm_itrf_from_tirs(1e-6, 2e-6, 0.0),
             omega: ERA_RATE,
             era: 1.3,
         };
-        let (r, v) = (Vector3::new(7e6, -1e6, 2e6), Vector3::new(100.0, 7.5e3, -300.0));
+        let (r, v) = (
+            Vector3::new(7e6, -1e6, 2e6),
+            Vector3::new(100.0, 7.5e3, -300.0),
+        );
         let (ri, vi) = o.state_itrf(&r, &v);
         let (r2_, v2) = o.state_gcrf(&ri, &vi);
         assert!((r2_ - r).norm() < 1e-8 && (v2 - v).norm() < 1e-11);

@@ -47,7 +47,11 @@ pub fn itrf_from_geodetic(lat: f64, lon: f64, height: f64) -> Vector3<f64> {
     let (so, co) = lon.sin_cos();
     // Radius of curvature in the prime vertical.
     let n = WGS84_A / (1.0 - WGS84_E2 * sl * sl).sqrt();
-    Vector3::new((n + height) * cl * co, (n + height) * cl * so, (n * (1.0 - WGS84_E2) + height) * sl)
+    Vector3::new(
+        (n + height) * cl * co,
+        (n + height) * cl * so,
+        (n * (1.0 - WGS84_E2) + height) * sl,
+    )
 }
 
 #[cfg(test)]
@@ -57,12 +61,23 @@ mod tests {
     fn round_trip(lat_deg: f64, lon_deg: f64, h: f64) {
         let r = itrf_from_geodetic(lat_deg.to_radians(), lon_deg.to_radians(), h);
         let (lat, lon, h2) = geodetic_from_itrf(&r);
-        assert!((lat.to_degrees() - lat_deg).abs() < 1e-9, "lat {lat_deg} {lon_deg} {h}: {}", lat.to_degrees());
+        assert!(
+            (lat.to_degrees() - lat_deg).abs() < 1e-9,
+            "lat {lat_deg} {lon_deg} {h}: {}",
+            lat.to_degrees()
+        );
         if lat_deg.abs() < 90.0 {
             let dl = (lon.to_degrees() - lon_deg + 540.0).rem_euclid(360.0) - 180.0;
-            assert!(dl.abs() < 1e-9, "lon {lat_deg} {lon_deg} {h}: {}", lon.to_degrees());
+            assert!(
+                dl.abs() < 1e-9,
+                "lon {lat_deg} {lon_deg} {h}: {}",
+                lon.to_degrees()
+            );
         }
-        assert!((h2 - h).abs() < 1e-6, "height {lat_deg} {lon_deg} {h}: {h2}");
+        assert!(
+            (h2 - h).abs() < 1e-6,
+            "height {lat_deg} {lon_deg} {h}: {h2}"
+        );
     }
 
     #[test]
@@ -77,7 +92,9 @@ mod tests {
         // A fixed-seed linear congruential generator: random points, reproducibly.
         let mut s: u64 = 0x2545_f491_4f6c_dd1d;
         let mut next = || {
-            s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            s = s
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (s >> 11) as f64 / (1u64 << 53) as f64
         };
         for _ in 0..10_000 {
@@ -89,9 +106,16 @@ mod tests {
     #[test]
     fn a_point_on_the_pole_and_on_the_equator() {
         let (lat, _, h) = geodetic_from_itrf(&Vector3::new(0.0, 0.0, 6356752.314245 + 100.0));
-        assert!((lat - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && (h - 100.0).abs() < 1e-6, "{h}");
+        assert!(
+            (lat - std::f64::consts::FRAC_PI_2).abs() < 1e-15 && (h - 100.0).abs() < 1e-6,
+            "{h}"
+        );
         let (lat, lon, h) = geodetic_from_itrf(&Vector3::new(0.0, -(WGS84_A + 5.0), 0.0));
-        assert!(lat.abs() < 1e-15 && (lon + std::f64::consts::FRAC_PI_2).abs() < 1e-15 && (h - 5.0).abs() < 1e-8);
+        assert!(
+            lat.abs() < 1e-15
+                && (lon + std::f64::consts::FRAC_PI_2).abs() < 1e-15
+                && (h - 5.0).abs() < 1e-8
+        );
     }
 
     #[test]
@@ -101,8 +125,16 @@ mod tests {
         // h_ellp = 5085.22 km, to within one unit of each printed last digit (the book's
         // iteration stops there: the exact latitude is 34.35249515°, which ERFA's gc2gd gives too).
         let (lat, lon, h) = geodetic_from_itrf(&Vector3::new(6524.834e3, 6862.875e3, 6448.296e3));
-        assert!((lat.to_degrees() - 34.352496).abs() < 1e-6, "{}", lat.to_degrees());
-        assert!((lon.to_degrees() - 46.4464).abs() < 5e-5, "{}", lon.to_degrees());
+        assert!(
+            (lat.to_degrees() - 34.352496).abs() < 1e-6,
+            "{}",
+            lat.to_degrees()
+        );
+        assert!(
+            (lon.to_degrees() - 46.4464).abs() < 5e-5,
+            "{}",
+            lon.to_degrees()
+        );
         assert!((h / 1e3 - 5085.22).abs() < 5e-3, "{}", h / 1e3);
     }
 }

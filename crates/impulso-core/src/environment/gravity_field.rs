@@ -57,12 +57,20 @@ fn parse_gfc(text: &str) -> Model {
             s[tri(n, m)] = number(w[4]);
         }
     }
-    Model { gm: gm.expect("earth_gravity_constant"), radius: radius.expect("radius"), degree, c, s }
+    Model {
+        gm: gm.expect("earth_gravity_constant"),
+        radius: radius.expect("radius"),
+        degree,
+        c,
+        s,
+    }
 }
 
 /// A number in Fortran's notation too (`1.0d0`).
 fn number(text: &str) -> f64 {
-    text.replace(['d', 'D'], "e").parse().unwrap_or_else(|_| panic!("not a number in the field's file: {text}"))
+    text.replace(['d', 'D'], "e")
+        .parse()
+        .unwrap_or_else(|_| panic!("not a number in the field's file: {text}"))
 }
 
 fn egm2008() -> &'static Model {
@@ -87,10 +95,24 @@ impl GravityField {
     pub fn named(name: &str, degree: usize, order: usize) -> Result<GravityField> {
         let model = match name {
             "egm2008" => egm2008(),
-            _ => return Err(Error::invalid("environment.gravity.field", format!("unknown field '{name}': the fields are {}", FIELDS.join(", ")))),
+            _ => {
+                return Err(Error::invalid(
+                    "environment.gravity.field",
+                    format!(
+                        "unknown field '{name}': the fields are {}",
+                        FIELDS.join(", ")
+                    ),
+                ))
+            }
         };
         if degree > model.degree {
-            return Err(Error::invalid("environment.gravity.degree", format!("{degree} is above {}, the degree {name} is shipped to", model.degree)));
+            return Err(Error::invalid(
+                "environment.gravity.degree",
+                format!(
+                    "{degree} is above {}, the degree {name} is shipped to",
+                    model.degree
+                ),
+            ));
         }
         GravityField::from_normalised(model.gm, model.radius, degree, order, &model.c, &model.s)
     }
@@ -98,24 +120,57 @@ impl GravityField {
     /// A field from its GM (m³/s²), reference radius (m) and fully normalised coefficients,
     /// triangular and degree-major (`(n, m)` at `n(n+1)/2 + m`, C̄₀₀ = 1 for the central term),
     /// truncated to `degree` (2..=120) and `order` (≤ degree).
-    pub fn from_normalised(gm: f64, radius: f64, degree: usize, order: usize, c: &[f64], s: &[f64]) -> Result<GravityField> {
+    pub fn from_normalised(
+        gm: f64,
+        radius: f64,
+        degree: usize,
+        order: usize,
+        c: &[f64],
+        s: &[f64],
+    ) -> Result<GravityField> {
         if degree < 2 {
-            return Err(Error::invalid("environment.gravity.degree", format!("{degree} is below 2: the point mass alone is the two-body model")));
+            return Err(Error::invalid(
+                "environment.gravity.degree",
+                format!("{degree} is below 2: the point mass alone is the two-body model"),
+            ));
         }
         if degree > MAX_DEGREE {
-            return Err(Error::invalid("environment.gravity.degree", format!("{degree} is above {MAX_DEGREE}, the highest degree supported")));
+            return Err(Error::invalid(
+                "environment.gravity.degree",
+                format!("{degree} is above {MAX_DEGREE}, the highest degree supported"),
+            ));
         }
         if order > degree {
-            return Err(Error::invalid("environment.gravity.order", format!("{order} is above the degree, {degree}")));
+            return Err(Error::invalid(
+                "environment.gravity.order",
+                format!("{order} is above the degree, {degree}"),
+            ));
         }
         let size = tri(degree, degree) + 1;
         if c.len() < size || s.len() < size {
-            return Err(Error::invalid("environment.gravity.field", format!("degree {degree} needs {size} coefficients C̄ and S̄, given {} and {}", c.len(), s.len())));
+            return Err(Error::invalid(
+                "environment.gravity.field",
+                format!(
+                    "degree {degree} needs {size} coefficients C̄ and S̄, given {} and {}",
+                    c.len(),
+                    s.len()
+                ),
+            ));
         }
-        if !(gm.is_finite() && gm > 0.0 && radius.is_finite() && radius > 0.0) || c[..size].iter().chain(&s[..size]).any(|x| !x.is_finite()) {
-            return Err(Error::invalid("environment.gravity.field", "GM and R must be positive and every coefficient finite"));
+        if !(gm.is_finite() && gm > 0.0 && radius.is_finite() && radius > 0.0)
+            || c[..size].iter().chain(&s[..size]).any(|x| !x.is_finite())
+        {
+            return Err(Error::invalid(
+                "environment.gravity.field",
+                "GM and R must be positive and every coefficient finite",
+            ));
         }
-        Ok(GravityField { gm, radius, c20: c[tri(2, 0)], series: Series::new(degree, order, c, s) })
+        Ok(GravityField {
+            gm,
+            radius,
+            c20: c[tri(2, 0)],
+            series: Series::new(degree, order, c, s),
+        })
     }
 
     pub fn gm(&self) -> f64 {
@@ -167,7 +222,13 @@ impl GravityField {
 /// `pole`, 1/s², in the axes of `r`. With `r̂ = r/|r|`, `s = pole·r̂`, `K = −3/2 J2 μ R²/|r|⁵`,
 /// differentiating `a = −μ r/|r|³ + K [(1 − 5s²) r + 2 (pole·r) pole]` (Vallado eq. 8-30):
 /// `G = μ/|r|³ (3 r̂r̂ᵀ − 1) + K [(1 − 5s²) 1 + (35s² − 5) r̂r̂ᵀ − 10 s (r̂ poleᵀ + pole r̂ᵀ) + 2 pole poleᵀ]`.
-pub fn gradient_point_mass_j2(gm: f64, radius: f64, j2: f64, pole: &Vector3<f64>, r: &Vector3<f64>) -> Matrix3<f64> {
+pub fn gradient_point_mass_j2(
+    gm: f64,
+    radius: f64,
+    j2: f64,
+    pole: &Vector3<f64>,
+    r: &Vector3<f64>,
+) -> Matrix3<f64> {
     let inv_r = 1.0 / r.norm();
     let u = r * inv_r;
     let s = pole.dot(&u);
@@ -175,7 +236,10 @@ pub fn gradient_point_mass_j2(gm: f64, radius: f64, j2: f64, pole: &Vector3<f64>
     let k = -1.5 * j2 * gm * radius * radius * inv_r3 * inv_r * inv_r;
     let uu = u * u.transpose();
     let up = u * pole.transpose();
-    Matrix3::identity() * (k * (1.0 - 5.0 * s * s) - gm * inv_r3) + uu * (3.0 * gm * inv_r3 + k * (35.0 * s * s - 5.0)) - (up + up.transpose()) * (10.0 * k * s) + pole * pole.transpose() * (2.0 * k)
+    Matrix3::identity() * (k * (1.0 - 5.0 * s * s) - gm * inv_r3)
+        + uu * (3.0 * gm * inv_r3 + k * (35.0 * s * s - 5.0))
+        - (up + up.transpose()) * (10.0 * k * s)
+        + pole * pole.transpose() * (2.0 * k)
 }
 
 /// The torque, N·m, that a gravity gradient `g` (1/s²) exerts on a rigid body of inertia
@@ -187,7 +251,11 @@ pub fn gradient_point_mass_j2(gm: f64, radius: f64, j2: f64, pole: &Vector3<f64>
 pub fn torque_of_gradient(g: &Matrix3<f64>, inertia: &Matrix3<f64>) -> Vector3<f64> {
     let gi = g * inertia;
     // −εᵢⱼₖ Mₖⱼ = M_jk − M_kj over the cyclic (i, j, k).
-    Vector3::new(gi[(1, 2)] - gi[(2, 1)], gi[(2, 0)] - gi[(0, 2)], gi[(0, 1)] - gi[(1, 0)])
+    Vector3::new(
+        gi[(1, 2)] - gi[(2, 1)],
+        gi[(2, 0)] - gi[(0, 2)],
+        gi[(0, 1)] - gi[(1, 0)],
+    )
 }
 
 #[cfg(test)]
@@ -212,11 +280,28 @@ mod tests {
             Err(Error::InvalidSpec { field, .. }) => field,
             _ => panic!("accepted"),
         };
-        assert_eq!(field(GravityField::named("egm2008", 121, 0)), "environment.gravity.degree");
-        assert_eq!(field(GravityField::named("egm2008", 1, 0)), "environment.gravity.degree");
-        assert_eq!(field(GravityField::named("egm2008", 10, 11)), "environment.gravity.order");
-        assert_eq!(field(GravityField::named("jgm3", 10, 10)), "environment.gravity.field");
-        assert_eq!(field(GravityField::from_normalised(1.0, 1.0, 3, 3, &[1.0; 9], &[0.0; 9])), "environment.gravity.field");
+        assert_eq!(
+            field(GravityField::named("egm2008", 121, 0)),
+            "environment.gravity.degree"
+        );
+        assert_eq!(
+            field(GravityField::named("egm2008", 1, 0)),
+            "environment.gravity.degree"
+        );
+        assert_eq!(
+            field(GravityField::named("egm2008", 10, 11)),
+            "environment.gravity.order"
+        );
+        assert_eq!(
+            field(GravityField::named("jgm3", 10, 10)),
+            "environment.gravity.field"
+        );
+        assert_eq!(
+            field(GravityField::from_normalised(
+                1.0, 1.0, 3, 3, &[1.0; 9], &[0.0; 9]
+            )),
+            "environment.gravity.field"
+        );
         assert!(GravityField::named("egm2008", 120, 120).is_ok());
     }
 
@@ -226,7 +311,9 @@ mod tests {
         let g = Matrix3::new(1.0, 0.2, -0.3, 0.2, -2.0, 0.5, -0.3, 0.5, 1.0);
         let i = Matrix3::new(3.0, 0.1, 0.2, 0.1, 2.0, -0.4, 0.2, -0.4, 1.0);
         let gi = g * i;
-        let eps = |i: usize, j: usize, k: usize| ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32)) as f64 / 2.0;
+        let eps = |i: usize, j: usize, k: usize| {
+            ((i as i32 - j as i32) * (j as i32 - k as i32) * (k as i32 - i as i32)) as f64 / 2.0
+        };
         let mut expect = Vector3::zeros();
         for a in 0..3 {
             for b in 0..3 {
@@ -235,6 +322,9 @@ mod tests {
                 }
             }
         }
-        assert!((torque_of_gradient(&g, &i) - expect).norm() < 1e-15, "{expect}");
+        assert!(
+            (torque_of_gradient(&g, &i) - expect).norm() < 1e-15,
+            "{expect}"
+        );
     }
 }

@@ -45,8 +45,8 @@ impl Stencil {
         let centre = x.floor() - (POINTS / 2 - 1) as f64;
         let first = centre.clamp(0.0, (len - POINTS) as f64) as usize;
         let u = x - first as f64; // position within the stencil, in steps
-        // ℓ_a(u) = ∏_{b≠a} (u − b) / (a − b) from prefix and suffix products (with their
-        // derivatives, by the product rule): no division by u − a, so exact at the nodes.
+                                  // ℓ_a(u) = ∏_{b≠a} (u − b) / (a − b) from prefix and suffix products (with their
+                                  // derivatives, by the product rule): no division by u − a, so exact at the nodes.
         let mut before = [(1.0, 0.0); POINTS]; // ∏_{b<a} (u − b) and its derivative
         for a in 1..POINTS {
             let (p, dp) = before[a - 1];
@@ -70,7 +70,11 @@ impl Stencil {
     /// The interpolated value of column `column` of `rows`.
     pub fn value_of<const C: usize>(&self, rows: &[[f64; C]], column: usize) -> f64 {
         let mut sum = 0.0;
-        for (w, row) in self.value.iter().zip(&rows[self.first..self.first + POINTS]) {
+        for (w, row) in self
+            .value
+            .iter()
+            .zip(&rows[self.first..self.first + POINTS])
+        {
             sum += w * row[column];
         }
         sum
@@ -92,14 +96,26 @@ mod tests {
 
     #[test]
     fn reproduces_a_polynomial_of_degree_seven_and_its_derivative() {
-        let f = |t: f64| 1.0 + t * (0.5 + t * (-0.25 + t * (1e-2 + t * (1e-3 + t * (-1e-4 + t * (1e-5 + t * 1e-6))))));
-        let df = |t: f64| 0.5 + t * (-0.5 + t * (3e-2 + t * (4e-3 + t * (-5e-4 + t * (6e-5 + t * 7e-6)))));
+        let f = |t: f64| {
+            1.0 + t
+                * (0.5
+                    + t * (-0.25 + t * (1e-2 + t * (1e-3 + t * (-1e-4 + t * (1e-5 + t * 1e-6))))))
+        };
+        let df = |t: f64| {
+            0.5 + t * (-0.5 + t * (3e-2 + t * (4e-3 + t * (-5e-4 + t * (6e-5 + t * 7e-6)))))
+        };
         let (t_first, step) = (-2.0, 0.5);
         let rows: Vec<[f64; 1]> = (0..20).map(|k| [f(t_first + k as f64 * step)]).collect();
         for &t in &[-2.0, -1.3, 0.0, 0.25, 3.3, 7.49, 7.5] {
             let s = Stencil::at(t, t_first, step, rows.len());
-            assert!((s.value_of(&rows, 0) - f(t)).abs() < 1e-12 * f(t).abs().max(1.0), "{t}");
-            assert!((s.rate_of(&rows, 0) - df(t)).abs() < 1e-10 * df(t).abs().max(1.0), "{t}");
+            assert!(
+                (s.value_of(&rows, 0) - f(t)).abs() < 1e-12 * f(t).abs().max(1.0),
+                "{t}"
+            );
+            assert!(
+                (s.rate_of(&rows, 0) - df(t)).abs() < 1e-10 * df(t).abs().max(1.0),
+                "{t}"
+            );
         }
     }
 

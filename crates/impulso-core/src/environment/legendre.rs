@@ -95,11 +95,20 @@ impl Series {
                     ((k * (nf + 1.0) * (nf + 2.0) * 0.5).sqrt(), 0.0)
                 } else {
                     let fp = 0.5 * (k * (nf + mf + 1.0) * (nf + mf + 2.0)).sqrt();
-                    let fm = 0.5 * (k * (nf - mf + 1.0) * (nf - mf + 2.0) * if m == 1 { 2.0 } else { 1.0 }).sqrt();
+                    let fm = 0.5
+                        * (k * (nf - mf + 1.0) * (nf - mf + 2.0) * if m == 1 { 2.0 } else { 1.0 })
+                            .sqrt();
                     (fp, fm)
                 };
                 let (c, s) = (c[tri(n, m)], s[tri(n, m)]);
-                terms.push(Term { cp: c * fp, sp: s * fp, cm: c * fm, sm: s * fm, cz: c * fz, sz: s * fz });
+                terms.push(Term {
+                    cp: c * fp,
+                    sp: s * fp,
+                    cm: c * fm,
+                    sm: s * fm,
+                    cz: c * fz,
+                    sz: s * fz,
+                });
                 cs.push([c, s]);
             }
         }
@@ -111,7 +120,13 @@ impl Series {
             for n in m + 1..=degree + 1 {
                 let (nf, mf) = (n as f64, m as f64);
                 let a = ((2.0 * nf - 1.0) * (2.0 * nf + 1.0) / ((nf - mf) * (nf + mf))).sqrt();
-                let b = if n >= m + 2 { ((2.0 * nf + 1.0) * (nf + mf - 1.0) * (nf - mf - 1.0) / ((2.0 * nf - 3.0) * (nf - mf) * (nf + mf))).sqrt() } else { 0.0 };
+                let b = if n >= m + 2 {
+                    ((2.0 * nf + 1.0) * (nf + mf - 1.0) * (nf - mf - 1.0)
+                        / ((2.0 * nf - 3.0) * (nf - mf) * (nf + mf)))
+                        .sqrt()
+                } else {
+                    0.0
+                };
                 rec.push([a, b]);
             }
         }
@@ -123,7 +138,16 @@ impl Series {
                 _ => ((2.0 * m as f64 + 1.0) / (2.0 * m as f64)).sqrt(),
             })
             .collect();
-        Series { degree, order, terms, cs, col_term, rec, col_rec, sectoral }
+        Series {
+            degree,
+            order,
+            terms,
+            cs,
+            col_term,
+            rec,
+            col_rec,
+            sectoral,
+        }
     }
 
     pub fn degree(&self) -> usize {
@@ -169,24 +193,45 @@ impl Series {
             if m == 0 {
                 central = cs[0][0] * v0[0];
             }
-            for ([c, s], (v, w)) in cs[first..].iter().zip(v0[m + first..].iter().zip(&w0[m + first..])) {
+            for ([c, s], (v, w)) in cs[first..]
+                .iter()
+                .zip(v0[m + first..].iter().zip(&w0[m + first..]))
+            {
                 sum += c * v + s * w;
             }
         });
         sum + central
     }
 
-    fn gradient_with<const L: usize>(&self, radius: f64, r: &Vector3<f64>, skip: usize) -> Vector3<f64> {
+    fn gradient_with<const L: usize>(
+        &self,
+        radius: f64,
+        r: &Vector3<f64>,
+        skip: usize,
+    ) -> Vector3<f64> {
         let (mut v, mut w) = ([[0.0; L]; SLOTS], [[0.0; L]; SLOTS]);
         let [x, y, z, rr] = self.start(radius, r, &mut v, &mut w);
         // Order 0; row n uses the functions of degree n + 1. The central term is added last
         // (see `value`).
         let terms = &self.terms[self.col_term[0]..self.col_term[1]];
         let (v0, vp, wp) = (&v[0], &v[1], &w[1]);
-        let central = if skip == 0 { Vector3::new(-terms[0].cp * vp[1], -terms[0].cp * wp[1], -terms[0].cz * v0[1]) } else { Vector3::zeros() };
+        let central = if skip == 0 {
+            Vector3::new(
+                -terms[0].cp * vp[1],
+                -terms[0].cp * wp[1],
+                -terms[0].cz * v0[1],
+            )
+        } else {
+            Vector3::zeros()
+        };
         let (mut ax, mut ay, mut az) = (0.0, 0.0, 0.0);
         let first = skip.max(1).min(terms.len());
-        for (t, ((v0, vp), wp)) in terms[first..].iter().zip(v0[first + 1..].iter().zip(&vp[first + 1..]).zip(&wp[first + 1..])) {
+        for (t, ((v0, vp), wp)) in terms[first..].iter().zip(
+            v0[first + 1..]
+                .iter()
+                .zip(&vp[first + 1..])
+                .zip(&wp[first + 1..]),
+        ) {
             ax -= t.cp * vp;
             ay -= t.cp * wp;
             az -= t.cz * v0;
@@ -211,7 +256,15 @@ impl Series {
                 let k = rec.len();
                 let (tvn, twn) = (&mut vn[q + 1..q + 1 + k], &mut wn[q + 1..q + 1 + k]);
                 let rows = m + 1..m + 1 + k;
-                let (t, v0, w0, vp, wp, vm, wm) = (&terms[..k], &v0[rows.clone()], &w0[rows.clone()], &vp[rows.clone()], &wp[rows.clone()], &vm[rows.clone()], &wm[rows]);
+                let (t, v0, w0, vp, wp, vm, wm) = (
+                    &terms[..k],
+                    &v0[rows.clone()],
+                    &w0[rows.clone()],
+                    &vp[rows.clone()],
+                    &wp[rows.clone()],
+                    &vm[rows.clone()],
+                    &wm[rows],
+                );
                 for i in 0..k {
                     let [ra, rb] = rec[i];
                     let (za, rrb) = (ra * z, rb * rr);
@@ -227,7 +280,11 @@ impl Series {
                 }
                 done = k;
             }
-            let rows = terms[done..].iter().zip(v0[m + 1 + done..].iter().zip(&w0[m + 1 + done..])).zip(vp[m + 1 + done..].iter().zip(&wp[m + 1 + done..])).zip(vm[m + 1 + done..].iter().zip(&wm[m + 1 + done..]));
+            let rows = terms[done..]
+                .iter()
+                .zip(v0[m + 1 + done..].iter().zip(&w0[m + 1 + done..]))
+                .zip(vp[m + 1 + done..].iter().zip(&wp[m + 1 + done..]))
+                .zip(vm[m + 1 + done..].iter().zip(&wm[m + 1 + done..]));
             for (((t, (v0, w0)), (vp, wp)), (vm, wm)) in rows {
                 ax += t.cm * vm + t.sm * wm - t.cp * vp - t.sp * wp;
                 ay += t.sp * vp + t.sm * vm - t.cp * wp - t.cm * wm;
@@ -242,7 +299,12 @@ impl Series {
     /// m = 0 the first of each three is no column: not to be read).
     #[inline(always)]
     #[allow(clippy::type_complexity)]
-    fn sweep<const L: usize>(&self, radius: f64, r: &Vector3<f64>, mut visit: impl FnMut(usize, &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L])) {
+    fn sweep<const L: usize>(
+        &self,
+        radius: f64,
+        r: &Vector3<f64>,
+        mut visit: impl FnMut(usize, &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L], &[f64; L]),
+    ) {
         let (mut v, mut w) = ([[0.0; L]; SLOTS], [[0.0; L]; SLOTS]);
         let [x, y, z, rr] = self.start(radius, r, &mut v, &mut w);
         for m in 0..=self.order {
@@ -258,7 +320,13 @@ impl Series {
     /// Fills columns 0, 1 and (order ≥ 1) 2 of the scratch for an evaluation at r; returns
     /// the scaled coordinates x R/r², y R/r², z R/r² and (R/r)².
     #[inline(always)]
-    fn start<const L: usize>(&self, radius: f64, r: &Vector3<f64>, v: &mut [[f64; L]; SLOTS], w: &mut [[f64; L]; SLOTS]) -> [f64; 4] {
+    fn start<const L: usize>(
+        &self,
+        radius: f64,
+        r: &Vector3<f64>,
+        v: &mut [[f64; L]; SLOTS],
+        w: &mut [[f64; L]; SLOTS],
+    ) -> [f64; 4] {
         let inv_r2 = 1.0 / r.norm_squared();
         let rho = radius * inv_r2;
         let (x, y, z) = (r.x * rho, r.y * rho, r.z * rho);
@@ -275,23 +343,52 @@ impl Series {
     /// Column m (≥ 1) from the sectoral term of column m − 1, into slot m % SLOTS.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn next_column<const L: usize>(&self, m: usize, x: f64, y: f64, z: f64, rr: f64, v: &mut [[f64; L]; SLOTS], w: &mut [[f64; L]; SLOTS]) {
+    fn next_column<const L: usize>(
+        &self,
+        m: usize,
+        x: f64,
+        y: f64,
+        z: f64,
+        rr: f64,
+        v: &mut [[f64; L]; SLOTS],
+        w: &mut [[f64; L]; SLOTS],
+    ) {
         let prev = (m - 1) % SLOTS;
         let (vp, wp) = (v[prev][m - 1], w[prev][m - 1]);
         let f = self.sectoral[m];
         let slot = m % SLOTS;
-        self.column(m, f * (x * vp - y * wp), f * (x * wp + y * vp), z, rr, &mut v[slot], &mut w[slot]);
+        self.column(
+            m,
+            f * (x * vp - y * wp),
+            f * (x * wp + y * vp),
+            z,
+            rr,
+            &mut v[slot],
+            &mut w[slot],
+        );
     }
 
     /// Fills rows m..=degree+1 of column m from its sectoral V̄ₘₘ, W̄ₘₘ.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn column<const L: usize>(&self, m: usize, vmm: f64, wmm: f64, z: f64, rr: f64, v: &mut [f64; L], w: &mut [f64; L]) {
+    fn column<const L: usize>(
+        &self,
+        m: usize,
+        vmm: f64,
+        wmm: f64,
+        z: f64,
+        rr: f64,
+        v: &mut [f64; L],
+        w: &mut [f64; L],
+    ) {
         v[m] = vmm;
         w[m] = wmm;
         let (mut v1, mut w1, mut v2, mut w2) = (vmm, wmm, 0.0, 0.0);
         let rec = &self.rec[self.col_rec[m]..self.col_rec[m + 1]];
-        for (ab, (vn, wn)) in rec.iter().zip(v[m + 1..].iter_mut().zip(w[m + 1..].iter_mut())) {
+        for (ab, (vn, wn)) in rec
+            .iter()
+            .zip(v[m + 1..].iter_mut().zip(w[m + 1..].iter_mut()))
+        {
             let (az, brr) = (ab[0] * z, ab[1] * rr);
             let vv = az * v1 - brr * v2;
             let ww = az * w1 - brr * w2;

@@ -47,11 +47,23 @@ impl Igrf {
     pub fn at_year(&self, year: f64) -> Result<MagneticField> {
         let (first, last) = self.years();
         if !(year >= first && year <= last) {
-            return Err(Error::invalid("orbit.epoch", format!("year {year} is outside IGRF-14's years, {first} to {last}")));
+            return Err(Error::invalid(
+                "orbit.epoch",
+                format!("year {year} is outside IGRF-14's years, {first} to {last}"),
+            ));
         }
-        let i = self.years.partition_point(|&y| y <= year).clamp(1, self.years.len() - 1) - 1;
+        let i = self
+            .years
+            .partition_point(|&y| y <= year)
+            .clamp(1, self.years.len() - 1)
+            - 1;
         let f = (year - self.years[i]) / (self.years[i + 1] - self.years[i]);
-        let lerp = |v: &[Vec<f64>]| v[i].iter().zip(&v[i + 1]).map(|(a, b)| a + f * (b - a)).collect::<Vec<_>>();
+        let lerp = |v: &[Vec<f64>]| {
+            v[i].iter()
+                .zip(&v[i + 1])
+                .map(|(a, b)| a + f * (b - a))
+                .collect::<Vec<_>>()
+        };
         MagneticField::from_schmidt(self.degree, &lerp(&self.g), &lerp(&self.h))
     }
 }
@@ -60,10 +72,23 @@ impl Igrf {
 /// epochs; a row `n m values…` per coefficient, m < 0 for h). The shipped file is a constant:
 /// a malformed one is a defect the tests catch, so this panics.
 fn parse_shc(text: &str) -> Igrf {
-    let mut lines = text.lines().filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty());
-    let header: Vec<usize> = lines.next().expect("header").split_whitespace().take(3).map(|w| w.parse().expect("header")).collect();
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim_start().starts_with('#') && !l.trim().is_empty());
+    let header: Vec<usize> = lines
+        .next()
+        .expect("header")
+        .split_whitespace()
+        .take(3)
+        .map(|w| w.parse().expect("header"))
+        .collect();
     let (degree, epochs) = (header[1], header[2]);
-    let years: Vec<f64> = lines.next().expect("epochs").split_whitespace().map(|w| w.parse().expect("epoch")).collect();
+    let years: Vec<f64> = lines
+        .next()
+        .expect("epochs")
+        .split_whitespace()
+        .map(|w| w.parse().expect("epoch"))
+        .collect();
     assert_eq!(years.len(), epochs, "the epochs line");
     let size = tri(degree, degree) + 1;
     let (mut g, mut h) = (vec![vec![0.0; size]; epochs], vec![vec![0.0; size]; epochs]);
@@ -76,7 +101,12 @@ fn parse_shc(text: &str) -> Igrf {
             target[e][k] = v.parse().expect("coefficient");
         }
     }
-    Igrf { degree, years, g, h }
+    Igrf {
+        degree,
+        years,
+        g,
+        h,
+    }
 }
 
 /// A geomagnetic field at one time, ready to evaluate.
@@ -93,11 +123,20 @@ impl MagneticField {
     /// reference radius of IGRF.
     pub fn from_schmidt(degree: usize, g: &[f64], h: &[f64]) -> Result<MagneticField> {
         if !(1..=MAX_DEGREE).contains(&degree) {
-            return Err(Error::invalid("environment.magnetic.degree", format!("{degree} is outside 1 to {MAX_DEGREE}")));
+            return Err(Error::invalid(
+                "environment.magnetic.degree",
+                format!("{degree} is outside 1 to {MAX_DEGREE}"),
+            ));
         }
         let size = tri(degree, degree) + 1;
-        if g.len() < size || h.len() < size || g[..size].iter().chain(&h[..size]).any(|x| !x.is_finite()) {
-            return Err(Error::invalid("environment.magnetic.field", format!("degree {degree} needs {size} finite g and h")));
+        if g.len() < size
+            || h.len() < size
+            || g[..size].iter().chain(&h[..size]).any(|x| !x.is_finite())
+        {
+            return Err(Error::invalid(
+                "environment.magnetic.field",
+                format!("degree {degree} needs {size} finite g and h"),
+            ));
         }
         let (mut c, mut s) = (vec![0.0; size], vec![0.0; size]);
         for n in 1..=degree {
@@ -107,7 +146,11 @@ impl MagneticField {
                 s[tri(n, m)] = h[tri(n, m)] * k;
             }
         }
-        Ok(MagneticField { g: g[..size].to_vec(), h: h[..size].to_vec(), series: Series::new(degree, degree, &c, &s) })
+        Ok(MagneticField {
+            g: g[..size].to_vec(),
+            h: h[..size].to_vec(),
+            series: Series::new(degree, degree, &c, &s),
+        })
     }
 
     pub fn degree(&self) -> usize {
@@ -156,11 +199,16 @@ mod tests {
         assert_eq!(m.at_year(2020.0).unwrap().coefficient(1, 0).0, -29403.41);
         let mid = m.at_year(2017.5).unwrap().coefficient(1, 1).1;
         assert!((mid - 0.5 * (4795.99 + 4653.35)).abs() < 1e-9, "{mid}");
-        let (g2025, g2030) = (m.at_year(2025.0).unwrap().coefficient(1, 0).0, m.at_year(2030.0).unwrap().coefficient(1, 0).0);
+        let (g2025, g2030) = (
+            m.at_year(2025.0).unwrap().coefficient(1, 0).0,
+            m.at_year(2030.0).unwrap().coefficient(1, 0).0,
+        );
         let g2027 = m.at_year(2027.0).unwrap().coefficient(1, 0).0;
         assert!((g2027 - (g2025 + 0.4 * (g2030 - g2025))).abs() < 1e-9);
         for bad in [1899.9, 2030.1, f64::NAN] {
-            assert!(matches!(m.at_year(bad), Err(Error::InvalidSpec { field, .. }) if field == "orbit.epoch"));
+            assert!(
+                matches!(m.at_year(bad), Err(Error::InvalidSpec { field, .. }) if field == "orbit.epoch")
+            );
         }
         assert!(MagneticField::from_schmidt(0, &[0.0], &[0.0]).is_err());
         assert!(MagneticField::from_schmidt(2, &[0.0; 3], &[0.0; 3]).is_err());

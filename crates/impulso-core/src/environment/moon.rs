@@ -24,7 +24,8 @@ pub fn moon_gcrf(t_tt_centuries: f64) -> Vector3<f64> {
     let d = deg(297.850_27 + 445_267.111_35 * t);
     let lambda = l0
         + arcsec(
-            22_640.0 * l.sin() + 769.0 * (2.0 * l).sin() - 4_586.0 * (l - 2.0 * d).sin() + 2_370.0 * (2.0 * d).sin()
+            22_640.0 * l.sin() + 769.0 * (2.0 * l).sin() - 4_586.0 * (l - 2.0 * d).sin()
+                + 2_370.0 * (2.0 * d).sin()
                 - 668.0 * lp.sin()
                 - 412.0 * (2.0 * f).sin()
                 - 212.0 * (2.0 * l - 2.0 * d).sin()
@@ -37,7 +38,8 @@ pub fn moon_gcrf(t_tt_centuries: f64) -> Vector3<f64> {
                 - 55.0 * (2.0 * f - 2.0 * d).sin(),
         );
     let beta = arcsec(
-        18_520.0 * (f + lambda - l0 + arcsec(412.0 * (2.0 * f).sin() + 541.0 * lp.sin())).sin() - 526.0 * (f - 2.0 * d).sin()
+        18_520.0 * (f + lambda - l0 + arcsec(412.0 * (2.0 * f).sin() + 541.0 * lp.sin())).sin()
+            - 526.0 * (f - 2.0 * d).sin()
             + 44.0 * (l + f - 2.0 * d).sin()
             - 31.0 * (-l + f - 2.0 * d).sin()
             - 25.0 * (-2.0 * l + f).sin()
@@ -46,7 +48,11 @@ pub fn moon_gcrf(t_tt_centuries: f64) -> Vector3<f64> {
             + 11.0 * (-lp + f - 2.0 * d).sin(),
     );
     let distance = 1e3
-        * (385_000.0 - 20_905.0 * l.cos() - 3_699.0 * (2.0 * d - l).cos() - 2_956.0 * (2.0 * d).cos() - 570.0 * (2.0 * l).cos()
+        * (385_000.0
+            - 20_905.0 * l.cos()
+            - 3_699.0 * (2.0 * d - l).cos()
+            - 2_956.0 * (2.0 * d).cos()
+            - 570.0 * (2.0 * l).cos()
             + 246.0 * (2.0 * l - 2.0 * d).cos()
             - 205.0 * (lp - 2.0 * d).cos()
             - 171.0 * (l + 2.0 * d).cos()
@@ -73,7 +79,14 @@ mod tests {
             far = far.max(r.norm());
             lat = lat.max((r.dot(&pole) / r.norm()).asin().abs());
         }
-        assert!(near > 355.5e6 && near < 357.5e6 && far > 406.0e6 && far < 407.5e6, "{near} {far}");
-        assert!(lat.to_degrees() > 5.0 && lat.to_degrees() < 5.35, "{}", lat.to_degrees());
+        assert!(
+            near > 355.5e6 && near < 357.5e6 && far > 406.0e6 && far < 407.5e6,
+            "{near} {far}"
+        );
+        assert!(
+            lat.to_degrees() > 5.0 && lat.to_degrees() < 5.35,
+            "{}",
+            lat.to_degrees()
+        );
     }
 }

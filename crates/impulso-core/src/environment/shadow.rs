@@ -31,7 +31,9 @@ pub fn shadow_conical(r_sat: &Vector3<f64>, r_sun: &Vector3<f64>) -> f64 {
     let a = (R_SUN / d_sun).asin();
     let b = (R_EARTH / d_earth).asin();
     // the angle between the Sun's and the Earth's centres, seen from the vehicle
-    let c = (-r_sat.dot(&to_sun) / (d_sun * d_earth)).clamp(-1.0, 1.0).acos();
+    let c = (-r_sat.dot(&to_sun) / (d_sun * d_earth))
+        .clamp(-1.0, 1.0)
+        .acos();
     if c >= a + b {
         1.0
     } else if c <= b - a {
@@ -73,7 +75,14 @@ fn segment_g(phi: f64) -> f64 {
     if phi < 0.5 {
         let p2 = phi * phi;
         let mut sum = 1.0;
-        for k in [14.0 * 15.0, 12.0 * 13.0, 10.0 * 11.0, 8.0 * 9.0, 6.0 * 7.0, 4.0 * 5.0] {
+        for k in [
+            14.0 * 15.0,
+            12.0 * 13.0,
+            10.0 * 11.0,
+            8.0 * 9.0,
+            6.0 * 7.0,
+            4.0 * 5.0,
+        ] {
             sum = 1.0 - p2 / k * sum;
         }
         phi * p2 / 6.0 * sum
@@ -106,8 +115,14 @@ mod tests {
             assert_eq!(shadow_conical(&Vector3::new(-r, 0.0, 0.0), &SUN), 0.0);
             assert_eq!(shadow_conical(&Vector3::new(r, 0.0, 0.0), &SUN), 1.0);
             assert_eq!(shadow_conical(&Vector3::new(0.0, r, 0.0), &SUN), 1.0);
-            assert_eq!(shadow_cylindrical(&Vector3::new(-r, 0.0, 0.0), &Vector3::x()), 0.0);
-            assert_eq!(shadow_cylindrical(&Vector3::new(-r, R_EARTH * 1.0001, 0.0), &Vector3::x()), 1.0);
+            assert_eq!(
+                shadow_cylindrical(&Vector3::new(-r, 0.0, 0.0), &Vector3::x()),
+                0.0
+            );
+            assert_eq!(
+                shadow_cylindrical(&Vector3::new(-r, R_EARTH * 1.0001, 0.0), &Vector3::x()),
+                1.0
+            );
         }
         // far beyond the umbra's apex (1.38e9 m), on the axis: an annulus of 1 − b²/a²
         let r = 3e9;
@@ -135,8 +150,16 @@ mod tests {
             let at = |y: f64| shadow_conical(&Vector3::new(-x, y, 0.0), &Vector3::new(d, 0.0, 0.0));
             let eps = 1e-6 * y_p;
             assert_eq!(at(y_u - eps), 0.0, "inside the umbra at {x}");
-            assert!(at(y_u + eps) > 0.0 && at(y_u + eps) < 1e-5, "just outside the umbra at {x}: {}", at(y_u + eps));
-            assert!(at(y_p - eps) < 1.0 && at(y_p - eps) > 1.0 - 1e-5, "just inside the penumbra at {x}: {}", at(y_p - eps));
+            assert!(
+                at(y_u + eps) > 0.0 && at(y_u + eps) < 1e-5,
+                "just outside the umbra at {x}: {}",
+                at(y_u + eps)
+            );
+            assert!(
+                at(y_p - eps) < 1.0 && at(y_p - eps) > 1.0 - 1e-5,
+                "just inside the penumbra at {x}: {}",
+                at(y_p - eps)
+            );
             assert_eq!(at(y_p + eps), 1.0, "outside the penumbra at {x}");
             // and it rises monotonically and continuously across the penumbra
             let mut last = 0.0;
@@ -154,16 +177,28 @@ mod tests {
         for phi in [0.499_999_999f64, 0.3, 0.1] {
             let exact = phi - phi.sin();
             // at 0.5 the subtraction still keeps 13 digits; the series is checked against it there
-            assert!((segment_g(phi) / exact - 1.0).abs() < 1e-12 * (0.5 / phi).powi(3), "{phi}");
+            assert!(
+                (segment_g(phi) / exact - 1.0).abs() < 1e-12 * (0.5 / phi).powi(3),
+                "{phi}"
+            );
         }
         assert!((segment_g(0.5) / (0.5 - 0.5f64.sin()) - 1.0).abs() < 1e-13);
-        assert!((segment_g(1e-3) / (1e-9 / 6.0 * (1.0 - 1e-6 / 20.0 + 1e-12 / 840.0)) - 1.0).abs() < 1e-15);
+        assert!(
+            (segment_g(1e-3) / (1e-9 / 6.0 * (1.0 - 1e-6 / 20.0 + 1e-12 / 840.0)) - 1.0).abs()
+                < 1e-15
+        );
     }
 
     /// The overlap of two discs against a count on a grid over the smaller one.
     #[test]
     fn the_overlap_formula_against_a_numerical_integration() {
-        for (a, b, c) in [(1.0, 1.0, 1.0), (1.0, 3.0, 2.5), (0.27, 70.0, 70.1), (2.0, 0.5, 1.9), (1.0, 1.5, 0.6)] {
+        for (a, b, c) in [
+            (1.0, 1.0, 1.0),
+            (1.0, 3.0, 2.5),
+            (0.27, 70.0, 70.1),
+            (2.0, 0.5, 1.9),
+            (1.0, 1.5, 0.6),
+        ] {
             let (small, big, small_at_origin) = if a <= b { (a, b, true) } else { (b, a, false) };
             let n = 1500;
             let h = 2.0 * small / n as f64;
@@ -178,12 +213,22 @@ mod tests {
                 }
             }
             let numeric = count as f64 * h * h;
-            let exact = if small_at_origin { disc_overlap(a, b, c) } else { disc_overlap(b, a, c) };
+            let exact = if small_at_origin {
+                disc_overlap(a, b, c)
+            } else {
+                disc_overlap(b, a, c)
+            };
             // the grid's error is of its boundary cells, ~ perimeter × h
             let tolerance = 4.0 * std::f64::consts::PI * small * h;
-            assert!((numeric - exact).abs() < tolerance, "a {a} b {b} c {c}: {numeric} against {exact}");
+            assert!(
+                (numeric - exact).abs() < tolerance,
+                "a {a} b {b} c {c}: {numeric} against {exact}"
+            );
             // the same area either way round, to rounding
-            assert!((disc_overlap(a, b, c) / disc_overlap(b, a, c) - 1.0).abs() < 1e-13, "a {a} b {b} c {c}");
+            assert!(
+                (disc_overlap(a, b, c) / disc_overlap(b, a, c) - 1.0).abs() < 1e-13,
+                "a {a} b {b} c {c}"
+            );
         }
     }
 
@@ -199,7 +244,10 @@ mod tests {
             let (n, mut lit, mut all) = (400, 0usize, 0usize);
             for i in 0..n {
                 for j in 0..n {
-                    let (y, z) = (-1.0 + (2 * i + 1) as f64 / n as f64, -1.0 + (2 * j + 1) as f64 / n as f64);
+                    let (y, z) = (
+                        -1.0 + (2 * i + 1) as f64 / n as f64,
+                        -1.0 + (2 * j + 1) as f64 / n as f64,
+                    );
                     if y * y + z * z > 1.0 {
                         continue;
                     }
@@ -225,7 +273,10 @@ mod tests {
                 let r = Vector3::new(-x, y_u + (y_p - y_u) * k as f64 / 10.0, 0.0);
                 let (ours, rays) = (shadow_conical(&r, &sun), lit_by_rays(&r));
                 worst = worst.max((ours - rays).abs());
-                assert!((ours - rays).abs() < 2e-3, "{x} m, {k}/10 across: {ours} against {rays} by rays");
+                assert!(
+                    (ours - rays).abs() < 2e-3,
+                    "{x} m, {k}/10 across: {ours} against {rays} by rays"
+                );
             }
         }
         println!("conical against rays: worst {worst:.1e}");

@@ -69,7 +69,12 @@ impl SolarActivity {
     /// Constant activity with the daily Ap (the 17 standard cases' F10.7 = F10.7a = 150, Ap = 4
     /// are what the model asks for below 80 km).
     pub fn daily(f107: f64, f107a: f64, ap: f64) -> Self {
-        SolarActivity { f107, f107a, ap: [ap; 7], history: false }
+        SolarActivity {
+            f107,
+            f107a,
+            ap: [ap; 7],
+            history: false,
+        }
     }
 }
 
@@ -83,7 +88,13 @@ pub struct SpaceWeather {
 #[derive(Debug, Clone)]
 enum Source {
     Constant(SolarActivity),
-    Table { first_mjd: f64, f107: Vec<f64>, f107a: Vec<f64>, ap: Vec<f64>, ap_3h: Vec<f64> },
+    Table {
+        first_mjd: f64,
+        f107: Vec<f64>,
+        f107a: Vec<f64>,
+        ap: Vec<f64>,
+        ap_3h: Vec<f64>,
+    },
 }
 
 impl SpaceWeather {
@@ -91,7 +102,9 @@ impl SpaceWeather {
     pub fn new(spec: &SpaceWeatherSpec, epoch_mjd_utc: f64, duration: f64) -> Result<Self> {
         spec.validate(epoch_mjd_utc, duration)?;
         let source = match spec {
-            SpaceWeatherSpec::Constant { f107, f107a, ap } => Source::Constant(SolarActivity::daily(*f107, *f107a, *ap)),
+            SpaceWeatherSpec::Constant { f107, f107a, ap } => {
+                Source::Constant(SolarActivity::daily(*f107, *f107a, *ap))
+            }
             SpaceWeatherSpec::Table(t) => Source::Table {
                 first_mjd: t.first_mjd,
                 f107: t.f107.clone(),
@@ -100,7 +113,10 @@ impl SpaceWeather {
                 ap_3h: t.ap_3h.iter().flatten().copied().collect(),
             },
         };
-        Ok(SpaceWeather { epoch_mjd: epoch_mjd_utc, source })
+        Ok(SpaceWeather {
+            epoch_mjd: epoch_mjd_utc,
+            source,
+        })
     }
 
     /// Day of the year and seconds of the day, UTC, `t` s after the epoch (NRLMSISE-00's time).
@@ -113,7 +129,13 @@ impl SpaceWeather {
     pub fn at(&self, t: f64) -> SolarActivity {
         match &self.source {
             Source::Constant(a) => *a,
-            Source::Table { first_mjd, f107, f107a, ap, ap_3h } => {
+            Source::Table {
+                first_mjd,
+                f107,
+                f107a,
+                ap,
+                ap_3h,
+            } => {
                 let days = self.epoch_mjd - first_mjd + t / DAY;
                 let last = ap.len() - 1;
                 // the current 3-hour interval, counted from the table's first; the history needs 19 before it
@@ -125,7 +147,15 @@ impl SpaceWeather {
                 SolarActivity {
                     f107: f107[day.max(1) - 1],
                     f107a: f107a[day],
-                    ap: [ap[day], ap_3h[slot], ap_3h[slot - 1], ap_3h[slot - 2], ap_3h[slot - 3], mean8(slot - 4), mean8(slot - 12)],
+                    ap: [
+                        ap[day],
+                        ap_3h[slot],
+                        ap_3h[slot - 1],
+                        ap_3h[slot - 2],
+                        ap_3h[slot - 3],
+                        mean8(slot - 4),
+                        mean8(slot - 12),
+                    ],
                     history: true,
                 }
             }
@@ -139,7 +169,10 @@ fn check(field: &str, x: f64, low: f64, high: f64, low_open: bool) -> Result<()>
         Ok(())
     } else {
         let bracket = if low_open { "(" } else { "[" };
-        Err(Error::invalid(field, format!("must be a finite number in {bracket}{low}, {high}] (got {x})")))
+        Err(Error::invalid(
+            field,
+            format!("must be a finite number in {bracket}{low}, {high}] (got {x})"),
+        ))
     }
 }
 
@@ -158,11 +191,21 @@ impl SpaceWeatherSpec {
                 let f = format!("{f}.table");
                 let n = t.ap.len();
                 if !(1..=MAX_DAYS).contains(&n) {
-                    return Err(Error::invalid(format!("{f}.ap"), format!("needs 1 to {MAX_DAYS} days (got {n})")));
+                    return Err(Error::invalid(
+                        format!("{f}.ap"),
+                        format!("needs 1 to {MAX_DAYS} days (got {n})"),
+                    ));
                 }
-                for (name, len) in [("f107", t.f107.len()), ("f107a", t.f107a.len()), ("ap_3h", t.ap_3h.len())] {
+                for (name, len) in [
+                    ("f107", t.f107.len()),
+                    ("f107a", t.f107a.len()),
+                    ("ap_3h", t.ap_3h.len()),
+                ] {
                     if len != n {
-                        return Err(Error::invalid(format!("{f}.{name}"), format!("must have as many days as ap ({n}; got {len})")));
+                        return Err(Error::invalid(
+                            format!("{f}.{name}"),
+                            format!("must have as many days as ap ({n}; got {len})"),
+                        ));
                     }
                 }
                 for k in 0..n {
@@ -173,8 +216,14 @@ impl SpaceWeatherSpec {
                         check(&format!("{f}.ap_3h[{k}][{j}]"), a, 0.0, MAX_AP, false)?;
                     }
                 }
-                if !(t.first_mjd.is_finite() && t.first_mjd.fract() == 0.0 && t.first_mjd.abs() < 1e6) {
-                    return Err(Error::invalid(format!("{f}.first_mjd"), format!("must be a whole MJD (0 h UTC; got {})", t.first_mjd)));
+                if !(t.first_mjd.is_finite()
+                    && t.first_mjd.fract() == 0.0
+                    && t.first_mjd.abs() < 1e6)
+                {
+                    return Err(Error::invalid(
+                        format!("{f}.first_mjd"),
+                        format!("must be a whole MJD (0 h UTC; got {})", t.first_mjd),
+                    ));
                 }
                 if !(epoch_mjd_utc.is_finite() && duration.is_finite() && duration >= 0.0) {
                     return Err(Error::invalid(f, format!("needs a finite epoch and duration (got MJD {epoch_mjd_utc}, {duration} s)")));
@@ -212,7 +261,11 @@ pub fn day_of_year_and_seconds(mjd_utc: f64) -> (i32, f64) {
     // March-based day to January-based: January and February belong to the next year
     let year = yoe + era * 400 + if doy_from_march >= 306 { 1 } else { 0 };
     let leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
-    let doy = if doy_from_march >= 306 { doy_from_march - 306 + 1 } else { doy_from_march + 59 + 1 + i64::from(leap) };
+    let doy = if doy_from_march >= 306 {
+        doy_from_march - 306 + 1
+    } else {
+        doy_from_march + 59 + 1 + i64::from(leap)
+    };
     (doy as i32, seconds)
 }
 
@@ -227,7 +280,9 @@ mod tests {
             f107: (0..days).map(|d| 100.0 + d as f64).collect(),
             f107a: (0..days).map(|d| 150.0 + d as f64).collect(),
             ap: (0..days).map(|d| 5.0 + d as f64).collect(),
-            ap_3h: (0..days).map(|d| std::array::from_fn(|j| (10 * d + j) as f64)).collect(),
+            ap_3h: (0..days)
+                .map(|d| std::array::from_fn(|j| (10 * d + j) as f64))
+                .collect(),
         }
     }
 
@@ -241,21 +296,45 @@ mod tests {
         assert_eq!((a.f107, a.f107a, a.ap[0]), (104.0, 155.0, 10.0));
         assert_eq!(a.ap[1..5], [51.0, 50.0, 47.0, 46.0]);
         // 12–33 h before: day 4 intervals 0..=5 (40..45) and day 3 intervals 6, 7 (36, 37)
-        assert_eq!(a.ap[5], (40.0 + 41.0 + 42.0 + 43.0 + 44.0 + 45.0 + 36.0 + 37.0) / 8.0);
+        assert_eq!(
+            a.ap[5],
+            (40.0 + 41.0 + 42.0 + 43.0 + 44.0 + 45.0 + 36.0 + 37.0) / 8.0
+        );
         // 36–57 h before: day 3 intervals 0..=5 and day 2 intervals 6, 7
-        assert_eq!(a.ap[6], (30.0 + 31.0 + 32.0 + 33.0 + 34.0 + 35.0 + 26.0 + 27.0) / 8.0);
+        assert_eq!(
+            a.ap[6],
+            (30.0 + 31.0 + 32.0 + 33.0 + 34.0 + 35.0 + 26.0 + 27.0) / 8.0
+        );
         // a day later, at 23:59: day 6, interval 7
         let b = w.at((6.0 + 23.98 / 24.0 - 5.1875) * 86400.0);
         assert_eq!((b.f107, b.ap[1]), (105.0, 67.0));
-        assert_eq!(SpaceWeather::new(&SpaceWeatherSpec::Constant { f107: 70.0, f107a: 80.0, ap: 4.0 }, 0.0, 1.0).unwrap().at(5.0), SolarActivity::daily(70.0, 80.0, 4.0));
+        assert_eq!(
+            SpaceWeather::new(
+                &SpaceWeatherSpec::Constant {
+                    f107: 70.0,
+                    f107a: 80.0,
+                    ap: 4.0
+                },
+                0.0,
+                1.0
+            )
+            .unwrap()
+            .at(5.0),
+            SolarActivity::daily(70.0, 80.0, 4.0)
+        );
     }
 
     #[test]
     fn a_table_must_cover_the_run_and_three_days_before() {
         let spec = SpaceWeatherSpec::Table(table(10));
         assert!(SpaceWeather::new(&spec, 60003.0, 6.0 * 86400.0 + 86399.0).is_ok());
-        let before = SpaceWeather::new(&spec, 60002.9, 0.0).unwrap_err().to_string();
-        assert!(before.contains("space_weather.table") && before.contains("covers MJD 60000 to 60009"), "{before}");
+        let before = SpaceWeather::new(&spec, 60002.9, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            before.contains("space_weather.table") && before.contains("covers MJD 60000 to 60009"),
+            "{before}"
+        );
         assert!(SpaceWeather::new(&spec, 60003.0, 7.0 * 86400.0).is_err());
         // out of span at run time: clamped, never a panic
         let w = SpaceWeather::new(&spec, 60003.0, 0.0).unwrap();
@@ -268,25 +347,61 @@ mod tests {
     fn bad_values_are_named() {
         let mut t = table(10);
         t.ap_3h[4][2] = -1.0;
-        let e = SpaceWeatherSpec::Table(t).validate(60005.0, 0.0).unwrap_err().to_string();
-        assert!(e.starts_with("space_weather.table.ap_3h[4][2]: must be a finite number in [0, 400]"), "{e}");
+        let e = SpaceWeatherSpec::Table(t)
+            .validate(60005.0, 0.0)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("space_weather.table.ap_3h[4][2]: must be a finite number in [0, 400]"),
+            "{e}"
+        );
         let mut t = table(10);
         t.f107.pop();
-        assert!(SpaceWeatherSpec::Table(t).validate(60005.0, 0.0).unwrap_err().to_string().contains("f107: must have as many days"));
-        let e = SpaceWeatherSpec::Constant { f107: f64::NAN, f107a: 1.0, ap: 1.0 }.validate(0.0, 0.0).unwrap_err().to_string();
+        assert!(SpaceWeatherSpec::Table(t)
+            .validate(60005.0, 0.0)
+            .unwrap_err()
+            .to_string()
+            .contains("f107: must have as many days"));
+        let e = SpaceWeatherSpec::Constant {
+            f107: f64::NAN,
+            f107a: 1.0,
+            ap: 1.0,
+        }
+        .validate(0.0, 0.0)
+        .unwrap_err()
+        .to_string();
         assert!(e.starts_with("space_weather.constant.f107:"), "{e}");
         let mut t = table(10);
         t.first_mjd = 60000.5;
         assert!(SpaceWeatherSpec::Table(t).validate(60005.0, 0.0).is_err());
         let json = r#"{"constant": {"f107": 150, "f107a": 150, "ap": 4}}"#;
-        assert_eq!(serde_json::from_str::<SpaceWeatherSpec>(json).unwrap(), SpaceWeatherSpec::Constant { f107: 150.0, f107a: 150.0, ap: 4.0 });
+        assert_eq!(
+            serde_json::from_str::<SpaceWeatherSpec>(json).unwrap(),
+            SpaceWeatherSpec::Constant {
+                f107: 150.0,
+                f107a: 150.0,
+                ap: 4.0
+            }
+        );
     }
 
     #[test]
     fn days_of_the_year() {
         // MJD 51544 = 2000-01-01; 51604 = 2000-03-01 (a leap year: day 61); 51910 = 2001-01-01; 60310 = 2024-01-01;
         // 15020 = 1900-01-01; 60675 = 2024-12-31 (day 366)
-        for (mjd, doy) in [(51544.0, 1), (51603.0, 60), (51604.0, 61), (51909.0, 366), (51910.0, 1), (51969.0, 60), (60310.0, 1), (15020.0, 1), (15079.0, 60), (60675.0, 366), (0.0, 321)] {
+        for (mjd, doy) in [
+            (51544.0, 1),
+            (51603.0, 60),
+            (51604.0, 61),
+            (51909.0, 366),
+            (51910.0, 1),
+            (51969.0, 60),
+            (60310.0, 1),
+            (15020.0, 1),
+            (15079.0, 60),
+            (60675.0, 366),
+            (0.0, 321),
+        ] {
             assert_eq!(day_of_year_and_seconds(mjd).0, doy, "MJD {mjd}");
         }
         let (d, s) = day_of_year_and_seconds(51544.75);

@@ -16,7 +16,10 @@ pub fn sun_gcrf(t_tt_centuries: f64) -> (Vector3<f64>, f64) {
     let m = (357.525_6_f64 + 35_999.049 * t).to_radians();
     let arcsec = |x: f64| (x / 3600.0).to_radians();
     // Ω + ω, the longitude of perihelion; then the equation of the centre to second order in e.
-    let lambda = (282.94_f64 + 0.3225 * t).to_radians() + m + arcsec(6892.0) * m.sin() + arcsec(72.0) * (2.0 * m).sin();
+    let lambda = (282.94_f64 + 0.3225 * t).to_radians()
+        + m
+        + arcsec(6892.0) * m.sin()
+        + arcsec(72.0) * (2.0 * m).sin();
     let distance = 149.619e9 - 2.499e9 * m.cos() - 0.021e9 * (2.0 * m).cos();
     let (s, c) = lambda.sin_cos();
     let (se, ce) = OBLIQUITY_J2000.sin_cos();
@@ -36,7 +39,11 @@ mod tests {
         let (u, _) = sun_gcrf(days(78.816 + 64.0 / 86_400.0));
         assert!(u.z.abs() < 2e-4 && u.x > 0.999, "{u}");
         let (u, r) = sun_gcrf(days(172.575 + 64.0 / 86_400.0));
-        assert!((u.z.asin() - OBLIQUITY_J2000).abs() < 3e-4, "{}", u.z.asin().to_degrees());
+        assert!(
+            (u.z.asin() - OBLIQUITY_J2000).abs() < 3e-4,
+            "{}",
+            u.z.asin().to_degrees()
+        );
         assert!((r / 1.52e11 - 1.0).abs() < 3e-3, "aphelion is near: {r}");
     }
 }

@@ -49,27 +49,45 @@ impl Facet {
     /// Checks the plate; `field` names it in the error (`surfaces.facets[3]`).
     pub fn validate(&self, field: &str) -> Result<()> {
         if !(self.area.is_finite() && self.area > 0.0) {
-            return Err(Error::invalid(format!("{field}.area"), format!("must be a finite number greater than 0 (got {})", self.area)));
+            return Err(Error::invalid(
+                format!("{field}.area"),
+                format!("must be a finite number greater than 0 (got {})", self.area),
+            ));
         }
         let n = self.normal_b.norm();
         if !(n.is_finite() && (n - 1.0).abs() <= UNIT_TOLERANCE) {
-            return Err(Error::invalid(format!("{field}.normal_b"), format!("must be a unit vector (its length is {n})")));
+            return Err(Error::invalid(
+                format!("{field}.normal_b"),
+                format!("must be a unit vector (its length is {n})"),
+            ));
         }
         if !self.centre_b.iter().all(|x| x.is_finite()) {
-            return Err(Error::invalid(format!("{field}.centre_b"), "must be finite"));
+            return Err(Error::invalid(
+                format!("{field}.centre_b"),
+                "must be finite",
+            ));
         }
         if !(self.cd.is_finite() && self.cd >= 0.0) {
-            return Err(Error::invalid(format!("{field}.cd"), format!("must be a finite number at least 0 (got {})", self.cd)));
+            return Err(Error::invalid(
+                format!("{field}.cd"),
+                format!("must be a finite number at least 0 (got {})", self.cd),
+            ));
         }
         for (name, x) in [("specular", self.specular), ("diffuse", self.diffuse)] {
             if !(0.0..=1.0).contains(&x) {
-                return Err(Error::invalid(format!("{field}.{name}"), format!("must be a fraction in [0, 1] (got {x})")));
+                return Err(Error::invalid(
+                    format!("{field}.{name}"),
+                    format!("must be a fraction in [0, 1] (got {x})"),
+                ));
             }
         }
         if self.specular + self.diffuse > 1.0 {
             return Err(Error::invalid(
                 format!("{field}.diffuse"),
-                format!("specular + diffuse must be at most 1 (the rest is absorbed; got {} + {})", self.specular, self.diffuse),
+                format!(
+                    "specular + diffuse must be at most 1 (the rest is absorbed; got {} + {})",
+                    self.specular, self.diffuse
+                ),
             ));
         }
         Ok(())
@@ -81,7 +99,10 @@ pub fn validate_facets(facets: &[Facet], field: &str) -> Result<()> {
     if facets.is_empty() {
         return Err(Error::invalid(field, "needs at least one facet"));
     }
-    facets.iter().enumerate().try_for_each(|(k, f)| f.validate(&format!("{field}[{k}]")))
+    facets
+        .iter()
+        .enumerate()
+        .try_for_each(|(k, f)| f.validate(&format!("{field}[{k}]")))
 }
 
 /// The six faces of a box of size [x, y, z] m centred on the body origin: +x, −x, +y, −y, +z, −z.
@@ -91,7 +112,14 @@ pub fn box_facets(size: [f64; 3], cd: f64, specular: f64, diffuse: f64) -> Vec<F
         let (u, v) = ((axis + 1) % 3, (axis + 2) % 3);
         for sign in [1.0, -1.0] {
             let normal_b = Vector3::ith(axis, sign);
-            facets.push(Facet { area: size[u] * size[v], normal_b, centre_b: normal_b * (0.5 * size[axis]), cd, specular, diffuse });
+            facets.push(Facet {
+                area: size[u] * size[v],
+                normal_b,
+                centre_b: normal_b * (0.5 * size[axis]),
+                cd,
+                specular,
+                diffuse,
+            });
         }
     }
     facets
@@ -99,7 +127,12 @@ pub fn box_facets(size: [f64; 3], cd: f64, specular: f64, diffuse: f64) -> Vec<F
 
 /// Drag force and torque about `com_b` on the facets, with `v_rel_b` the body's velocity relative
 /// to the air and `rho` the density, kg/m³. Zero at zero relative speed.
-pub fn drag_facets(facets: &[Facet], v_rel_b: &Vector3<f64>, rho: f64, com_b: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub fn drag_facets(
+    facets: &[Facet],
+    v_rel_b: &Vector3<f64>,
+    rho: f64,
+    com_b: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let speed = v_rel_b.norm();
     let mut force = Vector3::zeros();
     let mut torque = Vector3::zeros();
@@ -122,13 +155,22 @@ pub fn drag_facets(facets: &[Facet], v_rel_b: &Vector3<f64>, rho: f64, com_b: &V
 /// Radiation force and torque about `com_b` on the facets, with `sun_b` the unit vector from the
 /// vehicle to the Sun and `pressure` the solar pressure there (`solar_pressure`, times the
 /// shadow's lit fraction), N/m².
-pub fn srp_facets(facets: &[Facet], sun_b: &Vector3<f64>, pressure: f64, com_b: &Vector3<f64>) -> (Vector3<f64>, Vector3<f64>) {
+pub fn srp_facets(
+    facets: &[Facet],
+    sun_b: &Vector3<f64>,
+    pressure: f64,
+    com_b: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
     let mut force = Vector3::zeros();
     let mut torque = Vector3::zeros();
     for f in facets {
         let cos = f.normal_b.dot(sun_b);
         if cos > 0.0 {
-            let df = -pressure * f.area * cos * ((1.0 - f.specular) * sun_b + 2.0 * (f.specular * cos + f.diffuse / 3.0) * f.normal_b);
+            let df = -pressure
+                * f.area
+                * cos
+                * ((1.0 - f.specular) * sun_b
+                    + 2.0 * (f.specular * cos + f.diffuse / 3.0) * f.normal_b);
             force += df;
             torque += (f.centre_b - com_b).cross(&df);
         }
@@ -175,17 +217,31 @@ mod tests {
     fn bad_facets_are_named() {
         let mut b = box_facets([1.0, 1.0, 1.0], 2.2, 0.5, 0.3);
         b[2].diffuse = 0.6;
-        let e = validate_facets(&b, "surfaces.facets").unwrap_err().to_string();
-        assert!(e.starts_with("surfaces.facets[2].diffuse: specular + diffuse must be at most 1"), "{e}");
+        let e = validate_facets(&b, "surfaces.facets")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("surfaces.facets[2].diffuse: specular + diffuse must be at most 1"),
+            "{e}"
+        );
         b[2].diffuse = 0.3;
         b[4].normal_b *= 1.1;
-        assert!(validate_facets(&b, "f").unwrap_err().to_string().starts_with("f[4].normal_b"));
+        assert!(validate_facets(&b, "f")
+            .unwrap_err()
+            .to_string()
+            .starts_with("f[4].normal_b"));
         b[4].normal_b /= 1.1;
         b[1].area = f64::NAN;
-        assert!(validate_facets(&b, "f").unwrap_err().to_string().starts_with("f[1].area"));
+        assert!(validate_facets(&b, "f")
+            .unwrap_err()
+            .to_string()
+            .starts_with("f[1].area"));
         b[1].area = 1.0;
         b[0].specular = -0.1;
-        assert!(validate_facets(&b, "f").unwrap_err().to_string().starts_with("f[0].specular"));
+        assert!(validate_facets(&b, "f")
+            .unwrap_err()
+            .to_string()
+            .starts_with("f[0].specular"));
         assert!(validate_facets(&[], "f").is_err());
     }
 

@@ -46,7 +46,11 @@ mod tests {
         for x in [-4.2e7, -7e6, 1.0, 7e6, 4.2e7, 3.8e8] {
             let a = third_body_accel(GM_SUN, &Vector3::new(x, 0.0, 0.0), &body);
             let exact = GM_SUN * x * (2.0 * s - x) / (s * s * (s - x) * (s - x));
-            assert!((a.x / exact - 1.0).abs() < 4e-16 * 8.0, "x = {x}: {} against {exact}", a.x);
+            assert!(
+                (a.x / exact - 1.0).abs() < 4e-16 * 8.0,
+                "x = {x}: {} against {exact}",
+                a.x
+            );
             assert!(a.y == 0.0 && a.z == 0.0);
             let tidal = 2.0 * GM_SUN * x / (s * s * s);
             // the next term of the series is 3x/(2s) of the first
@@ -56,7 +60,10 @@ mod tests {
         let x = 7e6;
         let exact = GM_SUN * x * (2.0 * s - x) / (s * s * (s - x) * (s - x));
         let d = direct(GM_SUN, &Vector3::new(x, 0.0, 0.0), &body);
-        assert!((d.x / exact - 1.0).abs() > 1e-13, "the direct formula happens to be exact here");
+        assert!(
+            (d.x / exact - 1.0).abs() > 1e-13,
+            "the direct formula happens to be exact here"
+        );
     }
 
     /// Perpendicular to the line, the along-line part is μ s [(s² + r²)^(−3/2) − s⁻³]
@@ -66,12 +73,21 @@ mod tests {
     fn across_the_line_against_a_form_without_cancellation() {
         for (mu, s) in [(GM_MOON, 3.844e8), (GM_SUN, AU)] {
             for r in [6.8e6, 4.2164e7] {
-                let a = third_body_accel(mu, &Vector3::new(0.0, r, 0.0), &Vector3::new(s, 0.0, 0.0));
+                let a =
+                    third_body_accel(mu, &Vector3::new(0.0, r, 0.0), &Vector3::new(s, 0.0, 0.0));
                 let eps = (r / s) * (r / s);
                 let along = mu / (s * s) * (-1.5 * eps.ln_1p()).exp_m1();
                 let across = -mu * r / (s * s + r * r).powf(1.5);
-                assert!((a.x / along - 1.0).abs() < 1e-14, "{mu} {r}: {} {along}", a.x);
-                assert!((a.y / across - 1.0).abs() < 1e-15, "{mu} {r}: {} {across}", a.y);
+                assert!(
+                    (a.x / along - 1.0).abs() < 1e-14,
+                    "{mu} {r}: {} {along}",
+                    a.x
+                );
+                assert!(
+                    (a.y / across - 1.0).abs() < 1e-15,
+                    "{mu} {r}: {} {across}",
+                    a.y
+                );
                 // the tidal limit across the line: −μ r/s³ (and along it −(3/2) μ r²/s⁴)
                 assert!((a.y / (-mu * r / (s * s * s)) - 1.0).abs() < 2.0 * eps);
             }
@@ -83,7 +99,11 @@ mod tests {
     #[test]
     fn at_large_separation_it_agrees_with_the_direct_formula() {
         let s = Vector3::new(3.844e8, 1.0e7, -2.0e7);
-        for r in [Vector3::new(1e8, 2e8, 3e7), Vector3::new(-3e8, 0.0, 1e8), Vector3::new(3.0e8, 0.5e7, -1.0e7)] {
+        for r in [
+            Vector3::new(1e8, 2e8, 3e7),
+            Vector3::new(-3e8, 0.0, 1e8),
+            Vector3::new(3.0e8, 0.5e7, -1.0e7),
+        ] {
             let a = third_body_accel(GM_MOON, &r, &s);
             let d = direct(GM_MOON, &r, &s);
             assert!((a - d).norm() < 1e-14 * d.norm(), "{a} {d}");

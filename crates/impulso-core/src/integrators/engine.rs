@@ -54,7 +54,10 @@ fn failed(t: f64, reason: impl Into<String>) -> Error {
 
 #[cold]
 pub(super) fn runaway<const N: usize>(settings: &Settings<N>, t: f64) -> Error {
-    failed(t, format!("runaway step count: more than {} steps", settings.max_steps))
+    failed(
+        t,
+        format!("runaway step count: more than {} steps", settings.max_steps),
+    )
 }
 
 /// Whether every component is finite. No early exit: on all but the last step of a failing
@@ -213,7 +216,7 @@ fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, co
 ) -> Result<()> {
     let tab = M::TAB;
     let s = tab.stages;
-    sys.post_step(&mut ws.y1);
+    sys.post_step(t1, &mut ws.y1);
     // One test, of the state the caller will see and the next step will start from: a
     // non-finite step stays non-finite through a correction (a renormalisation of NaN is NaN),
     // and a correction that breaks a finite state is caught too. The failures are out of line.
@@ -228,7 +231,18 @@ fn accept<M: Scheme, S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, co
     let mut result = Ok(());
     wake.countdown -= 1;
     if t1 >= wake.at || wake.countdown == 0 {
-        let step = DenseStep { t0, t1, y0: &ws.y0, y1: &ws.y1, f0: &ws.k[0], f1: &ws.k[s], k: &ws.k[..=s], tab, sys, cache: &ws.dense };
+        let step = DenseStep {
+            t0,
+            t1,
+            y0: &ws.y0,
+            y1: &ws.y1,
+            f0: &ws.k[0],
+            f1: &ws.k[s],
+            k: &ws.k[..=s],
+            tab,
+            sys,
+            cache: &ws.dense,
+        };
         result = observe(&step, stats, wake, on_step);
     }
     // Swaps, not copies: what lands in `y1` and `k[s]` is overwritten before it is read again.
@@ -256,7 +270,11 @@ pub(super) fn observe<F: FnMut(&DenseStep<N>) -> Result<f64>, const N: usize>(
 
 #[cold]
 #[inline(never)]
-pub(super) fn rejected_state<S: OdeSystem<N>, const N: usize>(sys: &S, y: &[f64; N], t: f64) -> Error {
+pub(super) fn rejected_state<S: OdeSystem<N>, const N: usize>(
+    sys: &S,
+    y: &[f64; N],
+    t: f64,
+) -> Error {
     if !all_finite(y) {
         non_finite(y, t, "")
     } else {

@@ -46,7 +46,10 @@ pub struct Wake {
 
 impl Wake {
     pub fn at(at: f64) -> Self {
-        Wake { at, countdown: POLL_STEPS }
+        Wake {
+            at,
+            countdown: POLL_STEPS,
+        }
     }
 }
 
@@ -61,7 +64,7 @@ pub trait OdeSystem<const N: usize> {
     /// For dopri5 the derivative at the step's end (FSAL stage, needed by the error test) is
     /// taken before this correction and reused as the next first stage: the mismatch is of the
     /// order of the correction, i.e. of the local error. rk4 and dop853 evaluate it after.
-    fn post_step(&self, _y: &mut [f64; N]) {}
+    fn post_step(&self, _t: f64, _y: &mut [f64; N]) {}
 
     /// Whether an accepted state lies in the model's domain (e.g. above the surface): tested on
     /// every accepted step with the finiteness scan, so keep it a compare or two. Default: yes.
@@ -72,7 +75,10 @@ pub trait OdeSystem<const N: usize> {
 
     /// The error that stops the integration at a state outside the domain.
     fn inadmissible(&self, t: f64, _y: &[f64; N]) -> Error {
-        Error::IntegrationFailed { t, reason: "the state left the model's domain".into() }
+        Error::IntegrationFailed {
+            t,
+            reason: "the state left the model's domain".into(),
+        }
     }
 
     /// Inverse error scales per component for the adaptive methods' error norm, the mean of
@@ -80,7 +86,14 @@ pub trait OdeSystem<const N: usize> {
     /// component-wise `1/(atol_i + rtol·max(|y0_i|, |y1_i|))`. A system whose components form
     /// vectors may weigh each vector as a whole instead.
     #[inline(always)]
-    fn error_weights(&self, y0: &[f64; N], y1: &[f64; N], rtol: f64, atol: &[f64; N], w: &mut [f64; N]) {
+    fn error_weights(
+        &self,
+        y0: &[f64; N],
+        y1: &[f64; N],
+        rtol: f64,
+        atol: &[f64; N],
+        w: &mut [f64; N],
+    ) {
         for n in 0..N {
             w[n] = 1.0 / (atol[n] + rtol * y0[n].abs().max(y1[n].abs()));
         }
@@ -172,16 +185,9 @@ impl<const N: usize> Integrator<N> {
         let (settings, stats, h) = (&self.settings, &mut self.stats, &mut self.h);
 
         let result = match settings.method {
-            Method::Rk4 => rk4::run::<_, _, N>(
-                settings,
-                ws,
-                stats,
-                wake,
-                sys,
-                t0,
-                t_end,
-                &mut on_step,
-            ),
+            Method::Rk4 => {
+                rk4::run::<_, _, N>(settings, ws, stats, wake, sys, t0, t_end, &mut on_step)
+            }
             Method::Dopri5 => engine::run_adaptive::<dopri5::Dopri5, _, _, N>(
                 settings,
                 ws,
@@ -219,7 +225,9 @@ impl<const N: usize> Integrator<N> {
         mut on_step: F,
     ) -> Result<()> {
         let mut wake = Wake::at(f64::NEG_INFINITY);
-        self.integrate(sys, t0, y, t_end, &mut wake, |step| on_step(step).map(|_| f64::NEG_INFINITY))
+        self.integrate(sys, t0, y, t_end, &mut wake, |step| {
+            on_step(step).map(|_| f64::NEG_INFINITY)
+        })
     }
 
     /// Work done so far, cumulative over all segments.

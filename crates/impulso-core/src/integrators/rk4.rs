@@ -79,7 +79,7 @@ fn step<S: OdeSystem<N>, const N: usize>(
     for n in 0..N {
         y_out[n] = y[n] + (c.sixth * (f[n] + k4[n]) + c.third * (k2[n] + k3[n]));
     }
-    sys.post_step(y_out);
+    sys.post_step(t + c.h, y_out);
     if !(all_finite(y_out) & sys.admissible(y_out)) {
         return Err(rejected_state(sys, y_out, t + c.h));
     }
@@ -113,10 +113,26 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
         return Err(runaway(settings, t0));
     }
     let h = len / n;
-    let c = Step { h, half: 0.5 * h, sixth: h / 6.0, third: h / 3.0 };
-    let Workspace { y0: ya, y1: yb, ytmp, k, dense } = ws;
+    let c = Step {
+        h,
+        half: 0.5 * h,
+        sixth: h / 6.0,
+        third: h / 3.0,
+    };
+    let Workspace {
+        y0: ya,
+        y1: yb,
+        ytmp,
+        k,
+        dense,
+    } = ws;
     let [fa, k2, k3, k4, fb, ..] = k;
-    let mut st = Stages { k2, k3, k4, tmp: ytmp };
+    let mut st = Stages {
+        k2,
+        k3,
+        k4,
+        tmp: ytmp,
+    };
     let mut t = t0;
     let mut i = 0u64;
     // Even steps a → b, odd steps b → a; `in_b` says where the last accepted state is.
@@ -127,7 +143,11 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
         }
         i += 1;
         let t1 = if i == count { t_end } else { t0 + i as f64 * h };
-        let stepped = if in_b { step(sys, t, c, yb, fb, &mut st, ya, fa) } else { step(sys, t, c, ya, fa, &mut st, yb, fb) };
+        let stepped = if in_b {
+            step(sys, t, c, yb, fb, &mut st, ya, fa)
+        } else {
+            step(sys, t, c, ya, fa, &mut st, yb, fb)
+        };
         if let Err(e) = stepped {
             stats.evaluations += 3;
             break Err(e);
@@ -137,8 +157,23 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
         stats.evaluations += 4;
         wake.countdown -= 1;
         if t1 >= wake.at || wake.countdown == 0 {
-            let (y0, y1, f0, f1) = if in_b { (&*ya, &*yb, &*fa, &*fb) } else { (&*yb, &*ya, &*fb, &*fa) };
-            let shown = DenseStep { t0: t, t1, y0, y1, f0, f1, k: &[], tab: &RK4, sys, cache: dense };
+            let (y0, y1, f0, f1) = if in_b {
+                (&*ya, &*yb, &*fa, &*fb)
+            } else {
+                (&*yb, &*ya, &*fb, &*fa)
+            };
+            let shown = DenseStep {
+                t0: t,
+                t1,
+                y0,
+                y1,
+                f0,
+                f1,
+                k: &[],
+                tab: &RK4,
+                sys,
+                cache: dense,
+            };
             if let Err(e) = observe(&shown, stats, wake, on_step) {
                 break Err(e);
             }

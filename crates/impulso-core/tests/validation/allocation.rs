@@ -24,10 +24,22 @@ impl Rng {
 }
 
 fn allocator(specs: &[ThrusterSpec]) -> (Allocator, Vec<Thruster>) {
-    let ts: Vec<Thruster> = specs.iter().map(|s| Thruster::from_spec(s, &Vector3::zeros())).collect();
+    let ts: Vec<Thruster> = specs
+        .iter()
+        .map(|s| Thruster::from_spec(s, &Vector3::zeros()))
+        .collect();
     let torques: Vec<_> = ts.iter().map(|t| t.torque_b).collect();
     let forces: Vec<_> = ts.iter().map(|t| t.force_b).collect();
-    let flow: Vec<_> = ts.iter().map(|t| if t.mdot > 0.0 { t.mdot } else { t.force_b.norm() }).collect();
+    let flow: Vec<_> = ts
+        .iter()
+        .map(|t| {
+            if t.mdot > 0.0 {
+                t.mdot
+            } else {
+                t.force_b.norm()
+            }
+        })
+        .collect();
     (Allocator::new(&torques, &forces, &flow).unwrap(), ts)
 }
 
@@ -50,7 +62,10 @@ fn random12(rng: &mut Rng) -> Vec<ThrusterSpec> {
 /// 3 doubled exactly: coincident columns, ties between optima, degenerate bases.
 fn degenerate() -> Vec<ThrusterSpec> {
     let mut s = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0));
-    s.push(ThrusterSpec { isp: Some(40.0), ..s[0].clone() });
+    s.push(ThrusterSpec {
+        isp: Some(40.0),
+        ..s[0].clone()
+    });
     s.push(s[5].clone());
     s.push(s[2].clone());
     s
@@ -107,24 +122,48 @@ fn same_optimum_as_clarabel(bland_after: Option<usize>) {
         let scale = reach(&ts);
         let mut tau = Vector3::zeros();
         for k in 0..2000 {
-            let size = if rng.next() < 0.3 { 2.0 } else { 10f64.powf(-2.0 + 2.0 * rng.next()) };
+            let size = if rng.next() < 0.3 {
+                2.0
+            } else {
+                10f64.powf(-2.0 + 2.0 * rng.next())
+            };
             let fresh = Vector3::new(rng.sym(), rng.sym(), rng.sym()).component_mul(&scale) * size;
             // Mostly a small change from the last command, as between control periods.
-            tau = if k % 10 == 0 { fresh } else { tau * 0.95 + fresh * 0.05 };
+            tau = if k % 10 == 0 {
+                fresh
+            } else {
+                tau * 0.95 + fresh * 0.05
+            };
             let u = a.solve(&tau).unwrap().to_vec();
             let reference = a.solve_reference(&tau).unwrap().to_vec();
             let (j, j_ref) = (a.objective(&tau, &u), a.reference_objective());
             assert!((j - j_ref).abs() <= 1e-9 * j_ref.abs(), "{name}, torque {k} {tau:?}: simplex {j}, Clarabel {j_ref} (its duties {}), {u:?} vs {reference:?}", a.objective(&tau, &reference));
             // Clarabel's duties, their torque error charged in full, never do better.
-            assert!(j <= a.objective(&tau, &reference) * (1.0 + 1e-12), "{name}, torque {k}: simplex {j} above Clarabel's duties");
+            assert!(
+                j <= a.objective(&tau, &reference) * (1.0 + 1e-12),
+                "{name}, torque {k}: simplex {j} above Clarabel's duties"
+            );
             assert!(u.iter().all(|d| (0.0..=1.0).contains(d)), "{name}: {u:?}");
-            let delivered = ts.iter().zip(&u).fold(Vector3::zeros(), |s, (t, &d)| s + d * t.torque_b);
-            let delivered_ref = ts.iter().zip(&reference).fold(Vector3::zeros(), |s, (t, &d)| s + d * t.torque_b);
+            let delivered = ts
+                .iter()
+                .zip(&u)
+                .fold(Vector3::zeros(), |s, (t, &d)| s + d * t.torque_b);
+            let delivered_ref = ts
+                .iter()
+                .zip(&reference)
+                .fold(Vector3::zeros(), |s, (t, &d)| s + d * t.torque_b);
             if (delivered_ref - tau).amax() < 1e-8 * scale.amax() {
-                assert!((delivered - tau).amax() < 1e-11 * scale.amax(), "{name}: delivered {delivered} for {tau}");
+                assert!(
+                    (delivered - tau).amax() < 1e-11 * scale.amax(),
+                    "{name}: delivered {delivered} for {tau}"
+                );
             }
         }
-        assert_eq!(a.fallbacks, 0, "{name}: {} fallbacks in {} solves", a.fallbacks, a.solves);
+        assert_eq!(
+            a.fallbacks, 0,
+            "{name}: {} fallbacks in {} solves",
+            a.fallbacks, a.solves
+        );
     }
 }
 
@@ -134,7 +173,11 @@ fn same_optimum_as_clarabel(bland_after: Option<usize>) {
 fn allocation_falls_back_to_clarabel_and_counts_it() {
     let (mut a, _) = allocator(&cube8([0.1, 0.1, 0.34], 0.01, Some(60.0)));
     a.set_max_pivots(0);
-    let taus = [Vector3::new(1e-4, 0.0, 0.0), Vector3::new(0.0, -2e-4, 0.0), Vector3::new(0.0, 0.0, 3e-4)];
+    let taus = [
+        Vector3::new(1e-4, 0.0, 0.0),
+        Vector3::new(0.0, -2e-4, 0.0),
+        Vector3::new(0.0, 0.0, 3e-4),
+    ];
     for tau in &taus {
         let u = a.solve(tau).unwrap().to_vec();
         a.solve_reference(tau).unwrap();

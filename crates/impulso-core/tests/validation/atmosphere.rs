@@ -3,8 +3,13 @@
 //! global means of the three agree as far as the models are said to (Vallado §8.6.2, Montenbruck
 //! & Gill §3.5: tens of percent); NRLMSISE-00 follows the solar flux and a storm's Ap history.
 
-use impulso_core::environment::atmosphere::{exponential::exponential_density, harris_priester::harris_priester_density, nrlmsise::Nrlmsise00};
-use impulso_core::environment::space_weather::{SolarActivity, SpaceWeather, SpaceWeatherSpec, SpaceWeatherTable};
+use impulso_core::environment::atmosphere::{
+    exponential::exponential_density, harris_priester::harris_priester_density,
+    nrlmsise::Nrlmsise00,
+};
+use impulso_core::environment::space_weather::{
+    SolarActivity, SpaceWeather, SpaceWeatherSpec, SpaceWeatherTable,
+};
 use nalgebra::Vector3;
 
 /// Means over the sphere (a grid of latitudes weighted by cos φ and of local times) at `height`.
@@ -19,7 +24,8 @@ fn global_means(height: f64, activity: &SolarActivity) -> (f64, f64) {
             let w = lat.cos();
             // the Sun is over longitude 0 at 12 h UT: local solar time = 12 h + lon/15°
             sum_msis += w * msis.density(80, 43200.0, height, lat, lon, activity);
-            let r = Vector3::new(lat.cos() * lon.cos(), lat.cos() * lon.sin(), lat.sin()) * (6.378e6 + height);
+            let r = Vector3::new(lat.cos() * lon.cos(), lat.cos() * lon.sin(), lat.sin())
+                * (6.378e6 + height);
             sum_hp += w * harris_priester_density(&r, &sun, height, 2.0);
             weights += w;
         }
@@ -38,7 +44,10 @@ fn at_moderate_activity_the_three_models_agree_within_their_spread() {
         let (msis, hp) = global_means(h_km * 1e3, &moderate);
         let exp = exponential_density(h_km * 1e3);
         for (name, ratio) in [("Harris-Priester", hp / msis), ("exponential", exp / msis)] {
-            assert!((0.45..2.2).contains(&ratio), "{h_km} km: {name} / NRLMSISE-00 = {ratio:.2}");
+            assert!(
+                (0.45..2.2).contains(&ratio),
+                "{h_km} km: {name} / NRLMSISE-00 = {ratio:.2}"
+            );
         }
     }
 }
@@ -56,12 +65,23 @@ fn the_day_side_bulge_is_where_harris_priester_puts_it() {
     let at = |h: f64| {
         // local solar time h: the hour angle from the Sun (RA 0) is (h − 12) × 15°
         let ra = ((h - 12.0) * 15.0f64).to_radians();
-        harris_priester_density(&(Vector3::new(ra.cos(), ra.sin(), 0.0) * 6.778e6), &sun, 400e3, 2.0)
+        harris_priester_density(
+            &(Vector3::new(ra.cos(), ra.sin(), 0.0) * 6.778e6),
+            &sun,
+            400e3,
+            2.0,
+        )
     };
     let hp_ratio = at(14.0) / at(2.0);
-    assert!(msis_ratio > 1.5 && msis_ratio < hp_ratio * 1.5, "NRLMSISE-00 day/night {msis_ratio:.2}, Harris-Priester {hp_ratio:.2}");
+    assert!(
+        msis_ratio > 1.5 && msis_ratio < hp_ratio * 1.5,
+        "NRLMSISE-00 day/night {msis_ratio:.2}, Harris-Priester {hp_ratio:.2}"
+    );
     // and NRLMSISE-00's densest local time is in the afternoon, as the 30° lag says
-    let best = (0..48).map(|k| k as f64 * 0.5).max_by(|x, y| lst(*x).total_cmp(&lst(*y))).unwrap();
+    let best = (0..48)
+        .map(|k| k as f64 * 0.5)
+        .max_by(|x, y| lst(*x).total_cmp(&lst(*y)))
+        .unwrap();
     assert!((12.0..=17.0).contains(&best), "densest at {best} h");
 }
 
@@ -75,7 +95,13 @@ fn a_storm_in_the_table_raises_the_density_and_its_history_lingers() {
     let mut ap_3h = vec![[4.0; 8]; days];
     ap_3h[4][2..5].copy_from_slice(&[207.0; 3]); // day 4, 06:00 to 15:00 UTC
     let ap = ap_3h.iter().map(|d| d.iter().sum::<f64>() / 8.0).collect();
-    let spec = SpaceWeatherSpec::Table(SpaceWeatherTable { first_mjd: 60000.0, f107: vec![150.0; days], f107a: vec![150.0; days], ap, ap_3h });
+    let spec = SpaceWeatherSpec::Table(SpaceWeatherTable {
+        first_mjd: 60000.0,
+        f107: vec![150.0; days],
+        f107a: vec![150.0; days],
+        ap,
+        ap_3h,
+    });
     let weather = SpaceWeather::new(&spec, 60003.0, 3.0 * 86400.0).unwrap();
     let msis = Nrlmsise00::new();
     let rho = |day: f64, hour: f64| {
@@ -91,5 +117,8 @@ fn a_storm_in_the_table_raises_the_density_and_its_history_lingers() {
         at_20 = ratio;
     }
     let next_day = rho(2.0, 20.0) / rho(0.0, 20.0);
-    assert!(next_day > 1.0 && next_day < at_20, "the next day ×{next_day:.3}, against ×{at_20:.3} the evening of the storm");
+    assert!(
+        next_day > 1.0 && next_day < at_20,
+        "the next day ×{next_day:.3}, against ×{at_20:.3} the evening of the storm"
+    );
 }

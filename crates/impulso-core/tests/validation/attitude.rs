@@ -10,10 +10,17 @@ fn max_abs(m: Matrix3<f64>) -> f64 {
 
 #[test]
 fn attitude_euler_round_trip_away_from_gimbal_lock() {
-    for &(yaw, pitch, roll) in &[(0.3, -0.4, 1.2), (-3.0, 1.4, -2.9), (2.0, -1.5, 0.1), (0.0, 0.0, 0.0)] {
+    for &(yaw, pitch, roll) in &[
+        (0.3, -0.4, 1.2),
+        (-3.0, 1.4, -2.9),
+        (2.0, -1.5, 0.1),
+        (0.0, 0.0, 0.0),
+    ] {
         let c = dcm_from_euler321(yaw, pitch, roll);
         let (y2, p2, r2) = euler321_from_dcm(&c);
-        assert!((y2 - yaw).abs() < 1e-12 && (p2 - pitch).abs() < 1e-12 && (r2 - roll).abs() < 1e-12);
+        assert!(
+            (y2 - yaw).abs() < 1e-12 && (p2 - pitch).abs() < 1e-12 && (r2 - roll).abs() < 1e-12
+        );
     }
 }
 
@@ -30,19 +37,30 @@ fn attitude_matrix_is_thesis_eq_3_17() {
 #[test]
 fn attitude_gimbal_lock_is_finite_and_continuous() {
     // Through pitch = ±90° exactly and at 1e-9 from it: finite angles that rebuild the DCM.
-    for &pitch in &[std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2 - 1e-9] {
+    for &pitch in &[
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::FRAC_PI_2,
+        std::f64::consts::FRAC_PI_2 - 1e-9,
+    ] {
         for &(yaw, roll) in &[(0.4, 0.3), (-2.0, 1.0), (0.0, 0.0)] {
             let c = dcm_from_euler321(yaw, pitch, roll);
             let (y2, p2, r2) = euler321_from_dcm(&c);
             assert!(y2.is_finite() && p2.is_finite() && r2.is_finite());
-            assert!(max_abs(dcm_from_euler321(y2, p2, r2) - c) < 1e-8, "pitch {pitch}: {y2} {p2} {r2}");
+            assert!(
+                max_abs(dcm_from_euler321(y2, p2, r2) - c) < 1e-8,
+                "pitch {pitch}: {y2} {p2} {r2}"
+            );
         }
     }
     // A smooth motion through the singularity gives a smooth DCM rebuilt from the angles.
     let mut prev: Option<Matrix3<f64>> = None;
     for k in 0..=2000 {
         let pitch = 1.55 + k as f64 * (0.04 / 2000.0);
-        let c = dcm_from_euler321(0.5 + 0.1 * pitch, pitch.min(std::f64::consts::FRAC_PI_2), 0.2);
+        let c = dcm_from_euler321(
+            0.5 + 0.1 * pitch,
+            pitch.min(std::f64::consts::FRAC_PI_2),
+            0.2,
+        );
         let (y2, p2, r2) = euler321_from_dcm(&c);
         let rebuilt = dcm_from_euler321(y2, p2, r2);
         assert!(max_abs(rebuilt - c) < 1e-6);
@@ -61,7 +79,10 @@ fn attitude_quaternion_and_dcm_agree() {
     let arr = quat_to_array(&q);
     assert!(max_abs(rotation_from_quat_raw(arr[0], arr[1], arr[2], arr[3]) - c) < 1e-14);
     // Scaling a quaternion does not change its rotation.
-    assert!(max_abs(rotation_from_quat_raw(2.0 * arr[0], 2.0 * arr[1], 2.0 * arr[2], 2.0 * arr[3]) - c) < 1e-14);
+    assert!(
+        max_abs(rotation_from_quat_raw(2.0 * arr[0], 2.0 * arr[1], 2.0 * arr[2], 2.0 * arr[3]) - c)
+            < 1e-14
+    );
 }
 
 #[test]

@@ -4,7 +4,7 @@ use impulso_core::constants::{J_EARTH, MU_EARTH, R_EARTH};
 use impulso_core::elements::{from_state, to_state};
 use impulso_core::output::Table;
 use impulso_core::spec::{FiringSpec, Problem};
-use nalgebra::{Matrix3, UnitQuaternion, Quaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use std::f64::consts::TAU;
 
 use crate::common::*;
@@ -23,8 +23,17 @@ fn torque_free(inertia: [[f64; 3]; 3], omega_b: [f64; 3], duration: f64, rtol: f
 }
 
 fn row_state(t: &Table, k: usize) -> (UnitQuaternion<f64>, Vector3<f64>) {
-    let q = Quaternion::new(col(t, "qw")[k], col(t, "qx")[k], col(t, "qy")[k], col(t, "qz")[k]);
-    let w = Vector3::new(col(t, "wx_rad_s")[k], col(t, "wy_rad_s")[k], col(t, "wz_rad_s")[k]);
+    let q = Quaternion::new(
+        col(t, "qw")[k],
+        col(t, "qx")[k],
+        col(t, "qy")[k],
+        col(t, "qz")[k],
+    );
+    let w = Vector3::new(
+        col(t, "wx_rad_s")[k],
+        col(t, "wy_rad_s")[k],
+        col(t, "wz_rad_s")[k],
+    );
     (UnitQuaternion::from_quaternion(q), w)
 }
 
@@ -62,7 +71,10 @@ fn closed_form_torque_free_triaxial_conserves_energy_and_momentum() {
         worst_e = worst_e.max((0.5 * w.dot(&(i_b * w)) - energy0).abs() / energy0);
         worst_h = worst_h.max((q * (i_b * w) - h0).norm() / h0.norm());
     }
-    assert!(worst_e < 1e-9 && worst_h < 1e-9, "energy {worst_e:e}, momentum {worst_h:e}");
+    assert!(
+        worst_e < 1e-9 && worst_h < 1e-9,
+        "energy {worst_e:e}, momentum {worst_h:e}"
+    );
     // It does tumble: the rate about y changes sign.
     assert!(col(t, "wy_rad_s").iter().any(|&w| w < 0.0));
 }
@@ -75,7 +87,8 @@ fn kepler_position(a: f64, e: f64, i: f64, raan: f64, argp: f64, t: f64) -> Vect
     for _ in 0..50 {
         ecc -= (ecc - e * ecc.sin() - m) / (1.0 - e * ecc.cos());
     }
-    let nu = 2.0 * ((1.0 + e).sqrt() * (ecc / 2.0).sin()).atan2((1.0 - e).sqrt() * (ecc / 2.0).cos());
+    let nu =
+        2.0 * ((1.0 + e).sqrt() * (ecc / 2.0).sin()).atan2((1.0 - e).sqrt() * (ecc / 2.0).cos());
     to_state(MU_EARTH, a, e, i, raan, argp, nu).unwrap().0
 }
 
@@ -96,16 +109,26 @@ fn closed_form_two_body_kepler_equation_and_invariants() {
     let mut worst_inv: f64 = 0.0;
     for (k, &time) in col(t, "t_s").iter().enumerate() {
         let rk = Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
-        let vk = Vector3::new(col(t, "vx_m_s")[k], col(t, "vy_m_s")[k], col(t, "vz_m_s")[k]);
+        let vk = Vector3::new(
+            col(t, "vx_m_s")[k],
+            col(t, "vy_m_s")[k],
+            col(t, "vz_m_s")[k],
+        );
         worst_pos = worst_pos.max((rk - kepler_position(a, e, i, raan, argp, time)).norm());
         let el = from_state(MU_EARTH, &rk, &vk);
-        worst_inv = worst_inv.max(((el.energy - el0.energy) / el0.energy).abs()).max(((el.p - el0.p) / el0.p).abs());
+        worst_inv = worst_inv
+            .max(((el.energy - el0.energy) / el0.energy).abs())
+            .max(((el.p - el0.p) / el0.p).abs());
     }
     // rtol 1e-12 on ~1e7 m over one orbit (and dense output between steps): ~1e-5·a·1e-12·steps.
     assert!(worst_pos < 1e-3, "worst position error {worst_pos} m");
     // Each accepted step may err by up to rtol; the invariants drift by at most steps·rtol.
     let bound = out.stats.steps as f64 * 1e-12;
-    assert!(worst_inv < bound, "worst invariant drift {worst_inv:e} over {} steps", out.stats.steps);
+    assert!(
+        worst_inv < bound,
+        "worst invariant drift {worst_inv:e} over {} steps",
+        out.stats.steps
+    );
 }
 
 /// Least-squares slope of an unwrapped angle against time.
@@ -113,8 +136,12 @@ fn slope(t: &[f64], angle: &[f64]) -> f64 {
     let mut un = angle.to_vec();
     for k in 1..un.len() {
         let mut d = un[k] - un[k - 1];
-        while d > 180.0 { d -= 360.0; }
-        while d < -180.0 { d += 360.0; }
+        while d > 180.0 {
+            d -= 360.0;
+        }
+        while d < -180.0 {
+            d += 360.0;
+        }
         un[k] = un[k - 1] + d;
     }
     let n = t.len() as f64;
@@ -138,7 +165,11 @@ fn closed_form_j2_secular_drift_of_node_and_perigee() {
     let (mut raan, mut argp) = (Vec::new(), Vec::new());
     for k in 0..t.len() {
         let rk = Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
-        let vk = Vector3::new(col(t, "vx_m_s")[k], col(t, "vy_m_s")[k], col(t, "vz_m_s")[k]);
+        let vk = Vector3::new(
+            col(t, "vx_m_s")[k],
+            col(t, "vy_m_s")[k],
+            col(t, "vz_m_s")[k],
+        );
         let el = from_state(MU_EARTH, &rk, &vk);
         raan.push(el.raan.to_degrees());
         argp.push(el.argp.to_degrees());
@@ -151,8 +182,14 @@ fn closed_form_j2_secular_drift_of_node_and_perigee() {
     let (got_raan, got_argp) = (slope(ts, &raan), slope(ts, &argp));
     // The formulas hold for mean elements to first order in J2: the osculating a differs from
     // the mean by O(J2) ~ 1e-3, and 3 days of short-period terms leave ~1% in a fitted slope.
-    assert!(((got_raan - raan_rate) / raan_rate).abs() < 0.01, "dΩ/dt {got_raan} vs {raan_rate} deg/s");
-    assert!(((got_argp - argp_rate) / argp_rate).abs() < 0.03, "dω/dt {got_argp} vs {argp_rate} deg/s");
+    assert!(
+        ((got_raan - raan_rate) / raan_rate).abs() < 0.01,
+        "dΩ/dt {got_raan} vs {raan_rate} deg/s"
+    );
+    assert!(
+        ((got_argp - argp_rate) / argp_rate).abs() < 0.03,
+        "dω/dt {got_argp} vs {argp_rate} deg/s"
+    );
 }
 
 /// A cube on a circular orbit spinning with LVLH, so that body x stays along-track.
@@ -175,7 +212,11 @@ fn closed_form_constant_along_track_thrust() {
     let mut p = along_track(500e3, thrust, mass);
     p.duration = duration;
     p.output_step = 10.0;
-    p.firings = vec![impulso_core::spec::FiringSpec { thruster: 0, start: 0.0, end: duration }];
+    p.firings = vec![impulso_core::spec::FiringSpec {
+        thruster: 0,
+        start: 0.0,
+        end: duration,
+    }];
     let out = run(&p);
     let a0 = R_EARTH + 500e3;
     // da/dt = 2 a^{3/2} f / √μ integrates to a^{-1/2} = a0^{-1/2} − f t / √μ.
@@ -184,7 +225,10 @@ fn closed_form_constant_along_track_thrust() {
     let da_expect = a_expect - a0;
     let da = last(&out.table, "a_m") - a0;
     // The osculating rate carries a relative O(e) ~ 2f/(n v) ≈ 3e-5 wobble.
-    assert!(((da - da_expect) / da_expect).abs() < 1e-4, "Δa {da} vs {da_expect}");
+    assert!(
+        ((da - da_expect) / da_expect).abs() < 1e-4,
+        "Δa {da} vs {da_expect}"
+    );
 }
 
 #[test]
@@ -200,7 +244,11 @@ fn closed_form_impulsive_limit() {
         let mut p = along_track(altitude, 0.01 * 5.0 / burn, 5.0);
         p.duration = burn + 1.0;
         p.output_step = p.duration;
-        p.firings = vec![impulso_core::spec::FiringSpec { thruster: 0, start: 0.0, end: burn }];
+        p.firings = vec![impulso_core::spec::FiringSpec {
+            thruster: 0,
+            start: 0.0,
+            end: burn,
+        }];
         p.integrator = dop853(1e-12);
         let out = run(&p);
         errors.push((last(&out.table, "a_m") - a0 - da_impulsive).abs());
@@ -208,7 +256,10 @@ fn closed_form_impulsive_limit() {
     for w in errors.windows(2) {
         assert!(w[1] < w[0] || w[1] < 1e-6, "not converging: {errors:?}");
     }
-    assert!(*errors.last().unwrap() < 2e-5 * da_impulsive, "{errors:?} of {da_impulsive}");
+    assert!(
+        *errors.last().unwrap() < 2e-5 * da_impulsive,
+        "{errors:?} of {da_impulsive}"
+    );
 }
 
 #[test]
@@ -237,13 +288,18 @@ fn closed_form_gravity_gradient_pitch_libration() {
     let mut crossings = Vec::new();
     for k in 1..ts.len() {
         if pitch[k - 1] < 0.0 && pitch[k] >= 0.0 {
-            crossings.push(ts[k - 1] + (ts[k] - ts[k - 1]) * (-pitch[k - 1]) / (pitch[k] - pitch[k - 1]));
+            crossings.push(
+                ts[k - 1] + (ts[k] - ts[k - 1]) * (-pitch[k - 1]) / (pitch[k] - pitch[k - 1]),
+            );
         }
     }
     assert!(crossings.len() >= 2, "{crossings:?}");
     let measured = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
     // Small-angle theory: τ ∝ sin 2θ, so the finite amplitude lengthens the period by θ0²/4 ≈ 2.5e-5.
-    assert!(((measured - period) / period).abs() < 1e-4, "period {measured} vs {period}");
+    assert!(
+        ((measured - period) / period).abs() < 1e-4,
+        "period {measured} vs {period}"
+    );
     let amplitude = pitch.iter().fold(0.0f64, |m, &x| m.max(x.abs()));
     assert!((amplitude - pitch0.to_degrees()).abs() < 1e-3 * pitch0.to_degrees());
     // Pitch does not leak into roll or yaw.
@@ -274,7 +330,11 @@ fn mean_a_of_rows(t: &Table) -> Vec<f64> {
     (0..t.len())
         .map(|k| {
             let r = Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
-            let v = Vector3::new(col(t, "vx_m_s")[k], col(t, "vy_m_s")[k], col(t, "vz_m_s")[k]);
+            let v = Vector3::new(
+                col(t, "vx_m_s")[k],
+                col(t, "vy_m_s")[k],
+                col(t, "vz_m_s")[k],
+            );
             impulso_core::elements::mean_semi_major_axis(MU_EARTH, R_EARTH, J_EARTH[0], &r, &v)
         })
         .collect()
@@ -287,10 +347,16 @@ fn closed_form_mean_semi_major_axis_is_steady_under_j2() {
     let out = run(&j2_orbit(&[], 5700.0));
     let osc = col(&out.table, "a_m");
     let mean = mean_a_of_rows(&out.table);
-    let spread = |x: &[f64]| x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min);
+    let spread = |x: &[f64]| {
+        x.iter().cloned().fold(f64::MIN, f64::max) - x.iter().cloned().fold(f64::MAX, f64::min)
+    };
     assert!(spread(osc) > 10e3, "osculating spread {} m", spread(osc));
     let tol = 5.0 * J_EARTH[0] * J_EARTH[0] * 6.878e6;
-    assert!(spread(&mean) < tol, "mean spread {} m > {tol} m", spread(&mean));
+    assert!(
+        spread(&mean) < tol,
+        "mean spread {} m > {tol} m",
+        spread(&mean)
+    );
 }
 
 /// An along-track burn of Δv from a circular orbit raises a by 2 a^{3/2} Δv/√μ to first order,
@@ -299,7 +365,11 @@ fn closed_form_mean_semi_major_axis_is_steady_under_j2() {
 #[test]
 fn closed_form_mean_delta_a_matches_the_impulse_under_j2() {
     // 1 N on 5 kg for 5 s: Δv = 1 m/s.
-    let burn = [FiringSpec { thruster: 0, start: 100.0, end: 105.0 }];
+    let burn = [FiringSpec {
+        thruster: 0,
+        start: 100.0,
+        end: 105.0,
+    }];
     let out = run(&j2_orbit(&burn, 100.0 + 5700.0 / 4.0));
     let mean = mean_a_of_rows(&out.table);
     let a0 = mean[0];
@@ -307,6 +377,12 @@ fn closed_form_mean_delta_a_matches_the_impulse_under_j2() {
     let mean_da = mean[mean.len() - 1] - a0;
     let osc = col(&out.table, "a_m");
     let osc_da = osc[osc.len() - 1] - osc[0];
-    assert!((mean_da - expected).abs() < 40.0, "mean Δa {mean_da} m vs {expected} m");
-    assert!((osc_da - expected).abs() > 1e3, "osculating Δa {osc_da} m is not far from {expected} m");
+    assert!(
+        (mean_da - expected).abs() < 40.0,
+        "mean Δa {mean_da} m vs {expected} m"
+    );
+    assert!(
+        (osc_da - expected).abs() > 1e3,
+        "osculating Δa {osc_da} m is not far from {expected} m"
+    );
 }

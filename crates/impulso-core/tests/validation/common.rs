@@ -3,22 +3,40 @@
 use impulso_core::constants::{MU_EARTH, R_EARTH};
 use impulso_core::frames::{dcm_eci_from_b, Reference};
 use impulso_core::output::Table;
-use impulso_core::spec::{AttitudeModel, CentralBody, FiringSpec, IntegratorSpec, Method, Problem, ThrusterSpec};
+use impulso_core::spec::{
+    AttitudeModel, CentralBody, FiringSpec, IntegratorSpec, Method, Problem, ThrusterSpec,
+};
 use impulso_core::{attitude, elements, propagate, propagate::Control, thrusters::cube8, Output};
 
 pub const THESIS_ALTITUDE: f64 = 1_000_000.0;
 
 pub fn dop853(rtol: f64) -> IntegratorSpec {
-    IntegratorSpec { method: Method::Dop853, step: None, rtol, max_step: None, max_steps: 50_000_000 }
+    IntegratorSpec {
+        method: Method::Dop853,
+        step: None,
+        rtol,
+        max_step: None,
+        max_steps: 50_000_000,
+    }
 }
 
 pub fn integrator(method: Method, step: Option<f64>, rtol: f64) -> IntegratorSpec {
-    IntegratorSpec { method, step, rtol, max_step: None, max_steps: 50_000_000 }
+    IntegratorSpec {
+        method,
+        step,
+        rtol,
+        max_step: None,
+        max_steps: 50_000_000,
+    }
 }
 
 pub fn box_inertia(m: f64, size: [f64; 3]) -> [[f64; 3]; 3] {
     let [x, y, z] = size;
-    [[m / 12.0 * (y * y + z * z), 0.0, 0.0], [0.0, m / 12.0 * (x * x + z * z), 0.0], [0.0, 0.0, m / 12.0 * (x * x + y * y)]]
+    [
+        [m / 12.0 * (y * y + z * z), 0.0, 0.0],
+        [0.0, m / 12.0 * (x * x + z * z), 0.0],
+        [0.0, 0.0, m / 12.0 * (x * x + y * y)],
+    ]
 }
 
 pub fn diag(ix: f64, iy: f64, iz: f64) -> [[f64; 3]; 3] {
@@ -53,7 +71,14 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         inertia_scales_with_mass: true,
         com_b: [0.0; 3],
         thrusters: cube8([0.1; 3], 1.0, None),
-        firings: firings.iter().map(|&(k, start, end)| FiringSpec { thruster: k - 1, start, end }).collect(),
+        firings: firings
+            .iter()
+            .map(|&(k, start, end)| FiringSpec {
+                thruster: k - 1,
+                start,
+                end,
+            })
+            .collect(),
         r_eci: r,
         v_eci: v,
         q_eci_from_b: q_lvlh(r, v, 0.0, 0.0, 0.0),
@@ -66,12 +91,19 @@ pub fn thesis(firings: &[(usize, f64, f64)]) -> Problem {
         valves: Default::default(),
         earth_orientation: None,
         output_times: None,
+        environment: None,
+        end_at_reentry: false,
     }
 }
 
 /// A thruster at the centre of mass (no torque) pushing along body `direction`.
 pub fn central_thruster(direction: [f64; 3], thrust: f64, isp: Option<f64>) -> ThrusterSpec {
-    ThrusterSpec { position_b: [0.0; 3], direction_b: direction, thrust, isp }
+    ThrusterSpec {
+        position_b: [0.0; 3],
+        direction_b: direction,
+        thrust,
+        isp,
+    }
 }
 
 pub fn run(p: &Problem) -> Output {

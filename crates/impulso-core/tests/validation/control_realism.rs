@@ -8,12 +8,12 @@ use impulso_core::control::sensors::SensorSpec;
 use impulso_core::control::{ControlSpec, ModeKind, TargetFrame};
 use impulso_core::failures::{FailureSpec, Stuck};
 use impulso_core::spec::Problem;
-use impulso_core::thrusters::{Thruster, cube8};
+use impulso_core::thrusters::{cube8, Thruster};
 use nalgebra::{Matrix3, Vector3};
 
 use crate::common::*;
-use impulso_core::constants::MU_EARTH;
 use crate::control::{control, cubesat_3u, mode, ISP, SIZE, THRUST};
+use impulso_core::constants::MU_EARTH;
 
 const WN: f64 = 0.3;
 const ZETA: f64 = 0.9;
@@ -42,30 +42,56 @@ fn error_deg(out: &impulso_core::Output, time: f64) -> f64 {
 #[test]
 fn realism_a_rate_bias_offsets_the_hold_by_two_zeta_b_over_wn() {
     let b = 1e-4;
-    let out = run(&held(120.0, |c| c.sensors = SensorSpec { rate_bias: [0.0, 0.0, b], ..Default::default() }));
+    let out = run(&held(120.0, |c| {
+        c.sensors = SensorSpec {
+            rate_bias: [0.0, 0.0, b],
+            ..Default::default()
+        }
+    }));
     let expected = (2.0 * ZETA * b / WN).to_degrees();
     let got = error_deg(&out, 120.0);
     // The transient has decayed by e^(−ζωn·120) = e^(−32). What is left is the allocation's
     // floor: duties below 1e-9 are dropped, so a torque below 1e-9 of the strongest z couples
     // (2 × 2bF) goes undelivered, and the attitude may rest that far from the balance.
     let floor = 1e-9 * 4.0 * 0.05 * THRUST / (box_inertia(4.0, SIZE)[2][2] * WN * WN);
-    assert!((got - expected).abs() < floor.to_degrees(), "{got} vs {expected} deg");
+    assert!(
+        (got - expected).abs() < floor.to_degrees(),
+        "{got} vs {expected} deg"
+    );
 }
 
 /// An attitude bias: the law aligns what it sees, so the body rests off the target by the bias.
 #[test]
 fn realism_an_attitude_bias_moves_the_body_by_the_bias() {
     let bias = [0.004, -0.003, 0.0]; // 0.005 rad
-    let out = run(&held(120.0, |c| c.sensors = SensorSpec { attitude_bias: bias, ..Default::default() }));
+    let out = run(&held(120.0, |c| {
+        c.sensors = SensorSpec {
+            attitude_bias: bias,
+            ..Default::default()
+        }
+    }));
     let expected = 0.005f64.to_degrees();
-    assert!((error_deg(&out, 120.0) - expected).abs() < 1e-6 * expected, "{}", error_deg(&out, 120.0));
+    assert!(
+        (error_deg(&out, 120.0) - expected).abs() < 1e-6 * expected,
+        "{}",
+        error_deg(&out, 120.0)
+    );
 }
 
 /// Noise is drawn from the seed: the same seed gives the same run, another seed another; the
 /// hold's error is the size of the noise, not zero and not diverging.
 #[test]
 fn realism_noise_repeats_with_its_seed() {
-    let noisy = |seed| held(60.0, |c| c.sensors = SensorSpec { attitude_noise: 1e-4, rate_noise: 1e-5, seed, ..Default::default() });
+    let noisy = |seed| {
+        held(60.0, |c| {
+            c.sensors = SensorSpec {
+                attitude_noise: 1e-4,
+                rate_noise: 1e-5,
+                seed,
+                ..Default::default()
+            }
+        })
+    };
     let (a, b, c) = (run(&noisy(1)), run(&noisy(1)), run(&noisy(2)));
     let col_a = col(&a.table, "attitude_error_deg");
     assert_eq!(col_a, col(&b.table, "attitude_error_deg"));
@@ -90,7 +116,10 @@ fn realism_explicit_gains_equal_to_the_bandwidth_fly_the_same() {
         c.kp = Some(d.map(|x| x * WN * WN));
         c.kd = Some(d.map(|x| x * 2.0 * ZETA * WN));
     }));
-    let (ea, eb) = (col(&a.table, "attitude_error_deg"), col(&b.table, "attitude_error_deg"));
+    let (ea, eb) = (
+        col(&a.table, "attitude_error_deg"),
+        col(&b.table, "attitude_error_deg"),
+    );
     // The bandwidth form's gains scale with the inertia as propellant is used, the explicit
     // ones stay: they part by the fraction of the mass burnt, of the error itself.
     let burnt = a.propellant / 4.0;
@@ -122,7 +151,11 @@ fn thruster_torque(k: usize) -> Vector3<f64> {
 /// Told, the allocation counters it and the hold stays on target.
 #[test]
 fn realism_a_stuck_on_valve_offsets_the_hold_unless_the_allocation_is_told() {
-    let stuck = [FailureSpec { thruster: 0, at: 10.0, stuck: Stuck::On }];
+    let stuck = [FailureSpec {
+        thruster: 0,
+        at: 10.0,
+        stuck: Stuck::On,
+    }];
     let make = |knows| {
         let mut p = held(150.0, |c| c.knows_failures = knows);
         p.failures = stuck.to_vec();
@@ -136,11 +169,20 @@ fn realism_a_stuck_on_valve_offsets_the_hold_unless_the_allocation_is_told() {
     let got = error_deg(&out, 150.0);
     // The pulse that answers each period comes at its start while the stuck valve pushes
     // throughout: the attitude ripples by parts in 1e4 of the offset about the balance.
-    assert!((got - expected).abs() < 2e-3 * expected, "{got} vs {expected} deg");
-    assert!(out.propellant > 140.0 * THRUST / (ISP * impulso_core::constants::G0), "the valve fired throughout");
+    assert!(
+        (got - expected).abs() < 2e-3 * expected,
+        "{got} vs {expected} deg"
+    );
+    assert!(
+        out.propellant > 140.0 * THRUST / (ISP * impulso_core::constants::G0),
+        "the valve fired throughout"
+    );
 
     let told = run(&make(true));
-    let worst = col(&told.table, "attitude_error_deg")[60..].iter().cloned().fold(0.0, f64::max);
+    let worst = col(&told.table, "attitude_error_deg")[60..]
+        .iter()
+        .cloned()
+        .fold(0.0, f64::max);
     assert!(worst < 0.02, "told: {worst} deg");
 }
 
@@ -149,12 +191,20 @@ fn realism_a_stuck_on_valve_offsets_the_hold_unless_the_allocation_is_told() {
 fn realism_pwpf_detumbles_in_whole_periods() {
     let w0 = 5f64.to_radians();
     let mut c = control(0.01, 1.0, vec![mode(0.0, ModeKind::Detumble)]);
-    c.modulation = ModulationSpec::Pwpf { km: 4.5, tau: 0.4, u_on: 0.45, u_off: 0.15 };
+    c.modulation = ModulationSpec::Pwpf {
+        km: 4.5,
+        tau: 0.4,
+        u_on: 0.45,
+        u_off: 0.15,
+    };
     let out = run(&cubesat_3u([w0, -w0, w0], 120.0, c));
     let report = out.control.as_ref().unwrap();
     for &t in &report.on_time {
         let periods = t / 0.1;
-        assert!((periods - periods.round()).abs() < 1e-9, "{t} s is not whole periods");
+        assert!(
+            (periods - periods.round()).abs() < 1e-9,
+            "{t} s is not whole periods"
+        );
     }
     // The dead band: no valve fires on a duty below u_on/Km = 0.1 of the axis's largest pure
     // torque (2bF, 2(a+c)F, 2bF: docs/layouts/cube8.md), so the damping τ = 2ζωn I ω stops
@@ -162,10 +212,19 @@ fn realism_pwpf_detumbles_in_whole_periods() {
     let (a, b, c) = (0.5 * SIZE[0], 0.5 * SIZE[1], 0.5 * SIZE[2]);
     let tau_max = [2.0 * b * THRUST, 2.0 * (a + c) * THRUST, 2.0 * b * THRUST];
     let i = box_inertia(4.0, SIZE);
-    let w = [last(&out.table, "wx_rad_s"), last(&out.table, "wy_rad_s"), last(&out.table, "wz_rad_s")];
+    let w = [
+        last(&out.table, "wx_rad_s"),
+        last(&out.table, "wy_rad_s"),
+        last(&out.table, "wz_rad_s"),
+    ];
     for k in 0..3 {
         let band = 0.1 * tau_max[k] / (2.0 * ZETA * 1.0 * i[k][k]);
-        assert!(w[k].abs() < band, "axis {k}: {} deg/s, dead band {} deg/s", w[k].to_degrees(), band.to_degrees());
+        assert!(
+            w[k].abs() < band,
+            "axis {k}: {} deg/s, dead band {} deg/s",
+            w[k].to_degrees(),
+            band.to_degrees()
+        );
     }
 }
 
@@ -195,11 +254,18 @@ fn realism_a_burn_gives_its_dv_along_the_velocity() {
     let burn_time = dv * 4.0 / (2.0 * THRUST);
     let expected_dv = dv * (1.0 - (n * burn_time).powi(2) / 24.0);
     let dv_eci = out.delta_v_eci.norm();
-    assert!((dv_eci - expected_dv).abs() < 1e-6 * dv, "{dv_eci} vs {expected_dv}");
+    assert!(
+        (dv_eci - expected_dv).abs() < 1e-6 * dv,
+        "{dv_eci} vs {expected_dv}"
+    );
     let (a0, a1) = (col(&out.table, "a_m")[0], last(&out.table, "a_m"));
     let v = col(&out.table, "speed_m_s")[0];
     let expected = 2.0 * a0 * a0 * v * dv / MU_EARTH;
-    assert!(((a1 - a0) - expected).abs() < 1e-3 * expected, "Δa {} vs {expected} m", a1 - a0);
+    assert!(
+        ((a1 - a0) - expected).abs() < 1e-3 * expected,
+        "Δa {} vs {expected} m",
+        a1 - a0
+    );
     // The table's burn mode column reads 4.
     assert_eq!(last(&out.table, "mode"), 4.0);
 }
@@ -213,11 +279,27 @@ fn realism_ramped_valves_deliver_the_closed_form_impulse() {
     for (on, expected) in [(1.0, 1.05), (0.05, 0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)] {
         let mut p = thesis(&[]);
         p.thrusters = vec![central_thruster([1.0, 0.0, 0.0], 1.0, None)];
-        p.firings = vec![impulso_core::spec::FiringSpec { thruster: 0, start: 2.0, end: 2.0 + on }];
-        p.valves = impulso_core::ramps::ValveSpec { ramp_up: 0.1, ramp_down: 0.2 };
+        p.firings = vec![impulso_core::spec::FiringSpec {
+            thruster: 0,
+            start: 2.0,
+            end: 2.0 + on,
+        }];
+        p.valves = impulso_core::ramps::ValveSpec {
+            ramp_up: 0.1,
+            ramp_down: 0.2,
+        };
         let out = run(&p);
-        assert!((out.impulse - expected).abs() < 1e-14, "{} vs {expected}", out.impulse);
-        assert!((out.delta_v - expected / 5.0).abs() < 1e-9 * expected, "{} vs {}", out.delta_v, expected / 5.0);
+        assert!(
+            (out.impulse - expected).abs() < 1e-14,
+            "{} vs {expected}",
+            out.impulse
+        );
+        assert!(
+            (out.delta_v - expected / 5.0).abs() < 1e-9 * expected,
+            "{} vs {}",
+            out.delta_v,
+            expected / 5.0
+        );
         // The valve shows as firing through its tail: until 2 + on + its ramp down.
         let tail_end = 2.0 + on + 0.2 * (on / 0.1).min(1.0);
         let t = col(&out.table, "t_s");
@@ -240,16 +322,36 @@ fn realism_the_torque_given_is_the_torque_commanded() {
     let most = 2.0 * (0.05 + 0.17) * THRUST; // the strongest pure torque, about y
     let mut compared = 0;
     for k in 0..t.len() {
-        for (cmd, given) in [("torque_cmd_x_N_m", "torque_given_x_N_m"), ("torque_cmd_y_N_m", "torque_given_y_N_m"), ("torque_cmd_z_N_m", "torque_given_z_N_m")] {
+        for (cmd, given) in [
+            ("torque_cmd_x_N_m", "torque_given_x_N_m"),
+            ("torque_cmd_y_N_m", "torque_given_y_N_m"),
+            ("torque_cmd_z_N_m", "torque_given_z_N_m"),
+        ] {
             let (c, g) = (col(t, cmd)[k], col(t, given)[k]);
-            assert!((c - g).abs() < 1e-9 * most, "row {k}: {cmd} {c} against {g}");
+            assert!(
+                (c - g).abs() < 1e-9 * most,
+                "row {k}: {cmd} {c} against {g}"
+            );
             compared += (c != 0.0) as usize;
         }
         for f in ["force_given_x_N", "force_given_y_N", "force_given_z_N"] {
-            assert!(col(t, f)[k].abs() < 1e-9 * THRUST, "row {k}: {f} = {}", col(t, f)[k]);
+            assert!(
+                col(t, f)[k].abs() < 1e-9 * THRUST,
+                "row {k}: {f} = {}",
+                col(t, f)[k]
+            );
         }
-        let w = (col(t, "wx_rad_s")[k].powi(2) + col(t, "wy_rad_s")[k].powi(2) + col(t, "wz_rad_s")[k].powi(2)).sqrt();
-        assert!((col(t, "rate_error_deg_s")[k] - w.to_degrees()).abs() < 1e-12, "row {k}");
+        let w = (col(t, "wx_rad_s")[k].powi(2)
+            + col(t, "wy_rad_s")[k].powi(2)
+            + col(t, "wz_rad_s")[k].powi(2))
+        .sqrt();
+        assert!(
+            (col(t, "rate_error_deg_s")[k] - w.to_degrees()).abs() < 1e-12,
+            "row {k}"
+        );
     }
-    assert!(compared > 10, "the hold commanded torque in {compared} rows");
+    assert!(
+        compared > 10,
+        "the hold commanded torque in {compared} rows"
+    );
 }

@@ -50,8 +50,12 @@ fn earth_orientation_equatorial_orbit_longitude_is_u_minus_era() {
         assert!((col(t, "height_m")[k] - altitude).abs() < 1e-3);
     }
     // Over the run the longitude gains n − ω_E per second (the ERA's rate, UT1 at TT's).
-    let (lon0, lon1) = (col(t, "lon_deg")[0].to_radians(), col(t, "lon_deg")[t.len() - 1].to_radians());
-    let gained = (lon1 - lon0 - (n - ERA_RATE) * p.duration + TAU / 2.0).rem_euclid(TAU) - TAU / 2.0;
+    let (lon0, lon1) = (
+        col(t, "lon_deg")[0].to_radians(),
+        col(t, "lon_deg")[t.len() - 1].to_radians(),
+    );
+    let gained =
+        (lon1 - lon0 - (n - ERA_RATE) * p.duration + TAU / 2.0).rem_euclid(TAU) - TAU / 2.0;
     assert!(gained.abs() < 1e-9, "{gained:e}");
 }
 
@@ -62,7 +66,10 @@ fn earth_orientation_a_table_that_misses_the_run_is_an_error() {
     p.output_step = 86400.0;
     p.earth_orientation = Some(pole_at_cip(10, 0.0));
     let err = impulso_core::propagate(&p, &mut Default::default()).unwrap_err();
-    assert!(err.to_string().contains("earth_orientation.t_first"), "{err}");
+    assert!(
+        err.to_string().contains("earth_orientation.t_first"),
+        "{err}"
+    );
     p.duration = 10.0;
     let mut spec = pole_at_cip(10, 0.0);
     spec.x[3] = f64::NAN;

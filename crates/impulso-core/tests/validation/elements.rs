@@ -19,9 +19,22 @@ fn elements_round_trip_generic() {
     ] {
         let (r, v) = to_state(MU_EARTH, a, e, i, raan, argp, nu).unwrap();
         let el = from_state(MU_EARTH, &r, &v);
-        assert!(((el.a - a) / a).abs() < 1e-12 && (el.e - e).abs() < 1e-12 && (el.i - i).abs() < 1e-12);
-        assert!(angle_diff(el.raan, raan) < 1e-10 && angle_diff(el.argp, argp) < 1e-10 && angle_diff(el.nu, nu) < 1e-10);
-        assert_eq!(el.conic, if e < 1.0 { Conic::Elliptic } else { Conic::Hyperbolic });
+        assert!(
+            ((el.a - a) / a).abs() < 1e-12 && (el.e - e).abs() < 1e-12 && (el.i - i).abs() < 1e-12
+        );
+        assert!(
+            angle_diff(el.raan, raan) < 1e-10
+                && angle_diff(el.argp, argp) < 1e-10
+                && angle_diff(el.nu, nu) < 1e-10
+        );
+        assert_eq!(
+            el.conic,
+            if e < 1.0 {
+                Conic::Elliptic
+            } else {
+                Conic::Hyperbolic
+            }
+        );
     }
 }
 
@@ -31,7 +44,11 @@ fn elements_circular_equatorial_report_true_longitude() {
     let el = from_state(MU_EARTH, &r, &v);
     assert!(el.circular && el.equatorial);
     assert_eq!((el.raan, el.argp), (0.0, 0.0));
-    assert!((el.arg_latitude - 1.234).abs() < 1e-12 && (el.true_longitude - 1.234).abs() < 1e-12 && (el.nu - 1.234).abs() < 1e-12);
+    assert!(
+        (el.arg_latitude - 1.234).abs() < 1e-12
+            && (el.true_longitude - 1.234).abs() < 1e-12
+            && (el.nu - 1.234).abs() < 1e-12
+    );
     assert!((el.period - TAU * (7.0e6f64.powi(3) / MU_EARTH).sqrt()).abs() < 1e-9);
 }
 
@@ -71,14 +88,27 @@ fn elements_row_subset_matches_the_full_set() {
     use impulso_core::elements::{from_state, size_shape_tilt};
     use nalgebra::Vector3;
     for (r, v) in [
-        (Vector3::new(7.0e6, 1.0e5, -3.0e5), Vector3::new(-100.0, 7.4e3, 1.2e3)),
-        (Vector3::new(-4.2e6, 5.1e6, 2.0e6), Vector3::new(-6.1e3, -3.0e3, 4.5e3)),
-        (Vector3::new(7.0e6, 0.0, 0.0), Vector3::new(0.0, 12.0e3, 0.0)),
+        (
+            Vector3::new(7.0e6, 1.0e5, -3.0e5),
+            Vector3::new(-100.0, 7.4e3, 1.2e3),
+        ),
+        (
+            Vector3::new(-4.2e6, 5.1e6, 2.0e6),
+            Vector3::new(-6.1e3, -3.0e3, 4.5e3),
+        ),
+        (
+            Vector3::new(7.0e6, 0.0, 0.0),
+            Vector3::new(0.0, 12.0e3, 0.0),
+        ),
     ] {
         let full = from_state(MU_EARTH, &r, &v);
         let (a, e, i) = size_shape_tilt(MU_EARTH, &r, &v);
         assert_eq!((a, e), (full.a, full.e));
         // The same angle from an unnormalised h: equal to an ulp or two.
-        assert!((i - full.i).abs() <= 4.0 * f64::EPSILON * full.i.abs().max(1.0), "{i} vs {}", full.i);
+        assert!(
+            (i - full.i).abs() <= 4.0 * f64::EPSILON * full.i.abs().max(1.0),
+            "{i} vs {}",
+            full.i
+        );
     }
 }

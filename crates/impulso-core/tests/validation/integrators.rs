@@ -333,7 +333,11 @@ fn integrators_runaway_step_count_is_refused() {
         );
         // A fixed-step segment knows its step count: it is refused before the first step.
         let expected = if method == Method::Rk4 { 0 } else { 10 };
-        assert_eq!((seen, integ.stats().steps), (expected, expected), "{method:?}");
+        assert_eq!(
+            (seen, integ.stats().steps),
+            (expected, expected),
+            "{method:?}"
+        );
     }
 }
 
@@ -467,7 +471,7 @@ impl OdeSystem<2> for Projected {
     fn rhs(&self, t: f64, y: &[f64; 2], dydt: &mut [f64; 2]) {
         Oscillator.rhs(t, y, dydt)
     }
-    fn post_step(&self, y: &mut [f64; 2]) {
+    fn post_step(&self, _t: f64, y: &mut [f64; 2]) {
         let n = y[0].hypot(y[1]);
         y[0] /= n;
         y[1] /= n;

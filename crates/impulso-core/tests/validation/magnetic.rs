@@ -31,7 +31,10 @@ fn jacobian(field: &MagneticField, r: &Vector3<f64>) -> Matrix3<f64> {
     for k in 0..3 {
         let mut e = Vector3::zeros();
         e[k] = h;
-        j.set_column(k, &((field.b_itrf(&(r + e)) - field.b_itrf(&(r - e))) / (2.0 * h)));
+        j.set_column(
+            k,
+            &((field.b_itrf(&(r + e)) - field.b_itrf(&(r - e))) / (2.0 * h)),
+        );
     }
     j
 }
@@ -45,8 +48,15 @@ fn b_has_no_divergence_and_no_curl() {
         for r in points() {
             let j = jacobian(&field, &r);
             let scale = j.norm();
-            assert!(j.trace().abs() < 1e-8 * scale, "{year} at {r}: div B = {:e} of {scale:e}", j.trace());
-            assert!((j - j.transpose()).abs().max() < 1e-8 * scale, "{year} at {r}: curl B");
+            assert!(
+                j.trace().abs() < 1e-8 * scale,
+                "{year} at {r}: div B = {:e} of {scale:e}",
+                j.trace()
+            );
+            assert!(
+                (j - j.transpose()).abs().max() < 1e-8 * scale,
+                "{year} at {r}: curl B"
+            );
         }
     }
 }
@@ -86,7 +96,10 @@ fn degree_one_is_the_dipole() {
         let u = r.normalize();
         let expect = (IGRF_RADIUS / r.norm()).powi(3) * (3.0 * m.dot(&u) * u - m);
         let got = dipole.b_itrf(&r);
-        assert!((got - expect).norm() < 1e-14 * expect.norm(), "at {r}: {got} vs {expect}");
+        assert!(
+            (got - expect).norm() < 1e-14 * expect.norm(),
+            "at {r}: {got} vs {expect}"
+        );
     }
     let r = Vector3::new(4.2e7, 0.0, 0.0);
     let (b, bd) = (full.b_itrf(&r), dipole.b_itrf(&r));

@@ -36,7 +36,9 @@ pub fn slew(law: Law) -> (impulso_core::spec::Problem, f64) {
     p.omega_b = [0.0, -n, 0.0];
     p.duration = 220.0;
     p.output_step = 1.0;
-    let target = attitude::quat_from_dcm(&attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose());
+    let target = attitude::quat_from_dcm(
+        &attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose(),
+    );
     let slew = ModeSpec {
         reference: TargetFrame::Lvlh,
         q_ref_from_target: attitude::quat_to_array(&target),
@@ -44,7 +46,15 @@ pub fn slew(law: Law) -> (impulso_core::spec::Problem, f64) {
         ..ModeSpec::new(10.0, ModeKind::Slew)
     };
     let modes = vec![ModeSpec::new(0.0, ModeKind::Hold), slew];
-    p.control = Some(ControlSpec { period: 0.1, natural_frequency: WN, damping: ZETA, min_on_time: 0.01, modes, law, ..Default::default() });
+    p.control = Some(ControlSpec {
+        period: 0.1,
+        natural_frequency: WN,
+        damping: ZETA,
+        min_on_time: 0.01,
+        modes,
+        law,
+        ..Default::default()
+    });
     // The loop's 1 % settling time after the reference stops (control.rs).
     (p, 10.0 + 60.0 + 100f64.ln() / (ZETA * WN))
 }
@@ -60,7 +70,12 @@ pub struct Figures {
 
 pub fn figures(out: &Output, settle: f64) -> Figures {
     let t = &out.table;
-    let (ts, roll, pitch, yaw) = (col(t, "t_s"), col(t, "roll_deg"), col(t, "pitch_deg"), col(t, "yaw_deg"));
+    let (ts, roll, pitch, yaw) = (
+        col(t, "t_s"),
+        col(t, "roll_deg"),
+        col(t, "pitch_deg"),
+        col(t, "yaw_deg"),
+    );
     let (mut settled_at, mut worst, mut sum, mut count) = (0.0, 0.0f64, 0.0, 0.0);
     for k in 0..ts.len() {
         let err = (roll[k] * roll[k] + pitch[k] * pitch[k] + (yaw[k] - 90.0).powi(2)).sqrt();
@@ -73,7 +88,12 @@ pub fn figures(out: &Output, settle: f64) -> Figures {
             count += 1.0;
         }
     }
-    Figures { propellant: out.propellant, settled_at, worst, rms: (sum / count).sqrt() }
+    Figures {
+        propellant: out.propellant,
+        settled_at,
+        worst,
+        rms: (sum / count).sqrt(),
+    }
 }
 
 /// The same slew under MPC settles within 0.5° by the time the PD law must (its bandwidth's
@@ -94,8 +114,17 @@ fn mpc_settles_the_slew_on_less_propellant_than_pd() {
         mpc.worst,
         mpc.rms
     );
-    assert!(mpc.worst < 0.5, "MPC: worst error after {settle} s: {} deg", mpc.worst);
-    assert!(mpc.propellant < pd.propellant, "MPC {} kg, PD {} kg", mpc.propellant, pd.propellant);
+    assert!(
+        mpc.worst < 0.5,
+        "MPC: worst error after {settle} s: {} deg",
+        mpc.worst
+    );
+    assert!(
+        mpc.propellant < pd.propellant,
+        "MPC {} kg, PD {} kg",
+        mpc.propellant,
+        pd.propellant
+    );
 }
 
 /// Detumbling from 10°/s per axis with a 10 ms minimum on-time, the MPC ends each axis within the
@@ -113,22 +142,48 @@ fn mpc_detumbles_to_the_minimum_impulse_bit() {
     let out = run(&p);
     let i = box_inertia(4.0, SIZE);
     let (b, cc) = (0.5 * SIZE[1], 0.5 * SIZE[2]);
-    let floor = [2.0 * b * 0.01 * 0.01 / i[0][0], 2.0 * cc * 0.01 * 0.01 / i[1][1], 2.0 * b * 0.01 * 0.01 / i[2][2]];
-    let w = [last(&out.table, "wx_rad_s"), last(&out.table, "wy_rad_s"), last(&out.table, "wz_rad_s")];
-    eprintln!("MPC detumble: {w:?} rad/s, floor {floor:?}, {} g", out.propellant * 1e3);
+    let floor = [
+        2.0 * b * 0.01 * 0.01 / i[0][0],
+        2.0 * cc * 0.01 * 0.01 / i[1][1],
+        2.0 * b * 0.01 * 0.01 / i[2][2],
+    ];
+    let w = [
+        last(&out.table, "wx_rad_s"),
+        last(&out.table, "wy_rad_s"),
+        last(&out.table, "wz_rad_s"),
+    ];
+    eprintln!(
+        "MPC detumble: {w:?} rad/s, floor {floor:?}, {} g",
+        out.propellant * 1e3
+    );
     for k in 0..3 {
-        assert!(w[k].abs() <= 1.5 * floor[k], "axis {k}: {} rad/s against a pulse of {} rad/s", w[k], floor[k]);
+        assert!(
+            w[k].abs() <= 1.5 * floor[k],
+            "axis {k}: {} rad/s against a pulse of {} rad/s",
+            w[k],
+            floor[k]
+        );
     }
 }
 
 fn cube8_mpc(spec: &MpcSpec) -> (Mpc, Vec<Thruster>, Matrix3<f64>) {
-    let ts: Vec<Thruster> = cube8(SIZE, 0.01, Some(60.0)).iter().map(|s| Thruster::from_spec(s, &Vector3::zeros())).collect();
+    let ts: Vec<Thruster> = cube8(SIZE, 0.01, Some(60.0))
+        .iter()
+        .map(|s| Thruster::from_spec(s, &Vector3::zeros()))
+        .collect();
     let torques: Vec<_> = ts.iter().map(|t| t.torque_b).collect();
     let forces: Vec<_> = ts.iter().map(|t| t.force_b).collect();
     let flow: Vec<_> = ts.iter().map(|t| t.mdot).collect();
     let i = Matrix3::from(box_inertia(4.0, SIZE)).transpose();
-    let gains = Gains { natural_frequency: WN, damping: ZETA };
-    (Mpc::new(spec, &gains, 0.1, &torques, &forces, &flow, &i).unwrap(), ts, i)
+    let gains = Gains {
+        natural_frequency: WN,
+        damping: ZETA,
+    };
+    (
+        Mpc::new(spec, &gains, 0.1, &torques, &forces, &flow, &i).unwrap(),
+        ts,
+        i,
+    )
 }
 
 /// From errors of every size and sign, the programme's duties lie in [0, 1] (the solve refuses
@@ -144,12 +199,26 @@ fn mpc_duties_stay_in_their_bounds_and_push_back() {
         let c = (k as f64 * 1.3).cos();
         let size = 10f64.powf(-2.5 + 2.5 * (k as f64 / 40.0)); // 3 mrad to 1 rad
         let theta = Vector3::new(s, c, s * c).normalize() * size;
-        let u = mpc.solve(&theta, &Vector3::zeros(), true, &Vector3::zeros(), &Vector3::zeros(), &i, |_| Vector3::zeros()).unwrap().to_vec();
+        let u = mpc
+            .solve(
+                &theta,
+                &Vector3::zeros(),
+                true,
+                &Vector3::zeros(),
+                &Vector3::zeros(),
+                &i,
+                |_| Vector3::zeros(),
+            )
+            .unwrap()
+            .to_vec();
         assert!(u.iter().all(|d| (0.0..=1.0).contains(d)), "{u:?}");
         if u.iter().any(|&d| d == 1.0) {
             saturated += 1;
         }
-        let tau = ts.iter().zip(&u).fold(Vector3::zeros(), |a, (t, &d)| a + d * t.torque_b);
+        let tau = ts
+            .iter()
+            .zip(&u)
+            .fold(Vector3::zeros(), |a, (t, &d)| a + d * t.torque_b);
         assert!(tau.dot(&theta) < 0.0, "error {theta}: torque {tau}");
     }
     assert!(saturated > 5, "{saturated} saturated");
@@ -159,14 +228,50 @@ fn mpc_duties_stay_in_their_bounds_and_push_back() {
 #[test]
 fn mpc_settings_are_checked() {
     for (spec, field) in [
-        (MpcSpec { horizon: 0, ..mpc_spec() }, "control.mpc.horizon"),
-        (MpcSpec { horizon: 201, ..mpc_spec() }, "control.mpc.horizon"),
-        (MpcSpec { attitude_weight: 0.0, ..mpc_spec() }, "control.mpc.attitude_weight"),
-        (MpcSpec { propellant_weight: f64::NAN, ..mpc_spec() }, "control.mpc.propellant_weight"),
-        (MpcSpec { terminal_weight: -1.0, ..mpc_spec() }, "control.mpc.terminal_weight"),
+        (
+            MpcSpec {
+                horizon: 0,
+                ..mpc_spec()
+            },
+            "control.mpc.horizon",
+        ),
+        (
+            MpcSpec {
+                horizon: 201,
+                ..mpc_spec()
+            },
+            "control.mpc.horizon",
+        ),
+        (
+            MpcSpec {
+                attitude_weight: 0.0,
+                ..mpc_spec()
+            },
+            "control.mpc.attitude_weight",
+        ),
+        (
+            MpcSpec {
+                propellant_weight: f64::NAN,
+                ..mpc_spec()
+            },
+            "control.mpc.propellant_weight",
+        ),
+        (
+            MpcSpec {
+                terminal_weight: -1.0,
+                ..mpc_spec()
+            },
+            "control.mpc.terminal_weight",
+        ),
     ] {
         let (p, _) = slew(Law::Mpc(spec));
-        let e = p.control.as_ref().unwrap().validate(8, [1.0, 1.0, 1.0]).unwrap_err().to_string();
+        let e = p
+            .control
+            .as_ref()
+            .unwrap()
+            .validate(8, [1.0, 1.0, 1.0])
+            .unwrap_err()
+            .to_string();
         assert!(e.contains(field), "{e}");
     }
 }

@@ -33,7 +33,11 @@ fn propagation_a_pulse_is_exact_at_every_integrator_and_step() {
             let w = last(t, name);
             assert!((w + 0.3).abs() < 1e-12, "{method:?} {step:?}: {name} = {w}");
         }
-        assert!((out.delta_v - 0.01).abs() < 1e-13, "{method:?} {step:?}: Δv {}", out.delta_v);
+        assert!(
+            (out.delta_v - 0.01).abs() < 1e-13,
+            "{method:?} {step:?}: Δv {}",
+            out.delta_v
+        );
         assert!((out.impulse - 0.05).abs() < 1e-15);
     }
 }
@@ -43,7 +47,10 @@ fn propagation_output_grid_lands_on_duration() {
     assert_eq!(output_times(1.0, 0.25), vec![0.0, 0.25, 0.5, 0.75, 1.0]);
     // However short the run, its first row is at 0 and its last at the end.
     assert_eq!(output_times(1e-78, 0.25), vec![0.0, 1e-78]);
-    assert_eq!(output_times(1.0, 0.3), vec![0.0, 0.3, 0.6, 0.8999999999999999, 1.0]);
+    assert_eq!(
+        output_times(1.0, 0.3),
+        vec![0.0, 0.3, 0.6, 0.8999999999999999, 1.0]
+    );
     let ts = output_times(10.0, 0.01);
     assert_eq!(ts.len(), 1001);
     assert_eq!(*ts.last().unwrap(), 10.0);
@@ -73,7 +80,12 @@ fn propagation_chosen_output_times_give_the_grid_rows_at_those_times() {
         for (k, t) in [0.0, 2.5, 5.02, 10.0].iter().enumerate() {
             let row = ts.iter().position(|x| (x - t).abs() < 1e-12).unwrap();
             let scale = a[row].abs().max(1e-12);
-            assert!((a[row] - b[k]).abs() <= 1e-12 * scale.max(1.0), "{name} at {t}: {} vs {}", a[row], b[k]);
+            assert!(
+                (a[row] - b[k]).abs() <= 1e-12 * scale.max(1.0),
+                "{name} at {t}: {} vs {}",
+                a[row],
+                b[k]
+            );
         }
     }
     assert_eq!(few.delta_v, full.delta_v);
@@ -94,7 +106,11 @@ fn propagation_propellant_follows_isp_and_inertia_scales() {
     let out = run(&p);
     // Two 1 N thrusters for 2 s at 70 s: 4 N·s / (70 g0).
     let expect = 4.0 / (70.0 * G0);
-    assert!((out.propellant - expect).abs() < 1e-12, "{} vs {expect}", out.propellant);
+    assert!(
+        (out.propellant - expect).abs() < 1e-12,
+        "{} vs {expect}",
+        out.propellant
+    );
     assert!((last(&out.table, "mass_kg") - (5.0 - expect)).abs() < 1e-12);
     // Pure torque (1+6): with I ∝ m, ω̇ = τ/I grows as the mass drops; ∫ τ/I(t) dt in closed form.
     let (tau, i0, m0, mdot) = (0.1, 5.0 / 12.0 * 0.02, 5.0, 2.0 / (70.0 * G0));
@@ -124,7 +140,9 @@ fn propagation_runaway_step_count_is_an_error() {
     p.integrator.max_steps = 3;
     p.duration = 1000.0;
     match propagate(&p, &mut Control::default()) {
-        Err(Error::IntegrationFailed { reason, .. }) => assert!(reason.contains("runaway"), "{reason}"),
+        Err(Error::IntegrationFailed { reason, .. }) => {
+            assert!(reason.contains("runaway"), "{reason}")
+        }
         other => panic!("expected a runaway error, got {other:?}"),
     }
 }
@@ -133,13 +151,26 @@ fn propagation_runaway_step_count_is_an_error() {
 fn propagation_cancel_and_progress() {
     let p = thesis(&[(1, 5.0, 5.05)]);
     let flag = AtomicBool::new(true);
-    let mut ctl = Control { cancel: Some(&flag), progress: None };
-    assert!(matches!(propagate(&p, &mut ctl), Err(Error::Cancelled { .. })));
+    let mut ctl = Control {
+        cancel: Some(&flag),
+        progress: None,
+    };
+    assert!(matches!(
+        propagate(&p, &mut ctl),
+        Err(Error::Cancelled { .. })
+    ));
     let mut seen = Vec::new();
     let mut cb = |f: f64| seen.push(f);
-    let mut ctl = Control { cancel: None, progress: Some(&mut cb) };
+    let mut ctl = Control {
+        cancel: None,
+        progress: Some(&mut cb),
+    };
     propagate(&p, &mut ctl).unwrap();
-    assert!(!seen.is_empty() && seen.len() <= 201, "{} reports", seen.len());
+    assert!(
+        !seen.is_empty() && seen.len() <= 201,
+        "{} reports",
+        seen.len()
+    );
     assert!(seen.windows(2).all(|w| w[1] >= w[0]) && (*seen.last().unwrap() - 1.0).abs() < 1e-12);
 }
 
@@ -153,8 +184,12 @@ fn propagation_rejects_bad_problems_with_the_field() {
     }
     let mut p = thesis(&[]);
     p.inertia_b = diag(1.0, 1.0, 3.0);
-    assert!(matches!(propagate(&p, &mut Control::default()), Err(Error::InvalidSpec { field, .. }) if field == "inertia_b"));
+    assert!(
+        matches!(propagate(&p, &mut Control::default()), Err(Error::InvalidSpec { field, .. }) if field == "inertia_b")
+    );
     let mut p = thesis(&[]);
     p.mass = f64::NAN;
-    assert!(matches!(propagate(&p, &mut Control::default()), Err(Error::InvalidSpec { field, .. }) if field == "mass"));
+    assert!(
+        matches!(propagate(&p, &mut Control::default()), Err(Error::InvalidSpec { field, .. }) if field == "mass")
+    );
 }

@@ -15,12 +15,19 @@ use crate::common::*;
 const RATE_TOL: f64 = 1e-9;
 
 fn rates_at(t: &impulso_core::output::Table, time: f64) -> [f64; 3] {
-    [at(t, "wx_rad_s", time), at(t, "wy_rad_s", time), at(t, "wz_rad_s", time)]
+    [
+        at(t, "wx_rad_s", time),
+        at(t, "wy_rad_s", time),
+        at(t, "wz_rad_s", time),
+    ]
 }
 
 fn assert_rates(got: [f64; 3], expect: [f64; 3]) {
     for k in 0..3 {
-        assert!((got[k] - expect[k]).abs() < RATE_TOL, "rate {k}: got {got:?}, expected {expect:?}");
+        assert!(
+            (got[k] - expect[k]).abs() < RATE_TOL,
+            "rate {k}: got {got:?}, expected {expect:?}"
+        );
     }
 }
 
@@ -42,7 +49,12 @@ fn thesis_cube8_table_torques() {
     for (k, spec) in cube8([x, y, z], f, None).iter().enumerate() {
         let t = Thruster::from_spec(spec, &Vector3::zeros());
         for i in 0..3 {
-            assert!((t.torque_b[i] - expect[k][i]).abs() < 1e-15, "thruster {}: {}", k + 1, t.torque_b);
+            assert!(
+                (t.torque_b[i] - expect[k][i]).abs() < 1e-15,
+                "thruster {}: {}",
+                k + 1,
+                t.torque_b
+            );
         }
     }
 }
@@ -75,10 +87,17 @@ fn thesis_thruster_1_pitches_and_yaws_negative_and_raises_the_orbit() {
     // docs/validation.md: +20.076 m for an along-track impulse; the body turns by ~0.0075 rad during the
     // pulse, which costs a relative 1e-5 of the along-track part.
     assert!((da - 20.076).abs() < 2e-3, "Δa = {da}");
-    assert!((last(t, "e") - 2.721e-6).abs() < 2e-9, "e = {}", last(t, "e"));
+    assert!(
+        (last(t, "e") - 2.721e-6).abs() < 2e-9,
+        "e = {}",
+        last(t, "e")
+    );
     let apo = last(t, "a_m") * (1.0 + last(t, "e")) - R_EARTH;
     assert!((apo - 1_000_040.2).abs() < 0.1, "apogee height {apo}");
-    assert_eq!(t.thrusters_on[col(t, "t_s").iter().position(|&x| x >= 5.02).unwrap()], 1);
+    assert_eq!(
+        t.thrusters_on[col(t, "t_s").iter().position(|&x| x >= 5.02).unwrap()],
+        1
+    );
 }
 
 #[test]
@@ -90,7 +109,12 @@ fn thesis_thruster_8_rolls_positive_and_pitches_negative() {
 
 #[test]
 fn thesis_opposite_pair_turns_in_pitch_only_and_the_other_pair_stops_it() {
-    let out = run(&thesis(&[(1, 2.0, 2.05), (6, 2.0, 2.05), (2, 3.0, 3.05), (5, 3.0, 3.05)]));
+    let out = run(&thesis(&[
+        (1, 2.0, 2.05),
+        (6, 2.0, 2.05),
+        (2, 3.0, 3.05),
+        (5, 3.0, 3.05),
+    ]));
     let t = &out.table;
     assert_rates(rates_at(t, 2.5), [0.0, -0.6, 0.0]);
     assert_rates(rates_at(t, 10.0), [0.0, 0.0, 0.0]);
@@ -99,7 +123,11 @@ fn thesis_opposite_pair_turns_in_pitch_only_and_the_other_pair_stops_it() {
     assert!((last(t, "a_m") - col(t, "a_m")[0]).abs() < 1e-6);
     // Turned in pitch only: −0.6 rad/s for 1 s ≈ −34.4° (plus the LVLH frame's own turn).
     let pitch = last(t, "pitch_deg");
-    assert!((pitch - (-0.6f64.to_degrees() + mean_motion(THESIS_ALTITUDE).to_degrees() * 10.0)).abs() < 1e-3, "pitch {pitch}");
+    assert!(
+        (pitch - (-0.6f64.to_degrees() + mean_motion(THESIS_ALTITUDE).to_degrees() * 10.0)).abs()
+            < 1e-3,
+        "pitch {pitch}"
+    );
     assert!(last(t, "roll_deg").abs() < 1e-9 && last(t, "yaw_deg").abs() < 1e-9);
 }
 
@@ -109,9 +137,16 @@ fn thesis_collinear_pair_gives_no_torque_and_twice_the_force() {
     let t = &out.table;
     assert_rates(rates_at(t, 10.0), [0.0; 3]);
     let dv = out.delta_v_eci;
-    let v0 = Vector3::new(col(t, "vx_m_s")[0], col(t, "vy_m_s")[0], col(t, "vz_m_s")[0]);
+    let v0 = Vector3::new(
+        col(t, "vx_m_s")[0],
+        col(t, "vy_m_s")[0],
+        col(t, "vz_m_s")[0],
+    );
     // Body x stays inertially fixed at its t = 0 direction, the initial velocity.
-    assert!((dv.norm() - 0.02).abs() < 1e-12 && (dv.normalize().dot(&v0.normalize()) - 1.0).abs() < 1e-12);
+    assert!(
+        (dv.norm() - 0.02).abs() < 1e-12
+            && (dv.normalize().dot(&v0.normalize()) - 1.0).abs() < 1e-12
+    );
     assert!(last(t, "a_m") - col(t, "a_m")[0] > 40.0);
 }
 
@@ -123,7 +158,9 @@ fn thesis_cube_rate_is_constant_between_pulses() {
     let k0 = ts.iter().position(|&x| x >= 1.1).unwrap();
     for name in ["wx_rad_s", "wy_rad_s", "wz_rad_s"] {
         let c = col(t, name);
-        let spread = c[k0..].iter().fold(0.0f64, |m, &x| m.max((x - c[k0]).abs()));
+        let spread = c[k0..]
+            .iter()
+            .fold(0.0f64, |m, &x| m.max((x - c[k0]).abs()));
         assert!(spread < 1e-13, "{name} drifts by {spread}");
     }
 }

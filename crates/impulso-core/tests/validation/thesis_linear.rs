@@ -15,7 +15,12 @@ fn thesis_linear_right_hand_side_is_eqs_4_6_to_4_8() {
     p.model = AttitudeModel::ThesisLinear;
     let mut m = ThesisLinear::new(&p).unwrap();
     let tau = Vector3::new(0.01, -0.02, 0.03);
-    m.loads = Loads { force_b: Vector3::zeros(), torque_b: tau, mdot: 0.0, thrust_sum: 0.0 };
+    m.loads = Loads {
+        force_b: Vector3::zeros(),
+        torque_b: tau,
+        mdot: 0.0,
+        thrust_sum: 0.0,
+    };
     let mut y = [0.0; N];
     y[0..3].copy_from_slice(&p.r_eci);
     y[3..6].copy_from_slice(&p.v_eci);
@@ -28,7 +33,9 @@ fn thesis_linear_right_hand_side_is_eqs_4_6_to_4_8() {
     let r = Vector3::from(p.r_eci).norm();
     let g = 3.0 * impulso_core::constants::MU_EARTH / (2.0 * r * r * r);
     assert!((dy[9] - (g * (iz - iy) * phi + (iy - iz) * dtheta * dpsi + tau.x) / ix).abs() < 1e-15);
-    assert!((dy[10] - (g * (iz - ix) * theta + (iz - ix) * dphi * dpsi + tau.y) / iy).abs() < 1e-15);
+    assert!(
+        (dy[10] - (g * (iz - ix) * theta + (iz - ix) * dphi * dpsi + tau.y) / iy).abs() < 1e-15
+    );
     assert!((dy[11] - ((ix - iy) * dphi * dtheta + tau.z) / iz).abs() < 1e-15);
     assert_eq!(&dy[6..9], &[dphi, dtheta, dpsi]);
 }
@@ -48,7 +55,10 @@ fn thesis_linear_agrees_on_rates_and_differs_in_roll() {
     }
     assert!(last(&linear.table, "roll_deg").abs() < 1e-12);
     let roll_ref = last(&reference.table, "roll_deg");
-    assert!(roll_ref.abs() > 0.5 && roll_ref.abs() < 10.0, "reference roll {roll_ref}°");
+    assert!(
+        roll_ref.abs() > 0.5 && roll_ref.abs() < 10.0,
+        "reference roll {roll_ref}°"
+    );
     // Pitch and yaw of the linear model are the integrated rates: −0.3 rad ≈ −17.19°.
     assert!((last(&linear.table, "pitch_deg") + 0.3f64.to_degrees()).abs() < 1e-6);
     assert!((last(&linear.table, "yaw_deg") + 0.3f64.to_degrees()).abs() < 1e-6);

@@ -64,7 +64,10 @@ mod tests {
             let (h1, rho1, _) = w[1];
             assert!(h1 > h0 && rho1 < rho0 && scale > 0.0);
             let carried = rho0 * (-(h1 - h0) / scale).exp();
-            assert!((carried / rho1 - 1.0).abs() < 0.08, "{h0} km band reaches {carried:e} at {h1} km, table {rho1:e}");
+            assert!(
+                (carried / rho1 - 1.0).abs() < 0.08,
+                "{h0} km band reaches {carried:e} at {h1} km, table {rho1:e}"
+            );
         }
     }
 
@@ -76,7 +79,9 @@ mod tests {
         // 450 km, between the 400 km base (3.725e-12, H = 58.515 km): 3.725e-12 e^(−50/58.515)
         let expect = 3.725e-12 * (-50.0f64 / 58.515).exp();
         assert!((exponential_density(450e3 - 1e-6) / expect - 1.0).abs() < 1e-9);
-        assert!((exponential_density(2000e3) - 3.019e-15 * (-1000.0f64 / 268.0).exp()).abs() < 1e-25);
+        assert!(
+            (exponential_density(2000e3) - 3.019e-15 * (-1000.0f64 / 268.0).exp()).abs() < 1e-25
+        );
         assert!(exponential_density(-100.0) > 1.225 && exponential_density(f64::NAN).is_nan());
     }
 

@@ -87,7 +87,10 @@ pub fn harris_priester_bounds(height: f64) -> Option<(f64, f64)> {
     // H = (h₁ − h₀)/ln(ρ₀/ρ₁) (the book's eq. 3.101), here as its inverse, worked out once
     let [inv_min, inv_max] = inverse_scale_heights()[k];
     let dh = h_km - h0;
-    Some((min0 * (-dh * inv_min).exp() * 1e-12, max0 * (-dh * inv_max).exp() * 1e-12))
+    Some((
+        min0 * (-dh * inv_min).exp() * 1e-12,
+        max0 * (-dh * inv_max).exp() * 1e-12,
+    ))
 }
 
 /// 1/H of each band for ρ_min and ρ_max, km⁻¹.
@@ -96,7 +99,10 @@ fn inverse_scale_heights() -> &'static [[f64; 2]; 49] {
     INVERSE.get_or_init(|| {
         std::array::from_fn(|k| {
             let ((h0, min0, max0), (h1, min1, max1)) = (TABLE[k], TABLE[k + 1]);
-            [(min0 / min1).ln() / (h1 - h0), (max0 / max1).ln() / (h1 - h0)]
+            [
+                (min0 / min1).ln() / (h1 - h0),
+                (max0 / max1).ln() / (h1 - h0),
+            ]
         })
     })
 }
@@ -104,15 +110,28 @@ fn inverse_scale_heights() -> &'static [[f64; 2]; 49] {
 /// Density, kg/m³, at `r_gcrf` (m, GCRF), geodetic height `height` (m), with `sun_gcrf` the unit
 /// vector to the Sun in the same frame and `n` the exponent of the bulge's cosine (2 for low
 /// inclinations to 6 for polar orbits). 0 outside the table's 100 to 1000 km, as in the book.
-pub fn harris_priester_density(r_gcrf: &Vector3<f64>, sun_gcrf: &Vector3<f64>, height: f64, n: f64) -> f64 {
+pub fn harris_priester_density(
+    r_gcrf: &Vector3<f64>,
+    sun_gcrf: &Vector3<f64>,
+    height: f64,
+    n: f64,
+) -> f64 {
     let Some((rho_min, rho_max)) = harris_priester_bounds(height) else {
         return 0.0;
     };
     // the bulge's apex: the Sun's direction turned by the lag about the pole (same declination)
     let (s, c) = LAG.sin_cos();
-    let apex = Vector3::new(c * sun_gcrf.x - s * sun_gcrf.y, s * sun_gcrf.x + c * sun_gcrf.y, sun_gcrf.z);
+    let apex = Vector3::new(
+        c * sun_gcrf.x - s * sun_gcrf.y,
+        s * sun_gcrf.x + c * sun_gcrf.y,
+        sun_gcrf.z,
+    );
     let r_norm = r_gcrf.norm();
-    let cos_psi = if r_norm > 0.0 { (apex.dot(r_gcrf) / r_norm).clamp(-1.0, 1.0) } else { 0.0 };
+    let cos_psi = if r_norm > 0.0 {
+        (apex.dot(r_gcrf) / r_norm).clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
     let half = 0.5 * (1.0 + cos_psi);
     // the book's two exponents by multiplication, any other by powf
     let blend = if n == 2.0 {
@@ -141,7 +160,10 @@ mod tests {
             let day = harris_priester_density(&apex, &sun, h * 1e3, 2.0);
             let night = harris_priester_density(&(-apex), &sun, h * 1e3, 6.0);
             assert!((day / (max * 1e-12) - 1.0).abs() < 1e-12, "{h} km: {day:e}");
-            assert!((night / (min * 1e-12) - 1.0).abs() < 1e-12, "{h} km: {night:e}");
+            assert!(
+                (night / (min * 1e-12) - 1.0).abs() < 1e-12,
+                "{h} km: {night:e}"
+            );
         }
     }
 
@@ -153,14 +175,21 @@ mod tests {
         assert!((max / ((7.492f64 * 5.684).sqrt() * 1e-12) - 1.0).abs() < 1e-12);
         assert!(harris_priester_bounds(99e3).is_none() && harris_priester_bounds(1001e3).is_none());
         assert!(harris_priester_bounds(f64::NAN).is_none());
-        assert_eq!(harris_priester_density(&Vector3::new(7e6, 0.0, 0.0), &sun_at_ra(0.0), 1200e3, 2.0), 0.0);
+        assert_eq!(
+            harris_priester_density(&Vector3::new(7e6, 0.0, 0.0), &sun_at_ra(0.0), 1200e3, 2.0),
+            0.0
+        );
     }
 
     #[test]
     fn the_bulge_peaks_thirty_degrees_east_of_the_sun_and_n_narrows_it() {
         let sun = sun_at_ra(1.0);
-        let at = |ra: f64, n: f64| harris_priester_density(&(sun_at_ra(ra) * 6.9e6), &sun, 500e3, n);
-        let best = (0..3600).map(|i| i as f64 * std::f64::consts::TAU / 3600.0).max_by(|a, b| at(*a, 2.0).total_cmp(&at(*b, 2.0))).unwrap();
+        let at =
+            |ra: f64, n: f64| harris_priester_density(&(sun_at_ra(ra) * 6.9e6), &sun, 500e3, n);
+        let best = (0..3600)
+            .map(|i| i as f64 * std::f64::consts::TAU / 3600.0)
+            .max_by(|a, b| at(*a, 2.0).total_cmp(&at(*b, 2.0)))
+            .unwrap();
         assert!((best - (1.0 + LAG)).abs() < 2e-3, "peak at {best}");
         // 90° from the apex: cos²(45°)=1/2 of the way from min to max for n = 2, 1/8 for n = 6
         let (min, max) = harris_priester_bounds(500e3).unwrap();

@@ -1,0 +1,89 @@
+"""The day scenario with every perturbation on, against the same day with J2 only, in one run;
+and the lifetime of a 3U from 400 km.
+
+The day scenario (benches/README.md): a 3U at 500 km, 51.6°, LVLH start, cube8 pulses every
+600 s, RK4 at 0.1 s, 86 400 s, a row every 10 s. "Everything on" adds the EGM2008 field to
+degree and order 20, NRLMSISE-00 drag on the box's faces, SRP on the faces with the conical
+shadow, the Sun and the Moon, and the IGRF field with a 0.01 A·m² residual dipole. Each case is
+the core's propagate call on the compiled problem, timed in thread CPU time (the core releases
+the GIL but runs on the calling thread), best of `--rounds`.
+
+    python benches/environment_day.py [--rounds 3] [--no-lifetime]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+from impulso import Scenario
+from impulso.lifetime import lifetime
+from impulso.native import core
+
+
+def day(environment: dict, update_s: float = 1.0) -> Scenario:
+    firings = []
+    for k in range(144):
+        t = 600.0 * k
+        firings += [{"thruster": 1, "start_s": t, "end_s": t + 0.5}, {"thruster": 6, "start_s": t, "end_s": t + 0.5},
+                    {"thruster": 2, "start_s": t + 60, "end_s": t + 60.5}, {"thruster": 5, "start_s": t + 60, "end_s": t + 60.5}]  # fmt: skip
+    return Scenario.from_dict({
+        "name": "day", "duration_s": 86400.0, "output_step_s": 10.0,
+        "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+        "thrusters": {"layout": "cube8", "thrust_N": 0.01},
+        "firings": firings,
+        "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
+        "environment": {"gravity_gradient": True, **environment, **({"update_s": update_s} if len(environment) > 1 else {})},
+        "integrator": {"method": "rk4", "step_s": 0.1},
+    })  # fmt: skip
+
+
+EVERYTHING = {
+    "gravity": {"field": "egm2008", "degree": 20, "order": 20},
+    "third_bodies": ["sun", "moon"],
+    "drag": {"atmosphere": "nrlmsise00", "shape": "facets"},
+    "srp": {"shape": "facets", "shadow": "conical"},
+    "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.01]},
+}
+
+
+def cpu_per_step(s: Scenario, rounds: int) -> tuple[float, int]:
+    problem = json.dumps(s.compile())
+    best, steps = float("inf"), 0
+    for _ in range(rounds):
+        t0 = time.thread_time()
+        _, stats = core().propagate(problem, None, None)
+        best = min(best, time.thread_time() - t0)
+        steps = stats["steps"]
+    return best / steps * 1e9, steps
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--rounds", type=int, default=3)
+    ap.add_argument("--no-lifetime", action="store_true")
+    args = ap.parse_args()
+    j2, steps = cpu_per_step(day({"gravity": {"zonal": 2}}), args.rounds)
+    print(f"day, J2 only:              {j2:7.0f} ns/step ({steps} steps)")
+    for update in (1.0, 0.0):
+        full, _ = cpu_per_step(day(EVERYTHING, update), args.rounds)
+        print(f"day, everything, update_s {update:g}: {full:7.0f} ns/step, {full / j2:5.2f}x J2 only")
+    if not args.no_lifetime:
+        s = Scenario.from_dict({
+            "name": "3U from 400 km", "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+            "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 400.0, "inclination_deg": 51.6}},
+            "environment": {"gravity": {"zonal": 2}, "drag": {"atmosphere": "nrlmsise00",
+                            "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.2}}}},
+            "model": {"attitude": "none"}, "integrator": {"method": "dop853", "rtol": 1e-9},
+        })  # fmt: skip
+        t0 = time.perf_counter()
+        life = lifetime(s)
+        wall = time.perf_counter() - t0
+        sm = life.summary()
+        print(f"lifetime, 3U (4 kg, 0.03 m², Cd 2.2) from 400 km, NRLMSISE-00 at F10.7 150, Ap 15: "
+              f"{sm['lifetime_days']:.1f} days, {sm['orbits']:.0f} orbits, {sm['steps']} steps, {wall:.2f} s wall")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()

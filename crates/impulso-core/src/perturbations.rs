@@ -1,0 +1,747 @@
+//! The real environment's forces and torques on the vehicle (docs/environment.md): the gravity
+//! field in the Earth-fixed frame, the Sun and the Moon, drag, solar radiation pressure and the
+//! residual-dipole torque, as one [`Perturbations`] the reference model adds to its right-hand
+//! side.
+//!
+//! The terms split by how fast they change along the orbit:
+//! - every stage: the J2 term about the Earth's true pole (in closed form), the third bodies'
+//!   accelerations from their positions, and everything that depends on the attitude (the
+//!   facets' drag and SRP, the dipole torque, the J2 part of the gravity-gradient torque);
+//! - every `update` seconds, extrapolated between ([`SlowTerms`]): the field beyond J2, the
+//!   density, the Sun's and the Moon's positions, the Earth's shadow, the geomagnetic field, the
+//!   pole and the J2 gravity gradient.
+
+use std::cell::RefCell;
+
+use nalgebra::{Matrix3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::environment::atmosphere::exponential::exponential_density;
+use crate::environment::atmosphere::harris_priester::harris_priester_density;
+use crate::environment::atmosphere::nrlmsise::Nrlmsise00;
+use crate::environment::earth_orientation::EarthOrientation;
+use crate::environment::geodetic::geodetic_from_itrf;
+use crate::environment::gravity_field::{gradient_point_mass_j2, torque_of_gradient, GravityField};
+use crate::environment::magnetic::{Igrf, MagneticField};
+use crate::environment::moon::moon_gcrf;
+use crate::environment::shadow::{shadow_conical, shadow_cylindrical};
+use crate::environment::slow_terms::SlowTerms;
+use crate::environment::space_weather::{SpaceWeather, SpaceWeatherSpec};
+use crate::environment::sun::sun_gcrf;
+use crate::environment::surfaces::{
+    box_facets, drag_cannonball, drag_facets, solar_pressure, srp_cannonball, srp_facets, Facet,
+};
+use crate::environment::third_body::{third_body_accel, GM_MOON, GM_SUN};
+use crate::error::{Error, Result};
+
+/// Seconds per day and days per Julian century.
+const DAY: f64 = 86400.0;
+const CENTURY: f64 = 36525.0;
+
+/// What the problem asks of the environment (compiled from the scenario's `environment`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvironmentSpec {
+    /// A spherical-harmonic field in the Earth-fixed frame, replacing `zonal_degree`.
+    #[serde(default)]
+    pub gravity_field: Option<GravityFieldSpec>,
+    #[serde(default)]
+    pub sun: bool,
+    #[serde(default)]
+    pub moon: bool,
+    #[serde(default)]
+    pub drag: Option<DragSpec>,
+    #[serde(default)]
+    pub srp: Option<SrpSpec>,
+    #[serde(default)]
+    pub magnetic: Option<MagneticSpec>,
+    /// The box's edges, m, and its faces' coefficients; the panels besides it.
+    pub box_size: [f64; 3],
+    pub surface: SurfaceSpec,
+    #[serde(default)]
+    pub panels: Vec<PanelSpec>,
+    /// How often the slow terms are evaluated, s (0: every evaluation).
+    pub update: f64,
+    /// UTC at t = 0, modified Julian date (the atmosphere's day and time, the space weather).
+    pub utc0_mjd: f64,
+    /// The decimal year at t = 0 (the magnetic field's coefficients).
+    pub year0: f64,
+    /// Add one column triple per force and torque.
+    #[serde(default)]
+    pub force_columns: bool,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GravityFieldSpec {
+    pub name: String,
+    pub degree: usize,
+    pub order: usize,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum AtmosphereSpec {
+    Exponential,
+    HarrisPriester { n: u32 },
+    Nrlmsise00,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum ShapeSpec {
+    Facets,
+    /// Area, m², and Cd (drag) or Cr (SRP).
+    Cannonball {
+        area: f64,
+        coefficient: f64,
+    },
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DragSpec {
+    pub atmosphere: AtmosphereSpec,
+    pub space_weather: SpaceWeatherSpec,
+    pub shape: ShapeSpec,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShadowSpec {
+    Conical,
+    Cylindrical,
+    None,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SrpSpec {
+    pub shape: ShapeSpec,
+    pub shadow: ShadowSpec,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MagneticSpec {
+    /// Residual dipole, body axes, A·m².
+    pub dipole_b: [f64; 3],
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SurfaceSpec {
+    pub cd: f64,
+    pub specular: f64,
+    pub diffuse: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PanelSpec {
+    pub area: f64,
+    pub normal_b: [f64; 3],
+    pub centre_b: [f64; 3],
+    pub cd: f64,
+    pub specular: f64,
+    pub diffuse: f64,
+}
+
+/// What the environment adds to the rigid body's right-hand side. `()` adds nothing, and the
+/// propagator compiled with it is the thesis's world exactly as before.
+pub trait Perturbations: Copy {
+    /// False for `()`: the call disappears.
+    const ANY: bool;
+    /// The acceleration, inertial axes, m/s², and the torque, body axes, N·m, at run time `t`,
+    /// position and velocity (inertial), unit attitude `q` = (w, x, y, z) of `q_eci_from_b`, and 1/mass.
+    /// The torque comes divided by `k = 1/inv_k` (m/m0 when the inertia scales with the mass),
+    /// as Euler's equation at the initial inertia takes it (`crate::inertia`).
+    fn loads(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        inv_mass: f64,
+        inv_k: f64,
+    ) -> (Vector3<f64>, Vector3<f64>);
+    /// An accepted state: the slow terms may take a knot there.
+    fn accepted(&self, t: f64, r: &Vector3<f64>);
+}
+
+impl Perturbations for () {
+    const ANY: bool = false;
+    #[inline(always)]
+    fn loads(
+        &self,
+        _: f64,
+        _: &Vector3<f64>,
+        _: &Vector3<f64>,
+        _: &[f64; 4],
+        _: f64,
+        _: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        (Vector3::zeros(), Vector3::zeros())
+    }
+    #[inline(always)]
+    fn accepted(&self, _: f64, _: &Vector3<f64>) {}
+}
+
+/// The slow terms, in order (see the module's doc).
+const A_FIELD: usize = 0;
+const POLE: usize = 3;
+const OMEGA: usize = 6;
+const RHO: usize = 7;
+const R_SUN: usize = 8;
+const R_MOON: usize = 11;
+const LIT: usize = 14;
+const B: usize = 15;
+const G_J2: usize = 18;
+const SLOW: usize = 24;
+
+/// The density model of a run.
+#[derive(Debug)]
+enum Atmosphere {
+    Exponential,
+    HarrisPriester(f64),
+    Nrlmsise00(Nrlmsise00),
+}
+
+impl Atmosphere {
+    fn new(spec: AtmosphereSpec) -> Result<Self> {
+        Ok(match spec {
+            AtmosphereSpec::Exponential => Atmosphere::Exponential,
+            AtmosphereSpec::HarrisPriester { n } if (2..=6).contains(&n) => {
+                Atmosphere::HarrisPriester(n as f64)
+            }
+            AtmosphereSpec::HarrisPriester { .. } => {
+                return Err(Error::invalid(
+                    "environment.drag.harris_priester_n",
+                    "must be from 2 to 6",
+                ))
+            }
+            AtmosphereSpec::Nrlmsise00 => Atmosphere::Nrlmsise00(Nrlmsise00::new()),
+        })
+    }
+
+    /// kg/m³ at run time `t`, geodetic (lat, lon, height), inertial position and Sun position.
+    fn density(
+        &self,
+        t: f64,
+        lat: f64,
+        lon: f64,
+        height: f64,
+        r: &Vector3<f64>,
+        r_sun: &Vector3<f64>,
+        weather: &SpaceWeather,
+    ) -> f64 {
+        match self {
+            Atmosphere::Exponential => exponential_density(height),
+            Atmosphere::HarrisPriester(n) => {
+                harris_priester_density(r, &r_sun.normalize(), height, *n)
+            }
+            Atmosphere::Nrlmsise00(m) => m.density_at(weather, t, height, lat, lon),
+        }
+    }
+}
+
+#[derive(Debug, Clone)]
+enum Shape {
+    Facets,
+    Cannonball { area: f64, coefficient: f64 },
+}
+
+impl From<ShapeSpec> for Shape {
+    fn from(s: ShapeSpec) -> Self {
+        match s {
+            ShapeSpec::Facets => Shape::Facets,
+            ShapeSpec::Cannonball { area, coefficient } => Shape::Cannonball { area, coefficient },
+        }
+    }
+}
+
+/// One run's environment, built once from the problem.
+#[derive(Debug)]
+pub struct Environment {
+    earth: EarthOrientation,
+    field: Option<GravityField>,
+    /// `−3/2 J2 μ R²` of the field, for J2 about the pole every stage (0 without a field).
+    c2: f64,
+    j2: f64,
+    mu: f64,
+    radius: f64,
+    sun: bool,
+    moon: bool,
+    drag: Option<(Atmosphere, SpaceWeather, Shape)>,
+    srp: Option<(Shape, ShadowSpec)>,
+    magnetic: Option<(MagneticField, Vector3<f64>)>,
+    facets: Vec<Facet>,
+    com_b: Vector3<f64>,
+    /// The inertia at the initial mass, body axes (the J2 gravity-gradient torque).
+    inertia_b: Matrix3<f64>,
+    gradient: bool,
+    tt0_centuries: f64,
+    force_columns: bool,
+    slow: RefCell<SlowTerms<SLOW>>,
+}
+
+/// What the recorder reports of the environment at one row.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Report {
+    /// 1 − the fraction of the Sun's disc visible (0 lit, 1 umbra); NaN without the Sun.
+    pub eclipse: f64,
+    pub density: f64,
+    pub b_b: Vector3<f64>,
+    /// Per force, inertial axes, m/s²: field beyond the point mass, Sun, Moon, drag, SRP.
+    pub acc: [Vector3<f64>; 5],
+    /// Per torque, body axes, N·m: drag, SRP, magnetic.
+    pub torque: [Vector3<f64>; 3],
+}
+
+/// The force columns' names, in the order of `Report::acc` and `Report::torque`.
+pub const ACC_NAMES: [&str; 5] = ["gravity_field", "sun", "moon", "drag", "srp"];
+pub const TORQUE_NAMES: [&str; 3] = ["drag", "srp", "magnetic"];
+
+impl Environment {
+    pub fn new(spec: &EnvironmentSpec, p: &crate::spec::Problem) -> Result<Self> {
+        let eo = p.earth_orientation.as_ref().ok_or_else(|| {
+            Error::invalid(
+                "earth_orientation",
+                "the real environment needs the Earth's orientation",
+            )
+        })?;
+        let earth = EarthOrientation::new(eo, p.duration)?;
+        let tt0_centuries = (eo.tt0_days[0] + eo.tt0_days[1]) / CENTURY;
+        for (f, x) in [
+            ("environment.update", spec.update),
+            ("environment.utc0_mjd", spec.utc0_mjd),
+            ("environment.year0", spec.year0),
+        ] {
+            if !x.is_finite() || x < 0.0 {
+                return Err(Error::invalid(f, "must be a finite number at least 0"));
+            }
+        }
+        let field = match &spec.gravity_field {
+            Some(g) => Some(GravityField::named(&g.name, g.degree, g.order)?),
+            None => None,
+        };
+        let (mu, radius, j2) = match &field {
+            Some(f) => (f.gm(), f.radius(), f.j2()),
+            None => (p.body.mu, p.body.radius, 0.0),
+        };
+        let drag = match &spec.drag {
+            Some(d) => Some((
+                Atmosphere::new(d.atmosphere)?,
+                SpaceWeather::new(&d.space_weather, spec.utc0_mjd, p.duration)?,
+                Shape::from(d.shape),
+            )),
+            None => None,
+        };
+        let magnetic = match &spec.magnetic {
+            Some(m) => {
+                crate::spec::finite_all("environment.magnetic.dipole_b", &m.dipole_b)?;
+                Some((
+                    Igrf::igrf14().at_year(spec.year0 + 0.5 * p.duration / (365.25 * DAY))?,
+                    Vector3::from(m.dipole_b),
+                ))
+            }
+            None => None,
+        };
+        let s = spec.surface;
+        let mut facets = box_facets(spec.box_size, s.cd, s.specular, s.diffuse);
+        for (k, f) in spec.panels.iter().enumerate() {
+            let field = format!("environment.panels[{k}]");
+            crate::spec::finite_all(&field, &[f.area, f.cd, f.specular, f.diffuse])?;
+            crate::spec::finite_all(&field, &f.normal_b)?;
+            crate::spec::finite_all(&field, &f.centre_b)?;
+            let n = Vector3::from(f.normal_b);
+            if !(f.area > 0.0) || n.norm() < 1e-12 {
+                return Err(Error::invalid(
+                    &field,
+                    "needs a positive area and a non-zero normal",
+                ));
+            }
+            facets.push(Facet {
+                area: f.area,
+                normal_b: n.normalize(),
+                centre_b: Vector3::from(f.centre_b),
+                cd: f.cd,
+                specular: f.specular,
+                diffuse: f.diffuse,
+            });
+        }
+        let gradient = p.gravity_gradient && field.is_some();
+        Ok(Environment {
+            earth,
+            c2: -1.5 * j2 * mu * radius * radius,
+            j2,
+            mu,
+            radius,
+            field,
+            sun: spec.sun,
+            moon: spec.moon,
+            drag,
+            srp: spec.srp.map(|s| (Shape::from(s.shape), s.shadow)),
+            magnetic,
+            facets,
+            com_b: Vector3::from(p.com_b),
+            inertia_b: Matrix3::from(p.inertia_b).transpose(),
+            gradient,
+            tt0_centuries,
+            force_columns: spec.force_columns,
+            slow: RefCell::new(SlowTerms::new(spec.update)),
+        })
+    }
+
+    /// The time series' columns this environment adds (docs/environment.md, "Outputs").
+    pub fn column_names(&self) -> Vec<String> {
+        let mut names = Vec::new();
+        if self.needs_sun() {
+            names.push("eclipse".to_string());
+        }
+        if self.drag.is_some() {
+            names.push("density_kg_m3".to_string());
+        }
+        if self.magnetic.is_some() {
+            names.extend(["b_x_T", "b_y_T", "b_z_T"].map(String::from));
+        }
+        if self.force_columns {
+            for (k, name) in ACC_NAMES.iter().enumerate() {
+                if self.has_acc(k) {
+                    names.extend(["x", "y", "z"].map(|c| format!("acc_{name}_{c}_m_s2")));
+                }
+            }
+            for (k, name) in TORQUE_NAMES.iter().enumerate() {
+                if self.has_torque(k) {
+                    names.extend(["x", "y", "z"].map(|c| format!("torque_{name}_{c}_N_m")));
+                }
+            }
+        }
+        names
+    }
+
+    fn has_acc(&self, k: usize) -> bool {
+        [
+            self.field.is_some(),
+            self.sun,
+            self.moon,
+            self.drag.is_some(),
+            self.srp.is_some(),
+        ][k]
+    }
+
+    fn has_torque(&self, k: usize) -> bool {
+        let facets = |shape: &Shape| matches!(shape, Shape::Facets);
+        [
+            matches!(&self.drag, Some((_, _, s)) if facets(s)),
+            matches!(&self.srp, Some((s, _)) if facets(s)),
+            self.magnetic.is_some(),
+        ][k]
+    }
+
+    /// One row of `column_names`, into `row` (cleared first).
+    pub fn row(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        mass: f64,
+        row: &mut Vec<f64>,
+    ) {
+        row.clear();
+        let rep = self.report(t, r, v, q, mass);
+        if self.needs_sun() {
+            row.push(rep.eclipse);
+        }
+        if self.drag.is_some() {
+            row.push(rep.density);
+        }
+        if self.magnetic.is_some() {
+            row.extend(rep.b_b.iter());
+        }
+        if self.force_columns {
+            for k in 0..ACC_NAMES.len() {
+                if self.has_acc(k) {
+                    row.extend(rep.acc[k].iter());
+                }
+            }
+            for k in 0..TORQUE_NAMES.len() {
+                if self.has_torque(k) {
+                    row.extend(rep.torque[k].iter());
+                }
+            }
+        }
+    }
+
+    /// The geomagnetic field in body axes at a full state (r, v, q, ...), T, when there is one.
+    pub fn b_body(&self, t: f64, y: &[f64]) -> Option<Vector3<f64>> {
+        let (m, _) = self.magnetic.as_ref()?;
+        let o = self.earth.at(t);
+        let r = Vector3::new(y[0], y[1], y[2]);
+        let b_eci = o.dcm_itrf_from_gcrf.transpose() * m.b_itrf(&(o.dcm_itrf_from_gcrf * r));
+        Some(to_body(&[y[6], y[7], y[8], y[9]], &b_eci))
+    }
+
+    /// Whether the point mass and J2 come from the field (the caller then uses a point mass).
+    pub fn has_field(&self) -> bool {
+        self.field.is_some()
+    }
+
+    pub fn mu(&self) -> f64 {
+        self.mu
+    }
+
+    /// Whether the Sun's position is computed (third body, SRP or a bulge needs it).
+    fn needs_sun(&self) -> bool {
+        self.sun
+            || self.srp.is_some()
+            || matches!(self.drag, Some((Atmosphere::HarrisPriester(_), _, _)))
+    }
+
+    /// The slow terms evaluated exactly at (t, r).
+    fn slow_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
+        let mut s = [0.0; SLOW];
+        let o = self.earth.at(t);
+        let c = &o.dcm_itrf_from_gcrf;
+        let r_itrf = c * r;
+        let pole = c.row(2).transpose();
+        put(&mut s, POLE, &pole);
+        s[OMEGA] = o.omega;
+        if let Some(f) = &self.field {
+            put(
+                &mut s,
+                A_FIELD,
+                &(c.transpose() * f.accel_beyond_j2(&r_itrf)),
+            );
+            if self.gradient {
+                // The J2 part of the gradient: the point mass's is in Euler's equation already.
+                let g = gradient_point_mass_j2(self.mu, self.radius, self.j2, &pole, r)
+                    - point_mass_gradient(self.mu, r);
+                s[G_J2..G_J2 + 6].copy_from_slice(&[
+                    g[(0, 0)],
+                    g[(1, 1)],
+                    g[(2, 2)],
+                    g[(0, 1)],
+                    g[(0, 2)],
+                    g[(1, 2)],
+                ]);
+            }
+        }
+        let tt = self.tt0_centuries + t / (DAY * CENTURY);
+        let r_sun = if self.needs_sun() {
+            let (u, d) = sun_gcrf(tt);
+            u * d
+        } else {
+            Vector3::zeros()
+        };
+        put(&mut s, R_SUN, &r_sun);
+        if self.moon {
+            put(&mut s, R_MOON, &moon_gcrf(tt));
+        }
+        s[LIT] = match &self.srp {
+            Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
+            Some((_, ShadowSpec::Cylindrical)) => shadow_cylindrical(r, &r_sun.normalize()),
+            _ => 1.0,
+        };
+        if let Some((atmosphere, weather, _)) = &self.drag {
+            let (lat, lon, height) = geodetic_from_itrf(&r_itrf);
+            s[RHO] = atmosphere.density(t, lat, lon, height, r, &r_sun, weather);
+        }
+        if let Some((m, _)) = &self.magnetic {
+            put(&mut s, B, &(c.transpose() * m.b_itrf(&r_itrf)));
+        }
+        s
+    }
+
+    #[inline(always)]
+    fn slow_at(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
+        if let Some(s) = self.slow.borrow().at(t) {
+            return s;
+        }
+        self.slow_exact(t, r)
+    }
+
+    /// Every force and torque at one state, one by one (the rows' columns).
+    pub fn report(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        mass: f64,
+    ) -> Report {
+        let s = self.slow_exact(t, r);
+        let mut rep = Report {
+            eclipse: f64::NAN,
+            density: f64::NAN,
+            ..Default::default()
+        };
+        let inv_mass = 1.0 / mass;
+        let parts = self.parts(&s, r, v, q, inv_mass);
+        rep.acc = parts.0;
+        rep.torque = parts.1;
+        if self.needs_sun() {
+            rep.eclipse = 1.0 - s[LIT];
+        }
+        if self.drag.is_some() {
+            rep.density = s[RHO];
+        }
+        if self.magnetic.is_some() {
+            rep.b_b = to_body(q, &get(&s, B));
+        }
+        rep
+    }
+
+    /// The accelerations (field beyond the point mass, Sun, Moon, drag, SRP) and torques (drag,
+    /// SRP, magnetic), given the slow terms; the J2 gravity-gradient torque is added to drag's
+    /// slot by `loads` only (it is the gravity gradient's, reported with the rates).
+    #[inline(always)]
+    fn parts(
+        &self,
+        s: &[f64; SLOW],
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        inv_mass: f64,
+    ) -> ([Vector3<f64>; 5], [Vector3<f64>; 3]) {
+        let mut acc = [Vector3::zeros(); 5];
+        let mut torque = [Vector3::zeros(); 3];
+        if self.field.is_some() {
+            let pole = get(s, POLE);
+            let r2 = r.norm_squared();
+            let inv_r2 = 1.0 / r2;
+            let inv_r = inv_r2.sqrt();
+            let z = pole.dot(r);
+            let k = self.c2 * inv_r2 * inv_r2 * inv_r;
+            let s2 = z * z * inv_r2;
+            acc[0] = k * ((1.0 - 5.0 * s2) * r + 2.0 * z * pole) + get(s, A_FIELD);
+        }
+        let r_sun = get(s, R_SUN);
+        if self.sun {
+            acc[1] = third_body_accel(GM_SUN, r, &r_sun);
+        }
+        if self.moon {
+            acc[2] = third_body_accel(GM_MOON, r, &get(s, R_MOON));
+        }
+        if let Some((_, _, shape)) = &self.drag {
+            let rho = s[RHO].max(0.0);
+            let v_rel = v - (s[OMEGA] * get(s, POLE)).cross(r);
+            match shape {
+                Shape::Cannonball { area, coefficient } => {
+                    acc[3] = drag_cannonball(*area, *coefficient, &v_rel, rho) * inv_mass
+                }
+                Shape::Facets => {
+                    let (f_b, t_b) =
+                        drag_facets(&self.facets, &to_body(q, &v_rel), rho, &self.com_b);
+                    acc[3] = to_eci(q, &f_b) * inv_mass;
+                    torque[0] = t_b;
+                }
+            }
+        }
+        if let Some((shape, _)) = &self.srp {
+            let lit = s[LIT].clamp(0.0, 1.0);
+            if lit > 0.0 {
+                let d = r_sun - r;
+                let dist = d.norm();
+                let u = d / dist;
+                let pressure = solar_pressure(dist) * lit;
+                match shape {
+                    Shape::Cannonball { area, coefficient } => {
+                        acc[4] = srp_cannonball(*area, *coefficient, &u, pressure) * inv_mass
+                    }
+                    Shape::Facets => {
+                        let (f_b, t_b) =
+                            srp_facets(&self.facets, &to_body(q, &u), pressure, &self.com_b);
+                        acc[4] = to_eci(q, &f_b) * inv_mass;
+                        torque[1] = t_b;
+                    }
+                }
+            }
+        }
+        if let Some((_, dipole_b)) = &self.magnetic {
+            torque[2] = dipole_b.cross(&to_body(q, &get(s, B)));
+        }
+        (acc, torque)
+    }
+
+    /// The J2 part of the gravity-gradient torque, body axes, at the initial mass's inertia.
+    #[inline(always)]
+    fn gradient_torque(&self, s: &[f64; SLOW], q: &[f64; 4]) -> Vector3<f64> {
+        let g = &s[G_J2..G_J2 + 6];
+        let g_eci = Matrix3::new(g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]);
+        let c = dcm_eci_from_b(q);
+        torque_of_gradient(&(c.transpose() * g_eci * c), &self.inertia_b)
+    }
+}
+
+impl Perturbations for &Environment {
+    const ANY: bool = true;
+
+    #[inline(always)]
+    fn loads(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        inv_mass: f64,
+        inv_k: f64,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        let s = self.slow_at(t, r);
+        let (acc, torque) = self.parts(&s, r, v, q, inv_mass);
+        let a = acc[0] + acc[1] + acc[2] + acc[3] + acc[4];
+        let mut tau = (torque[0] + torque[1] + torque[2]) * inv_k;
+        if self.gradient {
+            // Linear in the inertia like the point mass's: k cancels (`crate::inertia`).
+            tau += self.gradient_torque(&s, q);
+        }
+        (a, tau)
+    }
+
+    #[inline(always)]
+    fn accepted(&self, t: f64, r: &Vector3<f64>) {
+        if self.slow.borrow().wants(t) {
+            let s = self.slow_exact(t, r);
+            self.slow.borrow_mut().push(t, s);
+        }
+    }
+}
+
+#[inline(always)]
+fn put(s: &mut [f64; SLOW], at: usize, v: &Vector3<f64>) {
+    s[at] = v.x;
+    s[at + 1] = v.y;
+    s[at + 2] = v.z;
+}
+
+#[inline(always)]
+fn get(s: &[f64; SLOW], at: usize) -> Vector3<f64> {
+    Vector3::new(s[at], s[at + 1], s[at + 2])
+}
+
+/// `C_eci←bᵀ v` for the unit quaternion (w, x, y, z).
+#[inline(always)]
+fn to_body(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
+    let qv = Vector3::new(q[1], q[2], q[3]);
+    let t = qv.cross(v);
+    v + 2.0 * (qv.cross(&t) - q[0] * t)
+}
+
+#[inline(always)]
+fn to_eci(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
+    let qv = Vector3::new(q[1], q[2], q[3]);
+    let t = qv.cross(v);
+    v + 2.0 * (qv.cross(&t) + q[0] * t)
+}
+
+fn dcm_eci_from_b(q: &[f64; 4]) -> Matrix3<f64> {
+    crate::attitude::rotation_from_quat_raw(q[0], q[1], q[2], q[3])
+}
+
+/// `∂a/∂r` of the point mass: `μ/r³ (3 r̂ r̂ᵀ − 1)`.
+fn point_mass_gradient(mu: f64, r: &Vector3<f64>) -> Matrix3<f64> {
+    let rn = r.norm();
+    let u = r / rn;
+    mu / (rn * rn * rn) * (3.0 * u * u.transpose() - Matrix3::identity())
+}
