@@ -22,21 +22,26 @@ from impulso.lifetime import lifetime
 from impulso.native import core
 
 
-def day(environment: dict, update_s: float = 1.0) -> Scenario:
-    firings = []
-    for k in range(144):
-        t = 600.0 * k
-        firings += [{"thruster": 1, "start_s": t, "end_s": t + 0.5}, {"thruster": 6, "start_s": t, "end_s": t + 0.5},
-                    {"thruster": 2, "start_s": t + 60, "end_s": t + 60.5}, {"thruster": 5, "start_s": t + 60, "end_s": t + 60.5}]  # fmt: skip
-    return Scenario.from_dict({
+def day(environment: dict, update_s: float = 1.0) -> dict:
+    """The day scenario's problem. The pulses go into the compiled problem, as benches/day.rs
+    has them: the scenario's own step check bounds the spin by adding up every pulse's, which
+    these alternating couples never reach."""
+    s = Scenario.from_dict({
         "name": "day", "duration_s": 86400.0, "output_step_s": 10.0,
         "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
         "thrusters": {"layout": "cube8", "thrust_N": 0.01},
-        "firings": firings,
         "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
         "environment": {"gravity_gradient": True, **environment, **({"update_s": update_s} if len(environment) > 1 else {})},
         "integrator": {"method": "rk4", "step_s": 0.1},
     })  # fmt: skip
+    problem = s.compile()
+    firings = []
+    for k in range(144):
+        t = 600.0 * k
+        firings += [{"thruster": 0, "start": t, "end": t + 0.5}, {"thruster": 5, "start": t, "end": t + 0.5},
+                    {"thruster": 1, "start": t + 60, "end": t + 60.5}, {"thruster": 4, "start": t + 60, "end": t + 60.5}]  # fmt: skip
+    problem["firings"] = firings
+    return problem
 
 
 EVERYTHING = {
@@ -48,8 +53,8 @@ EVERYTHING = {
 }
 
 
-def cpu_per_step(s: Scenario, rounds: int) -> tuple[float, int]:
-    problem = json.dumps(s.compile())
+def cpu_per_step(problem: dict, rounds: int) -> tuple[float, int]:
+    problem = json.dumps(problem)
     best, steps = float("inf"), 0
     for _ in range(rounds):
         t0 = time.thread_time()

@@ -4,12 +4,12 @@
 //! side.
 //!
 //! The terms split by how fast they change along the orbit:
-//! - every stage: the J2 term about the Earth's true pole (in closed form), the third bodies'
-//!   accelerations from their positions, and everything that depends on the attitude (the
-//!   facets' drag and SRP, the dipole torque, the J2 part of the gravity-gradient torque);
+//! - every stage: the J2 term about the Earth's true pole (in closed form) and everything that
+//!   depends on the attitude (the facets' drag and SRP, the dipole torque, the J2 part of the
+//!   gravity-gradient torque);
 //! - every `update` seconds, extrapolated between ([`SlowTerms`]): the field beyond J2, the
-//!   density, the Sun's and the Moon's positions, the Earth's shadow, the geomagnetic field, the
-//!   pole and the J2 gravity gradient.
+//!   Sun's and the Moon's pulls, the density, the Sun's position, the Earth's shadow, the
+//!   geomagnetic field, the pole and the J2 gravity gradient.
 
 use std::cell::RefCell;
 
@@ -193,11 +193,12 @@ const POLE: usize = 3;
 const OMEGA: usize = 6;
 const RHO: usize = 7;
 const R_SUN: usize = 8;
-const R_MOON: usize = 11;
+const A_MOON: usize = 11;
 const LIT: usize = 14;
 const B: usize = 15;
 const G_J2: usize = 18;
-const SLOW: usize = 24;
+const A_SUN: usize = 24;
+const SLOW: usize = 27;
 
 /// The density model of a run.
 #[derive(Debug)]
@@ -536,8 +537,16 @@ impl Environment {
             Vector3::zeros()
         };
         put(&mut s, R_SUN, &r_sun);
+        // The bodies' pulls change with the orbit's period: as smooth as the field's terms.
+        if self.sun {
+            put(&mut s, A_SUN, &third_body_accel(GM_SUN, r, &r_sun));
+        }
         if self.moon {
-            put(&mut s, R_MOON, &moon_gcrf(tt));
+            put(
+                &mut s,
+                A_MOON,
+                &third_body_accel(GM_MOON, r, &moon_gcrf(tt)),
+            );
         }
         s[LIT] = match &self.srp {
             Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
@@ -618,12 +627,8 @@ impl Environment {
             acc[0] = k * ((1.0 - 5.0 * s2) * r + 2.0 * z * pole) + get(s, A_FIELD);
         }
         let r_sun = get(s, R_SUN);
-        if self.sun {
-            acc[1] = third_body_accel(GM_SUN, r, &r_sun);
-        }
-        if self.moon {
-            acc[2] = third_body_accel(GM_MOON, r, &get(s, R_MOON));
-        }
+        acc[1] = get(s, A_SUN);
+        acc[2] = get(s, A_MOON);
         if let Some((_, _, shape)) = &self.drag {
             let rho = s[RHO].max(0.0);
             let v_rel = v - (s[OMEGA] * get(s, POLE)).cross(r);
@@ -670,8 +675,13 @@ impl Environment {
     fn gradient_torque(&self, s: &[f64; SLOW], q: &[f64; 4]) -> Vector3<f64> {
         let g = &s[G_J2..G_J2 + 6];
         let g_eci = Matrix3::new(g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]);
+        // G_b = Cᵀ G C from the body axes in ECI (C's columns): three products, six dots.
         let c = dcm_eci_from_b(q);
-        torque_of_gradient(&(c.transpose() * g_eci * c), &self.inertia_b)
+        let (x, y, z) = (c.column(0), c.column(1), c.column(2));
+        let (gx, gy, gz) = (g_eci * x, g_eci * y, g_eci * z);
+        let (xy, xz, yz) = (x.dot(&gy), x.dot(&gz), y.dot(&gz));
+        let g_b = Matrix3::new(x.dot(&gx), xy, xz, xy, y.dot(&gy), yz, xz, yz, z.dot(&gz));
+        torque_of_gradient(&g_b, &self.inertia_b)
     }
 }
 

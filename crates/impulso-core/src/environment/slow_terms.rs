@@ -18,6 +18,8 @@ pub struct SlowTerms<const M: usize> {
     update: f64,
     times: [f64; 3],
     values: [[f64; M]; 3],
+    /// 1 / Π (t_i − t_j) of each knot's Lagrange weight, kept from `push`: no division a stage.
+    inv_denominators: [f64; 3],
     /// Knots held (0..=3); the newest is at index 2.
     held: usize,
 }
@@ -28,6 +30,7 @@ impl<const M: usize> SlowTerms<M> {
             update,
             times: [f64::NAN; 3],
             values: [[0.0; M]; 3],
+            inv_denominators: [0.0; 3],
             held: 0,
         }
     }
@@ -44,6 +47,12 @@ impl<const M: usize> SlowTerms<M> {
         self.times[2] = t;
         self.values[2] = value;
         self.held = (self.held + 1).min(3);
+        let [t0, t1, t2] = self.times;
+        self.inv_denominators = [
+            1.0 / ((t0 - t1) * (t0 - t2)),
+            1.0 / ((t1 - t0) * (t1 - t2)),
+            1.0 / ((t2 - t0) * (t2 - t1)),
+        ];
     }
 
     /// The extrapolated values at `t`, when three knots at most `2 update + ε` apart end at most
@@ -64,9 +73,10 @@ impl<const M: usize> SlowTerms<M> {
             return None;
         }
         // Lagrange weights of the quadratic through the three knots.
-        let w0 = (t - t1) * (t - t2) / ((t0 - t1) * (t0 - t2));
-        let w1 = (t - t0) * (t - t2) / ((t1 - t0) * (t1 - t2));
-        let w2 = (t - t0) * (t - t1) / ((t2 - t0) * (t2 - t1));
+        let [d0, d1, d2] = self.inv_denominators;
+        let w0 = (t - t1) * (t - t2) * d0;
+        let w1 = (t - t0) * (t - t2) * d1;
+        let w2 = (t - t0) * (t - t1) * d2;
         let mut out = [0.0; M];
         for (k, o) in out.iter_mut().enumerate() {
             *o = w0 * self.values[0][k] + w1 * self.values[1][k] + w2 * self.values[2][k];
