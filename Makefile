@@ -11,7 +11,7 @@ PORT    ?= 8000
 # maturin installs through pip, which lists every requirement it already has: keep that quiet.
 export PIP_QUIET := 1
 
-.PHONY: all venv build wheel test test-rust test-python test-web schema schema-check layouts run thesis bench lock clean
+.PHONY: all venv build wheel test test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
 
 all: build
 
@@ -19,7 +19,8 @@ $(STAMP): constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
-	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter
+	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter \
+	    polars xarray astropy mkdocs mkdocs-material mkdocstrings mkdocstrings-python mkdocs-jupyter nbclient nbformat ipykernel
 	touch $@
 
 venv: $(STAMP)
@@ -38,8 +39,10 @@ wheel: $(STAMP)
 	rm -f $(WHEELS)/impulso-*.whl
 	$(BIN)/maturin build --release -q --interpreter $(BIN)/python --out $(WHEELS)
 
-# The wheel before the Python tests: tests/packaging installs it and serves the page from it.
-test: build test-rust schema-check wheel test-python test-web
+# The wheel before the Python tests: tests/packaging installs it and serves the page from it;
+# the site before them too: tests/docs reads site/ (IMPULSO_SITE) instead of building it again.
+test: export IMPULSO_SITE := $(CURDIR)/site
+test: build test-rust schema-check wheel docs test-python test-web
 
 test-rust:
 	cargo test --release -p impulso-core
@@ -49,6 +52,14 @@ test-python: build
 
 test-web:
 	@if [ -f web/package.json ]; then $(MAKE) -C web test; fi
+
+# The documentation site into site/ (mkdocs.yml): warnings are errors, nothing from a CDN.
+docs: build
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
+
+# Run the notebooks of examples/ and store their outputs (the site shows them; the tests run them).
+notebooks: build
+	$(BIN)/python tests/docs/execute_notebooks.py --write
 
 schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema

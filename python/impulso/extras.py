@@ -19,6 +19,8 @@ from impulso.errors import MissingExtraError
 EXTRAS: dict[str, tuple[str, tuple[str, ...]]] = {
     "server": ("the web server", ("fastapi", "uvicorn", "sse_starlette", "fastapi_offline")),
     "campaign": ("campaigns", ("dask", "distributed")),
+    "polars": ("Result.to_polars", ("polars",)),
+    "xarray": ("Result.to_xarray", ("xarray",)),
 }
 
 

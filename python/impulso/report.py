@@ -252,3 +252,44 @@ def render_comparison(comparison, path: str | Path) -> Path:
         10,
     )
     return _save(fig, path)
+
+
+PANELS = ("rates", "angles", "orbit", "control")
+
+
+def panel_figure(result, kind: str) -> Figure:
+    """One group of report.png's panels as a Figure of its own (`Result.plot`): "rates",
+    "angles", "orbit" (radius and speed change) or "control" (commanded torque and attitude
+    error, for a run under `control:`). Drawn by the report's own functions, firings shaded."""
+    if kind not in PANELS:
+        raise ValueError(f"kind: must be one of {', '.join(PANELS)} (got {kind!r})")
+    if kind == "control" and not is_controlled(result):
+        raise ValueError("kind: 'control' needs a run under control: (docs/control.md)")
+    sl = _decimate(len(result.columns["t_s"]))
+    c = {k: np.asarray(v)[sl] for k, v in result.columns.items()}
+    t, unit = _time_axis(c["t_s"])
+    scale = _scale_of(unit)
+    every = slice(None)
+    fig, ax = _new_figure(1 if kind in ("rates", "angles") else 2)
+    if kind == "rates":
+        rates = [np.degrees(c[k]) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
+        _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", every)
+    elif kind == "angles":
+        _plot_triplet(ax[0], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", every)
+    elif kind == "orbit":
+        r, v = np.asarray(c["radius_m"]), np.asarray(c["speed_m_s"])
+        ax[0].plot(t, r - r[0], lw=1.2, color="#6a3d9a")
+        ax[0].set_ylabel(f"radius − {r[0] / 1e3:.3f} km\n(m)")
+        ax[1].plot(t, v - v[0], lw=1.2, color="#b15928")
+        ax[1].set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
+    else:
+        _plot_control(ax[0], ax[1], t, c)
+        _mark_modes(ax, result, scale)
+    intervals = firing_intervals(result)
+    for a in ax:
+        _shade(a, intervals, scale)
+        a.grid(True, alpha=0.3)
+    _label_firings(ax[0], intervals, scale)
+    ax[-1].set_xlabel(f"time ({unit})")
+    _title(fig, f"{result.scenario.name} · {result.scenario.model.attitude} · {kind}", 11)
+    return fig

@@ -155,6 +155,33 @@ class Result:
     def to_pandas(self):
         return self.timeseries.to_pandas()
 
+    def to_polars(self):
+        """The time series as a polars DataFrame (`pip install 'impulso[polars]'`)."""
+        from impulso.extras import import_extra
+
+        return import_extra("polars", "polars").from_arrow(self.timeseries)
+
+    def to_xarray(self):
+        """The time series as an xarray Dataset indexed by `t_s`, each variable's unit (parsed
+        from its column name's suffix, docs/scenario.md "Results") in its `units` attribute
+        (`pip install 'impulso[xarray]'`)."""
+        from impulso.extras import import_extra
+
+        from impulso.column_units import column_attrs
+
+        xr = import_extra("xarray", "xarray")
+        names = self.timeseries.column_names
+        t = np.asarray(self.columns["t_s"])
+        data = {c: ("t_s", np.asarray(self.columns[c]), column_attrs(c)) for c in names if c != "t_s"}
+        return xr.Dataset(data, coords={"t_s": ("t_s", t, column_attrs("t_s"))}, attrs={"scenario": self.scenario.name})
+
+    def plot(self, kind: str = "rates"):
+        """One panel group of report.png as a matplotlib Figure: "rates", "angles", "orbit"
+        (radius and speed change) or "control" (commanded torque and attitude error)."""
+        from impulso.report import panel_figure
+
+        return panel_figure(self, kind)
+
     # ------------------------------------------------------------ summary
 
     def final_state(self) -> dict:
@@ -404,3 +431,14 @@ class Comparison:
 
             paths["compare_report"] = render_comparison(self, d / "compare.png")
         return paths
+
+    def _repr_html_(self) -> str:
+        """In a notebook: the largest difference of each quantity over the run."""
+        from html import escape
+
+        from impulso.summary_rows import comparison_rows
+
+        ref, other = self.models
+        body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in comparison_rows(self))
+        return (f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
+                f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>")  # fmt: skip

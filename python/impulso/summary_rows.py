@@ -85,3 +85,23 @@ def summary_rows(result) -> list[tuple[str, str]]:
         ),
     ]
     return rows
+
+
+# The comparison's quantities: (key of Comparison.max_abs, label, unit).
+COMPARISON_ROWS = (
+    ("wx_deg_s", "rate x", "deg/s"),
+    ("wy_deg_s", "rate y", "deg/s"),
+    ("wz_deg_s", "rate z", "deg/s"),
+    ("roll_deg", "roll", "deg"),
+    ("pitch_deg", "pitch", "deg"),
+    ("yaw_deg", "yaw", "deg"),
+    ("radius_m", "radius", "m"),
+    ("speed_m_s", "speed", "m/s"),
+)
+
+
+def comparison_rows(comparison) -> list[tuple[str, str]]:
+    """(quantity, largest |other − reference|) rows: the command line's comparison table and a
+    notebook's display of a Comparison show the same rows."""
+    m = comparison.max_abs()
+    return [(label, f"{m[key]:.4g} {unit}") for key, label, unit in COMPARISON_ROWS]

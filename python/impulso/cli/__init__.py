@@ -13,7 +13,8 @@ app = typer.Typer(
     name="impulso",
     help="Orbit and attitude of small satellites actuated by micro-thrusters.",
     no_args_is_help=True,
-    add_completion=False,
+    # `impulso --install-completion` (bash, zsh, fish, PowerShell) and `--show-completion`.
+    add_completion=True,
     pretty_exceptions_enable=False,
     context_settings={"help_option_names": ["-h", "--help"]},
 )
@@ -31,12 +32,14 @@ app.command("serve")(commands.serve)
 
 @app.callback(invoke_without_command=True)
 def _root(
-    version: bool = typer.Option(False, "--version", help="Print the version and exit.", is_eager=True),
+    version: bool = typer.Option(
+        False, "--version", help="Print the version, the core's build and the git revision, and exit.", is_eager=True
+    ),
 ) -> None:
     if version:
-        import impulso
+        from impulso.build_info import version_lines
 
-        typer.echo(f"impulso {impulso.__version__}")
+        typer.echo("\n".join(version_lines()))
         raise typer.Exit(0)
 
 

@@ -1,4 +1,8 @@
-"""`impulso run SCENARIO [--out DIR] [--csv] [--compare MODEL] [--export oem,aem,czml]`.
+"""`impulso run SCENARIO [--out DIR] [--csv] [--compare MODEL] [--export oem,aem,czml] [--quiet | --json]`.
+
+`SCENARIO` may be `-`: the scenario is read from standard input. `--json` prints the summary
+(summary.json's content) as JSON on standard output and nothing else; `--quiet` prints nothing
+but errors and warnings (on standard error).
 
 The propagation runs in a worker thread so the main thread can take Ctrl-C: it raises the
 core's cancel flag, waits for the worker to stop, and exits cleanly.
@@ -6,7 +10,7 @@ core's cancel flag, waits for the worker to stop, and exits cleanly.
 
 from __future__ import annotations
 
-
+import json
 import threading
 from pathlib import Path
 from typing import Any, Callable, Optional
@@ -67,22 +71,14 @@ def summary_table(result) -> Table:
 
 
 def comparison_table(comparison) -> Table:
+    from impulso.summary_rows import comparison_rows
+
     ref, other = comparison.models
-    m = comparison.max_abs()
     t = Table(title=f"{other} − {ref}: largest difference over the run")
     t.add_column("quantity")
     t.add_column("max |difference|", justify="right")
-    for key, label, unit in (
-        ("wx_deg_s", "rate x", "deg/s"),
-        ("wy_deg_s", "rate y", "deg/s"),
-        ("wz_deg_s", "rate z", "deg/s"),
-        ("roll_deg", "roll", "deg"),
-        ("pitch_deg", "pitch", "deg"),
-        ("yaw_deg", "yaw", "deg"),
-        ("radius_m", "radius", "m"),
-        ("speed_m_s", "speed", "m/s"),
-    ):
-        t.add_row(label, f"{m[key]:.4g} {unit}")
+    for label, value in comparison_rows(comparison):
+        t.add_row(label, value)
     return t
 
 
@@ -119,6 +115,10 @@ def run(
     export: Optional[str] = typer.Option(
         None, "--export", help="Also write these formats into --out, comma-separated: oem, aem, czml (NAME.oem, ...)."
     ),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing but warnings and errors (on standard error)."),
+    as_json: bool = typer.Option(
+        False, "--json", help="Print the summary (summary.json) as JSON on standard output, nothing else."
+    ),
 ) -> None:
     """Propagate a scenario; print the final state; write the results with --out."""
     from impulso.simulate import compare as compare_models
@@ -137,6 +137,7 @@ def run(
         TimeElapsedColumn(),
         console=err(),
         transient=True,
+        disable=quiet or as_json,
     ) as bar:
         task = bar.add_task(f"simulating {s.name}", total=1.0)
         if compare:
@@ -144,11 +145,33 @@ def run(
         else:
             value = run_cancellable(lambda tok, cb: simulate(s, progress=cb, cancel=tok), bar, task)
     result = value.reference if compare else value
+    paths = {}
+    if out_dir is not None:
+        paths = value.save(out_dir, csv=csv, report=report)
+        paths.update(write_exports(result, formats, out_dir))
+    if as_json:
+        print(json.dumps(json_summary(value, paths), indent=2, allow_nan=False))
+        return
+    if quiet:
+        return
     console = out()
     console.print(summary_table(result))
     if compare:
         console.print(comparison_table(value))
-    if out_dir is not None:
-        paths = value.save(out_dir, csv=csv, report=report)
-        paths.update(write_exports(result, formats, out_dir))
+    if paths:
         console.print(f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True)
+
+
+def json_summary(value, paths: dict) -> dict:
+    """What --json prints: the summary; with --compare, `comparison` (the models and each
+    quantity's largest |difference|); with --out, `files` (what was written)."""
+    from impulso.results import Comparison, jsonable
+
+    if isinstance(value, Comparison):
+        data = dict(value.reference.summary)
+        data["comparison"] = jsonable({"models": list(value.models), "max_abs": value.max_abs()})
+    else:
+        data = dict(value.summary)
+    if paths:
+        data["files"] = {k: str(p) for k, p in paths.items()}
+    return data
