@@ -36,9 +36,10 @@ def test_quantities_are_converted_to_the_fields_unit():
     assert s.thrusters.thrust_N == 1.0 and s.firings[0].end_s == pytest.approx(5.05, rel=1e-15)
 
 
-def test_a_list_of_quantities_and_a_quantity_in_a_direct_construction():
-    s = impulso.Scenario(attitude={"rate_rad_s": [0.1 * u.rad / u.s, 0, 0]}, spacecraft={"mass_kg": 2 * u.kg})
+def test_a_list_of_quantities_and_model_validate():
+    s = impulso.Scenario.model_validate({"attitude": {"rate_rad_s": [0.1 * u.rad / u.s, 0, 0]}, "spacecraft": {"mass_kg": 2 * u.kg}})
     assert s.attitude.rate_rad_s == [0.1, 0, 0] and s.spacecraft.mass_kg == 2.0
+    assert impulso.simulate({"duration_s": 1 * u.s, "output_step_s": 0.5 * u.s}).summary["rows"] == 3
 
 
 def test_a_time_is_the_epoch():

@@ -14,7 +14,8 @@ import sys
 from datetime import timezone
 from typing import Any
 
-from impulso.scenario.issues import Rule
+from impulso.errors import FieldIssue, ScenarioError
+from impulso.scenario.issues import format_path
 
 # Field-name suffix -> astropy unit string, longest first (`_rad_s` before `_s`).
 SUFFIX_UNITS = (
@@ -47,48 +48,51 @@ def field_unit(name: str) -> str | None:
 
 
 def plain_inputs(data: Any) -> Any:
-    """`data` (a model's raw input mapping) with its astropy values made plain numbers and
-    datetimes; any other input is returned as it is."""
+    """`data` (a scenario's raw input, nested mappings and lists) with its astropy values made
+    plain numbers and datetimes, each by the name of the field that holds it; any other input is
+    returned as it is. A value that cannot be converted is a `ScenarioError` at its path."""
     if "astropy" not in sys.modules or not isinstance(data, dict):
         return data
     from astropy.time import Time
     from astropy.units import Quantity
 
-    out = None
-    for key, value in data.items():
+    def walk(path: tuple, value: Any) -> Any:
+        key = next((p for p in reversed(path) if isinstance(p, str)), "")
         if isinstance(value, Time) and key in DATE_FIELDS:
-            new = _datetime(value, key)
-        elif isinstance(value, Quantity):
-            new = _number(value, key)
-        elif isinstance(value, (list, tuple)) and any(isinstance(v, Quantity) for v in value):
-            new = [_number(v, key, k) if isinstance(v, Quantity) else v for k, v in enumerate(value)]
-        else:
-            continue
-        if out is None:
-            out = dict(data)
-        out[key] = new
-    return data if out is None else out
+            return _datetime(value, path)
+        if isinstance(value, Quantity):
+            return _number(value, key, path)
+        if isinstance(value, dict):
+            return {k: walk((*path, k), v) for k, v in value.items()}
+        if isinstance(value, (list, tuple)):
+            return [walk((*path, k), v) for k, v in enumerate(value)]
+        return value
+
+    return walk((), data)
 
 
-def _number(q, key: str, index: int | None = None):
+def _bad(path: tuple, reason: str) -> ScenarioError:
+    return ScenarioError(FieldIssue(format_path(path), reason))
+
+
+def _number(q, key: str, path: tuple):
     from astropy.units import UnitConversionError, UnitsError
 
-    where = (key,) if index is None else (key, index)
     unit = field_unit(key)
     try:
         value = q.to_value(unit if unit is not None else "")
     except (UnitConversionError, UnitsError):
         if unit is None:
-            raise Rule(f"takes a plain number, not a quantity in {q.unit}", *where) from None
-        raise Rule(f"must be in {unit} or a unit of the same dimension (got {q.unit})", *where) from None
+            raise _bad(path, f"takes a plain number, not a quantity in {q.unit}") from None
+        raise _bad(path, f"must be in {unit} or a unit of the same dimension (got {q.unit})") from None
     return value.tolist() if getattr(value, "ndim", 0) else float(value)
 
 
-def _datetime(t, key: str):
+def _datetime(t, path: tuple):
     if not t.isscalar:
-        raise Rule("must be one time, not an array of them", key)
+        raise _bad(path, "must be one time, not an array of them")
     # to_datetime refuses leap seconds (23:59:60): say so rather than show astropy's words.
     try:
         return t.utc.to_datetime(timezone=timezone.utc)
     except ValueError as e:
-        raise Rule(f"cannot be a Python datetime ({e})", key) from None
+        raise _bad(path, f"cannot be a Python datetime ({e})") from None
