@@ -153,6 +153,7 @@ class Result:
         return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in names], names=names)
 
     def to_pandas(self):
+        """The time series as a pandas DataFrame (converted from `timeseries`)."""
         return self.timeseries.to_pandas()
 
     def to_polars(self):

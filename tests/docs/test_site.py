@@ -138,8 +138,9 @@ def test_a_page_per_preset_and_per_notebook(site):
     for nb in (ROOT / "examples").glob("*.ipynb"):
         assert (site / "examples" / nb.stem / "index.html").is_file(), nb.name
     api = (site / "reference/python/index.html").read_text(encoding="utf-8")
-    for name in ("simulate", "Result", "to_xarray", "plot", "Comparison", "Scenario"):
-        assert f'id="impulso.' in api and name in api, name
+    for name in ("simulate.simulate", "simulate.compare", "results.Result.plot", "results.Result.to_polars",
+                 "results.Result.to_xarray", "results.Comparison", "scenario.models.Scenario.from_dict", "presets.get"):  # fmt: skip
+        assert f'id="impulso.{name}"' in api, name
 
 
 def test_links_out_of_docs_point_at_the_sites_own_pages(site):
