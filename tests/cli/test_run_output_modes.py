@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 import impulso
 
 
@@ -12,7 +14,8 @@ def test_json_prints_the_summary_and_nothing_else(cli, tmp_path):
     p.write_text(impulso.presets.text("thesis"))
     r = cli("run", p, "--json", "--out", tmp_path / "out")
     data = json.loads(r.stdout)  # the whole of stdout is one JSON document
-    assert r.exit_code == 0 and data["final"]["a_m"] - 7378137.0 > 20.0
+    # The thesis's pulse: Δa = +20.076 m from the circular 1000 km orbit (docs/validation.md).
+    assert r.exit_code == 0 and data["final"]["a_m"] - (6378137.0 + 1000e3) == pytest.approx(20.076, abs=1e-3)
     assert data["files"]["summary"].endswith("summary.json")
     saved = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert saved["final"] == data["final"] and saved["analytic"] == data["analytic"]
