@@ -5,14 +5,17 @@
 import "./style.css";
 import { apply, lang } from "./i18n";
 import type { Page } from "./pages/page";
+import { CampaignPage } from "./pages/campaign/page";
 import { RunPage } from "./pages/run/page";
 import { h } from "./ui/dom";
 import { languageSelect } from "./ui/languageSelect";
+import { pageNav } from "./ui/pageNav";
 import { preparePrint } from "./ui/print";
 
 /** the pages by the first part of the hash (#/run...); a new page is one more line */
 const PAGES: Record<string, () => Page> = {
   run: () => new RunPage(),
+  campaign: () => new CampaignPage(),
 };
 
 function route(): string {
@@ -30,7 +33,7 @@ async function main(root: HTMLElement): Promise<void> {
   const header = h(
     "header",
     { class: "topbar" },
-    h("div", { class: "brand" }, h("h1", {}, "impulso"), h("span", { class: "subtitle", i18n: "appSubtitle" })),
+    h("div", { class: "brand" }, h("h1", {}, "impulso"), h("span", { class: "subtitle", i18n: "appSubtitle" }), pageNav(route(), page)),
     h("div", { class: "tools" }, page.tools, languageSelect()),
   );
   root.append(skip, header, page.el);

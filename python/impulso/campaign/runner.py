@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import math
 import os
+import threading
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -182,9 +183,14 @@ def run_campaign(
     progress: Callable[[int, int], None] | None = None,
     on_chunk: Callable[[int, int], None] | None = None,
     client=None,
+    cancel: threading.Event | None = None,
+    connect_timeout_s: float = 20.0,
 ) -> Outcome:
     """Run (or resume) a campaign; `progress(done, total)` counts samples, `on_chunk(start,
-    stop)` follows each chunk saved (the tests interrupt and kill workers from it)."""
+    stop)` follows each chunk saved (the tests interrupt and kill workers from it). `cancel`, set
+    from another thread (a server's cancel), stops it as a Ctrl-C does: KeyboardInterrupt, within
+    50 ms, the cluster's futures cancelled and the chunks saved kept. `connect_timeout_s`: how
+    long to try the scheduler (or the local cluster's) before an OSError."""
     from distributed import Client, as_completed
 
     started = time.perf_counter()
@@ -194,10 +200,12 @@ def run_campaign(
     spec = make_spec(scenario, dispersions, plan)
     total = plan.samples
     with deferred_interrupt() as interrupted:  # from the cluster's start to its close
+        if cancel is not None:
+            interrupted = _Either(interrupted, cancel)
         own_cluster = own_client = None
         if client is None:
             own_cluster = None if scheduler else local_cluster(workers)
-            client = own_client = Client(scheduler or own_cluster, timeout="20s")
+            client = own_client = Client(scheduler or own_cluster, timeout=f"{connect_timeout_s}s")
         try:
             threads = max(1, sum(client.nthreads().values()))
             size = chunk_size or max(1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD))))
@@ -240,6 +248,19 @@ def run_campaign(
                 own_client.close()
             if own_cluster is not None:
                 own_cluster.close()
+
+
+class _Either:
+    """Two events seen as one by `_completed` (is_set, wait): a Ctrl-C or a cancel."""
+
+    def __init__(self, a: threading.Event, b: threading.Event):
+        self.a, self.b = a, b
+
+    def is_set(self) -> bool:
+        return self.a.is_set() or self.b.is_set()
+
+    def wait(self, timeout: float) -> None:
+        self.b.wait(timeout)  # a Ctrl-C is seen at the next is_set, at most `timeout` later
 
 
 def _completed(ac, interrupted) -> Iterator:

@@ -185,6 +185,9 @@ def serve(
     allow_host: list[str] = typer.Option(
         [], "--allow-host", metavar="NAME", help="Also answer to this host name (repeatable; '*' for any). Loopback names always."
     ),
+    scheduler: Optional[str] = typer.Option(
+        None, "--scheduler", help="Run campaigns on this dask scheduler, tcp://HOST:PORT (default: a local cluster per campaign)."
+    ),
 ) -> None:
     """Serve the web app and its HTTP API."""
     from impulso.extras import require
@@ -194,4 +197,12 @@ def serve(
     require("server")  # a missing extra says what to install, not ModuleNotFoundError
     server = importlib.import_module("impulso.server")
     extra = {"allow_hosts": allow_host} if allow_host else {}
+    if scheduler is not None:
+        from impulso.server.campaigns import check_scheduler_address
+
+        why = check_scheduler_address(scheduler)
+        if why is not None:
+            raise fail(f"--scheduler: {why}", BAD_INPUT)
+        require("campaign")
+        extra["scheduler"] = scheduler
     server.serve(host=host, port=port, data_dir=data_dir, build=build, **extra)

@@ -1,4 +1,5 @@
-"""`python -m impulso.server [--host H] [--port P] [--data-dir D] [--no-build] [--allow-host NAME]...`:
+"""`python -m impulso.server [--host H] [--port P] [--data-dir D] [--no-build] [--allow-host NAME]...
+[--scheduler tcp://HOST:PORT] [--campaign-workers N]`:
 the web app (exit 1 when the data directory is in use or the address cannot be bound)."""
 
 from __future__ import annotations
@@ -18,12 +19,21 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--max-active-runs", type=int, default=Limits.max_active_runs)
     p.add_argument("--allow-host", action="append", default=[], metavar="NAME",
                    help="also answer to this host name (repeatable; '*' for any); loopback names always")
+    p.add_argument("--scheduler", default=None, help="run campaigns on this dask scheduler, tcp://HOST:PORT")
+    p.add_argument("--campaign-workers", type=int, default=0,
+                   help="a campaign's local cluster: worker processes (default: one per core)")
     args = p.parse_args(argv)
+    if args.scheduler is not None:
+        from impulso.server.campaigns import check_scheduler_address
+
+        why = check_scheduler_address(args.scheduler)
+        if why is not None:
+            p.error(f"--scheduler: {why}")  # exit 2
     from impulso.server import serve
 
     serve(host=args.host, port=args.port, data_dir=args.data_dir, build=not args.no_build,
-          allow_hosts=args.allow_host,
-          limits=Limits(workers=args.workers, max_active_runs=args.max_active_runs))
+          allow_hosts=args.allow_host, scheduler=args.scheduler,
+          limits=Limits(workers=args.workers, max_active_runs=args.max_active_runs, campaign_workers=args.campaign_workers))
 
 
 if __name__ == "__main__":

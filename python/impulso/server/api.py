@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import asyncio
 import copy
-import json
 import re
 import time
 import uuid
@@ -23,6 +22,7 @@ from impulso import errors as impulso_errors
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.body import openapi_body, strict_body
+from impulso.server.events import progress_events
 from impulso.server.limits import Limits, check_scenario, output_points
 from impulso.server.models import (
     CompareCreated,
@@ -278,29 +278,18 @@ async def run_events(run_id: str, request: Request) -> EventSourceResponse:
 
     async def stream():
         listening = manager.listen(run_id, loop, wake)
-        last = None
+
+        def read() -> tuple[dict[str, Any] | None, bool]:
+            live = manager.live(run_id) if listening else None
+            if live is not None:
+                snap = live.snapshot()
+                return snap, snap["status"] in TERMINAL
+            r = store.get(run_id)  # not in this process: its last recorded state, once
+            return (None if r is None else {"id": r.id, "status": r.status, "progress": r.progress, "error": r.error}), True
+
         try:
-            while True:
-                wake.clear()
-                live = manager.live(run_id) if listening else None
-                if live is not None:
-                    snap = live.snapshot()
-                else:
-                    r = store.get(run_id)
-                    if r is None:
-                        return
-                    snap = {"id": r.id, "status": r.status, "progress": r.progress, "error": r.error}
-                if snap != last:
-                    last = snap
-                    yield {"event": "progress", "data": json.dumps(snap)}
-                if snap["status"] in TERMINAL or live is None:
-                    return
-                await asyncio.sleep(SSE_MIN_INTERVAL_S)
-                if not wake.is_set():
-                    try:
-                        await asyncio.wait_for(wake.wait(), SSE_WAIT_S)
-                    except asyncio.TimeoutError:
-                        pass
+            async for event in progress_events(read, wake, min_interval_s=SSE_MIN_INTERVAL_S, wait_s=SSE_WAIT_S):
+                yield event
         finally:
             if listening:
                 manager.unlisten(run_id, loop, wake)

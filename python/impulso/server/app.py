@@ -48,12 +48,15 @@ def create_app(
     lock: DataDirLock | None = None,
     allow_hosts: Iterable[str] = (),
     bound_host: str | None = None,
+    scheduler: str | None = None,
 ) -> FastAPI:
     """The impulso web server for `data_dir` (default: the user's data directory). Takes the
     directory's lock (or uses `lock`, already taken) and holds it until close(app); raises
     datalock.DataDirLocked if another server has it. Requests must name a loopback host, the
-    bound host or one of `allow_hosts` (server.hosts)."""
-    from impulso.server import api, exports_api, results_api, scenario_import
+    bound host or one of `allow_hosts` (server.hosts). Campaigns run on a LocalCluster of their
+    own, or on the dask scheduler at `scheduler` (tcp://HOST:PORT; server.campaigns)."""
+    from impulso.server import api, campaigns_api, exports_api, results_api, scenario_import
+    from impulso.server.campaigns import CampaignManager
 
     limits = limits or Limits()
     lock = lock or DataDirLock(data_dir or default_data_dir()).acquire()  # first: before any change
@@ -62,6 +65,8 @@ def create_app(
         recovered = recover(store)
         manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
         requeue(store, manager, limits, recovered)
+        campaigns = CampaignManager(store.data_dir, scheduler=scheduler, workers=limits.campaign_workers,
+                                    connect_timeout_s=limits.campaign_connect_timeout_s)
     except BaseException:
         lock.release()
         raise
@@ -93,6 +98,7 @@ def create_app(
     )
     app.state.store = store
     app.state.manager = manager
+    app.state.campaigns = campaigns
     app.state.limits = limits
     app.state.recovered = recovered
     app.state.lock = lock
@@ -105,6 +111,7 @@ def create_app(
     app.include_router(results_api.router)
     app.include_router(exports_api.router)
     app.include_router(scenario_import.router)
+    app.include_router(campaigns_api.router)
     app.openapi = lambda: _openapi(app)  # type: ignore[method-assign]
     apidocs.install(app)
 
@@ -122,6 +129,7 @@ def create_app(
 
 def close(app: FastAPI, *, wait: bool = True) -> None:
     """Stop the app's workers, close its store and release its data directory."""
+    app.state.campaigns.shutdown(wait=wait)
     app.state.manager.shutdown(wait=wait)
     app.state.store.close()
     app.state.lock.release()
@@ -134,13 +142,16 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
         return app.openapi_schema
     from fastapi.openapi.utils import get_openapi
 
+    from impulso.server.campaign_models import CampaignCreate, CampaignEvent, CampaignSamples
     from impulso.server.models import ProgressEvent, RunPatch, Timeseries
 
     schema = get_openapi(title=app.title, version=app.version, summary=app.summary,
                          description=app.description, routes=app.routes)
     comps = schema.setdefault("components", {}).setdefault("schemas", {})
-    for model in (ProgressEvent, RunPatch, Timeseries):
+    for model in (ProgressEvent, RunPatch, Timeseries, CampaignCreate, CampaignEvent, CampaignSamples):
         comps[model.__name__] = model.model_json_schema(ref_template="#/components/schemas/{model}")
+        for name, sub in comps[model.__name__].pop("$defs", {}).items():  # nested models (Dispersions, ...)
+            comps.setdefault(name, sub)
     app.openapi_schema = schema
     return schema
 

@@ -1,7 +1,7 @@
 """What one server accepts: limits that keep a shared machine responsive, with clear answers.
 
 Too long a run or too many output points: 422 naming the field. Too large a request body: 413
-on `body`. Too many runs queued or running at once: 429 with `Retry-After`.
+on `body`. Too many runs queued or running at once: 429 with `Retry-After`; a campaign while one runs: 409.
 """
 
 from __future__ import annotations
@@ -37,6 +37,11 @@ class Limits:
     max_concurrent_imports: int = 2
     max_concurrent_serialisations: int = 4  # slices of JSON time series being made at once
     workers: int = 0  # 0: one per CPU, at least 2
+    # campaigns (server.campaigns): samples in all (grid points × samples), the local cluster's
+    # worker processes (0: one per core, as `impulso mc`), and how long to try a scheduler
+    max_campaign_samples: int = 20_000
+    campaign_workers: int = 0
+    campaign_connect_timeout_s: float = 10.0
 
     def worker_count(self) -> int:
         return self.workers if self.workers > 0 else max(2, _cpus())

@@ -20,7 +20,7 @@ from starlette.concurrency import run_in_threadpool
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _get, _manager, _safe_name, _store
-from impulso.server.timeseries import Columns, Damaged, in_threads, json_chunks, thinning
+from impulso.server.timeseries import Columns, Damaged, in_threads, json_chunks, thinning, wanted_columns
 from impulso.store import TMP_DIR_PREFIX, RunRecord, clean_json
 
 router = APIRouter(prefix="/api")
@@ -140,14 +140,7 @@ async def run_timeseries(
         cols = await run_in_threadpool(_columns, request, run_id)
     except Damaged as exc:
         raise _damaged(exc) from None
-    names = cols.names
-    if columns:
-        wanted = [c.strip() for c in columns.split(",") if c.strip()]
-        unknown = [c for c in wanted if c not in names]
-        if unknown:
-            return errors.unprocessable([{"loc": ["query", "columns"], "field": "columns", "type": "value_error",
-                                          "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
-        names = wanted
+    names = wanted_columns(columns, cols.names)
     chunks = json_chunks(cols, names, thinning(cols.num_rows, max_points))
     try:  # the head and the first slice before the status is sent: a damaged file is still a 500
         first = [await run_in_threadpool(next, chunks), await run_in_threadpool(next, chunks)]

@@ -52,6 +52,22 @@ class Columns:
             raise Damaged("timeseries.parquet", exc) from None
 
 
+def wanted_columns(columns: str | None, names: list[str]) -> list[str]:
+    """The columns a `?columns=a,b` query names (all of `names` without one); an unknown one is
+    a 422 on `columns` listing those there are."""
+    from impulso.server import errors
+
+    if not columns:
+        return list(names)
+    wanted = [c.strip() for c in columns.split(",") if c.strip()]
+    unknown = [c for c in wanted if c not in names]
+    if unknown:
+        raise errors.ApiError(422, "unknown columns", issues=[{
+            "loc": ["query", "columns"], "field": "columns", "type": "value_error",
+            "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
+    return wanted
+
+
 def thinning(n: int, max_points: int | None) -> np.ndarray | None:
     """Row indices keeping about max_points rows, first and last included (None: all)."""
     if not max_points or n <= max_points:

@@ -34,7 +34,7 @@ export class ApiError extends Error {
   }
 }
 
-async function check(r: Response): Promise<Response> {
+export async function check(r: Response): Promise<Response> {
   if (r.ok) return r;
   let body: unknown = null;
   try {

@@ -283,6 +283,155 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/campaigns": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Campaigns */
+        get: operations["list_campaigns_api_campaigns_get"];
+        put?: never;
+        /**
+         * Create Campaign
+         * @description Start a campaign (`impulso mc` on the server's cluster); one at a time.
+         */
+        post: operations["create_campaign_api_campaigns_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Get Campaign */
+        get: operations["get_campaign_api_campaigns__campaign_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/cancel": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Cancel Campaign
+         * @description Stop a running campaign: its dask futures are cancelled and its cluster freed before this answers.
+         */
+        post: operations["cancel_campaign_api_campaigns__campaign_id__cancel_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/events": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Campaign Events */
+        get: operations["campaign_events_api_campaigns__campaign_id__events_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/summary": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Campaign Summary
+         * @description summary.json of a done campaign (docs/campaigns.md, "Results").
+         */
+        get: operations["campaign_summary_api_campaigns__campaign_id__summary_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/samples": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Campaign Samples */
+        get: operations["campaign_samples_api_campaigns__campaign_id__samples_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/report.png": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Campaign Report */
+        get: operations["campaign_report_api_campaigns__campaign_id__report_png_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/campaigns/{campaign_id}/samples/{k}/scenario": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Sample Scenario
+         * @description Sample k's realised scenario (as `impulso mc ... --sample K` prints it), to run as a normal run.
+         */
+        get: operations["sample_scenario_api_campaigns__campaign_id__samples__k__scenario_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -360,6 +509,147 @@ export interface components {
              * @default 5
              */
             align_deg: number;
+        };
+        /** CampaignCreated */
+        CampaignCreated: {
+            /** Id */
+            id: string;
+            /**
+             * Total
+             * @description samples in all (grid points × samples)
+             */
+            total: number;
+            /**
+             * Warnings
+             * @description e.g. the fraction of draws that are invalid scenarios
+             */
+            warnings?: string[];
+        };
+        /** CampaignDetail */
+        CampaignDetail: {
+            /** Id */
+            id: string;
+            /**
+             * Name
+             * @description the base scenario's name
+             */
+            name: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "queued" | "running" | "done" | "failed" | "cancelled";
+            /**
+             * Done
+             * @description samples finished (saved)
+             */
+            done: number;
+            /**
+             * Total
+             * @description samples in all
+             */
+            total: number;
+            /**
+             * Samples Per S
+             * @description samples finished per second of the campaign so far
+             */
+            samples_per_s?: number | null;
+            /** Error */
+            error?: string | null;
+            /**
+             * Created At
+             * @description seconds since the Unix epoch
+             */
+            created_at: number;
+            /** Started At */
+            started_at?: number | null;
+            /** Finished At */
+            finished_at?: number | null;
+            /**
+             * Cluster
+             * @description `local` (a LocalCluster made for it) or the scheduler's address
+             */
+            cluster: string;
+            /**
+             * Samples
+             * @description as requested
+             */
+            samples?: number | null;
+            /**
+             * Seed
+             * @description as requested
+             */
+            seed?: number | null;
+            /**
+             * Scenario
+             * @description the base scenario
+             */
+            scenario: {
+                [key: string]: unknown;
+            };
+            /**
+             * Dispersions
+             * @description the dispersions
+             */
+            dispersions: {
+                [key: string]: unknown;
+            };
+        };
+        /** CampaignInfo */
+        CampaignInfo: {
+            /** Id */
+            id: string;
+            /**
+             * Name
+             * @description the base scenario's name
+             */
+            name: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "queued" | "running" | "done" | "failed" | "cancelled";
+            /**
+             * Done
+             * @description samples finished (saved)
+             */
+            done: number;
+            /**
+             * Total
+             * @description samples in all
+             */
+            total: number;
+            /**
+             * Samples Per S
+             * @description samples finished per second of the campaign so far
+             */
+            samples_per_s?: number | null;
+            /** Error */
+            error?: string | null;
+            /**
+             * Created At
+             * @description seconds since the Unix epoch
+             */
+            created_at: number;
+            /** Started At */
+            started_at?: number | null;
+            /** Finished At */
+            finished_at?: number | null;
+            /**
+             * Cluster
+             * @description `local` (a LocalCluster made for it) or the scheduler's address
+             */
+            cluster: string;
+            /**
+             * Samples
+             * @description as requested
+             */
+            samples?: number | null;
+            /**
+             * Seed
+             * @description as requested
+             */
+            seed?: number | null;
         };
         /** Circular */
         Circular: {
@@ -1611,6 +1901,226 @@ export interface components {
                 [key: string]: (number | null)[];
             };
         };
+        /**
+         * CampaignCreate
+         * @description The body of POST /api/campaigns: `impulso mc SCENARIO --dispersions FILE --samples N --seed S`.
+         */
+        CampaignCreate: {
+            /** @description the base scenario, as POST /api/runs takes it */
+            scenario: components["schemas"]["Scenario"];
+            /** @description what to vary (docs/campaigns.md, schema/dispersions.schema.json) */
+            dispersions: components["schemas"]["Dispersions"];
+            /**
+             * Samples
+             * @description samples (per grid point with a grid); overrides dispersions.samples
+             * @default null
+             */
+            samples: number | null;
+            /**
+             * Seed
+             * @description root seed; overrides dispersions.seed (default 0)
+             * @default null
+             */
+            seed: number | null;
+        };
+        /**
+         * Collect
+         * @description Time-series columns read at chosen times, each a figure named `COLUMN@Ts` (`wx_rad_s@5s`).
+         */
+        Collect: {
+            /**
+             * Times S
+             * @description Times, s, within the run.
+             */
+            times_s: number[];
+            /**
+             * Columns
+             * @description Time-series columns (docs/scenario.md, "Results"), e.g. altitude_m, wx_rad_s.
+             */
+            columns: string[];
+        };
+        /** Cone */
+        Cone: {
+            /**
+             * Half Angle Deg
+             * @description The real direction is uniform over the cap of this half-angle about the table's, deg.
+             */
+            half_angle_deg: number;
+        };
+        /**
+         * Dispersions
+         * @description What a campaign varies (`vary:` draws, `grid:` sweeps) and what it collects.
+         */
+        Dispersions: {
+            /**
+             * Samples
+             * @description Samples (per grid point when there is a grid); the command line's --samples overrides.
+             * @default null
+             */
+            samples: number | null;
+            /**
+             * Seed
+             * @description Root seed (default 0); sample k draws from the seed sequence (seed, k). --seed overrides.
+             * @default null
+             */
+            seed: number | null;
+            /**
+             * Vary
+             * @description Field path -> distribution. Paths as in the scenario: spacecraft.mass_kg, thrusters.custom[3].thrust_N, firings[*].start_s, attitude.rate_rad_s[1]; thrusters.thrust_N and thrusters.misalignment_deg draw each thruster's real thrust and tilt (docs/campaigns.md).
+             */
+            vary?: {
+                [key: string]: components["schemas"]["Distribution"];
+            };
+            /**
+             * Grid
+             * @description Field path -> the values to sweep; the campaign runs every combination.
+             */
+            grid?: {
+                [key: string]: unknown[];
+            };
+            /**
+             * @description Time-series columns to read at chosen times.
+             * @default null
+             */
+            collect: components["schemas"]["Collect"] | null;
+            /**
+             * @description Target of attitude_error_deg (default: the undispersed run's final attitude relative to LVLH).
+             * @default null
+             */
+            target: components["schemas"]["Target"] | null;
+        };
+        /**
+         * Distribution
+         * @description Exactly one of normal, uniform, cone, jitter.
+         */
+        Distribution: {
+            /** @default null */
+            normal: components["schemas"]["Normal"] | null;
+            /** @default null */
+            uniform: components["schemas"]["Uniform"] | null;
+            /** @default null */
+            cone: components["schemas"]["Cone"] | null;
+            /** @default null */
+            jitter: components["schemas"]["Jitter"] | null;
+        };
+        /** Jitter */
+        Jitter: {
+            /**
+             * Sigma S
+             * @description Standard deviation of the time shift, s.
+             */
+            sigma_s: number;
+        };
+        /** Normal */
+        Normal: {
+            /**
+             * Mean
+             * @description Mean, in the field's unit (default: the base scenario's value).
+             * @default null
+             */
+            mean: number | null;
+            /**
+             * Sigma
+             * @description Standard deviation, in the field's unit.
+             * @default null
+             */
+            sigma: number | null;
+            /**
+             * Sigma Pct
+             * @description Standard deviation, % of the base value.
+             * @default null
+             */
+            sigma_pct: number | null;
+            /**
+             * Truncate
+             * @description [low, high]: draws outside are redrawn (a truncated normal), in the field's unit.
+             * @default null
+             */
+            truncate: number[] | null;
+        };
+        /**
+         * Target
+         * @description The attitude the `attitude_error_deg` figure is measured from.
+         */
+        Target: {
+            /**
+             * Reference
+             * @default lvlh
+             * @enum {string}
+             */
+            reference: "lvlh" | "eci";
+            /**
+             * Yaw Deg
+             * @default 0
+             */
+            yaw_deg: number;
+            /**
+             * Pitch Deg
+             * @default 0
+             */
+            pitch_deg: number;
+            /**
+             * Roll Deg
+             * @default 0
+             */
+            roll_deg: number;
+        };
+        /** Uniform */
+        Uniform: {
+            /**
+             * Low
+             * @description Lower bound, in the field's unit.
+             */
+            low: number;
+            /**
+             * High
+             * @description Upper bound, in the field's unit.
+             */
+            high: number;
+        };
+        /**
+         * CampaignEvent
+         * @description The data of each server-sent event of /api/campaigns/{id}/events (event name: `progress`).
+         */
+        CampaignEvent: {
+            /** Id */
+            id: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "queued" | "running" | "done" | "failed" | "cancelled";
+            /** Done */
+            done: number;
+            /** Total */
+            total: number;
+            /**
+             * Samples Per S
+             * @default null
+             */
+            samples_per_s: number | null;
+            /**
+             * Error
+             * @default null
+             */
+            error: string | null;
+        };
+        /**
+         * CampaignSamples
+         * @description format=json: one array per column of samples.parquet (null where a value is missing or not finite).
+         */
+        CampaignSamples: {
+            /** Columns */
+            columns: string[];
+            /** Rows */
+            rows: number;
+            /** Total Rows */
+            total_rows: number;
+            /** Data */
+            data: {
+                [key: string]: (number | string | null)[];
+            };
+        };
     };
     responses: never;
     parameters: never;
@@ -2341,6 +2851,385 @@ export interface operations {
                 };
             };
             /** @description not a valid scenario file: the reason, or the field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+        };
+    };
+    list_campaigns_api_campaigns_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampaignInfo"][];
+                };
+            };
+        };
+    };
+    create_campaign_api_campaigns_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["CampaignCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            202: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampaignCreated"];
+                };
+            };
+            /** @description a campaign is running: one at a time per server */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description invalid campaign: each entry names its field */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+        };
+    };
+    get_campaign_api_campaigns__campaign_id__get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampaignDetail"];
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    cancel_campaign_api_campaigns__campaign_id__cancel_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampaignInfo"];
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    campaign_events_api_campaigns__campaign_id__events_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description server-sent events named `progress`, data as CampaignEvent; the stream ends after a terminal status */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "text/event-stream": components["schemas"]["CampaignEvent"];
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    campaign_summary_api_campaigns__campaign_id__summary_get: {
+        parameters: {
+            query?: {
+                download?: boolean;
+            };
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the campaign is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    campaign_samples_api_campaigns__campaign_id__samples_get: {
+        parameters: {
+            query?: {
+                format?: "json" | "parquet";
+                /** @description json only: comma-separated column names */
+                columns?: string | null;
+            };
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description samples.parquet, as JSON columns or the file itself */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["CampaignSamples"];
+                    "application/vnd.apache.parquet": unknown;
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the campaign is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    campaign_report_api_campaigns__campaign_id__report_png_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                campaign_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description mc_report.png: histograms, scatters, worst cases */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "image/png": unknown;
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description the campaign is not done */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    sample_scenario_api_campaigns__campaign_id__samples__k__scenario_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                campaign_id: string;
+                k: number;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Scenario"];
+                };
+            };
+            /** @description no such campaign */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
+            /** @description invalid campaign: each entry names its field */
             422: {
                 headers: {
                     [name: string]: unknown;

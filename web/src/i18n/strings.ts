@@ -2,12 +2,14 @@
 // thesis app's own (thesis chapter 5: "Tiempo (s)", "Fuerza Thrusters (N)", "Simular", ...);
 // the English accessible names are fixed: the browser tests (tests/e2e) find controls by them.
 
+import { CAMPAIGN_EN, CAMPAIGN_ES } from "./campaignStrings";
 import { ENVIRONMENT_EN, ENVIRONMENT_ES } from "./environmentStrings";
 
 export type Lang = "en" | "es";
 
 const en = {
   ...ENVIRONMENT_EN,
+  ...CAMPAIGN_EN,
   appTitle: "impulso",
   appSubtitle: "orbit and attitude of a small satellite under micro-thrusters",
   language: "Language",
@@ -253,6 +255,7 @@ export type Key = keyof typeof en;
 
 const es: Record<Key, string> = {
   ...ENVIRONMENT_ES,
+  ...CAMPAIGN_ES,
   appTitle: "impulso",
   appSubtitle: "órbita y actitud de un nanosatélite con micropropulsores",
   language: "Language",
