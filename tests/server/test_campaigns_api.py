@@ -291,3 +291,16 @@ def test_serve_with_a_bad_scheduler_address_exits_2_naming_it(address, tmp_path)
                         "--scheduler", address], capture_output=True, text=True, timeout=60)
     assert r.returncode == 2, r.stderr
     assert "--scheduler" in r.stderr and address in r.stderr
+
+
+def test_without_dask_a_campaign_is_a_503_saying_what_to_install(one_worker, monkeypatch):
+    from impulso.errors import MissingExtraError
+    from impulso.server import campaigns_api
+
+    def missing(extra):
+        raise MissingExtraError("campaigns needs 'dask', which is not installed: pip install 'impulso[campaign]'", extra, "dask")
+
+    monkeypatch.setattr(campaigns_api, "require", missing)
+    r = one_worker.post("/api/campaigns", json=body(one_worker))
+    assert r.status_code == 503 and "impulso[campaign]" in r.json()["detail"][0]["msg"], r.text
+    assert one_worker.get("/api/campaigns").json() == []

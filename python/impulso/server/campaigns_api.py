@@ -20,7 +20,8 @@ from pydantic import ValidationError
 from sse_starlette.sse import EventSourceResponse
 from starlette.concurrency import run_in_threadpool
 
-from impulso.errors import ScenarioError
+from impulso.errors import MissingExtraError, ScenarioError
+from impulso.extras import require
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _problems, _safe_name, scenario_json
@@ -40,6 +41,7 @@ _BODY_KEYS = ("scenario", "dispersions", "samples", "seed")
 _UNPROCESSABLE = {422: {"model": ValidationFailure, "description": "invalid campaign: each entry names its field"}}
 _NOT_FOUND = {404: {"model": ValidationFailure, "description": "no such campaign"}}
 _BUSY = {409: {"model": ValidationFailure, "description": "a campaign is running: one at a time per server"}}
+_NO_DASK = {503: {"model": ValidationFailure, "description": "dask is not installed: pip install 'impulso[campaign]'"}}
 _NOT_DONE = {409: {"model": ValidationFailure, "description": "the campaign is not done"}}
 
 
@@ -153,7 +155,7 @@ def validate_campaign(raw: bytes, limits: Limits) -> dict[str, Any]:
 
 
 @router.post("/campaigns", status_code=202, response_model=CampaignCreated,
-             responses={**_UNPROCESSABLE, **_BUSY}, openapi_extra=openapi_body("CampaignCreate"))
+             responses={**_UNPROCESSABLE, **_BUSY, **_NO_DASK}, openapi_extra=openapi_body("CampaignCreate"))
 async def create_campaign(request: Request) -> Any:
     """Start a campaign (`impulso mc` on the server's cluster); one at a time."""
     require_media_type(request, JSON_TYPES, missing_ok=True)
@@ -162,9 +164,14 @@ async def create_campaign(request: Request) -> Any:
     active = manager.active()
     if active is not None:
         return _busy(CampaignBusy(active.id))
-    got = await run_in_threadpool(validate_campaign, raw, request.app.state.limits)
     try:
-        c = manager.submit(got["scenario"].name, got["request"], got["plan"].samples, got["scenario"], got["dispersions"])
+        require("campaign")  # dask: a 503 saying what to install, not a campaign failing inside
+    except MissingExtraError as exc:
+        return errors.problem(503, str(exc), type_="extra_missing")
+    got = await run_in_threadpool(validate_campaign, raw, request.app.state.limits)
+    try:  # a file written and a thread started: off the event loop too
+        c = await run_in_threadpool(manager.submit, got["scenario"].name, got["request"], got["plan"].samples,
+                                    got["scenario"], got["dispersions"])
     except CampaignBusy as exc:
         return _busy(exc)
     return {"id": c.id, "total": c.total, "warnings": got["warnings"]}

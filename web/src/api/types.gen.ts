@@ -2921,6 +2921,15 @@ export interface operations {
                     "application/json": components["schemas"]["ValidationFailure"];
                 };
             };
+            /** @description dask is not installed: pip install 'impulso[campaign]' */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ValidationFailure"];
+                };
+            };
         };
     };
     get_campaign_api_campaigns__campaign_id__get: {
