@@ -91,3 +91,20 @@ def test_the_forms_errors_are_at_their_fields_before_any_request(page: Page, ser
     page.get_by_role("button", name="Start campaign").click()
     expect(page.locator("#campaign-issues")).to_contain_text("dispersions.grid.spacecraft.mas_kg")
     expect(page.locator("#campaign-gridPath-error")).to_contain_text("mas_kg")
+
+
+def test_cancel_then_resume_through_the_page(page: Page, server):
+    open_campaign_page(page, server)
+    page.get_by_label("Base scenario").select_option("thesis")
+    page.get_by_label("Samples (per grid value)").fill("2000")
+    page.get_by_role("button", name="Start campaign").click()
+    page.wait_for_function("(window.__impulso.campaign()?.done ?? 0) > 0", timeout=120_000)
+    page.get_by_role("button", name="Cancel campaign").click()
+    expect(page.locator("#campaign-status")).to_contain_text("Cancelled:", timeout=60_000)
+    done = page.evaluate("window.__impulso.campaign().done")
+    assert 0 < done < 2000
+    expect(page.get_by_role("button", name="Start campaign")).to_be_enabled()
+    page.get_by_role("button", name="Resume campaign").click()
+    expect(page.locator("#campaign-status")).to_contain_text("Done: 2000 ok", timeout=180_000)
+    expect(page.get_by_role("button", name="Resume campaign")).to_be_hidden()
+    page.wait_for_function("window.__impulso.histograms() > 0")

@@ -117,7 +117,7 @@ def test_a_small_campaign_end_to_end(one_worker, data_dir):
     assert c.get("/api/campaigns/nope").status_code == 404
 
 
-def test_a_sample_scenario_is_the_one_impulso_mc_sample_prints(one_worker, tmp_path):
+def test_a_sample_scenario_and_the_numbers_are_impulso_mcs(one_worker, tmp_path):
     c = one_worker
     cid = start(c, body(c))  # the scenario exists from the start: no need to wait for the results
     scen_file, disp_file = tmp_path / "thesis.yaml", tmp_path / "dispersions.yaml"
@@ -134,7 +134,14 @@ def test_a_sample_scenario_is_the_one_impulso_mc_sample_prints(one_worker, tmp_p
     assert r.json()["spacecraft"]["mass_kg"] != thesis(c)["spacecraft"]["mass_kg"]  # it is a dispersed copy
     r = c.get(f"/api/campaigns/{cid}/samples/{SAMPLES}/scenario")
     assert r.status_code == 404 and r.json()["detail"][0]["field"] == "k"
-    wait(c, cid)
+    # and the campaign's numbers are impulso mc's with the same inputs
+    subprocess.run([str(BIN / "impulso"), "mc", str(scen_file), "--dispersions", str(disp_file), "--samples", str(SAMPLES),
+                    "--seed", "7", "--workers", "1", "--no-report", "--out", str(tmp_path / "mc")], capture_output=True, check=True)
+    assert wait(c, cid)["status"] == "done"
+    cli = pq.read_table(tmp_path / "mc" / "samples.parquet")
+    api = c.get(f"/api/campaigns/{cid}/samples").json()
+    assert api["columns"] == cli.column_names
+    assert api["data"] == {name: [None if v != v else v for v in cli.column(name).to_pylist()] for name in cli.column_names}
 
 
 def test_cancel_stops_the_futures_and_frees_the_cluster_and_one_campaign_runs_at_a_time(one_worker, data_dir):
@@ -304,3 +311,25 @@ def test_without_dask_a_campaign_is_a_503_saying_what_to_install(one_worker, mon
     r = one_worker.post("/api/campaigns", json=body(one_worker))
     assert r.status_code == 503 and "impulso[campaign]" in r.json()["detail"][0]["msg"], r.text
     assert one_worker.get("/api/campaigns").json() == []
+
+
+def test_a_cancelled_campaign_resumes_to_the_numbers_of_one_never_stopped(one_worker, data_dir):
+    c = one_worker
+    cid = start(c, body(c, samples=600))  # four chunks of 150 on one worker
+    wait(c, cid, lambda x: x["done"] > 0)
+    stopped = c.post(f"/api/campaigns/{cid}/cancel").json()
+    assert stopped["status"] == "cancelled" and 0 < stopped["done"] < 600, stopped
+    chunk_dir = data_dir / "campaigns" / cid / "results" / "chunks"
+    saved = {p.name: p.stat().st_mtime_ns for p in chunk_dir.glob("*.parquet")}
+    assert c.post(f"/api/campaigns/{cid}/resume").status_code == 202
+    assert c.post(f"/api/campaigns/{cid}/resume").status_code == 409  # running: nothing to resume
+    info = wait(c, cid)
+    assert info["status"] == "done" and info["done"] == 600 and info["error"] is None, info
+    again = c.post(f"/api/campaigns/{cid}/resume")
+    assert again.status_code == 409 and "only a failed or cancelled one resumes" in again.json()["detail"][0]["msg"]
+    resumed = c.get(f"/api/campaigns/{cid}/samples").json()["data"]
+    chunks = {p.name: p.stat().st_mtime_ns for p in chunk_dir.glob("*.parquet")}
+    assert set(saved) < set(chunks) and all(chunks[k] == t for k, t in saved.items())  # kept, not written again
+    fresh = start(c, body(c, samples=600))
+    assert wait(c, fresh)["status"] == "done"
+    assert c.get(f"/api/campaigns/{fresh}/samples").json()["data"] == resumed

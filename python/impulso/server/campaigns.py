@@ -11,7 +11,8 @@ summary.json, mc_report.png). No database: a campaign is its folder.
 Cancel sets an event that run_campaign polls every 50 ms: the cluster's futures are cancelled
 and the cluster (a local one) closed before the status says cancelled. A server that stops
 (or is killed) mid-campaign leaves a record saying running: the next server marks it failed,
-with its saved chunks kept in `results/` for `impulso mc --resume` (docs/campaigns.md).
+with its saved chunks kept in `results/`: POST /api/campaigns/{id}/resume (or `impulso mc --resume`)
+runs the rest.
 """
 
 from __future__ import annotations
@@ -34,8 +35,8 @@ RECORD = "campaign.record.json"
 RESULTS = "results"
 TERMINAL = ("done", "failed", "cancelled")
 PERSIST_EVERY_S = 0.5
-INTERRUPTED = ("interrupted: the server stopped while this campaign was {status}; its saved chunks are kept in {dir} "
-               "(`impulso mc ... --out {dir} --resume` continues it), or submit it again")
+INTERRUPTED = ("interrupted: the server stopped while this campaign was {status}; its saved chunks are kept in {dir}: "
+               "resume it (POST /api/campaigns/{{id}}/resume, or `impulso mc ... --out {dir} --resume`)")
 _ADDRESS = re.compile(r"^(tcp|tls|inproc|ucx|ws|wss)://\S+$")
 
 
@@ -165,23 +166,39 @@ class CampaignManager:
     def submit(self, name: str, request: dict[str, Any], total: int, scenario: Any, dispersions: Any) -> Campaign:
         """Start a campaign (validated by the caller) in a thread of its own; CampaignBusy when
         one is active."""
+        c = Campaign(id=uuid.uuid4().hex, name=name, request=request, total=total, cluster=self.scheduler or "local")
+        return self._start(c, scenario, dispersions, new=True)
+
+    def resume(self, cid: str, scenario: Any, dispersions: Any) -> Campaign:
+        """Run a failed or cancelled campaign on: only its chunks not saved (run_campaign's resume)."""
+        c = self.get(cid)
+        if c is None or c.status not in ("failed", "cancelled"):
+            raise ValueError(f"campaign {cid} is {c.status if c else 'missing'}: only a failed or cancelled one resumes")
+        return self._start(c, scenario, dispersions, new=False)
+
+    def _start(self, c: Campaign, scenario: Any, dispersions: Any, *, new: bool) -> Campaign:
         with self._lock:
             if self._closed:
                 raise RuntimeError("the server is shutting down")
-            active = next((c for c in self._campaigns.values() if c.status not in TERMINAL), None)
+            active = next((x for x in self._campaigns.values() if x.status not in TERMINAL), None)
             if active is not None:
                 raise CampaignBusy(active.id)
-            c = Campaign(id=uuid.uuid4().hex, name=name, request=request, total=total,
-                         cluster=self.scheduler or "local")
+            previous = (c.status, c.error, c.finished_at)
+            c.status, c.error, c.finished_at, c.cancel = "queued", None, None, threading.Event()
+            c.cluster = self.scheduler or "local"
             self._campaigns[c.id] = c
         try:
             self._persist(c)
         except BaseException:
             with self._lock:
-                self._campaigns.pop(c.id, None)
+                if new:
+                    self._campaigns.pop(c.id, None)
+                else:
+                    c.status, c.error, c.finished_at = previous
             raise
-        c.thread = threading.Thread(target=self._execute, args=(c, scenario, dispersions), name=f"impulso-campaign-{c.id[:8]}",
-                                    daemon=True)
+        resume = not new and (self.results_dir(c.id) / "campaign.json").is_file()
+        c.thread = threading.Thread(target=self._execute, args=(c, scenario, dispersions, resume),
+                                    name=f"impulso-campaign-{c.id[:8]}", daemon=True)
         c.thread.start()
         return c
 
@@ -223,17 +240,20 @@ class CampaignManager:
 
     # -- the work ----------------------------------------------------------------------------
 
-    def _execute(self, c: Campaign, scenario: Any, dispersions: Any) -> None:
+    def _execute(self, c: Campaign, scenario: Any, dispersions: Any, resume: bool = False) -> None:
         """Whatever happens, the campaign ends in a terminal state and its cluster is closed."""
         from impulso.errors import ImpulsoError
 
         c.status, c.started_at = "running", time.time()
         self._save_state(c, force=True)
         connected = threading.Event()  # the first progress report comes once the cluster answers
+        saved = [0]  # on resume: the samples on disk already, not counted in the rate
 
         def progress(done: int, total: int) -> None:
-            connected.set()
-            self._progress(c, done)
+            if not connected.is_set():
+                saved[0] = done
+                connected.set()
+            self._progress(c, done, saved[0])
 
         try:
             if c.cancel.is_set():
@@ -246,7 +266,7 @@ class CampaignManager:
             # run_campaign makes the LocalCluster (or connects to the scheduler) and closes it at the end
             outcome = run(scenario, dispersions, self.results_dir(c.id), samples=req.get("samples"), seed=req.get("seed"),
                           scheduler=self.scheduler, workers=None if self.scheduler else (self.workers or None),
-                          cancel=c.cancel, progress=progress, connect_timeout_s=self.connect_timeout_s)
+                          cancel=c.cancel, progress=progress, connect_timeout_s=self.connect_timeout_s, resume=resume)
             c.samples_per_s = outcome.summary.get("samples_per_s")
             self._finish(c, "done")
         except KeyboardInterrupt:  # our cancel (signals reach only the main thread)
@@ -265,10 +285,10 @@ class CampaignManager:
             log.error("campaign %s failed:\n%s", c.id, traceback.format_exc())
             self._finish(c, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}")
 
-    def _progress(self, c: Campaign, done: int) -> None:
+    def _progress(self, c: Campaign, done: int, saved: int = 0) -> None:
         c.done = done
         if c.started_at is not None:
-            c.samples_per_s = done / max(1e-9, time.time() - c.started_at)
+            c.samples_per_s = (done - saved) / max(1e-9, time.time() - c.started_at)
         self._save_state(c)
 
     def _save_state(self, c: Campaign, *, force: bool = False) -> None:

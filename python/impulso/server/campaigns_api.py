@@ -200,6 +200,22 @@ def cancel_campaign(campaign_id: str, request: Request) -> Any:
     return c.info()
 
 
+@router.post("/campaigns/{campaign_id}/resume", status_code=202, response_model=CampaignInfo,
+             responses={**_NOT_FOUND, 409: {"model": ValidationFailure,
+                                            "description": "another campaign is running, or this one is not failed or cancelled"}})
+async def resume_campaign(campaign_id: str, request: Request) -> Any:
+    """Run a failed or cancelled campaign on: only the chunks it has not saved (`impulso mc --resume`)."""
+    c = _get(request, campaign_id)
+    got = await run_in_threadpool(validate_campaign, json.dumps(c.request).encode(), request.app.state.limits)
+    try:
+        c = await run_in_threadpool(_manager(request).resume, campaign_id, got["scenario"], got["dispersions"])
+    except CampaignBusy as exc:
+        return _busy(exc)
+    except ValueError as exc:
+        return errors.problem(409, str(exc), type_="conflict")
+    return c.info()
+
+
 @router.get(
     "/campaigns/{campaign_id}/events",
     responses={200: {"content": {"text/event-stream": {"schema": {"$ref": "#/components/schemas/CampaignEvent"}}},

@@ -33,6 +33,9 @@ export const campaigns = {
   async cancel(id: string): Promise<CampaignInfo> {
     return (await check(await fetch(`${base(id)}/cancel`, post()))).json();
   },
+  async resume(id: string): Promise<CampaignInfo> {
+    return (await check(await fetch(`${base(id)}/resume`, post()))).json();
+  },
   async summary(id: string): Promise<CampaignSummary> {
     return (await check(await fetch(`${base(id)}/summary`))).json();
   },

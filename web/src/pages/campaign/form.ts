@@ -36,6 +36,7 @@ export class CampaignForm {
   readonly base: HTMLSelectElement = h("select", { id: "campaign-base" });
   readonly startButton = h("button", { type: "button", class: "primary", id: "campaign-start", i18n: "campaignStart" });
   readonly cancelButton = h("button", { type: "button", class: "danger", id: "campaign-cancel", i18n: "campaignCancel", disabled: true });
+  readonly resumeButton = h("button", { type: "button", class: "secondary", id: "campaign-resume", i18n: "campaignResume", hidden: true });
   private inputs = new Map<DraftField, HTMLInputElement>();
   private errors = new Map<DraftField, HTMLElement>();
   private bar = h("div", { class: "bar-fill" });
@@ -55,7 +56,7 @@ export class CampaignForm {
       group("campaignDispersions", DISPERSION_FIELDS, "campaignDispersionsHint"),
       group("campaignGrid", GRID_FIELDS, "campaignGridHint"),
       group("campaignRunGroup", RUN_FIELDS),
-      h("div", { class: "buttons" }, this.startButton, this.cancelButton),
+      h("div", { class: "buttons" }, this.startButton, this.cancelButton, this.resumeButton),
       h("div", { class: "progress-row" }, h("div", { class: "progress", role: "progressbar", "aria-valuemin": "0", "aria-valuemax": "100", id: "campaign-bar", "data-i18n-label": "campaignBar" }, this.bar)),
       this.progressText,
       this.status,
@@ -126,6 +127,8 @@ export class CampaignForm {
     const running = !!c && (c.status === "queued" || c.status === "running");
     this.startButton.disabled = running;
     this.cancelButton.disabled = !running;
+    // a campaign stopped part-way runs on from its saved chunks
+    this.resumeButton.hidden = !c || !(c.status === "failed" || c.status === "cancelled");
     if (!c) {
       this.bar.style.width = "0";
       this.progressText.textContent = "";

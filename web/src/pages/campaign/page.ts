@@ -28,6 +28,7 @@ export class CampaignPage implements Page {
     this.el = h("main", { class: "campaign-layout", id: "main" }, this.form.el, this.results.el);
     this.form.startButton.addEventListener("click", () => void this.startCampaign());
     this.form.cancelButton.addEventListener("click", () => void this.cancel());
+    this.form.resumeButton.addEventListener("click", () => void this.resume());
   }
 
   async start(): Promise<boolean> {
@@ -94,6 +95,18 @@ export class CampaignPage implements Page {
       this.show(await campaigns.cancel(this.current.id));
     } catch (err) {
       this.form.say(String((err as Error).message ?? err));
+    }
+  }
+
+  private async resume(): Promise<void> {
+    if (!this.current) return;
+    this.form.clearMessages();
+    try {
+      const c = await campaigns.resume(this.current.id);
+      this.current = null; // the next state is the resumed campaign's, whatever the last said
+      await this.follow(c.id);
+    } catch (err) {
+      this.form.say(err instanceof ApiError && err.status === 409 ? t("campaignBusy") : String((err as Error).message ?? err));
     }
   }
 
