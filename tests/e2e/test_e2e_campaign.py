@@ -47,6 +47,14 @@ def test_a_20_sample_campaign_through_the_page(page: Page, server):
     page.get_by_role("combobox", name="Varied value").select_option("thrusters.thrust_N[1]")
     page.wait_for_function("document.getElementById('campaign-scatter').layout.xaxis.title.text === 'thrusters.thrust_N[1]'")
 
+    # in Spanish, the plots and the page are redrawn in its words, keeping the scatter's choice
+    page.get_by_label("Language").select_option(label="Español")
+    page.wait_for_function("document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Muestras'")
+    expect(page.get_by_role("button", name="Iniciar campaña")).to_be_visible()
+    expect(page.get_by_role("combobox", name="Valor variado")).to_have_value("thrusters.thrust_N[1]")
+    page.get_by_label("Language").select_option(label="English")
+    page.wait_for_function("document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Samples'")
+
     # the sample table, worst first; a sample opens on the Run page as a run not yet run
     rows = page.locator("#campaign-table tbody tr")
     expect(rows).to_have_count(20)

@@ -3,7 +3,7 @@
 // files. Plotly as the Run page draws it (plots/plots.ts: no network buttons).
 
 import { type CampaignSummary, campaigns } from "../../api/campaigns";
-import { lang, t } from "../../i18n";
+import { lang, onLang, t } from "../../i18n";
 import { type SamplesTable, finite, pairs, variedColumns, varyingFigures, worstFirst } from "../../model/campaignDraft";
 import { fmtSci, localeOf } from "../../model/format";
 import { histogram } from "../../model/histogram";
@@ -28,6 +28,7 @@ export class CampaignResults {
   private downloads = h("div", { class: "downloads" });
   private id = "";
   private samples: SamplesTable | null = null;
+  private summary: CampaignSummary | null = null;
   private figures: string[] = [];
   /** histograms drawn (for the tests' probe) */
   drawn = 0;
@@ -52,11 +53,16 @@ export class CampaignResults {
     );
     this.xSelect.addEventListener("change", () => void this.drawScatter());
     this.ySelect.addEventListener("change", () => void this.drawScatter());
+    // axis titles, the table's heading and the numbers' decimal mark are in the page's language
+    onLang(() => {
+      if (this.samples && this.summary) void this.show(this.id, this.summary, this.samples);
+    });
   }
 
   clear(): void {
     this.el.hidden = true;
     this.samples = null;
+    this.summary = null;
     this.drawn = 0;
     this.grid.replaceChildren();
   }
@@ -64,6 +70,8 @@ export class CampaignResults {
   async show(id: string, summary: CampaignSummary, samples: SamplesTable): Promise<void> {
     this.id = id;
     this.samples = samples;
+    this.summary = summary;
+    const chosen = { x: this.xSelect.value, y: this.ySelect.value };
     const all = Object.keys(summary.figures ?? {});
     this.figures = varyingFigures(summary).slice(0, MAX_HISTOGRAMS);
     const varied = variedColumns(samples, all);
@@ -77,6 +85,8 @@ export class CampaignResults {
     const option = (name: string) => h("option", { value: name }, name);
     this.ySelect.replaceChildren(...this.figures.map(option));
     this.xSelect.replaceChildren(...varied.map(option));
+    if (varied.includes(chosen.x)) this.xSelect.value = chosen.x; // a redraw keeps the user's choice
+    if (this.figures.includes(chosen.y)) this.ySelect.value = chosen.y;
     this.renderTable(varied);
     const P = await loadPlotly();
     const hosts = this.figures.map((name, k) => h("div", { class: "plot campaign-histogram", id: `campaign-hist-${k}`, dataset: { figure: name } }));
