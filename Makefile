@@ -95,6 +95,9 @@ bench: build
 	cargo bench -p impulso-core --bench control_hold
 	cargo bench -p impulso-core --bench allocation
 	cargo bench -p impulso-core --bench control_mpc
+	cargo bench -p impulso-core --bench gravity_field
+	cargo bench -p impulso-core --bench atmosphere
+	$(BIN)/python benches/environment_day.py
 	$(BIN)/python benches/thesis_end_to_end.py
 	$(BIN)/python benches/day_memory.py
 	$(BIN)/python benches/sil_roundtrip.py

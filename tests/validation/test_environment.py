@@ -213,3 +213,64 @@ def test_extrapolating_the_slow_terms_costs_less_than_the_integrators_own_error(
     q = lambda res: np.array([res.columns[k][-1] for k in ("qw", "qx", "qy", "qz")])  # noqa: E731
     # The attitude-dependent loads are evaluated every stage in both runs.
     assert abs(abs(q(cached) @ q(exact)) - 1.0) < 1e-9
+
+
+ISS = [
+    "1 25544U 98067A   24153.17509025  .00020162  00000+0  35104-3 0  9990",
+    "2 25544  51.6393  34.6631 0005642 260.2910 238.1766 15.50732314456064",
+]
+
+
+def _sgp4_gcrf(sat, epoch, times):
+    from impulso.environment.teme import gcrf_from_teme
+
+    out = []
+    for t in times:
+        when = epoch + timedelta(seconds=float(t))
+        jd = 2440587.5 + when.timestamp() / 86400.0
+        j0 = math.floor(jd - 0.5) + 0.5
+        code, r_km, v_km_s = sat.sgp4(j0, jd - j0)
+        assert code == 0
+        out.append(np.asarray(gcrf_from_teme(np.array(r_km) * 1e3, np.array(v_km_s) * 1e3, when, None)[0]))
+    return np.array(out)
+
+
+def test_a_tle_flown_a_day_stays_at_sgp4s_kilometre():
+    # The ISS's TLE against SGP4 itself, with the real environment. SGP4's state at its epoch
+    # carries its own short-period approximations: taken as it is, a velocity off by 0.05 m/s
+    # (far inside them) already drifts 1 km an orbit along the track. So, as Orekit's TLE
+    # converters do, the initial state is fitted to SGP4's positions over the first two orbits;
+    # then the day is flown and compared. SGP4 itself is good to a few km a day in low orbit.
+    # Drag from B*: B = Cd A/m = 2 B*/ρ0 (ρ0 = 0.15696615 kg m⁻² per Earth radius, Vallado §9.7);
+    # the space weather of early June 2024 (F10.7 ~ 180, Ap ~ 10).
+    from scipy.optimize import least_squares
+    from sgp4.api import WGS72, Satrec
+
+    sat = Satrec.twoline2rv(*ISS, WGS72)
+    start = Scenario.from_dict({"duration_s": 60, "output_step_s": 60, "orbit": {"tle": ISS}})
+    epoch, (r0, v0) = start.orbit.epoch, (start.compile()["r_eci"], start.compile()["v_eci"])
+    env = {"gravity": {"field": "egm2008", "degree": 20, "order": 20}, "third_bodies": ["sun", "moon"],
+           "drag": {"atmosphere": "nrlmsise00", "space_weather": {"f107": 180, "f107a": 170, "ap": 10},
+                    "shape": {"cannonball": {"area_m2": 2 * 3.5104e-4 / 0.15696615, "cd": 1.0}}}}
+
+    def fly(x, duration, step):
+        sc = Scenario.from_dict({"name": "iss", "duration_s": duration, "output_step_s": step, "spacecraft": {"mass_kg": 1.0},
+                                 "orbit": {"epoch": epoch.isoformat(), "state": {"r_m": list(x[:3]), "v_m_s": list(x[3:])}},
+                                 "model": {"attitude": "none"}, "environment": env,
+                                 "integrator": {"method": "dop853", "rtol": 1e-10}})  # fmt: skip
+        res = simulate(sc)
+        return np.column_stack([res.columns[c] for c in ("x_m", "y_m", "z_m")])
+
+    fit_span = 37 * 300.0  # two orbits
+    ref_fit = _sgp4_gcrf(sat, epoch, np.arange(0.0, fit_span + 1, 300.0))
+    x0 = np.array(list(r0) + list(v0))
+    scale = np.array([1e3] * 3 + [1.0] * 3)
+    fitted = least_squares(lambda d: (fly(x0 + d * scale, fit_span, 300.0) - ref_fit).ravel() / 1e3, np.zeros(6),
+                           diff_step=1e-3, x_scale=1.0).x  # fmt: skip
+    x = x0 + fitted * scale
+    assert np.linalg.norm(fitted[3:]) < 5.0  # the fit moved the velocity by less than 5 m/s
+    ref_day = _sgp4_gcrf(sat, epoch, np.arange(0.0, 86400.0 + 1, 3600.0))
+    err = np.linalg.norm(fly(x, 86400.0, 3600.0) - ref_day, axis=1)
+    # Measured: 84 m at the epoch, 3.8 km after the day. SGP4's own error in low orbit grows by
+    # 1 to 3 km a day, more under the ISS's drag, whose B* is itself a fit: 5 km is that level.
+    assert err[0] < 500.0 and err.max() < 5e3, err.max()

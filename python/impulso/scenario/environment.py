@@ -64,6 +64,17 @@ class SrpCannonball(Strict):
     cannonball: SrpBall
 
 
+def _shape_of(v: Any, ball: type) -> Any:
+    """'facets', or a {cannonball: {...}} validated as such."""
+    if v == "facets" or isinstance(v, ball):
+        return v
+    if isinstance(v, dict):
+        if set(v) != {"cannonball"}:
+            raise Rule("must be facets or {cannonball: {area_m2, ...}}")
+        return ball.model_validate(v)
+    raise Rule("must be facets or {cannonball: {area_m2, ...}}")
+
+
 class SpaceWeatherConstant(Strict):
     f107: Annotated[float, Field(ge=50.0, le=400.0, allow_inf_nan=False)] = Field(
         150.0, description="The previous day's 10.7 cm solar flux, sfu (50 to 400)."
@@ -122,12 +133,20 @@ class Drag(Strict):
         None, ge=2, le=6, description="Harris-Priester's cosine exponent: 2 low inclination to 6 polar (null: from the inclination)."
     )
 
+    # Each union is dispatched on its keys here, so that a message names the branch given (a
+    # list of both branches' complaints helps nobody).
     @field_validator("space_weather", mode="before")
     @classmethod
-    def _weather(cls, v: Any) -> Any:
-        if isinstance(v, dict) and "file" in v:
-            return SpaceWeatherFile.model_validate(v)
+    def _weather(cls, v: Any, info: ValidationInfo) -> Any:
+        if isinstance(v, dict):
+            kind = SpaceWeatherFile if "file" in v else SpaceWeatherConstant
+            return kind.model_validate(v, context=info.context)
         return v
+
+    @field_validator("shape", mode="before")
+    @classmethod
+    def _shape(cls, v: Any) -> Any:
+        return _shape_of(v, DragCannonball)
 
 
 class Srp(Strict):
@@ -137,6 +156,11 @@ class Srp(Strict):
     shadow: Literal["conical", "cylindrical", "none"] = Field(
         "conical", description="The Earth's shadow: umbra and penumbra (conical), umbra only (cylindrical), or none."
     )
+
+    @field_validator("shape", mode="before")
+    @classmethod
+    def _shape(cls, v: Any) -> Any:
+        return _shape_of(v, SrpCannonball)
 
 
 class Magnetic(Strict):
