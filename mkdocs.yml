@@ -88,6 +88,7 @@ nav:
       - Two attitude models: examples/attitude_models.ipynb
       - Detumble: examples/detumble.ipynb
       - A campaign: examples/campaign.ipynb
+      - A lifetime study: examples/lifetime.ipynb
   - Presets:
       - thesis: presets/thesis.md
       - thesis-single: presets/thesis-single.md

@@ -40,6 +40,21 @@ CONTROL_COLUMNS = (
 )  # fmt: skip
 
 
+# The summary lists at most this many shadow passages (a month in low orbit has about 460).
+MAX_ECLIPSE_INTERVALS = 1000
+
+
+def _merge_touching(intervals: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """Penumbra, umbra, penumbra: one passage."""
+    out: list[tuple[float, float]] = []
+    for a, b in intervals:
+        if out and a <= out[-1][1]:
+            out[-1] = (out[-1][0], max(out[-1][1], b))
+        else:
+            out.append((a, b))
+    return out
+
+
 # Rows per Parquet row group (64 Ki rows of 224 bytes: about 15 MB before compression).
 PARQUET_ROW_GROUP = 65536
 
@@ -308,9 +323,15 @@ class Result:
         out: dict = {"reentry_s": self.stats.get("reentry_s")}
         t = c["t_s"]
         if "eclipse" in c and len(t) > 1:
+            from impulso.report import eclipse_intervals
+
             e = np.asarray(c["eclipse"])
+            # Entry and exit of each passage through the shadow (penumbra or umbra), to the row.
+            passages = _merge_touching([(a, b) for a, b, _ in eclipse_intervals(t, e)])
             out["eclipse"] = {"fraction": float(np.trapezoid(e, t) / (t[-1] - t[0])),
-                              "umbra_fraction": float(np.trapezoid((e >= 1.0).astype(float), t) / (t[-1] - t[0]))}  # fmt: skip
+                              "umbra_fraction": float(np.trapezoid((e >= 1.0).astype(float), t) / (t[-1] - t[0])),
+                              "passages": len(passages),
+                              "intervals_s": [[a, b] for a, b in passages[:MAX_ECLIPSE_INTERVALS]]}  # fmt: skip
         if "density_kg_m3" in c:
             d = np.asarray(c["density_kg_m3"])
             out["density_kg_m3"] = {"min": float(d.min()), "max": float(d.max()), "mean": float(d.mean())}

@@ -19,7 +19,7 @@ def _executed(path):
 
 
 def test_there_are_the_five_notebooks():
-    assert {p.stem for p in NOTEBOOKS} >= {"thesis_chapter5", "burn_and_orbit", "attitude_models", "detumble", "campaign"}
+    assert {p.stem for p in NOTEBOOKS} >= {"thesis_chapter5", "burn_and_orbit", "attitude_models", "detumble", "campaign", "lifetime"}
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])

@@ -191,3 +191,33 @@ def test_the_c_example_client_detumbles_the_vehicle(tmp_path):
     assert "periods answered: 600" in stdout
     w = [res.columns[k][-1] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
     assert math.hypot(*w) < 0.1 * math.hypot(0.05, 0.05, 0.05), w
+
+
+def test_with_the_magnetic_field_the_packets_carry_b_in_body_axes():
+    # The magnetometer's reading: IGRF in body axes at the period's start, the time series' b
+    # columns at the same instants (rows every 0.5 s, periods every 0.1 s).
+    d = copy.deepcopy(BASE)
+    d["duration_s"] = 2.0
+    d["environment"] = {"magnetic": {}}
+    seen = []
+
+    def law(s):
+        seen.append((s.t_s, s.b_field_b))
+        return [0.0] * 8
+
+    port = free_port()
+    client = serve(lambda: run(f"tcp://127.0.0.1:{port}", law))
+    res = impulso.simulate(external(d, port))
+    client.join(10)
+    assert client.box.get("answered") == 20, client.box
+    rows = {round(t, 6): k for k, t in enumerate(res.columns["t_s"])}
+    checked = 0
+    for t, b in seen:
+        k = rows.get(round(t, 6))
+        if k is None:
+            continue
+        b_row = np.array([res.columns[f"b_{a}_T"][k] for a in "xyz"])
+        assert 2e-5 < np.linalg.norm(b_row) < 6e-5  # tens of microtesla in low orbit
+        assert np.allclose(b, b_row, rtol=1e-9, atol=1e-15), (t, b, b_row)
+        checked += 1
+    assert checked >= 4

@@ -8,8 +8,8 @@
 //! - `HELLO` (impulso → flight software, once): thrusters n u32, reserved u32, period f64,
 //!   min_on_time f64, then per thruster position_b[3], direction_b[3], thrust, isp (NaN: none).
 //! - `SENSORS` (impulso → flight software, every control period): seq u64, then 19 f64: t,
-//!   q_eci_from_b[4] (scalar first), omega_b[3], r_eci[3], v_eci[3], b_field_b[3] (NaN until the
-//!   environment has a magnetic field), mass, mode (the scenario's schedule; NaN before any).
+//!   q_eci_from_b[4] (scalar first), omega_b[3], r_eci[3], v_eci[3], b_field_b[3] (IGRF in body
+//!   axes with the environment's magnetic field, else NaN), mass, mode (the scenario's schedule; NaN before any).
 //! - `COMMAND` (flight software → impulso, the answer): seq u64 (the SENSORS' it answers), n u32,
 //!   reserved u32, on_time[n] f64 (each valve's opening from the period's start, s).
 //! - `BYE` (impulso → flight software, at the end): empty.
