@@ -40,6 +40,18 @@ CONTROL_COLUMNS = (
 )  # fmt: skip
 
 
+def _figure_html(draw) -> str:
+    """A figure drawn by `draw(path)` as an inline PNG (a notebook shows it under the table)."""
+    import base64
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "figure.png"
+        draw(path)
+        data = base64.b64encode(path.read_bytes()).decode("ascii")
+    return f"<img alt='report' style='max-width:100%' src='data:image/png;base64,{data}'/>"
+
+
 # The summary lists at most this many shadow passages (a month in low orbit has about 460).
 MAX_ECLIPSE_INTERVALS = 1000
 
@@ -153,7 +165,13 @@ class Result:
 
         body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in summary_rows(self))
         return (f"<table><caption>{escape(title(self))}</caption><thead><tr><th>quantity</th><th>value</th></tr></thead>"
-                f"<tbody>{body}</tbody></table>")  # fmt: skip
+                f"<tbody>{body}</tbody></table>" + _figure_html(lambda path: self.save_report(path)))  # fmt: skip
+
+    def save_report(self, path: str | Path) -> Path:
+        """report.png alone (rates, angles, radius and speed; the control panels under control)."""
+        from impulso.report import render_report
+
+        return render_report(self, path)
 
     def __len__(self) -> int:
         return len(self.columns["t_s"])
@@ -484,5 +502,8 @@ class Comparison:
 
         ref, other = self.models
         body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in comparison_rows(self))
+        from impulso.report import render_comparison
+
         return (f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
-                f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>")  # fmt: skip
+                f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>"
+                + _figure_html(lambda path: render_comparison(self, path)))  # fmt: skip

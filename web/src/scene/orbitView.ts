@@ -2,12 +2,14 @@
 // (Earth radii). A 20 m change of a 7378 km orbit is invisible at scale: the change can be
 // exaggerated, and the view says by how much. The Earth is NASA's Blue Marble (docs/web.md, the
 // orbit view), turned by Greenwich sidereal time at the scenario's epoch plus the time on show,
-// so that the ground under the orbit is right; unlit, as no Sun is modelled yet.
+// so that the ground under the orbit is right, and lit from the Sun's direction at that instant
+// (model/sun.ts): the day side, the night side and the terminator between.
 
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
 import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "../model/orbit";
 import { gmstAtDeg } from "../model/sidereal";
+import { sunDirectionAt } from "../model/sun";
 import { type Series, col, stateAt } from "../model/timeseries";
 import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
 import { loadEarthImage } from "./earthImage";
@@ -26,6 +28,8 @@ export class OrbitView {
   private earth = new THREE.Group();
   private epoch = "2026-01-01T00:00:00Z";
   private labeler: OrbitLabeler = () => "";
+  /** the Sun, far along its direction; the night side keeps a little light to stay readable */
+  private sun = new THREE.DirectionalLight(0xffffff, 2.2);
   private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
 
   constructor(private host: HTMLElement) {
@@ -34,7 +38,8 @@ export class OrbitView {
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(2.2, -3.2, 2.4);
     this.camera.lookAt(0, 0, 0);
-    const material = new THREE.MeshBasicMaterial({ color: 0x2d6cdf });
+    const material = new THREE.MeshLambertMaterial({ color: 0x2d6cdf });
+    this.scene.add(this.sun, new THREE.AmbientLight(0xffffff, 0.35));
     host.dataset.earthTexture = "loading";
     loadEarthImage().then(
       (image) => {
@@ -74,6 +79,7 @@ export class OrbitView {
     this.series = series;
     if (epoch) this.epoch = epoch;
     this.labeler = labeler;
+    this.placeSun(0);
     this.rebuild();
   }
 
@@ -82,7 +88,14 @@ export class OrbitView {
     const deg = gmstAtDeg(this.epoch, t_s);
     this.earth.rotation.z = (deg * Math.PI) / 180;
     this.host.dataset.earthRotationDeg = String(deg);
+    this.placeSun(t_s);
     this.render();
+  }
+
+  private placeSun(t_s: number): void {
+    const u = sunDirectionAt(this.epoch, t_s);
+    this.sun.position.set(u[0] * 50, u[1] * 50, u[2] * 50);
+    this.host.dataset.sunDirection = JSON.stringify(u.map((x) => Number(x.toFixed(6))));
   }
 
   private orbitLabel(text: string, at: Vec3, color: string): THREE.Sprite {
