@@ -31,7 +31,7 @@ def _environment_rows(env: dict | None) -> list[tuple[str, str]]:
         rows.append(("reentry", f"at t = {env['reentry_s']:.6g} s"))
     if "eclipse" in env:
         e = env["eclipse"]
-        rows.append(("in the Earth's shadow", f"{e['passages']} passages, {100 * e['umbra_fraction']:.3g} % of the run in umbra"))
+        rows.append(("in the Earth's shadow", f"{e['passages']} passage{'' if e['passages'] == 1 else 's'}, {100 * e['umbra_fraction']:.3g} % of the run in umbra"))
     if "density_kg_m3" in env:
         d = env["density_kg_m3"]
         rows.append(("air density met", f"{d['min']:.3g} to {d['max']:.3g} kg/m³"))
