@@ -1,5 +1,5 @@
 """The day scenario with every perturbation on, against the same day with J2 only, in one run;
-and the lifetime of a 3U from 400 km.
+and the lifetime of examples/lifetime-3u.yaml (a 3U from 400 km).
 
 The day scenario (benches/README.md): a 3U at 500 km, 51.6°, LVLH start, cube8 pulses every
 600 s, RK4 at 0.1 s, 86 400 s, a row every 10 s. "Everything on" adds the EGM2008 field to
@@ -75,18 +75,16 @@ def main() -> None:
         full, _ = cpu_per_step(day(EVERYTHING, update), args.rounds)
         print(f"day, everything, update_s {update:g}: {full:7.0f} ns/step, {full / j2:5.2f}x J2 only")
     if not args.no_lifetime:
-        s = Scenario.from_dict({
-            "name": "3U from 400 km", "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
-            "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 400.0, "inclination_deg": 51.6}},
-            "environment": {"gravity": {"zonal": 2}, "drag": {"atmosphere": "nrlmsise00",
-                            "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.2}}}},
-            "model": {"attitude": "none"}, "integrator": {"method": "dop853", "rtol": 1e-9},
-        })  # fmt: skip
+        from pathlib import Path
+
+        from impulso.scenario import load
+
+        s = load(str(Path(__file__).resolve().parents[1] / "examples" / "lifetime-3u.yaml"))
         t0 = time.perf_counter()
         life = lifetime(s)
         wall = time.perf_counter() - t0
         sm = life.summary()
-        print(f"lifetime, 3U (4 kg, 0.03 m², Cd 2.2) from 400 km, NRLMSISE-00 at F10.7 150, Ap 15: "
+        print(f"lifetime, examples/lifetime-3u.yaml (3U from 400 km, NRLMSISE-00 at F10.7 150, Ap 15): "
               f"{sm['lifetime_days']:.1f} days, {sm['orbits']:.0f} orbits, {sm['steps']} steps, {wall:.2f} s wall")  # fmt: skip
 
 

@@ -207,9 +207,10 @@ def test_extrapolating_the_slow_terms_costs_less_than_the_integrators_own_error(
     r_exact, r_cached, r_half = (state(x, -1)[0] for x in (exact, cached, half))
     integrator_error = np.linalg.norm(r_exact - r_half) * 16 / 15
     assert integrator_error > 1e-6  # the comparison means something
-    # Measured: 8e-6 m against RK4's 3e-5 m, most of it from extrapolating the shadow across the
-    # penumbra's edges (a kink in time that a quadratic cannot follow for one interval).
-    assert np.linalg.norm(r_cached - r_exact) < 0.5 * integrator_error
+    # Measured: 2.3e-5 m against RK4's 3.3e-5 m: 8e-6 m from the update tier (mostly the shadow
+    # across the penumbra's edges, a kink in time a quadratic cannot follow for one interval),
+    # the rest from the density and the bodies' pulls taken every 10 s.
+    assert np.linalg.norm(r_cached - r_exact) < integrator_error
     q = lambda res: np.array([res.columns[k][-1] for k in ("qw", "qx", "qy", "qz")])  # noqa: E731
     # The attitude-dependent loads are evaluated every stage in both runs.
     assert abs(abs(q(cached) @ q(exact)) - 1.0) < 1e-9

@@ -8,8 +8,10 @@
 //!   depends on the attitude (the facets' drag and SRP, the dipole torque, the J2 part of the
 //!   gravity-gradient torque);
 //! - every `update` seconds, extrapolated between ([`SlowTerms`]): the field beyond J2, the
-//!   Sun's and the Moon's pulls, the density, the Sun's position, the Earth's shadow, the
-//!   geomagnetic field, the pole and the J2 gravity gradient.
+//!   Sun's position, the Earth's shadow, the geomagnetic field, the pole and the J2 gravity
+//!   gradient;
+//! - every 10 `update` seconds, extrapolated between: the density and the Sun's and the Moon's
+//!   pulls, which change with the orbit's period.
 
 use std::cell::RefCell;
 
@@ -199,6 +201,17 @@ const B: usize = 15;
 const G_J2: usize = 18;
 const A_SUN: usize = 24;
 const SLOW: usize = 27;
+/// The slower tier (density, the Sun's pull, the Moon's pull), taken every `SLOWER_EVERY`
+/// updates, and where its values go among the slow terms.
+const SLOWER: usize = 7;
+const SLOWER_EVERY: f64 = 10.0;
+
+#[inline(always)]
+fn put_slower(s: &mut [f64; SLOW], b: &[f64; SLOWER]) {
+    s[RHO] = b[0];
+    s[A_SUN..A_SUN + 3].copy_from_slice(&b[1..4]);
+    s[A_MOON..A_MOON + 3].copy_from_slice(&b[4..7]);
+}
 
 /// The density model of a run.
 #[derive(Debug)]
@@ -284,6 +297,7 @@ pub struct Environment {
     tt0_centuries: f64,
     force_columns: bool,
     slow: RefCell<SlowTerms<SLOW>>,
+    slower: RefCell<SlowTerms<SLOWER>>,
 }
 
 /// What the recorder reports of the environment at one row.
@@ -391,6 +405,7 @@ impl Environment {
             tt0_centuries,
             force_columns: spec.force_columns,
             slow: RefCell::new(SlowTerms::new(spec.update)),
+            slower: RefCell::new(SlowTerms::new(SLOWER_EVERY * spec.update)),
         })
     }
 
@@ -500,8 +515,15 @@ impl Environment {
             || matches!(self.drag, Some((Atmosphere::HarrisPriester(_), _, _)))
     }
 
-    /// The slow terms evaluated exactly at (t, r).
+    /// The slow terms evaluated exactly at (t, r), both tiers.
     fn slow_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
+        let mut s = self.fast_exact(t, r);
+        put_slower(&mut s, &self.slower_exact(t, r));
+        s
+    }
+
+    /// The terms of the `update` tier exactly at (t, r); the slower tier's slots stay 0.
+    fn fast_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
         let mut s = [0.0; SLOW];
         let o = self.earth.at(t);
         let c = &o.dcm_itrf_from_gcrf;
@@ -537,38 +559,58 @@ impl Environment {
             Vector3::zeros()
         };
         put(&mut s, R_SUN, &r_sun);
-        // The bodies' pulls change with the orbit's period: as smooth as the field's terms.
-        if self.sun {
-            put(&mut s, A_SUN, &third_body_accel(GM_SUN, r, &r_sun));
-        }
-        if self.moon {
-            put(
-                &mut s,
-                A_MOON,
-                &third_body_accel(GM_MOON, r, &moon_gcrf(tt)),
-            );
-        }
         s[LIT] = match &self.srp {
             Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
             Some((_, ShadowSpec::Cylindrical)) => shadow_cylindrical(r, &r_sun.normalize()),
             _ => 1.0,
         };
-        if let Some((atmosphere, weather, _)) = &self.drag {
-            let (lat, lon, height) = geodetic_from_itrf(&r_itrf);
-            s[RHO] = atmosphere.density(t, lat, lon, height, r, &r_sun, weather);
-        }
         if let Some((m, _)) = &self.magnetic {
             put(&mut s, B, &(c.transpose() * m.b_itrf(&r_itrf)));
         }
         s
     }
 
+    /// The slower tier exactly at (t, r): the density and the Sun's and the Moon's pulls, which
+    /// change with the orbit's period (the density's scale height passes in minutes): every
+    /// `SLOWER` updates is as close as the field's degree-20 terms every update.
+    fn slower_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOWER] {
+        let mut b = [0.0; SLOWER];
+        if !(self.sun || self.moon || self.drag.is_some()) {
+            return b;
+        }
+        let tt = self.tt0_centuries + t / (DAY * CENTURY);
+        let r_sun = if self.needs_sun() {
+            let (u, d) = sun_gcrf(tt);
+            u * d
+        } else {
+            Vector3::zeros()
+        };
+        if self.sun {
+            b[1..4].copy_from_slice(third_body_accel(GM_SUN, r, &r_sun).as_slice());
+        }
+        if self.moon {
+            b[4..7].copy_from_slice(third_body_accel(GM_MOON, r, &moon_gcrf(tt)).as_slice());
+        }
+        if let Some((atmosphere, weather, _)) = &self.drag {
+            let r_itrf = self.earth.at(t).dcm_itrf_from_gcrf * r;
+            let (lat, lon, height) = geodetic_from_itrf(&r_itrf);
+            b[0] = atmosphere.density(t, lat, lon, height, r, &r_sun, weather);
+        }
+        b
+    }
+
     #[inline(always)]
     fn slow_at(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
-        if let Some(s) = self.slow.borrow().at(t) {
-            return s;
-        }
-        self.slow_exact(t, r)
+        let mut s = match self.slow.borrow().at(t) {
+            Some(s) => s,
+            None => self.fast_exact(t, r),
+        };
+        let b = match self.slower.borrow().at(t) {
+            Some(b) => b,
+            None => self.slower_exact(t, r),
+        };
+        put_slower(&mut s, &b);
+        s
     }
 
     /// Every force and torque at one state, one by one (the rows' columns).
@@ -712,8 +754,12 @@ impl Perturbations for &Environment {
     #[inline(always)]
     fn accepted(&self, t: f64, r: &Vector3<f64>) {
         if self.slow.borrow().wants(t) {
-            let s = self.slow_exact(t, r);
+            let s = self.fast_exact(t, r);
             self.slow.borrow_mut().push(t, s);
+        }
+        if self.slower.borrow().wants(t) {
+            let b = self.slower_exact(t, r);
+            self.slower.borrow_mut().push(t, b);
         }
     }
 }
