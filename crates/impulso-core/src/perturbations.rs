@@ -515,6 +515,16 @@ impl Environment {
             || matches!(self.drag, Some((Atmosphere::HarrisPriester(_), _, _)))
     }
 
+    /// TT in Julian centuries at run time `t`, and the Sun's position then (zero when unused).
+    fn sun_at(&self, t: f64) -> (f64, Vector3<f64>) {
+        let tt = self.tt0_centuries + t / (DAY * CENTURY);
+        if !self.needs_sun() {
+            return (tt, Vector3::zeros());
+        }
+        let (u, d) = sun_gcrf(tt);
+        (tt, u * d)
+    }
+
     /// The slow terms evaluated exactly at (t, r), both tiers.
     fn slow_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
         let mut s = self.fast_exact(t, r);
@@ -551,13 +561,7 @@ impl Environment {
                 ]);
             }
         }
-        let tt = self.tt0_centuries + t / (DAY * CENTURY);
-        let r_sun = if self.needs_sun() {
-            let (u, d) = sun_gcrf(tt);
-            u * d
-        } else {
-            Vector3::zeros()
-        };
+        let (_, r_sun) = self.sun_at(t);
         put(&mut s, R_SUN, &r_sun);
         s[LIT] = match &self.srp {
             Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
@@ -578,13 +582,7 @@ impl Environment {
         if !(self.sun || self.moon || self.drag.is_some()) {
             return b;
         }
-        let tt = self.tt0_centuries + t / (DAY * CENTURY);
-        let r_sun = if self.needs_sun() {
-            let (u, d) = sun_gcrf(tt);
-            u * d
-        } else {
-            Vector3::zeros()
-        };
+        let (tt, r_sun) = self.sun_at(t);
         if self.sun {
             b[1..4].copy_from_slice(third_body_accel(GM_SUN, r, &r_sun).as_slice());
         }
