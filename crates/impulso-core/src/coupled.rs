@@ -67,7 +67,7 @@ fn inverse_radius(r: &Vector3<f64>) -> (f64, f64) {
 
 /// `C_eci←bᵀ v` for the unit quaternion `(w, qv)`: `v − 2w (qv × v) + 2 qv × (qv × v)`.
 #[inline(always)]
-fn to_body(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn to_body(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     let t = qv.cross(v);
     let u = qv.cross(&t);
     v + 2.0 * (u - w * t)
@@ -75,7 +75,7 @@ fn to_body(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
 
 /// `C_eci←b v`: `v + 2w (qv × v) + 2 qv × (qv × v)`.
 #[inline(always)]
-fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+pub(crate) fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
     let t = qv.cross(v);
     let u = qv.cross(&t);
     v + 2.0 * (u + w * t)

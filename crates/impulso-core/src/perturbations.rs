@@ -550,7 +550,7 @@ impl Environment {
             if self.gradient {
                 // The J2 part of the gradient: the point mass's is in Euler's equation already.
                 let g = gradient_point_mass_j2(self.mu, self.radius, self.j2, &pole, r)
-                    - point_mass_gradient(self.mu, r);
+                    - gradient_point_mass_j2(self.mu, self.radius, 0.0, &pole, r);
                 s[G_J2..G_J2 + 6].copy_from_slice(&[
                     g[(0, 0)],
                     g[(1, 1)],
@@ -774,28 +774,17 @@ fn get(s: &[f64; SLOW], at: usize) -> Vector3<f64> {
     Vector3::new(s[at], s[at + 1], s[at + 2])
 }
 
-/// `C_eci←bᵀ v` for the unit quaternion (w, x, y, z).
+/// `C_eci←bᵀ v` for the unit quaternion (w, x, y, z): the reference model's rotation.
 #[inline(always)]
 fn to_body(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
-    let qv = Vector3::new(q[1], q[2], q[3]);
-    let t = qv.cross(v);
-    v + 2.0 * (qv.cross(&t) - q[0] * t)
+    crate::coupled::to_body(q[0], &Vector3::new(q[1], q[2], q[3]), v)
 }
 
 #[inline(always)]
 fn to_eci(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
-    let qv = Vector3::new(q[1], q[2], q[3]);
-    let t = qv.cross(v);
-    v + 2.0 * (qv.cross(&t) + q[0] * t)
+    crate::coupled::to_eci(q[0], &Vector3::new(q[1], q[2], q[3]), v)
 }
 
 fn dcm_eci_from_b(q: &[f64; 4]) -> Matrix3<f64> {
     crate::attitude::rotation_from_quat_raw(q[0], q[1], q[2], q[3])
-}
-
-/// `∂a/∂r` of the point mass: `μ/r³ (3 r̂ r̂ᵀ − 1)`.
-fn point_mass_gradient(mu: f64, r: &Vector3<f64>) -> Matrix3<f64> {
-    let rn = r.norm();
-    let u = r / rn;
-    mu / (rn * rn * rn) * (3.0 * u * u.transpose() - Matrix3::identity())
 }
