@@ -22,7 +22,7 @@ from impulso.lifetime import lifetime
 from impulso.native import core
 
 
-def day(environment: dict, update_s: float = 1.0) -> dict:
+def day(environment: dict, update_s: float | None = None) -> dict:
     """The day scenario's problem. The pulses go into the compiled problem, as benches/day.rs
     has them: the scenario's own step check bounds the spin by adding up every pulse's, which
     these alternating couples never reach."""
@@ -31,7 +31,7 @@ def day(environment: dict, update_s: float = 1.0) -> dict:
         "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
         "thrusters": {"layout": "cube8", "thrust_N": 0.01},
         "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
-        "environment": {"gravity_gradient": True, **environment, **({"update_s": update_s} if len(environment) > 1 else {})},
+        "environment": {"gravity_gradient": True, **environment, **({} if update_s is None else {"update_s": update_s})},
         "integrator": {"method": "rk4", "step_s": 0.1},
     })  # fmt: skip
     problem = s.compile()
@@ -71,9 +71,10 @@ def main() -> None:
     args = ap.parse_args()
     j2, steps = cpu_per_step(day({"gravity": {"zonal": 2}}), args.rounds)
     print(f"day, J2 only:              {j2:7.0f} ns/step ({steps} steps)")
-    for update in (1.0, 0.0):
+    for update in (None, 1.0, 0.0):
         full, _ = cpu_per_step(day(EVERYTHING, update), args.rounds)
-        print(f"day, everything, update_s {update:g}: {full:7.0f} ns/step, {full / j2:5.2f}x J2 only")
+        name = f"{day(EVERYTHING, update)['environment']['update']:.2f}" + (" (default)" if update is None else "")
+        print(f"day, everything, update_s {name}: {full:7.0f} ns/step, {full / j2:5.2f}x J2 only")
     if not args.no_lifetime:
         from pathlib import Path
 

@@ -66,7 +66,7 @@ def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, serv
     fill_and_leave(page, "Panel 1 centre y (m)", "0.2")
     page.get_by_role("button", name="Add panel", exact=True).click()
     page.get_by_role("button", name="Remove panel 2", exact=True).click()
-    fill_and_leave(page, "Slow terms updated every (s)", "0.5")
+    fill_and_leave(page, "Fields updated every (s; blank: automatic)", "0.5")
     validated_after(page, lambda: page.get_by_label("One acceleration column per force in the output", exact=True).check())
 
     s = scenario(page)

@@ -216,6 +216,39 @@ def test_extrapolating_the_slow_terms_costs_less_than_the_integrators_own_error(
     assert abs(abs(q(cached) @ q(exact)) - 1.0) < 1e-9
 
 
+def test_the_default_tiers_cost_a_thousandth_of_the_models_smallest_choices():
+    # The benchmark's regime: everything on, a body tumbling at 0.023 rad/s, RK4 at 0.1 s, the
+    # default update_s (3 s for degree 30 at 500 km: the fields every 3 s, the density, Sun and
+    # Moon every 30 s, the loads that follow the attitude every 0.3 s), an hour, against every
+    # term evaluated at
+    # every stage. What the extrapolation moves must be under a thousandth of what the model's
+    # own smallest choices move: the orbit against one more degree of the field (31 for 30),
+    # the attitude against the residual dipole's torque (0.05 A·m²).
+    # Measured: 1.4e-4 m against 3.8 m; 3.2e-6 rad against 1.9 rad.
+    env = {"gravity": {"field": "egm2008", "degree": 30, "order": 30}, "third_bodies": ["sun", "moon"],
+           "drag": {"atmosphere": "nrlmsise00"}, "srp": {}, "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.05]}}
+    base = {"duration_s": 3600.0, "output_step_s": 60.0, "model": {"attitude": "nonlinear"},
+            "attitude": {"rate_rad_s": [0.01, -0.02, 0.005]}, "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+            "integrator": {"method": "rk4", "step_s": 0.1}}
+
+    def run(**environment):
+        res = simulate(scenario(**base, environment=environment))
+        return state(res, -1)[0], np.array([res.columns[k][-1] for k in ("qw", "qx", "qy", "qz")])
+
+    def angle(q1, q2):
+        return 2.0 * math.acos(min(1.0, abs(float(q1 @ q2))))
+
+    r_cached, q_cached = run(**env)
+    r_exact, q_exact = run(**env, update_s=0.0)
+    r_degree, _ = run(**{**env, "gravity": {"field": "egm2008", "degree": 31, "order": 31}}, update_s=0.0)
+    _, q_no_dipole = run(**{k: v for k, v in env.items() if k != "magnetic"}, update_s=0.0)
+    assert scenario(**base, environment=env).compile()["environment"]["update"] == pytest.approx(3.01, abs=0.01)
+    moved, degree = np.linalg.norm(r_cached - r_exact), np.linalg.norm(r_degree - r_exact)
+    assert 0.0 < moved < 1e-3 * degree, (moved, degree)
+    turned, dipole = angle(q_cached, q_exact), angle(q_no_dipole, q_exact)
+    assert turned < 1e-3 * dipole, (turned, dipole)
+
+
 ISS = [
     "1 25544U 98067A   24153.17509025  .00020162  00000+0  35104-3 0  9990",
     "2 25544  51.6393  34.6631 0005642 260.2910 238.1766 15.50732314456064",

@@ -10,6 +10,7 @@ use impulso_core::environment::atmosphere::{
     exponential::exponential_density, harris_priester::harris_priester_density,
     nrlmsise::Nrlmsise00,
 };
+use impulso_core::environment::facet_set::FacetSet;
 use impulso_core::environment::moon::moon_gcrf;
 use impulso_core::environment::shadow::{shadow_conical, shadow_cylindrical};
 use impulso_core::environment::space_weather::SolarActivity;
@@ -94,5 +95,13 @@ fn main() {
     });
     bench("srp_facets (box)", |i| {
         srp_facets(&facets, &r_at(i).normalize(), 4.56e-6, &com).0.x
+    });
+    // the same sums regrouped, as the right-hand side takes them
+    let set = FacetSet::new(&facets, &com);
+    bench("FacetSet::drag (box)", |i| {
+        set.drag(&(r_at(i) * 1e-3), 1e-12).0.x
+    });
+    bench("FacetSet::srp (box)", |i| {
+        set.srp(&r_at(i).normalize(), 4.56e-6).0.x
     });
 }

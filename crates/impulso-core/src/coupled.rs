@@ -123,11 +123,19 @@ impl<G: Gravity, I: Inertia, P: Perturbations> Body<G, I, P> {
         (a, quat_rate(q, &w), w_dot)
     }
 
-    /// An accepted state: the environment's slow terms may take a knot there.
+    /// An accepted state: the environment's slower terms may take a knot there.
     #[inline(always)]
-    fn accepted(&self, t: f64, y: &[f64]) {
+    fn accepted(&self, t: f64, y: &[f64], inv_mass: f64, inv_k: f64) {
         if P::ANY {
-            self.env.accepted(t, &Vector3::new(y[0], y[1], y[2]));
+            self.env.accepted(
+                t,
+                &Vector3::new(y[0], y[1], y[2]),
+                &Vector3::new(y[3], y[4], y[5]),
+                &[y[6], y[7], y[8], y[9]],
+                &Vector3::new(y[10], y[11], y[12]),
+                inv_mass,
+                inv_k,
+            );
         }
     }
 
@@ -213,7 +221,7 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_COAST
     #[inline(always)]
     fn post_step(&self, t: f64, y: &mut [f64; N_COAST]) {
         normalise_quaternion(y);
-        self.body.accepted(t, y);
+        self.body.accepted(t, y, self.inv_mass, self.inv_k);
     }
 
     #[inline(always)]
@@ -318,6 +326,22 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG>
     pub fn sample(&self, y: &[f64; N_BURN]) -> Sample {
         sample_of(y, y[13])
     }
+
+    /// 1/m, and 1/k: τ/k with k = m/m0 when the inertia scales with the mass (see
+    /// `crate::inertia`), else 1.
+    #[inline(always)]
+    fn inverse_mass_and_k(&self, y: &[f64; N_BURN]) -> (f64, f64) {
+        let inv_m = match self.inv_mass_const {
+            Some(v) => v,
+            None => 1.0 / y[13],
+        };
+        let inv_k = if self.mass0_scaling > 0.0 {
+            self.mass0_scaling * inv_m
+        } else {
+            1.0
+        };
+        (inv_m, inv_k)
+    }
 }
 
 impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
@@ -325,16 +349,7 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
 {
     #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; N_BURN], dy: &mut [f64; N_BURN]) {
-        let inv_m = match self.inv_mass_const {
-            Some(v) => v,
-            None => 1.0 / y[13],
-        };
-        // τ/k with k = m/m0 when the inertia scales with the mass (see `crate::inertia`).
-        let inv_k = if self.mass0_scaling > 0.0 {
-            self.mass0_scaling * inv_m
-        } else {
-            1.0
-        };
+        let (inv_m, inv_k) = self.inverse_mass_and_k(y);
         let (a, q_dot, w_dot) = self.body.free::<GG>(t, y, inv_m, inv_k);
         // Ramping valves: the loads at t (zero rates otherwise: the same numbers).
         let dt = t - self.t_ref;
@@ -366,7 +381,8 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
     #[inline(always)]
     fn post_step(&self, t: f64, y: &mut [f64; N_BURN]) {
         normalise_quaternion(y);
-        self.body.accepted(t, y);
+        let (inv_m, inv_k) = self.inverse_mass_and_k(y);
+        self.body.accepted(t, y, inv_m, inv_k);
     }
 
     #[inline(always)]

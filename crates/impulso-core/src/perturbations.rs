@@ -4,14 +4,21 @@
 //! side.
 //!
 //! The terms split by how fast they change along the orbit:
-//! - every stage: the J2 term about the Earth's true pole (in closed form) and everything that
-//!   depends on the attitude (the facets' drag and SRP, the dipole torque, the J2 part of the
-//!   gravity-gradient torque);
-//! - every `update` seconds, extrapolated between ([`SlowTerms`]): the field beyond J2, the
-//!   Sun's position, the Earth's shadow, the geomagnetic field, the pole and the J2 gravity
-//!   gradient;
-//! - every 10 `update` seconds, extrapolated between: the density and the Sun's and the Moon's
-//!   pulls, which change with the orbit's period.
+//! - every stage, in the right-hand side itself: the point mass and J2 about the z axis in
+//!   closed form (the field's own μ, R and J2);
+//! - at accepted steps at most `update / 10` s apart, and no further apart than the body turns
+//!   0.05 rad, extrapolated to the stages between (the step tier): the sum of everything else,
+//!   the loads that follow the attitude (the facets' drag and SRP, the dipole torque, the J2
+//!   part of the gravity-gradient torque), the Earth's shadow (its edges in time are followed
+//!   at the steps, not extrapolated) and J2 about the true pole less J2 about z;
+//! - every `update` seconds, extrapolated between ([`SlowTerms`]): the two harmonic fields, the
+//!   gravity field beyond J2 and the geomagnetic field;
+//! - every 10 `update` seconds, extrapolated between: the pole and the Earth's rate, the density,
+//!   the Sun's position, the Sun's and the Moon's pulls and J2's gravity gradient, which change
+//!   with the orbit's period.
+//!
+//! Where the knots do not reach a stage (the first steps, a step longer than the tier's
+//! spacing, `update` = 0) it is evaluated exactly at the stage's own state.
 
 use std::cell::RefCell;
 
@@ -22,6 +29,7 @@ use crate::environment::atmosphere::exponential::exponential_density;
 use crate::environment::atmosphere::harris_priester::harris_priester_density;
 use crate::environment::atmosphere::nrlmsise::Nrlmsise00;
 use crate::environment::earth_orientation::EarthOrientation;
+use crate::environment::facet_set::FacetSet;
 use crate::environment::geodetic::geodetic_from_itrf;
 use crate::environment::gravity_field::{gradient_point_mass_j2, torque_of_gradient, GravityField};
 use crate::environment::magnetic::{Igrf, MagneticField};
@@ -31,7 +39,7 @@ use crate::environment::slow_terms::SlowTerms;
 use crate::environment::space_weather::{SpaceWeather, SpaceWeatherSpec};
 use crate::environment::sun::sun_gcrf;
 use crate::environment::surfaces::{
-    box_facets, drag_cannonball, drag_facets, solar_pressure, srp_cannonball, srp_facets, Facet,
+    box_facets, drag_cannonball, solar_pressure, srp_cannonball, Facet,
 };
 use crate::environment::third_body::{third_body_accel, GM_MOON, GM_SUN};
 use crate::error::{Error, Result};
@@ -167,8 +175,18 @@ pub trait Perturbations: Copy {
         inv_mass: f64,
         inv_k: f64,
     ) -> (Vector3<f64>, Vector3<f64>);
-    /// An accepted state: the slow terms may take a knot there.
-    fn accepted(&self, t: f64, r: &Vector3<f64>);
+    /// An accepted state (the arguments of `loads`): the slow terms may take a knot there.
+    #[allow(clippy::too_many_arguments)]
+    fn accepted(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        w: &Vector3<f64>,
+        inv_mass: f64,
+        inv_k: f64,
+    );
 }
 
 impl Perturbations for () {
@@ -186,32 +204,40 @@ impl Perturbations for () {
         (Vector3::zeros(), Vector3::zeros())
     }
     #[inline(always)]
-    fn accepted(&self, _: f64, _: &Vector3<f64>) {}
+    fn accepted(
+        &self,
+        _: f64,
+        _: &Vector3<f64>,
+        _: &Vector3<f64>,
+        _: &[f64; 4],
+        _: &Vector3<f64>,
+        _: f64,
+        _: f64,
+    ) {
+    }
 }
 
-/// The slow terms, in order (see the module's doc).
-const A_FIELD: usize = 0;
-const POLE: usize = 3;
-const OMEGA: usize = 6;
-const RHO: usize = 7;
-const R_SUN: usize = 8;
+/// The field tier (every `update` seconds): the two harmonic fields, whose shortest
+/// wavelengths pass fastest: the gravity field beyond J2 and the geomagnetic field, inertial
+/// axes.
+const FIELD: usize = 6;
+const B: usize = 3;
+/// The slower tier (every `SLOWER_EVERY` updates), in order.
+const POLE: usize = 0;
+const OMEGA: usize = 3;
+const RHO: usize = 4;
+const R_SUN: usize = 5;
+const A_SUN: usize = 8;
 const A_MOON: usize = 11;
-const LIT: usize = 14;
-const B: usize = 15;
-const G_J2: usize = 18;
-const A_SUN: usize = 24;
-const SLOW: usize = 27;
-/// The slower tier (density, the Sun's pull, the Moon's pull), taken every `SLOWER_EVERY`
-/// updates, and where its values go among the slow terms.
-const SLOWER: usize = 7;
+const G_J2: usize = 14;
+const SLOWER: usize = 20;
 const SLOWER_EVERY: f64 = 10.0;
-
-#[inline(always)]
-fn put_slower(s: &mut [f64; SLOW], b: &[f64; SLOWER]) {
-    s[RHO] = b[0];
-    s[A_SUN..A_SUN + 3].copy_from_slice(&b[1..4]);
-    s[A_MOON..A_MOON + 3].copy_from_slice(&b[4..7]);
-}
+/// The step tier: the acceleration beyond the right-hand side's own field (J2 about the z
+/// axis) and the torque, taken at accepted steps at most `update / STEP_FRACTION` apart and no
+/// further than the body turns `STEP_ANGLE` rad.
+const STEP: usize = 6;
+const STEP_FRACTION: f64 = 10.0;
+const STEP_ANGLE: f64 = 0.05;
 
 /// The density model of a run.
 #[derive(Debug)]
@@ -289,15 +315,16 @@ pub struct Environment {
     drag: Option<(Atmosphere, SpaceWeather, Shape)>,
     srp: Option<(Shape, ShadowSpec)>,
     magnetic: Option<(MagneticField, Vector3<f64>)>,
-    facets: Vec<Facet>,
-    com_b: Vector3<f64>,
+    facets: FacetSet,
     /// The inertia at the initial mass, body axes (the J2 gravity-gradient torque).
     inertia_b: Matrix3<f64>,
     gradient: bool,
     tt0_centuries: f64,
     force_columns: bool,
-    slow: RefCell<SlowTerms<SLOW>>,
+    update: f64,
+    field_tier: RefCell<SlowTerms<FIELD>>,
     slower: RefCell<SlowTerms<SLOWER>>,
+    step: RefCell<SlowTerms<STEP>>,
 }
 
 /// What the recorder reports of the environment at one row.
@@ -398,14 +425,21 @@ impl Environment {
             drag,
             srp: spec.srp.map(|s| (Shape::from(s.shape), s.shadow)),
             magnetic,
-            facets,
-            com_b: Vector3::from(p.com_b),
+            facets: FacetSet::new(&facets, &Vector3::from(p.com_b)),
             inertia_b: Matrix3::from(p.inertia_b).transpose(),
             gradient,
             tt0_centuries,
             force_columns: spec.force_columns,
-            slow: RefCell::new(SlowTerms::new(spec.update)),
+            update: spec.update,
+            field_tier: RefCell::new(SlowTerms::new(spec.update)),
             slower: RefCell::new(SlowTerms::new(SLOWER_EVERY * spec.update)),
+            // A step longer than the spacing reads exact loads: extrapolated over a whole 1 s
+            // step of a tumbling body (0.02 rad/s), the facets' drag moved the orbit 1e-4 m in
+            // 2 h, 150 times what RK4 itself commits there.
+            step: RefCell::new(SlowTerms::followed(
+                spec.update / STEP_FRACTION,
+                spec.update / STEP_FRACTION,
+            )),
         })
     }
 
@@ -499,13 +533,10 @@ impl Environment {
         Some(to_body(&[y[6], y[7], y[8], y[9]], &b_eci))
     }
 
-    /// Whether the point mass and J2 come from the field (the caller then uses a point mass).
-    pub fn has_field(&self) -> bool {
-        self.field.is_some()
-    }
-
-    pub fn mu(&self) -> f64 {
-        self.mu
+    /// The field's (μ, R, J2), when there is one: the right-hand side then takes the point mass
+    /// and J2 about the z axis in closed form at every stage, and the environment the rest.
+    pub fn field_j2(&self) -> Option<(f64, f64, f64)> {
+        self.field.as_ref().map(|_| (self.mu, self.radius, self.j2))
     }
 
     /// Whether the Sun's position is computed (third body, SRP or a bulge needs it).
@@ -525,93 +556,121 @@ impl Environment {
         (tt, u * d)
     }
 
-    /// The slow terms evaluated exactly at (t, r), both tiers.
-    fn slow_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
-        let mut s = self.fast_exact(t, r);
-        put_slower(&mut s, &self.slower_exact(t, r));
+    /// The field tier exactly at (t, r): the gravity field beyond J2 and the geomagnetic field,
+    /// inertial axes (zeros for those absent).
+    fn field_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; FIELD] {
+        let mut s = [0.0; FIELD];
+        if !self.has_field_tier() {
+            return s;
+        }
+        let c = self.earth.at(t).dcm_itrf_from_gcrf;
+        let r_itrf = c * r;
+        if let Some(f) = &self.field {
+            s[0..3].copy_from_slice((c.transpose() * f.accel_beyond_j2(&r_itrf)).as_slice());
+        }
+        if let Some((m, _)) = &self.magnetic {
+            s[B..B + 3].copy_from_slice((c.transpose() * m.b_itrf(&r_itrf)).as_slice());
+        }
         s
     }
 
-    /// The terms of the `update` tier exactly at (t, r); the slower tier's slots stay 0.
-    fn fast_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
-        let mut s = [0.0; SLOW];
+    fn has_field_tier(&self) -> bool {
+        self.field.is_some() || self.magnetic.is_some()
+    }
+
+    /// The slower tier exactly at (t, r): the pole and the Earth's rate, the density, the Sun's
+    /// position and the Sun's and the Moon's pulls, and J2's gravity gradient. They change with
+    /// the orbit's period (the density's scale height passes in minutes): every `SLOWER_EVERY`
+    /// updates is as close as the field's highest degree every update.
+    fn slower_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOWER] {
+        let mut s = [0.0; SLOWER];
         let o = self.earth.at(t);
         let c = &o.dcm_itrf_from_gcrf;
-        let r_itrf = c * r;
         let pole = c.row(2).transpose();
         put(&mut s, POLE, &pole);
         s[OMEGA] = o.omega;
-        if let Some(f) = &self.field {
+        let (tt, r_sun) = self.sun_at(t);
+        put(&mut s, R_SUN, &r_sun);
+        if self.sun {
+            put(&mut s, A_SUN, &third_body_accel(GM_SUN, r, &r_sun));
+        }
+        if self.moon {
             put(
                 &mut s,
-                A_FIELD,
-                &(c.transpose() * f.accel_beyond_j2(&r_itrf)),
+                A_MOON,
+                &third_body_accel(GM_MOON, r, &moon_gcrf(tt)),
             );
-            if self.gradient {
-                // The J2 part of the gradient: the point mass's is in Euler's equation already.
-                let g = gradient_point_mass_j2(self.mu, self.radius, self.j2, &pole, r)
-                    - gradient_point_mass_j2(self.mu, self.radius, 0.0, &pole, r);
-                s[G_J2..G_J2 + 6].copy_from_slice(&[
-                    g[(0, 0)],
-                    g[(1, 1)],
-                    g[(2, 2)],
-                    g[(0, 1)],
-                    g[(0, 2)],
-                    g[(1, 2)],
-                ]);
-            }
         }
-        let (_, r_sun) = self.sun_at(t);
-        put(&mut s, R_SUN, &r_sun);
-        s[LIT] = match &self.srp {
-            Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
-            Some((_, ShadowSpec::Cylindrical)) => shadow_cylindrical(r, &r_sun.normalize()),
-            _ => 1.0,
-        };
-        if let Some((m, _)) = &self.magnetic {
-            put(&mut s, B, &(c.transpose() * m.b_itrf(&r_itrf)));
+        if let Some((atmosphere, weather, _)) = &self.drag {
+            let (lat, lon, height) = geodetic_from_itrf(&(c * r));
+            s[RHO] = atmosphere.density(t, lat, lon, height, r, &r_sun, weather);
+        }
+        if self.gradient {
+            // The J2 part of the gradient: the point mass's is in Euler's equation already.
+            let g = gradient_point_mass_j2(self.mu, self.radius, self.j2, &pole, r)
+                - gradient_point_mass_j2(self.mu, self.radius, 0.0, &pole, r);
+            s[G_J2..G_J2 + 6].copy_from_slice(&[
+                g[(0, 0)],
+                g[(1, 1)],
+                g[(2, 2)],
+                g[(0, 1)],
+                g[(0, 2)],
+                g[(1, 2)],
+            ]);
         }
         s
     }
 
-    /// The slower tier exactly at (t, r): the density and the Sun's and the Moon's pulls, which
-    /// change with the orbit's period (the density's scale height passes in minutes): every
-    /// `SLOWER` updates is as close as the field's degree-20 terms every update.
-    fn slower_exact(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOWER] {
-        let mut b = [0.0; SLOWER];
-        if !(self.sun || self.moon || self.drag.is_some()) {
-            return b;
-        }
-        let (tt, r_sun) = self.sun_at(t);
-        if self.sun {
-            b[1..4].copy_from_slice(third_body_accel(GM_SUN, r, &r_sun).as_slice());
-        }
-        if self.moon {
-            b[4..7].copy_from_slice(third_body_accel(GM_MOON, r, &moon_gcrf(tt)).as_slice());
-        }
-        if let Some((atmosphere, weather, _)) = &self.drag {
-            let r_itrf = self.earth.at(t).dcm_itrf_from_gcrf * r;
-            let (lat, lon, height) = geodetic_from_itrf(&r_itrf);
-            b[0] = atmosphere.density(t, lat, lon, height, r, &r_sun, weather);
-        }
-        b
-    }
-
+    /// Both tiers at `t`: extrapolated from their knots, or exact at (t, r) where the knots do
+    /// not reach.
     #[inline(always)]
-    fn slow_at(&self, t: f64, r: &Vector3<f64>) -> [f64; SLOW] {
-        let mut s = match self.slow.borrow().at(t) {
-            Some(s) => s,
-            None => self.fast_exact(t, r),
+    fn tiers_at(&self, t: f64, r: &Vector3<f64>) -> ([f64; FIELD], [f64; SLOWER]) {
+        let field = if self.has_field_tier() {
+            match self.field_tier.borrow().at(t) {
+                Some(a) => a,
+                None => self.field_exact(t, r),
+            }
+        } else {
+            [0.0; FIELD]
         };
-        let b = match self.slower.borrow().at(t) {
+        let slower = match self.slower.borrow().at(t) {
             Some(b) => b,
             None => self.slower_exact(t, r),
         };
-        put_slower(&mut s, &b);
-        s
+        (field, slower)
     }
 
-    /// Every force and torque at one state, one by one (the rows' columns).
+    /// The field's J2 about the pole `pole` (unit, inertial), m/s² (zero without a field).
+    #[inline(always)]
+    fn j2_about(&self, pole: &Vector3<f64>, r: &Vector3<f64>) -> Vector3<f64> {
+        if self.field.is_none() {
+            return Vector3::zeros();
+        }
+        let inv_r2 = 1.0 / r.norm_squared();
+        let inv_r = inv_r2.sqrt();
+        let z = pole.dot(r);
+        let k = self.c2 * inv_r2 * inv_r2 * inv_r;
+        let s2 = z * z * inv_r2;
+        k * ((1.0 - 5.0 * s2) * r + 2.0 * z * pole)
+    }
+
+    /// J2 about the pole less J2 about the z axis, m/s² (zero without a field): from
+    /// `j2_about`, 5 (s_z² − s_p²) r + 2 (z_p pole − z_z ẑ) times the common factor.
+    #[inline(always)]
+    fn j2_tilt(&self, pole: &Vector3<f64>, r: &Vector3<f64>) -> Vector3<f64> {
+        if self.field.is_none() {
+            return Vector3::zeros();
+        }
+        let inv_r2 = 1.0 / r.norm_squared();
+        let k = self.c2 * inv_r2 * inv_r2 * inv_r2.sqrt();
+        let (zp, zz) = (pole.dot(r), r.z);
+        let mut d = (5.0 * (zz * zz - zp * zp) * inv_r2) * r + (2.0 * zp) * pole;
+        d.z -= 2.0 * zz;
+        k * d
+    }
+
+    /// Every force and torque at one state, one by one (the rows' columns), all evaluated
+    /// exactly there.
     pub fn report(
         &self,
         t: f64,
@@ -620,52 +679,46 @@ impl Environment {
         q: &[f64; 4],
         mass: f64,
     ) -> Report {
-        let s = self.slow_exact(t, r);
+        let (field, s) = (self.field_exact(t, r), self.slower_exact(t, r));
         let mut rep = Report {
             eclipse: f64::NAN,
             density: f64::NAN,
             ..Default::default()
         };
-        let inv_mass = 1.0 / mass;
-        let parts = self.parts(&s, r, v, q, inv_mass);
-        rep.acc = parts.0;
-        rep.torque = parts.1;
+        let (mut acc, torque, lit) = self.parts(&field, &s, r, v, q, 1.0 / mass);
+        acc[0] += self.j2_about(&get(&s, POLE), r);
+        rep.acc = acc;
+        rep.torque = torque;
         if self.needs_sun() {
-            rep.eclipse = 1.0 - s[LIT];
+            rep.eclipse = 1.0 - lit;
         }
         if self.drag.is_some() {
             rep.density = s[RHO];
         }
         if self.magnetic.is_some() {
-            rep.b_b = to_body(q, &get(&s, B));
+            rep.b_b = to_body(q, &Vector3::new(field[B], field[B + 1], field[B + 2]));
         }
         rep
     }
 
-    /// The accelerations (field beyond the point mass, Sun, Moon, drag, SRP) and torques (drag,
-    /// SRP, magnetic), given the slow terms; the J2 gravity-gradient torque is added to drag's
-    /// slot by `loads` only (it is the gravity gradient's, reported with the rates).
+    /// The accelerations (the field beyond J2, Sun, Moon, drag, SRP) and torques (drag, SRP,
+    /// magnetic), given the tiers, and the lit fraction of the Sun's disc (the shadow is
+    /// decided here, at the state: it has edges in time that no extrapolation follows). The
+    /// J2 gravity-gradient torque is added by `loads` only (it is the gravity gradient's,
+    /// reported with the rates).
     #[inline(always)]
     fn parts(
         &self,
-        s: &[f64; SLOW],
+        field: &[f64; FIELD],
+        s: &[f64; SLOWER],
         r: &Vector3<f64>,
         v: &Vector3<f64>,
         q: &[f64; 4],
         inv_mass: f64,
-    ) -> ([Vector3<f64>; 5], [Vector3<f64>; 3]) {
+    ) -> ([Vector3<f64>; 5], [Vector3<f64>; 3], f64) {
         let mut acc = [Vector3::zeros(); 5];
         let mut torque = [Vector3::zeros(); 3];
-        if self.field.is_some() {
-            let pole = get(s, POLE);
-            let r2 = r.norm_squared();
-            let inv_r2 = 1.0 / r2;
-            let inv_r = inv_r2.sqrt();
-            let z = pole.dot(r);
-            let k = self.c2 * inv_r2 * inv_r2 * inv_r;
-            let s2 = z * z * inv_r2;
-            acc[0] = k * ((1.0 - 5.0 * s2) * r + 2.0 * z * pole) + get(s, A_FIELD);
-        }
+        acc[0] = Vector3::new(field[0], field[1], field[2]);
         let r_sun = get(s, R_SUN);
         acc[1] = get(s, A_SUN);
         acc[2] = get(s, A_MOON);
@@ -677,15 +730,18 @@ impl Environment {
                     acc[3] = drag_cannonball(*area, *coefficient, &v_rel, rho) * inv_mass
                 }
                 Shape::Facets => {
-                    let (f_b, t_b) =
-                        drag_facets(&self.facets, &to_body(q, &v_rel), rho, &self.com_b);
+                    let (f_b, t_b) = self.facets.drag(&to_body(q, &v_rel), rho);
                     acc[3] = to_eci(q, &f_b) * inv_mass;
                     torque[0] = t_b;
                 }
             }
         }
+        let lit = match &self.srp {
+            Some((_, ShadowSpec::Conical)) => shadow_conical(r, &r_sun),
+            Some((_, ShadowSpec::Cylindrical)) => shadow_cylindrical(r, &r_sun.normalize()),
+            _ => 1.0,
+        };
         if let Some((shape, _)) = &self.srp {
-            let lit = s[LIT].clamp(0.0, 1.0);
             if lit > 0.0 {
                 let d = r_sun - r;
                 let dist = d.norm();
@@ -696,8 +752,7 @@ impl Environment {
                         acc[4] = srp_cannonball(*area, *coefficient, &u, pressure) * inv_mass
                     }
                     Shape::Facets => {
-                        let (f_b, t_b) =
-                            srp_facets(&self.facets, &to_body(q, &u), pressure, &self.com_b);
+                        let (f_b, t_b) = self.facets.srp(&to_body(q, &u), pressure);
                         acc[4] = to_eci(q, &f_b) * inv_mass;
                         torque[1] = t_b;
                     }
@@ -705,14 +760,17 @@ impl Environment {
             }
         }
         if let Some((_, dipole_b)) = &self.magnetic {
-            torque[2] = dipole_b.cross(&to_body(q, &get(s, B)));
+            torque[2] = dipole_b.cross(&to_body(
+                q,
+                &Vector3::new(field[B], field[B + 1], field[B + 2]),
+            ));
         }
-        (acc, torque)
+        (acc, torque, lit)
     }
 
     /// The J2 part of the gravity-gradient torque, body axes, at the initial mass's inertia.
     #[inline(always)]
-    fn gradient_torque(&self, s: &[f64; SLOW], q: &[f64; 4]) -> Vector3<f64> {
+    fn gradient_torque(&self, s: &[f64; SLOWER], q: &[f64; 4]) -> Vector3<f64> {
         let g = &s[G_J2..G_J2 + 6];
         let g_eci = Matrix3::new(g[0], g[3], g[4], g[3], g[1], g[5], g[4], g[5], g[2]);
         // G_b = Cᵀ G C from the body axes in ECI (C's columns): three products, six dots.
@@ -723,11 +781,68 @@ impl Environment {
         let g_b = Matrix3::new(x.dot(&gx), xy, xz, xy, y.dot(&gy), yz, xz, yz, z.dot(&gz));
         torque_of_gradient(&g_b, &self.inertia_b)
     }
+
+    /// The loads at one state from the tiers: the acceleration (inertial) beyond the point mass
+    /// and J2 about the z axis (the right-hand side's: for a field, J2 about the true pole less
+    /// J2 about z is added here, a correction of 1e-4 m/s² as smooth as the orbit) and the
+    /// torque (body axes, divided by k as `loads` returns it). Out of line: once a step, while
+    /// the stages read the step tier.
+    #[inline(never)]
+    fn loads_beyond_j2(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        inv_mass: f64,
+        inv_k: f64,
+    ) -> [f64; STEP] {
+        let (field, s) = self.tiers_at(t, r);
+        let (acc, torque, _) = self.parts(&field, &s, r, v, q, inv_mass);
+        let a = acc[0] + acc[1] + acc[2] + acc[3] + acc[4] + self.j2_tilt(&get(&s, POLE), r);
+        let mut tau = (torque[0] + torque[1] + torque[2]) * inv_k;
+        if self.gradient {
+            // Linear in the inertia like the point mass's: k cancels (`crate::inertia`).
+            tau += self.gradient_torque(&s, q);
+        }
+        [a.x, a.y, a.z, tau.x, tau.y, tau.z]
+    }
+}
+
+impl Environment {
+    /// The knots an accepted state gives: the tiers' when they are due, then the step tier's,
+    /// the next no further than the body turns `STEP_ANGLE` at its rate `w`.
+    #[inline(never)]
+    #[allow(clippy::too_many_arguments)]
+    fn knots(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        w: &Vector3<f64>,
+        inv_mass: f64,
+        inv_k: f64,
+    ) {
+        if self.has_field_tier() && self.field_tier.borrow().wants(t) {
+            let a = self.field_exact(t, r);
+            self.field_tier.borrow_mut().push(t, a);
+        }
+        if self.slower.borrow().wants(t) {
+            let b = self.slower_exact(t, r);
+            self.slower.borrow_mut().push(t, b);
+        }
+        let k = self.loads_beyond_j2(t, r, v, q, inv_mass, inv_k);
+        let spacing = (self.update / STEP_FRACTION).min(STEP_ANGLE / w.norm());
+        self.step.borrow_mut().push_spaced(t, k, spacing);
+    }
 }
 
 impl Perturbations for &Environment {
     const ANY: bool = true;
 
+    /// At a stage between accepted steps, the loads are read from the quadratic through the
+    /// last three accepted steps (the step tier).
     #[inline(always)]
     fn loads(
         &self,
@@ -738,39 +853,42 @@ impl Perturbations for &Environment {
         inv_mass: f64,
         inv_k: f64,
     ) -> (Vector3<f64>, Vector3<f64>) {
-        let s = self.slow_at(t, r);
-        let (acc, torque) = self.parts(&s, r, v, q, inv_mass);
-        let a = acc[0] + acc[1] + acc[2] + acc[3] + acc[4];
-        let mut tau = (torque[0] + torque[1] + torque[2]) * inv_k;
-        if self.gradient {
-            // Linear in the inertia like the point mass's: k cancels (`crate::inertia`).
-            tau += self.gradient_torque(&s, q);
-        }
-        (a, tau)
+        let k = match self.step.borrow().at(t) {
+            Some(k) => k,
+            None => self.loads_beyond_j2(t, r, v, q, inv_mass, inv_k),
+        };
+        (
+            Vector3::new(k[0], k[1], k[2]),
+            Vector3::new(k[3], k[4], k[5]),
+        )
     }
 
     #[inline(always)]
-    fn accepted(&self, t: f64, r: &Vector3<f64>) {
-        if self.slow.borrow().wants(t) {
-            let s = self.fast_exact(t, r);
-            self.slow.borrow_mut().push(t, s);
-        }
-        if self.slower.borrow().wants(t) {
-            let b = self.slower_exact(t, r);
-            self.slower.borrow_mut().push(t, b);
+    fn accepted(
+        &self,
+        t: f64,
+        r: &Vector3<f64>,
+        v: &Vector3<f64>,
+        q: &[f64; 4],
+        w: &Vector3<f64>,
+        inv_mass: f64,
+        inv_k: f64,
+    ) {
+        if self.step.borrow().wants(t) {
+            self.knots(t, r, v, q, w, inv_mass, inv_k);
         }
     }
 }
 
 #[inline(always)]
-fn put(s: &mut [f64; SLOW], at: usize, v: &Vector3<f64>) {
+fn put(s: &mut [f64; SLOWER], at: usize, v: &Vector3<f64>) {
     s[at] = v.x;
     s[at + 1] = v.y;
     s[at + 2] = v.z;
 }
 
 #[inline(always)]
-fn get(s: &[f64; SLOW], at: usize) -> Vector3<f64> {
+fn get(s: &[f64; SLOWER], at: usize) -> Vector3<f64> {
     Vector3::new(s[at], s[at + 1], s[at + 2])
 }
 

@@ -284,22 +284,26 @@ fn coupled(p: &Problem, ctl: &mut Control) -> Result<Output> {
         *d = *s;
     }
     if let Some(spec) = &p.environment {
-        // The real environment: one path per inertia shape; the field's point mass (its own GM)
-        // or the zonal recursion (the thesis's world's terms under the real forces).
+        // The real environment: J2 in closed form about the z axis (the field's own, or the
+        // zonal J2) at every stage, the environment adding the rest (for a field, J2 about the
+        // true pole less that); otherwise the zonal recursion or the point mass.
         let env = Environment::new(spec, p)?;
-        let degree = if env.has_field() { 0 } else { p.zonal_degree };
-        let mu = if env.has_field() { env.mu() } else { mu };
-        let gravity = Zonal {
-            mu,
-            radius,
-            j,
-            degree,
-        };
-        return if diagonal {
-            let inertia = Diagonal::new([inertia0[(0, 0)], inertia0[(1, 1)], inertia0[(2, 2)]])?;
-            with_gradient(p, ctl, gravity, inertia, &env)
-        } else {
-            with_gradient(p, ctl, gravity, Full::new(inertia0)?, &env)
+        return match env.field_j2() {
+            Some((mu, radius, j2)) => {
+                with_environment(p, ctl, J2::new(mu, radius, j2), inertia0, diagonal, &env)
+            }
+            None if p.zonal_degree == 2 => {
+                with_environment(p, ctl, J2::new(mu, radius, j[0]), inertia0, diagonal, &env)
+            }
+            None => {
+                let gravity = Zonal {
+                    mu,
+                    radius,
+                    j,
+                    degree: p.zonal_degree,
+                };
+                with_environment(p, ctl, gravity, inertia0, diagonal, &env)
+            }
         };
     }
     if diagonal {
@@ -351,6 +355,23 @@ impl Reported for () {
 impl Reported for &Environment {
     fn environment(&self) -> Option<&Environment> {
         Some(self)
+    }
+}
+
+/// One path per inertia shape under the real environment.
+fn with_environment<G: Gravity>(
+    p: &Problem,
+    ctl: &mut Control,
+    gravity: G,
+    inertia0: Matrix3<f64>,
+    diagonal: bool,
+    env: &Environment,
+) -> Result<Output> {
+    if diagonal {
+        let inertia = Diagonal::new([inertia0[(0, 0)], inertia0[(1, 1)], inertia0[(2, 2)]])?;
+        with_gradient(p, ctl, gravity, inertia, env)
+    } else {
+        with_gradient(p, ctl, gravity, Full::new(inertia0)?, env)
     }
 }
 

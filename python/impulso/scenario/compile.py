@@ -172,11 +172,29 @@ def _environment(s: Scenario) -> dict | None:
         "box_size": [float(x) for x in sc.size_m],
         "surface": surface,
         "panels": panels,
-        "update": env.update_s,
+        "update": update_interval(s) if env.update_s is None else env.update_s,
         "utc0_mjd": mjd_utc(s.orbit.epoch),
         "year0": decimal_year(s.orbit.epoch),
         "force_columns": s.output.forces,
     }
+
+
+def update_interval(s: Scenario) -> float:
+    """The default `environment.update_s` (docs/environment.md, "How often the environment is
+    evaluated"): a tenth of the time the field's shortest wavelength takes to pass at perigee,
+    1/(10 N ω_p) for degree N (20 without a field) and ω_p the angular rate there, at most 5 s.
+    The quadratic's error over Δ is about (N ω_p Δ)³/6 of the degree-N terms: 2e-4 of them, less
+    than a thousandth of what stopping the field at degree N leaves out."""
+    f = s.environment.field()
+    degree = f.degree if f is not None else 20
+    r, v = initial_state(s)
+    rn, v2, rv = math.hypot(*r), sum(x * x for x in v), sum(a * b for a, b in zip(r, v))
+    # the eccentricity vector (v² − μ/r) r/μ − (r·v) v/μ, and h² = μ p
+    e = math.hypot(*((v2 - MU_EARTH / rn) * a - rv * b for a, b in zip(r, v))) / MU_EARTH
+    h2 = rn * rn * v2 - rv * rv
+    perigee = h2 / MU_EARTH / (1.0 + e)
+    # ω at perigee: h / r_p²
+    return min(5.0, 0.1 * perigee * perigee / (degree * math.sqrt(h2)))
 
 
 def _shape(shape, coefficient: str) -> str | dict:

@@ -530,9 +530,11 @@ class Environment(Strict):
     drag: Drag | None = Field(None, description="Atmospheric drag, force and torque (null: none).")
     srp: Srp | None = Field(None, description="Solar radiation pressure, force and torque (null: none).")
     magnetic: Magnetic | None = Field(None, description="The geomagnetic field: B in body axes and the residual-dipole torque.")
-    update_s: Annotated[float, Field(ge=0.0, le=60.0, allow_inf_nan=False)] = Field(
-        1.0, description="How often the slowly varying terms (the field beyond J2, density, shadow, Sun, Moon, B) are "
-        "evaluated along the orbit, s; between, they are extrapolated (docs/environment.md). 0: every evaluation.",
+    update_s: Annotated[float, Field(ge=0.0, le=60.0, allow_inf_nan=False)] | None = Field(
+        None, description="How often the field beyond J2 is evaluated along the orbit, s (the density, Sun, Moon and B "
+        "every 10 update_s, the attitude-dependent loads at most every update_s/10); between, they are extrapolated "
+        "(docs/environment.md). null: chosen from the field's degree and the orbit (4.5 s for degree 20 at 500 km). "
+        "0: every evaluation.",
     )
 
     @field_validator("third_bodies")

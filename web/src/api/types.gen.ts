@@ -864,10 +864,9 @@ export interface components {
             magnetic?: components["schemas"]["Magnetic"] | null;
             /**
              * Update S
-             * @description How often the slowly varying terms (the field beyond J2, density, shadow, Sun, Moon, B) are evaluated along the orbit, s; between, they are extrapolated (docs/environment.md). 0: every evaluation.
-             * @default 1
+             * @description How often the field beyond J2 is evaluated along the orbit, s (the density, Sun, Moon and B every 10 update_s, the attitude-dependent loads at most every update_s/10); between, they are extrapolated (docs/environment.md). null: chosen from the field's degree and the orbit (4.5 s for degree 20 at 500 km). 0: every evaluation.
              */
-            update_s: number;
+            update_s?: number | null;
             /**
              * Eop
              * @description An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most 16 MB): UT1 − UTC and polar motion. A relative path is taken from the scenario file's folder. Without one UT1 − UTC and polar motion are 0 (docs/models.md says what that costs).

@@ -38,7 +38,7 @@ const PRESET = {
   firings: [{ thruster: 1, start_s: 5.0, end_s: 5.05 }],
   orbit: { circular: { altitude_km: 1000.0, inclination_deg: 0.0, raan_deg: 0.0, arg_latitude_deg: 0.0 }, keplerian: null, state: null, tle: null, epoch: "2026-01-01T00:00:00Z" },
   attitude: { reference: "lvlh", yaw_deg: 0.0, pitch_deg: 0.0, roll_deg: 0.0, rate_rad_s: [0.0, 0.0, 0.0] },
-  environment: { gravity: "point_mass", gravity_gradient: true, third_bodies: [], drag: null, srp: null, magnetic: null, update_s: 1.0, eop: null },
+  environment: { gravity: "point_mass", gravity_gradient: true, third_bodies: [], drag: null, srp: null, magnetic: null, update_s: null, eop: null },
   model: { attitude: "nonlinear" },
   integrator: { method: "dop853", rtol: 1e-10, step_s: null, max_step_s: null },
   control: null,

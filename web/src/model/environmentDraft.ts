@@ -72,7 +72,7 @@ export const DEFAULT_ENVIRONMENT: EnvironmentDraft = {
   surfaceSpecular: "0.1",
   surfaceDiffuse: "0.2",
   panels: [],
-  update: "1",
+  update: "",
   forces: false,
 };
 
@@ -191,7 +191,8 @@ export function applyEnvironment(d: EnvironmentDraft, s: Json): void {
     put(env, "srp", srp, null);
     const magnetic = d.magnetic ? { ...(env.magnetic ?? {}), model: "igrf", residual_dipole_A_m2: vecNum(d.dipole) } : null;
     put(env, "magnetic", magnetic, null);
-    put(env, "update_s", num(d.update), 1);
+    // blank: the scenario's automatic interval (null)
+    put(env, "update_s", d.update.trim() === "" ? null : num(d.update), null);
   });
   section(s, "spacecraft", (sc) => {
     const surface = { cd: num(d.surfaceCd), specular: num(d.surfaceSpecular), diffuse: num(d.surfaceDiffuse) };

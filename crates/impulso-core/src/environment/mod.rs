@@ -4,6 +4,7 @@
 
 pub mod atmosphere;
 pub mod earth_orientation;
+pub mod facet_set;
 pub mod geodetic;
 pub mod gravity_field;
 pub mod lagrange;

@@ -28,12 +28,23 @@ pub fn shadow_conical(r_sat: &Vector3<f64>, r_sun: &Vector3<f64>) -> f64 {
     if d_earth <= R_EARTH {
         return 0.0;
     }
-    let a = (R_SUN / d_sun).asin();
-    let b = (R_EARTH / d_earth).asin();
-    // the angle between the Sun's and the Earth's centres, seen from the vehicle
-    let c = (-r_sat.dot(&to_sun) / (d_sun * d_earth))
-        .clamp(-1.0, 1.0)
-        .acos();
+    // cos c, c the angle between the Sun's and the Earth's centres seen from the vehicle
+    let cos_c = (-r_sat.dot(&to_sun) / (d_sun * d_earth)).clamp(-1.0, 1.0);
+    // Away from the penumbra (all but seconds of an orbit) the answer is 0 or 1, decided on
+    // cosines without the three inverse sines: c ≥ a + b ⟺ cos c ≤ cos(a + b), c ≤ b − a ⟺
+    // cos c ≥ cos(b − a), both angles in [0, π].
+    let (sin_a, sin_b) = (R_SUN / d_sun, R_EARTH / d_earth);
+    let (cos_a, cos_b) = ((1.0 - sin_a * sin_a).sqrt(), (1.0 - sin_b * sin_b).sqrt());
+    // A margin of 1e-12 leaves the cases within rounding of an edge to the angles below.
+    if cos_c < cos_a * cos_b - sin_a * sin_b - 1e-12 {
+        return 1.0;
+    }
+    if sin_b > sin_a && cos_c > cos_a * cos_b + sin_a * sin_b + 1e-12 {
+        return 0.0;
+    }
+    let a = sin_a.asin();
+    let b = sin_b.asin();
+    let c = cos_c.acos();
     if c >= a + b {
         1.0
     } else if c <= b - a {
@@ -129,6 +140,61 @@ mod tests {
         let f = shadow_conical(&Vector3::new(-r, 0.0, 0.0), &SUN);
         let (a, b) = ((R_SUN / (AU + r)).asin(), (R_EARTH / r).asin());
         assert!((f - (1.0 - b * b / (a * a))).abs() < 1e-15 && f > 0.0 && f < 1.0);
+    }
+
+    /// The cosine test that skips the inverse sines decides exactly as the angles do: over
+    /// points crowding both cones' edges (within ±2 km of them) and far from them, at LEO to
+    /// beyond the umbra's apex, the fraction equals the one classified on a, b and c.
+    #[test]
+    fn the_cosine_shortcut_classifies_as_the_angles_do() {
+        let by_angles = |r: &Vector3<f64>, r_sun: &Vector3<f64>| {
+            let to_sun = r_sun - r;
+            let (d_sun, d_earth) = (to_sun.norm(), r.norm());
+            let a = (R_SUN / d_sun).asin();
+            let b = (R_EARTH / d_earth).asin();
+            let c = (-r.dot(&to_sun) / (d_sun * d_earth))
+                .clamp(-1.0, 1.0)
+                .acos();
+            if c >= a + b {
+                1.0
+            } else if c <= b - a {
+                0.0
+            } else if c <= a - b {
+                1.0 - (b * b) / (a * a)
+            } else {
+                1.0 - disc_overlap(a, b, c) / (std::f64::consts::PI * a * a)
+            }
+        };
+        let (mut n, mut edges) = (0, 0);
+        for along in [-6.9e6, -7.2e6, -4.2e7, -1.2e9, -3e9, 2e6] {
+            // the two cones' radii at this distance behind the Earth, m
+            let d = AU - along;
+            let umbra = R_EARTH + along.abs() * (R_EARTH - R_SUN) / d;
+            let penumbra = R_EARTH + along.abs() * (R_EARTH + R_SUN) / d;
+            for k in -400..=400 {
+                for edge in [umbra, penumbra, 0.5 * R_EARTH, 3.0 * R_EARTH] {
+                    let rho = edge + k as f64 * 5.0;
+                    if rho < 0.0 {
+                        continue;
+                    }
+                    let r = Vector3::new(along, rho * 0.6, rho * 0.8);
+                    if r.norm() <= R_EARTH {
+                        continue;
+                    }
+                    let (fast, slow) = (shadow_conical(&r, &SUN), by_angles(&r, &SUN));
+                    assert!(
+                        (fast - slow).abs() < 1e-12,
+                        "{along} {rho}: {fast} vs {slow}"
+                    );
+                    n += 1;
+                    edges += usize::from(slow > 0.0 && slow < 1.0);
+                }
+            }
+        }
+        assert!(
+            n > 10_000 && edges > 500,
+            "{n} points, {edges} in the penumbra"
+        );
     }
 
     /// The umbra and penumbra are cones tangent to both spheres: the umbra's half-angle is
