@@ -23,8 +23,8 @@ pub trait Inertia: Copy {
 #[derive(Debug, Clone, Copy)]
 pub struct Diagonal {
     /// `((Iz − Iy)/Ix, (Ix − Iz)/Iy, (Iy − Ix)/Iz)`.
-    ratio: [f64; 3],
-    inv: [f64; 3],
+    pub(crate) ratio: [f64; 3],
+    pub(crate) inv: [f64; 3],
 }
 
 impl Diagonal {

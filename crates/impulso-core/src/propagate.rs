@@ -101,8 +101,8 @@ fn chosen_times(given: &[f64], duration: f64) -> Vec<f64> {
 
 /// The output table, progress and cancel: what the propagation shows its caller, behind the
 /// integrator's wake time so that the step loop holds none of it.
-struct Recorder<'c, 'a> {
-    table: Table,
+pub(crate) struct Recorder<'c, 'a> {
+    pub(crate) table: Table,
     times: Vec<f64>,
     next: usize,
     mu: f64,
@@ -120,7 +120,11 @@ struct Recorder<'c, 'a> {
 }
 
 impl<'c, 'a> Recorder<'c, 'a> {
-    fn new(p: &Problem, ctl: &'c mut Control<'a>, env: Option<&'c Environment>) -> Result<Self> {
+    pub(crate) fn new(
+        p: &Problem,
+        ctl: &'c mut Control<'a>,
+        env: Option<&'c Environment>,
+    ) -> Result<Self> {
         let times = match &p.output_times {
             Some(given) => chosen_times(given, p.duration),
             None => output_times(p.duration, p.output_step),
@@ -183,6 +187,11 @@ impl<'c, 'a> Recorder<'c, 'a> {
         }
     }
 
+    /// The time of the next row (infinity when all are out).
+    pub(crate) fn next_row(&self) -> f64 {
+        self.times.get(self.next).copied().unwrap_or(f64::INFINITY)
+    }
+
     /// The next time anything is due: a row or a progress report.
     fn wake_at(&self) -> f64 {
         let row = self.times.get(self.next).copied().unwrap_or(f64::INFINITY);
@@ -190,7 +199,7 @@ impl<'c, 'a> Recorder<'c, 'a> {
     }
 
     /// Rows exactly at a segment's start belong to its thruster state.
-    fn rows_at_start(&mut self, seg: &Segment, sample: impl Fn() -> Sample) {
+    pub(crate) fn rows_at_start(&mut self, seg: &Segment, sample: impl Fn() -> Sample) {
         while self.next < self.times.len() && self.times[self.next] <= seg.t0 {
             let s = sample();
             self.push(self.times[self.next], &s, seg.mask);
@@ -199,7 +208,7 @@ impl<'c, 'a> Recorder<'c, 'a> {
     }
 
     /// An observed step: its rows, the cancel flag, progress; returns the next wake time.
-    fn observe<const N: usize>(
+    pub(crate) fn observe<const N: usize>(
         &mut self,
         step: &DenseStep<N>,
         seg: &Segment,
@@ -236,7 +245,7 @@ impl<'c, 'a> Recorder<'c, 'a> {
         Ok(self.wake_at())
     }
 
-    fn check_cancel(&self, t: f64) -> Result<()> {
+    pub(crate) fn check_cancel(&self, t: f64) -> Result<()> {
         match self.ctl.cancel {
             Some(flag) if flag.load(Ordering::Relaxed) => Err(Error::Cancelled { t }),
             _ => Ok(()),
@@ -266,7 +275,7 @@ fn rtol_of(p: &Problem) -> f64 {
     }
 }
 
-fn thrusters_of(p: &Problem) -> Vec<Thruster> {
+pub(crate) fn thrusters_of(p: &Problem) -> Vec<Thruster> {
     let com_b = Vector3::from(p.com_b);
     p.thrusters
         .iter()
@@ -361,9 +370,24 @@ fn with_gradient<G: Gravity, I: Inertia, P: Reported>(
     inertia: I,
     env: P,
 ) -> Result<Output> {
+    let body = body_of(p, gravity, inertia, env);
+    if p.gravity_gradient {
+        run_coupled::<G, I, P, true>(p, body, ctl)
+    } else {
+        run_coupled::<G, I, P, false>(p, body, ctl)
+    }
+}
+
+/// The reference model's body for a problem: its field, inertia and environment, its checks.
+pub(crate) fn body_of<G: Gravity, I: Inertia, P: Perturbations>(
+    p: &Problem,
+    gravity: G,
+    inertia: I,
+    env: P,
+) -> Body<G, I, P> {
     let r0 = Vector3::from(p.r_eci);
     let min_radius = p.body.radius + p.min_altitude;
-    let body = Body {
+    Body {
         gravity,
         inertia,
         env,
@@ -372,12 +396,21 @@ fn with_gradient<G: Gravity, I: Inertia, P: Reported>(
         min_radius_sq: min_radius * min_radius,
         body_radius: p.body.radius,
         omega_floor: Vector3::from(p.v_eci).norm() / r0.norm(),
-    };
-    if p.gravity_gradient {
-        run_coupled::<G, I, P, true>(p, body, ctl)
-    } else {
-        run_coupled::<G, I, P, false>(p, body, ctl)
     }
+}
+
+/// The reference model's initial state (18 components: the quaternion normalised, the mass, no Δv).
+pub(crate) fn initial_state(p: &Problem) -> [f64; N_BURN] {
+    let mut y = [0.0; N_BURN];
+    y[0..3].copy_from_slice(&p.r_eci);
+    y[3..6].copy_from_slice(&p.v_eci);
+    let qn = p.q_eci_from_b.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for k in 0..4 {
+        y[6 + k] = p.q_eci_from_b[k] / qn;
+    }
+    y[10..13].copy_from_slice(&p.omega_b);
+    y[13] = p.mass;
+    y
 }
 
 /// One propagation of the reference model: both systems' integrators, the full state, and what
@@ -413,15 +446,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool>
         env: Option<&'c Environment>,
     ) -> Result<Self> {
         let rtol = rtol_of(p);
-        let mut y = [0.0; N_BURN];
-        y[0..3].copy_from_slice(&p.r_eci);
-        y[3..6].copy_from_slice(&p.v_eci);
-        let qn = p.q_eci_from_b.iter().map(|x| x * x).sum::<f64>().sqrt();
-        for k in 0..4 {
-            y[6 + k] = p.q_eci_from_b[k] / qn;
-        }
-        y[10..13].copy_from_slice(&p.omega_b);
-        y[13] = p.mass;
+        let y = initial_state(p);
         let rec = Recorder::new(p, ctl, env)?;
         let wake = Wake::at(rec.wake_at());
         Ok(Coupled {

@@ -29,6 +29,7 @@ mod tableau;
 
 pub use dense::DenseStep;
 pub use engine::POLL_STEPS;
+pub(crate) use rk4::shown_step;
 
 use crate::error::{Error, Result};
 use crate::spec::Method;

@@ -186,3 +186,32 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
     }
     result
 }
+
+/// One rk4 step that a caller took itself (the batch's lanes, `crate::batch`), shown to `with`
+/// as [`run`] shows its steps: `f0` and `f1` are the slopes at its ends, the dense output the
+/// same cubic Hermite.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn shown_step<const N: usize, R>(
+    sys: &dyn OdeSystem<N>,
+    t0: f64,
+    t1: f64,
+    y0: &[f64; N],
+    y1: &[f64; N],
+    f0: &[f64; N],
+    f1: &[f64; N],
+    with: impl FnOnce(&DenseStep<N>) -> R,
+) -> R {
+    let cache = std::cell::RefCell::new(super::dense::DenseCache::new());
+    with(&DenseStep {
+        t0,
+        t1,
+        y0,
+        y1,
+        f0,
+        f1,
+        k: &[],
+        tab: &RK4,
+        sys,
+        cache: &cache,
+    })
+}
