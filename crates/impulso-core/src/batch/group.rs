@@ -12,7 +12,7 @@ use crate::propagate::{Control, Output};
 use crate::spec::Problem;
 
 use super::lane::{FieldOf, Lane, Next};
-use super::lanes::{advance, Params, Stages, State, LANES};
+use super::lanes::{advance, Params, State, LANES};
 
 /// Where a group's results go: `(index in the group, result)`, once per problem.
 pub type Done<'d> = dyn FnMut(usize, Result<Output>) + 'd;
@@ -38,7 +38,6 @@ struct Group<'p, 'c, 'a, G: FieldOf, const GG: bool> {
     y: State,
     /// The state before the last step, for rows inside it.
     y_prev: State,
-    st: Stages,
     lanes: [Option<Lane<'p, 'c, 'a, G, GG>>; LANES],
 }
 
@@ -77,15 +76,13 @@ impl<'p, 'c, 'a, G: FieldOf, const GG: bool> Group<'p, 'c, 'a, G, GG> {
                 return;
             }
             let mut ok = [true; LANES];
-            let Group {
-                par, y, y_prev, st, ..
-            } = self;
+            let Group { par, y, y_prev, .. } = self;
             if self.lanes.iter().flatten().any(|lane| lane.row_in(run)) {
-                advance::<G, GG>(firing, par, y, st, run as usize - 1, &mut ok);
+                advance::<G, GG>(firing, par, y, run as usize - 1, &mut ok);
                 *y_prev = *y;
-                advance::<G, GG>(firing, par, y, st, 1, &mut ok);
+                advance::<G, GG>(firing, par, y, 1, &mut ok);
             } else {
-                advance::<G, GG>(firing, par, y, st, run as usize, &mut ok);
+                advance::<G, GG>(firing, par, y, run as usize, &mut ok);
             }
             for l in 0..LANES {
                 let Some(lane) = self.lanes[l].as_mut() else {
@@ -150,7 +147,6 @@ pub fn run<G: FieldOf, const GG: bool>(
         par: Params::idle(),
         y: [[0.0; LANES]; N_BURN],
         y_prev: [[0.0; LANES]; N_BURN],
-        st: Stages::new(),
         lanes: std::array::from_fn(|_| None),
     };
     for l in 0..LANES {

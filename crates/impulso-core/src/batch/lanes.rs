@@ -207,91 +207,63 @@ impl<G: LaneGravity, const GG: bool> LaneSystem<N_BURN> for Firing<G, GG> {
     }
 }
 
-/// Stage buffers of one step of the eight lanes.
-pub struct Stages {
-    k1: State,
-    k2: State,
-    k3: State,
-    k4: State,
-    tmp: State,
+/// A lane's step sizes, as `rk4::run` has them.
+#[derive(Clone, Copy)]
+struct Step {
+    h: f64,
+    half: f64,
+    sixth: f64,
+    third: f64,
 }
 
-impl Stages {
-    pub fn new() -> Self {
-        let z = [[0.0; LANES]; N_BURN];
-        Stages {
-            k1: z,
-            k2: z,
-            k3: z,
-            k4: z,
-            tmp: z,
-        }
-    }
-}
-
-/// `dy = f(y)` in every lane. The systems are autonomous (no ramps, no environment), so the
-/// time passed is immaterial (the ramps' `rate · (t − t_ref)` is `0 · t = +0` at any t ≥ 0).
+/// One RK4 step of one lane's state: `rk4::step`'s arithmetic, the new state corrected
+/// (`post_step`); whether it is finite and in the model's domain, as the scalar path tests it.
+/// The systems are autonomous here (no ramps, no environment), so the time passed is immaterial
+/// (the ramps' `rate · (t − t_ref)` is `0 · t = +0` at any t ≥ 0).
 #[inline(always)]
-fn rhs<S: LaneSystem<N>, const N: usize>(par: &Params, y: &State, dy: &mut State) {
-    for l in 0..LANES {
-        let sys = S::at(par, l);
-        let yl: [f64; N] = std::array::from_fn(|n| y[n][l]);
-        let mut d = [0.0; N];
-        sys.rhs(0.0, &yl, &mut d);
-        for n in 0..N {
-            dy[n][l] = d[n];
-        }
-    }
-}
-
-/// `out = y + c k` in every lane.
-#[inline(always)]
-fn stage_argument<const N: usize>(out: &mut State, y: &State, c: &Lanes, k: &State) {
+fn rk4_step<S: OdeSystem<N>, const N: usize>(sys: &S, y: &mut [f64; N], c: Step) -> bool {
+    let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
+        ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
+    sys.rhs(0.0, y, &mut k1);
     for n in 0..N {
-        for l in 0..LANES {
-            out[n][l] = y[n][l] + c[l] * k[n][l];
-        }
+        tmp[n] = y[n] + c.half * k1[n];
     }
+    sys.rhs(0.0, &tmp, &mut k2);
+    for n in 0..N {
+        tmp[n] = y[n] + c.half * k2[n];
+    }
+    sys.rhs(0.0, &tmp, &mut k3);
+    for n in 0..N {
+        tmp[n] = y[n] + c.h * k3[n];
+    }
+    sys.rhs(0.0, &tmp, &mut k4);
+    for n in 0..N {
+        y[n] += c.sixth * (k1[n] + k4[n]) + c.third * (k2[n] + k3[n]);
+    }
+    sys.post_step(0.0, y);
+    y.iter().fold(true, |ok, v| ok & v.is_finite()) & sys.admissible(y)
 }
 
-/// One RK4 step of every lane (`rk4::step`'s arithmetic, the step size per lane), the new
-/// state corrected (`post_step`) and tested as the scalar path tests it; `ok[l]` turns false
-/// on a lane whose state is non-finite or below its minimum radius.
+/// One step of every lane; `ok[l]` turns false on a lane whose state left the domain. The
+/// whole step is the body of one loop over the lanes, which the loop vectoriser widens: a
+/// loop over the lanes per stage combination would be unrolled first (eight short
+/// iterations) and then vectorised across the components, with gathers.
 #[inline(always)]
-fn step<S: LaneSystem<N>, const N: usize>(
-    par: &Params,
-    y: &mut State,
-    st: &mut Stages,
-    ok: &mut [bool; LANES],
-) {
-    let Stages {
-        k1,
-        k2,
-        k3,
-        k4,
-        tmp,
-    } = st;
-    rhs::<S, N>(par, y, k1);
-    stage_argument::<N>(tmp, y, &par.half, k1);
-    rhs::<S, N>(par, tmp, k2);
-    stage_argument::<N>(tmp, y, &par.half, k2);
-    rhs::<S, N>(par, tmp, k3);
-    stage_argument::<N>(tmp, y, &par.h, k3);
-    rhs::<S, N>(par, tmp, k4);
-    for n in 0..N {
-        for l in 0..LANES {
-            y[n][l] += par.sixth[l] * (k1[n][l] + k4[n][l]) + par.third[l] * (k2[n][l] + k3[n][l]);
-        }
-    }
+fn step<S: LaneSystem<N>, const N: usize>(par: &Params, y: &mut State, ok: &mut [bool; LANES]) {
     for l in 0..LANES {
         let sys = S::at(par, l);
         let mut yl: [f64; N] = std::array::from_fn(|n| y[n][l]);
-        sys.post_step(0.0, &mut yl);
+        let c = Step {
+            h: par.h[l],
+            half: par.half[l],
+            sixth: par.sixth[l],
+            third: par.third[l],
+        };
+        let good = rk4_step(&sys, &mut yl, c);
         for n in 0..N {
             y[n][l] = yl[n];
         }
-        let finite = yl.iter().fold(true, |ok, v| ok & v.is_finite());
-        ok[l] &= finite & sys.admissible(&yl);
+        ok[l] &= good;
     }
 }
 
@@ -300,17 +272,16 @@ fn steps_of<G: LaneGravity, const GG: bool>(
     firing: bool,
     par: &Params,
     y: &mut State,
-    st: &mut Stages,
     count: usize,
     ok: &mut [bool; LANES],
 ) {
     if firing {
         for _ in 0..count {
-            step::<Firing<G, GG>, N_BURN>(par, y, st, ok);
+            step::<Firing<G, GG>, N_BURN>(par, y, ok);
         }
     } else {
         for _ in 0..count {
-            step::<Coasting<G, GG>, N_COAST>(par, y, st, ok);
+            step::<Coasting<G, GG>, N_COAST>(par, y, ok);
         }
     }
 }
@@ -328,11 +299,10 @@ macro_rules! steps_for {
             firing: bool,
             par: &Params,
             y: &mut State,
-            st: &mut Stages,
             count: usize,
             ok: &mut [bool; LANES],
         ) {
-            steps_of::<G, GG>(firing, par, y, st, count, ok)
+            steps_of::<G, GG>(firing, par, y, count, ok)
         }
     };
 }
@@ -348,7 +318,6 @@ pub fn advance<G: LaneGravity, const GG: bool>(
     firing: bool,
     par: &Params,
     y: &mut State,
-    st: &mut Stages,
     count: usize,
     ok: &mut [bool; LANES],
 ) {
@@ -356,12 +325,12 @@ pub fn advance<G: LaneGravity, const GG: bool>(
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the processor has AVX-512F (just detected).
-            return unsafe { steps_avx512::<G, GG>(firing, par, y, st, count, ok) };
+            return unsafe { steps_avx512::<G, GG>(firing, par, y, count, ok) };
         }
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2 (just detected).
-            return unsafe { steps_avx2::<G, GG>(firing, par, y, st, count, ok) };
+            return unsafe { steps_avx2::<G, GG>(firing, par, y, count, ok) };
         }
     }
-    steps_of::<G, GG>(firing, par, y, st, count, ok)
+    steps_of::<G, GG>(firing, par, y, count, ok)
 }

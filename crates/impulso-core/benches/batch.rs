@@ -1,0 +1,172 @@
+//! The batch (issue 11): 1024 copies of the day scenario (benches/README.md) shortened to one
+//! orbit (5 677 s, 56 770 RK4 steps of 0.1 s), final row only as a campaign asks, in one
+//! `propagate_many` call. Prints ns per satellite-step on one thread (thread CPU time: a pool of
+//! one, whose thread does all the work) and on two (wall time), the scalar path beside them
+//! (each problem through `propagate`, one thread), and satellite 0's final position.
+//! `cargo bench -p impulso-core --bench batch`; `IMPULSO_BENCH_RUNS` (default 3) runs each,
+//! best kept; `IMPULSO_BENCH_SATELLITES` (default 1024). `benches/batch_vs_c.py` runs it beside
+//! the C batch loop of `benches/batch_loop.c`.
+
+use std::time::Instant;
+
+use impulso_core::batch::propagate_many;
+use impulso_core::constants::{MU_EARTH, R_EARTH};
+use impulso_core::frames::{dcm_eci_from_b, Reference};
+use impulso_core::spec::{AttitudeModel, CentralBody, FiringSpec, IntegratorSpec, Method, Problem};
+use impulso_core::{attitude, elements, propagate, thrusters::cube8, Control, Output};
+
+/// One orbit at 500 km is 5 676.98 s; a whole number of 0.1 s steps keeps the C loop's
+/// phase counter on the same grid.
+const DURATION: f64 = 5677.0;
+const STEP: f64 = 0.1;
+
+/// CPU time of the calling thread, s.
+fn thread_cpu_time() -> f64 {
+    let mut ts = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `ts` is a valid timespec to write into; the clock id is a constant of the platform.
+    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    ts.tv_sec as f64 + 1e-9 * ts.tv_nsec as f64
+}
+
+/// The day scenario (benches/day.rs) over one orbit, asked for its final row.
+fn orbit_problem() -> Problem {
+    let (m, x, y, z) = (4.0, 0.1, 0.1, 0.34);
+    let (r, v) = elements::to_state(
+        MU_EARTH,
+        R_EARTH + 500e3,
+        0.0,
+        51.6f64.to_radians(),
+        0.0,
+        0.0,
+        0.0,
+    )
+    .unwrap();
+    let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
+    let mut firings = Vec::new();
+    let mut t = 0.0;
+    while t < DURATION {
+        for (thruster, start) in [(0, t), (5, t), (1, t + 60.0), (4, t + 60.0)] {
+            firings.push(FiringSpec {
+                thruster,
+                start,
+                end: start + 0.5,
+            });
+        }
+        t += 600.0;
+    }
+    Problem {
+        duration: DURATION,
+        output_step: DURATION,
+        body: CentralBody::default(),
+        zonal_degree: 2,
+        gravity_gradient: true,
+        mass: m,
+        inertia_b: [
+            [m / 12.0 * (y * y + z * z), 0.0, 0.0],
+            [0.0, m / 12.0 * (x * x + z * z), 0.0],
+            [0.0, 0.0, m / 12.0 * (x * x + y * y)],
+        ],
+        inertia_scales_with_mass: true,
+        com_b: [0.0; 3],
+        thrusters: cube8([x, y, z], 0.01, None),
+        firings,
+        r_eci: r.into(),
+        v_eci: v.into(),
+        q_eci_from_b: attitude::quat_to_array(&q),
+        omega_b: [0.0; 3],
+        model: AttitudeModel::Nonlinear,
+        integrator: IntegratorSpec {
+            method: Method::Rk4,
+            step: Some(STEP),
+            rtol: 0.0,
+            max_step: None,
+            max_steps: 50_000_000,
+        },
+        min_altitude: 0.0,
+        control: None,
+        failures: vec![],
+        valves: Default::default(),
+        earth_orientation: None,
+        output_times: Some(vec![DURATION]),
+        environment: None,
+        end_at_reentry: false,
+    }
+}
+
+fn pool(threads: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool")
+}
+
+fn final_position(out: &Output) -> [f64; 3] {
+    let last = |c: &str| *out.table.column(c).unwrap().last().unwrap();
+    [last("x_m"), last("y_m"), last("z_m")]
+}
+
+/// All outputs at the same final state (the copies are identical) and equal to `reference`.
+fn check(outs: &[Result<Output, impulso_core::Error>], reference: [f64; 3]) -> [f64; 3] {
+    for (k, o) in outs.iter().enumerate() {
+        let r = final_position(o.as_ref().expect("the orbit runs"));
+        assert_eq!(r, reference, "satellite {k} differs from the scalar path");
+    }
+    reference
+}
+
+fn main() {
+    let env = |name: &str, default: usize| {
+        std::env::var(name)
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(default)
+    };
+    let runs = env("IMPULSO_BENCH_RUNS", 3);
+    let sats = env("IMPULSO_BENCH_SATELLITES", 1024);
+    let p = orbit_problem();
+    let problems = vec![p.clone(); sats];
+    let scalar = propagate(&p, &mut Control::default()).expect("the orbit runs");
+    let steps = scalar.stats.steps;
+    let reference = final_position(&scalar);
+    let per = |s: f64, n: usize| s * 1e9 / (n as f64 * steps as f64);
+
+    let one = pool(1);
+    let two = pool(2);
+    let (mut cpu1, mut wall2, mut cpu_scalar) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    // The scalar path on a quarter of the satellites (it is the slow one).
+    let some = &problems[..(sats / 4).max(1)];
+    for _ in 0..runs {
+        let (t, outs) = one.install(|| {
+            let c0 = thread_cpu_time();
+            let outs = propagate_many(&problems, None, &|_| {});
+            (thread_cpu_time() - c0, outs)
+        });
+        check(&outs, reference);
+        cpu1 = cpu1.min(t);
+        let (t, outs) = two.install(|| {
+            let w0 = Instant::now();
+            let outs = propagate_many(&problems, None, &|_| {});
+            (w0.elapsed().as_secs_f64(), outs)
+        });
+        check(&outs, reference);
+        wall2 = wall2.min(t);
+        let c0 = thread_cpu_time();
+        for q in some {
+            let out = propagate(q, &mut Control::default()).expect("the orbit runs");
+            assert_eq!(final_position(&out), reference);
+        }
+        cpu_scalar = cpu_scalar.min(thread_cpu_time() - c0);
+    }
+    let [x, y, z] = reference;
+    println!(
+        "batch/day-orbit satellites {sats}  steps {steps}  best of {runs}:  1 thread {:.2} ns/satellite-step (thread CPU time, {:.3} s)  2 threads {:.2} ns/satellite-step (wall, {:.3} s)  scalar path {:.2} ns/satellite-step (thread CPU time)  final r_eci {x:.6} {y:.6} {z:.6} m",
+        per(cpu1, sats),
+        cpu1,
+        per(wall2, sats),
+        wall2,
+        per(cpu_scalar, some.len()),
+    );
+}
