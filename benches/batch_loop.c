@@ -169,7 +169,7 @@ int main(int argc, char **argv) {
     int runs = argc > 1 ? atoi(argv[1]) : 3, threads = argc > 2 ? atoi(argv[2]) : 2;
     Block *blocks = aligned_alloc(64, sizeof(Block) * BLOCKS);
     if (!blocks) return 1;
-    double one = INFINITY, many = INFINITY;
+    double one = INFINITY, many = INFINITY, many_cpu = INFINITY;
     for (int k = 0; k < runs; k++) {
         start(blocks);
         double a = seconds(CLOCK_THREAD_CPUTIME_ID);
@@ -178,15 +178,21 @@ int main(int argc, char **argv) {
         if (t < one) one = t;
         start(blocks);
         a = seconds(CLOCK_MONOTONIC);
+        double c = seconds(CLOCK_PROCESS_CPUTIME_ID);
 #pragma omp parallel for schedule(static) num_threads(threads)
         for (int b = 0; b < BLOCKS; b++) run_block(&blocks[b]);
         t = seconds(CLOCK_MONOTONIC) - a;
+        c = seconds(CLOCK_PROCESS_CPUTIME_ID) - c;
         if (t < many) many = t;
+        if (c < many_cpu) many_cpu = c;
     }
     const double per = 1e9 / ((double)SATS * STEPS);
+    /* The threads' CPU time beside the wall time: on a shared machine the wall time is what the
+     * cores were free for, the CPU time what the loop cost them. */
     printf("C batch loop (block %d): %d satellites x %ld RK4 steps, best of %d: 1 thread %.2f ns/satellite-step (thread CPU time), "
-           "%d threads %.2f ns/satellite-step (wall), final r_eci %.6f %.6f %.6f m\n",
-           BLOCK, SATS, STEPS, runs, one * per, threads, many * per, blocks[0].y[0][0], blocks[0].y[1][0], blocks[0].y[2][0]);
+           "%d threads %.2f ns/satellite-step (wall; CPU time of the threads %.2f), final r_eci %.6f %.6f %.6f m\n",
+           BLOCK, SATS, STEPS, runs, one * per, threads, many * per, many_cpu * per, blocks[0].y[0][0], blocks[0].y[1][0],
+           blocks[0].y[2][0]);
     free(blocks);
     return 0;
 }

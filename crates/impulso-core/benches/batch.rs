@@ -1,7 +1,8 @@
 //! The batch (issue 11): 1024 copies of the day scenario (benches/README.md) shortened to one
 //! orbit (5 677 s, 56 770 RK4 steps of 0.1 s), final row only as a campaign asks, in one
 //! `propagate_many` call. Prints ns per satellite-step on one thread (thread CPU time: a pool of
-//! one, whose thread does all the work) and on two (wall time), the scalar path beside them
+//! one, whose thread does all the work) and on two (wall time, and the threads' CPU time:
+//! on a shared machine the wall time is what the cores were free for), the scalar path beside them
 //! (each problem through `propagate`, one thread), and satellite 0's final position.
 //! `cargo bench -p impulso-core --bench batch`; `IMPULSO_BENCH_RUNS` (default 3) runs each,
 //! best kept; `IMPULSO_BENCH_SATELLITES` (default 1024). `benches/batch_vs_c.py` runs it beside
@@ -20,15 +21,19 @@ use impulso_core::{attitude, elements, propagate, thrusters::cube8, Control, Out
 const DURATION: f64 = 5677.0;
 const STEP: f64 = 0.1;
 
-/// CPU time of the calling thread, s.
-fn thread_cpu_time() -> f64 {
+/// CPU time of a clock (the calling thread's, the process's), s.
+fn cpu_time(clock: libc::clockid_t) -> f64 {
     let mut ts = libc::timespec {
         tv_sec: 0,
         tv_nsec: 0,
     };
-    // SAFETY: `ts` is a valid timespec to write into; the clock id is a constant of the platform.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) };
+    // SAFETY: `ts` is a valid timespec to write into; the clock ids are constants of the platform.
+    unsafe { libc::clock_gettime(clock, &mut ts) };
     ts.tv_sec as f64 + 1e-9 * ts.tv_nsec as f64
+}
+
+fn thread_cpu_time() -> f64 {
+    cpu_time(libc::CLOCK_THREAD_CPUTIME_ID)
 }
 
 /// The day scenario (benches/day.rs) over one orbit, asked for its final row.
@@ -135,7 +140,8 @@ fn main() {
 
     let one = pool(1);
     let two = pool(2);
-    let (mut cpu1, mut wall2, mut cpu_scalar) = (f64::INFINITY, f64::INFINITY, f64::INFINITY);
+    let (mut cpu1, mut wall2, mut cpu2, mut cpu_scalar) =
+        (f64::INFINITY, f64::INFINITY, f64::INFINITY, f64::INFINITY);
     // The scalar path on a quarter of the satellites (it is the slow one).
     let some = &problems[..(sats / 4).max(1)];
     for _ in 0..runs {
@@ -146,13 +152,15 @@ fn main() {
         });
         check(&outs, reference);
         cpu1 = cpu1.min(t);
-        let (t, outs) = two.install(|| {
-            let w0 = Instant::now();
+        let (t, c, outs) = two.install(|| {
+            let (w0, c0) = (Instant::now(), cpu_time(libc::CLOCK_PROCESS_CPUTIME_ID));
             let outs = propagate_many(&problems, None, &|_| {});
-            (w0.elapsed().as_secs_f64(), outs)
+            let c = cpu_time(libc::CLOCK_PROCESS_CPUTIME_ID) - c0;
+            (w0.elapsed().as_secs_f64(), c, outs)
         });
         check(&outs, reference);
         wall2 = wall2.min(t);
+        cpu2 = cpu2.min(c);
         let c0 = thread_cpu_time();
         for q in some {
             let out = propagate(q, &mut Control::default()).expect("the orbit runs");
@@ -162,11 +170,12 @@ fn main() {
     }
     let [x, y, z] = reference;
     println!(
-        "batch/day-orbit satellites {sats}  steps {steps}  best of {runs}:  1 thread {:.2} ns/satellite-step (thread CPU time, {:.3} s)  2 threads {:.2} ns/satellite-step (wall, {:.3} s)  scalar path {:.2} ns/satellite-step (thread CPU time)  final r_eci {x:.6} {y:.6} {z:.6} m",
+        "batch/day-orbit satellites {sats}  steps {steps}  best of {runs}:  1 thread {:.2} ns/satellite-step (thread CPU time, {:.3} s)  2 threads {:.2} ns/satellite-step (wall, {:.3} s; CPU time of the threads {:.2})  scalar path {:.2} ns/satellite-step (thread CPU time)  final r_eci {x:.6} {y:.6} {z:.6} m",
         per(cpu1, sats),
         cpu1,
         per(wall2, sats),
         wall2,
+        per(cpu2, sats),
         per(cpu_scalar, some.len()),
     );
 }
