@@ -8,7 +8,8 @@
 //! on the lane's state, which the compiler's loop vectoriser turns into vector code across the
 //! lanes (SLP, which packs within one lane, stays off: `.cargo/config.toml`). The same source
 //! in the same order, with no fused multiply-adds in either, gives each lane the scalar path's
-//! numbers to the last bit. The RK4 step is `integrators/rk4.rs`'s, with a step size per lane.
+//! numbers to the last bit. The RK4 step is `integrators/rk4.rs`'s arithmetic, with a step size
+//! per lane, and a lane's whole step is the body of the loop over the lanes (see [`step`]).
 
 use nalgebra::Vector3;
 
