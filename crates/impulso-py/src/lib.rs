@@ -6,6 +6,7 @@ mod allocation;
 mod convert;
 mod errors;
 mod fields;
+mod patches;
 mod surroundings;
 
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -126,6 +127,31 @@ fn propagate_many<'py>(
         .iter()
         .map(|s| parse(s))
         .collect::<PyResult<Vec<_>>>()?;
+    run_many(py, &problems, progress, cancel)
+}
+
+/// `propagate_many` of the problems `base_json` with row k of `values` (a 2-D float array)
+/// written at the JSON `pointers` of the base (`/omega_b/0`): one problem per row, parsed once.
+#[pyfunction]
+#[pyo3(signature = (base_json, pointers, values, progress=None, cancel=None))]
+fn propagate_patched<'py>(
+    py: Python<'py>,
+    base_json: &str,
+    pointers: Vec<String>,
+    values: numpy::PyReadonlyArray2<'py, f64>,
+    progress: Option<Py<PyAny>>,
+    cancel: Option<PyRef<'py, CancelToken>>,
+) -> PyResult<Bound<'py, PyList>> {
+    let problems = patches::patched(base_json, &pointers, &values)?;
+    run_many(py, &problems, progress, cancel)
+}
+
+fn run_many<'py>(
+    py: Python<'py>,
+    problems: &[Problem],
+    progress: Option<Py<PyAny>>,
+    cancel: Option<PyRef<'py, CancelToken>>,
+) -> PyResult<Bound<'py, PyList>> {
     let flag = cancel.map(|c| c.flag.clone()).unwrap_or_default();
     let error = Mutex::new(None);
     let total = problems.len().max(1) as f64;
@@ -136,7 +162,7 @@ fn propagate_many<'py>(
             error: &error,
         };
         let on_done = |n: usize| reporter.report(n as f64 / total);
-        batch::propagate_many(&problems, Some(&flag), &on_done)
+        batch::propagate_many(problems, Some(&flag), &on_done)
     });
     if let Some(e) = error.into_inner().unwrap_or_else(|p| p.into_inner()) {
         return Err(e);
@@ -340,6 +366,7 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<allocation::Allocator>()?;
     m.add_function(wrap_pyfunction!(propagate, m)?)?;
     m.add_function(wrap_pyfunction!(propagate_many, m)?)?;
+    m.add_function(wrap_pyfunction!(propagate_patched, m)?)?;
     m.add_function(wrap_pyfunction!(keplerian_to_state, m)?)?;
     m.add_function(wrap_pyfunction!(state_to_elements, m)?)?;
     m.add_function(wrap_pyfunction!(mean_semi_major_axis, m)?)?;

@@ -13,10 +13,12 @@ import math
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
 import pyarrow as pa
 
 from impulso.campaign import figures as fig
 from impulso.campaign.dispersions import Dispersions, Target
+from impulso.campaign.patches import Patches
 from impulso.campaign.plan import Plan, build_plan
 from impulso.errors import ScenarioError
 from impulso.scenario import Scenario
@@ -40,12 +42,29 @@ class CampaignSpec:
     def target(self) -> Target:
         return Target.model_validate_json(self.target_json)
 
+    def patches(self) -> Patches | None:
+        return _patches(self)
+
+    def problem_json(self) -> str:
+        """The base's problem as the patches' samples start from."""
+        return _problem_json(self)
+
 
 @lru_cache(maxsize=8)
 def _plan(spec: CampaignSpec) -> Plan:
     s = Scenario.model_validate_json(spec.scenario_json)
     d = Dispersions.model_validate_json(spec.dispersions_json)
     return build_plan(s, d, samples=spec.samples, seed=spec.seed)
+
+
+@lru_cache(maxsize=8)
+def _patches(spec: CampaignSpec) -> Patches | None:
+    return Patches.of(spec.plan())
+
+
+@lru_cache(maxsize=8)
+def _problem_json(spec: CampaignSpec) -> str:
+    return json.dumps(_for_campaign(spec.patches().problem.copy(), spec.plan()), separators=(",", ":"))
 
 
 def schema(plan: Plan) -> pa.Schema:
@@ -58,44 +77,70 @@ def schema(plan: Plan) -> pa.Schema:
 
 
 def run_chunk(spec: CampaignSpec, start: int, stop: int) -> pa.Table:
-    """Samples start..stop-1 of the campaign."""
+    """Samples start..stop-1 of the campaign: those `Patches` accepts as patches of the base's
+    problem in one call of the core, the others realised, validated and compiled each."""
     from impulso.native import core
 
     plan = spec.plan()
     target = spec.target()
     has_control = plan.scenario.control is not None
-    times = fig.output_times(plan.collect)
     sch = schema(plan)
-    rows: list[dict] = []
+    n = stop - start
+    names = list(plan.columns())
+    values: dict[str, list] = {c: [_missing(sch.field(c).type)] * n for c in names}
+    status, error = [OK] * n, [None] * n
+    outs: list = [None] * n
+    ks = np.arange(start, stop)
+    fast = spec.patches()
+    accepted = np.zeros(n, bool)
+    if fast is not None:
+        drawn, accepted, rows = fast.realise(ks)
+        for j, c in enumerate(names):
+            values[c] = drawn[:, j].tolist()
+        if len(rows):
+            done = core().propagate_patched(spec.problem_json(), fast.pointers, rows)
+            for i, out in zip(np.flatnonzero(accepted).tolist(), done):
+                outs[i] = out
     problems: list[str] = []
-    pending: list[dict] = []
-    for k in range(start, stop):
-        row: dict = {"sample": k, "status": OK, "error": None}
+    pending: list[int] = []
+    for i in np.flatnonzero(~accepted).tolist():
         try:
-            values, s = plan.scenario_of(k)
-            row.update(values)
-            problem = s.compile()
-            if times:
-                problem["output_times"] = times
-            else:  # one row, at the end: the figures need no series
-                problem["output_step"] = problem["duration"]
-            problems.append(json.dumps(problem, separators=(",", ":")))
-            pending.append(row)
+            realised, s = plan.scenario_of(start + i)
+            problems.append(json.dumps(_for_campaign(s.compile(), plan), separators=(",", ":")))
+            pending.append(i)
         except ScenarioError as e:
-            row.update(plan.realise(k)[0])
-            row.update(status=INVALID, error="; ".join(str(i) for i in e.issues))
-        rows.append(row)
-    outs = core().propagate_many(problems) if problems else []
-    for row, out in zip(pending, outs):
+            realised = plan.realise(start + i)[0]
+            status[i], error[i] = INVALID, "; ".join(str(x) for x in e.issues)
+        for c, v in realised.items():
+            values[c][i] = v
+    for i, out in zip(pending, core().propagate_many(problems) if problems else []):
+        outs[i] = out
+    figures = {f: [math.nan] * n for f in fig.names(has_control, plan.collect)}
+    for i, out in enumerate(outs):
+        if out is None:
+            continue
         if isinstance(out, BaseException):
-            row.update(status=FAILED, error=f"{type(out).__name__}: {out}")
-        else:
-            try:
-                row.update(fig.figures(out[0], out[1], target, plan.collect, has_control))
-            except (ValueError, KeyError, ArithmeticError) as e:
-                row.update(status=FAILED, error=f"figures: {type(e).__name__}: {e}")
-    columns = {f.name: [r.get(f.name, _missing(f.type)) for r in rows] for f in sch}
+            status[i], error[i] = FAILED, f"{type(out).__name__}: {out}"
+            continue
+        try:
+            got = fig.figures(out[0], out[1], target, plan.collect, has_control)
+        except (ValueError, KeyError, ArithmeticError) as e:
+            status[i], error[i] = FAILED, f"figures: {type(e).__name__}: {e}"
+            continue
+        for f, x in got.items():
+            figures[f][i] = x
+    columns = {"sample": ks, **values, **figures, "status": status, "error": error}
     return pa.table(columns, schema=sch)
+
+
+def _for_campaign(problem: dict, plan: Plan) -> dict:
+    """The rows a campaign needs: at the collect times and the end (the figures need no series)."""
+    times = fig.output_times(plan.collect)
+    if times:
+        problem["output_times"] = times
+    else:
+        problem["output_step"] = problem["duration"]
+    return problem
 
 
 def _missing(kind: pa.DataType):
