@@ -20,6 +20,9 @@ FINAL = (
     "a_m", "e", "i_deg", "apogee_altitude_m", "perigee_altitude_m", "altitude_m", "speed_m_s",
 )  # fmt: skip
 CONTROL = ("pulses", "on_time_s", "last_attitude_error_deg")
+# The final row's columns the figures read (a run returns some thirty).
+_READ = ("x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "qw", "qx", "qy", "qz", "wx_rad_s", "wy_rad_s", "wz_rad_s",
+         "roll_deg", "pitch_deg", "yaw_deg", "mass_kg", "a_m", "e", "i_deg", "altitude_m", "speed_m_s")  # fmt: skip
 
 
 def collected_name(column: str, t: float) -> str:
@@ -53,7 +56,7 @@ def attitude_error_deg(q: list[float], r: list[float], v: list[float], target) -
 def figures(columns: dict, stats: dict, target, collect, has_control: bool) -> dict[str, float]:
     from impulso.native import core
 
-    last = {c: float(v[-1]) for c, v in columns.items()}
+    last = {c: float(columns[c][-1]) for c in _READ}
     r = [last["x_m"], last["y_m"], last["z_m"]]
     v = [last["vx_m_s"], last["vy_m_s"], last["vz_m_s"]]
     q = [last["qw"], last["qx"], last["qy"], last["qz"]]

@@ -126,11 +126,17 @@ class Plan:
     def check_draws(self, n: int = MAX_CHECK_DRAWS) -> tuple[int, int, dict[str, int]]:
         """(invalid, checked, count by first error) over the first min(n, samples) samples:
         what fraction of the campaign's draws are scenarios that cannot run."""
+        from impulso.campaign.patches import Patches
+
         checked = min(n, self.samples)
         step = max(1, self.samples // checked)
         reasons: dict[str, int] = {}
         bad = 0
-        for k in range(0, step * checked, step):
+        ks = np.arange(0, step * checked, step)
+        fast = Patches.of(self)
+        if fast is not None:  # the samples it accepts are valid: only the others need the full check
+            ks = ks[~fast.realise(ks)[1]]
+        for k in ks.tolist():
             try:
                 self.scenario_of(k)
             except ScenarioError as e:

@@ -10,6 +10,7 @@ import numpy as np
 import pyarrow as pa
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 from impulso.campaign import figures as fig
 from impulso.campaign.plan import Plan
@@ -76,7 +77,7 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
         # One polygon per histogram (stepfilled), not a patch per bin.
         ax.hist(x[np.isfinite(x)], bins=min(50, max(5, int(np.sqrt(ok.sum())))), color="#3b6ea5", histtype="stepfilled")
         ax.set_title(n, fontsize=9)
-        ax.tick_params(labelsize=7)
+        _few_ticks(ax, 7)
     shown = np.flatnonzero(ok)[:MAX_SCATTER_POINTS]
     for i, n in enumerate(scatter_figs):
         for j, c in enumerate(scatter_paths):
@@ -84,12 +85,21 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
             ax.plot(varied[c][shown], figs[n][shown], ".", markersize=2, alpha=0.5, color="#a53b3b", rasterized=True)
             ax.set_xlabel(c, fontsize=7)
             ax.set_ylabel(n, fontsize=7)
-            ax.tick_params(labelsize=6)
+            _few_ticks(ax, 6)
     ax = figure.add_subplot(grid[rows - 1, :])
     ax.axis("off")
     ax.text(0.0, 1.0, _listing(summary), va="top", ha="left", family="monospace", fontsize=8, transform=ax.transAxes)
-    figure.savefig(path, format="png")
+    # Light compression: the level-6 default took a tenth of the drawing for a few % of the size.
+    figure.savefig(path, format="png", pil_kwargs={"compress_level": 1})
     return Path(path)
+
+
+def _few_ticks(ax, size: int) -> None:
+    """Three or four ticks an axis: each tick is five artists, and their making was most of the
+    report's time."""
+    ax.xaxis.set_major_locator(MaxNLocator(3))
+    ax.yaxis.set_major_locator(MaxNLocator(3))
+    ax.tick_params(labelsize=size)
 
 
 def _listing(summary: dict) -> str:

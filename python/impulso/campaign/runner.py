@@ -191,19 +191,28 @@ def run_campaign(
     from another thread (a server's cancel), stops it as a Ctrl-C does: KeyboardInterrupt, within
     50 ms, the cluster's futures cancelled and the chunks saved kept. `connect_timeout_s`: how
     long to try the scheduler (or the local cluster's) before an OSError."""
-    from distributed import Client, as_completed
-
     started = time.perf_counter()
     out_dir = Path(out_dir)
     plan = build_plan(scenario, dispersions, samples=samples, seed=seed)
     _check_dir(out_dir, resume)
     spec = make_spec(scenario, dispersions, plan)
     total = plan.samples
+    # Without a cluster named, samples that are patches run on threads here (threads.py);
+    # the others, Python-bound, on a LocalCluster of processes.
+    on_threads = client is None and scheduler is None and spec.patches() is not None
+    if on_threads:
+        from impulso.campaign.threads import AsCompleted as as_completed
+    else:
+        from distributed import Client, as_completed
     with deferred_interrupt() as interrupted:  # from the cluster's start to its close
         if cancel is not None:
             interrupted = _Either(interrupted, cancel)
         own_cluster = own_client = None
-        if client is None:
+        if on_threads:
+            from impulso.campaign.threads import ThreadClient
+
+            client = own_client = ThreadClient(workers or os.cpu_count() or 1)
+        elif client is None:
             own_cluster = None if scheduler else local_cluster(workers)
             client = own_client = Client(scheduler or own_cluster, timeout=f"{connect_timeout_s}s")
         try:
