@@ -65,9 +65,8 @@ def mc(
 ) -> None:
     """Run dispersed copies of a scenario on dask; write the samples, their statistics and a report."""
     from impulso.campaign import build_plan, load_dispersions
+    from impulso.campaign.patches import Patches
     from impulso.extras import require
-
-    require("campaign")  # dask: say what to install before reading anything
 
     for flag, value, lo in (("--samples", samples, 1), ("--seed", seed, 0), ("--workers", workers, 1), ("--chunk-size", chunk_size, 1)):
         if value is not None and value < lo:
@@ -81,6 +80,8 @@ def mc(
     s = load_scenario(scenario)
     d = load_dispersions(dispersions)
     plan = build_plan(s, d, samples=samples, seed=seed)
+    if scheduler is not None or (show is None and Patches.of(plan) is None):
+        require("campaign")  # dask (patches run on threads here without it): say so before any work
     if show is not None:
         if not 0 <= show < plan.samples:
             raise fail(f"--sample: must be from 0 to {plan.samples - 1} (the campaign's samples; got {show})", BAD_INPUT)
