@@ -149,14 +149,21 @@ def _done_chunks(out_dir: Path, ranges: list[tuple[int, int]]) -> set[tuple[int,
     return done
 
 
-def local_cluster(workers: int | None = None):
-    """A LocalCluster of one single-threaded process per core; each process's core batch runs on
-    one thread, so the processes, not threads, share out the machine."""
+def local_cluster(workers: int | None = None, threads: bool = False):
+    """A LocalCluster sized to the machine. Samples that are patches (patches.py) spend most of
+    their time in the core's batch, which releases the GIL: they run on one worker of `workers`
+    threads inside this process, with no worker process to start. The others, Python-bound, on
+    one single-threaded process per core; each process's core batch runs on one thread, so the
+    processes, not threads, share out the machine."""
     import logging
 
     from distributed import LocalCluster
 
     n = workers or os.cpu_count() or 1
+    if threads:
+        return LocalCluster(
+            n_workers=1, threads_per_worker=n, processes=False, dashboard_address=":0", silence_logs=logging.ERROR
+        )
     return LocalCluster(
         n_workers=n,
         threads_per_worker=1,
@@ -197,23 +204,16 @@ def run_campaign(
     _check_dir(out_dir, resume)
     spec = make_spec(scenario, dispersions, plan)
     total = plan.samples
-    # Without a cluster named, samples that are patches run on threads here (threads.py);
-    # the others, Python-bound, on a LocalCluster of processes.
+    # Without a cluster named, samples that are patches run on a LocalCluster of threads in this
+    # process; the others, Python-bound, on a LocalCluster of processes (`local_cluster`).
     on_threads = client is None and scheduler is None and spec.patches() is not None
-    if on_threads:
-        from impulso.campaign.threads import AsCompleted as as_completed
-    else:
-        from distributed import Client, as_completed
+    from distributed import Client, as_completed
     with deferred_interrupt() as interrupted:  # from the cluster's start to its close
         if cancel is not None:
             interrupted = _Either(interrupted, cancel)
         own_cluster = own_client = None
-        if on_threads:
-            from impulso.campaign.threads import ThreadClient
-
-            client = own_client = ThreadClient(workers or os.cpu_count() or 1)
-        elif client is None:
-            own_cluster = None if scheduler else local_cluster(workers)
+        if client is None:
+            own_cluster = None if scheduler else local_cluster(workers, threads=on_threads)
             client = own_client = Client(scheduler or own_cluster, timeout=f"{connect_timeout_s}s")
         try:
             threads = max(1, sum(client.nthreads().values()))

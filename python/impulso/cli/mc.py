@@ -80,8 +80,8 @@ def mc(
     s = load_scenario(scenario)
     d = load_dispersions(dispersions)
     plan = build_plan(s, d, samples=samples, seed=seed)
-    if scheduler is not None or (show is None and Patches.of(plan) is None):
-        require("campaign")  # dask (patches run on threads here without it): say so before any work
+    if show is None:
+        require("campaign")  # dask: say so before any work
     if show is not None:
         if not 0 <= show < plan.samples:
             raise fail(f"--sample: must be from 0 to {plan.samples - 1} (the campaign's samples; got {show})", BAD_INPUT)
