@@ -102,6 +102,7 @@ bench: build
 	$(BIN)/python benches/day_memory.py
 	$(BIN)/python benches/sil_roundtrip.py
 	$(BIN)/python benches/control_cases.py
+	$(BIN)/python benches/batch_vs_c.py
 	$(BIN)/python benches/campaign.py
 	$(MAKE) -C web build
 	$(BIN)/python benches/web_click_to_result.py
