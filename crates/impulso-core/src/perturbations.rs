@@ -20,7 +20,7 @@
 //! Where the knots do not reach a stage (the first steps, a step longer than the tier's
 //! spacing, `update` = 0) it is evaluated exactly at the stage's own state.
 
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
@@ -322,6 +322,8 @@ pub struct Environment {
     tt0_centuries: f64,
     force_columns: bool,
     update: f64,
+    /// The last accepted state's time (the interval of the steps, for `reads_after`).
+    last_accepted: Cell<f64>,
     field_tier: RefCell<SlowTerms<FIELD>>,
     slower: RefCell<SlowTerms<SLOWER>>,
     step: RefCell<SlowTerms<STEP>>,
@@ -431,6 +433,7 @@ impl Environment {
             tt0_centuries,
             force_columns: spec.force_columns,
             update: spec.update,
+            last_accepted: Cell::new(0.0),
             field_tier: RefCell::new(SlowTerms::new(spec.update)),
             slower: RefCell::new(SlowTerms::new(SLOWER_EVERY * spec.update)),
             // A step longer than the spacing reads exact loads: extrapolated over a whole 1 s
@@ -817,6 +820,7 @@ impl Environment {
     fn knots(
         &self,
         t: f64,
+        interval: f64,
         r: &Vector3<f64>,
         v: &Vector3<f64>,
         q: &[f64; 4],
@@ -824,17 +828,23 @@ impl Environment {
         inv_mass: f64,
         inv_k: f64,
     ) {
-        if self.has_field_tier() && self.field_tier.borrow().wants(t) {
+        // Each tier takes a knot only where its knots can be read (`reads_after`): under an
+        // adaptive integrator's long steps the stages are evaluated exactly anyway.
+        let field = &self.field_tier;
+        if self.has_field_tier() && field.borrow().wants(t) && field.borrow().reads_after(interval)
+        {
             let a = self.field_exact(t, r);
-            self.field_tier.borrow_mut().push(t, a);
+            field.borrow_mut().push(t, a);
         }
-        if self.slower.borrow().wants(t) {
+        if self.slower.borrow().wants(t) && self.slower.borrow().reads_after(interval) {
             let b = self.slower_exact(t, r);
             self.slower.borrow_mut().push(t, b);
         }
-        let k = self.loads_beyond_j2(t, r, v, q, inv_mass, inv_k);
-        let spacing = (self.update / STEP_FRACTION).min(STEP_ANGLE / w.norm());
-        self.step.borrow_mut().push_spaced(t, k, spacing);
+        if self.step.borrow().reads_after(interval) {
+            let k = self.loads_beyond_j2(t, r, v, q, inv_mass, inv_k);
+            let spacing = (self.update / STEP_FRACTION).min(STEP_ANGLE / w.norm());
+            self.step.borrow_mut().push_spaced(t, k, spacing);
+        }
     }
 }
 
@@ -874,8 +884,9 @@ impl Perturbations for &Environment {
         inv_mass: f64,
         inv_k: f64,
     ) {
+        let interval = t - self.last_accepted.replace(t);
         if self.step.borrow().wants(t) {
-            self.knots(t, r, v, q, w, inv_mass, inv_k);
+            self.knots(t, interval, r, v, q, w, inv_mass, inv_k);
         }
     }
 }

@@ -58,6 +58,14 @@ impl<const M: usize> SlowTerms<M> {
         s
     }
 
+    /// Whether knots taken at accepted steps `interval` s apart can be read at all: steps longer
+    /// than the longest reach (an adaptive integrator's) leave them unread, so they are not
+    /// worth taking.
+    #[inline(always)]
+    pub fn reads_after(&self, interval: f64) -> bool {
+        interval <= 1.25 * self.longest
+    }
+
     /// A knot, the next one `spacing` s (at most the first spacing) after it.
     pub fn push_spaced(&mut self, t: f64, value: [f64; M], spacing: f64) {
         let interval = if self.held > 0 {
@@ -74,7 +82,7 @@ impl<const M: usize> SlowTerms<M> {
         SlowTerms {
             spacing,
             reach,
-            longest: reach,
+            longest: spacing.max(reach / 1.25),
             times: [f64::NAN; 3],
             values: [[0.0; M]; 3],
             inv_denominators: [0.0; 3],
