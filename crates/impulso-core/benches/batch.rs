@@ -11,10 +11,12 @@
 use std::time::Instant;
 
 use impulso_core::batch::propagate_many;
-use impulso_core::constants::{MU_EARTH, R_EARTH};
-use impulso_core::frames::{dcm_eci_from_b, Reference};
-use impulso_core::spec::{AttitudeModel, CentralBody, FiringSpec, IntegratorSpec, Method, Problem};
-use impulso_core::{attitude, elements, propagate, thrusters::cube8, Control, Output};
+use impulso_core::spec::{Method, Problem};
+use impulso_core::{propagate, Control, Output};
+
+#[path = "common/day_problem.rs"]
+mod day_problem;
+use day_problem::day_problem;
 
 /// One orbit at 500 km is 5 676.98 s; a whole number of 0.1 s steps keeps the C loop's
 /// phase counter on the same grid.
@@ -38,67 +40,11 @@ fn thread_cpu_time() -> f64 {
 
 /// The day scenario (benches/day.rs) over one orbit, asked for its final row.
 fn orbit_problem() -> Problem {
-    let (m, x, y, z) = (4.0, 0.1, 0.1, 0.34);
-    let (r, v) = elements::to_state(
-        MU_EARTH,
-        R_EARTH + 500e3,
-        0.0,
-        51.6f64.to_radians(),
-        0.0,
-        0.0,
-        0.0,
-    )
-    .unwrap();
-    let q = attitude::quat_from_dcm(&dcm_eci_from_b(Reference::Lvlh, &r, &v, 0.0, 0.0, 0.0));
-    let mut firings = Vec::new();
-    let mut t = 0.0;
-    while t < DURATION {
-        for (thruster, start) in [(0, t), (5, t), (1, t + 60.0), (4, t + 60.0)] {
-            firings.push(FiringSpec {
-                thruster,
-                start,
-                end: start + 0.5,
-            });
-        }
-        t += 600.0;
-    }
-    Problem {
-        duration: DURATION,
-        output_step: DURATION,
-        body: CentralBody::default(),
-        zonal_degree: 2,
-        gravity_gradient: true,
-        mass: m,
-        inertia_b: [
-            [m / 12.0 * (y * y + z * z), 0.0, 0.0],
-            [0.0, m / 12.0 * (x * x + z * z), 0.0],
-            [0.0, 0.0, m / 12.0 * (x * x + y * y)],
-        ],
-        inertia_scales_with_mass: true,
-        com_b: [0.0; 3],
-        thrusters: cube8([x, y, z], 0.01, None),
-        firings,
-        r_eci: r.into(),
-        v_eci: v.into(),
-        q_eci_from_b: attitude::quat_to_array(&q),
-        omega_b: [0.0; 3],
-        model: AttitudeModel::Nonlinear,
-        integrator: IntegratorSpec {
-            method: Method::Rk4,
-            step: Some(STEP),
-            rtol: 0.0,
-            max_step: None,
-            max_steps: 50_000_000,
-        },
-        min_altitude: 0.0,
-        control: None,
-        failures: vec![],
-        valves: Default::default(),
-        earth_orientation: None,
-        output_times: Some(vec![DURATION]),
-        environment: None,
-        end_at_reentry: false,
-    }
+    let mut p = day_problem(Method::Rk4, DURATION);
+    assert_eq!(p.integrator.step, Some(STEP));
+    p.output_step = DURATION;
+    p.output_times = Some(vec![DURATION]);
+    p
 }
 
 fn pool(threads: usize) -> rayon::ThreadPool {
