@@ -113,13 +113,24 @@ def _raw_client(port: int, answer):
         (lambda seq, _: wire.command(seq + 5, [0.0] * 8), "before it was sent"),
         (lambda seq, _: b"\0" * 12, "not an impulso SIL message"),
         (lambda seq, _: None, "no COMMAND within 0.2 s"),
+        # A partial frame, the socket kept open: the rest is waited for within timeout_s.
+        (lambda seq, _: wire.command(seq, [0.0] * 8)[:6], "sent 6 bytes of a message and not the rest within 0.2 s"),
+        (lambda seq, _: wire.command(seq, [0.0] * 8)[: wire.HEADER.size + 20], "sent 32 bytes of a message"),
+        # Protocol errors are named as such, not as a silence.
+        (lambda seq, _: wire.pack(wire.COMMAND, wire.COMMAND_HEAD.pack(seq, 8, 7) + bytes(64)), "COMMAND with reserved = 7"),
+        (lambda seq, _: wire.command(seq - 1, [0.0] * 8), "COMMAND sequence 0 after 1"),
+        (lambda seq, _: wire.command(seq, [0.0] * 8) * 2, "COMMAND sequence 1 after 2"),
     ],
 )
 def test_a_misbehaving_flight_software_is_named_and_the_run_stops(answer, message):
+    import time
+
     port = free_port()
     client = serve(_raw_client, port, answer)
+    started = time.monotonic()
     with pytest.raises(ImpulsoError, match=message):
         impulso.simulate(external(BASE, port, timeout_s=0.2))
+    assert time.monotonic() - started < 5.0  # the connection, the HELLO, a few periods: no wait beyond
     client.join(5)
 
 

@@ -99,6 +99,12 @@ pub fn parse_command(payload: &[u8], on: &mut [f64]) -> Result<u64, WireError> {
     }
     let seq = u64::from_le_bytes(payload[0..8].try_into().unwrap());
     let n = u32::from_le_bytes(payload[8..12].try_into().unwrap()) as usize;
+    let reserved = u32::from_le_bytes(payload[12..16].try_into().unwrap());
+    if reserved != 0 {
+        return Err(WireError::Protocol(format!(
+            "COMMAND with reserved = {reserved} (must be 0 in version {VERSION})"
+        )));
+    }
     if n != on.len() {
         return Err(WireError::Protocol(format!(
             "a COMMAND for {n} thrusters; the vehicle has {}",
