@@ -85,7 +85,8 @@ fn main() {
             let mut seen = 0u64;
             let started = Instant::now();
             // As the propagator uses it: the observer sees the steps its wake time asks for (none
-            // here) and every POLL_STEPS-th, where a run reads its cancel flag.
+            // here) and every few, where a run reads its cancel flag (paced to the wall clock, up
+            // to every POLL_STEPS-th).
             let mut wake = Wake::at(f64::INFINITY);
             integ
                 .integrate(black_box(&sys), 0.0, &mut y, t_end, &mut wake, |step| {
@@ -95,7 +96,7 @@ fn main() {
                 })
                 .expect("the decay integrates");
             best = best.min(started.elapsed().as_secs_f64());
-            assert_eq!(seen, integ.stats().steps / u64::from(POLL_STEPS));
+            assert!(seen >= integ.stats().steps / u64::from(POLL_STEPS));
             stats = Some(integ.stats());
             y_end = y;
         }

@@ -225,6 +225,11 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_COAST
     }
 
     #[inline(always)]
+    fn turn_rate_sq(&self, y: &[f64; N_COAST]) -> f64 {
+        y[10] * y[10] + y[11] * y[11] + y[12] * y[12]
+    }
+
+    #[inline(always)]
     fn admissible(&self, y: &[f64; N_COAST]) -> bool {
         self.body.admissible(y)
     }
@@ -275,6 +280,11 @@ pub struct Burn<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> {
     pub mdot_rate: f64,
     pub thrust_sum_rate: f64,
     pub t_ref: f64,
+    /// The run's time at the system's t = 0, s: a ramp is integrated in its own time from 0
+    /// (`ramped`), which resolves it however late in the run (at 2e6 s the run's time resolves
+    /// only 2.3e-10 s, and a ramp's load sampled there is off by its rate times that); the
+    /// environment reads the run's time. 0 otherwise.
+    pub t_offset: f64,
 }
 
 impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG> {
@@ -298,15 +308,17 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG>
             mdot_rate: 0.0,
             thrust_sum_rate: 0.0,
             t_ref: 0.0,
+            t_offset: 0.0,
         }
     }
 
-    /// Loads `loads` at `t_ref` changing at `rates` per second (valves ramping).
+    /// Loads `loads` at the system's t = 0, the run's `t_offset`, changing at `rates` per second
+    /// (valves ramping): integrate it from 0.
     pub fn ramped(
         body: Body<G, I, P>,
         loads: &Loads,
         rates: &Loads,
-        t_ref: f64,
+        t_offset: f64,
         mass_now: f64,
         mass0: f64,
         scales_with_mass: bool,
@@ -316,7 +328,7 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG>
         burn.alpha_rate_b = body.inertia.solve(&rates.torque_b);
         burn.mdot_rate = rates.mdot;
         burn.thrust_sum_rate = rates.thrust_sum;
-        burn.t_ref = t_ref;
+        burn.t_offset = t_offset;
         if rates.mdot != 0.0 {
             burn.inv_mass_const = None;
         }
@@ -350,7 +362,7 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
     #[inline(always)]
     fn rhs(&self, t: f64, y: &[f64; N_BURN], dy: &mut [f64; N_BURN]) {
         let (inv_m, inv_k) = self.inverse_mass_and_k(y);
-        let (a, q_dot, w_dot) = self.body.free::<GG>(t, y, inv_m, inv_k);
+        let (a, q_dot, w_dot) = self.body.free::<GG>(t + self.t_offset, y, inv_m, inv_k);
         // Ramping valves: the loads at t (zero rates otherwise: the same numbers).
         let dt = t - self.t_ref;
         let force_b = self.force_b + self.force_rate_b * dt;
@@ -382,7 +394,12 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> OdeSystem<N_BURN>
     fn post_step(&self, t: f64, y: &mut [f64; N_BURN]) {
         normalise_quaternion(y);
         let (inv_m, inv_k) = self.inverse_mass_and_k(y);
-        self.body.accepted(t, y, inv_m, inv_k);
+        self.body.accepted(t + self.t_offset, y, inv_m, inv_k);
+    }
+
+    #[inline(always)]
+    fn turn_rate_sq(&self, y: &[f64; N_BURN]) -> f64 {
+        y[10] * y[10] + y[11] * y[11] + y[12] * y[12]
     }
 
     #[inline(always)]

@@ -215,7 +215,20 @@ impl<'c, 'a> Recorder<'c, 'a> {
         is_last: bool,
         sample: impl Fn(&[f64; N]) -> Sample,
     ) -> Result<f64> {
-        let t1 = step.t1();
+        self.observe_from(step, 0.0, step.t1(), seg, is_last, sample)
+    }
+
+    /// [`observe`](Self::observe) of a step of a system whose time 0 is the run's `origin`
+    /// (a ramp, `Coupled::piece`), ending at the run's time `t1`.
+    pub(crate) fn observe_from<const N: usize>(
+        &mut self,
+        step: &DenseStep<N>,
+        origin: f64,
+        t1: f64,
+        seg: &Segment,
+        is_last: bool,
+        sample: impl Fn(&[f64; N]) -> Sample,
+    ) -> Result<f64> {
         let mut scratch = [0.0; N];
         // A row on the segment end waits for the next segment (whose thruster state it has),
         // except at the very end of the run.
@@ -227,7 +240,7 @@ impl<'c, 'a> Recorder<'c, 'a> {
             let s = if t == t1 {
                 sample(step.y1())
             } else {
-                step.eval(t, &mut scratch);
+                step.eval(t - origin, &mut scratch);
                 sample(&scratch)
             };
             self.push(t, &s, seg.mask);
@@ -529,7 +542,6 @@ impl<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool>
             body,
             burn_int,
             h,
-            wake,
             rec,
             y,
             ..
@@ -545,9 +557,20 @@ impl<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool>
         );
         rec.rows_at_start(&seg, || sys.sample(y));
         burn_int.set_next_step(*h);
-        burn_int.integrate(&sys, a, y, b, wake, |step| {
-            rec.observe(step, &seg, is_last, |y| sys.sample(y))
-        })?;
+        // In the ramp's own time, from 0 (coupled.rs, `Burn::t_offset`), every step shown: a
+        // stretch of ramp takes few steps.
+        let len = b - a;
+        let mut every = Wake::at(f64::NEG_INFINITY);
+        let seen_fast = burn_int.stats().fast_turn.is_some();
+        let result = burn_int.integrate(&sys, 0.0, y, len, &mut every, |step| {
+            let t1 = if step.t1() == len { b } else { a + step.t1() };
+            rec.observe_from(step, a, t1, &seg, is_last, |y| sys.sample(y))
+                .map(|_| f64::NEG_INFINITY)
+        });
+        if !seen_fast {
+            burn_int.offset_fast_turn(a);
+        }
+        result.map_err(|e| later_by(e, a))?;
         *h = burn_int.next_step();
         Ok(())
     }
@@ -605,11 +628,7 @@ impl<'c, 'a, G: Gravity, I: Inertia, P: Perturbations, const GG: bool>
         Ok(Output {
             table: self.rec.table,
             method: self.p.integrator.method,
-            stats: Stats {
-                steps: c.steps + b.steps,
-                rejected: c.rejected + b.rejected,
-                evaluations: c.evaluations + b.evaluations,
-            },
+            stats: c.merged(&b),
             wall_time: started.elapsed().as_secs_f64(),
             delta_v: y[17],
             delta_v_eci: Vector3::new(y[14], y[15], y[16]),
@@ -663,6 +682,22 @@ fn run_coupled<G: Gravity, I: Inertia, P: Reported, const GG: bool>(
     }
 }
 
+/// An error of a system integrated in its own time, whose 0 is the run's `origin`, in the
+/// run's time (a cancel is stamped with the run's time already, by the recorder).
+fn later_by(e: Error, origin: f64) -> Error {
+    match e {
+        Error::IntegrationFailed { t, reason } => Error::IntegrationFailed {
+            t: origin + t,
+            reason,
+        },
+        Error::Reentry { t, altitude } => Error::Reentry {
+            t: origin + t,
+            altitude,
+        },
+        other => other,
+    }
+}
+
 /// Adds `torque_b dt` and `force_b dt` to what the thrusters gave.
 fn give(given: &mut [f64; 6], torque_b: &Vector3<f64>, force_b: &Vector3<f64>, dt: f64) {
     for k in 0..3 {
@@ -680,7 +715,18 @@ fn controlled<G: Gravity, I: Inertia, P: Reported, const GG: bool>(
 ) -> Result<()> {
     let p = run.p;
     let period = controller.period();
-    let periods = ((p.duration / period) - 1e-9).ceil().max(1.0) as u64;
+    let periods = ((p.duration / period) - 1e-9).ceil().max(1.0);
+    // Each period takes a step at least: more periods than steps allowed is a runaway already.
+    if !(periods <= p.integrator.max_steps as f64) {
+        return Err(Error::IntegrationFailed {
+            t: 0.0,
+            reason: format!(
+                "runaway step count: {periods:.3e} control periods, more than the {} steps allowed",
+                p.integrator.max_steps
+            ),
+        });
+    }
+    let periods = periods as u64;
     let inertia0 = Matrix3::from(p.inertia_b).transpose();
     let mut edges: Vec<f64> = Vec::with_capacity(p.thrusters.len() + 8);
     let mut on_until: Vec<f64> = vec![0.0; p.thrusters.len()];
@@ -703,6 +749,8 @@ fn controlled<G: Gravity, I: Inertia, P: Reported, const GG: bool>(
     let mut given: Vec<[f64; 6]> = Vec::with_capacity(periods as usize);
     for k in 0..periods {
         let t0 = k as f64 * period;
+        // A law's tick may cost more than the steps between the integrator's own checks.
+        run.rec.check_cancel(t0)?;
         let t1 = if k + 1 == periods {
             p.duration
         } else {

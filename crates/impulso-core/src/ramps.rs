@@ -7,6 +7,13 @@
 //! in time: the run is cut there, and each piece is integrated with loads that vary linearly
 //! (coupled.rs, `Burn`), so the delivered impulse stays exact under any integrator. A pulse of
 //! length D ≥ ramp_up delivers F (D − ramp_up/2 + ramp_down/2).
+//!
+//! Time is a double: at t a stretch shorter than 8 ε t (ε the machine epsilon) is below what
+//! `t + stretch` resolves (the segments' edges are merged at the same width, thrusters.rs). A
+//! ramp is therefore 0 or at least [`shortest_ramp`] of the run (refused otherwise, naming the
+//! bound), and a throttle whose remaining ramp falls below that width reaches its end at once:
+//! every stretch but a segment's last completes a ramp, so a segment takes at most 2n + 1
+//! stretches for n valves, however the edges round.
 
 use serde::{Deserialize, Serialize};
 
@@ -23,14 +30,36 @@ pub struct ValveSpec {
     pub ramp_down: f64,
 }
 
+/// The shortest ramp a run of `duration` s resolves: twice the width below which a stretch is
+/// merged away at its last time (8 ε max(t, 1 s)), so that a whole ramp is always a stretch.
+pub fn shortest_ramp(duration: f64) -> f64 {
+    16.0 * f64::EPSILON * duration.abs().max(1.0)
+}
+
+/// Below this a stretch starting at `t` does not advance `t` reliably.
+fn resolution(t: f64) -> f64 {
+    8.0 * f64::EPSILON * t.abs().max(1.0)
+}
+
 impl ValveSpec {
-    pub fn validate(&self) -> Result<()> {
+    /// The ramps of a run of `duration` s: from 0 to 10 s, and 0 or at least [`shortest_ramp`].
+    pub fn validate(&self, duration: f64) -> Result<()> {
+        let shortest = shortest_ramp(duration);
         for (name, x) in [
             ("valves.ramp_up", self.ramp_up),
             ("valves.ramp_down", self.ramp_down),
         ] {
             if !(x.is_finite() && (0.0..=10.0).contains(&x)) {
                 return Err(Error::invalid(name, "must be from 0 to 10 s"));
+            }
+            if x > 0.0 && x < shortest {
+                return Err(Error::invalid(
+                    name,
+                    format!(
+                        "{x:e} s is shorter than a run of {duration} s resolves ({shortest:.3e} s, \
+                         16 ε × duration): give 0 (instant) or at least that"
+                    ),
+                ));
             }
         }
         Ok(())
@@ -68,24 +97,28 @@ impl Valves {
     ) -> Result<()> {
         let (up, down) = (self.spec.ramp_up, self.spec.ramp_down);
         let mut a = t0;
-        loop {
+        // At most 2n + 1 stretches (the module's documentation); past that, a defect of ours.
+        for _ in 0..2 * self.level.len() + 4 {
             let mut until = t1;
+            let width = resolution(a);
             for (i, (level, slope)) in self.level.iter_mut().zip(&mut self.slope).enumerate() {
                 let open = mask & (1u64 << i) != 0;
                 *slope = 0.0;
                 if open && *level < 1.0 {
-                    if up == 0.0 {
+                    let left = (1.0 - *level) * up;
+                    if left <= width {
                         *level = 1.0;
                     } else {
                         *slope = 1.0 / up;
-                        until = until.min(a + (1.0 - *level) * up);
+                        until = until.min(a + left);
                     }
                 } else if !open && *level > 0.0 {
-                    if down == 0.0 {
+                    let left = *level * down;
+                    if left <= width {
                         *level = 0.0;
                     } else {
                         *slope = -1.0 / down;
-                        until = until.min(a + *level * down);
+                        until = until.min(a + left);
                     }
                 }
             }
@@ -110,6 +143,9 @@ impl Valves {
             }
             a = b;
         }
+        Err(Error::Internal {
+            reason: format!("the valve ramps did not advance past t = {a} s"),
+        })
     }
 }
 
@@ -141,5 +177,46 @@ mod tests {
         // 0.05 s: up to 0.5, then down from 0.5 over 0.1 s
         assert!((impulse(spec, 0.05, 3.0) - (0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)).abs() < 1e-15);
         assert_eq!(impulse(ValveSpec::default(), 0.3, 1.0), 0.3);
+    }
+
+    /// Ramps a few ulps of their time long, or below one (not a valid spec: the run refuses
+    /// them, but the loop must end whatever it is given): each segment ends in at most 2n + 1
+    /// stretches, every stretch advances, and the throttles end at 0 or 1.
+    #[test]
+    fn ramps_at_or_below_the_resolution_of_their_time_end_in_few_stretches() {
+        for (t0, up, down) in [
+            (2e6, 1e-10, 1e-300),
+            (2e6, 7.1e-9, 7.3e-9),
+            (1e3, 1e-15, 2.3e-13),
+            (0.0, 1e-300, 1e-16),
+        ] {
+            let mut v = Valves::new(
+                ValveSpec {
+                    ramp_up: up,
+                    ramp_down: down,
+                },
+                3,
+            );
+            let mut t = t0;
+            for (k, mask) in [0b011u64, 0b110, 0b000, 0b101, 0b000]
+                .into_iter()
+                .enumerate()
+            {
+                let end = t0 + 0.25 * (k + 1) as f64;
+                let mut stretches = 0;
+                v.run(t, end, mask, |a, b, _, _| {
+                    stretches += 1;
+                    assert!(b > a, "{a} {b}");
+                    Ok(())
+                })
+                .unwrap();
+                assert!(
+                    stretches <= 2 * 3 + 1,
+                    "{stretches} stretches at {t0}, {up}, {down}"
+                );
+                t = end;
+            }
+            assert!(v.level.iter().all(|&l| l == 0.0), "{:?}", v.level);
+        }
     }
 }

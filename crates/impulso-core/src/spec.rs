@@ -389,7 +389,7 @@ impl Problem {
             ));
         }
         crate::failures::validate(&self.failures, self.thrusters.len())?;
-        self.valves.validate()?;
+        self.valves.validate(self.duration)?;
         if !self.valves.is_instant() && self.model != AttitudeModel::Nonlinear {
             return Err(Error::invalid(
                 "valves",

@@ -44,6 +44,17 @@ pub fn output_to_py<'py>(
     stats.set_item("impulse_N_s", out.impulse)?;
     stats.set_item("propellant_kg", out.propellant)?;
     stats.set_item("reentry_s", out.reentry)?;
+    // rk4: the first step that turned the body past a hundredth of a turn (integrators/rk4.rs).
+    match out.stats.fast_turn {
+        Some(f) => {
+            let d = PyDict::new(py);
+            d.set_item("t_s", f.t)?;
+            d.set_item("rate_rad_s", f.rate)?;
+            d.set_item("step_s", f.step)?;
+            stats.set_item("fast_turn", d)?;
+        }
+        None => stats.set_item("fast_turn", py.None())?,
+    }
     if let Some(c) = &out.control {
         let d = PyDict::new(py);
         d.set_item("pulses", c.pulses.clone())?;

@@ -12,7 +12,7 @@ use crate::propagate::{Control, Output};
 use crate::spec::Problem;
 
 use super::lane::{FieldOf, Lane, Next};
-use super::lanes::{advance, Params, State, LANES};
+use super::lanes::{advance, Params, State, Turns, LANES};
 
 /// Where a group's results go: `(index in the group, result)`, once per problem.
 pub type Done<'d> = dyn FnMut(usize, Result<Output>) + 'd;
@@ -76,18 +76,23 @@ impl<'p, 'c, 'a, G: FieldOf, const GG: bool> Group<'p, 'c, 'a, G, GG> {
                 return;
             }
             let mut ok = [true; LANES];
+            let mut turns = Turns::none();
             let Group { par, y, y_prev, .. } = self;
+            let run_n = run as usize;
             if self.lanes.iter().flatten().any(|lane| lane.row_in(run)) {
-                advance::<G, GG>(firing, par, y, run as usize - 1, &mut ok);
+                advance::<G, GG>(firing, par, y, run_n - 1, &mut ok, &mut turns, 0);
                 *y_prev = *y;
-                advance::<G, GG>(firing, par, y, 1, &mut ok);
+                advance::<G, GG>(firing, par, y, 1, &mut ok, &mut turns, run_n - 1);
             } else {
-                advance::<G, GG>(firing, par, y, run as usize, &mut ok);
+                advance::<G, GG>(firing, par, y, run_n, &mut ok, &mut turns, 0);
             }
             for l in 0..LANES {
                 let Some(lane) = self.lanes[l].as_mut() else {
                     continue;
                 };
+                if turns.first[l].is_finite() {
+                    lane.turned(turns.first[l] as u64, turns.rate_sq[l]);
+                }
                 lane.stepped(run);
                 let next = if !ok[l] {
                     Ok(Next::Fallback)

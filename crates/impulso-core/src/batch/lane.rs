@@ -17,7 +17,7 @@ use crate::error::Result;
 use crate::failures;
 use crate::gravity::{PointMass, J2};
 use crate::inertia::Diagonal;
-use crate::integrators::{shown_step, OdeSystem, Stats};
+use crate::integrators::{shown_step, FastTurn, OdeSystem, Stats};
 use crate::propagate::{body_of, initial_state, thrusters_of, Control, Output, Recorder};
 use crate::spec::Problem;
 use crate::thrusters::{segments, Loads, Segment, Thruster};
@@ -150,6 +150,18 @@ impl<'p, 'c, 'a, G: FieldOf, const GG: bool> Lane<'p, 'c, 'a, G, GG> {
 
     pub fn stepped(&mut self, run: u64) {
         self.taken += run;
+    }
+
+    /// Step `i` (from 0) of the run about to be counted turned the body past `rk4::TURN_WARN`,
+    /// with |ω|² = `rate_sq` at its end: recorded if it is the first, as `rk4::run` records it.
+    pub fn turned(&mut self, i: u64, rate_sq: f64) {
+        if self.stats.fast_turn.is_none() {
+            self.stats.fast_turn = Some(FastTurn {
+                t: self.end_of(self.taken + i + 1),
+                rate: rate_sq.sqrt(),
+                step: self.h,
+            });
+        }
     }
 
     /// The time the lane has reached.

@@ -16,7 +16,7 @@ use nalgebra::Vector3;
 use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
 use crate::gravity::{Gravity, PointMass, J2};
 use crate::inertia::Diagonal;
-use crate::integrators::OdeSystem;
+use crate::integrators::{turn_limit_sq, OdeSystem, TURN_STOP, TURN_WARN};
 
 /// Problems per group: one AVX-512 register of f64.
 pub const LANES: usize = 8;
@@ -77,6 +77,26 @@ pub struct Params {
     pub half: Lanes,
     pub sixth: Lanes,
     pub third: Lanes,
+    /// |ω|² past which a step turns the body more than `rk4::TURN_WARN` (recorded, [`Turns`])
+    /// and `rk4::TURN_STOP` (the lane leaves its problem to the scalar path, which stops).
+    pub turn_sq: Lanes,
+    pub stop_sq: Lanes,
+}
+
+/// The first step of a call to [`advance`] past the turn `rk4::TURN_WARN`, per lane: its index
+/// from the call's `base` (infinite: none), and |ω|² at its end.
+pub struct Turns {
+    pub first: Lanes,
+    pub rate_sq: Lanes,
+}
+
+impl Turns {
+    pub fn none() -> Self {
+        Turns {
+            first: [f64::INFINITY; LANES],
+            rate_sq: [0.0; LANES],
+        }
+    }
 }
 
 impl Params {
@@ -99,6 +119,8 @@ impl Params {
             half: zero,
             sixth: zero,
             third: zero,
+            turn_sq: [f64::INFINITY; LANES],
+            stop_sq: [f64::INFINITY; LANES],
         }
     }
 
@@ -154,6 +176,9 @@ impl Params {
         self.half[l] = 0.5 * h;
         self.sixth[l] = h / 6.0;
         self.third[l] = h / 3.0;
+        // As `rk4::run` has them (infinite for an idle lane's h = 0).
+        self.turn_sq[l] = turn_limit_sq(TURN_WARN, h);
+        self.stop_sq[l] = turn_limit_sq(TURN_STOP, h);
     }
 }
 
@@ -204,6 +229,7 @@ impl<G: LaneGravity, const GG: bool> LaneSystem<N_BURN> for Firing<G, GG> {
             mdot_rate: 0.0,
             thrust_sum_rate: 0.0,
             t_ref: 0.0,
+            t_offset: 0.0,
         }
     }
 }
@@ -218,11 +244,12 @@ struct Step {
 }
 
 /// One RK4 step of one lane's state: `rk4::step`'s arithmetic, the new state corrected
-/// (`post_step`); whether it is finite and in the model's domain, as the scalar path tests it.
+/// (`post_step`); whether it is finite and in the model's domain, as the scalar path tests it,
+/// and |ω|² at its end (the scalar path's turn of the step, `rk4::run`).
 /// The systems are autonomous here (no ramps, no environment), so the time passed is immaterial
 /// (the ramps' `rate · (t − t_ref)` is `0 · t = +0` at any t ≥ 0).
 #[inline(always)]
-fn rk4_step<S: OdeSystem<N>, const N: usize>(sys: &S, y: &mut [f64; N], c: Step) -> bool {
+fn rk4_step<S: OdeSystem<N>, const N: usize>(sys: &S, y: &mut [f64; N], c: Step) -> (bool, f64) {
     let (mut k1, mut k2, mut k3, mut k4, mut tmp) =
         ([0.0; N], [0.0; N], [0.0; N], [0.0; N], [0.0; N]);
     sys.rhs(0.0, y, &mut k1);
@@ -242,15 +269,23 @@ fn rk4_step<S: OdeSystem<N>, const N: usize>(sys: &S, y: &mut [f64; N], c: Step)
         y[n] += c.sixth * (k1[n] + k4[n]) + c.third * (k2[n] + k3[n]);
     }
     sys.post_step(0.0, y);
-    y.iter().fold(true, |ok, v| ok & v.is_finite()) & sys.admissible(y)
+    let good = y.iter().fold(true, |ok, v| ok & v.is_finite()) & sys.admissible(y);
+    (good, sys.turn_rate_sq(y))
 }
 
-/// One step of every lane; `ok[l]` turns false on a lane whose state left the domain. The
-/// whole step is the body of one loop over the lanes, which the loop vectoriser widens: a
-/// loop over the lanes per stage combination would be unrolled first (eight short
-/// iterations) and then vectorised across the components, with gathers.
+/// Step `i` of every lane; `ok[l]` turns false on a lane whose state left the domain or that
+/// turns past `rk4::TURN_STOP`, `turns` records the first past `rk4::TURN_WARN`. The whole step
+/// is the body of one loop over the lanes, which the loop vectoriser widens: a loop over the
+/// lanes per stage combination would be unrolled first (eight short iterations) and then
+/// vectorised across the components, with gathers.
 #[inline(always)]
-fn step<S: LaneSystem<N>, const N: usize>(par: &Params, y: &mut State, ok: &mut [bool; LANES]) {
+fn step<S: LaneSystem<N>, const N: usize>(
+    par: &Params,
+    y: &mut State,
+    ok: &mut [bool; LANES],
+    turns: &mut Turns,
+    i: f64,
+) {
     for l in 0..LANES {
         let sys = S::at(par, l);
         let mut yl: [f64; N] = std::array::from_fn(|n| y[n][l]);
@@ -260,11 +295,15 @@ fn step<S: LaneSystem<N>, const N: usize>(par: &Params, y: &mut State, ok: &mut 
             sixth: par.sixth[l],
             third: par.third[l],
         };
-        let good = rk4_step(&sys, &mut yl, c);
+        let (good, rate_sq) = rk4_step(&sys, &mut yl, c);
         for n in 0..N {
             y[n][l] = yl[n];
         }
-        ok[l] &= good;
+        ok[l] &= good & (rate_sq <= par.stop_sq[l]);
+        // Selects, not branches: the loop stays one vector body.
+        let first = (rate_sq > par.turn_sq[l]) & (turns.first[l] == f64::INFINITY);
+        turns.first[l] = if first { i } else { turns.first[l] };
+        turns.rate_sq[l] = if first { rate_sq } else { turns.rate_sq[l] };
     }
 }
 
@@ -275,14 +314,16 @@ fn steps_of<G: LaneGravity, const GG: bool>(
     y: &mut State,
     count: usize,
     ok: &mut [bool; LANES],
+    turns: &mut Turns,
+    base: usize,
 ) {
     if firing {
-        for _ in 0..count {
-            step::<Firing<G, GG>, N_BURN>(par, y, ok);
+        for i in base..base + count {
+            step::<Firing<G, GG>, N_BURN>(par, y, ok, turns, i as f64);
         }
     } else {
-        for _ in 0..count {
-            step::<Coasting<G, GG>, N_COAST>(par, y, ok);
+        for i in base..base + count {
+            step::<Coasting<G, GG>, N_COAST>(par, y, ok, turns, i as f64);
         }
     }
 }
@@ -302,8 +343,10 @@ macro_rules! steps_for {
             y: &mut State,
             count: usize,
             ok: &mut [bool; LANES],
+            turns: &mut Turns,
+            base: usize,
         ) {
-            steps_of::<G, GG>(firing, par, y, count, ok)
+            steps_of::<G, GG>(firing, par, y, count, ok, turns, base)
         }
     };
 }
@@ -313,25 +356,27 @@ steps_for!(steps_avx512, "avx512f");
 steps_for!(steps_avx2, "avx2");
 
 /// `count` steps of every lane, with the firing system if `firing` (else the coasting one), in
-/// the widest vectors the processor has. Neither build fuses multiply-adds: the numbers are the
-/// scalar path's in each.
+/// the widest vectors the processor has; `turns` counts them from `base`. Neither build fuses
+/// multiply-adds: the numbers are the scalar path's in each.
 pub fn advance<G: LaneGravity, const GG: bool>(
     firing: bool,
     par: &Params,
     y: &mut State,
     count: usize,
     ok: &mut [bool; LANES],
+    turns: &mut Turns,
+    base: usize,
 ) {
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the processor has AVX-512F (just detected).
-            return unsafe { steps_avx512::<G, GG>(firing, par, y, count, ok) };
+            return unsafe { steps_avx512::<G, GG>(firing, par, y, count, ok, turns, base) };
         }
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2 (just detected).
-            return unsafe { steps_avx2::<G, GG>(firing, par, y, count, ok) };
+            return unsafe { steps_avx2::<G, GG>(firing, par, y, count, ok, turns, base) };
         }
     }
-    steps_of::<G, GG>(firing, par, y, count, ok)
+    steps_of::<G, GG>(firing, par, y, count, ok, turns, base)
 }

@@ -362,3 +362,40 @@ fn cancel_stops_the_lanes() {
         .iter()
         .all(|o| matches!(o, Err(Error::Cancelled { .. }))));
 }
+
+/// Drawn problems spun up (rates of 0.3 to 1 rad/s at steps of 0.05 to 0.13 s: past a
+/// hundredth of a turn a step, some from the start, some after their pulses): the lanes record
+/// each first fast step as the scalar path does, without leaving the problem to it; a problem
+/// that turns past RK4's limit (25 rad/s at 0.13 s, 3.25 rad a step) is left to it, which stops with its error.
+#[test]
+fn lanes_record_the_turn_of_a_step_as_the_scalar_path_does() {
+    let mut d = Draws(0x5eed_f00d);
+    let mut problems: Vec<Problem> = (0..19).map(|_| drawn(&mut d)).collect();
+    for (k, p) in problems.iter_mut().enumerate() {
+        p.zonal_degree = 2;
+        p.gravity_gradient = true;
+        p.earth_orientation = None;
+        let w = [0.0, 0.3, 0.6, 1.0][k % 4];
+        p.omega_b = [w, -0.5 * w, 0.25 * w];
+        for f in &mut p.firings {
+            f.end = f.start + 4.0;
+        }
+        for t in &mut p.thrusters {
+            t.thrust = 0.2;
+        }
+    }
+    problems[7].omega_b = [25.0, 0.0, 0.0];
+    problems[7].integrator.step = Some(0.13);
+    let mine: Vec<&Problem> = problems.iter().collect();
+    let (out, fallbacks) = in_lanes(&mine, None);
+    assert_eq!(fallbacks, 1);
+    assert_same_results(&out, &mine);
+    let fast = out
+        .iter()
+        .filter(|o| matches!(o, Ok(o) if o.stats.fast_turn.is_some()))
+        .count();
+    assert!(fast >= 12, "{fast} of {} record a fast turn", out.len());
+    assert!(
+        matches!(&out[7], Err(Error::IntegrationFailed { reason, .. }) if reason.contains("past RK4's limit"))
+    );
+}

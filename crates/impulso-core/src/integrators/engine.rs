@@ -197,7 +197,8 @@ fn error_norm<M: Scheme, S: OdeSystem<N>, const N: usize>(
 }
 
 /// Steps between two calls of the observer at most, whatever its wake time: the caller's cancel
-/// flag is read there, so a run of tiny steps still stops within milliseconds.
+/// flag is read there, so a run of tiny steps still stops within milliseconds (fewer when steps
+/// are costly: [`Wake`](super::Wake)).
 pub const POLL_STEPS: u32 = 4096;
 
 /// An accepted step: correct the state, check it, complete `k[s] = f(t1, y1)`, show the step to
@@ -262,7 +263,7 @@ pub(super) fn observe<F: FnMut(&DenseStep<N>) -> Result<f64>, const N: usize>(
     wake: &mut Wake,
     on_step: &mut F,
 ) -> Result<()> {
-    wake.countdown = POLL_STEPS;
+    wake.looked();
     let result = on_step(step).map(|at| wake.at = at);
     stats.evaluations += step.cache.borrow_mut().reset();
     result

@@ -29,28 +29,61 @@ mod tableau;
 
 pub use dense::DenseStep;
 pub use engine::POLL_STEPS;
-pub(crate) use rk4::shown_step;
+
+use std::time::Instant;
+pub(crate) use rk4::{shown_step, turn_limit_sq};
+pub use rk4::{TURN_STOP, TURN_WARN};
 
 use crate::error::{Error, Result};
 use crate::spec::Method;
 use engine::Workspace;
 
 /// When the caller's observer wants to see a step: at the first accepted step that ends at or
-/// after `at`, and in any case every [`POLL_STEPS`] steps (so that a cancel flag read there is
-/// read often). The observer returns the next `at`. Kept by the caller across segments and
-/// integrators.
+/// after `at`, and in any case every few steps, so that a cancel flag read there is read often:
+/// every [`FIRST_POLL`] steps at first, then as many as take about [`POLL_WALL`] of wall time
+/// (doubling while steps are cheap, up to [`POLL_STEPS`]; cut when a costly environment makes a
+/// step take milliseconds). The observer returns the next `at`. Kept by the caller across
+/// segments and integrators.
 #[derive(Debug, Clone, Copy)]
 pub struct Wake {
     pub at: f64,
     pub(crate) countdown: u32,
+    /// Steps between two looks when no row is due.
+    pub(crate) poll: u32,
+    /// When the observer last saw a step.
+    pub(crate) seen: Option<Instant>,
 }
+
+/// Steps between the first looks at the cancel flag.
+pub const FIRST_POLL: u32 = 16;
+/// The wall time between two looks the pacing aims at, s.
+pub const POLL_WALL: f64 = 0.005;
 
 impl Wake {
     pub fn at(at: f64) -> Self {
         Wake {
             at,
-            countdown: POLL_STEPS,
+            countdown: FIRST_POLL,
+            poll: FIRST_POLL,
+            seen: None,
         }
+    }
+
+    /// At an observed step: pace the next look (when this one came from the count, not from a
+    /// row) by the wall time since the last, and restart the count.
+    #[inline(never)]
+    pub(crate) fn looked(&mut self) {
+        let now = Instant::now();
+        if let (0, Some(seen)) = (self.countdown, self.seen) {
+            let dt = now.duration_since(seen).as_secs_f64();
+            if dt > 2.0 * POLL_WALL {
+                self.poll = ((f64::from(self.poll) * POLL_WALL / dt) as u32).max(1);
+            } else if dt < 0.5 * POLL_WALL {
+                self.poll = (self.poll * 2).min(POLL_STEPS);
+            }
+        }
+        self.seen = Some(now);
+        self.countdown = self.poll;
     }
 }
 
@@ -66,6 +99,14 @@ pub trait OdeSystem<const N: usize> {
     /// taken before this correction and reused as the next first stage: the mismatch is of the
     /// order of the correction, i.e. of the local error. rk4 and dop853 evaluate it after.
     fn post_step(&self, _t: f64, _y: &mut [f64; N]) {}
+
+    /// |ω|², the square of the body's rotation rate in state `y`, rad²/s² (0: the system has
+    /// no attitude). The fixed-step loop bounds the turn of a step with it (rk4.rs, "The turn
+    /// of a step"): keep it a few multiplications.
+    #[inline(always)]
+    fn turn_rate_sq(&self, _y: &[f64; N]) -> f64 {
+        0.0
+    }
 
     /// Whether an accepted state lies in the model's domain (e.g. above the surface): tested on
     /// every accepted step with the finiteness scan, so keep it a compare or two. Default: yes.
@@ -127,6 +168,34 @@ pub struct Stats {
     pub rejected: u64,
     /// Evaluations of the right-hand side (see the module documentation for the exact count).
     pub evaluations: u64,
+    /// rk4: the first step that turned the body more than [`TURN_WARN`] (None: none did).
+    pub fast_turn: Option<FastTurn>,
+}
+
+/// An rk4 step whose end turns the body faster than its step resolves well (rk4.rs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FastTurn {
+    /// The step's end, s.
+    pub t: f64,
+    /// |ω| there, rad/s.
+    pub rate: f64,
+    /// The step, s.
+    pub step: f64,
+}
+
+impl Stats {
+    /// The work of two integrators of one run together (the earlier fast turn).
+    pub fn merged(&self, other: &Stats) -> Stats {
+        Stats {
+            steps: self.steps + other.steps,
+            rejected: self.rejected + other.rejected,
+            evaluations: self.evaluations + other.evaluations,
+            fast_turn: match (self.fast_turn, other.fast_turn) {
+                (Some(a), Some(b)) => Some(if b.t < a.t { b } else { a }),
+                (a, b) => a.or(b),
+            },
+        }
+    }
 }
 
 /// Integrates segment after segment with one method, carrying the step size between them.
@@ -234,6 +303,14 @@ impl<const N: usize> Integrator<N> {
     /// Work done so far, cumulative over all segments.
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// Moves the recorded fast turn by `dt`: for a segment integrated in its own time (from 0)
+    /// whose 0 is the run's `dt`.
+    pub fn offset_fast_turn(&mut self, dt: f64) {
+        if let Some(f) = self.stats.fast_turn.as_mut() {
+            f.t += dt;
+        }
     }
 
     pub fn settings(&self) -> &Settings<N> {

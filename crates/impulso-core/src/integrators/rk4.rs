@@ -6,8 +6,23 @@
 //! segment, one multiplication and one addition per component of a stage argument, and two
 //! state buffers that take turns (step `a → b`, then `b → a`), so that no state or slope is
 //! copied between steps. What is left per step besides the four evaluations is one test of the
-//! new state (finite, in the model's domain) and integer counters; rows, progress and cancel
-//! live behind the observer's wake time.
+//! new state (finite, in the model's domain), a compare of its rotation rate, and integer
+//! counters; rows, progress and cancel live behind the observer's wake time.
+//!
+//! # The turn of a step
+//!
+//! A fixed step resolves a rotation only as far as the body turns little in it, and how fast
+//! it turns depends on the trajectory (a pulse's torque spins it up): so each step's end is
+//! checked, not the scenario. On the quaternion (q̇ = ½ Ω(ω) q, modes e^{±i|ω|t/2}) one step of
+//! φ = |ω|h multiplies each mode by RK4's R(iφ/2), whose phase error makes an attitude error of
+//! φ⁵/1920 rad a step (φ small; the renormalised quaternion keeps no amplitude error):
+//! - past [`TURN_WARN`], a hundredth of a turn a step (5e-10 rad a step there), the first such
+//!   step is recorded in [`Stats::fast_turn`] (the time, |ω|, the step): the run warns;
+//! - past [`TURN_STOP`] = 2√2, the end of RK4's stability interval on the imaginary axis
+//!   (|R(iφ)| > 1 beyond; HNW II, §IV.2), a rotation at |ω| itself grows from step to step (the
+//!   rate vector's own turn in body axes, Euler's equations, is up to |ω| for the thinnest
+//!   body), and the attitude already drifts 2.1° a step (a whole turn within 170 steps): the
+//!   run stops there with the time and the rate.
 
 use super::dense::DenseStep;
 use super::engine::{all_finite, observe, rejected_state, runaway, Workspace};
@@ -32,6 +47,43 @@ pub(crate) const RK4: Tableau = Tableau {
         expo: 0.0,
     },
 };
+
+/// A step that turns the body more than this, rad (a hundredth of a turn), is recorded.
+pub const TURN_WARN: f64 = std::f64::consts::TAU / 100.0;
+/// A step that turns the body more than this, rad (2√2, RK4's stability limit), stops the run.
+pub const TURN_STOP: f64 = 2.0 * std::f64::consts::SQRT_2;
+
+/// |ω|² past which a step of `h` turns the body more than `turn` (infinite for h = 0): the
+/// batch's lanes compare with the same numbers.
+#[inline(always)]
+pub(crate) fn turn_limit_sq(turn: f64, h: f64) -> f64 {
+    (turn / h) * (turn / h)
+}
+
+/// A step of `h` s ending at `t` with |ω|² = `rate_sq` past [`TURN_WARN`]: the first one is
+/// recorded in `stats`; one past [`TURN_STOP`] is an error naming the time and the rate.
+#[cold]
+#[inline(never)]
+fn turn_exceeded(stats: &mut Stats, t: f64, rate_sq: f64, h: f64) -> Result<()> {
+    let rate = rate_sq.sqrt();
+    if rate_sq > turn_limit_sq(TURN_STOP, h) {
+        return Err(Error::IntegrationFailed {
+            t,
+            reason: format!(
+                "the body turns at {rate:.4} rad/s, {turn:.3} rad a step of {h} s: past RK4's \
+                 limit for a rotation ({TURN_STOP:.3} rad a step), so the attitude means nothing \
+                 from here; give integrator.step below {hint:.3e} s (a hundredth of a turn a \
+                 step) or an adaptive method",
+                turn = rate * h,
+                hint = TURN_WARN / rate,
+            ),
+        });
+    }
+    stats
+        .fast_turn
+        .get_or_insert(super::FastTurn { t, rate, step: h });
+    Ok(())
+}
 
 /// The step's constant factors.
 #[derive(Clone, Copy)]
@@ -133,6 +185,7 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
         k4,
         tmp: ytmp,
     };
+    let turn_sq = turn_limit_sq(TURN_WARN, h);
     let mut t = t0;
     let mut i = 0u64;
     // Even steps a → b, odd steps b → a; `in_b` says where the last accepted state is.
@@ -155,6 +208,12 @@ pub(crate) fn run<S: OdeSystem<N>, F: FnMut(&DenseStep<N>) -> Result<f64>, const
         in_b = !in_b;
         stats.steps += 1;
         stats.evaluations += 4;
+        let rate_sq = sys.turn_rate_sq(if in_b { yb } else { ya });
+        if rate_sq > turn_sq {
+            if let Err(e) = turn_exceeded(stats, t1, rate_sq, h) {
+                break Err(e);
+            }
+        }
         wake.countdown -= 1;
         if t1 >= wake.at || wake.countdown == 0 {
             let (y0, y1, f0, f1) = if in_b {

@@ -15,6 +15,7 @@ mod integrators;
 mod magnetic;
 mod mpc;
 mod propagation;
+mod run_checks;
 mod surfaces;
 mod thesis;
 mod thesis_linear;
