@@ -14,7 +14,7 @@ from typing import Annotated, Any, Literal
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.scenario.issues import Rule
-from impulso.scenario.strict import Strict
+from impulso.scenario.strict import Strict, validate_branch
 
 # The degrees shipped with the core (crates/impulso-core/data/README.md).
 MAX_FIELD_DEGREE = 120
@@ -64,14 +64,14 @@ class SrpCannonball(Strict):
     cannonball: SrpBall
 
 
-def _shape_of(v: Any, ball: type) -> Any:
+def _shape_of(v: Any, ball: type, info: ValidationInfo) -> Any:
     """'facets', or a {cannonball: {...}} validated as such."""
     if v == "facets" or isinstance(v, ball):
         return v
     if isinstance(v, dict):
         if set(v) != {"cannonball"}:
             raise Rule("must be facets or {cannonball: {area_m2, ...}}")
-        return ball.model_validate(v)
+        return validate_branch(ball, v, info)
     raise Rule("must be facets or {cannonball: {area_m2, ...}}")
 
 
@@ -140,13 +140,13 @@ class Drag(Strict):
     def _weather(cls, v: Any, info: ValidationInfo) -> Any:
         if isinstance(v, dict):
             kind = SpaceWeatherFile if "file" in v else SpaceWeatherConstant
-            return kind.model_validate(v, context=info.context)
+            return validate_branch(kind, v, info)
         return v
 
     @field_validator("shape", mode="before")
     @classmethod
-    def _shape(cls, v: Any) -> Any:
-        return _shape_of(v, DragCannonball)
+    def _shape(cls, v: Any, info: ValidationInfo) -> Any:
+        return _shape_of(v, DragCannonball, info)
 
 
 class Srp(Strict):
@@ -159,8 +159,12 @@ class Srp(Strict):
 
     @field_validator("shape", mode="before")
     @classmethod
-    def _shape(cls, v: Any) -> Any:
-        return _shape_of(v, SrpCannonball)
+    def _shape(cls, v: Any, info: ValidationInfo) -> Any:
+        return _shape_of(v, SrpCannonball, info)
+
+
+# The years IGRF-14 covers, its last by the secular variation (the core's data/IGRF14.shc).
+IGRF_YEARS = (1900.0, 2030.0)
 
 
 class Magnetic(Strict):

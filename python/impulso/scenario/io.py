@@ -2,12 +2,20 @@
 
 Every failure becomes a `ScenarioError` naming what is wrong and where (a YAML syntax error
 names the line; a duplicated key names the key), never a traceback.
+
+Text (YAML, JSON) is validated as the HTTP API validates a JSON body: pydantic's strict JSON
+mode, where `'20'` is not 20 and `true` is not 1 (a YAML timestamp is its ISO text; `1e5` is a
+number, as in JSON and YAML 1.2). Python data (`Scenario.from_dict`) keeps pydantic's lax mode,
+which takes numpy numbers and astropy quantities.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import re
+import sys
+from datetime import date, datetime
 from pathlib import Path
 from typing import Any
 
@@ -43,8 +51,32 @@ def _construct_mapping(loader, node: yaml.MappingNode, deep: bool = False) -> di
     return out
 
 
+class LongInteger(str):
+    """The digits of an integer longer than `int()` converts (sys.get_int_max_str_digits)."""
+
+
+def _integer(text: str) -> int | LongInteger:
+    try:
+        return int(text)
+    except ValueError:  # over the digit limit: no bound of the scenario is that far
+        return LongInteger(text)
+
+
+def _construct_int(loader, node: yaml.ScalarNode):
+    try:
+        return loader.construct_yaml_int(node)
+    except ValueError:
+        return LongInteger(node.value)
+
+
+# YAML 1.1 reads 1e5 and 1.0e5 as strings (its floats need a dot and a signed exponent); JSON
+# and YAML 1.2 read numbers, and so does a scenario.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
+
 for _loader in {_UniqueKeyLoader, _FastLoader}:
     _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _construct_mapping)
+    _loader.add_constructor("tag:yaml.org,2002:int", _construct_int)
+    _loader.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+0123456789."))
 
 
 def load_yaml(text: str, source: str = "scenario") -> Any:
@@ -82,7 +114,54 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
 
 
 def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | None = None):
-    return scenario_from_data(load_yaml(text, source), base_dir)  # JSON is YAML
+    return scenario_from_json_data(load_yaml(text, source), base_dir)  # JSON is YAML
+
+
+def _unreadable(data: Any) -> tuple[str, str] | None:
+    """(path, reason) of the first value JSON has no word for (an integer too long to read, a
+    YAML !!binary or !!set), or None."""
+    from impulso.scenario.issues import format_path
+
+    stack: list[tuple[tuple, Any]] = [((), data)]
+    while stack:
+        path, value = stack.pop()
+        if isinstance(value, dict):
+            stack.extend((path + (str(k),), v) for k, v in reversed(list(value.items())))
+        elif isinstance(value, list):
+            stack.extend((path + (i,), v) for i, v in reversed(list(enumerate(value))))
+        elif isinstance(value, LongInteger):
+            return format_path(path), (f"an integer of {len(value.lstrip('-+'))} digits is beyond every bound (a "
+                                       f"number here has at most {sys.get_int_max_str_digits()} digits)")
+        elif not (value is None or isinstance(value, (str, bool, int, float, datetime, date))):
+            return format_path(path), f"a {type(value).__name__} is not scenario data (numbers, text, lists, mappings)"
+    return None
+
+
+def _json_value(value: Any) -> str:
+    if isinstance(value, datetime):
+        return value.isoformat()
+    if isinstance(value, date):  # a YAML date: its midnight, UTC as any epoch without an offset
+        return datetime(value.year, value.month, value.day).isoformat()
+    raise TypeError(type(value).__name__)  # _unreadable found none: unreachable
+
+
+def scenario_from_json_data(data: Any, base_dir: Path | None = None):
+    """A scenario from parsed text (YAML or JSON), validated as the HTTP API validates a JSON
+    body (pydantic's strict JSON mode): no number from a string, no boolean for a number."""
+    from impulso.scenario.models import Scenario
+
+    if data is None:
+        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+    if not isinstance(data, dict):
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+    problem = _unreadable(data)
+    if problem is not None:
+        raise ScenarioError(FieldIssue(*problem))
+    text = json.dumps(data, default=_json_value)  # NaN and infinities as JSON5 words: refused at their field
+    try:
+        return Scenario.model_validate_json(text, strict=True, context={"base_dir": base_dir})
+    except ValidationError as e:
+        raise ScenarioError.from_validation_error(e) from None
 
 
 def read_text(p: Path, kind: str = "scenario", field: str = "") -> str:
@@ -102,10 +181,12 @@ def scenario_from_file(path: Any):
     text = read_text(p)
     if p.suffix.lower() == ".json":
         try:
-            data = json.loads(text)
+            data = json.loads(text, parse_int=_integer)
         except json.JSONDecodeError as e:
             raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
-        return scenario_from_data(data, p.parent)
+        except RecursionError:
+            raise ScenarioError(FieldIssue("", f"{p}: nested too deeply")) from None
+        return scenario_from_json_data(data, p.parent)
     return scenario_from_text(text, source=str(p), base_dir=p.parent)
 
 

@@ -16,6 +16,17 @@ MAX_DURATION_S = 30 * 86400.0  # a month: a laptop run, not a mission
 MIN_DURATION_S = 1e-3  # shorter than any attitude motion a thruster makes visible
 MIN_TIME_STEP_S = 1e-6  # the core's firing resolution (edges at 1 ns, pulses of 1 µs)
 MIN_FIRING_S = 1e-6
+# A valve ramp is 0 or at least 16 ε × max(duration_s, 1 s) (ε = 2.2e-16, the machine epsilon):
+# at a time t the core merges stretches shorter than 8 ε t away (t + δ does not resolve δ), so a
+# shorter ramp is a number the run cannot follow (1e-15 s is a unit slip, not a valve).
+RAMP_RESOLUTION = 16.0 * 2.0**-52
+
+
+def shortest_ramp_s(duration_s: float) -> float:
+    """The shortest valve ramp a run of `duration_s` resolves, s (the core's `shortest_ramp`)."""
+    return RAMP_RESOLUTION * max(abs(duration_s), 1.0)
+
+
 MAX_FIRINGS = 10_000
 # The epoch: a century before the first satellite to two after today. UTC conversion of any
 # offset inside this range cannot overflow `datetime`.

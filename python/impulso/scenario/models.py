@@ -31,8 +31,9 @@ from impulso.constants import MU_EARTH, R_EARTH, G0
 from impulso.scenario import cost
 from impulso.scenario.control import Control
 from impulso.scenario.issues import Rule
-from impulso.scenario.strict import Strict
+from impulso.scenario.strict import Strict, validate_branch
 from impulso.scenario.environment import (
+    IGRF_YEARS,
     MAX_FACETS,
     Drag,
     Facet,
@@ -71,6 +72,7 @@ from impulso.scenario.limits import (
     MIN_SIZE_M,
     MIN_THRUST_N,
     MIN_TIME_STEP_S,
+    shortest_ramp_s,
 )
 
 
@@ -583,12 +585,12 @@ class Environment(Strict):
 
     @field_validator("gravity", mode="before")
     @classmethod
-    def _gravity(cls, v: Any) -> Any:
+    def _gravity(cls, v: Any, info: ValidationInfo) -> Any:
         # Checked here so the message does not list both branches of the union.
         if v == "point_mass" or isinstance(v, (Zonal, GravityField)):
             return v
         if isinstance(v, dict) and "zonal" not in v:
-            return GravityField.model_validate(v)
+            return validate_branch(GravityField, v, info)
         if isinstance(v, dict):
             extra = set(v) - {"zonal"}
             if extra:
@@ -678,12 +680,26 @@ class Scenario(Strict):
         self._check_environment()
         if (self.thrusters.ramp_up_s or self.thrusters.ramp_down_s) and self.model.attitude != "nonlinear":
             raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s")
+        self._check_ramps()
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))
         if self.control is not None:
             self._check_control()
         return self
+
+    def _check_ramps(self) -> None:
+        """A ramp the run's time arithmetic cannot resolve is certainly a slip (limits.py)."""
+        shortest = shortest_ramp_s(self.duration_s)
+        for name in ("ramp_up_s", "ramp_down_s"):
+            x = getattr(self.thrusters, name)
+            if 0.0 < x < shortest:
+                raise Rule(
+                    f"{x:g} s is shorter than a run of duration_s = {self.duration_s:g} s resolves: give 0 (an "
+                    f"instant valve) or at least {shortest:.3g} s (16 ε × duration_s, docs/scenario.md)",
+                    "thrusters",
+                    name,
+                )
 
     def _check_eop_span(self) -> None:
         eop = self.environment.eop_table()
@@ -720,6 +736,15 @@ class Scenario(Strict):
                 env.drag.space_weather.table().table_spec(lo, hi)
             except SpaceWeatherError as e:
                 raise Rule(str(e), "environment", "drag", "space_weather", "file") from None
+        if env.magnetic is not None:
+            from impulso.environment.time_scales import decimal_year
+
+            # The core takes the field's coefficients at the run's middle year.
+            first, last = IGRF_YEARS
+            mid = decimal_year(self.orbit.epoch) + 0.5 * self.duration_s / (365.25 * 86400.0)
+            if not first <= mid <= last:
+                raise Rule(f"puts the run (its middle, year {mid:.2f}) outside IGRF-14's years, {first:g} to {last:g}: "
+                           "environment.magnetic has no field then", "orbit", "epoch")  # fmt: skip
         if self.spacecraft.facets and not (env.drag or env.srp):
             raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets")
         if orbit_only and self.control is not None:
