@@ -149,6 +149,27 @@ def _done_chunks(out_dir: Path, ranges: list[tuple[int, int]]) -> set[tuple[int,
     return done
 
 
+def saved_samples(out_dir: Path) -> int | None:
+    """The samples a campaign's directory holds in complete chunk files (None: no campaign
+    there), reading only: what a resume would not run again, however stale the count its last
+    progress report left (a server killed between two reports)."""
+    try:
+        identity = json.loads((Path(out_dir) / IDENTITY).read_text(encoding="utf-8"))
+        total, size = int(identity["total_samples"]), int(identity["chunk_size"])
+    except (OSError, ValueError, TypeError, KeyError):
+        return None
+    ranges = set(chunk_ranges(total, size)) if 0 < size and 0 <= total <= 10**9 else set()
+    n = 0
+    for path in (Path(out_dir) / CHUNKS).glob("*.parquet"):
+        try:
+            a, b = (int(x) for x in path.stem.split("-"))
+            if (a, b) in ranges and pq.read_metadata(path).num_rows == b - a:
+                n += b - a
+        except (ValueError, OSError, pa.ArrowInvalid):
+            continue  # not a chunk, or a torn one: a resume runs it again
+    return n
+
+
 def local_cluster(workers: int | None = None, threads: bool = False):
     """A LocalCluster sized to the machine. Samples that are patches (patches.py) spend most of
     their time in the core's batch, which releases the GIL: they run on one worker of `workers`

@@ -3,12 +3,14 @@
 A key given twice is an error naming its path (json.loads would keep the last one); a number
 must be a JSON number (`"10"` is not 10) and a thruster an integer (`true` is not 1): the model
 is validated in pydantic's strict JSON mode. Nesting too deep for the parser is a 422, not a
-RecursionError. Every failure is a 422 (415 for another media type) naming the field.
+RecursionError, and so is an integer longer than Python converts (4300 digits). Every failure
+is a 422 (415 for another media type) naming the field.
 """
 
 from __future__ import annotations
 
 import json
+import sys
 from typing import Any, TypeVar
 
 from fastapi import Request
@@ -51,19 +53,33 @@ def _pairs(pairs: list[tuple[str, Any]]) -> _Object:
     return out
 
 
-def _first_duplicate(data: Any) -> str | None:
-    """The path of the first key given twice ("firings[0].thruster"), or None. Iterative: the
-    depth is whatever the parser accepted."""
+class _LongInteger(str):
+    """The digits of an integer longer than `int()` converts (sys.get_int_max_str_digits)."""
+
+
+def _integer(text: str) -> int | _LongInteger:
+    try:
+        return int(text)
+    except ValueError:  # over the digit limit: no bound of the scenario is that far
+        return _LongInteger(text)
+
+
+def _first_problem(data: Any) -> tuple[str, str] | None:
+    """(path, message) of the first key given twice ("firings[0].thruster") or integer too long
+    to read, or None. Iterative: the depth is whatever the parser accepted."""
     stack: list[tuple[str, Any]] = [("", data)]
     while stack:
         path, value = stack.pop()
         if isinstance(value, _Object):
             if value.twice:
                 key = value.twice[0]
-                return f"{path}.{key}" if path else key
+                return (f"{path}.{key}" if path else key), f"key {key!r} is given twice"
             stack.extend((f"{path}.{k}" if path else k, v) for k, v in reversed(list(value.items())))
         elif isinstance(value, list):
             stack.extend((f"{path}[{i}]", v) for i, v in reversed(list(enumerate(value))))
+        elif isinstance(value, _LongInteger):
+            return path, (f"an integer of {len(value.lstrip('-'))} digits is beyond every bound (a number here has "
+                          f"at most {sys.get_int_max_str_digits()} digits)")
     return None
 
 
@@ -75,16 +91,17 @@ def loads_unique(raw: bytes) -> Any:
     if not raw.strip():
         raise bad("a JSON body is required", "missing")
     try:
-        data = json.loads(raw.decode("utf-8"), object_pairs_hook=_pairs)
+        data = json.loads(raw.decode("utf-8"), object_pairs_hook=_pairs, parse_int=_integer)
     except UnicodeDecodeError as exc:
         raise bad(f"the body is not UTF-8 text (byte {exc.start})") from None
     except json.JSONDecodeError as exc:
         raise bad(f"the body is not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}") from None
     except RecursionError:
         raise bad("the body is nested too deeply", "too_deep") from None
-    twice = _first_duplicate(data)
-    if twice is not None:
-        raise bad(f"key {twice.rsplit('.', 1)[-1]!r} is given twice", "duplicate_key", twice)
+    problem = _first_problem(data)
+    if problem is not None:
+        path, msg = problem
+        raise bad(msg, "duplicate_key" if msg.startswith("key ") else "out_of_range", path)
     return data
 
 

@@ -134,6 +134,10 @@ class CampaignManager:
             if c.status not in TERMINAL:
                 c.error = INTERRUPTED.format(status=c.status, dir=self.results_dir(c.id))
                 c.status = "failed"
+                # The record's count is its last progress report's; the chunks on disk are the truth.
+                saved = _saved_samples(self.results_dir(c.id))
+                if saved is not None:
+                    c.done = saved
                 c.finished_at = time.time()
                 self._persist(c)
                 failed.append(c.id)
@@ -325,3 +329,11 @@ def _message(exc: BaseException) -> str:
 
 
 __all__ = ["Campaign", "CampaignBusy", "CampaignManager", "check_scheduler_address"]
+
+
+def _saved_samples(results: Path) -> int | None:
+    try:
+        from impulso.campaign.runner import saved_samples
+    except ImportError:  # no dask: the record's count is all there is
+        return None
+    return saved_samples(results)

@@ -30,12 +30,25 @@ def normal(name: str) -> str:
     return name[1:-1] if name.startswith("[") and name.endswith("]") else name
 
 
+def _port(text: str) -> bool:
+    """Whether `text` is a Host header's port part: empty, or ':' and digits (RFC 9110 §7.2)."""
+    return text == "" or (text[0] == ":" and all("0" <= c <= "9" for c in text[1:]))
+
+
 def host_of(header: str) -> str:
-    """The host name of a Host header, without its port: '[::1]:8000' -> '::1'."""
+    """The host name of a Host header, without its port: '[::1]:8000' -> '::1'. A header that is
+    not `host[:port]` ('[::1]evil.com', 'localhost:80x') is given whole, so that it matches no
+    name this server answers to (and the refusal names it)."""
     header = header.strip()
     if header.startswith("["):
-        return normal(header[:header.find("]") + 1]) if "]" in header else ""
-    return normal(header.rsplit(":", 1)[0] if header.count(":") == 1 else header)
+        end = header.find("]")
+        if end > 0 and _port(header[end + 1:]):
+            return normal(header[: end + 1])
+        return header.lower()
+    if header.count(":") == 1:
+        name, port = header.split(":")
+        return normal(name) if _port(":" + port) else header.lower()
+    return normal(header)
 
 
 def allowed_hosts(bound_host: str | None = None, extra: Iterable[str] = ()) -> frozenset[str]:

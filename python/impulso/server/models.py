@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any, Literal
 
-from pydantic import BaseModel, Field
+from pydantic import BaseModel, ConfigDict, Field
 
 RunStatus = Literal["queued", "running", "done", "failed", "cancelled"]
 
@@ -64,6 +64,10 @@ class RunDetail(RunInfo):
 
 
 class RunPatch(BaseModel):
+    """What a PATCH may change: the name (an unknown key, `status` say, is a 422 naming it)."""
+
+    model_config = ConfigDict(extra="forbid")
+
     name: str = Field(min_length=1, max_length=200)
 
 

@@ -1896,7 +1896,10 @@ export interface components {
              */
             error: string | null;
         };
-        /** RunPatch */
+        /**
+         * RunPatch
+         * @description What a PATCH may change: the name (an unknown key, `status` say, is a 422 naming it).
+         */
         RunPatch: {
             /** Name */
             name: string;
