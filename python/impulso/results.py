@@ -376,11 +376,18 @@ class Result:
                 "solver": {
                     k: st.get(k) for k in ("method", "steps", "rejected", "evaluations", "wall_time_s")
                 },
+                "warnings": _run_warnings(st),
                 "rows": len(self),
                 "scenario": self.scenario.to_dict(),
                 "provenance": self.provenance(),
             }
         )
+
+    def warnings(self) -> list:
+        """What the run found worth a word (impulso.run_warnings), each naming its field."""
+        from impulso.run_warnings import run_warnings
+
+        return run_warnings(self.stats)
 
     def provenance(self) -> dict:
         from impulso.scenario.io import canonical_json
@@ -507,3 +514,9 @@ class Comparison:
         return (f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
                 f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>"
                 + _figure_html(lambda path: render_comparison(self, path)))  # fmt: skip
+
+
+def _run_warnings(stats: dict) -> list[dict]:
+    from impulso.run_warnings import as_json, run_warnings
+
+    return as_json(run_warnings(stats))
