@@ -5,7 +5,8 @@ columns of `T` and `F` being each thruster's torque `p × f` and force `f` at fu
 centre of mass in body axes. The attainable sets are the images of the unit cube: zonotopes, the
 sums of the segments `[0, t_k]`. Everything below is either exact geometry of those zonotopes
 (vertices from the generators' planes, volume by Shephard's sum of determinants, the inscribed
-ball from the facet normals) or a small linear programme (scipy's HiGHS dual simplex) on `u`.
+ball from the facet normals) or a small linear programme on `u`, solved by the core's dual
+simplex (`_core.linprog`: a vertex of the optimal face, rows met to 1e-10).
 """
 
 from __future__ import annotations
@@ -14,7 +15,6 @@ import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.optimize import linprog
 
 from impulso.constants import G0
 from impulso.errors import FieldIssue, ScenarioError
@@ -26,7 +26,6 @@ AXIS_B = dict(zip(AXES, np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], 
 # at most 64 columns (6.4e-9); the exact geometry rounds at n·1e-16.
 TOL = 1e-8
 ANGLE_TOL = 1e-9  # rad: generators closer in direction than this are taken as parallel
-_LP_OPTIONS = {"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10}
 
 
 # ---------------------------------------------------------------- the layout
@@ -111,7 +110,7 @@ def rank(g: np.ndarray) -> int:
     return 0 if s == 0 else int(np.linalg.matrix_rank(g / s, tol=TOL))
 
 
-def _plane_normals(g: np.ndarray) -> np.ndarray:
+def plane_normals(g: np.ndarray) -> np.ndarray:
     """Unit normals of the planes spanned by pairs of non-parallel generators, one per plane
     (up to sign): for a full-rank zonotope these are its facet normals (each gives a facet pair)."""
     cols = g.T[np.linalg.norm(g, axis=0) > TOL * _scale(g)]
@@ -147,7 +146,7 @@ def vertex_duties(g: np.ndarray) -> np.ndarray:
         p = axis @ g  # every generator lies along ±axis: the two ends of the segment
         return np.array([p > TOL * s, -p > TOL * s], float)
     rows = []
-    for v in _plane_normals(g):
+    for v in plane_normals(g):
         p = v @ g
         in_plane = np.abs(p) <= TOL * s
         e1 = g[:, np.argmax(np.where(in_plane, np.linalg.norm(g, axis=0), -1))]
@@ -197,16 +196,37 @@ def inscribed_radius(g: np.ndarray) -> float:
     direction. It is the least support over the facet normals (0 unless the set is full rank)."""
     if rank(g) < 3:
         return 0.0
-    v = _plane_normals(g)
+    v = plane_normals(g)
     return float(max(0.0, min(support(g, v).min(), support(g, -v).min())))
 
 
 # ---------------------------------------------------------------- linear programmes
 
 
-def _solve(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None):
-    r = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs-ds", options=_LP_OPTIONS)
-    return r if r.status == 0 else None
+@dataclass(frozen=True)
+class _Optimum:
+    x: np.ndarray
+    fun: float
+
+
+def _solve(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None) -> _Optimum | None:
+    """min c·x with A_eq x = b_eq, A_ub x ≤ b_ub and (lo, hi) bounds per variable (hi None: no
+    upper bound); None when the programme is infeasible or unbounded."""
+    from impulso.native import core
+
+    c = np.asarray(c, float)
+    n = len(c)
+
+    def rows(a, b):
+        if a is None:
+            return [], []
+        return np.asarray(a, float).reshape(-1, n).ravel().tolist(), np.atleast_1d(np.asarray(b, float)).tolist()
+
+    bounds = bounds or [(0.0, None)] * n
+    lower = [float(lo) for lo, _ in bounds]
+    upper = [float("inf") if hi is None else float(hi) for _, hi in bounds]
+    r = core().linprog(c.tolist(), *rows(a_eq, b_eq), *rows(a_ub, b_ub), lower, upper)
+    return _Optimum(np.asarray(r["x"]), float(r["fun"])) if r["status"] == "optimal" else None
 
 
 def _duty_bounds(n: int, off: int | None = None, on: int | None = None) -> list[tuple[float, float]]:

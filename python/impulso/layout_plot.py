@@ -10,26 +10,32 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
-from scipy.spatial import ConvexHull
 
-from impulso.layout import AXES, LayoutReport
+from impulso.layout import AXES, TOL, LayoutReport, plane_normals
 from impulso.report import _save, _title
 
 
-def facets(points: np.ndarray) -> list[np.ndarray]:
-    """The hull's facets as polygons (coplanar triangles merged, corners in order)."""
-    hull = ConvexHull(points)
-    groups: dict[tuple, set[int]] = {}
-    for simplex, eq in zip(hull.simplices, hull.equations):
-        groups.setdefault(tuple(np.round(eq, 9)), set()).update(simplex)
+def _ring(p: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """The points of one convex polygon, in order about `normal`."""
+    centre = p.mean(axis=0)
+    e1 = p[np.argmax(np.linalg.norm(p - centre, axis=1))] - centre
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(normal, e1)
+    return p[np.argsort(np.arctan2((p - centre) @ e2, (p - centre) @ e1))]
+
+
+def facets(vertices: np.ndarray, generators: np.ndarray) -> list[np.ndarray]:
+    """The facets of a full-rank zonotope as polygons, corners in order. Its facet normals are
+    the normals of the planes its generators span in pairs (layout.plane_normals); the facet
+    on the side of `n` holds the vertices where `n · x` is largest."""
+    scale = float(np.abs(vertices).max(initial=0.0)) or 1.0
     polys = []
-    for eq, idx in groups.items():
-        p = points[sorted(idx)]
-        centre, normal = p.mean(axis=0), np.array(eq[:3])
-        e1 = p[0] - centre
-        e1 /= np.linalg.norm(e1)
-        e2 = np.cross(normal, e1)
-        polys.append(p[np.argsort(np.arctan2((p - centre) @ e2, (p - centre) @ e1))])
+    for n in plane_normals(generators):
+        for side in (n, -n):
+            h = vertices @ side
+            p = vertices[h >= h.max() - TOL * scale]
+            if len(p) >= 3:
+                polys.append(_ring(p, side))
     return polys
 
 
@@ -37,12 +43,12 @@ def _draw_set(ax, report: LayoutReport, scale: float, unit: str) -> None:
     t = report.torque
     v = t.vertices / scale
     if t.rank == 3:
-        ax.add_collection3d(Poly3DCollection(facets(v), facecolor="#8ecae6", edgecolor="#023047", lw=0.6, alpha=0.45))
+        polys = facets(v, report.layout.tau_b / scale)
+        ax.add_collection3d(Poly3DCollection(polys, facecolor="#8ecae6", edgecolor="#023047", lw=0.6, alpha=0.45))
     elif t.rank == 2:
-        v2 = v - v.mean(axis=0)
-        basis = np.linalg.svd(v2)[2][:2]
-        ring = v[ConvexHull(v2 @ basis.T).vertices]
-        ax.add_collection3d(Poly3DCollection([ring], facecolor="#8ecae6", edgecolor="#023047", alpha=0.45))
+        # A zonogon: every vertex is a corner of the polygon, in order about the plane's normal.
+        normal = np.linalg.svd(v - v.mean(axis=0))[2][2]
+        ax.add_collection3d(Poly3DCollection([_ring(v, normal)], facecolor="#8ecae6", edgecolor="#023047", alpha=0.45))
     elif t.rank == 1:
         ax.plot(*v.T, color="#023047", lw=2)
     ax.scatter(*v.T, s=6, color="#023047")

@@ -17,6 +17,7 @@ pub mod frames;
 pub mod gravity;
 pub mod inertia;
 pub mod integrators;
+pub mod linprog;
 pub mod model;
 pub mod output;
 pub mod perturbations;

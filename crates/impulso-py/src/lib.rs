@@ -6,6 +6,7 @@ mod allocation;
 mod convert;
 mod errors;
 mod fields;
+mod linprog;
 mod patches;
 mod surroundings;
 
@@ -387,5 +388,6 @@ fn _core(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     surroundings::register(m)?;
     fields::register(m)?;
+    linprog::register(m)?;
     Ok(())
 }

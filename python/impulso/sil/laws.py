@@ -8,23 +8,62 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from impulso.constants import G0
 from impulso.sil.client import Hello, Sensors
 
-
-def _rotation(q_scalar_first) -> Rotation:
-    w, x, y, z = q_scalar_first
-    return Rotation.from_quat([x, y, z, w])
+# Quaternions are scalar first, [w, x, y, z], Hamilton's product, as on the wire: q_eci_from_b
+# turns body axes into ECI (v_eci = q ⊗ v_b ⊗ q*).
 
 
-def _q_eci_from_lvlh(r: np.ndarray, v: np.ndarray) -> Rotation:
+def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    aw, ax, ay, az = a
+    bw, bx, by, bz = b
+    return np.array([aw * bw - ax * bx - ay * by - az * bz,
+                     aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw])  # fmt: skip
+
+
+def _conjugate(q: np.ndarray) -> np.ndarray:
+    return q * np.array([1.0, -1.0, -1.0, -1.0])
+
+
+def _dcm(q: np.ndarray) -> np.ndarray:
+    """The rotation matrix of a unit quaternion (x_to = M x_from)."""
+    w, x, y, z = q
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])  # fmt: skip
+
+
+def _quaternion(m: np.ndarray) -> np.ndarray:
+    """The unit quaternion of a rotation matrix (Shepperd's method: the largest of the four
+    diagonal combinations is the divisor, so no precision is lost near any angle)."""
+    tr = np.trace(m)
+    k = int(np.argmax([tr, m[0, 0], m[1, 1], m[2, 2]]))
+    if k == 0:
+        w = math.sqrt(1.0 + tr) / 2
+        q = [w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)]
+    elif k == 1:
+        x = math.sqrt(1.0 + 2 * m[0, 0] - tr) / 2
+        q = [(m[2, 1] - m[1, 2]) / (4 * x), x, (m[0, 1] + m[1, 0]) / (4 * x), (m[0, 2] + m[2, 0]) / (4 * x)]
+    elif k == 2:
+        y = math.sqrt(1.0 + 2 * m[1, 1] - tr) / 2
+        q = [(m[0, 2] - m[2, 0]) / (4 * y), (m[0, 1] + m[1, 0]) / (4 * y), y, (m[1, 2] + m[2, 1]) / (4 * y)]
+    else:
+        z = math.sqrt(1.0 + 2 * m[2, 2] - tr) / 2
+        q = [(m[1, 0] - m[0, 1]) / (4 * z), (m[0, 2] + m[2, 0]) / (4 * z), (m[1, 2] + m[2, 1]) / (4 * z), z]
+    q = np.array(q)
+    return q / np.linalg.norm(q)
+
+
+def _q_eci_from_lvlh(r: np.ndarray, v: np.ndarray) -> np.ndarray:
     z = -r / np.linalg.norm(r)
     y = -np.cross(r, v)
     y /= np.linalg.norm(y)
     x = np.cross(y, z)
-    return Rotation.from_matrix(np.column_stack([x, y, z]))  # columns: LVLH axes in ECI
+    return _quaternion(np.column_stack([x, y, z]))  # columns: LVLH axes in ECI
 
 
 class PdMirror:
@@ -54,16 +93,17 @@ class PdMirror:
         self.remainder = np.zeros(len(hello.thrusters))
 
     def __call__(self, s: Sensors) -> list[float]:
-        q = _rotation(s.q_eci_from_b)
+        q = np.asarray(s.q_eci_from_b, float)
+        q = q / np.linalg.norm(q)
         w = np.asarray(s.omega_b)
         r, v = np.asarray(s.r_eci), np.asarray(s.v_eci)
         if self.reference == "lvlh":
             target, w_target_eci = _q_eci_from_lvlh(r, v), np.cross(r, v) / np.dot(r, r)
         else:
-            target, w_target_eci = Rotation.identity(), np.zeros(3)
-        x, y, z, qw = (target.inv() * q).as_quat()
+            target, w_target_eci = np.array([1.0, 0.0, 0.0, 0.0]), np.zeros(3)
+        qw, x, y, z = _product(_conjugate(target), q)  # the body in the target's axes
         theta = 2.0 * (-1.0 if qw < 0 else 1.0) * np.array([x, y, z])
-        d_omega = w - q.inv().apply(w_target_eci)
+        d_omega = w - _dcm(q).T @ w_target_eci
         inertia = self.inertia0 * (s.mass_kg / self.mass0)
         tau = -(inertia @ (self.wn**2 * theta + 2 * self.zeta * self.wn * d_omega)) + np.cross(w, inertia @ w)
         duty = np.asarray(self.allocator.solve(tau.tolist()))
