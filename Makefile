@@ -11,19 +11,33 @@ PORT    ?= 8000
 # maturin installs through pip, which lists every requirement it already has: keep that quiet.
 export PIP_QUIET := 1
 
-.PHONY: all venv build wheel test test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
+.PHONY: all venv test-deps build wheel test test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
 
 all: build
+
+# What running needs (pyproject.toml's dependencies and its server and campaign extras), then
+# what the tests, the site and the notebooks add (its test, docs and other extras):
+# tests/unit/test_makefile.py holds these lists to pyproject.toml's.
+RUN_DEPS  := maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
+             fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]"
+TEST_DEPS := pytest pytest-timeout hypothesis scipy httpx playwright import-linter ppigrf \
+             pandas polars xarray astropy \
+             mkdocs mkdocs-material mkdocstrings mkdocstrings-python mkdocs-jupyter nbclient nbformat ipykernel
+TEST_STAMP := $(VENV)/.test-deps-stamp
 
 $(STAMP): constraints.txt pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
-	$(BIN)/python -m pip install -q -c constraints.txt maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
-	    fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]" pandas pytest pytest-timeout hypothesis scipy httpx playwright import-linter ppigrf \
-	    polars xarray astropy mkdocs mkdocs-material mkdocstrings mkdocstrings-python mkdocs-jupyter nbclient nbformat ipykernel
+	$(BIN)/python -m pip install -q -c constraints.txt $(RUN_DEPS)
+	touch $@
+
+$(TEST_STAMP): $(STAMP)
+	$(BIN)/python -m pip install -q -c constraints.txt $(TEST_DEPS)
 	touch $@
 
 venv: $(STAMP)
+
+test-deps: $(TEST_STAMP)
 
 # Release build of the Rust core into the virtualenv (editable: python/ is imported in place).
 $(BUILT): $(STAMP) $(CORE_SRC)
@@ -42,23 +56,23 @@ wheel: $(STAMP)
 # The wheel before the Python tests: tests/packaging installs it and serves the page from it;
 # the site before them too: tests/docs reads site/ (IMPULSO_SITE) instead of building it again.
 test: export IMPULSO_SITE := $(CURDIR)/site
-test: build test-rust schema-check wheel docs test-python test-web
+test: build test-deps test-rust schema-check wheel docs test-python test-web
 
 test-rust:
 	cargo test --release -p impulso-core
 
-test-python: build
+test-python: build test-deps
 	$(BIN)/python -m pytest -q tests
 
 test-web:
 	@if [ -f web/package.json ]; then $(MAKE) -C web test; fi
 
 # The documentation site into site/ (mkdocs.yml): warnings are errors, nothing from a CDN.
-docs: build
+docs: build test-deps
 	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
 
 # Run the notebooks of examples/ and store their outputs (the site shows them; the tests run them).
-notebooks: build
+notebooks: build test-deps
 	$(BIN)/python tests/docs/execute_notebooks.py --write
 
 schema: build
@@ -88,7 +102,7 @@ thesis: build
 	$(BIN)/impulso new --preset thesis > out/thesis.yaml
 	$(BIN)/impulso run out/thesis.yaml --out out/thesis
 
-bench: build
+bench: build test-deps
 	$(BIN)/python benches/day_vs_c.py
 	cargo bench -p impulso-core --bench day
 	cargo bench -p impulso-core --bench engine_overhead

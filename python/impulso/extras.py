@@ -19,6 +19,7 @@ from impulso.errors import MissingExtraError
 EXTRAS: dict[str, tuple[str, tuple[str, ...]]] = {
     "server": ("the web server", ("fastapi", "uvicorn", "sse_starlette", "fastapi_offline")),
     "campaign": ("campaigns", ("dask", "distributed")),
+    "pandas": ("Result.to_pandas", ("pandas",)),
     "polars": ("Result.to_polars", ("polars",)),
     "xarray": ("Result.to_xarray", ("xarray",)),
 }

@@ -188,7 +188,11 @@ class Result:
         return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in names], names=names)
 
     def to_pandas(self):
-        """The time series as a pandas DataFrame (converted from `timeseries`)."""
+        """The time series as a pandas DataFrame, converted from `timeseries`
+        (`pip install 'impulso[pandas]'`)."""
+        from impulso.extras import import_extra
+
+        import_extra("pandas", "pandas")
         return self.timeseries.to_pandas()
 
     def to_polars(self):
