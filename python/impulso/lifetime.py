@@ -126,8 +126,10 @@ def lifetime_problem(s: Scenario, *, max_years: float, stop_altitude_km: float, 
     if not 0 <= stop_altitude_km <= 1000:
         raise LifetimeError(f"--stop-km: must be from 0 to 1000 km (got {stop_altitude_km:g})")
     duration = max_years * YEAR_S
+    if not (math.isfinite(row_step_s) and row_step_s > 0):
+        raise LifetimeError(f"--row-step-h: must be more than 0 (got {row_step_s / 3600:g})")
     rows = math.ceil(duration / row_step_s) + 1
-    if not row_step_s > 0 or rows > MAX_LIFETIME_ROWS:
+    if rows > MAX_LIFETIME_ROWS:
         least = duration / (MAX_LIFETIME_ROWS - 1)
         raise LifetimeError(f"--row-step-h: gives {rows:,} rows; at most {MAX_LIFETIME_ROWS:,}: {least / 3600:.3g} h or more fits")
     if s.control is not None:

@@ -61,7 +61,7 @@ CASES = [
     ("absurd duration", with_("duration_s", 1e9), "duration_s", "at most"),
     ("too many output rows", with_("output_step_s", 1e-6), "output_step_s", "output rows"),
     ("rk4 without step", with_("integrator", {"method": "rk4"}), "integrator.step_s", "rk4 needs step_s"),
-    ("rk4 step too long", with_("integrator", {"method": "rk4", "step_s": 600}), "integrator.step_s", "period"),
+    ("rk4 step too long", with_("integrator", {"method": "rk4", "step_s": 600}), "integrator.step_s", "past rk4's stability"),
     ("rtol too small", with_("integrator.rtol", 1e-16), "integrator.rtol", "at least"),
     ("unknown method", with_("integrator.method", "euler"), "integrator.method", "dop853"),
     (

@@ -114,13 +114,13 @@ BAD = [
         scenario(duration_s=20 * DAY, output_step_s=10.0, thrusters={"thrust_N": 250.0},
                  firings=[firing(1, 0.0, 20 * DAY), firing(2, 0.0, 20 * DAY)]),
         "firings",
-        "give a Δv of up to 1.728e+08 m/s",
+        "give a Δv of 1.728e+08 m/s (∫ thrust / mass dt: the body never turns",
     ),  # fmt: skip
     (
-        "rk4 step too long for the spin",
-        scenario(integrator={"method": "rk4", "step_s": 0.01}, firings=[firing(1, 0.0, 5.0)]),
+        "rk4 step past its stability for the known spin-up",  # the cube spins to 42.4 rad/s by t = 5 s
+        scenario(integrator={"method": "rk4", "step_s": 0.2}, firings=[firing(1, 0.0, 5.0)]),
         "integrator.step_s",
-        "1/100 of a turn",
+        "at t = 5 s the body turns at 42.43 rad/s",
     ),
     (
         "max_step_s gives too many steps",

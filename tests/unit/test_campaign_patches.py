@@ -34,12 +34,15 @@ WILD = {
 TWO_FIRINGS = Scenario.model_validate({**THESIS.to_dict(), "firings": [
     {"thruster": 1, "start_s": 5.0, "end_s": 5.05}, {"thruster": 2, "start_s": 5.01, "end_s": 5.03}, {"thruster": 5, "start_s": 2.0, "end_s": 2.5},
 ]})  # fmt: skip
-# A month at about 4 rad/s: the step estimate (1.7 dop853 steps a radian at rtol 1e-10) is near
-# its 20,000,000 limit, so some draws are over it, some under but too close for the fast bound.
+# A month at about 10 rad/s on the thesis's cube, whose spin is known before the run: the step
+# estimate (4.0 dop853 steps a radian at rtol 1e-13) is near twice the core's 50,000,000 steps,
+# where a known motion is refused, so some draws are over it, some under but too close for the
+# fast bound.
 SPINNING = Scenario.model_validate({
     "name": "spinning", "duration_s": 2.4e6, "output_step_s": 20.0,
     "thrusters": {"layout": "cube8", "thrust_N": 1.0, "isp_s": 200.0},
     "firings": [{"thruster": 1, "start_s": 5.0, "end_s": 5.01}],
+    "integrator": {"method": "dop853", "rtol": 1e-13},
 })  # fmt: skip
 CASES = [
     (THESIS, RUNS),
@@ -47,7 +50,7 @@ CASES = [
                        "attitude.rate_rad_s": {"normal": {"sigma": 0.001}}}}),  # benches/campaign.py's  # fmt: skip
     (THESIS, WILD),
     (TWO_FIRINGS, {"vary": {"firings[*].start_s": {"jitter": {"sigma_s": 0.01}}, "thrusters.thrust_N[5]": {"normal": {"sigma": 0.1}}}}),
-    (SPINNING, {"vary": {"attitude.rate_rad_s": {"normal": {"mean": 2.0, "sigma": 0.8}}, "thrusters.thrust_N": {"normal": {"sigma_pct": 20}}}}),
+    (SPINNING, {"vary": {"attitude.rate_rad_s": {"normal": {"mean": 5.0, "sigma": 2.5}}, "thrusters.thrust_N": {"normal": {"sigma_pct": 20}}}}),
 ]
 
 

@@ -59,7 +59,7 @@ def test_a_detumbled_then_held_cubesat_ends_near_lvlh_with_its_pulses_reported()
         ({"control.modes": []}, "control.modes"),
         ({"control.modes": [{"at_s": 5.0, "mode": "detumble"}, {"at_s": 1.0, "mode": "hold"}]}, "control.modes[1].at_s"),
         ({"control.modes": [{"at_s": 0.0, "mode": "spin"}]}, "control.modes[0]"),
-        ({"duration_s": 30 * 86400.0, "output_step_s": 100.0}, "control.rate_hz"),
+        ({"duration_s": 30 * 86400.0, "output_step_s": 100.0, "control.rate_hz": 20.0}, "control.rate_hz"),  # 51.8 million periods
     ],
 )
 def test_bad_control_settings_are_refused_by_name(changes, field):

@@ -27,7 +27,7 @@ from impulso.campaign.distributions import draw, draw_tilt
 from impulso.campaign.plan import Plan, _table_thrust
 from impulso.constants import G0, R_EARTH
 from impulso.scenario import cost
-from impulso.scenario.limits import MAX_DELTA_V_M_S, MAX_RATE_RAD_S, MAX_THRUST_ACCEL_M_S2, MIN_FIRING_S, MIN_MASS_KG
+from impulso.scenario.limits import CORE_MAX_STEPS, MAX_DELTA_V_M_S, MAX_RATE_RAD_S, MAX_THRUST_ACCEL_M_S2, MIN_FIRING_S, MIN_MASS_KG
 from impulso.scenario.models import Firing
 from impulso.scenario.thruster_faults import ThrusterError, tilt
 
@@ -236,11 +236,13 @@ class Patches:
         ok &= force / low <= MARGIN * MAX_THRUST_ACCEL_M_S2
         ok &= dv <= MARGIN * MAX_DELTA_V_M_S
         it = s.integrator
+        # cost.check refuses rk4 only past its stability on the known spin, and a known adaptive
+        # motion only beyond twice the core's step limit: the bound within MARGIN of each.
         if it.method == "rk4":
-            return ok & (spin * it.step_s <= MARGIN * 2 * math.pi * cost.RK4_MAX_STEP_PER_PERIOD)
+            return ok & (spin * it.step_s <= MARGIN * cost.RK4_MAX_TURN_PER_STEP_RAD)
         c, order = cost.STEPS_PER_RAD[it.method]
         radians = spin * s.duration_s + (self.n0 + dv / R_EARTH) * s.duration_s + math.pi
-        return ok & (c * it.rtol ** (-1.0 / order) * radians <= MARGIN * cost.MAX_ADAPTIVE_STEPS)
+        return ok & (c * it.rtol ** (-1.0 / order) * radians <= MARGIN * 2 * CORE_MAX_STEPS)
 
     def problem_of(self, row: np.ndarray) -> dict:
         """The compiled problem of one accepted row (what the core builds from the patch)."""

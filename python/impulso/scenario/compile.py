@@ -11,10 +11,11 @@ import math
 
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
 from impulso.environment import earth_orientation
+from impulso.scenario.limits import CORE_MAX_STEPS
 from impulso.scenario.models import Scenario
 from impulso.scenario.thruster_faults import real_thrusters
 
-MAX_STEPS = 50_000_000
+MAX_STEPS = CORE_MAX_STEPS
 
 
 def snap(t: float) -> float:

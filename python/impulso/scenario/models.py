@@ -4,7 +4,8 @@ This module is the one source of truth for the scenario's fields, defaults (the 
 chapter 5 of the thesis), units and rules; the JSON Schema in `schema/scenario.schema.json` is
 generated from it. Every model forbids unknown keys, every number must be finite and within a
 physical bound (`limits.py`, each with its reason), and every rule that fails names the field it
-concerns. A scenario that validates compiles and runs within the core's step limit (`cost.py`).
+concerns. A scenario that validates compiles; what it costs is judged by `cost.py` (certain excess
+refused, bounds warned) and, during the run, by the core's checks and step limit.
 
 Decisions worth knowing:
 - A firing that starts at or after `duration_s` (less 1 µs) is rejected (it would never happen: almost
@@ -46,6 +47,7 @@ from impulso.scenario.environment import (
 from impulso.scenario.output_rows import too_many_rows
 from impulso.scenario.thruster_faults import Failure, ThrusterError
 from impulso.scenario.limits import (
+    CORE_MAX_STEPS,
     MAX_ALTITUDE_KM,
     MAX_DURATION_S,
     MAX_EPOCH,
@@ -736,16 +738,18 @@ class Scenario(Strict):
             raise Rule(
                 f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s"
             )
-        # Every period cuts the run at its start and at each valve's close: the integrator restarts
-        # at each edge, so their number bounds the work as the step estimate does.
-        segments = self.duration_s * c.rate_hz * (len(self.thrusters.ids()) + 1)
-        if segments > cost.MAX_ADAPTIVE_STEPS:
+        # Every period starts a segment, and the integrator takes at least a step a segment: more
+        # periods than the core's step limit certainly stop the run (the valves' closes add up to
+        # one segment per thruster a period, a bound that warns: cost.control_warnings).
+        ticks = self.duration_s * c.rate_hz
+        if ticks > CORE_MAX_STEPS:
             raise Rule(
-                f"gives up to {segments:,.0f} segments (duration_s × rate_hz × (thrusters + 1)); at most "
-                f"{cost.MAX_ADAPTIVE_STEPS:,}: shorten duration_s or lower rate_hz",
+                f"gives {ticks:,.0f} control periods (duration_s × rate_hz), each at least one integration step: "
+                f"beyond the core's limit of {CORE_MAX_STEPS:,} steps; shorten duration_s or lower rate_hz",
                 "control",
                 "rate_hz",
-            )
+                code="control_periods", params={"periods": ticks, "limit": CORE_MAX_STEPS},
+            )  # fmt: skip
 
     def _check_controllable(self) -> None:
         """A controller needs torque both ways about every body axis (docs/layouts.md): a layout

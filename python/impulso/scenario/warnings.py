@@ -54,6 +54,9 @@ def scenario_warnings(s) -> list[FieldIssue]:
                     "UT1 − UTC and the pole there are forecasts, a few ms and mas off after weeks",
                 )
             )
+    from impulso.scenario import cost
+
+    out.extend(cost.warnings(s, cost.motion(s, s._check_firings())))
     if s.orbit.tle is not None:
         from impulso.scenario.tle import epoch_of
 
