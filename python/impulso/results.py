@@ -124,6 +124,11 @@ def _dot(a, b) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
+def _norm3(v) -> float | None:
+    """|v| of a 3-vector (None stays None)."""
+    return None if v is None else math.sqrt(sum(float(x) * float(x) for x in v))
+
+
 def in_plane_impulse(r0, v0, dv) -> tuple[float, float, float]:
     """(in-plane |Δv|, out-of-plane Δv, χ): χ from the initial velocity toward the outward radial.
 
@@ -273,24 +278,30 @@ class Result:
     def mean_elements(self) -> dict | None:
         """With zonal harmonics on, the mean semi-major axis at the start and the end: the
         osculating one swings by kilometres twice a revolution under J2 (docs/models.md, "Mean
-        elements"), which hides what a burn did; the mean one shows it."""
-        if int(self.problem.get("zonal_degree", 0)) < 2:
+        elements"), which hides what a burn did; the mean one, the osculating a averaged over two
+        revolutions of the unforced zonal motion from each state, shows it (to millimetres over a
+        day of zonal gravity: crates/impulso-core/tests/validation/mean_elements.rs)."""
+        degree = int(self.problem.get("zonal_degree", 0))
+        if degree < 2:
             return None
         from impulso.native import core
 
         body = self.problem.get("body", {})
         mu, radius = body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
-        j2 = body.get("j", [0.0])[0] if body.get("j") else core().J_EARTH[0]
+        j = list(body.get("j") or core().J_EARTH)
 
         def mean_a(k: int) -> float:
             c = self.columns
             r = [float(c["x_m"][k]), float(c["y_m"][k]), float(c["z_m"][k])]
             v = [float(c["vx_m_s"][k]), float(c["vy_m_s"][k]), float(c["vz_m_s"][k])]
-            return core().mean_semi_major_axis(mu, radius, j2, r, v)
+            return core().mean_semi_major_axis(mu, radius, j, degree, r, v)
 
         a0, a1 = mean_a(0), mean_a(len(self) - 1)
+        if not (math.isfinite(a0) and math.isfinite(a1)):
+            return None  # an escape, or an orbit that meets the surface within two revolutions
         return {
-            "theory": "J2 first-order short-period term removed (Kozai 1959)",
+            "theory": "the osculating a averaged over two revolutions of the unforced motion in "
+            + ("J2" if degree == 2 else f"J2..J{degree}"),
             "initial_a_m": a0,
             "final_a_m": a1,
             "delta_a_m": a1 - a0,
@@ -372,7 +383,9 @@ class Result:
                 "mean": self.mean_elements(),
                 "control": self.control_summary(),
                 "environment": self.environment_summary(),
-                "delta_v_m_s": st.get("delta_v_m_s"),
+                # net: what moved the orbit; gross: what the thrusters spent, summed over them
+                "delta_v_m_s": _norm3(st.get("delta_v_eci_m_s")),
+                "delta_v_gross_m_s": st.get("delta_v_m_s"),
                 "delta_v_eci_m_s": st.get("delta_v_eci_m_s"),
                 "impulse_N_s": st.get("impulse_N_s"),
                 "propellant_kg": st.get("propellant_kg"),

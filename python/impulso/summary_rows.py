@@ -53,7 +53,7 @@ def summary_rows(result) -> list[tuple[str, str]]:
         ("semi-major axis", fmt(km(f["a_m"]), ".6f", "km")),
         ("Δa (simulated)", fmt(f["a_m"] - float(result.columns["a_m"][0]), ".6g", "m")),
         *(
-            [("Δa (mean, J2 short period removed)", fmt(s["mean"]["delta_a_m"], ".6g", "m"))]
+            [("Δa (mean, zonal motion averaged)", fmt(s["mean"]["delta_a_m"], ".6g", "m"))]
             if s.get("mean")
             else []
         ),
@@ -71,7 +71,8 @@ def summary_rows(result) -> list[tuple[str, str]]:
             "body rate x / y / z",
             " / ".join(f"{v:.5g}" for v in (f["wx_rad_s"], f["wy_rad_s"], f["wz_rad_s"])) + " rad/s",
         ),
-        ("Δv (∫|F|/m dt)", fmt(s["delta_v_m_s"], ".6g", "m/s")),
+        ("Δv (net, |∫F/m dt|)", fmt(s["delta_v_m_s"], ".6g", "m/s")),
+        ("Δv spent by the thrusters (Σ∫|F|/m dt)", fmt(s["delta_v_gross_m_s"], ".6g", "m/s")),
         ("impulse", fmt(s["impulse_N_s"], ".6g", "N·s")),
         ("propellant", fmt(s["propellant_kg"], ".6g", "kg")),
         ("final mass", fmt(f["mass_kg"], ".6g", "kg")),

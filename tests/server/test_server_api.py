@@ -53,7 +53,7 @@ def test_run_thesis_single_thruster(client, thesis):
     a0 = 6378137.0 + 1000e3
     # docs/validation.md, thesis pulse: one along-track 0.01 m/s impulse raises a by 20.076 m
     assert summary["final"]["a_m"] - a0 == pytest.approx(20.076, abs=0.05)
-    assert summary["delta_v_m_s"] == pytest.approx(0.01, rel=1e-6)
+    assert summary["delta_v_gross_m_s"] == pytest.approx(0.01, rel=1e-6)
 
     ts = client.get(f"/api/runs/{run_id}/timeseries").json()
     assert ts["rows"] == ts["total_rows"] == 1001

@@ -29,7 +29,7 @@ def test_eight_concurrent_runs(client, thesis):
         assert run["name"] == f"thrust-{k}"
         summary = client.get(f"/api/runs/{run_id}/summary").json()
         # Δv = F·Δt/m exactly (docs/validation.md, thesis pulse: 1 N for 0.05 s on 5 kg is 0.01 m/s)
-        assert summary["delta_v_m_s"] == pytest.approx(thrusts[k] * 0.05 / 5.0, rel=1e-6)
+        assert summary["delta_v_gross_m_s"] == pytest.approx(thrusts[k] * 0.05 / 5.0, rel=1e-6)
         assert summary["scenario"]["thrusters"]["thrust_N"] == thrusts[k]
         # Δa grows linearly with a small Δv: 20.076 m per 0.01 m/s
         da = summary["final"]["a_m"] - (6378137.0 + 1000e3)

@@ -40,7 +40,7 @@ def test_each_figure_is_the_runs_own(preset, extra):
         for name in ("a_m", "e", "i_deg", "wx_rad_s", "wy_rad_s", "wz_rad_s", "roll_deg", "pitch_deg", "yaw_deg",
                      "mass_kg", "altitude_m", "speed_m_s", "apogee_altitude_m", "perigee_altitude_m"):  # fmt: skip
             assert row[name] == pytest.approx(f[name], rel=1e-9, abs=1e-9), name
-        for name in ("delta_v_m_s", "impulse_N_s", "propellant_kg"):
+        for name in ("delta_v_m_s", "delta_v_gross_m_s", "impulse_N_s", "propellant_kg"):
             assert row[name] == pytest.approx(r.summary[name], rel=1e-12, abs=1e-15), name
         assert row["rate_rad_s"] == pytest.approx(math.sqrt(f["wx_rad_s"] ** 2 + f["wy_rad_s"] ** 2 + f["wz_rad_s"] ** 2))
         # The target's attitude at the final state, from its angles relative to LVLH there.

@@ -83,7 +83,7 @@ def test_the_same_numbers_from_one_process_and_clusters_of_any_shape(tmp_path, c
     assert (tmp_path / "two" / "mc_report.png").stat().st_size > 10_000
     # The figures are the run's: Δv is the real impulse over the mass (thruster 1's drawn thrust).
     t = ref.to_pandas()
-    assert (t["delta_v_m_s"] - t["thrusters.thrust_N[1]"] * 0.05 / 5.0).abs().max() < 1e-15
+    assert (t["delta_v_gross_m_s"] - t["thrusters.thrust_N[1]"] * 0.05 / 5.0).abs().max() < 1e-15
     # Before the firing a cube keeps its rate (no gyroscopic or gravity-gradient torque).
     assert (t["wx_rad_s@2.5s"] - t["attitude.rate_rad_s[0]"]).abs().max() < 1e-12
 

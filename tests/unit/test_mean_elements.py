@@ -1,8 +1,10 @@
 """The mean semi-major axis in the summary and the CLI table (docs/models.md, "Mean elements").
 
-The precise checks against closed forms are the core's (closed_forms.rs: the mean a holds steady
-over a revolution under J2 to J2²·a, and finds an impulse's Δa where the osculating a does not);
-these check that the product reports it where a user looks."""
+The precise checks against closed forms are the core's (tests/validation/mean_elements.rs: the
+mean a holds to a millimetre over a day of zonal gravity, and finds an impulse's Δa where the
+osculating a does not); these check that the product reports it where a user looks."""
+
+import pytest
 
 import impulso
 from impulso.cli.run import summary_table
@@ -26,4 +28,15 @@ def test_mean_elements_only_with_zonal_harmonics():
 def test_the_cli_table_shows_the_mean_delta_a_beside_the_osculating_one():
     table = summary_table(impulso.simulate(impulso.presets.get("cubesat-3u")))
     labels = list(table.columns[0]._cells)
-    assert labels.index("Δa (mean, J2 short period removed)") == labels.index("Δa (simulated)") + 1
+    assert labels.index("Δa (mean, zonal motion averaged)") == labels.index("Δa (simulated)") + 1
+
+
+def test_the_control_presets_couples_move_the_orbit_by_nothing_in_the_summary():
+    """cubesat-3u-control fires pure couples: 0.062 m/s of Δv spent, 2.7e-5 m/s net, and a mean
+    Δa of a millimetre beside the impulse estimate's 2.4 mm (the first-order mean said 4.673 m)."""
+    s = impulso.simulate(impulso.presets.get("cubesat-3u-control")).summary
+    assert s["delta_v_gross_m_s"] > 0.05
+    assert s["delta_v_m_s"] < 1e-4
+    assert s["delta_v_m_s"] == pytest.approx(s["analytic"]["dv_m_s"], rel=0.01)
+    assert abs(s["mean"]["delta_a_m"]) < 0.01, s["mean"]
+    assert abs(s["mean"]["delta_a_m"] - s["analytic"]["delta_a_m"]) < 0.01

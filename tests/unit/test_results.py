@@ -37,7 +37,14 @@ def test_summary_content(preset_result):
                 "apogee_altitude_m", "perigee_altitude_m", "period_s", "speed_m_s"):  # fmt: skip
         assert isinstance(f[key], float), key
     assert f["t_s"] == 10.0 and f["a_m"] == r.columns["a_m"][-1]
-    assert s["delta_v_m_s"] == pytest.approx(0.01, rel=1e-9)
+    # Gross: 1 N on 5 kg for 0.05 s. Net: the force turns with the cube, whose angle grows as
+    # θ(t) = θf (t/T)², θf = |ω(T)| T/2 with |ω(T)| = 0.3 √2 rad/s: |mean of e^(iθ)| times the gross.
+    assert s["delta_v_gross_m_s"] == pytest.approx(0.01, rel=1e-9)
+    u = np.linspace(0.0, 1.0, 200_001)
+    theta = 0.3 * math.sqrt(2) * 0.05 / 2 * u**2
+    turned = math.hypot(np.trapezoid(np.cos(theta), u), np.trapezoid(np.sin(theta), u))
+    assert s["delta_v_m_s"] == pytest.approx(0.01 * turned, rel=1e-9)
+    assert 1 - turned > 4e-6  # the net is not the gross
     assert s["impulse_N_s"] == pytest.approx(0.05, rel=1e-9) and s["propellant_kg"] == 0.0
     assert s["analytic"]["delta_a_m"] == pytest.approx(20.076, abs=1e-3)
     assert abs(s["analytic"]["chi_deg"]) < 0.5

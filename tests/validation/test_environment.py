@@ -81,9 +81,9 @@ def test_j2_from_the_field_gives_the_secular_rates_within_half_a_percent():
     c20 = -4.84165143790815e-04  # EGM2008's normalised C20 (tide free)
     j2 = -math.sqrt(5.0) * c20
     r0, v0 = state(res, 0)
-    a = core().mean_semi_major_axis(MU, R_EQ, j2, list(m @ r0), list(m @ v0))
-    # The closed form is in mean elements: the mean a from the core (J2's short-period terms
-    # removed), e and i as the run's averages (their short-period terms average out).
+    a = core().mean_semi_major_axis(MU, R_EQ, [j2], 2, list(m @ r0), list(m @ v0))
+    # The closed form is in mean elements: the mean a from the core (the osculating a averaged
+    # over the J2 motion's revolutions), e and i as the run's averages (their short-period terms average out).
     e, i = float(np.mean(ecc)), float(np.mean(inc))
     n = math.sqrt(MU / a**3)
     p = a * (1 - e * e)

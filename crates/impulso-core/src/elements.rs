@@ -149,36 +149,6 @@ pub fn size_shape_tilt(mu: f64, r: &Vector3<f64>, v: &Vector3<f64>) -> (f64, f64
     (a, e, i)
 }
 
-/// The mean semi-major axis under J2: the osculating one less its first-order short-period
-/// oscillation (Kozai 1959, *The motion of a close Earth satellite*, AJ 64; the same term as
-/// Brouwer's theory):
-///
-/// ```text
-/// a_osc − a_mean = (J2 R²/a) [ (1 − 3/2 sin² i) ((a/r)³ − (1 − e²)^(−3/2)) + 3/2 sin² i (a/r)³ cos 2u ]
-/// ```
-/// with `u` the argument of latitude. On a low orbit the oscillation is kilometres (±5.9 km at
-/// 500 km and 51.6°, twice per revolution) while a burn changes the mean by metres; what is left
-/// is of order J2² a (about 10 m in LEO). Undefined for an escape orbit (NaN).
-pub fn mean_semi_major_axis(
-    mu: f64,
-    radius: f64,
-    j2: f64,
-    r: &Vector3<f64>,
-    v: &Vector3<f64>,
-) -> f64 {
-    let el = from_state(mu, r, v);
-    if el.conic != Conic::Elliptic {
-        return f64::NAN;
-    }
-    let (a, e, i) = (el.a, el.e, el.i);
-    let ar3 = (a / r.norm()).powi(3);
-    let s2 = i.sin().powi(2);
-    let eta3 = (1.0 - e * e).powf(-1.5);
-    let short_period = j2 * radius * radius / a
-        * ((1.0 - 1.5 * s2) * (ar3 - eta3) + 1.5 * s2 * ar3 * (2.0 * el.arg_latitude).cos());
-    a - short_period
-}
-
 /// State from classical elements (radians). `a` is negative for a hyperbola; parabolas are
 /// not representable by `a` and are refused.
 pub fn to_state(

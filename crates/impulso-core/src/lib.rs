@@ -18,6 +18,7 @@ pub mod gravity;
 pub mod inertia;
 pub mod integrators;
 pub mod linprog;
+pub mod mean_elements;
 pub mod model;
 pub mod output;
 pub mod perturbations;

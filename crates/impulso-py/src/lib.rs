@@ -211,13 +211,17 @@ fn state_to_elements<'py>(
     convert::elements_to_py(py, &elements::from_state(mu, &r, &v))
 }
 
-/// The mean semi-major axis under J2 (Kozai's first-order short-period term removed), m; NaN
-/// for an escape orbit.
+/// The mean semi-major axis (impulso_core::mean_elements): the osculating a averaged over two
+/// revolutions of the argument of latitude of the unforced motion in the zonal field `j`
+/// (J2.., up to J6) to `degree`, m; NaN when the state is no ellipse or the motion meets the
+/// surface. The GIL is released (a few milliseconds).
 #[pyfunction]
 fn mean_semi_major_axis(
+    py: Python<'_>,
     mu: f64,
     radius: f64,
-    j2: f64,
+    j: Vec<f64>,
+    degree: usize,
     r_eci: [f64; 3],
     v_eci: [f64; 3],
 ) -> PyResult<f64> {
@@ -228,7 +232,9 @@ fn mean_semi_major_axis(
             "the state must have a non-zero position and angular momentum",
         ));
     }
-    Ok(elements::mean_semi_major_axis(mu, radius, j2, &r, &v))
+    Ok(py.detach(|| {
+        impulso_core::mean_elements::mean_semi_major_axis(mu, radius, &j, degree, &r, &v)
+    }))
 }
 
 /// `q_eci_from_b` `[w, x, y, z]` of a body at 3-2-1 angles (radians) relative to

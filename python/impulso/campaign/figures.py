@@ -1,7 +1,7 @@
 """The figures of one sample (docs/campaigns.md, "Figures"), from the rows the core returned at
 the collect times and at the end of the run, and its run statistics.
 
-Names follow summary.json's `final` (`a_m`, `e`, `roll_deg`, ...), plus `delta_v_m_s`,
+Names follow summary.json's `final` (`a_m`, `e`, `roll_deg`, ...), plus `delta_v_m_s` (net), `delta_v_gross_m_s`,
 `impulse_N_s`, `propellant_kg`, `attitude_error_deg` (to the campaign's target), `rate_rad_s`
 (|ω|), the controller's totals when the scenario has `control:`, and `COLUMN@Ts` per collected
 column and time.
@@ -16,7 +16,7 @@ from impulso.constants import MU_EARTH, R_EARTH
 FINAL = (
     "attitude_error_deg", "rate_rad_s", "wx_rad_s", "wy_rad_s", "wz_rad_s",
     "roll_deg", "pitch_deg", "yaw_deg",
-    "delta_v_m_s", "impulse_N_s", "propellant_kg", "mass_kg",
+    "delta_v_m_s", "delta_v_gross_m_s", "impulse_N_s", "propellant_kg", "mass_kg",
     "a_m", "e", "i_deg", "apogee_altitude_m", "perigee_altitude_m", "altitude_m", "speed_m_s",
 )  # fmt: skip
 CONTROL = ("pulses", "on_time_s", "last_attitude_error_deg")
@@ -66,7 +66,8 @@ def figures(columns: dict, stats: dict, target, collect, has_control: bool) -> d
     out.update(
         attitude_error_deg=attitude_error_deg(q, r, v, target),
         rate_rad_s=math.sqrt(last["wx_rad_s"] ** 2 + last["wy_rad_s"] ** 2 + last["wz_rad_s"] ** 2),
-        delta_v_m_s=float(stats["delta_v_m_s"]),
+        delta_v_m_s=math.sqrt(sum(float(x) ** 2 for x in stats["delta_v_eci_m_s"])),
+        delta_v_gross_m_s=float(stats["delta_v_m_s"]),
         impulse_N_s=float(stats["impulse_N_s"]),
         propellant_kg=float(stats["propellant_kg"]),
         apogee_altitude_m=el["apoapsis"] - R_EARTH,

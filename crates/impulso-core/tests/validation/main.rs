@@ -13,6 +13,7 @@ mod elements;
 mod gravity_field;
 mod integrators;
 mod magnetic;
+mod mean_elements;
 mod mpc;
 mod propagation;
 mod surfaces;
