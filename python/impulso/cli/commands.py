@@ -41,10 +41,13 @@ def new(
 
 def _read_tle(path: Path) -> tuple[str | None, list[str]]:
     """(the name line or None, the two element lines) of a TLE file."""
+    limit = 64 * 1024
     try:
-        if path.stat().st_size > 64 * 1024:
-            raise fail(f"{path}: a TLE file is a few lines, not {path.stat().st_size:,} bytes", BAD_INPUT)
-        text = path.read_text(encoding="ascii")
+        with open(path, "rb") as f:
+            data = f.read(limit + 1)  # a device such as /dev/zero stops here
+        if len(data) > limit:
+            raise fail(f"{path}: a TLE file is a few lines, not more than {limit:,} bytes", BAD_INPUT)
+        text = data.decode("ascii")
     except (OSError, UnicodeDecodeError) as e:
         raise fail(f"{path}: cannot be read ({getattr(e, 'strerror', None) or e})", BAD_INPUT) from None
     lines = [ln.rstrip() for ln in text.splitlines() if ln.strip()]
@@ -198,7 +201,7 @@ def serve(
     server = importlib.import_module("impulso.server")
     extra = {"allow_hosts": allow_host} if allow_host else {}
     if scheduler is not None:
-        from impulso.server.campaigns import check_scheduler_address
+        from impulso.campaign.address import check_scheduler_address
 
         why = check_scheduler_address(scheduler)
         if why is not None:

@@ -73,6 +73,9 @@ def handle_errors(fn: Callable) -> Callable:
             raise fail(str(e), FAILURE) from None
         except KeyboardInterrupt:
             raise fail("interrupted", FAILURE) from None
+        except OSError as e:  # the machine refused a file: a full disk, a path that cannot be made
+            where = f"{e.filename}: " if getattr(e, "filename", None) else ""
+            raise fail(f"{where}{e.strerror or e}", FAILURE) from None
         except BaseException as e:  # a bug: say so, briefly
             # BaseException too: PyO3's PanicException (a panic in the core) derives from it.
             if os.environ.get("IMPULSO_DEBUG") or isinstance(e, GeneratorExit):
@@ -89,11 +92,30 @@ def unexpected(e: BaseException) -> str:
     return f"internal error ({what}); please report it (set IMPULSO_DEBUG=1 for the traceback)"
 
 
+def output_dir(path, option: str = "--out"):
+    """The directory a command writes into, made before any work is done: a path that is a
+    file, cannot be made or cannot be written is bad input naming the option (None stays None)."""
+    if path is None:
+        return None
+    from pathlib import Path
+
+    path = Path(path)
+    if path.exists() and not path.is_dir():
+        raise fail(f"{option}: {path} is a file, not a directory", BAD_INPUT)
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise fail(f"{option}: cannot make the directory {path} ({e.strerror or e})", BAD_INPUT) from None
+    if not os.access(path, os.W_OK | os.X_OK):
+        raise fail(f"{option}: cannot write into {path} (permission denied)", BAD_INPUT)
+    return path
+
+
 def load_scenario(source: str):
     """A scenario from a file path, or from standard input when `source` is '-'."""
     from impulso.scenario import Scenario
-    from impulso.scenario.io import scenario_from_text
+    from impulso.scenario.io import read_stream, scenario_from_text
 
     if source == "-":
-        return scenario_from_text(sys.stdin.read(), source="<stdin>")
+        return scenario_from_text(read_stream(sys.stdin.buffer), source="<stdin>")
     return Scenario.from_file(source)

@@ -9,7 +9,7 @@ from typing import Optional
 import typer
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out
+from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out, output_dir
 
 
 def _g(x: float | None, spec: str = ".4g") -> str:
@@ -92,9 +92,9 @@ def layout(
     """What the thruster layout can do: torque and force sets, controllability, failures."""
     from impulso.layout import analyse_scenario
 
-    if out_dir is not None and out_dir.exists() and not out_dir.is_dir():
-        raise fail(f"--out: {out_dir} is a file, not a directory", BAD_INPUT)
-    report = analyse_scenario(load_scenario(scenario), real=real)
+    s = load_scenario(scenario)
+    output_dir(out_dir)
+    report = analyse_scenario(s, real=real)
     data = report.to_dict()
     console = out()
     if as_json:

@@ -10,7 +10,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out
+from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out, output_dir
 from impulso.cli.run import run_cancellable
 
 
@@ -28,6 +28,7 @@ def lifetime(
     from impulso.lifetime import lifetime as run_lifetime
 
     s = load_scenario(scenario)
+    output_dir(out_dir)
     try:
         lifetime_problem(s, max_years=max_years, stop_altitude_km=stop_km, row_step_s=row_step_h * 3600.0)
     except LifetimeError as e:

@@ -11,7 +11,7 @@ import typer
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, FAILURE, err, fail, handle_errors, load_scenario, out
+from impulso.cli.common import BAD_INPUT, FAILURE, err, fail, handle_errors, load_scenario, out, output_dir
 
 
 def _summary_table(summary: dict) -> Table:
@@ -73,8 +73,12 @@ def mc(
             raise fail(f"{flag}: must be at least {lo} (got {value})", BAD_INPUT)
     if seed is not None and seed >= 2**63:
         raise fail(f"--seed: must be less than 2**63 (got {seed})", BAD_INPUT)
-    if scheduler is not None and "://" not in scheduler:
-        raise fail(f"--scheduler: must be an address such as tcp://HOST:PORT (got {scheduler!r})", BAD_INPUT)
+    if scheduler is not None:
+        from impulso.campaign.address import check_scheduler_address
+
+        why = check_scheduler_address(scheduler)
+        if why:
+            raise fail(f"--scheduler: {why}", BAD_INPUT)
     if scheduler is not None and workers is not None:
         raise fail("--workers: sizes the local cluster; with --scheduler the cluster's own workers run", BAD_INPUT)
     s = load_scenario(scenario)
@@ -90,6 +94,7 @@ def mc(
         return
     if out_dir is None:
         raise fail("--out: give the directory of the campaign's results", BAD_INPUT)
+    output_dir(out_dir)
     chosen = _series(series, plan.samples)
     bad, checked, reasons = plan.check_draws()
     if bad:

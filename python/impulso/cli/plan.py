@@ -10,7 +10,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from impulso.cli.common import err, handle_errors, load_scenario, out
+from impulso.cli.common import err, handle_errors, load_scenario, out, output_dir
 
 
 def plan_table(p, figures: dict) -> Table:
@@ -51,6 +51,7 @@ def plan(
 
     s = load_scenario(scenario)
     goal = Target.parse(target, at_s)
+    output_dir(out_dir)
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),
                   TimeElapsedColumn(), console=err(), transient=True) as bar:  # fmt: skip
         task = bar.add_task(f"flying the plan for {s.name}", total=1.0)

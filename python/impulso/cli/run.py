@@ -19,7 +19,7 @@ import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out
+from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out, output_dir
 
 MODELS = ("nonlinear", "thesis_linear")
 
@@ -128,6 +128,7 @@ def run(
         raise fail(f"--compare: must be one of {', '.join(MODELS)} (got {compare!r})", BAD_INPUT)
     formats = export_formats(export, out_dir)
     s = load_scenario(scenario)
+    output_dir(out_dir)
     for w in s.warnings():
         err().print(f"[yellow]warning:[/] {w}", markup=True, highlight=False, soft_wrap=True)
     with Progress(

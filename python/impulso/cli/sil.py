@@ -9,7 +9,7 @@ from typing import Optional
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
 
-from impulso.cli.common import err, handle_errors, load_scenario, out
+from impulso.cli.common import err, handle_errors, load_scenario, out, output_dir
 
 
 def with_external(s, listen: str | None, realtime: bool, speed: float | None):
@@ -43,6 +43,7 @@ def sil(
     from impulso.simulate import simulate
 
     s = with_external(load_scenario(scenario), listen, realtime, speed)
+    output_dir(out_dir)
     ext = s.control.external
     err().print(f"waiting for flight software on tcp://{ext.address()} (up to {ext.wait_s:g} s)", markup=False)
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),

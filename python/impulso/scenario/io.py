@@ -15,6 +15,7 @@ import yaml
 from pydantic import ValidationError
 
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.scenario.limits import MAX_SCENARIO_BYTES
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
@@ -85,16 +86,38 @@ def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | Non
     return scenario_from_data(load_yaml(text, source), base_dir)  # JSON is YAML
 
 
-def read_text(p: Path, kind: str = "scenario", field: str = "") -> str:
-    """A UTF-8 file's text; a missing or unreadable file is a `ScenarioError` at `field`."""
+def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:
+    if len(data) > limit:
+        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file"))
     try:
-        return p.read_text(encoding="utf-8")
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})")) from None
+
+
+def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX_SCENARIO_BYTES) -> str:
+    """A UTF-8 file's text, read to at most `limit` bytes (a device such as /dev/zero, or a huge
+    file, stops there); a missing, unreadable, oversized or non-UTF-8 file is a `ScenarioError`
+    at `field`."""
+    try:
+        with open(p, "rb") as f:
+            data = f.read(limit + 1)
     except FileNotFoundError:
         raise ScenarioError(FieldIssue(field, f"{p}: no such file")) from None
     except IsADirectoryError:
         raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file")) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e})")) from None
+    except OSError as e:
+        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})")) from None
+    return _decoded(data, str(p), kind, field, limit)
+
+
+def read_stream(stream, where: str = "<stdin>", kind: str = "scenario", limit: int = MAX_SCENARIO_BYTES) -> str:
+    """A binary stream's UTF-8 text, to at most `limit` bytes, as `read_text` reads a file."""
+    try:
+        data = stream.read(limit + 1)
+    except OSError as e:
+        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})")) from None
+    return _decoded(data, where, kind, "", limit)
 
 
 def scenario_from_file(path: Any):

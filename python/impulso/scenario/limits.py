@@ -17,6 +17,8 @@ MIN_DURATION_S = 1e-3  # shorter than any attitude motion a thruster makes visib
 MIN_TIME_STEP_S = 1e-6  # the core's firing resolution (edges at 1 ns, pulses of 1 µs)
 MIN_FIRING_S = 1e-6
 MAX_FIRINGS = 10_000
+# A scenario or dispersions file: read to this many bytes at most (10,000 firings take 0.7 MB).
+MAX_SCENARIO_BYTES = 16 * 1024 * 1024
 # The core stops a run that takes more steps than this (its backstop, `max_steps` in the
 # compiled problem), naming the time: about a minute of one core at the cost of a step.
 CORE_MAX_STEPS = 50_000_000

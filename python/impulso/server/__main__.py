@@ -24,7 +24,7 @@ def main(argv: list[str] | None = None) -> None:
                    help="a campaign's local cluster: worker processes (default: one per core)")
     args = p.parse_args(argv)
     if args.scheduler is not None:
-        from impulso.server.campaigns import check_scheduler_address
+        from impulso.campaign.address import check_scheduler_address
 
         why = check_scheduler_address(args.scheduler)
         if why is not None:

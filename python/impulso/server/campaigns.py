@@ -20,7 +20,6 @@ from __future__ import annotations
 import asyncio
 import json
 import logging
-import re
 import threading
 import time
 import traceback
@@ -28,6 +27,8 @@ import uuid
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
+
+from impulso.campaign.address import check_scheduler_address  # noqa: F401 (re-exported for the server's callers)
 
 log = logging.getLogger("impulso.server")
 
@@ -37,19 +38,6 @@ TERMINAL = ("done", "failed", "cancelled")
 PERSIST_EVERY_S = 0.5
 INTERRUPTED = ("interrupted: the server stopped while this campaign was {status}; its saved chunks are kept in {dir}: "
                "resume it (POST /api/campaigns/{{id}}/resume, or `impulso mc ... --out {dir} --resume`)")
-_ADDRESS = re.compile(r"^(tcp|tls|inproc|ucx|ws|wss)://\S+$")
-
-
-def check_scheduler_address(address: str) -> str | None:
-    """None when `address` looks like a dask scheduler's (tcp://HOST:PORT), else why not."""
-    if not _ADDRESS.match(address or ""):
-        return f"must be a dask scheduler's address such as tcp://HOST:PORT (got {address!r})"
-    rest = address.split("://", 1)[1]
-    if address.startswith(("tcp://", "tls://")):
-        host, sep, port = rest.rpartition(":")
-        if not sep or not host or not port.isdigit() or not 0 < int(port) < 65536:
-            return f"must name a host and a port from 1 to 65535, as in tcp://10.0.0.1:8786 (got {address!r})"
-    return None
 
 
 class CampaignBusy(Exception):
