@@ -43,9 +43,41 @@ def firing_intervals(result) -> list[tuple[float, float, int]]:
     return [(f.start_s, min(f.end_s, s.duration_s), f.thruster) for f in s.firings]
 
 
-def _shade(ax, intervals, scale: float) -> None:
-    for k, (a, b, _) in enumerate(intervals):
-        ax.axvspan(a / scale, b / scale, color=FIRING_COLOR, alpha=0.35, lw=0, label="firing" if k == 0 else None)
+# Spans closer than this fraction of the time axis are one span on the page (a pixel of 1100).
+SPAN_MERGE = 1.0 / 4000
+
+
+def merged_spans(spans, resolution: float) -> list[tuple[float, float]]:
+    """The union of the (start, end) spans, with gaps under `resolution` closed: what the eye
+    sees of them on a page, in as few rectangles as that takes."""
+    out: list[list[float]] = []
+    for a, b in sorted((float(a), float(b)) for a, b in spans):
+        if out and a <= out[-1][1] + resolution:
+            out[-1][1] = max(out[-1][1], b)
+        else:
+            out.append([a, b])
+    return [(a, b) for a, b in out]
+
+
+def _spans(ax, spans, scale: float, resolution: float, label: str | None, **style) -> None:
+    """Shade the spans across the whole height as one artist (not one patch each: a run of
+    10,000 firings drew 40,000 patches, 105 s), x in data and y in axes units."""
+    from matplotlib.collections import PolyCollection
+
+    rects = [[(a / scale, 0.0), (a / scale, 1.0), (b / scale, 1.0), (b / scale, 0.0)]
+             for a, b in merged_spans(spans, resolution)]  # fmt: skip
+    if not rects:
+        return
+    ax.add_collection(PolyCollection(rects, transform=ax.get_xaxis_transform(), lw=0, label=label, **style),
+                      autolim=False)  # fmt: skip
+
+
+def _resolution(ax_span: float) -> float:
+    return ax_span * SPAN_MERGE
+
+
+def _shade(ax, intervals, scale: float, span: float = 0.0) -> None:
+    _spans(ax, [(a, b) for a, b, _ in intervals], scale, _resolution(span), "firing", color=FIRING_COLOR, alpha=0.35)
 
 
 def eclipse_intervals(t: np.ndarray, eclipse: np.ndarray) -> list[tuple[float, float, bool]]:
@@ -64,12 +96,10 @@ def eclipse_intervals(t: np.ndarray, eclipse: np.ndarray) -> list[tuple[float, f
     return out
 
 
-def _shade_eclipse(ax, intervals, scale: float) -> None:
-    first = {True: True, False: True}
-    for a, b, umbra in intervals:
-        label = ("umbra" if umbra else "penumbra") if first[umbra] else None
-        first[umbra] = False
-        ax.axvspan(a / scale, b / scale, color="#303030", alpha=0.18 if umbra else 0.08, lw=0, label=label)
+def _shade_eclipse(ax, intervals, scale: float, span: float = 0.0) -> None:
+    for umbra, alpha in ((False, 0.08), (True, 0.18)):
+        _spans(ax, [(a, b) for a, b, u in intervals if u == umbra], scale, _resolution(span),
+               "umbra" if umbra else "penumbra", color="#303030", alpha=alpha)  # fmt: skip
 
 
 def _label_firings(ax, intervals, scale: float) -> None:
@@ -227,8 +257,8 @@ def render_report(result, path: str | Path) -> Path:
     speed_ax.set_ylabel(f"speed − {v[0]:.4f} m/s\n(m/s)")
     shadow = eclipse_intervals(c["t_s"], c["eclipse"]) if "eclipse" in c else []
     for a in timed:
-        _shade(a, intervals, scale)
-        _shade_eclipse(a, shadow, scale)
+        _shade(a, intervals, scale, result.scenario.duration_s)
+        _shade_eclipse(a, shadow, scale, result.scenario.duration_s)
         a.grid(True, alpha=0.3)
     _label_firings(ax[0], intervals, scale)
     timed[-1].set_xlabel(f"time ({unit})")
@@ -238,7 +268,9 @@ def render_report(result, path: str | Path) -> Path:
     model = result.scenario.model.attitude
     _title(
         fig,
-        f"{result.scenario.name} · {model} · Δv {s['delta_v_m_s']:.4g} m/s · "
+        f"{result.scenario.name} · {model} · Δv {s['delta_v_m_s']:.4g} m/s"
+        + (f" (spent {s['delta_v_gross_m_s']:.4g})" if s["delta_v_gross_m_s"] > 1.0001 * s["delta_v_m_s"] else "")
+        + " · "
         f"a {f['a_m'] / 1e3:.4f} km · e {f['e']:.3g}",
         11,
     )
@@ -265,7 +297,7 @@ def render_comparison(comparison, path: str | Path) -> Path:
     ax[3].plot(t[sl], d["speed_m_s"][sl], lw=1.2, color="#b15928")
     ax[3].set_ylabel("speed difference\n(m/s)")
     for a in ax:
-        _shade(a, intervals, scale)
+        _shade(a, intervals, scale, comparison.reference.scenario.duration_s)
         a.grid(True, alpha=0.3)
     _label_firings(ax[0], intervals, scale)
     ax[-1].set_xlabel(f"time ({unit})")
@@ -313,7 +345,7 @@ def panel_figure(result, kind: str) -> Figure:
         _mark_modes(ax, result, scale)
     intervals = firing_intervals(result)
     for a in ax:
-        _shade(a, intervals, scale)
+        _shade(a, intervals, scale, result.scenario.duration_s)
         a.grid(True, alpha=0.3)
     _label_firings(ax[0], intervals, scale)
     ax[-1].set_xlabel(f"time ({unit})")

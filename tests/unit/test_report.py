@@ -91,3 +91,35 @@ def test_control_panels_appear_exactly_when_the_run_is_controlled(cli, tmp_path,
     valves = axes["valve on-time (s)"]
     assert [b.get_height() for b in valves.patches] == pytest.approx(list(summary["on_time_s"].values()))
     assert [t.get_text() for t in valves.texts] == [f"{n} pulses" for n in summary["pulses"].values()]
+
+
+def test_spans_merge_into_what_the_page_shows():
+    from impulso.report import merged_spans
+
+    assert merged_spans([(3, 4), (0, 1), (0.5, 2)], 0.0) == [(0, 2), (3, 4)]
+    assert merged_spans([(0, 1), (1.0005, 2)], 0.001) == [(0, 2)]  # a gap under a pixel closes
+    assert merged_spans([(0, 1), (1.01, 2)], 0.001) == [(0, 1), (1.01, 2)]
+    assert merged_spans([], 1.0) == []
+
+
+def test_ten_thousand_firings_shade_each_panel_with_one_artist(monkeypatch, tmp_path):
+    """A run of 10,000 firings drew 40,000 patches (one axvspan a firing and panel): 105 s for
+    report.png. The firings of a panel are one collection of merged spans now."""
+    from matplotlib.collections import PolyCollection
+
+    import impulso.report as report
+
+    d = presets.get("thesis").to_dict()
+    d.update(duration_s=2000.0, output_step_s=1.0,
+             firings=[{"thruster": 1 + k % 8, "start_s": 0.1 + 0.2 * k, "end_s": 0.15 + 0.2 * k} for k in range(10000)])  # fmt: skip
+    r = impulso.simulate(impulso.Scenario.from_dict(d))
+    axes = []
+    monkeypatch.setattr(report, "_save", lambda fig, path: axes.extend(fig.axes) or path)
+    report.render_report(r, tmp_path / "report.png")
+    assert axes
+    for ax in axes:
+        shades = [c for c in ax.collections if isinstance(c, PolyCollection)]
+        assert len(shades) == 1 and len(ax.patches) == 0, (len(shades), len(ax.patches))
+        # 0.05 s on, 0.15 s off over 2000 s: each gap is under the merge resolution (1/4000 of
+        # the axis, 0.5 s; about a third of a pixel of 1,100), so the shading is one span.
+        assert len(shades[0].get_paths()) == 1
