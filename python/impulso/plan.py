@@ -407,7 +407,7 @@ def achieved(p: Plan, result) -> dict:
     note = ""
     if kind == "delta_a_m":
         got = mean["delta_a_m"] if mean else el1["a"] - el0["a"]
-        note = "mean (Kozai)" if mean else "osculating"
+        note = "mean (the zonal motion averaged)" if mean else "osculating"
     elif kind == "apogee_km":
         got = (el1["apoapsis"] - R_EARTH) / 1e3
     elif kind == "perigee_km":
