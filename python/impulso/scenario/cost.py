@@ -22,10 +22,12 @@ through, rotation or orbit.
 Refused (`check`, raising `Rule` naming the field), each certain:
 - thrusters on at once pushing the vehicle beyond 100 m/s² (`motion`: exact per segment);
 - rk4 taking more than MAX_RK4_STEPS steps (duration_s / step_s);
-- rk4 past its stability limit on the initial motion: a step over which the initial orbit turns
-  more than 2√2 rad, or the body, whose attitude quaternion turns at |ω|/2, more than 4√2 rad
-  (RK4's amplification of an oscillation, |R(iθ)|, exceeds 1 for θ > 2√2: the solution grows
-  without bound); or the same for the body's exactly known spin-up;
+- rk4 past its stability limit on the motion known before the run: a step over which the
+  initial orbit, or the body at its initial rate or at the peak of an exactly known spin-up,
+  turns more than 2√2 rad (RK4's amplification of an oscillation, |R(iθ)|, exceeds 1 for
+  θ > 2√2: the solution grows without bound; the rates' own oscillation, the nutation, reaches
+  |ω| for the flattest bodies). The core stops a run at the first such step (its run check),
+  so the refusal only says so before the run;
 - an adaptive run whose max_step_s alone gives more than MAX_ADAPTIVE_STEPS steps, or whose
   exactly known motion needs more than twice the core's step limit (the steps per radian are a
   fit, and the runs take 0.94 to 1.27 times its estimate on tumbling bodies, tests/unit/
@@ -61,9 +63,12 @@ MAX_RK4_STEPS = 20_000_000
 # at the same fraction).
 RK4_MAX_STEP_PER_PERIOD = 1.0 / 100.0
 # RK4 is unstable on an oscillation of angular frequency λ when λ·h > 2√2 (|R(iθ)|² = 1 − θ⁶/72
-# + θ⁸/576 exceeds 1). The quaternion of a body turning at |ω| oscillates at |ω|/2.
+# + θ⁸/576 exceeds 1). A body's rates oscillate at up to |ω| (the nutation of the flattest body
+# the triangle inequality of the moments allows), so the core stops an rk4 run at the first step
+# that turns the body more than 2√2 rad (its run check), and a step beyond it on the known
+# motion is refused.
 RK4_STABILITY = 2.0 * math.sqrt(2.0)
-RK4_MAX_TURN_PER_STEP_RAD = 2.0 * RK4_STABILITY
+RK4_MAX_TURN_PER_STEP_RAD = RK4_STABILITY
 
 
 @dataclass(frozen=True)
@@ -325,7 +330,8 @@ def _check_rk4(s, m: Motion) -> None:
     if rate * h > RK4_MAX_TURN_PER_STEP_RAD:
         raise Rule(
             f"must be at most {RK4_MAX_TURN_PER_STEP_RAD / rate:.4g} s: at t = {when:g} s the body turns at "
-            f"{rate:.4g} rad/s, and over a longer step its attitude turns past rk4's stability (4√2 rad a step)",
+            f"{rate:.4g} rad/s, and over a longer step it turns past rk4's stability (2√2 rad a step), where "
+            "the run would stop",
             "integrator",
             "step_s",
             code="rk4_unstable_rotation", params={"limit_s": RK4_MAX_TURN_PER_STEP_RAD / rate, "rate_rad_s": rate, "t_s": when},
