@@ -28,6 +28,11 @@ def shortest_ramp_s(duration_s: float) -> float:
 
 
 MAX_FIRINGS = 10_000
+# A scenario or dispersions file: read to this many bytes at most (10,000 firings take 0.7 MB).
+MAX_SCENARIO_BYTES = 16 * 1024 * 1024
+# The core stops a run that takes more steps than this (its backstop, `max_steps` in the
+# compiled problem), naming the time: about a minute of one core at the cost of a step.
+CORE_MAX_STEPS = 50_000_000
 # The epoch: a century before the first satellite to two after today. UTC conversion of any
 # offset inside this range cannot overflow `datetime`.
 MIN_EPOCH = datetime(1900, 1, 1, tzinfo=timezone.utc)
