@@ -3,7 +3,10 @@ one call of the core's batch (rows at the collect times and the end only), and r
 one row per sample with its realised values, figures, status and error.
 
 A chunk is a pure function of the campaign's spec and its sample range, so a chunk lost with its
-worker is simply run again elsewhere with the same result.
+worker is simply run again elsewhere with the same result. A chunk on a thread of the process
+that runs the campaign stops with it: `run_campaign` registers a cancel token under its run's
+name, raised when the campaign is cancelled, and the chunk hands it to the core (one on another
+process stops when its cluster is closed).
 """
 
 from __future__ import annotations
@@ -24,6 +27,9 @@ from impulso.errors import ScenarioError
 from impulso.scenario import Scenario
 
 OK, INVALID, FAILED = "ok", "invalid", "failed"
+
+# The cancel tokens of the campaigns this process runs, by run name (run_campaign's).
+TOKENS: dict[str, object] = {}
 
 
 @dataclass(frozen=True)
@@ -76,11 +82,13 @@ def schema(plan: Plan) -> pa.Schema:
     return pa.schema(fields)
 
 
-def run_chunk(spec: CampaignSpec, start: int, stop: int) -> pa.Table:
+def run_chunk(spec: CampaignSpec, start: int, stop: int, run: str | None = None) -> pa.Table:
     """Samples start..stop-1 of the campaign: those `Patches` accepts as patches of the base's
-    problem in one call of the core, the others realised, validated and compiled each."""
+    problem in one call of the core, the others realised, validated and compiled each. A chunk
+    whose campaign `run` is cancelled raises CancelledError (its samples are not results)."""
     from impulso.native import core
 
+    token = TOKENS.get(run) if run is not None else None
     plan = spec.plan()
     target = spec.target()
     has_control = plan.scenario.control is not None
@@ -98,7 +106,7 @@ def run_chunk(spec: CampaignSpec, start: int, stop: int) -> pa.Table:
         for j, c in enumerate(names):
             values[c] = drawn[:, j].tolist()
         if len(rows):
-            done = core().propagate_patched(spec.problem_json(), fast.pointers, rows)
+            done = core().propagate_patched(spec.problem_json(), fast.pointers, rows, None, token)
             for i, out in zip(np.flatnonzero(accepted).tolist(), done):
                 outs[i] = out
     problems: list[str] = []
@@ -113,8 +121,12 @@ def run_chunk(spec: CampaignSpec, start: int, stop: int) -> pa.Table:
             status[i], error[i] = INVALID, "; ".join(str(x) for x in e.issues)
         for c, v in realised.items():
             values[c][i] = v
-    for i, out in zip(pending, core().propagate_many(problems) if problems else []):
+    for i, out in zip(pending, core().propagate_many(problems, None, token) if problems else []):
         outs[i] = out
+    if token is not None and token.cancelled:
+        from impulso.errors import CancelledError
+
+        raise CancelledError(f"cancelled: samples {start} to {stop - 1} of a campaign stopped")
     figures = {f: [math.nan] * n for f in fig.names(has_control, plan.collect)}
     for i, out in enumerate(outs):
         if out is None:

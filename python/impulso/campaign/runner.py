@@ -23,11 +23,12 @@ from typing import Callable, Iterator
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from impulso.campaign.chunk import CampaignSpec, run_chunk, schema
+from impulso.campaign.chunk import TOKENS, CampaignSpec, run_chunk, schema
 from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.errors import CampaignDirError, ChunkError
 from impulso.campaign.interrupt import deferred_interrupt
 from impulso.campaign.plan import Plan, build_plan
+from impulso.native import core
 from impulso.scenario import Scenario
 
 IDENTITY = "campaign.json"
@@ -249,7 +250,8 @@ def run_campaign(
                 progress(finished, total)
             # The spec is a few kB of JSON: it travels with each task, so a restarted worker has it too.
             run = f"{os.getpid()}-{time.time_ns()}"
-            futures = {client.submit(run_chunk, spec, a, b, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
+            token = TOKENS[run] = core().CancelToken()  # chunks on this process's threads stop with us
+            futures = {client.submit(run_chunk, spec, a, b, run, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
             try:
                 for future in _completed(as_completed(futures), interrupted):
                     a, b = futures[future]
@@ -268,8 +270,11 @@ def run_campaign(
                     if on_chunk:
                         on_chunk(a, b)
             except BaseException:
+                token.cancel()
                 client.cancel(list(futures))
                 raise
+            finally:
+                TOKENS.pop(run, None)
             result = assemble(out_dir, plan, ranges, report=report, wall_time_s=time.perf_counter() - started,
                               samples_run=sum(b - a for a, b in todo))
             return Outcome(out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result)
