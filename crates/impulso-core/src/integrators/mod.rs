@@ -30,9 +30,9 @@ mod tableau;
 pub use dense::DenseStep;
 pub use engine::POLL_STEPS;
 
-use std::time::Instant;
 pub(crate) use rk4::{shown_step, turn_limit_sq};
 pub use rk4::{TURN_STOP, TURN_WARN};
+use std::time::Instant;
 
 use crate::error::{Error, Result};
 use crate::spec::Method;
