@@ -198,10 +198,10 @@ def test_resume_needs_a_campaign_to_resume(tmp_path, client):
         run_campaign(thesis(), dispersions_from_data(DISPERSIONS), tmp_path / "none", samples=10, client=client, resume=True)
 
 
-def _broken_chunk(spec, start, stop):
+def _broken_chunk(spec, start, stop, run=None):
     if start == 20:
         raise RuntimeError("a bug in a worker")
-    return run_chunk(spec, start, stop)
+    return run_chunk(spec, start, stop, run)
 
 
 def test_a_chunk_that_raises_stops_the_campaign_naming_its_samples_and_keeps_the_rest(tmp_path, monkeypatch):
