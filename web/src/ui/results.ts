@@ -4,52 +4,12 @@
 import { type Key, lang, t } from "../i18n";
 import type { Summary } from "../api/client";
 import { EXPORT_FORMATS, EXPORT_LABELS, type ExportFormat } from "../api/exports";
-import { fmt as fmtEn, fmtCount, fmtSci as fmtSciEn, localeOf } from "../model/format";
+import { fmt as fmtEn, fmtCount, localeOf } from "../model/format";
+import { RESULT_ROWS } from "../model/resultRows";
 import { clear, h } from "./dom";
-
-interface Row {
-  key: string;
-  label: Key;
-  sim: (s: Summary, a0: number) => string;
-  analytic?: (s: Summary, a0: number) => string;
-  /** Shown only when this holds (e.g. mean elements exist only with zonal harmonics). */
-  when?: (s: Summary) => boolean;
-}
 
 const locale = () => localeOf(lang());
 const fmt = (x: number | null | undefined, d = 3) => fmtEn(x, d, locale());
-const fmtSci = (x: number | null | undefined, d = 4) => fmtSciEn(x, d, locale());
-const km = (m: number | null | undefined, d = 4) => fmt(m === null || m === undefined ? m : m / 1000, d);
-
-const ROWS: Row[] = [
-  { key: "speed", label: "rSpeed", sim: (s) => fmt(s.final?.speed_m_s, 4), analytic: (s) => fmt(s.analytic?.vf_m_s, 4) },
-  { key: "a", label: "rA", sim: (s) => km(s.final?.a_m, 4), analytic: (s) => km(s.analytic?.a_m, 4) },
-  {
-    key: "da",
-    label: "rDa",
-    sim: (s, a0) => fmt(s.final?.a_m - a0, 3),
-    analytic: (s) => fmt(s.analytic?.delta_a_m, 3),
-  },
-  // With J2 the osculating a swings by kilometres twice a revolution: the mean change is the
-  // one to set beside the impulse estimate (docs/models.md, "Mean elements").
-  {
-    key: "da-mean",
-    label: "rDaMean",
-    sim: (s) => fmt(s.mean?.delta_a_m, 3),
-    analytic: (s) => fmt(s.analytic?.delta_a_m, 3),
-    when: (s) => Boolean(s.mean),
-  },
-  { key: "apogee", label: "rApogee", sim: (s) => km(s.final?.apogee_altitude_m, 4), analytic: (s) => km(s.analytic?.apogee_altitude_m, 4) },
-  { key: "perigee", label: "rPerigee", sim: (s) => km(s.final?.perigee_altitude_m, 4), analytic: (s) => km(s.analytic?.perigee_altitude_m, 4) },
-  { key: "e", label: "rE", sim: (s) => fmtSci(s.final?.e, 3), analytic: (s) => fmtSci(s.analytic?.e, 3) },
-  { key: "period", label: "rPeriod", sim: (s) => fmt(s.final?.period_s, 3), analytic: (s) => fmt(s.analytic?.period_s, 3) },
-  { key: "i", label: "rI", sim: (s) => fmt(s.final?.i_deg, 4) },
-  { key: "dv", label: "rDv", sim: (s) => fmt(s.delta_v_m_s, 5), analytic: (s) => fmt(s.analytic?.dv_m_s, 5) },
-  { key: "prop", label: "rProp", sim: (s) => fmtSci(s.propellant_kg ?? 0, 3) },
-  { key: "roll", label: "rRoll", sim: (s) => fmt(s.final?.roll_deg, 3) },
-  { key: "pitch", label: "rPitch", sim: (s) => fmt(s.final?.pitch_deg, 3) },
-  { key: "yaw", label: "rYaw", sim: (s) => fmt(s.final?.yaw_deg, 3) },
-];
 
 export class ResultsPanel {
   readonly el: HTMLElement;
@@ -93,15 +53,15 @@ export class ResultsPanel {
       h("thead", {}, h("tr", {}, h("th", { scope: "col", i18n: "quantity" }, tr("quantity")), h("th", { scope: "col", i18n: "simulated" }, tr("simulated")), h("th", { scope: "col", i18n: "analytic" }, tr("analytic")))),
     );
     const tbody = h("tbody");
-    for (const row of ROWS) {
+    for (const row of RESULT_ROWS) {
       if (row.when && !row.when(summary)) continue;
       tbody.append(
         h(
           "tr",
           { "data-result": row.key },
           h("th", { scope: "row", i18n: row.label }, tr(row.label)),
-          h("td", { class: "sim", "data-value": row.key }, row.sim(summary, a0)),
-          h("td", { class: "analytic" }, row.analytic ? row.analytic(summary, a0) : ""),
+          h("td", { class: "sim", "data-value": row.key }, row.sim(summary, a0, locale())),
+          h("td", { class: "analytic" }, row.analytic ? row.analytic(summary, a0, locale()) : ""),
         ),
       );
     }
