@@ -27,4 +27,12 @@ describe("default run names", () => {
     const b = defaultRunName(f, preset(), { preset: "thesis", short: SHORT, at: new Date(2026, 0, 1, 8, 0, 1), locale: "en-GB" });
     expect(a).not.toBe(b);
   });
+
+  it("rounds long numbers to 6 significant digits (a campaign sample's firing times)", () => {
+    const f = preset();
+    f.values.mass = "4.876543219876";
+    f.thrusters[0] = { on: true, pulses: [{ start: "5.000325622037492", end: "5.050325622037492" }] };
+    expect(changes(f, preset())).toEqual(["m=4.87654", "Th1 5.00033–5.05033 s"]);
+    expect(changes(f, preset()).join(" ")).not.toMatch(/\d{7}/);
+  });
 });

@@ -18,19 +18,28 @@ export const SHORT: Partial<Record<FieldId, string>> = {
   isp: "Isp", gravity: "gravity", model: "model", method: "method", rtol: "rtol", step: "h0",
 };
 
+/** a number as a name shows it: at most 6 significant digits (5.000325622037492 -> 5.00033),
+ * the text as typed when it is no number */
+export function shortNumber(text: string): string {
+  const t = text.trim();
+  const x = Number(t);
+  if (t === "" || !Number.isFinite(x)) return t;
+  return String(Number(x.toPrecision(6)));
+}
+
 /** what differs between the form and the preset's form, in a few words */
 export function changes(form: FormState, preset: FormState, short = SHORT): string[] {
   const out: string[] = [];
   for (const id of [...BASIC_FIELDS, "outputStep", "inclination", "raan", "isp", "gravity", "model", "method", "rtol", "step"] as FieldId[]) {
     const a = form.values[id]?.trim() ?? "";
     const b = preset.values[id]?.trim() ?? "";
-    if (a !== b && !(a !== "" && b !== "" && Number(a) === Number(b))) out.push(`${short[id] ?? id}=${a}`);
+    if (a !== b && !(a !== "" && b !== "" && Number(a) === Number(b))) out.push(`${short[id] ?? id}=${shortNumber(a)}`);
   }
   THRUSTER_IDS.forEach((n, k) => {
     const th = form.thrusters[k];
     const was = preset.thrusters[k];
-    const key = (t: typeof th) => (t?.on ? t.pulses.map((p) => `${p.start}–${p.end}`).join(",") : "");
-    if (key(th) !== key(was)) out.push(th?.on ? `Th${n} ${key(th)} s` : `Th${n} off`);
+    const key = (t: typeof th, f = (x: string) => x) => (t?.on ? t.pulses.map((p) => `${f(p.start)}–${f(p.end)}`).join(",") : "");
+    if (key(th) !== key(was)) out.push(th?.on ? `Th${n} ${key(th, shortNumber)} s` : `Th${n} off`);
   });
   return out;
 }
