@@ -35,8 +35,8 @@ describe("buildCampaign", () => {
     expect(Object.keys(body!.dispersions.vary)).toEqual(["thrusters.thrust_N", "thrusters.misalignment_deg", "firings[*].start_s", "attitude.rate_rad_s"]);
   });
 
-  it("leaves out what is empty, takes a decimal comma, names thrusters one by one, adds mass and a grid", () => {
-    const { body } = buildCampaign(draft({ thrustPct: "2,5", thrustWhich: "1, 3 3", misalignDeg: "", jitterS: "", rateSigma: "", massPct: "1", gridPath: "firings[0].end_s", gridValues: "5.05, 5.1 5.2", samples: "10", seed: "7" }));
+  it("leaves out what is empty, takes a (Spanish) decimal comma, names thrusters one by one, adds mass and a grid", () => {
+    const { body } = buildCampaign(draft({ thrustPct: "2,5", thrustWhich: "1, 3 3", misalignDeg: "", jitterS: "", rateSigma: "", massPct: "1", gridPath: "firings[0].end_s", gridValues: "5.05, 5.1 5.2", samples: "10", seed: "7" }), undefined, "es"); // the decimal comma is Spanish
     expect(body).toEqual({
       dispersions: {
         vary: {

@@ -2,6 +2,9 @@
 // into the dispersions POST /api/campaigns takes, each problem at the form's field; and what the
 // results need (the figures that vary, the varied columns, the sample table's order). No DOM.
 
+import type { Lang } from "../i18n";
+import { readNumber, readNumbers } from "./numberText";
+
 /** an empty text is "not dispersed"; numbers as the user typed them */
 export interface CampaignDraft {
   /** σ of each thruster's real thrust, % of its table value */
@@ -56,19 +59,18 @@ export interface CampaignBody {
   seed: number;
 }
 
-/** a positive finite number, or null for an empty text; undefined when it is not one */
-function positive(text: string): number | null | undefined {
-  const s = text.trim().replace(",", ".");
-  if (!s) return null;
-  const x = Number(s);
+/** a positive finite number (in the page's language: 0,5 in Spanish), or null for an empty
+ * text; undefined when it is not one */
+function positive(text: string, lang?: Lang): number | null | undefined {
+  if (!text.trim()) return null;
+  const x = readNumber(text, lang);
   return Number.isFinite(x) && x > 0 ? x : undefined;
 }
 
-/** "1, 2 3" -> [1, 2, 3] (commas, semicolons or spaces between); null when any item is not a number */
-export function parseNumbers(text: string): number[] | null {
-  const items = text.split(/[\s,;]+/).filter(Boolean);
-  const out = items.map((s) => Number(s));
-  return out.every(Number.isFinite) ? out : null;
+/** "1, 2 3" -> [1, 2, 3] (commas, semicolons or spaces between; in Spanish a comma between
+ * digits is the decimal mark); null when any item is not a number */
+export function parseNumbers(text: string, lang?: Lang): number[] | null {
+  return readNumbers(text, lang);
 }
 
 function integer(text: string, lo: number, hi: number): number | undefined {
@@ -79,18 +81,18 @@ function integer(text: string, lo: number, hi: number): number | undefined {
 }
 
 /** the request's dispersions, samples and seed, or the form's problems */
-export function buildCampaign(d: CampaignDraft, maxSamples = 20_000): { body: CampaignBody | null; issues: DraftIssue[] } {
+export function buildCampaign(d: CampaignDraft, maxSamples = 20_000, lang?: Lang): { body: CampaignBody | null; issues: DraftIssue[] } {
   const issues: DraftIssue[] = [];
   const vary: Record<string, unknown> = {};
   const number = (field: DraftField, make: (x: number) => [string, unknown][]) => {
-    const x = positive(d[field]);
+    const x = positive(d[field], lang);
     if (x === undefined) issues.push({ field, key: "campaignNeedPositive" });
     else if (x !== null) for (const [path, dist] of make(x)) vary[path] = dist;
   };
   number("thrustPct", (x) => {
     const which = d.thrustWhich.trim();
     if (!which) return [["thrusters.thrust_N", { normal: { sigma_pct: x } }]];
-    const ids = parseNumbers(which);
+    const ids = parseNumbers(which, lang);
     if (!ids || !ids.length || !ids.every((k) => Number.isInteger(k) && k >= 1)) {
       issues.push({ field: "thrustWhich", key: "campaignNeedThrusters" });
       return [];
@@ -105,7 +107,7 @@ export function buildCampaign(d: CampaignDraft, maxSamples = 20_000): { body: Ca
   const path = d.gridPath.trim();
   const values = d.gridValues.trim();
   if (path || values) {
-    const xs = parseNumbers(values);
+    const xs = parseNumbers(values, lang);
     if (!path) issues.push({ field: "gridPath", key: "campaignNeedPath" });
     if (!xs || !xs.length) issues.push({ field: "gridValues", key: "campaignNeedValues" });
     else if (path) grid = { [path]: xs };

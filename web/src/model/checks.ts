@@ -4,7 +4,9 @@
 // come back 422.
 
 import { THRUSTER_IDS } from "./layout";
+import type { Lang } from "../i18n";
 import { type FieldId, type FormState, BASIC_FIELDS, ADVANCED_FIELDS } from "./form";
+import { isNumberText as isNumberIn, readNumber } from "./numberText";
 
 /** the fields that hold text or a choice, not a number */
 const NOT_NUMERIC = new Set<FieldId>(["name", "orbitKind", "tle1", "tle2", "reference", "gravity", "gravityGradient", "model", "method"]);
@@ -14,10 +16,7 @@ export type LocalIssue =
   | { control: string; kind: "notNumber"; field?: FieldId }
   | { control: string; kind: "endBeforeStart" };
 
-export function isNumberText(text: string): boolean {
-  const t = text.trim();
-  return t !== "" && Number.isFinite(Number(t));
-}
+export const isNumberText = (text: string, lang?: Lang): boolean => isNumberIn(text, lang);
 
 /** the form's problems that need no server; `control` is the id of the input they belong to */
 /** fields the form hides, and does not send, with the choice it has: the field's degree and
@@ -26,7 +25,8 @@ function unused(form: FormState, id: FieldId): boolean {
   return (id === "gravityDegree" || id === "gravityOrder") && form.values.gravity !== "egm2008";
 }
 
-export function localIssues(form: FormState, shown: (id: FieldId) => boolean = () => true): LocalIssue[] {
+export function localIssues(form: FormState, shown: (id: FieldId) => boolean = () => true, lang?: Lang): LocalIssue[] {
+  const isNumberText = (text: string) => isNumberIn(text, lang);
   const out: LocalIssue[] = [];
   for (const id of NUMERIC_FIELDS) {
     if (unused(form, id)) continue;
@@ -41,7 +41,7 @@ export function localIssues(form: FormState, shown: (id: FieldId) => boolean = (
       for (const which of ["start", "end"] as const) {
         if (!isNumberText(p[which])) out.push({ control: `th${n}-p${j}-${which}`, kind: "notNumber" });
       }
-      if (isNumberText(p.start) && isNumberText(p.end) && Number(p.end) <= Number(p.start)) {
+      if (isNumberText(p.start) && isNumberText(p.end) && readNumber(p.end, lang) <= readNumber(p.start, lang)) {
         out.push({ control: `th${n}-p${j}-end`, kind: "endBeforeStart" });
       }
     });

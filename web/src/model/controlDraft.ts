@@ -3,6 +3,8 @@
 // sent as null, and the server names it.
 
 import type { Scenario } from "../api/client";
+import type { Lang } from "../i18n";
+import { readNumber } from "./numberText";
 
 export type Control = NonNullable<Scenario["control"]>;
 export type ModeKind = "detumble" | "hold" | "slew" | "point";
@@ -68,15 +70,15 @@ export function draftFromControl(c: Control | null | undefined): ControlDraft {
 }
 
 /** a number, or null for text that is not one (the server then says "is not a number") */
-const num = (s: string): number => {
-  const t = s.trim();
-  const x = Number(t);
-  return (t !== "" && Number.isFinite(x) ? x : null) as number;
+const numIn = (s: string, lang?: Lang): number => {
+  const x = readNumber(s, lang);
+  return (Number.isFinite(x) ? x : null) as number;
 };
 
 /** the scenario's control section, or null when control is off */
-export function controlFromDraft(d: ControlDraft): Control | null {
+export function controlFromDraft(d: ControlDraft, lang?: Lang): Control | null {
   if (!d.on) return null;
+  const num = (s: string) => numIn(s, lang);
   const modes = d.modes.map((m) => {
     const at_s = num(m.at);
     switch (m.mode) {

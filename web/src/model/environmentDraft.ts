@@ -167,7 +167,7 @@ export function section(s: Json, key: string, fill: (o: Json) => void): void {
   if (key in s || Object.keys(o).length > 0) s[key] = o;
 }
 
-const vecNum = (v: Vec3Text) => v.map(num);
+const vecNum = (v: Vec3Text) => v.map((x) => num(x));
 
 /** write the draft into `s` (a copy of the loaded scenario, edited in place) */
 export function applyEnvironment(d: EnvironmentDraft, s: Json): void {

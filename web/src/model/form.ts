@@ -6,7 +6,9 @@
 // reaches the server as typed and comes back with the server's message for that field.
 
 import type { components } from "../api/types.gen";
+import type { Lang } from "../i18n";
 import { THRUSTER_IDS } from "./layout";
+import { normalizeNumber } from "./numberText";
 
 export type Scenario = components["schemas"]["Scenario"];
 
@@ -205,12 +207,13 @@ export function formFromScenario(sc: Scenario): FormState {
   return { values, thrusters };
 }
 
-/** text -> number when it is one; otherwise the text itself, for the server to name */
-export function num(text: string): number | string {
-  const t = text.trim();
+/** text -> number when it is one (in the page's language: 0,2 in Spanish); otherwise the text
+ * itself, for the server to name */
+export function num(text: string, lang?: Lang): number | string {
+  const t = normalizeNumber(text, lang);
   if (t === "") return t;
   const x = Number(t);
-  return Number.isFinite(x) ? x : t;
+  return Number.isFinite(x) ? x : text.trim();
 }
 
 export interface FiringSource {
@@ -224,7 +227,8 @@ export interface Built {
   firings: FiringSource[];
 }
 
-export function scenarioFromForm(form: FormState, base: Scenario): Built {
+export function scenarioFromForm(form: FormState, base: Scenario, lang?: Lang): Built {
+  const num = (text: string) => numIn(text, lang);
   const s: Json = structuredClone(base ?? {});
   const v = form.values;
   s.name = v.name.trim() || "untitled";
@@ -297,6 +301,8 @@ export function scenarioFromForm(form: FormState, base: Scenario): Built {
   s.firings = firings;
   return { scenario: s as Scenario, firings: sources };
 }
+
+const numIn = num;
 
 /** the EGM2008 field to the form's degree and order (an empty order: the degree) */
 function gravityField(v: FormValues): Json {

@@ -4,6 +4,7 @@
 import { t } from "../i18n";
 import { THRUSTER_IDS } from "../model/layout";
 import type { ThrusterForm } from "../model/form";
+import { readNumber } from "../model/numberText";
 import { clear, h } from "./dom";
 
 interface Card {
@@ -108,7 +109,7 @@ export class ThrustersPanel {
     this.readInputs();
     const pulses = this.state[n - 1].pulses;
     const last = pulses[pulses.length - 1];
-    const start = last ? Number(last.end) || 0 : 0;
+    const start = last ? readNumber(last.end) || 0 : 0;
     pulses.push({ start: String(start), end: String(start) });
     this.render(n);
     (this.cards[n - 1].pulses.querySelector(`input[data-pulse="${pulses.length - 1}"][data-which="start"]`) as HTMLInputElement)?.focus();

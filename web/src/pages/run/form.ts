@@ -6,6 +6,7 @@ import { InvalidScenario, type Scenario, type ScenarioWarning, type ValidationIs
 import { type Key, lang, t } from "../../i18n";
 import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
+import { readNumber } from "../../model/numberText";
 import { applyEnvironment, environmentDraft } from "../../model/environmentDraft";
 import { environmentInputId, isEnvironmentPath, pruneBranches } from "../../model/environmentIssues";
 import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
@@ -109,7 +110,7 @@ export class RunForm {
   }
 
   duration(): number {
-    const d = Number(this.params.values().duration);
+    const d = readNumber(this.params.values().duration);
     return Number.isFinite(d) && d > 0 ? d : 10;
   }
 
@@ -133,7 +134,7 @@ export class RunForm {
 
   private changed(validate = true): void {
     const v = this.params.values();
-    this.sketch.update([Number(v.lx), Number(v.ly), Number(v.lz)], this.thrusters.enabledIds());
+    this.sketch.update([readNumber(v.lx), readNumber(v.ly), readNumber(v.lz)], this.thrusters.enabledIds());
     void this.store.set({ formRev: this.store.get().formRev + 1 });
     this.params.el.dataset.formRev = String(this.store.get().formRev);
     if (validate) {

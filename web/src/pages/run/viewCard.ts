@@ -4,6 +4,7 @@
 import { type Quat, eulerToQuat } from "../../model/attitude";
 import { lang } from "../../i18n";
 import { fmtSimTime, localeOf } from "../../model/format";
+import { readNumber } from "../../model/numberText";
 import { firingIds } from "../../model/layout";
 import { bodyInLvlh, col, maskAt } from "../../model/timeseries";
 import { AttitudeView } from "../../scene/attitudeView";
@@ -81,8 +82,8 @@ export class ViewCard {
 
   private showForm(): void {
     const v = this.form.params.values();
-    this.view.setBox([Number(v.lx), Number(v.ly), Number(v.lz)]);
-    const q: Quat = v.reference === "eci" ? [1, 0, 0, 0] : eulerToQuat(Number(v.yaw) || 0, Number(v.pitch) || 0, Number(v.roll) || 0);
+    this.view.setBox([readNumber(v.lx), readNumber(v.ly), readNumber(v.lz)]);
+    const q: Quat = v.reference === "eci" ? [1, 0, 0, 0] : eulerToQuat(readNumber(v.yaw) || 0, readNumber(v.pitch) || 0, readNumber(v.roll) || 0);
     this.view.setOrientation(q);
     this.view.setFiring([]);
   }
