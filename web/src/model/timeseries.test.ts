@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { differences, locate, maskAt, maxAbs, numericalFloor, sameShape, wrapDeg, type Series } from "./timeseries";
+import { canonicalEuler, differences, locate, rotationBetweenDeg, maskAt, maxAbs, numericalFloor, sameShape, wrapDeg, type Series } from "./timeseries";
 
 function series(n: number, f: (t: number) => Record<string, number>): Series {
   const rows: Record<string, number>[] = Array.from({ length: n }, (_, i) => ({ t_s: i * 0.5, ...f(i * 0.5) }));
@@ -37,6 +37,42 @@ describe("differences", () => {
     expect(d.yaw_deg).toEqual([2, 2, 2].map((x) => expect.closeTo(x, 9)));
     d.wz_deg_s.forEach((x) => expect(x).toBeCloseTo(1, 12));
     expect(maxAbs(d.radius_m)).toBeCloseTo(2, 9);
+  });
+  it("compares the angles in one form, with no wrap jump, and gives the rotation between the attitudes", () => {
+    // the thesis case at 2 N (issue 17, item 8): the linear model's pitch runs past -90° to -171°
+    // while the coupled model's stays within ±90°; wrapped raw, Δpitch leapt from -179° to +151°
+    const rows = [
+      { a: [83.7, 25.1, 151.6], b: [0, -153.8, -153.8] },
+      { a: [77.0, 33.5, 138.0], b: [0, -164.2, -164.2] },
+      { a: [70.8, 38.2, 127.5], b: [0, -171.0, -171.0] },
+    ];
+    const eul = (e: number[]) => ({ roll_deg: e[0], pitch_deg: e[1], yaw_deg: e[2], wx_rad_s: 0, wy_rad_s: 0, wz_rad_s: 0, radius_m: 7e6, speed_m_s: 1, a_m: 7e6 });
+    const a = series(3, (t) => eul(rows[t / 0.5].a));
+    const b = series(3, (t) => eul(rows[t / 0.5].b));
+    const d = differences(a, b);
+    // canonical: (0, -153.8, -153.8) is (180, -26.2, 26.2)
+    expect(d.pitch_deg).toEqual([-51.3, -49.3, -47.2].map((x) => expect.closeTo(x, 6)));
+    expect(maxAbs(d.pitch_deg)).toBeLessThan(60);
+    for (const c of ["roll_deg", "pitch_deg", "yaw_deg"]) {
+      const y = d[c].filter((v) => v !== null);
+      for (let k = 1; k < y.length; k++) expect(Math.abs(y[k] - y[k - 1])).toBeLessThan(180);
+    }
+    expect(canonicalEuler(0, -171, -171)).toEqual([-180, -9, 9].map((x) => expect.closeTo(x, 9)));
+    expect(canonicalEuler(10, 100, 20)).toEqual([-170, 80, -160].map((x) => expect.closeTo(x, 9)));
+  });
+  it("puts a gap where a difference crosses ±180°", () => {
+    const yaw = [170, 178, -178, -170];
+    const a = series(4, () => ({ roll_deg: 0, pitch_deg: 0, yaw_deg: 0, wx_rad_s: 0, wy_rad_s: 0, wz_rad_s: 0, radius_m: 1, speed_m_s: 1, a_m: 1 }));
+    const b = series(4, (t) => ({ roll_deg: 0, pitch_deg: 0, yaw_deg: yaw[t / 0.5], wx_rad_s: 0, wy_rad_s: 0, wz_rad_s: 0, radius_m: 1, speed_m_s: 1, a_m: 1 }));
+    expect(differences(a, b).yaw_deg).toEqual([170, 178, null, -170]);
+  });
+  it("the rotation between two attitudes", () => {
+    const s = Math.SQRT1_2;
+    expect(rotationBetweenDeg([1, 0, 0, 0], [s, 0, 0, s])).toBeCloseTo(90, 9);
+    expect(rotationBetweenDeg([1, 0, 0, 0], [-1, 0, 0, 0])).toBeCloseTo(0, 6);
+    const q = (w: number, z: number) => ({ qw: w, qx: 0, qy: 0, qz: z, roll_deg: 0, pitch_deg: 0, yaw_deg: 0, wx_rad_s: 0, wy_rad_s: 0, wz_rad_s: 0, radius_m: 1, speed_m_s: 1, a_m: 1 });
+    const d = differences(series(2, () => q(1, 0)), series(2, () => q(s, s)));
+    expect(d.attitude_deg).toEqual([expect.closeTo(90, 9), expect.closeTo(90, 9)]);
   });
   it("wrapDeg", () => {
     expect(wrapDeg(190)).toBeCloseTo(-170);

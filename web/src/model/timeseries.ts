@@ -70,8 +70,29 @@ export interface Differences {
   [name: string]: number[];
 }
 
-/** other − reference, column by column, on the reference's times (angles wrapped to ±180°,
- * rates in deg/s); the two runs of a comparison share their output times */
+/** The 3-2-1 angles with pitch in [-90°, 90°]: (roll, pitch, yaw) and (roll + 180°, ±180° −
+ * pitch, yaw + 180°) are one attitude, and the thesis's linear model integrates its angles past
+ * ±90° of pitch where the coupled model's, read from its quaternion, never go. Angles of two runs
+ * are compared in this one form, or a Δpitch of 20° reads as 200°. */
+export function canonicalEuler(roll: number, pitch: number, yaw: number): [number, number, number] {
+  const p = wrapDeg(pitch);
+  if (Math.abs(p) <= 90) return [wrapDeg(roll), p, wrapDeg(yaw)];
+  return [wrapDeg(roll + 180), (p > 0 ? 180 : -180) - p, wrapDeg(yaw + 180)];
+}
+
+/** the angle (deg) of the rotation between two unit quaternions [w, x, y, z] */
+export function rotationBetweenDeg(a: number[], b: number[]): number {
+  const na = Math.hypot(...a);
+  const nb = Math.hypot(...b);
+  const dot = Math.abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3]) / (na * nb);
+  return (2 * Math.acos(Math.min(1, dot)) * 180) / Math.PI;
+}
+
+/** other − reference, column by column, on the reference's times: angles in the one 3-2-1 form
+ * (canonicalEuler) and wrapped to ±180°, with a gap (null, no vertical line drawn) where a
+ * difference crosses ±180°; `attitude_deg`, the angle of the rotation from one run's attitude to
+ * the other's (when both have their quaternions), the difference that does not depend on how
+ * the angles are written; rates in deg/s. The two runs of a comparison share their output times. */
 export function differences(reference: Series, other: Series): Differences {
   const t = col(reference, "t_s");
   const tOther = col(other, "t_s");
@@ -83,10 +104,21 @@ export function differences(reference: Series, other: Series): Differences {
     });
   };
   const out: Differences = { t_s: t.slice() };
-  for (const c of ["roll_deg", "pitch_deg", "yaw_deg"]) {
-    const a = col(reference, c);
-    const b = at(other, tOther, c);
-    out[c] = a.map((ai, k) => wrapDeg(b[k] - ai));
+  const names = ["roll_deg", "pitch_deg", "yaw_deg"];
+  const ra = names.map((c) => col(reference, c));
+  const rb = names.map((c) => at(other, tOther, c));
+  const diffs: number[][] = [[], [], []];
+  for (let k = 0; k < t.length; k++) {
+    const ea = canonicalEuler(ra[0][k], ra[1][k], ra[2][k]);
+    const eb = canonicalEuler(rb[0][k], rb[1][k], rb[2][k]);
+    for (let j = 0; j < 3; j++) diffs[j].push(wrapDeg(eb[j] - ea[j]));
+  }
+  names.forEach((c, j) => (out[c] = breakAtWraps(diffs[j])));
+  const quat = ["qw", "qx", "qy", "qz"];
+  if (quat.every((c) => reference.data[c] && other.data[c])) {
+    const qa = quat.map((c) => col(reference, c));
+    const qb = quat.map((c) => at(other, tOther, c));
+    out.attitude_deg = t.map((_, k) => rotationBetweenDeg(qa.map((q) => q[k]), qb.map((q) => q[k])));
   }
   for (const c of ["wx_rad_s", "wy_rad_s", "wz_rad_s"]) {
     const a = col(reference, c);
@@ -99,6 +131,12 @@ export function differences(reference: Series, other: Series): Differences {
     out[c] = a.map((ai, k) => b[k] - ai);
   }
   return out;
+}
+
+/** a wrapped angle's series with null at the row where it jumps across ±180° (the same length:
+ * one row is not drawn, and neither is the vertical line) */
+function breakAtWraps(y: number[]): number[] {
+  return y.map((v, k) => (k > 0 && Math.abs(v - y[k - 1]) > 180 ? null : v)) as number[];
 }
 
 export function maxAbs(values: number[]): number {

@@ -94,6 +94,8 @@ export class ComparePanel {
     const floors = { radius_m: numericalFloor(col(this.data[0], "radius_m")), speed_m_s: numericalFloor(col(this.data[0], "speed_m_s")) };
     clear(this.max);
     const rows: [string, number[], string, number][] = [
+      // the rotation from one attitude to the other: the difference that does not depend on how the angles are written
+      ...(d.attitude_deg ? [["Δattitude", d.attitude_deg, "°", 0] as [string, number[], string, number]] : []),
       ["Δroll", d.roll_deg, "°", 0],
       ["Δpitch", d.pitch_deg, "°", 0],
       ["Δyaw", d.yaw_deg, "°", 0],
@@ -109,7 +111,7 @@ export class ComparePanel {
         return h(
           "span",
           { class: below ? "chip floor" : "chip", "data-diff": name, "data-below-floor": below ? "true" : undefined },
-          below ? t("belowFloor", { name, floor: `${floor.toExponential(0)}${unit}` }) : `${name} ${m.toPrecision(3)}${unit}`,
+          below ? t("belowFloor", { name, floor: `${floor.toExponential(0)}${unit}` }) : `${name === "Δattitude" ? t("compareAttitude") : name} ${m.toPrecision(3)}${unit}`,
         );
       }),
     );
