@@ -137,8 +137,8 @@ def test_bad_values_show_their_messages(page: Page):
 def test_spanish_labels_and_remembered(page: Page, server):
     page.get_by_label("Language").select_option(label="Español")
     for label in ["Tiempo (s)", "Fuerza Thrusters (N)", "Altitud (km)", "Masa del Nanosatélite (Kg)",
-                  "Longitud Eje X (m)", "Yaw inicial (grados)", "Trayectoria inicial (grados)", "Tiempo Inicial Th1",
-                  "Tiempo Final Th8"]:
+                  "Longitud Eje X (m)", "Yaw inicial (grados)", "Trayectoria inicial (grados)", "Tiempo Inicial Th1 (s)",
+                  "Tiempo Final Th8 (s)"]:
         expect(page.get_by_label(label, exact=True)).to_be_visible()
     for name in ["Simular", "Resetear", "Sim Orientación"]:
         expect(page.get_by_role("button", name=name, exact=True)).to_be_visible()

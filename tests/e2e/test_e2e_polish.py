@@ -243,10 +243,10 @@ def test_spanish_results_history_and_presets(page: Page):
     # the text, the padding and the arrow (about 20 px) must fit: "Valores de la app de la tesi" did not
     assert fits[0] >= fits[1], f"the preset menu is {fits[0]} px for {fits[1]:.0f} px of text, padding and arrow"
     expect(preset).to_be_visible()
-    switch = page.get_by_role("switch", name="Thruster 1")
+    switch = page.get_by_role("switch", name="Propulsor 1")
     switch.click()
-    page.get_by_label("Tiempo Inicial Th1", exact=True).fill("5")
-    page.get_by_label("Tiempo Final Th1", exact=True).fill("5.05")
+    page.get_by_label("Tiempo Inicial Th1 (s)", exact=True).fill("5")
+    page.get_by_label("Tiempo Final Th1 (s)", exact=True).fill("5.05")
     page.wait_for_function("window.__impulso.plotlyReady()", timeout=30000)
     page.get_by_role("button", name="Simular", exact=True).click()
     page.wait_for_selector("body[data-results]")

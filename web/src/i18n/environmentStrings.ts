@@ -127,6 +127,6 @@ export const ENVIRONMENT_ES: Record<EnvironmentKey, string> = {
   plotForces: "Aceleraciones por fuerza",
   axisAccel: "|a| (m/s²)",
   groundTrackTitle: "Traza en tierra",
-  groundTrackHint: "El punto subsatélite en el mapa (latitud y longitud geodésicas): inicio (verde), final (rojo), thrusters encendidos (naranja), el instante mostrado (anillo blanco).",
+  groundTrackHint: "El punto subsatélite en el mapa (latitud y longitud geodésicas): inicio (verde), final (rojo), propulsores encendidos (naranja), el instante mostrado (anillo blanco).",
   groundTrackLabel: "Mapa de la traza en tierra",
 };

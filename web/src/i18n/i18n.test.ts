@@ -18,7 +18,7 @@ describe("i18n", () => {
     expect(t("simulate", {}, "es")).toBe("Simular");
     expect(t("reset", {}, "es")).toBe("Resetear");
     expect(t("play", {}, "es")).toBe("Sim Orientación");
-    expect(t("start", { n: 1 }, "es")).toBe("Tiempo Inicial Th1");
+    expect(t("start", { n: 1 }, "es")).toBe("Tiempo Inicial Th1 (s)");
   });
   it("fills placeholders and leaves unknown ones", () => {
     expect(format("Th{n} pulse {p}", { n: 2 })).toBe("Th2 pulse {p}");

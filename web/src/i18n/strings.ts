@@ -1,6 +1,7 @@
-// The app's words in English and Spanish. The Spanish labels of the thesis's fields are the
-// thesis app's own (thesis chapter 5: "Tiempo (s)", "Fuerza Thrusters (N)", "Simular", ...);
-// the English accessible names are fixed: the browser tests (tests/e2e) find controls by them.
+// The app's words in English and Spanish. The Spanish labels of the thesis's own controls and
+// panels are the thesis app's (thesis chapter 5), kept word for word (THESIS_LABELS); everywhere
+// else the Spanish says "propulsores", "kg" and addresses the user as usted (docs/web.md,
+// "Languages"). The English accessible names are fixed: the browser tests find controls by them.
 
 import { CAMPAIGN_EN, CAMPAIGN_ES } from "./campaignStrings";
 import { ENVIRONMENT_EN, ENVIRONMENT_ES } from "./environmentStrings";
@@ -318,19 +319,19 @@ const es: Record<Key, string> = {
   preset: "Escenario predefinido",
   presetDefaults: "Valores de la app de la tesis",
   thrustersTitle: "Uso de Thrusters",
-  thruster: "Thruster {n}",
+  thruster: "Propulsor {n}",
   off: "Off",
   on: "On",
-  start: "Tiempo Inicial Th{n}",
-  end: "Tiempo Final Th{n}",
-  startPulse: "Tiempo Inicial Th{n} pulso {p}",
-  endPulse: "Tiempo Final Th{n} pulso {p}",
+  start: "Tiempo Inicial Th{n} (s)",
+  end: "Tiempo Final Th{n} (s)",
+  startPulse: "Tiempo Inicial Th{n} pulso {p} (s)",
+  endPulse: "Tiempo Final Th{n} pulso {p} (s)",
   addPulse: "Añadir pulso a Th{n}",
   removePulse: "Quitar pulso {p} de Th{n}",
-  lampOn: "Thruster {n} activo",
-  lampOff: "Thruster {n} inactivo",
-  layoutTitle: "Disposición de los thrusters",
-  layoutHint: "thrusters numerados y la fuerza de cada uno (ejes cuerpo: x rojo, y verde, z azul)",
+  lampOn: "Propulsor {n} activo",
+  lampOff: "Propulsor {n} inactivo",
+  layoutTitle: "Disposición de los propulsores",
+  layoutHint: "propulsores numerados y la fuerza de cada uno (ejes cuerpo: x rojo, y verde, z azul)",
   simulate: "Simular",
   cancel: "Cancelar",
   reset: "Resetear",
@@ -343,7 +344,7 @@ const es: Record<Key, string> = {
   statusInvalid: "Revise los campos marcados",
   statusCompare: "Comparando modelos… {p}%",
   resultsTitle: "Resultados",
-  resultsEmpty: "Configure los parámetros y los thrusters y pulse Simular.",
+  resultsEmpty: "Configure los parámetros y los propulsores y pulse Simular.",
   quantity: "Magnitud",
   simulated: "Simulado",
   analytic: "Analítico (impulso)",
@@ -392,14 +393,14 @@ const es: Record<Key, string> = {
   plotRadius: "Radio orbital (cambio desde el inicio) y altitud",
   plotAngles: "Roll, Pitch, Yaw respecto a LVLH",
   plotRates: "Velocidades angulares",
-  plotThrusters: "Actividad de los thrusters",
+  plotThrusters: "Actividad de los propulsores",
   axisTime: "tiempo (s)",
   axisSpeed: "velocidad (m/s)",
   axisRadius: "Δr (m)",
   axisAltitude: "altitud (km)",
   axisAngle: "ángulo (grados)",
   axisRate: "velocidad angular (grados/s)",
-  axisThruster: "thruster",
+  axisThruster: "propulsor",
   radius: "radio",
   altitudeWord: "altitud",
   compareIntro:
@@ -440,7 +441,7 @@ const es: Record<Key, string> = {
   resetAxes: "Restablecer ejes",
   plotTools: "Herramientas del gráfico:",
   pairTitle: "Comparar dos simulaciones",
-  pairIntro: "Elige dos simulaciones (o una y el formulario actual, que se simula antes): sus diferencias de parámetros, ambas en cada gráfico (A continua, B discontinua) y B − A.",
+  pairIntro: "Elija dos simulaciones (o una y el formulario actual, que se simula antes): sus diferencias de parámetros, ambas en cada gráfico (A continua, B discontinua) y B − A.",
   pairA: "Simulación A",
   pairB: "Simulación B",
   pairForm: "Formulario actual (simularlo)",
@@ -453,7 +454,7 @@ const es: Record<Key, string> = {
   historyCompare: "Comparar",
   noWebgl: "El 3D necesita WebGL, que este navegador no ofrece.",
   msg_required: "es obligatorio",
-  msg_unknown_field: "no es un campo que impulso conozca (revisa la ortografía)",
+  msg_unknown_field: "no es un campo que impulso conozca (revise la ortografía)",
   msg_not_a_number: "no es un número",
   msg_not_finite: "debe ser un número finito",
   msg_not_an_integer: "debe ser un número entero",
@@ -503,3 +504,11 @@ const es: Record<Key, string> = {
 
 
 export const STRINGS: Record<Lang, Record<Key, string>> = { en, es };
+
+/** the keys whose Spanish is the thesis app's own label (thesis chapter 5), kept as it is for a
+ * reader of the thesis to find its controls: "Fuerza Thrusters (N)", "Masa del Nanosatélite
+ * (Kg)", "Resetear", ... (docs/web.md, "Languages") */
+export const THESIS_LABELS: Key[] = [
+  "paramsTitle", "duration", "thrust", "mass", "lx", "ly", "lz", "position", "thrustersTitle",
+  "simulate", "reset", "viewTitle", "play", "simTimeShown",
+];

@@ -1,6 +1,8 @@
 // The run page's tools in the top bar: the preset menu, YAML import and export.
 
-import { InvalidScenario, type Scenario, api } from "../../api/client";
+import { InvalidScenario, type PresetInfo, type Scenario, api } from "../../api/client";
+import { lang } from "../../i18n";
+import { presetTitle } from "../../i18n/presetTitles";
 import { h } from "../../ui/dom";
 import type { ActionsPanel } from "./actions";
 import type { RunForm } from "./form";
@@ -8,6 +10,7 @@ import type { RunStore } from "./state";
 
 export class Toolbar {
   readonly el: HTMLElement;
+  private presets: PresetInfo[] = [];
   private presetSelect = h("select", { id: "preset", "data-i18n-label": "preset" }, h("option", { value: "", i18n: "presetDefaults" }));
 
   constructor(
@@ -27,6 +30,7 @@ export class Toolbar {
       this.form.load(await api.preset(name), name);
     });
     store.on(["preset"], (s) => void (this.presetSelect.value = s.preset));
+    store.on(["lang"], () => this.relabelPresets());
     this.el = h(
       "div",
       { class: "tools" },
@@ -39,7 +43,21 @@ export class Toolbar {
   }
 
   async listPresets(): Promise<void> {
-    for (const p of await api.presets()) this.presetSelect.append(h("option", { value: p.name }, p.title ? `${p.name} · ${p.title}` : p.name));
+    this.presets = await api.presets();
+    for (const p of this.presets) this.presetSelect.append(h("option", { value: p.name, "data-preset": p.name }, this.presetText(p)));
+  }
+
+  /** "thesis · Thesis app example: …", the title in the page's language */
+  private presetText(p: PresetInfo): string {
+    const title = presetTitle(p.name, p.title ?? "", lang());
+    return title ? `${p.name} · ${title}` : p.name;
+  }
+
+  private relabelPresets(): void {
+    for (const p of this.presets) {
+      const option = this.presetSelect.querySelector(`option[data-preset="${CSS.escape(p.name)}"]`);
+      if (option) option.textContent = this.presetText(p);
+    }
   }
 
   private async importFile(file: File): Promise<void> {
