@@ -118,42 +118,49 @@ export const api = {
 };
 
 /** Follow a run's progress (server-sent events) until it ends; resolves with the last event.
- * Read with fetch to the stream's end (the server ends it after a terminal status): closing an
- * EventSource mid-stream logs "net::ERR_ABORTED" on every run. */
+ * The stream is read with XMLHttpRequest to its end (the server ends it after the terminal
+ * event): in Chromium a fetch body read to its end, and an EventSource closed on the last
+ * event, are both reported as net::ERR_ABORTED; an XHR that loads to its end is not. */
 export function follow(id: string, onProgress: (e: ProgressEvent) => void): { done: Promise<ProgressEvent>; close: () => void } {
-  const abort = new AbortController();
   let closed = false;
+  let current: XMLHttpRequest | null = null;
   const terminal = (e: ProgressEvent) => e.status === "done" || e.status === "failed" || e.status === "cancelled";
-  const done = (async (): Promise<ProgressEvent> => {
-    for (let attempt = 0; ; attempt++) {
+  /** one connection: the events as they come, resolving with the last once the server ends it */
+  const stream = () =>
+    new Promise<{ last: ProgressEvent | null; status: number }>((resolve) => {
+      const xhr = new XMLHttpRequest();
+      current = xhr;
+      let read = 0;
       let last: ProgressEvent | null = null;
-      try {
-        const res = await fetch(`/api/runs/${id}/events`, { signal: abort.signal, headers: { accept: "text/event-stream" } });
-        await check(res);
-        const reader = res.body!.pipeThrough(new TextDecoderStream()).getReader();
-        let buffer = "";
-        for (;;) {
-          const { value, done: end } = await reader.read();
-          if (end) break;
-          buffer += value;
-          let cut: number;
-          while ((cut = buffer.search(/\r?\n\r?\n/)) >= 0) {
-            const block = buffer.slice(0, cut);
-            buffer = buffer.slice(cut).replace(/^\r?\n\r?\n/, "");
-            const data = block
-              .split(/\r?\n/)
-              .filter((l) => l.startsWith("data:"))
-              .map((l) => l.slice(5).trimStart())
-              .join("\n");
-            if (!data || !/^event:\s*progress/m.test(block)) continue;
-            last = JSON.parse(data) as ProgressEvent;
-            onProgress(last);
+      const take = () => {
+        const text = xhr.responseText;
+        let cut: RegExpExecArray | null;
+        const sep = /\r?\n\r?\n/g;
+        sep.lastIndex = read;
+        while ((cut = sep.exec(text)) !== null) {
+          const block = text.slice(read, cut.index);
+          read = sep.lastIndex;
+          const event = parseEvent(block);
+          if (event) {
+            last = event;
+            onProgress(event);
           }
         }
-      } catch (err) {
-        if (closed) throw err;
-        if (err instanceof ApiError && err.status === 404) throw err;
-      }
+      };
+      xhr.open("GET", `/api/runs/${id}/events`);
+      xhr.setRequestHeader("accept", "text/event-stream");
+      xhr.onprogress = take;
+      xhr.onloadend = () => {
+        if (xhr.status === 200) take();
+        resolve({ last, status: xhr.status });
+      };
+      xhr.send();
+    });
+  const done = (async (): Promise<ProgressEvent> => {
+    for (let attempt = 0; ; attempt++) {
+      const { last, status } = await stream();
+      if (closed) throw new Error("closed");
+      if (status === 404) throw new ApiError(404, `no run ${id}`);
       if (last && terminal(last)) return last;
       // the stream broke (server restarted, proxy): ask where the run stands
       const run = await api.run(id);
@@ -169,7 +176,18 @@ export function follow(id: string, onProgress: (e: ProgressEvent) => void): { do
     done,
     close: () => {
       closed = true;
-      abort.abort();
+      current?.abort();
     },
   };
+}
+
+/** the data of one server-sent event named `progress`, or null for another block (a ping) */
+export function parseEvent(block: string): ProgressEvent | null {
+  if (!/^event:\s*progress/m.test(block)) return null;
+  const data = block
+    .split(/\r?\n/)
+    .filter((l) => l.startsWith("data:"))
+    .map((l) => l.slice(5).trimStart())
+    .join("\n");
+  return data ? (JSON.parse(data) as ProgressEvent) : null;
 }

@@ -10,7 +10,7 @@ import type { Vec3 } from "../model/attitude";
 import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "../model/orbit";
 import { gmstAtDeg } from "../model/sidereal";
 import { sunDirectionAt } from "../model/sun";
-import { type Series, col, stateAt } from "../model/timeseries";
+import { type Series, col, locate, stateAt } from "../model/timeseries";
 import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
 import { loadEarthImage } from "./earthImage";
 
@@ -24,6 +24,9 @@ export class OrbitView {
   private content = new THREE.Group();
   private series: Series | null = null;
   private exaggeration = 1;
+  private dot: THREE.Mesh | null = null;
+  /** the instant on show (s after the epoch) */
+  private time = 0;
   /** the Earth, its poles on ECI z and Greenwich at +x before it is turned by GMST */
   private earth = new THREE.Group();
   private epoch = "2026-01-01T00:00:00Z";
@@ -85,11 +88,27 @@ export class OrbitView {
 
   /** turn the Earth to the instant `t_s` after the epoch */
   setTime(t_s: number): void {
+    this.time = t_s;
+    this.placeSatellite();
     const deg = gmstAtDeg(this.epoch, t_s);
     this.earth.rotation.z = (deg * Math.PI) / 180;
     this.host.dataset.earthRotationDeg = String(deg);
     this.placeSun(t_s);
     this.render();
+  }
+
+  /** the satellite at the instant on show, between output rows as the arc is drawn */
+  private placeSatellite(): void {
+    const s = this.series;
+    if (!s || s.rows === 0 || !this.dot) return;
+    const { i, f } = locate(col(s, "t_s"), this.time);
+    const j = Math.min(s.rows - 1, i + 1);
+    const p = ["x_m", "y_m", "z_m"].map((c) => {
+      const y = col(s, c);
+      return (y[i] + f * (y[j] - y[i])) / R_EARTH;
+    });
+    this.dot.position.set(p[0], p[1], p[2]);
+    this.host.dataset.satellite = JSON.stringify(p.map((x) => Number(x.toFixed(6))));
   }
 
   private placeSun(t_s: number): void {
@@ -141,10 +160,11 @@ export class OrbitView {
       for (let i = 0; i < s.rows; i += stride) arc.push([x[i], y[i], z[i]]);
       arc.push([x[s.rows - 1], y[s.rows - 1], z[s.rows - 1]]);
       this.content.add(this.line(arc, 0xffffff, 3));
-      const dot = new THREE.Mesh(new THREE.SphereGeometry(0.03, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
-      dot.position.set(last.r[0] / R_EARTH, last.r[1] / R_EARTH, last.r[2] / R_EARTH);
-      this.content.add(dot);
-    }
+      // the satellite, at the time on show (the slider and Play move it)
+      this.dot = new THREE.Mesh(new THREE.SphereGeometry(0.03, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+      this.content.add(this.dot);
+      this.placeSatellite();
+    } else this.dot = null;
     this.host.dataset.exaggeration = String(this.exaggeration);
     this.render();
   }

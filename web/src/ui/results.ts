@@ -16,15 +16,18 @@ export class ResultsPanel {
   private body: HTMLElement;
   private downloads: HTMLElement;
   private solver: HTMLElement;
+  private stale: HTMLElement;
 
   constructor() {
     this.body = h("div", { class: "results-body" });
     this.downloads = h("div", { class: "downloads", hidden: true });
     this.solver = h("p", { class: "hint solver" });
+    this.stale = h("p", { class: "stale-note", role: "status", id: "results-stale", i18n: "resultsStale", hidden: true });
     this.el = h(
       "section",
       { class: "results", "aria-labelledby": "results-title" },
       h("h2", { id: "results-title", i18n: "resultsTitle" }),
+      this.stale,
       this.body,
       this.solver,
       this.downloads,
@@ -32,7 +35,15 @@ export class ResultsPanel {
     this.clear();
   }
 
+  /** mark the results as those of the form before its last changes (or not) */
+  setStale(stale: boolean): void {
+    this.stale.hidden = !stale;
+    if (stale) this.el.dataset.stale = "true";
+    else delete this.el.dataset.stale;
+  }
+
   clear(): void {
+    this.setStale(false);
     clear(this.body);
     this.body.append(h("p", { class: "empty", i18n: "resultsEmpty" }));
     this.downloads.hidden = true;

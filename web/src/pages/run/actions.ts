@@ -44,7 +44,9 @@ export class ActionsPanel {
       form.issues,
     );
     store.on(["busy"], (s) => {
-      this.simulateBtn.disabled = s.busy;
+      // aria-disabled, not disabled: a disabled button loses the focus (Enter on Simulate would
+      // leave the keyboard on the page's body); a click while busy does nothing
+      this.simulateBtn.setAttribute("aria-disabled", String(s.busy));
       this.cancelBtn.disabled = !s.busy || !this.activeRun;
     });
     store.on(["lang"], () => {
@@ -77,16 +79,26 @@ export class ActionsPanel {
   }
 
   async simulate(): Promise<void> {
+    if (this.store.get().busy) return;
     const t0 = performance.now();
     this.form.clearIssues();
-    if (!(await this.form.checkAll())) {
-      this.setStatus("statusInvalid");
+    const built = this.form.built(true);
+    void this.store.set({ busy: true });
+    let check;
+    try {
+      check = await this.form.checkForRun(built);
+    } catch (err) {
+      void this.store.set({ busy: false });
+      this.failed(err, built);
       return;
     }
-    const built = this.form.built(true);
+    if (!check.ok) {
+      void this.store.set({ busy: false });
+      this.setStatus(check.atFields ? "statusInvalid" : "statusRefused");
+      return;
+    }
     this.setProgress(0);
     this.setStatus("statusQueued");
-    void this.store.set({ busy: true });
     let id: string;
     try {
       id = (await api.createRun(built.scenario)).id;
@@ -132,8 +144,7 @@ export class ActionsPanel {
 
   failed(err: unknown, built: Built): void {
     if (err instanceof InvalidScenario) {
-      this.form.showIssues(err, built);
-      this.setStatus("statusInvalid");
+      this.setStatus(this.form.showIssues(err, built) ? "statusInvalid" : "statusRefused");
     } else if (err instanceof ApiError) {
       this.setStatus("statusFailed", { e: err.message });
     } else {

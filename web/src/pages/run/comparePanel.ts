@@ -54,11 +54,12 @@ export class ComparePanel {
 
   private async compare(): Promise<void> {
     this.form.clearIssues();
-    if (!(await this.form.checkAll())) {
-      this.status.textContent = t("statusInvalid");
+    const built = this.form.built(true);
+    const check = await this.form.checkForRun(built);
+    if (!check.ok) {
+      this.status.textContent = t(check.atFields ? "statusInvalid" : "statusRefused");
       return;
     }
-    const built = this.form.built(true);
     void this.store.set({ busy: true });
     this.status.textContent = t("statusCompare", { p: 0 });
     try {

@@ -180,9 +180,9 @@ export class EnvironmentPanel {
       fields(...drag),
       fields(...srp),
       fields(...magnetic),
-      h("h4", { i18n: "envSurface" }),
+      h("h3", { i18n: "envSurface" }),
       fields(this.field("env-surf-cd", "envSurfCd", "surfaceCd"), this.field("env-surf-specular", "envSurfSpecular", "surfaceSpecular"), this.field("env-surf-diffuse", "envSurfDiffuse", "surfaceDiffuse")),
-      h("h4", { i18n: "envPanels" }),
+      h("h3", { i18n: "envPanels" }),
       ...d.panels.map((p, j) => this.panelRow(p, j)),
       h(
         "div",

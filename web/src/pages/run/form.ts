@@ -9,7 +9,7 @@ import { localIssues, type LocalIssue } from "../../model/checks";
 import { readNumber } from "../../model/numberText";
 import { applyEnvironment, environmentDraft } from "../../model/environmentDraft";
 import { environmentInputId, isEnvironmentPath, pruneBranches } from "../../model/environmentIssues";
-import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
+import { type Built, type ControlRef, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
 import { SHORT, defaultRunName } from "../../model/runName";
 import { LayoutSketch } from "../../scene/layoutSketch";
 import { clear, h } from "../../ui/dom";
@@ -17,6 +17,13 @@ import { ParamsPanel } from "../../ui/params";
 import { ThrustersPanel } from "../../ui/thrusters";
 import { EnvironmentPanel } from "./environmentPanel";
 import type { RunState, RunStore } from "./state";
+
+/** the control an issue belongs to: its field's, but a rule about the whole schedule (`firings`)
+ * has none (it goes in the list) unless it is the propellant's, which Isp answers */
+function issueControl(issue: ValidationIssue, built: Built, orbitKind: string): ControlRef | null {
+  if (issue.field === "firings") return issue.code === "propellant" ? { kind: "field", id: "isp" } : null;
+  return controlForField(issue.field, built, orbitKind);
+}
 
 export class RunForm {
   readonly params: ParamsPanel;
@@ -168,6 +175,20 @@ export class RunForm {
     return false;
   }
 
+  /** before a run: the page's checks, then the server's on the scenario to be sent (a 200
+   * either way, so a refusal logs no 422 in the console); true when both pass, otherwise every
+   * message is on screen: at its field, or in the list under Simulate */
+  async checkForRun(built: Built): Promise<{ ok: boolean; atFields: number }> {
+    if (!(await this.checkAll())) return { ok: false, atFields: 1 };
+    try {
+      this.showWarnings(await api.validate(built.scenario));
+      return { ok: true, atFields: 0 };
+    } catch (err) {
+      if (!(err instanceof InvalidScenario)) throw err;
+      return { ok: false, atFields: this.showIssues(err, built) };
+    }
+  }
+
   private showLocal(issue: LocalIssue): void {
     const msg = t(issue.kind === "notNumber" ? "notNumber" : "endAfterStart");
     const p = /^th(\d)-p(\d+)-(start|end)$/.exec(issue.control);
@@ -210,7 +231,11 @@ export class RunForm {
     void this.store.set({ controlIssues: [] });
   }
 
-  showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
+  /** the server's issues, each at its control, those of no control (the whole schedule's, as the
+   * thrust bound on `firings`) in the list under Simulate; `only`: as the user types, the field
+   * issues of the controls touched (and every list issue). Returns how many went to a field. */
+  showIssues(err: InvalidScenario, built: Built, only?: Set<string>): number {
+    let atFields = 0;
     this.clearIssues();
     this.shown = { issues: err.issues, built, only, warnings: [] };
     const orbitKind = this.params.values().orbitKind;
@@ -221,8 +246,8 @@ export class RunForm {
     const environment = pruneBranches(err.issues.filter((i) => isEnvironmentPath(i.field)));
     this.environment.showIssues(only ? environment.filter((i) => only.has(environmentInputId(i.field) ?? "")) : environment);
     for (const issue of err.issues.filter((i) => !isControl(i) && !isEnvironmentPath(i.field))) {
-      const ref = controlForField(issue.field, built, orbitKind);
-      if (only) {
+      const ref = issueControl(issue, built, orbitKind);
+      if (only && ref) {
         const control =
           ref?.kind === "field" ? `f-${ref.id}` : ref?.kind === "pulse" ? `th${ref.thruster}-p${ref.pulse}-${ref.end}` : null;
         // the output-row limit is as much the duration's as the step's
@@ -230,11 +255,13 @@ export class RunForm {
         if (!alsoDuration && (!control || !only.has(control))) continue;
       }
       const msg = this.wording(issue, built);
+      if (ref) atFields++;
       if (ref?.kind === "field") this.params.setError(ref.id, msg, this.fixFor(issue));
       else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, msg);
       else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, msg);
-      else this.issues.append(h("li", {}, this.named(issue, built)));
+      else this.issues.append(h("li", { class: "issue" }, this.named(issue, built)));
     }
+    return atFields + err.issues.filter(isControl).length + environment.length;
   }
 
   /** a message list for an import that failed */
@@ -256,6 +283,7 @@ export class RunForm {
   /** the form's label of a scenario path, without its unit; null when no control shows it */
   private label(path: string, built: Built | null): string | null {
     if (isEnvironmentPath(path)) return this.environment.label(path);
+    if (path === "firings") return t("firingsWord");
     const ref = controlForField(path, built, this.params.values().orbitKind);
     if (ref?.kind === "field") return bareLabel(t(ref.id as Key));
     if (ref?.kind === "pulse") {

@@ -51,6 +51,20 @@ export class RunPage implements Page {
         exports: exportUrls(id),
       });
     });
+    // results of a run the form has since moved away from are marked out of date
+    let shownScenario: string | null = null;
+    const scenarioNow = () => {
+      const sc = { ...(this.form.built().scenario as Record<string, unknown>) };
+      delete sc.name; // a name is no change of the run
+      return JSON.stringify(sc);
+    };
+    this.store.on(["loaded"], (s) => {
+      shownScenario = s.loaded ? scenarioNow() : null;
+      results.setStale(false);
+    });
+    this.store.on(["formRev", "control"], () => {
+      if (shownScenario !== null) results.setStale(scenarioNow() !== shownScenario);
+    });
     const pair = new PairPanel(this.store, this.form);
     const history = new HistoryTab(this.store, this.form, (run) => {
       void this.store.set({ tab: "compare" }).then(() => pair.choose(run.id));

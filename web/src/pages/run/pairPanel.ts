@@ -99,8 +99,9 @@ export class PairPanel {
   /** the run id a choice stands for; the current form is run first */
   private async resolve(choice: string): Promise<string | null> {
     if (choice !== FORM) return choice;
-    if (!(await this.form.checkAll())) return null;
-    const id = (await api.createRun(this.form.built(true).scenario)).id;
+    const built = this.form.built(true);
+    if (!(await this.form.checkForRun(built)).ok) return null;
+    const id = (await api.createRun(built.scenario)).id;
     const final = await follow(id, (e) => (this.status.textContent = t("statusRunning", { p: Math.round(e.progress * 100) }))).done;
     return final.status === "done" ? id : null;
   }

@@ -2,7 +2,7 @@
 // shows the form's box at its initial angles; after one, the run at the chosen instant.
 
 import { type Quat, eulerToQuat } from "../../model/attitude";
-import { lang } from "../../i18n";
+import { lang, t } from "../../i18n";
 import { fmtSimTime, localeOf } from "../../model/format";
 import { readNumber } from "../../model/numberText";
 import { firingIds } from "../../model/layout";
@@ -48,9 +48,7 @@ export class ViewCard {
     );
     this.view = new AttitudeView(host);
     store.on(["loaded"], (s) => this.show(s.loaded !== null));
-    store.on(["lang"], (s) => {
-      this.timeOut.textContent = fmtSimTime(s.loaded ? s.time : 0, Number(this.slider.max), localeOf(lang()));
-    });
+    store.on(["lang"], (s) => this.showTime(s.loaded ? s.time : 0));
     store.on(["formRev"], (s) => {
       if (!s.loaded) this.showForm();
     });
@@ -64,7 +62,7 @@ export class ViewCard {
       this.slider.max = "10";
       this.slider.disabled = true;
       this.playBtn.disabled = true;
-      this.timeOut.textContent = fmtSimTime(0, 10, localeOf(lang()));
+      this.showTime(0);
       this.showForm();
       return;
     }
@@ -80,6 +78,14 @@ export class ViewCard {
     this.view.renderNow();
   }
 
+  /** the instant beside the slider, and as the slider's spoken value ("5.00 s of 10.00 s") */
+  private showTime(time: number): void {
+    const end = Number(this.slider.max);
+    const locale = localeOf(lang());
+    this.timeOut.textContent = fmtSimTime(time, end, locale);
+    this.slider.setAttribute("aria-valuetext", t("simTimeValue", { t: fmtSimTime(time, end, locale), end: fmtSimTime(end, end, locale) }));
+  }
+
   private showForm(): void {
     const v = this.form.params.values();
     this.view.setBox([readNumber(v.lx), readNumber(v.ly), readNumber(v.lz)]);
@@ -92,7 +98,7 @@ export class ViewCard {
     const run = this.store.get().loaded;
     if (!run) return;
     this.slider.value = String(time);
-    this.timeOut.textContent = fmtSimTime(time, Number(this.slider.max), localeOf(lang()));
+    this.showTime(time);
     this.view.setOrientation(bodyInLvlh(run.series, time));
     const firing = firingIds(maskAt(run.series, time));
     this.view.setFiring(firing);

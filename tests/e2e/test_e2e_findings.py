@@ -1,0 +1,156 @@
+"""Issue 17, section 6: the web app's findings in Chromium, one test each (each failed on the app
+before its fix)."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import httpx
+import pytest
+from e2ekit import fill_and_leave
+from playwright.sync_api import Page, expect
+from test_e2e_app import thesis_example
+
+pytestmark = pytest.mark.timeout(300)
+R_EARTH = 6378137.0
+
+
+def long_run(page: Page) -> None:
+    """A run of a few seconds whose progress streams many events (rk4, a small step, 20000 s)."""
+    page.locator("details.advanced > summary").click()
+    page.get_by_label("Duration (s)", exact=True).fill("20000")
+    page.get_by_label("Output step (s)").fill("10")
+    page.get_by_label("Integrator").select_option("rk4")
+    page.get_by_label("Step (s)", exact=True).fill("0.002")
+
+
+# 1 ----------------------------------------------------------------------------------------------
+
+def test_a_refused_simulate_says_why(page: Page, server):
+    before = len(httpx.get(f"{server.url}/api/runs").json())
+    page.get_by_label("Preset", exact=True).select_option("thesis")
+    expect(page.get_by_label("End time Th1 (s)")).to_have_value("5.05")
+    page.get_by_label("Thruster force (N)", exact=True).fill("1000")
+    page.get_by_role("button", name="Simulate", exact=True).click()
+    # the rule is about the whole schedule (`firings`): it is listed under Simulate, named
+    item = page.locator("#status ~ .issues li.issue")
+    expect(item).to_contain_text("Firings: ")
+    expect(item).to_contain_text("at most 100 m/s²")
+    expect(page.locator("#status")).to_have_text("Not run: see the message below")
+    assert item.is_visible() and page.get_by_role("button", name="Simulate", exact=True).is_visible()
+    assert len(httpx.get(f"{server.url}/api/runs").json()) == before  # nothing was queued
+
+
+# 3 ----------------------------------------------------------------------------------------------
+
+def test_spanish_decimal_comma_is_a_number(page: Page):
+    page.get_by_label("Language").select_option(label="Español")
+    fill_and_leave(page, "Longitud Eje X (m)", "0,2")
+    page.wait_for_function("document.querySelector('.params').dataset.validated !== undefined")
+    expect(page.locator("#f-lx-err")).to_have_text("")
+    assert page.evaluate("window.__impulso.scenario().spacecraft.size_m[0]") == 0.2
+    page.get_by_role("switch", name="Propulsor 1").click()
+    page.get_by_label("Tiempo Inicial Th1 (s)", exact=True).fill("5")
+    page.get_by_label("Tiempo Final Th1 (s)", exact=True).fill("5,05")
+    page.get_by_role("button", name="Simular", exact=True).click()
+    page.wait_for_selector("body[data-results]")
+    assert page.evaluate("window.__impulso.scenario().firings[0].end_s") == 5.05
+    page.get_by_label("Language").select_option(label="English")
+
+
+# 7 ----------------------------------------------------------------------------------------------
+
+def test_results_are_marked_out_of_date_when_the_form_changes(page: Page):
+    thesis_example(page)
+    note = page.locator("#results-stale")
+    expect(note).to_be_hidden()
+    fill_and_leave(page, "Mass (kg)", "6")
+    expect(note).to_be_visible()
+    expect(note).to_contain_text("Out of date")
+    expect(page.locator("section.results")).to_have_attribute("data-stale", "true")
+    fill_and_leave(page, "Mass (kg)", "5")  # back to the run's scenario
+    expect(note).to_be_hidden()
+    fill_and_leave(page, "Mass (kg)", "6")
+    page.get_by_role("button", name="Simulate", exact=True).click()
+    page.wait_for_function("window.__impulso.timings().length === 2")
+    expect(note).to_be_hidden()
+
+
+# 13 ---------------------------------------------------------------------------------------------
+
+def test_keyboard_simulate_keeps_the_focus_and_the_slider_speaks(page: Page):
+    page.get_by_role("switch", name="Thruster 1").click()
+    page.get_by_label("Start time Th1 (s)").fill("5")
+    page.get_by_label("End time Th1 (s)").fill("5.05")
+    simulate = page.get_by_role("button", name="Simulate", exact=True)
+    simulate.focus()
+    page.keyboard.press("Enter")
+    page.wait_for_selector("body[data-results]")
+    expect(simulate).to_be_focused()
+    slider = page.get_by_role("slider", name="Simulation time")
+    expect(slider).to_have_attribute("aria-valuetext", "10.00 s of 10.00 s")
+    slider.fill("5")
+    expect(slider).to_have_attribute("aria-valuetext", "5.00 s of 10.00 s")
+    page.locator("details.advanced > summary").click()
+    levels = page.evaluate("[...document.querySelectorAll('h1,h2,h3,h4,h5,h6')].map(e => +e.tagName[1])")
+    skips = [(a, b) for a, b in zip(levels, levels[1:]) if b > a + 1]
+    assert not skips, f"headings skip a level: {skips} in {levels}"
+
+
+# 15 ---------------------------------------------------------------------------------------------
+
+def test_the_orbits_satellite_follows_the_slider(page: Page):
+    thesis_example(page)
+    page.get_by_role("tab", name="Orbit").click()
+    host = page.locator("#orbit3d")
+    page.wait_for_function("document.getElementById('orbit3d').dataset.satellite !== undefined")
+    raw_end = host.get_attribute("data-satellite")
+    end = json.loads(raw_end)
+    page.get_by_role("slider", name="Simulation time").fill("0")
+    page.wait_for_function(f"document.getElementById('orbit3d').dataset.satellite !== {json.dumps(raw_end)}")
+    start = json.loads(host.get_attribute("data-satellite"))
+    # the thesis's orbit starts at 1000 km on ECI x
+    assert start == pytest.approx([(R_EARTH + 1e6) / R_EARTH, 0, 0], abs=1e-6)
+    assert end[1] > 0.005  # 10 s later it has moved along track (75 km)
+
+
+# 18 ---------------------------------------------------------------------------------------------
+
+def test_a_session_leaves_a_clean_console(browser, server):
+    """A run whose progress streams for seconds, a refused Simulate and a campaign: no console
+    error, no request failed or aborted (the /events streams included)."""
+    context = browser.new_context(viewport={"width": 1280, "height": 720})
+    problems: list[str] = []
+
+    def watched():
+        pg = context.new_page()
+        pg.on("console", lambda m: problems.append(f"{m.type}: {m.text}") if m.type == "error" else None)
+        pg.on("requestfailed", lambda r: problems.append(f"failed: {r.url} {r.failure}"))
+        pg.on("pageerror", lambda e: problems.append(f"page error: {e}"))
+        return pg
+
+    page = watched()
+    page.goto(server.url + "/")
+    page.wait_for_selector("body[data-ready=true]")
+    long_run(page)
+    simulate = page.get_by_role("button", name="Simulate", exact=True)
+    simulate.click()
+    page.wait_for_function("window.__impulso.timings().length === 1", timeout=120_000)
+    page.get_by_label("Thruster force (N)", exact=True).fill("1000")
+    page.get_by_role("switch", name="Thruster 1").click()
+    page.get_by_label("Start time Th1 (s)").fill("5")
+    page.get_by_label("End time Th1 (s)").fill("5.05")
+    simulate.click()
+    expect(page.locator("#status")).to_have_text("Not run: see the message below")
+    page.close()
+    page = watched()
+    page.goto(server.url + "/#/campaign")
+    page.wait_for_selector("body[data-ready=true]")
+    page.get_by_label("Base scenario").select_option("thesis")
+    page.get_by_label("Samples (per grid value)").fill("20")
+    page.get_by_role("button", name="Start campaign").click()
+    page.wait_for_selector("main[data-results=shown]", timeout=180_000)
+    page.wait_for_timeout(500)
+    context.close()
+    assert not problems, problems
