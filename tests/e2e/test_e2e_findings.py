@@ -154,3 +154,125 @@ def test_a_session_leaves_a_clean_console(browser, server):
     page.wait_for_timeout(500)
     context.close()
     assert not problems, problems
+
+
+# 5 ----------------------------------------------------------------------------------------------
+
+def test_plot_files_are_dark_on_white_and_named_by_run_and_plot(page: Page, tmp_path):
+    from PIL import Image
+
+    thesis_example(page)
+    run_name = page.evaluate("document.getElementById('main').dataset.exportName")
+    assert run_name.startswith("thesis")
+    stem = "impulso-" + re.sub(r"[^\w.-]+", "-", run_name).strip("-")
+
+    def download(plot: str, title: str, fmt: str):
+        tools = page.get_by_role("button", name=f"Plot tools: {title}")
+        tools.click()
+        with page.expect_download() as d:
+            page.locator(f"#plot-{plot}-menu").get_by_role("button", name=f"Download plot as {fmt.upper()}").click()
+        path = tmp_path / d.value.suggested_filename
+        d.value.save_as(path)
+        return d.value.suggested_filename, path
+
+    name, png = download("speed", "Orbital speed", "png")
+    assert name == f"{stem}-speed.png"
+    img = Image.open(png).convert("RGB")
+    w, h = img.size
+    assert img.getpixel((2, 2)) == (255, 255, 255) and img.getpixel((w - 3, h - 3)) == (255, 255, 255)
+    dark = sum(1 for px in img.getdata() if sum(px) < 200)
+    assert dark > 200, "no dark text on the white"
+    name, svg = download("angles", "Roll, pitch, yaw relative to LVLH", "svg")
+    assert name == f"{stem}-angles.svg"
+    text = svg.read_text()
+    assert "rgb(27, 31, 41)" in text  # the text is dark
+    assert "rgb(216, 221, 232)" not in text  # not the page's light grey
+
+
+# 6 ----------------------------------------------------------------------------------------------
+
+def test_a_phone_has_simulate_at_hand_and_plot_titles_clear(browser, server):
+    context = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=3)
+    page = context.new_page()
+    page.goto(server.url + "/")
+    page.wait_for_selector("body[data-ready=true]")
+    box = page.get_by_role("button", name="Simulate", exact=True).bounding_box()
+    assert 0 <= box["y"] and box["y"] + box["height"] <= 844, f"Simulate is at {box['y']:.0f} px"
+    thesis_example(page)
+    page.locator("#plot-speed").scroll_into_view_if_needed()
+    page.locator("#plot-speed").hover()
+    title = page.locator("#plot-speed .gtitle").bounding_box()
+    for bar in page.locator("#plot-speed .modebar").all():
+        b = bar.bounding_box()
+        if b and b["width"] > 0:
+            assert b["x"] >= title["x"] + title["width"] or b["y"] >= title["y"] + title["height"], "the toolbar covers the title"
+    tools = page.get_by_role("button", name="Plot tools: Orbital speed").bounding_box()
+    assert tools["y"] >= title["y"] + title["height"] - 1 or tools["x"] >= title["x"] + title["width"]
+    overflow = page.evaluate("document.documentElement.scrollWidth - window.innerWidth")
+    context.close()
+    assert overflow <= 1
+
+
+# 9, 10 ------------------------------------------------------------------------------------------
+
+def fits(page: Page, selector: str) -> list[str]:
+    """The controls under `selector` whose text is cut: a select's chosen option or an input's value."""
+    return page.evaluate(
+        """(sel) => { const c = document.createElement('canvas').getContext('2d'); const out = [];
+        for (const e of document.querySelectorAll(sel)) {
+          if (!e.getClientRects().length) continue;
+          const cs = getComputedStyle(e); c.font = cs.font;
+          const text = e.tagName === 'SELECT' ? e.options[e.selectedIndex]?.text ?? '' : e.value;
+          const room = e.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - (e.tagName === 'SELECT' ? 20 : 0);
+          if (c.measureText(text).width > room + 0.5) out.push(`${e.id}: ${text}`);
+        } return out; }""", selector)
+
+
+@pytest.mark.parametrize("lang", ["English", "Español"])
+def test_the_advanced_part_shows_choices_and_numbers_whole(page: Page, lang):
+    page.get_by_label("Language").select_option(label=lang)
+    page.locator("details.advanced > summary").click()
+    page.locator("#f-rateX").fill("-0.0011067353259375954")
+    cut = []
+    for select in page.locator(".params select").all():
+        if not select.is_visible():
+            continue
+        for value in select.evaluate("s => [...s.options].map(o => o.value)"):
+            select.select_option(value)
+            cut += fits(page, f"#{select.get_attribute('id')}")
+        select.select_option(index=0)
+    cut += fits(page, ".params input.num")
+    assert not cut, cut
+
+
+def test_a_campaign_sample_shows_its_thruster_errors_and_whole_times(page: Page, server):
+    sc = httpx.get(f"{server.url}/api/presets/thesis").json()
+    sc["firings"][0].update(start_s=5.000325622037492, end_s=5.050325622037492)
+    sc["thrusters"]["errors"] = [{"thruster": 1, "thrust_pct": 13.4, "misalignment_deg": 0.34, "azimuth_deg": 197.0}]
+    page.evaluate("(s) => window.__impulso.load(s)", sc)
+    expect(page.locator("#th1-faults")).to_have_text("thrust +13.4 %, misaligned 0.34° toward 197°")
+    expect(page.get_by_label("Start time Th1 (s)")).to_have_value("5.000325622037492")
+    assert not fits(page, ".thrusters input.num"), fits(page, ".thrusters input.num")
+
+
+# 14 ---------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("width,height", [(1280, 720), (390, 844)])
+def test_3d_labels_are_legible_and_the_orbits_named_in_view(browser, server, width, height):
+    context = browser.new_context(viewport={"width": width, "height": height})
+    page = context.new_page()
+    page.goto(server.url + "/")
+    page.wait_for_selector("body[data-ready=true]")
+    labels = page.evaluate("window.__impulso.sceneLabels()")
+    small = [l for l in labels if l["px"] < 12]
+    assert labels and not small, small
+    thesis_example(page)
+    page.get_by_role("tab", name="Orbit").click()
+    legend = page.locator("#orbit-legend li")
+    expect(legend).to_have_count(2)
+    for item in legend.all():
+        b = item.bounding_box()
+        assert b["x"] >= 0 and b["x"] + b["width"] <= width + 1, f"{item.inner_text()!r} is cut at {b}"
+        assert float(item.evaluate("e => getComputedStyle(e).fontSize").rstrip("px")) >= 12
+    expect(legend.first).to_contain_text("initial orbit: perigee 1000.0 km")
+    context.close()

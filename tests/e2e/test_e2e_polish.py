@@ -97,7 +97,7 @@ def test_plot_tools_stay_offline_and_cost_one_tab_stop(page: Page):
         page.keyboard.press("Enter")
     assert svg.value.suggested_filename.endswith(".svg")
     with page.expect_download() as png:
-        page.locator("#plot-angles .modebar-btn[data-title='Download plot as a PNG']").click(force=True)
+        page.locator("#plot-angles .modebar-btn[data-title='Download plot as PNG']").click(force=True)
     assert png.value.suggested_filename.endswith(".png")
 
 

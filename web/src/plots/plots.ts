@@ -69,6 +69,13 @@ function notes(texts: string[]) {
 }
 
 function config(P: Plotly) {
+  // PNG and SVG both through exportPlot: dark text on white, named by run and plot
+  const png = {
+    name: "downloadPng",
+    title: t("downloadPng"),
+    icon: P.Icons?.camera,
+    click: (gd: HTMLElement) => void exportPlot(gd, "png"),
+  };
   const svg = {
     name: "downloadSvg",
     title: t("downloadSvg"),
@@ -84,8 +91,9 @@ function config(P: Plotly) {
     plotlyServerURL: "",
     showTips: false,
     // only what helps: PNG, SVG, zoom, reset axes
-    modeBarButtons: [["toImage", svg, "zoom2d", "resetScale2d"]],
-    toImageButtonOptions: { format: "png", scale: 2 },
+    modeBarButtons: [[png, svg, "zoom2d", "resetScale2d"]],
+    // on a phone the toolbar would sit on the plot's title: the tools button has the same
+    displayModeBar: window.matchMedia?.("(max-width: 640px)").matches ? false : "hover",
   };
 }
 
@@ -101,13 +109,51 @@ export async function draw(P: Plotly, host: HTMLElement, data: unknown[], lay: u
   }
 }
 
-function fileName(host: HTMLElement): string {
-  return `impulso-${host.id.replace(/^(plot|cmp)-/, "")}`;
+/** a file name's part: letters, digits, dots and dashes */
+const safe = (text: string) => text.replace(/[^\w.-]+/g, "-").replace(/^-+|-+$/g, "").slice(0, 80);
+
+/** "impulso-<run>-<plot>": the run (or campaign) on show, from the nearest `data-export-name`
+ * above the plot (the page sets it), and the plot's own name (its `data-export-name`, else its id:
+ * plot-speed -> speed, cmp-angles -> compare-angles) */
+export function exportFileName(host: HTMLElement): string {
+  const owner = host.parentElement?.closest<HTMLElement>("[data-export-name]")?.dataset.exportName ?? "";
+  const plot = host.dataset.exportName ?? host.id.replace(/^plot-/, "").replace(/^cmp-/, "compare-");
+  return ["impulso", safe(owner), safe(plot)].filter(Boolean).join("-");
+}
+
+/** the plot's layout for a file: dark text and grid on white, as the print view draws it */
+export function paperLayout(layout: Record<string, unknown>): Record<string, unknown> {
+  const out = structuredClone(layout) as Record<string, Record<string, unknown> | unknown>;
+  const INK = "#1b1f29";
+  out.paper_bgcolor = "#ffffff";
+  out.plot_bgcolor = "#ffffff";
+  out.font = { ...((out.font as object) ?? {}), color: INK };
+  for (const [key, axis] of Object.entries(out)) {
+    if (!/^[xy]axis\d*$/.test(key) || !axis || typeof axis !== "object") continue;
+    Object.assign(axis, { gridcolor: "#d0d4dc", zerolinecolor: "#9aa3b2", linecolor: "#9aa3b2", tickfont: { color: INK } });
+    const title = (axis as { title?: unknown }).title;
+    if (title && typeof title === "object") (title as Record<string, unknown>).font = { ...(((title as { font?: object }).font) ?? {}), color: INK };
+  }
+  const title = out.title as { font?: object } | undefined;
+  if (title && typeof title === "object") title.font = { ...(title.font ?? {}), color: INK };
+  if (Array.isArray(out.annotations)) {
+    out.annotations = (out.annotations as Record<string, unknown>[]).map((a) => ({ ...a, font: { ...((a.font as object) ?? {}), color: "#6b4e00" }, bgcolor: "rgba(255,255,255,0.9)" }));
+  }
+  return out;
 }
 
 export async function exportPlot(host: HTMLElement, format: "png" | "svg"): Promise<void> {
   const P = await loadPlotly();
-  await P.downloadImage(host, { format, filename: fileName(host), scale: format === "png" ? 2 : 1, width: host.clientWidth || 700, height: 260 });
+  const gd = host as HTMLElement & { data?: unknown[]; layout?: Record<string, unknown> };
+  const width = host.clientWidth || 700;
+  const height = (gd.layout?.height as number | undefined) ?? 260;
+  const url: string = await P.toImage({ data: gd.data ?? [], layout: { ...paperLayout(gd.layout ?? {}), width, height } }, { format, width, height, scale: format === "png" ? 2 : 1 });
+  const a = document.createElement("a");
+  a.href = url;
+  a.download = `${exportFileName(host)}.${format}`;
+  document.body.append(a);
+  a.click();
+  a.remove();
 }
 
 export async function resetAxes(host: HTMLElement): Promise<void> {

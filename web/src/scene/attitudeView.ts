@@ -6,7 +6,7 @@
 import * as THREE from "three";
 import type { Quat, Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
+import { arrow, attachControls, disposeTree, FrameScheduler, label, labelPx, makeRenderer, sizeLabels, triad } from "./common";
 
 export class AttitudeView {
   private renderer: THREE.WebGLRenderer | null;
@@ -15,7 +15,10 @@ export class AttitudeView {
   private body = new THREE.Group();
   private plumes = new Map<number, THREE.Object3D>();
   private q: Quat = [1, 0, 0, 0];
-  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
+  private readonly frames = new FrameScheduler(() => {
+    sizeLabels(this.scene, this.camera, this.host.clientHeight);
+    this.renderer?.render(this.scene, this.camera);
+  });
   private size = "";
 
   constructor(private host: HTMLElement) {
@@ -61,7 +64,7 @@ export class AttitudeView {
       const p = new THREE.Vector3(...th.position).multiplyScalar(k);
       const d = new THREE.Vector3(...th.direction);
       const out = p.clone().normalize().multiplyScalar(0.09);
-      const tag = label(String(th.id), "#ffd166", 0.09);
+      const tag = label(String(th.id), "#ffd166");
       tag.position.copy(p.clone().add(out));
       this.body.add(tag);
       const nozzle = new THREE.Mesh(new THREE.SphereGeometry(0.025, 12, 8), new THREE.MeshStandardMaterial({ color: 0xffd166 }));
@@ -115,15 +118,16 @@ export class AttitudeView {
 
   /** the scene's text labels and whether each fits its texture (for tests: "y pitch" once
    * showed as "/ pitcł") */
-  labels(): { text: string; fits: boolean }[] {
-    const out: { text: string; fits: boolean }[] = [];
+  labels(): { text: string; fits: boolean; px: number }[] {
+    const out: { text: string; fits: boolean; px: number }[] = [];
+    sizeLabels(this.scene, this.camera, this.host.clientHeight);
     this.scene.traverse((o) => {
       const text = o.userData.label?.text as string | undefined;
       const image = ((o as THREE.Sprite).material as THREE.SpriteMaterial | undefined)?.map?.image as HTMLCanvasElement | undefined;
       if (!text || !image) return;
       const ctx = document.createElement("canvas").getContext("2d")!;
       ctx.font = "bold 40px system-ui, sans-serif";
-      out.push({ text, fits: ctx.measureText(text).width <= image.width - 8 });
+      out.push({ text, fits: ctx.measureText(text).width <= image.width - 8, px: labelPx(o as THREE.Sprite, this.camera, this.host.clientHeight) });
     });
     return out;
   }

@@ -29,8 +29,12 @@ export function makeRenderer(host: HTMLElement): THREE.WebGLRenderer | null {
   }
 }
 
-/** a sprite with text (a thruster number, an axis name) that always faces the camera */
-export function label(text: string, color = "#ffffff", size = 0.02, background = "rgba(20,24,33,0.75)"): THREE.Sprite {
+/** the height of a label on screen, CSS px: legible at any zoom and screen (issue 17, item 14) */
+export const LABEL_PX = 13;
+
+/** a sprite with text (a thruster number, an axis name) that always faces the camera and is `px`
+ * CSS pixels tall on screen whatever its distance (sizeLabels sets its scale before each frame) */
+export function label(text: string, color = "#ffffff", px = LABEL_PX, background = "rgba(20,24,33,0.75)"): THREE.Sprite {
   const canvas = document.createElement("canvas");
   const font = "bold 40px system-ui, sans-serif";
   const measure = canvas.getContext("2d")!;
@@ -50,11 +54,30 @@ export function label(text: string, color = "#ffffff", size = 0.02, background =
   ctx.fillText(text, w / 2, 33);
   const texture = new THREE.CanvasTexture(canvas);
   texture.colorSpace = THREE.SRGBColorSpace;
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
-  sprite.scale.set((size * w) / 64, size, 1);
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: texture, depthTest: false, transparent: true, sizeAttenuation: false }));
   sprite.renderOrder = 10;
-  sprite.userData.label = { text, width: w, fits: measure.measureText(text).width <= w - 8 };
+  sprite.userData.label = { text, width: w, fits: measure.measureText(text).width <= w - 8, px, aspect: w / 64 };
   return sprite;
+}
+
+/** 1 / tan(fov / 2): a sprite without size attenuation of scale s is s·f/2 of the view's height */
+const focal = (camera: THREE.PerspectiveCamera) => camera.zoom / Math.tan((camera.fov * Math.PI) / 360);
+
+/** give every label of `scene` its height in CSS px on a view `heightPx` tall */
+export function sizeLabels(scene: THREE.Object3D, camera: THREE.PerspectiveCamera, heightPx: number): void {
+  if (!(heightPx > 0)) return;
+  const f = focal(camera);
+  scene.traverse((o) => {
+    const l = o.userData.label as { px: number; aspect: number } | undefined;
+    if (!l || !(o instanceof THREE.Sprite)) return;
+    const sy = (2 * l.px) / (f * heightPx);
+    o.scale.set(sy * l.aspect, sy, 1);
+  });
+}
+
+/** a label's height on screen, CSS px (for tests) */
+export function labelPx(sprite: THREE.Sprite, camera: THREE.PerspectiveCamera, heightPx: number): number {
+  return (sprite.scale.y * focal(camera) * heightPx) / 2;
 }
 
 export function arrow(dir: THREE.Vector3, origin: THREE.Vector3, length: number, color: number, head = 0.25): THREE.ArrowHelper {
@@ -75,7 +98,7 @@ export function triad(length: number, names: [string, string, string], thin = fa
     } else {
       g.add(arrow(d, new THREE.Vector3(), length, AXIS_COLORS[k], 0.12));
     }
-    const l = label(names[k], thin ? "#c9cdd6" : "#ffffff", length * 0.09, thin ? "transparent" : "rgba(20,24,33,0.75)");
+    const l = label(names[k], thin ? "#c9cdd6" : "#ffffff", LABEL_PX, thin ? "transparent" : "rgba(20,24,33,0.75)");
     l.position.copy(d.clone().multiplyScalar(length * 1.08));
     g.add(l);
   });

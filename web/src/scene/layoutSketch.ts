@@ -4,7 +4,7 @@
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
 import { cube8 } from "../model/layout";
-import { arrow, attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
+import { arrow, attachControls, disposeTree, FrameScheduler, label, makeRenderer, sizeLabels, triad } from "./common";
 
 export class LayoutSketch {
   private renderer: THREE.WebGLRenderer | null;
@@ -13,9 +13,12 @@ export class LayoutSketch {
   private group = new THREE.Group();
   private size: Vec3 = [0.1, 0.1, 0.1];
   private enabled: number[] = [];
-  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
+  private readonly frames = new FrameScheduler(() => {
+    sizeLabels(this.scene, this.camera, this.host.clientHeight);
+    this.renderer?.render(this.scene, this.camera);
+  });
 
-  constructor(host: HTMLElement) {
+  constructor(private host: HTMLElement) {
     this.renderer = makeRenderer(host);
     this.scene.background = new THREE.Color(0x151a28);
     this.camera.up.set(0, 0, -1);
@@ -54,7 +57,7 @@ export class LayoutSketch {
       const p = new THREE.Vector3(...th.position).multiplyScalar(k);
       const d = new THREE.Vector3(...th.direction);
       this.group.add(arrow(d, p, 0.45, on ? 0x3ddc84 : 0x7c8498, 0.3));
-      const tag = label(String(th.id), on ? "#3ddc84" : "#ffd166", 0.12);
+      const tag = label(String(th.id), on ? "#3ddc84" : "#ffd166");
       tag.position.copy(p.clone().add(p.clone().normalize().multiplyScalar(0.14)));
       this.group.add(tag);
     }

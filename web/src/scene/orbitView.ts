@@ -7,11 +7,11 @@
 
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
-import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "../model/orbit";
+import { type Conic, R_EARTH, conicFromState, conicPoints } from "../model/orbit";
 import { gmstAtDeg } from "../model/sidereal";
 import { sunDirectionAt } from "../model/sun";
 import { type Series, col, locate, stateAt } from "../model/timeseries";
-import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
+import { attachControls, disposeTree, FrameScheduler, makeRenderer, sizeLabels, triad } from "./common";
 import { loadEarthImage } from "./earthImage";
 
 /** the words of the orbit labels, from the page (in its language) */
@@ -33,10 +33,19 @@ export class OrbitView {
   private labeler: OrbitLabeler = () => "";
   /** the Sun, far along its direction; the night side keeps a little light to stay readable */
   private sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
+  private readonly frames = new FrameScheduler(() => {
+    sizeLabels(this.scene, this.camera, this.host.clientHeight);
+    this.renderer?.render(this.scene, this.camera);
+  });
+  /** the orbits' names and heights, under the view: text in a 3D scene lies on the Earth or is
+   * cut at the canvas's edge on a phone (issue 17, item 14) */
+  readonly legend = document.createElement("ul");
 
   constructor(private host: HTMLElement) {
     this.renderer = makeRenderer(host);
+    this.legend.className = "orbit-legend";
+    this.legend.id = "orbit-legend";
+    host.after(this.legend);
     this.scene.background = new THREE.Color(0x05070d);
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(2.2, -3.2, 2.4);
@@ -117,13 +126,6 @@ export class OrbitView {
     this.host.dataset.sunDirection = JSON.stringify(u.map((x) => Number(x.toFixed(6))));
   }
 
-  private orbitLabel(text: string, at: Vec3, color: string): THREE.Sprite {
-    const tag = label(text, color, 0.09);
-    const k = 1.08 / R_EARTH; // just outside the orbit, toward the point
-    tag.position.set(at[0] * k, at[1] * k, at[2] * k);
-    return tag;
-  }
-
   private line(points: Vec3[], color: number, width = 1, dashed = false): THREE.Line {
     const geom = new THREE.BufferGeometry().setFromPoints(points.map((p) => new THREE.Vector3(p[0] / R_EARTH, p[1] / R_EARTH, p[2] / R_EARTH)));
     const mat = dashed
@@ -147,10 +149,16 @@ export class OrbitView {
       const shown: Conic = { ...c1, p: c0.p + k * (c1.p - c0.p), e: Math.max(0, c0.e + k * (c1.e - c0.e)) };
       this.content.add(this.line(conicPoints(c0), 0x9aa4b8, 1, true));
       this.content.add(this.line(conicPoints(shown), 0xff9f43, 2));
-      // each orbit named with its heights, a quarter turn apart so the two never overlap
+      // each orbit named with its heights, in the legend under the view, in the orbit's colour
       const texts = [this.labeler("initial", c0), this.labeler("final", c1)];
-      this.content.add(this.orbitLabel(texts[0], conicPoint(c0, Math.PI / 2), "#c9cdd6"));
-      this.content.add(this.orbitLabel(texts[1], conicPoint(shown, -Math.PI / 2), "#ffb86b"));
+      this.legend.replaceChildren(
+        ...texts.map((text, k) => {
+          const li = document.createElement("li");
+          li.className = k ? "final" : "initial";
+          li.textContent = text;
+          return li;
+        }),
+      );
       this.host.dataset.orbitLabels = JSON.stringify(texts);
       const x = col(s, "x_m");
       const y = col(s, "y_m");
@@ -165,6 +173,7 @@ export class OrbitView {
       this.content.add(this.dot);
       this.placeSatellite();
     } else this.dot = null;
+    if (!s || s.rows === 0) this.legend.replaceChildren();
     this.host.dataset.exaggeration = String(this.exaggeration);
     this.render();
   }

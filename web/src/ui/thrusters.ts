@@ -13,6 +13,8 @@ interface Card {
   lamp: HTMLElement;
   pulses: HTMLElement;
   error: HTMLElement;
+  /** how this real thruster differs from the table (a campaign sample's draw), read-only */
+  faults: HTMLElement;
 }
 
 export class ThrustersPanel {
@@ -60,16 +62,18 @@ export class ThrustersPanel {
     const lamp = h("span", { class: "lamp", role: "img", id: `th${n}-lamp` });
     const pulses = h("div", { class: "pulses" });
     const error = h("p", { class: "error", id: `th${n}-err`, "aria-live": "polite" });
+    const faults = h("ul", { class: "faults", id: `th${n}-faults`, hidden: true, "data-i18n-title": "faultsHint" });
     const root = h(
       "div",
       { class: "thruster", id: `th${n}`, "data-thruster": n },
       h("div", { class: "thruster-head" }, h("span", { class: "th-name", i18n: "thruster", args: { n } }), lamp, toggle),
+      faults,
       pulses,
       h("button", { type: "button", class: "link add-pulse", "data-i18n": "addPulse", args: { n }, onclick: () => this.addPulse(n) }),
       error,
     );
     root.querySelector(".add-pulse")!.setAttribute("data-i18n-args", JSON.stringify({ n }));
-    return { root, toggle, lamp, pulses, error };
+    return { root, toggle, lamp, pulses, error, faults };
   }
 
   set(state: ThrusterForm[]): void {
@@ -159,7 +163,8 @@ export class ThrustersPanel {
         row.append(
           h(
             "div",
-            { class: "field" },
+            // a time longer than the box (a campaign's 5.000325622037492) gets the card's width
+            { class: pulse[which].trim().length > 7 ? "field wide" : "field" },
             h("label", { for: id, "data-i18n": key, "data-i18n-args": JSON.stringify(args) }, t(key, args)),
             input,
             h("p", { class: "error", id: `${id}-err`, "aria-live": "polite" }),
@@ -185,6 +190,16 @@ export class ThrustersPanel {
       }
       card.pulses.append(row);
     });
+  }
+
+  /** each thruster's faults as the scenario has them (model/thrusterFaults.ts) */
+  showFaults(lines: Map<number, string[]>): void {
+    for (const n of THRUSTER_IDS) {
+      const card = this.cards[n - 1];
+      const mine = lines.get(n) ?? [];
+      card.faults.replaceChildren(...mine.map((text) => h("li", {}, text)));
+      card.faults.hidden = mine.length === 0;
+    }
   }
 
   /** show the plume state during playback: which thrusters fire at the shown instant */

@@ -89,7 +89,8 @@ export class CampaignResults {
     if (this.figures.includes(chosen.y)) this.ySelect.value = chosen.y;
     this.renderTable(varied);
     const P = await loadPlotly();
-    const hosts = this.figures.map((name, k) => h("div", { class: "plot campaign-histogram", id: `campaign-hist-${k}`, dataset: { figure: name } }));
+    this.el.dataset.exportName = `campaign-${id.slice(0, 8)}`;
+    const hosts = this.figures.map((name, k) => h("div", { class: "plot campaign-histogram", id: `campaign-hist-${k}`, dataset: { figure: name, exportName: `histogram-${name}` } }));
     this.grid.replaceChildren(...hosts.map((host) => plotFrame(host, "campaignHistograms")));
     this.drawn = 0;
     for (const [k, name] of this.figures.entries()) {
@@ -107,6 +108,7 @@ export class CampaignResults {
     const y = this.ySelect.value;
     if (!s || !x || !y) return;
     const p = pairs(s, x, y);
+    this.scatter.dataset.exportName = `scatter-${y}-${x}`;
     const P = await loadPlotly();
     const points = { type: "scatter", mode: "markers", x: p.x, y: p.y, text: p.k.map((k) => `#${k}`), marker: { color: COLORS[2], size: 5, opacity: 0.75 }, hovertemplate: "%{text}: %{x}, %{y}<extra></extra>" };
     await draw(P, this.scatter, [points], layout("campaignScatter", "campaignScatterY", { title: { text: `${y} / ${x}`, font: { size: 13 }, x: 0.02 }, xaxis: axis(x), yaxis: axis(y), hovermode: "closest", showlegend: false }));

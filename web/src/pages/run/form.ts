@@ -7,6 +7,7 @@ import { type Key, lang, t } from "../../i18n";
 import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
 import { readNumber } from "../../model/numberText";
+import { faultLines } from "../../model/thrusterFaults";
 import { applyEnvironment, environmentDraft } from "../../model/environmentDraft";
 import { environmentInputId, isEnvironmentPath, pruneBranches } from "../../model/environmentIssues";
 import { type Built, type ControlRef, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
@@ -73,6 +74,7 @@ export class RunForm {
     });
     store.on(["lang"], () => {
       this.thrusters.set(this.thrusters.get());
+      this.thrusters.showFaults(faultLines((this.base as { thrusters?: Parameters<typeof faultLines>[0] }).thrusters, lang()));
       this.environment.relabel();
       this.reshow();
     });
@@ -103,6 +105,7 @@ export class RunForm {
     this.loading = false;
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
+    this.thrusters.showFaults(faultLines((this.base as { thrusters?: Parameters<typeof faultLines>[0] }).thrusters, lang()));
     this.environment.set(environmentDraft(this.base));
     this.clearIssues();
     this.changed(false);

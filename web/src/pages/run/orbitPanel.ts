@@ -38,7 +38,7 @@ export class OrbitPanel {
       h(
         "div",
         { class: "orbit-views" },
-        this.host,
+        h("div", { class: "orbit3d-frame" }, this.host),
         h(
           "figure",
           { class: "ground-track-frame", "aria-labelledby": "ground-track-title" },

@@ -41,6 +41,9 @@ export class RunPage implements Page {
     const results = new ResultsPanel();
     this.store.on(["loaded", "lang"], (s) => {
       const run = s.loaded;
+      // a plot's file is named after the run on show (plots/plots.ts, exportFileName)
+      if (run) this.el.dataset.exportName = String(run.summary.name ?? run.id);
+      else delete this.el.dataset.exportName;
       if (!run) return results.clear();
       const id = run.id;
       results.show(run.summary, col(run.series, "a_m")[0], {
@@ -125,6 +128,8 @@ export class RunPage implements Page {
       plotlyReady: () => this.store.get().plotlyReady,
       /** the scenario Simulate would send now */
       scenario: () => this.form.built().scenario,
+      /** load a scenario into the form, as a file or a link does */
+      load: (scenario: Scenario) => this.form.load(scenario),
       lang: () => lang(),
     };
   }
