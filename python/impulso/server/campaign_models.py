@@ -44,6 +44,12 @@ class CampaignInfo(BaseModel):
     cluster: str = Field(description="`local` (a LocalCluster made for it) or the scheduler's address")
     samples: int | None = Field(None, description="as requested")
     seed: int | None = Field(None, description="as requested")
+    elapsed_s: float = Field(0.0, description="what the user waited: from submission to the end (to now while it "
+                                              "runs), summed over its runs (a resume adds its own run, not the pause)")
+    runs: int = Field(0, description="times the campaign was started: 1, plus one per resume")
+    stage: Literal["starting", "sampling", "writing"] | None = Field(
+        None, description="while running: starting the cluster, running the samples, or writing the summary and "
+                          "the report once every sample is saved")
 
 
 class CampaignDetail(CampaignInfo):

@@ -73,6 +73,14 @@ class Campaign:
     started_at: float | None = None
     finished_at: float | None = None
     samples_per_s: float | None = None
+    # What the user waited, measured by the server: each run from its submission (POST or resume)
+    # to its end; `elapsed_s` sums the runs that ended, `submitted_at` starts the current one.
+    submitted_at: float | None = None
+    elapsed_s: float = 0.0
+    runs: int = 0  # 1, plus one per resume
+    # where a running campaign is: "starting" (the cluster), "sampling", "writing" (the summary
+    # and the report, once every sample is saved); None when queued or ended
+    stage: str | None = None
     cluster: str = "local"  # "local" or the scheduler's address
     version: int = 0
     cancel: threading.Event = field(default_factory=threading.Event, repr=False)
@@ -80,20 +88,29 @@ class Campaign:
     listeners: set[tuple[asyncio.AbstractEventLoop, asyncio.Event]] = field(default_factory=set, repr=False)
     last_persist: float = 0.0
 
+    def waited_s(self) -> float:
+        """The time from submission to the end, summed over the runs (a resume adds its own run,
+        not the pause before it); up to now while one is queued or running."""
+        if self.status in TERMINAL or self.submitted_at is None:
+            return self.elapsed_s
+        return self.elapsed_s + max(0.0, time.time() - self.submitted_at)
+
     def info(self) -> dict[str, Any]:
         """What GET /api/campaigns/{id} answers (models.CampaignInfo)."""
         return {"id": self.id, "name": self.name, "status": self.status, "done": self.done, "total": self.total,
                 "samples_per_s": self.samples_per_s, "error": self.error, "created_at": self.created_at,
                 "started_at": self.started_at, "finished_at": self.finished_at, "cluster": self.cluster,
-                "samples": self.request.get("samples"), "seed": self.request.get("seed")}
+                "samples": self.request.get("samples"), "seed": self.request.get("seed"),
+                "elapsed_s": self.waited_s(), "runs": self.runs, "stage": self.stage}
 
     def record(self) -> dict[str, Any]:
-        return {**self.info(), "format": 1, "request": self.request}
+        return {**self.info(), "elapsed_s": self.elapsed_s, "submitted_at": self.submitted_at, "format": 1,
+                "request": self.request}
 
 
 def _from_record(d: dict[str, Any]) -> Campaign:
     keys = ("id", "name", "request", "total", "status", "done", "error", "created_at", "started_at", "finished_at",
-            "samples_per_s", "cluster")
+            "samples_per_s", "cluster", "submitted_at", "elapsed_s", "runs")
     return Campaign(**{k: d[k] for k in keys if k in d})
 
 
@@ -183,8 +200,9 @@ class CampaignManager:
             active = next((x for x in self._campaigns.values() if x.status not in TERMINAL), None)
             if active is not None:
                 raise CampaignBusy(active.id)
-            previous = (c.status, c.error, c.finished_at)
+            previous = (c.status, c.error, c.finished_at, c.submitted_at, c.runs)
             c.status, c.error, c.finished_at, c.cancel = "queued", None, None, threading.Event()
+            c.submitted_at, c.runs, c.stage = time.time(), c.runs + 1, None
             c.cluster = self.scheduler or "local"
             self._campaigns[c.id] = c
         try:
@@ -194,7 +212,7 @@ class CampaignManager:
                 if new:
                     self._campaigns.pop(c.id, None)
                 else:
-                    c.status, c.error, c.finished_at = previous
+                    c.status, c.error, c.finished_at, c.submitted_at, c.runs = previous
             raise
         resume = not new and (self.results_dir(c.id) / "campaign.json").is_file()
         c.thread = threading.Thread(target=self._execute, args=(c, scenario, dispersions, resume),
@@ -244,7 +262,7 @@ class CampaignManager:
         """Whatever happens, the campaign ends in a terminal state and its cluster is closed."""
         from impulso.errors import ImpulsoError
 
-        c.status, c.started_at = "running", time.time()
+        c.status, c.started_at, c.stage = "running", time.time(), "starting"
         self._save_state(c, force=True)
         connected = threading.Event()  # the first progress report comes once the cluster answers
         saved = [0]  # on resume: the samples on disk already, not counted in the rate
@@ -287,6 +305,8 @@ class CampaignManager:
 
     def _progress(self, c: Campaign, done: int, saved: int = 0) -> None:
         c.done = done
+        # every sample saved: what is left is the summary and the report (seconds of drawing)
+        c.stage = "writing" if done >= c.total else "sampling"
         if c.started_at is not None:
             c.samples_per_s = (done - saved) / max(1e-9, time.time() - c.started_at)
         self._save_state(c)
@@ -303,7 +323,9 @@ class CampaignManager:
 
     def _finish(self, c: Campaign, status: str, *, error: str | None = None) -> None:
         with self._lock:
-            c.status, c.error, c.finished_at = status, error, time.time()
+            c.status, c.error, c.finished_at, c.stage = status, error, time.time(), None
+            if c.submitted_at is not None:
+                c.elapsed_s += max(0.0, c.finished_at - c.submitted_at)
         self._save_state(c, force=True)
 
     # -- shutdown ----------------------------------------------------------------------------
