@@ -45,7 +45,7 @@ def test_a_20_sample_campaign_through_the_page(page: Page, server):
     expect(page.locator("#campaign-scatter .scatterlayer .point").first).to_be_attached()
     assert page.evaluate("document.getElementById('campaign-scatter').data[0].x.length") == 20
     page.get_by_role("combobox", name="Varied value").select_option("thrusters.thrust_N[1]")
-    page.wait_for_function("document.getElementById('campaign-scatter').layout.xaxis.title.text === 'thrusters.thrust_N[1]'")
+    page.wait_for_function("document.getElementById('campaign-scatter').layout.xaxis.title.text === 'Thrust of Th1 (N)'")
 
     # in Spanish, the plots and the page are redrawn in its words, keeping the scatter's choice
     page.get_by_label("Language").select_option(label="Español")
@@ -97,7 +97,7 @@ def test_the_forms_errors_are_at_their_fields_before_any_request(page: Page, ser
     page.get_by_label("Field path").fill("spacecraft.mas_kg")
     page.get_by_label("Values").fill("4 5")
     page.get_by_role("button", name="Start campaign").click()
-    expect(page.locator("#campaign-issues")).to_contain_text("dispersions.grid.spacecraft.mas_kg")
+    expect(page.locator("#campaign-issues")).to_contain_text("Field path «spacecraft.mas_kg»")
     expect(page.locator("#campaign-gridPath-error")).to_contain_text("mas_kg")
 
 

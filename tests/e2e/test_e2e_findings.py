@@ -276,3 +276,49 @@ def test_3d_labels_are_legible_and_the_orbits_named_in_view(browser, server, wid
         assert float(item.evaluate("e => getComputedStyle(e).fontSize").rstrip("px")) >= 12
     expect(legend.first).to_contain_text("initial orbit: perigee 1000.0 km")
     context.close()
+
+
+# 4, 11, 12 --------------------------------------------------------------------------------------
+
+def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: Page, server):
+    import time
+
+    page.goto(server.url + "/#/campaign")
+    page.wait_for_selector("body[data-ready=true]")
+    page.get_by_label("Language").select_option(label="Español")
+    page.get_by_label("Escenario base").select_option("thesis")
+    page.get_by_label("Muestras (por valor de la rejilla)").fill("20")
+    t0 = time.monotonic()
+    page.get_by_role("button", name="Iniciar campaña").click()
+    page.wait_for_selector("main[data-results=shown]", timeout=180_000)
+    waited = time.monotonic() - t0
+    status = page.locator("#campaign-status")
+    expect(status).to_contain_text("Terminada: 20 válidas, 0 inválidas, 0 fallidas en ")
+    m = re.search(r" en (\d+(?:,\d+)?) (s|ms)$", status.inner_text())
+    shown = float(m[1].replace(",", ".")) * (1e-3 if m[2] == "ms" else 1)
+    assert 0.7 * waited <= shown <= waited + 0.5, f"'{status.inner_text()}' after {waited:.1f} s"
+    expect(page.locator("#campaign-progress")).to_contain_text("20 de 20 muestras")
+    # the results' heading and the files' label differ
+    heading = page.locator("#campaign-results-title").inner_text()
+    files = page.locator(".campaign-results .downloads span").first.inner_text()
+    assert heading != files, heading
+    # the plots, the choices and the table in words, the orbit in km
+    page.wait_for_function("window.__impulso.histograms() > 0")
+    titles = page.evaluate("[...document.querySelectorAll('.campaign-histogram')].map(e => [e.dataset.figure, e.layout.title.text])")
+    named = dict(titles)
+    assert named["attitude_error_deg"] == "Error de actitud (grados)", named
+    if "a_m" in named:
+        assert named["a_m"] == "Semieje mayor (km)"
+    raw = [t for _, t in titles if re.search(r"_(deg|m|s|N|kg|rad_s)\b|\[\d\]", t)]
+    assert not raw, raw
+    options = page.locator("#campaign-scatter-x option").all_inner_texts()
+    assert "Empuje del Th1 (N)" in options and not [o for o in options if "thrusters." in o], options
+    statuses = set(page.locator("#campaign-table tbody td[data-status]").all_inner_texts())
+    assert statuses == {"válida"}, statuses
+    # the same page reopened shows the campaign's own sample count, and English words again
+    page.reload()
+    page.wait_for_selector("main[data-results=shown]", timeout=60_000)
+    expect(page.get_by_label("Muestras (por valor de la rejilla)")).to_have_value("20")
+    page.get_by_label("Language").select_option(label="English")
+    expect(page.locator("#campaign-progress")).to_contain_text("20 of 20 samples")
+    expect(status).to_contain_text("Done: 20 ok, 0 invalid, 0 failed in ")

@@ -53,7 +53,7 @@ class Collect(_Strict):
     def _ascending(cls, v: list[float]) -> list[float]:
         for k in range(1, len(v)):
             if not v[k] > v[k - 1]:
-                raise Rule("must be ascending, each time once", k)
+                raise Rule("must be ascending, each time once", k, code="ascending")
         return v
 
 
@@ -94,9 +94,9 @@ def dispersions_from_data(data: Any) -> Dispersions:
     if isinstance(data, Dispersions):
         return data
     if data is None:
-        raise ScenarioError(FieldIssue("", "the dispersions file is empty"))
+        raise ScenarioError(FieldIssue("", "the dispersions file is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a dispersions file must be a mapping (vary:, grid:, samples:, ...)"))
+        raise ScenarioError(FieldIssue("", "a dispersions file must be a mapping (vary:, grid:, samples:, ...)", "not_a_mapping", {}))
     # The entries of vary: and grid: are checked one by one: their keys are paths with dots and
     # brackets, which the issue's location must keep whole (`vary.firings[*].start_s`).
     issues: list[FieldIssue] = []
@@ -105,9 +105,9 @@ def dispersions_from_data(data: Any) -> Dispersions:
         if isinstance(entries, dict):
             for key, value in entries.items():
                 if not isinstance(key, str):
-                    issues.append(FieldIssue(f"{section}.{key}", "a path must be text such as spacecraft.mass_kg"))
+                    issues.append(FieldIssue(f"{section}.{key}", "a path must be text such as spacecraft.mass_kg", "path_not_text", {}))
                     continue
-                issues += [FieldIssue(f"{section}.{key}" + (f".{i.field}" if i.field else ""), i.reason) for i in check(value)]
+                issues += [FieldIssue(f"{section}.{key}" + (f".{i.field}" if i.field else ""), i.reason, i.code, i.params) for i in check(value)]
     try:
         model = Dispersions.model_validate(data)
     except ValidationError as e:
@@ -123,7 +123,7 @@ def dispersions_from_data(data: Any) -> Dispersions:
 
 def _ours(issues: list[FieldIssue]) -> list[FieldIssue]:
     # The shared wording points at the scenario's schema; these are the dispersions file's fields.
-    return [FieldIssue(i.field, i.reason.replace("scenario.schema.json", "dispersions.schema.json")) for i in issues]
+    return [FieldIssue(i.field, i.reason.replace("scenario.schema.json", "dispersions.schema.json"), i.code, i.params) for i in issues]
 
 
 def _check_distribution(value: Any) -> list[FieldIssue]:
@@ -136,9 +136,9 @@ def _check_distribution(value: Any) -> list[FieldIssue]:
 
 def _check_values(value: Any) -> list[FieldIssue]:
     if not isinstance(value, list):
-        return [FieldIssue("", "must be a list of the values to sweep")]
+        return [FieldIssue("", "must be a list of the values to sweep", "not_a_list", {})]
     if not 1 <= len(value) <= MAX_GRID_VALUES:
-        return [FieldIssue("", f"must have 1 to {MAX_GRID_VALUES:,} values")]
+        return [FieldIssue("", f"must have 1 to {MAX_GRID_VALUES:,} values", "grid_values", {"max": MAX_GRID_VALUES})]
     return []
 
 

@@ -82,7 +82,7 @@ class _Pointing(_Mode):
     def _nonzero(self) -> "_Pointing":
         for name in ("axis_b", "direction_eci"):
             if math.hypot(*getattr(self, name)) < 1e-9:
-                raise Rule("must be a non-zero vector", name)
+                raise Rule("must be a non-zero vector", name, code="zero_vector")
         return self
 
 
@@ -132,11 +132,11 @@ class Gains(Strict):
         explicit = (self.kp_N_m_per_rad is not None, self.kd_N_m_s_per_rad is not None)
         if explicit[0] != explicit[1]:
             raise Rule("explicit gains need both kp_N_m_per_rad and kd_N_m_s_per_rad",
-                       "kd_N_m_s_per_rad" if explicit[0] else "kp_N_m_per_rad")  # fmt: skip
+                       "kd_N_m_s_per_rad" if explicit[0] else "kp_N_m_per_rad", code="gains_both")  # fmt: skip
         if explicit[0]:
             for name in ("bandwidth_hz", "damping"):
                 if name in self.model_fields_set:
-                    raise Rule("give either bandwidth_hz and damping or explicit gains, not both", name)
+                    raise Rule("give either bandwidth_hz and damping or explicit gains, not both", name, code="gains_either")
         return self
 
     def explicit(self) -> bool:
@@ -159,9 +159,9 @@ class Pwpf(Strict):
     @model_validator(mode="after")
     def _levels(self) -> "Pwpf":
         if not self.u_off < self.u_on:
-            raise Rule("must be below u_on (the trigger's hysteresis)", "u_off")
+            raise Rule("must be below u_on (the trigger's hysteresis)", "u_off", code="below_field", params={"other": "u_on"})
         if not self.u_on < self.km:
-            raise Rule("must be below km (else the valve never opens)", "u_on")
+            raise Rule("must be below km (else the valve never opens)", "u_on", code="below_field", params={"other": "km"})
         return self
 
 
@@ -266,17 +266,17 @@ class Control(Strict):
                 f"is too fast for rate_hz = {self.rate_hz:g}: ωn/rate = {wn_t:.3g}, at most {MAX_WN_PERIOD:g} "
                 f"(bandwidth_hz at most {fastest:.4g}, or a higher rate_hz)",
                 "gains",
-                "bandwidth_hz",
+                "bandwidth_hz", code="control_too_fast",
             )
         if self.law == "mpc" and self.modulation.kind == "pwpf":
-            raise Rule("law: mpc plans pulses for the remainder modulator; PWPF would fire others", "modulation")
+            raise Rule("law: mpc plans pulses for the remainder modulator; PWPF would fire others", "modulation", code="mpc_modulation")
         if self.law != "external" and not self.modes:
-            raise Rule("must list at least one mode (or law: external)", "modes")
+            raise Rule("must list at least one mode (or law: external)", "modes", code="no_modes")
         if self.law == "external" and self.external is None:
             self.external = External()
         for k in range(1, len(self.modes)):
             if self.modes[k].at_s < self.modes[k - 1].at_s:
-                raise Rule("must not start before the mode above it", "modes", k, "at_s")
+                raise Rule("must not start before the mode above it", "modes", k, "at_s", code="mode_order")
         return self
 
     def period_s(self) -> float:
@@ -296,5 +296,5 @@ class Control(Strict):
                     f"{MAX_WN_PERIOD:g}: the loop is too fast for rate_hz = {self.rate_hz:g} (kp at most {most:.4g})",
                     "control",
                     "gains",
-                    "kp_N_m_per_rad",
+                    "kp_N_m_per_rad", code="control_too_fast",
                 )

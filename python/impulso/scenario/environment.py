@@ -42,7 +42,7 @@ class GravityField(Strict):
         if self.order is None:
             self.order = self.degree
         elif self.order > self.degree:
-            raise Rule(f"must be at most the degree ({self.degree})", "order")
+            raise Rule(f"must be at most the degree ({self.degree})", "order", code="order_above_degree", params={"degree": self.degree})
         return self
 
 
@@ -70,9 +70,9 @@ def _shape_of(v: Any, ball: type) -> Any:
         return v
     if isinstance(v, dict):
         if set(v) != {"cannonball"}:
-            raise Rule("must be facets or {cannonball: {area_m2, ...}}")
+            raise Rule("must be facets or {cannonball: {area_m2, ...}}", code="shape_choice")
         return ball.model_validate(v)
-    raise Rule("must be facets or {cannonball: {area_m2, ...}}")
+    raise Rule("must be facets or {cannonball: {area_m2, ...}}", code="shape_choice")
 
 
 class SpaceWeatherConstant(Strict):
@@ -106,7 +106,7 @@ class SpaceWeatherFile(Strict):
         try:
             read_space_weather(p)
         except SpaceWeatherError as e:
-            raise Rule(f"{v}: {e}") from None
+            raise Rule(f"{v}: {e}", code="file_unreadable") from None
         return str(p.resolve())
 
     def table(self):
@@ -174,7 +174,7 @@ class Magnetic(Strict):
     @classmethod
     def _dipole(cls, v: list[float]) -> list[float]:
         if any(abs(x) > 100.0 for x in v):
-            raise Rule("each component must be at most 100 A·m² in size")
+            raise Rule("each component must be at most 100 A·m² in size", code="component_too_large", params={"limit": 100})
         return v
 
 
@@ -188,7 +188,7 @@ class Surface(Strict):
     @model_validator(mode="after")
     def _sum(self) -> "Surface":
         if self.specular + self.diffuse > 1.0:
-            raise Rule("specular + diffuse must be at most 1", "diffuse")
+            raise Rule("specular + diffuse must be at most 1", "diffuse", code="fractions_sum")
         return self
 
 
@@ -203,14 +203,14 @@ class Facet(Surface):
     @classmethod
     def _normal(cls, v: list[float]) -> list[float]:
         if sum(x * x for x in v) < 1e-24:
-            raise Rule("must not be the zero vector")
+            raise Rule("must not be the zero vector", code="zero_vector")
         return v
 
     @field_validator("centre_m")
     @classmethod
     def _centre(cls, v: list[float]) -> list[float]:
         if any(abs(x) > 100.0 for x in v):
-            raise Rule("each component must be at most 100 m in size")
+            raise Rule("each component must be at most 100 m in size", code="component_too_large", params={"limit": 100})
         return v
 
     def unit_normal(self) -> list[float]:

@@ -62,7 +62,7 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
     mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
     where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
     problem = getattr(error, "problem", None) or str(error)
-    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
+    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}", "not_yaml", {})) from None
 
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
@@ -72,9 +72,9 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     if isinstance(data, Scenario):
         return data
     if data is None:
-        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+        raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
@@ -90,11 +90,11 @@ def read_text(p: Path, kind: str = "scenario", field: str = "") -> str:
     try:
         return p.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError(FieldIssue(field, f"{p}: no such file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: no such file", "no_such_file", {})) from None
     except IsADirectoryError:
-        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file", "is_a_directory", {})) from None
     except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e})")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e})", "file_unreadable", {})) from None
 
 
 def scenario_from_file(path: Any):
@@ -104,7 +104,7 @@ def scenario_from_file(path: Any):
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
-            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
+            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}", "not_json", {})) from None
         return scenario_from_data(data, p.parent)
     return scenario_from_text(text, source=str(p), base_dir=p.parent)
 

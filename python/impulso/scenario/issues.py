@@ -68,12 +68,12 @@ _SIMPLE = {
     "int_from_float": ("not_an_integer", "must be an integer"),
     "bool_parsing": ("not_a_boolean", "must be true or false"),
     "bool_type": ("not_a_boolean", "must be true or false"),
-    "string_type": ("", "must be a string"),
-    "list_type": ("", "must be a list"),
-    "tuple_type": ("", "must be a list"),
-    "dict_type": ("", "must be a mapping"),
-    "model_type": ("", "must be a mapping"),
-    "model_attributes_type": ("", "must be a mapping"),
+    "string_type": ("not_a_string", "must be a string"),
+    "list_type": ("not_a_list", "must be a list"),
+    "tuple_type": ("not_a_list", "must be a list"),
+    "dict_type": ("not_a_mapping", "must be a mapping"),
+    "model_type": ("not_a_mapping", "must be a mapping"),
+    "model_attributes_type": ("not_a_mapping", "must be a mapping"),
     "datetime_parsing": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
     "datetime_type": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
     "datetime_from_date_parsing": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
@@ -102,18 +102,18 @@ def _reason(err: dict) -> tuple[str, str, dict[str, Any]]:
         return f"must be one of {ctx.get('expected', '')}", "one_of", {"expected": str(ctx.get("expected", ""))}
     if kind in ("too_short", "too_long"):
         if ctx.get("min_length") == 3 or ctx.get("max_length") == 3:  # every 3-vector of the scenario
-            return "must be a list of 3 numbers [x, y, z]", "", {}
+            return "must be a list of 3 numbers [x, y, z]", "vector3", {}
         if kind == "too_short":
-            return f"must have at least {ctx['min_length']} item{'s' if ctx['min_length'] != 1 else ''}", "", {}
-        return f"must have at most {ctx['max_length']} items", "", {}
+            return f"must have at least {ctx['min_length']} item{'s' if ctx['min_length'] != 1 else ''}", "too_few_items", {"min": ctx["min_length"]}
+        return f"must have at most {ctx['max_length']} items", "too_many_items", {"max": ctx["max_length"]}
     if kind == "string_too_short":
         return "must not be empty", "required", {}
     if kind == "string_too_long":
-        return f"must be at most {ctx['max_length']} characters", "", {}
+        return f"must be at most {ctx['max_length']} characters", "text_too_long", {"max": ctx["max_length"]}
     if kind == "value_error":
         e = ctx.get("error")
-        return getattr(e, "reason", None) or str(e), getattr(e, "code", ""), dict(getattr(e, "params", {}) or {})
-    return err["msg"], "", {}
+        return getattr(e, "reason", None) or str(e), getattr(e, "code", "") or "invalid", dict(getattr(e, "params", {}) or {})
+    return err["msg"], "invalid", {}
 
 
 def _clean_loc(loc: tuple[Any, ...]) -> tuple[Any, ...]:

@@ -132,16 +132,16 @@ class Spacecraft(Strict):
             return v
         shape_msg = "must be 3 principal moments [Ixx, Iyy, Izz] or a 3x3 tensor"
         if not isinstance(v, (list, tuple)) or len(v) != 3:
-            raise Rule(shape_msg)
+            raise Rule(shape_msg, code="inertia_shape")
         rows = v if all(isinstance(x, (list, tuple)) for x in v) else None
         flat = [x for row in rows for x in row] if rows else list(v)
         if rows and any(len(r) != 3 for r in rows):
-            raise Rule(shape_msg)
+            raise Rule(shape_msg, code="inertia_shape")
         for x in flat:
             if isinstance(x, bool) or not isinstance(x, (int, float)):
-                raise Rule(shape_msg)
+                raise Rule(shape_msg, code="inertia_shape")
             if not math.isfinite(x):
-                raise Rule("must contain finite numbers only")
+                raise Rule("must contain finite numbers only", code="not_finite")
         return [list(map(float, r)) for r in rows] if rows else [float(x) for x in v]
 
     @field_validator("inertia_kgm2")
@@ -152,17 +152,17 @@ class Spacecraft(Strict):
         m = np.diag(v) if not isinstance(v[0], list) else np.array(v, dtype=float)
         scale = float(np.max(np.abs(m)))
         if scale > MAX_MOMENT_KGM2:
-            raise Rule(f"components must be at most {MAX_MOMENT_KGM2:g} kg·m² in magnitude (got {scale:.4g})")
+            raise Rule(f"components must be at most {MAX_MOMENT_KGM2:g} kg·m² in magnitude (got {scale:.4g})", code="inertia_too_large", params={"limit": MAX_MOMENT_KGM2})
         if scale == 0 or not np.allclose(m, m.T, rtol=0, atol=1e-9 * scale):
-            raise Rule("must be symmetric with non-zero moments" if scale else "must not be zero")
+            raise Rule("must be symmetric with non-zero moments" if scale else "must not be zero", code="inertia_not_symmetric")
         eig = np.linalg.eigvalsh(m)
         if eig[0] <= 0:
-            raise Rule("must be positive definite (all principal moments greater than 0)")
+            raise Rule("must be positive definite (all principal moments greater than 0)", code="inertia_not_positive")
         l1, l2, l3 = eig
         if l1 + l2 < l3 * (1 - 1e-9):
             raise Rule(
                 "principal moments must satisfy the triangle inequality "
-                f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them"
+                f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them", code="inertia_triangle",
             )
         check_invertible(eig)
         return v
@@ -175,7 +175,7 @@ class Spacecraft(Strict):
             try:
                 check_invertible(sorted(self.box_moments()))
             except Rule as e:
-                raise Rule(f"the box inertia of size_m and mass_kg: {e.reason}", "size_m") from None
+                raise Rule(f"the box inertia of size_m and mass_kg: {e.reason}", "size_m", code="box_inertia") from None
         return self
 
     def box_moments(self) -> list[float]:
@@ -204,14 +204,14 @@ def check_invertible(eig: np.ndarray) -> None:
     if lo < MIN_MOMENT_KGM2:
         raise Rule(
             f"smallest principal moment {lo:.4g} kg·m² is below {MIN_MOMENT_KGM2:g} kg·m² "
-            "(a 1 g, 1 mm body has 1.7e-10): check the units"
+            "(a 1 g, 1 mm body has 1.7e-10): check the units", code="inertia_too_small", params={"limit": MIN_MOMENT_KGM2},
         )
     if hi > MAX_MOMENT_KGM2:
-        raise Rule(f"largest principal moment {hi:.4g} kg·m² is above {MAX_MOMENT_KGM2:g} kg·m²: check the units")
+        raise Rule(f"largest principal moment {hi:.4g} kg·m² is above {MAX_MOMENT_KGM2:g} kg·m²: check the units", code="inertia_too_large", params={"limit": MAX_MOMENT_KGM2})
     if hi / lo > MAX_INERTIA_CONDITION:
         raise Rule(
             f"inertia is ill-conditioned (condition number {hi / lo:.3g}, at most {MAX_INERTIA_CONDITION:g}): "
-            "its inverse would lose every significant digit; no rigid body is that thin"
+            "its inverse would lose every significant digit; no rigid body is that thin", code="inertia_ill_conditioned",
         )
 
 
@@ -233,7 +233,7 @@ class CustomThruster(Strict):
     @classmethod
     def _nonzero(cls, v: list[float]) -> list[float]:
         if math.hypot(*v) < 1e-9:
-            raise Rule("must be a non-zero vector")
+            raise Rule("must be a non-zero vector", code="zero_vector")
         return v
 
     def unit_direction(self) -> list[float]:
@@ -279,11 +279,11 @@ class Thrusters(Strict):
         if self.custom is not None:
             for name in ("layout", "thrust_N", "isp_s"):
                 if getattr(self, name) is not None:
-                    raise Rule("give either layout (with thrust_N and isp_s) or custom, not both", name)
+                    raise Rule("give either layout (with thrust_N and isp_s) or custom, not both", name, code="layout_or_custom")
             seen: dict[int, int] = {}
             for k, t in enumerate(self.custom):
                 if t.id in seen:
-                    raise Rule(f"duplicate id {t.id} (also custom[{seen[t.id]}])", "custom", k, "id")
+                    raise Rule(f"duplicate id {t.id} (also custom[{seen[t.id]}])", "custom", k, "id", code="duplicate_id", params={"id": t.id})
                 seen[t.id] = k
         else:
             if self.layout is None:
@@ -295,9 +295,9 @@ class Thrusters(Strict):
             seen: dict[int, int] = {}
             for k, item in enumerate(getattr(self, name)):
                 if item.thruster not in ids:
-                    raise Rule(f"thruster {item.thruster} does not exist ({self.describe_ids()})", name, k, "thruster")
+                    raise Rule(f"thruster {item.thruster} does not exist ({self.describe_ids()})", name, k, "thruster", code="no_such_thruster", params={"thruster": item.thruster})
                 if item.thruster in seen:
-                    raise Rule(f"thruster {item.thruster} is listed twice (also {name}[{seen[item.thruster]}])", name, k, "thruster")
+                    raise Rule(f"thruster {item.thruster} is listed twice (also {name}[{seen[item.thruster]}])", name, k, "thruster", code="thruster_twice", params={"thruster": item.thruster})
                 seen[item.thruster] = k
         return self
 
@@ -333,7 +333,7 @@ class Firing(Strict):
         if not self.end_s > self.start_s:
             raise Rule("must be greater than start_s", "end_s", code="after", params={"other": "start_s"})
         if self.end_s - self.start_s < MIN_FIRING_S:
-            raise Rule(f"must be at least {MIN_FIRING_S:g} s after start_s", "end_s")
+            raise Rule(f"must be at least {MIN_FIRING_S:g} s after start_s", "end_s", code="after", params={"other": "start_s", "min_s": MIN_FIRING_S})
         return self
 
 
@@ -409,10 +409,10 @@ class Orbit(Strict):
         # The year first: converting 0001-01-01T00:00+14:00 to UTC would overflow `datetime`.
         rule = f"must be from {MIN_EPOCH:%Y-%m-%d} to {MAX_EPOCH:%Y-%m-%d} UTC"
         if not MIN_EPOCH.year <= v.year <= MAX_EPOCH.year:
-            raise Rule(f"{rule} (got year {v.year})")
+            raise Rule(f"{rule} (got year {v.year})", code="epoch_range")
         v = v.replace(tzinfo=timezone.utc) if v.tzinfo is None else v.astimezone(timezone.utc)
         if not MIN_EPOCH <= v <= MAX_EPOCH:
-            raise Rule(f"{rule} (got {v.isoformat()})")
+            raise Rule(f"{rule} (got {v.isoformat()})", code="epoch_range")
         return v
 
     @model_validator(mode="after")
@@ -420,18 +420,18 @@ class Orbit(Strict):
         given = [k for k in ORBIT_FORMS if getattr(self, k) is not None]
         if len(given) != 1:
             what = "none" if not given else " and ".join(given)
-            raise Rule(f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})")
+            raise Rule(f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})", code="one_orbit")
         if self.tle is not None:
             from impulso.scenario.tle import epoch_of, teme_at
 
             if "epoch" not in self.model_fields_set:
                 self.epoch = epoch_of(*self.tle)
                 if not MIN_EPOCH <= self.epoch <= MAX_EPOCH:
-                    raise Rule(f"the TLE's epoch {self.epoch.isoformat()} is outside {MIN_EPOCH:%Y}..{MAX_EPOCH:%Y}", "tle")
+                    raise Rule(f"the TLE's epoch {self.epoch.isoformat()} is outside {MIN_EPOCH:%Y}..{MAX_EPOCH:%Y}", "tle", code="epoch_range")
             try:
                 self._teme = teme_at(*self.tle, self.epoch)
             except Rule as e:
-                raise Rule(e.reason, "tle") from None
+                raise Rule(e.reason, "tle", code="tle_invalid") from None
         if self.keplerian is not None:
             k = self.keplerian
             rp = k.a_km * 1e3 * (1 - k.e)
@@ -439,25 +439,25 @@ class Orbit(Strict):
                 raise Rule(
                     f"periapsis a_km·(1 − e) = {rp / 1e3:.3f} km is below the Earth's surface "
                     f"({R_EARTH / 1e3:.3f} km)",
-                    "keplerian",
+                    "keplerian", code="periapsis_below_surface",
                 )
             ra = k.a_km * 1e3 * (1 + k.e)
             if ra > MAX_RADIUS_M:
                 raise Rule(
                     f"apoapsis a_km·(1 + e) = {ra / 1e3:.6g} km is beyond the Earth's Hill sphere "
                     f"({MAX_RADIUS_KM:g} km), where the Sun, not the Earth, holds the vehicle",
-                    "keplerian",
+                    "keplerian", code="beyond_hill_sphere",
                 )
         if self.state is not None:
             rn = math.hypot(*self.state.r_m)
             if rn <= R_EARTH:
-                raise Rule(f"|r_m| = {rn:.6g} m is below the Earth's surface ({R_EARTH:.0f} m)", "state", "r_m")
+                raise Rule(f"|r_m| = {rn:.6g} m is below the Earth's surface ({R_EARTH:.0f} m)", "state", "r_m", code="below_surface")
             if rn > MAX_RADIUS_M:
                 raise Rule(
                     f"|r_m| = {rn:.6g} m is beyond the Earth's Hill sphere ({MAX_RADIUS_M:g} m), "
                     "where the Sun, not the Earth, holds the vehicle",
                     "state",
-                    "r_m",
+                    "r_m", code="beyond_hill_sphere",
                 )
             vn = math.hypot(*self.state.v_m_s)
             v_max = MAX_SPEED_PER_ESCAPE * math.sqrt(2 * MU_EARTH / rn)
@@ -466,13 +466,13 @@ class Orbit(Strict):
                     f"|v_m_s| = {vn:.6g} m/s is more than {MAX_SPEED_PER_ESCAPE:g} times the escape speed at |r_m| "
                     f"(at most {v_max:.6g} m/s): check the units (m/s)",
                     "state",
-                    "v_m_s",
+                    "v_m_s", code="too_fast",
                 )
             r = np.array(self.state.r_m)
             v = np.array(self.state.v_m_s)
             h = np.linalg.norm(np.cross(r, v))
             if h <= 1e-9 * rn * max(vn, 1e-300):
-                raise Rule("must not be zero or parallel to r_m (no orbit plane, LVLH undefined)", "state", "v_m_s")
+                raise Rule("must not be zero or parallel to r_m (no orbit plane, LVLH undefined)", "state", "v_m_s", code="velocity_parallel")
         return self
 
     def initial_radius(self) -> float:
@@ -510,7 +510,7 @@ class Attitude(Strict):
     def _bounded(cls, v: list[float]) -> list[float]:
         for k, x in enumerate(v):
             if abs(x) > MAX_RATE_RAD_S:
-                raise Rule(f"must be at most {MAX_RATE_RAD_S:g} rad/s in magnitude", k)
+                raise Rule(f"must be at most {MAX_RATE_RAD_S:g} rad/s in magnitude", k, code="less_than_equal", params={"limit": MAX_RATE_RAD_S})
         return v
 
 
@@ -541,7 +541,7 @@ class Environment(Strict):
     @classmethod
     def _unique(cls, v: list[str]) -> list[str]:
         if len(set(v)) != len(v):
-            raise Rule("must not name a body twice")
+            raise Rule("must not name a body twice", code="listed_twice")
         return v
     eop: Annotated[str, Field(min_length=1, max_length=4096)] | None = Field(
         None,
@@ -568,7 +568,7 @@ class Environment(Strict):
         try:
             read_eop(p)
         except EopError as e:
-            raise Rule(f"{v}: {e}") from None
+            raise Rule(f"{v}: {e}", code="file_unreadable") from None
         return str(p.resolve())
 
     def eop_table(self):
@@ -595,9 +595,9 @@ class Environment(Strict):
                 raise Rule("unknown field", sorted(extra)[0], code="unknown_field")
             n = v.get("zonal")
             if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= 6:
-                raise Rule("must be an integer from 2 to 6", "zonal")
+                raise Rule("must be an integer from 2 to 6", "zonal", code="zonal_degree")
             return v
-        raise Rule("must be point_mass, {zonal: 2..6} or {field: egm2008, degree, order}")
+        raise Rule("must be point_mass, {zonal: 2..6} or {field: egm2008, degree, order}", code="gravity_choice")
 
     def zonal_degree(self) -> int:
         return self.gravity.zonal if isinstance(self.gravity, Zonal) else 0
@@ -633,7 +633,7 @@ class Integrator(Strict):
     @model_validator(mode="after")
     def _rk4_step(self) -> "Integrator":
         if self.method == "rk4" and self.step_s is None:
-            raise Rule("rk4 needs step_s (its fixed step, s)", "step_s")
+            raise Rule("rk4 needs step_s (its fixed step, s)", "step_s", code="rk4_needs_step")
         return self
 
 
@@ -677,7 +677,7 @@ class Scenario(Strict):
         self._check_eop_span()
         self._check_environment()
         if (self.thrusters.ramp_up_s or self.thrusters.ramp_down_s) and self.model.attitude != "nonlinear":
-            raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s")
+            raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s", code="needs_nonlinear")
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
         cost.check(self, cost.motion(self, spans))
@@ -698,18 +698,18 @@ class Scenario(Strict):
                 f"holds MJD {first:.0f} to {last:.0f}; the run (orbit.epoch and duration_s) needs MJD "
                 f"{lo - 1:.0f} to {hi + 2:.0f}, a few days either side for interpolation",
                 "environment",
-                "eop",
+                "eop", code="eop_span",
             )
 
     def _check_environment(self) -> None:
         env, orbit_only = self.environment, self.model.attitude == "none"
         if env.is_real() and self.model.attitude == "thesis_linear":
             raise Rule("the real environment (field, third bodies, drag, SRP, magnetic) needs model.attitude: nonlinear "
-                       "or none", "model", "attitude")  # fmt: skip
+                       "or none", "model", "attitude", code="env_needs_attitude_model")  # fmt: skip
         for name, force in (("drag", env.drag), ("srp", env.srp)):
             if orbit_only and force is not None and force.shape == "facets":
                 raise Rule("facets need the attitude: with model.attitude none give {cannonball: {...}}", "environment",
-                           name, "shape")  # fmt: skip
+                           name, "shape", code="facets_need_attitude")  # fmt: skip
         if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
             from impulso.environment.space_weather import run_span_mjd
 
@@ -719,22 +719,22 @@ class Scenario(Strict):
             try:
                 env.drag.space_weather.table().table_spec(lo, hi)
             except SpaceWeatherError as e:
-                raise Rule(str(e), "environment", "drag", "space_weather", "file") from None
+                raise Rule(str(e), "environment", "drag", "space_weather", "file", code="space_weather_file") from None
         if self.spacecraft.facets and not (env.drag or env.srp):
-            raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets")
+            raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets", code="panels_need_drag_or_srp")
         if orbit_only and self.control is not None:
-            raise Rule("needs the attitude: model.attitude none propagates the orbit alone", "control")
+            raise Rule("needs the attitude: model.attitude none propagates the orbit alone", "control", code="control_needs_attitude")
 
     def _check_control(self) -> None:
         c = self.control
         if self.model.attitude != "nonlinear":
-            raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control")
+            raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control", code="needs_nonlinear")
         c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
         if c.law != "external":
             self._check_controllable()
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
-                f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s"
+                f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s", code="longer_than_period", params={"period_s": c.period_s()},
             )
         # Every period cuts the run at its start and at each valve's close: the integrator restarts
         # at each edge, so their number bounds the work as the step estimate does.
@@ -744,7 +744,7 @@ class Scenario(Strict):
                 f"gives up to {segments:,.0f} segments (duration_s × rate_hz × (thrusters + 1)); at most "
                 f"{cost.MAX_ADAPTIVE_STEPS:,}: shorten duration_s or lower rate_hz",
                 "control",
-                "rate_hz",
+                "rate_hz", code="too_many_segments",
             )
 
     def _check_controllable(self) -> None:
@@ -764,7 +764,7 @@ class Scenario(Strict):
             raise Rule(
                 f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "
                 "axis (impulso layout SCENARIO shows what this layout can do)",
-                "thrusters",
+                "thrusters", code="not_controllable", params={"axes": ", ".join(lost)},
             )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
@@ -773,14 +773,14 @@ class Scenario(Strict):
         on: dict[int, list[tuple[float, float]]] = {}
         for k, f in sorted(enumerate(self.firings), key=lambda kf: kf[1].start_s):
             if f.thruster not in ids:
-                raise Rule(f"thruster {f.thruster} does not exist ({self.thrusters.describe_ids()})", "firings", k, "thruster")
+                raise Rule(f"thruster {f.thruster} does not exist ({self.thrusters.describe_ids()})", "firings", k, "thruster", code="no_such_thruster", params={"thruster": f.thruster})
             if f.start_s > self.duration_s - MIN_FIRING_S:
                 raise Rule(
                     f"starts at or after the end of the run (duration_s = {self.duration_s:g}; "
                     f"a firing must start at least {MIN_FIRING_S:g} s before it)",
                     "firings",
                     k,
-                    "start_s",
+                    "start_s", code="firing_after_end", params={"duration_s": self.duration_s, "min_s": MIN_FIRING_S},
                 )
             # Sorted by start: a firing that starts before the last one of its thruster ends
             # extends it (overlaps merge).
@@ -801,7 +801,7 @@ class Scenario(Strict):
             raise Rule(
                 f"would burn {propellant:.4g} kg of propellant, leaving less than {MIN_MASS_KG:g} kg of the "
                 f"spacecraft.mass_kg = {self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
-                "firings",
+                "firings", code="propellant", params={"propellant_kg": propellant, "min_kg": MIN_MASS_KG},
             )
         return on
 

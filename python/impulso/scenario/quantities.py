@@ -72,7 +72,7 @@ def plain_inputs(data: Any) -> Any:
 
 
 def _bad(path: tuple, reason: str) -> ScenarioError:
-    return ScenarioError(FieldIssue(format_path(path), reason))
+    return ScenarioError(FieldIssue(format_path(path), reason, "bad_quantity", {}))
 
 
 def _number(q, key: str, path: tuple):

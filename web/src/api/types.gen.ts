@@ -601,6 +601,23 @@ export interface components {
              */
             seed?: number | null;
             /**
+             * Elapsed S
+             * @description what the user waited: from submission to the end (to now while it runs), summed over its runs (a resume adds its own run, not the pause)
+             * @default 0
+             */
+            elapsed_s: number;
+            /**
+             * Runs
+             * @description times the campaign was started: 1, plus one per resume
+             * @default 0
+             */
+            runs: number;
+            /**
+             * Stage
+             * @description while running: starting the cluster, running the samples, or writing the summary and the report once every sample is saved
+             */
+            stage?: ("starting" | "sampling" | "writing") | null;
+            /**
              * Scenario
              * @description the base scenario
              */
@@ -670,6 +687,23 @@ export interface components {
              * @description as requested
              */
             seed?: number | null;
+            /**
+             * Elapsed S
+             * @description what the user waited: from submission to the end (to now while it runs), summed over its runs (a resume adds its own run, not the pause)
+             * @default 0
+             */
+            elapsed_s: number;
+            /**
+             * Runs
+             * @description times the campaign was started: 1, plus one per resume
+             * @default 0
+             */
+            runs: number;
+            /**
+             * Stage
+             * @description while running: starting the cluster, running the samples, or writing the summary and the report once every sample is saved
+             */
+            stage?: ("starting" | "sampling" | "writing") | null;
         };
         /** Circular */
         Circular: {

@@ -4,6 +4,7 @@
 
 import { type Key, type Lang, t } from "./index";
 import { fmtCount, localeOf } from "../model/format";
+import { ruleText } from "./ruleMessages";
 
 export interface CodedMessage {
   field: string;
@@ -82,6 +83,8 @@ export function messageText(m: CodedMessage, label: Labeler, lang: Lang): string
     case "after":
     case "at_most_field":
       return t(`msg_${m.code}` as Key, { other: name(siblingPath(m.field, String(p.other))) }, lang);
+    case "below_field":
+      return ruleText(m.code, { ...p, other: siblingPath(m.field, String(p.other)) }, name, lang) ?? m.msg;
     case "output_rows":
       return t(
         "msg_output_rows",
@@ -99,6 +102,6 @@ export function messageText(m: CodedMessage, label: Labeler, lang: Lang): string
     case "low_perigee":
       return t("msg_low_perigee", { perigee: number(num(p.perigee_km), lang), limit: number(num(p.limit_km), lang) }, lang);
     default:
-      return m.msg;
+      return ruleText(m.code, p, name, lang) ?? m.msg;
   }
 }

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
 import {
+  draftFromCampaign,
   DEFAULT_DRAFT,
   buildCampaign,
   draftFieldOf,
@@ -119,5 +120,17 @@ describe("the rest", () => {
     expect(progressOf(5, 20, 2.5)).toEqual({ fraction: 0.25, etaS: 6 });
     expect(progressOf(20, 20, 2.5)).toEqual({ fraction: 1, etaS: null });
     expect(progressOf(0, 0, null)).toEqual({ fraction: 0, etaS: null });
+  });
+});
+
+describe("a reopened campaign's form (issue 17, item 12)", () => {
+  it("shows the campaign's own samples, seed and dispersions", () => {
+    const d = { ...DEFAULT_DRAFT, thrustPct: "2.5", thrustWhich: "1, 3", misalignDeg: "", jitterS: "0.01", samples: "4000", seed: "9", gridPath: "firings[0].end_s", gridValues: "5.05 5.1" };
+    const { body } = buildCampaign(d);
+    const back = draftFromCampaign({ dispersions: body!.dispersions as never, samples: 4000, seed: 9 });
+    expect(back.samples).toBe("4000");
+    expect(back.thrustWhich).toBe("1, 3");
+    expect(back.misalignDeg).toBe("");
+    expect(buildCampaign(back).body).toEqual(body);
   });
 });

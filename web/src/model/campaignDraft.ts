@@ -123,6 +123,32 @@ export function buildCampaign(d: CampaignDraft, maxSamples = 20_000, lang?: Lang
   return { body: { dispersions: grid ? { vary, grid } : { vary }, samples, seed }, issues };
 }
 
+/** the form of a campaign the server has (a reopened one): the request's dispersions, samples and
+ * seed, as buildCampaign would have made them; what the form cannot show is left empty */
+export function draftFromCampaign(c: { dispersions?: Record<string, unknown> | null; samples?: number | null; seed?: number | null }): CampaignDraft {
+  const d: CampaignDraft = { ...DEFAULT_DRAFT, thrustPct: "", misalignDeg: "", jitterS: "", rateSigma: "", massPct: "" };
+  const vary = ((c.dispersions as { vary?: Record<string, Record<string, Record<string, number>>> } | undefined)?.vary ?? {}) as Record<string, Record<string, Record<string, number>>>;
+  const which: string[] = [];
+  for (const [path, dist] of Object.entries(vary)) {
+    const m = /^thrusters\.thrust_N(?:\[(\d+)\])?$/.exec(path);
+    if (m && dist.normal?.sigma_pct !== undefined) {
+      d.thrustPct = String(dist.normal.sigma_pct);
+      if (m[1]) which.push(m[1]);
+    } else if (path === "thrusters.misalignment_deg" && dist.cone) d.misalignDeg = String(dist.cone.half_angle_deg);
+    else if (path === "firings[*].start_s" && dist.jitter) d.jitterS = String(dist.jitter.sigma_s);
+    else if (path === "attitude.rate_rad_s" && dist.normal?.sigma !== undefined) d.rateSigma = String(dist.normal.sigma);
+    else if (path === "spacecraft.mass_kg" && dist.normal?.sigma_pct !== undefined) d.massPct = String(dist.normal.sigma_pct);
+  }
+  d.thrustWhich = which.join(", ");
+  const grid = Object.entries(((c.dispersions as { grid?: Record<string, number[]> } | undefined)?.grid ?? {}) as Record<string, number[]>)[0];
+  d.gridPath = grid?.[0] ?? "";
+  d.gridValues = grid?.[1]?.join(" ") ?? "";
+  const dispersed = c.dispersions as { samples?: number; seed?: number } | undefined;
+  d.samples = String(c.samples ?? dispersed?.samples ?? DEFAULT_DRAFT.samples);
+  d.seed = String(c.seed ?? dispersed?.seed ?? DEFAULT_DRAFT.seed);
+  return d;
+}
+
 /** which form field a server issue (field `dispersions.vary.thrusters.thrust_N[3]`, `samples`) belongs to */
 export function draftFieldOf(serverField: string): DraftField | null {
   const f = serverField.replace(/^dispersions\.(vary|grid)\./, "");

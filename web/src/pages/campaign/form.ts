@@ -3,8 +3,9 @@
 
 import { type Key, lang, t } from "../../i18n";
 import { type CampaignDraft, DEFAULT_DRAFT, type DraftField, type DraftIssue, buildCampaign, draftFieldOf, progressOf } from "../../model/campaignDraft";
-import { fmt, fmtDuration, localeOf } from "../../model/format";
+import { fmt, fmtCount, fmtDuration, localeOf } from "../../model/format";
 import { h } from "../../ui/dom";
+import { messageText } from "../../i18n/messages";
 import type { CampaignInfo } from "../../api/campaigns";
 import type { ValidationIssue } from "../../api/client";
 
@@ -102,17 +103,38 @@ export class CampaignForm {
 
   /** a 422 of the server: each issue at its field when the form has it, all of them in the list */
   showServerIssues(issues: ValidationIssue[]): void {
-    this.issues.replaceChildren(...issues.map((i) => h("li", {}, i.field ? `${i.field}: ${i.msg}` : i.msg)));
+    this.shownIssues = issues;
+    const words = (i: ValidationIssue) => messageText(i, (path) => this.label(path), lang());
+    this.issues.replaceChildren(...issues.map((i) => h("li", {}, i.field ? `${this.label(i.field)}: ${words(i)}` : words(i))));
     for (const i of issues) {
       const f = draftFieldOf(i.field);
       if (f) {
-        this.errors.get(f)!.textContent = i.msg;
+        this.errors.get(f)!.textContent = words(i);
         this.inputs.get(f)!.setAttribute("aria-invalid", "true");
       }
     }
   }
 
+  /** the server's issues on screen, worded again when the language changes */
+  private shownIssues: ValidationIssue[] = [];
+
+  relabel(): void {
+    if (this.shownIssues.length) this.showServerIssues(this.shownIssues);
+  }
+
+  /** a body field as the form names it: the grid's path, a dispersion's path, samples, seed */
+  private label(path: string): string {
+    const grid = /^dispersions\.grid\.(.+)$/.exec(path);
+    if (grid) return `${t("campaignGridPath")} «${grid[1]}»`;
+    const vary = /^dispersions\.vary\.(.+)$/.exec(path);
+    if (vary) return `«${vary[1]}»`;
+    if (path === "samples") return t("campaignSamples");
+    if (path === "seed") return t("campaignSeed");
+    return path.replace(/^scenario\./, "");
+  }
+
   clearMessages(): void {
+    this.shownIssues = [];
     this.issues.replaceChildren();
     this.status.textContent = "";
     this.showIssues([]);
@@ -123,7 +145,7 @@ export class CampaignForm {
   }
 
   /** the campaign's state: the bar, "5 of 20 samples · 3.1 samples/s", Start and Cancel */
-  show(c: CampaignInfo | null, summary?: { ok: number; invalid: number; failed: number; wall_time_s: number } | null): void {
+  show(c: CampaignInfo | null, summary?: { ok: number; invalid: number; failed: number } | null): void {
     const running = !!c && (c.status === "queued" || c.status === "running");
     this.startButton.disabled = running;
     this.cancelButton.disabled = !running;
@@ -139,13 +161,18 @@ export class CampaignForm {
     this.bar.style.width = `${(100 * fraction).toFixed(1)}%`;
     this.bar.parentElement!.setAttribute("aria-valuenow", (100 * fraction).toFixed(0));
     const rate = c.samples_per_s ? fmt(c.samples_per_s, 1, locale) : "–";
-    this.progressText.textContent = t("campaignProgress", { done: c.done, total: c.total, rate }) + (running && etaS !== null ? ` · ${t("campaignEta", { eta: fmtDuration(etaS, locale) })}` : "");
+    this.progressText.textContent = t("campaignProgress", { done: fmtCount(c.done, locale), total: fmtCount(c.total, locale), rate }) + (running && etaS !== null ? ` · ${t("campaignEta", { eta: fmtDuration(etaS, locale) })}` : "");
     this.status.dataset.status = c.status;
+    this.status.dataset.stage = c.stage ?? "";
     if (c.status === "done") {
-      const s = summary ?? { ok: c.done, invalid: 0, failed: 0, wall_time_s: 0 };
-      this.say(t("campaignState_done", { ok: s.ok, invalid: s.invalid, failed: s.failed, time: fmtDuration(s.wall_time_s, locale) }));
+      const s = summary ?? { ok: c.done, invalid: 0, failed: 0 };
+      // what the user waited, from submission to done (the server's count, resumes summed)
+      const waited = fmtDuration(c.elapsed_s ?? 0, locale);
+      const time = (c.runs ?? 1) > 1 ? t("campaignResumed", { time: waited, runs: c.runs ?? 1 }) : waited;
+      this.say(t("campaignState_done", { ok: fmtCount(s.ok, locale), invalid: fmtCount(s.invalid, locale), failed: fmtCount(s.failed, locale), time }));
     } else if (c.status === "failed") this.say(t("campaignState_failed", { error: c.error ?? "" }));
-    else if (c.status === "cancelled") this.say(t("campaignState_cancelled", { done: c.done }));
-    else this.say(c.status === "running" && c.done === 0 ? t("campaignStarting") : t(`campaignState_${c.status}` as Key));
+    else if (c.status === "cancelled") this.say(t("campaignState_cancelled", { done: fmtCount(c.done, locale) }));
+    else if (c.stage === "writing") this.say(t("campaignWriting"));
+    else this.say(c.status === "running" && (c.stage === "starting" || c.done === 0) ? t("campaignStarting") : t(`campaignState_${c.status}` as Key));
   }
 }

@@ -5,7 +5,8 @@
 import "./campaign.css";
 import { type CampaignInfo, campaigns, isTerminal } from "../../api/campaigns";
 import { ApiError, InvalidScenario, type Scenario, api } from "../../api/client";
-import { t } from "../../i18n";
+import { onLang, t } from "../../i18n";
+import { draftFromCampaign } from "../../model/campaignDraft";
 import { unpack } from "../../model/packed";
 import { h } from "../../ui/dom";
 import type { Page } from "../page";
@@ -22,6 +23,7 @@ export class CampaignPage implements Page {
   private results = new CampaignResults();
   private fromRun: Scenario | null = null;
   private current: CampaignInfo | null = null;
+  private summary: { ok: number; invalid: number; failed: number } | null = null;
   private timer = 0;
 
   constructor() {
@@ -29,6 +31,11 @@ export class CampaignPage implements Page {
     this.form.startButton.addEventListener("click", () => void this.startCampaign());
     this.form.cancelButton.addEventListener("click", () => void this.cancel());
     this.form.resumeButton.addEventListener("click", () => void this.resume());
+    // the progress line and the status are worded again in the new language
+    onLang(() => {
+      this.form.relabel();
+      if (this.current) this.form.show(this.current, this.current.status === "done" ? this.summary : null);
+    });
   }
 
   async start(): Promise<boolean> {
@@ -45,7 +52,12 @@ export class CampaignPage implements Page {
       this.form.base.value = this.fromRun ? FROM_RUN : presets.some((p) => p.name === "thesis") ? "thesis" : (presets[0]?.name ?? "");
       // the campaign the URL names, or one running now (started from another tab, before a reload)
       const id = q.get("id") ?? (await campaigns.list()).find((c) => !isTerminal(c.status))?.id;
-      if (id) await this.follow(id).catch(() => undefined);
+      if (id) {
+        // a reopened campaign's form shows its own samples, seed and dispersions
+        const detail = await campaigns.get(id).catch(() => null);
+        if (detail) this.form.load(draftFromCampaign(detail));
+        await this.follow(id).catch(() => undefined);
+      }
       else this.form.show(null);
     } catch {
       this.form.say(t("offline"));
@@ -137,7 +149,8 @@ export class CampaignPage implements Page {
 
   private async showResults(c: CampaignInfo): Promise<void> {
     const [summary, samples] = await Promise.all([campaigns.summary(c.id), campaigns.samples(c.id)]);
-    this.form.show(c, summary as never);
+    this.summary = summary as never;
+    this.form.show(c, this.summary);
     await this.results.show(c.id, summary, samples);
     this.el.dataset.results = "shown";
   }

@@ -7,6 +7,7 @@ import { lang, onLang, t } from "../../i18n";
 import { type SamplesTable, finite, pairs, variedColumns, varyingFigures, worstFirst } from "../../model/campaignDraft";
 import { fmtSci, localeOf } from "../../model/format";
 import { histogram } from "../../model/histogram";
+import { columnLabel, statusLabel } from "../../model/campaignLabels";
 import { pack } from "../../model/packed";
 import { COLORS, draw, layout, loadPlotly } from "../../plots/plots";
 import { h } from "../../ui/dom";
@@ -82,7 +83,9 @@ export class CampaignResults {
       h("a", { class: "button", href: campaigns.url(id, "summary"), download: "", i18n: "campaignSummaryFile" }),
       h("a", { class: "button", href: campaigns.url(id, "parquet"), download: "", i18n: "campaignParquetFile" }),
     );
-    const option = (name: string) => h("option", { value: name }, name);
+    const l = lang();
+    const label = (name: string) => columnLabel(name, l).label;
+    const option = (name: string) => h("option", { value: name }, label(name));
     this.ySelect.replaceChildren(...this.figures.map(option));
     this.xSelect.replaceChildren(...varied.map(option));
     if (varied.includes(chosen.x)) this.xSelect.value = chosen.x; // a redraw keeps the user's choice
@@ -94,9 +97,10 @@ export class CampaignResults {
     this.grid.replaceChildren(...hosts.map((host) => plotFrame(host, "campaignHistograms")));
     this.drawn = 0;
     for (const [k, name] of this.figures.entries()) {
-      const hist = histogram(finite(samples, name));
-      const bars = { type: "bar", x: hist.centers, y: hist.counts, width: hist.width, marker: { color: COLORS[k % COLORS.length] }, name, hovertemplate: "%{x}: %{y}<extra></extra>" };
-      await draw(P, hosts[k], [bars], layout("campaignHistograms", "campaignCount", { title: { text: name, font: { size: 13 }, x: 0.02 }, xaxis: axis(name), yaxis: axis(t("campaignCount")), hovermode: "closest", showlegend: false, bargap: 0.02 }));
+      const { label: title, scale } = columnLabel(name, l);
+      const hist = histogram(finite(samples, name).map((v) => v * scale));
+      const bars = { type: "bar", x: hist.centers, y: hist.counts, width: hist.width, marker: { color: COLORS[k % COLORS.length] }, name: title, hovertemplate: "%{x}: %{y}<extra></extra>" };
+      await draw(P, hosts[k], [bars], layout("campaignHistograms", "campaignCount", { title: { text: title, font: { size: 13 }, x: 0.02 }, xaxis: axis(title), yaxis: axis(t("campaignCount")), hovermode: "closest", showlegend: false, bargap: 0.02 }));
       this.drawn++;
     }
     await this.drawScatter();
@@ -108,29 +112,33 @@ export class CampaignResults {
     const y = this.ySelect.value;
     if (!s || !x || !y) return;
     const p = pairs(s, x, y);
+    const l = lang();
+    const cx = columnLabel(x, l);
+    const cy = columnLabel(y, l);
     this.scatter.dataset.exportName = `scatter-${y}-${x}`;
     const P = await loadPlotly();
-    const points = { type: "scatter", mode: "markers", x: p.x, y: p.y, text: p.k.map((k) => `#${k}`), marker: { color: COLORS[2], size: 5, opacity: 0.75 }, hovertemplate: "%{text}: %{x}, %{y}<extra></extra>" };
-    await draw(P, this.scatter, [points], layout("campaignScatter", "campaignScatterY", { title: { text: `${y} / ${x}`, font: { size: 13 }, x: 0.02 }, xaxis: axis(x), yaxis: axis(y), hovermode: "closest", showlegend: false }));
+    const points = { type: "scatter", mode: "markers", x: p.x.map((v) => v * cx.scale), y: p.y.map((v) => v * cy.scale), text: p.k.map((k) => `#${k}`), marker: { color: COLORS[2], size: 5, opacity: 0.75 }, hovertemplate: "%{text}: %{x}, %{y}<extra></extra>" };
+    await draw(P, this.scatter, [points], layout("campaignScatter", "campaignScatterY", { title: { text: `${cy.label} / ${cx.label}`, font: { size: 13 }, x: 0.02 }, xaxis: axis(cx.label), yaxis: axis(cy.label), hovermode: "closest", showlegend: false }));
   }
 
   private renderTable(varied: string[]): void {
     const s = this.samples!;
     const figure = this.figures.includes("attitude_error_deg") ? "attitude_error_deg" : (this.figures[0] ?? "attitude_error_deg");
-    this.tableTitle.textContent = t("campaignTable", { figure });
+    const l = lang();
+    this.tableTitle.textContent = t("campaignTable", { figure: columnLabel(figure, l).label });
     const shownVaried = varied.slice(0, 4);
-    const locale = localeOf(lang());
-    const head = h("tr", {}, h("th", { i18n: "campaignSampleCol" }), h("th", { i18n: "campaignStatusCol" }), h("th", {}, figure), ...shownVaried.map((c) => h("th", {}, c)), h("th", {}));
+    const locale = localeOf(l);
+    const head = h("tr", {}, h("th", { i18n: "campaignSampleCol" }), h("th", { i18n: "campaignStatusCol" }), h("th", {}, columnLabel(figure, l).label), ...shownVaried.map((c) => h("th", {}, columnLabel(c, l).label)), h("th", {}));
     const rows = worstFirst(s, figure, TABLE_ROWS).map((i) => {
       const k = Number(s.data.sample[i]);
       const value = (c: string) => {
         const v = s.data[c]?.[i];
-        return typeof v === "number" ? fmtSci(v, 4, locale) : String(v ?? "—");
+        return typeof v === "number" ? fmtSci(v * columnLabel(c, l).scale, 4, locale) : String(v ?? "—");
       };
       const status = String(s.data.status?.[i] ?? "");
       const open = h("button", { type: "button", class: "link", "data-sample": String(k), i18n: "campaignOpenRun", "data-i18n-label": "campaignOpenRunLabel", args: { k } });
       open.addEventListener("click", () => void this.open(k));
-      return h("tr", { "data-sample": String(k) }, h("td", {}, String(k)), h("td", { title: String(s.data.error?.[i] ?? "") }, status), h("td", {}, value(figure)), ...shownVaried.map((c) => h("td", {}, value(c))), h("td", {}, open));
+      return h("tr", { "data-sample": String(k) }, h("td", {}, String(k)), h("td", { title: String(s.data.error?.[i] ?? ""), "data-status": status }, statusLabel(status, l)), h("td", {}, value(figure)), ...shownVaried.map((c) => h("td", {}, value(c))), h("td", {}, open));
     });
     this.table.replaceChildren(h("thead", {}, head), h("tbody", {}, ...rows));
   }
