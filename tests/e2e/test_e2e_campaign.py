@@ -113,6 +113,6 @@ def test_cancel_then_resume_through_the_page(page: Page, server):
     assert 0 < done < 2000
     expect(page.get_by_role("button", name="Start campaign")).to_be_enabled()
     page.get_by_role("button", name="Resume campaign").click()
-    expect(page.locator("#campaign-status")).to_contain_text("Done: 2000 ok", timeout=180_000)
+    expect(page.locator("#campaign-status")).to_contain_text("Done: 2,000 ok", timeout=180_000)
     expect(page.get_by_role("button", name="Resume campaign")).to_be_hidden()
     page.wait_for_function("window.__impulso.histograms() > 0")

@@ -290,13 +290,13 @@ def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: 
     page.get_by_label("Muestras (por valor de la rejilla)").fill("20")
     t0 = time.monotonic()
     page.get_by_role("button", name="Iniciar campaña").click()
-    page.wait_for_selector("main[data-results=shown]", timeout=180_000)
-    waited = time.monotonic() - t0
     status = page.locator("#campaign-status")
-    expect(status).to_contain_text("Terminada: 20 válidas, 0 inválidas, 0 fallidas en ")
+    expect(status).to_contain_text("Terminada: 20 válidas, 0 inválidas, 0 fallidas en ", timeout=180_000)
+    waited = time.monotonic() - t0  # from the click to the word "done" (the plots draw after)
+    page.wait_for_selector("main[data-results=shown]", timeout=60_000)
     m = re.search(r" en (\d+(?:,\d+)?) (s|ms)$", status.inner_text())
     shown = float(m[1].replace(",", ".")) * (1e-3 if m[2] == "ms" else 1)
-    assert 0.7 * waited <= shown <= waited + 0.5, f"'{status.inner_text()}' after {waited:.1f} s"
+    assert 0.8 * waited <= shown <= waited + 0.5, f"'{status.inner_text()}' after {waited:.1f} s"
     expect(page.locator("#campaign-progress")).to_contain_text("20 de 20 muestras")
     # the results' heading and the files' label differ
     heading = page.locator("#campaign-results-title").inner_text()

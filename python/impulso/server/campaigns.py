@@ -180,20 +180,22 @@ class CampaignManager:
 
     # -- submission --------------------------------------------------------------------------
 
-    def submit(self, name: str, request: dict[str, Any], total: int, scenario: Any, dispersions: Any) -> Campaign:
+    def submit(self, name: str, request: dict[str, Any], total: int, scenario: Any, dispersions: Any, *,
+               submitted_at: float | None = None) -> Campaign:
         """Start a campaign (validated by the caller) in a thread of its own; CampaignBusy when
-        one is active."""
+        one is active. `submitted_at`: when the request arrived (its validation is waited for too)."""
         c = Campaign(id=uuid.uuid4().hex, name=name, request=request, total=total, cluster=self.scheduler or "local")
-        return self._start(c, scenario, dispersions, new=True)
+        return self._start(c, scenario, dispersions, new=True, submitted_at=submitted_at)
 
-    def resume(self, cid: str, scenario: Any, dispersions: Any) -> Campaign:
+    def resume(self, cid: str, scenario: Any, dispersions: Any, *, submitted_at: float | None = None) -> Campaign:
         """Run a failed or cancelled campaign on: only its chunks not saved (run_campaign's resume)."""
         c = self.get(cid)
         if c is None or c.status not in ("failed", "cancelled"):
             raise ValueError(f"campaign {cid} is {c.status if c else 'missing'}: only a failed or cancelled one resumes")
-        return self._start(c, scenario, dispersions, new=False)
+        return self._start(c, scenario, dispersions, new=False, submitted_at=submitted_at)
 
-    def _start(self, c: Campaign, scenario: Any, dispersions: Any, *, new: bool) -> Campaign:
+    def _start(self, c: Campaign, scenario: Any, dispersions: Any, *, new: bool,
+               submitted_at: float | None = None) -> Campaign:
         with self._lock:
             if self._closed:
                 raise RuntimeError("the server is shutting down")
@@ -202,7 +204,7 @@ class CampaignManager:
                 raise CampaignBusy(active.id)
             previous = (c.status, c.error, c.finished_at, c.submitted_at, c.runs)
             c.status, c.error, c.finished_at, c.cancel = "queued", None, None, threading.Event()
-            c.submitted_at, c.runs, c.stage = time.time(), c.runs + 1, None
+            c.submitted_at, c.runs, c.stage = submitted_at or time.time(), c.runs + 1, None
             c.cluster = self.scheduler or "local"
             self._campaigns[c.id] = c
         try:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+import time
 from typing import Any, Literal
 
 from fastapi import APIRouter, Query, Request, Response
@@ -158,6 +159,7 @@ def validate_campaign(raw: bytes, limits: Limits) -> dict[str, Any]:
              responses={**_UNPROCESSABLE, **_BUSY, **_NO_DASK}, openapi_extra=openapi_body("CampaignCreate"))
 async def create_campaign(request: Request) -> Any:
     """Start a campaign (`impulso mc` on the server's cluster); one at a time."""
+    arrived = time.time()  # the time waited counts the validation too
     require_media_type(request, JSON_TYPES, missing_ok=True)
     raw = await request.body()
     manager = _manager(request)
@@ -171,7 +173,7 @@ async def create_campaign(request: Request) -> Any:
     got = await run_in_threadpool(validate_campaign, raw, request.app.state.limits)
     try:  # a file written and a thread started: off the event loop too
         c = await run_in_threadpool(manager.submit, got["scenario"].name, got["request"], got["plan"].samples,
-                                    got["scenario"], got["dispersions"])
+                                    got["scenario"], got["dispersions"], submitted_at=arrived)
     except CampaignBusy as exc:
         return _busy(exc)
     return {"id": c.id, "total": c.total, "warnings": got["warnings"]}
@@ -205,10 +207,12 @@ def cancel_campaign(campaign_id: str, request: Request) -> Any:
                                             "description": "another campaign is running, or this one is not failed or cancelled"}})
 async def resume_campaign(campaign_id: str, request: Request) -> Any:
     """Run a failed or cancelled campaign on: only the chunks it has not saved (`impulso mc --resume`)."""
+    arrived = time.time()
     c = _get(request, campaign_id)
     got = await run_in_threadpool(validate_campaign, json.dumps(c.request).encode(), request.app.state.limits)
     try:
-        c = await run_in_threadpool(_manager(request).resume, campaign_id, got["scenario"], got["dispersions"])
+        c = await run_in_threadpool(_manager(request).resume, campaign_id, got["scenario"], got["dispersions"],
+                                    submitted_at=arrived)
     except CampaignBusy as exc:
         return _busy(exc)
     except ValueError as exc:
