@@ -3,8 +3,10 @@ before its fix)."""
 
 from __future__ import annotations
 
+import base64
 import json
 import re
+import zlib
 
 import httpx
 import pytest
@@ -142,7 +144,7 @@ def test_a_session_leaves_a_clean_console(browser, server):
     page.get_by_label("Start time Th1 (s)").fill("5")
     page.get_by_label("End time Th1 (s)").fill("5.05")
     simulate.click()
-    expect(page.locator("#status")).to_have_text("Not run: see the message below")
+    page.wait_for_function("['statusRefused', 'statusInvalid'].includes(document.getElementById('status').dataset.state)")
     page.close()
     page = watched()
     page.goto(server.url + "/#/campaign")
@@ -249,7 +251,12 @@ def test_a_campaign_sample_shows_its_thruster_errors_and_whole_times(page: Page,
     sc = httpx.get(f"{server.url}/api/presets/thesis").json()
     sc["firings"][0].update(start_s=5.000325622037492, end_s=5.050325622037492)
     sc["thrusters"]["errors"] = [{"thruster": 1, "thrust_pct": 13.4, "misalignment_deg": 0.34, "azimuth_deg": 197.0}]
-    page.evaluate("(s) => window.__impulso.load(s)", sc)
+    # as "Open as a run" does: the scenario in the link, deflated, base64url (web/src/model/packed.ts)
+    raw = zlib.compressobj(9, zlib.DEFLATED, -15)
+    packed = base64.urlsafe_b64encode(raw.compress(json.dumps(sc).encode()) + raw.flush()).decode().rstrip("=")
+    page.goto(f"{server.url}/#/run?s={packed}")
+    page.reload()
+    page.wait_for_selector("body[data-ready=true]")
     expect(page.locator("#th1-faults")).to_have_text("thrust +13.4 %, misaligned 0.34° toward 197°")
     expect(page.get_by_label("Start time Th1 (s)")).to_have_value("5.000325622037492")
     assert not fits(page, ".thrusters input.num"), fits(page, ".thrusters input.num")
