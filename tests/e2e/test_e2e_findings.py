@@ -303,7 +303,9 @@ def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: 
     page.wait_for_selector("main[data-results=shown]", timeout=60_000)
     m = re.search(r" en (\d+(?:,\d+)?) (s|ms)$", status.inner_text())
     shown = float(m[1].replace(",", ".")) * (1e-3 if m[2] == "ms" else 1)
-    assert 0.8 * waited <= shown <= waited + 0.5, f"'{status.inner_text()}' after {waited:.1f} s"
+    # the server counts from the request's arrival to done: the click's preset fetch before it, and
+    # the page's poll (300 ms) and fetch of the results after it, are not in it
+    assert waited - 1.5 <= shown <= waited + 0.1, f"'{status.inner_text()}' after {waited:.1f} s"
     expect(page.locator("#campaign-progress")).to_contain_text("20 de 20 muestras")
     # the results' heading and the files' label differ
     heading = page.locator("#campaign-results-title").inner_text()
