@@ -185,18 +185,19 @@ def build_plan(scenario: Scenario, dispersions: Dispersions, *, samples: int | N
     """The campaign's plan; `samples` and `seed` (the command line's) override the file's."""
     d = dispersions
     if not d.vary and not d.grid:
-        raise DispersionError("vary", "nothing to vary: give vary: (distributions) or grid: (a sweep)")
+        raise DispersionError("vary", "nothing to vary: give vary: (distributions) or grid: (a sweep)", "nothing_to_vary")
     sweeps = [_sweep(scenario, key, values) for key, values in d.grid.items()]
     draws = [_draw(scenario, key, dist) for key, dist in d.vary.items()]
     per_point = samples if samples is not None else d.samples
     if per_point is None:
         if d.vary:
-            raise DispersionError("samples", "how many samples? give --samples or samples: in the dispersions file")
+            raise DispersionError("samples", "how many samples? give --samples or samples: in the dispersions file", "samples_missing")
         per_point = 1
     root = seed if seed is not None else d.seed if d.seed is not None else 0  # never the OS's entropy: reproducible
     plan = Plan(scenario, sweeps, draws, per_point, root, d.collect, d.target, d)
     if plan.samples > 10_000_000:
-        raise DispersionError("samples", f"gives {plan.samples:,} samples (grid points × samples); at most 10,000,000")
+        raise DispersionError("samples", f"gives {plan.samples:,} samples (grid points × samples); at most 10,000,000",
+                              "too_many_samples", {"samples": plan.samples, "limit": 10_000_000})  # fmt: skip
     if d.collect is not None:
         _check_collect(scenario, d.collect)
     return plan
@@ -215,12 +216,14 @@ def _draw(scenario: Scenario, key: str, dist: Distribution) -> Draw:
     if parts[:2] in (THRUST, TILT):
         return _thruster_draw(scenario, parts, dist, where)
     if dist.cone is not None:
-        raise DispersionError(f"{where}.cone", "a cone draws a thruster's direction: use it on thrusters.misalignment_deg")
+        raise DispersionError(f"{where}.cone", "a cone draws a thruster's direction: use it on thrusters.misalignment_deg",
+                              "cone_not_direction")  # fmt: skip
     leaves = paths.resolve(scenario, parts, where, numbers=True)
     if dist.jitter is not None:
         for leaf in leaves:
             if leaf.parts[-1] not in TIME_FIELDS:
-                raise DispersionError(f"{where}.jitter", f"jitter shifts a time ({', '.join(TIME_FIELDS)}); {leaf.name} is not one")
+                raise DispersionError(f"{where}.jitter", f"jitter shifts a time ({', '.join(TIME_FIELDS)}); {leaf.name} is not one",
+                                      "jitter_not_time", {"path": leaf.name})  # fmt: skip
     if dist.normal is not None:
         for leaf in leaves:
             _check_normal(dist, leaf, where)
@@ -232,7 +235,8 @@ def _check_normal(dist: Distribution, leaf: paths.Leaf, where: str) -> None:
     try:
         mean, sigma = dist.normal.resolve(leaf.value)
     except Rule as e:
-        raise DispersionError(f"{where}.normal.{e.path[0]}", f"{e.reason} ({leaf.name} is 0)") from None
+        raise DispersionError(f"{where}.normal.{e.path[0]}", f"{e.reason} ({leaf.name} is 0)", "percent_of_zero",
+                              {"path": leaf.name}) from None  # fmt: skip
     if dist.normal.truncate is not None:
         low, high = dist.normal.truncate
         mass = truncated_mass(mean, sigma, low, high)
@@ -241,6 +245,7 @@ def _check_normal(dist: Distribution, leaf: paths.Leaf, where: str) -> None:
                 f"{where}.normal.truncate",
                 f"[{low:g}, {high:g}] holds {mass:.2g} of the normal({mean:g}, {sigma:g}) of {leaf.name}, less than "
                 f"{MIN_TRUNCATED_MASS:g}: move the window over the mean or use uniform",
+                "truncate_window", {"low": low, "high": high, "mass": mass, "path": leaf.name},
             )
 
 
@@ -253,30 +258,34 @@ def _thruster_draw(scenario: Scenario, parts: tuple, dist: Distribution, where: 
         chosen = tuple(ids)
     elif len(rest) == 1 and isinstance(rest[0], int):
         if rest[0] not in ids:
-            raise DispersionError(where, f"{name}[k] takes a thruster number: thruster {rest[0]} does not exist ({th.describe_ids()})")
+            raise DispersionError(where, f"{name}[k] takes a thruster number: thruster {rest[0]} does not exist ({th.describe_ids()})",
+                                  "no_such_thruster", {"thruster": rest[0]})  # fmt: skip
         chosen = (rest[0],)
     else:
-        raise DispersionError(where, f"{name} takes at most one index, a thruster number or [*] ({name}[3])")
+        raise DispersionError(where, f"{name} takes at most one index, a thruster number or [*] ({name}[3])", "thruster_index",
+                              {"path": name})  # fmt: skip
     if not chosen:
-        raise DispersionError(where, "there are no thrusters")
+        raise DispersionError(where, "there are no thrusters", "no_thrusters")
     if parts[:2] == THRUST:
         if dist.cone is not None or dist.jitter is not None:
-            raise DispersionError(where, f"{name} draws a thrust, N: use normal or uniform")
+            raise DispersionError(where, f"{name} draws a thrust, N: use normal or uniform", "thrust_distribution")
         if dist.normal is not None:
             for tid in chosen:
                 _check_normal(dist, paths.Leaf(parts[:2] + (tid,), th.thrust_of(tid)), where)
         return Draw(where, "thrust", dist, thrusters=chosen)
     if dist.jitter is not None:
-        raise DispersionError(where, f"{name} draws a direction: use cone, normal (sigma, deg, per tilt axis) or uniform")
+        raise DispersionError(where, f"{name} draws a direction: use cone, normal (sigma, deg, per tilt axis) or uniform",
+                              "tilt_distribution")  # fmt: skip
     if dist.normal is not None:
         n = dist.normal
         if n.sigma is None or n.mean is not None or n.truncate is not None:
             raise DispersionError(
                 f"{where}.normal",
                 "a thruster's tilt takes sigma only (deg, each of the two tilt components normal about the table's direction)",
+                "tilt_sigma_only",
             )
     if dist.uniform is not None and not 0.0 <= dist.uniform.low < dist.uniform.high <= 90.0:
-        raise DispersionError(f"{where}.uniform", "the tilt angle's bounds must be within 0..90 deg")
+        raise DispersionError(f"{where}.uniform", "the tilt angle's bounds must be within 0..90 deg", "tilt_bounds")
     return Draw(where, "tilt", dist, thrusters=chosen)
 
 
@@ -287,7 +296,9 @@ def _check_collect(scenario: Scenario, collect: Collect) -> None:
     for k, c in enumerate(collect.columns):
         if c not in known:
             extra = "" if scenario.control is not None or c not in CONTROL_COLUMNS else " (a control column: the scenario has no control:)"
-            raise DispersionError(f"collect.columns[{k}]", f"{c!r} is not a time-series column{extra}; one of {', '.join(known)}")
+            raise DispersionError(f"collect.columns[{k}]", f"{c!r} is not a time-series column{extra}; one of {', '.join(known)}",
+                                  "not_a_column", {"column": c})  # fmt: skip
     for k, t in enumerate(collect.times_s):
         if t > scenario.duration_s:
-            raise DispersionError(f"collect.times_s[{k}]", f"{t:g} s is after the end of the run (duration_s = {scenario.duration_s:g})")
+            raise DispersionError(f"collect.times_s[{k}]", f"{t:g} s is after the end of the run (duration_s = {scenario.duration_s:g})",
+                                  "after_the_end", {"t_s": t, "duration_s": scenario.duration_s})  # fmt: skip

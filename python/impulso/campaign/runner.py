@@ -99,12 +99,13 @@ def _prepare_dir(out_dir: Path, identity: dict, resume: bool) -> dict:
         try:
             old = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError) as e:
-            raise CampaignDirError(f"{path} cannot be read ({e})") from None
+            raise CampaignDirError(f"{path} cannot be read ({e})", "file_unreadable") from None
         for key, what in (("scenario_json", "the scenario"), ("dispersions_json", "the dispersions"),
                           ("samples", "the number of samples"), ("total_samples", "the number of samples"),
                           ("seed", "the seed"), ("target_json", "the target")):  # fmt: skip
             if old.get(key) != identity[key]:
-                raise CampaignDirError(f"{out_dir} holds another campaign ({what} differs): resume it with the same inputs")
+                raise CampaignDirError(f"{out_dir} holds another campaign ({what} differs): resume it with the same inputs",
+                                       "other_campaign", {"differs": what})  # fmt: skip
         return old
     (out_dir / CHUNKS).mkdir(parents=True, exist_ok=True)
     _write_atomic(path, json.dumps(identity, indent=2) + "\n")
@@ -114,11 +115,12 @@ def _prepare_dir(out_dir: Path, identity: dict, resume: bool) -> dict:
 def _check_dir(out_dir: Path, resume: bool) -> None:
     """Before any work: a new campaign needs a directory without one, a resumed one its directory."""
     if out_dir.exists() and not out_dir.is_dir():
-        raise CampaignDirError(f"{out_dir} is a file, not a directory")
+        raise CampaignDirError(f"{out_dir} is a file, not a directory", "out_is_a_file")
     if resume and not (out_dir / IDENTITY).exists():
-        raise CampaignDirError(f"{out_dir} holds no campaign to resume (no {IDENTITY}); run without --resume")
+        raise CampaignDirError(f"{out_dir} holds no campaign to resume (no {IDENTITY}); run without --resume", "nothing_to_resume")
     if not resume and ((out_dir / IDENTITY).exists() or (out_dir / CHUNKS).exists()):
-        raise CampaignDirError(f"{out_dir} already holds a campaign: pass --resume to continue it, or choose another --out")
+        raise CampaignDirError(f"{out_dir} already holds a campaign: pass --resume to continue it, or choose another --out",
+                               "campaign_there")  # fmt: skip
 
 
 def _write_atomic(path: Path, text: str) -> None:

@@ -63,7 +63,7 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
     mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
     where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
     problem = getattr(error, "problem", None) or str(error)
-    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
+    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}", "not_yaml", {})) from None
 
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
@@ -73,9 +73,9 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     if isinstance(data, Scenario):
         return data
     if data is None:
-        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+        raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
@@ -88,11 +88,13 @@ def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | Non
 
 def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:
     if len(data) > limit:
-        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file"))
+        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file",
+                                       "file_too_large", {"limit_bytes": limit}))  # fmt: skip
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})")) from None
+        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})",
+                                       "not_utf8", {"byte": e.start})) from None  # fmt: skip
 
 
 def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX_SCENARIO_BYTES) -> str:
@@ -103,11 +105,11 @@ def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX
         with open(p, "rb") as f:
             data = f.read(limit + 1)
     except FileNotFoundError:
-        raise ScenarioError(FieldIssue(field, f"{p}: no such file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: no such file", "no_such_file", {})) from None
     except IsADirectoryError:
-        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file", "is_a_directory", {})) from None
     except OSError as e:
-        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
     return _decoded(data, str(p), kind, field, limit)
 
 
@@ -116,7 +118,7 @@ def read_stream(stream, where: str = "<stdin>", kind: str = "scenario", limit: i
     try:
         data = stream.read(limit + 1)
     except OSError as e:
-        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})")) from None
+        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
     return _decoded(data, where, kind, "", limit)
 
 
@@ -127,7 +129,7 @@ def scenario_from_file(path: Any):
         try:
             data = json.loads(text)
         except json.JSONDecodeError as e:
-            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
+            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}", "not_json", {})) from None
         return scenario_from_data(data, p.parent)
     return scenario_from_text(text, source=str(p), base_dir=p.parent)
 

@@ -2,6 +2,9 @@
 // into the dispersions POST /api/campaigns takes, each problem at the form's field; and what the
 // results need (the figures that vary, the varied columns, the sample table's order). No DOM.
 
+import type { Lang } from "../i18n";
+import { readNumber, readNumbers } from "./numberText";
+
 /** an empty text is "not dispersed"; numbers as the user typed them */
 export interface CampaignDraft {
   /** σ of each thruster's real thrust, % of its table value */
@@ -56,19 +59,18 @@ export interface CampaignBody {
   seed: number;
 }
 
-/** a positive finite number, or null for an empty text; undefined when it is not one */
-function positive(text: string): number | null | undefined {
-  const s = text.trim().replace(",", ".");
-  if (!s) return null;
-  const x = Number(s);
+/** a positive finite number (in the page's language: 0,5 in Spanish), or null for an empty
+ * text; undefined when it is not one */
+function positive(text: string, lang?: Lang): number | null | undefined {
+  if (!text.trim()) return null;
+  const x = readNumber(text, lang);
   return Number.isFinite(x) && x > 0 ? x : undefined;
 }
 
-/** "1, 2 3" -> [1, 2, 3] (commas, semicolons or spaces between); null when any item is not a number */
-export function parseNumbers(text: string): number[] | null {
-  const items = text.split(/[\s,;]+/).filter(Boolean);
-  const out = items.map((s) => Number(s));
-  return out.every(Number.isFinite) ? out : null;
+/** "1, 2 3" -> [1, 2, 3] (commas, semicolons or spaces between; in Spanish a comma between
+ * digits is the decimal mark); null when any item is not a number */
+export function parseNumbers(text: string, lang?: Lang): number[] | null {
+  return readNumbers(text, lang);
 }
 
 function integer(text: string, lo: number, hi: number): number | undefined {
@@ -79,18 +81,18 @@ function integer(text: string, lo: number, hi: number): number | undefined {
 }
 
 /** the request's dispersions, samples and seed, or the form's problems */
-export function buildCampaign(d: CampaignDraft, maxSamples = 20_000): { body: CampaignBody | null; issues: DraftIssue[] } {
+export function buildCampaign(d: CampaignDraft, maxSamples = 20_000, lang?: Lang): { body: CampaignBody | null; issues: DraftIssue[] } {
   const issues: DraftIssue[] = [];
   const vary: Record<string, unknown> = {};
   const number = (field: DraftField, make: (x: number) => [string, unknown][]) => {
-    const x = positive(d[field]);
+    const x = positive(d[field], lang);
     if (x === undefined) issues.push({ field, key: "campaignNeedPositive" });
     else if (x !== null) for (const [path, dist] of make(x)) vary[path] = dist;
   };
   number("thrustPct", (x) => {
     const which = d.thrustWhich.trim();
     if (!which) return [["thrusters.thrust_N", { normal: { sigma_pct: x } }]];
-    const ids = parseNumbers(which);
+    const ids = parseNumbers(which, lang);
     if (!ids || !ids.length || !ids.every((k) => Number.isInteger(k) && k >= 1)) {
       issues.push({ field: "thrustWhich", key: "campaignNeedThrusters" });
       return [];
@@ -105,7 +107,7 @@ export function buildCampaign(d: CampaignDraft, maxSamples = 20_000): { body: Ca
   const path = d.gridPath.trim();
   const values = d.gridValues.trim();
   if (path || values) {
-    const xs = parseNumbers(values);
+    const xs = parseNumbers(values, lang);
     if (!path) issues.push({ field: "gridPath", key: "campaignNeedPath" });
     if (!xs || !xs.length) issues.push({ field: "gridValues", key: "campaignNeedValues" });
     else if (path) grid = { [path]: xs };
@@ -119,6 +121,32 @@ export function buildCampaign(d: CampaignDraft, maxSamples = 20_000): { body: Ca
   if (seed === undefined) issues.push({ field: "seed", key: "campaignNeedInteger", args: { min: 0, max: Number.MAX_SAFE_INTEGER } });
   if (issues.length || samples === undefined || seed === undefined) return { body: null, issues };
   return { body: { dispersions: grid ? { vary, grid } : { vary }, samples, seed }, issues };
+}
+
+/** the form of a campaign the server has (a reopened one): the request's dispersions, samples and
+ * seed, as buildCampaign would have made them; what the form cannot show is left empty */
+export function draftFromCampaign(c: { dispersions?: Record<string, unknown> | null; samples?: number | null; seed?: number | null }): CampaignDraft {
+  const d: CampaignDraft = { ...DEFAULT_DRAFT, thrustPct: "", misalignDeg: "", jitterS: "", rateSigma: "", massPct: "" };
+  const vary = ((c.dispersions as { vary?: Record<string, Record<string, Record<string, number>>> } | undefined)?.vary ?? {}) as Record<string, Record<string, Record<string, number>>>;
+  const which: string[] = [];
+  for (const [path, dist] of Object.entries(vary)) {
+    const m = /^thrusters\.thrust_N(?:\[(\d+)\])?$/.exec(path);
+    if (m && dist.normal?.sigma_pct !== undefined) {
+      d.thrustPct = String(dist.normal.sigma_pct);
+      if (m[1]) which.push(m[1]);
+    } else if (path === "thrusters.misalignment_deg" && dist.cone) d.misalignDeg = String(dist.cone.half_angle_deg);
+    else if (path === "firings[*].start_s" && dist.jitter) d.jitterS = String(dist.jitter.sigma_s);
+    else if (path === "attitude.rate_rad_s" && dist.normal?.sigma !== undefined) d.rateSigma = String(dist.normal.sigma);
+    else if (path === "spacecraft.mass_kg" && dist.normal?.sigma_pct !== undefined) d.massPct = String(dist.normal.sigma_pct);
+  }
+  d.thrustWhich = which.join(", ");
+  const grid = Object.entries(((c.dispersions as { grid?: Record<string, number[]> } | undefined)?.grid ?? {}) as Record<string, number[]>)[0];
+  d.gridPath = grid?.[0] ?? "";
+  d.gridValues = grid?.[1]?.join(" ") ?? "";
+  const dispersed = c.dispersions as { samples?: number; seed?: number } | undefined;
+  d.samples = String(c.samples ?? dispersed?.samples ?? DEFAULT_DRAFT.samples);
+  d.seed = String(c.seed ?? dispersed?.seed ?? DEFAULT_DRAFT.seed);
+  return d;
 }
 
 /** which form field a server issue (field `dispersions.vary.thrusters.thrust_N[3]`, `samples`) belongs to */

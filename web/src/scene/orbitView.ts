@@ -7,11 +7,11 @@
 
 import * as THREE from "three";
 import type { Vec3 } from "../model/attitude";
-import { type Conic, R_EARTH, conicFromState, conicPoint, conicPoints } from "../model/orbit";
+import { type Conic, R_EARTH, conicFromState, conicPoints } from "../model/orbit";
 import { gmstAtDeg } from "../model/sidereal";
 import { sunDirectionAt } from "../model/sun";
-import { type Series, col, stateAt } from "../model/timeseries";
-import { attachControls, disposeTree, FrameScheduler, label, makeRenderer, triad } from "./common";
+import { type Series, col, locate, stateAt } from "../model/timeseries";
+import { attachControls, disposeTree, FrameScheduler, makeRenderer, sizeLabels, triad } from "./common";
 import { loadEarthImage } from "./earthImage";
 
 /** the words of the orbit labels, from the page (in its language) */
@@ -24,16 +24,28 @@ export class OrbitView {
   private content = new THREE.Group();
   private series: Series | null = null;
   private exaggeration = 1;
+  private dot: THREE.Mesh | null = null;
+  /** the instant on show (s after the epoch) */
+  private time = 0;
   /** the Earth, its poles on ECI z and Greenwich at +x before it is turned by GMST */
   private earth = new THREE.Group();
   private epoch = "2026-01-01T00:00:00Z";
   private labeler: OrbitLabeler = () => "";
   /** the Sun, far along its direction; the night side keeps a little light to stay readable */
   private sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  private readonly frames = new FrameScheduler(() => this.renderer?.render(this.scene, this.camera));
+  private readonly frames = new FrameScheduler(() => {
+    sizeLabels(this.scene, this.camera, this.host.clientHeight);
+    this.renderer?.render(this.scene, this.camera);
+  });
+  /** the orbits' names and heights, under the view: text in a 3D scene lies on the Earth or is
+   * cut at the canvas's edge on a phone (issue 17, item 14) */
+  readonly legend = document.createElement("ul");
 
   constructor(private host: HTMLElement) {
     this.renderer = makeRenderer(host);
+    this.legend.className = "orbit-legend";
+    this.legend.id = "orbit-legend";
+    host.after(this.legend);
     this.scene.background = new THREE.Color(0x05070d);
     this.camera.up.set(0, 0, 1);
     this.camera.position.set(2.2, -3.2, 2.4);
@@ -85,6 +97,8 @@ export class OrbitView {
 
   /** turn the Earth to the instant `t_s` after the epoch */
   setTime(t_s: number): void {
+    this.time = t_s;
+    this.placeSatellite();
     const deg = gmstAtDeg(this.epoch, t_s);
     this.earth.rotation.z = (deg * Math.PI) / 180;
     this.host.dataset.earthRotationDeg = String(deg);
@@ -92,17 +106,24 @@ export class OrbitView {
     this.render();
   }
 
+  /** the satellite at the instant on show, between output rows as the arc is drawn */
+  private placeSatellite(): void {
+    const s = this.series;
+    if (!s || s.rows === 0 || !this.dot) return;
+    const { i, f } = locate(col(s, "t_s"), this.time);
+    const j = Math.min(s.rows - 1, i + 1);
+    const p = ["x_m", "y_m", "z_m"].map((c) => {
+      const y = col(s, c);
+      return (y[i] + f * (y[j] - y[i])) / R_EARTH;
+    });
+    this.dot.position.set(p[0], p[1], p[2]);
+    this.host.dataset.satellite = JSON.stringify(p.map((x) => Number(x.toFixed(6))));
+  }
+
   private placeSun(t_s: number): void {
     const u = sunDirectionAt(this.epoch, t_s);
     this.sun.position.set(u[0] * 50, u[1] * 50, u[2] * 50);
     this.host.dataset.sunDirection = JSON.stringify(u.map((x) => Number(x.toFixed(6))));
-  }
-
-  private orbitLabel(text: string, at: Vec3, color: string): THREE.Sprite {
-    const tag = label(text, color, 0.09);
-    const k = 1.08 / R_EARTH; // just outside the orbit, toward the point
-    tag.position.set(at[0] * k, at[1] * k, at[2] * k);
-    return tag;
   }
 
   private line(points: Vec3[], color: number, width = 1, dashed = false): THREE.Line {
@@ -128,10 +149,16 @@ export class OrbitView {
       const shown: Conic = { ...c1, p: c0.p + k * (c1.p - c0.p), e: Math.max(0, c0.e + k * (c1.e - c0.e)) };
       this.content.add(this.line(conicPoints(c0), 0x9aa4b8, 1, true));
       this.content.add(this.line(conicPoints(shown), 0xff9f43, 2));
-      // each orbit named with its heights, a quarter turn apart so the two never overlap
+      // each orbit named with its heights, in the legend under the view, in the orbit's colour
       const texts = [this.labeler("initial", c0), this.labeler("final", c1)];
-      this.content.add(this.orbitLabel(texts[0], conicPoint(c0, Math.PI / 2), "#c9cdd6"));
-      this.content.add(this.orbitLabel(texts[1], conicPoint(shown, -Math.PI / 2), "#ffb86b"));
+      this.legend.replaceChildren(
+        ...texts.map((text, k) => {
+          const li = document.createElement("li");
+          li.className = k ? "final" : "initial";
+          li.textContent = text;
+          return li;
+        }),
+      );
       this.host.dataset.orbitLabels = JSON.stringify(texts);
       const x = col(s, "x_m");
       const y = col(s, "y_m");
@@ -141,10 +168,12 @@ export class OrbitView {
       for (let i = 0; i < s.rows; i += stride) arc.push([x[i], y[i], z[i]]);
       arc.push([x[s.rows - 1], y[s.rows - 1], z[s.rows - 1]]);
       this.content.add(this.line(arc, 0xffffff, 3));
-      const dot = new THREE.Mesh(new THREE.SphereGeometry(0.03, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
-      dot.position.set(last.r[0] / R_EARTH, last.r[1] / R_EARTH, last.r[2] / R_EARTH);
-      this.content.add(dot);
-    }
+      // the satellite, at the time on show (the slider and Play move it)
+      this.dot = new THREE.Mesh(new THREE.SphereGeometry(0.03, 12, 8), new THREE.MeshBasicMaterial({ color: 0xffffff }));
+      this.content.add(this.dot);
+      this.placeSatellite();
+    } else this.dot = null;
+    if (!s || s.rows === 0) this.legend.replaceChildren();
     this.host.dataset.exaggeration = String(this.exaggeration);
     this.render();
   }

@@ -41,6 +41,9 @@ export class RunPage implements Page {
     const results = new ResultsPanel();
     this.store.on(["loaded", "lang"], (s) => {
       const run = s.loaded;
+      // a plot's file is named after the run on show (plots/plots.ts, exportFileName)
+      if (run) this.el.dataset.exportName = String(run.summary.name ?? run.id);
+      else delete this.el.dataset.exportName;
       if (!run) return results.clear();
       const id = run.id;
       results.show(run.summary, col(run.series, "a_m")[0], {
@@ -50,6 +53,20 @@ export class RunPage implements Page {
         report: api.downloadUrl(id, "report"),
         exports: exportUrls(id),
       });
+    });
+    // results of a run the form has since moved away from are marked out of date
+    let shownScenario: string | null = null;
+    const scenarioNow = () => {
+      const sc = { ...(this.form.built().scenario as Record<string, unknown>) };
+      delete sc.name; // a name is no change of the run
+      return JSON.stringify(sc);
+    };
+    this.store.on(["loaded"], (s) => {
+      shownScenario = s.loaded ? scenarioNow() : null;
+      results.setStale(false);
+    });
+    this.store.on(["formRev", "control"], () => {
+      if (shownScenario !== null) results.setStale(scenarioNow() !== shownScenario);
     });
     const pair = new PairPanel(this.store, this.form);
     const history = new HistoryTab(this.store, this.form, (run) => {
@@ -111,6 +128,8 @@ export class RunPage implements Page {
       plotlyReady: () => this.store.get().plotlyReady,
       /** the scenario Simulate would send now */
       scenario: () => this.form.built().scenario,
+      /** load a scenario into the form, as a file or a link does */
+      load: (scenario: Scenario) => this.form.load(scenario),
       lang: () => lang(),
     };
   }
