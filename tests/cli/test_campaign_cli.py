@@ -69,7 +69,7 @@ def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
         ({"vary": {"spacecraft.mass_kg": {"uniform": {"low": -2, "high": -1}}}}, [], "every sample checked is an invalid scenario"),
         ({}, ["--samples", "0"], "--samples: must be at least 1"),
         ({}, ["--seed", "-1"], "--seed: must be at least 0"),
-        ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be an address such as tcp://HOST:PORT"),
+        ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be a dask scheduler's address such as tcp://HOST:PORT"),
         ({}, ["--resume"], "holds no campaign to resume"),
         ({}, ["--series", "3,x"], "--series: must be 'worst' or sample indices"),
         ({}, ["--series", "48"], "--series: sample 48 does not exist"),

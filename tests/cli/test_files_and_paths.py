@@ -102,3 +102,4 @@ def test_lifetime_rows_every_zero_hours_is_a_message(files):
 def test_a_scheduler_that_is_no_dask_address_is_a_message(files, address):
     r = impulso_cli("mc", "thesis.yaml", "--dispersions", "d.yaml", "--out", "mc", "--scheduler", address, cwd=files)
     one_error_line(r, 2, "--scheduler")
+

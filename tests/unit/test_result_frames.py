@@ -67,7 +67,7 @@ def test_plot_draws_the_columns_of_its_panel(preset_result, kind, panels):
     y = axes[0].lines[0].get_ydata()
     first = {"rates": np.degrees(res["wx_rad_s"]), "angles": res["roll_deg"], "orbit": res["radius_m"] - res["radius_m"][0]}[kind]
     np.testing.assert_array_equal(y, first)
-    assert any(p.get_label() == "firing" for p in axes[0].patches)  # the pulse shaded
+    assert any(c.get_label() == "firing" for c in axes[0].collections)  # the pulse shaded
 
 
 def test_plot_control_needs_a_controlled_run(preset_result):
