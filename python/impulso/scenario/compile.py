@@ -294,5 +294,6 @@ def _law(c) -> str | dict:
             "rate_weight": m.rate_weight_s2_per_rad2,
             "propellant_weight": m.propellant_weight_per_g * 1e3,  # per kg
             "terminal_weight": m.terminal_weight,
+            "max_rate": None if m.max_rate_deg_s is None else math.radians(m.max_rate_deg_s),
         }
     }

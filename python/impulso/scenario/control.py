@@ -222,6 +222,10 @@ class Mpc(Strict):
     terminal_weight: Annotated[float, Field(ge=0.0, le=1e6, allow_inf_nan=False)] = Field(
         1.0, description="Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost."
     )
+    max_rate_deg_s: Annotated[float, Field(gt=0.0, le=600.0, allow_inf_nan=False)] | None = Field(
+        None, description="The most body rate the plan may reach, deg/s (its magnitude; null: no limit). A rate "
+        "above it is brought down as fast as the valves can."
+    )
 
 
 class Control(Strict):

@@ -478,9 +478,13 @@ impl Controller {
                         }
                     })
                     .collect();
-                let shape = mpc::Gains {
-                    natural_frequency: spec.natural_frequency,
-                    damping: spec.damping,
+                // The terminal cost is the PD loop's: explicit gains give each axis its own.
+                let shape = match (spec.kp, spec.kd) {
+                    (Some(kp), Some(kd)) => {
+                        let d = inertia_b.diagonal();
+                        mpc::Gains::explicit(kp, kd, [d.x, d.y, d.z])
+                    }
+                    _ => mpc::Gains::uniform(spec.natural_frequency, spec.damping),
                 };
                 Some(Mpc::new(
                     m,

@@ -1,28 +1,41 @@
 //! Model predictive control (`law: mpc`): each control period, the valve duties of the next
 //! `horizon` periods that minimise the predicted attitude and rate errors plus the propellant,
-//! within the valves' bounds; the first period's duties are applied (through the modulator) and
-//! the rest discarded (docs/control.md, "Model predictive control").
+//! within the valves' bounds and (when one is set) a limit on the body rate; the first period's
+//! duties are applied (through the modulator) and the rest discarded (docs/control.md, "Model
+//! predictive control").
 //!
-//! The state is the error to the mode's goal, `x = (θ, δω)` (law.rs), linearised per period
-//! about the present state: `θ̇ = δω`, `δω̇ = J⁻¹ Σ uᵢ τᵢ + a_d`, with `a_d = −J⁻¹ (ω × Jω) + ω × ω_t`
-//! (the gyroscopic term and the turn of the target's rate in body axes, held over the horizon)
-//! and the steps of the target's rate (a slew's reference stopping) as known inputs. With the
-//! torque held over a period `T` (zero-order hold) the double integrator is discretised exactly:
+//! The state is the error to the mode's goal, `x = (θ, δω)`: the rotation vector of the body
+//! relative to the target (its exact angle, so that a large step is not foreshortened) and the
+//! rate error of law.rs, linearised per period about the present state: `θ̇ = δω`,
+//! `δω̇ = J⁻¹ Σ uᵢ τᵢ + a_d`, with `a_d = −J⁻¹ (ω × Jω) + ω × ω_t` (the gyroscopic term and the
+//! turn of the target's rate in body axes, held over the horizon) and the steps of the target's
+//! rate (a slew's reference stopping) as known inputs. With the torque held over a period `T`
+//! (zero-order hold) the double integrator is discretised exactly:
 //!
 //! ```text
 //! θₖ₊₁  = θₖ + T δωₖ + T²/2 (J⁻¹ G uₖ + a_d)
 //! δωₖ₊₁ = δωₖ + T (J⁻¹ G uₖ + a_d) − Δω_t,k
 //! ```
-//! One quadratic programme (Clarabel) over `z = (uₖ, g⁺ₖ, g⁻ₖ, xₖ₊₁)ₖ`:
+//! One second-order cone programme (Clarabel) over `z = (uₖ, g⁺ₖ, g⁻ₖ, xₖ₊₁, σₖ)ₖ`:
 //!
 //! ```text
-//! minimise  Σₖ₌₁ᴺ (qθ |θₖ|² + qω |δωₖ|²) + x_Nᵀ P_N x_N  +  Σₖ c_p T Σᵢ ṁᵢ uᵢₖ  +  c_F Σₖ (g⁺ₖ + g⁻ₖ)
-//! subject to the dynamics above,  Σᵢ uᵢₖ Fᵢ + g⁺ₖ − g⁻ₖ = 0,  0 ≤ uₖ ≤ 1,  g ≥ 0
+//! minimise  Σₖ₌₁ᴺ (qθ |θₖ|² + qω |δωₖ|²) + x_Nᵀ P_N x_N + Σₖ c_p T Σᵢ ṁᵢ uᵢₖ + c_F Σₖ (g⁺ₖ + g⁻ₖ) + c_σ Σₖ σₖ
+//! subject to the dynamics above,  Σᵢ uᵢₖ Fᵢ + g⁺ₖ − g⁻ₖ = 0,  0 ≤ uₖ ≤ 1,  g ≥ 0,
+//!            |ω_t,k+1 + δωₖ₊₁| ≤ ω_max + σₖ,  σₖ ≥ 0          (only with a rate limit)
 //! ```
 //! The terminal cost `P_N` is what finishing from `x_N` under the PD law of the same gains
 //! would cost (per axis, the Lyapunov solution of `θ̈ + 2ζωn θ̇ + ωn² θ = 0`), times
 //! `terminal_weight`: a short horizon then still values a rate that closes the error. The net
 //! force costs as in the allocation: a unit of the strongest thruster's force as two of its pulses.
+//! The rate limit is an exact penalty: `c_σ` exceeds what any unit of excess rate could save in
+//! error or propellant, so the limit holds whenever the valves can hold it, and a rate above it
+//! (a detumble from faster) is brought down as fast as they can instead of making the
+//! programme infeasible.
+//!
+//! When the present state makes every duty's marginal cost non-negative at zero duties (the
+//! propellant a pulse costs at least what the error it removes is worth, over the whole horizon,
+//! and the coast stays within the rate limit) zero is the programme's optimum: that is checked
+//! first, by one backward pass, and the solver is not called (a hold inside its dead band).
 //!
 //! The matrices' sparsity is fixed when the controller is built; a period updates `b` (the
 //! initial error and the known inputs), `A`'s input block when the inertia changes (propellant
@@ -32,22 +45,43 @@ use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
 use super::allocation::FORCE_WEIGHT;
 use super::law::{error_state, Goal};
-
-/// The PD loop's shape whose cost-to-go closes the horizon.
-#[derive(Debug, Clone, Copy)]
-pub struct Gains {
-    pub natural_frequency: f64,
-    pub damping: f64,
-}
 use super::ActiveMode;
 use crate::error::{Error, Result};
 
 pub const MAX_HORIZON: usize = 200;
+
+/// The PD loop's shape per body axis, whose cost-to-go closes the horizon: the bandwidth form's
+/// ωn and ζ on every axis, or those of explicit gains, `√(Kp/I)` and `Kd / (2√(Kp I))`.
+#[derive(Debug, Clone, Copy)]
+pub struct Gains {
+    pub natural_frequency: [f64; 3],
+    pub damping: [f64; 3],
+}
+
+impl Gains {
+    /// The same loop on every axis.
+    pub fn uniform(natural_frequency: f64, damping: f64) -> Self {
+        Gains {
+            natural_frequency: [natural_frequency; 3],
+            damping: [damping; 3],
+        }
+    }
+
+    /// Explicit gains per body axis on the principal moments `inertia_diagonal`.
+    pub fn explicit(kp: [f64; 3], kd: [f64; 3], inertia_diagonal: [f64; 3]) -> Self {
+        let mut g = Gains::uniform(0.0, 0.0);
+        for s in 0..3 {
+            g.natural_frequency[s] = (kp[s] / inertia_diagonal[s]).sqrt();
+            g.damping[s] = kd[s] / (2.0 * (kp[s] * inertia_diagonal[s]).sqrt());
+        }
+        g
+    }
+}
 
 /// The attitude law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -72,6 +106,9 @@ pub struct MpcSpec {
     pub propellant_weight: f64,
     /// Multiplier of the terminal cost (the PD law's cost to go).
     pub terminal_weight: f64,
+    /// The most body rate (its magnitude, rad/s) the plan may reach; None: no limit.
+    #[serde(default)]
+    pub max_rate: Option<f64>,
 }
 
 /// The scenario's defaults (python/impulso/scenario/control.py): a gram of propellant weighs as
@@ -84,6 +121,7 @@ impl Default for MpcSpec {
             rate_weight: 0.0,
             propellant_weight: 1e3,
             terminal_weight: 1.0,
+            max_rate: None,
         }
     }
 }
@@ -114,6 +152,11 @@ impl MpcSpec {
                 ));
             }
         }
+        if let Some(w) = self.max_rate {
+            if !(w.is_finite() && w > 0.0) {
+                return Err(Error::invalid("control.mpc.max_rate", "must be positive"));
+            }
+        }
         Ok(())
     }
 }
@@ -121,14 +164,30 @@ impl MpcSpec {
 /// Per axis, `[p_θθ, p_θω, p_ωω]` of the cost to go `∫ (a θ² + b θ̇²) dt` of
 /// `θ̈ + 2ζωn θ̇ + ωn² θ = 0` from `(θ, θ̇)`: the solution of `Aᵀ P + P A = −diag(a, b)`. With no
 /// attitude target (`a = 0`, rate damping `θ̈ = −2ζωn θ̇`) only `b / (4ζωn)` remains.
-fn cost_to_go(a: f64, b: f64, gains: &Gains, attitude: bool) -> [f64; 3] {
-    let (w, z) = (gains.natural_frequency, gains.damping);
+fn cost_to_go(a: f64, b: f64, w: f64, z: f64, attitude: bool) -> [f64; 3] {
     if !attitude {
         return [0.0, 0.0, b / (4.0 * z * w)];
     }
     let p12 = a / (2.0 * w * w);
     let p22 = (b + 2.0 * p12) / (4.0 * z * w);
     [w * w * p22 + 2.0 * z * w * p12, p12, p22]
+}
+
+/// The error to the goal for the model: the rotation vector of the body relative to the target
+/// (the short way round; its length is the angle) and the rate error of law.rs.
+pub fn model_error(
+    goal: &Goal,
+    q_eci_from_b: &UnitQuaternion<f64>,
+    omega_b: &Vector3<f64>,
+) -> (Vector3<f64>, Vector3<f64>) {
+    let (_, d_omega) = error_state(goal, q_eci_from_b, omega_b);
+    let theta = match goal {
+        Goal::Detumble => Vector3::zeros(),
+        Goal::Hold {
+            q_eci_from_target, ..
+        } => (q_eci_from_target.inverse() * q_eci_from_b).scaled_axis(),
+    };
+    (theta, d_omega)
 }
 
 pub struct Mpc {
@@ -138,6 +197,8 @@ pub struct Mpc {
     spec: MpcSpec,
     gains: Gains,
     torques_b: Vec<Vector3<f64>>,
+    /// Each thruster's cost of a full period's duty (propellant weight × flow × T), unscaled.
+    duty_cost: Vec<f64>,
     solver: DefaultSolver<f64>,
     b: Vec<f64>,
     /// Where `A`'s input block sits in its values, and the values to write.
@@ -147,13 +208,26 @@ pub struct Mpc {
     p_idx: Vec<usize>,
     p_val: Vec<f64>,
     inertia_b: Matrix3<f64>,
+    /// `J⁻¹ τᵢ` for the inertia above, rad/s².
+    accel_b: Vec<Vector3<f64>>,
     attitude: bool,
+    /// Per axis: the stage weights on θ and δω, and the terminal cost (cost_to_go × weight).
+    stage: [[f64; 2]; 3],
+    terminal: [[f64; 3]; 3],
     /// The objective's scale: the cost of the strongest thruster's full-period pulse.
     scale: f64,
+    /// The target's rate in present body axes at the start of each period of the horizon.
+    target_b: Vec<Vector3<f64>>,
+    /// The free (zero-duty) prediction, (θ, δω) at the start of each period (index 0 unused).
+    free: Vec<[Vector3<f64>; 2]>,
     /// Duties of the first period of the last solve.
     pub duty: Vec<f64>,
     /// Periods it could not solve (the PD law answered them).
     pub fallbacks: u64,
+    /// Periods the programme was solved, and periods where zero duties were shown optimal
+    /// without it.
+    pub solves: u64,
+    pub skipped: u64,
 }
 
 /// The block of variables of one period: duties, net force slacks g⁺ g⁻, the state at its end.
@@ -178,11 +252,24 @@ impl Mpc {
         if n == 0 {
             return Err(Error::invalid("control", "needs thrusters to allocate"));
         }
+        for s in 0..3 {
+            let (w, z) = (gains.natural_frequency[s], gains.damping[s]);
+            if !(w.is_finite() && w > 0.0 && z.is_finite() && z > 0.0) {
+                return Err(Error::invalid(
+                    "control.natural_frequency",
+                    format!("and damping about body axis {s} must be positive"),
+                ));
+            }
+        }
+        let limited = spec.max_rate.is_some();
+        let lim = usize::from(limited);
         let nb = block(n);
         let nv = h * nb;
         let eq_rows = 9 * h;
         let ineq_per = 2 * n + 6;
-        let rows = eq_rows + h * ineq_per;
+        let soc_rows = 4 * h * lim;
+        let soc0 = eq_rows + h * ineq_per;
+        let rows = soc0 + soc_rows;
         let force_scale = forces_b
             .iter()
             .map(|f| f.amax())
@@ -227,6 +314,10 @@ impl Mpc {
                         c.push((next + s - 3, -t, None));
                     }
                 }
+                // The cone's rate: s₁..₃ = ω_t + δω.
+                if limited && s >= 3 {
+                    c.push((soc0 + 4 * k + 1 + s - 3, -1.0, None));
+                }
             }
         }
         let mut colptr = vec![0usize];
@@ -251,7 +342,7 @@ impl Mpc {
         let mut p_idx = Vec::new();
         for k in 0..h {
             for j in 0..nb {
-                if j >= n + 6 {
+                if (n + 6..n + 12).contains(&j) {
                     let s = j - n - 6;
                     if k + 1 == h && s >= 3 {
                         p_idx.push(p_vals.len());
@@ -267,21 +358,28 @@ impl Mpc {
         }
         let p = CscMatrix::new(nv, nv, p_colptr, p_rows, p_vals);
 
+        let duty_cost: Vec<f64> = flow.iter().map(|f| spec.propellant_weight * t * f).collect();
         let mut q = vec![0.0; nv];
         for k in 0..h {
             for i in 0..n {
-                q[k * nb + i] = spec.propellant_weight * t * flow[i] / scale;
+                q[k * nb + i] = duty_cost[i] / scale;
             }
             q[k * nb + n..k * nb + n + 6].fill(FORCE_WEIGHT * pulse / scale);
         }
         let mut b = vec![0.0; rows];
         for k in 0..h {
             b[eq_rows + k * ineq_per..eq_rows + k * ineq_per + n].fill(1.0);
+            if let Some(w) = spec.max_rate {
+                b[soc0 + 4 * k] = w;
+            }
         }
-        let cones = [
+        let mut cones = vec![
             SupportedConeT::ZeroConeT(eq_rows),
             SupportedConeT::NonnegativeConeT(h * ineq_per),
         ];
+        if limited {
+            cones.extend(std::iter::repeat_n(SupportedConeT::SecondOrderConeT(4), h));
+        }
         let settings = DefaultSettingsBuilder::default()
             .verbose(false)
             .presolve_enable(false)
@@ -302,6 +400,7 @@ impl Mpc {
             spec: *spec,
             gains: *gains,
             torques_b: torques_b.to_vec(),
+            duty_cost,
             solver,
             b,
             a_val: vec![0.0; a_idx.len()],
@@ -309,10 +408,17 @@ impl Mpc {
             p_val: vec![0.0; p_idx.len()],
             p_idx,
             inertia_b: Matrix3::zeros(),
+            accel_b: vec![Vector3::zeros(); n],
             attitude: false,
+            stage: [[0.0; 2]; 3],
+            terminal: [[0.0; 3]; 3],
             scale,
+            target_b: vec![Vector3::zeros(); h + 1],
+            free: vec![[Vector3::zeros(); 2]; h + 1],
             duty: vec![0.0; n],
             fallbacks: 0,
+            solves: 0,
+            skipped: 0,
         };
         mpc.set_inertia(inertia_b)?;
         mpc.set_weights(true)?;
@@ -325,9 +431,12 @@ impl Mpc {
             .try_inverse()
             .ok_or_else(|| Error::invalid("inertia_b", "must be invertible"))?;
         let t = self.period;
+        for (acc, tau) in self.accel_b.iter_mut().zip(&self.torques_b) {
+            *acc = inv * tau;
+        }
         for k in 0..self.horizon {
             for i in 0..self.n {
-                let acc = inv * self.torques_b[i];
+                let acc = self.accel_b[i];
                 for s in 0..3 {
                     self.a_val[(k * self.n + i) * 6 + s] = -0.5 * t * t * acc[s];
                     self.a_val[(k * self.n + i) * 6 + 3 + s] = -t * acc[s];
@@ -341,31 +450,37 @@ impl Mpc {
         Ok(())
     }
 
-    /// Writes `P` for a mode with (`attitude`) or without an attitude target. Without one the
-    /// attitude weight moves to the rate, as the error `θ ≈ δω/ωn` it would have under the PD
-    /// law. Clarabel minimises ½ zᵀPz: the entries are twice the weights.
+    /// Writes `P` for a mode with (`attitude`) or without an attitude target. Without a target the attitude weight moves to the rate, as the error
+    /// `θ ≈ δω/ωn` it would have under the PD law. Clarabel minimises ½ zᵀPz: the entries are
+    /// twice the weights.
     fn set_weights(&mut self, attitude: bool) -> Result<()> {
-        let (qa, qr) = if attitude {
-            (self.spec.attitude_weight, self.spec.rate_weight)
-        } else {
-            (
-                0.0,
-                self.spec.rate_weight
-                    + self.spec.attitude_weight / self.gains.natural_frequency.powi(2),
-            )
-        };
-        let [p11, p12, p22] = cost_to_go(qa / self.period, qr / self.period, &self.gains, attitude);
-        let tw = self.spec.terminal_weight;
+        let (t, tw) = (self.period, self.spec.terminal_weight);
+        for s in 0..3 {
+            let (w, z) = (self.gains.natural_frequency[s], self.gains.damping[s]);
+            let (qa, qr) = if attitude {
+                (self.spec.attitude_weight, self.spec.rate_weight)
+            } else {
+                (0.0, self.spec.rate_weight + self.spec.attitude_weight / (w * w))
+            };
+            self.stage[s] = [qa, qr];
+            let p = cost_to_go(qa / t, qr / t, w, z, attitude);
+            self.terminal[s] = [tw * p[0], tw * p[1], tw * p[2]];
+        }
         let mut m = 0;
         for k in 0..self.horizon {
+            let last = k + 1 == self.horizon;
             for s in 0..6 {
-                let last = k + 1 == self.horizon;
+                let axis = s % 3;
                 if last && s >= 3 {
-                    self.p_val[m] = 2.0 * tw * p12 / self.scale;
+                    self.p_val[m] = 2.0 * self.terminal[axis][1] / self.scale;
                     m += 1;
                 }
-                let (stage, terminal) = if s < 3 { (qa, p11) } else { (qr, p22) };
-                self.p_val[m] = 2.0 * (stage + if last { tw * terminal } else { 0.0 }) / self.scale;
+                let (stage, terminal) = if s < 3 {
+                    (self.stage[axis][0], self.terminal[axis][0])
+                } else {
+                    (self.stage[axis][1], self.terminal[axis][2])
+                };
+                self.p_val[m] = 2.0 * (stage + if last { terminal } else { 0.0 }) / self.scale;
                 m += 1;
             }
         }
@@ -376,10 +491,62 @@ impl Mpc {
         Ok(())
     }
 
-    /// Duties for the next period from the error `theta`, `d_omega` (law.rs; `attitude` false
-    /// when the mode has no attitude target), the disturbance acceleration `accel_b` held over
-    /// the horizon, `first_b` an acceleration in the first period only (body axes, rad/s²), and
-    /// `rate_step_b(k)`, the target rate's change (body axes) at the end of period k.
+    /// The coast (zero duties) from the initial error and the known inputs already written in
+    /// `self.b`'s dynamics rows: x₁ = b₀ (which holds Φ x₀), x_{k+1} = Φ x_k + b_k.
+    fn coast(&mut self) {
+        let t = self.period;
+        for k in 0..self.horizon {
+            let [th, om] = if k == 0 {
+                [Vector3::zeros(); 2]
+            } else {
+                let [th, om] = self.free[k];
+                [th + t * om, om]
+            };
+            let bk = |o: usize| {
+                Vector3::new(self.b[9 * k + o], self.b[9 * k + o + 1], self.b[9 * k + o + 2])
+            };
+            self.free[k + 1] = [th + bk(0), om + bk(3)];
+        }
+    }
+
+    /// Whether zero duties are the programme's optimum along the coast: every duty's propellant
+    /// cost is at least the error cost it would remove (the gradient of the state cost at zero
+    /// duties, by one backward pass, is no more negative than the duty's cost). The cost is
+    /// convex, its other term (the net force) is zero at zero duties and never negative, and
+    /// zero duties meet the rate limit (its bound is never below the coast): nothing can do
+    /// better.
+    fn zero_is_optimal(&self) -> bool {
+        let (h, t) = (self.horizon, self.period);
+        // μ_k = dcost/dx_k from the end back: μ_k = ∇c_k(x_k) + Φᵀ μ_{k+1}, Φᵀ μ = (μθ, T μθ + μω);
+        // the duties of period k−1 act through x_k, ∂cost/∂uᵢ = Bᵢᵀ μ_k, Bᵢ = (T²/2, T) J⁻¹τᵢ.
+        let (mut mu_th, mut mu_om) = (Vector3::zeros(), Vector3::zeros());
+        for k in (1..=h).rev() {
+            let [th, om] = self.free[k];
+            for s in 0..3 {
+                let [qa, qr] = self.stage[s];
+                let (mut g_th, mut g_om) = (2.0 * qa * th[s], 2.0 * qr * om[s]);
+                if k == h {
+                    let [p11, p12, p22] = self.terminal[s];
+                    g_th += 2.0 * (p11 * th[s] + p12 * om[s]);
+                    g_om += 2.0 * (p12 * th[s] + p22 * om[s]);
+                }
+                let next_th = mu_th[s];
+                mu_th[s] = g_th + next_th;
+                mu_om[s] = g_om + t * next_th + mu_om[s];
+            }
+            for (acc, &c) in self.accel_b.iter().zip(&self.duty_cost) {
+                if c + 0.5 * t * t * acc.dot(&mu_th) + t * acc.dot(&mu_om) < 0.0 {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// Duties for the next period from the error `theta`, `d_omega` (`attitude` false when the
+    /// mode has no attitude target), the disturbance acceleration `accel_b` held over the
+    /// horizon, `first_b` an acceleration in the first period only (body axes, rad/s²), and the
+    /// target's rate in body axes at the start of each period, `target_b(k)` for k = 0..=horizon.
     #[allow(clippy::too_many_arguments)]
     pub fn solve(
         &mut self,
@@ -389,7 +556,7 @@ impl Mpc {
         accel_b: &Vector3<f64>,
         first_b: &Vector3<f64>,
         inertia_b: &Matrix3<f64>,
-        rate_step_b: impl Fn(usize) -> Vector3<f64>,
+        target_b: impl Fn(usize) -> Vector3<f64>,
     ) -> Result<&[f64]> {
         if *inertia_b != self.inertia_b {
             self.set_inertia(inertia_b)?;
@@ -398,8 +565,11 @@ impl Mpc {
             self.set_weights(attitude)?;
         }
         let t = self.period;
+        for k in 0..=self.horizon {
+            self.target_b[k] = target_b(k);
+        }
         for k in 0..self.horizon {
-            let step = rate_step_b(k);
+            let step = self.target_b[k + 1] - self.target_b[k];
             for s in 0..3 {
                 let (mut th, mut om) = (0.5 * t * t * accel_b[s], t * accel_b[s] - step[s]);
                 if k == 0 {
@@ -410,6 +580,25 @@ impl Mpc {
                 self.b[9 * k + 3 + s] = om;
             }
         }
+        self.coast();
+        if let Some(limit) = self.spec.max_rate {
+            // |ω_t + δω| ≤ the limit, or what the coast reaches if that is more: the plan never
+            // turns faster than both (and zero duties always meet it).
+            let soc0 = self.b.len() - 4 * self.horizon;
+            for k in 0..self.horizon {
+                let rate = self.target_b[k + 1] + self.free[k + 1][1];
+                self.b[soc0 + 4 * k] = limit.max(rate.norm());
+                for s in 0..3 {
+                    self.b[soc0 + 4 * k + 1 + s] = self.target_b[k + 1][s];
+                }
+            }
+        }
+        if self.zero_is_optimal() {
+            self.skipped += 1;
+            self.duty.fill(0.0);
+            return Ok(&self.duty);
+        }
+        self.solves += 1;
         self.solver
             .update_b(&self.b)
             .map_err(|e| Error::IntegrationFailed {
@@ -417,6 +606,7 @@ impl Mpc {
                 reason: format!("mpc update: {e}"),
             })?;
         self.solver.solve();
+        if std::env::var("MPC_DEBUG").is_ok() { eprintln!("status {:?} iters {} obj {}", self.solver.solution.status, self.solver.solution.iterations, self.solver.solution.obj_val); }
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => {
@@ -450,13 +640,13 @@ impl Mpc {
         t: f64,
         r: &Vector3<f64>,
         v: &Vector3<f64>,
-        q_eci_from_b: &nalgebra::UnitQuaternion<f64>,
+        q_eci_from_b: &UnitQuaternion<f64>,
         omega_b: &Vector3<f64>,
         inertia_b: &Matrix3<f64>,
         owed: &[f64],
         duty: &mut [f64],
     ) -> Option<Vector3<f64>> {
-        let (theta, d_omega) = error_state(goal, q_eci_from_b, omega_b);
+        let (theta, d_omega) = model_error(goal, q_eci_from_b, omega_b);
         let attitude = matches!(goal, Goal::Hold { .. });
         // The target's rate in body axes at the start of period k (from the present attitude).
         let period = self.period;
@@ -478,13 +668,7 @@ impl Mpc {
                 .zip(owed)
                 .fold(Vector3::zeros(), |s, (tau, &o)| s + (o / self.period) * tau);
         match self.solve(
-            &theta,
-            &d_omega,
-            attitude,
-            &accel_b,
-            &owed_b,
-            inertia_b,
-            |k| target_b(k + 1) - target_b(k),
+            &theta, &d_omega, attitude, &accel_b, &owed_b, inertia_b, target_b,
         ) {
             Ok(u) => {
                 duty.copy_from_slice(u);

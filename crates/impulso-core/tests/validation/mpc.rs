@@ -175,10 +175,7 @@ fn cube8_mpc(spec: &MpcSpec) -> (Mpc, Vec<Thruster>, Matrix3<f64>) {
     let forces: Vec<_> = ts.iter().map(|t| t.force_b).collect();
     let flow: Vec<_> = ts.iter().map(|t| t.mdot).collect();
     let i = Matrix3::from(box_inertia(4.0, SIZE)).transpose();
-    let gains = Gains {
-        natural_frequency: WN,
-        damping: ZETA,
-    };
+    let gains = Gains::uniform(WN, ZETA);
     (
         Mpc::new(spec, &gains, 0.1, &torques, &forces, &flow, &i).unwrap(),
         ts,
@@ -274,4 +271,26 @@ fn mpc_settings_are_checked() {
             .to_string();
         assert!(e.contains(field), "{e}");
     }
+}
+
+#[test]
+fn scratch_status() {
+    let lim: f64 = std::env::var("LIM").unwrap().parse().unwrap();
+    let spec = MpcSpec { max_rate: if lim > 0.0 { Some(lim.to_radians()) } else { None }, ..mpc_spec() };
+    let (mut mpc, _ts, i) = cube8_mpc(&spec);
+    let mut bad = 0;
+    let mut total = 0;
+    for a in 0..30 {
+        for b in 0..30 {
+            let th = -1.6 + 3.2 * a as f64 / 29.0;
+            let w = (-3.0 + 6.0 * b as f64 / 29.0f64).to_radians();
+            for axis in 0..3 {
+                let mut t3 = Vector3::zeros(); t3[axis] = th;
+                let mut w3 = Vector3::new(0.001, -0.002, 0.0005); w3[axis] = w;
+                total += 1;
+                if mpc.solve(&t3, &w3, true, &Vector3::zeros(), &Vector3::zeros(), &i, |_| Vector3::zeros()).is_err() { bad += 1; }
+            }
+        }
+    }
+    eprintln!("bad {bad} of {total}");
 }
