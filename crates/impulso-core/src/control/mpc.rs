@@ -197,8 +197,11 @@ pub struct Mpc {
     spec: MpcSpec,
     gains: Gains,
     torques_b: Vec<Vector3<f64>>,
-    /// Each thruster's cost of a full period's duty (propellant weight × flow × T), unscaled.
+    /// Each thruster's cost of a full period's duty (propellant weight × flow × T), unscaled;
+    /// its force over the strongest component of any, and the cost of a unit of net force.
     duty_cost: Vec<f64>,
+    forces_hat: Vec<Vector3<f64>>,
+    force_cost: f64,
     solver: DefaultSolver<f64>,
     b: Vec<f64>,
     /// Where `A`'s input block sits in its values, and the values to write.
@@ -228,6 +231,8 @@ pub struct Mpc {
     /// without it.
     pub solves: u64,
     pub skipped: u64,
+    /// Whether zero duties shown optimal skip the solver (true; false solves every period).
+    pub shortcut: bool,
 }
 
 /// The block of variables of one period: duties, net force slacks g⁺ g⁻, the state at its end.
@@ -401,6 +406,8 @@ impl Mpc {
             gains: *gains,
             torques_b: torques_b.to_vec(),
             duty_cost,
+            forces_hat: forces_b.iter().map(|f| f / force_scale).collect(),
+            force_cost: FORCE_WEIGHT * pulse,
             solver,
             b,
             a_val: vec![0.0; a_idx.len()],
@@ -419,6 +426,7 @@ impl Mpc {
             fallbacks: 0,
             solves: 0,
             skipped: 0,
+            shortcut: true,
         };
         mpc.set_inertia(inertia_b)?;
         mpc.set_weights(true)?;
@@ -509,12 +517,10 @@ impl Mpc {
         }
     }
 
-    /// Whether zero duties are the programme's optimum along the coast: every duty's propellant
-    /// cost is at least the error cost it would remove (the gradient of the state cost at zero
-    /// duties, by one backward pass, is no more negative than the duty's cost). The cost is
-    /// convex, its other term (the net force) is zero at zero duties and never negative, and
-    /// zero duties meet the rate limit (its bound is never below the coast): nothing can do
-    /// better.
+    /// Whether zero duties are the programme's optimum along the coast: the cost is convex and
+    /// zero duties meet the rate limit (its bound is never below the coast), so they are optimal
+    /// when no period's duties lower the cost at first order (the gradient of the state cost at
+    /// zero duties by one backward pass, the propellant and the net force: `no_descent`).
     fn zero_is_optimal(&self) -> bool {
         let (h, t) = (self.horizon, self.period);
         // μ_k = dcost/dx_k from the end back: μ_k = ∇c_k(x_k) + Φᵀ μ_{k+1}, Φᵀ μ = (μθ, T μθ + μω);
@@ -534,13 +540,59 @@ impl Mpc {
                 mu_th[s] = g_th + next_th;
                 mu_om[s] = g_om + t * next_th + mu_om[s];
             }
-            for (acc, &c) in self.accel_b.iter().zip(&self.duty_cost) {
-                if c + 0.5 * t * t * acc.dot(&mu_th) + t * acc.dot(&mu_om) < 0.0 {
-                    return false;
-                }
+            if !self.no_descent(&mu_th, &mu_om) {
+                return false;
             }
         }
         true
+    }
+
+    /// Whether no duties `d ≥ 0` of one period lower the cost at first order, given `μ` of the
+    /// state they act on: `Σᵢ gᵢ dᵢ + c_F |Σᵢ dᵢ F̂ᵢ|₁ ≥ 0` with `gᵢ` the duty's propellant cost
+    /// plus `Bᵢᵀ μ`. By duality that holds exactly when some `y`, `|y|∞ ≤ c_F`, gives every
+    /// thruster `gᵢ + F̂ᵢ·y ≥ 0` (a pulse's benefit does not pay for it even with the net force
+    /// it leaves priced at up to `c_F`). Thrusters pushing along one body axis bound `y` on that
+    /// axis; `y` is taken nearest zero within the bounds, and checked on the others: a `y` found
+    /// proves zero optimal, none found (with other thrusters) only stops the shortcut.
+    fn no_descent(&self, mu_th: &Vector3<f64>, mu_om: &Vector3<f64>) -> bool {
+        let t = self.period;
+        let gain = |i: usize| {
+            let acc = self.accel_b[i];
+            self.duty_cost[i] + 0.5 * t * t * acc.dot(mu_th) + t * acc.dot(mu_om)
+        };
+        let cf = self.force_cost;
+        let (mut lo, mut hi) = (Vector3::repeat(-cf), Vector3::repeat(cf));
+        // Some(None): no force; Some(Some(s)): along body axis s only; None: more than one.
+        let along = |f: &Vector3<f64>| {
+            let (mut axis, mut count) = (None, 0);
+            for s in 0..3 {
+                if f[s].abs() > 1e-12 {
+                    axis = Some(s);
+                    count += 1;
+                }
+            }
+            (count <= 1).then_some(axis)
+        };
+        for (i, f) in self.forces_hat.iter().enumerate() {
+            let g = gain(i);
+            match along(f) {
+                Some(None) if g < 0.0 => return false,
+                Some(Some(s)) if f[s] > 0.0 => lo[s] = lo[s].max(-g / f[s]),
+                Some(Some(s)) => hi[s] = hi[s].min(g / -f[s]),
+                _ => {}
+            }
+        }
+        let mut y = Vector3::zeros();
+        for s in 0..3 {
+            if lo[s] > hi[s] {
+                return false;
+            }
+            y[s] = 0.0f64.clamp(lo[s], hi[s]);
+        }
+        self.forces_hat
+            .iter()
+            .enumerate()
+            .all(|(i, f)| along(f).is_some() || gain(i) + f.dot(&y) >= 0.0)
     }
 
     /// Duties for the next period from the error `theta`, `d_omega` (`attitude` false when the
@@ -593,7 +645,7 @@ impl Mpc {
                 }
             }
         }
-        if self.zero_is_optimal() {
+        if self.shortcut && self.zero_is_optimal() {
             self.skipped += 1;
             self.duty.fill(0.0);
             return Ok(&self.duty);
@@ -606,7 +658,6 @@ impl Mpc {
                 reason: format!("mpc update: {e}"),
             })?;
         self.solver.solve();
-        if std::env::var("MPC_DEBUG").is_ok() { eprintln!("status {:?} iters {} obj {}", self.solver.solution.status, self.solver.solution.iterations, self.solver.solution.obj_val); }
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => {

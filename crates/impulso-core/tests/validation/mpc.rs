@@ -221,6 +221,51 @@ fn mpc_duties_stay_in_their_bounds_and_push_back() {
     assert!(saturated > 5, "{saturated} saturated");
 }
 
+/// Where the shortcut finds zero duties optimal without the solver, the solver agrees: over
+/// errors and rates around the dead band (and across it), every period it skips is one where
+/// Clarabel's duties are zero to its tolerance; and it does skip (most of the small errors).
+#[test]
+fn zero_duties_are_skipped_only_where_they_are_the_optimum() {
+    for limit in [None, Some(1f64.to_radians())] {
+        let spec = MpcSpec {
+            max_rate: limit,
+            ..mpc_spec()
+        };
+        let (mut fast, _, i) = cube8_mpc(&spec);
+        let (mut slow, _, _) = cube8_mpc(&spec);
+        slow.shortcut = false;
+        let (mut skipped, mut total) = (0, 0);
+        for k in 0..400 {
+            let x = k as f64;
+            let size = 10f64.powf(-4.5 + 2.5 * ((x * 0.618).fract())); // 0.002° to 0.6°
+            let theta = Vector3::new((x * 0.7).sin(), (x * 1.3).cos(), (x * 2.1).sin()).normalize() * size;
+            let rate = 10f64.powf(-6.0 + 2.5 * ((x * 0.414).fract()));
+            let d_omega = Vector3::new((x * 0.9).cos(), (x * 0.5).sin(), (x * 1.7).cos()).normalize() * rate;
+            let target = Vector3::new(0.0, -1.1e-3, 0.0);
+            let accel = Vector3::new(1e-7, -2e-7, 5e-8) * (x * 0.3).sin();
+            let before = fast.skipped;
+            let a = fast
+                .solve(&theta, &d_omega, true, &accel, &Vector3::zeros(), &i, |_| target)
+                .unwrap()
+                .to_vec();
+            let b = slow
+                .solve(&theta, &d_omega, true, &accel, &Vector3::zeros(), &i, |_| target)
+                .unwrap()
+                .to_vec();
+            total += 1;
+            if fast.skipped > before {
+                skipped += 1;
+                assert!(a.iter().all(|&d| d == 0.0));
+                assert!(b.iter().all(|&d| d < 1e-5), "error {theta}, rate {d_omega}: the solver gives {b:?}");
+            } else {
+                assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-4), "{a:?} against {b:?}");
+            }
+        }
+        eprintln!("limit {limit:?}: {skipped} of {total} skipped");
+        assert!(skipped > total / 5, "{skipped} of {total} skipped");
+    }
+}
+
 /// Bad settings are refused by name.
 #[test]
 fn mpc_settings_are_checked() {
@@ -273,24 +318,168 @@ fn mpc_settings_are_checked() {
     }
 }
 
-#[test]
-fn scratch_status() {
-    let lim: f64 = std::env::var("LIM").unwrap().parse().unwrap();
-    let spec = MpcSpec { max_rate: if lim > 0.0 { Some(lim.to_radians()) } else { None }, ..mpc_spec() };
-    let (mut mpc, _ts, i) = cube8_mpc(&spec);
-    let mut bad = 0;
-    let mut total = 0;
-    for a in 0..30 {
-        for b in 0..30 {
-            let th = -1.6 + 3.2 * a as f64 / 29.0;
-            let w = (-3.0 + 6.0 * b as f64 / 29.0f64).to_radians();
-            for axis in 0..3 {
-                let mut t3 = Vector3::zeros(); t3[axis] = th;
-                let mut w3 = Vector3::new(0.001, -0.002, 0.0005); w3[axis] = w;
-                total += 1;
-                if mpc.solve(&t3, &w3, true, &Vector3::zeros(), &Vector3::zeros(), &i, |_| Vector3::zeros()).is_err() { bad += 1; }
-            }
-        }
+/// Basilisk's set-up (docs/control.md, "Beside Basilisk"): its MRP gains K = 8.206e-4 N·m and
+/// P = 4.103e-3 N·m·s as `kp = K/4`, `kd = P` on every axis, point-mass gravity and the gravity
+/// gradient, the 3U above, output every 0.1 s. `modes` from t = 0; the start at the 3-2-1
+/// angles `angles_deg` from LVLH with the body rate `omega_b` (None: at rest in LVLH).
+fn basilisk_case(
+    law: Law,
+    modes: Vec<ModeSpec>,
+    duration: f64,
+    angles_deg: [f64; 3],
+    omega_b: Option<[f64; 3]>,
+) -> impulso_core::spec::Problem {
+    let (k, p_gain) = (8.206e-4, 4.103e-3);
+    let (mut p, _) = slew(law);
+    let n = (MU_EARTH / (R_EARTH + 500e3).powi(3)).sqrt();
+    let [y, pi, r] = angles_deg.map(f64::to_radians);
+    p.q_eci_from_b = q_lvlh(p.r_eci, p.v_eci, y, pi, r);
+    p.omega_b = omega_b.unwrap_or([0.0, -n, 0.0]);
+    p.zonal_degree = 0;
+    p.gravity_gradient = true;
+    p.duration = duration;
+    p.output_step = 0.1;
+    let c = p.control.as_mut().unwrap();
+    c.kp = Some([k / 4.0; 3]);
+    c.kd = Some([p_gain; 3]);
+    c.modes = modes;
+    p
+}
+
+/// The MPC beside PD: its defaults with a 1°/s rate limit (docs/control.md).
+fn limited_mpc() -> Law {
+    Law::Mpc(MpcSpec {
+        max_rate: Some(1f64.to_radians()),
+        ..mpc_spec()
+    })
+}
+
+/// What a run of one of the four cases gives (docs/control.md, "MPC beside PD").
+#[derive(Debug)]
+struct Case {
+    /// The time from which the test holds (error below 0.5°, or |ω| below 0.1°/s), s.
+    settle: f64,
+    /// Propellant by then and over the run, kg.
+    to_settle: f64,
+    total: f64,
+    /// The largest |ω|, rad/s; the RMS attitude error over the run, deg.
+    peak: f64,
+    rms: f64,
+    fallbacks: u64,
+}
+
+/// `error`: the error to the test (deg, or rad/s for the detumble) at each row.
+fn case_figures(out: &Output, error: &[f64], bound: f64) -> Case {
+    let t = &out.table;
+    let ts = col(t, "t_s");
+    let mass = col(t, "mass_kg");
+    let k = error.iter().rposition(|&e| e > bound).map_or(0, |k| k + 1);
+    let (wx, wy, wz) = (col(t, "wx_rad_s"), col(t, "wy_rad_s"), col(t, "wz_rad_s"));
+    let peak = (0..ts.len())
+        .map(|j| (wx[j] * wx[j] + wy[j] * wy[j] + wz[j] * wz[j]).sqrt())
+        .fold(0.0, f64::max);
+    let err = col(t, "attitude_error_deg");
+    let rms = (err.iter().map(|e| e * e).sum::<f64>() / err.len() as f64).sqrt();
+    Case {
+        settle: if k < ts.len() { ts[k] } else { f64::NAN },
+        to_settle: mass[0] - mass[k.min(ts.len() - 1)],
+        total: out.propellant,
+        peak,
+        rms,
+        fallbacks: out.control.as_ref().unwrap().fallbacks,
     }
-    eprintln!("bad {bad} of {total}");
+}
+
+/// The principal angle from the body to yaw 90° in LVLH at each row, deg (from the 3-2-1
+/// angles: the rotation between them).
+fn off_yaw_90(out: &Output) -> Vec<f64> {
+    let t = &out.table;
+    let (roll, pitch, yaw) = (col(t, "roll_deg"), col(t, "pitch_deg"), col(t, "yaw_deg"));
+    let target = attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0);
+    (0..roll.len())
+        .map(|k| {
+            let body = attitude::dcm_from_euler321(
+                yaw[k].to_radians(),
+                pitch[k].to_radians(),
+                roll[k].to_radians(),
+            );
+            let c = ((body * target.transpose()).trace() - 1.0) / 2.0;
+            c.clamp(-1.0, 1.0).acos().to_degrees()
+        })
+        .collect()
+}
+
+/// The rate change of one minimum pulse (10 ms) of the z couple (1+5 or 2+6: two 10 mN thrusters
+/// 0.05 m off the axis) on the 3U, rad/s: the modulator's quantum, by which a rate can pass
+/// the limit the plan keeps.
+fn z_pulse() -> f64 {
+    let i = box_inertia(4.0, SIZE);
+    2.0 * 0.01 * 0.05 * 0.01 / i[2][2]
+}
+
+/// Runs PD and the MPC on one case and checks the MPC: no fallback, settled no later than PD
+/// (10 % of PD's time: the test's own sampling and a pulse's timing move it by less), on less
+/// propellant to settle and over the run.
+fn mpc_beats_pd(name: &str, pd: &Output, mpc: &Output, error: impl Fn(&Output) -> Vec<f64>, bound: f64) -> (Case, Case) {
+    let a = case_figures(pd, &error(pd), bound);
+    let b = case_figures(mpc, &error(mpc), bound);
+    eprintln!("{name}: PD {a:?}\n{name}: MPC {b:?}");
+    assert_eq!(b.fallbacks, 0, "{name}: MPC fell back");
+    assert!(b.settle <= 1.1 * a.settle, "{name}: MPC settles at {} s, PD at {} s", b.settle, a.settle);
+    assert!(b.to_settle < a.to_settle, "{name}: MPC used {} kg to settle, PD {} kg", b.to_settle, a.to_settle);
+    assert!(b.total < a.total, "{name}: MPC used {} kg over the run, PD {} kg", b.total, a.total);
+    (a, b)
+}
+
+fn attitude_error(out: &Output) -> Vec<f64> {
+    col(&out.table, "attitude_error_deg").to_vec()
+}
+
+/// The 90° yaw step (a hold of the target from LVLH): PD swings at 3.6°/s; the MPC keeps its
+/// 1°/s limit (to one minimum pulse) and settles as soon on less propellant.
+#[test]
+fn mpc_step_slew_settles_with_pd_on_less_propellant() {
+    let target = attitude::quat_from_dcm(
+        &attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose(),
+    );
+    let hold = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        q_ref_from_target: attitude::quat_to_array(&target),
+        ..ModeSpec::new(0.0, ModeKind::Hold)
+    };
+    let run_with = |law| run(&basilisk_case(law, vec![hold], 150.0, [0.0; 3], None));
+    let (_, b) = mpc_beats_pd("step", &run_with(Law::Pd), &run_with(limited_mpc()), attitude_error, 0.5);
+    assert!(b.peak <= 1f64.to_radians() + 1.5 * z_pulse(), "peak rate {} deg/s", b.peak.to_degrees());
+}
+
+/// The 90° yaw slew whose reference turns at 1.5°/s: measured to the final target.
+#[test]
+fn mpc_ramped_slew_settles_with_pd_on_less_propellant() {
+    let target = attitude::quat_from_dcm(
+        &attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose(),
+    );
+    let slew = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        q_ref_from_target: attitude::quat_to_array(&target),
+        max_rate: 1.5f64.to_radians(),
+        ..ModeSpec::new(0.0, ModeKind::Slew)
+    };
+    let run_with = |law| run(&basilisk_case(law, vec![slew], 150.0, [0.0; 3], None));
+    let (_, b) = mpc_beats_pd("ramp", &run_with(Law::Pd), &run_with(limited_mpc()), off_yaw_90, 0.5);
+    assert!(b.peak <= 1f64.to_radians() + 1.5 * z_pulse(), "peak rate {} deg/s", b.peak.to_degrees());
+}
+
+/// The detumble from (10, 10, 10)°/s to |ω| below 0.1°/s.
+#[test]
+fn mpc_detumbles_with_pd_on_less_propellant() {
+    let w0 = 10f64.to_radians();
+    let run_with = |law| {
+        run(&basilisk_case(law, vec![ModeSpec::new(0.0, ModeKind::Detumble)], 60.0, [0.0; 3], Some([w0; 3])))
+    };
+    let rate = |out: &Output| {
+        let t = &out.table;
+        let (wx, wy, wz) = (col(t, "wx_rad_s"), col(t, "wy_rad_s"), col(t, "wz_rad_s"));
+        (0..wx.len()).map(|k| (wx[k] * wx[k] + wy[k] * wy[k] + wz[k] * wz[k]).sqrt()).collect()
+    };
+    mpc_beats_pd("detumble", &run_with(Law::Pd), &run_with(limited_mpc()), rate, 0.1f64.to_radians());
 }
