@@ -42,8 +42,10 @@ VEHICLE = {
     "environment": {"gravity": "point_mass", "gravity_gradient": True},
 }
 BASILISK_GAINS = {"kp_N_m_per_rad": [K / 4] * 3, "kd_N_m_s_per_rad": [P] * 3}
-# The MPC beside PD (docs/control.md, "Model predictive control"): its defaults and a 1°/s limit.
-MPC = {"max_rate_deg_s": 1.0}
+# The MPC beside PD (docs/control.md, "Model predictive control"): its defaults and a rate
+# limit, 1°/s for the slews and the detumble, 0.12°/s (about twice the orbit rate) for the hold.
+MPC = {"step": {"max_rate_deg_s": 1.0}, "ramp": {"max_rate_deg_s": 1.0}, "detumble": {"max_rate_deg_s": 1.0},
+       "hold": {"max_rate_deg_s": 0.12}}  # fmt: skip
 
 # name: modes, window (s), initial rate, initial 3-2-1 angles from LVLH (deg), the test
 CASES = {
@@ -171,10 +173,11 @@ def beside_basilisk(step_ms: float) -> None:
 
 def mpc_beside_pd() -> None:
     print(f"impulso {impulso.__version__}; MPC {MPC} (other settings at their defaults); {cpu_model()}")
+    print("CPU: the run's process time (the MPC's is nearly all its solves)")
     print(HEADER + " CPU |")
     for case in ("step", "ramp", "detumble", "hold"):
         for law in ("pd", "mpc"):
-            f, _, cpu = fly(case, law=law, mpc=MPC if law == "mpc" else None)
+            f, _, cpu = fly(case, law=law, mpc=MPC[case] if law == "mpc" else None)
             print(row(f"{TITLES[case]}, {law.upper()}", f) + f" {cpu:.1f} s |", flush=True)
 
 

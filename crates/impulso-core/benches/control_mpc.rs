@@ -1,8 +1,11 @@
 //! One orbit of LVLH hold under model predictive control at horizon 20 (issue: closed-loop
-//! control): the vehicle and run of control_hold.rs with `law: mpc`. Prints ms per solve (the
-//! run's thread CPU time less that of the same run under PD, per control period), and the
-//! propellant and pointing of both. `cargo bench -p impulso-core --bench control_mpc`
-//! (`IMPULSO_BENCH_DURATION_S` to run less than the orbit; `IMPULSO_BENCH_HORIZON`, default 20).
+//! control): the vehicle and run of control_hold.rs with `law: mpc` (its defaults and a 1°/s
+//! rate limit). Prints ms per solve (the run's thread CPU time less that of the same run under
+//! PD, per period the programme was solved; the others had zero duties shown optimal without
+//! it), and the propellant and pointing of both. `cargo bench -p impulso-core --bench
+//! control_mpc` (`IMPULSO_BENCH_DURATION_S` to run less than the orbit;
+//! `IMPULSO_BENCH_HORIZON`, default 20; `IMPULSO_BENCH_ROLL_DEG`, an initial roll from LVLH,
+//! default 0, so that the start has an error to remove).
 
 #[path = "control_hold.rs"]
 #[allow(dead_code)]
@@ -45,9 +48,23 @@ fn main() {
         pd.duration = d.min(pd.duration);
     }
     let horizon = env("IMPULSO_BENCH_HORIZON").map_or(20, |h| h as usize);
+    if let Some(roll) = env("IMPULSO_BENCH_ROLL_DEG") {
+        let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
+            pd.q_eci_from_b[0],
+            pd.q_eci_from_b[1],
+            pd.q_eci_from_b[2],
+            pd.q_eci_from_b[3],
+        )) * nalgebra::UnitQuaternion::from_axis_angle(
+            &nalgebra::Vector3::x_axis(),
+            roll.to_radians(),
+        );
+        let q = q.into_inner();
+        pd.q_eci_from_b = [q.w, q.i, q.j, q.k];
+    }
     let mut mpc = pd.clone();
     let spec = MpcSpec {
         horizon,
+        max_rate: Some(1f64.to_radians()),
         ..MpcSpec::default()
     };
     mpc.control.as_mut().unwrap().law = Law::Mpc(spec);
@@ -60,10 +77,11 @@ fn main() {
     let t_mpc = cpu_time() - t0;
     let c = out.control.as_ref().unwrap();
     println!(
-        "control/mpc hold {:.0} s at 10 Hz, horizon {horizon}: {:.2} ms/solve ({:.1} s CPU against PD's {:.2} s), {} fallbacks; \
+        "control/mpc hold {:.0} s at 10 Hz, horizon {horizon}: {:.2} ms/solve, {} solves in {ticks} periods ({:.1} s CPU against PD's {:.2} s), {} fallbacks; \
          MPC {:.3} g, {:.3} deg RMS, {} pulses; PD {:.3} g, {:.3} deg RMS, {} pulses",
         pd.duration,
-        (t_mpc - t_pd) / ticks * 1e3,
+        (t_mpc - t_pd) / (c.mpc_solves.max(1) as f64) * 1e3,
+        c.mpc_solves,
         t_mpc,
         t_pd,
         c.fallbacks,

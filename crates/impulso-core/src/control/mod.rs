@@ -321,6 +321,9 @@ pub struct ControlReport {
     /// Periods a solver left to its fallback: the allocation's simplex to Clarabel, the model
     /// predictive control to the PD law.
     pub fallbacks: u64,
+    /// `law: mpc`: the periods its programme was solved (the others had zero duties shown
+    /// optimal without the solver, or fell back).
+    pub mpc_solves: u64,
 }
 
 pub struct Controller {
@@ -537,6 +540,7 @@ impl Controller {
                 burn_dv: Vec::new(),
                 external: None,
                 fallbacks: 0,
+                mpc_solves: 0,
             },
             torque_cmd: Vector3::zeros(),
         })
@@ -732,6 +736,7 @@ impl Controller {
         }
         self.report.fallbacks =
             self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
+        self.report.mpc_solves = self.mpc.as_ref().map_or(0, |m| m.solves);
         self.modulator
             .on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {

@@ -363,7 +363,10 @@ impl Mpc {
         }
         let p = CscMatrix::new(nv, nv, p_colptr, p_rows, p_vals);
 
-        let duty_cost: Vec<f64> = flow.iter().map(|f| spec.propellant_weight * t * f).collect();
+        let duty_cost: Vec<f64> = flow
+            .iter()
+            .map(|f| spec.propellant_weight * t * f)
+            .collect();
         let mut q = vec![0.0; nv];
         for k in 0..h {
             for i in 0..n {
@@ -468,7 +471,10 @@ impl Mpc {
             let (qa, qr) = if attitude {
                 (self.spec.attitude_weight, self.spec.rate_weight)
             } else {
-                (0.0, self.spec.rate_weight + self.spec.attitude_weight / (w * w))
+                (
+                    0.0,
+                    self.spec.rate_weight + self.spec.attitude_weight / (w * w),
+                )
             };
             self.stage[s] = [qa, qr];
             let p = cost_to_go(qa / t, qr / t, w, z, attitude);
@@ -511,7 +517,11 @@ impl Mpc {
                 [th + t * om, om]
             };
             let bk = |o: usize| {
-                Vector3::new(self.b[9 * k + o], self.b[9 * k + o + 1], self.b[9 * k + o + 2])
+                Vector3::new(
+                    self.b[9 * k + o],
+                    self.b[9 * k + o + 1],
+                    self.b[9 * k + o + 2],
+                )
             };
             self.free[k + 1] = [th + bk(0), om + bk(3)];
         }

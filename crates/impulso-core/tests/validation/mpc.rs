@@ -238,27 +238,51 @@ fn zero_duties_are_skipped_only_where_they_are_the_optimum() {
         for k in 0..400 {
             let x = k as f64;
             let size = 10f64.powf(-4.5 + 2.5 * ((x * 0.618).fract())); // 0.002° to 0.6°
-            let theta = Vector3::new((x * 0.7).sin(), (x * 1.3).cos(), (x * 2.1).sin()).normalize() * size;
+            let theta =
+                Vector3::new((x * 0.7).sin(), (x * 1.3).cos(), (x * 2.1).sin()).normalize() * size;
             let rate = 10f64.powf(-6.0 + 2.5 * ((x * 0.414).fract()));
-            let d_omega = Vector3::new((x * 0.9).cos(), (x * 0.5).sin(), (x * 1.7).cos()).normalize() * rate;
+            let d_omega =
+                Vector3::new((x * 0.9).cos(), (x * 0.5).sin(), (x * 1.7).cos()).normalize() * rate;
             let target = Vector3::new(0.0, -1.1e-3, 0.0);
             let accel = Vector3::new(1e-7, -2e-7, 5e-8) * (x * 0.3).sin();
             let before = fast.skipped;
             let a = fast
-                .solve(&theta, &d_omega, true, &accel, &Vector3::zeros(), &i, |_| target)
+                .solve(
+                    &theta,
+                    &d_omega,
+                    true,
+                    &accel,
+                    &Vector3::zeros(),
+                    &i,
+                    |_| target,
+                )
                 .unwrap()
                 .to_vec();
             let b = slow
-                .solve(&theta, &d_omega, true, &accel, &Vector3::zeros(), &i, |_| target)
+                .solve(
+                    &theta,
+                    &d_omega,
+                    true,
+                    &accel,
+                    &Vector3::zeros(),
+                    &i,
+                    |_| target,
+                )
                 .unwrap()
                 .to_vec();
             total += 1;
             if fast.skipped > before {
                 skipped += 1;
                 assert!(a.iter().all(|&d| d == 0.0));
-                assert!(b.iter().all(|&d| d < 1e-5), "error {theta}, rate {d_omega}: the solver gives {b:?}");
+                assert!(
+                    b.iter().all(|&d| d < 1e-5),
+                    "error {theta}, rate {d_omega}: the solver gives {b:?}"
+                );
             } else {
-                assert!(a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-4), "{a:?} against {b:?}");
+                assert!(
+                    a.iter().zip(&b).all(|(x, y)| (x - y).abs() < 1e-4),
+                    "{a:?} against {b:?}"
+                );
             }
         }
         eprintln!("limit {limit:?}: {skipped} of {total} skipped");
@@ -420,14 +444,35 @@ fn z_pulse() -> f64 {
 /// Runs PD and the MPC on one case and checks the MPC: no fallback, settled no later than PD
 /// (10 % of PD's time: the test's own sampling and a pulse's timing move it by less), on less
 /// propellant to settle and over the run.
-fn mpc_beats_pd(name: &str, pd: &Output, mpc: &Output, error: impl Fn(&Output) -> Vec<f64>, bound: f64) -> (Case, Case) {
+fn mpc_beats_pd(
+    name: &str,
+    pd: &Output,
+    mpc: &Output,
+    error: impl Fn(&Output) -> Vec<f64>,
+    bound: f64,
+) -> (Case, Case) {
     let a = case_figures(pd, &error(pd), bound);
     let b = case_figures(mpc, &error(mpc), bound);
     eprintln!("{name}: PD {a:?}\n{name}: MPC {b:?}");
     assert_eq!(b.fallbacks, 0, "{name}: MPC fell back");
-    assert!(b.settle <= 1.1 * a.settle, "{name}: MPC settles at {} s, PD at {} s", b.settle, a.settle);
-    assert!(b.to_settle < a.to_settle, "{name}: MPC used {} kg to settle, PD {} kg", b.to_settle, a.to_settle);
-    assert!(b.total < a.total, "{name}: MPC used {} kg over the run, PD {} kg", b.total, a.total);
+    assert!(
+        b.settle <= 1.1 * a.settle,
+        "{name}: MPC settles at {} s, PD at {} s",
+        b.settle,
+        a.settle
+    );
+    assert!(
+        b.to_settle < a.to_settle,
+        "{name}: MPC used {} kg to settle, PD {} kg",
+        b.to_settle,
+        a.to_settle
+    );
+    assert!(
+        b.total < a.total,
+        "{name}: MPC used {} kg over the run, PD {} kg",
+        b.total,
+        a.total
+    );
     (a, b)
 }
 
@@ -448,8 +493,18 @@ fn mpc_step_slew_settles_with_pd_on_less_propellant() {
         ..ModeSpec::new(0.0, ModeKind::Hold)
     };
     let run_with = |law| run(&basilisk_case(law, vec![hold], 150.0, [0.0; 3], None));
-    let (_, b) = mpc_beats_pd("step", &run_with(Law::Pd), &run_with(limited_mpc()), attitude_error, 0.5);
-    assert!(b.peak <= 1f64.to_radians() + 1.5 * z_pulse(), "peak rate {} deg/s", b.peak.to_degrees());
+    let (_, b) = mpc_beats_pd(
+        "step",
+        &run_with(Law::Pd),
+        &run_with(limited_mpc()),
+        attitude_error,
+        0.5,
+    );
+    assert!(
+        b.peak <= 1f64.to_radians() + 1.5 * z_pulse(),
+        "peak rate {} deg/s",
+        b.peak.to_degrees()
+    );
 }
 
 /// The 90° yaw slew whose reference turns at 1.5°/s: measured to the final target.
@@ -465,8 +520,18 @@ fn mpc_ramped_slew_settles_with_pd_on_less_propellant() {
         ..ModeSpec::new(0.0, ModeKind::Slew)
     };
     let run_with = |law| run(&basilisk_case(law, vec![slew], 150.0, [0.0; 3], None));
-    let (_, b) = mpc_beats_pd("ramp", &run_with(Law::Pd), &run_with(limited_mpc()), off_yaw_90, 0.5);
-    assert!(b.peak <= 1f64.to_radians() + 1.5 * z_pulse(), "peak rate {} deg/s", b.peak.to_degrees());
+    let (_, b) = mpc_beats_pd(
+        "ramp",
+        &run_with(Law::Pd),
+        &run_with(limited_mpc()),
+        off_yaw_90,
+        0.5,
+    );
+    assert!(
+        b.peak <= 1f64.to_radians() + 1.5 * z_pulse(),
+        "peak rate {} deg/s",
+        b.peak.to_degrees()
+    );
 }
 
 /// The detumble from (10, 10, 10)°/s to |ω| below 0.1°/s.
@@ -474,12 +539,62 @@ fn mpc_ramped_slew_settles_with_pd_on_less_propellant() {
 fn mpc_detumbles_with_pd_on_less_propellant() {
     let w0 = 10f64.to_radians();
     let run_with = |law| {
-        run(&basilisk_case(law, vec![ModeSpec::new(0.0, ModeKind::Detumble)], 60.0, [0.0; 3], Some([w0; 3])))
+        run(&basilisk_case(
+            law,
+            vec![ModeSpec::new(0.0, ModeKind::Detumble)],
+            60.0,
+            [0.0; 3],
+            Some([w0; 3]),
+        ))
     };
     let rate = |out: &Output| {
         let t = &out.table;
         let (wx, wy, wz) = (col(t, "wx_rad_s"), col(t, "wy_rad_s"), col(t, "wz_rad_s"));
-        (0..wx.len()).map(|k| (wx[k] * wx[k] + wy[k] * wy[k] + wz[k] * wz[k]).sqrt()).collect()
+        (0..wx.len())
+            .map(|k| (wx[k] * wx[k] + wy[k] * wy[k] + wz[k] * wz[k]).sqrt())
+            .collect()
     };
-    mpc_beats_pd("detumble", &run_with(Law::Pd), &run_with(limited_mpc()), rate, 0.1f64.to_radians());
+    mpc_beats_pd(
+        "detumble",
+        &run_with(Law::Pd),
+        &run_with(limited_mpc()),
+        rate,
+        0.1f64.to_radians(),
+    );
+}
+
+/// One orbit of LVLH hold from 1°/1°/1° (3-2-1 angles), with a 0.12°/s limit (about twice the
+/// orbit rate): the MPC settles below 0.5° no later than PD, and spends less to settle and
+/// over the orbit (PD answers every small error with a minimum pulse; the MPC only those worth
+/// their propellant). The longest validation case: a solve most periods.
+#[test]
+fn mpc_holds_an_orbit_with_pd_on_less_propellant() {
+    let n = (MU_EARTH / (R_EARTH + 500e3).powi(3)).sqrt();
+    let hold = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        ..ModeSpec::new(0.0, ModeKind::Hold)
+    };
+    let law = Law::Mpc(MpcSpec {
+        max_rate: Some(0.12f64.to_radians()),
+        ..mpc_spec()
+    });
+    let run_with = |law| {
+        let mut p = basilisk_case(
+            law,
+            vec![hold],
+            2.0 * std::f64::consts::PI / n,
+            [1.0; 3],
+            None,
+        );
+        p.output_step = 1.0;
+        run(&p)
+    };
+    let (a, b) = mpc_beats_pd(
+        "hold",
+        &run_with(Law::Pd),
+        &run_with(law),
+        attitude_error,
+        0.5,
+    );
+    eprintln!("hold RMS: PD {:.3} deg, MPC {:.3} deg", a.rms, b.rms);
 }
