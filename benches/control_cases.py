@@ -174,7 +174,7 @@ def beside_basilisk(step_ms: float) -> None:
 def mpc_beside_pd() -> None:
     print(f"impulso {impulso.__version__}; MPC {MPC} (other settings at their defaults); {cpu_model()}")
     print("CPU: the run's process time (the MPC's is nearly all its solves)")
-    print(HEADER + " CPU |")
+    print(HEADER.replace("fallbacks |\n", "fallbacks | CPU |\n") + " --- |")
     for case in ("step", "ramp", "detumble", "hold"):
         for law in ("pd", "mpc"):
             f, _, cpu = fly(case, law=law, mpc=MPC[case] if law == "mpc" else None)

@@ -223,8 +223,8 @@ class Mpc(Strict):
         1.0, description="Multiplier of the terminal cost: what finishing under the PD law of `gains` would cost."
     )
     max_rate_deg_s: Annotated[float, Field(gt=0.0, le=600.0, allow_inf_nan=False)] | None = Field(
-        None, description="The most body rate the plan may reach, deg/s (its magnitude; null: no limit). A rate "
-        "above it is brought down as fast as the valves can."
+        None, description="The most body rate the plan may reach, deg/s (its magnitude; null: no limit). A body "
+        "already faster (a detumble) is not pushed faster; the pulses keep the limit to one minimum pulse."
     )
 
 

@@ -1218,6 +1218,11 @@ export interface components {
              * @default 1
              */
             terminal_weight: number;
+            /**
+             * Max Rate Deg S
+             * @description The most body rate the plan may reach, deg/s (its magnitude; null: no limit). A body already faster (a detumble) is not pushed faster; the pulses keep the limit to one minimum pulse.
+             */
+            max_rate_deg_s?: number | null;
         };
         /**
          * Orbit
