@@ -287,13 +287,13 @@ def _law(c) -> str | dict:
     if c.law != "mpc":  # pd, and external (its own field)
         return "pd"
     m = c.mpc
-    return {
-        "mpc": {
-            "horizon": m.horizon,
-            "attitude_weight": m.attitude_weight_per_rad2,
-            "rate_weight": m.rate_weight_s2_per_rad2,
-            "propellant_weight": m.propellant_weight_per_g * 1e3,  # per kg
-            "terminal_weight": m.terminal_weight,
-            "max_rate": None if m.max_rate_deg_s is None else math.radians(m.max_rate_deg_s),
-        }
+    law = {
+        "horizon": m.horizon,
+        "attitude_weight": m.attitude_weight_per_rad2,
+        "rate_weight": m.rate_weight_s2_per_rad2,
+        "propellant_weight": m.propellant_weight_per_g * 1e3,  # per kg
+        "terminal_weight": m.terminal_weight,
     }
+    if m.max_rate_deg_s is not None:
+        law["max_rate"] = math.radians(m.max_rate_deg_s)
+    return {"mpc": law}
