@@ -16,26 +16,27 @@
 //! θₖ₊₁  = θₖ + T δωₖ + T²/2 (J⁻¹ G uₖ + a_d)
 //! δωₖ₊₁ = δωₖ + T (J⁻¹ G uₖ + a_d) − Δω_t,k
 //! ```
-//! One second-order cone programme (Clarabel) over `z = (uₖ, g⁺ₖ, g⁻ₖ, xₖ₊₁, σₖ)ₖ`:
+//! One second-order cone programme (Clarabel) over `z = (uₖ, g⁺ₖ, g⁻ₖ, xₖ₊₁)ₖ`:
 //!
 //! ```text
-//! minimise  Σₖ₌₁ᴺ (qθ |θₖ|² + qω |δωₖ|²) + x_Nᵀ P_N x_N + Σₖ c_p T Σᵢ ṁᵢ uᵢₖ + c_F Σₖ (g⁺ₖ + g⁻ₖ) + c_σ Σₖ σₖ
+//! minimise  Σₖ₌₁ᴺ (qθ |θₖ|² + qω |δωₖ|²) + x_Nᵀ P_N x_N  +  Σₖ c_p T Σᵢ ṁᵢ uᵢₖ  +  c_F Σₖ (g⁺ₖ + g⁻ₖ)
 //! subject to the dynamics above,  Σᵢ uᵢₖ Fᵢ + g⁺ₖ − g⁻ₖ = 0,  0 ≤ uₖ ≤ 1,  g ≥ 0,
-//!            |ω_t,k+1 + δωₖ₊₁| ≤ ω_max + σₖ,  σₖ ≥ 0          (only with a rate limit)
+//!            |ω_t,k+1 + δωₖ₊₁| ≤ max(ω_max, |ω_coast,k+1|)          (only with a rate limit)
 //! ```
 //! The terminal cost `P_N` is what finishing from `x_N` under the PD law of the same gains
 //! would cost (per axis, the Lyapunov solution of `θ̈ + 2ζωn θ̇ + ωn² θ = 0`), times
 //! `terminal_weight`: a short horizon then still values a rate that closes the error. The net
 //! force costs as in the allocation: a unit of the strongest thruster's force as two of its pulses.
-//! The rate limit is an exact penalty: `c_σ` exceeds what any unit of excess rate could save in
-//! error or propellant, so the limit holds whenever the valves can hold it, and a rate above it
-//! (a detumble from faster) is brought down as fast as they can instead of making the
-//! programme infeasible.
+//! The rate limit bounds the body rate at the end of every period by the limit, or by the rate
+//! the body reaches coasting (zero duties) where that is more: zero duties always meet it, so
+//! the programme is never infeasible, and a body already faster than the limit is not pushed
+//! faster. (An exact penalty on the excess instead needs a price so far above the other costs
+//! that the interior-point iterations lose their way.)
 //!
-//! When the present state makes every duty's marginal cost non-negative at zero duties (the
-//! propellant a pulse costs at least what the error it removes is worth, over the whole horizon,
-//! and the coast stays within the rate limit) zero is the programme's optimum: that is checked
-//! first, by one backward pass, and the solver is not called (a hold inside its dead band).
+//! Zero duties are the programme's optimum exactly when no duties lower the convex cost at first
+//! order: one backward pass along the coast gives each duty's marginal cost, and a dual
+//! certificate prices the net force (`no_descent`). That is checked first; where it holds the
+//! solver is not called (a hold inside its dead band).
 //!
 //! The matrices' sparsity is fixed when the controller is built; a period updates `b` (the
 //! initial error and the known inputs), `A`'s input block when the inertia changes (propellant
