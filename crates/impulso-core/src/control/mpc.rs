@@ -669,6 +669,13 @@ impl Mpc {
                 reason: format!("mpc update: {e}"),
             })?;
         self.solver.solve();
+        let solved =
+            |s: SolverStatus| matches!(s, SolverStatus::Solved | SolverStatus::AlmostSolved);
+        if !solved(self.solver.solution.status) {
+            // A stall short of the tolerances (seen near the dead band, where the optimum is a
+            // hair from zero): once more with a little more regularisation and looser ones.
+            self.solve_relaxed()?;
+        }
         match self.solver.solution.status {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             other => {
@@ -690,6 +697,24 @@ impl Mpc {
             *d = if *x < 1e-7 { 0.0 } else { x.min(1.0) };
         }
         Ok(&self.duty)
+    }
+
+    /// Solves again with looser tolerances (duties to 1e-5 are 1 µs of a 0.1 s period) and a
+    /// little more regularisation, then puts the usual settings back.
+    fn solve_relaxed(&mut self) -> Result<()> {
+        let usual = self.solver.settings().clone();
+        let mut relaxed = usual.clone();
+        relaxed.max_iter = 200;
+        relaxed.static_regularization_constant = 1e-7;
+        relaxed.tol_gap_abs = 1e-5;
+        relaxed.tol_gap_rel = 1e-5;
+        relaxed.tol_feas = 1e-5;
+        relaxed.reduced_tol_gap_abs = 1e-4;
+        relaxed.reduced_tol_gap_rel = 1e-4;
+        let settings = |s| Error::invalid("control.mpc", format!("solver settings: {s}"));
+        self.solver.update_settings(relaxed).map_err(settings)?;
+        self.solver.solve();
+        self.solver.update_settings(usual).map_err(settings)
     }
 
     /// One control period at `t`: writes the duties into `duty` and returns the torque they

@@ -534,6 +534,30 @@ fn mpc_ramped_slew_settles_with_pd_on_less_propellant() {
     );
 }
 
+/// Without a rate limit the ramped slew's programme stalled short of its tolerances twice in
+/// 70 s (near the dead band, at 2.3 s and 61.1 s) and PD answered; a second solve with looser
+/// tolerances now answers those periods.
+#[test]
+fn mpc_ramped_slew_without_a_limit_never_falls_back() {
+    let target = attitude::quat_from_dcm(
+        &attitude::dcm_from_euler321(90f64.to_radians(), 0.0, 0.0).transpose(),
+    );
+    let slew = ModeSpec {
+        reference: TargetFrame::Lvlh,
+        q_ref_from_target: attitude::quat_to_array(&target),
+        max_rate: 1.5f64.to_radians(),
+        ..ModeSpec::new(0.0, ModeKind::Slew)
+    };
+    let out = run(&basilisk_case(
+        Law::Mpc(mpc_spec()),
+        vec![slew],
+        70.0,
+        [0.0; 3],
+        None,
+    ));
+    assert_eq!(out.control.as_ref().unwrap().fallbacks, 0);
+}
+
 /// The detumble from (10, 10, 10)°/s to |ω| below 0.1°/s.
 #[test]
 fn mpc_detumbles_with_pd_on_less_propellant() {
