@@ -7,15 +7,18 @@ from impulso.errors import FieldIssue, ImpulsoError, ScenarioError
 
 
 class DispersionError(ScenarioError):
-    def __init__(self, where: str, reason: str):
-        super().__init__(FieldIssue(where, reason))
+    """`code` and `params` name the rule for a client that words it itself (docs/web.md,
+    "Message codes"); `reason` is the English."""
+
+    def __init__(self, where: str, reason: str, code: str = "", params: dict | None = None):
+        super().__init__(FieldIssue(where, reason, code, params or {}))
 
 
 class CampaignDirError(ScenarioError):
     """The output directory cannot take this campaign (another campaign is there, or nothing to resume)."""
 
-    def __init__(self, reason: str):
-        super().__init__(FieldIssue("--out", reason))
+    def __init__(self, reason: str, code: str = "", params: dict | None = None):
+        super().__init__(FieldIssue("--out", reason, code, params or {}))
 
 
 class ChunkError(ImpulsoError):

@@ -95,7 +95,7 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
     mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
     where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
     problem = getattr(error, "problem", None) or str(error)
-    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}")) from None
+    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}", "not_yaml", {})) from None
 
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
@@ -105,9 +105,9 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     if isinstance(data, Scenario):
         return data
     if data is None:
-        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+        raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
@@ -118,9 +118,9 @@ def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | Non
     return scenario_from_json_data(load_yaml(text, source), base_dir)  # JSON is YAML
 
 
-def _unreadable(data: Any) -> tuple[str, str] | None:
-    """(path, reason) of the first value JSON has no word for (an integer too long to read, a
-    YAML !!binary or !!set), or None."""
+def _unreadable(data: Any) -> FieldIssue | None:
+    """The first value JSON has no word for (an integer too long to read, a YAML !!binary or
+    !!set), or None."""
     from impulso.scenario.issues import format_path
 
     stack: list[tuple[tuple, Any]] = [((), data)]
@@ -131,10 +131,12 @@ def _unreadable(data: Any) -> tuple[str, str] | None:
         elif isinstance(value, list):
             stack.extend((path + (i,), v) for i, v in reversed(list(enumerate(value))))
         elif isinstance(value, LongInteger):
-            return format_path(path), (f"an integer of {len(value.lstrip('-+'))} digits is beyond every bound (a "
-                                       f"number here has at most {sys.get_int_max_str_digits()} digits)")
+            digits, most = len(value.lstrip("-+")), sys.get_int_max_str_digits()
+            return FieldIssue(format_path(path), f"an integer of {digits} digits is beyond every bound (a number here "
+                              f"has at most {most} digits)", "integer_too_long", {"digits": digits, "max_digits": most})
         elif not (value is None or isinstance(value, (str, bool, int, float, datetime, date))):
-            return format_path(path), f"a {type(value).__name__} is not scenario data (numbers, text, lists, mappings)"
+            return FieldIssue(format_path(path), f"a {type(value).__name__} is not scenario data (numbers, text, lists, "
+                              "mappings)", "not_scenario_data", {"type": type(value).__name__})
     return None
 
 
@@ -152,12 +154,12 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     from impulso.scenario.models import Scenario
 
     if data is None:
-        raise ScenarioError(FieldIssue("", "the scenario is empty"))
+        raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)"))
+        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
     problem = _unreadable(data)
     if problem is not None:
-        raise ScenarioError(FieldIssue(*problem))
+        raise ScenarioError(problem)
     text = json.dumps(data, default=_json_value)  # NaN and infinities as JSON5 words: refused at their field
     try:
         return Scenario.model_validate_json(text, strict=True, context={"base_dir": base_dir})
@@ -167,11 +169,13 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
 
 def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:
     if len(data) > limit:
-        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file"))
+        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file",
+                                       "file_too_large", {"limit_bytes": limit}))  # fmt: skip
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})")) from None
+        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})",
+                                       "not_utf8", {"byte": e.start})) from None  # fmt: skip
 
 
 def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX_SCENARIO_BYTES) -> str:
@@ -182,11 +186,11 @@ def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX
         with open(p, "rb") as f:
             data = f.read(limit + 1)
     except FileNotFoundError:
-        raise ScenarioError(FieldIssue(field, f"{p}: no such file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: no such file", "no_such_file", {})) from None
     except IsADirectoryError:
-        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file", "is_a_directory", {})) from None
     except OSError as e:
-        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})")) from None
+        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
     return _decoded(data, str(p), kind, field, limit)
 
 
@@ -195,7 +199,7 @@ def read_stream(stream, where: str = "<stdin>", kind: str = "scenario", limit: i
     try:
         data = stream.read(limit + 1)
     except OSError as e:
-        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})")) from None
+        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
     return _decoded(data, where, kind, "", limit)
 
 
@@ -206,9 +210,9 @@ def scenario_from_file(path: Any):
         try:
             data = json.loads(text, parse_int=_integer)
         except json.JSONDecodeError as e:
-            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}")) from None
+            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}", "not_json", {})) from None
         except RecursionError:
-            raise ScenarioError(FieldIssue("", f"{p}: nested too deeply")) from None
+            raise ScenarioError(FieldIssue("", f"{p}: nested too deeply", "nested_too_deeply", {})) from None
         return scenario_from_json_data(data, p.parent)
     return scenario_from_text(text, source=str(p), base_dir=p.parent)
 

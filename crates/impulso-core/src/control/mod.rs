@@ -321,6 +321,9 @@ pub struct ControlReport {
     /// Periods a solver left to its fallback: the allocation's simplex to Clarabel, the model
     /// predictive control to the PD law.
     pub fallbacks: u64,
+    /// `law: mpc`: the periods its programme was solved (the others had zero duties shown
+    /// optimal without the solver, or fell back).
+    pub mpc_solves: u64,
 }
 
 pub struct Controller {
@@ -478,9 +481,13 @@ impl Controller {
                         }
                     })
                     .collect();
-                let shape = mpc::Gains {
-                    natural_frequency: spec.natural_frequency,
-                    damping: spec.damping,
+                // The terminal cost is the PD loop's: explicit gains give each axis its own.
+                let shape = match (spec.kp, spec.kd) {
+                    (Some(kp), Some(kd)) => {
+                        let d = inertia_b.diagonal();
+                        mpc::Gains::explicit(kp, kd, [d.x, d.y, d.z])
+                    }
+                    _ => mpc::Gains::uniform(spec.natural_frequency, spec.damping),
                 };
                 Some(Mpc::new(
                     m,
@@ -533,6 +540,7 @@ impl Controller {
                 burn_dv: Vec::new(),
                 external: None,
                 fallbacks: 0,
+                mpc_solves: 0,
             },
             torque_cmd: Vector3::zeros(),
         })
@@ -728,6 +736,7 @@ impl Controller {
         }
         self.report.fallbacks =
             self.allocator.fallbacks + self.mpc.as_ref().map_or(0, |m| m.fallbacks);
+        self.report.mpc_solves = self.mpc.as_ref().map_or(0, |m| m.solves);
         self.modulator
             .on_times(&self.duty, self.spec.period, &mut self.on);
         for o in &mut self.on {

@@ -54,11 +54,12 @@ export class ComparePanel {
 
   private async compare(): Promise<void> {
     this.form.clearIssues();
-    if (!(await this.form.checkAll())) {
-      this.status.textContent = t("statusInvalid");
+    const built = this.form.built(true);
+    const check = await this.form.checkForRun(built);
+    if (!check.ok) {
+      this.status.textContent = t(check.atFields ? "statusInvalid" : "statusRefused");
       return;
     }
-    const built = this.form.built(true);
     void this.store.set({ busy: true });
     this.status.textContent = t("statusCompare", { p: 0 });
     try {
@@ -94,6 +95,8 @@ export class ComparePanel {
     const floors = { radius_m: numericalFloor(col(this.data[0], "radius_m")), speed_m_s: numericalFloor(col(this.data[0], "speed_m_s")) };
     clear(this.max);
     const rows: [string, number[], string, number][] = [
+      // the rotation from one attitude to the other: the difference that does not depend on how the angles are written
+      ...(d.attitude_deg ? [["Δattitude", d.attitude_deg, "°", 0] as [string, number[], string, number]] : []),
       ["Δroll", d.roll_deg, "°", 0],
       ["Δpitch", d.pitch_deg, "°", 0],
       ["Δyaw", d.yaw_deg, "°", 0],
@@ -109,7 +112,7 @@ export class ComparePanel {
         return h(
           "span",
           { class: below ? "chip floor" : "chip", "data-diff": name, "data-below-floor": below ? "true" : undefined },
-          below ? t("belowFloor", { name, floor: `${floor.toExponential(0)}${unit}` }) : `${name} ${m.toPrecision(3)}${unit}`,
+          below ? t("belowFloor", { name, floor: `${floor.toExponential(0)}${unit}` }) : `${name === "Δattitude" ? t("compareAttitude") : name} ${m.toPrecision(3)}${unit}`,
         );
       }),
     );

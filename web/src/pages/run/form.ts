@@ -6,9 +6,11 @@ import { InvalidScenario, type Scenario, type ScenarioWarning, type ValidationIs
 import { type Key, lang, t } from "../../i18n";
 import { type CodedMessage, bareLabel, messageText, timeText } from "../../i18n/messages";
 import { localIssues, type LocalIssue } from "../../model/checks";
+import { readNumber } from "../../model/numberText";
+import { faultLines } from "../../model/thrusterFaults";
 import { applyEnvironment, environmentDraft } from "../../model/environmentDraft";
 import { environmentInputId, isEnvironmentPath, pruneBranches } from "../../model/environmentIssues";
-import { type Built, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
+import { type Built, type ControlRef, type FieldId, type FormState, controlForField, formFromScenario, scenarioFromForm } from "../../model/form";
 import { SHORT, defaultRunName } from "../../model/runName";
 import { LayoutSketch } from "../../scene/layoutSketch";
 import { clear, h } from "../../ui/dom";
@@ -16,6 +18,13 @@ import { ParamsPanel } from "../../ui/params";
 import { ThrustersPanel } from "../../ui/thrusters";
 import { EnvironmentPanel } from "./environmentPanel";
 import type { RunState, RunStore } from "./state";
+
+/** the control an issue belongs to: its field's, but a rule about the whole schedule (`firings`)
+ * has none (it goes in the list) unless it is the propellant's, which Isp answers */
+function issueControl(issue: ValidationIssue, built: Built, orbitKind: string): ControlRef | null {
+  if (issue.field === "firings") return issue.code === "propellant" ? { kind: "field", id: "isp" } : null;
+  return controlForField(issue.field, built, orbitKind);
+}
 
 export class RunForm {
   readonly params: ParamsPanel;
@@ -65,6 +74,7 @@ export class RunForm {
     });
     store.on(["lang"], () => {
       this.thrusters.set(this.thrusters.get());
+      this.thrusters.showFaults(faultLines((this.base as { thrusters?: Parameters<typeof faultLines>[0] }).thrusters, lang()));
       this.environment.relabel();
       this.reshow();
     });
@@ -95,6 +105,7 @@ export class RunForm {
     this.loading = false;
     this.params.setValues(form.values);
     this.thrusters.set(form.thrusters);
+    this.thrusters.showFaults(faultLines((this.base as { thrusters?: Parameters<typeof faultLines>[0] }).thrusters, lang()));
     this.environment.set(environmentDraft(this.base));
     this.clearIssues();
     this.changed(false);
@@ -109,7 +120,7 @@ export class RunForm {
   }
 
   duration(): number {
-    const d = Number(this.params.values().duration);
+    const d = readNumber(this.params.values().duration);
     return Number.isFinite(d) && d > 0 ? d : 10;
   }
 
@@ -133,7 +144,7 @@ export class RunForm {
 
   private changed(validate = true): void {
     const v = this.params.values();
-    this.sketch.update([Number(v.lx), Number(v.ly), Number(v.lz)], this.thrusters.enabledIds());
+    this.sketch.update([readNumber(v.lx), readNumber(v.ly), readNumber(v.lz)], this.thrusters.enabledIds());
     void this.store.set({ formRev: this.store.get().formRev + 1 });
     this.params.el.dataset.formRev = String(this.store.get().formRev);
     if (validate) {
@@ -165,6 +176,20 @@ export class RunForm {
     }
     this.checkLocally();
     return false;
+  }
+
+  /** before a run: the page's checks, then the server's on the scenario to be sent (a 200
+   * either way, so a refusal logs no 422 in the console); true when both pass, otherwise every
+   * message is on screen: at its field, or in the list under Simulate */
+  async checkForRun(built: Built): Promise<{ ok: boolean; atFields: number }> {
+    if (!(await this.checkAll())) return { ok: false, atFields: 1 };
+    try {
+      this.showWarnings(await api.validate(built.scenario));
+      return { ok: true, atFields: 0 };
+    } catch (err) {
+      if (!(err instanceof InvalidScenario)) throw err;
+      return { ok: false, atFields: this.showIssues(err, built) };
+    }
   }
 
   private showLocal(issue: LocalIssue): void {
@@ -209,7 +234,11 @@ export class RunForm {
     void this.store.set({ controlIssues: [] });
   }
 
-  showIssues(err: InvalidScenario, built: Built, only?: Set<string>): void {
+  /** the server's issues, each at its control, those of no control (the whole schedule's, as the
+   * thrust bound on `firings`) in the list under Simulate; `only`: as the user types, the field
+   * issues of the controls touched (and every list issue). Returns how many went to a field. */
+  showIssues(err: InvalidScenario, built: Built, only?: Set<string>): number {
+    let atFields = 0;
     this.clearIssues();
     this.shown = { issues: err.issues, built, only, warnings: [] };
     const orbitKind = this.params.values().orbitKind;
@@ -220,8 +249,8 @@ export class RunForm {
     const environment = pruneBranches(err.issues.filter((i) => isEnvironmentPath(i.field)));
     this.environment.showIssues(only ? environment.filter((i) => only.has(environmentInputId(i.field) ?? "")) : environment);
     for (const issue of err.issues.filter((i) => !isControl(i) && !isEnvironmentPath(i.field))) {
-      const ref = controlForField(issue.field, built, orbitKind);
-      if (only) {
+      const ref = issueControl(issue, built, orbitKind);
+      if (only && ref) {
         const control =
           ref?.kind === "field" ? `f-${ref.id}` : ref?.kind === "pulse" ? `th${ref.thruster}-p${ref.pulse}-${ref.end}` : null;
         // the output-row limit is as much the duration's as the step's
@@ -229,11 +258,13 @@ export class RunForm {
         if (!alsoDuration && (!control || !only.has(control))) continue;
       }
       const msg = this.wording(issue, built);
+      if (ref) atFields++;
       if (ref?.kind === "field") this.params.setError(ref.id, msg, this.fixFor(issue));
       else if (ref?.kind === "pulse") this.thrusters.setPulseError(ref.thruster, ref.pulse, ref.end, msg);
       else if (ref?.kind === "thruster") this.thrusters.setThrusterError(ref.thruster, msg);
-      else this.issues.append(h("li", {}, this.named(issue, built)));
+      else this.issues.append(h("li", { class: "issue" }, this.named(issue, built)));
     }
+    return atFields + err.issues.filter(isControl).length + environment.length;
   }
 
   /** a message list for an import that failed */
@@ -255,6 +286,7 @@ export class RunForm {
   /** the form's label of a scenario path, without its unit; null when no control shows it */
   private label(path: string, built: Built | null): string | null {
     if (isEnvironmentPath(path)) return this.environment.label(path);
+    if (path === "firings") return t("firingsWord");
     const ref = controlForField(path, built, this.params.values().orbitKind);
     if (ref?.kind === "field") return bareLabel(t(ref.id as Key));
     if (ref?.kind === "pulse") {
