@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import math
 
-from hypothesis import HealthCheck, event, given, settings
+from hypothesis import HealthCheck, event, example, given, settings
 from hypothesis import strategies as st
 
 import impulso
-from impulso.errors import ScenarioError
+from impulso.errors import IntegrationError, ScenarioError
 
 pos = st.floats(1e-3, 1e3)
 size = st.lists(st.floats(0.01, 2.0), min_size=3, max_size=3)
@@ -56,8 +56,22 @@ def scenarios(draw):
     }
 
 
+# Found by this test: a pulse from 1 s on a thin 1 kg body spins it up fast; dop853's first trial
+# step over the pulse, the step carried from the coast, overflowed ("non-finite error estimate")
+# where it is now rejected and shortened (integrators/engine.rs).
+_SPUN_UP = {
+    "name": "random", "duration_s": 3.0, "output_step_s": 3.0, "spacecraft": {"mass_kg": 1.0, "size_m": [0.03125, 1.0, 0.0625]},
+    "thrusters": {"layout": "cube8", "thrust_N": 1.0, "isp_s": None}, "firings": [{"thruster": 1, "start_s": 1.0, "end_s": 3.0}],
+    "orbit": {"circular": {"altitude_km": 200.0, "inclination_deg": 0.0, "raan_deg": 0.0, "arg_latitude_deg": 0.0}},
+    "attitude": {"reference": "lvlh", "yaw_deg": 0.0, "pitch_deg": 0.0, "roll_deg": 0.0, "rate_rad_s": [0.0, 0.0, 0.0]},
+    "environment": {"gravity": "point_mass", "gravity_gradient": False}, "model": {"attitude": "nonlinear"},
+    "integrator": {"method": "dop853"},
+}  # fmt: skip
+
+
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(data=scenarios())
+@example(data=_SPUN_UP)
 def test_accepted_scenarios_run(data):
     try:
         s = impulso.Scenario.from_dict(data)
@@ -65,7 +79,14 @@ def test_accepted_scenarios_run(data):
         event(f"rejected: {e.field}")
         return  # rejected up front, with a message: fine
     event("accepted")
-    r = impulso.simulate(s)
+    try:
+        r = impulso.simulate(s)
+    except IntegrationError as e:
+        # The core's run check (docs/scenario.md, "Warnings"): an rk4 step that turns the body past
+        # RK4's stability stops the run, naming the time and the rate; a bound could only warn.
+        assert s.integrator.method == "rk4" and "past RK4's limit" in str(e) and " rad/s" in str(e), e
+        event("stopped by the run check")
+        return
     assert len(r) >= 2 and math.isclose(r.columns["t_s"][-1], r.scenario.duration_s, rel_tol=1e-12)
     f = r.summary["final"]
     assert math.isfinite(f["a_m"]) and math.isfinite(f["roll_deg"])

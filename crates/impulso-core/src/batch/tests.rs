@@ -337,6 +337,11 @@ fn cancel_stops_the_lanes() {
         p.zonal_degree = 2;
         p.gravity_gradient = true;
         p.duration = 100_000.0;
+        // Weak thrusters: a body the drawn pulses spun past 2√2 rad a step would stop at once
+        // (rk4.rs, "The turn of a step"), not be cancelled.
+        for t in &mut p.thrusters {
+            t.thrust = 0.002;
+        }
         p.output_times = Some(vec![p.duration]);
         p.earth_orientation = None;
     }

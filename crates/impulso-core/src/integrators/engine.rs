@@ -341,10 +341,20 @@ pub(crate) fn run_adaptive<
         stages::<M, S, N>(sys, t, h_try, ws, stats);
         let err = error_norm::<M, S, N>(settings, sys, t1, h_try, ws, stats);
         if !err.is_finite() {
-            if !all_finite(&ws.y1) {
-                return Err(non_finite(&ws.y1, t, " in a trial step"));
+            // A trial step that overflows says the step is too long (a guess carried from a calm
+            // segment into a fast spin-up, a stage out of range), not that the solution is: it is
+            // rejected and the step shrunk as far as the controller shrinks at once, down to the
+            // underflow, where the non-finite state is the reason given.
+            if h_try * ctl.fac_min < 16.0 * f64::EPSILON * t.abs().max(1.0) {
+                if !all_finite(&ws.y1) {
+                    return Err(non_finite(&ws.y1, t, " in a trial step"));
+                }
+                return Err(failed(t, "non-finite state: non-finite error estimate"));
             }
-            return Err(failed(t, "non-finite state: non-finite error estimate"));
+            stats.rejected += 1;
+            rejected_last = true;
+            h = h_try * ctl.fac_min;
+            continue;
         }
         let fac11 = pow_ctl(err, ctl.expo);
         if err <= 1.0 {

@@ -267,6 +267,30 @@ fn integrators_dop853_closes_a_circular_orbit() {
     assert!(st.steps < 400, "{st:?}");
 }
 
+/// y' = −y³, y(0) = 1: y = 1/√(1 + 2t), smooth; but a first step of 10 s cubes its stages past
+/// any float (−4, −64, −2.6e5, ...), a trial that says only that the step is too long.
+struct Cubic;
+
+impl OdeSystem<1> for Cubic {
+    fn rhs(&self, _t: f64, y: &[f64; 1], dydt: &mut [f64; 1]) {
+        dydt[0] = -y[0] * y[0] * y[0];
+    }
+}
+
+#[test]
+fn integrators_reject_a_trial_step_that_overflows_and_go_on() {
+    for method in [Method::Dopri5, Method::Dop853] {
+        let mut integ = Integrator::new(settings(method, Some(10.0), 1e-10, [1e-12]));
+        let mut y = [1.0];
+        integ
+            .integrate_all(&Cubic, 0.0, &mut y, 10.0, |_| Ok(()))
+            .unwrap_or_else(|e| panic!("{method:?}: {e}"));
+        let exact = 1.0 / 21f64.sqrt();
+        assert!((y[0] - exact).abs() < 1e-8, "{method:?}: {} vs {exact}", y[0]);
+        assert!(integ.stats().rejected > 0, "{method:?}: the first trial overflowed");
+    }
+}
+
 /// y' = y², y(0) = 1: y = 1/(1 - t), singular at t = 1.
 struct BlowUp;
 
