@@ -336,9 +336,10 @@ fn cancel_stops_the_lanes() {
     for p in &mut problems {
         p.zonal_degree = 2;
         p.gravity_gradient = true;
-        p.duration = 100_000.0;
-        // Weak thrusters: a body the drawn pulses spun past 2√2 rad a step would stop at once
-        // (rk4.rs, "The turn of a step"), not be cancelled.
+        // Long enough that no problem ends before the flag (at 100 ms: 100,000 s was, on a quiet
+        // machine, 8 ns a lane-step), with weak thrusters: a body the drawn pulses spun past 2√2
+        // rad a step would stop at once (rk4.rs, "The turn of a step"), not be cancelled.
+        p.duration = 2_000_000.0;
         for t in &mut p.thrusters {
             t.thrust = 0.002;
         }
@@ -363,9 +364,13 @@ fn cancel_stops_the_lanes() {
         })
     });
     assert_eq!(calls.load(Ordering::Relaxed), problems.len());
-    assert!(out
-        .iter()
-        .all(|o| matches!(o, Err(Error::Cancelled { .. }))));
+    for (k, o) in out.iter().enumerate() {
+        assert!(
+            matches!(o, Err(Error::Cancelled { .. })),
+            "problem {k}: {:?}",
+            o.as_ref().map(|o| o.stats)
+        );
+    }
 }
 
 /// Drawn problems spun up (rates of 0.3 to 1 rad/s at steps of 0.05 to 0.13 s: past a
