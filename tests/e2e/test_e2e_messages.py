@@ -4,8 +4,13 @@ fits as a one-click fix, long times in days, and the common messages in Spanish 
 
 from __future__ import annotations
 
+import time
+
+import httpx
 from e2ekit import fill_and_leave as _type
 from playwright.sync_api import Page, expect
+
+import impulso
 
 
 def test_output_limit_in_the_users_terms_with_a_one_click_fix(page: Page):
@@ -46,3 +51,32 @@ def test_server_messages_in_spanish(page: Page):
     _type(page, "Masa del Nanosatélite (Kg)", "5")
     _type(page, "Altitud (km)", "50")
     expect(page.locator(".issues li.warning")).to_contain_text("Aviso: Altitud: el perigeo está a 50 km de altura")
+
+
+def test_the_run_s_own_warning_shows_under_the_results_in_the_page_s_language(page: Page, server):
+    """A 3U spun up by a couple under rk4 at 0.1 s: accepted, and warned by the run itself (its step
+    turns the body more than a hundredth of a turn), under the results table, in words."""
+    d = impulso.presets.get("cubesat-3u").to_dict()
+    d.update(duration_s=30.0, output_step_s=1.0,
+             firings=[{"thruster": k, "start_s": 0.0, "end_s": 30.0} for k in (1, 6)])  # fmt: skip
+    d["thrusters"] = {"layout": "cube8", "thrust_N": 0.01}
+    d["attitude"]["rate_rad_s"] = [0.0, 0.0, 0.0]
+    d["environment"] = {"gravity": {"zonal": 2}, "gravity_gradient": False}
+    d["integrator"] = {"method": "rk4", "step_s": 0.1}
+    run_id = httpx.post(f"{server.url}/api/runs", json=d).json()["id"]
+    deadline = time.monotonic() + 60
+    while httpx.get(f"{server.url}/api/runs/{run_id}").json()["status"] != "done":
+        assert time.monotonic() < deadline
+        time.sleep(0.1)
+    errors: list[str] = []
+    page.on("console", lambda m: errors.append(m.text) if m.type == "error" else None)
+    page.on("pageerror", lambda e: errors.append(str(e)))
+    page.goto(f"{server.url}/#/run?run={run_id}")
+    page.reload()
+    page.wait_for_selector(f'body[data-results="{run_id}"]', state="attached")
+    item = page.locator("ul.run-warnings li[data-code=fast_turn]")
+    expect(item).to_contain_text("Warning: integrator.step_s: from t = ")
+    page.get_by_label("Language").select_option(label="Español")
+    expect(item).to_contain_text("el cuerpo gira a")
+    page.get_by_label("Language").select_option(label="English")
+    assert not errors, errors

@@ -146,6 +146,8 @@ def run(
         else:
             value = run_cancellable(lambda tok, cb: simulate(s, progress=cb, cancel=tok), bar, task)
     result = value.reference if compare else value
+    for w in result.warnings():  # what the run itself found (an rk4 step that turned the body fast)
+        err().print(f"[yellow]warning:[/] {w}", markup=True, highlight=False, soft_wrap=True)
     paths = {}
     if out_dir is not None:
         paths = value.save(out_dir, csv=csv, report=report)

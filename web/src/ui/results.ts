@@ -6,6 +6,7 @@ import type { Summary } from "../api/client";
 import { EXPORT_FORMATS, EXPORT_LABELS, type ExportFormat } from "../api/exports";
 import { fmt as fmtEn, fmtCount, localeOf } from "../model/format";
 import { RESULT_ROWS } from "../model/resultRows";
+import { ruleText } from "../i18n/ruleMessages";
 import { clear, h } from "./dom";
 
 const locale = () => localeOf(lang());
@@ -79,6 +80,16 @@ export class ResultsPanel {
     table.append(tbody);
     this.body.append(table);
     if (summary.analytic?.escape) this.body.append(h("p", { class: "hint", i18n: "escape" }, tr("escape")));
+    // what the run itself found (summary.json's `warnings`: an rk4 step that turned the body fast)
+    const found = Array.isArray(summary.warnings) ? (summary.warnings as { field?: string; msg?: string; code?: string; params?: Record<string, unknown> }[]) : [];
+    if (found.length) {
+      const list = h("ul", { class: "issues run-warnings" });
+      for (const w of found) {
+        const words = ruleText(w.code, w.params ?? {}, (path) => path, lang()) ?? w.msg ?? "";
+        list.append(h("li", { class: "warning", role: "note", "data-code": w.code ?? "" }, `${t("warning")}: ${w.field ? `${w.field}: ` : ""}${words}`));
+      }
+      this.body.append(list);
+    }
     const sv = summary.solver ?? {};
     this.solver.textContent = t("solverLine", {
       method: sv.method ?? "",
