@@ -30,6 +30,7 @@ def test_damaged_files_are_named(tmp_path, thesis):
     with make_client(data) as c:  # after a restart nothing is cached: the files are read
         _damaged(c.get(f"/api/runs/{run_id}/timeseries"), "timeseries.parquet")
         _damaged(c.get(f"/api/runs/{run_id}/timeseries", params={"format": "csv"}), "timeseries.parquet")
+        _damaged(c.get(f"/api/runs/{run_id}/timeseries", params={"format": "arrow"}), "timeseries.parquet")
         _damaged(c.get(f"/api/runs/{run_id}/summary"), "summary.json")
         _damaged(c.get(f"/api/runs/{run_id}/summary", params={"download": 1}), "summary.json")
         _damaged(c.get(f"/api/runs/{run_id}/report.png"), "summary.json")
@@ -48,6 +49,44 @@ def test_streamed_json_matches_the_table(tmp_path, thesis):
         full = c.get(f"/api/runs/{run_id}/timeseries", params={"columns": "t_s,thrusters_on"}).json()
     assert cached == from_file and from_file["rows"] <= 302 and from_file["total_rows"] == 1001
     assert full["data"]["t_s"][:3] == [0.0, 0.01, 0.02] and len(full["data"]["thrusters_on"]) == 1001
+
+
+def test_arrow_stream_carries_the_json_s_numbers(tmp_path, thesis, monkeypatch):
+    """format=arrow (what the page reads): the same rows and values as format=json, float64 every
+    column, in batches of SLICE_ROWS (made small here so that the thinned rows span many), from
+    the cached table and from the file after a restart."""
+    import math
+
+    import pyarrow as pa
+
+    from impulso.server import timeseries
+
+    monkeypatch.setattr(timeseries, "SLICE_ROWS", 64)
+    data = tmp_path / "d"
+    q = {"max_points": 300}
+    with make_client(data) as c:
+        run_id = submit(c, thesis)
+        assert wait_terminal(c, run_id)["status"] == "done"
+        cached = c.get(f"/api/runs/{run_id}/timeseries", params={**q, "format": "arrow"})
+        as_json = c.get(f"/api/runs/{run_id}/timeseries", params=q).json()
+    with make_client(data) as c:
+        from_file = c.get(f"/api/runs/{run_id}/timeseries", params={**q, "format": "arrow"})
+        two = c.get(f"/api/runs/{run_id}/timeseries", params={"format": "arrow", "columns": "t_s,thrusters_on"})
+    assert cached.headers["content-type"] == "application/vnd.apache.arrow.stream"
+    assert cached.content == from_file.content
+    reader = pa.ipc.open_stream(from_file.content)
+    batches = list(reader)
+    assert len(batches) > 3 and all(b.num_rows <= 64 for b in batches)
+    table = pa.Table.from_batches(batches, schema=reader.schema)
+    assert reader.schema.metadata[b"total_rows"] == b"1001" and table.num_rows == as_json["rows"]
+    assert table.column_names == as_json["columns"]
+    assert all(f.type == pa.float64() for f in table.schema)
+    for name in table.column_names:
+        got = [None if math.isnan(v) else v for v in table.column(name).to_pylist()]
+        assert got == as_json["data"][name], name
+    small = pa.ipc.open_stream(two.content).read_all()
+    assert small.column_names == ["t_s", "thrusters_on"] and small.num_rows == 1001
+    assert max(small.column("thrusters_on").to_pylist()) == 1.0
 
 
 def _rss_mb(pid: int) -> float:

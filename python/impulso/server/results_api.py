@@ -20,7 +20,15 @@ from starlette.concurrency import run_in_threadpool
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _get, _manager, _safe_name, _store
-from impulso.server.timeseries import Columns, Damaged, in_threads, json_chunks, thinning, wanted_columns
+from impulso.server.timeseries import (
+    Columns,
+    Damaged,
+    arrow_chunks,
+    in_threads,
+    json_chunks,
+    thinning,
+    wanted_columns,
+)
 from impulso.store import TMP_DIR_PREFIX, RunRecord, clean_json
 
 router = APIRouter(prefix="/api")
@@ -114,16 +122,17 @@ def _csv_file(request: Request, run_id: str):
 @router.get(
     "/runs/{run_id}/timeseries",
     responses={200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
-                                 "text/csv": {}, "application/vnd.apache.parquet": {}},
+                                 "text/csv": {}, "application/vnd.apache.parquet": {},
+                                 "application/vnd.apache.arrow.stream": {}},
                      "description": "the time series in the format asked for"},
                **_NOT_FOUND, **_CONFLICT},
 )
 async def run_timeseries(
     run_id: str,
     request: Request,
-    format: Literal["json", "csv", "parquet"] = "json",
-    columns: str | None = Query(None, description="json only: comma-separated column names"),
-    max_points: int | None = Query(None, ge=2, le=10_000_000, description="json only: keep about this many rows"),
+    format: Literal["json", "arrow", "csv", "parquet"] = "json",
+    columns: str | None = Query(None, description="json and arrow: comma-separated column names"),
+    max_points: int | None = Query(None, ge=2, le=10_000_000, description="json and arrow: keep about this many rows"),
     download: bool = False,
 ) -> Response:
     rec = await run_in_threadpool(_require_done, request, run_id)
@@ -141,14 +150,16 @@ async def run_timeseries(
     except Damaged as exc:
         raise _damaged(exc) from None
     names = wanted_columns(columns, cols.names)
-    chunks = json_chunks(cols, names, thinning(cols.num_rows, max_points))
+    index = thinning(cols.num_rows, max_points)
+    chunks = (arrow_chunks if format == "arrow" else json_chunks)(cols, names, index)
     try:  # the head and the first slice before the status is sent: a damaged file is still a 500
         first = [await run_in_threadpool(next, chunks), await run_in_threadpool(next, chunks)]
     except Damaged as exc:
         raise _damaged(exc) from None
-    headers = {"Content-Disposition": f'attachment; filename="{stem}-timeseries.json"'} if download else None
+    suffix, media = ("arrow", "application/vnd.apache.arrow.stream") if format == "arrow" else ("json", "application/json")
+    headers = {"Content-Disposition": f'attachment; filename="{stem}-timeseries.{suffix}"'} if download else None
     return StreamingResponse(in_threads(chunks, request.app.state.download_slots, first),
-                             media_type="application/json", headers=headers)
+                             media_type=media, headers=headers)
 
 
 def _rebuild_result(request: Request, rec: RunRecord) -> Any:

@@ -1,14 +1,17 @@
-"""A run's time series as columnar JSON, streamed: one column at a time, a slice at a time.
+"""A run's time series as columnar JSON or Arrow IPC, streamed a slice at a time.
 
 A 200 000-row run is about 100 MB of JSON; built whole it took hundreds of MB of Python objects
 per request. Streamed, a download holds one column (read from the Parquet file alone) and one
 slice of JSON text, so memory stays flat whatever the number of downloads; each slice is
-serialised in a worker thread, a few at a time, so the event loop stays free.
+serialised in a worker thread, a few at a time, so the event loop stays free. The page reads the
+Arrow IPC stream (`format=arrow`): record batches of SLICE_ROWS rows of float64 columns, no text
+to write or parse.
 """
 
 from __future__ import annotations
 
 import asyncio
+import io
 import json
 import math
 from pathlib import Path
@@ -42,6 +45,16 @@ class Columns:
                 raise Damaged("timeseries.parquet", exc) from None
         self.names: list[str] = list(table.column_names if table is not None else self._file.schema_arrow.names)
         self.num_rows: int = table.num_rows if table is not None else self._file.metadata.num_rows
+
+    def batches(self, names: list[str]) -> Iterator[Any]:
+        """Record batches of at most SLICE_ROWS rows of the columns `names`."""
+        if self._table is not None:
+            yield from self._table.select(names).to_batches(max_chunksize=SLICE_ROWS)
+            return
+        try:
+            yield from self._file.iter_batches(batch_size=SLICE_ROWS, columns=names)
+        except Exception as exc:
+            raise Damaged("timeseries.parquet", exc) from None
 
     def column(self, name: str) -> np.ndarray:
         if self._table is not None:
@@ -98,6 +111,39 @@ def json_chunks(cols: Columns, names: list[str], index: np.ndarray | None) -> It
         del values
         yield b"]"
     yield b"}}"
+
+
+def arrow_chunks(cols: Columns, names: list[str], index: np.ndarray | None) -> Iterator[bytes]:
+    """The Arrow IPC stream of the columns `names` (the rows `index`, all without one), every
+    column float64 (`thrusters_on` too: the page reads numbers, exact below 2**53); the schema's
+    metadata carries `total_rows`. One message per batch of SLICE_ROWS rows."""
+    import pyarrow as pa
+
+    schema = pa.schema([pa.field(n, pa.float64()) for n in names], metadata={"total_rows": str(cols.num_rows)})
+    sink = io.BytesIO()
+    writer = pa.ipc.new_stream(sink, schema)
+    yield _take(sink)
+    start = 0
+    for batch in cols.batches(names):
+        n = batch.num_rows
+        if index is not None:
+            local = index[(index >= start) & (index < start + n)] - start
+            batch = batch.take(pa.array(local))
+        start += n
+        if batch.num_rows:
+            arrays = [batch.column(k).cast(pa.float64()) for k in range(len(names))]
+            writer.write_batch(pa.record_batch(arrays, schema=schema))
+            yield _take(sink)
+    writer.close()
+    yield _take(sink)
+
+
+def _take(sink: io.BytesIO) -> bytes:
+    """What the writer wrote since the last take, and the buffer emptied."""
+    data = sink.getvalue()
+    sink.seek(0)
+    sink.truncate(0)
+    return data
 
 
 async def in_threads(chunks: Iterator[bytes], slots: asyncio.Semaphore, first: list[bytes]) -> AsyncIterator[bytes]:

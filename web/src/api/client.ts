@@ -2,6 +2,7 @@
 
 import type { components } from "./types.gen";
 import type { Series } from "../model/timeseries";
+import { seriesFromArrow } from "./arrowSeries";
 
 type S = components["schemas"];
 export type Scenario = S["Scenario"];
@@ -100,8 +101,10 @@ export const api = {
   async summary(id: string): Promise<Summary> {
     return (await check(await fetch(`/api/runs/${id}/summary`))).json();
   },
+  /** the time series as Arrow IPC (typed float64 columns: no JSON text to write or parse) */
   async timeseries(id: string, maxPoints = 20000): Promise<Series> {
-    return (await check(await fetch(`/api/runs/${id}/timeseries?format=json&max_points=${maxPoints}`))).json();
+    const r = await check(await fetch(`/api/runs/${id}/timeseries?format=arrow&max_points=${maxPoints}`));
+    return seriesFromArrow(new Uint8Array(await r.arrayBuffer()));
   },
   async importYaml(text: string): Promise<Scenario> {
     return (

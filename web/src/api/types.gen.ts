@@ -2714,10 +2714,10 @@ export interface operations {
     run_timeseries_api_runs__run_id__timeseries_get: {
         parameters: {
             query?: {
-                format?: "json" | "csv" | "parquet";
-                /** @description json only: comma-separated column names */
+                format?: "json" | "arrow" | "csv" | "parquet";
+                /** @description json and arrow: comma-separated column names */
                 columns?: string | null;
-                /** @description json only: keep about this many rows */
+                /** @description json and arrow: keep about this many rows */
                 max_points?: number | null;
                 download?: boolean;
             };
@@ -2738,6 +2738,7 @@ export interface operations {
                     "application/json": components["schemas"]["Timeseries"];
                     "text/csv": unknown;
                     "application/vnd.apache.parquet": unknown;
+                    "application/vnd.apache.arrow.stream": unknown;
                 };
             };
             /** @description no such run */

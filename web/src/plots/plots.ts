@@ -68,7 +68,22 @@ function notes(texts: string[]) {
   }));
 }
 
+/** One config object per language and screen kind: Plotly.react redraws from nothing (newPlot)
+ * when the config differs, and buttons made anew (new click functions) always differ. */
+const configs = new Map<string, Record<string, unknown>>();
+
 function config(P: Plotly) {
+  const phone = window.matchMedia?.("(max-width: 640px)").matches ?? false;
+  const key = `${lang()}|${phone}`;
+  let c = configs.get(key);
+  if (!c) {
+    c = makeConfig(P, phone);
+    configs.set(key, c);
+  }
+  return c;
+}
+
+function makeConfig(P: Plotly, phone: boolean) {
   // PNG and SVG both through exportPlot: dark text on white, named by run and plot
   const png = {
     name: "downloadPng",
@@ -93,7 +108,7 @@ function config(P: Plotly) {
     // only what helps: PNG, SVG, zoom, reset axes
     modeBarButtons: [[png, svg, "zoom2d", "resetScale2d"]],
     // on a phone the toolbar would sit on the plot's title: the tools button has the same
-    displayModeBar: window.matchMedia?.("(max-width: 640px)").matches ? false : "hover",
+    displayModeBar: phone ? false : "hover",
   };
 }
 
@@ -184,6 +199,16 @@ export interface PlotHosts {
   thrusters: HTMLElement;
 }
 
+/** Draw the first plot, mark it (`impulso:first-plot`, which the page's timings read), let the
+ * browser paint, then draw the rest: the first plot does not wait for the other four. */
+export async function firstThenRest(draws: (() => Promise<void>)[]): Promise<void> {
+  const [first, ...rest] = draws;
+  if (first) await first();
+  performance.mark("impulso:first-plot");
+  await new Promise((r) => requestAnimationFrame(() => r(null)));
+  await Promise.all(rest.map((d) => d()));
+}
+
 export async function plotRun(hosts: PlotHosts, s: Series): Promise<void> {
   const P = await loadPlotly();
   const time = col(s, "t_s");
@@ -207,41 +232,44 @@ export async function plotRun(hosts: PlotHosts, s: Series): Promise<void> {
   const moving = (tr: { name: string; y: number[] }[]) => tr.filter((x) => maxAbs(x.y) > 0);
   const radiusNotes = sameShape(dr, alt) ? [t("coincide", { a: "Δr", b: altName })] : [];
   const shapes = eclipseBands(s);
-  await Promise.all([
-    draw(P, hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false, shapes })),
-    draw(
-      P,
-      hosts.radius,
-      [
-        line(time, dr, "Δr", COLORS[3], {
-          customdata: km("radius_m"),
-          hovertemplate: `Δr %{y:.4f} m · r %{customdata:.6f} km<extra></extra>`,
+  await firstThenRest([
+    () => draw(P, hosts.speed, [line(time, col(s, "speed_m_s"), "|v|", COLORS[2])], layout("plotSpeed", "axisSpeed", { showlegend: false, shapes })),
+    () =>
+      draw(
+        P,
+        hosts.radius,
+        [
+          line(time, dr, "Δr", COLORS[3], {
+            customdata: km("radius_m"),
+            hovertemplate: `Δr %{y:.4f} m · r %{customdata:.6f} km<extra></extra>`,
+          }),
+          // the altitude is drawn dotted and wider: on its own axis it lies on Δr
+          line(time, alt, altName, COLORS[5], { yaxis: "y2", hovertemplate: `%{y:.6f} km<extra></extra>`, line: { color: COLORS[5], width: 3, dash: "dot" } }),
+        ],
+        layout("plotRadius", "axisRadius", {
+          yaxis: { title: { text: t("axisRadius"), standoff: 8 }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", automargin: true },
+          // no fixed format: ticks get the digits that tell them apart (not 1000.0000 five times)
+          yaxis2: { title: { text: t("axisAltitude"), standoff: 8 }, overlaying: "y", side: "right", showgrid: false, automargin: true, exponentformat: "none", hoverformat: ".6f" },
+          margin: { l: 62, r: 30, t: 36, b: 40 },
+          annotations: notes(radiusNotes),
+          shapes,
         }),
-        // the altitude is drawn dotted and wider: on its own axis it lies on Δr
-        line(time, alt, altName, COLORS[5], { yaxis: "y2", hovertemplate: `%{y:.6f} km<extra></extra>`, line: { color: COLORS[5], width: 3, dash: "dot" } }),
-      ],
-      layout("plotRadius", "axisRadius", {
-        yaxis: { title: { text: t("axisRadius"), standoff: 8 }, gridcolor: "#2a3142", zerolinecolor: "#3a4356", automargin: true },
-        // no fixed format: ticks get the digits that tell them apart (not 1000.0000 five times)
-        yaxis2: { title: { text: t("axisAltitude"), standoff: 8 }, overlaying: "y", side: "right", showgrid: false, automargin: true, exponentformat: "none", hoverformat: ".6f" },
-        margin: { l: 62, r: 30, t: 36, b: 40 },
-        annotations: notes(radiusNotes),
-        shapes,
-      }),
-    ),
-    draw(
-      P,
-      hosts.angles,
-      angles.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
-      layout("plotAngles", "axisAngle", { annotations: notes(coincidences(moving(angles))), shapes }),
-    ),
-    draw(
-      P,
-      hosts.rates,
-      rates.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
-      layout("plotRates", "axisRate", { annotations: notes(coincidences(moving(rates))), shapes }),
-    ),
-    draw(P, hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), { ...thrusterLayout(), shapes }),
+      ),
+    () =>
+      draw(
+        P,
+        hosts.angles,
+        angles.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
+        layout("plotAngles", "axisAngle", { annotations: notes(coincidences(moving(angles))), shapes }),
+      ),
+    () =>
+      draw(
+        P,
+        hosts.rates,
+        rates.map((a, k) => line(time, a.y, a.name, COLORS[k], {}, k)),
+        layout("plotRates", "axisRate", { annotations: notes(coincidences(moving(rates))), shapes }),
+      ),
+    () => draw(P, hosts.thrusters, thrusterTraces(time, col(s, "thrusters_on")), { ...thrusterLayout(), shapes }),
   ]);
 }
 

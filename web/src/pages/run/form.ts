@@ -47,6 +47,9 @@ export class RunForm {
   /** controls the user has changed: live validation speaks only about those */
   private touched = new Set<string>();
   /** the server's messages on screen, worded again when the language changes */
+  /** the server's last "valid" answer about the form (its scenario as JSON, and the warnings):
+   * Simulate on an unchanged form does not ask again */
+  private lastValid: { key: string; warnings: ScenarioWarning[] } | null = null;
   private shown: { issues: ValidationIssue[]; built: Built; only?: Set<string>; warnings: ScenarioWarning[] } | null = null;
 
   constructor(private store: RunStore) {
@@ -183,8 +186,16 @@ export class RunForm {
    * message is on screen: at its field, or in the list under Simulate */
   async checkForRun(built: Built): Promise<{ ok: boolean; atFields: number }> {
     if (!(await this.checkAll())) return { ok: false, atFields: 1 };
+    // the run's name may be made for it (defaultRunName, always valid): the rest is what was asked
+    const key = JSON.stringify({ ...built.scenario, name: this.built().scenario.name });
+    if (this.lastValid?.key === key) {
+      this.showWarnings(this.lastValid.warnings);
+      return { ok: true, atFields: 0 };
+    }
     try {
-      this.showWarnings(await api.validate(built.scenario));
+      const warnings = await api.validate(built.scenario);
+      this.lastValid = { key, warnings };
+      this.showWarnings(warnings);
       return { ok: true, atFields: 0 };
     } catch (err) {
       if (!(err instanceof InvalidScenario)) throw err;
@@ -207,6 +218,7 @@ export class RunForm {
     const built = this.built();
     try {
       const warnings = await api.validate(built.scenario);
+      this.lastValid = { key: JSON.stringify(built.scenario), warnings };
       this.clearIssues();
       this.showWarnings(warnings);
     } catch (err) {

@@ -9,6 +9,8 @@ export interface Timing {
   progress_ms: number;
   fetch_ms: number;
   numbers_ms: number;
+  /** from Simulate to the first plot drawn (the others follow it) */
+  first_plot_ms: number | null;
   total_ms: number;
 }
 
@@ -26,5 +28,13 @@ export async function loadRun(store: RunStore, id: string, t0: number): Promise<
   await drawn;
   await new Promise((r) => requestAnimationFrame(() => r(null)));
   document.body.dataset.results = id;
-  return { run: id, fetch_ms: tFetched - tf, numbers_ms: tNumbers - tFetched, total_ms: performance.now() - t0 };
+  const first = performance.getEntriesByName("impulso:first-plot").find((m) => m.startTime >= tFetched);
+  performance.clearMarks("impulso:first-plot");
+  return {
+    run: id,
+    fetch_ms: tFetched - tf,
+    numbers_ms: tNumbers - tFetched,
+    first_plot_ms: first ? first.startTime - t0 : null,
+    total_ms: performance.now() - t0,
+  };
 }
