@@ -223,10 +223,13 @@ def test_ground_track_draws_and_follows_the_time(browser, server, two_orbits, wi
 
 def _with_environment_columns(route):
     """A real run's time series with the environment's columns added: in the shadow (umbra)
-    from 2 to 4 s and in the penumbra from 4 to 5 s; a density, a field, two forces."""
+    from 2 to 4 s and in the penumbra from 4 to 5 s; a density, a field, two forces (the page
+    reads the Arrow IPC stream: the columns are added to it)."""
+    import pyarrow as pa
+
     response = route.fetch()
-    body = response.json()
-    t = body["data"]["t_s"]
+    table = pa.ipc.open_stream(response.body()).read_all()
+    t = table.column("t_s").to_pylist()
     cols = {
         "eclipse": [1.0 if 2 <= x < 4 else 0.5 if 4 <= x < 5 else 0.0 for x in t],
         "density_kg_m3": [3e-15 * (1 + 0.01 * x) for x in t],
@@ -234,13 +237,16 @@ def _with_environment_columns(route):
         "acc_drag_x_m_s2": [-1e-9] * len(t), "acc_drag_y_m_s2": [0.0] * len(t), "acc_drag_z_m_s2": [0.0] * len(t),
         "acc_srp_x_m_s2": [1e-8] * len(t), "acc_srp_y_m_s2": [1e-8] * len(t), "acc_srp_z_m_s2": [0.0] * len(t),
     }
-    body["data"].update(cols)
-    body["columns"] = body["columns"] + list(cols)
-    route.fulfill(response=response, json=body)
+    for name, values in cols.items():
+        table = table.append_column(pa.field(name, pa.float64()), pa.array(values, pa.float64()))
+    sink = pa.BufferOutputStream()
+    with pa.ipc.new_stream(sink, table.schema) as writer:
+        writer.write_table(table)
+    route.fulfill(response=response, body=sink.getvalue().to_pybytes())
 
 
 def test_eclipse_bands_and_environment_plots(page: Page):
-    page.route("**/api/runs/*/timeseries?format=json*", _with_environment_columns)
+    page.route("**/api/runs/*/timeseries?format=arrow*", _with_environment_columns)
     thesis_example(page)
     page.wait_for_function("document.querySelector('#plot-speed')._fullLayout?.shapes?.length === 2")
     for plot in ["plot-speed", "plot-radius", "plot-angles", "plot-rates", "plot-thrusters", "plot-density", "plot-field", "plot-forces"]:
