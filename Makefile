@@ -11,7 +11,7 @@ PORT    ?= 8000
 # maturin installs through pip, which lists every requirement it already has: keep that quiet.
 export PIP_QUIET := 1
 
-.PHONY: all venv test-deps build wheel test test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
+.PHONY: all venv test-deps build wheel test lint-python test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
 
 all: build
 
@@ -20,7 +20,7 @@ all: build
 # tests/unit/test_makefile.py holds these lists to pyproject.toml's.
 RUN_DEPS  := maturin numpy pydantic pyyaml pyarrow matplotlib typer rich pyerfa sgp4 \
              fastapi uvicorn sse-starlette fastapi-offline "dask[distributed]"
-TEST_DEPS := pytest pytest-timeout hypothesis scipy httpx playwright import-linter ppigrf \
+TEST_DEPS := pytest pytest-timeout hypothesis scipy httpx playwright import-linter ppigrf ruff \
              pandas polars xarray astropy \
              mkdocs mkdocs-material mkdocstrings mkdocstrings-python mkdocs-jupyter nbclient nbformat ipykernel
 TEST_STAMP := $(VENV)/.test-deps-stamp
@@ -56,7 +56,13 @@ wheel: $(STAMP)
 # The wheel before the Python tests: tests/packaging installs it and serves the page from it;
 # the site before them too: tests/docs reads site/ (IMPULSO_SITE) instead of building it again.
 test: export IMPULSO_SITE := $(CURDIR)/site
-test: build test-deps test-rust schema-check wheel docs test-python test-web
+test: build test-deps lint-python test-rust schema-check wheel docs test-python test-web
+
+# Python style: ruff's rules and its formatter ([tool.ruff] in pyproject.toml) over the package,
+# tests, benches, examples and the docs' scripts.
+lint-python: test-deps
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
 
 test-rust:
 	cargo test --release -p impulso-core

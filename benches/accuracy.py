@@ -48,7 +48,9 @@ def tumbler(rtol: float) -> impulso.Scenario:
 
 def final(res: impulso.Result) -> tuple[list[float], list[float]]:
     c = res.columns
-    return [float(c[k][-1]) for k in ("x_m", "y_m", "z_m")], [float(c[k][-1]) for k in ("qw", "qx", "qy", "qz")]
+    return [float(c[k][-1]) for k in ("x_m", "y_m", "z_m")], [
+        float(c[k][-1]) for k in ("qw", "qx", "qy", "qz")
+    ]
 
 
 def main() -> None:

@@ -8,18 +8,36 @@ on a Spacecraft hub with point-mass gravity and the gravity-gradient torque, int
 Basilisk's RK4 at `step_s`. The initial state (r, v, attitude, rate) is impulso's row at t = 0
 of the same case, so both start from the same numbers.
 """
+
 from __future__ import annotations
 
 import math
 
 import numpy as np
-
 from Basilisk import __version__ as BSK_VERSION  # noqa: F401  (re-exported for the bench's header)
 from Basilisk.architecture import messaging
-from Basilisk.fswAlgorithms import attTrackingError, hillPoint, inertial3D, mrpFeedback, thrFiringRemainder, thrForceMapping
-from Basilisk.simulation import GravityGradientEffector, simpleNav, spacecraft, thrusterDynamicEffector
+from Basilisk.fswAlgorithms import (
+    attTrackingError,
+    hillPoint,
+    inertial3D,
+    mrpFeedback,
+    thrFiringRemainder,
+    thrForceMapping,
+)
+from Basilisk.simulation import (
+    GravityGradientEffector,
+    simpleNav,
+    spacecraft,
+    thrusterDynamicEffector,
+)
 from Basilisk.utilities import RigidBodyKinematics as rbk
-from Basilisk.utilities import SimulationBaseClass, fswSetupThrusters, macros, simIncludeGravBody, simIncludeThruster
+from Basilisk.utilities import (
+    SimulationBaseClass,
+    fswSetupThrusters,
+    macros,
+    simIncludeGravBody,
+    simIncludeThruster,
+)
 
 G0 = 9.80665
 
@@ -28,8 +46,14 @@ def cube8(size_m):
     """impulso's cube8 table (crates/impulso-core/src/thrusters.rs): position, direction."""
     a, b, c = (0.5 * s for s in size_m)
     return [
-        ([-a, b, -c], [1, 0, 0]), ([-a, -b, c], [1, 0, 0]), ([-a, b, c], [0, 0, -1]), ([-a, -b, -c], [0, 0, 1]),
-        ([a, -b, -c], [-1, 0, 0]), ([a, b, c], [-1, 0, 0]), ([a, -b, c], [0, 0, -1]), ([a, b, -c], [0, 0, 1]),
+        ([-a, b, -c], [1, 0, 0]),
+        ([-a, -b, c], [1, 0, 0]),
+        ([-a, b, c], [0, 0, -1]),
+        ([-a, -b, -c], [0, 0, 1]),
+        ([a, -b, -c], [-1, 0, 0]),
+        ([a, b, c], [-1, 0, 0]),
+        ([a, -b, c], [0, 0, -1]),
+        ([a, b, -c], [0, 0, 1]),
     ]
 
 
@@ -55,7 +79,9 @@ def fly(case: dict, start: dict, step_s: float = 1e-3) -> dict:
     proc.addTask(sim.CreateNewTask("fsw", macros.sec2nano(0.1)))
 
     m, (x, y, z) = case["mass_kg"], case["size_m"]
-    inertia = np.diag([m / 12 * (y * y + z * z), m / 12 * (x * x + z * z), m / 12 * (x * x + y * y)])
+    inertia = np.diag(
+        [m / 12 * (y * y + z * z), m / 12 * (x * x + z * z), m / 12 * (x * x + y * y)]
+    )
     sc = spacecraft.Spacecraft()
     sc.ModelTag = "sc"
     sc.hub.mHub = m
@@ -81,8 +107,14 @@ def fly(case: dict, start: dict, step_s: float = 1e-3) -> dict:
     thr_factory = simIncludeThruster.thrusterFactory()
     fswSetupThrusters.clearSetup()
     for r_b, d_b in cube8(case["size_m"]):
-        thr_factory.create("Blank_Thruster", r_b, d_b, MaxThrust=case["thrust_N"], steadyIsp=case["isp_s"],
-                           MinOnTime=case["min_on_time_s"])  # fmt: skip
+        thr_factory.create(
+            "Blank_Thruster",
+            r_b,
+            d_b,
+            MaxThrust=case["thrust_N"],
+            steadyIsp=case["isp_s"],
+            MinOnTime=case["min_on_time_s"],
+        )
         fswSetupThrusters.create(r_b, d_b, case["thrust_N"])
     thr = thrusterDynamicEffector.ThrusterDynamicEffector()
     thr.ModelTag = "thr"

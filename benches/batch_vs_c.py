@@ -53,8 +53,20 @@ def build() -> dict[str, list[str]]:
         subprocess.run(cmd, check=True)
         runs[name] = [str(exe), "2", "2"]
     out = subprocess.run(
-        ["cargo", "bench", "-p", "impulso-core", "--bench", "batch", "--no-run", "--message-format=json"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        [
+            "cargo",
+            "bench",
+            "-p",
+            "impulso-core",
+            "--bench",
+            "batch",
+            "--no-run",
+            "--message-format=json",
+        ],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
     ).stdout
     exe = [m for m in re.findall(r'"executable":"([^"]+)"', out) if "/batch-" in m][-1]
     runs[IMPULSO] = [exe]
@@ -83,7 +95,9 @@ def main() -> None:
     for _ in range(rounds):
         for name, cmd in runs.items():
             figures, r = measure(name, cmd)
-            best[name] = [min(a, b) for a, b in zip(best.get(name, [float("inf")] * len(figures)), figures)]
+            best[name] = [
+                min(a, b) for a, b in zip(best.get(name, [float("inf")] * len(figures)), figures)
+            ]
             final[name] = r
         loads.append(os.getloadavg()[0])
     ref = final[IMPULSO]
@@ -93,17 +107,23 @@ def main() -> None:
         print(f"  final position of {name:<28} {d:.2e} m from impulso's")
         agree &= d <= SAME_STATE_M
     if not agree:
-        sys.exit(f"a build does not reach impulso's final state (> {SAME_STATE_M} m): not the same computation, no ratio")
+        sys.exit(
+            f"a build does not reach impulso's final state (> {SAME_STATE_M} m): not the same computation, no ratio"
+        )
     print(
         f"1024 satellites x one orbit of the day scenario (56 770 RK4 steps of 0.1 s), ns per satellite-step, best of "
         f"{rounds} rounds: 1 thread in thread CPU time, 2 threads in wall time (and the 2 threads' CPU time)"
     )
-    print(f"  {'':<28} {'1 thread':>9} {'2 threads':>10} {'(CPU)':>8}   impulso / this: 1 thread, 2 threads")
+    print(
+        f"  {'':<28} {'1 thread':>9} {'2 threads':>10} {'(CPU)':>8}   impulso / this: 1 thread, 2 threads"
+    )
     ours = best[IMPULSO]
     for name, b in best.items():
         ratio = "" if name == IMPULSO else f"   {ours[0] / b[0]:.2f}x, {ours[1] / b[1]:.2f}x"
         print(f"  {name:<28} {b[0]:9.2f} {b[1]:10.2f} {b[2]:8.2f}{ratio}")
-    print(f"  impulso's scalar path (each problem through propagate, 1 thread): {ours[3]:.2f} ns/satellite-step")
+    print(
+        f"  impulso's scalar path (each problem through propagate, 1 thread): {ours[3]:.2f} ns/satellite-step"
+    )
     print(
         f"  load average (1 min) during the rounds: {min(loads):.2f} to {max(loads):.2f} on {os.cpu_count()} cores "
         "(shared with other engineers' builds: a 2-thread wall time near the 2 threads' CPU time means one core was taken)"

@@ -5,18 +5,20 @@ from __future__ import annotations
 
 import sys
 import tempfile
+from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Iterator
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests" / "e2e"))
 
-from e2ekit import ARGS, CHROMIUM, Server, _static_ready  # noqa: E402
+from e2ekit import ARGS, CHROMIUM, Server, _static_ready
 
 
 def require_browser() -> None:
     """Exit with the reason when the benchmark cannot run here (no chromium, no built app)."""
-    reason = f"needs Debian's chromium at {CHROMIUM}" if not Path(CHROMIUM).exists() else _static_ready()
+    reason = (
+        f"needs Debian's chromium at {CHROMIUM}" if not Path(CHROMIUM).exists() else _static_ready()
+    )
     if reason:
         print(reason)
         sys.exit(1)
@@ -47,4 +49,10 @@ def app_page(width: int = 1280, height: int = 800) -> Iterator:
 
 def plots_ms(timing: dict) -> float:
     """The plots' part of a click's timing: what is left of the total after the rest."""
-    return timing["total_ms"] - timing["post_ms"] - timing["progress_ms"] - timing["fetch_ms"] - timing["numbers_ms"]
+    return (
+        timing["total_ms"]
+        - timing["post_ms"]
+        - timing["progress_ms"]
+        - timing["fetch_ms"]
+        - timing["numbers_ms"]
+    )

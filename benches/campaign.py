@@ -41,10 +41,22 @@ def run(samples: int, workers: int, tmp: Path) -> tuple[float, float]:
     scenario, dispersions = tmp / "thesis.yaml", tmp / "dispersions.yaml"
     t0 = time.perf_counter()
     subprocess.run(
-        [str(impulso), "mc", str(scenario), "--dispersions", str(dispersions), "--samples", str(samples),
-         "--out", str(out), "--workers", str(workers)],
-        check=True, stdout=subprocess.DEVNULL,
-    )  # fmt: skip
+        [
+            str(impulso),
+            "mc",
+            str(scenario),
+            "--dispersions",
+            str(dispersions),
+            "--samples",
+            str(samples),
+            "--out",
+            str(out),
+            "--workers",
+            str(workers),
+        ],
+        check=True,
+        stdout=subprocess.DEVNULL,
+    )
     wall = time.perf_counter() - t0
     summary = json.loads((out / "summary.json").read_text())
     assert summary["ok"] == samples, summary["failure_reasons"]
@@ -83,7 +95,10 @@ def breakdown(n: int = 2000) -> None:
         "core batch": lambda: core().propagate_patched(spec.problem_json(), fast.pointers, rows),
         "figures": lambda: [figures.figures(o[0], o[1], target, None, False) for o in outs],
     }
-    print(f"  a sample's CPU ({n:,} samples, one thread): " + ", ".join(f"{k} {us(f):.0f} us" for k, f in stages.items()))
+    print(
+        f"  a sample's CPU ({n:,} samples, one thread): "
+        + ", ".join(f"{k} {us(f):.0f} us" for k, f in stages.items())
+    )
 
 
 def main(samples: int) -> None:
@@ -94,11 +109,15 @@ def main(samples: int) -> None:
         tmp = Path(d)
         (tmp / "thesis.yaml").write_text(presets.text("thesis"))
         (tmp / "dispersions.yaml").write_text(yaml.safe_dump(DISPERSIONS, sort_keys=False))
-        print(f"impulso mc, thesis preset, {samples:,} samples dispersed in thrust, firing time and initial rates")
+        print(
+            f"impulso mc, thesis preset, {samples:,} samples dispersed in thrust, firing time and initial rates"
+        )
         for workers in sorted({1, cores}):
             wall, campaign = run(samples, workers, tmp)
-            print(f"  {workers} worker{'s' if workers > 1 else ''}: {samples / wall:8,.0f} samples/s end to end "
-                  f"({wall:.2f} s), {campaign:8,.0f} samples/s in the campaign")  # fmt: skip
+            print(
+                f"  {workers} worker{'s' if workers > 1 else ''}: {samples / wall:8,.0f} samples/s end to end "
+                f"({wall:.2f} s), {campaign:8,.0f} samples/s in the campaign"
+            )
     os.environ["RAYON_NUM_THREADS"] = "1"  # before the core's first batch in this process
     breakdown()
 

@@ -14,6 +14,7 @@ staying below 0.1°/s (the detumble from (10, 10, 10)°/s); the hold is one orbi
 1°/1°/1° (3-2-1 angles), its RMS over the orbit. impulso integrates with DOP853 at rtol 1e-10
 (its pulses are segment edges); Basilisk with its RK4 at `--step-ms` (1 by default).
 """
+
 from __future__ import annotations
 
 import argparse
@@ -44,14 +45,35 @@ VEHICLE = {
 BASILISK_GAINS = {"kp_N_m_per_rad": [K / 4] * 3, "kd_N_m_s_per_rad": [P] * 3}
 # The MPC beside PD (docs/control.md, "Model predictive control"): its defaults and a rate
 # limit, 1°/s for the slews and the detumble, 0.12°/s (about twice the orbit rate) for the hold.
-MPC = {"step": {"max_rate_deg_s": 1.0}, "ramp": {"max_rate_deg_s": 1.0}, "detumble": {"max_rate_deg_s": 1.0},
-       "hold": {"max_rate_deg_s": 0.12}}  # fmt: skip
+MPC = {
+    "step": {"max_rate_deg_s": 1.0},
+    "ramp": {"max_rate_deg_s": 1.0},
+    "detumble": {"max_rate_deg_s": 1.0},
+    "hold": {"max_rate_deg_s": 0.12},
+}
 
 # name: modes, window (s), initial rate, initial 3-2-1 angles from LVLH (deg), the test
 CASES = {
-    "step": ([{"at_s": 0.0, "mode": "hold", "reference": "lvlh", "yaw_deg": 90.0}], 600.0, LVLH_RATE, (0, 0, 0)),
-    "ramp": ([{"at_s": 0.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 90.0, "max_rate_deg_s": 1.5}], 600.0,
-             LVLH_RATE, (0, 0, 0)),  # fmt: skip
+    "step": (
+        [{"at_s": 0.0, "mode": "hold", "reference": "lvlh", "yaw_deg": 90.0}],
+        600.0,
+        LVLH_RATE,
+        (0, 0, 0),
+    ),
+    "ramp": (
+        [
+            {
+                "at_s": 0.0,
+                "mode": "slew",
+                "reference": "lvlh",
+                "yaw_deg": 90.0,
+                "max_rate_deg_s": 1.5,
+            }
+        ],
+        600.0,
+        LVLH_RATE,
+        (0, 0, 0),
+    ),
     "detumble": ([{"at_s": 0.0, "mode": "detumble"}], 120.0, [math.radians(10.0)] * 3, (0, 0, 0)),
     "hold": ([{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}], ORBIT_S, LVLH_RATE, (1, 1, 1)),
 }
@@ -63,13 +85,24 @@ TITLES = {
 }
 
 
-def scenario(case: str, *, law: str = "pd", gains: dict | None = None, mpc: dict | None = None,
-             gravity="point_mass", duration_s: float | None = None, rate=None, angles=None) -> dict:  # fmt: skip
+def scenario(
+    case: str,
+    *,
+    law: str = "pd",
+    gains: dict | None = None,
+    mpc: dict | None = None,
+    gravity="point_mass",
+    duration_s: float | None = None,
+    rate=None,
+    angles=None,
+) -> dict:
     modes, window, rate0, angles0 = CASES[case]
     d = copy.deepcopy(VEHICLE)
     y, p, r = angles if angles is not None else angles0
-    d.update(duration_s=duration_s or window,
-             attitude={"rate_rad_s": rate or rate0, "yaw_deg": y, "pitch_deg": p, "roll_deg": r})  # fmt: skip
+    d.update(
+        duration_s=duration_s or window,
+        attitude={"rate_rad_s": rate or rate0, "yaw_deg": y, "pitch_deg": p, "roll_deg": r},
+    )
     d["environment"]["gravity"] = gravity
     d["control"] = {"rate_hz": 10.0, "law": law, "gains": gains or BASILISK_GAINS, "modes": modes}
     if mpc:
@@ -107,8 +140,13 @@ def figures(case: str, t, error_deg, rate_deg_s, used_kg, total_kg, fallbacks=0)
         settle, k = stays_below(t, rate_deg_s, 0.1)
     else:
         settle, k = stays_below(t, error_deg, 0.5)
-    out = {"settle_s": settle, "to_settle_g": used_kg[k] * 1e3, "total_g": total_kg * 1e3,
-           "peak_deg_s": float(np.max(rate_deg_s)), "fallbacks": fallbacks}  # fmt: skip
+    out = {
+        "settle_s": settle,
+        "to_settle_g": used_kg[k] * 1e3,
+        "total_g": total_kg * 1e3,
+        "peak_deg_s": float(np.max(rate_deg_s)),
+        "fallbacks": fallbacks,
+    }
     if case == "hold":
         out["rms_deg"] = float(np.sqrt(np.mean(np.asarray(error_deg) ** 2)))
     return out
@@ -121,19 +159,33 @@ def fly(case: str, **kw) -> tuple[dict, dict, float]:
     cpu = time.process_time() - t0
     c = r.columns
     t = np.asarray(c["t_s"])
-    w = np.degrees(np.linalg.norm(np.vstack([c[k] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]), axis=0))
-    err = principal_deg(c, 90.0) if case == "ramp" else np.asarray(c["attitude_error_deg"], dtype=float)
+    w = np.degrees(
+        np.linalg.norm(np.vstack([c[k] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]), axis=0)
+    )
+    err = (
+        principal_deg(c, 90.0)
+        if case == "ramp"
+        else np.asarray(c["attitude_error_deg"], dtype=float)
+    )
     used = 4.0 - np.asarray(c["mass_kg"])
-    f = figures(case, t, err, w, used, r.summary["propellant_kg"], r.summary["control"]["solver_fallbacks"])
-    start = {"r_m": [c[k][0] for k in ("x_m", "y_m", "z_m")], "v_m_s": [c[k][0] for k in ("vx_m_s", "vy_m_s", "vz_m_s")],
-             "q": [c[k][0] for k in ("qw", "qx", "qy", "qz")], "w_rad_s": [c[k][0] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]}  # fmt: skip
+    f = figures(
+        case, t, err, w, used, r.summary["propellant_kg"], r.summary["control"]["solver_fallbacks"]
+    )
+    start = {
+        "r_m": [c[k][0] for k in ("x_m", "y_m", "z_m")],
+        "v_m_s": [c[k][0] for k in ("vx_m_s", "vy_m_s", "vz_m_s")],
+        "q": [c[k][0] for k in ("qw", "qx", "qy", "qz")],
+        "w_rad_s": [c[k][0] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")],
+    }
     return f, start, cpu
 
 
 def row(name: str, f: dict) -> str:
     rms = f"{f['rms_deg']:.3f}°" if "rms_deg" in f else "–"
-    return (f"| {name} | {f['settle_s']:.1f} s | {f['to_settle_g']:.4f} g | {f['total_g']:.4f} g | {rms} | "
-            f"{f['peak_deg_s']:.2f}°/s | {f['fallbacks']} |")  # fmt: skip
+    return (
+        f"| {name} | {f['settle_s']:.1f} s | {f['to_settle_g']:.4f} g | {f['total_g']:.4f} g | {rms} | "
+        f"{f['peak_deg_s']:.2f}°/s | {f['fallbacks']} |"
+    )
 
 
 HEADER = "| case | settles at | propellant to settle | over the window | hold RMS | peak rate | fallbacks |\n| --- | --- | --- | --- | --- | --- | --- |"
@@ -157,22 +209,38 @@ def beside_basilisk(step_ms: float) -> None:
         from Basilisk import __version__ as bsk_version
     except ImportError:
         print("Basilisk is not installed: pip install bsk")
-        raise SystemExit(2)
-    print(f"Basilisk {bsk_version} (RK4 at {step_ms:g} ms), impulso {impulso.__version__} (DOP853, rtol 1e-10); {cpu_model()}")
+        raise SystemExit(2) from None
+    print(
+        f"Basilisk {bsk_version} (RK4 at {step_ms:g} ms), impulso {impulso.__version__} (DOP853, rtol 1e-10); {cpu_model()}"
+    )
     print(HEADER)
     for case in ("step", "detumble", "hold"):
         mine, start, _ = fly(case)
         modes, window, _, _ = CASES[case]
-        spec = {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34], "thrust_N": 0.01, "isp_s": 60.0, "min_on_time_s": 0.01,
-                "K": K, "P": P, "duration_s": window, "mode": modes[0]["mode"], "yaw_deg": modes[0].get("yaw_deg", 0.0)}  # fmt: skip
+        spec = {
+            "mass_kg": 4.0,
+            "size_m": [0.1, 0.1, 0.34],
+            "thrust_N": 0.01,
+            "isp_s": 60.0,
+            "min_on_time_s": 0.01,
+            "K": K,
+            "P": P,
+            "duration_s": window,
+            "mode": modes[0]["mode"],
+            "yaw_deg": modes[0].get("yaw_deg", 0.0),
+        }
         b = basilisk_chain.fly(spec, start, step_s=step_ms * 1e-3)
-        theirs = figures(case, b["t_s"], b["error_deg"], b["rate_deg_s"], b["used_kg"], b["total_kg"])
+        theirs = figures(
+            case, b["t_s"], b["error_deg"], b["rate_deg_s"], b["used_kg"], b["total_kg"]
+        )
         print(row(f"{TITLES[case]}, Basilisk", theirs))
         print(row(f"{TITLES[case]}, impulso PD", mine), flush=True)
 
 
 def mpc_beside_pd() -> None:
-    print(f"impulso {impulso.__version__}; MPC {MPC} (other settings at their defaults); {cpu_model()}")
+    print(
+        f"impulso {impulso.__version__}; MPC {MPC} (other settings at their defaults); {cpu_model()}"
+    )
     print("CPU: the run's process time (the MPC's is nearly all its solves)")
     print(HEADER.replace("fallbacks |\n", "fallbacks | CPU |\n") + " --- |")
     for case in ("step", "ramp", "detumble", "hold"):
@@ -194,7 +262,12 @@ def own_tuning() -> None:
         f, _, _ = fly("detumble", gains=gains, gravity={"zonal": 2})
         print(row(f"{TITLES['detumble']}, {bw} Hz", f), flush=True)
     for bw in (0.016, 0.03):
-        f, _, _ = fly("hold", gains={"bandwidth_hz": bw, "damping": 0.9}, gravity={"zonal": 2}, angles=(0, 0, 0))
+        f, _, _ = fly(
+            "hold",
+            gains={"bandwidth_hz": bw, "damping": 0.9},
+            gravity={"zonal": 2},
+            angles=(0, 0, 0),
+        )
         print(row(f"one orbit of LVLH hold from LVLH, {bw} Hz", f), flush=True)
 
 

@@ -32,24 +32,37 @@ def peak_mb(args: list[str]) -> float:
 
 
 def main() -> None:
-    base = peak_mb([sys.executable, "-c", "import impulso, impulso.cli, pyarrow.parquet, matplotlib.pyplot"])
+    base = peak_mb(
+        [sys.executable, "-c", "import impulso, impulso.cli, pyarrow.parquet, matplotlib.pyplot"]
+    )
     with tempfile.TemporaryDirectory() as tmp:
         scn = Path(tmp) / "day.yaml"
-        text = (impulso.presets.text("cubesat-3u").replace("duration_s: 300.0", "duration_s: 86400.0")
-                .replace("output_step_s: 0.1", "output_step_s: 0.5"))
+        text = (
+            impulso.presets.text("cubesat-3u")
+            .replace("duration_s: 300.0", "duration_s: 86400.0")
+            .replace("output_step_s: 0.1", "output_step_s: 0.5")
+        )
         if "duration_s: 86400.0" not in text or "output_step_s: 0.5" not in text:
-            sys.exit("the cubesat-3u preset no longer lasts 300 s at a 0.1 s step: update this benchmark")
+            sys.exit(
+                "the cubesat-3u preset no longer lasts 300 s at a 0.1 s step: update this benchmark"
+            )
         scn.write_text(text)
         out = Path(tmp) / "out"
-        peak = peak_mb([sys.executable, "-m", "impulso", "run", str(scn), "--out", str(out), "--no-report"])
+        peak = peak_mb(
+            [sys.executable, "-m", "impulso", "run", str(scn), "--out", str(out), "--no-report"]
+        )
         parquet = (out / "timeseries.parquet").stat().st_size
     table = ROWS * ROW_BYTES / 1e6
     print(f"day at a 0.5 s output step ({ROWS} rows), impulso run --no-report")
     print(f"  peak resident memory        {peak:7.1f} MB")
     print(f"  of which the Python runtime {base:7.1f} MB (imports only)")
     print(f"  the table itself            {table:7.1f} MB ({ROW_BYTES} bytes a row)")
-    print(f"  peak less the runtime       {peak - base:7.1f} MB ({(peak - base) / table:.2f}x the table)")
-    print(f"  timeseries.parquet          {parquet / 1e6:7.1f} MB ({parquet / ROWS:.0f} bytes a row)")
+    print(
+        f"  peak less the runtime       {peak - base:7.1f} MB ({(peak - base) / table:.2f}x the table)"
+    )
+    print(
+        f"  timeseries.parquet          {parquet / 1e6:7.1f} MB ({parquet / ROWS:.0f} bytes a row)"
+    )
 
 
 if __name__ == "__main__":

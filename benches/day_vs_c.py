@@ -29,8 +29,20 @@ def build() -> dict[str, list[str]]:
     subprocess.run(["cc", "-O3", "-o", str(c_generic), src, "-lm"], check=True)
     subprocess.run(["cc", "-O3", "-march=native", "-o", str(c_native), src, "-lm"], check=True)
     out = subprocess.run(
-        ["cargo", "bench", "-p", "impulso-core", "--bench", "day", "--no-run", "--message-format=json"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
+        [
+            "cargo",
+            "bench",
+            "-p",
+            "impulso-core",
+            "--bench",
+            "day",
+            "--no-run",
+            "--message-format=json",
+        ],
+        cwd=ROOT,
+        check=True,
+        capture_output=True,
+        text=True,
     ).stdout
     exe = [m for m in re.findall(r'"executable":"([^"]+)"', out) if "/day-" in m][-1]
     return {
@@ -62,7 +74,9 @@ def main() -> None:
             best[name] = min(best.get(name, float("inf")), ns)
             final[name] = r
     ours = best["impulso (Rust core)"]
-    print(f"day scenario, RK4 at 0.1 s, 864 000 steps: best of {rounds} rounds x 3 runs, thread CPU time")
+    print(
+        f"day scenario, RK4 at 0.1 s, 864 000 steps: best of {rounds} rounds x 3 runs, thread CPU time"
+    )
     for name, ns in best.items():
         ratio = "" if name.startswith("impulso") else f"   impulso / this = {ours / ns:.2f}x"
         print(f"  {name:<22} {ns:7.2f} ns/step{ratio}")
@@ -71,7 +85,9 @@ def main() -> None:
         d = sum((a - b) ** 2 for a, b in zip(r, ref)) ** 0.5
         print(f"  final position of {name:<22} {d:.2e} m from impulso's")
         if d > SAME_STATE_M:
-            sys.exit(f"{name} does not reach the same final state ({d:.3e} m > {SAME_STATE_M} m): not the same computation")
+            sys.exit(
+                f"{name} does not reach the same final state ({d:.3e} m > {SAME_STATE_M} m): not the same computation"
+            )
 
 
 if __name__ == "__main__":

@@ -26,20 +26,35 @@ def day(environment: dict, update_s: float | None = None) -> dict:
     """The day scenario's problem. The pulses go into the compiled problem, as benches/day.rs
     has them: the scenario's own step check bounds the spin by adding up every pulse's, which
     these alternating couples never reach."""
-    s = Scenario.from_dict({
-        "name": "day", "duration_s": 86400.0, "output_step_s": 10.0,
-        "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
-        "thrusters": {"layout": "cube8", "thrust_N": 0.01},
-        "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
-        "environment": {"gravity_gradient": True, **environment, **({} if update_s is None else {"update_s": update_s})},
-        "integrator": {"method": "rk4", "step_s": 0.1},
-    })  # fmt: skip
+    s = Scenario.from_dict(
+        {
+            "name": "day",
+            "duration_s": 86400.0,
+            "output_step_s": 10.0,
+            "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+            "thrusters": {"layout": "cube8", "thrust_N": 0.01},
+            "orbit": {
+                "epoch": "2026-03-20T00:00:00Z",
+                "circular": {"altitude_km": 500.0, "inclination_deg": 51.6},
+            },
+            "environment": {
+                "gravity_gradient": True,
+                **environment,
+                **({} if update_s is None else {"update_s": update_s}),
+            },
+            "integrator": {"method": "rk4", "step_s": 0.1},
+        }
+    )
     problem = s.compile()
     firings = []
     for k in range(144):
         t = 600.0 * k
-        firings += [{"thruster": 0, "start": t, "end": t + 0.5}, {"thruster": 5, "start": t, "end": t + 0.5},
-                    {"thruster": 1, "start": t + 60, "end": t + 60.5}, {"thruster": 4, "start": t + 60, "end": t + 60.5}]  # fmt: skip
+        firings += [
+            {"thruster": 0, "start": t, "end": t + 0.5},
+            {"thruster": 5, "start": t, "end": t + 0.5},
+            {"thruster": 1, "start": t + 60, "end": t + 60.5},
+            {"thruster": 4, "start": t + 60, "end": t + 60.5},
+        ]
     problem["firings"] = firings
     return problem
 
@@ -73,7 +88,9 @@ def main() -> None:
     print(f"day, J2 only:              {j2:7.0f} ns/step ({steps} steps)")
     for update in (None, 1.0, 0.0):
         full, _ = cpu_per_step(day(EVERYTHING, update), args.rounds)
-        name = f"{day(EVERYTHING, update)['environment']['update']:.2f}" + (" (default)" if update is None else "")
+        name = f"{day(EVERYTHING, update)['environment']['update']:.2f}" + (
+            " (default)" if update is None else ""
+        )
         print(f"day, everything, update_s {name}: {full:7.0f} ns/step, {full / j2:5.2f}x J2 only")
     if not args.no_lifetime:
         from pathlib import Path
@@ -85,8 +102,10 @@ def main() -> None:
         life = lifetime(s)
         wall = time.perf_counter() - t0
         sm = life.summary()
-        print(f"lifetime, examples/lifetime-3u.yaml (3U from 400 km, NRLMSISE-00 at F10.7 150, Ap 15): "
-              f"{sm['lifetime_days']:.1f} days, {sm['orbits']:.0f} orbits, {sm['steps']} steps, {wall:.2f} s wall")  # fmt: skip
+        print(
+            f"lifetime, examples/lifetime-3u.yaml (3U from 400 km, NRLMSISE-00 at F10.7 150, Ap 15): "
+            f"{sm['lifetime_days']:.1f} days, {sm['orbits']:.0f} orbits, {sm['steps']} steps, {wall:.2f} s wall"
+        )
 
 
 if __name__ == "__main__":

@@ -38,8 +38,11 @@ def scenario(seconds: float, port: int | None) -> impulso.Scenario:
         "thrusters": {"layout": "cube8", "thrust_N": 0.01, "isp_s": 60.0},
         "orbit": {"circular": {"altitude_km": 500.0}},
         "attitude": {"rate_rad_s": [0.0, -0.0011, 0.0]},
-        "control": {"rate_hz": RATE_HZ, "gains": {"bandwidth_hz": 0.05},
-                    "modes": [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}]},  # fmt: skip
+        "control": {
+            "rate_hz": RATE_HZ,
+            "gains": {"bandwidth_hz": 0.05},
+            "modes": [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}],
+        },
     }
     if port is not None:
         d = copy.deepcopy(d)
@@ -61,7 +64,9 @@ def timed_run(s: impulso.Scenario) -> tuple[float, int]:
 
 def with_thread(seconds: float, law, setup=None) -> tuple[float, int]:
     port = free_port()
-    t = threading.Thread(target=run, args=(f"tcp://127.0.0.1:{port}", law), kwargs={"setup": setup}, daemon=True)
+    t = threading.Thread(
+        target=run, args=(f"tcp://127.0.0.1:{port}", law), kwargs={"setup": setup}, daemon=True
+    )
     t.start()
     out = timed_run(scenario(seconds, port))
     t.join(10)
@@ -72,7 +77,9 @@ def main(seconds: float) -> None:
     periods = int(seconds * RATE_HZ)
     wall, _ = timed_run(scenario(seconds, None))
     print(f"{seconds:g} s at {RATE_HZ:g} Hz: {periods} control periods")
-    print(f"  built-in pd            {periods / wall:10.0f} updates/s   {1e6 * wall / periods:8.1f} µs each")
+    print(
+        f"  built-in pd            {periods / wall:10.0f} updates/s   {1e6 * wall / periods:8.1f} µs each"
+    )
     wall, n = with_thread(seconds, lambda s: [0.0] * 8)
     print(f"  python, valves shut    {n / wall:10.0f} exchanges/s {1e6 * wall / n:8.1f} µs each")
     sc = scenario(seconds, None)
@@ -84,7 +91,10 @@ def main(seconds: float) -> None:
         return
     with tempfile.TemporaryDirectory() as tmp:
         exe = Path(tmp) / "sil_client"
-        subprocess.run(["cc", "-std=c99", "-O2", "-o", str(exe), str(ROOT / "examples/sil/client.c"), "-lm"], check=True)
+        subprocess.run(
+            ["cc", "-std=c99", "-O2", "-o", str(exe), str(ROOT / "examples/sil/client.c"), "-lm"],
+            check=True,
+        )
         port = free_port()
         proc = subprocess.Popen([str(exe), "127.0.0.1", str(port)], stdout=subprocess.DEVNULL)
         wall, n = timed_run(scenario(seconds, port))

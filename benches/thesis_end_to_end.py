@@ -30,18 +30,34 @@ def timed(fn):
 
 def main(repeats: int) -> None:
     s = impulso.presets.get("thesis")
-    rows: dict[str, list[float]] = {k: [] for k in ("compile", "propagate", "table", "summary", "end to end", "save")}
+    rows: dict[str, list[float]] = {
+        k: [] for k in ("compile", "propagate", "table", "summary", "end to end", "save")
+    }
     with tempfile.TemporaryDirectory() as tmp:
         for k in range(repeats):
             problem, t_compile = timed(s.compile)
-            (cols, stats), t_prop = timed(lambda: core().propagate(json.dumps(problem)))
+            (cols, stats), t_prop = timed(
+                lambda problem=problem: core().propagate(json.dumps(problem))
+            )
             r = Result(s, problem, cols, stats)
-            _, t_table = timed(lambda: r.timeseries)
-            _, t_summary = timed(lambda: r.summary)
-            _, t_save = timed(lambda: r.save(Path(tmp) / str(k)))
-            for key, v in zip(rows, (t_compile, t_prop, t_table, t_summary, t_compile + t_prop + t_table + t_summary, t_save)):
+            _, t_table = timed(lambda r=r: r.timeseries)
+            _, t_summary = timed(lambda r=r: r.summary)
+            _, t_save = timed(lambda r=r, k=k: r.save(Path(tmp) / str(k)))
+            for key, v in zip(
+                rows,
+                (
+                    t_compile,
+                    t_prop,
+                    t_table,
+                    t_summary,
+                    t_compile + t_prop + t_table + t_summary,
+                    t_save,
+                ),
+            ):
                 rows[key].append(v)
-    print(f"thesis preset ({len(r)} rows, {stats['steps']} steps, {stats['method']}), {repeats} repetitions")
+    print(
+        f"thesis preset ({len(r)} rows, {stats['steps']} steps, {stats['method']}), {repeats} repetitions"
+    )
     print(f"{'stage':12} {'median ms':>10} {'min ms':>10}")
     for key, v in rows.items():
         print(f"{key:12} {statistics.median(v) * 1e3:10.3f} {min(v) * 1e3:10.3f}")
@@ -55,7 +71,9 @@ def main(repeats: int) -> None:
         "impulso.simulate(presets.get)": lambda: impulso.simulate(impulso.presets.get("thesis")),
         "impulso.simulate(Scenario)": lambda: impulso.simulate(s),
     }
-    print(f"\nthe call a user makes, min of {repeats}, against the core's own call ({core_ms:.3f} ms):")
+    print(
+        f"\nthe call a user makes, min of {repeats}, against the core's own call ({core_ms:.3f} ms):"
+    )
     for name, fn in calls.items():
         best = min(timed(fn)[1] for _ in range(repeats)) * 1e3
         print(f"{name:42} {best:8.3f} ms  {best / core_ms:5.2f}x the core")

@@ -29,7 +29,9 @@ def main() -> int:
     require_browser()
     with app_page(args.width, args.height) as page:
         page.get_by_label("Preset").select_option("thesis")
-        page.wait_for_function("document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'")
+        page.wait_for_function(
+            "document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'"
+        )
         simulate = page.get_by_role("button", name="Simulate", exact=True)
         outside = []
         for k in range(args.repeat + 1):  # the first click warms caches: not counted
@@ -43,10 +45,14 @@ def main() -> int:
     cold_outside, outside = outside[0], outside[1:]
 
     def row(name: str, values: list[float]) -> None:
-        print(f"  {name:<34} median {statistics.median(values):7.1f} ms   min {min(values):7.1f}   max {max(values):7.1f}")
+        print(
+            f"  {name:<34} median {statistics.median(values):7.1f} ms   min {min(values):7.1f}   max {max(values):7.1f}"
+        )
 
-    print(f"Simulate -> rendered results, thesis preset, {args.repeat} clicks, {args.width}x{args.height}, "
-          "headless chromium (SwiftShader, no GPU)")
+    print(
+        f"Simulate -> rendered results, thesis preset, {args.repeat} clicks, {args.width}x{args.height}, "
+        "headless chromium (SwiftShader, no GPU)"
+    )
     row("total, measured in the page", [t["total_ms"] for t in timings])
     row("  POST /api/runs", [t["post_ms"] for t in timings])
     row("  progress events until done", [t["progress_ms"] for t in timings])
@@ -54,8 +60,10 @@ def main() -> int:
     row("  numbers and 3D view", [t["numbers_ms"] for t in timings])
     row("  plots (rest of total)", [plots_ms(t) for t in timings])
     row("click to done, seen by Playwright", outside)
-    print(f"  first click (cold)                  {cold['total_ms']:7.1f} ms in the page, {cold_outside:7.1f} ms seen by Playwright; "
-          + ", ".join(f"{k} {v:.1f}" for k, v in cold.items() if k.endswith('_ms')))
+    print(
+        f"  first click (cold)                  {cold['total_ms']:7.1f} ms in the page, {cold_outside:7.1f} ms seen by Playwright; "
+        + ", ".join(f"{k} {v:.1f}" for k, v in cold.items() if k.endswith("_ms"))
+    )
     return 0
 
 

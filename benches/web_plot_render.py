@@ -25,7 +25,9 @@ def main() -> int:
     require_browser()
     with app_page() as page:
         page.get_by_label("Preset").select_option("thesis")
-        page.wait_for_function("document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'")
+        page.wait_for_function(
+            "document.querySelector('#th1-switch').getAttribute('aria-checked') === 'true'"
+        )
         page.locator("details.advanced > summary").click()
         for label, value in (("Output step (s)", "10"), ("Duration (s)", "86400")):
             page.get_by_label(label, exact=True).fill(value)
@@ -37,11 +39,17 @@ def main() -> int:
             page.wait_for_timeout(150)
         timings = page.evaluate("window.__impulso.timings()")[1:]
     plots = [plots_ms(t) for t in timings]
-    print(f"one day at a 10 s output step (8 641 rows), thesis preset, {args.repeat} clicks, "
-          "1280x800, headless chromium (SwiftShader, no GPU)")
-    print(f"  plots drawn             median {statistics.median(plots):7.1f} ms   min {min(plots):7.1f}   max {max(plots):7.1f}")
+    print(
+        f"one day at a 10 s output step (8 641 rows), thesis preset, {args.repeat} clicks, "
+        "1280x800, headless chromium (SwiftShader, no GPU)"
+    )
+    print(
+        f"  plots drawn             median {statistics.median(plots):7.1f} ms   min {min(plots):7.1f}   max {max(plots):7.1f}"
+    )
     total = [t["total_ms"] for t in timings]
-    print(f"  click to results, all   median {statistics.median(total):7.1f} ms   min {min(total):7.1f}   max {max(total):7.1f}")
+    print(
+        f"  click to results, all   median {statistics.median(total):7.1f} ms   min {min(total):7.1f}   max {max(total):7.1f}"
+    )
     return 0
 
 

@@ -16,11 +16,15 @@ import impulso
 
 
 def main(out_dir: Path | None) -> None:
-    print(f"{'experiment':18} {'|Δroll| deg':>12} {'|Δpitch| deg':>13} {'|Δyaw| deg':>11} {'|Δr| m':>10}")
+    print(
+        f"{'experiment':18} {'|Δroll| deg':>12} {'|Δpitch| deg':>13} {'|Δyaw| deg':>11} {'|Δr| m':>10}"
+    )
     for name in ("thesis-single", "thesis-opposite", "thesis-collinear"):
         c = impulso.compare(impulso.presets.get(name), "thesis_linear")
         m = c.max_abs()
-        print(f"{name:18} {m['roll_deg']:12.4g} {m['pitch_deg']:13.4g} {m['yaw_deg']:11.4g} {m['radius_m']:10.3g}")
+        print(
+            f"{name:18} {m['roll_deg']:12.4g} {m['pitch_deg']:13.4g} {m['yaw_deg']:11.4g} {m['radius_m']:10.3g}"
+        )
         # The linear model takes Euler-angle rates for body rates: the roll error appears only
         # when pitch and yaw turn together (docs/models.md, the thesis's model, deviation 1).
         if name == "thesis-single":

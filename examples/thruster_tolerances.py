@@ -35,17 +35,28 @@ DISPERSIONS = {
 
 
 def main(out_dir: Path) -> None:
-    out = run_campaign(presets.get("thesis"), load_dispersions(DISPERSIONS), out_dir / "mc", samples=SAMPLES, workers=2)
+    out = run_campaign(
+        presets.get("thesis"),
+        load_dispersions(DISPERSIONS),
+        out_dir / "mc",
+        samples=SAMPLES,
+        workers=2,
+    )
     t = pq.read_table(out_dir / "mc" / "samples.parquet").to_pandas()
     dv = t["delta_v_m_s"].to_numpy()
     mean, sigma = 0.05 * 1.0 / 5.0, 0.05 * 0.05 / 5.0
     assert abs(dv.mean() - mean) < 4 * sigma / math.sqrt(SAMPLES), dv.mean()
     assert abs(dv.std(ddof=1) - sigma) < 4 * sigma / math.sqrt(2 * (SAMPLES - 1)), dv.std(ddof=1)
-    corr = {k: abs(np.corrcoef(t[f"thrusters.thrust_N[{k}]"], t["delta_v_m_s"])[0, 1]) for k in range(1, 9)}
+    corr = {
+        k: abs(np.corrcoef(t[f"thrusters.thrust_N[{k}]"], t["delta_v_m_s"])[0, 1])
+        for k in range(1, 9)
+    }
     assert corr[1] > 0.999 and max(corr[k] for k in range(2, 9)) < 4 / math.sqrt(SAMPLES), corr
     p = out.summary["figures"]["attitude_error_deg"]["percentiles"]
-    print(f"{SAMPLES} samples: Δv {dv.mean():.6f} ± {dv.std(ddof=1):.6f} m/s; attitude error p50 {p['p50']:.3g}°, "
-          f"p99 {p['p99']:.3g}° from the nominal run's; results in {out_dir / 'mc'}")  # fmt: skip
+    print(
+        f"{SAMPLES} samples: Δv {dv.mean():.6f} ± {dv.std(ddof=1):.6f} m/s; attitude error p50 {p['p50']:.3g}°, "
+        f"p99 {p['p99']:.3g}° from the nominal run's; results in {out_dir / 'mc'}"
+    )
 
 
 if __name__ == "__main__":  # the worker processes import this file: run only as a script

@@ -21,7 +21,7 @@ def cli():
     return invoke
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def _preset_result(name: str):
     import impulso
 

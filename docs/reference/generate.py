@@ -22,7 +22,7 @@ def _cell(text: Any) -> str:
 
 
 def _code(x: Any) -> str:
-    text = json.dumps(x, ensure_ascii=False) if not isinstance(x, str) else json.dumps(x, ensure_ascii=False)
+    text = json.dumps(x, ensure_ascii=False)
     return "`" + text.replace("`", "'") + "`"
 
 
@@ -56,9 +56,18 @@ def _type_of(prop: dict) -> str:
 
 def _rules(prop: dict) -> list[str]:
     out = []
-    for key, word in (("minimum", "≥"), ("exclusiveMinimum", ">"), ("maximum", "≤"), ("exclusiveMaximum", "<")):
+    for key, word in (
+        ("minimum", "≥"),
+        ("exclusiveMinimum", ">"),
+        ("maximum", "≤"),
+        ("exclusiveMaximum", "<"),
+    ):
         if key in prop:
-            out.append(f"{word} {prop[key]:g}" if isinstance(prop[key], (int, float)) else f"{word} {prop[key]}")
+            out.append(
+                f"{word} {prop[key]:g}"
+                if isinstance(prop[key], (int, float))
+                else f"{word} {prop[key]}"
+            )
     for key, word in (("minItems", "at least {} items"), ("maxItems", "at most {} items"),
                       ("minLength", "at least {} characters"), ("maxLength", "at most {} characters")):  # fmt: skip
         if key in prop:
@@ -75,14 +84,22 @@ def _rules(prop: dict) -> list[str]:
 def scenario_fields(schema: dict) -> dict[str, list[str]]:
     """Model name -> its fields, in the schema's order (what the page lists)."""
     models = {"Scenario": list(schema["properties"])}
-    models.update({name: list(d.get("properties", {})) for name, d in sorted(schema["$defs"].items()) if "properties" in d})
+    models.update(
+        {
+            name: list(d.get("properties", {}))
+            for name, d in sorted(schema["$defs"].items())
+            if "properties" in d
+        }
+    )
     return models
 
 
 def scenario_page(schema: dict | None = None) -> str:
     from impulso.scenario.quantities import field_unit
 
-    schema = schema or json.loads((ROOT / "schema/scenario.schema.json").read_text(encoding="utf-8"))
+    schema = schema or json.loads(
+        (ROOT / "schema/scenario.schema.json").read_text(encoding="utf-8")
+    )
     lines = [
         "# Scenario reference",
         "",
@@ -103,8 +120,14 @@ def scenario_page(schema: dict | None = None) -> str:
         required = set(model.get("required", []))
         for field in fields:
             prop = model["properties"][field]
-            default = "required" if field in required else (_code(prop["default"]) if "default" in prop else "—")
-            rule = "; ".join(_rules(prop) + ([prop["description"]] if prop.get("description") else []))
+            default = (
+                "required"
+                if field in required
+                else (_code(prop["default"]) if "default" in prop else "—")
+            )
+            rule = "; ".join(
+                _rules(prop) + ([prop["description"]] if prop.get("description") else [])
+            )
             lines.append(
                 f"| `{field}` | {_cell(_type_of(prop))} | {_cell(field_unit(field) or '—')} | {_cell(default)} | {_cell(rule) or '—'} |"
             )
@@ -152,7 +175,9 @@ def _param_type(p, ctx) -> str:
 def _command_section(title: str, cmd, root) -> list[str]:
     ctx = root.context_class(cmd, info_name=title)
     args = [p for p in cmd.params if p.param_type_name == "argument"]
-    usage = " ".join([title, "[OPTIONS]", *(p.name.upper() for p in args)]) + (" COMMAND [ARGS]..." if cmd is root else "")
+    usage = " ".join([title, "[OPTIONS]", *(p.name.upper() for p in args)]) + (
+        " COMMAND [ARGS]..." if cmd is root else ""
+    )
     lines = [f"## `{title}`", "", (cmd.help or "").strip(), "", "```", usage, "```", ""]
     params = [p for p in cmd.params if not getattr(p, "hidden", False)]
     if params:
@@ -169,7 +194,9 @@ def _command_section(title: str, cmd, root) -> list[str]:
                 shown = "—"
             else:
                 shown = _code(default)
-            lines.append(f"| {names} | {_cell(_param_type(p, ctx))} | {_cell(shown)} | {_cell(getattr(p, 'help', '') or '')} |")
+            lines.append(
+                f"| {names} | {_cell(_param_type(p, ctx))} | {_cell(shown)} | {_cell(getattr(p, 'help', '') or '')} |"
+            )
         lines.append("")
     return lines
 
@@ -196,7 +223,10 @@ def http_page(openapi: dict | None = None) -> str:
                 lines += [op["description"].strip(), ""]
             params = op.get("parameters", [])
             if params:
-                lines += ["| parameter | in | type | required | description |", "| --- | --- | --- | --- | --- |"]
+                lines += [
+                    "| parameter | in | type | required | description |",
+                    "| --- | --- | --- | --- | --- |",
+                ]
                 for p in params:
                     lines.append(
                         f"| `{p['name']}` | {p.get('in', '')} | {_cell(_type_of(p.get('schema', {})).replace('](#', '](#schema-'))} | "
@@ -208,15 +238,28 @@ def http_page(openapi: dict | None = None) -> str:
                 lines += [f"Request body ({mime}): {_schema_name(content.get('schema', {}))}", ""]
             lines += ["| status | description | content |", "| --- | --- | --- |"]
             for status, resp in op.get("responses", {}).items():
-                content = ", ".join(f"{mime} {_schema_name(c.get('schema', {}))}".strip() for mime, c in resp.get("content", {}).items())
-                lines.append(f"| {status} | {_cell(resp.get('description', ''))} | {_cell(content) or '—'} |")
+                content = ", ".join(
+                    f"{mime} {_schema_name(c.get('schema', {}))}".strip()
+                    for mime, c in resp.get("content", {}).items()
+                )
+                lines.append(
+                    f"| {status} | {_cell(resp.get('description', ''))} | {_cell(content) or '—'} |"
+                )
             lines.append("")
     schemas = openapi.get("components", {}).get("schemas", {})
     if schemas:
-        lines += ["## Schemas", "", "The bodies' models by name; the scenario itself is in [the scenario reference](scenario.md).", ""]
+        lines += [
+            "## Schemas",
+            "",
+            "The bodies' models by name; the scenario itself is in [the scenario reference](scenario.md).",
+            "",
+        ]
         for name, s in schemas.items():
             fields = ", ".join(f"`{k}`" for k in s.get("properties", {}))
-            lines += [f'<a id="schema-{name.lower()}"></a>**{name}**' + (f": {fields}" if fields else ""), ""]
+            lines += [
+                f'<a id="schema-{name.lower()}"></a>**{name}**' + (f": {fields}" if fields else ""),
+                "",
+            ]
     return "\n".join(lines)
 
 
@@ -243,7 +286,11 @@ def preset_page(name: str) -> str:
         "",
         f"`impulso new --preset {name} > {name}.yaml` prints this file; in Python, "
         f'`impulso.presets.get("{name}")`; in the web app, the preset menu.'
-        + (f" What its thrusters can do: [its layout page](../layouts/{name}.md)." if layout.exists() else ""),
+        + (
+            f" What its thrusters can do: [its layout page](../layouts/{name}.md)."
+            if layout.exists()
+            else ""
+        ),
         "",
         "```yaml",
         presets.text(name).rstrip(),

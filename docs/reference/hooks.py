@@ -19,7 +19,9 @@ from mkdocs.plugins import event_priority
 from mkdocs.structure.files import File
 
 ROOT = Path(__file__).resolve().parents[2]
-_spec = importlib.util.spec_from_file_location("impulso_docs_generate", Path(__file__).with_name("generate.py"))
+_spec = importlib.util.spec_from_file_location(
+    "impulso_docs_generate", Path(__file__).with_name("generate.py")
+)
 generate = importlib.util.module_from_spec(_spec)
 sys.modules[_spec.name] = generate
 _spec.loader.exec_module(generate)
@@ -54,7 +56,14 @@ def on_files(files, config):
         files.append(File.generated(config, uri, content=text))
     for nb in sorted((ROOT / "examples").glob("*.ipynb")):
         uri = f"examples/{nb.name}"
-        files.append(File(uri, src_dir=str(ROOT), dest_dir=config["site_dir"], use_directory_urls=config["use_directory_urls"]))
+        files.append(
+            File(
+                uri,
+                src_dir=str(ROOT),
+                dest_dir=config["site_dir"],
+                use_directory_urls=config["use_directory_urls"],
+            )
+        )
     return files
 
 
@@ -70,7 +79,7 @@ def on_page_markdown(markdown, page, config, files):
             return m.group(0)
         repo_path = posixpath.normpath(posixpath.join(here, target))
         if repo_path.startswith("docs/"):
-            site_target = repo_path[len("docs/"):]
+            site_target = repo_path[len("docs/") :]
         elif repo_path in REPO_PAGES:
             site_target = REPO_PAGES[repo_path]
         else:

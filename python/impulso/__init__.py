@@ -12,7 +12,8 @@ Most names are imported on first use, so `import impulso.scenario` stays light (
 from __future__ import annotations
 
 import importlib
-from importlib.metadata import PackageNotFoundError, version as _version
+from importlib.metadata import PackageNotFoundError
+from importlib.metadata import version as _version
 
 try:
     __version__ = _version("impulso")
@@ -40,7 +41,7 @@ _EXPORTS = {
 
 # Eager: the function shares its name with its module, and importing the module
 # (`from impulso.simulate import ...`) would otherwise leave `impulso.simulate` the module.
-from impulso.simulate import simulate  # noqa: E402
+from impulso.simulate import simulate as simulate  # noqa: E402
 
 
 def __getattr__(name: str):

@@ -7,7 +7,8 @@ broken rule, each naming the field path (`firings[0].end_s`) and the rule.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field as _field
+from dataclasses import dataclass
+from dataclasses import field as _field
 from typing import Any
 
 try:
@@ -21,7 +22,6 @@ try:
 
     CORE_AVAILABLE = True
 except ImportError:  # the compiled core is not built: scenarios still load, validate and export
-
     CORE_AVAILABLE = False
 
     class ImpulsoError(Exception):  # type: ignore[no-redef]
@@ -38,7 +38,9 @@ except ImportError:  # the compiled core is not built: scenarios still load, val
             self.t = t
 
     class ReentryError(IntegrationError):  # type: ignore[no-redef]
-        def __init__(self, msg: str = "", t: float = float("nan"), altitude_m: float = float("nan")):
+        def __init__(
+            self, msg: str = "", t: float = float("nan"), altitude_m: float = float("nan")
+        ):
             super().__init__(msg, t)
             self.altitude_m = altitude_m
 
@@ -94,7 +96,7 @@ class ScenarioError(ImpulsoError, ValueError):
         return self.issues[0].reason
 
     @classmethod
-    def from_validation_error(cls, err, prefix: tuple = ()) -> "ScenarioError":
+    def from_validation_error(cls, err, prefix: tuple = ()) -> ScenarioError:
         from impulso.scenario.issues import issues_from_pydantic
 
         return cls(issues_from_pydantic(err, prefix))

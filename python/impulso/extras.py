@@ -35,7 +35,9 @@ def import_extra(module: str, extra: str) -> ModuleType:
         if missing not in {m.split(".")[0] for m in (*modules, module)}:
             raise  # something else is broken: not ours to explain
         raise MissingExtraError(
-            f"{what} needs {module!r}, which is not installed: pip install 'impulso[{extra}]'", extra, module
+            f"{what} needs {module!r}, which is not installed: pip install 'impulso[{extra}]'",
+            extra,
+            module,
         ) from None
 
 

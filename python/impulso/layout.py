@@ -20,7 +20,11 @@ from impulso.constants import G0
 from impulso.errors import FieldIssue, ScenarioError
 
 AXES = ("+x", "-x", "+y", "-y", "+z", "-z")
-AXIS_B = dict(zip(AXES, np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)))
+AXIS_B = dict(
+    zip(
+        AXES, np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], float)
+    )
+)
 # Decisions (an axis reached, a torque cancelled) compare figures with TOL times the set's scale:
 # the LPs run on columns scaled to unit length with a feasibility tolerance of 1e-10, summed over
 # at most 64 columns (6.4e-9); the exact geometry rounds at n·1e-16.
@@ -42,18 +46,26 @@ class Layout:
     isp: np.ndarray  # (n,), s; NaN where no propellant is used
 
     @classmethod
-    def from_thrusters(cls, thrusters: list[dict], ids: list[int] | None = None) -> "Layout":
+    def from_thrusters(cls, thrusters: list[dict], ids: list[int] | None = None) -> Layout:
         """From dicts with `position_b`, `direction_b`, `thrust`, `isp` (compile.thrusters_b's form)."""
         ids = list(ids) if ids is not None else list(range(1, len(thrusters) + 1))
         if not thrusters:
-            raise ScenarioError(FieldIssue("thrusters", "the layout has no thrusters: nothing to analyse"))
+            raise ScenarioError(
+                FieldIssue("thrusters", "the layout has no thrusters: nothing to analyse")
+            )
         issues = []
-        for k, (tid, t) in enumerate(zip(ids, thrusters)):
+        for tid, t in zip(ids, thrusters):
             thrust, d = float(t["thrust"]), np.asarray(t["direction_b"], float)
             if not (np.isfinite(thrust) and thrust > 0):
-                issues.append(FieldIssue(f"thrusters[{tid}].thrust_N", f"must be greater than 0 (got {thrust:g})"))
+                issues.append(
+                    FieldIssue(
+                        f"thrusters[{tid}].thrust_N", f"must be greater than 0 (got {thrust:g})"
+                    )
+                )
             if not (np.all(np.isfinite(d)) and np.linalg.norm(d) > 0):
-                issues.append(FieldIssue(f"thrusters[{tid}].direction", "must be a finite, non-zero vector"))
+                issues.append(
+                    FieldIssue(f"thrusters[{tid}].direction", "must be a finite, non-zero vector")
+                )
             if not np.all(np.isfinite(np.asarray(t["position_b"], float))):
                 issues.append(FieldIssue(f"thrusters[{tid}].position_m", "must be finite"))
         if issues:
@@ -84,7 +96,9 @@ class Layout:
     @property
     def mass_flow(self) -> np.ndarray:
         """(n,): propellant flow at full thrust, kg/s (0 where no Isp is given)."""
-        return np.where(np.isnan(self.isp), 0.0, self.thrust / (np.nan_to_num(self.isp, nan=1.0) * G0))
+        return np.where(
+            np.isnan(self.isp), 0.0, self.thrust / (np.nan_to_num(self.isp, nan=1.0) * G0)
+        )
 
 
 def layout_of(scenario, real: bool = False) -> Layout:
@@ -94,7 +108,9 @@ def layout_of(scenario, real: bool = False) -> Layout:
     from impulso.scenario.compile import real_thrusters_b, thrusters_b
 
     resolved = (real_thrusters_b if real else thrusters_b)(scenario)
-    ids = [i for i in sorted(scenario.thrusters.ids()) if not (real and resolved[i - 1]["thrust"] == 0)]
+    ids = [
+        i for i in sorted(scenario.thrusters.ids()) if not (real and resolved[i - 1]["thrust"] == 0)
+    ]
     return Layout.from_thrusters([resolved[i - 1] for i in ids], ids)
 
 
@@ -153,7 +169,9 @@ def vertex_duties(g: np.ndarray) -> np.ndarray:
         e1 = e1 / np.linalg.norm(e1)
         e2 = np.cross(v, e1)
         theta = np.arctan2(e2 @ g[:, in_plane], e1 @ g[:, in_plane])
-        critical = np.unique(np.mod(np.concatenate([theta + np.pi / 2, theta - np.pi / 2]), 2 * np.pi))
+        critical = np.unique(
+            np.mod(np.concatenate([theta + np.pi / 2, theta - np.pi / 2]), 2 * np.pi)
+        )
         # Parallel generators share a critical angle up to rounding: one angle, or a sliver
         # between them would put w on their common normal, where their signs are arbitrary.
         critical = critical[np.append(True, np.diff(critical) > ANGLE_TOL)]
@@ -162,7 +180,7 @@ def vertex_duties(g: np.ndarray) -> np.ndarray:
         mid = (critical + np.diff(np.append(critical, critical[0] + 2 * np.pi)) / 2)[:, None]
         w = np.cos(mid) * e1 + np.sin(mid) * e2
         inside = (w @ g[:, in_plane]) > 0
-        for sign in ((1.0,) if r == 2 else (1.0, -1.0)):
+        for sign in (1.0,) if r == 2 else (1.0, -1.0):
             u = np.zeros((len(mid), n))
             u[:, in_plane] = inside
             u[:, ~in_plane] = sign * p[~in_plane] > 0
@@ -220,7 +238,9 @@ def _solve(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None) -> _Optim
     def rows(a, b):
         if a is None:
             return [], []
-        return np.asarray(a, float).reshape(-1, n).ravel().tolist(), np.atleast_1d(np.asarray(b, float)).tolist()
+        return np.asarray(a, float).reshape(-1, n).ravel().tolist(), np.atleast_1d(
+            np.asarray(b, float)
+        ).tolist()
 
     bounds = bounds or [(0.0, None)] * n
     lower = [float(lo) for lo, _ in bounds]
@@ -229,7 +249,9 @@ def _solve(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None) -> _Optim
     return _Optimum(np.asarray(r["x"]), float(r["fun"])) if r["status"] == "optimal" else None
 
 
-def _duty_bounds(n: int, off: int | None = None, on: int | None = None) -> list[tuple[float, float]]:
+def _duty_bounds(
+    n: int, off: int | None = None, on: int | None = None
+) -> list[tuple[float, float]]:
     b = [(0.0, 1.0)] * n
     if off is not None:
         b[off] = (0.0, 0.0)
@@ -238,7 +260,9 @@ def _duty_bounds(n: int, off: int | None = None, on: int | None = None) -> list[
     return b
 
 
-def max_along(g: np.ndarray, axis: np.ndarray, bounds=None, free_of: np.ndarray | None = None) -> float:
+def max_along(
+    g: np.ndarray, axis: np.ndarray, bounds=None, free_of: np.ndarray | None = None
+) -> float:
     """The largest s ≥ 0 with `s · axis = g u` for duties within `bounds` (the unit cube by
     default), and `free_of @ u = 0` when given (e.g. a force with no torque). 0 if none."""
     n = g.shape[1]
@@ -269,10 +293,12 @@ def min_force_per_torque(tau: np.ndarray, f: np.ndarray, axis: np.ndarray) -> fl
         return None
     if sf == 0:
         return 0.0
-    a_eq = np.vstack([
-        np.hstack([tau / st, np.zeros((3, 6))]),
-        np.hstack([f / sf, _l1_block(f)]),
-    ])  # fmt: skip
+    a_eq = np.vstack(
+        [
+            np.hstack([tau / st, np.zeros((3, 6))]),
+            np.hstack([f / sf, _l1_block(f)]),
+        ]
+    )
     c = np.concatenate([np.zeros(n), np.ones(6)])
     r = _solve(c, a_eq, np.concatenate([axis, np.zeros(3)]), bounds=[(0.0, None)] * (n + 6))
     return None if r is None else float(r.fun * sf / st)
@@ -297,12 +323,19 @@ def cancel_stuck_on(tau: np.ndarray, f: np.ndarray, k: int) -> tuple[float, np.n
     bounds = _duty_bounds(n, on=k)
     # Variables: u (n), torque split (6); always feasible, any duties leave some residual.
     a_tau = np.hstack([tau / st, _l1_block(tau)])
-    best = _solve(np.concatenate([np.zeros(n), np.ones(6)]), a_tau, np.zeros(3), bounds=bounds + [(0.0, None)] * 6).fun
+    best = _solve(
+        np.concatenate([np.zeros(n), np.ones(6)]),
+        a_tau,
+        np.zeros(3),
+        bounds=bounds + [(0.0, None)] * 6,
+    ).fun
     # The torque residual held at its least (to the LP's feasibility), then the least force: u, 6, 6.
-    a_eq = np.vstack([
-        np.hstack([a_tau, np.zeros((3, 6))]),
-        np.hstack([f / sf, np.zeros((3, 6)), _l1_block(f)]),
-    ])  # fmt: skip
+    a_eq = np.vstack(
+        [
+            np.hstack([a_tau, np.zeros((3, 6))]),
+            np.hstack([f / sf, np.zeros((3, 6)), _l1_block(f)]),
+        ]
+    )
     a_ub = np.concatenate([np.zeros(n), np.ones(6), np.zeros(6)])[None, :]
     c = np.concatenate([np.zeros(n + 6), np.ones(6)])
     u = _solve(c, a_eq, np.zeros(6), a_ub, [best + 1e-10], bounds=bounds + [(0.0, None)] * 12).x[:n]
@@ -323,7 +356,7 @@ class SetFigures:
     vertices: np.ndarray = field(repr=False)
 
     @classmethod
-    def of(cls, g: np.ndarray) -> "SetFigures":
+    def of(cls, g: np.ndarray) -> SetFigures:
         return cls(
             rank=rank(g),
             volume=volume(g),
@@ -402,41 +435,70 @@ class LayoutReport:
         from impulso.results import jsonable
 
         lay = self.layout
-        return jsonable({
-            "name": self.name,
-            "thrusters": [
-                {"id": i, "position_m": p, "direction": d, "thrust_N": t, "isp_s": None if np.isnan(s) else s,
-                 "torque_N_m": tau, "force_N": f}
-                for i, p, d, t, s, tau, f in zip(lay.ids, lay.position_b, lay.direction_b, lay.thrust, lay.isp,
-                                                 lay.tau_b.T, lay.f_b.T)
-            ],
-            "controllable": self.controllable,
-            "axes_controllable": self.axes_controllable,
-            "torque": self.torque.to_dict("N_m"),
-            "force": self.force.to_dict("N"),
-            "force_max_torque_free_N": self.force_max_torque_free,
-            "force_per_torque_N_per_N_m": self.force_per_torque,
-            "propellant_per_angular_impulse_kg_per_N_m_s": self.propellant_per_angular_impulse,
-            "stuck_off": [
-                {"thruster": o.thruster, "torque_max_N_m": o.torque_max, "lost_axes": list(o.lost_axes),
-                 "controllable": o.controllable, "inscribed_radius_N_m": o.inscribed_radius,
-                 "torque_volume_N_m3": o.volume, "force_per_torque_N_per_N_m": o.force_per_torque,
-                 "propellant_per_angular_impulse_kg_per_N_m_s": o.propellant_per_angular_impulse}
-                for o in self.stuck_off
-            ],
-            "stuck_on": [
-                {"thruster": o.thruster, "cancellable": o.cancellable, "residual_torque_N_m": o.residual_torque_b,
-                 "residual_force_N": o.residual_force_b, "torque_max_N_m": o.torque_max}
-                for o in self.stuck_on
-            ],
-        })  # fmt: skip
+        return jsonable(
+            {
+                "name": self.name,
+                "thrusters": [
+                    {
+                        "id": i,
+                        "position_m": p,
+                        "direction": d,
+                        "thrust_N": t,
+                        "isp_s": None if np.isnan(s) else s,
+                        "torque_N_m": tau,
+                        "force_N": f,
+                    }
+                    for i, p, d, t, s, tau, f in zip(
+                        lay.ids,
+                        lay.position_b,
+                        lay.direction_b,
+                        lay.thrust,
+                        lay.isp,
+                        lay.tau_b.T,
+                        lay.f_b.T,
+                    )
+                ],
+                "controllable": self.controllable,
+                "axes_controllable": self.axes_controllable,
+                "torque": self.torque.to_dict("N_m"),
+                "force": self.force.to_dict("N"),
+                "force_max_torque_free_N": self.force_max_torque_free,
+                "force_per_torque_N_per_N_m": self.force_per_torque,
+                "propellant_per_angular_impulse_kg_per_N_m_s": self.propellant_per_angular_impulse,
+                "stuck_off": [
+                    {
+                        "thruster": o.thruster,
+                        "torque_max_N_m": o.torque_max,
+                        "lost_axes": list(o.lost_axes),
+                        "controllable": o.controllable,
+                        "inscribed_radius_N_m": o.inscribed_radius,
+                        "torque_volume_N_m3": o.volume,
+                        "force_per_torque_N_per_N_m": o.force_per_torque,
+                        "propellant_per_angular_impulse_kg_per_N_m_s": o.propellant_per_angular_impulse,
+                    }
+                    for o in self.stuck_off
+                ],
+                "stuck_on": [
+                    {
+                        "thruster": o.thruster,
+                        "cancellable": o.cancellable,
+                        "residual_torque_N_m": o.residual_torque_b,
+                        "residual_force_N": o.residual_force_b,
+                        "torque_max_N_m": o.torque_max,
+                    }
+                    for o in self.stuck_on
+                ],
+            }
+        )
 
 
 def _rotation_costs(tau, f, flow, reach: dict[str, float], scale: float) -> tuple[dict, dict]:
     """Force per torque and propellant per angular impulse about each axis the layout reaches."""
     ok = {a: _reached(reach[a], scale) for a in AXES}
     force = {a: min_force_per_torque(tau, f, AXIS_B[a]) if ok[a] else None for a in AXES}
-    propellant = {a: min_propellant_per_torque(tau, flow, AXIS_B[a]) if ok[a] else None for a in AXES}
+    propellant = {
+        a: min_propellant_per_torque(tau, flow, AXIS_B[a]) if ok[a] else None for a in AXES
+    }
     return force, propellant
 
 
@@ -444,16 +506,27 @@ def analyse(layout: Layout, name: str = "") -> LayoutReport:
     tau, f, flow = layout.tau_b, layout.f_b, layout.mass_flow
     scale = _scale(tau)
     torque = SetFigures.of(tau)
-    axes = {a[1]: _reached(torque.max_along["+" + a[1]], scale) and _reached(torque.max_along["-" + a[1]], scale)
-            for a in AXES[::2]}  # fmt: skip
+    axes = {
+        a[1]: _reached(torque.max_along["+" + a[1]], scale)
+        and _reached(torque.max_along["-" + a[1]], scale)
+        for a in AXES[::2]
+    }
     stuck_off = []
     for k, tid in enumerate(layout.ids):
-        rest_tau, rest_f, rest_flow = np.delete(tau, k, axis=1), np.delete(f, k, axis=1), np.delete(flow, k)
+        rest_tau, rest_f, rest_flow = (
+            np.delete(tau, k, axis=1),
+            np.delete(f, k, axis=1),
+            np.delete(flow, k),
+        )
         most = {a: max_along(rest_tau, AXIS_B[a]) for a in AXES}
-        lost = tuple(a for a in AXES if _reached(torque.max_along[a], scale) and not _reached(most[a], scale))
+        lost = tuple(
+            a for a in AXES if _reached(torque.max_along[a], scale) and not _reached(most[a], scale)
+        )
         r = inscribed_radius(rest_tau)
         force, propellant = _rotation_costs(rest_tau, rest_f, rest_flow, most, scale)
-        stuck_off.append(StuckOff(tid, most, lost, _reached(r, scale), r, volume(rest_tau), force, propellant))
+        stuck_off.append(
+            StuckOff(tid, most, lost, _reached(r, scale), r, volume(rest_tau), force, propellant)
+        )
     stuck_on = []
     for k, tid in enumerate(layout.ids):
         least, tau_left, f_left = cancel_stuck_on(tau, f, k)

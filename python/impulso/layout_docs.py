@@ -16,7 +16,6 @@ import math
 import sys
 from pathlib import Path
 
-
 from impulso import presets
 from impulso.constants import G0
 from impulso.layout import AXES, LayoutReport, analyse_scenario, pushing_axes
@@ -46,7 +45,9 @@ def _vehicle(name: str) -> str:
     th = s.thrusters
     size = " × ".join(f"{x:g}" for x in s.spacecraft.size_m)
     if th.custom is None:
-        thr = f"`cube8` at {th.thrust_N:g} N" + (f", Isp {th.isp_s:g} s" if th.isp_s else ", no propellant use")
+        thr = f"`cube8` at {th.thrust_N:g} N" + (
+            f", Isp {th.isp_s:g} s" if th.isp_s else ", no propellant use"
+        )
     else:
         thr = f"{len(th.custom)} custom thrusters"
     return f"{s.spacecraft.mass_kg:g} kg, {size} m; {thr}"
@@ -65,22 +66,51 @@ def preset_page(name: str, report: LayoutReport) -> str:
         "## Thrusters\n",
         _table(
             ["#", "position (m)", "direction", "thrust (N)", "torque (N·m)", "force (N)"],
-            [[str(i), _vec(p), _vec(d), _g(th), _vec(tau), _vec(fk)]
-             for i, p, d, th, tau, fk in zip(lay.ids, lay.position_b, lay.direction_b, lay.thrust, lay.tau_b.T, lay.f_b.T)],
-        ),  # fmt: skip
+            [
+                [str(i), _vec(p), _vec(d), _g(th), _vec(tau), _vec(fk)]
+                for i, p, d, th, tau, fk in zip(
+                    lay.ids, lay.position_b, lay.direction_b, lay.thrust, lay.tau_b.T, lay.f_b.T
+                )
+            ],
+        ),
         "## Per body axis\n",
         _table(
-            ["axis", "largest pure torque (N·m)", "force per torque (N per N·m)",
-             "propellant per angular impulse (kg per N·m·s)", "largest force, no torque (N)"],
-            [[a, _g(t.max_along[a]), _g(report.force_per_torque[a]), _g(report.propellant_per_angular_impulse[a]),
-              _g(report.force_max_torque_free[a])] for a in AXES],
-        ),  # fmt: skip
+            [
+                "axis",
+                "largest pure torque (N·m)",
+                "force per torque (N per N·m)",
+                "propellant per angular impulse (kg per N·m·s)",
+                "largest force, no torque (N)",
+            ],
+            [
+                [
+                    a,
+                    _g(t.max_along[a]),
+                    _g(report.force_per_torque[a]),
+                    _g(report.propellant_per_angular_impulse[a]),
+                    _g(report.force_max_torque_free[a]),
+                ]
+                for a in AXES
+            ],
+        ),
         "## Attainable sets\n",
         _table(
             ["set", "rank", "volume", "in every direction", "vertices"],
             [
-                ["torque", str(t.rank), f"{_g(t.volume)} (N·m)³", f"{_g(t.inscribed_radius)} N·m", str(len(t.vertices))],
-                ["force", str(f.rank), f"{_g(f.volume)} N³", f"{_g(f.inscribed_radius)} N", str(len(f.vertices))],
+                [
+                    "torque",
+                    str(t.rank),
+                    f"{_g(t.volume)} (N·m)³",
+                    f"{_g(t.inscribed_radius)} N·m",
+                    str(len(t.vertices)),
+                ],
+                [
+                    "force",
+                    str(f.rank),
+                    f"{_g(f.volume)} N³",
+                    f"{_g(f.inscribed_radius)} N",
+                    str(len(f.vertices)),
+                ],
             ],
         ),
         "## One thruster stuck off\n",
@@ -88,24 +118,41 @@ def preset_page(name: str, report: LayoutReport) -> str:
         "pure rotation now pushes the orbit (force per torque, N per N·m).\n",
         _table(
             ["thruster", *AXES, "axes lost", "3-axis", "a pure rotation pushes"],
-            [[str(o.thruster), *(_share(o.torque_max[a], t.max_along[a]) for a in AXES),
-              ", ".join(o.lost_axes) or "none", "yes" if o.controllable else "no",
-              ", ".join(f"{a}: {_g(v)}" for a, v in pushing_axes(o.force_per_torque).items()) or "none"]
-             for o in report.stuck_off],
-        ),  # fmt: skip
+            [
+                [
+                    str(o.thruster),
+                    *(_share(o.torque_max[a], t.max_along[a]) for a in AXES),
+                    ", ".join(o.lost_axes) or "none",
+                    "yes" if o.controllable else "no",
+                    ", ".join(f"{a}: {_g(v)}" for a, v in pushing_axes(o.force_per_torque).items())
+                    or "none",
+                ]
+                for o in report.stuck_off
+            ],
+        ),
         "## One thruster stuck on\n",
         "What is left when the others cancel its torque, then its force, as well as they can; the "
         "largest pure torque per axis around it, as a share of the nominal one.\n",
         _table(
             ["thruster", "torque cancelled", "torque left (N·m)", "force left (N)", *AXES],
-            [[str(o.thruster), "yes" if o.cancellable else "no", _vec(o.residual_torque_b), _vec(o.residual_force_b),
-              *(_share(o.torque_max[a], t.max_along[a]) for a in AXES)] for o in report.stuck_on],
-        ),  # fmt: skip
+            [
+                [
+                    str(o.thruster),
+                    "yes" if o.cancellable else "no",
+                    _vec(o.residual_torque_b),
+                    _vec(o.residual_force_b),
+                    *(_share(o.torque_max[a], t.max_along[a]) for a in AXES),
+                ]
+                for o in report.stuck_on
+            ],
+        ),
     ]
     return "\n".join(parts)
 
 
-def cube8_closed_forms(a: float, b: float, c: float, F: float, isp: float | None) -> dict[str, float | None]:
+def cube8_closed_forms(
+    a: float, b: float, c: float, F: float, isp: float | None
+) -> dict[str, float | None]:
     """The `cube8` figures by hand (the derivations are in cube8.md)."""
     return {
         "+x": 2 * b * F,
@@ -182,13 +229,19 @@ def cube8_page(reports: dict[str, LayoutReport]) -> str:
         want = cube8_closed_forms(a, b, c, float(s.thrusters.thrust_N), s.thrusters.isp_s)
         off1 = r.stuck_off[0].torque_max
         got = {
-            "+x": r.torque.max_along["+x"], "+y": r.torque.max_along["+y"], "+z": r.torque.max_along["+z"],
-            "volume": r.torque.volume, "ball": r.torque.inscribed_radius,
-            "prop_x": r.propellant_per_angular_impulse["+x"], "prop_y": r.propellant_per_angular_impulse["+y"],
-            "off1_-y": off1["-y"], "off1_-z": off1["-z"],
-        }  # fmt: skip
+            "+x": r.torque.max_along["+x"],
+            "+y": r.torque.max_along["+y"],
+            "+z": r.torque.max_along["+z"],
+            "volume": r.torque.volume,
+            "ball": r.torque.inscribed_radius,
+            "prop_x": r.propellant_per_angular_impulse["+x"],
+            "prop_y": r.propellant_per_angular_impulse["+y"],
+            "off1_-y": off1["-y"],
+            "off1_-z": off1["-z"],
+        }
         agree = all(
-            (w is None and g is None) or (w is not None and g is not None and abs(g - w) <= 1e-9 * abs(w))
+            (w is None and g is None)
+            or (w is not None and g is not None and abs(g - w) <= 1e-9 * abs(w))
             for w, g in ((want[k], got[k]) for k in want)
         )
         rows.append(
@@ -197,10 +250,19 @@ def cube8_page(reports: dict[str, LayoutReport]) -> str:
             + ["yes" if agree else "**no**"]
         )
     table = _table(
-        ["preset", "a, b, c (m)", "F (N)", "±x (N·m)", "±y (N·m)", "volume ((N·m)³)", "every direction (N·m)",
-         "1 off: −z (N·m)", "all agree to 1e-9"],
+        [
+            "preset",
+            "a, b, c (m)",
+            "F (N)",
+            "±x (N·m)",
+            "±y (N·m)",
+            "volume ((N·m)³)",
+            "every direction (N·m)",
+            "1 off: −z (N·m)",
+            "all agree to 1e-9",
+        ],
         rows,
-    )  # fmt: skip
+    )
     table += "\n(hand / computed; the check covers every figure of the table above, ±z and propellant too.)\n"
     links = ", ".join(f"[{n}]({n}.md)" for n in reports) + "."
     return HEADER + "\n" + CUBE8_TEXT.format(links=links, table=table)
@@ -216,14 +278,24 @@ def pages() -> tuple[dict[str, str], dict[str, LayoutReport]]:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("directory", type=Path)
-    ap.add_argument("--check", action="store_true", help="fail if a page differs from what would be written")
+    ap.add_argument(
+        "--check", action="store_true", help="fail if a page differs from what would be written"
+    )
     args = ap.parse_args(argv)
     text, reports = pages()
     if args.check:
-        stale = [n for n, t in text.items() if not (args.directory / n).is_file() or (args.directory / n).read_text(encoding="utf-8") != t]
+        stale = [
+            n
+            for n, t in text.items()
+            if not (args.directory / n).is_file()
+            or (args.directory / n).read_text(encoding="utf-8") != t
+        ]
         stale += [f"{n}.png" for n in reports if not (args.directory / f"{n}.png").is_file()]
         if stale:
-            print(f"stale or missing in {args.directory}: {', '.join(stale)}; run `make layouts`", file=sys.stderr)
+            print(
+                f"stale or missing in {args.directory}: {', '.join(stale)}; run `make layouts`",
+                file=sys.stderr,
+            )
             return 1
         return 0
     from impulso.layout_plot import render_layout

@@ -44,11 +44,17 @@ def _draw_set(ax, report: LayoutReport, scale: float, unit: str) -> None:
     v = t.vertices / scale
     if t.rank == 3:
         polys = facets(v, report.layout.tau_b / scale)
-        ax.add_collection3d(Poly3DCollection(polys, facecolor="#8ecae6", edgecolor="#023047", lw=0.6, alpha=0.45))
+        ax.add_collection3d(
+            Poly3DCollection(polys, facecolor="#8ecae6", edgecolor="#023047", lw=0.6, alpha=0.45)
+        )
     elif t.rank == 2:
         # A zonogon: every vertex is a corner of the polygon, in order about the plane's normal.
         normal = np.linalg.svd(v - v.mean(axis=0))[2][2]
-        ax.add_collection3d(Poly3DCollection([_ring(v, normal)], facecolor="#8ecae6", edgecolor="#023047", alpha=0.45))
+        ax.add_collection3d(
+            Poly3DCollection(
+                [_ring(v, normal)], facecolor="#8ecae6", edgecolor="#023047", alpha=0.45
+            )
+        )
     elif t.rank == 1:
         ax.plot(*v.T, color="#023047", lw=2)
     ax.scatter(*v.T, s=6, color="#023047")
@@ -69,13 +75,21 @@ def _draw_set(ax, report: LayoutReport, scale: float, unit: str) -> None:
 
 
 def _draw_bars(ax, report: LayoutReport, scale: float, unit: str) -> None:
-    rows = [("nominal", report.torque.max_along)] + [(f"{o.thruster} off", o.torque_max) for o in report.stuck_off]
+    rows = [("nominal", report.torque.max_along)] + [
+        (f"{o.thruster} off", o.torque_max) for o in report.stuck_off
+    ]
     x = np.arange(len(AXES))
     width = 0.85 / len(rows)
     colors = ["#023047"] + [f"C{k % 10}" for k in range(len(rows) - 1)]
     for k, ((label, most), color) in enumerate(zip(rows, colors)):
-        ax.bar(x + (k - (len(rows) - 1) / 2) * width, [most[a] / scale for a in AXES], width, label=label, color=color,
-               alpha=1.0 if k == 0 else 0.8)  # fmt: skip
+        ax.bar(
+            x + (k - (len(rows) - 1) / 2) * width,
+            [most[a] / scale for a in AXES],
+            width,
+            label=label,
+            color=color,
+            alpha=1.0 if k == 0 else 0.8,
+        )
     ax.set_xticks(x, AXES)
     ax.set_ylabel(f"largest pure torque ({unit})")
     ax.set_title("per body axis: nominal and with each thruster stuck off", fontsize=9)
@@ -86,12 +100,18 @@ def _draw_bars(ax, report: LayoutReport, scale: float, unit: str) -> None:
 def render_layout(report: LayoutReport, path: str | Path, dpi: int = 110) -> Path:
     # Torques of micro-thrusters are mN·m: plot in the unit that keeps the numbers readable.
     top = max(report.torque.max_along.values(), default=0.0)
-    scale, unit = next(((s, u) for s, u in ((1e-6, "µN·m"), (1e-3, "mN·m")) if 0 < top < 100 * s), (1.0, "N·m"))
+    scale, unit = next(
+        ((s, u) for s, u in ((1e-6, "µN·m"), (1e-3, "mN·m")) if 0 < top < 100 * s), (1.0, "N·m")
+    )
     fig = Figure(figsize=(12, 5.4), dpi=dpi, layout="constrained")
     FigureCanvasAgg(fig)
     _draw_set(fig.add_subplot(1, 2, 1, projection="3d"), report, scale, unit)
     _draw_bars(fig.add_subplot(1, 2, 2), report, scale, unit)
     verdict = "3-axis controllable" if report.controllable else "not 3-axis controllable"
-    _title(fig, f"{report.name} · {report.layout.n} thrusters · {verdict} · torque in every direction "
-                f"{report.torque.inscribed_radius / scale:.3g} {unit}", 11)  # fmt: skip
+    _title(
+        fig,
+        f"{report.name} · {report.layout.n} thrusters · {verdict} · torque in every direction "
+        f"{report.torque.inscribed_radius / scale:.3g} {unit}",
+        11,
+    )
     return _save(fig, path)

@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime, timedelta
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -54,7 +55,11 @@ class Lifetime:
 
     @property
     def reentry_epoch(self) -> datetime | None:
-        return self.scenario.orbit.epoch + timedelta(seconds=self.duration_s) if self.reentered else None
+        return (
+            self.scenario.orbit.epoch + timedelta(seconds=self.duration_s)
+            if self.reentered
+            else None
+        )
 
     def perigee_km(self) -> np.ndarray:
         a, e = self.columns["a_m"], self.columns["e"]
@@ -94,18 +99,30 @@ class Lifetime:
 
         days = self.columns["t_s"] / DAY_S
         density = self.columns.get("density_kg_m3")
-        fig, axes = plt.subplots(2 if density is not None else 1, 1, sharex=True, figsize=(8, 6 if density is not None else 3.5))
+        fig, axes = plt.subplots(
+            2 if density is not None else 1,
+            1,
+            sharex=True,
+            figsize=(8, 6 if density is not None else 3.5),
+        )
         axes = np.atleast_1d(axes)
         axes[0].plot(days, self.apogee_km(), label="apogee")
         axes[0].plot(days, self.perigee_km(), label="perigee")
-        axes[0].axhline(self.stop_altitude_km, color="grey", lw=0.8, ls="--", label=f"stop {self.stop_altitude_km:g} km")
+        axes[0].axhline(
+            self.stop_altitude_km,
+            color="grey",
+            lw=0.8,
+            ls="--",
+            label=f"stop {self.stop_altitude_km:g} km",
+        )
         axes[0].set_ylabel("height, km")
         axes[0].legend(loc="upper right")
         axes[0].grid(alpha=0.3)
         title = f"{self.scenario.name}: " + (
             f"reentry after {self.duration_s / DAY_S:.1f} days ({self.reentry_epoch:%Y-%m-%d}), {self.orbits():.0f} orbits"
-            if self.reentered else f"still in orbit after {self.duration_s / YEAR_S:.2f} years"
-        )  # fmt: skip
+            if self.reentered
+            else f"still in orbit after {self.duration_s / YEAR_S:.2f} years"
+        )
         axes[0].set_title(title)
         if density is not None:
             axes[1].semilogy(days, density)
@@ -117,12 +134,18 @@ class Lifetime:
         plt.close(fig)
 
 
-def lifetime_problem(s: Scenario, *, max_years: float, stop_altitude_km: float, row_step_s: float) -> dict:
+def lifetime_problem(
+    s: Scenario, *, max_years: float, stop_altitude_km: float, row_step_s: float
+) -> dict:
     """The scenario's problem, run for up to `max_years`, ending at `stop_altitude_km`."""
     if s.environment.drag is None:
-        raise LifetimeError("environment.drag: a lifetime needs drag (e.g. {atmosphere: nrlmsise00})")
+        raise LifetimeError(
+            "environment.drag: a lifetime needs drag (e.g. {atmosphere: nrlmsise00})"
+        )
     if not 0 < max_years <= MAX_YEARS:
-        raise LifetimeError(f"--max-years: must be more than 0 and at most {MAX_YEARS:g} (got {max_years:g})")
+        raise LifetimeError(
+            f"--max-years: must be more than 0 and at most {MAX_YEARS:g} (got {max_years:g})"
+        )
     if not 0 <= stop_altitude_km <= 1000:
         raise LifetimeError(f"--stop-km: must be from 0 to 1000 km (got {stop_altitude_km:g})")
     duration = max_years * YEAR_S
@@ -131,9 +154,13 @@ def lifetime_problem(s: Scenario, *, max_years: float, stop_altitude_km: float, 
     rows = math.ceil(duration / row_step_s) + 1
     if rows > MAX_LIFETIME_ROWS:
         least = duration / (MAX_LIFETIME_ROWS - 1)
-        raise LifetimeError(f"--row-step-h: gives {rows:,} rows; at most {MAX_LIFETIME_ROWS:,}: {least / 3600:.3g} h or more fits")
+        raise LifetimeError(
+            f"--row-step-h: gives {rows:,} rows; at most {MAX_LIFETIME_ROWS:,}: {least / 3600:.3g} h or more fits"
+        )
     if s.control is not None:
-        raise LifetimeError("control: a lifetime runs without the attitude controller (remove control)")
+        raise LifetimeError(
+            "control: a lifetime runs without the attitude controller (remove control)"
+        )
     longer = s.model_copy(update={"duration_s": duration})
     # The scenario's own checks hold for its duration_s; the ones that depend on the span (space
     # weather, EOP) are checked again for the lifetime's by the compiler and the core.
@@ -166,6 +193,8 @@ def lifetime(
     from impulso.native import core
 
     s = load(scenario)
-    problem = lifetime_problem(s, max_years=max_years, stop_altitude_km=stop_altitude_km, row_step_s=row_step_s)
+    problem = lifetime_problem(
+        s, max_years=max_years, stop_altitude_km=stop_altitude_km, row_step_s=row_step_s
+    )
     columns, stats = core().propagate(json.dumps(problem), progress, cancel)
     return Lifetime(s, columns, stats, stop_altitude_km, max_years)

@@ -51,7 +51,10 @@ class PostImpulseOrbit:
 
     def to_dict(self) -> dict:
         """JSON-ready: infinities become None."""
-        out = {k: (None if isinstance(v, float) and not math.isfinite(v) else v) for k, v in asdict(self).items()}
+        out = {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in asdict(self).items()
+        }
         out["note"] = self.note
         return out
 
@@ -142,4 +145,6 @@ def from_altitude(
     altitude_m: float, dv_m_s: float, chi_rad: float = 0.0, *, thesis_published: bool = False
 ) -> PostImpulseOrbit:
     """The thesis app's case: an impulse on a circular orbit at `altitude_m` above R_E."""
-    return post_impulse_orbit(R_EARTH + altitude_m, dv_m_s, chi_rad, thesis_published=thesis_published)
+    return post_impulse_orbit(
+        R_EARTH + altitude_m, dv_m_s, chi_rad, thesis_published=thesis_published
+    )

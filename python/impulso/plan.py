@@ -41,12 +41,14 @@ class Target:
     at_s: float | None = None
 
     @classmethod
-    def parse(cls, text: str, at_s: float | None = None) -> "Target":
+    def parse(cls, text: str, at_s: float | None = None) -> Target:
         """`delta_a_m=100`, `apogee_km=520`, `dv_eci_m_s=0.1,0,0` (with `at_s`)."""
         key, sep, raw = text.partition("=")
         key = key.strip()
         if not sep or key not in TARGETS:
-            raise _bad("--target", f"must be KEY=VALUE with KEY one of {', '.join(TARGETS)} (got {text!r})")
+            raise _bad(
+                "--target", f"must be KEY=VALUE with KEY one of {', '.join(TARGETS)} (got {text!r})"
+            )
         try:
             nums = [float(x) for x in raw.split(",")]
         except ValueError:
@@ -114,7 +116,9 @@ def _state_at(el: dict, t: float) -> tuple[np.ndarray, np.ndarray]:
     a, e = el["a"], el["e"]
     n = math.sqrt(MU_EARTH / a**3)
     nu0 = el["nu"] if not el["circular"] else el["arg_latitude"]
-    ecc0 = 2 * math.atan2(math.sqrt(1 - e) * math.sin(nu0 / 2), math.sqrt(1 + e) * math.cos(nu0 / 2))
+    ecc0 = 2 * math.atan2(
+        math.sqrt(1 - e) * math.sin(nu0 / 2), math.sqrt(1 + e) * math.cos(nu0 / 2)
+    )
     m = ecc0 - e * math.sin(ecc0) + n * t
     ecc = m
     for _ in range(50):  # Newton on Kepler's equation
@@ -163,7 +167,9 @@ def _arg_latitude(r, v) -> float:
     h = np.cross(r, v)
     node = np.cross([0.0, 0.0, 1.0], h)
     if np.linalg.norm(node) < 1e-9 * np.linalg.norm(h):
-        raise _bad("--target", "delta_i_deg: an equatorial orbit has no node; give dv_eci_m_s instead")
+        raise _bad(
+            "--target", "delta_i_deg: an equatorial orbit has no node; give dv_eci_m_s instead"
+        )
     node /= np.linalg.norm(node)
     u = math.acos(max(-1.0, min(1.0, np.dot(node, r) / np.linalg.norm(r))))
     return u if r[2] >= 0 else 2 * math.pi - u
@@ -173,7 +179,9 @@ def _tangential(r, v, a_new: float) -> float:
     """The Δv along the velocity that makes the semi-major axis `a_new` at (r, v) (vis-viva)."""
     rn = np.linalg.norm(r)
     if a_new <= R_EARTH:
-        raise _bad("--target", f"the semi-major axis would be {a_new / 1e3:.6g} km, inside the Earth")
+        raise _bad(
+            "--target", f"the semi-major axis would be {a_new / 1e3:.6g} km, inside the Earth"
+        )
     v_new_sq = MU_EARTH * (2 / rn - 1 / a_new)
     if v_new_sq <= 0:
         raise _bad("--target", "no tangential burn there reaches that orbit (it would escape)")
@@ -192,10 +200,17 @@ def _plane_change(r, v, delta_i: float) -> np.ndarray:
 
     def turned(angle):
         k = r_hat
-        return v * math.cos(angle) + np.cross(k, v) * math.sin(angle) + k * np.dot(k, v) * (1 - math.cos(angle))
+        return (
+            v * math.cos(angle)
+            + np.cross(k, v) * math.sin(angle)
+            + k * np.dot(k, v) * (1 - math.cos(angle))
+        )
 
     # At a node a turn by δ changes the inclination by ±δ; take the sign that goes the right way.
-    best = min((turned(s * abs(delta_i)) for s in (1, -1)), key=lambda w: abs(_inclination(r, w) - i0 - delta_i))
+    best = min(
+        (turned(s * abs(delta_i)) for s in (1, -1)),
+        key=lambda w: abs(_inclination(r, w) - i0 - delta_i),
+    )
     return best - v
 
 
@@ -207,7 +222,10 @@ def best_axis(lay: Layout) -> tuple[str, float]:
     pushes = {name: max_along(lay.f_b, d, free_of=lay.tau_b) for name, d in AXIS_B.items()}
     name = max(pushes, key=lambda k: pushes[k])
     if pushes[name] <= 0:
-        raise _bad("thrusters", "no body axis the layout can push along without turning the body: it cannot burn")
+        raise _bad(
+            "thrusters",
+            "no body axis the layout can push along without turning the body: it cannot burn",
+        )
     return name, pushes[name]
 
 
@@ -234,7 +252,9 @@ def _slew_time(lay: Layout, inertia_b: np.ndarray, gains_wn: float, zeta: float)
     inertia = np.diag(inertia_b)
     weakest = min(max_along(lay.tau_b, d) / inertia[k // 2] for k, d in enumerate(AXIS_B.values()))
     if weakest <= 0:
-        raise _bad("thrusters", "the layout cannot turn the body about every axis: it cannot point a burn")
+        raise _bad(
+            "thrusters", "the layout cannot turn the body about every axis: it cannot point a burn"
+        )
     return 2 * math.sqrt(math.pi / weakest) + 8 / (zeta * gains_wn)
 
 
@@ -249,7 +269,9 @@ def plan(scenario, target: Target) -> Plan:
         raise _bad("orbit", "burn planning needs a closed orbit")
     control = s.control
     rate_hz = control.rate_hz if control else 10.0
-    bandwidth_hz, zeta = (control.gains.bandwidth_hz, control.gains.damping) if control else (0.05, 0.9)
+    bandwidth_hz, zeta = (
+        (control.gains.bandwidth_hz, control.gains.damping) if control else (0.05, 0.9)
+    )
     wn = 2 * math.pi * bandwidth_hz
     lay = layout_of(s)
     axis, force = best_axis(lay)
@@ -282,14 +304,20 @@ def plan(scenario, target: Target) -> Plan:
         earliest = ready + burn / 2
         if target.kind == "dv_eci_m_s":
             if target.at_s < earliest:
-                raise _bad("--at-s", f"is too soon: the slew and half the {burn:.4g} s burn need {earliest:.4g} s")
+                raise _bad(
+                    "--at-s",
+                    f"is too soon: the slew and half the {burn:.4g} s burn need {earliest:.4g} s",
+                )
             t_imp = target.at_s
         elif target.kind == "apogee_km" and not el["circular"]:
             t_imp = _next_time(el, earliest, _true_anomaly, 0.0)
         elif target.kind == "perigee_km" and not el["circular"]:
             t_imp = _next_time(el, earliest, _true_anomaly, math.pi)
         elif target.kind == "delta_i_deg":
-            t_imp = min(_next_time(el, earliest, _arg_latitude, 0.0), _next_time(el, earliest, _arg_latitude, math.pi))
+            t_imp = min(
+                _next_time(el, earliest, _arg_latitude, 0.0),
+                _next_time(el, earliest, _arg_latitude, math.pi),
+            )
         else:
             t_imp = earliest
     vec, toward = impulse_at(t_imp)
@@ -325,7 +353,9 @@ def with_dv(p: Plan, s, dv: float, loop: tuple[float, float, float]) -> Plan:
     """The plan `p` with its burn giving `dv`, still centred on the impulse's time."""
     mass = s.spacecraft.mass_kg
     if dv > MAX_DV_M_S:
-        raise _bad("--target", f"needs a Δv of {dv:.6g} m/s, more than one burn gives ({MAX_DV_M_S:g} m/s)")
+        raise _bad(
+            "--target", f"needs a Δv of {dv:.6g} m/s, more than one burn gives ({MAX_DV_M_S:g} m/s)"
+        )
     burn, burnt = _burn_time(mass, dv, p.force_N, p.isp_s)
     if burnt > mass - 1e-3:
         raise _bad("--target", f"needs {burnt:.4g} kg of propellant, more than the spacecraft has")
@@ -334,12 +364,20 @@ def with_dv(p: Plan, s, dv: float, loop: tuple[float, float, float]) -> Plan:
         raise _bad("--target", "the burn would have to start before the run does")
     planned = _planned_scenario(s, p.axis, p.toward, p.direction_eci, dv, start, burn, *loop)
     q = copy.copy(p)
-    q.dv_m_s, q.burn_start_s, q.burn_s, q.propellant_tsiolkovsky_kg, q.scenario = dv, start, burn, burnt, planned
+    q.dv_m_s, q.burn_start_s, q.burn_s, q.propellant_tsiolkovsky_kg, q.scenario = (
+        dv,
+        start,
+        burn,
+        burnt,
+        planned,
+    )
     q.loop = loop
     return q
 
 
-def fly(scenario, target: Target, *, simulate_fn=None, tolerance: float = 1e-3, corrections: int = 2):
+def fly(
+    scenario, target: Target, *, simulate_fn=None, tolerance: float = 1e-3, corrections: int = 2
+):
     """Plan, fly in 6-DOF, and where the finite burn missed by more than `tolerance` of the
     change asked (an arc of the orbit, a slew's cosine loss), scale the Δv by what it missed and
     fly again, at most `corrections` times. Returns (plan, result, achieved figures)."""
@@ -378,7 +416,13 @@ def _planned_scenario(s, axis, toward, direction, dv, start, burn, rate_hz, band
         gains=control.get("gains") or {"bandwidth_hz": bandwidth_hz, "damping": zeta},
         modes=[
             {"at_s": 0.0, "mode": "point", **pointing},
-            {"at_s": round(start, 6), "mode": "burn", **pointing, "dv_m_s": dv, "align_deg": ALIGN_DEG},
+            {
+                "at_s": round(start, 6),
+                "mode": "burn",
+                **pointing,
+                "dv_m_s": dv,
+                "align_deg": ALIGN_DEG,
+            },
         ],
     )
     d["control"] = control
@@ -422,11 +466,16 @@ def achieved(p: Plan, result) -> dict:
     else:
         want = p.target.value
         # Heights are judged by the change they ask for, not by the height itself.
-        base = {"apogee_km": (el0["apoapsis"] - R_EARTH) / 1e3, "perigee_km": (el0["periapsis"] - R_EARTH) / 1e3}
+        base = {
+            "apogee_km": (el0["apoapsis"] - R_EARTH) / 1e3,
+            "perigee_km": (el0["periapsis"] - R_EARTH) / 1e3,
+        }
         asked = want - base.get(kind, 0.0)
         error = abs(got - want) / abs(asked) if asked else float("inf")
         change = got - base.get(kind, 0.0)
-        if kind in ("apogee_km", "perigee_km", "delta_i_deg") and (mean or result.problem.get("zonal_degree", 0) >= 2):
+        if kind in ("apogee_km", "perigee_km", "delta_i_deg") and (
+            mean or result.problem.get("zonal_degree", 0) >= 2
+        ):
             note = "osculating: J2's short-period swing is in it"
     if kind == "dv_eci_m_s":
         asked = change = None
@@ -441,6 +490,12 @@ def achieved(p: Plan, result) -> dict:
         "propellant_kg": result.summary["propellant_kg"],
         "propellant_tsiolkovsky_kg": p.propellant_tsiolkovsky_kg,
         "impulsive_dv_m_s": p.dv_m_s,
-        "burn": {"axis_b": p.axis, "force_N": p.force_N, "start_s": p.burn_start_s, "duration_s": p.burn_s,
-                 "toward": p.toward, "direction_eci": p.direction_eci},  # fmt: skip
+        "burn": {
+            "axis_b": p.axis,
+            "force_N": p.force_N,
+            "start_s": p.burn_start_s,
+            "duration_s": p.burn_s,
+            "toward": p.toward,
+            "direction_eci": p.direction_eci,
+        },
     }

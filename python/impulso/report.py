@@ -64,12 +64,16 @@ def _spans(ax, spans, scale: float, resolution: float, label: str | None, **styl
     10,000 firings drew 40,000 patches, 105 s), x in data and y in axes units."""
     from matplotlib.collections import PolyCollection
 
-    rects = [[(a / scale, 0.0), (a / scale, 1.0), (b / scale, 1.0), (b / scale, 0.0)]
-             for a, b in merged_spans(spans, resolution)]  # fmt: skip
+    rects = [
+        [(a / scale, 0.0), (a / scale, 1.0), (b / scale, 1.0), (b / scale, 0.0)]
+        for a, b in merged_spans(spans, resolution)
+    ]
     if not rects:
         return
-    ax.add_collection(PolyCollection(rects, transform=ax.get_xaxis_transform(), lw=0, label=label, **style),
-                      autolim=False)  # fmt: skip
+    ax.add_collection(
+        PolyCollection(rects, transform=ax.get_xaxis_transform(), lw=0, label=label, **style),
+        autolim=False,
+    )
 
 
 def _resolution(ax_span: float) -> float:
@@ -77,7 +81,15 @@ def _resolution(ax_span: float) -> float:
 
 
 def _shade(ax, intervals, scale: float, span: float = 0.0) -> None:
-    _spans(ax, [(a, b) for a, b, _ in intervals], scale, _resolution(span), "firing", color=FIRING_COLOR, alpha=0.35)
+    _spans(
+        ax,
+        [(a, b) for a, b, _ in intervals],
+        scale,
+        _resolution(span),
+        "firing",
+        color=FIRING_COLOR,
+        alpha=0.35,
+    )
 
 
 def eclipse_intervals(t: np.ndarray, eclipse: np.ndarray) -> list[tuple[float, float, bool]]:
@@ -98,8 +110,15 @@ def eclipse_intervals(t: np.ndarray, eclipse: np.ndarray) -> list[tuple[float, f
 
 def _shade_eclipse(ax, intervals, scale: float, span: float = 0.0) -> None:
     for umbra, alpha in ((False, 0.08), (True, 0.18)):
-        _spans(ax, [(a, b) for a, b, u in intervals if u == umbra], scale, _resolution(span),
-               "umbra" if umbra else "penumbra", color="#303030", alpha=alpha)  # fmt: skip
+        _spans(
+            ax,
+            [(a, b) for a, b, u in intervals if u == umbra],
+            scale,
+            _resolution(span),
+            "umbra" if umbra else "penumbra",
+            color="#303030",
+            alpha=alpha,
+        )
 
 
 def _label_firings(ax, intervals, scale: float) -> None:
@@ -174,7 +193,9 @@ def _plot_triplet(ax, t, series, labels, ylabel, sl) -> None:
 
 def is_controlled(result) -> bool:
     """A run under `control:` has its columns (docs/control.md) and their panels."""
-    return all(k in result.columns for k in CONTROL_COLUMNS) and result.control_summary() is not None
+    return (
+        all(k in result.columns for k in CONTROL_COLUMNS) and result.control_summary() is not None
+    )
 
 
 def _plot_control(torque_ax, error_ax, t, c) -> None:
@@ -182,7 +203,14 @@ def _plot_control(torque_ax, error_ax, t, c) -> None:
     tau = [np.asarray(c[f"torque_cmd_{a}_N_m"]) for a in "xyz"]
     top = float(np.nanmax(np.abs(tau), initial=0.0))
     scale, unit = (1e-3, "mN·m") if 0 < top < 0.1 else (1.0, "N·m")
-    _plot_triplet(torque_ax, t, [x / scale for x in tau], ["τx", "τy", "τz"], f"commanded torque\n({unit})", slice(None))
+    _plot_triplet(
+        torque_ax,
+        t,
+        [x / scale for x in tau],
+        ["τx", "τy", "τz"],
+        f"commanded torque\n({unit})",
+        slice(None),
+    )
     for line in torque_ax.lines:
         line.set_drawstyle("steps-post")  # held over the control period
     err = np.asarray(c["attitude_error_deg"], float)
@@ -193,7 +221,14 @@ def _plot_control(torque_ax, error_ax, t, c) -> None:
         # Below a millionth of the largest error is rounding (the error starts at 0 on a target).
         error_ax.set_ylim(bottom=max(positive.min(), positive.max() * 1e-6))
     else:
-        error_ax.text(0.5, 0.5, "no target (detumbling)", transform=error_ax.transAxes, ha="center", color="#6c757d")
+        error_ax.text(
+            0.5,
+            0.5,
+            "no target (detumbling)",
+            transform=error_ax.transAxes,
+            ha="center",
+            color="#6c757d",
+        )
     error_ax.set_ylabel("attitude error\n(deg, log)")
 
 
@@ -206,9 +241,14 @@ def _mark_modes(axes, result, scale: float) -> None:
         for a in axes:
             a.axvline(m.at_s / scale, color="#6c757d", lw=0.9, ls="-.")
         axes[0].annotate(
-            m.mode, xy=(m.at_s / scale, 1.0), xycoords=("data", "axes fraction"), xytext=(3, -10),
-            textcoords="offset points", fontsize=7, color="#495057",
-        )  # fmt: skip
+            m.mode,
+            xy=(m.at_s / scale, 1.0),
+            xycoords=("data", "axes fraction"),
+            xytext=(3, -10),
+            textcoords="offset points",
+            fontsize=7,
+            color="#495057",
+        )
 
 
 def _plot_valves(ax, control: dict) -> None:
@@ -217,7 +257,9 @@ def _plot_valves(ax, control: dict) -> None:
     on = [control["on_time_s"][i] for i in ids]
     bars = ax.bar(ids, on, color="#2a9d8f")
     ax.bar_label(bars, [f"{control['pulses'][i]} pulses" for i in ids], fontsize=7, padding=2)
-    ax.set_title(f"valves: {sum(control['pulses'].values())} pulses, {sum(on):.4g} s on in all", fontsize=9)
+    ax.set_title(
+        f"valves: {sum(control['pulses'].values())} pulses, {sum(on):.4g} s on in all", fontsize=9
+    )
     ax.set_xlabel("thruster")
     ax.set_ylabel("valve on-time (s)")
     ax.margins(y=0.15)
@@ -241,8 +283,22 @@ def render_report(result, path: str | Path) -> Path:
     timed = ax[:6] if controlled else ax
 
     rates = [np.degrees(c[k]) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
-    _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", sl)
-    _plot_triplet(ax[1], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", sl)
+    _plot_triplet(
+        ax[0],
+        t,
+        rates,
+        ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"],
+        "body rate (deg/s)",
+        sl,
+    )
+    _plot_triplet(
+        ax[1],
+        t,
+        [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]],
+        ["roll", "pitch", "yaw"],
+        "angle to LVLH (deg)",
+        sl,
+    )
     if controlled:
         _plot_control(ax[2], ax[3], t, c)
         _plot_valves(ax[6], result.control_summary())
@@ -269,7 +325,11 @@ def render_report(result, path: str | Path) -> Path:
     _title(
         fig,
         f"{result.scenario.name} · {model} · Δv {s['delta_v_m_s']:.4g} m/s"
-        + (f" (spent {s['delta_v_gross_m_s']:.4g})" if s["delta_v_gross_m_s"] > 1.0001 * s["delta_v_m_s"] else "")
+        + (
+            f" (spent {s['delta_v_gross_m_s']:.4g})"
+            if s["delta_v_gross_m_s"] > 1.0001 * s["delta_v_m_s"]
+            else ""
+        )
         + " · "
         f"a {f['a_m'] / 1e3:.4f} km · e {f['e']:.3g}",
         11,
@@ -287,10 +347,20 @@ def render_comparison(comparison, path: str | Path) -> Path:
     intervals = firing_intervals(comparison.reference)
     fig, ax = _new_figure(4)
     _plot_triplet(
-        ax[0], t, [d["wx_deg_s"], d["wy_deg_s"], d["wz_deg_s"]], ["Δωx", "Δωy", "Δωz"], "rate difference\n(deg/s)", sl
+        ax[0],
+        t,
+        [d["wx_deg_s"], d["wy_deg_s"], d["wz_deg_s"]],
+        ["Δωx", "Δωy", "Δωz"],
+        "rate difference\n(deg/s)",
+        sl,
     )
     _plot_triplet(
-        ax[1], t, [d["roll_deg"], d["pitch_deg"], d["yaw_deg"]], ["Δroll", "Δpitch", "Δyaw"], "angle difference\n(deg)", sl
+        ax[1],
+        t,
+        [d["roll_deg"], d["pitch_deg"], d["yaw_deg"]],
+        ["Δroll", "Δpitch", "Δyaw"],
+        "angle difference\n(deg)",
+        sl,
     )
     ax[2].plot(t[sl], d["radius_m"][sl], lw=1.2, color="#6a3d9a")
     ax[2].set_ylabel("radius difference\n(m)")
@@ -331,9 +401,23 @@ def panel_figure(result, kind: str) -> Figure:
     fig, ax = _new_figure(1 if kind in ("rates", "angles") else 2)
     if kind == "rates":
         rates = [np.degrees(c[k]) for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s")]
-        _plot_triplet(ax[0], t, rates, ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"], "body rate (deg/s)", every)
+        _plot_triplet(
+            ax[0],
+            t,
+            rates,
+            ["ωx (roll axis)", "ωy (pitch axis)", "ωz (yaw axis)"],
+            "body rate (deg/s)",
+            every,
+        )
     elif kind == "angles":
-        _plot_triplet(ax[0], t, [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]], ["roll", "pitch", "yaw"], "angle to LVLH (deg)", every)
+        _plot_triplet(
+            ax[0],
+            t,
+            [c["roll_deg"], c["pitch_deg"], c["yaw_deg"]],
+            ["roll", "pitch", "yaw"],
+            "angle to LVLH (deg)",
+            every,
+        )
     elif kind == "orbit":
         r, v = np.asarray(c["radius_m"]), np.asarray(c["speed_m_s"])
         ax[0].plot(t, r - r[0], lw=1.2, color="#6a3d9a")

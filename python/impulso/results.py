@@ -168,9 +168,14 @@ class Result:
 
         from impulso.summary_rows import summary_rows, title
 
-        body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in summary_rows(self))
-        return (f"<table><caption>{escape(title(self))}</caption><thead><tr><th>quantity</th><th>value</th></tr></thead>"
-                f"<tbody>{body}</tbody></table>" + _figure_html(lambda path: self.save_report(path)))  # fmt: skip
+        body = "".join(
+            f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
+            for k, v in summary_rows(self)
+        )
+        return (
+            f"<table><caption>{escape(title(self))}</caption><thead><tr><th>quantity</th><th>value</th></tr></thead>"
+            f"<tbody>{body}</tbody></table>" + _figure_html(lambda path: self.save_report(path))
+        )
 
     def save_report(self, path: str | Path) -> Path:
         """report.png alone (rates, angles, radius and speed; the control panels under control)."""
@@ -189,7 +194,11 @@ class Result:
         """The columns as a pyarrow table over the same memory (no copy of the core's arrays)."""
         known = set(COLUMNS) | set(CONTROL_COLUMNS)
         # The environment's columns (docs/environment.md, "Outputs") follow, in the core's order.
-        names = list(COLUMNS) + [c for c in CONTROL_COLUMNS if c in self.columns] + [c for c in self.columns if c not in known]
+        names = (
+            list(COLUMNS)
+            + [c for c in CONTROL_COLUMNS if c in self.columns]
+            + [c for c in self.columns if c not in known]
+        )
         return pa.Table.from_arrays([_arrow_view(self.columns[c], c) for c in names], names=names)
 
     def to_pandas(self):
@@ -210,15 +219,20 @@ class Result:
         """The time series as an xarray Dataset indexed by `t_s`, each variable's unit (parsed
         from its column name's suffix, docs/scenario.md "Results") in its `units` attribute
         (`pip install 'impulso[xarray]'`)."""
-        from impulso.extras import import_extra
-
         from impulso.column_units import column_attrs
+        from impulso.extras import import_extra
 
         xr = import_extra("xarray", "xarray")
         names = self.timeseries.column_names
         t = np.asarray(self.columns["t_s"])
-        data = {c: ("t_s", np.asarray(self.columns[c]), column_attrs(c)) for c in names if c != "t_s"}
-        return xr.Dataset(data, coords={"t_s": ("t_s", t, column_attrs("t_s"))}, attrs={"scenario": self.scenario.name})
+        data = {
+            c: ("t_s", np.asarray(self.columns[c]), column_attrs(c)) for c in names if c != "t_s"
+        }
+        return xr.Dataset(
+            data,
+            coords={"t_s": ("t_s", t, column_attrs("t_s"))},
+            attrs={"scenario": self.scenario.name},
+        )
 
     def plot(self, kind: str = "rates"):
         """One panel group of report.png as a matplotlib Figure: "rates", "angles", "orbit"
@@ -230,7 +244,10 @@ class Result:
     # ------------------------------------------------------------ summary
 
     def final_state(self) -> dict:
-        row = {c: (int(self.columns[c][-1]) if c == "thrusters_on" else float(self.columns[c][-1])) for c in COLUMNS}
+        row = {
+            c: (int(self.columns[c][-1]) if c == "thrusters_on" else float(self.columns[c][-1]))
+            for c in COLUMNS
+        }
         from impulso.native import core
 
         mu = self.problem.get("body", {}).get("mu", MU_EARTH)
@@ -265,7 +282,14 @@ class Result:
         mu = self.problem.get("body", {}).get("mu", MU_EARTH)
         radius = self.problem.get("body", {}).get("radius", R_EARTH)
         mag, out_of_plane, chi = in_plane_impulse(r0, v0, dv)
-        orbit = post_impulse_orbit(math.sqrt(_dot(r0, r0)), mag, chi, v0_m_s=math.sqrt(_dot(v0, v0)), mu=mu, body_radius_m=radius)
+        orbit = post_impulse_orbit(
+            math.sqrt(_dot(r0, r0)),
+            mag,
+            chi,
+            v0_m_s=math.sqrt(_dot(v0, v0)),
+            mu=mu,
+            body_radius_m=radius,
+        )
         d = orbit.to_dict()
         d.update(
             delta_v_eci_m_s=dv,
@@ -323,7 +347,8 @@ class Result:
             # The burns the run reached, with the Δv each asked and gave along its axis (as
             # the controller counts it: the table's thrust over the current mass).
             "burns": [
-                {"at_s": m.at_s, "dv_m_s": m.dv_m_s, "given_m_s": float(g)} for m, g in zip(burns, c["burn_dv_m_s"])
+                {"at_s": m.at_s, "dv_m_s": m.dv_m_s, "given_m_s": float(g)}
+                for m, g in zip(burns, c["burn_dv_m_s"])
             ],
             "pointing": self._pointing(),
             # law: external: the periods exchanged with the flight software, and those late.
@@ -344,8 +369,16 @@ class Result:
             e = e[np.isfinite(e)]
             if m.mode == "detumble" or not len(e):
                 continue
-            out.append({"mode": m.mode, "at_s": m.at_s, "rms_deg": float(np.sqrt(np.mean(e**2))),
-                        "p95_deg": float(np.percentile(e, 95)), "max_deg": float(e.max()), "last_deg": float(e[-1])})  # fmt: skip
+            out.append(
+                {
+                    "mode": m.mode,
+                    "at_s": m.at_s,
+                    "rms_deg": float(np.sqrt(np.mean(e**2))),
+                    "p95_deg": float(np.percentile(e, 95)),
+                    "max_deg": float(e.max()),
+                    "last_deg": float(e[-1]),
+                }
+            )
         return out
 
     def environment_summary(self) -> dict | None:
@@ -361,15 +394,25 @@ class Result:
             e = np.asarray(c["eclipse"])
             # Entry and exit of each passage through the shadow (penumbra or umbra), to the row.
             passages = _merge_touching([(a, b) for a, b, _ in eclipse_intervals(t, e)])
-            out["eclipse"] = {"fraction": float(np.trapezoid(e, t) / (t[-1] - t[0])),
-                              "umbra_fraction": float(np.trapezoid((e >= 1.0).astype(float), t) / (t[-1] - t[0])),
-                              "passages": len(passages),
-                              "intervals_s": [[a, b] for a, b in passages[:MAX_ECLIPSE_INTERVALS]]}  # fmt: skip
+            out["eclipse"] = {
+                "fraction": float(np.trapezoid(e, t) / (t[-1] - t[0])),
+                "umbra_fraction": float(np.trapezoid((e >= 1.0).astype(float), t) / (t[-1] - t[0])),
+                "passages": len(passages),
+                "intervals_s": [[a, b] for a, b in passages[:MAX_ECLIPSE_INTERVALS]],
+            }
         if "density_kg_m3" in c:
             d = np.asarray(c["density_kg_m3"])
-            out["density_kg_m3"] = {"min": float(d.min()), "max": float(d.max()), "mean": float(d.mean())}
+            out["density_kg_m3"] = {
+                "min": float(d.min()),
+                "max": float(d.max()),
+                "mean": float(d.mean()),
+            }
         if "b_x_T" in c:
-            b = np.sqrt(np.asarray(c["b_x_T"]) ** 2 + np.asarray(c["b_y_T"]) ** 2 + np.asarray(c["b_z_T"]) ** 2)
+            b = np.sqrt(
+                np.asarray(c["b_x_T"]) ** 2
+                + np.asarray(c["b_y_T"]) ** 2
+                + np.asarray(c["b_z_T"]) ** 2
+            )
             out["b_T"] = {"min": float(b.min()), "max": float(b.max())}
         return out
 
@@ -391,7 +434,8 @@ class Result:
                 "propellant_kg": st.get("propellant_kg"),
                 "analytic": self.analytic(),
                 "solver": {
-                    k: st.get(k) for k in ("method", "steps", "rejected", "evaluations", "wall_time_s")
+                    k: st.get(k)
+                    for k in ("method", "steps", "rejected", "evaluations", "wall_time_s")
                 },
                 "warnings": _run_warnings(st),
                 "rows": len(self),
@@ -407,8 +451,8 @@ class Result:
         return run_warnings(self.stats)
 
     def provenance(self) -> dict:
-        from impulso.scenario.io import canonical_json
         from impulso.native import core
+        from impulso.scenario.io import canonical_json
 
         try:  # a compiled problem is plain JSON data already
             problem_json = canonical_json(self.problem)
@@ -424,7 +468,9 @@ class Result:
 
     # ------------------------------------------------------------ files
 
-    def save(self, directory: str | Path, *, csv: bool = False, report: bool = True) -> dict[str, Path]:
+    def save(
+        self, directory: str | Path, *, csv: bool = False, report: bool = True
+    ) -> dict[str, Path]:
         """Write timeseries.parquet (+ .csv), summary.json and report.png; return their paths.
 
         All or nothing: every file is written under a temporary name (`.NAME.tmp.EXT`) and
@@ -447,7 +493,10 @@ class Result:
             # Dictionaries only where values repeat (the thruster mask): on floats they cost
             # time and make the file larger.
             with pq.ParquetWriter(
-                staged["timeseries"], table.schema, compression="zstd", use_dictionary=["thrusters_on"]
+                staged["timeseries"],
+                table.schema,
+                compression="zstd",
+                use_dictionary=["thrusters_on"],
             ) as writer:
                 for start in range(0, max(len(table), 1), PARQUET_ROW_GROUP):
                     writer.write_table(table.slice(start, PARQUET_ROW_GROUP))
@@ -506,7 +555,9 @@ class Comparison:
     def max_abs(self) -> dict[str, float]:
         return {k: float(np.max(np.abs(v))) for k, v in self.differences().items() if k != "t_s"}
 
-    def save(self, directory: str | Path, *, csv: bool = False, report: bool = True) -> dict[str, Path]:
+    def save(
+        self, directory: str | Path, *, csv: bool = False, report: bool = True
+    ) -> dict[str, Path]:
         d = Path(directory)
         paths = self.reference.save(d, csv=csv, report=report)
         sub = d / f"compare-{self.models[1]}"
@@ -525,12 +576,17 @@ class Comparison:
         from impulso.summary_rows import comparison_rows
 
         ref, other = self.models
-        body = "".join(f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>" for k, v in comparison_rows(self))
+        body = "".join(
+            f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
+            for k, v in comparison_rows(self)
+        )
         from impulso.report import render_comparison
 
-        return (f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
-                f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>"
-                + _figure_html(lambda path: render_comparison(self, path)))  # fmt: skip
+        return (
+            f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
+            f"over the run</caption><thead><tr><th>quantity</th><th>max |difference|</th></tr></thead><tbody>{body}</tbody></table>"
+            + _figure_html(lambda path: render_comparison(self, path))
+        )
 
 
 def _run_warnings(stats: dict) -> list[dict]:

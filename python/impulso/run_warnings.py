@@ -32,7 +32,13 @@ def run_warnings(stats: dict[str, Any]) -> list[FieldIssue]:
                 f"the turn (stopped past 2.83 rad a step); a step below {fit:.3g} s, or an adaptive method, keeps "
                 "the attitude exact",
                 "fast_turn",
-                {"t_s": t, "rate_rad_s": rate, "step_s": h, "turn_rad": rate * h, "fit_step_s": fit},
+                {
+                    "t_s": t,
+                    "rate_rad_s": rate,
+                    "step_s": h,
+                    "turn_rad": rate * h,
+                    "fit_step_s": fit,
+                },
             )
         )
     return out

@@ -8,8 +8,9 @@ several runs proceed in parallel.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any, Callable, Iterable
+from typing import Any
 
 from impulso.native import core
 from impulso.results import Comparison, Result
@@ -19,7 +20,9 @@ ProgressFn = Callable[[float], None]
 ScenarioLike = Scenario | dict | str | Path
 
 
-def simulate(scenario: ScenarioLike, *, progress: ProgressFn | None = None, cancel: Any = None) -> Result:
+def simulate(
+    scenario: ScenarioLike, *, progress: ProgressFn | None = None, cancel: Any = None
+) -> Result:
     """Run one scenario (a Scenario, a dict, YAML/JSON text or a file path).
 
     `progress(fraction)` is called a few hundred times at most, from the calling thread;

@@ -25,9 +25,10 @@ import sqlite3
 import threading
 import time
 import uuid
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Iterator
+from typing import Any
 
 STATUSES = ("queued", "running", "done", "failed", "cancelled")
 ACTIVE = ("queued", "running")
@@ -44,7 +45,9 @@ TMP_DIR_PREFIX = "report-tmp-"  # folders where a report is drawn; a killed serv
 RESERVE_FILE = "space-reserve"
 RESERVE_BYTES = 1 << 20
 
-DISK_FULL_REASON = "the disk of the data directory is full: delete runs or free space, then try again"
+DISK_FULL_REASON = (
+    "the disk of the data directory is full: delete runs or free space, then try again"
+)
 
 
 def is_disk_full(exc: BaseException) -> bool:
@@ -52,8 +55,11 @@ def is_disk_full(exc: BaseException) -> bool:
     if isinstance(exc, OSError):
         return exc.errno in (errno.ENOSPC, getattr(errno, "EDQUOT", errno.ENOSPC))
     if isinstance(exc, sqlite3.Error):
-        return getattr(exc, "sqlite_errorcode", None) == sqlite3.SQLITE_FULL or "disk is full" in str(exc)
+        return getattr(
+            exc, "sqlite_errorcode", None
+        ) == sqlite3.SQLITE_FULL or "disk is full" in str(exc)
     return False
+
 
 _SCHEMA = """
 CREATE TABLE IF NOT EXISTS runs (
@@ -93,7 +99,7 @@ class Recovery:
     """What Store.recover found: runs marked failed, runs still queued, partial files removed."""
 
     failed: list[str]
-    queued: list["RunRecord"]
+    queued: list[RunRecord]
     removed: int
 
 
@@ -170,7 +176,17 @@ class Store:
             self._db.execute(
                 "INSERT INTO runs (id, name, status, progress, error, scenario, model, group_id, created_at)"
                 " VALUES (?,?,?,?,?,?,?,?,?)",
-                (rec.id, rec.name, rec.status, 0.0, None, json.dumps(scenario), model, group_id, rec.created_at),
+                (
+                    rec.id,
+                    rec.name,
+                    rec.status,
+                    0.0,
+                    None,
+                    json.dumps(scenario),
+                    model,
+                    group_id,
+                    rec.created_at,
+                ),
             )
         return rec
 
@@ -191,9 +207,13 @@ class Store:
     def count(self, statuses: tuple[str, ...] = STATUSES) -> int:
         marks = ",".join("?" * len(statuses))
         with self._lock:
-            return self._db.execute(f"SELECT COUNT(*) FROM runs WHERE status IN ({marks})", statuses).fetchone()[0]
+            return self._db.execute(
+                f"SELECT COUNT(*) FROM runs WHERE status IN ({marks})", statuses
+            ).fetchone()[0]
 
-    def set_status(self, run_id: str, status: str, *, progress: float | None = None, error: str | None = None) -> None:
+    def set_status(
+        self, run_id: str, status: str, *, progress: float | None = None, error: str | None = None
+    ) -> None:
         if status not in STATUSES:
             raise ValueError(f"unknown status {status!r}")
         now = time.time()
@@ -275,9 +295,14 @@ class Store:
                     "UPDATE runs SET status = 'failed', error = ?, finished_at = ? WHERE id = ?",
                     (INTERRUPTED_REASON.format(status="running"), now, row["id"]),
                 )
-            queued = self._db.execute("SELECT * FROM runs WHERE status = 'queued' ORDER BY created_at").fetchall()
-        return Recovery(failed=[r["id"] for r in rows], queued=[_record(r) for r in queued],
-                        removed=self._remove_partial_files())
+            queued = self._db.execute(
+                "SELECT * FROM runs WHERE status = 'queued' ORDER BY created_at"
+            ).fetchall()
+        return Recovery(
+            failed=[r["id"] for r in rows],
+            queued=[_record(r) for r in queued],
+            removed=self._remove_partial_files(),
+        )
 
     def _remove_partial_files(self) -> int:
         removed = 0
@@ -318,7 +343,9 @@ class Store:
     def write_json(self, run_id: str, filename: str, payload: Any) -> Path:
         path = self.run_dir(run_id, create=True) / filename
         tmp = path.with_suffix(path.suffix + ".tmp")
-        tmp.write_text(json.dumps(clean_json(payload), indent=1, allow_nan=False, default=_json_default))
+        tmp.write_text(
+            json.dumps(clean_json(payload), indent=1, allow_nan=False, default=_json_default)
+        )
         tmp.replace(path)
         return path
 

@@ -31,7 +31,12 @@ def _environment_rows(env: dict | None) -> list[tuple[str, str]]:
         rows.append(("reentry", f"at t = {env['reentry_s']:.6g} s"))
     if "eclipse" in env:
         e = env["eclipse"]
-        rows.append(("in the Earth's shadow", f"{e['passages']} passage{'' if e['passages'] == 1 else 's'}, {100 * e['umbra_fraction']:.3g} % of the run in umbra"))
+        rows.append(
+            (
+                "in the Earth's shadow",
+                f"{e['passages']} passage{'' if e['passages'] == 1 else 's'}, {100 * e['umbra_fraction']:.3g} % of the run in umbra",
+            )
+        )
     if "density_kg_m3" in env:
         d = env["density_kg_m3"]
         rows.append(("air density met", f"{d['min']:.3g} to {d['max']:.3g} kg/m³"))
@@ -66,10 +71,14 @@ def summary_rows(result) -> list[tuple[str, str]]:
         ("period", fmt(f["period_s"], ".6f", "s")),
         ("orbital speed", fmt(f["speed_m_s"], ".6f", "m/s")),
         ("latitude / longitude / height", _ground(f)),
-        ("roll / pitch / yaw", f"{f['roll_deg']:.4f} / {f['pitch_deg']:.4f} / {f['yaw_deg']:.4f} deg"),
+        (
+            "roll / pitch / yaw",
+            f"{f['roll_deg']:.4f} / {f['pitch_deg']:.4f} / {f['yaw_deg']:.4f} deg",
+        ),
         (
             "body rate x / y / z",
-            " / ".join(f"{v:.5g}" for v in (f["wx_rad_s"], f["wy_rad_s"], f["wz_rad_s"])) + " rad/s",
+            " / ".join(f"{v:.5g}" for v in (f["wx_rad_s"], f["wy_rad_s"], f["wz_rad_s"]))
+            + " rad/s",
         ),
         ("Δv (net, |∫F/m dt|)", fmt(s["delta_v_m_s"], ".6g", "m/s")),
         ("Δv spent by the thrusters (Σ∫|F|/m dt)", fmt(s["delta_v_gross_m_s"], ".6g", "m/s")),

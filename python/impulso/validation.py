@@ -10,8 +10,8 @@ relative tolerance (`RTOL`) or from the closed form's own approximation, as each
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass
-from typing import Callable
 
 import numpy as np
 
@@ -83,20 +83,83 @@ def thesis_pulse() -> Case:
         # Thrust direction: the body turns up to 0.0075 rad during the pulse and the LVLH frame
         # 0.005 rad before it; the cos losses (~3e-5) bound the along-track Δv, hence Δa, to 1e-3 m.
         return [
-            Check("thesis pulse: pitch rate change", -0.3, float(c["wy_rad_s"][-1]), rate_tol, "rad/s", "1e3·rtol"),
-            Check("thesis pulse: yaw rate change", -0.3, float(c["wz_rad_s"][-1]), rate_tol, "rad/s", "1e3·rtol"),
-            Check("thesis pulse: roll rate (none)", 0.0, float(c["wx_rad_s"][-1]), rate_tol, "rad/s", "1e3·rtol"),
-            Check("thesis pulse: Δv", 0.01, float(r.stats["delta_v_m_s"]), GROWTH * RTOL * 0.01, "m/s", "1e3·rtol"),
-            Check("thesis pulse: V0", 7350.1386, float(c["speed_m_s"][0]), 5e-5, "m/s", "printed rounding"),
+            Check(
+                "thesis pulse: pitch rate change",
+                -0.3,
+                float(c["wy_rad_s"][-1]),
+                rate_tol,
+                "rad/s",
+                "1e3·rtol",
+            ),
+            Check(
+                "thesis pulse: yaw rate change",
+                -0.3,
+                float(c["wz_rad_s"][-1]),
+                rate_tol,
+                "rad/s",
+                "1e3·rtol",
+            ),
+            Check(
+                "thesis pulse: roll rate (none)",
+                0.0,
+                float(c["wx_rad_s"][-1]),
+                rate_tol,
+                "rad/s",
+                "1e3·rtol",
+            ),
+            Check(
+                "thesis pulse: Δv",
+                0.01,
+                float(r.stats["delta_v_m_s"]),
+                GROWTH * RTOL * 0.01,
+                "m/s",
+                "1e3·rtol",
+            ),
+            Check(
+                "thesis pulse: V0",
+                7350.1386,
+                float(c["speed_m_s"][0]),
+                5e-5,
+                "m/s",
+                "printed rounding",
+            ),
             Check("thesis pulse: period T", 6307.119, t0, 5e-4, "s", "printed rounding"),
             Check("thesis pulse: Δa", ref.delta_a_m, da, 1e-3, "m", "thrust turns ≤ 0.0075 rad"),
-            Check("thesis pulse: e", ref.e, float(c["e"][-1]), 2e-4 * ref.e, "", "thrust turns ≤ 0.0075 rad"),
+            Check(
+                "thesis pulse: e",
+                ref.e,
+                float(c["e"][-1]),
+                2e-4 * ref.e,
+                "",
+                "thrust turns ≤ 0.0075 rad",
+            ),
             # The thesis prints 1000.0402 km and 1000.0000 km; the corrected post-impulse orbit
             # (docs/models.md) gives the unrounded values. Apogee and perigee move by 2·Δa's
             # and by e·a's error, so 2e-3 m bounds both.
-            Check("thesis pulse: apogee altitude", ref.apogee_altitude_m, float(f["apogee_altitude_m"]), 2e-3, "m", "2 × Δa's"),
-            Check("thesis pulse: perigee altitude", ref.perigee_altitude_m, float(f["perigee_altitude_m"]), 2e-3, "m", "2 × Δa's"),
-            Check("thesis pulse: apogee altitude (printed)", 1000.0402, float(f["apogee_altitude_m"]) / 1e3, 5e-5, "km", "printed rounding"),
+            Check(
+                "thesis pulse: apogee altitude",
+                ref.apogee_altitude_m,
+                float(f["apogee_altitude_m"]),
+                2e-3,
+                "m",
+                "2 × Δa's",
+            ),
+            Check(
+                "thesis pulse: perigee altitude",
+                ref.perigee_altitude_m,
+                float(f["perigee_altitude_m"]),
+                2e-3,
+                "m",
+                "2 × Δa's",
+            ),
+            Check(
+                "thesis pulse: apogee altitude (printed)",
+                1000.0402,
+                float(f["apogee_altitude_m"]) / 1e3,
+                5e-5,
+                "km",
+                "printed rounding",
+            ),
         ]
 
     return Case("thesis pulse", [s], evaluate)
@@ -123,7 +186,14 @@ def torque_free_axisymmetric() -> Case:
         phase = np.unwrap(np.arctan2(c["wy_rad_s"], c["wx_rad_s"]))
         got = float((phase[-1] - phase[0]) / (c["t_s"][-1] - c["t_s"][0]))
         return [
-            Check("torque-free axisymmetric: precession rate", lam, got, GROWTH * RTOL * lam * 10, "rad/s", "1e4·rtol")
+            Check(
+                "torque-free axisymmetric: precession rate",
+                lam,
+                got,
+                GROWTH * RTOL * lam * 10,
+                "rad/s",
+                "1e4·rtol",
+            )
         ]
 
     return Case("torque-free axisymmetric", [s], evaluate)
@@ -158,8 +228,17 @@ def torque_free_conservation() -> Case:
         dh = float(np.max(np.linalg.norm(h_eci - h_eci[0], axis=1)) / np.linalg.norm(h_eci[0]))
         tol = GROWTH * RTOL * 10
         return [
-            Check("torque-free triaxial: kinetic energy drift", 0.0, de, tol, "relative", "1e4·rtol"),
-            Check("torque-free triaxial: inertial momentum drift", 0.0, dh, tol, "relative", "1e4·rtol"),
+            Check(
+                "torque-free triaxial: kinetic energy drift", 0.0, de, tol, "relative", "1e4·rtol"
+            ),
+            Check(
+                "torque-free triaxial: inertial momentum drift",
+                0.0,
+                dh,
+                tol,
+                "relative",
+                "1e4·rtol",
+            ),
         ]
 
     return Case("torque-free conservation", [s], evaluate)
@@ -182,7 +261,16 @@ def kepler_orbit() -> Case:
         "validation-kepler",
         duration_s=period,
         output_step_s=period / 100,
-        orbit={"keplerian": {"a_km": a / 1e3, "e": e, "i_deg": inc, "raan_deg": raan, "argp_deg": argp, "nu_deg": 0.0}},
+        orbit={
+            "keplerian": {
+                "a_km": a / 1e3,
+                "e": e,
+                "i_deg": inc,
+                "raan_deg": raan,
+                "argp_deg": argp,
+                "nu_deg": 0.0,
+            }
+        },
         environment={"gravity": "point_mass", "gravity_gradient": False},
     )
 
@@ -196,7 +284,15 @@ def kepler_orbit() -> Case:
         k = core()
         exact = np.array(
             [
-                k.keplerian_to_state(MU_EARTH, a, e, math.radians(inc), math.radians(raan), math.radians(argp), float(x))[0]
+                k.keplerian_to_state(
+                    MU_EARTH,
+                    a,
+                    e,
+                    math.radians(inc),
+                    math.radians(raan),
+                    math.radians(argp),
+                    float(x),
+                )[0]
                 for x in nu
             ]
         )
@@ -206,10 +302,38 @@ def kepler_orbit() -> Case:
         energy = 0.5 * np.sum(v * v, axis=1) - MU_EARTH / np.linalg.norm(r, axis=1)
         h = np.linalg.norm(np.cross(r, v), axis=1)
         return [
-            Check("two-body: position vs Kepler's equation", 0.0, err, GROWTH * RTOL * a, "m", "1e3·rtol·a"),
-            Check("two-body: period return", 0.0, float(np.linalg.norm(r[-1] - r[0])), GROWTH * RTOL * a, "m", "1e3·rtol·a"),
-            Check("two-body: energy drift", 0.0, float(np.max(np.abs(energy / energy[0] - 1))), GROWTH * RTOL, "relative", "1e3·rtol"),
-            Check("two-body: angular momentum drift", 0.0, float(np.max(np.abs(h / h[0] - 1))), GROWTH * RTOL, "relative", "1e3·rtol"),
+            Check(
+                "two-body: position vs Kepler's equation",
+                0.0,
+                err,
+                GROWTH * RTOL * a,
+                "m",
+                "1e3·rtol·a",
+            ),
+            Check(
+                "two-body: period return",
+                0.0,
+                float(np.linalg.norm(r[-1] - r[0])),
+                GROWTH * RTOL * a,
+                "m",
+                "1e3·rtol·a",
+            ),
+            Check(
+                "two-body: energy drift",
+                0.0,
+                float(np.max(np.abs(energy / energy[0] - 1))),
+                GROWTH * RTOL,
+                "relative",
+                "1e3·rtol",
+            ),
+            Check(
+                "two-body: angular momentum drift",
+                0.0,
+                float(np.max(np.abs(h / h[0] - 1))),
+                GROWTH * RTOL,
+                "relative",
+                "1e3·rtol",
+            ),
         ]
 
     return Case("Kepler orbit", [s], evaluate)
@@ -234,7 +358,11 @@ def j2_raan_drift() -> Case:
         raan = np.unwrap(np.arctan2(h[:, 0], -h[:, 1]))
         slope = float(np.polyfit(c["t_s"], raan, 1)[0])
         # Secular theory uses mean elements: the run's averages of the osculating ones.
-        a, e, i = float(np.mean(c["a_m"])), float(np.mean(c["e"])), math.radians(float(np.mean(c["i_deg"])))
+        a, e, i = (
+            float(np.mean(c["a_m"])),
+            float(np.mean(c["e"])),
+            math.radians(float(np.mean(c["i_deg"]))),
+        )
         p = a * (1 - e * e)
         n = math.sqrt(MU_EARTH / a**3)
         expected = -1.5 * n * J_EARTH[0] * (R_EARTH / p) ** 2 * math.cos(i)
@@ -276,7 +404,16 @@ def gravity_gradient_libration() -> Case:
         got = float(np.mean(np.diff(tc))) if len(tc) >= 2 else float("nan")
         # Finite amplitude lengthens the period by θ0²/4 (θ0 in rad): 3e-4 at 2°.
         tol = period * (math.radians(theta0) ** 2 / 4 + 2e-4)
-        return [Check("gravity-gradient pitch libration period", period, got, tol, "s", "small-angle: θ0²/4")]
+        return [
+            Check(
+                "gravity-gradient pitch libration period",
+                period,
+                got,
+                tol,
+                "s",
+                "small-angle: θ0²/4",
+            )
+        ]
 
     return Case("gravity-gradient libration", [s], evaluate)
 
@@ -290,9 +427,15 @@ def along_track_thrust() -> Case:
         output_step_s=1.0,
         spacecraft={"mass_kg": mass, "size_m": [0.1, 0.1, 0.1]},
         thrusters={"layout": "cube8", "thrust_N": thrust},
-        firings=[{"thruster": 1, "start_s": 0.0, "end_s": burn}, {"thruster": 2, "start_s": 0.0, "end_s": burn}],
+        firings=[
+            {"thruster": 1, "start_s": 0.0, "end_s": burn},
+            {"thruster": 2, "start_s": 0.0, "end_s": burn},
+        ],
         orbit={"circular": {"altitude_km": altitude / 1e3}},
-        attitude={"reference": "lvlh", "rate_rad_s": [0.0, -n, 0.0]},  # held in LVLH: thrust along-track
+        attitude={
+            "reference": "lvlh",
+            "rate_rad_s": [0.0, -n, 0.0],
+        },  # held in LVLH: thrust along-track
     )
 
     def evaluate(results) -> list[Check]:
@@ -305,7 +448,12 @@ def along_track_thrust() -> Case:
         got = float(c["a_m"][-1]) - a0
         return [
             Check(
-                "constant along-track thrust: Δa", expected, got, 1e-3 * expected, "m", "circular-orbit da/dt: O(e) ≈ 1e-3"
+                "constant along-track thrust: Δa",
+                expected,
+                got,
+                1e-3 * expected,
+                "m",
+                "circular-orbit da/dt: O(e) ≈ 1e-3",
             )
         ]
 
@@ -321,7 +469,10 @@ def impulsive_limit() -> Case:
             duration_s=5.0,
             output_step_s=0.5,
             thrusters={"layout": "cube8", "thrust_N": dv * mass / (2 * w)},
-            firings=[{"thruster": 1, "start_s": 0.0, "end_s": w}, {"thruster": 2, "start_s": 0.0, "end_s": w}],
+            firings=[
+                {"thruster": 1, "start_s": 0.0, "end_s": w},
+                {"thruster": 2, "start_s": 0.0, "end_s": w},
+            ],
             orbit={"circular": {"altitude_km": altitude / 1e3}},
         )
         for w in widths
@@ -336,7 +487,16 @@ def impulsive_limit() -> Case:
             # The inertially fixed thrust falls behind the turning velocity by n·t: a cos loss
             # of (n w)²/6 on average, plus the integrator's share.
             tol = ref.delta_a_m * ((n * w) ** 2 / 6 + GROWTH * RTOL) + 1e-6
-            out.append(Check(f"impulsive limit: Δa, {w:g} s pulse", ref.delta_a_m, got, tol, "m", "(n·w)²/6 + 1e3·rtol"))
+            out.append(
+                Check(
+                    f"impulsive limit: Δa, {w:g} s pulse",
+                    ref.delta_a_m,
+                    got,
+                    tol,
+                    "m",
+                    "(n·w)²/6 + 1e3·rtol",
+                )
+            )
         return out
 
     return Case("impulsive limit", scenarios, evaluate)
@@ -349,10 +509,19 @@ def earth_orientation() -> Case:
         "validation-earth-orientation",
         duration_s=86400.0,
         output_step_s=3600.0,
-        orbit={"keplerian": {"a_km": 6878.137, "e": 0.001, "i_deg": 97.4, "raan_deg": 30.0, "argp_deg": 0.0, "nu_deg": 0.0},
-               "epoch": "2026-03-20T00:00:00Z"},
+        orbit={
+            "keplerian": {
+                "a_km": 6878.137,
+                "e": 0.001,
+                "i_deg": 97.4,
+                "raan_deg": 30.0,
+                "argp_deg": 0.0,
+                "nu_deg": 0.0,
+            },
+            "epoch": "2026-03-20T00:00:00Z",
+        },
         environment={"gravity": "point_mass", "gravity_gradient": False},
-    )  # fmt: skip
+    )
 
     def evaluate(results) -> list[Check]:
         import erfa
@@ -362,17 +531,47 @@ def earth_orientation() -> Case:
         c = results[0].columns
         lat_err = lon_err = h_err = 0.0
         for k in range(len(c["t_s"])):
-            r = erfa_dcm_itrf_from_gcrf(s.orbit.epoch, float(c["t_s"][k]), None) @ np.array([c["x_m"][k], c["y_m"][k], c["z_m"][k]])
+            r = erfa_dcm_itrf_from_gcrf(s.orbit.epoch, float(c["t_s"][k]), None) @ np.array(
+                [c["x_m"][k], c["y_m"][k], c["z_m"][k]]
+            )
             lon, lat, h = erfa.gc2gd(1, r)
             lat_err = max(lat_err, abs(c["lat_deg"][k] - math.degrees(lat)))
             lon_err = max(lon_err, abs(math.remainder(c["lon_deg"][k] - math.degrees(lon), 360.0)))
             h_err = max(h_err, abs(c["height_m"][k] - h))
         vallado = _vallado_itrf_to_gcrf_error()
         return [
-            Check("geodetic latitude vs ERFA (c2t06a, gc2gd)", 0.0, lat_err, 1e-9, "deg", "1e-9° (0.1 mm)"),
-            Check("geodetic longitude vs ERFA (c2t06a, gc2gd)", 0.0, lon_err, 1e-9, "deg", "1e-9° (0.1 mm)"),
-            Check("geodetic height vs ERFA (c2t06a, gc2gd)", 0.0, h_err, 1e-4, "m", "gc2gd's own 0.03 mm"),
-            Check("Vallado 2004: ITRF → GCRF position", 0.0, vallado, 0.02, "m", "his mm; dX, dY left out: 8 mm"),
+            Check(
+                "geodetic latitude vs ERFA (c2t06a, gc2gd)",
+                0.0,
+                lat_err,
+                1e-9,
+                "deg",
+                "1e-9° (0.1 mm)",
+            ),
+            Check(
+                "geodetic longitude vs ERFA (c2t06a, gc2gd)",
+                0.0,
+                lon_err,
+                1e-9,
+                "deg",
+                "1e-9° (0.1 mm)",
+            ),
+            Check(
+                "geodetic height vs ERFA (c2t06a, gc2gd)",
+                0.0,
+                h_err,
+                1e-4,
+                "m",
+                "gc2gd's own 0.03 mm",
+            ),
+            Check(
+                "Vallado 2004: ITRF → GCRF position",
+                0.0,
+                vallado,
+                0.02,
+                "m",
+                "his mm; dX, dY left out: 8 mm",
+            ),
         ]
 
     return Case("Earth orientation", [s], evaluate)
@@ -392,7 +591,13 @@ def vallado_eop():
 
     mjd = np.arange(53090.0, 53112.0)
     at = 53101.0 + (7 * 3600 + 51 * 60 + 28.386009) / 86400.0
-    return Eop("Vallado", mjd, -0.4399619 - 0.0015563 * (mjd - at), np.full(mjd.size, -0.140682), np.full(mjd.size, 0.333309))
+    return Eop(
+        "Vallado",
+        mjd,
+        -0.4399619 - 0.0015563 * (mjd - at),
+        np.full(mjd.size, -0.140682),
+        np.full(mjd.size, 0.333309),
+    )
 
 
 def _vallado_itrf_to_gcrf_error() -> float:
@@ -404,7 +609,9 @@ def _vallado_itrf_to_gcrf_error() -> float:
     from impulso.native import core
 
     spec = json.dumps(tabulate(datetime(*VALLADO_EPOCH, tzinfo=timezone.utc), 60.0, vallado_eop()))
-    r, _ = core().state_gcrf_from_itrf(spec, 60.0, 0.0, [x * 1e3 for x in VALLADO_R_ITRF_KM], [0.0, 0.0, 0.0])
+    r, _ = core().state_gcrf_from_itrf(
+        spec, 60.0, 0.0, [x * 1e3 for x in VALLADO_R_ITRF_KM], [0.0, 0.0, 0.0]
+    )
     return float(np.linalg.norm(np.array(r) - np.array(VALLADO_R_GCRF_KM) * 1e3))
 
 

@@ -45,23 +45,58 @@ CUSTOM = {
 # (case id, scenario data or raw text, field path expected in the message, words of the rule)
 CASES = [
     ("negative mass", with_("spacecraft.mass_kg", -5), "spacecraft.mass_kg", "at least 0.001"),
-    ("zero size", with_("spacecraft.size_m", [0.1, 0.0, 0.1]), "spacecraft.size_m[1]", "at least 0.001"),
+    (
+        "zero size",
+        with_("spacecraft.size_m", [0.1, 0.0, 0.1]),
+        "spacecraft.size_m[1]",
+        "at least 0.001",
+    ),
     ("short vector", with_("spacecraft.size_m", [0.1, 0.1]), "spacecraft.size_m", "3 numbers"),
     ("mass not a number", with_("spacecraft.mass_kg", "heavy"), "spacecraft.mass_kg", "number"),
-    ("end not after start", with_("firings[0].end_s", 5.0), "firings[0].end_s", "greater than start_s"),
+    (
+        "end not after start",
+        with_("firings[0].end_s", 5.0),
+        "firings[0].end_s",
+        "greater than start_s",
+    ),
     ("negative start", with_("firings[0].start_s", -1.0), "firings[0].start_s", "at least 0"),
     ("thruster 9 in cube8", with_("firings[0].thruster", 9), "firings[0].thruster", "1..8"),
-    ("firing after the end", with_("firings", [{"thruster": 1, "start_s": 12, "end_s": 13}]), "firings[0].start_s", "after the end"),
-    ("altitude below the surface", with_("orbit.circular.altitude_km", -100), "orbit.circular.altitude_km", "greater than 0"),
-    ("inclination out of range", with_("orbit.circular.inclination_deg", 200), "orbit.circular.inclination_deg", "at most 180"),
+    (
+        "firing after the end",
+        with_("firings", [{"thruster": 1, "start_s": 12, "end_s": 13}]),
+        "firings[0].start_s",
+        "after the end",
+    ),
+    (
+        "altitude below the surface",
+        with_("orbit.circular.altitude_km", -100),
+        "orbit.circular.altitude_km",
+        "greater than 0",
+    ),
+    (
+        "inclination out of range",
+        with_("orbit.circular.inclination_deg", 200),
+        "orbit.circular.inclination_deg",
+        "at most 180",
+    ),
     ("unknown top-level key", with_("durations_s", 10), "durations_s", "unknown field"),
     ("unknown nested key", with_("spacecraft.masskg", 5), "spacecraft.masskg", "unknown field"),
     ("NaN", with_("duration_s", float("nan")), "duration_s", "finite"),
     ("infinite thrust", with_("thrusters.thrust_N", float("inf")), "thrusters.thrust_N", "finite"),
     ("absurd duration", with_("duration_s", 1e9), "duration_s", "at most"),
     ("too many output rows", with_("output_step_s", 1e-6), "output_step_s", "output rows"),
-    ("rk4 without step", with_("integrator", {"method": "rk4"}), "integrator.step_s", "rk4 needs step_s"),
-    ("rk4 step too long", with_("integrator", {"method": "rk4", "step_s": 600}), "integrator.step_s", "past rk4's stability"),
+    (
+        "rk4 without step",
+        with_("integrator", {"method": "rk4"}),
+        "integrator.step_s",
+        "rk4 needs step_s",
+    ),
+    (
+        "rk4 step too long",
+        with_("integrator", {"method": "rk4", "step_s": 600}),
+        "integrator.step_s",
+        "past rk4's stability",
+    ),
     ("rtol too small", with_("integrator.rtol", 1e-16), "integrator.rtol", "at least"),
     ("unknown method", with_("integrator.method", "euler"), "integrator.method", "dop853"),
     (
@@ -76,20 +111,45 @@ CASES = [
         "orbit.keplerian",
         "below the Earth's surface",
     ),
-    ("state inside the Earth", with_("orbit", {"state": {"r_m": [6e6, 0, 0], "v_m_s": [0, 7e3, 0]}}), "orbit.state.r_m", "below"),
-    ("radial state", with_("orbit", {"state": {"r_m": [7e6, 0, 0], "v_m_s": [1e3, 0, 0]}}), "orbit.state.v_m_s", "parallel"),
+    (
+        "state inside the Earth",
+        with_("orbit", {"state": {"r_m": [6e6, 0, 0], "v_m_s": [0, 7e3, 0]}}),
+        "orbit.state.r_m",
+        "below",
+    ),
+    (
+        "radial state",
+        with_("orbit", {"state": {"r_m": [7e6, 0, 0], "v_m_s": [1e3, 0, 0]}}),
+        "orbit.state.v_m_s",
+        "parallel",
+    ),
     ("two orbit kinds", with_("orbit.keplerian", {"a_km": 8000}), "orbit", "exactly one"),
     ("bad epoch", with_("orbit.epoch", "yesterday"), "orbit.epoch", "ISO 8601"),
     ("zero direction", with_("thrusters", CUSTOM), "thrusters.custom[2].direction", "non-zero"),
-    ("layout and custom", with_("thrusters", {"custom": CUSTOM["custom"][:2], "layout": "cube8"}), "thrusters.layout", "not both"),
+    (
+        "layout and custom",
+        with_("thrusters", {"custom": CUSTOM["custom"][:2], "layout": "cube8"}),
+        "thrusters.layout",
+        "not both",
+    ),
     (
         "duplicate custom id",
         with_("thrusters", {"custom": [CUSTOM["custom"][0], CUSTOM["custom"][0]]}),
         "thrusters.custom[1].id",
         "duplicate",
     ),
-    ("non-PD inertia", with_("spacecraft.inertia_kgm2", [0.01, -0.01, 0.01]), "spacecraft.inertia_kgm2", "positive definite"),
-    ("unphysical inertia", with_("spacecraft.inertia_kgm2", [0.01, 0.01, 0.03]), "spacecraft.inertia_kgm2", "triangle"),
+    (
+        "non-PD inertia",
+        with_("spacecraft.inertia_kgm2", [0.01, -0.01, 0.01]),
+        "spacecraft.inertia_kgm2",
+        "positive definite",
+    ),
+    (
+        "unphysical inertia",
+        with_("spacecraft.inertia_kgm2", [0.01, 0.01, 0.03]),
+        "spacecraft.inertia_kgm2",
+        "triangle",
+    ),
     (
         "asymmetric inertia",
         with_("spacecraft.inertia_kgm2", [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]),
@@ -100,8 +160,10 @@ CASES = [
     (
         "propellant beyond the mass",
         # 10 N at Isp 1 s for 5 s: 5.1 kg of the 5 kg vehicle
-        {**with_("thrusters", {"layout": "cube8", "thrust_N": 10.0, "isp_s": 1.0}),
-         "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 5.0}]},
+        {
+            **with_("thrusters", {"layout": "cube8", "thrust_N": 10.0, "isp_s": 1.0}),
+            "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 5.0}],
+        },
         "firings",
         "propellant",
     ),
@@ -109,22 +171,57 @@ CASES = [
     ("unknown gravity", with_("environment.gravity", "j2"), "environment.gravity", "point_mass"),
     ("unknown model", with_("model.attitude", "linear"), "model.attitude", "thesis_linear"),
     ("unknown reference", with_("attitude.reference", "body"), "attitude.reference", "lvlh"),
-    ("rate too high", with_("attitude.rate_rad_s", [50, 0, 0]), "attitude.rate_rad_s[0]", "at most"),
+    (
+        "rate too high",
+        with_("attitude.rate_rad_s", [50, 0, 0]),
+        "attitude.rate_rad_s[0]",
+        "at most",
+    ),
     ("empty name", with_("name", ""), "name", "empty"),
-    ("missing firing field", with_("firings", [{"thruster": 1, "start_s": 1}]), "firings[0].end_s", "required"),
+    (
+        "missing firing field",
+        with_("firings", [{"thruster": 1, "start_s": 1}]),
+        "firings[0].end_s",
+        "required",
+    ),
     # Issue 6: values that passed validation and then crashed the core or the compiled problem.
     ("mass 1e-308", with_("spacecraft.mass_kg", 1e-308), "spacecraft.mass_kg", "at least 0.001"),
-    ("inertia 1e-200", with_("spacecraft.inertia_kgm2", [1e-200] * 3), "spacecraft.inertia_kgm2", "below 1e-10"),
-    ("size 1e308", with_("spacecraft.size_m", [1e308, 0.1, 0.1]), "spacecraft.size_m[0]", "at most 100"),
-    ("altitude 1e308", with_("orbit.circular.altitude_km", 1e308), "orbit.circular.altitude_km", "at most"),
-    ("epoch overflows in UTC", with_("orbit.epoch", "0001-01-01T00:00:00+14:00"), "orbit.epoch", "1900-01-01"),
+    (
+        "inertia 1e-200",
+        with_("spacecraft.inertia_kgm2", [1e-200] * 3),
+        "spacecraft.inertia_kgm2",
+        "below 1e-10",
+    ),
+    (
+        "size 1e308",
+        with_("spacecraft.size_m", [1e308, 0.1, 0.1]),
+        "spacecraft.size_m[0]",
+        "at most 100",
+    ),
+    (
+        "altitude 1e308",
+        with_("orbit.circular.altitude_km", 1e308),
+        "orbit.circular.altitude_km",
+        "at most",
+    ),
+    (
+        "epoch overflows in UTC",
+        with_("orbit.epoch", "0001-01-01T00:00:00+14:00"),
+        "orbit.epoch",
+        "1900-01-01",
+    ),
     (
         "50 N on 1 kg for 6000 s",
-        {**with_("spacecraft.mass_kg", 1.0), "duration_s": 6000.0, "output_step_s": 1.0,
-         "thrusters": {"layout": "cube8", "thrust_N": 50.0}, "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 6000.0}]},
+        {
+            **with_("spacecraft.mass_kg", 1.0),
+            "duration_s": 6000.0,
+            "output_step_s": 1.0,
+            "thrusters": {"layout": "cube8", "thrust_N": 50.0},
+            "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 6000.0}],
+        },
         "firings",
         "spin the vehicle up to",
-    ),  # fmt: skip
+    ),
     ("YAML syntax error", "name: x\nfirings: [\n", "", "not valid YAML at line 3"),
     ("a list, not a mapping", "- 1\n- 2\n", "", "mapping"),
     ("duplicated key", "name: a\nname: b\n", "", "given twice"),
@@ -186,7 +283,9 @@ class PanicException(BaseException):
     """What PyO3 raises for a panic in the core: a BaseException, not an Exception."""
 
 
-@pytest.mark.parametrize("error", [PanicException("validated positive definite"), RuntimeError("boom\nmore")])
+@pytest.mark.parametrize(
+    "error", [PanicException("validated positive definite"), RuntimeError("boom\nmore")]
+)
 def test_an_unexpected_error_is_one_line_and_exit_1(cli, tmp_path, monkeypatch, error):
     import sys
 
@@ -199,7 +298,11 @@ def test_an_unexpected_error_is_one_line_and_exit_1(cli, tmp_path, monkeypatch, 
     r = cli("run", p)
     assert r.exit_code == 1 and "Traceback" not in r.output
     lines = r.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("error: internal error") and type(error).__name__ in lines[0], r.stderr
+    assert (
+        len(lines) == 1
+        and lines[0].startswith("error: internal error")
+        and type(error).__name__ in lines[0]
+    ), r.stderr
 
 
 def test_an_error_outside_the_commands_is_one_line_and_exit_1(monkeypatch, capsys):

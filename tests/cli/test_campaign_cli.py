@@ -36,25 +36,67 @@ def files(tmp_path):
 def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
     scenario, dispersions = files
     out = tmp_path / "mc"
-    r = cli("mc", scenario, "--dispersions", dispersions, "--out", out, "--workers", "2", "--chunk-size", "10")
+    r = cli(
+        "mc",
+        scenario,
+        "--dispersions",
+        dispersions,
+        "--out",
+        out,
+        "--workers",
+        "2",
+        "--chunk-size",
+        "10",
+    )
     assert r.exit_code == 0, r.output
-    assert "are invalid scenarios and will be recorded as such" in r.stderr and "spacecraft.mass_kg" in r.stderr
+    assert (
+        "are invalid scenarios and will be recorded as such" in r.stderr
+        and "spacecraft.mass_kg" in r.stderr
+    )
     assert "samples/s" in r.stdout and "attitude_error_deg" in r.stdout
     t = pq.read_table(out / "samples.parquet")
     assert t.num_rows == 48  # 2 grid points × 24 samples
     names = t.column_names
     assert names[:4] == ["sample", "thrusters.thrust_N", "spacecraft.mass_kg", "firings[0].start_s"]
     assert names[-2:] == ["status", "error"]
-    for figure in ("attitude_error_deg", "delta_v_m_s", "impulse_N_s", "propellant_kg", "a_m", "e",
-                   "apogee_altitude_m", "perigee_altitude_m", "rate_rad_s"):  # fmt: skip
+    for figure in (
+        "attitude_error_deg",
+        "delta_v_m_s",
+        "impulse_N_s",
+        "propellant_kg",
+        "a_m",
+        "e",
+        "apogee_altitude_m",
+        "perigee_altitude_m",
+        "rate_rad_s",
+    ):
         assert figure in names
     df = t.to_pandas()
     invalid = df[df.status == "invalid"]
-    assert len(invalid) > 0 and invalid.error.str.contains("spacecraft.mass_kg").all() and invalid.a_m.isna().all()
+    assert (
+        len(invalid) > 0
+        and invalid.error.str.contains("spacecraft.mass_kg").all()
+        and invalid.a_m.isna().all()
+    )
     summary = json.loads((out / "summary.json").read_text())
-    assert summary["samples"] == 48 and summary["invalid"] == len(invalid) and summary["grid_points"] == 2
-    assert [p["values"] for p in summary["grid"]] == [{"thrusters.thrust_N": 0.5}, {"thrusters.thrust_N": 1.0}]
-    assert set(summary["figures"]["delta_v_m_s"]["percentiles"]) == {"p1", "p5", "p25", "p50", "p75", "p95", "p99"}
+    assert (
+        summary["samples"] == 48
+        and summary["invalid"] == len(invalid)
+        and summary["grid_points"] == 2
+    )
+    assert [p["values"] for p in summary["grid"]] == [
+        {"thrusters.thrust_N": 0.5},
+        {"thrusters.thrust_N": 1.0},
+    ]
+    assert set(summary["figures"]["delta_v_m_s"]["percentiles"]) == {
+        "p1",
+        "p5",
+        "p25",
+        "p50",
+        "p75",
+        "p95",
+        "p99",
+    }
     assert (out / "mc_report.png").read_bytes()[:4] == b"\x89PNG"
 
     again = cli("mc", scenario, "--dispersions", dispersions, "--out", out)
@@ -64,16 +106,36 @@ def test_mc_writes_the_samples_the_summary_and_the_report(cli, files, tmp_path):
 @pytest.mark.parametrize(
     "change, args, words",
     [
-        ({"vary": {"spacecraft.mas_kg": {"uniform": {"low": 1, "high": 2}}}}, [], "vary.spacecraft.mas_kg: spacecraft has no field 'mas_kg'"),
-        ({"vary": {"firings[0].start_s": {"normal": {"sigma": -1}}}}, [], "vary.firings[0].start_s.normal.sigma: must be greater than 0"),
-        ({"vary": {"spacecraft.mass_kg": {"uniform": {"low": -2, "high": -1}}}}, [], "every sample checked is an invalid scenario"),
+        (
+            {"vary": {"spacecraft.mas_kg": {"uniform": {"low": 1, "high": 2}}}},
+            [],
+            "vary.spacecraft.mas_kg: spacecraft has no field 'mas_kg'",
+        ),
+        (
+            {"vary": {"firings[0].start_s": {"normal": {"sigma": -1}}}},
+            [],
+            "vary.firings[0].start_s.normal.sigma: must be greater than 0",
+        ),
+        (
+            {"vary": {"spacecraft.mass_kg": {"uniform": {"low": -2, "high": -1}}}},
+            [],
+            "every sample checked is an invalid scenario",
+        ),
         ({}, ["--samples", "0"], "--samples: must be at least 1"),
         ({}, ["--seed", "-1"], "--seed: must be at least 0"),
-        ({}, ["--scheduler", "localhost:8786"], "--scheduler: must be a dask scheduler's address such as tcp://HOST:PORT"),
+        (
+            {},
+            ["--scheduler", "localhost:8786"],
+            "--scheduler: must be a dask scheduler's address such as tcp://HOST:PORT",
+        ),
         ({}, ["--resume"], "holds no campaign to resume"),
         ({}, ["--series", "3,x"], "--series: must be 'worst' or sample indices"),
         ({}, ["--series", "48"], "--series: sample 48 does not exist"),
-        ({}, ["--scheduler", "tcp://127.0.0.1:1", "--workers", "2"], "--workers: sizes the local cluster"),
+        (
+            {},
+            ["--scheduler", "tcp://127.0.0.1:1", "--workers", "2"],
+            "--workers: sizes the local cluster",
+        ),
     ],
 )
 def test_bad_input_exits_2_naming_the_entry(cli, files, tmp_path, change, args, words):
@@ -102,14 +164,38 @@ def test_ctrl_c_keeps_the_saved_chunks_and_resume_finishes_the_rest(cli, files, 
     from pathlib import Path
 
     scenario, dispersions = files
-    dispersions.write_text(yaml.safe_dump({"seed": 3, "vary": {"firings[0].start_s": {"jitter": {"sigma_s": 0.01}}}}))
+    dispersions.write_text(
+        yaml.safe_dump({"seed": 3, "vary": {"firings[0].start_s": {"jitter": {"sigma_s": 0.01}}}})
+    )
     out = tmp_path / "mc"
-    args = ["mc", str(scenario), "--dispersions", str(dispersions), "--samples", "1200", "--out", str(out),
-            "--workers", "1", "--chunk-size", "20", "--no-report"]  # fmt: skip
-    p = subprocess.Popen([str(Path(sys.executable).with_name("impulso")), *args], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    args = [
+        "mc",
+        str(scenario),
+        "--dispersions",
+        str(dispersions),
+        "--samples",
+        "1200",
+        "--out",
+        str(out),
+        "--workers",
+        "1",
+        "--chunk-size",
+        "20",
+        "--no-report",
+    ]
+    p = subprocess.Popen(
+        [str(Path(sys.executable).with_name("impulso")), *args],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     try:
         deadline = time.monotonic() + 60
-        while len(list((out / "chunks").glob("*.parquet"))) < 2 and time.monotonic() < deadline and p.poll() is None:
+        while (
+            len(list((out / "chunks").glob("*.parquet"))) < 2
+            and time.monotonic() < deadline
+            and p.poll() is None
+        ):
             time.sleep(0.05)
         p.send_signal(signal.SIGINT)
         _, stderr = p.communicate(timeout=60)
@@ -147,7 +233,9 @@ def test_sample_k_prints_its_realised_scenario_to_rerun(cli, files, tmp_path):
     printed = Scenario.from_yaml(r.stdout)
     _, expected = build_plan(presets.get("thesis"), load_dispersions(dispersions)).scenario_of(27)
     assert printed.name == "thesis-sample-27"
-    assert printed.model_copy(update={"name": expected.name}) == expected  # every realised number, exactly
+    assert (
+        printed.model_copy(update={"name": expected.name}) == expected
+    )  # every realised number, exactly
     bad = cli("mc", scenario, "--dispersions", dispersions, "--sample", "48")
     assert bad.exit_code == 2 and "--sample: must be from 0 to 47" in bad.stderr
     no_out = cli("mc", scenario, "--dispersions", dispersions)

@@ -68,7 +68,10 @@ def test_maneuver_shows_section_8_and_the_thesis(cli):
     for text in ("7350.1386", "1000.0402", "1000.0000", "20.0763", "2.72104e-06", "7.40441e-12"):
         assert text in r.stdout, text
     j = json.loads(cli("maneuver", "--json").stdout)
-    assert j["corrected"]["e"] == pytest.approx(2.721e-6, rel=1e-3) and j["thesis_published"]["formulas"] == "thesis_published"
+    assert (
+        j["corrected"]["e"] == pytest.approx(2.721e-6, rel=1e-3)
+        and j["thesis_published"]["formulas"] == "thesis_published"
+    )
 
 
 def test_maneuver_escape(cli):
@@ -111,7 +114,10 @@ def test_reentry_exits_1_with_a_message(cli, tmp_path):
         duration_s=4000.0,
         output_step_s=10.0,
         thrusters={"layout": "cube8", "thrust_N": 250.0},
-        firings=[{"thruster": 5, "start_s": 0.0, "end_s": 4.0}, {"thruster": 6, "start_s": 0.0, "end_s": 4.0}],
+        firings=[
+            {"thruster": 5, "start_s": 0.0, "end_s": 4.0},
+            {"thruster": 6, "start_s": 0.0, "end_s": 4.0},
+        ],
     )  # 5 + 6 at 100 m/s² (the bound) for 4 s: 400 m/s retrograde, perigee inside the Earth
     p = tmp_path / "down.yaml"
     p.write_text(yaml.safe_dump(s))
@@ -146,7 +152,7 @@ def test_ctrl_c_cancels_cleanly(tmp_path):
     assert proc.poll() is None, proc.communicate()
     t0 = time.monotonic()
     proc.send_signal(signal.SIGINT)
-    out, err = proc.communicate(timeout=10)
+    _out, err = proc.communicate(timeout=10)
     assert time.monotonic() - t0 < 3.0
     assert proc.returncode == 1, err
     assert "cancelled at t =" in err and "Traceback" not in err

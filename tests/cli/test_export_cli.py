@@ -17,7 +17,10 @@ def test_run_export_writes_each_format(cli, tmp_path):
     name = presets.get("thesis-collinear").name
     rows = len(read_oem(out / f"{name}.oem").segments[0].epochs)
     assert rows == len(read_aem(out / f"{name}.aem").segments[0].epochs) > 100
-    assert len(json.loads((out / f"{name}.czml").read_text())[1]["orientation"]["unitQuaternion"]) == 5 * rows
+    assert (
+        len(json.loads((out / f"{name}.czml").read_text())[1]["orientation"]["unitQuaternion"])
+        == 5 * rows
+    )
     assert f"{name}.oem" in r.stdout
 
 

@@ -33,7 +33,9 @@ def test_serve_without_the_server_extra(missing):
 
 
 def test_other_commands_work_without_the_extras():
-    r = run_without(["fastapi", "uvicorn", "sse_starlette", "dask", "distributed"], "new", "--preset", "thesis")
+    r = run_without(
+        ["fastapi", "uvicorn", "sse_starlette", "dask", "distributed"], "new", "--preset", "thesis"
+    )
     assert r.returncode == 0 and r.stdout.startswith("#"), r.stderr
 
 

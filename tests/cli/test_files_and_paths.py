@@ -18,8 +18,12 @@ ROOT = Path(__file__).parents[2]
 LIFETIME = str(ROOT / "examples" / "lifetime-3u.yaml")
 
 
-def impulso_cli(*args, stdin: bytes | None = None, cwd=None, timeout: float = 60) -> subprocess.CompletedProcess:
-    return subprocess.run([*IMPULSO, *map(str, args)], input=stdin, capture_output=True, cwd=cwd, timeout=timeout)
+def impulso_cli(
+    *args, stdin: bytes | None = None, cwd=None, timeout: float = 60
+) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [*IMPULSO, *map(str, args)], input=stdin, capture_output=True, cwd=cwd, timeout=timeout
+    )
 
 
 def one_error_line(r: subprocess.CompletedProcess, code: int, *words: str) -> str:
@@ -69,7 +73,9 @@ def test_standard_input_that_is_not_utf8_is_a_message(files, command):
     one_error_line(r, 2, "<stdin>", "not UTF-8", "0xff")
 
 
-@pytest.mark.skipif(not Path("/proc").is_dir(), reason="needs /proc, where no directory can be made")
+@pytest.mark.skipif(
+    not Path("/proc").is_dir(), reason="needs /proc, where no directory can be made"
+)
 @pytest.mark.parametrize(
     "args",
     [
@@ -100,6 +106,15 @@ def test_lifetime_rows_every_zero_hours_is_a_message(files):
 
 @pytest.mark.parametrize("address", ["http://nope", "tcp://nohost", "tcp://h:99999", "nope"])
 def test_a_scheduler_that_is_no_dask_address_is_a_message(files, address):
-    r = impulso_cli("mc", "thesis.yaml", "--dispersions", "d.yaml", "--out", "mc", "--scheduler", address, cwd=files)
+    r = impulso_cli(
+        "mc",
+        "thesis.yaml",
+        "--dispersions",
+        "d.yaml",
+        "--out",
+        "mc",
+        "--scheduler",
+        address,
+        cwd=files,
+    )
     one_error_line(r, 2, "--scheduler")
-

@@ -20,7 +20,12 @@ def _write(tmp_path, data) -> str:
 def test_layout_of_a_preset_prints_its_tables(cli):
     r = cli("layout", "-", input=presets.text("cubesat-3u-control"))
     assert r.exit_code == 0, r.output
-    for text in ("8 thrusters, 3-axis controllable", "largest pure torque", "stuck off", "stuck on"):
+    for text in (
+        "8 thrusters, 3-axis controllable",
+        "largest pure torque",
+        "stuck off",
+        "stuck on",
+    ):
         assert text in r.stdout
 
 
@@ -39,15 +44,21 @@ def test_json_and_out(cli, tmp_path):
 def test_a_layout_that_cannot_turn_is_reported_as_such(cli, tmp_path):
     data = presets.get("thesis").to_dict()
     # Two thrusters through the centre of mass.
-    data["thrusters"] = {"custom": [
-        {"id": 1, "position_m": [-0.05, 0, 0], "direction": [1, 0, 0], "thrust_N": 1.0},
-        {"id": 2, "position_m": [0.05, 0, 0], "direction": [-1, 0, 0], "thrust_N": 1.0},
-    ]}  # fmt: skip
+    data["thrusters"] = {
+        "custom": [
+            {"id": 1, "position_m": [-0.05, 0, 0], "direction": [1, 0, 0], "thrust_N": 1.0},
+            {"id": 2, "position_m": [0.05, 0, 0], "direction": [-1, 0, 0], "thrust_N": 1.0},
+        ]
+    }
     data["firings"] = []
     r = cli("layout", _write(tmp_path, data), "--json")
     assert r.exit_code == 0, r.output
     out = json.loads(r.stdout)
-    assert out["controllable"] is False and out["axes_controllable"] == {"x": False, "y": False, "z": False}
+    assert out["controllable"] is False and out["axes_controllable"] == {
+        "x": False,
+        "y": False,
+        "z": False,
+    }
     assert "not 3-axis controllable" in cli("layout", _write(tmp_path, data)).stdout
 
 
@@ -78,16 +89,23 @@ def test_real_applies_the_thruster_errors(cli, tmp_path):
     # its force F(0, -sin δ, -cos δ) makes the torque F(b cos δ + c sin δ, a cos δ, -a sin δ);
     # 8 at cos δ cancels the y part and the z forces, the couple 2 + 6 the z torque, and
     # F sin δ along -y is left per (2b cos δ + c sin δ)F of +x torque.
-    data["thrusters"]["errors"] = [{"thruster": 8, "thrust_pct": 10.0}, {"thruster": 7, "misalignment_deg": 1.0}]
+    data["thrusters"]["errors"] = [
+        {"thruster": 8, "thrust_pct": 10.0},
+        {"thruster": 7, "misalignment_deg": 1.0},
+    ]
     src = _write(tmp_path, data)
-    table, real = (json.loads(cli("layout", src, "--json", *flag).stdout) for flag in ((), ("--real",)))
+    table, real = (
+        json.loads(cli("layout", src, "--json", *flag).stdout) for flag in ((), ("--real",))
+    )
     b = c = 0.05  # the thesis cube
     F = 1.0
     assert table["torque"]["max_N_m"]["+x"] == pytest.approx(2 * b * F, rel=1e-9)
     assert table["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(0, abs=1e-12)
     assert real["name"] == "thesis (real thrusters)"
     d = math.radians(1.0)
-    assert real["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(math.sin(d) / (2 * b * math.cos(d) + c * math.sin(d)), rel=1e-9)
+    assert real["force_per_torque_N_per_N_m"]["+x"] == pytest.approx(
+        math.sin(d) / (2 * b * math.cos(d) + c * math.sin(d)), rel=1e-9
+    )
     data["thrusters"]["errors"] = [{"thruster": 8, "thrust_pct": 10.0}]
     real = json.loads(cli("layout", _write(tmp_path, data), "--json", "--real").stdout)
     assert real["torque"]["max_N_m"]["+x"] == pytest.approx(2.1 * b * F, rel=1e-9)
@@ -99,4 +117,6 @@ def test_real_leaves_a_dead_thruster_out(cli, tmp_path):
     data["thrusters"]["errors"] = [{"thruster": 3, "thrust_pct": -100.0}]
     out = json.loads(cli("layout", _write(tmp_path, data), "--json", "--real").stdout)
     assert [t["id"] for t in out["thrusters"]] == [1, 2, 4, 5, 6, 7, 8]
-    assert out["torque"]["max_N_m"]["-x"] == pytest.approx(0.05, rel=1e-9)  # 4 alone (bF), as with 3 stuck off
+    assert out["torque"]["max_N_m"]["-x"] == pytest.approx(
+        0.05, rel=1e-9
+    )  # 4 alone (bF), as with 3 stuck off

@@ -15,8 +15,13 @@ pytestmark = pytest.mark.timeout(120)
 LOW = {
     "name": "low",
     "spacecraft": {"mass_kg": 1.0},
-    "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 200.0, "inclination_deg": 0.0}},
-    "environment": {"drag": {"atmosphere": "exponential", "shape": {"cannonball": {"area_m2": 0.01, "cd": 2.2}}}},
+    "orbit": {
+        "epoch": "2026-03-20T00:00:00Z",
+        "circular": {"altitude_km": 200.0, "inclination_deg": 0.0},
+    },
+    "environment": {
+        "drag": {"atmosphere": "exponential", "shape": {"cannonball": {"area_m2": 0.01, "cd": 2.2}}}
+    },
     "model": {"attitude": "none"},
     "integrator": {"method": "dop853", "rtol": 1e-9},
 }

@@ -15,7 +15,9 @@ def test_json_prints_the_summary_and_nothing_else(cli, tmp_path):
     r = cli("run", p, "--json", "--out", tmp_path / "out")
     data = json.loads(r.stdout)  # the whole of stdout is one JSON document
     # The thesis's pulse: Δa = +20.076 m from the circular 1000 km orbit (docs/validation.md).
-    assert r.exit_code == 0 and data["final"]["a_m"] - (6378137.0 + 1000e3) == pytest.approx(20.076, abs=1e-3)
+    assert r.exit_code == 0 and data["final"]["a_m"] - (6378137.0 + 1000e3) == pytest.approx(
+        20.076, abs=1e-3
+    )
     assert data["files"]["summary"].endswith("summary.json")
     saved = json.loads((tmp_path / "out" / "summary.json").read_text())
     assert saved["final"] == data["final"] and saved["analytic"] == data["analytic"]
@@ -49,7 +51,11 @@ def test_version_names_the_core_build_and_the_revision(cli):
     assert lines[0] == f"impulso {impulso.__version__}"
     assert lines[1].startswith(f"core {impulso._core.__version__} (") and " built " in lines[1]
     # The tests run from a checkout: its commit is known.
-    assert len(lines) == 3 and lines[2].startswith("git ") and len(lines[2].split()[1].split("+")[0]) == 12
+    assert (
+        len(lines) == 3
+        and lines[2].startswith("git ")
+        and len(lines[2].split()[1].split("+")[0]) == 12
+    )
 
 
 def test_completion_is_offered(cli):

@@ -15,8 +15,11 @@ import impulso
 
 def test_the_run_s_own_warning_is_printed_with_its_time(cli, tmp_path):
     d = impulso.presets.get("cubesat-3u").to_dict()
-    d.update(duration_s=30.0, output_step_s=1.0,
-             firings=[{"thruster": k, "start_s": 0.0, "end_s": 30.0} for k in (1, 6)])  # fmt: skip
+    d.update(
+        duration_s=30.0,
+        output_step_s=1.0,
+        firings=[{"thruster": k, "start_s": 0.0, "end_s": 30.0} for k in (1, 6)],
+    )
     d["thrusters"] = {"layout": "cube8", "thrust_N": 0.01}
     d["attitude"]["rate_rad_s"] = [0.0, 0.0, 0.0]
     d["environment"] = {"gravity": {"zonal": 2}, "gravity_gradient": False}

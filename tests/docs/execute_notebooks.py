@@ -19,7 +19,12 @@ def execute(path: Path, timeout_s: int = TIMEOUT_S):
 
     nb = nbformat.read(path, as_version=4)
     # Matplotlib's inline figures at a modest resolution keep the stored outputs small.
-    client = NotebookClient(nb, timeout=timeout_s, kernel_name="python3", resources={"metadata": {"path": str(path.parent)}})
+    client = NotebookClient(
+        nb,
+        timeout=timeout_s,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(path.parent)}},
+    )
     client.execute()
     return nb
 

@@ -20,7 +20,9 @@ pytest.importorskip("mkdocs", reason="the docs extra is not installed: pip insta
 
 
 def _generate():
-    spec = importlib.util.spec_from_file_location("impulso_docs_generate_test", ROOT / "docs/reference/generate.py")
+    spec = importlib.util.spec_from_file_location(
+        "impulso_docs_generate_test", ROOT / "docs/reference/generate.py"
+    )
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -33,12 +35,20 @@ def site(tmp_path_factory) -> Path:
     given = os.environ.get("IMPULSO_SITE")
     if given:
         path = Path(given)
-        assert (path / "index.html").is_file(), f"IMPULSO_SITE={given} has no index.html: run make docs"
+        assert (path / "index.html").is_file(), (
+            f"IMPULSO_SITE={given} has no index.html: run make docs"
+        )
         return path
     out = tmp_path_factory.mktemp("site")
     mkdocs = shutil.which("mkdocs", path=str(Path(sys.executable).parent)) or "mkdocs"
-    r = subprocess.run([mkdocs, "build", "--strict", "--quiet", "-d", str(out)], cwd=ROOT, capture_output=True, text=True,
-                       env={**os.environ, "NO_MKDOCS_2_WARNING": "1"}, timeout=600)  # fmt: skip
+    r = subprocess.run(
+        [mkdocs, "build", "--strict", "--quiet", "-d", str(out)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        env={**os.environ, "NO_MKDOCS_2_WARNING": "1"},
+        timeout=600,
+    )
     assert r.returncode == 0, r.stderr[-4000:]
     return out
 
@@ -48,7 +58,9 @@ def _html(site: Path) -> dict[Path, str]:
 
 
 # A reference the browser loads by itself: a script, a stylesheet, a font, an icon, a preconnect.
-_LOADED = re.compile(r"<(script|link|img|iframe|source)\b[^>]*?\b(src|href)\s*=\s*[\"']?(https?:)?//", re.I)
+_LOADED = re.compile(
+    r"<(script|link|img|iframe|source)\b[^>]*?\b(src|href)\s*=\s*[\"']?(https?:)?//", re.I
+)
 _CSS_URL = re.compile(r"(@import|url\()\s*[\"']?(https?:)?//", re.I)
 
 
@@ -57,9 +69,9 @@ def test_the_site_loads_nothing_from_the_network(site):
     assert len(pages) > 30
     for path, text in pages.items():
         m = _LOADED.search(text)
-        assert m is None, f"{path.relative_to(site)} loads {text[m.start():m.start() + 160]!r}"
+        assert m is None, f"{path.relative_to(site)} loads {text[m.start() : m.start() + 160]!r}"
         m = _CSS_URL.search(text)
-        assert m is None, f"{path.relative_to(site)}: {text[m.start():m.start() + 120]!r}"
+        assert m is None, f"{path.relative_to(site)}: {text[m.start() : m.start() + 120]!r}"
         assert "fonts.googleapis" not in text and "fonts.gstatic" not in text, path
     for css in site.rglob("*.css"):
         m = _CSS_URL.search(css.read_text(encoding="utf-8"))
@@ -68,7 +80,9 @@ def test_the_site_loads_nothing_from_the_network(site):
 
 def test_the_offline_check_catches_a_cdn_script():
     """The patterns above are not vacuous: they match the references a CDN would add."""
-    assert _LOADED.search('<script src="https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"></script>')
+    assert _LOADED.search(
+        '<script src="https://cdn.jsdelivr.net/npm/mathjax@3/es5/tex-mml-chtml.js"></script>'
+    )
     assert _LOADED.search("<link rel=stylesheet href=//fonts.googleapis.com/css?family=Roboto>")
     assert _CSS_URL.search("@import url('https://fonts.googleapis.com/css2?family=Roboto');")
     assert not _LOADED.search('<a href="https://squidfunk.github.io/mkdocs-material/">Material</a>')
@@ -89,7 +103,9 @@ def test_the_scenario_page_lists_every_field_of_the_schema(site):
     sections = re.split(r"<h2 id=\"", text)[1:]
     found = {}
     for sec in sections:
-        name = re.search(r">([^<]+)<a class=\"headerlink\"", sec) or re.search(r">([^<]+)</h2>", sec)
+        name = re.search(r">([^<]+)<a class=\"headerlink\"", sec) or re.search(
+            r">([^<]+)</h2>", sec
+        )
         fields = re.findall(r"<tr>\s*<td><code>([^<]+)</code></td>", sec)
         found[name.group(1).strip()] = fields
     expected = _schema_models(schema)
@@ -101,7 +117,11 @@ def test_the_scenario_page_lists_every_field_of_the_schema(site):
 def test_the_scenario_page_gives_each_fields_unit_default_and_rule():
     page = _generate().scenario_page()
     row = next(line for line in page.splitlines() if line.startswith("| `duration_s` |"))
-    assert row.split(" | ")[2:5] == ["s", "`10.0`", "≥ 0.001; ≤ 2.592e+06; Simulated time, s, from 0.001 to 30 days. |"]
+    assert row.split(" | ")[2:5] == [
+        "s",
+        "`10.0`",
+        "≥ 0.001; ≤ 2.592e+06; Simulated time, s, from 0.001 to 30 days. |",
+    ]
     row = next(line for line in page.splitlines() if line.startswith("| `altitude_km` |"))
     assert row.split(" | ")[2] == "km"
 
@@ -138,8 +158,16 @@ def test_a_page_per_preset_and_per_notebook(site):
     for nb in (ROOT / "examples").glob("*.ipynb"):
         assert (site / "examples" / nb.stem / "index.html").is_file(), nb.name
     api = (site / "reference/python/index.html").read_text(encoding="utf-8")
-    for name in ("simulate.simulate", "simulate.compare", "results.Result.plot", "results.Result.to_polars",
-                 "results.Result.to_xarray", "results.Comparison", "scenario.models.Scenario.from_dict", "presets.get"):  # fmt: skip
+    for name in (
+        "simulate.simulate",
+        "simulate.compare",
+        "results.Result.plot",
+        "results.Result.to_polars",
+        "results.Result.to_xarray",
+        "results.Comparison",
+        "scenario.models.Scenario.from_dict",
+        "presets.get",
+    ):
         assert f'id="impulso.{name}"' in api, name
 
 

@@ -4,8 +4,9 @@ Playwright in Debian's chromium. Skipped, with the reason, where chromium or the
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Iterator
 from pathlib import Path
-from typing import Iterator
 
 import pytest
 from e2ekit import ARGS, ARTIFACTS, CHROMIUM, Server, _static_ready
@@ -14,7 +15,9 @@ from e2ekit import ARGS, ARTIFACTS, CHROMIUM, Server, _static_ready
 @pytest.fixture(scope="session")
 def server(tmp_path_factory) -> Iterator[Server]:
     if not Path(CHROMIUM).exists():
-        pytest.skip(f"browser tests need Debian's chromium at {CHROMIUM} (apt-get install chromium)")
+        pytest.skip(
+            f"browser tests need Debian's chromium at {CHROMIUM} (apt-get install chromium)"
+        )
     reason = _static_ready()
     if reason:
         pytest.skip(reason)
@@ -44,9 +47,7 @@ def page(browser, server, request):
     pg.wait_for_selector("body[data-ready=true]")
     yield pg
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
-    try:
+    with contextlib.suppress(Exception):
         pg.screenshot(path=str(ARTIFACTS / f"{request.node.name}.png"), full_page=True)
-    except Exception:
-        pass
     context.close()
     assert not errors, f"errors in the page: {errors}"

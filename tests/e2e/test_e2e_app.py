@@ -34,21 +34,36 @@ def thesis_example(page: Page) -> None:
     expect(switch).to_have_attribute("aria-checked", "true")
     page.get_by_label("Start time Th1 (s)").fill("5")
     page.get_by_label("End time Th1 (s)").fill("5.05")
-    page.wait_for_function("window.__impulso.plotlyReady()", timeout=30000)  # as after a person's typing
+    page.wait_for_function(
+        "window.__impulso.plotlyReady()", timeout=30000
+    )  # as after a person's typing
     page.get_by_role("button", name="Simulate", exact=True).click()
-    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute("aria-valuenow", "100")
+    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute(
+        "aria-valuenow", "100"
+    )
     page.wait_for_selector("body[data-results]")
 
 
 def test_thesis_example(page: Page):
     # the thesis app's defaults (thesis section 5.2)
-    for label, value in [("Duration (s)", "10"), ("Thruster force (N)", "1"), ("Altitude (km)", "1000"),
-                         ("Mass (kg)", "5"), ("Length X (m)", "0.1"), ("Length Y (m)", "0.1"),
-                         ("Length Z (m)", "0.1"), ("Initial yaw (deg)", "0"), ("Initial pitch (deg)", "0"),
-                         ("Initial roll (deg)", "0"), ("Initial orbit position (deg)", "0")]:
+    for label, value in [
+        ("Duration (s)", "10"),
+        ("Thruster force (N)", "1"),
+        ("Altitude (km)", "1000"),
+        ("Mass (kg)", "5"),
+        ("Length X (m)", "0.1"),
+        ("Length Y (m)", "0.1"),
+        ("Length Z (m)", "0.1"),
+        ("Initial yaw (deg)", "0"),
+        ("Initial pitch (deg)", "0"),
+        ("Initial roll (deg)", "0"),
+        ("Initial orbit position (deg)", "0"),
+    ]:
         expect(page.get_by_label(label, exact=True)).to_have_value(value)
     for n in range(1, 9):
-        expect(page.get_by_role("switch", name=f"Thruster {n}", exact=True)).to_have_attribute("aria-checked", "false")
+        expect(page.get_by_role("switch", name=f"Thruster {n}", exact=True)).to_have_attribute(
+            "aria-checked", "false"
+        )
     expect(page.get_by_role("img", name="Thruster 1 disabled")).to_be_visible()
     thesis_example(page)
     expect(page.get_by_role("img", name="Thruster 1 enabled")).to_be_visible()
@@ -81,7 +96,9 @@ def test_slider_and_play_move_the_view(page: Page):
     assert angle_deg(quaternion(page), start) < 0.5  # nothing fired before 5 s: only LVLH's turn
     slider.fill("7.5")
     mid = quaternion(page)
-    assert angle_deg(mid, start) > 10 and angle_deg(mid, end) > 10  # thesis Figure 59: three different instants
+    assert (
+        angle_deg(mid, start) > 10 and angle_deg(mid, end) > 10
+    )  # thesis Figure 59: three different instants
     slider.fill("0")
     play = page.get_by_role("button", name="Play orientation", exact=True)
     play.click()
@@ -99,9 +116,15 @@ def test_reset_clears_the_results(page: Page):
     expect(page.locator("[data-result=da]")).to_be_visible()
     page.get_by_role("button", name="Reset", exact=True).click()
     expect(page.locator("[data-result=da]")).to_have_count(0)
-    expect(page.get_by_text("Set the parameters and thrusters, then press Simulate.")).to_be_visible()
-    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute("aria-valuenow", "0")
-    expect(page.locator("#plot-speed .scatterlayer .trace")).to_have_count(0)  # empty plots, as before a run
+    expect(
+        page.get_by_text("Set the parameters and thrusters, then press Simulate.")
+    ).to_be_visible()
+    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute(
+        "aria-valuenow", "0"
+    )
+    expect(page.locator("#plot-speed .scatterlayer .trace")).to_have_count(
+        0
+    )  # empty plots, as before a run
     expect(page.locator("#plot-speed .main-svg").first).to_be_visible()
     expect(page.get_by_role("slider", name="Simulation time")).to_be_disabled()
     assert angle_deg(quaternion(page), [1, 0, 0, 0]) < 1e-6
@@ -136,9 +159,17 @@ def test_bad_values_show_their_messages(page: Page):
 
 def test_spanish_labels_and_remembered(page: Page, server):
     page.get_by_label("Language").select_option(label="Español")
-    for label in ["Tiempo (s)", "Fuerza Thrusters (N)", "Altitud (km)", "Masa del Nanosatélite (Kg)",
-                  "Longitud Eje X (m)", "Yaw inicial (grados)", "Trayectoria inicial (grados)", "Tiempo Inicial Th1 (s)",
-                  "Tiempo Final Th8 (s)"]:
+    for label in [
+        "Tiempo (s)",
+        "Fuerza Thrusters (N)",
+        "Altitud (km)",
+        "Masa del Nanosatélite (Kg)",
+        "Longitud Eje X (m)",
+        "Yaw inicial (grados)",
+        "Trayectoria inicial (grados)",
+        "Tiempo Inicial Th1 (s)",
+        "Tiempo Final Th8 (s)",
+    ]:
         expect(page.get_by_label(label, exact=True)).to_be_visible()
     for name in ["Simular", "Resetear", "Sim Orientación"]:
         expect(page.get_by_role("button", name=name, exact=True)).to_be_visible()
@@ -216,7 +247,9 @@ def test_history_survives_a_restart(page: Page, server):
     expect(page.get_by_role("tab", name="Plots")).to_have_attribute("aria-selected", "true")
     page.get_by_role("tab", name="History").click()
     expect(page.get_by_role("tab", name="History")).to_have_attribute("aria-selected", "true")
-    page.locator(f'li[data-run="{run_id}"]').get_by_role("button", name=re.compile("^Delete")).click()
+    page.locator(f'li[data-run="{run_id}"]').get_by_role(
+        "button", name=re.compile("^Delete")
+    ).click()
     expect(page.locator(f'li[data-run="{run_id}"]')).to_have_count(0)
 
 

@@ -25,7 +25,9 @@ def test_a_20_sample_campaign_through_the_page(page: Page, server):
     page.get_by_label("Samples (per grid value)").fill("20")
     page.get_by_label("Seed").fill("3")
     page.get_by_role("button", name="Start campaign").click()
-    expect(page.get_by_role("progressbar", name="Campaign progress")).to_have_attribute("aria-valuenow", "100", timeout=180_000)
+    expect(page.get_by_role("progressbar", name="Campaign progress")).to_have_attribute(
+        "aria-valuenow", "100", timeout=180_000
+    )
     page.wait_for_selector("main[data-results=shown]", timeout=60_000)
     expect(page.locator("#campaign-status")).to_contain_text("Done: 20 ok, 0 invalid, 0 failed")
     expect(page.locator("#campaign-progress")).to_contain_text("20 of 20 samples")
@@ -36,24 +38,39 @@ def test_a_20_sample_campaign_through_the_page(page: Page, server):
     expect(first.locator(".bars path").first).to_be_attached()
     counts = page.evaluate("document.getElementById('campaign-hist-0').data[0].y")
     assert sum(counts) == 20
-    figures = page.evaluate("[...document.querySelectorAll('.campaign-histogram')].map(e => e.dataset.figure)")
+    figures = page.evaluate(
+        "[...document.querySelectorAll('.campaign-histogram')].map(e => e.dataset.figure)"
+    )
     assert "attitude_error_deg" in figures
     # no network buttons in Plotly's toolbar (the Run page's config)
-    assert page.locator("#campaign-hist-0 .modebar-btn[data-title*='Chart Studio'], #campaign-hist-0 .modebar-btn--logo").count() == 0
+    assert (
+        page.locator(
+            "#campaign-hist-0 .modebar-btn[data-title*='Chart Studio'], #campaign-hist-0 .modebar-btn--logo"
+        ).count()
+        == 0
+    )
 
     # the scatter: a figure against a varied value, one point per sample
     expect(page.locator("#campaign-scatter .scatterlayer .point").first).to_be_attached()
     assert page.evaluate("document.getElementById('campaign-scatter').data[0].x.length") == 20
     page.get_by_role("combobox", name="Varied value").select_option("thrusters.thrust_N[1]")
-    page.wait_for_function("document.getElementById('campaign-scatter').layout.xaxis.title.text === 'Thrust of Th1 (N)'")
+    page.wait_for_function(
+        "document.getElementById('campaign-scatter').layout.xaxis.title.text === 'Thrust of Th1 (N)'"
+    )
 
     # in Spanish, the plots and the page are redrawn in its words, keeping the scatter's choice
     page.get_by_label("Language").select_option(label="Español")
-    page.wait_for_function("document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Muestras'")
+    page.wait_for_function(
+        "document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Muestras'"
+    )
     expect(page.get_by_role("button", name="Iniciar campaña")).to_be_visible()
-    expect(page.get_by_role("combobox", name="Valor variado")).to_have_value("thrusters.thrust_N[1]")
+    expect(page.get_by_role("combobox", name="Valor variado")).to_have_value(
+        "thrusters.thrust_N[1]"
+    )
     page.get_by_label("Language").select_option(label="English")
-    page.wait_for_function("document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Samples'")
+    page.wait_for_function(
+        "document.getElementById('campaign-hist-0').layout.yaxis.title.text === 'Samples'"
+    )
 
     # the sample table, worst first; a sample opens on the Run page as a run not yet run
     rows = page.locator("#campaign-table tbody tr")
@@ -87,8 +104,12 @@ def test_the_forms_errors_are_at_their_fields_before_any_request(page: Page, ser
     page.get_by_label("Samples (per grid value)").fill("0")
     page.get_by_label("Thrust magnitude σ (% of each thruster's)").fill("-2")
     page.get_by_role("button", name="Start campaign").click()
-    expect(page.locator("#campaign-samples-error")).to_have_text("must be a whole number from 1 to 20000")
-    expect(page.locator("#campaign-thrustPct-error")).to_have_text("must be a positive number, or empty")
+    expect(page.locator("#campaign-samples-error")).to_have_text(
+        "must be a whole number from 1 to 20000"
+    )
+    expect(page.locator("#campaign-thrustPct-error")).to_have_text(
+        "must be a positive number, or empty"
+    )
     expect(page.get_by_label("Samples (per grid value)")).to_have_attribute("aria-invalid", "true")
     assert httpx.get(f"{server.url}/api/campaigns").json() == before
     # the server's own rules come back at the field too: a grid path the scenario does not have

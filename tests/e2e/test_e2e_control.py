@@ -40,7 +40,9 @@ def test_control_panel_sets_the_section_and_its_plots_show(page: Page, server):
     expect(page.locator("#plot-torque .main-svg").first).to_be_visible()
     assert page.evaluate("document.getElementById('plot-torque').data.length") == 3
     assert page.evaluate("document.getElementById('plot-atterror').data.length") == 2
-    modes = page.evaluate("document.getElementById('plot-atterror').data[1].y.filter((v) => v !== null)")
+    modes = page.evaluate(
+        "document.getElementById('plot-atterror').data[1].y.filter((v) => v !== null)"
+    )
     assert set(modes) == {0, 1, 2, 3}
     doc_screenshot(page.locator(".panel.control"), "control-panel.png")
     doc_screenshot(page.locator(".control-plots"), "control-plots.png")
@@ -60,6 +62,8 @@ def test_control_panel_in_spanish(page: Page):
     page.get_by_label("Control de actitud en lazo cerrado con los propulsores").check()
     expect(page.get_by_label("Frecuencia de control (Hz)")).to_have_value("10")
     expect(page.get_by_label("Modo 1", exact=True)).to_have_value("detumble")
-    expect(page.get_by_label("Modo 1", exact=True).locator("option:checked")).to_have_text("Frenar la rotación")
+    expect(page.get_by_label("Modo 1", exact=True).locator("option:checked")).to_have_text(
+        "Frenar la rotación"
+    )
     fill_and_leave(page, "Frecuencia de control (Hz)", "0")
     expect(page.locator("#ctl-rate-err")).to_have_text("debe ser mayor que 0")

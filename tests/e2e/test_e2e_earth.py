@@ -36,8 +36,14 @@ def test_textured_earth_turned_by_sidereal_time(browser, server):
     requests: list[str] = []
     page.on("request", lambda r: requests.append(r.url))
     images = []
-    page.on("response", lambda r: images.append((r.url, r.status, r.headers.get("content-type")))
-            if r.url.endswith(".jpg") else None)
+    page.on(
+        "response",
+        lambda r: (
+            images.append((r.url, r.status, r.headers.get("content-type")))
+            if r.url.endswith(".jpg")
+            else None
+        ),
+    )
     page.goto(f"{server.url}/#/run?run={run_id}")
     page.wait_for_selector(f'body[data-results="{run_id}"]')
     page.get_by_role("tab", name="Orbit").click()
@@ -45,7 +51,9 @@ def test_textured_earth_turned_by_sidereal_time(browser, server):
     expect(view).to_have_attribute("data-earth-texture", "loaded", timeout=15000)
     # the image came from the app itself, and nothing else went elsewhere
     assert [(status, kind) for _, status, kind in images] == [(200, "image/jpeg")], images
-    foreign = [u for u in requests if not (u.startswith(server.url) or u.startswith(("data:", "blob:")))]
+    foreign = [
+        u for u in requests if not (u.startswith(server.url) or u.startswith(("data:", "blob:")))
+    ]
     assert not foreign, foreign
     # the rotation is GMST at the epoch plus the time on show, to 0.1°
     t_s = page.evaluate("window.__impulso.simTime()")
@@ -64,5 +72,7 @@ def test_textured_earth_turned_by_sidereal_time(browser, server):
     page.wait_for_timeout(300)
     doc_screenshot(view, "orbit-earth.png")
     page.get_by_label("Language").select_option(label="Español")
-    expect(view).to_have_attribute("data-orbit-labels", re.compile("órbita inicial: perigeo 1000,0 km · apogeo 1000,0 km"))
+    expect(view).to_have_attribute(
+        "data-orbit-labels", re.compile("órbita inicial: perigeo 1000,0 km · apogeo 1000,0 km")
+    )
     context.close()

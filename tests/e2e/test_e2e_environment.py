@@ -36,7 +36,8 @@ def validated_after(page: Page, edit) -> None:
     edit()
     page.wait_for_function(
         f"() => {{ const d = document.querySelector('.params').dataset;"
-        f" return +d.formRev > {before} && d.validated === d.formRev; }}")
+        f" return +d.formRev > {before} && d.validated === d.formRev; }}"
+    )
 
 
 def validate(server, body: dict) -> dict:
@@ -45,7 +46,9 @@ def validate(server, body: dict) -> dict:
 
 def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, server):
     advanced(page)
-    page.get_by_label("Gravity model", exact=True).select_option(label="EGM2008 field (Earth-fixed)")
+    page.get_by_label("Gravity model", exact=True).select_option(
+        label="EGM2008 field (Earth-fixed)"
+    )
     fill_and_leave(page, "Field degree", "12")
     fill_and_leave(page, "Field order", "8")
     page.get_by_label("Sun (third body)", exact=True).check()
@@ -56,7 +59,9 @@ def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, serv
     page.get_by_label("Drag acts on", exact=True).select_option(label="A sphere (cannonball)")
     fill_and_leave(page, "Drag area (m²)", "0.03")
     fill_and_leave(page, "Drag coefficient Cd", "2.4")
-    page.get_by_label("Solar radiation pressure", exact=True).select_option(label="The box's faces and the panels")
+    page.get_by_label("Solar radiation pressure", exact=True).select_option(
+        label="The box's faces and the panels"
+    )
     page.get_by_label("Earth's shadow", exact=True).select_option(label="Cylindrical (umbra only)")
     page.get_by_label("Magnetic field", exact=True).select_option(label="IGRF-14")
     fill_and_leave(page, "Residual dipole z (A·m²)", "0.01")
@@ -67,7 +72,12 @@ def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, serv
     page.get_by_role("button", name="Add panel", exact=True).click()
     page.get_by_role("button", name="Remove panel 2", exact=True).click()
     fill_and_leave(page, "Fields updated every (s; blank: automatic)", "0.5")
-    validated_after(page, lambda: page.get_by_label("One acceleration column per force in the output", exact=True).check())
+    validated_after(
+        page,
+        lambda: page.get_by_label(
+            "One acceleration column per force in the output", exact=True
+        ).check(),
+    )
 
     s = scenario(page)
     env = s["environment"]
@@ -81,7 +91,15 @@ def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, serv
     assert env["update_s"] == 0.5
     assert s["spacecraft"]["surface"] == {"cd": 2.2, "specular": 0.3, "diffuse": 0.2}
     assert s["spacecraft"]["facets"] == [
-        {"area_m2": 0.06, "normal_b": [0, 1, 0], "centre_m": [0, 0.2, 0], "cd": 2.2, "specular": 0.1, "diffuse": 0.2}]
+        {
+            "area_m2": 0.06,
+            "normal_b": [0, 1, 0],
+            "centre_m": [0, 0.2, 0],
+            "cd": 2.2,
+            "specular": 0.1,
+            "diffuse": 0.2,
+        }
+    ]
     assert s["output"] == {"forces": True}
     answer = validate(server, s)
     assert answer["ok"] is True, answer
@@ -89,12 +107,19 @@ def test_environment_fields_build_a_scenario_the_server_accepts(page: Page, serv
     expect(page.locator(".params .error:not(:empty)")).to_have_count(0)
 
     # the orbit alone: the facets' SRP needs the attitude, a cannonball does not
-    page.get_by_label("Attitude model", exact=True).select_option(label="None: the orbit alone (3 DOF)")
-    page.get_by_label("Solar radiation pressure", exact=True).select_option(label="A sphere (cannonball)")
+    page.get_by_label("Attitude model", exact=True).select_option(
+        label="None: the orbit alone (3 DOF)"
+    )
+    page.get_by_label("Solar radiation pressure", exact=True).select_option(
+        label="A sphere (cannonball)"
+    )
     fill_and_leave(page, "SRP area (m²)", "0.02")
     s = scenario(page)
     assert s["model"]["attitude"] == "none"
-    assert s["environment"]["srp"] == {"shape": {"cannonball": {"area_m2": 0.02, "cr": 1.5}}, "shadow": "cylindrical"}
+    assert s["environment"]["srp"] == {
+        "shape": {"cannonball": {"area_m2": 0.02, "cr": 1.5}},
+        "shadow": "cylindrical",
+    }
     assert validate(server, s)["ok"] is True
 
 
@@ -103,9 +128,13 @@ def test_environment_messages_go_under_their_fields(page: Page):
     page.get_by_label("Atmospheric drag", exact=True).select_option(label="NRLMSISE-00")
     fill_and_leave(page, "F10.7 solar flux (sfu)", "20")
     expect(page.locator("#env-f107-err")).to_have_text("must be at least 50")
-    expect(page.get_by_label("F10.7 solar flux (sfu)", exact=True)).to_have_attribute("aria-invalid", "true")
+    expect(page.get_by_label("F10.7 solar flux (sfu)", exact=True)).to_have_attribute(
+        "aria-invalid", "true"
+    )
     # a choice between shapes: the message of the branch sent, not "must be one of 'facets'"
-    page.get_by_label("Solar radiation pressure", exact=True).select_option(label="A sphere (cannonball)")
+    page.get_by_label("Solar radiation pressure", exact=True).select_option(
+        label="A sphere (cannonball)"
+    )
     fill_and_leave(page, "Radiation coefficient Cr", "3")
     expect(page.locator("#env-srp-cr-err")).to_have_text("must be at most 2")
     expect(page.locator("#env-srp-err")).to_have_text("")
@@ -116,7 +145,9 @@ def test_environment_messages_go_under_their_fields(page: Page):
     fill_and_leave(page, "F10.7 solar flux (sfu)", "150")
     expect(page.locator("#env-f107-err")).to_have_text("")
     # the order of a field beyond its degree, under the gravity model's order
-    page.get_by_label("Gravity model", exact=True).select_option(label="EGM2008 field (Earth-fixed)")
+    page.get_by_label("Gravity model", exact=True).select_option(
+        label="EGM2008 field (Earth-fixed)"
+    )
     fill_and_leave(page, "Field degree", "4")
     fill_and_leave(page, "Field order", "6")
     expect(page.locator("#f-gravityOrder-err")).to_have_text("must be at most the degree (4)")
@@ -168,7 +199,9 @@ def _canvas_pixel(page: Page, lat: float, lon: float) -> list[int]:
     return page.evaluate(
         """([lat, lon]) => { const c = document.querySelector('#ground-track canvas');
         const x = Math.round((lon + 180) / 360 * c.width), y = Math.round((90 - lat) / 180 * c.height);
-        return [...c.getContext('2d').getImageData(x, y, 1, 1).data]; }""", [lat, lon])
+        return [...c.getContext('2d').getImageData(x, y, 1, 1).data]; }""",
+        [lat, lon],
+    )
 
 
 @pytest.fixture(scope="module")
@@ -179,7 +212,9 @@ def two_orbits(server) -> str:
 @pytest.mark.parametrize("width,height,scale", [(1280, 900, 2), (390, 844, 3)])
 def test_ground_track_draws_and_follows_the_time(browser, server, two_orbits, width, height, scale):
     run_id = two_orbits
-    context = browser.new_context(viewport={"width": width, "height": height}, device_scale_factor=scale)
+    context = browser.new_context(
+        viewport={"width": width, "height": height}, device_scale_factor=scale
+    )
     page = context.new_page()
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
@@ -195,14 +230,20 @@ def test_ground_track_draws_and_follows_the_time(browser, server, two_orbits, wi
     # sized by its column, drawn at the screen's resolution
     page.wait_for_function(
         "() => { const c = document.querySelector('#ground-track canvas');"
-        " return c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2; }")
+        " return c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2; }"
+    )
     box, frame = page.locator("#ground-track canvas").bounding_box(), track.bounding_box()
     assert box["width"] <= frame["width"] + 1 and abs(box["height"] - frame["width"] / 2) <= 2
     assert page.evaluate("document.documentElement.scrollWidth - window.innerWidth") <= 1
     # the start is marked green where the run began
     lat0, lon0 = (float(x) for x in track.get_attribute("data-start").split(","))
-    series = httpx.get(f"{server.url}/api/runs/{run_id}/timeseries?format=json&columns=lat_deg,lon_deg").json()["data"]
-    assert abs(lat0 - series["lat_deg"][0]) < 1e-3 and abs(math.remainder(lon0 - series["lon_deg"][0], 360)) < 1e-3
+    series = httpx.get(
+        f"{server.url}/api/runs/{run_id}/timeseries?format=json&columns=lat_deg,lon_deg"
+    ).json()["data"]
+    assert (
+        abs(lat0 - series["lat_deg"][0]) < 1e-3
+        and abs(math.remainder(lon0 - series["lon_deg"][0], 360)) < 1e-3
+    )
     page.wait_for_function("+document.querySelector('#ground-track').dataset.draws > 0")
     r, g, b, a = _canvas_pixel(page, lat0, lon0)
     assert g > 120 and g > r + 40 and g > b + 20, (r, g, b, a)  # the start's green (#30a46c)
@@ -211,10 +252,15 @@ def test_ground_track_draws_and_follows_the_time(browser, server, two_orbits, wi
     slider.fill("0")
     expect(track).to_have_attribute("data-current", track.get_attribute("data-start"))
     slider.fill("6000")
-    page.wait_for_function(f"document.querySelector('#ground-track').dataset.current !== '{lat0:.4f},{lon0:.4f}'")
+    page.wait_for_function(
+        f"document.querySelector('#ground-track').dataset.current !== '{lat0:.4f},{lon0:.4f}'"
+    )
     lat, lon = (float(x) for x in track.get_attribute("data-current").split(","))
     k = round(6000 / 20)
-    assert abs(lat - series["lat_deg"][k]) < 0.05 and abs(math.remainder(lon - series["lon_deg"][k], 360)) < 0.05
+    assert (
+        abs(lat - series["lat_deg"][k]) < 0.05
+        and abs(math.remainder(lon - series["lon_deg"][k], 360)) < 0.05
+    )
     if width >= 1000:
         _doc_picture(page.locator(".orbit-views"), "ground-track.png")
     context.close()
@@ -230,9 +276,15 @@ def _with_environment_columns(route):
     cols = {
         "eclipse": [1.0 if 2 <= x < 4 else 0.5 if 4 <= x < 5 else 0.0 for x in t],
         "density_kg_m3": [3e-15 * (1 + 0.01 * x) for x in t],
-        "b_x_T": [2e-5] * len(t), "b_y_T": [0.0] * len(t), "b_z_T": [-1.5e-5] * len(t),
-        "acc_drag_x_m_s2": [-1e-9] * len(t), "acc_drag_y_m_s2": [0.0] * len(t), "acc_drag_z_m_s2": [0.0] * len(t),
-        "acc_srp_x_m_s2": [1e-8] * len(t), "acc_srp_y_m_s2": [1e-8] * len(t), "acc_srp_z_m_s2": [0.0] * len(t),
+        "b_x_T": [2e-5] * len(t),
+        "b_y_T": [0.0] * len(t),
+        "b_z_T": [-1.5e-5] * len(t),
+        "acc_drag_x_m_s2": [-1e-9] * len(t),
+        "acc_drag_y_m_s2": [0.0] * len(t),
+        "acc_drag_z_m_s2": [0.0] * len(t),
+        "acc_srp_x_m_s2": [1e-8] * len(t),
+        "acc_srp_y_m_s2": [1e-8] * len(t),
+        "acc_srp_z_m_s2": [0.0] * len(t),
     }
     body["data"].update(cols)
     body["columns"] = body["columns"] + list(cols)
@@ -242,19 +294,40 @@ def _with_environment_columns(route):
 def test_eclipse_bands_and_environment_plots(page: Page):
     page.route("**/api/runs/*/timeseries?format=json*", _with_environment_columns)
     thesis_example(page)
-    page.wait_for_function("document.querySelector('#plot-speed')._fullLayout?.shapes?.length === 2")
-    for plot in ["plot-speed", "plot-radius", "plot-angles", "plot-rates", "plot-thrusters", "plot-density", "plot-field", "plot-forces"]:
-        page.wait_for_function(f"document.querySelector('#{plot}')._fullLayout?.shapes?.length === 2")
-        shapes = page.evaluate(f"document.querySelector('#{plot}').layout.shapes.map(s => [s.name, s.x0, s.x1, s.fillcolor])")
+    page.wait_for_function(
+        "document.querySelector('#plot-speed')._fullLayout?.shapes?.length === 2"
+    )
+    for plot in [
+        "plot-speed",
+        "plot-radius",
+        "plot-angles",
+        "plot-rates",
+        "plot-thrusters",
+        "plot-density",
+        "plot-field",
+        "plot-forces",
+    ]:
+        page.wait_for_function(
+            f"document.querySelector('#{plot}')._fullLayout?.shapes?.length === 2"
+        )
+        shapes = page.evaluate(
+            f"document.querySelector('#{plot}').layout.shapes.map(s => [s.name, s.x0, s.x1, s.fillcolor])"
+        )
         (umbra, x0, x1, dark), (penumbra, p0, p1, light) = shapes
         assert (umbra, penumbra) == ("umbra", "penumbra"), shapes
-        assert x0 == pytest.approx(1.995) and x1 == pytest.approx(3.995) and (p0, p1) == (x1, pytest.approx(4.995)), shapes
+        assert (
+            x0 == pytest.approx(1.995)
+            and x1 == pytest.approx(3.995)
+            and (p0, p1) == (x1, pytest.approx(4.995))
+        ), shapes
         assert dark != light
     expect(page.locator("#eclipse-caption")).to_be_visible()
     expect(page.locator("#plot-density")).to_be_visible()
     expect(page.locator("#plot-field .gtitle")).to_have_text("Magnetic field strength |B|")
     # |B| in nT: 25 000 nT
-    assert page.evaluate("document.querySelector('#plot-field').data[0].y[0]") == pytest.approx(25000)
+    assert page.evaluate("document.querySelector('#plot-field').data[0].y[0]") == pytest.approx(
+        25000
+    )
     names = page.evaluate("document.querySelector('#plot-forces').data.map(d => d.name)")
     assert names == ["drag", "srp"]
     page.get_by_role("button", name="Reset", exact=True).click()

@@ -4,6 +4,7 @@ before its fix)."""
 from __future__ import annotations
 
 import base64
+import itertools
 import json
 import re
 import zlib
@@ -29,6 +30,7 @@ def long_run(page: Page) -> None:
 
 # 1 ----------------------------------------------------------------------------------------------
 
+
 def test_a_refused_simulate_says_why(page: Page, server):
     before = len(httpx.get(f"{server.url}/api/runs").json())
     page.get_by_label("Preset", exact=True).select_option("thesis")
@@ -40,11 +42,14 @@ def test_a_refused_simulate_says_why(page: Page, server):
     expect(item).to_contain_text("Firings: ")
     expect(item).to_contain_text("at most 100 m/s²")
     expect(page.locator("#status")).to_have_text("Not run: see the message below")
-    assert item.is_visible() and page.get_by_role("button", name="Simulate", exact=True).is_visible()
+    assert (
+        item.is_visible() and page.get_by_role("button", name="Simulate", exact=True).is_visible()
+    )
     assert len(httpx.get(f"{server.url}/api/runs").json()) == before  # nothing was queued
 
 
 # 3 ----------------------------------------------------------------------------------------------
+
 
 def test_spanish_decimal_comma_is_a_number(page: Page):
     page.get_by_label("Language").select_option(label="Español")
@@ -62,6 +67,7 @@ def test_spanish_decimal_comma_is_a_number(page: Page):
 
 
 # 7 ----------------------------------------------------------------------------------------------
+
 
 def test_results_are_marked_out_of_date_when_the_form_changes(page: Page):
     thesis_example(page)
@@ -81,6 +87,7 @@ def test_results_are_marked_out_of_date_when_the_form_changes(page: Page):
 
 # 13 ---------------------------------------------------------------------------------------------
 
+
 def test_keyboard_simulate_keeps_the_focus_and_the_slider_speaks(page: Page):
     page.get_by_role("switch", name="Thruster 1").click()
     page.get_by_label("Start time Th1 (s)").fill("5")
@@ -95,12 +102,15 @@ def test_keyboard_simulate_keeps_the_focus_and_the_slider_speaks(page: Page):
     slider.fill("5")
     expect(slider).to_have_attribute("aria-valuetext", "5.00 s of 10.00 s")
     page.locator("details.advanced > summary").click()
-    levels = page.evaluate("[...document.querySelectorAll('h1,h2,h3,h4,h5,h6')].map(e => +e.tagName[1])")
-    skips = [(a, b) for a, b in zip(levels, levels[1:]) if b > a + 1]
+    levels = page.evaluate(
+        "[...document.querySelectorAll('h1,h2,h3,h4,h5,h6')].map(e => +e.tagName[1])"
+    )
+    skips = [(a, b) for a, b in itertools.pairwise(levels) if b > a + 1]
     assert not skips, f"headings skip a level: {skips} in {levels}"
 
 
 # 15 ---------------------------------------------------------------------------------------------
+
 
 def test_the_orbits_satellite_follows_the_slider(page: Page):
     thesis_example(page)
@@ -110,7 +120,9 @@ def test_the_orbits_satellite_follows_the_slider(page: Page):
     raw_end = host.get_attribute("data-satellite")
     end = json.loads(raw_end)
     page.get_by_role("slider", name="Simulation time").fill("0")
-    page.wait_for_function(f"document.getElementById('orbit3d').dataset.satellite !== {json.dumps(raw_end)}")
+    page.wait_for_function(
+        f"document.getElementById('orbit3d').dataset.satellite !== {json.dumps(raw_end)}"
+    )
     start = json.loads(host.get_attribute("data-satellite"))
     # the thesis's orbit starts at 1000 km on ECI x
     assert start == pytest.approx([(R_EARTH + 1e6) / R_EARTH, 0, 0], abs=1e-6)
@@ -118,6 +130,7 @@ def test_the_orbits_satellite_follows_the_slider(page: Page):
 
 
 # 18 ---------------------------------------------------------------------------------------------
+
 
 def test_a_session_leaves_a_clean_console(browser, server):
     """A run whose progress streams for seconds, a refused Simulate and a campaign: no console
@@ -127,7 +140,10 @@ def test_a_session_leaves_a_clean_console(browser, server):
 
     def watched():
         pg = context.new_page()
-        pg.on("console", lambda m: problems.append(f"{m.type}: {m.text}") if m.type == "error" else None)
+        pg.on(
+            "console",
+            lambda m: problems.append(f"{m.type}: {m.text}") if m.type == "error" else None,
+        )
         pg.on("requestfailed", lambda r: problems.append(f"failed: {r.url} {r.failure}"))
         pg.on("pageerror", lambda e: problems.append(f"page error: {e}"))
         return pg
@@ -144,7 +160,9 @@ def test_a_session_leaves_a_clean_console(browser, server):
     page.get_by_label("Start time Th1 (s)").fill("5")
     page.get_by_label("End time Th1 (s)").fill("5.05")
     simulate.click()
-    page.wait_for_function("['statusRefused', 'statusInvalid'].includes(document.getElementById('status').dataset.state)")
+    page.wait_for_function(
+        "['statusRefused', 'statusInvalid'].includes(document.getElementById('status').dataset.state)"
+    )
     page.close()
     page = watched()
     page.goto(server.url + "/#/campaign")
@@ -160,6 +178,7 @@ def test_a_session_leaves_a_clean_console(browser, server):
 
 # 5 ----------------------------------------------------------------------------------------------
 
+
 def test_plot_files_are_dark_on_white_and_named_by_run_and_plot(page: Page, tmp_path):
     from PIL import Image
 
@@ -172,7 +191,9 @@ def test_plot_files_are_dark_on_white_and_named_by_run_and_plot(page: Page, tmp_
         tools = page.get_by_role("button", name=f"Plot tools: {title}")
         tools.click()
         with page.expect_download() as d:
-            page.locator(f"#plot-{plot}-menu").get_by_role("button", name=f"Download plot as {fmt.upper()}").click()
+            page.locator(f"#plot-{plot}-menu").get_by_role(
+                "button", name=f"Download plot as {fmt.upper()}"
+            ).click()
         path = tmp_path / d.value.suggested_filename
         d.value.save_as(path)
         return d.value.suggested_filename, path
@@ -181,7 +202,11 @@ def test_plot_files_are_dark_on_white_and_named_by_run_and_plot(page: Page, tmp_
     assert name == f"{stem}-speed.png"
     img = Image.open(png).convert("RGB")
     w, h = img.size
-    assert img.getpixel((2, 2)) == (255, 255, 255) and img.getpixel((w - 3, h - 3)) == (255, 255, 255)
+    assert img.getpixel((2, 2)) == (255, 255, 255) and img.getpixel((w - 3, h - 3)) == (
+        255,
+        255,
+        255,
+    )
     dark = sum(1 for px in img.getdata() if sum(px) < 200)
     assert dark > 200, "no dark text on the white"
     name, svg = download("angles", "Roll, pitch, yaw relative to LVLH", "svg")
@@ -193,13 +218,14 @@ def test_plot_files_are_dark_on_white_and_named_by_run_and_plot(page: Page, tmp_
 
 # 6 ----------------------------------------------------------------------------------------------
 
+
 def test_a_phone_has_simulate_at_hand_and_plot_titles_clear(browser, server):
     context = browser.new_context(viewport={"width": 390, "height": 844}, device_scale_factor=3)
     page = context.new_page()
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
     box = page.get_by_role("button", name="Simulate", exact=True).bounding_box()
-    assert 0 <= box["y"] and box["y"] + box["height"] <= 844, f"Simulate is at {box['y']:.0f} px"
+    assert box["y"] >= 0 and box["y"] + box["height"] <= 844, f"Simulate is at {box['y']:.0f} px"
     thesis_example(page)
     page.locator("#plot-speed").scroll_into_view_if_needed()
     page.locator("#plot-speed").hover()
@@ -207,15 +233,20 @@ def test_a_phone_has_simulate_at_hand_and_plot_titles_clear(browser, server):
     for bar in page.locator("#plot-speed .modebar").all():
         b = bar.bounding_box()
         if b and b["width"] > 0:
-            assert b["x"] >= title["x"] + title["width"] or b["y"] >= title["y"] + title["height"], "the toolbar covers the title"
+            assert (
+                b["x"] >= title["x"] + title["width"] or b["y"] >= title["y"] + title["height"]
+            ), "the toolbar covers the title"
     tools = page.get_by_role("button", name="Plot tools: Orbital speed").bounding_box()
-    assert tools["y"] >= title["y"] + title["height"] - 1 or tools["x"] >= title["x"] + title["width"]
+    assert (
+        tools["y"] >= title["y"] + title["height"] - 1 or tools["x"] >= title["x"] + title["width"]
+    )
     overflow = page.evaluate("document.documentElement.scrollWidth - window.innerWidth")
     context.close()
     assert overflow <= 1
 
 
 # 9, 10 ------------------------------------------------------------------------------------------
+
 
 def fits(page: Page, selector: str) -> list[str]:
     """The controls under `selector` whose text is cut: a select's chosen option or an input's value."""
@@ -227,7 +258,9 @@ def fits(page: Page, selector: str) -> list[str]:
           const text = e.tagName === 'SELECT' ? e.options[e.selectedIndex]?.text ?? '' : e.value;
           const room = e.clientWidth - parseFloat(cs.paddingLeft) - parseFloat(cs.paddingRight) - (e.tagName === 'SELECT' ? 20 : 0);
           if (c.measureText(text).width > room + 0.5) out.push(`${e.id}: ${text}`);
-        } return out; }""", selector)
+        } return out; }""",
+        selector,
+    )
 
 
 @pytest.mark.parametrize("lang", ["English", "Español"])
@@ -250,10 +283,16 @@ def test_the_advanced_part_shows_choices_and_numbers_whole(page: Page, lang):
 def test_a_campaign_sample_shows_its_thruster_errors_and_whole_times(page: Page, server):
     sc = httpx.get(f"{server.url}/api/presets/thesis").json()
     sc["firings"][0].update(start_s=5.000325622037492, end_s=5.050325622037492)
-    sc["thrusters"]["errors"] = [{"thruster": 1, "thrust_pct": 13.4, "misalignment_deg": 0.34, "azimuth_deg": 197.0}]
+    sc["thrusters"]["errors"] = [
+        {"thruster": 1, "thrust_pct": 13.4, "misalignment_deg": 0.34, "azimuth_deg": 197.0}
+    ]
     # as "Open as a run" does: the scenario in the link, deflated, base64url (web/src/model/packed.ts)
     raw = zlib.compressobj(9, zlib.DEFLATED, -15)
-    packed = base64.urlsafe_b64encode(raw.compress(json.dumps(sc).encode()) + raw.flush()).decode().rstrip("=")
+    packed = (
+        base64.urlsafe_b64encode(raw.compress(json.dumps(sc).encode()) + raw.flush())
+        .decode()
+        .rstrip("=")
+    )
     page.goto(f"{server.url}/#/run?s={packed}")
     page.reload()
     page.wait_for_selector("body[data-ready=true]")
@@ -264,6 +303,7 @@ def test_a_campaign_sample_shows_its_thruster_errors_and_whole_times(page: Page,
 
 # 14 ---------------------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("width,height", [(1280, 720), (390, 844)])
 def test_3d_labels_are_legible_and_the_orbits_named_in_view(browser, server, width, height):
     context = browser.new_context(viewport={"width": width, "height": height})
@@ -271,7 +311,7 @@ def test_3d_labels_are_legible_and_the_orbits_named_in_view(browser, server, wid
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
     labels = page.evaluate("window.__impulso.sceneLabels()")
-    small = [l for l in labels if l["px"] < 12]
+    small = [label for label in labels if label["px"] < 12]
     assert labels and not small, small
     thesis_example(page)
     page.get_by_role("tab", name="Orbit").click()
@@ -279,13 +319,16 @@ def test_3d_labels_are_legible_and_the_orbits_named_in_view(browser, server, wid
     expect(legend).to_have_count(2)
     for item in legend.all():
         b = item.bounding_box()
-        assert b["x"] >= 0 and b["x"] + b["width"] <= width + 1, f"{item.inner_text()!r} is cut at {b}"
+        assert b["x"] >= 0 and b["x"] + b["width"] <= width + 1, (
+            f"{item.inner_text()!r} is cut at {b}"
+        )
         assert float(item.evaluate("e => getComputedStyle(e).fontSize").rstrip("px")) >= 12
     expect(legend.first).to_contain_text("initial orbit: perigee 1000.0 km")
     context.close()
 
 
 # 4, 11, 12 --------------------------------------------------------------------------------------
+
 
 def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: Page, server):
     import time
@@ -298,7 +341,9 @@ def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: 
     t0 = time.monotonic()
     page.get_by_role("button", name="Iniciar campaña").click()
     status = page.locator("#campaign-status")
-    expect(status).to_contain_text("Terminada: 20 válidas, 0 inválidas, 0 fallidas en ", timeout=180_000)
+    expect(status).to_contain_text(
+        "Terminada: 20 válidas, 0 inválidas, 0 fallidas en ", timeout=180_000
+    )
     waited = time.monotonic() - t0  # from the click to the word "done" (the plots draw after)
     page.wait_for_selector("main[data-results=shown]", timeout=60_000)
     m = re.search(r" en (\d+(?:,\d+)?) (s|ms)$", status.inner_text())
@@ -313,7 +358,9 @@ def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: 
     assert heading != files, heading
     # the plots, the choices and the table in words, the orbit in km
     page.wait_for_function("window.__impulso.histograms() > 0")
-    titles = page.evaluate("[...document.querySelectorAll('.campaign-histogram')].map(e => [e.dataset.figure, e.layout.title.text])")
+    titles = page.evaluate(
+        "[...document.querySelectorAll('.campaign-histogram')].map(e => [e.dataset.figure, e.layout.title.text])"
+    )
     named = dict(titles)
     assert named["attitude_error_deg"] == "Error de actitud (grados)", named
     if "a_m" in named:
@@ -321,7 +368,9 @@ def test_the_campaign_page_in_spanish_says_true_counts_and_times_in_words(page: 
     raw = [t for _, t in titles if re.search(r"_(deg|m|s|N|kg|rad_s)\b|\[\d\]", t)]
     assert not raw, raw
     options = page.locator("#campaign-scatter-x option").all_inner_texts()
-    assert "Empuje del Th1 (N)" in options and not [o for o in options if "thrusters." in o], options
+    assert "Empuje del Th1 (N)" in options and not [o for o in options if "thrusters." in o], (
+        options
+    )
     statuses = set(page.locator("#campaign-table tbody td[data-status]").all_inner_texts())
     assert statuses == {"válida"}, statuses
     # the same page reopened shows the campaign's own sample count, and English words again

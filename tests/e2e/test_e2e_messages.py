@@ -16,8 +16,10 @@ import impulso
 def test_output_limit_in_the_users_terms_with_a_one_click_fix(page: Page):
     _type(page, "Duration (s)", "86400")
     err = page.locator("#f-outputStep-err")
-    expect(err).to_contain_text("Output step 0.01 s and Duration 1 day give 8,640,001 output rows, "
-                                "more than the 200,000 allowed: an output step of 0.5 s fits.")
+    expect(err).to_contain_text(
+        "Output step 0.01 s and Duration 1 day give 8,640,001 output rows, "
+        "more than the 200,000 allowed: an output step of 0.5 s fits."
+    )
     fix = err.get_by_role("button", name="Use 0.5 s")
     fix.click()
     expect(page.get_by_label("Output step (s)", exact=True)).to_have_value("0.5")
@@ -38,8 +40,10 @@ def test_server_messages_in_spanish(page: Page):
     page.get_by_label("Language").select_option(label="Español")
     _type(page, "Tiempo (s)", "86400")
     err = page.locator("#f-outputStep-err")
-    expect(err).to_contain_text("Paso de salida 0,01 s y Tiempo 1 día dan 8.640.001 filas de salida, "
-                                "más de las 200.000 permitidas: cabe un paso de salida de 0,5 s.")
+    expect(err).to_contain_text(
+        "Paso de salida 0,01 s y Tiempo 1 día dan 8.640.001 filas de salida, "
+        "más de las 200.000 permitidas: cabe un paso de salida de 0,5 s."
+    )
     expect(err.get_by_role("button", name="Usar 0,5 s")).to_be_visible()
     # back to English, the same message is worded again
     page.get_by_label("Language").select_option(label="English")
@@ -50,15 +54,20 @@ def test_server_messages_in_spanish(page: Page):
     expect(page.locator("#f-mass-err")).to_have_text("debe ser al menos 0,001 kg")
     _type(page, "Masa del Nanosatélite (Kg)", "5")
     _type(page, "Altitud (km)", "50")
-    expect(page.locator(".issues li.warning")).to_contain_text("Aviso: Altitud: el perigeo está a 50 km de altura")
+    expect(page.locator(".issues li.warning")).to_contain_text(
+        "Aviso: Altitud: el perigeo está a 50 km de altura"
+    )
 
 
 def test_the_run_s_own_warning_shows_under_the_results_in_the_page_s_language(page: Page, server):
     """A 3U spun up by a couple under rk4 at 0.1 s: accepted, and warned by the run itself (its step
     turns the body more than a hundredth of a turn), under the results table, in words."""
     d = impulso.presets.get("cubesat-3u").to_dict()
-    d.update(duration_s=30.0, output_step_s=1.0,
-             firings=[{"thruster": k, "start_s": 0.0, "end_s": 30.0} for k in (1, 6)])  # fmt: skip
+    d.update(
+        duration_s=30.0,
+        output_step_s=1.0,
+        firings=[{"thruster": k, "start_s": 0.0, "end_s": 30.0} for k in (1, 6)],
+    )
     d["thrusters"] = {"layout": "cube8", "thrust_N": 0.01}
     d["attitude"]["rate_rad_s"] = [0.0, 0.0, 0.0]
     d["environment"] = {"gravity": {"zonal": 2}, "gravity_gradient": False}

@@ -24,7 +24,9 @@ def test_a_tle_orbit_from_the_advanced_panel(page: Page):
     expect(page.get_by_label("TLE line 2")).to_have_attribute("aria-invalid", "true")
     page.get_by_label("TLE line 2").fill(ISS[1])
     page.get_by_role("button", name="Simulate", exact=True).click()
-    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute("aria-valuenow", "100")
+    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute(
+        "aria-valuenow", "100"
+    )
     page.wait_for_selector("body[data-results]")
     assert abs(number(page, "i") - 51.7) < 0.1  # the ISS's plane (osculating, GCRF)
     assert 400 < number(page, "perigee") < 430
@@ -34,14 +36,22 @@ def test_a_state_vector_orbit_from_the_advanced_panel(page: Page):
     page.locator("details.advanced summary").click()
     page.locator("#f-orbitKind").select_option(label="State vector (GCRF)")
     expect(page.get_by_label("Inclination (deg)")).to_be_hidden()
-    for label, value in [("Position x (m)", "6000000"), ("Position y (m)", "0"), ("Position z (m)", "0"),
-                         ("Velocity x (m/s)", "0"), ("Velocity y (m/s)", "0"), ("Velocity z (m/s)", "7668.56")]:
+    for label, value in [
+        ("Position x (m)", "6000000"),
+        ("Position y (m)", "0"),
+        ("Position z (m)", "0"),
+        ("Velocity x (m/s)", "0"),
+        ("Velocity y (m/s)", "0"),
+        ("Velocity z (m/s)", "7668.56"),
+    ]:
         page.get_by_label(label).fill(value)
     page.wait_for_function("window.__impulso.plotlyReady()", timeout=30000)
     page.get_by_role("button", name="Simulate", exact=True).click()
     expect(page.locator("#f-rx-err")).to_contain_text("below the Earth's surface")
     page.get_by_label("Position x (m)").fill("6778137")
     page.get_by_role("button", name="Simulate", exact=True).click()
-    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute("aria-valuenow", "100")
+    expect(page.get_by_role("progressbar", name="Simulation progress")).to_have_attribute(
+        "aria-valuenow", "100"
+    )
     page.wait_for_selector("body[data-results]")
     assert abs(number(page, "i") - 90.0) < 1e-6  # a polar orbit: v along z

@@ -16,17 +16,24 @@ def yrange(page: Page, plot: str, axis: str = "yaxis") -> list[float]:
 
 
 def overlap(a: dict, b: dict) -> bool:
-    return not (a["x"] + a["width"] <= b["x"] or b["x"] + b["width"] <= a["x"]
-                or a["y"] + a["height"] <= b["y"] or b["y"] + b["height"] <= a["y"])
+    return not (
+        a["x"] + a["width"] <= b["x"]
+        or b["x"] + b["width"] <= a["x"]
+        or a["y"] + a["height"] <= b["y"]
+        or b["y"] + b["height"] <= a["y"]
+    )
 
 
 def boxes(page: Page, selector: str) -> list[dict]:
     return page.evaluate(
         "(sel) => [...document.querySelectorAll(sel)].map((e) => { const r = e.getBoundingClientRect(); "
-        "return {x: r.x, y: r.y, width: r.width, height: r.height}; })", selector)
+        "return {x: r.x, y: r.y, width: r.width, height: r.height}; })",
+        selector,
+    )
 
 
 # 1 ----------------------------------------------------------------------------------------------
+
 
 def test_language_switch_keeps_the_plots(page: Page):
     thesis_example(page)
@@ -37,28 +44,39 @@ def test_language_switch_keeps_the_plots(page: Page):
         expect(page.locator("#plot-speed .gtitle")).to_have_text(title)
         for plot, (x0, y0) in before.items():
             x, y = yrange(page, plot, "xaxis"), yrange(page, plot)
-            assert x == pytest.approx(x0) and y == pytest.approx(y0), f"{plot} rescaled after choosing {label}: {x} {y}"
+            assert x == pytest.approx(x0) and y == pytest.approx(y0), (
+                f"{plot} rescaled after choosing {label}: {x} {y}"
+            )
 
 
 # 2 ----------------------------------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("width,height,scale", [(1280, 800, 2), (390, 844, 3)])
 def test_high_dpi_canvases_fit_their_column(browser, server, width, height, scale):
-    context = browser.new_context(viewport={"width": width, "height": height}, device_scale_factor=scale)
+    context = browser.new_context(
+        viewport={"width": width, "height": height}, device_scale_factor=scale
+    )
     page = context.new_page()
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
     # the resize observers have run once the canvases match their hosts
     page.wait_for_function(
         "() => [...document.querySelectorAll('#view3d canvas, .sketch canvas')].every("
-        "c => c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2)")
+        "c => c.width >= Math.round(c.parentElement.clientWidth * Math.min(3, devicePixelRatio)) - 2)"
+    )
     overflow = page.evaluate("document.documentElement.scrollWidth - window.innerWidth")
     for host in ["#view3d", ".sketch"]:
         canvas = page.locator(f"{host} canvas").bounding_box()
         frame = page.locator(host).bounding_box()
-        assert canvas["width"] <= frame["width"] + 1, f"{host}'s canvas is {canvas['width']} px in a {frame['width']} px host"
+        assert canvas["width"] <= frame["width"] + 1, (
+            f"{host}'s canvas is {canvas['width']} px in a {frame['width']} px host"
+        )
         # drawn at the screen's resolution
-        assert page.evaluate(f"document.querySelector('{host} canvas').width") >= round(frame["width"] * min(scale, 3)) - 2
+        assert (
+            page.evaluate(f"document.querySelector('{host} canvas').width")
+            >= round(frame["width"] * min(scale, 3)) - 2
+        )
     right = page.evaluate("document.querySelector('.simtime').getBoundingClientRect().right")
     assert right <= width + 1, f"Sim time ends at {right} px in a {width} px window"
     context.close()
@@ -66,6 +84,7 @@ def test_high_dpi_canvases_fit_their_column(browser, server, width, height, scal
 
 
 # 3 ----------------------------------------------------------------------------------------------
+
 
 def test_reset_hides_the_download_links(page: Page):
     thesis_example(page)
@@ -77,15 +96,23 @@ def test_reset_hides_the_download_links(page: Page):
 
 # 4, 18 -----------------------------------------------------------------------------------------
 
+
 def test_plot_tools_stay_offline_and_cost_one_tab_stop(page: Page):
     thesis_example(page)
-    titles = page.eval_on_selector_all("#panel-plots .modebar-btn", "els => els.map(e => e.getAttribute('data-title'))")
-    assert not [t for t in titles if re.search("share|cloud|chart studio|edit", t or "", re.I)], titles
-    speed = page.eval_on_selector_all("#plot-speed .modebar-btn", "els => els.map(e => e.getAttribute('data-title'))")
+    titles = page.eval_on_selector_all(
+        "#panel-plots .modebar-btn", "els => els.map(e => e.getAttribute('data-title'))"
+    )
+    assert not [t for t in titles if re.search("share|cloud|chart studio|edit", t or "", re.I)], (
+        titles
+    )
+    speed = page.eval_on_selector_all(
+        "#plot-speed .modebar-btn", "els => els.map(e => e.getAttribute('data-title'))"
+    )
     assert len(speed) == 4, speed  # PNG, SVG, zoom, reset axes
     stops = page.evaluate(
         "() => [...document.querySelectorAll('#panel-plots a[href], #panel-plots button, #panel-plots [tabindex]')]"
-        ".filter(e => e.tabIndex >= 0 && !e.disabled && e.getClientRects().length).length")
+        ".filter(e => e.tabIndex >= 0 && !e.disabled && e.getClientRects().length).length"
+    )
     assert stops == 5, f"{stops} tab stops in the plots (one tools button per plot)"
     # the keyboard reaches the exports through the tools button
     tools = page.get_by_role("button", name="Plot tools: Orbital speed")
@@ -97,7 +124,9 @@ def test_plot_tools_stay_offline_and_cost_one_tab_stop(page: Page):
         page.keyboard.press("Enter")
     assert svg.value.suggested_filename.endswith(".svg")
     with page.expect_download() as png:
-        page.locator("#plot-angles .modebar-btn[data-title='Download plot as PNG']").click(force=True)
+        page.locator("#plot-angles .modebar-btn[data-title='Download plot as PNG']").click(
+            force=True
+        )
     assert png.value.suggested_filename.endswith(".png")
 
 
@@ -113,8 +142,11 @@ def test_print_is_one_clean_page(page: Page):
         page.wait_for_function(
             f"() => document.querySelector('#{left} .main-svg').getBoundingClientRect().right"
             f" <= document.querySelector('#{right} .main-svg').getBoundingClientRect().left + 1"
-            f" && document.querySelector('#{right} .main-svg').getBoundingClientRect().right <= window.innerWidth + 1")
-    assert page.evaluate("document.querySelector('#view3d img.print-snapshot').src").startswith("data:image/png")
+            f" && document.querySelector('#{right} .main-svg').getBoundingClientRect().right <= window.innerWidth + 1"
+        )
+    assert page.evaluate("document.querySelector('#view3d img.print-snapshot').src").startswith(
+        "data:image/png"
+    )
     pdf = page.pdf(format="A4", print_background=False)
     ARTIFACTS.mkdir(parents=True, exist_ok=True)
     (ARTIFACTS / "print.pdf").write_bytes(pdf)
@@ -124,28 +156,42 @@ def test_print_is_one_clean_page(page: Page):
 
 # 6 ----------------------------------------------------------------------------------------------
 
+
 def test_3d_labels_are_not_clipped(page: Page):
     labels = page.evaluate("window.__impulso.sceneLabels ? window.__impulso.sceneLabels() : []")
-    texts = {l["text"] for l in labels}
+    texts = {label["text"] for label in labels}
     assert {"y pitch", "x LVLH", "z yaw"} <= texts, texts
-    assert all(l["fits"] for l in labels), [l for l in labels if not l["fits"]]
+    assert all(label["fits"] for label in labels), [label for label in labels if not label["fits"]]
 
 
 # 7 ----------------------------------------------------------------------------------------------
 
+
 def test_plots_read_clearly(page: Page):
     thesis_example(page)
     # axis titles clear of their ticks
-    for plot, title, ticks in [("plot-speed", ".ytitle", ".yaxislayer-above .ytick text"),
-                               ("plot-radius", ".y2title", ".yaxislayer-above .y2tick text")]:
+    for plot, title, ticks in [
+        ("plot-speed", ".ytitle", ".yaxislayer-above .ytick text"),
+        ("plot-radius", ".y2title", ".yaxislayer-above .y2tick text"),
+    ]:
         t = boxes(page, f"#{plot} {title}")[0]
-        assert not any(overlap(t, b) for b in boxes(page, f"#{plot} {ticks}")), f"{plot}: the axis title overlaps its ticks"
-    alt = page.eval_on_selector_all("#plot-radius .y2tick text", "els => els.map(e => e.textContent)")
+        assert not any(overlap(t, b) for b in boxes(page, f"#{plot} {ticks}")), (
+            f"{plot}: the axis title overlaps its ticks"
+        )
+    alt = page.eval_on_selector_all(
+        "#plot-radius .y2tick text", "els => els.map(e => e.textContent)"
+    )
     assert len(alt) > 1 and len(set(alt)) == len(alt), f"altitude ticks that read alike: {alt}"
     # coincident traces are told apart and said to coincide
-    notes = page.eval_on_selector_all("#plot-radius .annotation-text, #plot-rates .annotation-text", "els => els.map(e => e.textContent)")
+    notes = page.eval_on_selector_all(
+        "#plot-radius .annotation-text, #plot-rates .annotation-text",
+        "els => els.map(e => e.textContent)",
+    )
     assert "Δr and altitude coincide" in notes and "ωy and ωz coincide" in notes, notes
-    dashes = page.eval_on_selector_all("#plot-rates .scatterlayer .trace path.js-line", "els => els.map(e => e.style.strokeDasharray)")
+    dashes = page.eval_on_selector_all(
+        "#plot-rates .scatterlayer .trace path.js-line",
+        "els => els.map(e => e.style.strokeDasharray)",
+    )
     assert len(set(dashes)) == 3, dashes
     # Compare: round-off is labelled as such, and the right axis title is clear of its ticks
     page.get_by_role("tab", name="Compare models").click()
@@ -160,24 +206,38 @@ def test_plots_read_clearly(page: Page):
 
 # 9 ----------------------------------------------------------------------------------------------
 
+
 def test_a_normal_use_leaves_a_clean_console(browser, server):
     context = browser.new_context(viewport={"width": 1280, "height": 800})
     page = context.new_page()
     messages: list[str] = []
-    page.on("console", lambda m: messages.append(f"{m.type}: {m.text}") if m.type == "error" else None)
+    page.on(
+        "console", lambda m: messages.append(f"{m.type}: {m.text}") if m.type == "error" else None
+    )
     # the progress stream is read to its end; CDP still reports some streamed text/event-stream
     # bodies as "aborted" after they finished, so /events is left out of this one
-    page.on("requestfailed", lambda r: messages.append(f"failed: {r.url} {r.failure}") if not r.url.endswith("/events") else None)
+    page.on(
+        "requestfailed",
+        lambda r: (
+            messages.append(f"failed: {r.url} {r.failure}")
+            if not r.url.endswith("/events")
+            else None
+        ),
+    )
     page.goto(server.url + "/")
     page.wait_for_selector("body[data-ready=true]")
     # live validation of what the server refuses (a mass of 0, too many output rows) says so
     # under the field without a 422 in the console (validate?report=1)
-    for label, value, err, said in [("Mass (kg)", "0", "#f-mass-err", "must be at least"),
-                                    ("Mass (kg)", "5", "#f-mass-err", ""),
-                                    ("Duration (s)", "86400", "#f-outputStep-err", "output rows"),
-                                    ("Duration (s)", "10", "#f-outputStep-err", "")]:
+    for label, value, err, said in [
+        ("Mass (kg)", "0", "#f-mass-err", "must be at least"),
+        ("Mass (kg)", "5", "#f-mass-err", ""),
+        ("Duration (s)", "86400", "#f-outputStep-err", "output rows"),
+        ("Duration (s)", "10", "#f-outputStep-err", ""),
+    ]:
         fill_and_leave(page, label, value)
-        expect(page.locator(err)).to_contain_text(said) if said else expect(page.locator(err)).to_have_text("")
+        expect(page.locator(err)).to_contain_text(said) if said else expect(
+            page.locator(err)
+        ).to_have_text("")
     thesis_example(page)
     page.get_by_role("button", name="Simulate", exact=True).click()
     page.wait_for_function("window.__impulso.timings().length === 2")
@@ -188,6 +248,7 @@ def test_a_normal_use_leaves_a_clean_console(browser, server):
 
 
 # 10 ---------------------------------------------------------------------------------------------
+
 
 def test_typed_letters_stay_and_are_named(page: Page):
     mass = page.get_by_label("Mass (kg)", exact=True)
@@ -211,6 +272,7 @@ def test_typed_letters_stay_and_are_named(page: Page):
 
 # 11 ---------------------------------------------------------------------------------------------
 
+
 def test_skip_link_and_thrusters_in_visual_order(page: Page):
     page.keyboard.press("Tab")
     skip = page.get_by_role("link", name="Skip to Simulate")
@@ -232,6 +294,7 @@ def test_skip_link_and_thrusters_in_visual_order(page: Page):
 
 # 8 ----------------------------------------------------------------------------------------------
 
+
 def test_spanish_results_history_and_presets(page: Page):
     page.get_by_label("Language").select_option(label="Español")
     preset = page.get_by_label("Escenario predefinido")
@@ -239,9 +302,12 @@ def test_spanish_results_history_and_presets(page: Page):
         "() => { const s = document.getElementById('preset'); const c = document.createElement('canvas').getContext('2d');"
         " const cs = getComputedStyle(s); c.font = cs.font;"
         " const need = Math.max(...[...s.options].map(o => c.measureText(o.text).width));"
-        " return [s.clientWidth, need + parseFloat(cs.paddingLeft) + parseFloat(cs.paddingRight) + 20]; }")
+        " return [s.clientWidth, need + parseFloat(cs.paddingLeft) + parseFloat(cs.paddingRight) + 20]; }"
+    )
     # the text, the padding and the arrow (about 20 px) must fit: "Valores de la app de la tesi" did not
-    assert fits[0] >= fits[1], f"the preset menu is {fits[0]} px for {fits[1]:.0f} px of text, padding and arrow"
+    assert fits[0] >= fits[1], (
+        f"the preset menu is {fits[0]} px for {fits[1]:.0f} px of text, padding and arrow"
+    )
     expect(preset).to_be_visible()
     switch = page.get_by_role("switch", name="Propulsor 1")
     switch.click()
@@ -269,6 +335,7 @@ def test_spanish_results_history_and_presets(page: Page):
 
 # 14 ---------------------------------------------------------------------------------------------
 
+
 def test_runs_get_names_a_user_can_tell_apart(page: Page):
     thesis_example(page)
     mass = page.get_by_label("Mass (kg)", exact=True)
@@ -294,6 +361,7 @@ def test_runs_get_names_a_user_can_tell_apart(page: Page):
 
 
 # 16 ---------------------------------------------------------------------------------------------
+
 
 def test_links_reopen_the_run_and_the_unrun_scenario(page: Page, browser, server):
     thesis_example(page)
@@ -324,6 +392,7 @@ def test_links_reopen_the_run_and_the_unrun_scenario(page: Page, browser, server
 
 # 15 ---------------------------------------------------------------------------------------------
 
+
 def test_compare_any_two_runs(page: Page):
     thesis_example(page)
     first = page.evaluate("window.__impulso.loadedRun()")
@@ -331,31 +400,44 @@ def test_compare_any_two_runs(page: Page):
     mass.fill("6")
     mass.press("Tab")
     page.get_by_role("button", name="Simulate", exact=True).click()
-    page.wait_for_function(f"window.__impulso.loadedRun() && window.__impulso.loadedRun() !== {first!r}")
+    page.wait_for_function(
+        f"window.__impulso.loadedRun() && window.__impulso.loadedRun() !== {first!r}"
+    )
     second = page.evaluate("window.__impulso.loadedRun()")
     # from History: "Compare" picks the run as A
     page.get_by_role("tab", name="History").click()
-    page.locator(f'li[data-run="{first}"]').get_by_role("button", name=re.compile("^Compare")).click()
-    expect(page.get_by_role("tab", name="Compare models")).to_have_attribute("aria-selected", "true")
+    page.locator(f'li[data-run="{first}"]').get_by_role(
+        "button", name=re.compile("^Compare")
+    ).click()
+    expect(page.get_by_role("tab", name="Compare models")).to_have_attribute(
+        "aria-selected", "true"
+    )
     expect(page.get_by_label("Run A")).to_have_value(first)
     page.get_by_label("Run B").select_option(second)
     page.get_by_role("button", name="Compare runs", exact=True).click()
-    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text("5 → 6", timeout=15000)
+    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text(
+        "5 → 6", timeout=15000
+    )
     expect(page.locator("#pair-diff li")).to_have_count(1)  # the names are not a difference
     expect(page.locator("#pair-speed .scatterlayer .trace")).to_have_count(2)
     expect(page.locator("#pair-angles .scatterlayer .trace")).to_have_count(6)
     expect(page.locator("#pair-d-orbit .main-svg").first).to_be_visible()
-    expect(page.get_by_label("Run A")).to_have_value(first)  # the picks stay after the list refreshes
+    expect(page.get_by_label("Run A")).to_have_value(
+        first
+    )  # the picks stay after the list refreshes
     expect(page.get_by_label("Run B")).to_have_value(second)
     # a run and the current form: the form is run first
     mass.fill("7")
     mass.press("Tab")
     page.get_by_label("Run B").select_option(label="Current form (run it)")
     page.get_by_role("button", name="Compare runs", exact=True).click()
-    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text("5 → 7", timeout=15000)
+    expect(page.locator('#pair-diff li[data-path="spacecraft.mass_kg"]')).to_contain_text(
+        "5 → 7", timeout=15000
+    )
 
 
 # 13 ---------------------------------------------------------------------------------------------
+
 
 def test_mean_delta_a_beside_the_osculating_one_with_j2(page: Page):
     """On cubesat-3u (J2 on) the table sets the mean Δa beside the impulse estimate; the thesis
@@ -367,13 +449,19 @@ def test_mean_delta_a_beside_the_osculating_one_with_j2(page: Page):
     page.get_by_role("button", name="Simulate", exact=True).click()
     page.wait_for_function(f"window.__impulso.timings().length === {runs + 1}", timeout=60000)
     mean = number(page, "da-mean")
-    estimate = float(page.locator('[data-result="da-mean"] td.analytic').inner_text().replace("−", "-").replace(",", ""))
+    estimate = float(
+        page.locator('[data-result="da-mean"] td.analytic')
+        .inner_text()
+        .replace("−", "-")
+        .replace(",", "")
+    )
     osculating = number(page, "da")
     assert abs(mean - estimate) < 0.1 * abs(estimate), (mean, estimate)
     assert abs(osculating - estimate) > 1000, (osculating, estimate)
 
 
 # 12 ---------------------------------------------------------------------------------------------
+
 
 def test_a_low_orbit_is_warned_about_and_still_runs(page: Page):
     altitude = page.get_by_label("Altitude (km)", exact=True)

@@ -17,8 +17,13 @@ import pytest
 import impulso
 
 ROOT = Path(__file__).parents[2]
-WHEELS = sorted((ROOT / "target" / "wheels").glob(f"impulso-{impulso.__version__}-*.whl"), key=lambda p: p.stat().st_mtime)
-pytestmark = pytest.mark.skipif(not WHEELS, reason="no wheel in target/wheels: run `make wheel` (make test does)")
+WHEELS = sorted(
+    (ROOT / "target" / "wheels").glob(f"impulso-{impulso.__version__}-*.whl"),
+    key=lambda p: p.stat().st_mtime,
+)
+pytestmark = pytest.mark.skipif(
+    not WHEELS, reason="no wheel in target/wheels: run `make wheel` (make test does)"
+)
 STATIC = "impulso/server/static/"
 
 
@@ -37,7 +42,9 @@ def test_wheel_carries_the_front_end(wheel):
 
 
 def test_wheel_declares_the_server_extra(wheel):
-    meta_name = next(n for n in zipfile.ZipFile(wheel).namelist() if n.endswith(".dist-info/METADATA"))
+    meta_name = next(
+        n for n in zipfile.ZipFile(wheel).namelist() if n.endswith(".dist-info/METADATA")
+    )
     meta = zipfile.ZipFile(wheel).read(meta_name).decode()
     assert "Provides-Extra: server" in meta
     for dep in ("fastapi", "uvicorn", "sse-starlette"):

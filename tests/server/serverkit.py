@@ -15,8 +15,9 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import httpx
 
@@ -39,12 +40,16 @@ class LiveClient(httpx.Client):
         self._sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         self._sock.bind(("127.0.0.1", 0))
         self.port = self._sock.getsockname()[1]
-        config = uvicorn.Config(app, log_level="warning", lifespan="on", timeout_graceful_shutdown=10)
+        config = uvicorn.Config(
+            app, log_level="warning", lifespan="on", timeout_graceful_shutdown=10
+        )
         self._server = uvicorn.Server(config)
-        self._thread = threading.Thread(target=self._server.run, kwargs={"sockets": [self._sock]}, daemon=True)
+        self._thread = threading.Thread(
+            target=self._server.run, kwargs={"sockets": [self._sock]}, daemon=True
+        )
         super().__init__(base_url=f"http://127.0.0.1:{self.port}", timeout=60.0, **kwargs)
 
-    def __enter__(self) -> "LiveClient":
+    def __enter__(self) -> LiveClient:
         self._thread.start()
         deadline = time.monotonic() + START_TIMEOUT_S
         while not self._server.started:
@@ -61,8 +66,12 @@ class LiveClient(httpx.Client):
         self._sock.close()
 
 
-def make_client(data_dir: Path, *, app_kwargs: dict[str, Any] | None = None, **limits: Any) -> LiveClient:
-    app = create_app(data_dir, limits=Limits(**limits), static_dir=data_dir / "no-static", **(app_kwargs or {}))
+def make_client(
+    data_dir: Path, *, app_kwargs: dict[str, Any] | None = None, **limits: Any
+) -> LiveClient:
+    app = create_app(
+        data_dir, limits=Limits(**limits), static_dir=data_dir / "no-static", **(app_kwargs or {})
+    )
     return LiveClient(app)
 
 
@@ -81,7 +90,9 @@ def slow(scenario: dict[str, Any], seconds_of_work: float = 3.0) -> dict[str, An
     return sc
 
 
-def wait_for(client: httpx.Client, run_id: str, pred: Callable[[dict], bool], timeout: float = 30.0) -> dict:
+def wait_for(
+    client: httpx.Client, run_id: str, pred: Callable[[dict], bool], timeout: float = 30.0
+) -> dict:
     deadline = time.monotonic() + timeout
     while True:
         r = client.get(f"/api/runs/{run_id}")
@@ -111,15 +122,29 @@ def free_port() -> int:
 
 
 def server_command(data_dir: Path, port: int, *extra: str) -> list[str]:
-    return [sys.executable, "-m", "impulso.server", "--no-build", "--port", str(port),
-            "--data-dir", str(data_dir), *extra]
+    return [
+        sys.executable,
+        "-m",
+        "impulso.server",
+        "--no-build",
+        "--port",
+        str(port),
+        "--data-dir",
+        str(data_dir),
+        *extra,
+    ]
 
 
 def start_server(data_dir: Path, port: int, *extra: str) -> subprocess.Popen:
     """`python -m impulso.server` in a subprocess, once its health answers."""
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    proc = subprocess.Popen(server_command(data_dir, port, *extra), env=env, stdout=subprocess.PIPE,
-                            stderr=subprocess.STDOUT, text=True)
+    proc = subprocess.Popen(
+        server_command(data_dir, port, *extra),
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
     deadline = time.monotonic() + START_TIMEOUT_S
     while time.monotonic() < deadline:
         if proc.poll() is not None:

@@ -57,12 +57,27 @@ def test_run_thesis_single_thruster(client, thesis):
 
     ts = client.get(f"/api/runs/{run_id}/timeseries").json()
     assert ts["rows"] == ts["total_rows"] == 1001
-    for col in ("t_s", "qw", "roll_deg", "pitch_deg", "yaw_deg", "speed_m_s", "radius_m", "thrusters_on"):
+    for col in (
+        "t_s",
+        "qw",
+        "roll_deg",
+        "pitch_deg",
+        "yaw_deg",
+        "speed_m_s",
+        "radius_m",
+        "thrusters_on",
+    ):
         assert col in ts["columns"] and len(ts["data"][col]) == 1001
     assert ts["data"]["pitch_deg"][-1] < 0 and ts["data"]["yaw_deg"][-1] < 0  # thesis §5.4.2
 
-    thin = client.get(f"/api/runs/{run_id}/timeseries", params={"max_points": 100, "columns": "t_s,a_m"}).json()
-    assert thin["columns"] == ["t_s", "a_m"] and thin["rows"] <= 102 and thin["data"]["t_s"][-1] == 10.0
+    thin = client.get(
+        f"/api/runs/{run_id}/timeseries", params={"max_points": 100, "columns": "t_s,a_m"}
+    ).json()
+    assert (
+        thin["columns"] == ["t_s", "a_m"]
+        and thin["rows"] <= 102
+        and thin["data"]["t_s"][-1] == 10.0
+    )
     bad = client.get(f"/api/runs/{run_id}/timeseries", params={"columns": "t_s,nope"})
     assert bad.status_code == 422 and "nope" in bad.json()["detail"][0]["msg"]
 
@@ -152,16 +167,26 @@ def test_yaml_round_trip(client, thesis):
     assert "attachment" in r.headers["content-disposition"]
     text = r.text
     assert "firings" in text and "duration_s" in text
-    back = client.post("/api/scenarios/import", content=text.encode(), headers={"content-type": "application/yaml"})
+    back = client.post(
+        "/api/scenarios/import", content=text.encode(), headers={"content-type": "application/yaml"}
+    )
     assert back.status_code == 200, back.text
     assert back.json()["firings"] == thesis["firings"]
     assert back.json()["spacecraft"] == thesis["spacecraft"]
 
 
 def test_yaml_import_errors(client):
-    r = client.post("/api/scenarios/import", content=b"duration_s: [1, 2\n", headers={"content-type": "application/yaml"})
+    r = client.post(
+        "/api/scenarios/import",
+        content=b"duration_s: [1, 2\n",
+        headers={"content-type": "application/yaml"},
+    )
     assert r.status_code == 422 and "line" in r.json()["detail"][0]["msg"]
-    r = client.post("/api/scenarios/import", content=b"duration_s: -3\n", headers={"content-type": "application/yaml"})
+    r = client.post(
+        "/api/scenarios/import",
+        content=b"duration_s: -3\n",
+        headers={"content-type": "application/yaml"},
+    )
     assert r.status_code == 422
     assert r.json()["detail"][0]["field"] == "duration_s"
 
@@ -169,8 +194,16 @@ def test_yaml_import_errors(client):
 def test_openapi_and_docs(client):
     assert client.get("/docs").status_code == 200
     spec = client.get("/openapi.json").json()
-    for path in ("/api/health", "/api/presets", "/api/presets/{name}", "/api/runs", "/api/runs/{run_id}",
-                 "/api/runs/{run_id}/events", "/api/runs/{run_id}/summary", "/api/runs/{run_id}/timeseries"):
+    for path in (
+        "/api/health",
+        "/api/presets",
+        "/api/presets/{name}",
+        "/api/runs",
+        "/api/runs/{run_id}",
+        "/api/runs/{run_id}/events",
+        "/api/runs/{run_id}/summary",
+        "/api/runs/{run_id}/timeseries",
+    ):
         assert path in spec["paths"], path
     assert "Scenario" in spec["components"]["schemas"]
 

@@ -14,9 +14,13 @@ def test_docs_name_no_other_server(client, page):
     r = client.get(page)
     assert r.status_code == 200 and r.headers["content-type"].startswith("text/html")
     html = r.text
-    assert "fastapi-offline" not in html, "the docs assets are not installed: pip install 'impulso[server]'"
+    assert "fastapi-offline" not in html, (
+        "the docs assets are not installed: pip install 'impulso[server]'"
+    )
     # no absolute URL of another server anywhere in the page (scripts, styles, fonts, icons)
-    assert not re.search(r"https?://(?!127\.0\.0\.1|localhost)", html), re.findall(r"https?://[^\s\"'<>]+", html)
+    assert not re.search(r"https?://(?!127\.0\.0\.1|localhost)", html), re.findall(
+        r"https?://[^\s\"'<>]+", html
+    )
     assets = [a or b for a, b in URL.findall(html)]
     assert any(a.endswith(".js") for a in assets), assets
     for asset in assets:

@@ -46,7 +46,11 @@ def test_unexpected_exception_is_a_json_500(client, monkeypatch):
 
     monkeypatch.setattr(api, "_version", broken)
     e = _entry(client.get("/api/health"), 500)
-    assert e["type"] == "internal" and "RuntimeError" in e["msg"] and "version table unreadable" in e["msg"]
+    assert (
+        e["type"] == "internal"
+        and "RuntimeError" in e["msg"]
+        and "version table unreadable" in e["msg"]
+    )
     monkeypatch.undo()
     assert client.get("/api/health").status_code == 200
 
@@ -72,7 +76,9 @@ def test_disk_full_while_saving_results_fails_the_run(client, thesis, monkeypatc
 
     monkeypatch.setattr(runner.RunManager, "_save", no_space)
     run = wait_terminal(client, submit(client, thesis))
-    assert run["status"] == "failed" and "disk" in run["error"] and "No space left" in run["error"], run
+    assert (
+        run["status"] == "failed" and "disk" in run["error"] and "No space left" in run["error"]
+    ), run
     assert client.get("/api/health").json()["active_runs"] == 0
 
 

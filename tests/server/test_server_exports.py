@@ -13,7 +13,11 @@ from impulso.exports import read_aem, read_oem
 def test_exports_of_a_done_run(client, thesis):
     run_id = submit(client, thesis)
     assert wait_terminal(client, run_id)["status"] == "done"
-    x = np.asarray(client.get(f"/api/runs/{run_id}/timeseries", params={"columns": "x_m"}).json()["data"]["x_m"])
+    x = np.asarray(
+        client.get(f"/api/runs/{run_id}/timeseries", params={"columns": "x_m"}).json()["data"][
+            "x_m"
+        ]
+    )
     r = client.get(f"/api/runs/{run_id}/export/oem")
     assert r.status_code == 200, r.text
     assert r.headers["content-type"].startswith("text/plain")

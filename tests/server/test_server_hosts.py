@@ -25,7 +25,14 @@ def test_foreign_host_is_refused(client, thesis):
     _detail(client.get("/api/runs", headers=evil), 400, "host")
     _detail(client.get("/api/health", headers={"host": "evil.example.com:8000"}), 400, "host")
     assert client.get(f"/api/runs/{run_id}").status_code == 200  # still there
-    for host in ("localhost", "localhost:8000", "127.0.0.1:1234", "[::1]:8000", "[::1]", "LOCALHOST."):
+    for host in (
+        "localhost",
+        "localhost:8000",
+        "127.0.0.1:1234",
+        "[::1]:8000",
+        "[::1]",
+        "LOCALHOST.",
+    ):
         assert client.get("/api/health", headers={"host": host}).status_code == 200, host
 
 
@@ -43,14 +50,22 @@ def test_foreign_origin_cannot_change_state(client, thesis, method):
     ok = client.request(method, path, json=body, headers={"origin": "http://localhost:5173"})
     assert ok.status_code in (200, 202, 204), ok.text
     # reading needs no Origin check: a browser keeps a foreign page from seeing the answer
-    assert client.get("/api/runs", headers={"origin": "https://evil.example.com"}).status_code == 200
+    assert (
+        client.get("/api/runs", headers={"origin": "https://evil.example.com"}).status_code == 200
+    )
 
 
 def test_allow_host(tmp_path, thesis):
     with make_client(tmp_path / "d", app_kwargs={"allow_hosts": ["sat.lan"]}) as c:
         assert c.get("/api/health", headers={"host": "sat.lan:8000"}).status_code == 200
-        assert c.post("/api/runs", json=thesis, headers={"host": "sat.lan", "origin": "http://sat.lan:8000"}
-                      ).status_code == 202
+        assert (
+            c.post(
+                "/api/runs",
+                json=thesis,
+                headers={"host": "sat.lan", "origin": "http://sat.lan:8000"},
+            ).status_code
+            == 202
+        )
         assert c.get("/api/health", headers={"host": "other.lan"}).status_code == 400
     with make_client(tmp_path / "e", app_kwargs={"allow_hosts": ["*"]}) as c:
         assert c.get("/api/health", headers={"host": "anything.example"}).status_code == 200
@@ -60,4 +75,10 @@ def test_allowed_names():
     assert allowed_hosts("0.0.0.0") == {"localhost", "127.0.0.1", "::1"}
     assert "192.168.1.5" in allowed_hosts("192.168.1.5")
     assert "sat.lan" in allowed_hosts("::", ["Sat.Lan"])
-    assert [host_of(h) for h in ("[::1]:80", "a.b:1", "a.b", "[fe80::1]", "")] == ["::1", "a.b", "a.b", "fe80::1", ""]
+    assert [host_of(h) for h in ("[::1]:80", "a.b:1", "a.b", "[fe80::1]", "")] == [
+        "::1",
+        "a.b",
+        "a.b",
+        "fe80::1",
+        "",
+    ]

@@ -27,8 +27,13 @@ def test_duration_and_points_limits(tmp_path, thesis):
         entry = next(e for e in r.json()["detail"] if e["field"] == "output_step_s")
         # one rule, one code, whichever limit is met: the step offered fits this server's
         assert entry["code"] == "output_rows"
-        assert entry["params"] == {"rows": 60001, "max_rows": 5000, "duration_s": 60.0, "output_step_s": 0.001,
-                                   "fit_step_s": 0.02}
+        assert entry["params"] == {
+            "rows": 60001,
+            "max_rows": 5000,
+            "duration_s": 60.0,
+            "output_step_s": 0.001,
+            "fit_step_s": 0.02,
+        }
         assert c.get("/api/runs").json() == []
 
 
@@ -36,7 +41,10 @@ def test_body_size_limit(tmp_path, thesis):
     with make_client(tmp_path / "d", max_body_bytes=2000) as c:
         big = copy.deepcopy(thesis)
         big["name"] = "x" * 100
-        big["firings"] = [{"thruster": 1 + k % 8, "start_s": 0.01 * k, "end_s": 0.01 * k + 0.005} for k in range(200)]
+        big["firings"] = [
+            {"thruster": 1 + k % 8, "start_s": 0.01 * k, "end_s": 0.01 * k + 0.005}
+            for k in range(200)
+        ]
         r = c.post("/api/runs", json=big)
         assert r.status_code == 413
         detail = r.json()["detail"][0]
@@ -47,7 +55,7 @@ def test_body_size_limit(tmp_path, thesis):
         def chunks():
             data = json.dumps(big).encode()
             for i in range(0, len(data), 500):
-                yield data[i:i + 500]
+                yield data[i : i + 500]
 
         r = c.post("/api/runs", content=chunks(), headers={"content-type": "application/json"})
         assert r.status_code == 413 and "limit" in r.json()["detail"][0]["msg"]

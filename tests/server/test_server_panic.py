@@ -44,7 +44,9 @@ def test_twenty_panics_then_a_normal_run(tmp_path, thesis, monkeypatch):
 
 
 @pytest.mark.parametrize("exc_type", [KeyboardInterrupt, SystemExit])
-def test_shutdown_exceptions_in_a_worker_still_free_the_slot(tmp_path, thesis, monkeypatch, exc_type):
+def test_shutdown_exceptions_in_a_worker_still_free_the_slot(
+    tmp_path, thesis, monkeypatch, exc_type
+):
     # raised inside a worker thread they cannot stop the server (signals go to the main
     # thread); the run still ends as failed with the reason
     with make_client(tmp_path / "d", max_active_runs=1, workers=1) as c:

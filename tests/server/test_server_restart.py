@@ -37,7 +37,9 @@ def test_killed_server_marks_running_run_failed(tmp_path, thesis):
         runs = {r["id"]: r for r in httpx.get(f"{base}/api/runs").json()}
         assert runs[done]["status"] == "done"
         assert runs[running]["status"] == "failed"
-        assert "interrupted" in runs[running]["error"] and "server stopped" in runs[running]["error"]
+        assert (
+            "interrupted" in runs[running]["error"] and "server stopped" in runs[running]["error"]
+        )
         summary = httpx.get(f"{base}/api/runs/{done}/summary")
         assert summary.status_code == 200 and summary.json()["delta_v_m_s"] > 0
         ts = httpx.get(f"{base}/api/runs/{done}/timeseries", params={"columns": "t_s"}).json()
@@ -56,7 +58,9 @@ def test_restart_in_process(tmp_path, thesis):
     with make_client(data) as c:
         run = c.get(f"/api/runs/{kept}").json()
         assert run["name"] == "kept" and run["status"] == "done"
-        assert c.get(f"/api/runs/{kept}/timeseries", params={"format": "parquet"}).status_code == 200
+        assert (
+            c.get(f"/api/runs/{kept}/timeseries", params={"format": "parquet"}).status_code == 200
+        )
 
 
 def test_graceful_shutdown_fails_active_runs_with_reason(tmp_path, thesis):
@@ -83,7 +87,11 @@ def test_store_recover_fails_running_keeps_queued_and_removes_partial_files(tmp_
     (tmp_path / "report-tmp-x1y2" / "report.png").write_bytes(b"half")
     store.close()
     recovery = Store(tmp_path).recover()
-    assert recovery.failed == [b.id] and [r.id for r in recovery.queued] == [a.id] and recovery.removed == 3
+    assert (
+        recovery.failed == [b.id]
+        and [r.id for r in recovery.queued] == [a.id]
+        and recovery.removed == 3
+    )
     again = Store(tmp_path)
     assert again.get(a.id).status == "queued"
     assert again.get(b.id).status == "failed" and "running" in again.get(b.id).error
@@ -108,7 +116,11 @@ def test_queued_runs_are_submitted_again(tmp_path, thesis):
             run = wait_terminal(c, q)
             assert run["status"] == "done" and run["progress"] == 1.0, run
         run = c.get(f"/api/runs/{bad.id}").json()
-        assert run["status"] == "failed" and "duration_s" in run["error"] and "submit it again" in run["error"], run
+        assert (
+            run["status"] == "failed"
+            and "duration_s" in run["error"]
+            and "submit it again" in run["error"]
+        ), run
 
 
 def test_server_starts_on_a_full_disk(tmp_path, monkeypatch):

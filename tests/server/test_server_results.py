@@ -15,7 +15,9 @@ from serverkit import free_port, make_client, start_server, stop_server, submit,
 def _damaged(r, filename):
     assert r.status_code == 500, (r.status_code, r.text[:300])
     e = r.json()["detail"][0]
-    assert e["type"] == "damaged_result" and filename in e["msg"] and "delete the run" in e["msg"], e
+    assert (
+        e["type"] == "damaged_result" and filename in e["msg"] and "delete the run" in e["msg"]
+    ), e
     assert "Traceback" not in r.text
 
 
@@ -29,7 +31,9 @@ def test_damaged_files_are_named(tmp_path, thesis):
     (folder / "summary.json").write_text('{"delta_v_m_s": 0.01,')
     with make_client(data) as c:  # after a restart nothing is cached: the files are read
         _damaged(c.get(f"/api/runs/{run_id}/timeseries"), "timeseries.parquet")
-        _damaged(c.get(f"/api/runs/{run_id}/timeseries", params={"format": "csv"}), "timeseries.parquet")
+        _damaged(
+            c.get(f"/api/runs/{run_id}/timeseries", params={"format": "csv"}), "timeseries.parquet"
+        )
         _damaged(c.get(f"/api/runs/{run_id}/summary"), "summary.json")
         _damaged(c.get(f"/api/runs/{run_id}/summary", params={"download": 1}), "summary.json")
         _damaged(c.get(f"/api/runs/{run_id}/report.png"), "summary.json")
@@ -45,9 +49,13 @@ def test_streamed_json_matches_the_table(tmp_path, thesis):
         cached = c.get(f"/api/runs/{run_id}/timeseries", params={"max_points": 300}).json()
     with make_client(data) as c:
         from_file = c.get(f"/api/runs/{run_id}/timeseries", params={"max_points": 300}).json()
-        full = c.get(f"/api/runs/{run_id}/timeseries", params={"columns": "t_s,thrusters_on"}).json()
+        full = c.get(
+            f"/api/runs/{run_id}/timeseries", params={"columns": "t_s,thrusters_on"}
+        ).json()
     assert cached == from_file and from_file["rows"] <= 302 and from_file["total_rows"] == 1001
-    assert full["data"]["t_s"][:3] == [0.0, 0.01, 0.02] and len(full["data"]["thrusters_on"]) == 1001
+    assert (
+        full["data"]["t_s"][:3] == [0.0, 0.01, 0.02] and len(full["data"]["thrusters_on"]) == 1001
+    )
 
 
 def _rss_mb(pid: int) -> float:
@@ -72,10 +80,12 @@ def test_concurrent_json_downloads_keep_memory_flat(tmp_path, thesis):
         params = {"columns": "t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,qw"}
 
         def download(sizes: list[int]) -> None:
-            with httpx.Client(base_url=base, timeout=120) as c:
-                with c.stream("GET", f"/api/runs/{run_id}/timeseries", params=params) as r:
-                    assert r.status_code == 200
-                    sizes.append(sum(len(b) for b in r.iter_bytes()))
+            with (
+                httpx.Client(base_url=base, timeout=120) as c,
+                c.stream("GET", f"/api/runs/{run_id}/timeseries", params=params) as r,
+            ):
+                assert r.status_code == 200
+                sizes.append(sum(len(b) for b in r.iter_bytes()))
 
         first: list[int] = []
         download(first)  # warm: imports, allocator arenas
@@ -93,6 +103,8 @@ def test_concurrent_json_downloads_keep_memory_flat(tmp_path, thesis):
         for t in threads:
             t.join(10)
         assert sizes == first * 6
-        assert peak - baseline < 150, f"the server grew by {peak - baseline:.0f} MB (from {baseline:.0f} MB)"
+        assert peak - baseline < 150, (
+            f"the server grew by {peak - baseline:.0f} MB (from {baseline:.0f} MB)"
+        )
     finally:
         stop_server(proc)

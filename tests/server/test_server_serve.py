@@ -13,7 +13,9 @@ from impulso.store import Store
 
 
 def _run(data_dir, port, *extra: str) -> subprocess.CompletedProcess:
-    return subprocess.run(server_command(data_dir, port, *extra), capture_output=True, text=True, timeout=60)
+    return subprocess.run(
+        server_command(data_dir, port, *extra), capture_output=True, text=True, timeout=60
+    )
 
 
 def test_second_server_on_the_same_data_dir_refuses(tmp_path, thesis):
@@ -25,10 +27,16 @@ def test_second_server_on_the_same_data_dir_refuses(tmp_path, thesis):
         with httpx.Client(base_url=base, timeout=30) as c:
             running = submit(c, slow(thesis, 20.0))
             wait_for(c, running, lambda r: r["status"] == "running")
-            for other_port in (free_port(), port):  # its own port, or the first one's: the lock comes first
+            for other_port in (
+                free_port(),
+                port,
+            ):  # its own port, or the first one's: the lock comes first
                 second = _run(data, other_port)
                 assert second.returncode == 1, second
-                assert str(data) in second.stderr and "in use by another impulso server" in second.stderr, second
+                assert (
+                    str(data) in second.stderr
+                    and "in use by another impulso server" in second.stderr
+                ), second
                 assert "running at" not in second.stdout
             assert c.get(f"/api/runs/{running}").json()["status"] == "running"
             assert Store(data).get(running).status == "running"

@@ -16,14 +16,23 @@ def _fields(r):
 @pytest.mark.parametrize(
     "edit, field",
     [
-        (lambda s: s["firings"].__setitem__(0, {"thruster": 1, "start_s": 5.0, "end_s": 4.0}), "firings[0].end_s"),
-        (lambda s: s["firings"].append({"thruster": 9, "start_s": 1.0, "end_s": 2.0}), "firings[1].thruster"),
+        (
+            lambda s: s["firings"].__setitem__(0, {"thruster": 1, "start_s": 5.0, "end_s": 4.0}),
+            "firings[0].end_s",
+        ),
+        (
+            lambda s: s["firings"].append({"thruster": 9, "start_s": 1.0, "end_s": 2.0}),
+            "firings[1].thruster",
+        ),
         (lambda s: s.__setitem__("duration_s", -1), "duration_s"),
         (lambda s: s.__setitem__("duration_s", "ten"), "duration_s"),
         (lambda s: s["spacecraft"].__setitem__("mass_kg", 0), "spacecraft.mass_kg"),
         (lambda s: s["spacecraft"].__setitem__("size_m", [0.1, 0.1]), "spacecraft.size_m"),
         (lambda s: s["spacecraft"].__setitem__("colour", "red"), "spacecraft.colour"),
-        (lambda s: s["orbit"]["circular"].__setitem__("altitude_km", -5), "orbit.circular.altitude_km"),
+        (
+            lambda s: s["orbit"]["circular"].__setitem__("altitude_km", -5),
+            "orbit.circular.altitude_km",
+        ),
         (lambda s: s["integrator"].__setitem__("method", "euler"), "integrator.method"),
     ],
 )
@@ -42,7 +51,10 @@ def test_422_names_the_field(client, thesis, edit, field):
 def test_message_is_the_scenarios_own(client, thesis):
     bad = copy.deepcopy(thesis)
     bad["firings"][0]["end_s"] = 4.0
-    assert _fields(client.post("/api/runs", json=bad))["firings[0].end_s"] == "must be greater than start_s"
+    assert (
+        _fields(client.post("/api/runs", json=bad))["firings[0].end_s"]
+        == "must be greater than start_s"
+    )
 
 
 def test_not_json(client):
@@ -65,7 +77,10 @@ def test_validate_ok(client, thesis):
         (lambda s: s["spacecraft"].__setitem__("mass_kg", "5"), "spacecraft.mass_kg"),
         (lambda s: s["firings"][0].__setitem__("thruster", True), "firings[0].thruster"),
         (lambda s: s["firings"][0].__setitem__("thruster", 1.0), "firings[0].thruster"),
-        (lambda s: s["spacecraft"].__setitem__("size_m", ["0.1", 0.1, 0.1]), "spacecraft.size_m[0]"),
+        (
+            lambda s: s["spacecraft"].__setitem__("size_m", ["0.1", 0.1, 0.1]),
+            "spacecraft.size_m[0]",
+        ),
     ],
 )
 def test_types_are_strict(client, thesis, edit, field):
@@ -88,10 +103,16 @@ def test_duplicate_keys_are_refused_with_their_path(client, thesis):
     fields = _fields(r)
     assert "firings[0].thruster" in fields and "twice" in fields["firings[0].thruster"]
     top = text.replace('"duration_s":', '"duration_s": 3, "duration_s":', 1)
-    assert "duration_s" in _fields(client.post("/api/scenarios/validate", content=top,
-                                               headers={"content-type": "application/json"}))
-    r = client.patch("/api/runs/" + "0" * 32, content=b'{"name": "a", "name": "b"}',
-                     headers={"content-type": "application/json"})
+    assert "duration_s" in _fields(
+        client.post(
+            "/api/scenarios/validate", content=top, headers={"content-type": "application/json"}
+        )
+    )
+    r = client.patch(
+        "/api/runs/" + "0" * 32,
+        content=b'{"name": "a", "name": "b"}',
+        headers={"content-type": "application/json"},
+    )
     assert "name" in _fields(r)
 
 

@@ -37,25 +37,41 @@ def test_quantities_are_converted_to_the_fields_unit():
 
 
 def test_a_list_of_quantities_and_model_validate():
-    s = impulso.Scenario.model_validate({"attitude": {"rate_rad_s": [0.1 * u.rad / u.s, 0, 0]}, "spacecraft": {"mass_kg": 2 * u.kg}})
+    s = impulso.Scenario.model_validate(
+        {"attitude": {"rate_rad_s": [0.1 * u.rad / u.s, 0, 0]}, "spacecraft": {"mass_kg": 2 * u.kg}}
+    )
     assert s.attitude.rate_rad_s == [0.1, 0, 0] and s.spacecraft.mass_kg == 2.0
-    assert impulso.simulate({"duration_s": 1 * u.s, "output_step_s": 0.5 * u.s}).summary["rows"] == 3
+    assert (
+        impulso.simulate({"duration_s": 1 * u.s, "output_step_s": 0.5 * u.s}).summary["rows"] == 3
+    )
 
 
 def test_a_time_is_the_epoch():
     d = _thesis()
     d["orbit"]["epoch"] = Time("2026-03-01T12:00:00", scale="utc")
-    assert impulso.Scenario.from_dict(d).orbit.epoch == datetime(2026, 3, 1, 12, tzinfo=timezone.utc)
+    assert impulso.Scenario.from_dict(d).orbit.epoch == datetime(
+        2026, 3, 1, 12, tzinfo=timezone.utc
+    )
     d["orbit"]["epoch"] = Time(61100.5, format="mjd", scale="tt")  # 69.184 s ahead of UTC in 2026
     epoch = impulso.Scenario.from_dict(d).orbit.epoch
-    assert epoch == datetime(2026, 3, 1, 11, 58, 50, 816000, tzinfo=timezone.utc)  # MJD 61100 is 2026-03-01
+    assert epoch == datetime(
+        2026, 3, 1, 11, 58, 50, 816000, tzinfo=timezone.utc
+    )  # MJD 61100 is 2026-03-01
 
 
 @pytest.mark.parametrize(
     "where, value, message",
     [
-        (("spacecraft", "mass_kg"), 5 * u.m, "spacecraft.mass_kg: must be in kg or a unit of the same dimension (got m)"),
-        (("duration_s",), 3 * u.km, "duration_s: must be in s or a unit of the same dimension (got km)"),
+        (
+            ("spacecraft", "mass_kg"),
+            5 * u.m,
+            "spacecraft.mass_kg: must be in kg or a unit of the same dimension (got m)",
+        ),
+        (
+            ("duration_s",),
+            3 * u.km,
+            "duration_s: must be in s or a unit of the same dimension (got km)",
+        ),
         (("name",), 3 * u.m, "name: takes a plain number, not a quantity in m"),
         (("attitude", "rate_rad_s"), [1, 2, 3] * u.m, "attitude.rate_rad_s: must be in rad / s"),
     ],

@@ -25,7 +25,11 @@ def scenario(**changes) -> dict:
     """The thesis scenario with top-level sections replaced or (for dicts) updated."""
     data = copy.deepcopy(BASE)
     for key, value in changes.items():
-        if isinstance(value, dict) and isinstance(data.get(key), dict) and not value.pop("_replace", False):
+        if (
+            isinstance(value, dict)
+            and isinstance(data.get(key), dict)
+            and not value.pop("_replace", False)
+        ):
             data[key] = {**data[key], **value}
         else:
             data[key] = value
@@ -56,10 +60,25 @@ def firing(thruster, start, end):
 
 # (case, scenario, field, words of the reason)
 BAD = [
-    ("mass 1e-308 (the core's inverse)", scenario(**box(1e-308, [0.1] * 3)), "spacecraft.mass_kg", "at least 0.001"),
+    (
+        "mass 1e-308 (the core's inverse)",
+        scenario(**box(1e-308, [0.1] * 3)),
+        "spacecraft.mass_kg",
+        "at least 0.001",
+    ),
     ("mass above 100 t", scenario(**box(2e5, [1.0] * 3)), "spacecraft.mass_kg", "at most 100000"),
-    ("size 1e-300", scenario(**box(5.0, [1e-300, 0.1, 0.1])), "spacecraft.size_m[0]", "at least 0.001"),
-    ("size 1e308 (inf in the problem)", scenario(**box(5.0, [0.1, 1e308, 0.1])), "spacecraft.size_m[1]", "at most 100"),
+    (
+        "size 1e-300",
+        scenario(**box(5.0, [1e-300, 0.1, 0.1])),
+        "spacecraft.size_m[0]",
+        "at least 0.001",
+    ),
+    (
+        "size 1e308 (inf in the problem)",
+        scenario(**box(5.0, [0.1, 1e308, 0.1])),
+        "spacecraft.size_m[1]",
+        "at most 100",
+    ),
     (
         "inertia 1e-200",
         scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[1e-200] * 3)),
@@ -74,13 +93,34 @@ BAD = [
     ),
     (
         "inertia tensor ill-conditioned",
-        scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[[1e4, 0, 0], [0, 5e3, 5e3 - 1e-9], [0, 5e3 - 1e-9, 5e3]])),
+        scenario(
+            **box(
+                5.0,
+                [0.1] * 3,
+                inertia_kgm2=[[1e4, 0, 0], [0, 5e3, 5e3 - 1e-9], [0, 5e3 - 1e-9, 5e3]],
+            )
+        ),
         "spacecraft.inertia_kgm2",
         "ill-conditioned",
     ),
-    ("inertia above 1e9", scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[2e9, 2e9, 2e9])), "spacecraft.inertia_kgm2", "at most 1e+09"),
-    ("thrust 1e308", scenario(thrusters={"thrust_N": 1e308}), "thrusters.thrust_N", "at most 1e+06"),
-    ("thrust 1e-300", scenario(thrusters={"thrust_N": 1e-300}), "thrusters.thrust_N", "at least 1e-09"),
+    (
+        "inertia above 1e9",
+        scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[2e9, 2e9, 2e9])),
+        "spacecraft.inertia_kgm2",
+        "at most 1e+09",
+    ),
+    (
+        "thrust 1e308",
+        scenario(thrusters={"thrust_N": 1e308}),
+        "thrusters.thrust_N",
+        "at most 1e+06",
+    ),
+    (
+        "thrust 1e-300",
+        scenario(thrusters={"thrust_N": 1e-300}),
+        "thrusters.thrust_N",
+        "at least 1e-09",
+    ),
     ("isp 1e9", scenario(thrusters={"isp_s": 1e9}), "thrusters.isp_s", "at most 100000"),
     (
         "thrust / mass above 10 g",
@@ -90,32 +130,49 @@ BAD = [
     ),
     (
         "thrust / final mass above 10 g",  # 100 N on 5 kg, but burnt down to 0.44 kg
-        scenario(thrusters={"thrust_N": 100.0, "isp_s": 100.0}, duration_s=60.0, output_step_s=0.1,
-                 firings=[firing(1, 0.0, 22.0), firing(2, 0.0, 22.0)]),
+        scenario(
+            thrusters={"thrust_N": 100.0, "isp_s": 100.0},
+            duration_s=60.0,
+            output_step_s=0.1,
+            firings=[firing(1, 0.0, 22.0), firing(2, 0.0, 22.0)],
+        ),
         "firings",
         "at t = 22 s the thrusters on push the vehicle at 389.7 m/s²",
-    ),  # fmt: skip
+    ),
     (
         "propellant leaves less than 1 g",
-        scenario(thrusters={"thrust_N": 1.0, "isp_s": 1.0}, duration_s=60.0, output_step_s=0.1,
-                 firings=[firing(1, 0.0, 49.03)]),
+        scenario(
+            thrusters={"thrust_N": 1.0, "isp_s": 1.0},
+            duration_s=60.0,
+            output_step_s=0.1,
+            firings=[firing(1, 0.0, 49.03)],
+        ),
         "firings",
         "leaving less than 0.001 kg",
-    ),  # fmt: skip
+    ),
     (
         "firings spin the vehicle up (50 N on 1 kg for 6000 s)",
-        scenario(**box(1.0, [0.1] * 3), duration_s=6000.0, output_step_s=1.0, thrusters={"thrust_N": 50.0},
-                 firings=[firing(1, 0.0, 6000.0)]),
+        scenario(
+            **box(1.0, [0.1] * 3),
+            duration_s=6000.0,
+            output_step_s=1.0,
+            thrusters={"thrust_N": 50.0},
+            firings=[firing(1, 0.0, 6000.0)],
+        ),
         "firings",
         "spin the vehicle up to",
-    ),  # fmt: skip
+    ),
     (
         "firings change the orbit without end",
-        scenario(duration_s=20 * DAY, output_step_s=10.0, thrusters={"thrust_N": 250.0},
-                 firings=[firing(1, 0.0, 20 * DAY), firing(2, 0.0, 20 * DAY)]),
+        scenario(
+            duration_s=20 * DAY,
+            output_step_s=10.0,
+            thrusters={"thrust_N": 250.0},
+            firings=[firing(1, 0.0, 20 * DAY), firing(2, 0.0, 20 * DAY)],
+        ),
         "firings",
         "give a Δv of 1.728e+08 m/s (∫ thrust / mass dt: the body never turns",
-    ),  # fmt: skip
+    ),
     (
         "rk4 step past its stability for the known spin-up",  # the cube spins to 42.4 rad/s by t = 5 s
         scenario(integrator={"method": "rk4", "step_s": 0.2}, firings=[firing(1, 0.0, 5.0)]),
@@ -128,17 +185,37 @@ BAD = [
         "integrator.max_step_s",
         "steps over duration_s",
     ),
-    ("step_s below 1 µs", scenario(integrator={"method": "rk4", "step_s": 1e-9}), "integrator.step_s", "at least 1e-06"),
-    ("duration below 1 ms", scenario(duration_s=1e-4, output_step_s=1e-5, firings=[]), "duration_s", "at least 0.001"),
+    (
+        "step_s below 1 µs",
+        scenario(integrator={"method": "rk4", "step_s": 1e-9}),
+        "integrator.step_s",
+        "at least 1e-06",
+    ),
+    (
+        "duration below 1 ms",
+        scenario(duration_s=1e-4, output_step_s=1e-5, firings=[]),
+        "duration_s",
+        "at least 0.001",
+    ),
     ("output step below 1 µs", scenario(output_step_s=1e-300), "output_step_s", "at least 1e-06"),
-    ("firing end 1e308", scenario(firings=[firing(1, 5.0, 1e308)]), "firings[0].end_s", "at most 2592000 s (30 days)"),
+    (
+        "firing end 1e308",
+        scenario(firings=[firing(1, 5.0, 1e308)]),
+        "firings[0].end_s",
+        "at most 2592000 s (30 days)",
+    ),
     (
         "altitude 1e308 (inf in the problem)",
         scenario(orbit={"circular": {"altitude_km": 1e308}, "_replace": True}),
         "orbit.circular.altitude_km",
         "at most 1.49e+06",
     ),
-    ("a_km 1e308", scenario(orbit={"keplerian": {"a_km": 1e308}, "_replace": True}), "orbit.keplerian.a_km", "at most"),
+    (
+        "a_km 1e308",
+        scenario(orbit={"keplerian": {"a_km": 1e308}, "_replace": True}),
+        "orbit.keplerian.a_km",
+        "at most",
+    ),
     (
         "apoapsis beyond the Hill sphere",
         scenario(orbit={"keplerian": {"a_km": 1.4e6, "e": 0.5}, "_replace": True}),
@@ -165,26 +242,49 @@ BAD = [
     ),
     (
         "v_m_s 1e308",
-        scenario(orbit={"state": {"r_m": [7e6, 0, 0], "v_m_s": [0, 1e308, 1e308]}, "_replace": True}),
+        scenario(
+            orbit={"state": {"r_m": [7e6, 0, 0], "v_m_s": [0, 1e308, 1e308]}, "_replace": True}
+        ),
         "orbit.state.v_m_s",
         "escape speed",
     ),
     (
         "custom thruster far away",
-        scenario(thrusters={"custom": [{"id": 1, "position_m": [0, 0, 1e6], "direction": [1, 0, 0], "thrust_N": 1}],
-                            "_replace": True}),
+        scenario(
+            thrusters={
+                "custom": [
+                    {"id": 1, "position_m": [0, 0, 1e6], "direction": [1, 0, 0], "thrust_N": 1}
+                ],
+                "_replace": True,
+            }
+        ),
         "thrusters.custom[0].position_m[2]",
         "at most 100",
-    ),  # fmt: skip
+    ),
     (
         "epoch 0001-01-01T00:00:00+14:00 (overflows in UTC)",
         scenario(orbit={"epoch": "0001-01-01T00:00:00+14:00"}),
         "orbit.epoch",
         "from 1900-01-01 to 2200-01-01 UTC",
     ),
-    ("epoch 9999-12-31T23:59:59-14:00", scenario(orbit={"epoch": "9999-12-31T23:59:59-14:00"}), "orbit.epoch", "2200"),
-    ("epoch just before 1900 in UTC", scenario(orbit={"epoch": "1900-01-01T05:00:00+06:00"}), "orbit.epoch", "1899-12-31"),
-    ("epoch after 2200", scenario(orbit={"epoch": "2200-01-01T00:00:01Z"}), "orbit.epoch", "2200-01-01"),
+    (
+        "epoch 9999-12-31T23:59:59-14:00",
+        scenario(orbit={"epoch": "9999-12-31T23:59:59-14:00"}),
+        "orbit.epoch",
+        "2200",
+    ),
+    (
+        "epoch just before 1900 in UTC",
+        scenario(orbit={"epoch": "1900-01-01T05:00:00+06:00"}),
+        "orbit.epoch",
+        "1899-12-31",
+    ),
+    (
+        "epoch after 2200",
+        scenario(orbit={"epoch": "2200-01-01T00:00:01Z"}),
+        "orbit.epoch",
+        "2200-01-01",
+    ),
 ]
 
 
@@ -199,22 +299,53 @@ def test_out_of_bounds_is_rejected_naming_the_field(data, field, words):
 EDGES = [
     ("lightest, smallest box", scenario(**box(1e-3, [1e-3] * 3), thrusters={"thrust_N": 1e-4})),
     ("heaviest, largest box", scenario(**box(1e5, [100.0] * 3), thrusters={"thrust_N": 1e6})),
-    ("thinnest box: condition 5e9", scenario(**box(1e-3, [1e-3, 1e-3, 100.0]), firings=[], duration_s=1.0)),
-    ("smallest moments", scenario(**box(1e-3, [1e-3] * 3, inertia_kgm2=[1e-10] * 3), firings=[], duration_s=1.0)),
-    ("condition 1e12", scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[1e-8, 1e4, 1e4]), firings=[], duration_s=1.0)),
+    (
+        "thinnest box: condition 5e9",
+        scenario(**box(1e-3, [1e-3, 1e-3, 100.0]), firings=[], duration_s=1.0),
+    ),
+    (
+        "smallest moments",
+        scenario(**box(1e-3, [1e-3] * 3, inertia_kgm2=[1e-10] * 3), firings=[], duration_s=1.0),
+    ),
+    (
+        "condition 1e12",
+        scenario(**box(5.0, [0.1] * 3, inertia_kgm2=[1e-8, 1e4, 1e4]), firings=[], duration_s=1.0),
+    ),
     ("largest moments", scenario(**box(1e5, [100.0] * 3, inertia_kgm2=[1e9] * 3))),
     ("thrust 1e-9 N, Isp 1 s", scenario(thrusters={"thrust_N": 1e-9, "isp_s": 1.0})),
     ("Isp 1e5 s", scenario(thrusters={"thrust_N": 1.0, "isp_s": 1e5})),
-    ("thrust / mass at 10 g", scenario(thrusters={"thrust_N": 500.0})),  # thruster 1 alone: 100 m/s²
-    ("shortest run, finest output", scenario(duration_s=1e-3, output_step_s=1e-6, firings=[firing(1, 0.0, 5e-4)])),
-    ("rk4 at 1 µs", scenario(duration_s=0.1, integrator={"method": "rk4", "step_s": 1e-6}, firings=[])),
-    ("highest circular orbit", scenario(orbit={"circular": {"altitude_km": 1.49e6}, "_replace": True})),
-    ("apoapsis at the Hill sphere", scenario(orbit={"keplerian": {"a_km": 1e6, "e": 0.5}, "_replace": True})),
+    (
+        "thrust / mass at 10 g",
+        scenario(thrusters={"thrust_N": 500.0}),
+    ),  # thruster 1 alone: 100 m/s²
+    (
+        "shortest run, finest output",
+        scenario(duration_s=1e-3, output_step_s=1e-6, firings=[firing(1, 0.0, 5e-4)]),
+    ),
+    (
+        "rk4 at 1 µs",
+        scenario(duration_s=0.1, integrator={"method": "rk4", "step_s": 1e-6}, firings=[]),
+    ),
+    (
+        "highest circular orbit",
+        scenario(orbit={"circular": {"altitude_km": 1.49e6}, "_replace": True}),
+    ),
+    (
+        "apoapsis at the Hill sphere",
+        scenario(orbit={"keplerian": {"a_km": 1e6, "e": 0.5}, "_replace": True}),
+    ),
     (
         "farthest state, at 3 times escape",
-        scenario(orbit={"state": {"r_m": [1.5e9, 0, 0], "v_m_s": [0, 3 * math.sqrt(2 * MU_EARTH / 1.5e9), 0]},
-                        "_replace": True}),
-    ),  # fmt: skip
+        scenario(
+            orbit={
+                "state": {
+                    "r_m": [1.5e9, 0, 0],
+                    "v_m_s": [0, 3 * math.sqrt(2 * MU_EARTH / 1.5e9), 0],
+                },
+                "_replace": True,
+            }
+        ),
+    ),
     ("epoch 1900-01-01", scenario(orbit={"epoch": "1900-01-01T00:00:00Z"})),
     ("epoch 2200-01-01 from +14:00", scenario(orbit={"epoch": "2200-01-01T14:00:00+14:00"})),
     (
@@ -223,9 +354,13 @@ EDGES = [
     ),
     (
         "a long along-track burn of a collinear pair (no torque)",
-        scenario(duration_s=2 * DAY, output_step_s=60.0, thrusters={"thrust_N": 1e-3},
-                 firings=[firing(1, 0.0, 2 * DAY), firing(2, 0.0, 2 * DAY)]),
-    ),  # fmt: skip
+        scenario(
+            duration_s=2 * DAY,
+            output_step_s=60.0,
+            thrusters={"thrust_N": 1e-3},
+            firings=[firing(1, 0.0, 2 * DAY), firing(2, 0.0, 2 * DAY)],
+        ),
+    ),
 ]
 
 
@@ -264,18 +399,33 @@ def test_bounds_hold_the_box_of_every_allowed_mass_and_size():
     lo = limits.MIN_MASS_KG / 12 * 2 * limits.MIN_SIZE_M**2
     hi = limits.MAX_MASS_KG / 12 * 2 * limits.MAX_SIZE_M**2
     thin = (limits.MIN_SIZE_M**2 + limits.MAX_SIZE_M**2) / (2 * limits.MIN_SIZE_M**2)
-    assert limits.MIN_MOMENT_KGM2 <= lo and hi <= limits.MAX_MOMENT_KGM2 and thin <= limits.MAX_INERTIA_CONDITION
+    assert (
+        lo >= limits.MIN_MOMENT_KGM2
+        and hi <= limits.MAX_MOMENT_KGM2
+        and thin <= limits.MAX_INERTIA_CONDITION
+    )
     assert R_EARTH / 1e3 + limits.MAX_ALTITUDE_KM <= limits.MAX_RADIUS_KM
 
 
 def test_a_huge_custom_direction_is_normalised_not_zeroed():
     # sqrt(x² + y²) overflowed to inf for components near 1e308: the thruster compiled to a zero force.
     data = scenario(
-        thrusters={"custom": [{"id": 1, "position_m": [0, 0, -0.05], "direction": [1e308, 1e308, 0], "thrust_N": 1.0}],
-                   "_replace": True},
-    )  # fmt: skip
+        thrusters={
+            "custom": [
+                {
+                    "id": 1,
+                    "position_m": [0, 0, -0.05],
+                    "direction": [1e308, 1e308, 0],
+                    "thrust_N": 1.0,
+                }
+            ],
+            "_replace": True,
+        },
+    )
     p = impulso.Scenario.from_dict(data).compile()
-    assert p["thrusters"][0]["direction_b"] == pytest.approx([math.sqrt(0.5), math.sqrt(0.5), 0.0], rel=1e-15)
+    assert p["thrusters"][0]["direction_b"] == pytest.approx(
+        [math.sqrt(0.5), math.sqrt(0.5), 0.0], rel=1e-15
+    )
 
 
 def _log(lo: float, hi: float):
@@ -297,12 +447,21 @@ def anywhere(draw):
         thrusters={"thrust_N": draw(_log(1e-9, 1e6)), "isp_s": draw(st.none() | _log(1.0, 1e5))},
         firings=firings,
         attitude={"rate_rad_s": draw(st.lists(st.floats(-10, 10), min_size=3, max_size=3))},
-        integrator=draw(st.sampled_from([{"method": "dop853"}, {"method": "dopri5", "rtol": 1e-8},
-                                         {"method": "rk4", "step_s": 1e-3}])),
-    )  # fmt: skip
+        integrator=draw(
+            st.sampled_from(
+                [
+                    {"method": "dop853"},
+                    {"method": "dopri5", "rtol": 1e-8},
+                    {"method": "rk4", "step_s": 1e-3},
+                ]
+            )
+        ),
+    )
 
 
-@settings(max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+@settings(
+    max_examples=80, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True
+)
 @given(data=anywhere())
 def test_accepted_scenarios_across_the_bounds_run_within_the_step_limit(data):
     """Random scenarios over the whole range of each bound: rejected naming a field, or run."""

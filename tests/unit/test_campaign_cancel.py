@@ -11,10 +11,10 @@ import time
 import pytest
 
 from impulso import presets
+from impulso.campaign import build_plan
 from impulso.campaign.chunk import TOKENS, run_chunk
 from impulso.campaign.dispersions import dispersions_from_data
 from impulso.campaign.runner import make_spec, run_campaign
-from impulso.campaign import build_plan
 from impulso.errors import CancelledError
 from impulso.native import core
 
@@ -63,7 +63,17 @@ def test_a_cancelled_campaign_on_threads_returns_and_frees_its_cluster_at_once(t
             at["timer"].start()
 
     with pytest.raises(KeyboardInterrupt):
-        run_campaign(s, d, tmp_path / "c", samples=16, seed=3, workers=2, cancel=cancel, progress=progress, report=False)
+        run_campaign(
+            s,
+            d,
+            tmp_path / "c",
+            samples=16,
+            seed=3,
+            workers=2,
+            cancel=cancel,
+            progress=progress,
+            report=False,
+        )
     assert time.monotonic() - at["t"] < 1.0
     assert not TOKENS
     # The work stopped with it: no chunk goes on computing on a thread of this process.

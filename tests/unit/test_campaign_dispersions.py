@@ -36,27 +36,82 @@ N = {"normal": {"sigma": 0.1}}
 @pytest.mark.parametrize(
     "data, field, words",
     [
-        ({"vary": {"spacecraft.mas_kg": N}}, "vary.spacecraft.mas_kg", "spacecraft has no field 'mas_kg'"),
+        (
+            {"vary": {"spacecraft.mas_kg": N}},
+            "vary.spacecraft.mas_kg",
+            "spacecraft has no field 'mas_kg'",
+        ),
         ({"vary": {"firings[3].start_s": N}}, "vary.firings[3].start_s", "firings has 1 item(s)"),
-        ({"vary": {"firings[0].thruster": N}}, "vary.firings[0].thruster", "integer field: sweep its values with grid"),
+        (
+            {"vary": {"firings[0].thruster": N}},
+            "vary.firings[0].thruster",
+            "integer field: sweep its values with grid",
+        ),
         ({"vary": {"thrusters.isp_s": N}}, "vary.thrusters.isp_s", "not set (null)"),
         ({"vary": {"attitude.reference": N}}, "vary.attitude.reference", "not a number"),
-        ({"vary": {"control.rate_hz": N}}, "vary.control.rate_hz", "control is not set in the base scenario"),
+        (
+            {"vary": {"control.rate_hz": N}},
+            "vary.control.rate_hz",
+            "control is not set in the base scenario",
+        ),
         ({"vary": {"spacecraft[0]": N}}, "vary.spacecraft[0]", "not a list"),
         ({"vary": {"spacecraft.": N}}, "vary.spacecraft.", "cannot read the path"),
         ({"vary": {"firings[-1].start_s": N}}, "vary.firings[-1].start_s", "cannot read the path"),
         ({"vary": {"a..b": N}}, "vary.a..b", "cannot read the path"),
         ({"vary": {"spacecraft": N}}, "vary.spacecraft", "not a number"),
-        ({"vary": {"spacecraft.mass_kg": {"cone": {"half_angle_deg": 1}}}}, "vary.spacecraft.mass_kg.cone", "thrusters.misalignment_deg"),
-        ({"vary": {"spacecraft.mass_kg": {"jitter": {"sigma_s": 1}}}}, "vary.spacecraft.mass_kg.jitter", "shifts a time"),
-        ({"vary": {"thrusters.misalignment_deg": {"normal": {"sigma": 1, "mean": 2}}}}, "vary.thrusters.misalignment_deg.normal", "sigma only"),
-        ({"vary": {"thrusters.misalignment_deg": {"uniform": {"low": 0, "high": 95}}}}, "vary.thrusters.misalignment_deg.uniform", "0..90"),
-        ({"vary": {"thrusters.thrust_N[9]": N}}, "vary.thrusters.thrust_N[9]", "thruster 9 does not exist (cube8 has thrusters 1..8)"),
-        ({"vary": {"thrusters.thrust_N": {"jitter": {"sigma_s": 1}}}}, "vary.thrusters.thrust_N", "normal or uniform"),
-        ({"vary": {"attitude.rate_rad_s[1]": {"normal": {"sigma_pct": 5}}}}, "vary.attitude.rate_rad_s[1].normal.sigma_pct", "base value of 0"),
-        ({"vary": {"spacecraft.mass_kg": {"normal": {"sigma": 0.01, "truncate": [6, 7]}}}}, "vary.spacecraft.mass_kg.normal.truncate", "holds"),
-        ({"vary": {"spacecraft.mass_kg": N}, "collect": {"times_s": [1], "columns": ["torque_cmd_x_N_m"]}}, "collect.columns[0]", "the scenario has no control"),
-        ({"vary": {"spacecraft.mass_kg": N}, "collect": {"times_s": [11], "columns": ["a_m"]}}, "collect.times_s[0]", "after the end of the run"),
+        (
+            {"vary": {"spacecraft.mass_kg": {"cone": {"half_angle_deg": 1}}}},
+            "vary.spacecraft.mass_kg.cone",
+            "thrusters.misalignment_deg",
+        ),
+        (
+            {"vary": {"spacecraft.mass_kg": {"jitter": {"sigma_s": 1}}}},
+            "vary.spacecraft.mass_kg.jitter",
+            "shifts a time",
+        ),
+        (
+            {"vary": {"thrusters.misalignment_deg": {"normal": {"sigma": 1, "mean": 2}}}},
+            "vary.thrusters.misalignment_deg.normal",
+            "sigma only",
+        ),
+        (
+            {"vary": {"thrusters.misalignment_deg": {"uniform": {"low": 0, "high": 95}}}},
+            "vary.thrusters.misalignment_deg.uniform",
+            "0..90",
+        ),
+        (
+            {"vary": {"thrusters.thrust_N[9]": N}},
+            "vary.thrusters.thrust_N[9]",
+            "thruster 9 does not exist (cube8 has thrusters 1..8)",
+        ),
+        (
+            {"vary": {"thrusters.thrust_N": {"jitter": {"sigma_s": 1}}}},
+            "vary.thrusters.thrust_N",
+            "normal or uniform",
+        ),
+        (
+            {"vary": {"attitude.rate_rad_s[1]": {"normal": {"sigma_pct": 5}}}},
+            "vary.attitude.rate_rad_s[1].normal.sigma_pct",
+            "base value of 0",
+        ),
+        (
+            {"vary": {"spacecraft.mass_kg": {"normal": {"sigma": 0.01, "truncate": [6, 7]}}}},
+            "vary.spacecraft.mass_kg.normal.truncate",
+            "holds",
+        ),
+        (
+            {
+                "vary": {"spacecraft.mass_kg": N},
+                "collect": {"times_s": [1], "columns": ["torque_cmd_x_N_m"]},
+            },
+            "collect.columns[0]",
+            "the scenario has no control",
+        ),
+        (
+            {"vary": {"spacecraft.mass_kg": N}, "collect": {"times_s": [11], "columns": ["a_m"]}},
+            "collect.times_s[0]",
+            "after the end of the run",
+        ),
         ({"grid": {"orbit.circular": [1]}}, "grid.orbit.circular", "a section"),
         ({}, "vary", "nothing to vary"),
         ({"vary": {"spacecraft.mass_kg": N}}, "samples", "--samples"),
@@ -73,17 +128,41 @@ def test_every_wrong_path_is_named_with_its_rule(data, field, words):
     "data, field, words",
     [
         ({"vary": {"a.b": {"gauss": {"sigma": 1}}}}, "vary.a.b.gauss", "unknown field"),
-        ({"vary": {"a.b": {"normal": {"sigma": 1, "sigma_pct": 1}}}}, "vary.a.b.normal", "exactly one of sigma and sigma_pct"),
-        ({"vary": {"a.b": {"normal": {}}}}, "vary.a.b.normal", "exactly one of sigma and sigma_pct"),
+        (
+            {"vary": {"a.b": {"normal": {"sigma": 1, "sigma_pct": 1}}}},
+            "vary.a.b.normal",
+            "exactly one of sigma and sigma_pct",
+        ),
+        (
+            {"vary": {"a.b": {"normal": {}}}},
+            "vary.a.b.normal",
+            "exactly one of sigma and sigma_pct",
+        ),
         ({"vary": {"a.b": {"normal": {"sigma": -1}}}}, "vary.a.b.normal.sigma", "greater than 0"),
-        ({"vary": {"a.b": {"uniform": {"low": 2, "high": 1}}}}, "vary.a.b.uniform.high", "greater than low"),
-        ({"vary": {"a.b": {"cone": {"half_angle_deg": 100}}}}, "vary.a.b.cone.half_angle_deg", "at most 90"),
+        (
+            {"vary": {"a.b": {"uniform": {"low": 2, "high": 1}}}},
+            "vary.a.b.uniform.high",
+            "greater than low",
+        ),
+        (
+            {"vary": {"a.b": {"cone": {"half_angle_deg": 100}}}},
+            "vary.a.b.cone.half_angle_deg",
+            "at most 90",
+        ),
         ({"vary": {"a.b": {}}}, "vary.a.b", "exactly one of normal, uniform, cone, jitter"),
-        ({"vary": {"firings[*].start_s": {"normal": {"sigma": "x"}}}}, "vary.firings[*].start_s.normal.sigma", "number"),
+        (
+            {"vary": {"firings[*].start_s": {"normal": {"sigma": "x"}}}},
+            "vary.firings[*].start_s.normal.sigma",
+            "number",
+        ),
         ({"grid": {"firings[0].end_s": 5}}, "grid.firings[0].end_s", "list of the values"),
         ({"grid": {"firings[0].end_s": []}}, "grid.firings[0].end_s", "1 to"),
         ({"samples": 0, "vary": {}}, "samples", "at least 1"),
-        ({"sample": 3}, "sample", "unknown field (check the spelling; see schema/dispersions.schema.json)"),
+        (
+            {"sample": 3},
+            "sample",
+            "unknown field (check the spelling; see schema/dispersions.schema.json)",
+        ),
         ({"vary": {1: {"normal": {"sigma": 1}}}}, "vary.1", "a path must be text"),
         ({"collect": {"times_s": [2, 1], "columns": ["a_m"]}}, "collect.times_s[1]", "ascending"),
     ],
@@ -103,14 +182,20 @@ def test_a_grid_sweep_gives_exactly_the_grid():
     got = []
     for k in range(plan.samples):
         values, s = plan.scenario_of(k)
-        assert values == {"firings[0].end_s": s.firings[0].end_s, "thrusters.thrust_N": s.thrusters.thrust_N}
+        assert values == {
+            "firings[0].end_s": s.firings[0].end_s,
+            "thrusters.thrust_N": s.thrusters.thrust_N,
+        }
         got.append((s.firings[0].end_s, s.thrusters.thrust_N))
     assert got == list(itertools.product(ends, thrusts))  # row-major in the file's order, each once
 
 
 def test_a_grid_with_draws_runs_the_samples_at_every_point_with_the_same_draws():
     plan = plan_of(
-        {"grid": {"thrusters.thrust_N": [0.5, 2.0]}, "vary": {"spacecraft.mass_kg": {"uniform": {"low": 4, "high": 6}}}},
+        {
+            "grid": {"thrusters.thrust_N": [0.5, 2.0]},
+            "vary": {"spacecraft.mass_kg": {"uniform": {"low": 4, "high": 6}}},
+        },
         samples=4,
     )
     assert plan.samples == 8
@@ -121,17 +206,38 @@ def test_a_grid_with_draws_runs_the_samples_at_every_point_with_the_same_draws()
 
 
 def test_grid_takes_any_value_a_field_accepts():
-    plan = plan_of({"grid": {"integrator.method": ["dop853", "dopri5"], "attitude.rate_rad_s": [[0, 0, 0], [0, 0.1, 0]]}})
+    plan = plan_of(
+        {
+            "grid": {
+                "integrator.method": ["dop853", "dopri5"],
+                "attitude.rate_rad_s": [[0, 0, 0], [0, 0.1, 0]],
+            }
+        }
+    )
     s = [plan.scenario_of(k)[1] for k in range(4)]
     assert [x.integrator.method for x in s] == ["dop853", "dop853", "dopri5", "dopri5"]
     assert s[1].attitude.rate_rad_s == [0, 0.1, 0]
-    assert plan.columns() == {"integrator.method": False, "attitude.rate_rad_s": False}  # text columns
+    assert plan.columns() == {
+        "integrator.method": False,
+        "attitude.rate_rad_s": False,
+    }  # text columns
 
 
 def test_thrust_and_tilt_are_each_thrusters_real_hardware():
     plan = plan_of(
-        {"vary": {"thrusters.thrust_N[2]": {"uniform": {"low": 0.9, "high": 1.1}}, "thrusters.misalignment_deg": {"cone": {"half_angle_deg": 2}}}},
-        scenario=thesis(thrusters={"layout": "cube8", "thrust_N": 1.0, "errors": [{"thruster": 2, "thrust_pct": 3.0}]}),
+        {
+            "vary": {
+                "thrusters.thrust_N[2]": {"uniform": {"low": 0.9, "high": 1.1}},
+                "thrusters.misalignment_deg": {"cone": {"half_angle_deg": 2}},
+            }
+        },
+        scenario=thesis(
+            thrusters={
+                "layout": "cube8",
+                "thrust_N": 1.0,
+                "errors": [{"thruster": 2, "thrust_pct": 3.0}],
+            }
+        ),
         samples=5,
     )
     values, s = plan.scenario_of(0)
@@ -155,7 +261,16 @@ def test_a_firing_start_jitter_moves_the_whole_firing():
 
 def test_control_fields_are_paths_too():
     s = presets.get("cubesat-3u-control")
-    plan = plan_of({"vary": {"control.modes[1].yaw_deg": {"normal": {"sigma": 1}}, "control.rate_hz": {"uniform": {"low": 4, "high": 6}}}}, s, samples=3)
+    plan = plan_of(
+        {
+            "vary": {
+                "control.modes[1].yaw_deg": {"normal": {"sigma": 1}},
+                "control.rate_hz": {"uniform": {"low": 4, "high": 6}},
+            }
+        },
+        s,
+        samples=3,
+    )
     values, realised = plan.scenario_of(0)
     assert realised.control.modes[1].yaw_deg == values["control.modes[1].yaw_deg"]
     assert realised.control.rate_hz == values["control.rate_hz"]
@@ -170,14 +285,18 @@ def test_the_check_before_a_campaign_counts_the_invalid_draws():
     p = 0.5 * math.erfc(0.998 / math.sqrt(2))
     assert checked == 2000
     assert abs(bad / checked - p) < 4 * math.sqrt(p * (1 - p) / checked)
-    assert set(reasons) - {"spacecraft.mass_kg: must be at least 0.001"} <= {r for r in reasons if "at most 100 m/s²" in r}
+    assert set(reasons) - {"spacecraft.mass_kg: must be at least 0.001"} <= {
+        r for r in reasons if "at most 100 m/s²" in r
+    }
     assert reasons["spacecraft.mass_kg: must be at least 0.001"] > 0.9 * bad
 
 
 def test_the_same_seed_gives_the_same_sample_whatever_else_is_drawn_before():
     d = {"vary": {"spacecraft.mass_kg": {"normal": {"sigma": 0.1}}}, "seed": 11}
     a, b = plan_of(d, samples=1000), plan_of(d, samples=10)
-    assert a.realise(7) == b.realise(7)  # a sample's numbers are its index's, not its campaign size's
+    assert a.realise(7) == b.realise(
+        7
+    )  # a sample's numbers are its index's, not its campaign size's
     assert a.realise(7) != a.realise(8)
     assert plan_of(d, samples=10, seed=12).realise(7) != a.realise(7)
 
@@ -200,21 +319,33 @@ def test_custom_thrusters_by_list_index_and_by_thruster_number():
     plan = plan_of(
         {
             "vary": {
-                "thrusters.custom[2].thrust_N": {"uniform": {"low": 0.009, "high": 0.011}},  # the table of custom[2] (id 3)
-                "thrusters.thrust_N[4]": {"normal": {"sigma_pct": 10}},  # the real thrust of thruster number 4
+                "thrusters.custom[2].thrust_N": {
+                    "uniform": {"low": 0.009, "high": 0.011}
+                },  # the table of custom[2] (id 3)
+                "thrusters.thrust_N[4]": {
+                    "normal": {"sigma_pct": 10}
+                },  # the real thrust of thruster number 4
                 "spacecraft.mass_kg": {"normal": {"sigma_pct": 1}},
             }
         },
         s,
         samples=4,
     )
-    assert list(plan.columns()) == ["thrusters.custom[2].thrust_N", "thrusters.thrust_N[4]", "spacecraft.mass_kg"]
+    assert list(plan.columns()) == [
+        "thrusters.custom[2].thrust_N",
+        "thrusters.thrust_N[4]",
+        "spacecraft.mass_kg",
+    ]
     values, r = plan.scenario_of(1)
     assert r.thrusters.custom[2].thrust_N == values["thrusters.custom[2].thrust_N"] != 0.01
     assert r.thrusters.errors[0].thruster == 4
     assert math.isclose(r.thrusters.thrust_of(4), values["thrusters.thrust_N[4]"], rel_tol=1e-12)
-    assert [t.thrust_N for t in r.thrusters.custom][:2] + [r.thrusters.custom[3].thrust_N] == [0.01, 0.01, 0.01]
+    assert [t.thrust_N for t in r.thrusters.custom][:2] + [r.thrusters.custom[3].thrust_N] == [
+        0.01,
+        0.01,
+        0.01,
+    ]
     with pytest.raises(ScenarioError, match="custom thrusters are 1, 2, 3, 4"):
         plan_of({"vary": {"thrusters.thrust_N[5]": N}, "samples": 2}, s)
-    with pytest.raises(ScenarioError, match="thrusters.custom has 4 item"):
+    with pytest.raises(ScenarioError, match=r"thrusters.custom has 4 item"):
         plan_of({"vary": {"thrusters.custom[4].thrust_N": N}, "samples": 2}, s)

@@ -18,7 +18,11 @@ Z = 4.0
 
 
 def draws(vary: dict, column: str | list[str], n: int = N, scenario=None) -> np.ndarray:
-    plan = build_plan(scenario or presets.get("thesis"), dispersions_from_data({"vary": vary, "seed": 2026}), samples=n)
+    plan = build_plan(
+        scenario or presets.get("thesis"),
+        dispersions_from_data({"vary": vary, "seed": 2026}),
+        samples=n,
+    )
     cols = [column] if isinstance(column, str) else column
     rows = [plan.realise(k)[0] for k in range(n)]
     return np.array([[r[c] for c in cols] for r in rows]).squeeze()
@@ -37,13 +41,19 @@ def test_normal_sigma_pct_is_relative_to_the_base_value():
 
 
 def test_normal_with_a_mean_and_sigma():
-    x = draws({"attitude.rate_rad_s[1]": {"normal": {"mean": 0.01, "sigma": 0.002}}}, "attitude.rate_rad_s[1]")
+    x = draws(
+        {"attitude.rate_rad_s[1]": {"normal": {"mean": 0.01, "sigma": 0.002}}},
+        "attitude.rate_rad_s[1]",
+    )
     check_mean_std(x, 0.01, 0.002)
 
 
 def test_truncated_normal_stays_in_its_window_with_the_truncated_mean():
     low, high, mu, sigma = 4.9, 5.3, 5.0, 0.2
-    x = draws({"spacecraft.mass_kg": {"normal": {"sigma": sigma, "truncate": [low, high]}}}, "spacecraft.mass_kg")
+    x = draws(
+        {"spacecraft.mass_kg": {"normal": {"sigma": sigma, "truncate": [low, high]}}},
+        "spacecraft.mass_kg",
+    )
     assert x.min() >= low and x.max() <= high
     a, b = (low - mu) / sigma, (high - mu) / sigma
     phi = lambda z: math.exp(-z * z / 2) / math.sqrt(2 * math.pi)  # noqa: E731
@@ -57,7 +67,7 @@ def test_truncated_normal_stays_in_its_window_with_the_truncated_mean():
 
 def test_uniform_between_its_bounds():
     x = draws({"spacecraft.mass_kg": {"uniform": {"low": 4.8, "high": 5.2}}}, "spacecraft.mass_kg")
-    assert 4.8 <= x.min() and x.max() <= 5.2
+    assert x.min() >= 4.8 and x.max() <= 5.2
     check_mean_std(x, 5.0, 0.4 / math.sqrt(12))
     # Uniform: each tenth of the interval holds a tenth of the draws (binomial error).
     counts = np.histogram(x, bins=10, range=(4.8, 5.2))[0]
@@ -66,7 +76,10 @@ def test_uniform_between_its_bounds():
 
 def test_the_misalignment_cone_is_uniform_over_its_cap():
     h = 2.0
-    x = draws({"thrusters.misalignment_deg[1]": {"cone": {"half_angle_deg": h}}}, ["thrusters.misalignment_deg[1]", "thrusters.azimuth_deg[1]"])
+    x = draws(
+        {"thrusters.misalignment_deg[1]": {"cone": {"half_angle_deg": h}}},
+        ["thrusters.misalignment_deg[1]", "thrusters.azimuth_deg[1]"],
+    )
     angle, azimuth = x[:, 0], x[:, 1]
     assert angle.max() <= h
     # Uniform over the cap: cos(angle) uniform on [cos h, 1].
@@ -78,7 +91,10 @@ def test_the_misalignment_cone_is_uniform_over_its_cap():
 
 def test_a_normal_misalignment_is_rayleigh_in_angle():
     sigma = 0.5
-    x = draws({"thrusters.misalignment_deg": {"normal": {"sigma": sigma}}}, "thrusters.misalignment_deg[3]")
+    x = draws(
+        {"thrusters.misalignment_deg": {"normal": {"sigma": sigma}}},
+        "thrusters.misalignment_deg[3]",
+    )
     # Two normal tilt components of sigma: the angle is Rayleigh(sigma).
     mean, std = sigma * math.sqrt(math.pi / 2), sigma * math.sqrt((4 - math.pi) / 2)
     assert abs(x.mean() - mean) < Z * std / math.sqrt(N)
@@ -91,7 +107,11 @@ def test_timing_jitter_is_normal_about_the_scheduled_time():
 
 
 def test_each_thrusters_thrust_is_drawn_on_its_own():
-    x = draws({"thrusters.thrust_N": {"normal": {"sigma_pct": 5}}}, [f"thrusters.thrust_N[{k}]" for k in range(1, 9)], n=2000)
+    x = draws(
+        {"thrusters.thrust_N": {"normal": {"sigma_pct": 5}}},
+        [f"thrusters.thrust_N[{k}]" for k in range(1, 9)],
+        n=2000,
+    )
     for k in range(8):
         check_mean_std(x[:, k], 1.0, 0.05)
     # Independent thrusters: correlations within 4/√n of 0.

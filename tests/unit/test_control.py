@@ -20,7 +20,10 @@ BASE = {
     "control": {
         "rate_hz": 10.0,
         "gains": {"bandwidth_hz": 0.1, "damping": 0.9},
-        "modes": [{"at_s": 0.0, "mode": "detumble"}, {"at_s": 60.0, "mode": "hold", "reference": "lvlh"}],
+        "modes": [
+            {"at_s": 0.0, "mode": "detumble"},
+            {"at_s": 60.0, "mode": "hold", "reference": "lvlh"},
+        ],
     },
 }
 
@@ -57,9 +60,15 @@ def test_a_detumbled_then_held_cubesat_ends_near_lvlh_with_its_pulses_reported()
         ({"control.gains": {"bandwidth_hz": 2.0, "damping": 0.9}}, "control.gains.bandwidth_hz"),
         ({"thrusters.min_on_time_s": 0.2}, "thrusters.min_on_time_s"),
         ({"control.modes": []}, "control.modes"),
-        ({"control.modes": [{"at_s": 5.0, "mode": "detumble"}, {"at_s": 1.0, "mode": "hold"}]}, "control.modes[1].at_s"),
+        (
+            {"control.modes": [{"at_s": 5.0, "mode": "detumble"}, {"at_s": 1.0, "mode": "hold"}]},
+            "control.modes[1].at_s",
+        ),
         ({"control.modes": [{"at_s": 0.0, "mode": "spin"}]}, "control.modes[0]"),
-        ({"duration_s": 30 * 86400.0, "output_step_s": 100.0, "control.rate_hz": 20.0}, "control.rate_hz"),  # 51.8 million periods
+        (
+            {"duration_s": 30 * 86400.0, "output_step_s": 100.0, "control.rate_hz": 20.0},
+            "control.rate_hz",
+        ),  # 51.8 million periods
     ],
 )
 def test_bad_control_settings_are_refused_by_name(changes, field):
@@ -90,10 +99,18 @@ def test_a_slew_turns_the_body_to_its_target():
         {"at_s": 5.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 30.0, "max_rate_deg_s": 2.0},
     ]
     res = impulso.simulate(
-        _scenario(**{"attitude.rate_rad_s": [0.0, -0.0011, 0.0], "control.modes": modes, "duration_s": 100.0})
+        _scenario(
+            **{
+                "attitude.rate_rad_s": [0.0, -0.0011, 0.0],
+                "control.modes": modes,
+                "duration_s": 100.0,
+            }
+        )
     )
     f = res.summary["final"]
-    assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f
+    assert (
+        abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5
+    ), f
 
 
 def test_the_time_series_carries_the_control_columns():
@@ -107,10 +124,16 @@ def test_the_time_series_carries_the_control_columns():
     t = res.columns["t_s"]
     mode, err = res.columns["mode"], res.columns["attitude_error_deg"]
     # detumble until 60 s (no target: NaN), hold after
-    assert all(m == 0 for m, ti in zip(mode, t) if ti < 60.0) and all(m == 1 for m, ti in zip(mode, t) if ti >= 60.0)
+    assert all(m == 0 for m, ti in zip(mode, t) if ti < 60.0) and all(
+        m == 1 for m, ti in zip(mode, t) if ti >= 60.0
+    )
     assert all(math.isnan(e) for e, ti in zip(err, t) if ti < 60.0)
     assert err[-1] == pytest.approx(
-        math.sqrt(res.columns["roll_deg"][-1] ** 2 + res.columns["pitch_deg"][-1] ** 2 + res.columns["yaw_deg"][-1] ** 2),
+        math.sqrt(
+            res.columns["roll_deg"][-1] ** 2
+            + res.columns["pitch_deg"][-1] ** 2
+            + res.columns["yaw_deg"][-1] ** 2
+        ),
         rel=0.05,
     )
     # without control, the table is as before
@@ -124,7 +147,13 @@ def test_point_turns_a_body_axis_to_nadir():
     # body x starts along track (LVLH): a 90° turn; the axis is given unnormalised on purpose
     modes = [{"at_s": 0.0, "mode": "point", "axis_b": [2.0, 0.0, 0.0], "toward": "nadir"}]
     res = impulso.simulate(
-        _scenario(**{"attitude.rate_rad_s": [0.0, -0.0011, 0.0], "control.modes": modes, "duration_s": 200.0})
+        _scenario(
+            **{
+                "attitude.rate_rad_s": [0.0, -0.0011, 0.0],
+                "control.modes": modes,
+                "duration_s": 200.0,
+            }
+        )
     )
     c = res.columns
     q = [c[k][-1] for k in ("qw", "qx", "qy", "qz")]
@@ -145,18 +174,32 @@ def test_mpc_reaches_the_core_and_slews_the_body():
             "control.mpc": {"horizon": 10, "propellant_weight_per_g": 2.0},
             "control.modes": [
                 {"at_s": 0.0, "mode": "hold", "reference": "lvlh"},
-                {"at_s": 5.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 30.0, "max_rate_deg_s": 2.0},
+                {
+                    "at_s": 5.0,
+                    "mode": "slew",
+                    "reference": "lvlh",
+                    "yaw_deg": 30.0,
+                    "max_rate_deg_s": 2.0,
+                },
             ],
             "duration_s": 100.0,
         }
     )
     law = s.compile()["control"]["law"]
     assert law == {
-        "mpc": {"horizon": 10, "attitude_weight": 1.0, "rate_weight": 0.0, "propellant_weight": 2000.0, "terminal_weight": 1.0}
+        "mpc": {
+            "horizon": 10,
+            "attitude_weight": 1.0,
+            "rate_weight": 0.0,
+            "propellant_weight": 2000.0,
+            "terminal_weight": 1.0,
+        }
     }
     summary = impulso.simulate(s).summary
     f = summary["final"]
-    assert abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5, f
+    assert (
+        abs(f["yaw_deg"] - 30.0) < 0.5 and abs(f["roll_deg"]) < 0.5 and abs(f["pitch_deg"]) < 0.5
+    ), f
     assert summary["control"]["solver_fallbacks"] == 0
 
 
@@ -189,17 +232,31 @@ def test_pointing_statistics_per_mode_read_the_error_column():
     t, err = np.asarray(res.columns["t_s"]), np.asarray(res.columns["attitude_error_deg"])
     span = err[t >= 60.0]
     assert hold["mode"] == "hold" and hold["at_s"] == 60.0
-    assert hold["max_deg"] == pytest.approx(span.max()) and hold["last_deg"] == pytest.approx(span[-1])
+    assert hold["max_deg"] == pytest.approx(span.max()) and hold["last_deg"] == pytest.approx(
+        span[-1]
+    )
     assert hold["rms_deg"] == pytest.approx(float(np.sqrt(np.mean(span**2))))
     assert hold["last_deg"] <= hold["p95_deg"] <= hold["max_deg"]
 
 
 def test_a_layout_that_cannot_turn_about_an_axis_is_refused_before_the_run():
     # two thrusters making a couple about z only: nothing turns the body about x or y
-    thrusters = {"custom": [
-        {"id": 1, "position_m": [0.0, 0.05, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 0.01},
-        {"id": 2, "position_m": [0.0, -0.05, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 0.01},
-    ]}  # fmt: skip
+    thrusters = {
+        "custom": [
+            {
+                "id": 1,
+                "position_m": [0.0, 0.05, 0.0],
+                "direction": [1.0, 0.0, 0.0],
+                "thrust_N": 0.01,
+            },
+            {
+                "id": 2,
+                "position_m": [0.0, -0.05, 0.0],
+                "direction": [1.0, 0.0, 0.0],
+                "thrust_N": 0.01,
+            },
+        ]
+    }
     with pytest.raises(ScenarioError) as info:
         _scenario(thrusters=thrusters)
     (issue,) = [i for i in info.value.issues if i.field == "thrusters"]

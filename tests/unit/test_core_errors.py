@@ -4,10 +4,12 @@ import json
 import os
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
+import impulso
 from impulso import _core
 from impulso.scenario.compile import compile_scenario
-import impulso
 
 
 def test_a_panic_in_the_core_is_an_impulso_error():
@@ -48,13 +50,13 @@ def test_a_tiny_but_regular_inertia_fails_as_an_integration_error():
 
 # ---------------------------------------------------------------- the core under any numbers
 
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 # Any float the JSON can carry, the extremes most of all.
 _wild = st.one_of(
     st.floats(allow_nan=False, allow_infinity=False, width=64),
-    st.sampled_from([0.0, -0.0, 1e-320, -1e-320, 1e-300, 1e300, -1e300, 1.7976931348623157e308, 5e-324]),
+    st.sampled_from(
+        [0.0, -0.0, 1e-320, -1e-320, 1e-300, 1e300, -1e300, 1.7976931348623157e308, 5e-324]
+    ),
 )
 
 
@@ -65,7 +67,30 @@ def _mangled_problem(draw):
     p["duration"] = 1.0
     p["output_step"] = 0.25
     p["integrator"]["max_steps"] = 20_000  # keep a pathological but valid run short
-    fields = draw(st.lists(st.sampled_from(["duration", "output_step", "mass", "r_eci", "v_eci", "omega_b", "inertia_b", "thrust", "q", "step", "rtol", "com_b", "firing"]), min_size=1, max_size=3, unique=True))
+    fields = draw(
+        st.lists(
+            st.sampled_from(
+                [
+                    "duration",
+                    "output_step",
+                    "mass",
+                    "r_eci",
+                    "v_eci",
+                    "omega_b",
+                    "inertia_b",
+                    "thrust",
+                    "q",
+                    "step",
+                    "rtol",
+                    "com_b",
+                    "firing",
+                ]
+            ),
+            min_size=1,
+            max_size=3,
+            unique=True,
+        )
+    )
     for f in fields:
         if f in ("r_eci", "v_eci", "omega_b", "com_b"):
             p[f][draw(st.integers(0, 2))] = draw(_wild)
@@ -77,7 +102,11 @@ def _mangled_problem(draw):
         elif f == "q":
             p["q_eci_from_b"][draw(st.integers(0, 3))] = draw(_wild)
         elif f == "step":
-            p["integrator"] = {"method": draw(st.sampled_from(["rk4", "dopri5", "dop853"])), "step": draw(_wild), "max_steps": 20_000}
+            p["integrator"] = {
+                "method": draw(st.sampled_from(["rk4", "dopri5", "dop853"])),
+                "step": draw(_wild),
+                "max_steps": 20_000,
+            }
         elif f == "rtol":
             p["integrator"]["rtol"] = draw(_wild)
         elif f == "firing":
@@ -87,13 +116,18 @@ def _mangled_problem(draw):
     return p
 
 
-@settings(max_examples=int(os.environ.get('IMPULSO_FUZZ_EXAMPLES', 300)), deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=not os.environ.get('IMPULSO_FUZZ_EXAMPLES'))
+@settings(
+    max_examples=int(os.environ.get("IMPULSO_FUZZ_EXAMPLES", 300)),
+    deadline=None,
+    suppress_health_check=[HealthCheck.too_slow],
+    derandomize=not os.environ.get("IMPULSO_FUZZ_EXAMPLES"),
+)
 @given(problem=_mangled_problem())
 def test_no_problem_panics_the_core(problem):
     """Whatever the numbers, the core answers with a result or one of impulso's errors, never
     a panic (PyO3's PanicException is a BaseException: `except Exception` would not catch it)."""
     try:
-        columns, stats = _core.propagate(json.dumps(problem))
+        columns, _stats = _core.propagate(json.dumps(problem))
     except _core.ImpulsoError as e:
         assert not str(e).startswith("internal error"), str(e)
     else:

@@ -16,7 +16,9 @@ from impulso.errors import ScenarioError
 from impulso.scenario import cost
 
 DAY = 86400.0
-SETTINGS = settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True)
+SETTINGS = settings(
+    max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow], derandomize=True
+)
 
 
 def day_of_pulses(**integrator) -> dict:
@@ -25,18 +27,23 @@ def day_of_pulses(**integrator) -> dict:
     firings = []
     for k in range(144):
         t0 = 600.0 * k
-        firings += [{"thruster": 1, "start_s": t0, "end_s": t0 + 0.5}, {"thruster": 6, "start_s": t0, "end_s": t0 + 0.5},
-                    {"thruster": 2, "start_s": t0 + 60, "end_s": t0 + 60.5},
-                    {"thruster": 5, "start_s": t0 + 60, "end_s": t0 + 60.5}]  # fmt: skip
+        firings += [
+            {"thruster": 1, "start_s": t0, "end_s": t0 + 0.5},
+            {"thruster": 6, "start_s": t0, "end_s": t0 + 0.5},
+            {"thruster": 2, "start_s": t0 + 60, "end_s": t0 + 60.5},
+            {"thruster": 5, "start_s": t0 + 60, "end_s": t0 + 60.5},
+        ]
     return {
-        "name": "day", "duration_s": DAY, "output_step_s": 60.0,
+        "name": "day",
+        "duration_s": DAY,
+        "output_step_s": 60.0,
         "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
         "thrusters": {"layout": "cube8", "thrust_N": 0.01},
         "orbit": {"circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
         "environment": {"gravity": {"zonal": 2}, "gravity_gradient": True},
         "integrator": integrator or {"method": "rk4", "step_s": 0.1},
         "firings": firings,
-    }  # fmt: skip
+    }
 
 
 def test_the_day_of_alternating_pulses_is_accepted_with_the_bound_as_a_warning():
@@ -69,8 +76,10 @@ def test_what_is_only_bounded_is_not_exact():
     s = impulso.Scenario.from_dict(day_of_pulses())
     assert not cost.rates_are_linear(s)  # a 3U: unequal moments
     cube = impulso.presets.get("thesis").to_dict()
-    for change in ({"control": impulso.presets.get("cubesat-3u-control").to_dict()["control"]},
-                   {"thrusters": {**cube["thrusters"], "ramp_up_s": 0.01}}):  # fmt: skip
+    for change in (
+        {"control": impulso.presets.get("cubesat-3u-control").to_dict()["control"]},
+        {"thrusters": {**cube["thrusters"], "ramp_up_s": 0.01}},
+    ):
         try:
             assert not cost.rates_are_linear(impulso.Scenario.from_dict({**cube, **change}))
         except ScenarioError:
@@ -94,14 +103,26 @@ def test_the_fit_of_adaptive_steps_is_within_a_factor_two():
     """The refusal of a known motion at twice the core's limit is certain only if runs take at
     least half the estimate: torque-free tumbling bodies of three shapes, both methods."""
     for method, rtol in (("dop853", 1e-10), ("dopri5", 1e-8)):
-        for size, w in (([0.1, 0.1, 0.1], [1, 0.5, 0.2]), ([0.1, 0.1, 0.34], [1, 0.5, 0.2]),
-                        ([0.1, 0.2, 0.34], [0.3, 3, 0.2])):  # fmt: skip
-            s = impulso.Scenario.from_dict({
-                "duration_s": 500.0, "output_step_s": 10.0, "spacecraft": {"mass_kg": 4.0, "size_m": size},
-                "orbit": {"circular": {"altitude_km": 500}}, "attitude": {"rate_rad_s": w}, "firings": [],
-                "integrator": {"method": method, "rtol": rtol}})  # fmt: skip
+        for size, w in (
+            ([0.1, 0.1, 0.1], [1, 0.5, 0.2]),
+            ([0.1, 0.1, 0.34], [1, 0.5, 0.2]),
+            ([0.1, 0.2, 0.34], [0.3, 3, 0.2]),
+        ):
+            s = impulso.Scenario.from_dict(
+                {
+                    "duration_s": 500.0,
+                    "output_step_s": 10.0,
+                    "spacecraft": {"mass_kg": 4.0, "size_m": size},
+                    "orbit": {"circular": {"altitude_km": 500}},
+                    "attitude": {"rate_rad_s": w},
+                    "firings": [],
+                    "integrator": {"method": method, "rtol": rtol},
+                }
+            )
             m = cost.motion(s, {})
-            ratio = impulso.simulate(s).stats["steps"] / cost._adaptive_steps(s, m.spin_radians + m.orbit_radians)
+            ratio = impulso.simulate(s).stats["steps"] / cost._adaptive_steps(
+                s, m.spin_radians + m.orbit_radians
+            )
             assert 0.5 < ratio < 2.0, (method, size, ratio)
 
 
@@ -120,8 +141,12 @@ def test_control_periods_beyond_the_core_limit_are_refused_and_their_segments_wa
 
 # ---------------------------------------------------------------- realistic families: accepted
 
-CUBESATS = [(1.3, [0.1, 0.1, 0.1135]), (4.0, [0.1, 0.1, 0.34]), (10.0, [0.1, 0.2263, 0.366]),
-            (24.0, [0.2263, 0.2263, 0.366])]  # fmt: skip
+CUBESATS = [
+    (1.3, [0.1, 0.1, 0.1135]),
+    (4.0, [0.1, 0.1, 0.34]),
+    (10.0, [0.1, 0.2263, 0.366]),
+    (24.0, [0.2263, 0.2263, 0.366]),
+]
 
 
 @st.composite
@@ -139,16 +164,35 @@ def pulse_trains(draw):
         t0 = k * spacing
         firings += [{"thruster": t, "start_s": t0, "end_s": t0 + pulse} for t in couple]
         firings += [{"thruster": t, "start_s": t0 + gap, "end_s": t0 + gap + pulse} for t in undo]
-    integrator = draw(st.sampled_from([{"method": "rk4", "step_s": 0.1}, {"method": "rk4", "step_s": 0.5},
-                                       {"method": "dop853"}, {"method": "dopri5", "rtol": 1e-8}]))  # fmt: skip
+    integrator = draw(
+        st.sampled_from(
+            [
+                {"method": "rk4", "step_s": 0.1},
+                {"method": "rk4", "step_s": 0.5},
+                {"method": "dop853"},
+                {"method": "dopri5", "rtol": 1e-8},
+            ]
+        )
+    )
     return {
-        "duration_s": duration, "output_step_s": max(duration / 2000, 1.0),
+        "duration_s": duration,
+        "output_step_s": max(duration / 2000, 1.0),
         "spacecraft": {"mass_kg": mass, "size_m": size},
-        "thrusters": {"layout": "cube8", "thrust_N": draw(st.floats(1e-3, 0.1)), "isp_s": draw(st.sampled_from([None, 40.0, 70.0]))},
-        "orbit": {"circular": {"altitude_km": draw(st.floats(300, 1200)), "inclination_deg": draw(st.floats(0, 98))}},
+        "thrusters": {
+            "layout": "cube8",
+            "thrust_N": draw(st.floats(1e-3, 0.1)),
+            "isp_s": draw(st.sampled_from([None, 40.0, 70.0])),
+        },
+        "orbit": {
+            "circular": {
+                "altitude_km": draw(st.floats(300, 1200)),
+                "inclination_deg": draw(st.floats(0, 98)),
+            }
+        },
         "environment": {"gravity": {"zonal": 2}, "gravity_gradient": True},
-        "integrator": integrator, "firings": firings,
-    }  # fmt: skip
+        "integrator": integrator,
+        "firings": firings,
+    }
 
 
 @SETTINGS
@@ -162,23 +206,35 @@ def control_runs(draw):
     mass, size = draw(st.sampled_from(CUBESATS))
     duration = draw(st.floats(60.0, 2 * DAY))
     rate = draw(st.sampled_from([1.0, 2.0, 5.0, 10.0, 20.0]))
-    modes = draw(st.sampled_from([
-        [{"at_s": 0.0, "mode": "detumble"}],
-        [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}],
-        [{"at_s": 0.0, "mode": "detumble"}, {"at_s": 30.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 90.0}],
-        [{"at_s": 0.0, "mode": "point", "axis_b": [0, 0, 1], "toward": "nadir"}],
-    ]))  # fmt: skip
+    modes = draw(
+        st.sampled_from(
+            [
+                [{"at_s": 0.0, "mode": "detumble"}],
+                [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}],
+                [
+                    {"at_s": 0.0, "mode": "detumble"},
+                    {"at_s": 30.0, "mode": "slew", "reference": "lvlh", "yaw_deg": 90.0},
+                ],
+                [{"at_s": 0.0, "mode": "point", "axis_b": [0, 0, 1], "toward": "nadir"}],
+            ]
+        )
+    )
     modes = [m for m in modes if m["at_s"] < duration]
     return {
-        "duration_s": duration, "output_step_s": max(duration / 2000, 0.1),
+        "duration_s": duration,
+        "output_step_s": max(duration / 2000, 0.1),
         "spacecraft": {"mass_kg": mass, "size_m": size},
-        "thrusters": {"layout": "cube8", "thrust_N": draw(st.floats(5e-3, 0.05)), "isp_s": 60.0,
-                      "min_on_time_s": min(0.01, 0.5 / rate)},
+        "thrusters": {
+            "layout": "cube8",
+            "thrust_N": draw(st.floats(5e-3, 0.05)),
+            "isp_s": 60.0,
+            "min_on_time_s": min(0.01, 0.5 / rate),
+        },
         "orbit": {"circular": {"altitude_km": draw(st.floats(300, 1200)), "inclination_deg": 51.6}},
         "attitude": {"rate_rad_s": draw(st.lists(st.floats(-0.2, 0.2), min_size=3, max_size=3))},
         "environment": {"gravity": {"zonal": 2}, "gravity_gradient": True},
         "control": {"rate_hz": rate, "modes": modes},
-    }  # fmt: skip
+    }
 
 
 @SETTINGS
@@ -193,11 +249,20 @@ def test_lifetimes_are_accepted(sat, altitude_km, years):
     from impulso.lifetime import lifetime_problem
 
     mass, size = sat
-    s = impulso.Scenario.from_dict({
-        "spacecraft": {"mass_kg": mass, "size_m": size},
-        "orbit": {"circular": {"altitude_km": altitude_km, "inclination_deg": 51.6}},
-        "environment": {"gravity": {"zonal": 2}, "drag": {"atmosphere": "nrlmsise00",
-                        "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.2}}}},
-        "model": {"attitude": "none"}, "integrator": {"method": "dop853", "rtol": 1e-9}, "firings": [],
-    })  # fmt: skip
+    s = impulso.Scenario.from_dict(
+        {
+            "spacecraft": {"mass_kg": mass, "size_m": size},
+            "orbit": {"circular": {"altitude_km": altitude_km, "inclination_deg": 51.6}},
+            "environment": {
+                "gravity": {"zonal": 2},
+                "drag": {
+                    "atmosphere": "nrlmsise00",
+                    "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.2}},
+                },
+            },
+            "model": {"attitude": "none"},
+            "integrator": {"method": "dop853", "rtol": 1e-9},
+            "firings": [],
+        }
+    )
     lifetime_problem(s, max_years=years, stop_altitude_km=100.0, row_step_s=6 * 3600.0)

@@ -42,10 +42,14 @@ def test_no_file_cites_a_document_outside_the_repository():
         except (UnicodeDecodeError, FileNotFoundError, IsADirectoryError):
             continue  # binary, or deleted in the working tree
         for n, line in enumerate(text.splitlines(), 1):
-            missing = [m for m in MD.findall(line) if Path(m).name not in names and "://" not in line]
+            missing = [
+                m for m in MD.findall(line) if Path(m).name not in names and "://" not in line
+            ]
             if missing or SEED.search(line):
                 bad.append(f"{rel}:{n}: {line.strip()[:120]}")
-    assert not bad, f"{len(bad)} citations of documents the repository does not have:\n" + "\n".join(bad)
+    assert not bad, (
+        f"{len(bad)} citations of documents the repository does not have:\n" + "\n".join(bad)
+    )
 
 
 def test_the_check_finds_what_it_looks_for():
@@ -53,7 +57,13 @@ def test_the_check_finds_what_it_looks_for():
     design = "DESIGN" + ".md"
     assert MD.findall(f"see {design}, section Results") == [design]
     assert MD.findall("see docs/models.md and README.md") == ["docs/models.md", "README.md"]
-    for text in ("seed §5.2", "(seed chapter 5)", "Seed §4.5.1", "in seed/000_65efb784504e90bd.txt", "seed Figures 33"):
+    for text in (
+        "seed §5.2",
+        "(seed chapter 5)",
+        "Seed §4.5.1",
+        "in seed/000_65efb784504e90bd.txt",
+        "seed Figures 33",
+    ):
         assert SEED.search(text), text
     for text in ("thesis section 5.2", "a random seed", "seed=3", "seeds explicit"):
         assert not SEED.search(text), text

@@ -42,7 +42,14 @@ def test_generic_round_trip(a, e, i, raan, argp, nu):
 
 
 @settings(max_examples=100, deadline=None)
-@given(a=st.floats(6.6e6, 4.5e7), e=st.sampled_from([0.0, 1e-14, 1e-10]), i=st.floats(0.05, 3.0), raan=angle, argp=angle, nu=angle)
+@given(
+    a=st.floats(6.6e6, 4.5e7),
+    e=st.sampled_from([0.0, 1e-14, 1e-10]),
+    i=st.floats(0.05, 3.0),
+    raan=angle,
+    argp=angle,
+    nu=angle,
+)
 def test_near_circular_keeps_the_argument_of_latitude(a, e, i, raan, argp, nu):
     r, v = _core.keplerian_to_state(MU_EARTH, a, e, i, raan, argp, nu)
     el = _core.state_to_elements(MU_EARTH, r, v)
@@ -52,7 +59,14 @@ def test_near_circular_keeps_the_argument_of_latitude(a, e, i, raan, argp, nu):
 
 
 @settings(max_examples=100, deadline=None)
-@given(a=st.floats(6.6e6, 4.5e7), e=st.floats(0.0, 0.5), i=st.sampled_from([0.0, 1e-15]), raan=angle, argp=angle, nu=angle)
+@given(
+    a=st.floats(6.6e6, 4.5e7),
+    e=st.floats(0.0, 0.5),
+    i=st.sampled_from([0.0, 1e-15]),
+    raan=angle,
+    argp=angle,
+    nu=angle,
+)
 def test_near_equatorial_keeps_the_true_longitude(a, e, i, raan, argp, nu):
     r, v = _core.keplerian_to_state(MU_EARTH, a, e, i, raan, argp, nu)
     el = _core.state_to_elements(MU_EARTH, r, v)
@@ -63,7 +77,14 @@ def test_near_equatorial_keeps_the_true_longitude(a, e, i, raan, argp, nu):
 
 
 @settings(max_examples=100, deadline=None)
-@given(p=st.floats(6.6e6, 2e7), e=st.floats(1.01, 5.0), i=st.floats(0.05, 3.0), raan=angle, argp=angle, frac=st.floats(-0.9, 0.9))
+@given(
+    p=st.floats(6.6e6, 2e7),
+    e=st.floats(1.01, 5.0),
+    i=st.floats(0.05, 3.0),
+    raan=angle,
+    argp=angle,
+    frac=st.floats(-0.9, 0.9),
+)
 def test_hyperbolic_round_trip(p, e, i, raan, argp, frac):
     nu = frac * math.acos(-1 / e)  # inside the asymptotes
     a = p / (1 - e * e)  # negative

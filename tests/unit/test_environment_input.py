@@ -49,9 +49,21 @@ def test_a_corrupted_line_names_its_checksum():
         ([ISS[0]], "orbit.tle", "two lines"),
         ([ISS[0][:60], ISS[1]], "orbit.tle[0]", "69 characters"),
         ([ISS[1], ISS[0]], "orbit.tle[0]", "line number 1"),
-        ([ISS[0], with_checksum(ISS[1][:2] + "25545" + ISS[1][7:])], "orbit.tle[1]", "different satellites"),
-        ([ISS[0], with_checksum(ISS[1][:8] + "191.0000" + ISS[1][16:])], "orbit.tle[1]", "inclination"),
-        ([ISS[0], with_checksum(ISS[1][:52] + " 0.00000000" + ISS[1][63:])], "orbit.tle[1]", "mean motion"),
+        (
+            [ISS[0], with_checksum(ISS[1][:2] + "25545" + ISS[1][7:])],
+            "orbit.tle[1]",
+            "different satellites",
+        ),
+        (
+            [ISS[0], with_checksum(ISS[1][:8] + "191.0000" + ISS[1][16:])],
+            "orbit.tle[1]",
+            "inclination",
+        ),
+        (
+            [ISS[0], with_checksum(ISS[1][:52] + " 0.00000000" + ISS[1][63:])],
+            "orbit.tle[1]",
+            "mean motion",
+        ),
     ],
 )
 def test_malformed_tles(lines, field, words):
@@ -68,7 +80,11 @@ def test_a_tle_that_sgp4_puts_inside_the_earth():
 
 def test_exactly_one_orbit_form():
     field, reason = only_issue({"orbit": {"tle": ISS, "circular": {"altitude_km": 500}}})
-    assert field == "orbit" and "circular, keplerian, state, tle" in reason and "circular and tle" in reason
+    assert (
+        field == "orbit"
+        and "circular, keplerian, state, tle" in reason
+        and "circular and tle" in reason
+    )
 
 
 def test_a_tles_epoch_is_the_default_and_stays_on_a_round_trip():
@@ -108,8 +124,10 @@ def test_an_eop_file_reaches_the_problem_relative_to_the_scenario(tmp_path):
     (tmp_path / "eop").mkdir()
     (tmp_path / "eop" / "finals.all").write_text((DATA / "finals2000A-2004-04.txt").read_text())
     path = tmp_path / "run.yaml"
-    path.write_text("duration_s: 60\noutput_step_s: 10\norbit:\n  circular: {altitude_km: 500}\n"
-                    "  epoch: 2004-04-06T07:51:28Z\nenvironment:\n  eop: eop/finals.all\n")  # fmt: skip
+    path.write_text(
+        "duration_s: 60\noutput_step_s: 10\norbit:\n  circular: {altitude_km: 500}\n"
+        "  epoch: 2004-04-06T07:51:28Z\nenvironment:\n  eop: eop/finals.all\n"
+    )
     s = load(path)
     assert Path(s.environment.eop) == (tmp_path / "eop" / "finals.all").resolve()
     eo = s.compile()["earth_orientation"]
@@ -119,8 +137,14 @@ def test_an_eop_file_reaches_the_problem_relative_to_the_scenario(tmp_path):
 
 
 def test_the_c04_format_is_read():
-    s = Scenario.from_dict({"duration_s": 60, "output_step_s": 10, "orbit": {"circular": {}, "epoch": "2004-04-06T07:51:28Z"},
-                            "environment": {"eop": str(DATA / "eopc04-2004-04.txt")}})  # fmt: skip
+    s = Scenario.from_dict(
+        {
+            "duration_s": 60,
+            "output_step_s": 10,
+            "orbit": {"circular": {}, "epoch": "2004-04-06T07:51:28Z"},
+            "environment": {"eop": str(DATA / "eopc04-2004-04.txt")},
+        }
+    )
     assert s.compile()["earth_orientation"]["xp"][0] != 0.0
 
 
@@ -134,7 +158,9 @@ def test_schema_and_columns_carry_the_new_fields():
 def test_compiled_earth_orientation_keys_are_the_cores():
     text = (ROOT / "crates/impulso-core/src/spec.rs").read_text()
     body = text.split("pub struct EarthOrientationSpec {", 1)[1].split("\n}", 1)[0]
-    fields = {ln.split(":")[0].split()[-1] for ln in body.splitlines() if ln.strip().startswith("pub ")}
+    fields = {
+        ln.split(":")[0].split()[-1] for ln in body.splitlines() if ln.strip().startswith("pub ")
+    }
     assert set(Scenario().compile()["earth_orientation"]) == fields
 
 
@@ -150,7 +176,12 @@ def test_a_run_on_predicted_eop_is_warned():
     late = Scenario.from_dict({**base, "orbit": {"circular": {}, "epoch": "2026-12-20T00:00:00Z"}})
     assert [w.field for w in late.warnings()] == ["environment.eop"]
     final = {**base, "environment": {"eop": str(DATA / "finals2000A-2004-04.txt")}}
-    assert Scenario.from_dict({**final, "orbit": {"circular": {}, "epoch": "2004-04-06T00:00:00Z"}}).warnings() == []
+    assert (
+        Scenario.from_dict(
+            {**final, "orbit": {"circular": {}, "epoch": "2004-04-06T00:00:00Z"}}
+        ).warnings()
+        == []
+    )
 
 
 @pytest.mark.parametrize("name", ["finals2000A-2004-04", "finals2000A-2026-12"])

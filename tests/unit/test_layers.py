@@ -11,7 +11,12 @@ ROOT = Path(__file__).parents[2]
 
 def test_import_contracts():
     exe = Path(sys.executable).with_name("lint-imports")
-    out = subprocess.run([str(exe), "--config", str(ROOT / ".importlinter")], cwd=ROOT, capture_output=True, text=True)
+    out = subprocess.run(
+        [str(exe), "--config", str(ROOT / ".importlinter")],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
     assert out.returncode == 0, out.stdout[-3000:]
 
 

@@ -13,7 +13,16 @@ from scipy.spatial import ConvexHull
 from impulso import presets
 from impulso.constants import G0
 from impulso.errors import ScenarioError
-from impulso.layout import AXES, Layout, analyse, analyse_scenario, inscribed_radius, max_along, vertices, volume
+from impulso.layout import (
+    AXES,
+    Layout,
+    analyse,
+    analyse_scenario,
+    inscribed_radius,
+    max_along,
+    vertices,
+    volume,
+)
 
 # Figures are exact geometry or LP vertices on unit-scaled columns (feasibility 1e-10): 1e-9
 # relative leaves a margin of ten over what the solver may leave.
@@ -48,8 +57,14 @@ SIX_AXIS = [
     ((-R, 0, 0), (0, 1, 0)),  # -z
 ]
 # Six thrusters whose lines pass through the centre of mass: they can only push.
-PUSH_ONLY = [((R, 0, 0), (-1, 0, 0)), ((-R, 0, 0), (1, 0, 0)), ((0, R, 0), (0, -1, 0)),
-             ((0, -R, 0), (0, 1, 0)), ((0, 0, R), (0, 0, -1)), ((0, 0, -R), (0, 0, 1))]  # fmt: skip
+PUSH_ONLY = [
+    ((R, 0, 0), (-1, 0, 0)),
+    ((-R, 0, 0), (1, 0, 0)),
+    ((0, R, 0), (0, -1, 0)),
+    ((0, -R, 0), (0, 1, 0)),
+    ((0, 0, R), (0, 0, -1)),
+    ((0, 0, -R), (0, 0, 1)),
+]
 
 
 @pytest.mark.parametrize("size_m", [(0.1, 0.1, 0.1), (0.1, 0.1, 0.34), (0.1, 0.2263, 0.366)])
@@ -59,15 +74,23 @@ def test_cube8_torque_set_by_hand(size_m):
     r = cube8(size_m, F, 60.0)
     # Pairs 1/2, 3/7, 4/8, 5/6 are antiparallel: the set is the sum of four segments [-t, t].
     # Pure +x: only 7 and 8 have positive x torque (bF each), their other parts cancel.
-    assert r.torque.max_along["+x"] == approx(2 * b * F) and r.torque.max_along["-x"] == approx(2 * b * F)
+    assert r.torque.max_along["+x"] == approx(2 * b * F) and r.torque.max_along["-x"] == approx(
+        2 * b * F
+    )
     # Pure y: 2 + 5 give 2cF, 4 + 7 give 2aF, with their x and z parts cancelling.
-    assert r.torque.max_along["+y"] == approx(2 * (a + c) * F) and r.torque.max_along["-y"] == approx(2 * (a + c) * F)
-    assert r.torque.max_along["+z"] == approx(2 * b * F) and r.torque.max_along["-z"] == approx(2 * b * F)
+    assert r.torque.max_along["+y"] == approx(2 * (a + c) * F) and r.torque.max_along[
+        "-y"
+    ] == approx(2 * (a + c) * F)
+    assert r.torque.max_along["+z"] == approx(2 * b * F) and r.torque.max_along["-z"] == approx(
+        2 * b * F
+    )
     # Shephard: 8 (= 2³) times the |det| of the four triples of t1, t5, t3, t4: 2b²c, 2b²c, 2ab², 2ab².
     assert r.torque.volume == approx(32 * F**3 * b**2 * (a + c))
     assert r.torque.rank == 3 and len(r.torque.vertices) == 4 * 3 + 2  # n(n-1) + 2 for 4 generators
     # Facets: normals x and z (support 2bF) and the four (±a, b, ±c) diagonals (2b(a+c)F/|(a,b,c)|).
-    assert r.torque.inscribed_radius == approx(min(2 * b * F, 2 * b * (a + c) * F / math.sqrt(a * a + b * b + c * c)))
+    assert r.torque.inscribed_radius == approx(
+        min(2 * b * F, 2 * b * (a + c) * F / math.sqrt(a * a + b * b + c * c))
+    )
     assert r.controllable and all(r.axes_controllable.values())
 
 
@@ -88,7 +111,14 @@ def test_cube8_pure_couples_and_cost():
         assert r.propellant_per_angular_impulse[ax] == approx(1 / (arm * isp * G0))
     # The forces lie in the xz plane: no y force at all; ±x (1+2, 5+6) and ±z (4+8, 3+7) torque-free.
     assert r.force.rank == 2 and r.force.volume == 0 and r.force.inscribed_radius == 0
-    for ax, want in (("+x", 2 * F), ("-x", 2 * F), ("+y", 0), ("-y", 0), ("+z", 2 * F), ("-z", 2 * F)):
+    for ax, want in (
+        ("+x", 2 * F),
+        ("-x", 2 * F),
+        ("+y", 0),
+        ("-y", 0),
+        ("+z", 2 * F),
+        ("-z", 2 * F),
+    ):
         assert r.force_max_torque_free[ax] == approx(want)
 
 
@@ -114,14 +144,18 @@ def test_cube8_thruster_1_stuck_off_by_hand(size_m):
     # Stuck on, 2 (collinear and opposite in torque) cancels it; 5 + 6 then cancel the force.
     on = r.stuck_on[0]
     assert on.cancellable
-    assert on.residual_torque_b == pytest.approx([0, 0, 0], abs=1e-12) and on.residual_force_b == pytest.approx([0, 0, 0], abs=1e-12)
+    assert on.residual_torque_b == pytest.approx(
+        [0, 0, 0], abs=1e-12
+    ) and on.residual_force_b == pytest.approx([0, 0, 0], abs=1e-12)
 
 
 def test_six_axis_layout_by_hand():
     F = 0.5
     r = analyse(custom(SIX_AXIS, F))
     # The torque set is the box [-RF, RF]³.
-    assert r.torque.volume == approx(8 * (R * F) ** 3) and r.torque.inscribed_radius == approx(R * F)
+    assert r.torque.volume == approx(8 * (R * F) ** 3) and r.torque.inscribed_radius == approx(
+        R * F
+    )
     assert all(r.torque.max_along[ax] == approx(R * F) for ax in AXES)
     assert r.controllable
     # Each pure torque comes from one thruster: F per RF of torque.
@@ -198,10 +232,12 @@ def test_bad_layouts_name_the_field():
     with pytest.raises(ScenarioError, match=r"^thrusters: the layout has no thrusters"):
         Layout.from_thrusters([])
     with pytest.raises(ScenarioError, match=r"thrusters\[2\]\.thrust_N: must be greater than 0"):
-        Layout.from_thrusters([
-            {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 1.0},
-            {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 0.0},
-        ])  # fmt: skip
+        Layout.from_thrusters(
+            [
+                {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 1.0},
+                {"position_b": [0, 0, 1], "direction_b": [1, 0, 0], "thrust": 0.0},
+            ]
+        )
 
 
 def test_cube8_thruster_1_off_makes_turning_about_minus_z_push_the_orbit():
@@ -231,7 +267,9 @@ def test_parallel_generators_turned_add_no_false_vertex(seed):
     assert {tuple(np.round(p, 9)) for p in vertices(g)} == want
 
 
-@pytest.mark.parametrize("rows, rank", [(PUSH_ONLY, 0), (SIX_AXIS[:2], 1), (SIX_AXIS[:3], 2), (SIX_AXIS, 3)])
+@pytest.mark.parametrize(
+    "rows, rank", [(PUSH_ONLY, 0), (SIX_AXIS[:2], 1), (SIX_AXIS[:3], 2), (SIX_AXIS, 3)]
+)
 def test_layout_png_for_every_rank(rows, rank, tmp_path):
     from impulso.layout_plot import render_layout
 

@@ -13,8 +13,16 @@ linprog = pytest.importorskip("scipy.optimize").linprog
 
 
 def _highs(c, a_eq=None, b_eq=None, a_ub=None, b_ub=None, bounds=None):
-    r = linprog(c, A_ub=a_ub, b_ub=b_ub, A_eq=a_eq, b_eq=b_eq, bounds=bounds, method="highs-ds",
-                options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10})  # fmt: skip
+    r = linprog(
+        c,
+        A_ub=a_ub,
+        b_ub=b_ub,
+        A_eq=a_eq,
+        b_eq=b_eq,
+        bounds=bounds,
+        method="highs-ds",
+        options={"primal_feasibility_tolerance": 1e-10, "dual_feasibility_tolerance": 1e-10},
+    )
     return r if r.status == 0 else None
 
 
@@ -24,7 +32,10 @@ def _random_layout(rng, n):
     thrust = rng.uniform(0.001, 1.0, n)
     isp = rng.uniform(30, 300, n)
     return lay.Layout.from_thrusters(
-        [{"position_b": p, "direction_b": d, "thrust": t, "isp": s} for p, d, t, s in zip(position, direction, thrust, isp)]
+        [
+            {"position_b": p, "direction_b": d, "thrust": t, "isp": s}
+            for p, d, t, s in zip(position, direction, thrust, isp)
+        ]
     )
 
 
@@ -38,8 +49,12 @@ def test_every_programme_agrees_with_highs(seed):
         e = lay.AXIS_B[axis]
         # the largest pure torque along the axis
         n = tau.shape[1]
-        ref = _highs(np.r_[np.zeros(n), -1.0], np.hstack([tau / st, -e[:, None]]), np.zeros(3),
-                     bounds=[(0, 1)] * n + [(0, None)])  # fmt: skip
+        ref = _highs(
+            np.r_[np.zeros(n), -1.0],
+            np.hstack([tau / st, -e[:, None]]),
+            np.zeros(3),
+            bounds=[(0, 1)] * n + [(0, None)],
+        )
         got = lay.max_along(tau, e)
         assert got == pytest.approx(0.0 if ref is None else -ref.fun * st, abs=1e-9 * st)
         # the least propellant per unit angular impulse about it
@@ -51,8 +66,12 @@ def test_every_programme_agrees_with_highs(seed):
     # a thruster stuck on: the least residual torque the others leave
     for k in range(layout.n):
         bounds = lay._duty_bounds(layout.n, on=k) + [(0.0, None)] * 6
-        ref = _highs(np.r_[np.zeros(layout.n), np.ones(6)], np.hstack([tau / st, lay._l1_block(tau)]), np.zeros(3),
-                     bounds=bounds)  # fmt: skip
+        ref = _highs(
+            np.r_[np.zeros(layout.n), np.ones(6)],
+            np.hstack([tau / st, lay._l1_block(tau)]),
+            np.zeros(3),
+            bounds=bounds,
+        )
         least, tau_left, _ = lay.cancel_stuck_on(tau, f, k)
         assert least == pytest.approx(ref.fun * st, abs=1e-9 * st)
         assert np.abs(tau_left).sum() == pytest.approx(least, abs=1e-8 * st)

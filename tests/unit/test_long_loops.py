@@ -66,14 +66,18 @@ def propagate(problem: dict):
 
 
 def test_a_fixed_step_run_cancels():
-    p = problem_of(thesis(duration_s=3000.0, output_step_s=10.0, integrator={"method": "rk4", "step_s": 0.001}))
+    p = problem_of(
+        thesis(duration_s=3000.0, output_step_s=10.0, integrator={"method": "rk4", "step_s": 0.001})
+    )
     p["integrator"]["step"] = 1e-5  # 3e8 steps: a minute of work, past the scenario's estimate
     p["integrator"]["max_steps"] = 10**9
     assert cancelled_within(propagate(p)) < BOUND_S
 
 
 def test_an_adaptive_run_cancels():
-    d = thesis(duration_s=600_000.0, output_step_s=100.0, integrator={"method": "dop853", "rtol": 1e-12})
+    d = thesis(
+        duration_s=600_000.0, output_step_s=100.0, integrator={"method": "dop853", "rtol": 1e-12}
+    )
     d["attitude"]["rate_rad_s"] = [0.0, 0.0, 9.0]
     assert cancelled_within(lambda tok: impulso.simulate(d, cancel=tok)) < BOUND_S
 
@@ -86,7 +90,9 @@ def test_a_controlled_run_cancels():
 
 
 def test_the_batch_cancels():
-    d = thesis(duration_s=1900.0, output_step_s=100.0, integrator={"method": "rk4", "step_s": 0.0001})
+    d = thesis(
+        duration_s=1900.0, output_step_s=100.0, integrator={"method": "rk4", "step_s": 0.0001}
+    )
     runs = [copy.deepcopy(d) for _ in range(16)]
     assert cancelled_within(lambda tok: impulso.simulate_many(runs, cancel=tok)) < BOUND_S
 
@@ -98,16 +104,28 @@ def test_a_lifetime_cancels():
     d["orbit"]["circular"]["altitude_km"] = 700.0  # decades: the run is long
     # The compile tabulates the Earth's orientation over the century once (seconds, in Python,
     # before the core is called): done first, so that what is timed is the core's loop.
-    lifetime_problem(impulso.Scenario.from_dict(d), max_years=100.0, stop_altitude_km=100.0, row_step_s=6 * 3600.0)
+    lifetime_problem(
+        impulso.Scenario.from_dict(d),
+        max_years=100.0,
+        stop_altitude_km=100.0,
+        row_step_s=6 * 3600.0,
+    )
     assert cancelled_within(lambda tok: lifetime(d, max_years=100.0, cancel=tok)) < BOUND_S
 
 
 def test_ramping_valves_late_in_a_long_run_cancel():
     # Pairs that push without a torque (1 and 2), ramping, through the run.
-    firings = [{"thruster": k, "start_s": 250.0 * (n + 1), "end_s": 250.0 * (n + 1) + 0.2}
-               for n in range(2000) for k in (1, 2)]  # fmt: skip
-    d = thesis(duration_s=600_000.0, output_step_s=100.0, firings=firings,
-               integrator={"method": "dop853", "rtol": 1e-12})  # fmt: skip
+    firings = [
+        {"thruster": k, "start_s": 250.0 * (n + 1), "end_s": 250.0 * (n + 1) + 0.2}
+        for n in range(2000)
+        for k in (1, 2)
+    ]
+    d = thesis(
+        duration_s=600_000.0,
+        output_step_s=100.0,
+        firings=firings,
+        integrator={"method": "dop853", "rtol": 1e-12},
+    )
     d["thrusters"].update(thrust_N=0.01, ramp_up_s=1e-3, ramp_down_s=2e-3)
     d["attitude"]["rate_rad_s"] = [0.0, 0.0, 9.0]
     assert cancelled_within(lambda tok: impulso.simulate(d, cancel=tok)) < BOUND_S
@@ -153,7 +171,9 @@ def test_a_real_time_run_at_a_low_speed_cancels_in_its_pacing():
 
     port = _port()
     d = _sil(listen=f"tcp://127.0.0.1:{port}", realtime=True, speed=0.001, wait_s=60.0)
-    client = threading.Thread(target=lambda: _quietly(run, f"tcp://127.0.0.1:{port}", lambda s: [0.0] * 8), daemon=True)
+    client = threading.Thread(
+        target=lambda: _quietly(run, f"tcp://127.0.0.1:{port}", lambda s: [0.0] * 8), daemon=True
+    )
     client.start()
     assert cancelled_within(lambda tok: impulso.simulate(d, cancel=tok), after=1.0) < BOUND_S
 
@@ -205,7 +225,9 @@ def test_past_rk4s_limit_the_run_stops_naming_the_time_and_the_rate():
     from impulso.errors import IntegrationError
 
     run, alpha = spin_up(1.0, 100.0)
-    with pytest.raises(IntegrationError, match=r"the body turns at \d+\.\d+ rad/s.*past RK4's limit") as e:
+    with pytest.raises(
+        IntegrationError, match=r"the body turns at \d+\.\d+ rad/s.*past RK4's limit"
+    ) as e:
         run()
     t_stop = 2 * math.sqrt(2) / alpha  # 2√2 rad a step of 1 s: 34.8 s, at the next step's end
     assert t_stop <= e.value.t < t_stop + 1.0 + 1e-9

@@ -12,7 +12,9 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).parents[2]
-tomllib = pytest.importorskip("tomllib") if sys.version_info >= (3, 11) else pytest.importorskip("tomli")
+tomllib = (
+    pytest.importorskip("tomllib") if sys.version_info >= (3, 11) else pytest.importorskip("tomli")
+)
 
 
 def _names(requirements) -> set[str]:
@@ -35,6 +37,9 @@ def test_make_run_installs_what_running_needs_and_make_test_the_rest():
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     extras = project["optional-dependencies"]
     run = _names(project["dependencies"]) | _names(extras["server"]) | _names(extras["campaign"])
-    rest = set().union(*(_names(v) for k, v in extras.items() if k not in ("server", "campaign"))) - run
+    rest = (
+        set().union(*(_names(v) for k, v in extras.items() if k not in ("server", "campaign")))
+        - run
+    )
     assert _make_list("RUN_DEPS") == run | {"maturin"}
     assert _make_list("TEST_DEPS") == rest

@@ -28,7 +28,9 @@ def test_section_8_numbers():
     assert not o.escape and o.kind == "elliptic"
 
 
-@pytest.mark.parametrize("dv, chi_deg", [(0.01, 0), (1.0, 30), (50.0, 120), (200.0, -75), (3.0, 90), (10.0, 180)])
+@pytest.mark.parametrize(
+    "dv, chi_deg", [(0.01, 0), (1.0, 30), (50.0, 120), (200.0, -75), (3.0, 90), (10.0, 180)]
+)
 def test_agrees_with_the_osculating_elements_of_the_kicked_state(dv, chi_deg):
     """The corrected orbit is exact for an impulse on a circular orbit: compare with the core's element conversion."""
     chi = math.radians(chi_deg)

@@ -10,7 +10,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 SOURCES = sorted((ROOT / "python/impulso/scenario").glob("*.py"))
-SOURCES += [ROOT / f"python/impulso/campaign/{name}.py" for name in ("dispersions", "paths", "plan", "runner")]
+SOURCES += [
+    ROOT / f"python/impulso/campaign/{name}.py"
+    for name in ("dispersions", "paths", "plan", "runner")
+]
 SOURCES.append(ROOT / "python/impulso/run_warnings.py")  # the run's own warnings, in summary.json
 # The error types of the campaign's files: (their name, the position of `code` among their arguments)
 CALLS = {"Rule": None, "FieldIssue": 2, "DispersionError": 2, "CampaignDirError": 1}
@@ -47,7 +50,17 @@ def test_every_code_is_worded_in_spanish_by_the_page():
 
     codes = {c for _, n in _calls() if (c := _code(n)) and c != "<expr>"}
     codes |= {code for code, _ in _SIMPLE.values()} | set(_BOUNDS)
-    codes |= {"required", "one_of", "vector3", "too_few_items", "too_many_items", "text_too_long", "invalid"}  # _reason's own
+    codes |= {
+        "required",
+        "one_of",
+        "vector3",
+        "too_few_items",
+        "too_many_items",
+        "text_too_long",
+        "invalid",
+    }  # _reason's own
     ts = "\n".join(p.read_text(encoding="utf-8") for p in MESSAGES)
-    unworded = sorted(c for c in codes if f'case "{c}"' not in ts and not re.search(rf"\b{c}: \(", ts))
+    unworded = sorted(
+        c for c in codes if f'case "{c}"' not in ts and not re.search(rf"\b{c}: \(", ts)
+    )
     assert not unworded, f"codes the page does not word: {unworded}"

@@ -45,7 +45,9 @@ def _peak_deg_s(s: impulso.Scenario) -> tuple[float, dict]:
 
 
 def test_the_limit_reaches_the_core_in_radians_and_is_absent_by_default():
-    assert _step({"max_rate_deg_s": 1.0}).compile()["control"]["law"]["mpc"]["max_rate"] == pytest.approx(math.radians(1.0))
+    assert _step({"max_rate_deg_s": 1.0}).compile()["control"]["law"]["mpc"][
+        "max_rate"
+    ] == pytest.approx(math.radians(1.0))
     assert "max_rate" not in _step({}).compile()["control"]["law"]["mpc"]
 
 

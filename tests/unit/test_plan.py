@@ -21,8 +21,19 @@ BASE = {
     "attitude": {"rate_rad_s": [0.0, -0.0011, 0.0]},
     "environment": {"gravity_gradient": False},
 }
-ELLIPTIC = {**BASE, "orbit": {"keplerian": {"a_km": 6978.0, "e": 0.01, "i_deg": 30.0, "raan_deg": 10.0,
-                                             "argp_deg": 40.0, "nu_deg": 100.0}}}  # fmt: skip
+ELLIPTIC = {
+    **BASE,
+    "orbit": {
+        "keplerian": {
+            "a_km": 6978.0,
+            "e": 0.01,
+            "i_deg": 30.0,
+            "raan_deg": 10.0,
+            "argp_deg": 40.0,
+            "nu_deg": 100.0,
+        }
+    },
+}
 
 
 def _fly(base, text, at_s=None):
@@ -31,8 +42,13 @@ def _fly(base, text, at_s=None):
 
 @pytest.mark.parametrize(
     "base, target",
-    [(BASE, "delta_a_m=100"), (BASE, "delta_a_m=-40"), (BASE, "apogee_km=505"), (ELLIPTIC, "perigee_km=520"),
-     (BASE, "delta_i_deg=0.004")],  # fmt: skip
+    [
+        (BASE, "delta_a_m=100"),
+        (BASE, "delta_a_m=-40"),
+        (BASE, "apogee_km=505"),
+        (ELLIPTIC, "perigee_km=520"),
+        (BASE, "delta_i_deg=0.004"),
+    ],
 )
 def test_a_planned_burn_reaches_its_target_within_one_percent(base, target):
     p, result, figures = _fly(base, target)
@@ -89,10 +105,25 @@ def test_bad_targets_are_refused_by_name(text, at_s, field):
 
 
 def test_a_layout_that_cannot_push_without_turning_cannot_plan():
-    d = {**BASE, "thrusters": {"custom": [
-        {"id": 1, "position_m": [0.0, 0.05, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 0.01},
-        {"id": 2, "position_m": [0.0, -0.05, 0.0], "direction": [-1.0, 0.0, 0.0], "thrust_N": 0.01},
-    ]}}  # fmt: skip
+    d = {
+        **BASE,
+        "thrusters": {
+            "custom": [
+                {
+                    "id": 1,
+                    "position_m": [0.0, 0.05, 0.0],
+                    "direction": [1.0, 0.0, 0.0],
+                    "thrust_N": 0.01,
+                },
+                {
+                    "id": 2,
+                    "position_m": [0.0, -0.05, 0.0],
+                    "direction": [-1.0, 0.0, 0.0],
+                    "thrust_N": 0.01,
+                },
+            ]
+        },
+    }
     with pytest.raises(ScenarioError) as info:
         _fly(d, "delta_a_m=10")
     assert info.value.issues[0].field == "thrusters"
@@ -111,7 +142,9 @@ def test_the_cli_writes_the_plan_and_its_run(tmp_path):
         main(["plan", str(src), "--target", "delta_a_m=30", "--out", str(tmp_path / "out")])
     assert exit_info.value.code in (0, None)
     summary = json.loads((tmp_path / "out" / "summary.json").read_text())
-    assert summary["plan"]["relative_error"] < 0.01 and summary["plan"]["target"] == {"delta_a_m": 30.0}
+    assert summary["plan"]["relative_error"] < 0.01 and summary["plan"]["target"] == {
+        "delta_a_m": 30.0
+    }
     planned = impulso.Scenario.from_file(tmp_path / "out" / "plan.yaml")
     assert [m.mode for m in planned.control.modes] == ["point", "burn"]
     with pytest.raises(SystemExit) as exit_info:

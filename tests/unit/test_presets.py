@@ -9,7 +9,16 @@ import pytest
 from impulso import _core, presets
 from impulso.errors import ScenarioError
 
-EXPECTED = ["thesis", "thesis-single", "thesis-opposite", "thesis-collinear", "cubesat-1u", "cubesat-3u", "cubesat-6u", "cubesat-3u-control"]
+EXPECTED = [
+    "thesis",
+    "thesis-single",
+    "thesis-opposite",
+    "thesis-collinear",
+    "cubesat-1u",
+    "cubesat-3u",
+    "cubesat-6u",
+    "cubesat-3u-control",
+]
 
 
 def test_names_in_order():
@@ -33,11 +42,17 @@ def test_thesis_preset_is_the_app_example():
 @pytest.mark.parametrize("name", ["cubesat-1u", "cubesat-3u", "cubesat-6u", "cubesat-3u-control"])
 def test_cubesats_use_propellant_and_j2(name, preset_result):
     s = presets.get(name)
-    assert s.thrusters.isp_s and s.environment.zonal_degree() == 2 and s.environment.gravity_gradient
-    assert s.orbit.circular.altitude_km == 500 and s.spacecraft.size_m[2] == max(s.spacecraft.size_m)
+    assert (
+        s.thrusters.isp_s and s.environment.zonal_degree() == 2 and s.environment.gravity_gradient
+    )
+    assert s.orbit.circular.altitude_km == 500 and s.spacecraft.size_m[2] == max(
+        s.spacecraft.size_m
+    )
     r = preset_result(name)
     assert 0 < r.stats["propellant_kg"] < 0.01 * s.spacecraft.mass_kg
-    assert r.columns["mass_kg"][-1] == pytest.approx(s.spacecraft.mass_kg - r.stats["propellant_kg"], rel=1e-9)
+    assert r.columns["mass_kg"][-1] == pytest.approx(
+        s.spacecraft.mass_kg - r.stats["propellant_kg"], rel=1e-9
+    )
 
 
 def test_unknown_preset_names_the_choices():
@@ -48,7 +63,9 @@ def test_unknown_preset_names_the_choices():
 def test_core_accepts_every_compiled_preset():
     """The core's own checks (spec.rs `validate`) agree with the scenario's."""
     for name in EXPECTED:
-        _core.propagate(json.dumps({**presets.get(name).compile(), "duration": 0.01, "output_step": 0.01}))
+        _core.propagate(
+            json.dumps({**presets.get(name).compile(), "duration": 0.01, "output_step": 0.01})
+        )
 
 
 @pytest.mark.parametrize("name", EXPECTED)

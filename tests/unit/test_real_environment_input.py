@@ -15,8 +15,13 @@ EXCERPT = Path(__file__).parents[1] / "data" / "reference" / "SpaceWeather-excer
 
 
 def scenario(environment=None, **extra) -> Scenario:
-    return Scenario.from_dict({"orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0}},
-                               "environment": environment or {}, **extra})  # fmt: skip
+    return Scenario.from_dict(
+        {
+            "orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0}},
+            "environment": environment or {},
+            **extra,
+        }
+    )
 
 
 def fields_of(e: ScenarioError) -> set[str]:
@@ -27,24 +32,75 @@ def fields_of(e: ScenarioError) -> set[str]:
     "environment, extra, field, words",
     [
         ({"gravity": {"field": "egm2008", "degree": 121}}, {}, "environment.gravity.degree", "120"),
-        ({"gravity": {"field": "egm2008", "degree": 20, "order": 21}}, {}, "environment.gravity.order", "at most the degree"),
+        (
+            {"gravity": {"field": "egm2008", "degree": 20, "order": 21}},
+            {},
+            "environment.gravity.order",
+            "at most the degree",
+        ),
         ({"gravity": {"field": "egm96", "degree": 20}}, {}, "environment.gravity.field", "egm2008"),
         ({"third_bodies": ["sun", "sun"]}, {}, "environment.third_bodies", "twice"),
         ({"third_bodies": ["jupiter"]}, {}, "environment.third_bodies[0]", "sun"),
         ({"drag": {"atmosphere": "jacchia"}}, {}, "environment.drag.atmosphere", "nrlmsise00"),
-        ({"drag": {"shape": {"cannonball": {"area_m2": 0.0}}}}, {}, "environment.drag.shape.cannonball.area_m2", "greater than 0"),
-        ({"drag": {"space_weather": {"f107": 1000}}}, {}, "environment.drag.space_weather.f107", "400"),
-        ({"srp": {"shape": {"cannonball": {"area_m2": 0.1, "cr": 2.5}}}}, {}, "environment.srp.shape.cannonball.cr", "2"),
+        (
+            {"drag": {"shape": {"cannonball": {"area_m2": 0.0}}}},
+            {},
+            "environment.drag.shape.cannonball.area_m2",
+            "greater than 0",
+        ),
+        (
+            {"drag": {"space_weather": {"f107": 1000}}},
+            {},
+            "environment.drag.space_weather.f107",
+            "400",
+        ),
+        (
+            {"srp": {"shape": {"cannonball": {"area_m2": 0.1, "cr": 2.5}}}},
+            {},
+            "environment.srp.shape.cannonball.cr",
+            "2",
+        ),
         ({"srp": {"shadow": "penumbral"}}, {}, "environment.srp.shadow", "conical"),
-        ({"magnetic": {"residual_dipole_A_m2": [0, 0, 500]}}, {}, "environment.magnetic.residual_dipole_A_m2", "100"),
+        (
+            {"magnetic": {"residual_dipole_A_m2": [0, 0, 500]}},
+            {},
+            "environment.magnetic.residual_dipole_A_m2",
+            "100",
+        ),
         ({"update_s": 120}, {}, "environment.update_s", "60"),
-        ({"drag": {"shape": "facets"}}, {"model": {"attitude": "none"}}, "environment.drag.shape", "cannonball"),
+        (
+            {"drag": {"shape": "facets"}},
+            {"model": {"attitude": "none"}},
+            "environment.drag.shape",
+            "cannonball",
+        ),
         ({"srp": {}}, {"model": {"attitude": "thesis_linear"}}, "model.attitude", "nonlinear"),
-        ({}, {"spacecraft": {"facets": [{"area_m2": 0.1, "normal_b": [0, 1, 0], "centre_m": [0, 0.2, 0]}]}},
-         "spacecraft.facets", "drag or SRP"),
-        ({"srp": {}}, {"spacecraft": {"facets": [{"area_m2": 0.1, "normal_b": [0, 0, 0], "centre_m": [0, 0.2, 0]}]}},
-         "spacecraft.facets[0].normal_b", "zero"),
-        ({"srp": {}}, {"spacecraft": {"surface": {"specular": 0.7, "diffuse": 0.5}}}, "spacecraft.surface.diffuse", "at most 1"),
+        (
+            {},
+            {
+                "spacecraft": {
+                    "facets": [{"area_m2": 0.1, "normal_b": [0, 1, 0], "centre_m": [0, 0.2, 0]}]
+                }
+            },
+            "spacecraft.facets",
+            "drag or SRP",
+        ),
+        (
+            {"srp": {}},
+            {
+                "spacecraft": {
+                    "facets": [{"area_m2": 0.1, "normal_b": [0, 0, 0], "centre_m": [0, 0.2, 0]}]
+                }
+            },
+            "spacecraft.facets[0].normal_b",
+            "zero",
+        ),
+        (
+            {"srp": {}},
+            {"spacecraft": {"surface": {"specular": 0.7, "diffuse": 0.5}}},
+            "spacecraft.surface.diffuse",
+            "at most 1",
+        ),
     ],
 )
 def test_a_wrong_value_names_its_field_and_rule(environment, extra, field, words):
@@ -65,21 +121,46 @@ def test_a_space_weather_file_is_checked_and_must_cover_the_run(tmp_path):
     assert "environment.drag.space_weather.file" in fields_of(e.value)
     # The excerpt holds 2026-01-15 to 2026-04-29: a run on 20 March reads its days (from 3
     # before, for the Ap history); one in June is outside it.
-    weather = scenario({"drag": {"space_weather": {"file": str(EXCERPT)}}}).compile()["environment"]["drag"]["space_weather"]
+    weather = scenario({"drag": {"space_weather": {"file": str(EXCERPT)}}}).compile()[
+        "environment"
+    ]["drag"]["space_weather"]
     assert weather["table"]["first_mjd"] == 61119 - 3 and len(weather["table"]["ap_3h"]) == 4
     with pytest.raises(ScenarioError) as e:
-        Scenario.from_dict({"orbit": {"epoch": "2026-06-01T00:00:00Z", "circular": {"altitude_km": 500.0}},
-                            "environment": {"drag": {"space_weather": {"file": str(EXCERPT)}}}})  # fmt: skip
-    assert "environment.drag.space_weather.file" in fields_of(e.value) and "the run needs" in str(e.value)
+        Scenario.from_dict(
+            {
+                "orbit": {"epoch": "2026-06-01T00:00:00Z", "circular": {"altitude_km": 500.0}},
+                "environment": {"drag": {"space_weather": {"file": str(EXCERPT)}}},
+            }
+        )
+    assert "environment.drag.space_weather.file" in fields_of(e.value) and "the run needs" in str(
+        e.value
+    )
 
 
 def test_what_is_right_reaches_the_problem():
-    s = Scenario.from_dict({"orbit": {"epoch": "2026-03-20T00:00:00Z", "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
-                            "environment": {"gravity": {"field": "egm2008", "degree": 30}, "third_bodies": ["moon"],
-                  "drag": {"atmosphere": "harris_priester", "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.1}}},
-                  "srp": {"shadow": "cylindrical"}, "magnetic": {"residual_dipole_A_m2": [0, 0, 0.02]}, "update_s": 2.0},
-                            "spacecraft": {"facets": [{"area_m2": 0.06, "normal_b": [0, 2, 0], "centre_m": [0, 0.2, 0]}]},
-                            "output": {"forces": True}})  # fmt: skip
+    s = Scenario.from_dict(
+        {
+            "orbit": {
+                "epoch": "2026-03-20T00:00:00Z",
+                "circular": {"altitude_km": 500.0, "inclination_deg": 51.6},
+            },
+            "environment": {
+                "gravity": {"field": "egm2008", "degree": 30},
+                "third_bodies": ["moon"],
+                "drag": {
+                    "atmosphere": "harris_priester",
+                    "shape": {"cannonball": {"area_m2": 0.03, "cd": 2.1}},
+                },
+                "srp": {"shadow": "cylindrical"},
+                "magnetic": {"residual_dipole_A_m2": [0, 0, 0.02]},
+                "update_s": 2.0,
+            },
+            "spacecraft": {
+                "facets": [{"area_m2": 0.06, "normal_b": [0, 2, 0], "centre_m": [0, 0.2, 0]}]
+            },
+            "output": {"forces": True},
+        }
+    )
     env = s.compile()["environment"]
     assert env["gravity_field"] == {"name": "egm2008", "degree": 30, "order": 30}
     assert (env["sun"], env["moon"]) == (False, True)

@@ -24,14 +24,18 @@ def test_a_name_with_mathtext_is_drawn_as_plain_text(result, tmp_path, monkeypat
 
     titles = []
     original = Figure.suptitle
-    monkeypatch.setattr(Figure, "suptitle", lambda self, t, **kw: titles.append(t) or original(self, t, **kw))
+    monkeypatch.setattr(
+        Figure, "suptitle", lambda self, t, **kw: titles.append(t) or original(self, t, **kw)
+    )
     out = render_report(result, tmp_path / "report.png")
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert titles and titles[0].startswith(MATHTEXT)
 
 
 def test_comparison_with_mathtext_name(tmp_path):
-    c = impulso.compare(presets.get("thesis-single").model_copy(update={"name": MATHTEXT}), "thesis_linear")
+    c = impulso.compare(
+        presets.get("thesis-single").model_copy(update={"name": MATHTEXT}), "thesis_linear"
+    )
     assert render_comparison(c, tmp_path / "compare.png").read_bytes()[:4] == b"\x89PNG"
 
 
@@ -41,7 +45,11 @@ def test_cli_writes_every_file_for_a_mathtext_name(cli, tmp_path):
     p.write_text(yaml.safe_dump(data))
     r = cli("run", p, "--out", tmp_path / "out")
     assert r.exit_code == 0, r.output
-    assert {f.name for f in (tmp_path / "out").iterdir()} == {"timeseries.parquet", "summary.json", "report.png"}
+    assert {f.name for f in (tmp_path / "out").iterdir()} == {
+        "timeseries.parquet",
+        "summary.json",
+        "report.png",
+    }
 
 
 def test_a_failed_render_leaves_no_file(result, tmp_path, monkeypatch):
@@ -51,7 +59,8 @@ def test_a_failed_render_leaves_no_file(result, tmp_path, monkeypatch):
         if hasattr(fname, "write"):
             fname.write(b"\x89PNG half")
         else:
-            open(fname, "wb").write(b"\x89PNG half")
+            with open(fname, "wb") as f:
+                f.write(b"\x89PNG half")
         raise OSError("disk full")
 
     target = tmp_path / "report.png"
@@ -67,7 +76,9 @@ CONTROL_PANELS = {"commanded torque\n(mN·m)", "attitude error\n(deg, log)", "va
 
 
 @pytest.mark.parametrize("preset, controlled", [("cubesat-3u-control", True), ("thesis", False)])
-def test_control_panels_appear_exactly_when_the_run_is_controlled(cli, tmp_path, monkeypatch, preset, controlled):
+def test_control_panels_appear_exactly_when_the_run_is_controlled(
+    cli, tmp_path, monkeypatch, preset, controlled
+):
     import impulso.report as report
 
     drawn = []
@@ -80,17 +91,25 @@ def test_control_panels_appear_exactly_when_the_run_is_controlled(cli, tmp_path,
     if not controlled:
         assert not CONTROL_PANELS & set(axes) and len(fig.axes) == 4
         return
-    assert CONTROL_PANELS <= set(axes) and len(fig.axes) == 7
+    assert set(axes) >= CONTROL_PANELS and len(fig.axes) == 7
     assert axes["attitude error\n(deg, log)"].get_yscale() == "log"
     # Each mode's start is marked and named: detumble, hold, slew.
     torque = axes["commanded torque\n(mN·m)"]
     assert [t.get_text() for t in torque.texts] == ["detumble", "hold", "slew"]
-    assert sorted(line.get_xdata()[0] for line in torque.lines if line.get_linestyle() == "-.") == [0.0, 60.0, 150.0]
+    assert sorted(line.get_xdata()[0] for line in torque.lines if line.get_linestyle() == "-.") == [
+        0.0,
+        60.0,
+        150.0,
+    ]
     # The bars are summary.json's on-times, labelled with its pulse counts.
     summary = json.loads((tmp_path / "summary.json").read_text())["control"]
     valves = axes["valve on-time (s)"]
-    assert [b.get_height() for b in valves.patches] == pytest.approx(list(summary["on_time_s"].values()))
-    assert [t.get_text() for t in valves.texts] == [f"{n} pulses" for n in summary["pulses"].values()]
+    assert [b.get_height() for b in valves.patches] == pytest.approx(
+        list(summary["on_time_s"].values())
+    )
+    assert [t.get_text() for t in valves.texts] == [
+        f"{n} pulses" for n in summary["pulses"].values()
+    ]
 
 
 def test_spans_merge_into_what_the_page_shows():
@@ -110,8 +129,14 @@ def test_ten_thousand_firings_shade_each_panel_with_one_artist(monkeypatch, tmp_
     import impulso.report as report
 
     d = presets.get("thesis").to_dict()
-    d.update(duration_s=2000.0, output_step_s=1.0,
-             firings=[{"thruster": 1 + k % 8, "start_s": 0.1 + 0.2 * k, "end_s": 0.15 + 0.2 * k} for k in range(10000)])  # fmt: skip
+    d.update(
+        duration_s=2000.0,
+        output_step_s=1.0,
+        firings=[
+            {"thruster": 1 + k % 8, "start_s": 0.1 + 0.2 * k, "end_s": 0.15 + 0.2 * k}
+            for k in range(10000)
+        ],
+    )
     r = impulso.simulate(impulso.Scenario.from_dict(d))
     axes = []
     monkeypatch.setattr(report, "_save", lambda fig, path: axes.extend(fig.axes) or path)

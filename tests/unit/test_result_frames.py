@@ -37,15 +37,31 @@ def test_pandas_polars_and_xarray_hold_the_same_values(preset_result):
 
 def test_xarray_units_come_from_the_column_names(preset_result):
     ds = preset_result("thesis").to_xarray()
-    expected = {"t_s": "s", "x_m": "m", "vx_m_s": "m/s", "wx_rad_s": "rad/s", "roll_deg": "deg", "mass_kg": "kg",
-                "e": "1", "qw": "1", "a_m": "m", "speed_m_s": "m/s"}  # fmt: skip
+    expected = {
+        "t_s": "s",
+        "x_m": "m",
+        "vx_m_s": "m/s",
+        "wx_rad_s": "rad/s",
+        "roll_deg": "deg",
+        "mass_kg": "kg",
+        "e": "1",
+        "qw": "1",
+        "a_m": "m",
+        "speed_m_s": "m/s",
+    }
     for name, unit in expected.items():
         assert (ds[name].attrs if name != "t_s" else ds.t_s.attrs)["units"] == unit, name
-    assert "units" not in ds["thrusters_on"].attrs and "thruster k" in ds["thrusters_on"].attrs["description"]
+    assert (
+        "units" not in ds["thrusters_on"].attrs
+        and "thruster k" in ds["thrusters_on"].attrs["description"]
+    )
 
 
 def test_every_column_but_the_coded_ones_has_a_unit():
-    assert [c for c in (*COLUMNS, *CONTROL_COLUMNS) if unit_of(c) is None] == ["thrusters_on", "mode"]
+    assert [c for c in (*COLUMNS, *CONTROL_COLUMNS) if unit_of(c) is None] == [
+        "thrusters_on",
+        "mode",
+    ]
     assert unit_of("torque_cmd_x_N_m") == "N m" and unit_of("force_given_x_N") == "N"
     assert unit_of("rate_error_deg_s") == "deg/s" and unit_of("energy_J_kg") == "J/kg"
 
@@ -65,7 +81,11 @@ def test_plot_draws_the_columns_of_its_panel(preset_result, kind, panels):
     axes = [a for a in fig.axes if a.lines]
     assert len(axes) == panels
     y = axes[0].lines[0].get_ydata()
-    first = {"rates": np.degrees(res["wx_rad_s"]), "angles": res["roll_deg"], "orbit": res["radius_m"] - res["radius_m"][0]}[kind]
+    first = {
+        "rates": np.degrees(res["wx_rad_s"]),
+        "angles": res["roll_deg"],
+        "orbit": res["radius_m"] - res["radius_m"][0],
+    }[kind]
     np.testing.assert_array_equal(y, first)
     assert any(c.get_label() == "firing" for c in axes[0].collections)  # the pulse shaded
 
@@ -78,7 +98,10 @@ def test_plot_control_needs_a_controlled_run(preset_result):
     fig = preset_result("cubesat-3u-control").plot("control")
     torque_ax, error_ax = fig.axes[:2]
     res = preset_result("cubesat-3u-control")
-    np.testing.assert_allclose(torque_ax.lines[0].get_ydata() * 1e-3, res["torque_cmd_x_N_m"][: len(torque_ax.lines[0].get_ydata())])
+    np.testing.assert_allclose(
+        torque_ax.lines[0].get_ydata() * 1e-3,
+        res["torque_cmd_x_N_m"][: len(torque_ax.lines[0].get_ydata())],
+    )
     assert error_ax.get_yscale() == "log"
 
 
@@ -88,4 +111,8 @@ def test_a_comparison_displays_its_largest_differences(preset_result):
     cmp = impulso.compare(impulso.presets.get("thesis-single"), "thesis_linear")
     html = cmp._repr_html_()
     m = cmp.max_abs()
-    assert html.startswith("<table>") and f"{m['roll_deg']:.4g} deg" in html and "thesis_linear − nonlinear" in html
+    assert (
+        html.startswith("<table>")
+        and f"{m['roll_deg']:.4g} deg" in html
+        and "thesis_linear − nonlinear" in html
+    )

@@ -33,8 +33,21 @@ def test_summary_content(preset_result):
     r = preset_result("thesis")
     s = r.summary
     f = s["final"]
-    for key in ("a_m", "e", "i_deg", "roll_deg", "pitch_deg", "yaw_deg", "raan_deg", "argp_deg", "nu_deg",
-                "apogee_altitude_m", "perigee_altitude_m", "period_s", "speed_m_s"):  # fmt: skip
+    for key in (
+        "a_m",
+        "e",
+        "i_deg",
+        "roll_deg",
+        "pitch_deg",
+        "yaw_deg",
+        "raan_deg",
+        "argp_deg",
+        "nu_deg",
+        "apogee_altitude_m",
+        "perigee_altitude_m",
+        "period_s",
+        "speed_m_s",
+    ):
         assert isinstance(f[key], float), key
     assert f["t_s"] == 10.0 and f["a_m"] == r.columns["a_m"][-1]
     # Gross: 1 N on 5 kg for 0.05 s. Net: the force turns with the cube, whose angle grows as
@@ -60,12 +73,22 @@ def test_summary_of_an_escape_has_no_nan(tmp_path):
     s = impulso.Scenario.from_dict(
         # 1+2 push along +x without torque at 100 m/s² (the bound) for 40 s: Δv 4 km/s, beyond
         # the 3.05 km/s escape needs at 1000 km.
-        {**s.to_dict(), "duration_s": 60.0, "output_step_s": 0.1, "thrusters": {"layout": "cube8", "thrust_N": 250.0},
-         "firings": [{"thruster": 1, "start_s": 0.0, "end_s": 40.0}, {"thruster": 2, "start_s": 0.0, "end_s": 40.0}]}
-    )  # fmt: skip
+        {
+            **s.to_dict(),
+            "duration_s": 60.0,
+            "output_step_s": 0.1,
+            "thrusters": {"layout": "cube8", "thrust_N": 250.0},
+            "firings": [
+                {"thruster": 1, "start_s": 0.0, "end_s": 40.0},
+                {"thruster": 2, "start_s": 0.0, "end_s": 40.0},
+            ],
+        }
+    )
     r = impulso.simulate(s)
     f = r.summary["final"]
-    assert f["orbit_kind"] == "hyperbolic" and f["period_s"] is None and f["apogee_altitude_m"] is None
+    assert (
+        f["orbit_kind"] == "hyperbolic" and f["period_s"] is None and f["apogee_altitude_m"] is None
+    )
     assert r.summary["analytic"]["escape"] is True
     r.save(tmp_path, report=False)
     json.loads((tmp_path / "summary.json").read_text())
@@ -74,7 +97,12 @@ def test_summary_of_an_escape_has_no_nan(tmp_path):
 def test_save_writes_every_file(tmp_path, preset_result):
     r = preset_result("thesis-single")
     paths = r.save(tmp_path / "out", csv=True)
-    assert {p.name for p in paths.values()} == {"timeseries.parquet", "timeseries.csv", "summary.json", "report.png"}
+    assert {p.name for p in paths.values()} == {
+        "timeseries.parquet",
+        "timeseries.csv",
+        "summary.json",
+        "report.png",
+    }
     table = pq.read_table(paths["timeseries"])
     assert table.column_names == list(COLUMNS) and table.num_rows == len(r)
     header = paths["csv"].read_text().splitlines()[0]
@@ -113,7 +141,7 @@ def test_simulate_from_threads_is_safe_and_deterministic():
 def test_progress_and_cancel():
     seen: list[float] = []
     impulso.simulate(presets.get("cubesat-3u"), progress=seen.append)
-    assert seen and 0 <= min(seen) and max(seen) <= 1 and seen == sorted(seen)
+    assert seen and min(seen) >= 0 and max(seen) <= 1 and seen == sorted(seen)
     token = impulso.CancelToken()
     token.cancel()
     with pytest.raises(impulso.CancelledError):
@@ -134,8 +162,14 @@ def test_simulate_many_keeps_order_and_reports_failures():
     down = ok.to_dict() | {
         "duration_s": 4000.0,
         "output_step_s": 10.0,
-        "thrusters": {"layout": "cube8", "thrust_N": 250.0},  # 5 + 6 at 100 m/s² for 4 s: 400 m/s retrograde
-        "firings": [{"thruster": 5, "start_s": 0.0, "end_s": 4.0}, {"thruster": 6, "start_s": 0.0, "end_s": 4.0}],
+        "thrusters": {
+            "layout": "cube8",
+            "thrust_N": 250.0,
+        },  # 5 + 6 at 100 m/s² for 4 s: 400 m/s retrograde
+        "firings": [
+            {"thruster": 5, "start_s": 0.0, "end_s": 4.0},
+            {"thruster": 6, "start_s": 0.0, "end_s": 4.0},
+        ],
     }
     out = impulso.simulate_many([ok, down, presets.get("thesis")], return_exceptions=True)
     assert out[0].scenario.name == "thesis-collinear" and out[2].scenario.name == "thesis"
@@ -159,7 +193,11 @@ def test_save_is_all_or_nothing(tmp_path, monkeypatch):
         res.save(tmp_path, csv=True)
     assert list(tmp_path.iterdir()) == []
     paths = res.save(tmp_path / "ok", csv=True, report=False)
-    assert sorted(p.name for p in (tmp_path / "ok").iterdir()) == ["summary.json", "timeseries.csv", "timeseries.parquet"]
+    assert sorted(p.name for p in (tmp_path / "ok").iterdir()) == [
+        "summary.json",
+        "timeseries.csv",
+        "timeseries.parquet",
+    ]
     assert set(paths) == {"timeseries", "summary", "csv"}
 
 

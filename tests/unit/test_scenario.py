@@ -21,9 +21,15 @@ def test_defaults_are_the_thesis_app():
     s = Scenario()
     assert (s.duration_s, s.output_step_s) == (10.0, 0.01)
     assert s.spacecraft.mass_kg == 5.0 and s.spacecraft.size_m == [0.1, 0.1, 0.1]
-    assert s.thrusters.layout == "cube8" and s.thrusters.thrust_N == 1.0 and s.thrusters.isp_s is None
+    assert (
+        s.thrusters.layout == "cube8" and s.thrusters.thrust_N == 1.0 and s.thrusters.isp_s is None
+    )
     assert s.orbit.circular.altitude_km == 1000.0 and s.orbit.circular.inclination_deg == 0.0
-    assert s.attitude.reference == "lvlh" and [s.attitude.yaw_deg, s.attitude.pitch_deg, s.attitude.roll_deg] == [0, 0, 0]
+    assert s.attitude.reference == "lvlh" and [
+        s.attitude.yaw_deg,
+        s.attitude.pitch_deg,
+        s.attitude.roll_deg,
+    ] == [0, 0, 0]
     assert s.environment.gravity == "point_mass" and s.environment.gravity_gradient is True
     assert s.model.attitude == "nonlinear"
     assert (s.integrator.method, s.integrator.rtol) == ("dop853", 1e-10)
@@ -50,7 +56,9 @@ def test_hash_is_stable_and_sensitive():
 
 def test_all_issues_are_reported():
     with pytest.raises(ScenarioError) as e:
-        Scenario.from_dict({"spacecraft": {"mass_kg": -1, "size_m": [0.1, 0, 0.1]}, "duration_s": -5})
+        Scenario.from_dict(
+            {"spacecraft": {"mass_kg": -1, "size_m": [0.1, 0, 0.1]}, "duration_s": -5}
+        )
     fields = {i.field for i in e.value.issues}
     assert {"spacecraft.mass_kg", "spacecraft.size_m[1]", "duration_s"} <= fields
 
@@ -58,7 +66,11 @@ def test_all_issues_are_reported():
 def _spec_fields(struct: str) -> set[str]:
     text = SPEC_RS.read_text()
     body = text.split(f"pub struct {struct} {{", 1)[1].split("\n}", 1)[0]
-    return {line.split(":")[0].split()[-1] for line in body.splitlines() if line.strip().startswith("pub ")}
+    return {
+        line.split(":")[0].split()[-1]
+        for line in body.splitlines()
+        if line.strip().startswith("pub ")
+    }
 
 
 def test_compiled_keys_are_the_cores_problem():
@@ -76,9 +88,15 @@ def test_cube8_matches_physics_table():
     s = Scenario.from_dict({"spacecraft": {"size_m": [x, y, z]}, "thrusters": {"thrust_N": 2.0}})
     a, b, c, F = x / 2, y / 2, z / 2, 2.0
     torques = [
-        (0, -c * F, -b * F), (0, c * F, b * F), (-b * F, -a * F, 0), (-b * F, a * F, 0),
-        (0, c * F, -b * F), (0, -c * F, b * F), (b * F, a * F, 0), (b * F, -a * F, 0),
-    ]  # fmt: skip
+        (0, -c * F, -b * F),
+        (0, c * F, b * F),
+        (-b * F, -a * F, 0),
+        (-b * F, a * F, 0),
+        (0, c * F, -b * F),
+        (0, -c * F, b * F),
+        (b * F, a * F, 0),
+        (b * F, -a * F, 0),
+    ]
     th = s.compile()["thrusters"]
     assert len(th) == 8
     for k, t in enumerate(th):
@@ -89,7 +107,9 @@ def test_cube8_matches_physics_table():
 
 def test_box_inertia_and_override():
     p = presets.get("thesis").compile()
-    np.testing.assert_allclose(np.diag(p["inertia_b"]), [5 / 12 * 0.02] * 3)  # 8.3333e-3 (docs/validation.md)
+    np.testing.assert_allclose(
+        np.diag(p["inertia_b"]), [5 / 12 * 0.02] * 3
+    )  # 8.3333e-3 (docs/validation.md)
     s = Scenario.from_dict({"spacecraft": {"inertia_kgm2": [0.1, 0.2, 0.25]}})
     np.testing.assert_allclose(s.compile()["inertia_b"], np.diag([0.1, 0.2, 0.25]))
 
@@ -99,7 +119,11 @@ def test_box_inertia_and_override():
     [
         ({"altitude_km": 1000}, [1, 0, 0], [0, 1, 0]),
         ({"altitude_km": 1000, "arg_latitude_deg": 90}, [0, 1, 0], [-1, 0, 0]),
-        ({"altitude_km": 500, "inclination_deg": 90, "arg_latitude_deg": 90}, [0, 0, 1], [-1, 0, 0]),
+        (
+            {"altitude_km": 500, "inclination_deg": 90, "arg_latitude_deg": 90},
+            [0, 0, 1],
+            [-1, 0, 0],
+        ),
         ({"altitude_km": 500, "inclination_deg": 90, "raan_deg": 90}, [0, 1, 0], [0, 0, 1]),
     ],
 )
@@ -142,7 +166,13 @@ def test_custom_thrusters_keep_their_ids_as_bits():
         {
             "thrusters": {
                 "custom": [
-                    {"id": 1, "position_m": [0, 0, -0.1], "direction": [0, 0, 2], "thrust_N": 0.01, "isp_s": 50},
+                    {
+                        "id": 1,
+                        "position_m": [0, 0, -0.1],
+                        "direction": [0, 0, 2],
+                        "thrust_N": 0.01,
+                        "isp_s": 50,
+                    },
                     {"id": 3, "position_m": [0, 0.1, 0], "direction": [1, 1, 0], "thrust_N": 0.02},
                 ]
             },
@@ -162,12 +192,19 @@ def test_gravity_and_integrator_translation():
         {"environment": {"gravity": {"zonal": 4}}, "integrator": {"method": "rk4", "step_s": 0.01}}
     )
     p = s.compile()
-    assert p["zonal_degree"] == 4 and p["integrator"]["method"] == "rk4" and p["integrator"]["step"] == 0.01
+    assert (
+        p["zonal_degree"] == 4
+        and p["integrator"]["method"] == "rk4"
+        and p["integrator"]["step"] == 0.01
+    )
     assert Scenario().compile()["zonal_degree"] == 0
 
 
 def test_propellant_budget_is_checked():
-    ok = {"thrusters": {"thrust_N": 1.0, "isp_s": 60}, "firings": [{"thruster": 1, "start_s": 0, "end_s": 10}]}
+    ok = {
+        "thrusters": {"thrust_N": 1.0, "isp_s": 60},
+        "firings": [{"thruster": 1, "start_s": 0, "end_s": 10}],
+    }
     Scenario.from_dict(ok)
     bad = {**ok, "spacecraft": {"mass_kg": 0.01}}
     with pytest.raises(ScenarioError, match="propellant"):

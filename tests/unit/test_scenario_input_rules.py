@@ -42,13 +42,15 @@ def test_yaml_numbers_and_dates_read_as_json_and_yaml_1_2_read_them():
     assert s.duration_s == 10.0 and s.environment.gravity.degree == 20
     dated = THESIS_YAML.replace("'2026-01-01T00:00:00Z'", "2026-01-01")
     assert scenario_from_text(dated).orbit.epoch.isoformat() == "2026-01-01T00:00:00+00:00"
-    assert issues(THESIS_YAML.replace("duration_s: 10.0", "duration_s: '10'")) == {"duration_s": "must be a number"}
+    assert issues(THESIS_YAML.replace("duration_s: 10.0", "duration_s: '10'")) == {
+        "duration_s": "must be a number"
+    }
 
 
 def test_an_integer_too_long_to_read_is_named_at_its_field():
     digits = "9" * (sys.get_int_max_str_digits() + 700)
     text = THESIS_YAML.replace("thruster: 1,", f"thruster: {digits},", 1)
-    (field, reason), = issues(text).items()
+    ((field, reason),) = issues(text).items()
     assert field == "firings[0].thruster" and f"{len(digits)} digits" in reason
 
 
@@ -70,7 +72,7 @@ def test_the_ramp_bound_grows_with_the_run():
     d = get("thesis").to_dict()
     d.update(duration_s=2.1e6, output_step_s=100.0)
     d["thrusters"]["ramp_up_s"] = 1e-10  # a double at 2e6 s resolves 2.3e-10 s
-    with pytest.raises(ScenarioError, match="at least 7.46e-09 s"):
+    with pytest.raises(ScenarioError, match=r"at least 7.46e-09 s"):
         Scenario.from_dict(d)
 
 
@@ -82,7 +84,9 @@ def _magnetic(epoch: str, duration_s: float = 10.0) -> dict:
     return d
 
 
-@pytest.mark.parametrize("epoch", ["2031-01-01T00:00:00Z", "2030-06-01T00:00:00Z", "2150-01-01T00:00:00Z"])
+@pytest.mark.parametrize(
+    "epoch", ["2031-01-01T00:00:00Z", "2030-06-01T00:00:00Z", "2150-01-01T00:00:00Z"]
+)
 def test_a_run_outside_igrfs_years_is_refused_at_the_epoch(epoch):
     with pytest.raises(ScenarioError) as e:
         Scenario.from_dict(_magnetic(epoch))
@@ -104,5 +108,5 @@ def test_the_igrf_years_are_the_cores_and_the_run_is_taken_at_its_middle():
     # 29 days from 2029-12-01: the middle, 15 December, is within the years; from 20 December
     # the middle is 3 January 2030, past the last (1 January 2030), though the epoch is not.
     Scenario.from_dict(_magnetic("2029-12-01T00:00:00Z", 29 * 86400.0))
-    with pytest.raises(ScenarioError, match="its middle, year 2030.01"):
+    with pytest.raises(ScenarioError, match=r"its middle, year 2030.01"):
         Scenario.from_dict(_magnetic("2029-12-20T00:00:00Z", 29 * 86400.0))

@@ -26,9 +26,17 @@ BASE = {
     "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
     "thrusters": {"layout": "cube8", "thrust_N": 0.01, "isp_s": 60.0, "min_on_time_s": 0.0},
     "orbit": {"circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
-    "attitude": {"yaw_deg": 5.0, "pitch_deg": -3.0, "roll_deg": 2.0, "rate_rad_s": [0.002, -0.003, 0.001]},
-    "control": {"rate_hz": 10.0, "gains": {"bandwidth_hz": 0.05, "damping": 0.9},
-                "modes": [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}]},  # fmt: skip
+    "attitude": {
+        "yaw_deg": 5.0,
+        "pitch_deg": -3.0,
+        "roll_deg": 2.0,
+        "rate_rad_s": [0.002, -0.003, 0.001],
+    },
+    "control": {
+        "rate_hz": 10.0,
+        "gains": {"bandwidth_hz": 0.05, "damping": 0.9},
+        "modes": [{"at_s": 0.0, "mode": "hold", "reference": "lvlh"}],
+    },
 }
 
 
@@ -40,7 +48,9 @@ def free_port() -> int:
 
 def external(d: dict, port: int, **settings) -> impulso.Scenario:
     d = copy.deepcopy(d)
-    d["control"].update(law="external", external={"listen": f"tcp://127.0.0.1:{port}", "wait_s": 20.0, **settings})
+    d["control"].update(
+        law="external", external={"listen": f"tcp://127.0.0.1:{port}", "wait_s": 20.0, **settings}
+    )
     return impulso.Scenario.from_dict(d)
 
 
@@ -50,7 +60,7 @@ def serve(target, *args) -> threading.Thread:
     def body():
         try:
             box["answered"] = target(*args)
-        except BaseException as e:  # noqa: BLE001 - handed to the test
+        except BaseException as e:
             box["error"] = e
 
     t = threading.Thread(target=body, daemon=True)
@@ -73,7 +83,9 @@ def test_the_python_client_mirroring_pd_flies_the_built_in_trajectory():
     # The same law on both sides of the wire, two implementations' rounding apart (ideal valves:
     # no minimum pulse whose threshold a last bit could tip).
     for name in ("roll_deg", "pitch_deg", "yaw_deg"):
-        assert np.max(np.abs(np.asarray(sil.columns[name]) - np.asarray(builtin.columns[name]))) < 1e-6, name
+        assert (
+            np.max(np.abs(np.asarray(sil.columns[name]) - np.asarray(builtin.columns[name]))) < 1e-6
+        ), name
     assert sil.summary["propellant_kg"] == pytest.approx(builtin.summary["propellant_kg"], rel=1e-6)
     assert c["pulses"] == builtin.summary["control"]["pulses"]
 
@@ -114,10 +126,19 @@ def _raw_client(port: int, answer):
         (lambda seq, _: b"\0" * 12, "not an impulso SIL message"),
         (lambda seq, _: None, "no COMMAND within 0.2 s"),
         # A partial frame, the socket kept open: the rest is waited for within timeout_s.
-        (lambda seq, _: wire.command(seq, [0.0] * 8)[:6], "sent 6 bytes of a message and not the rest within 0.2 s"),
-        (lambda seq, _: wire.command(seq, [0.0] * 8)[: wire.HEADER.size + 20], "sent 32 bytes of a message"),
+        (
+            lambda seq, _: wire.command(seq, [0.0] * 8)[:6],
+            "sent 6 bytes of a message and not the rest within 0.2 s",
+        ),
+        (
+            lambda seq, _: wire.command(seq, [0.0] * 8)[: wire.HEADER.size + 20],
+            "sent 32 bytes of a message",
+        ),
         # Protocol errors are named as such, not as a silence.
-        (lambda seq, _: wire.pack(wire.COMMAND, wire.COMMAND_HEAD.pack(seq, 8, 7) + bytes(64)), "COMMAND with reserved = 7"),
+        (
+            lambda seq, _: wire.pack(wire.COMMAND, wire.COMMAND_HEAD.pack(seq, 8, 7) + bytes(64)),
+            "COMMAND with reserved = 7",
+        ),
         (lambda seq, _: wire.command(seq - 1, [0.0] * 8), "COMMAND sequence 0 after 1"),
         (lambda seq, _: wire.command(seq, [0.0] * 8) * 2, "COMMAND sequence 1 after 2"),
     ],
@@ -130,7 +151,9 @@ def test_a_misbehaving_flight_software_is_named_and_the_run_stops(answer, messag
     started = time.monotonic()
     with pytest.raises(ImpulsoError, match=message):
         impulso.simulate(external(BASE, port, timeout_s=0.2))
-    assert time.monotonic() - started < 5.0  # the connection, the HELLO, a few periods: no wait beyond
+    assert (
+        time.monotonic() - started < 5.0
+    )  # the connection, the HELLO, a few periods: no wait beyond
     client.join(5)
 
 
@@ -185,8 +208,20 @@ def test_the_server_refuses_the_external_law():
 @pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
 def test_the_c_example_client_detumbles_the_vehicle(tmp_path):
     exe = tmp_path / "sil_client"
-    subprocess.run(["cc", "-std=c99", "-O2", "-Wall", "-Werror", "-o", str(exe), str(ROOT / "examples/sil/client.c"), "-lm"],
-                   check=True)  # fmt: skip
+    subprocess.run(
+        [
+            "cc",
+            "-std=c99",
+            "-O2",
+            "-Wall",
+            "-Werror",
+            "-o",
+            str(exe),
+            str(ROOT / "examples/sil/client.c"),
+            "-lm",
+        ],
+        check=True,
+    )
     d = copy.deepcopy(BASE)
     d["attitude"]["rate_rad_s"] = [0.05, -0.05, 0.05]
     d["duration_s"] = 60.0

@@ -19,7 +19,15 @@ CENTRAL = {
     "duration_s": 4.0,
     "output_step_s": 0.5,
     "thrusters": {
-        "custom": [{"id": 1, "position_m": [0.0, 0.0, 0.0], "direction": [1.0, 0.0, 0.0], "thrust_N": 1.0, "isp_s": 100.0}]
+        "custom": [
+            {
+                "id": 1,
+                "position_m": [0.0, 0.0, 0.0],
+                "direction": [1.0, 0.0, 0.0],
+                "thrust_N": 1.0,
+                "isp_s": 100.0,
+            }
+        ]
     },
     "firings": [{"thruster": 1, "start_s": 1.0, "end_s": 2.0}],
 }
@@ -38,7 +46,9 @@ def test_a_magnitude_error_scales_the_impulse_and_the_propellant():
 
 
 def test_a_misaligned_thruster_pushes_off_its_axis_by_the_angle():
-    res = impulso.simulate(_with(CENTRAL, errors=[{"thruster": 1, "misalignment_deg": 2.0, "azimuth_deg": 0.0}]))
+    res = impulso.simulate(
+        _with(CENTRAL, errors=[{"thruster": 1, "misalignment_deg": 2.0, "azimuth_deg": 0.0}])
+    )
     # body x: e1 = unit(x × z) = −y, so the push tilts towards −y by 2°; the body is still (a
     # central thruster has no arm), so the Δv is that direction in ECI.
     dv = np.array(res.summary["delta_v_eci_m_s"])
@@ -46,11 +56,13 @@ def test_a_misaligned_thruster_pushes_off_its_axis_by_the_angle():
     c = res.columns
     q = [c[k][0] for k in ("qw", "qx", "qy", "qz")]
     w, x, y, z = q
-    dcm_eci_from_b = np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-        [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-        [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-    ])  # fmt: skip
+    dcm_eci_from_b = np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
     d_b = dcm_eci_from_b.T @ (dv / np.linalg.norm(dv))
     a = math.radians(2.0)
     assert d_b == pytest.approx([math.cos(a), -math.sin(a), 0.0], abs=1e-9)
@@ -87,7 +99,10 @@ def test_a_valve_stuck_off_cuts_the_firing_and_one_stuck_on_fires_to_the_end():
         ({"errors": [{"thruster": 9, "thrust_pct": 5.0}]}, "thrusters.errors[0].thruster"),
         ({"errors": [{"thruster": 1}, {"thruster": 1}]}, "thrusters.errors[1].thruster"),
         ({"errors": [{"thruster": 1, "thrust_pct": -150.0}]}, "thrusters.errors[0].thrust_pct"),
-        ({"errors": [{"thruster": 1, "misalignment_deg": 95.0}]}, "thrusters.errors[0].misalignment_deg"),
+        (
+            {"errors": [{"thruster": 1, "misalignment_deg": 95.0}]},
+            "thrusters.errors[0].misalignment_deg",
+        ),
         ({"failures": [{"thruster": 3, "stuck": "on"}]}, "thrusters.failures[0].thruster"),
         ({"failures": [{"thruster": 1, "stuck": "sideways"}]}, "thrusters.failures[0].stuck"),
     ],
@@ -121,7 +136,11 @@ CONTROLLED = {
     "thrusters": {"layout": "cube8", "thrust_N": 0.01, "isp_s": 60.0},
     "orbit": {"circular": {"altitude_km": 500.0}},
     "attitude": {"rate_rad_s": [0.0, -0.0011, 0.0]},
-    "control": {"rate_hz": 10.0, "gains": {"bandwidth_hz": 0.05}, "modes": [{"at_s": 0.0, "mode": "hold"}]},
+    "control": {
+        "rate_hz": 10.0,
+        "gains": {"bandwidth_hz": 0.05},
+        "modes": [{"at_s": 0.0, "mode": "hold"}],
+    },
 }
 
 
@@ -139,10 +158,15 @@ def test_the_allocation_flies_the_table_and_the_propagation_the_real_thrusters()
     p = compile_scenario(impulso.Scenario.from_dict(d))
     real, table = p["thrusters"][1], p["control"]["nominal_thrusters"][1]
     assert real["thrust"] == pytest.approx(1.1 * table["thrust"])
-    assert math.degrees(math.acos(np.dot(real["direction_b"], table["direction_b"]))) == pytest.approx(1.0)
+    assert math.degrees(
+        math.acos(np.dot(real["direction_b"], table["direction_b"]))
+    ) == pytest.approx(1.0)
     assert p["thrusters"][0] == p["control"]["nominal_thrusters"][0]
     # without errors the core is given one table
-    assert "nominal_thrusters" not in compile_scenario(impulso.Scenario.from_dict(_controlled()))["control"]
+    assert (
+        "nominal_thrusters"
+        not in compile_scenario(impulso.Scenario.from_dict(_controlled()))["control"]
+    )
 
 
 def test_sensor_noise_repeats_with_its_seed():
@@ -157,10 +181,25 @@ def test_sensor_noise_repeats_with_its_seed():
     "control, field",
     [
         ({"gains": {"kp_N_m_per_rad": [1e-4] * 3}}, "control.gains.kd_N_m_s_per_rad"),
-        ({"gains": {"kp_N_m_per_rad": [1e-4] * 3, "kd_N_m_s_per_rad": [1e-3] * 3, "damping": 0.7}}, "control.gains.damping"),
+        (
+            {
+                "gains": {
+                    "kp_N_m_per_rad": [1e-4] * 3,
+                    "kd_N_m_s_per_rad": [1e-3] * 3,
+                    "damping": 0.7,
+                }
+            },
+            "control.gains.damping",
+        ),
         # Iz of the 3U is 6.7e-3 kg·m²: at 10 Hz kp may be at most 25 × 6.7e-3 = 0.17 N·m/rad about z
-        ({"gains": {"kp_N_m_per_rad": [1e-3, 1e-3, 0.2], "kd_N_m_s_per_rad": [1e-3] * 3}}, "control.gains.kp_N_m_per_rad"),
-        ({"modulation": {"kind": "pwpf", "u_on": 0.2, "u_off": 0.3}}, "control.modulation.pwpf.u_off"),
+        (
+            {"gains": {"kp_N_m_per_rad": [1e-3, 1e-3, 0.2], "kd_N_m_s_per_rad": [1e-3] * 3}},
+            "control.gains.kp_N_m_per_rad",
+        ),
+        (
+            {"modulation": {"kind": "pwpf", "u_on": 0.2, "u_off": 0.3}},
+            "control.modulation.pwpf.u_off",
+        ),
         ({"sensors": {"rate_noise_deg_s": -1.0}}, "control.sensors.rate_noise_deg_s"),
     ],
 )
@@ -174,7 +213,10 @@ def test_bad_gains_modulation_and_sensors_are_refused_by_name(control, field):
 def test_explicit_gains_and_pwpf_run_and_hold():
     i = [4.0 / 12 * (0.01 + 0.1156), 4.0 / 12 * (0.01 + 0.1156), 4.0 / 12 * 0.02]
     wn = 2 * math.pi * 0.05
-    gains = {"kp_N_m_per_rad": [x * wn * wn for x in i], "kd_N_m_s_per_rad": [x * 2 * 0.9 * wn for x in i]}
+    gains = {
+        "kp_N_m_per_rad": [x * wn * wn for x in i],
+        "kd_N_m_s_per_rad": [x * 2 * 0.9 * wn for x in i],
+    }
     res = impulso.simulate(impulso.Scenario.from_dict(_controlled(gains=gains)))
     assert res.columns["attitude_error_deg"][-1] < 0.1
     pwpf = impulso.simulate(impulso.Scenario.from_dict(_controlled(modulation={"kind": "pwpf"})))
@@ -183,7 +225,11 @@ def test_explicit_gains_and_pwpf_run_and_hold():
 
 
 def test_a_burn_gives_its_dv_and_reports_it():
-    d = _controlled(modes=[{"at_s": 0.0, "mode": "burn", "toward": "velocity", "dv_m_s": 0.02, "align_deg": 3.0}])
+    d = _controlled(
+        modes=[
+            {"at_s": 0.0, "mode": "burn", "toward": "velocity", "dv_m_s": 0.02, "align_deg": 3.0}
+        ]
+    )
     d["environment"] = {"gravity_gradient": False}
     res = impulso.simulate(impulso.Scenario.from_dict(d))
     (burn,) = res.summary["control"]["burns"]
@@ -203,7 +249,9 @@ def test_a_burn_along_an_axis_the_layout_cannot_push_is_named():
     assert "control.modes[0].axis_b" in str(info.value) and "cannot push" in str(info.value)
 
 
-@pytest.mark.parametrize("on, expected", [(1.0, 1.0 - 0.05 + 0.1), (0.05, 0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)])
+@pytest.mark.parametrize(
+    "on, expected", [(1.0, 1.0 - 0.05 + 0.1), (0.05, 0.5 * 0.05 * 0.5 + 0.5 * 0.5 * 0.1)]
+)
 def test_ramped_valves_deliver_less_on_opening_and_more_on_closing(on, expected):
     d = copy.deepcopy(CENTRAL)
     d["firings"] = [{"thruster": 1, "start_s": 1.0, "end_s": 1.0 + on}]

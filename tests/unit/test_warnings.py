@@ -20,7 +20,16 @@ def test_the_threshold_is_the_perigee_not_the_start():
     assert _circular(LOW_PERIGEE_M / 1e3 + 1).warnings() == []
     d = impulso.presets.get("thesis").to_dict()
     # Starting at apogee, 331 km up, on an orbit whose perigee is 68 km: warned.
-    d["orbit"] = {"keplerian": {"a_km": 6578.0, "e": 0.02, "i_deg": 51.6, "raan_deg": 0, "argp_deg": 0, "nu_deg": 180}}
+    d["orbit"] = {
+        "keplerian": {
+            "a_km": 6578.0,
+            "e": 0.02,
+            "i_deg": 51.6,
+            "raan_deg": 0,
+            "argp_deg": 0,
+            "nu_deg": 180,
+        }
+    }
     s = impulso.Scenario.from_dict(d)
     (w,) = s.warnings()
     assert w.field == "orbit.keplerian"

@@ -54,4 +54,4 @@ def test_duplicate_keys_name_the_key_and_line():
 @pytest.mark.parametrize("name", presets.names())
 def test_both_loaders_read_presets_alike(name):
     text = presets.text(name)
-    assert yaml.load(text, Loader=io._FastLoader) == yaml.load(text, Loader=io._UniqueKeyLoader)  # noqa: S506
+    assert yaml.load(text, Loader=io._FastLoader) == yaml.load(text, Loader=io._UniqueKeyLoader)

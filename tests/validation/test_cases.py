@@ -14,7 +14,16 @@ def checks():
 
 def test_every_case_is_there(checks):
     names = " ".join(checks)
-    for word in ("thesis pulse", "precession", "energy", "Kepler", "RAAN", "libration", "along-track", "impulsive"):
+    for word in (
+        "thesis pulse",
+        "precession",
+        "energy",
+        "Kepler",
+        "RAAN",
+        "libration",
+        "along-track",
+        "impulsive",
+    ):
         assert word in names
 
 

@@ -18,7 +18,10 @@ def test_single_thruster_roll_error_grows_when_pitch_and_yaw_both_turn(tmp_path)
     # Rates agree: both models integrate the same torque on a cube.
     assert np.max(np.abs(d["wy_deg_s"])) < 1e-9
     paths = c.save(tmp_path)
-    assert paths["compare_report"].exists() and (tmp_path / "compare-thesis_linear" / "summary.json").exists()
+    assert (
+        paths["compare_report"].exists()
+        and (tmp_path / "compare-thesis_linear" / "summary.json").exists()
+    )
 
 
 def test_collinear_pair_differs_only_by_the_lvlh_rotation():

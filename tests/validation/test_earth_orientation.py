@@ -46,7 +46,10 @@ def lagrange8(t_first: float, step: float, values: np.ndarray, t: float) -> floa
 def worst_against_erfa(epoch: datetime, duration: float, eop: Eop | None, samples: int) -> float:
     """The largest element difference between the core's matrix and ERFA's c2t06a over the run."""
     spec = eo.tabulate(epoch, duration, eop)
-    diffs = [np.abs(core_dcm(spec, duration, t) - eo.erfa_dcm_itrf_from_gcrf(epoch, t, eop)).max() for t in np.linspace(0.0, duration, samples)]
+    diffs = [
+        np.abs(core_dcm(spec, duration, t) - eo.erfa_dcm_itrf_from_gcrf(epoch, t, eop)).max()
+        for t in np.linspace(0.0, duration, samples)
+    ]
     return float(max(diffs))
 
 
@@ -59,12 +62,22 @@ def test_tables_reproduce_the_cip_series_to_1e_3_mas(year):
     t = np.linspace(0.0, duration, 2001)
     exact = eo.orientation_at(epoch, t, None)
     for name in ("x", "y", "s"):
-        got = np.array([lagrange8(spec["t_first"], spec["step"], np.array(spec[name]), tt) for tt in t])
+        got = np.array(
+            [lagrange8(spec["t_first"], spec["step"], np.array(spec[name]), tt) for tt in t]
+        )
         err_mas = np.max(np.abs(got - exact[name])) / MAS
         assert err_mas < 1e-4, f"{name}: {err_mas:.2e} mas"
 
 
-@pytest.mark.parametrize("epoch", [datetime(1980, 1, 1), datetime(2004, 4, 6, 7, 51, 28), datetime(2026, 6, 1), datetime(2100, 1, 1)])
+@pytest.mark.parametrize(
+    "epoch",
+    [
+        datetime(1980, 1, 1),
+        datetime(2004, 4, 6, 7, 51, 28),
+        datetime(2026, 6, 1),
+        datetime(2100, 1, 1),
+    ],
+)
 def test_core_matches_erfa_c2t06a(epoch):
     worst = worst_against_erfa(epoch.replace(tzinfo=timezone.utc), 10 * DAY, None, 41)
     # 1e-9 rad would be 6 mm at 6400 km. Measured: 7e-14 rad.
@@ -85,14 +98,20 @@ VALLADO_EPOCH = datetime(*VALLADO_EPOCH_PARTS, tzinfo=timezone.utc)
 VALLADO_DUT1 = -0.4399619
 R_ITRF_KM, R_GCRF_KM = list(VALLADO_R_ITRF_KM), list(VALLADO_R_GCRF_KM)
 V_ITRF_KM_S = [-3.225636520, -2.872451450, 5.531924446]
-V_GCRF_KM_S = [-4.743220161, 0.790536495, 5.533755724]  # Table 3-6, the digits of the CIO-based column
+V_GCRF_KM_S = [
+    -4.743220161,
+    0.790536495,
+    5.533755724,
+]  # Table 3-6, the digits of the CIO-based column
 R_TEME_KM = [5094.18016210, 6127.64465950, 6380.34453270]  # AIAA 2006-6753, appendix C
 V_TEME_KM_S = [-4.746131487, 0.785818041, 5.531931288]
 
 
 def test_vallado_itrf_to_gcrf():
     spec = eo.tabulate(VALLADO_EPOCH, 60.0, vallado_eop())
-    r, v = core().state_gcrf_from_itrf(json.dumps(spec), 60.0, 0.0, [x * 1e3 for x in R_ITRF_KM], [x * 1e3 for x in V_ITRF_KM_S])
+    r, v = core().state_gcrf_from_itrf(
+        json.dumps(spec), 60.0, 0.0, [x * 1e3 for x in R_ITRF_KM], [x * 1e3 for x in V_ITRF_KM_S]
+    )
     # He prints the mm. impulso leaves out the celestial pole offsets dX, dY (−0.205, −0.136 mas:
     # 8 mm here) that his example adds; measured 9 mm and 0.01 mm/s.
     assert np.linalg.norm(np.array(r) - np.array(R_GCRF_KM) * 1e3) < 0.02
@@ -103,7 +122,9 @@ def test_vallado_itrf_to_gcrf():
 
 
 def test_vallado_teme_to_gcrf():
-    r, v = gcrf_from_teme(np.array(R_TEME_KM) * 1e3, np.array(V_TEME_KM_S) * 1e3, VALLADO_EPOCH, vallado_eop())
+    r, v = gcrf_from_teme(
+        np.array(R_TEME_KM) * 1e3, np.array(V_TEME_KM_S) * 1e3, VALLADO_EPOCH, vallado_eop()
+    )
     assert np.linalg.norm(r - np.array(R_GCRF_KM) * 1e3) < 0.02
     assert np.linalg.norm(v - np.array(V_GCRF_KM_S) * 1e3) < 1e-4
 
@@ -135,7 +156,10 @@ def test_finals_and_c04_agree():
 
 def test_ut1_is_continuous_across_a_leap_second():
     eop = read_eop(DATA / "finals2000A-2016-12.txt")
-    assert eop.ut1_minus_utc_s[eop.mjd == 57754.0][0] - eop.ut1_minus_utc_s[eop.mjd == 57753.0][0] > 0.99
+    assert (
+        eop.ut1_minus_utc_s[eop.mjd == 57754.0][0] - eop.ut1_minus_utc_s[eop.mjd == 57753.0][0]
+        > 0.99
+    )
     epoch = datetime(2016, 12, 31, 12, tzinfo=timezone.utc)
     duration = DAY
     spec = eo.tabulate(epoch, duration, eop)

@@ -22,10 +22,15 @@ EPOCH = "2026-03-20T00:00:00Z"  # near the March equinox: the Sun close to +x of
 
 
 def scenario(**parts) -> Scenario:
-    base = {"name": "env", "duration_s": 3600.0, "output_step_s": 60.0, "orbit": {"epoch": EPOCH,
-            "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}}, "model": {"attitude": "none"},
-            "environment": {"gravity": "point_mass", "gravity_gradient": False},
-            "integrator": {"method": "dop853", "rtol": 1e-12}}  # fmt: skip
+    base = {
+        "name": "env",
+        "duration_s": 3600.0,
+        "output_step_s": 60.0,
+        "orbit": {"epoch": EPOCH, "circular": {"altitude_km": 500.0, "inclination_deg": 51.6}},
+        "model": {"attitude": "none"},
+        "environment": {"gravity": "point_mass", "gravity_gradient": False},
+        "integrator": {"method": "dop853", "rtol": 1e-12},
+    }
     for key, value in parts.items():
         if isinstance(value, dict) and isinstance(base.get(key), dict) and key != "orbit":
             base[key] = {**base[key], **value}
@@ -60,11 +65,23 @@ def pole_frame(res) -> np.ndarray:
 def test_j2_from_the_field_gives_the_secular_rates_within_half_a_percent():
     # 30 days with EGM2008 to degree 2, order 0: the point mass and C20 only, about the true pole.
     # (Measured: 0.08 % on the node, 0.18 % on the perigee; J2's second-order terms are ~0.1 %.)
-    s = scenario(duration_s=30 * 86400.0, output_step_s=600.0,
-                 orbit={"epoch": EPOCH, "keplerian": {"a_km": 6878.137, "e": 0.05, "i_deg": 51.6, "raan_deg": 30.0,
-                                                      "argp_deg": 40.0, "nu_deg": 50.0}},
-                 environment={"gravity": {"field": "egm2008", "degree": 2, "order": 0}},
-                 integrator={"method": "dop853", "rtol": 1e-11})  # fmt: skip
+    s = scenario(
+        duration_s=30 * 86400.0,
+        output_step_s=600.0,
+        orbit={
+            "epoch": EPOCH,
+            "keplerian": {
+                "a_km": 6878.137,
+                "e": 0.05,
+                "i_deg": 51.6,
+                "raan_deg": 30.0,
+                "argp_deg": 40.0,
+                "nu_deg": 50.0,
+            },
+        },
+        environment={"gravity": {"field": "egm2008", "degree": 2, "order": 0}},
+        integrator={"method": "dop853", "rtol": 1e-11},
+    )
     res = simulate(s)
     m = pole_frame(res)
     t = res.columns["t_s"]
@@ -89,7 +106,9 @@ def test_j2_from_the_field_gives_the_secular_rates_within_half_a_percent():
     p = a * (1 - e * e)
     k = 1.5 * n * j2 * (R_EQ / p) ** 2
     expected_raan = -k * math.cos(i)  # Vallado eq. 9-41
-    expected_argp = 0.5 * k * (5 * math.cos(i) ** 2 - 1)  # eq. 9-42 (0.75 n J2 (R/p)^2 (5 cos^2 i - 1))
+    expected_argp = (
+        0.5 * k * (5 * math.cos(i) ** 2 - 1)
+    )  # eq. 9-42 (0.75 n J2 (R/p)^2 (5 cos^2 i - 1))
     assert raan_rate == pytest.approx(expected_raan, rel=5e-3)
     assert argp_rate == pytest.approx(expected_argp, rel=5e-3)
 
@@ -99,10 +118,18 @@ def test_drag_decay_in_the_exponential_atmosphere_is_the_closed_form():
     # density is one band's ρ0 exp(−(h − h0)/H) (Vallado Table 8-4: 400 km, 3.725e-12, 58.515 km)
     # and da/dt = −ρ (Cd A/m) √(μa) (1 − ω_E a/v)² with the co-rotating air.
     area, cd, mass = 0.03, 2.2, 4.0
-    s = scenario(duration_s=86400.0, output_step_s=3600.0,
-                 orbit={"epoch": EPOCH, "circular": {"altitude_km": 420.0, "inclination_deg": 0.0}},
-                 environment={"drag": {"atmosphere": "exponential", "shape": {"cannonball": {"area_m2": area, "cd": cd}}}},
-                 spacecraft={"mass_kg": mass})  # fmt: skip
+    s = scenario(
+        duration_s=86400.0,
+        output_step_s=3600.0,
+        orbit={"epoch": EPOCH, "circular": {"altitude_km": 420.0, "inclination_deg": 0.0}},
+        environment={
+            "drag": {
+                "atmosphere": "exponential",
+                "shape": {"cannonball": {"area_m2": area, "cd": cd}},
+            }
+        },
+        spacecraft={"mass_kg": mass},
+    )
     res = simulate(s)
     b = cd * area / mass
 
@@ -125,10 +152,15 @@ def test_srp_grows_the_eccentricity_as_first_order_theory_says():
     # A circular equatorial orbit with the Sun near the orbit plane, no shadow: the averaged
     # Gauss equations give de/dt = 3/(2v) f × ĥ for a constant perturbing acceleration f.
     area, cr, mass = 0.05, 1.5, 4.0
-    s = scenario(duration_s=86400.0, output_step_s=600.0,
-                 orbit={"epoch": EPOCH, "circular": {"altitude_km": 700.0, "inclination_deg": 0.0}},
-                 environment={"srp": {"shape": {"cannonball": {"area_m2": area, "cr": cr}}, "shadow": "none"}},
-                 spacecraft={"mass_kg": mass})  # fmt: skip
+    s = scenario(
+        duration_s=86400.0,
+        output_step_s=600.0,
+        orbit={"epoch": EPOCH, "circular": {"altitude_km": 700.0, "inclination_deg": 0.0}},
+        environment={
+            "srp": {"shape": {"cannonball": {"area_m2": area, "cr": cr}}, "shadow": "none"}
+        },
+        spacecraft={"mass_kg": mass},
+    )
     res = simulate(s)
     r0, v0 = state(res, 0)
     r1, v1 = state(res, -1)
@@ -157,9 +189,14 @@ def _tt_centuries(epoch: str) -> float:
 
 def test_the_cylindrical_shadow_starts_and_ends_where_geometry_says():
     # Umbra (cylindrical): behind the Earth and within R_eq of the Sun line.
-    s = scenario(duration_s=6000.0, output_step_s=5.0,
-                 orbit={"epoch": EPOCH, "circular": {"altitude_km": 500.0, "inclination_deg": 0.0}},
-                 environment={"srp": {"shape": {"cannonball": {"area_m2": 0.03, "cr": 1.5}}, "shadow": "cylindrical"}})  # fmt: skip
+    s = scenario(
+        duration_s=6000.0,
+        output_step_s=5.0,
+        orbit={"epoch": EPOCH, "circular": {"altitude_km": 500.0, "inclination_deg": 0.0}},
+        environment={
+            "srp": {"shape": {"cannonball": {"area_m2": 0.03, "cr": 1.5}}, "shadow": "cylindrical"}
+        },
+    )
     res = simulate(s)
     c = res.columns
     t0 = _tt_centuries(EPOCH)
@@ -176,9 +213,14 @@ def test_the_cylindrical_shadow_starts_and_ends_where_geometry_says():
 
 
 def test_the_conical_shadow_has_a_penumbra_of_the_suns_apparent_size():
-    s = scenario(duration_s=6000.0, output_step_s=1.0,
-                 orbit={"epoch": EPOCH, "circular": {"altitude_km": 500.0, "inclination_deg": 0.0}},
-                 environment={"srp": {"shape": {"cannonball": {"area_m2": 0.03, "cr": 1.5}}, "shadow": "conical"}})  # fmt: skip
+    s = scenario(
+        duration_s=6000.0,
+        output_step_s=1.0,
+        orbit={"epoch": EPOCH, "circular": {"altitude_km": 500.0, "inclination_deg": 0.0}},
+        environment={
+            "srp": {"shape": {"cannonball": {"area_m2": 0.03, "cr": 1.5}}, "shadow": "conical"}
+        },
+    )
     ecl = simulate(s).columns["eclipse"]
     partial = (ecl > 0) & (ecl < 1)
     # Two passages through the penumbra: the Sun's 0.53° disc crossed at the orbit's angular
@@ -195,13 +237,29 @@ def test_extrapolating_the_slow_terms_costs_less_than_the_integrators_own_error(
     # extrapolated (the stages between knots read the quadratic), against evaluating them at
     # every stage (update_s = 0). The integrator's own error at that step is estimated by
     # Richardson from a run at 0.5 s.
-    env = {"gravity": {"field": "egm2008", "degree": 30, "order": 30}, "third_bodies": ["sun", "moon"],
-           "drag": {"atmosphere": "nrlmsise00"}, "srp": {}, "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.05]}}
-    base = {"duration_s": 7200.0, "output_step_s": 60.0, "model": {"attitude": "nonlinear"},
-            "attitude": {"rate_rad_s": [0.01, -0.02, 0.005]}, "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]}}
+    env = {
+        "gravity": {"field": "egm2008", "degree": 30, "order": 30},
+        "third_bodies": ["sun", "moon"],
+        "drag": {"atmosphere": "nrlmsise00"},
+        "srp": {},
+        "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.05]},
+    }
+    base = {
+        "duration_s": 7200.0,
+        "output_step_s": 60.0,
+        "model": {"attitude": "nonlinear"},
+        "attitude": {"rate_rad_s": [0.01, -0.02, 0.005]},
+        "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+    }
 
     def run(update: float, step: float):
-        return simulate(scenario(**base, environment={**env, "update_s": update}, integrator={"method": "rk4", "step_s": step}))
+        return simulate(
+            scenario(
+                **base,
+                environment={**env, "update_s": update},
+                integrator={"method": "rk4", "step_s": step},
+            )
+        )
 
     exact, cached, half = run(0.0, 1.0), run(1.0, 1.0), run(0.0, 0.5)
     r_exact, r_cached, r_half = (state(x, -1)[0] for x in (exact, cached, half))
@@ -225,11 +283,21 @@ def test_the_default_tiers_cost_a_thousandth_of_the_models_smallest_choices():
     # own smallest choices move: the orbit against one more degree of the field (31 for 30),
     # the attitude against the residual dipole's torque (0.05 A·m²).
     # Measured: 1.4e-4 m against 3.8 m; 3.2e-6 rad against 1.9 rad.
-    env = {"gravity": {"field": "egm2008", "degree": 30, "order": 30}, "third_bodies": ["sun", "moon"],
-           "drag": {"atmosphere": "nrlmsise00"}, "srp": {}, "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.05]}}
-    base = {"duration_s": 3600.0, "output_step_s": 60.0, "model": {"attitude": "nonlinear"},
-            "attitude": {"rate_rad_s": [0.01, -0.02, 0.005]}, "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
-            "integrator": {"method": "rk4", "step_s": 0.1}}
+    env = {
+        "gravity": {"field": "egm2008", "degree": 30, "order": 30},
+        "third_bodies": ["sun", "moon"],
+        "drag": {"atmosphere": "nrlmsise00"},
+        "srp": {},
+        "magnetic": {"residual_dipole_A_m2": [0.0, 0.0, 0.05]},
+    }
+    base = {
+        "duration_s": 3600.0,
+        "output_step_s": 60.0,
+        "model": {"attitude": "nonlinear"},
+        "attitude": {"rate_rad_s": [0.01, -0.02, 0.005]},
+        "spacecraft": {"mass_kg": 4.0, "size_m": [0.1, 0.1, 0.34]},
+        "integrator": {"method": "rk4", "step_s": 0.1},
+    }
 
     def run(**environment):
         res = simulate(scenario(**base, environment=environment))
@@ -240,9 +308,13 @@ def test_the_default_tiers_cost_a_thousandth_of_the_models_smallest_choices():
 
     r_cached, q_cached = run(**env)
     r_exact, q_exact = run(**env, update_s=0.0)
-    r_degree, _ = run(**{**env, "gravity": {"field": "egm2008", "degree": 31, "order": 31}}, update_s=0.0)
+    r_degree, _ = run(
+        **{**env, "gravity": {"field": "egm2008", "degree": 31, "order": 31}}, update_s=0.0
+    )
     _, q_no_dipole = run(**{k: v for k, v in env.items() if k != "magnetic"}, update_s=0.0)
-    assert scenario(**base, environment=env).compile()["environment"]["update"] == pytest.approx(3.01, abs=0.01)
+    assert scenario(**base, environment=env).compile()["environment"]["update"] == pytest.approx(
+        3.01, abs=0.01
+    )
     moved, degree = np.linalg.norm(r_cached - r_exact), np.linalg.norm(r_degree - r_exact)
     assert 0.0 < moved < 1e-3 * degree, (moved, degree)
     turned, dipole = angle(q_cached, q_exact), angle(q_no_dipole, q_exact)
@@ -265,7 +337,9 @@ def _sgp4_gcrf(sat, epoch, times):
         j0 = math.floor(jd - 0.5) + 0.5
         code, r_km, v_km_s = sat.sgp4(j0, jd - j0)
         assert code == 0
-        out.append(np.asarray(gcrf_from_teme(np.array(r_km) * 1e3, np.array(v_km_s) * 1e3, when, None)[0]))
+        out.append(
+            np.asarray(gcrf_from_teme(np.array(r_km) * 1e3, np.array(v_km_s) * 1e3, when, None)[0])
+        )
     return np.array(out)
 
 
@@ -283,15 +357,32 @@ def test_a_tle_flown_a_day_stays_at_sgp4s_kilometre():
     sat = Satrec.twoline2rv(*ISS, WGS72)
     start = Scenario.from_dict({"duration_s": 60, "output_step_s": 60, "orbit": {"tle": ISS}})
     epoch, (r0, v0) = start.orbit.epoch, (start.compile()["r_eci"], start.compile()["v_eci"])
-    env = {"gravity": {"field": "egm2008", "degree": 20, "order": 20}, "third_bodies": ["sun", "moon"],
-           "drag": {"atmosphere": "nrlmsise00", "space_weather": {"f107": 180, "f107a": 170, "ap": 10},
-                    "shape": {"cannonball": {"area_m2": 2 * 3.5104e-4 / 0.15696615, "cd": 1.0}}}}
+    env = {
+        "gravity": {"field": "egm2008", "degree": 20, "order": 20},
+        "third_bodies": ["sun", "moon"],
+        "drag": {
+            "atmosphere": "nrlmsise00",
+            "space_weather": {"f107": 180, "f107a": 170, "ap": 10},
+            "shape": {"cannonball": {"area_m2": 2 * 3.5104e-4 / 0.15696615, "cd": 1.0}},
+        },
+    }
 
     def fly(x, duration, step):
-        sc = Scenario.from_dict({"name": "iss", "duration_s": duration, "output_step_s": step, "spacecraft": {"mass_kg": 1.0},
-                                 "orbit": {"epoch": epoch.isoformat(), "state": {"r_m": list(x[:3]), "v_m_s": list(x[3:])}},
-                                 "model": {"attitude": "none"}, "environment": env,
-                                 "integrator": {"method": "dop853", "rtol": 1e-10}})  # fmt: skip
+        sc = Scenario.from_dict(
+            {
+                "name": "iss",
+                "duration_s": duration,
+                "output_step_s": step,
+                "spacecraft": {"mass_kg": 1.0},
+                "orbit": {
+                    "epoch": epoch.isoformat(),
+                    "state": {"r_m": list(x[:3]), "v_m_s": list(x[3:])},
+                },
+                "model": {"attitude": "none"},
+                "environment": env,
+                "integrator": {"method": "dop853", "rtol": 1e-10},
+            }
+        )
         res = simulate(sc)
         return np.column_stack([res.columns[c] for c in ("x_m", "y_m", "z_m")])
 
@@ -299,8 +390,12 @@ def test_a_tle_flown_a_day_stays_at_sgp4s_kilometre():
     ref_fit = _sgp4_gcrf(sat, epoch, np.arange(0.0, fit_span + 1, 300.0))
     x0 = np.array(list(r0) + list(v0))
     scale = np.array([1e3] * 3 + [1.0] * 3)
-    fitted = least_squares(lambda d: (fly(x0 + d * scale, fit_span, 300.0) - ref_fit).ravel() / 1e3, np.zeros(6),
-                           diff_step=1e-3, x_scale=1.0).x  # fmt: skip
+    fitted = least_squares(
+        lambda d: (fly(x0 + d * scale, fit_span, 300.0) - ref_fit).ravel() / 1e3,
+        np.zeros(6),
+        diff_step=1e-3,
+        x_scale=1.0,
+    ).x
     x = x0 + fitted * scale
     assert np.linalg.norm(fitted[3:]) < 5.0  # the fit moved the velocity by less than 5 m/s
     ref_day = _sgp4_gcrf(sat, epoch, np.arange(0.0, 86400.0 + 1, 3600.0))

@@ -30,8 +30,16 @@ def _spherical(b_itrf: np.ndarray, colat: np.ndarray, lon: np.ndarray) -> np.nda
 
 @pytest.mark.parametrize(
     "date",
-    [dt.datetime(1900, 1, 1), dt.datetime(1963, 7, 14, 6), dt.datetime(2000, 1, 1), dt.datetime(2012, 2, 29, 12),
-     dt.datetime(2020, 1, 1), dt.datetime(2024, 10, 3), dt.datetime(2026, 3, 1), dt.datetime(2029, 12, 31)],
+    [
+        dt.datetime(1900, 1, 1),
+        dt.datetime(1963, 7, 14, 6),
+        dt.datetime(2000, 1, 1),
+        dt.datetime(2012, 2, 29, 12),
+        dt.datetime(2020, 1, 1),
+        dt.datetime(2024, 10, 3),
+        dt.datetime(2026, 3, 1),
+        dt.datetime(2029, 12, 31),
+    ],
 )
 def test_b_matches_ppigrf(date):
     from impulso.native import core
@@ -40,10 +48,16 @@ def test_b_matches_ppigrf(date):
     n = 150
     colat = rng.uniform(0.5, 179.5, n)
     lon = rng.uniform(-180.0, 180.0, n)
-    r_km = np.concatenate([np.full(20, 6371.2), rng.uniform(6371.2, 8371.2, n - 30), np.full(10, 42164.0)])
+    r_km = np.concatenate(
+        [np.full(20, 6371.2), rng.uniform(6371.2, 8371.2, n - 30), np.full(10, 42164.0)]
+    )
     t, p = np.radians(colat), np.radians(lon)
-    r_itrf = (r_km * 1e3)[:, None] * np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1)
-    ours = _spherical(np.asarray(core().igrf_b_itrf(_decimal_year(date), r_itrf.tolist())) * 1e9, colat, lon)
+    r_itrf = (r_km * 1e3)[:, None] * np.stack(
+        [np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], -1
+    )
+    ours = _spherical(
+        np.asarray(core().igrf_b_itrf(_decimal_year(date), r_itrf.tolist())) * 1e9, colat, lon
+    )
     br, bt, bp = ppigrf.igrf_gc(r_km, colat, lon, date)
     theirs = np.stack([br[0], bt[0], bp[0]], -1)
     # Both sum the same ~200 terms in double precision, none much above |B|: they agree to ~2e-15

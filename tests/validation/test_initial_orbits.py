@@ -52,10 +52,19 @@ def test_tle_at_another_epoch_is_propagated_there():
     sat = Satrec.twoline2rv(*ISS, WGS72)
     jd, fr = 2460462.5, 0.25
     _, r_km, _ = sat.sgp4(jd, fr)
-    assert np.linalg.norm(np.array(s.compile()["r_eci"])) == pytest.approx(np.linalg.norm(r_km) * 1e3, abs=1e-3)
+    assert np.linalg.norm(np.array(s.compile()["r_eci"])) == pytest.approx(
+        np.linalg.norm(r_km) * 1e3, abs=1e-3
+    )
 
 
-@pytest.mark.parametrize("e,i,raan,argp,nu", [(0.001, 51.6, 30.0, 80.0, 200.0), (0.3, 98.0, 270.0, 10.0, 45.0), (0.45, 5.0, 0.0, 300.0, 179.0)])
+@pytest.mark.parametrize(
+    "e,i,raan,argp,nu",
+    [
+        (0.001, 51.6, 30.0, 80.0, 200.0),
+        (0.3, 98.0, 270.0, 10.0, 45.0),
+        (0.45, 5.0, 0.0, 300.0, 179.0),
+    ],
+)
 def test_keplerian_state_keplerian_round_trip(e, i, raan, argp, nu):
     kep = {"a_km": 12000.0, "e": e, "i_deg": i, "raan_deg": raan, "argp_deg": argp, "nu_deg": nu}
     p = scenario({"keplerian": kep}).compile()
@@ -69,15 +78,31 @@ def test_keplerian_state_keplerian_round_trip(e, i, raan, argp, nu):
 
 
 def test_geodetic_columns_match_erfa():
-    s = scenario({"keplerian": {"a_km": 6878.137, "e": 0.01, "i_deg": 97.4, "raan_deg": 10, "argp_deg": 0, "nu_deg": 80}},
-                 duration_s=6000, output_step_s=600)  # fmt: skip
+    s = scenario(
+        {
+            "keplerian": {
+                "a_km": 6878.137,
+                "e": 0.01,
+                "i_deg": 97.4,
+                "raan_deg": 10,
+                "argp_deg": 0,
+                "nu_deg": 80,
+            }
+        },
+        duration_s=6000,
+        output_step_s=600,
+    )
     r = simulate(s)
     for k in range(0, len(r), 3):
         t = float(r["t_s"][k])
-        r_itrf = eo.erfa_dcm_itrf_from_gcrf(s.orbit.epoch, t, None) @ np.array([r["x_m"][k], r["y_m"][k], r["z_m"][k]])
+        r_itrf = eo.erfa_dcm_itrf_from_gcrf(s.orbit.epoch, t, None) @ np.array(
+            [r["x_m"][k], r["y_m"][k], r["z_m"][k]]
+        )
         lon, lat, h = erfa.gc2gd(1, r_itrf)
         assert r["lat_deg"][k] == pytest.approx(math.degrees(lat), abs=1e-9)
         assert r["lon_deg"][k] == pytest.approx(math.degrees(lon), abs=1e-9)
-        assert r["height_m"][k] == pytest.approx(h, abs=1e-4)  # ERFA's gc2gd is good to 0.03 mm here
+        assert r["height_m"][k] == pytest.approx(
+            h, abs=1e-4
+        )  # ERFA's gc2gd is good to 0.03 mm here
     # A near-polar orbit reaches high latitudes within the run.
     assert np.max(np.abs(r["lat_deg"])) > 75

@@ -39,7 +39,9 @@ def test_same_impulse(runs, k):
     # clipped to the 0.05 s segment) is Simpson's rule on cos θ(t): off by about θ²/20 = 3e-6.
     coarse = SETTINGS[k].get("step_s") == 0.1
     atol = 0.01 * 1e-5 if coarse else 1e-10
-    np.testing.assert_allclose(r.stats["delta_v_eci_m_s"], ref.stats["delta_v_eci_m_s"], rtol=0, atol=atol)
+    np.testing.assert_allclose(
+        r.stats["delta_v_eci_m_s"], ref.stats["delta_v_eci_m_s"], rtol=0, atol=atol
+    )
     da = r.columns["a_m"][-1] - r.columns["a_m"][0]
     da_ref = ref.columns["a_m"][-1] - ref.columns["a_m"][0]
     # Δa = 2 r Δv_t / V0 ≈ 2008 s × Δv_t error.

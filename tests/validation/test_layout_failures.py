@@ -69,10 +69,16 @@ def test_the_axis_a_failure_loses_is_the_one_the_run_cannot_stop():
     # One thruster per signed torque axis: +x, -x, +y, -y, +z, -z.
     e, arm = np.eye(3), 0.05
     six = [
-        {"id": 2 * k + j + 1, "position_m": list(s * arm * e[(k + 1) % 3]), "direction": list(e[(k + 2) % 3]),
-         "thrust_N": 0.01, "isp_s": 60.0}
-        for k in range(3) for j, s in enumerate((1, -1))
-    ]  # fmt: skip
+        {
+            "id": 2 * k + j + 1,
+            "position_m": list(s * arm * e[(k + 1) % 3]),
+            "direction": list(e[(k + 2) % 3]),
+            "thrust_N": 0.01,
+            "isp_s": 60.0,
+        }
+        for k in range(3)
+        for j, s in enumerate((1, -1))
+    ]
     rate = [RATE, -RATE, -RATE]  # stopping z needs +z torque
     report = analyse_scenario(detumble(rate, six))
     assert report.stuck_off[4].lost_axes == ("+z",)

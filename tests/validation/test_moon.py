@@ -31,8 +31,10 @@ def test_the_analytic_moon_is_within_arcminutes_of_erfa():
         angles.append(np.degrees(np.arccos(cos)) * 60.0)
         distances.append(abs(np.linalg.norm(ours) - np.linalg.norm(ref)))
     worst_arcmin, worst_distance = max(angles), max(distances)
-    print(f"moon: worst {worst_arcmin:.2f}′ (rms {np.sqrt(np.mean(np.square(angles))):.2f}′), "
-          f"distance {worst_distance / 1e3:.0f} km (rms {np.sqrt(np.mean(np.square(distances))) / 1e3:.0f} km)")  # fmt: skip
+    print(
+        f"moon: worst {worst_arcmin:.2f}′ (rms {np.sqrt(np.mean(np.square(angles))):.2f}′), "
+        f"distance {worst_distance / 1e3:.0f} km (rms {np.sqrt(np.mean(np.square(distances))) / 1e3:.0f} km)"
+    )
     assert worst_arcmin < MAX_ARCMIN, worst_arcmin
     assert worst_distance < MAX_DISTANCE_M, worst_distance
     # and it is not better by luck than the series can be: the rms is arcminutes, not seconds

@@ -41,10 +41,17 @@ def test_every_output_matches_the_c_code(chunk):
     for r in rows:
         history = [float(r[f"ap_a{k}"]) for k in range(7)]
         ours = core().nrlmsise00(
-            int(r["doy"]), float(r["sec"]), float(r["alt_km"]) * 1e3, math.radians(float(r["lat_deg"])),
-            math.radians(float(r["lon_deg"])), float(r["lst_h"]), float(r["f107a"]), float(r["f107"]), float(r["ap"]),
+            int(r["doy"]),
+            float(r["sec"]),
+            float(r["alt_km"]) * 1e3,
+            math.radians(float(r["lat_deg"])),
+            math.radians(float(r["lon_deg"])),
+            float(r["lst_h"]),
+            float(r["f107a"]),
+            float(r["f107"]),
+            float(r["ap"]),
             None if math.isnan(history[0]) else history,
-        )  # fmt: skip
+        )
         for name, value, scale in zip(OUTPUTS, ours, TO_SI, strict=True):
             c = float(r[name]) * scale
             if c == 0.0:
@@ -52,7 +59,15 @@ def test_every_output_matches_the_c_code(chunk):
                 continue
             err = abs(value / c - 1.0)
             worst = max(worst, err)
-            assert err < RELATIVE, (r["case"], r["alt_km"], r["lat_deg"], r["lst_h"], name, value, c)
+            assert err < RELATIVE, (
+                r["case"],
+                r["alt_km"],
+                r["lat_deg"],
+                r["lst_h"],
+                name,
+                value,
+                c,
+            )
     print(f"worst relative difference {worst:.1e}")
 
 
@@ -61,8 +76,12 @@ def test_the_density_entry_point_uses_the_local_time_of_ut_and_longitude():
 
     # standard case 1 (lst 16 h given) against the same case with lst = 29000/3600 − 70/15
     lst = 29000.0 / 3600.0 - 70.0 / 15.0
-    full = core().nrlmsise00(172, 29000.0, 400e3, math.radians(60.0), math.radians(-70.0), lst, 150.0, 150.0, 4.0)
-    rho = core().nrlmsise00_density(172, 29000.0, 400e3, math.radians(60.0), math.radians(-70.0), 150.0, 150.0, 4.0)
+    full = core().nrlmsise00(
+        172, 29000.0, 400e3, math.radians(60.0), math.radians(-70.0), lst, 150.0, 150.0, 4.0
+    )
+    rho = core().nrlmsise00_density(
+        172, 29000.0, 400e3, math.radians(60.0), math.radians(-70.0), 150.0, 150.0, 4.0
+    )
     assert rho == full[5]
     standard1 = float(_rows()[0]["rho_gtd7d"]) * 1e3
     assert abs(rho / standard1 - 1.0) > 0.1  # local time matters: 3.4 h against 16 h

@@ -42,13 +42,20 @@ ENVIRONMENT = {
     "j2": {"gravity": {"field": "egm2008", "degree": 2, "order": 0}},
     "egm2008_20": {"gravity": EGM2008_20},
     "egm2008_20_sun_moon": {"gravity": EGM2008_20, "third_bodies": ["sun", "moon"]},
-    "harris_priester": {"gravity": EGM2008_20, "drag": {"atmosphere": "harris_priester", "shape": DRAG_SHAPE, "harris_priester_n": 6}},
+    "harris_priester": {
+        "gravity": EGM2008_20,
+        "drag": {"atmosphere": "harris_priester", "shape": DRAG_SHAPE, "harris_priester_n": 6},
+    },
     "srp": {"gravity": EGM2008_20, "srp": {"shape": SRP_SHAPE, "shadow": "conical"}},
     # The contract names no space-weather fields yet; these are the ones the reference needs
     # (brahe's constant inputs: F10.7 of the previous day, its 81-day mean, the daily Ap).
     "nrlmsise00": {
         "gravity": EGM2008_20,
-        "drag": {"atmosphere": "nrlmsise00", "shape": DRAG_SHAPE, "space_weather": {"f107": 150, "f107a": 150, "ap": 15}},
+        "drag": {
+            "atmosphere": "nrlmsise00",
+            "shape": DRAG_SHAPE,
+            "space_weather": {"f107": 150, "f107a": 150, "ap": 15},
+        },
     },
 }
 
@@ -71,7 +78,9 @@ def reference(name: str) -> tuple[list[float], list[float], np.ndarray]:
     assert r_m is not None and v_m_s is not None, f"{name}.csv: no initial state in the header"
     table = np.array(rows)
     # The first row is the header's state to the CSV's micrometre rounding.
-    assert np.allclose(table[0, 1:4], r_m, atol=1e-6) and np.allclose(table[0, 4:], v_m_s, atol=1e-9)
+    assert np.allclose(table[0, 1:4], r_m, atol=1e-6) and np.allclose(
+        table[0, 4:], v_m_s, atol=1e-9
+    )
     return r_m, v_m_s, table
 
 
@@ -86,7 +95,10 @@ def scenario(name: str, environment: dict | None = None, model: dict | None = No
             "spacecraft": {"mass_kg": MASS_KG},
             "orbit": {"epoch": EPOCH, "state": {"r_m": r_m, "v_m_s": v_m_s}},
             # No EOP file: UT1 = UTC, xp = yp = 0, the references' Earth orientation.
-            "environment": {"gravity_gradient": False, **(ENVIRONMENT[name] if environment is None else environment)},
+            "environment": {
+                "gravity_gradient": False,
+                **(ENVIRONMENT[name] if environment is None else environment),
+            },
             "model": {"attitude": "none"} if model is None else model,
             # Tight enough that impulso's own error is far below the floor (module docstring).
             "integrator": {"method": "dop853", "rtol": 1e-13},
@@ -111,7 +123,9 @@ def effect(name: str, without: str) -> np.ndarray:
 
 def assert_within(err: np.ndarray, tol: np.ndarray | float, name: str) -> None:
     worst = int(np.argmax(err - tol))
-    assert np.all(err <= tol), f"{name}: {err[worst]:.3f} m from brahe at t = {60 * worst} s (tolerance {np.broadcast_to(tol, err.shape)[worst]:.3f} m)"
+    assert np.all(err <= tol), (
+        f"{name}: {err[worst]:.3f} m from brahe at t = {60 * worst} s (tolerance {np.broadcast_to(tol, err.shape)[worst]:.3f} m)"
+    )
 
 
 def test_j2_from_egm2008_c20():

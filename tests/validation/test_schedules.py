@@ -10,7 +10,12 @@ def _run(firings, **extra):
 
 
 def test_overlapping_firings_of_one_thruster_merge_into_their_union():
-    merged = _run([{"thruster": 1, "start_s": 2.0, "end_s": 2.04}, {"thruster": 1, "start_s": 2.02, "end_s": 2.05}])
+    merged = _run(
+        [
+            {"thruster": 1, "start_s": 2.0, "end_s": 2.04},
+            {"thruster": 1, "start_s": 2.02, "end_s": 2.05},
+        ]
+    )
     single = _run([{"thruster": 1, "start_s": 2.0, "end_s": 2.05}])
     # 1 N over the 0.05 s union, not 0.07 s: the thruster's force is not doubled.
     assert merged.summary["impulse_N_s"] == pytest.approx(0.05, abs=1e-12)

@@ -14,8 +14,8 @@ import pytest
 
 import impulso
 from impulso import presets
-from impulso.maneuver import post_impulse_orbit
 from impulso.constants import R_EARTH
+from impulso.maneuver import post_impulse_orbit
 
 ROUND = 1e-12  # rad/s: zero torque between pulses leaves only rounding
 KICK = 0.3  # rad/s: 0.05 N·m × 0.05 s / 8.3333e-3 kg·m²
@@ -40,11 +40,15 @@ def single(thruster: int):
 def test_thruster_1_turns_pitch_and_yaw_negative_and_raises_the_orbit(preset_result):
     r = preset_result("thesis")
     after = at(r, 5.5)
-    assert after["wy_rad_s"] == pytest.approx(-KICK, abs=ROUND) and after["wz_rad_s"] == pytest.approx(-KICK, abs=ROUND)
+    assert after["wy_rad_s"] == pytest.approx(-KICK, abs=ROUND) and after[
+        "wz_rad_s"
+    ] == pytest.approx(-KICK, abs=ROUND)
     assert abs(after["wx_rad_s"]) < ROUND
     assert after["pitch_deg"] < 0 and after["yaw_deg"] < 0
     v0 = np.array(r.problem["v_eci"])
-    assert dv_eci(r) @ v0 / (np.linalg.norm(dv_eci(r)) * np.linalg.norm(v0)) > 0.9999  # +x: along-track
+    assert (
+        dv_eci(r) @ v0 / (np.linalg.norm(dv_eci(r)) * np.linalg.norm(v0)) > 0.9999
+    )  # +x: along-track
     assert r.columns["a_m"][-1] > r.columns["a_m"][0] + 20.0
 
 
@@ -62,7 +66,9 @@ def test_opposite_pair_turns_pitch_only_without_net_force(preset_result):
     mid = at(r, 2.5)
     assert mid["wy_rad_s"] == pytest.approx(-2 * KICK, abs=ROUND)
     assert abs(mid["wx_rad_s"]) < ROUND and abs(mid["wz_rad_s"]) < ROUND
-    assert np.max(np.abs(r.columns["roll_deg"])) < 1e-9 and np.max(np.abs(r.columns["yaw_deg"])) < 1e-9
+    assert (
+        np.max(np.abs(r.columns["roll_deg"])) < 1e-9 and np.max(np.abs(r.columns["yaw_deg"])) < 1e-9
+    )
     assert np.linalg.norm(dv_eci(r)) < 1e-15
     assert abs(r.columns["a_m"][-1] - r.columns["a_m"][0]) < 1e-6  # rounding of a from r, v
     # 2 + 5 stop the turn: every rate back to zero.
@@ -71,7 +77,9 @@ def test_opposite_pair_turns_pitch_only_without_net_force(preset_result):
     # Turned by 0.6 rad/s for 1 s (0.95 s plus two ramps of 0.05 s at half rate): 34.4°, less
     # the LVLH frame's own turn at the orbit rate.
     n = math.sqrt(3.986004418e14 / (R_EARTH + 1e6) ** 3)
-    assert end["pitch_deg"] == pytest.approx(-math.degrees(0.6 * 1.0) + math.degrees(n * 9.0), abs=1e-6)
+    assert end["pitch_deg"] == pytest.approx(
+        -math.degrees(0.6 * 1.0) + math.degrees(n * 9.0), abs=1e-6
+    )
 
 
 def test_single_then_stop_turns_about_17_degrees(preset_result):

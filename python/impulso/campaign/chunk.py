@@ -70,13 +70,18 @@ def _patches(spec: CampaignSpec) -> Patches | None:
 
 @lru_cache(maxsize=8)
 def _problem_json(spec: CampaignSpec) -> str:
-    return json.dumps(_for_campaign(spec.patches().problem.copy(), spec.plan()), separators=(",", ":"))
+    return json.dumps(
+        _for_campaign(spec.patches().problem.copy(), spec.plan()), separators=(",", ":")
+    )
 
 
 def schema(plan: Plan) -> pa.Schema:
     has_control = plan.scenario.control is not None
     fields = [pa.field("sample", pa.int64())]
-    fields += [pa.field(c, pa.float64() if numeric else pa.string()) for c, numeric in plan.columns().items()]
+    fields += [
+        pa.field(c, pa.float64() if numeric else pa.string())
+        for c, numeric in plan.columns().items()
+    ]
     fields += [pa.field(f, pa.float64()) for f in fig.names(has_control, plan.collect)]
     fields += [pa.field("status", pa.string()), pa.field("error", pa.string())]
     return pa.schema(fields)

@@ -42,10 +42,11 @@ class Collect(_Strict):
     """Time-series columns read at chosen times, each a figure named `COLUMN@Ts` (`wx_rad_s@5s`)."""
 
     times_s: Annotated[
-        list[Annotated[float, Field(ge=0.0, allow_inf_nan=False)]], Field(min_length=1, max_length=MAX_COLLECT_TIMES)
+        list[Annotated[float, Field(ge=0.0, allow_inf_nan=False)]],
+        Field(min_length=1, max_length=MAX_COLLECT_TIMES),
     ] = Field(description="Times, s, within the run.")
     columns: Annotated[list[str], Field(min_length=1, max_length=64)] = Field(
-        description="Time-series columns (docs/scenario.md, \"Results\"), e.g. altitude_m, wx_rad_s."
+        description='Time-series columns (docs/scenario.md, "Results"), e.g. altitude_m, wx_rad_s.'
     )
 
     @field_validator("times_s")
@@ -70,10 +71,12 @@ class Dispersions(_Strict):
     """What a campaign varies (`vary:` draws, `grid:` sweeps) and what it collects."""
 
     samples: Annotated[int, Field(ge=1, le=MAX_SAMPLES)] | None = Field(
-        None, description="Samples (per grid point when there is a grid); the command line's --samples overrides."
+        None,
+        description="Samples (per grid point when there is a grid); the command line's --samples overrides.",
     )
     seed: Annotated[int, Field(ge=0, lt=2**63)] | None = Field(
-        None, description="Root seed (default 0); sample k draws from the seed sequence (seed, k). --seed overrides."
+        None,
+        description="Root seed (default 0); sample k draws from the seed sequence (seed, k). --seed overrides.",
     )
     vary: dict[str, Distribution] = Field(
         default_factory=dict,
@@ -82,11 +85,15 @@ class Dispersions(_Strict):
         "thruster's real thrust and tilt (docs/campaigns.md).",
     )
     grid: dict[str, Annotated[list[Any], Field(min_length=1, max_length=MAX_GRID_VALUES)]] = Field(
-        default_factory=dict, description="Field path -> the values to sweep; the campaign runs every combination."
+        default_factory=dict,
+        description="Field path -> the values to sweep; the campaign runs every combination.",
     )
-    collect: Collect | None = Field(None, description="Time-series columns to read at chosen times.")
+    collect: Collect | None = Field(
+        None, description="Time-series columns to read at chosen times."
+    )
     target: Target | None = Field(
-        None, description="Target of attitude_error_deg (default: the undispersed run's final attitude relative to LVLH)."
+        None,
+        description="Target of attitude_error_deg (default: the undispersed run's final attitude relative to LVLH).",
     )
 
 
@@ -96,7 +103,14 @@ def dispersions_from_data(data: Any) -> Dispersions:
     if data is None:
         raise ScenarioError(FieldIssue("", "the dispersions file is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a dispersions file must be a mapping (vary:, grid:, samples:, ...)", "not_a_mapping", {}))
+        raise ScenarioError(
+            FieldIssue(
+                "",
+                "a dispersions file must be a mapping (vary:, grid:, samples:, ...)",
+                "not_a_mapping",
+                {},
+            )
+        )
     # The entries of vary: and grid: are checked one by one: their keys are paths with dots and
     # brackets, which the issue's location must keep whole (`vary.firings[*].start_s`).
     issues: list[FieldIssue] = []
@@ -105,14 +119,34 @@ def dispersions_from_data(data: Any) -> Dispersions:
         if isinstance(entries, dict):
             for key, value in entries.items():
                 if not isinstance(key, str):
-                    issues.append(FieldIssue(f"{section}.{key}", "a path must be text such as spacecraft.mass_kg", "path_not_text", {}))
+                    issues.append(
+                        FieldIssue(
+                            f"{section}.{key}",
+                            "a path must be text such as spacecraft.mass_kg",
+                            "path_not_text",
+                            {},
+                        )
+                    )
                     continue
-                issues += [FieldIssue(f"{section}.{key}" + (f".{i.field}" if i.field else ""), i.reason, i.code, i.params) for i in check(value)]
+                issues += [
+                    FieldIssue(
+                        f"{section}.{key}" + (f".{i.field}" if i.field else ""),
+                        i.reason,
+                        i.code,
+                        i.params,
+                    )
+                    for i in check(value)
+                ]
     try:
         model = Dispersions.model_validate(data)
     except ValidationError as e:
         kept = ValidationError.from_exception_data(
-            e.title, [x for x in e.errors() if not (x["loc"][:1] in (("vary",), ("grid",)) and len(x["loc"]) > 1)]
+            e.title,
+            [
+                x
+                for x in e.errors()
+                if not (x["loc"][:1] in (("vary",), ("grid",)) and len(x["loc"]) > 1)
+            ],
         )
         issues += issues_from_pydantic(kept) if kept.error_count() else []
         raise ScenarioError(_ours(issues)) from None
@@ -123,7 +157,15 @@ def dispersions_from_data(data: Any) -> Dispersions:
 
 def _ours(issues: list[FieldIssue]) -> list[FieldIssue]:
     # The shared wording points at the scenario's schema; these are the dispersions file's fields.
-    return [FieldIssue(i.field, i.reason.replace("scenario.schema.json", "dispersions.schema.json"), i.code, i.params) for i in issues]
+    return [
+        FieldIssue(
+            i.field,
+            i.reason.replace("scenario.schema.json", "dispersions.schema.json"),
+            i.code,
+            i.params,
+        )
+        for i in issues
+    ]
 
 
 def _check_distribution(value: Any) -> list[FieldIssue]:
@@ -138,7 +180,14 @@ def _check_values(value: Any) -> list[FieldIssue]:
     if not isinstance(value, list):
         return [FieldIssue("", "must be a list of the values to sweep", "not_a_list", {})]
     if not 1 <= len(value) <= MAX_GRID_VALUES:
-        return [FieldIssue("", f"must have 1 to {MAX_GRID_VALUES:,} values", "grid_values", {"max": MAX_GRID_VALUES})]
+        return [
+            FieldIssue(
+                "",
+                f"must have 1 to {MAX_GRID_VALUES:,} values",
+                "grid_values",
+                {"max": MAX_GRID_VALUES},
+            )
+        ]
     return []
 
 

@@ -32,15 +32,18 @@ class _Strict(BaseModel):
 
 
 class Normal(_Strict):
-    mean: Finite | None = Field(None, description="Mean, in the field's unit (default: the base scenario's value).")
+    mean: Finite | None = Field(
+        None, description="Mean, in the field's unit (default: the base scenario's value)."
+    )
     sigma: Positive | None = Field(None, description="Standard deviation, in the field's unit.")
     sigma_pct: Positive | None = Field(None, description="Standard deviation, % of the base value.")
     truncate: Annotated[list[Finite], Field(min_length=2, max_length=2)] | None = Field(
-        None, description="[low, high]: draws outside are redrawn (a truncated normal), in the field's unit."
+        None,
+        description="[low, high]: draws outside are redrawn (a truncated normal), in the field's unit.",
     )
 
     @model_validator(mode="after")
-    def _one_sigma(self) -> "Normal":
+    def _one_sigma(self) -> Normal:
         if (self.sigma is None) == (self.sigma_pct is None):
             raise Rule("give exactly one of sigma and sigma_pct")
         if self.truncate is not None and not self.truncate[0] < self.truncate[1]:
@@ -53,7 +56,9 @@ class Normal(_Strict):
         if self.sigma is not None:
             return mean, self.sigma
         if nominal == 0.0:
-            raise Rule("is relative to a base value of 0: give sigma in the field's unit", "sigma_pct")
+            raise Rule(
+                "is relative to a base value of 0: give sigma in the field's unit", "sigma_pct"
+            )
         return mean, abs(nominal) * self.sigma_pct / 100.0
 
 
@@ -62,7 +67,7 @@ class Uniform(_Strict):
     high: Finite = Field(description="Upper bound, in the field's unit.")
 
     @model_validator(mode="after")
-    def _ordered(self) -> "Uniform":
+    def _ordered(self) -> Uniform:
         if not self.low < self.high:
             raise Rule("must be greater than low", "high")
         return self
@@ -87,15 +92,19 @@ class Distribution(_Strict):
     jitter: Jitter | None = None
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> "Distribution":
+    def _exactly_one(self) -> Distribution:
         given = [k for k in ("normal", "uniform", "cone", "jitter") if getattr(self, k) is not None]
         if len(given) != 1:
-            raise Rule(f"give exactly one of normal, uniform, cone, jitter (got {' and '.join(given) or 'none'})")
+            raise Rule(
+                f"give exactly one of normal, uniform, cone, jitter (got {' and '.join(given) or 'none'})"
+            )
         return self
 
     @property
     def kind(self) -> str:
-        return next(k for k in ("normal", "uniform", "cone", "jitter") if getattr(self, k) is not None)
+        return next(
+            k for k in ("normal", "uniform", "cone", "jitter") if getattr(self, k) is not None
+        )
 
 
 def truncated_mass(mean: float, sigma: float, low: float, high: float) -> float:
@@ -115,7 +124,9 @@ def draw(d: Distribution, nominal: float, rng: np.random.Generator) -> float:
             x = float(rng.normal(mean, sigma))
             if low <= x <= high:
                 return x
-        raise RuntimeError("truncated normal: no draw in the window")  # refused at load (MIN_TRUNCATED_MASS)
+        raise RuntimeError(
+            "truncated normal: no draw in the window"
+        )  # refused at load (MIN_TRUNCATED_MASS)
     if d.uniform is not None:
         return float(rng.uniform(d.uniform.low, d.uniform.high))
     if d.jitter is not None:

@@ -21,8 +21,30 @@ FINAL = (
 )  # fmt: skip
 CONTROL = ("pulses", "on_time_s", "last_attitude_error_deg")
 # The final row's columns the figures read (a run returns some thirty).
-_READ = ("x_m", "y_m", "z_m", "vx_m_s", "vy_m_s", "vz_m_s", "qw", "qx", "qy", "qz", "wx_rad_s", "wy_rad_s", "wz_rad_s",
-         "roll_deg", "pitch_deg", "yaw_deg", "mass_kg", "a_m", "e", "i_deg", "altitude_m", "speed_m_s")  # fmt: skip
+_READ = (
+    "x_m",
+    "y_m",
+    "z_m",
+    "vx_m_s",
+    "vy_m_s",
+    "vz_m_s",
+    "qw",
+    "qx",
+    "qy",
+    "qz",
+    "wx_rad_s",
+    "wy_rad_s",
+    "wz_rad_s",
+    "roll_deg",
+    "pitch_deg",
+    "yaw_deg",
+    "mass_kg",
+    "a_m",
+    "e",
+    "i_deg",
+    "altitude_m",
+    "speed_m_s",
+)
 
 
 def collected_name(column: str, t: float) -> str:
@@ -47,7 +69,12 @@ def attitude_error_deg(q: list[float], r: list[float], v: list[float], target) -
     from impulso.native import core
 
     qt = core().q_eci_from_b(
-        r, v, target.reference, math.radians(target.yaw_deg), math.radians(target.pitch_deg), math.radians(target.roll_deg)
+        r,
+        v,
+        target.reference,
+        math.radians(target.yaw_deg),
+        math.radians(target.pitch_deg),
+        math.radians(target.roll_deg),
     )
     dot = abs(sum(a * b for a, b in zip(q, qt))) / math.sqrt(sum(a * a for a in q))
     return math.degrees(2.0 * math.acos(min(1.0, dot)))
@@ -61,8 +88,23 @@ def figures(columns: dict, stats: dict, target, collect, has_control: bool) -> d
     v = [last["vx_m_s"], last["vy_m_s"], last["vz_m_s"]]
     q = [last["qw"], last["qx"], last["qy"], last["qz"]]
     el = core().state_to_elements(MU_EARTH, r, v)
-    out = {k: last[k] for k in ("wx_rad_s", "wy_rad_s", "wz_rad_s", "roll_deg", "pitch_deg", "yaw_deg", "mass_kg",
-                                 "a_m", "e", "i_deg", "altitude_m", "speed_m_s")}  # fmt: skip
+    out = {
+        k: last[k]
+        for k in (
+            "wx_rad_s",
+            "wy_rad_s",
+            "wz_rad_s",
+            "roll_deg",
+            "pitch_deg",
+            "yaw_deg",
+            "mass_kg",
+            "a_m",
+            "e",
+            "i_deg",
+            "altitude_m",
+            "speed_m_s",
+        )
+    }
     out.update(
         attitude_error_deg=attitude_error_deg(q, r, v, target),
         rate_rad_s=math.sqrt(last["wx_rad_s"] ** 2 + last["wy_rad_s"] ** 2 + last["wz_rad_s"] ** 2),

@@ -27,7 +27,14 @@ from impulso.campaign.distributions import draw, draw_tilt
 from impulso.campaign.plan import Plan, _table_thrust
 from impulso.constants import G0, R_EARTH
 from impulso.scenario import cost
-from impulso.scenario.limits import CORE_MAX_STEPS, MAX_DELTA_V_M_S, MAX_RATE_RAD_S, MAX_THRUST_ACCEL_M_S2, MIN_FIRING_S, MIN_MASS_KG
+from impulso.scenario.limits import (
+    CORE_MAX_STEPS,
+    MAX_DELTA_V_M_S,
+    MAX_RATE_RAD_S,
+    MAX_THRUST_ACCEL_M_S2,
+    MIN_FIRING_S,
+    MIN_MASS_KG,
+)
 from impulso.scenario.models import Firing
 from impulso.scenario.thruster_faults import ThrusterError, tilt
 
@@ -70,11 +77,17 @@ class Patches:
         real = real_thrusters_b(s)
         self.duration = s.duration_s
         # The firings in the compiled order (by start, then thruster), as positions of the list.
-        self.order = [k for k, _ in sorted(enumerate(s.firings), key=lambda kf: (kf[1].start_s, kf[1].thruster))]
+        self.order = [
+            k
+            for k, _ in sorted(enumerate(s.firings), key=lambda kf: (kf[1].start_s, kf[1].thruster))
+        ]
         self.position = {k: p for p, k in enumerate(self.order)}
         self.fired = sorted({f.thruster for f in s.firings})
         self.thrust0 = {tid: real[tid - 1]["thrust"] for tid in s.thrusters.ids()}
-        self.lever = {tid: math.sqrt(sum(x * x for x in table[tid - 1]["position_b"])) for tid in s.thrusters.ids()}
+        self.lever = {
+            tid: math.sqrt(sum(x * x for x in table[tid - 1]["position_b"]))
+            for tid in s.thrusters.ids()
+        }
         self.isp = {tid: s.thrusters.by_id(tid)[1] for tid in s.thrusters.ids()}
         self.inertia_min = float(np.linalg.eigvalsh(s.spacecraft.inertia_b())[0])
         self.n0 = 2 * math.pi / s.orbit.local_period()
@@ -91,7 +104,7 @@ class Patches:
                 self.pointers.append(f"/omega_b/{op.index}")
 
     @classmethod
-    def of(cls, plan: Plan) -> "Patches | None":
+    def of(cls, plan: Plan) -> Patches | None:
         """The plan's patches, or None when some draw has no known place in the problem (a grid,
         control, failures, a field other than the initial rates or a firing's start)."""
         s = plan.scenario
@@ -113,7 +126,15 @@ class Patches:
                         continue
                     table = _table_thrust(base, tid)
                     e = errors.get(tid)
-                    ops.append(_op("thrust", len(ops), tid, d.dist, table * (1.0 + (e.thrust_pct if e else 0.0) / 100.0)))
+                    ops.append(
+                        _op(
+                            "thrust",
+                            len(ops),
+                            tid,
+                            d.dist,
+                            table * (1.0 + (e.thrust_pct if e else 0.0) / 100.0),
+                        )
+                    )
                 continue
             for leaf in d.leaves:
                 p = leaf.parts
@@ -164,7 +185,10 @@ class Patches:
         ok = np.ones(len(ks), bool)
         cols: list[np.ndarray] = []
         thrust = dict(self.thrust0)
-        lengths = {k: min(f.end_s, self.duration) - f.start_s for k, f in enumerate(self.plan.scenario.firings)}
+        lengths = {
+            k: min(f.end_s, self.duration) - f.start_s
+            for k, f in enumerate(self.plan.scenario.firings)
+        }
         starts = {k: np.full(len(ks), f.start_s) for k, f in enumerate(self.plan.scenario.firings)}
         rates = list(self.plan.scenario.attitude.rate_rad_s)
         firings = self.plan.scenario.firings
@@ -177,11 +201,15 @@ class Patches:
                 thrust[op.index] = self.table[op.index - 1]["thrust"] * (1.0 + pct / 100.0)
                 cols.append(thrust[op.index])
             elif op.kind == "tilt":
-                ok &= _within(v, ThrusterError, "misalignment_deg") & _within(x[:, op.column + 1], ThrusterError, "azimuth_deg")
+                ok &= _within(v, ThrusterError, "misalignment_deg") & _within(
+                    x[:, op.column + 1], ThrusterError, "azimuth_deg"
+                )
             elif op.kind == "azimuth":
                 d0 = self.table[op.index - 1]["direction_b"]
                 mis = x[:, op.column - 1]
-                dirs = np.array([tilt(d0, m, a) if m != 0.0 else d0 for m, a in zip(mis.tolist(), v.tolist())])
+                dirs = np.array(
+                    [tilt(d0, m, a) if m != 0.0 else d0 for m, a in zip(mis.tolist(), v.tolist())]
+                )
                 cols += [dirs[:, 0], dirs[:, 1], dirs[:, 2]]
             elif op.kind == "firing":
                 f = firings[op.index]
@@ -190,8 +218,10 @@ class Patches:
                 ok &= (end > v) & (end - v >= MIN_FIRING_S) & ~(v > self.duration - MIN_FIRING_S)
                 starts[op.index] = v
                 lengths[op.index] = np.minimum(end, self.duration) - v
-                cols += [np.array([round(t, 9) for t in v.tolist()]),
-                         np.minimum(np.array([round(t, 9) for t in end.tolist()]), self.duration)]  # fmt: skip
+                cols += [
+                    np.array([round(t, 9) for t in v.tolist()]),
+                    np.minimum(np.array([round(t, 9) for t in end.tolist()]), self.duration),
+                ]
             else:  # a rate
                 ok &= np.isfinite(v) & ~(np.abs(v) > MAX_RATE_RAD_S)
                 rates[op.index] = v

@@ -27,7 +27,9 @@ _INDEX = re.compile(r"\[(\*|[0-9]+)\]")
 def parse(text: str, where: str) -> tuple[Part, ...]:
     """`a.b[2].c[*]` -> ('a', 'b', 2, 'c', '*'); `where` names the entry in errors."""
     if not isinstance(text, str) or not text:
-        raise DispersionError(where, "a path must be a non-empty string such as spacecraft.mass_kg", "path_not_text")
+        raise DispersionError(
+            where, "a path must be a non-empty string such as spacecraft.mass_kg", "path_not_text"
+        )
     parts: list[Part] = []
     pos = 0
     while pos < len(text):
@@ -35,16 +37,24 @@ def parse(text: str, where: str) -> tuple[Part, ...]:
             pos += 1
         m = _NAME.match(text, pos)
         if not m:
-            raise DispersionError(where, f"cannot read the path at character {pos + 1} ({text[pos:]!r}): expected a field name",
-                                  "path_unreadable", {"at": pos + 1, "rest": text[pos:]})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"cannot read the path at character {pos + 1} ({text[pos:]!r}): expected a field name",
+                "path_unreadable",
+                {"at": pos + 1, "rest": text[pos:]},
+            )
         parts.append(m.group(0))
         pos = m.end()
         while (m := _INDEX.match(text, pos)) is not None:
             parts.append("*" if m.group(1) == "*" else int(m.group(1)))
             pos = m.end()
         if pos < len(text) and text[pos] != ".":
-            raise DispersionError(where, f"cannot read the path at character {pos + 1} ({text[pos:]!r})", "path_unreadable",
-                                  {"at": pos + 1, "rest": text[pos:]})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"cannot read the path at character {pos + 1} ({text[pos:]!r})",
+                "path_unreadable",
+                {"at": pos + 1, "rest": text[pos:]},
+            )
     return tuple(parts)
 
 
@@ -68,7 +78,9 @@ class Leaf:
         return render(self.parts)
 
 
-def resolve(scenario: BaseModel, parts: tuple[Part, ...], where: str, *, numbers: bool) -> list[Leaf]:
+def resolve(
+    scenario: BaseModel, parts: tuple[Part, ...], where: str, *, numbers: bool
+) -> list[Leaf]:
     """The concrete leaves a path names in `scenario`. With `numbers`, each leaf is a float
     field (a list of floats expands to its components); otherwise any field is a leaf."""
     leaves: list[Leaf] = []
@@ -76,7 +88,14 @@ def resolve(scenario: BaseModel, parts: tuple[Part, ...], where: str, *, numbers
     return leaves
 
 
-def _walk(obj: Any, rest: tuple[Part, ...], done: tuple[Part, ...], where: str, numbers: bool, out: list[Leaf]) -> None:
+def _walk(
+    obj: Any,
+    rest: tuple[Part, ...],
+    done: tuple[Part, ...],
+    where: str,
+    numbers: bool,
+    out: list[Leaf],
+) -> None:
     if not rest:
         _leaf(obj, done, where, numbers, out)
         return
@@ -84,41 +103,67 @@ def _walk(obj: Any, rest: tuple[Part, ...], done: tuple[Part, ...], where: str, 
     here = render(done) or "the scenario"
     if isinstance(head, str) and head != "*":
         if not isinstance(obj, BaseModel):
-            raise DispersionError(where, f"{here} has no field {head!r} (it is {_kind(obj)})", "path_no_field",
-                                  {"path": render(done), "field": head, "fields": []})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"{here} has no field {head!r} (it is {_kind(obj)})",
+                "path_no_field",
+                {"path": render(done), "field": head, "fields": []},
+            )
         fields = type(obj).model_fields
         if head not in fields:
-            raise DispersionError(where, f"{here} has no field {head!r} (its fields: {', '.join(fields)})", "path_no_field",
-                                  {"path": render(done), "field": head, "fields": list(fields)})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"{here} has no field {head!r} (its fields: {', '.join(fields)})",
+                "path_no_field",
+                {"path": render(done), "field": head, "fields": list(fields)},
+            )
         value = getattr(obj, head)
         if value is None and tail:
             raise DispersionError(
-                where, f"{render(done + (head,))} is not set in the base scenario: give it there to vary what is below it",
-                "path_not_set", {"path": render(done + (head,))},
+                where,
+                f"{render(done + (head,))} is not set in the base scenario: give it there to vary what is below it",
+                "path_not_set",
+                {"path": render(done + (head,))},
             )
         _walk(value, tail, done + (head,), where, numbers, out)
         return
     if not isinstance(obj, list):
-        raise DispersionError(where, f"{here} is {_kind(obj)}, not a list: it takes no index", "path_not_a_list",
-                              {"path": render(done)})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{here} is {_kind(obj)}, not a list: it takes no index",
+            "path_not_a_list",
+            {"path": render(done)},
+        )
     if head == "*":
         if not obj:
-            raise DispersionError(where, f"{here} is empty in the base scenario: [*] names nothing", "path_empty_list",
-                                  {"path": render(done)})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"{here} is empty in the base scenario: [*] names nothing",
+                "path_empty_list",
+                {"path": render(done)},
+            )
         for k, item in enumerate(obj):
             _walk(item, tail, done + (k,), where, numbers, out)
         return
     if head >= len(obj):
-        raise DispersionError(where, f"{here} has {len(obj)} item(s) in the base scenario: index {head} does not exist",
-                              "path_no_index", {"path": render(done), "count": len(obj), "index": head})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{here} has {len(obj)} item(s) in the base scenario: index {head} does not exist",
+            "path_no_index",
+            {"path": render(done), "count": len(obj), "index": head},
+        )
     _walk(obj[head], tail, done + (head,), where, numbers, out)
 
 
 def _leaf(obj: Any, done: tuple[Part, ...], where: str, numbers: bool, out: list[Leaf]) -> None:
     if not numbers:
         if isinstance(obj, BaseModel):
-            raise DispersionError(where, f"{render(done)} is a section, not a value: name one of its fields", "path_section",
-                                  {"path": render(done)})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"{render(done)} is a section, not a value: name one of its fields",
+                "path_section",
+                {"path": render(done)},
+            )
         out.append(Leaf(done, obj.model_dump(mode="json") if isinstance(obj, BaseModel) else obj))
         return
     if isinstance(obj, list) and obj and all(_is_float(x) for x in obj):
@@ -129,16 +174,32 @@ def _leaf(obj: Any, done: tuple[Part, ...], where: str, numbers: bool, out: list
         return
     name = render(done)
     if obj is None:
-        raise DispersionError(where, f"{name} is not set (null) in the base scenario: give it a value there to vary it",
-                              "path_null", {"path": name})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{name} is not set (null) in the base scenario: give it a value there to vary it",
+            "path_null",
+            {"path": name},
+        )
     if isinstance(obj, int) and not isinstance(obj, bool):
-        raise DispersionError(where, f"{name} is an integer field: sweep its values with grid:, not a distribution",
-                              "path_integer", {"path": name})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{name} is an integer field: sweep its values with grid:, not a distribution",
+            "path_integer",
+            {"path": name},
+        )
     if isinstance(obj, list):
-        raise DispersionError(where, f"{name} is not a list of numbers: name one of its items ({name}[0]...)",
-                              "path_not_numbers", {"path": name})  # fmt: skip
-    raise DispersionError(where, f"{name} is {_kind(obj)}, not a number: a distribution needs a number (grid: takes any value)",
-                          "path_not_a_number", {"path": name})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{name} is not a list of numbers: name one of its items ({name}[0]...)",
+            "path_not_numbers",
+            {"path": name},
+        )
+    raise DispersionError(
+        where,
+        f"{name} is {_kind(obj)}, not a number: a distribution needs a number (grid: takes any value)",
+        "path_not_a_number",
+        {"path": name},
+    )
 
 
 def _is_float(x: Any) -> bool:

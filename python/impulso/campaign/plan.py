@@ -22,7 +22,13 @@ from pydantic import ValidationError
 
 from impulso.campaign import paths
 from impulso.campaign.dispersions import Collect, Dispersions, Target
-from impulso.campaign.distributions import MIN_TRUNCATED_MASS, Distribution, draw, draw_tilt, truncated_mass
+from impulso.campaign.distributions import (
+    MIN_TRUNCATED_MASS,
+    Distribution,
+    draw,
+    draw_tilt,
+    truncated_mass,
+)
 from impulso.campaign.errors import DispersionError
 from impulso.errors import ScenarioError
 from impulso.scenario import Scenario
@@ -57,7 +63,11 @@ class Draw:
         if self.kind == "thrust":
             return [f"thrusters.thrust_N[{t}]" for t in self.thrusters]
         if self.kind == "tilt":
-            return [c for t in self.thrusters for c in (f"thrusters.misalignment_deg[{t}]", f"thrusters.azimuth_deg[{t}]")]
+            return [
+                c
+                for t in self.thrusters
+                for c in (f"thrusters.misalignment_deg[{t}]", f"thrusters.azimuth_deg[{t}]")
+            ]
         return [leaf.name for leaf in self.leaves]
 
 
@@ -134,7 +144,9 @@ class Plan:
         bad = 0
         ks = np.arange(0, step * checked, step)
         fast = Patches.of(self)
-        if fast is not None:  # the samples it accepts are valid: only the others need the full check
+        if (
+            fast is not None
+        ):  # the samples it accepts are valid: only the others need the full check
             ks = ks[~fast.realise(ks)[1]]
         for k in ks.tolist():
             try:
@@ -181,23 +193,43 @@ def _table_thrust(data: dict, tid: int) -> float:
 # ---------------------------------------------------------------- building the plan
 
 
-def build_plan(scenario: Scenario, dispersions: Dispersions, *, samples: int | None = None, seed: int | None = None) -> Plan:
+def build_plan(
+    scenario: Scenario,
+    dispersions: Dispersions,
+    *,
+    samples: int | None = None,
+    seed: int | None = None,
+) -> Plan:
     """The campaign's plan; `samples` and `seed` (the command line's) override the file's."""
     d = dispersions
     if not d.vary and not d.grid:
-        raise DispersionError("vary", "nothing to vary: give vary: (distributions) or grid: (a sweep)", "nothing_to_vary")
+        raise DispersionError(
+            "vary",
+            "nothing to vary: give vary: (distributions) or grid: (a sweep)",
+            "nothing_to_vary",
+        )
     sweeps = [_sweep(scenario, key, values) for key, values in d.grid.items()]
     draws = [_draw(scenario, key, dist) for key, dist in d.vary.items()]
     per_point = samples if samples is not None else d.samples
     if per_point is None:
         if d.vary:
-            raise DispersionError("samples", "how many samples? give --samples or samples: in the dispersions file", "samples_missing")
+            raise DispersionError(
+                "samples",
+                "how many samples? give --samples or samples: in the dispersions file",
+                "samples_missing",
+            )
         per_point = 1
-    root = seed if seed is not None else d.seed if d.seed is not None else 0  # never the OS's entropy: reproducible
+    root = (
+        seed if seed is not None else d.seed if d.seed is not None else 0
+    )  # never the OS's entropy: reproducible
     plan = Plan(scenario, sweeps, draws, per_point, root, d.collect, d.target, d)
     if plan.samples > 10_000_000:
-        raise DispersionError("samples", f"gives {plan.samples:,} samples (grid points × samples); at most 10,000,000",
-                              "too_many_samples", {"samples": plan.samples, "limit": 10_000_000})  # fmt: skip
+        raise DispersionError(
+            "samples",
+            f"gives {plan.samples:,} samples (grid points × samples); at most 10,000,000",
+            "too_many_samples",
+            {"samples": plan.samples, "limit": 10_000_000},
+        )
     if d.collect is not None:
         _check_collect(scenario, d.collect)
     return plan
@@ -206,7 +238,9 @@ def build_plan(scenario: Scenario, dispersions: Dispersions, *, samples: int | N
 def _sweep(scenario: Scenario, key: str, values: list[Any]) -> Sweep:
     where = f"grid.{key}"
     leaves = paths.resolve(scenario, paths.parse(key, where), where, numbers=False)
-    numeric = all(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in values)
+    numeric = all(
+        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in values
+    )
     return Sweep(where, tuple(leaves), tuple(float(v) if numeric else v for v in values), numeric)
 
 
@@ -216,18 +250,27 @@ def _draw(scenario: Scenario, key: str, dist: Distribution) -> Draw:
     if parts[:2] in (THRUST, TILT):
         return _thruster_draw(scenario, parts, dist, where)
     if dist.cone is not None:
-        raise DispersionError(f"{where}.cone", "a cone draws a thruster's direction: use it on thrusters.misalignment_deg",
-                              "cone_not_direction")  # fmt: skip
+        raise DispersionError(
+            f"{where}.cone",
+            "a cone draws a thruster's direction: use it on thrusters.misalignment_deg",
+            "cone_not_direction",
+        )
     leaves = paths.resolve(scenario, parts, where, numbers=True)
     if dist.jitter is not None:
         for leaf in leaves:
             if leaf.parts[-1] not in TIME_FIELDS:
-                raise DispersionError(f"{where}.jitter", f"jitter shifts a time ({', '.join(TIME_FIELDS)}); {leaf.name} is not one",
-                                      "jitter_not_time", {"path": leaf.name})  # fmt: skip
+                raise DispersionError(
+                    f"{where}.jitter",
+                    f"jitter shifts a time ({', '.join(TIME_FIELDS)}); {leaf.name} is not one",
+                    "jitter_not_time",
+                    {"path": leaf.name},
+                )
     if dist.normal is not None:
         for leaf in leaves:
             _check_normal(dist, leaf, where)
-    firing = dist.jitter is not None and all(l.parts[0] == "firings" and l.parts[-1] == "start_s" for l in leaves)
+    firing = dist.jitter is not None and all(
+        leaf.parts[0] == "firings" and leaf.parts[-1] == "start_s" for leaf in leaves
+    )
     return Draw(where, "firing" if firing else "field", dist, leaves=tuple(leaves))
 
 
@@ -235,8 +278,12 @@ def _check_normal(dist: Distribution, leaf: paths.Leaf, where: str) -> None:
     try:
         mean, sigma = dist.normal.resolve(leaf.value)
     except Rule as e:
-        raise DispersionError(f"{where}.normal.{e.path[0]}", f"{e.reason} ({leaf.name} is 0)", "percent_of_zero",
-                              {"path": leaf.name}) from None  # fmt: skip
+        raise DispersionError(
+            f"{where}.normal.{e.path[0]}",
+            f"{e.reason} ({leaf.name} is 0)",
+            "percent_of_zero",
+            {"path": leaf.name},
+        ) from None
     if dist.normal.truncate is not None:
         low, high = dist.normal.truncate
         mass = truncated_mass(mean, sigma, low, high)
@@ -245,7 +292,8 @@ def _check_normal(dist: Distribution, leaf: paths.Leaf, where: str) -> None:
                 f"{where}.normal.truncate",
                 f"[{low:g}, {high:g}] holds {mass:.2g} of the normal({mean:g}, {sigma:g}) of {leaf.name}, less than "
                 f"{MIN_TRUNCATED_MASS:g}: move the window over the mean or use uniform",
-                "truncate_window", {"low": low, "high": high, "mass": mass, "path": leaf.name},
+                "truncate_window",
+                {"low": low, "high": high, "mass": mass, "path": leaf.name},
             )
 
 
@@ -258,24 +306,37 @@ def _thruster_draw(scenario: Scenario, parts: tuple, dist: Distribution, where: 
         chosen = tuple(ids)
     elif len(rest) == 1 and isinstance(rest[0], int):
         if rest[0] not in ids:
-            raise DispersionError(where, f"{name}[k] takes a thruster number: thruster {rest[0]} does not exist ({th.describe_ids()})",
-                                  "no_such_thruster", {"thruster": rest[0]})  # fmt: skip
+            raise DispersionError(
+                where,
+                f"{name}[k] takes a thruster number: thruster {rest[0]} does not exist ({th.describe_ids()})",
+                "no_such_thruster",
+                {"thruster": rest[0]},
+            )
         chosen = (rest[0],)
     else:
-        raise DispersionError(where, f"{name} takes at most one index, a thruster number or [*] ({name}[3])", "thruster_index",
-                              {"path": name})  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{name} takes at most one index, a thruster number or [*] ({name}[3])",
+            "thruster_index",
+            {"path": name},
+        )
     if not chosen:
         raise DispersionError(where, "there are no thrusters", "no_thrusters")
     if parts[:2] == THRUST:
         if dist.cone is not None or dist.jitter is not None:
-            raise DispersionError(where, f"{name} draws a thrust, N: use normal or uniform", "thrust_distribution")
+            raise DispersionError(
+                where, f"{name} draws a thrust, N: use normal or uniform", "thrust_distribution"
+            )
         if dist.normal is not None:
             for tid in chosen:
                 _check_normal(dist, paths.Leaf(parts[:2] + (tid,), th.thrust_of(tid)), where)
         return Draw(where, "thrust", dist, thrusters=chosen)
     if dist.jitter is not None:
-        raise DispersionError(where, f"{name} draws a direction: use cone, normal (sigma, deg, per tilt axis) or uniform",
-                              "tilt_distribution")  # fmt: skip
+        raise DispersionError(
+            where,
+            f"{name} draws a direction: use cone, normal (sigma, deg, per tilt axis) or uniform",
+            "tilt_distribution",
+        )
     if dist.normal is not None:
         n = dist.normal
         if n.sigma is None or n.mean is not None or n.truncate is not None:
@@ -285,20 +346,36 @@ def _thruster_draw(scenario: Scenario, parts: tuple, dist: Distribution, where: 
                 "tilt_sigma_only",
             )
     if dist.uniform is not None and not 0.0 <= dist.uniform.low < dist.uniform.high <= 90.0:
-        raise DispersionError(f"{where}.uniform", "the tilt angle's bounds must be within 0..90 deg", "tilt_bounds")
+        raise DispersionError(
+            f"{where}.uniform", "the tilt angle's bounds must be within 0..90 deg", "tilt_bounds"
+        )
     return Draw(where, "tilt", dist, thrusters=chosen)
 
 
 def _check_collect(scenario: Scenario, collect: Collect) -> None:
     from impulso.results import COLUMNS, CONTROL_COLUMNS
 
-    known = [c for c in COLUMNS if c != "t_s"] + (list(CONTROL_COLUMNS) if scenario.control is not None else [])
+    known = [c for c in COLUMNS if c != "t_s"] + (
+        list(CONTROL_COLUMNS) if scenario.control is not None else []
+    )
     for k, c in enumerate(collect.columns):
         if c not in known:
-            extra = "" if scenario.control is not None or c not in CONTROL_COLUMNS else " (a control column: the scenario has no control:)"
-            raise DispersionError(f"collect.columns[{k}]", f"{c!r} is not a time-series column{extra}; one of {', '.join(known)}",
-                                  "not_a_column", {"column": c})  # fmt: skip
+            extra = (
+                ""
+                if scenario.control is not None or c not in CONTROL_COLUMNS
+                else " (a control column: the scenario has no control:)"
+            )
+            raise DispersionError(
+                f"collect.columns[{k}]",
+                f"{c!r} is not a time-series column{extra}; one of {', '.join(known)}",
+                "not_a_column",
+                {"column": c},
+            )
     for k, t in enumerate(collect.times_s):
         if t > scenario.duration_s:
-            raise DispersionError(f"collect.times_s[{k}]", f"{t:g} s is after the end of the run (duration_s = {scenario.duration_s:g})",
-                                  "after_the_end", {"t_s": t, "duration_s": scenario.duration_s})  # fmt: skip
+            raise DispersionError(
+                f"collect.times_s[{k}]",
+                f"{t:g} s is after the end of the run (duration_s = {scenario.duration_s:g})",
+                "after_the_end",
+                {"t_s": t, "duration_s": scenario.duration_s},
+            )

@@ -22,7 +22,14 @@ MAX_SCATTER_PATHS = 4  # the most telling: each panel costs about 40 ms to draw
 # long before, and drawing 10,000 points in each of 24 panels took seconds.
 MAX_SCATTER_POINTS = 2000
 # The figures a scatter shows first, when they vary.
-PREFERRED = ("attitude_error_deg", "rate_rad_s", "delta_v_m_s", "a_m", "propellant_kg", "perigee_altitude_m")
+PREFERRED = (
+    "attitude_error_deg",
+    "rate_rad_s",
+    "delta_v_m_s",
+    "a_m",
+    "propellant_kg",
+    "perigee_altitude_m",
+)
 
 
 def _varying(table: pa.Table, names: list[str], ok: np.ndarray) -> dict[str, np.ndarray]:
@@ -54,9 +61,13 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
     status = np.array(table.column("status").to_pylist(), dtype=object)
     ok = status == "ok"
     figs = _varying(table, fig.names(plan.scenario.control is not None, plan.collect), ok)
-    varied = _varying(table, [c for c, numeric in plan.columns().items() if numeric], np.ones(len(table), bool))
+    varied = _varying(
+        table, [c for c, numeric in plan.columns().items() if numeric], np.ones(len(table), bool)
+    )
     hist = list(figs)[:MAX_HISTOGRAMS]
-    scatter_figs = ([n for n in PREFERRED if n in figs] + [n for n in figs if n not in PREFERRED])[:MAX_SCATTER_FIGURES]
+    scatter_figs = ([n for n in PREFERRED if n in figs] + [n for n in figs if n not in PREFERRED])[
+        :MAX_SCATTER_FIGURES
+    ]
     scatter_paths = _most_telling(varied, [figs[n] for n in scatter_figs], ok)[:MAX_SCATTER_PATHS]
     hist_rows = -(-len(hist) // 4)
     rows = hist_rows + len(scatter_figs) + 1
@@ -65,7 +76,9 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
     # drawing itself.
     figure = Figure(figsize=(2.8 * cols, 2.4 * rows), dpi=90)
     FigureCanvasAgg(figure)
-    grid = figure.add_gridspec(rows, cols, left=0.05, right=0.99, bottom=0.02, top=1 - 0.35 / rows, wspace=0.45, hspace=0.6)
+    grid = figure.add_gridspec(
+        rows, cols, left=0.05, right=0.99, bottom=0.02, top=1 - 0.35 / rows, wspace=0.45, hspace=0.6
+    )
     figure.suptitle(
         f"{plan.scenario.name}: {summary['samples']} samples, {summary['ok']} ok, {summary['invalid']} invalid, "
         f"{summary['failed']} failed (seed {plan.seed})",
@@ -75,20 +88,42 @@ def render_report(table: pa.Table, plan: Plan, summary: dict, path: str | Path) 
         ax = figure.add_subplot(grid[k // 4, k % 4])
         x = figs[n][ok]
         # One polygon per histogram (stepfilled), not a patch per bin.
-        ax.hist(x[np.isfinite(x)], bins=min(50, max(5, int(np.sqrt(ok.sum())))), color="#3b6ea5", histtype="stepfilled")
+        ax.hist(
+            x[np.isfinite(x)],
+            bins=min(50, max(5, int(np.sqrt(ok.sum())))),
+            color="#3b6ea5",
+            histtype="stepfilled",
+        )
         ax.set_title(n, fontsize=9)
         _few_ticks(ax, 7)
     shown = np.flatnonzero(ok)[:MAX_SCATTER_POINTS]
     for i, n in enumerate(scatter_figs):
         for j, c in enumerate(scatter_paths):
             ax = figure.add_subplot(grid[hist_rows + i, j])
-            ax.plot(varied[c][shown], figs[n][shown], ".", markersize=2, alpha=0.5, color="#a53b3b", rasterized=True)
+            ax.plot(
+                varied[c][shown],
+                figs[n][shown],
+                ".",
+                markersize=2,
+                alpha=0.5,
+                color="#a53b3b",
+                rasterized=True,
+            )
             ax.set_xlabel(c, fontsize=7)
             ax.set_ylabel(n, fontsize=7)
             _few_ticks(ax, 6)
     ax = figure.add_subplot(grid[rows - 1, :])
     ax.axis("off")
-    ax.text(0.0, 1.0, _listing(summary), va="top", ha="left", family="monospace", fontsize=8, transform=ax.transAxes)
+    ax.text(
+        0.0,
+        1.0,
+        _listing(summary),
+        va="top",
+        ha="left",
+        family="monospace",
+        fontsize=8,
+        transform=ax.transAxes,
+    )
     # Light compression: the level-6 default took a tenth of the drawing for a few % of the size.
     figure.savefig(path, format="png", pil_kwargs={"compress_level": 1})
     return Path(path)

@@ -16,9 +16,9 @@ import math
 import os
 import threading
 import time
+from collections.abc import Callable, Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Callable, Iterator
 
 import pyarrow as pa
 import pyarrow.parquet as pq
@@ -63,9 +63,15 @@ def nominal_target(scenario: Scenario) -> Target:
         row = simulate(s).columns
     except ImpulsoError:
         a = scenario.attitude
-        return Target(reference=a.reference, yaw_deg=a.yaw_deg, pitch_deg=a.pitch_deg, roll_deg=a.roll_deg)
-    return Target(reference="lvlh", yaw_deg=float(row["yaw_deg"][-1]), pitch_deg=float(row["pitch_deg"][-1]),
-                  roll_deg=float(row["roll_deg"][-1]))  # fmt: skip
+        return Target(
+            reference=a.reference, yaw_deg=a.yaw_deg, pitch_deg=a.pitch_deg, roll_deg=a.roll_deg
+        )
+    return Target(
+        reference="lvlh",
+        yaw_deg=float(row["yaw_deg"][-1]),
+        pitch_deg=float(row["pitch_deg"][-1]),
+        roll_deg=float(row["roll_deg"][-1]),
+    )
 
 
 def make_spec(scenario: Scenario, dispersions: Dispersions, plan: Plan) -> CampaignSpec:
@@ -101,12 +107,20 @@ def _prepare_dir(out_dir: Path, identity: dict, resume: bool) -> dict:
             old = json.loads(path.read_text(encoding="utf-8"))
         except (OSError, ValueError) as e:
             raise CampaignDirError(f"{path} cannot be read ({e})", "file_unreadable") from None
-        for key, what in (("scenario_json", "the scenario"), ("dispersions_json", "the dispersions"),
-                          ("samples", "the number of samples"), ("total_samples", "the number of samples"),
-                          ("seed", "the seed"), ("target_json", "the target")):  # fmt: skip
+        for key, what in (
+            ("scenario_json", "the scenario"),
+            ("dispersions_json", "the dispersions"),
+            ("samples", "the number of samples"),
+            ("total_samples", "the number of samples"),
+            ("seed", "the seed"),
+            ("target_json", "the target"),
+        ):
             if old.get(key) != identity[key]:
-                raise CampaignDirError(f"{out_dir} holds another campaign ({what} differs): resume it with the same inputs",
-                                       "other_campaign", {"differs": what})  # fmt: skip
+                raise CampaignDirError(
+                    f"{out_dir} holds another campaign ({what} differs): resume it with the same inputs",
+                    "other_campaign",
+                    {"differs": what},
+                )
         return old
     (out_dir / CHUNKS).mkdir(parents=True, exist_ok=True)
     _write_atomic(path, json.dumps(identity, indent=2) + "\n")
@@ -118,10 +132,15 @@ def _check_dir(out_dir: Path, resume: bool) -> None:
     if out_dir.exists() and not out_dir.is_dir():
         raise CampaignDirError(f"{out_dir} is a file, not a directory", "out_is_a_file")
     if resume and not (out_dir / IDENTITY).exists():
-        raise CampaignDirError(f"{out_dir} holds no campaign to resume (no {IDENTITY}); run without --resume", "nothing_to_resume")
+        raise CampaignDirError(
+            f"{out_dir} holds no campaign to resume (no {IDENTITY}); run without --resume",
+            "nothing_to_resume",
+        )
     if not resume and ((out_dir / IDENTITY).exists() or (out_dir / CHUNKS).exists()):
-        raise CampaignDirError(f"{out_dir} already holds a campaign: pass --resume to continue it, or choose another --out",
-                               "campaign_there")  # fmt: skip
+        raise CampaignDirError(
+            f"{out_dir} already holds a campaign: pass --resume to continue it, or choose another --out",
+            "campaign_there",
+        )
 
 
 def _write_atomic(path: Path, text: str) -> None:
@@ -161,7 +180,7 @@ def saved_samples(out_dir: Path) -> int | None:
         total, size = int(identity["total_samples"]), int(identity["chunk_size"])
     except (OSError, ValueError, TypeError, KeyError):
         return None
-    ranges = set(chunk_ranges(total, size)) if 0 < size and 0 <= total <= 10**9 else set()
+    ranges = set(chunk_ranges(total, size)) if size > 0 and 0 <= total <= 10**9 else set()
     n = 0
     for path in (Path(out_dir) / CHUNKS).glob("*.parquet"):
         try:
@@ -186,7 +205,11 @@ def local_cluster(workers: int | None = None, threads: bool = False):
     n = workers or os.cpu_count() or 1
     if threads:
         return LocalCluster(
-            n_workers=1, threads_per_worker=n, processes=False, dashboard_address=":0", silence_logs=logging.ERROR
+            n_workers=1,
+            threads_per_worker=n,
+            processes=False,
+            dashboard_address=":0",
+            silence_logs=logging.ERROR,
         )
     return LocalCluster(
         n_workers=n,
@@ -232,6 +255,7 @@ def run_campaign(
     # process; the others, Python-bound, on a LocalCluster of processes (`local_cluster`).
     on_threads = client is None and scheduler is None and spec.patches() is not None
     from distributed import Client, as_completed
+
     with deferred_interrupt() as interrupted:  # from the cluster's start to its close
         if cancel is not None:
             interrupted = _Either(interrupted, cancel)
@@ -241,7 +265,9 @@ def run_campaign(
             client = own_client = Client(scheduler or own_cluster, timeout=f"{connect_timeout_s}s")
         try:
             threads = max(1, sum(client.nthreads().values()))
-            size = chunk_size or max(1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD))))
+            size = chunk_size or max(
+                1, min(MAX_CHUNK, math.ceil(total / (threads * CHUNKS_PER_THREAD)))
+            )
             identity = _prepare_dir(out_dir, _identity(spec, total, size), resume)
             size = identity["chunk_size"]  # a resumed campaign keeps its chunks
             ranges = chunk_ranges(total, size)
@@ -252,14 +278,21 @@ def run_campaign(
                 progress(finished, total)
             # The spec is a few kB of JSON: it travels with each task, so a restarted worker has it too.
             run = f"{os.getpid()}-{time.time_ns()}"
-            token = TOKENS[run] = core().CancelToken()  # chunks on this process's threads stop with us
-            futures = {client.submit(run_chunk, spec, a, b, run, key=f"impulso-chunk-{run}-{a}"): (a, b) for a, b in todo}
+            token = TOKENS[run] = (
+                core().CancelToken()
+            )  # chunks on this process's threads stop with us
+            futures = {
+                client.submit(run_chunk, spec, a, b, run, key=f"impulso-chunk-{run}-{a}"): (a, b)
+                for a, b in todo
+            }
             try:
                 for future in _completed(as_completed(futures), interrupted):
                     a, b = futures[future]
                     try:
                         table = future.result()
-                    except Exception as e:  # a bug in a worker, or dask's KilledWorker: say which samples
+                    except (
+                        Exception
+                    ) as e:  # a bug in a worker, or dask's KilledWorker: say which samples
                         raise ChunkError(
                             f"samples {a} to {b - 1} failed on the cluster ({type(e).__name__}: {e}); the {finished} samples "
                             f"saved in {out_dir} are kept: fix the cause and run again with --resume"
@@ -277,9 +310,17 @@ def run_campaign(
                 raise
             finally:
                 TOKENS.pop(run, None)
-            result = assemble(out_dir, plan, ranges, report=report, wall_time_s=time.perf_counter() - started,
-                              samples_run=sum(b - a for a, b in todo))
-            return Outcome(out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result)
+            result = assemble(
+                out_dir,
+                plan,
+                ranges,
+                report=report,
+                wall_time_s=time.perf_counter() - started,
+                samples_run=sum(b - a for a, b in todo),
+            )
+            return Outcome(
+                out_dir, total, len(ranges), len(todo), time.perf_counter() - started, result
+            )
         finally:
             if own_client is not None:
                 own_client.close()
@@ -314,7 +355,15 @@ def _completed(ac, interrupted) -> Iterator:
         raise KeyboardInterrupt
 
 
-def assemble(out_dir: Path, plan: Plan, ranges: list[tuple[int, int]], *, report: bool, wall_time_s: float, samples_run: int) -> dict:
+def assemble(
+    out_dir: Path,
+    plan: Plan,
+    ranges: list[tuple[int, int]],
+    *,
+    report: bool,
+    wall_time_s: float,
+    samples_run: int,
+) -> dict:
     """samples.parquet, summary.json and mc_report.png from the chunk files."""
     from impulso.campaign.summary import summarise
 
@@ -323,7 +372,9 @@ def assemble(out_dir: Path, plan: Plan, ranges: list[tuple[int, int]], *, report
     table = pa.concat_tables(tables) if tables else sch.empty_table()
     samples = table.column("sample").to_numpy()
     if len(samples) != plan.samples or not (samples == range(plan.samples)).all():
-        raise RuntimeError(f"the chunks hold {len(samples)} rows for {plan.samples} samples: a chunk is missing or doubled")
+        raise RuntimeError(
+            f"the chunks hold {len(samples)} rows for {plan.samples} samples: a chunk is missing or doubled"
+        )
     tmp = out_dir / f".{SAMPLES}.tmp"
     pq.write_table(table, tmp, compression="zstd")
     tmp.replace(out_dir / SAMPLES)

@@ -1,7 +1,7 @@
 """Write or check `schema/dispersions.schema.json`, generated from the pydantic models.
 
-    python -m impulso.campaign.schema_export schema           # (re)write
-    python -m impulso.campaign.schema_export --check schema   # exit 1 if it is stale
+python -m impulso.campaign.schema_export schema           # (re)write
+python -m impulso.campaign.schema_export --check schema   # exit 1 if it is stale
 """
 
 from __future__ import annotations
@@ -22,7 +22,9 @@ def dispersions_schema() -> dict:
 
 
 def main(argv: list[str] | None = None) -> int:
-    return export_main(argv, filename="dispersions.schema.json", make=dispersions_schema, prog=__name__)
+    return export_main(
+        argv, filename="dispersions.schema.json", make=dispersions_schema, prog=__name__
+    )
 
 
 if __name__ == "__main__":

@@ -26,12 +26,14 @@ def stats(x: np.ndarray) -> dict:
     if len(x) == 0:
         return {"count": 0}
     return {
-        "count": int(len(x)),
+        "count": len(x),
         "mean": float(np.mean(x)),
         "std": float(np.std(x, ddof=1)) if len(x) > 1 else 0.0,
         "min": float(np.min(x)),
         "max": float(np.max(x)),
-        "percentiles": {f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES))},
+        "percentiles": {
+            f"p{p}": float(v) for p, v in zip(PERCENTILES, np.percentile(x, PERCENTILES))
+        },
     }
 
 
@@ -53,7 +55,7 @@ def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: i
     varied = list(plan.columns())
     out = {
         "name": plan.scenario.name,
-        "samples": int(len(table)),
+        "samples": len(table),
         "ok": int(ok.sum()),
         "invalid": int((status == "invalid").sum()),
         "failed": int((status == "failed").sum()),
@@ -61,14 +63,24 @@ def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: i
         "grid_points": plan.points,
         "samples_per_point": plan.per_point,
         "figures": {n: stats(cols[n][ok]) for n in names},
-        "varied": {c: stats(table.column(c).to_numpy(zero_copy_only=False).astype(float)) for c, numeric in plan.columns().items() if numeric},
+        "varied": {
+            c: stats(table.column(c).to_numpy(zero_copy_only=False).astype(float))
+            for c, numeric in plan.columns().items()
+            if numeric
+        },
         "failures": failures,
         # By what broke: the field of an invalid sample's first rule, the error type of a failed run.
-        "failure_reasons": dict(Counter(e.split(":")[0] for e, s in zip(errors, status) if s != "ok").most_common(20)),
+        "failure_reasons": dict(
+            Counter(e.split(":")[0] for e, s in zip(errors, status) if s != "ok").most_common(20)
+        ),
         "worst": {
             "by": rank,
             "cases": [
-                {"sample": int(samples[k]), **{c: _value(table, c, k) for c in varied}, rank: float(cols[rank][k])}
+                {
+                    "sample": int(samples[k]),
+                    **{c: _value(table, c, k) for c in varied},
+                    rank: float(cols[rank][k]),
+                }
                 for k in order
             ],
         },
@@ -91,7 +103,9 @@ def _value(table: pa.Table, column: str, k: int):
     return table.column(column)[int(k)].as_py()
 
 
-def _per_point(table: pa.Table, plan: Plan, names: list[str], cols: dict, ok: np.ndarray) -> list[dict]:
+def _per_point(
+    table: pa.Table, plan: Plan, names: list[str], cols: dict, ok: np.ndarray
+) -> list[dict]:
     point = table.column("sample").to_numpy() // plan.per_point
     swept = [leaf.name for s in plan.sweeps for leaf in s.leaves]
     out = []
@@ -102,9 +116,14 @@ def _per_point(table: pa.Table, plan: Plan, names: list[str], cols: dict, ok: np
             {
                 "point": p,
                 "values": {c: _value(table, c, first) for c in swept},
-                "ok": int(len(rows)),
-                "figures": {n: {"mean": float(np.mean(cols[n][rows])) if len(rows) else None,
-                                "std": float(np.std(cols[n][rows], ddof=1)) if len(rows) > 1 else None} for n in names},  # fmt: skip
+                "ok": len(rows),
+                "figures": {
+                    n: {
+                        "mean": float(np.mean(cols[n][rows])) if len(rows) else None,
+                        "std": float(np.std(cols[n][rows], ddof=1)) if len(rows) > 1 else None,
+                    }
+                    for n in names
+                },
             }
         )
     return out

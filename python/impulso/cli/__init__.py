@@ -35,7 +35,10 @@ app.command("serve")(commands.serve)
 @app.callback(invoke_without_command=True)
 def _root(
     version: bool = typer.Option(
-        False, "--version", help="Print the version, the core's build and the git revision, and exit.", is_eager=True
+        False,
+        "--version",
+        help="Print the version, the core's build and the git revision, and exit.",
+        is_eager=True,
     ),
 ) -> None:
     if version:

@@ -6,21 +6,24 @@ import importlib
 import json
 import math
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.markup import escape
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, FAILURE, err, fail, handle_errors, out
+from impulso.cli.common import BAD_INPUT, FAILURE, fail, handle_errors, out
 
 
 @handle_errors
 def new(
-    preset: str = typer.Option("thesis", "--preset", "-p", help="Preset to start from (see `impulso presets`)."),
-    name: Optional[str] = typer.Option(None, "--name", help="Give the scenario this name."),
-    tle: Optional[Path] = typer.Option(
-        None, "--tle", help="Start from this TLE file's orbit (two lines, or three with the name first) at its epoch."
+    preset: str = typer.Option(
+        "thesis", "--preset", "-p", help="Preset to start from (see `impulso presets`)."
+    ),
+    name: str | None = typer.Option(None, "--name", help="Give the scenario this name."),
+    tle: Path | None = typer.Option(
+        None,
+        "--tle",
+        help="Start from this TLE file's orbit (two lines, or three with the name first) at its epoch.",
     ),
 ) -> None:
     """Print a scenario (YAML) to start from."""
@@ -46,15 +49,22 @@ def _read_tle(path: Path) -> tuple[str | None, list[str]]:
         with open(path, "rb") as f:
             data = f.read(limit + 1)  # a device such as /dev/zero stops here
         if len(data) > limit:
-            raise fail(f"{path}: a TLE file is a few lines, not more than {limit:,} bytes", BAD_INPUT)
+            raise fail(
+                f"{path}: a TLE file is a few lines, not more than {limit:,} bytes", BAD_INPUT
+            )
         text = data.decode("ascii")
     except (OSError, UnicodeDecodeError) as e:
-        raise fail(f"{path}: cannot be read ({getattr(e, 'strerror', None) or e})", BAD_INPUT) from None
+        raise fail(
+            f"{path}: cannot be read ({getattr(e, 'strerror', None) or e})", BAD_INPUT
+        ) from None
     lines = [ln.rstrip() for ln in text.splitlines() if ln.strip()]
     if len(lines) == 3 and not lines[0].startswith("1 "):
         return lines[0].removeprefix("0 ").strip()[:120] or None, lines[1:]
     if len(lines) != 2:
-        raise fail(f"{path}: a TLE file has two lines, or three with the name first (got {len(lines)})", BAD_INPUT)
+        raise fail(
+            f"{path}: a TLE file has two lines, or three with the name first (got {len(lines)})",
+            BAD_INPUT,
+        )
     return None, lines
 
 
@@ -90,10 +100,14 @@ def presets_cmd() -> None:
 
 @handle_errors
 def maneuver(
-    altitude_km: float = typer.Option(1000.0, "--altitude-km", help="Altitude of the circular orbit, km."),
+    altitude_km: float = typer.Option(
+        1000.0, "--altitude-km", help="Altitude of the circular orbit, km."
+    ),
     dv_m_s: float = typer.Option(0.01, "--dv-m-s", help="Impulse magnitude, m/s."),
     angle_deg: float = typer.Option(
-        0.0, "--angle-deg", help="Angle χ of the impulse to the velocity, in the orbit plane, deg (+: away from Earth)."
+        0.0,
+        "--angle-deg",
+        help="Angle χ of the impulse to the velocity, in the orbit plane, deg (+: away from Earth).",
     ),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
@@ -110,11 +124,19 @@ def maneuver(
         if not ok:
             raise fail(f"{flag}: {rule}", BAD_INPUT)
     fixed = from_altitude(altitude_km * 1e3, dv_m_s, math.radians(angle_deg))
-    thesis = from_altitude(altitude_km * 1e3, dv_m_s, math.radians(angle_deg), thesis_published=True)
+    thesis = from_altitude(
+        altitude_km * 1e3, dv_m_s, math.radians(angle_deg), thesis_published=True
+    )
     if as_json:
-        typer.echo(json.dumps({"corrected": fixed.to_dict(), "thesis_published": thesis.to_dict()}, indent=2))
+        typer.echo(
+            json.dumps(
+                {"corrected": fixed.to_dict(), "thesis_published": thesis.to_dict()}, indent=2
+            )
+        )
         return
-    t = Table(title=f"impulse of {dv_m_s:g} m/s at {angle_deg:g}° on a {altitude_km:g} km circular orbit")
+    t = Table(
+        title=f"impulse of {dv_m_s:g} m/s at {angle_deg:g}° on a {altitude_km:g} km circular orbit"
+    )
     t.add_column("quantity")
     t.add_column("corrected (docs/models.md)", justify="right")
     t.add_column("thesis as published", justify="right")
@@ -158,8 +180,15 @@ def validate(
         typer.echo(json.dumps([c.to_dict() for c in checks], indent=2))
     else:
         t = Table(title="validation against closed-form answers (docs/validation.md)")
-        for col, just in (("case", "left"), ("expected", "right"), ("got", "right"), ("|error|", "right"),
-                          ("tolerance", "right"), ("unit", "left"), ("pass", "center")):  # fmt: skip
+        for col, just in (
+            ("case", "left"),
+            ("expected", "right"),
+            ("got", "right"),
+            ("|error|", "right"),
+            ("tolerance", "right"),
+            ("unit", "left"),
+            ("pass", "center"),
+        ):
             t.add_column(col, justify=just, overflow="fold")
         for c in checks:
             t.add_row(
@@ -174,22 +203,36 @@ def validate(
         out().print(t)
     failed = [c for c in checks if not c.passed]
     if failed:
-        raise fail(f"{len(failed)} of {len(checks)} checks failed: {', '.join(c.name for c in failed)}", FAILURE)
+        raise fail(
+            f"{len(failed)} of {len(checks)} checks failed: {', '.join(c.name for c in failed)}",
+            FAILURE,
+        )
 
 
 @handle_errors
 def serve(
-    host: str = typer.Option("127.0.0.1", "--host", help="Interface to listen on (loopback by default)."),
+    host: str = typer.Option(
+        "127.0.0.1", "--host", help="Interface to listen on (loopback by default)."
+    ),
     port: int = typer.Option(8000, "--port", help="TCP port."),
-    data_dir: Optional[Path] = typer.Option(
-        None, "--data-dir", help="Where runs and results are kept (default: the user's data directory)."
+    data_dir: Path | None = typer.Option(
+        None,
+        "--data-dir",
+        help="Where runs and results are kept (default: the user's data directory).",
     ),
-    build: bool = typer.Option(True, "--build/--no-build", help="Build the front end first if it is missing."),
+    build: bool = typer.Option(
+        True, "--build/--no-build", help="Build the front end first if it is missing."
+    ),
     allow_host: list[str] = typer.Option(
-        [], "--allow-host", metavar="NAME", help="Also answer to this host name (repeatable; '*' for any). Loopback names always."
+        [],
+        "--allow-host",
+        metavar="NAME",
+        help="Also answer to this host name (repeatable; '*' for any). Loopback names always.",
     ),
-    scheduler: Optional[str] = typer.Option(
-        None, "--scheduler", help="Run campaigns on this dask scheduler, tcp://HOST:PORT (default: a local cluster per campaign)."
+    scheduler: str | None = typer.Option(
+        None,
+        "--scheduler",
+        help="Run campaigns on this dask scheduler, tcp://HOST:PORT (default: a local cluster per campaign).",
     ),
 ) -> None:
     """Serve the web app and its HTTP API."""

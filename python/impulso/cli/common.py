@@ -10,7 +10,7 @@ from __future__ import annotations
 import functools
 import os
 import sys
-from typing import Callable
+from collections.abc import Callable
 
 import typer
 from rich.console import Console
@@ -37,7 +37,7 @@ def err() -> Console:
     return Console(stderr=True, highlight=False)
 
 
-def fail(message: str, code: int) -> "typer.Exit":
+def fail(message: str, code: int) -> typer.Exit:
     err().print(f"error: {message}", markup=False, soft_wrap=True)
     return typer.Exit(code)
 
@@ -71,7 +71,9 @@ def _mapped(fn: Callable, *args, **kwargs):
             console.print(f"error: {issue}", markup=False, soft_wrap=True)
         raise typer.Exit(BAD_INPUT) from None
     except SpecError as e:
-        raise fail(f"problem.{e.field}: {e.reason}" if getattr(e, "field", None) else str(e), BAD_INPUT) from None
+        raise fail(
+            f"problem.{e.field}: {e.reason}" if getattr(e, "field", None) else str(e), BAD_INPUT
+        ) from None
     except CancelledError as e:
         raise fail(f"cancelled at t = {getattr(e, 't', float('nan')):.6g} s", FAILURE) from None
     except ReentryError as e:
@@ -137,7 +139,9 @@ def output_dir(path, option: str = "--out"):
         path.mkdir(parents=True, exist_ok=True)
         _MADE.extend(reversed(missing))
     except OSError as e:
-        raise fail(f"{option}: cannot make the directory {path} ({e.strerror or e})", BAD_INPUT) from None
+        raise fail(
+            f"{option}: cannot make the directory {path} ({e.strerror or e})", BAD_INPUT
+        ) from None
     if not os.access(path, os.W_OK | os.X_OK):
         raise fail(f"{option}: cannot write into {path} (permission denied)", BAD_INPUT)
     return path

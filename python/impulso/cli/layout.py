@@ -4,12 +4,11 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.table import Table
 
-from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenario, out, output_dir
+from impulso.cli.common import err, handle_errors, load_scenario, out, output_dir
 
 
 def _g(x: float | None, spec: str = ".4g") -> str:
@@ -31,10 +30,17 @@ def tables(report) -> list[Table]:
     from impulso.layout import AXES, pushing_axes
 
     lay, t, f = report.layout, report.torque, report.force
-    verdict = "3-axis controllable" if report.controllable else "[bold red]not 3-axis controllable[/]"
+    verdict = (
+        "3-axis controllable" if report.controllable else "[bold red]not 3-axis controllable[/]"
+    )
     axes = Table(title=f"{report.name}: {lay.n} thrusters, {verdict}")
-    for col in ("body axis", "largest pure torque (N·m)", "force per torque (N per N·m)",
-                "propellant per angular impulse (kg per N·m·s)", "largest force, no torque (N)"):  # fmt: skip
+    for col in (
+        "body axis",
+        "largest pure torque (N·m)",
+        "force per torque (N per N·m)",
+        "propellant per angular impulse (kg per N·m·s)",
+        "largest force, no torque (N)",
+    ):
         axes.add_column(col, justify="left" if col == "body axis" else "right")
     for a in AXES:
         reach = t.max_along[a]
@@ -48,8 +54,20 @@ def tables(report) -> list[Table]:
     sets = Table(title="attainable sets (duties in [0, 1])")
     for col in ("set", "rank", "volume", "in every direction", "vertices"):
         sets.add_column(col, justify="left" if col == "set" else "right")
-    sets.add_row("torque", str(t.rank), f"{t.volume:.4g} (N·m)³", f"{t.inscribed_radius:.4g} N·m", str(len(t.vertices)))
-    sets.add_row("force", str(f.rank), f"{f.volume:.4g} N³", f"{f.inscribed_radius:.4g} N", str(len(f.vertices)))
+    sets.add_row(
+        "torque",
+        str(t.rank),
+        f"{t.volume:.4g} (N·m)³",
+        f"{t.inscribed_radius:.4g} N·m",
+        str(len(t.vertices)),
+    )
+    sets.add_row(
+        "force",
+        str(f.rank),
+        f"{f.volume:.4g} N³",
+        f"{f.inscribed_radius:.4g} N",
+        str(len(f.vertices)),
+    )
 
     off = Table(title="one thruster stuck off: largest pure torque, share of nominal")
     off.add_column("thruster", justify="right")
@@ -64,7 +82,8 @@ def tables(report) -> list[Table]:
             *(_share(o.torque_max[a], t.max_along[a]) for a in AXES),
             ", ".join(o.lost_axes) or "none",
             "yes" if o.controllable else "[bold red]no[/]",
-            ", ".join(f"{a} {v:.3g}" for a, v in pushing_axes(o.force_per_torque).items()) or "none",
+            ", ".join(f"{a} {v:.3g}" for a, v in pushing_axes(o.force_per_torque).items())
+            or "none",
         )
     on = Table(title="one thruster stuck on: what the others can cancel")
     for col in ("thruster", "cancelled", "|τ| left (N·m)", "|F| left (N)", *AXES):
@@ -82,11 +101,19 @@ def tables(report) -> list[Table]:
 
 @handle_errors
 def layout(
-    scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON), or - for standard input."),
-    as_json: bool = typer.Option(False, "--json", help="Print the figures as JSON instead of tables."),
-    out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write layout.json and layout.png here."),
+    scenario: str = typer.Argument(
+        ..., help="Scenario file (YAML or JSON), or - for standard input."
+    ),
+    as_json: bool = typer.Option(
+        False, "--json", help="Print the figures as JSON instead of tables."
+    ),
+    out_dir: Path | None = typer.Option(
+        None, "--out", "-o", help="Write layout.json and layout.png here."
+    ),
     real: bool = typer.Option(
-        False, "--real", help="The thrusters as the hardware has them (thrusters.errors applied), not the table."
+        False,
+        "--real",
+        help="The thrusters as the hardware has them (thrusters.errors applied), not the table.",
     ),
 ) -> None:
     """What the thruster layout can do: torque and force sets, controllability, failures."""
@@ -109,4 +136,6 @@ def layout(
         (out_dir / "layout.json").write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")
         png = render_layout(report, out_dir / "layout.png")
         # With --json, stdout is the JSON alone.
-        (err() if as_json else console).print(f"wrote {out_dir / 'layout.json'}, {png}", markup=False, soft_wrap=True)
+        (err() if as_json else console).print(
+            f"wrote {out_dir / 'layout.json'}, {png}", markup=False, soft_wrap=True
+        )

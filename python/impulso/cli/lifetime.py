@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -16,11 +15,19 @@ from impulso.cli.run import run_cancellable
 
 @handle_errors
 def lifetime(
-    scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON) with environment.drag, or - for standard input."),
-    max_years: float = typer.Option(25.0, "--max-years", help="Stop after this many years if it has not reentered."),
-    stop_km: float = typer.Option(100.0, "--stop-km", help="Reentry: the altitude the run ends at, km."),
+    scenario: str = typer.Argument(
+        ..., help="Scenario file (YAML or JSON) with environment.drag, or - for standard input."
+    ),
+    max_years: float = typer.Option(
+        25.0, "--max-years", help="Stop after this many years if it has not reentered."
+    ),
+    stop_km: float = typer.Option(
+        100.0, "--stop-km", help="Reentry: the altitude the run ends at, km."
+    ),
     row_step_h: float = typer.Option(6.0, "--row-step-h", help="Hours between the history's rows."),
-    out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write lifetime.parquet, lifetime.json and lifetime.png here."),
+    out_dir: Path | None = typer.Option(
+        None, "--out", "-o", help="Write lifetime.parquet, lifetime.json and lifetime.png here."
+    ),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
 ) -> None:
     """Propagate a scenario until it reenters (or --max-years pass): the date, the days, the orbits."""
@@ -30,17 +37,32 @@ def lifetime(
     s = load_scenario(scenario)
     output_dir(out_dir)
     try:
-        lifetime_problem(s, max_years=max_years, stop_altitude_km=stop_km, row_step_s=row_step_h * 3600.0)
+        lifetime_problem(
+            s, max_years=max_years, stop_altitude_km=stop_km, row_step_s=row_step_h * 3600.0
+        )
     except LifetimeError as e:
         raise fail(str(e), BAD_INPUT) from None
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),
-                  TimeElapsedColumn(), console=err(), transient=True) as bar:  # fmt: skip
+    with Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        TextColumn("{task.percentage:>5.1f}%"),
+        TimeElapsedColumn(),
+        console=err(),
+        transient=True,
+    ) as bar:
         task = bar.add_task(f"lifetime of {s.name}", total=1.0)
         life = run_cancellable(
-            lambda tok, cb: run_lifetime(s, max_years=max_years, stop_altitude_km=stop_km, row_step_s=row_step_h * 3600.0,
-                                         progress=cb, cancel=tok),
-            bar, task,
-        )  # fmt: skip
+            lambda tok, cb: run_lifetime(
+                s,
+                max_years=max_years,
+                stop_altitude_km=stop_km,
+                row_step_s=row_step_h * 3600.0,
+                progress=cb,
+                cancel=tok,
+            ),
+            bar,
+            task,
+        )
     summary = life.summary()
     console = out()
     if as_json:
@@ -51,11 +73,17 @@ def lifetime(
         t.add_column("value", justify="right")
         if life.reentered:
             t.add_row("reentry", f"{summary['reentry_epoch'][:19]}Z (below {stop_km:g} km)")
-            t.add_row("lifetime", f"{summary['lifetime_days']:.2f} days ({summary['lifetime_days'] / 365.25:.3f} years)")
+            t.add_row(
+                "lifetime",
+                f"{summary['lifetime_days']:.2f} days ({summary['lifetime_days'] / 365.25:.3f} years)",
+            )
         else:
             t.add_row("reentry", f"none within {max_years:g} years")
         t.add_row("orbits", f"{summary['orbits']:.0f}")
-        t.add_row("initial perigee / apogee", f"{summary['initial_perigee_km']:.1f} / {summary['initial_apogee_km']:.1f} km")
+        t.add_row(
+            "initial perigee / apogee",
+            f"{summary['initial_perigee_km']:.1f} / {summary['initial_apogee_km']:.1f} km",
+        )
         t.add_row("final perigee", f"{summary['final_perigee_km']:.1f} km")
         t.add_row("solver", f"{summary['steps']:,} steps in {summary['wall_time_s']:.2f} s")
         console.print(t)
@@ -70,4 +98,8 @@ def lifetime(
         (out_dir / "lifetime.json").write_text(json.dumps(summary, indent=2) + "\n")
         life.plot(out_dir / "lifetime.png")
         if not as_json:
-            console.print(f"wrote {out_dir}/lifetime.parquet, lifetime.json, lifetime.png", markup=False, soft_wrap=True)
+            console.print(
+                f"wrote {out_dir}/lifetime.parquet, lifetime.json, lifetime.png",
+                markup=False,
+                soft_wrap=True,
+            )

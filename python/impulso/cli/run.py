@@ -12,8 +12,9 @@ from __future__ import annotations
 
 import json
 import threading
+from collections.abc import Callable
 from pathlib import Path
-from typing import Any, Callable, Optional
+from typing import Any
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -24,7 +25,9 @@ from impulso.cli.common import BAD_INPUT, err, fail, handle_errors, load_scenari
 MODELS = ("nonlinear", "thesis_linear")
 
 
-def run_cancellable(work: Callable[[Any, Callable[[float], None]], Any], progress: Progress, task) -> Any:
+def run_cancellable(
+    work: Callable[[Any, Callable[[float], None]], Any], progress: Progress, task
+) -> Any:
     """Run `work(cancel_token, progress_fn)` in a thread; Ctrl-C cancels it."""
     from impulso.native import core
 
@@ -82,7 +85,7 @@ def comparison_table(comparison) -> Table:
     return t
 
 
-def export_formats(value: Optional[str], out_dir: Optional[Path]) -> list[str]:
+def export_formats(value: str | None, out_dir: Path | None) -> list[str]:
     """The formats of `--export` (checked before the run, which may be long)."""
     from impulso.exports import FORMATS
 
@@ -91,7 +94,10 @@ def export_formats(value: Optional[str], out_dir: Optional[Path]) -> list[str]:
     formats = [f.strip().lower() for f in value.split(",") if f.strip()]
     unknown = [f for f in formats if f not in FORMATS]
     if unknown or not formats:
-        raise fail(f"--export: must be a comma-separated list of {', '.join(FORMATS)} (got {value!r})", BAD_INPUT)
+        raise fail(
+            f"--export: must be a comma-separated list of {', '.join(FORMATS)} (got {value!r})",
+            BAD_INPUT,
+        )
     if out_dir is None:
         raise fail("--export: needs --out DIR to write into", BAD_INPUT)
     return list(dict.fromkeys(formats))
@@ -100,24 +106,38 @@ def export_formats(value: Optional[str], out_dir: Optional[Path]) -> list[str]:
 def write_exports(result, formats: list[str], out_dir: Path) -> dict[str, Path]:
     from impulso.exports import export, file_name
 
-    return {f: export(result, f, Path(out_dir) / file_name(result.scenario.name, f)) for f in formats}
+    return {
+        f: export(result, f, Path(out_dir) / file_name(result.scenario.name, f)) for f in formats
+    }
 
 
 @handle_errors
 def run(
-    scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON), or - for standard input."),
-    out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write timeseries, summary.json and report.png here."),
+    scenario: str = typer.Argument(
+        ..., help="Scenario file (YAML or JSON), or - for standard input."
+    ),
+    out_dir: Path | None = typer.Option(
+        None, "--out", "-o", help="Write timeseries, summary.json and report.png here."
+    ),
     csv: bool = typer.Option(False, "--csv", help="Also write timeseries.csv."),
-    compare: Optional[str] = typer.Option(
-        None, "--compare", help="Also run with this attitude model (nonlinear or thesis_linear) and plot the differences."
+    compare: str | None = typer.Option(
+        None,
+        "--compare",
+        help="Also run with this attitude model (nonlinear or thesis_linear) and plot the differences.",
     ),
     report: bool = typer.Option(True, "--report/--no-report", help="Draw report.png."),
-    export: Optional[str] = typer.Option(
-        None, "--export", help="Also write these formats into --out, comma-separated: oem, aem, czml (NAME.oem, ...)."
+    export: str | None = typer.Option(
+        None,
+        "--export",
+        help="Also write these formats into --out, comma-separated: oem, aem, czml (NAME.oem, ...).",
     ),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="Print nothing but warnings and errors (on standard error)."),
+    quiet: bool = typer.Option(
+        False, "--quiet", "-q", help="Print nothing but warnings and errors (on standard error)."
+    ),
     as_json: bool = typer.Option(
-        False, "--json", help="Print the summary (summary.json) as JSON on standard output, nothing else."
+        False,
+        "--json",
+        help="Print the summary (summary.json) as JSON on standard output, nothing else.",
     ),
 ) -> None:
     """Propagate a scenario; print the final state; write the results with --out."""
@@ -142,7 +162,9 @@ def run(
     ) as bar:
         task = bar.add_task(f"simulating {s.name}", total=1.0)
         if compare:
-            value = run_cancellable(lambda tok, cb: compare_models(s, compare, progress=cb, cancel=tok), bar, task)
+            value = run_cancellable(
+                lambda tok, cb: compare_models(s, compare, progress=cb, cancel=tok), bar, task
+            )
         else:
             value = run_cancellable(lambda tok, cb: simulate(s, progress=cb, cancel=tok), bar, task)
     result = value.reference if compare else value
@@ -162,7 +184,9 @@ def run(
     if compare:
         console.print(comparison_table(value))
     if paths:
-        console.print(f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True)
+        console.print(
+            f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True
+        )
 
 
 def json_summary(value, paths: dict) -> dict:

@@ -4,7 +4,6 @@ scenario with flight software over TCP deciding the valves (docs/sil.md)."""
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Optional
 
 import typer
 from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
@@ -32,11 +31,23 @@ def with_external(s, listen: str | None, realtime: bool, speed: float | None):
 
 @handle_errors
 def sil(
-    scenario: str = typer.Argument(..., help="Scenario file (YAML or JSON), or - for standard input."),
-    listen: Optional[str] = typer.Option(None, "--listen", help="Where to wait for the flight software, tcp://HOST:PORT (default tcp://127.0.0.1:5555)."),
-    realtime: bool = typer.Option(False, "--realtime", help="Pace to the wall clock; a late answer holds the last command."),
-    speed: Optional[float] = typer.Option(None, "--speed", help="--realtime: simulated seconds per wall-clock second."),
-    out_dir: Optional[Path] = typer.Option(None, "--out", "-o", help="Write timeseries, summary.json and report.png here."),
+    scenario: str = typer.Argument(
+        ..., help="Scenario file (YAML or JSON), or - for standard input."
+    ),
+    listen: str | None = typer.Option(
+        None,
+        "--listen",
+        help="Where to wait for the flight software, tcp://HOST:PORT (default tcp://127.0.0.1:5555).",
+    ),
+    realtime: bool = typer.Option(
+        False, "--realtime", help="Pace to the wall clock; a late answer holds the last command."
+    ),
+    speed: float | None = typer.Option(
+        None, "--speed", help="--realtime: simulated seconds per wall-clock second."
+    ),
+    out_dir: Path | None = typer.Option(
+        None, "--out", "-o", help="Write timeseries, summary.json and report.png here."
+    ),
 ) -> None:
     """Fly a scenario with external flight software deciding the valves, over TCP."""
     from impulso.cli.run import run_cancellable, summary_table
@@ -45,12 +56,23 @@ def sil(
     s = with_external(load_scenario(scenario), listen, realtime, speed)
     output_dir(out_dir)
     ext = s.control.external
-    err().print(f"waiting for flight software on tcp://{ext.address()} (up to {ext.wait_s:g} s)", markup=False)
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),
-                  TimeElapsedColumn(), console=err(), transient=True) as bar:  # fmt: skip
+    err().print(
+        f"waiting for flight software on tcp://{ext.address()} (up to {ext.wait_s:g} s)",
+        markup=False,
+    )
+    with Progress(
+        TextColumn("[bold]{task.description}"),
+        BarColumn(),
+        TextColumn("{task.percentage:>5.1f}%"),
+        TimeElapsedColumn(),
+        console=err(),
+        transient=True,
+    ) as bar:
         task = bar.add_task(f"flying {s.name} with the flight software", total=1.0)
         result = run_cancellable(lambda tok, cb: simulate(s, progress=cb, cancel=tok), bar, task)
     out().print(summary_table(result))
     if out_dir is not None:
         paths = result.save(out_dir)
-        out().print(f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True)
+        out().print(
+            f"wrote {', '.join(str(p) for p in paths.values())}", markup=False, soft_wrap=True
+        )

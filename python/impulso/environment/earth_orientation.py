@@ -108,9 +108,18 @@ def erfa_dcm_itrf_from_gcrf(epoch: datetime, t: float, eop: Eop | None) -> np.nd
     return erfa.c2t06a(tt1, tt2, ut11, ut12, xp, yp)
 
 
-def erfa_instant(epoch: datetime, t: float, eop: Eop | None) -> tuple[float, float, float, float, float, float]:
+def erfa_instant(
+    epoch: datetime, t: float, eop: Eop | None
+) -> tuple[float, float, float, float, float, float]:
     """ERFA's arguments at run time `t`: TT and UT1 as two-part Julian dates, xp and yp (rad)."""
     c = orientation_at(epoch, np.array([float(t)]), eop)
     whole, frac = tt0_days(epoch)
     tt1, tt2 = J2000_JD + whole, frac + t / DAY_S
-    return tt1, tt2, tt1, tt2 + float(c["ut1_minus_tt"][0]) / DAY_S, float(c["xp"][0]), float(c["yp"][0])
+    return (
+        tt1,
+        tt2,
+        tt1,
+        tt2 + float(c["ut1_minus_tt"][0]) / DAY_S,
+        float(c["xp"][0]),
+        float(c["yp"][0]),
+    )

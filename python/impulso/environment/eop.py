@@ -67,7 +67,10 @@ class Eop:
         return float(self.mjd[0]), float(self.mjd[-1])
 
     def covers(self, mjd_from: float, mjd_to: float) -> bool:
-        return self.mjd[0] <= math.floor(mjd_from) - BEFORE_DAYS and math.floor(mjd_to) + AFTER_DAYS <= self.mjd[-1]
+        return (
+            self.mjd[0] <= math.floor(mjd_from) - BEFORE_DAYS
+            and math.floor(mjd_to) + AFTER_DAYS <= self.mjd[-1]
+        )
 
     def at(self, mjd_utc: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(UT1 − TAI in s, xp in rad, yp in rad) at UTC MJDs inside the table (`covers`)."""
@@ -110,8 +113,10 @@ def _parse_finals(lines: list[str]) -> tuple[list, list, list, list, float | Non
             day = _field(line, 8, 15)
             x, y, u = _field(line, 19, 27), _field(line, 38, 46), _field(line, 59, 68)
         except ValueError:
-            raise EopError(f"line {n} is not in the finals2000A format (columns 8-15 MJD, 19-27 and 38-46 "
-                           "polar motion, 59-68 UT1-UTC)") from None  # fmt: skip
+            raise EopError(
+                f"line {n} is not in the finals2000A format (columns 8-15 MJD, 19-27 and 38-46 "
+                "polar motion, 59-68 UT1-UTC)"
+            ) from None
         if day is None:
             raise EopError(f"line {n} has no MJD in columns 8-15 (finals2000A format)")
         if x is None or y is None or u is None:
@@ -138,8 +143,10 @@ def _parse_c04(lines: list[str]) -> tuple[list, list, list, list, None]:
                 raise ValueError
             day, x, y, u = float(parts[4]), float(parts[5]), float(parts[6]), float(parts[7])
         except ValueError:
-            raise EopError(f"line {n} is not in the EOP 20 C04 format (year, month, day, hour, MJD, x, y, "
-                           "UT1-UTC, ... separated by spaces)") from None  # fmt: skip
+            raise EopError(
+                f"line {n} is not in the EOP 20 C04 format (year, month, day, hour, MJD, x, y, "
+                "UT1-UTC, ... separated by spaces)"
+            ) from None
         _append((mjd, dut1, xp, yp), (day, u, x, y))
     return mjd, dut1, xp, yp, None  # a C04 series holds no predictions
 
@@ -151,7 +158,9 @@ def _parse_csv(lines: list[str]) -> tuple[list, list, list, list, float | None]:
     header = lines[0].lstrip("\ufeff").strip().split(";")
     missing = [c for c in CSV_COLUMNS if c not in header]
     if missing:
-        raise EopError(f"its CSV header has no {', '.join(missing)} column (the IERS layout: MJD;Year;...;x_pole;...)")
+        raise EopError(
+            f"its CSV header has no {', '.join(missing)} column (the IERS layout: MJD;Year;...;x_pole;...)"
+        )
     k_mjd, k_x, k_y, k_u = (header.index(c) for c in CSV_COLUMNS)
     k_type = k_u - 1 if header[k_u - 1] == "Type" else None  # final or prediction, for UT1
     mjd, dut1, xp, yp = [], [], [], []
@@ -193,18 +202,24 @@ def parse_eop(text: str, source: str = "EOP file") -> Eop:
     bad = np.flatnonzero(steps != 1.0)
     if bad.size:
         k = int(bad[0])
-        raise EopError(f"the days must follow one another: MJD {arr[0][k]:.2f} is followed by {arr[0][k + 1]:.2f}")
+        raise EopError(
+            f"the days must follow one another: MJD {arr[0][k]:.2f} is followed by {arr[0][k + 1]:.2f}"
+        )
     if not np.all(np.isfinite(np.concatenate(arr))):
         raise EopError("has a value that is not a finite number")
     worst = int(np.argmax(np.abs(arr[1])))
     if abs(arr[1][worst]) > MAX_UT1_MINUS_UTC_S:
-        raise EopError(f"UT1-UTC is {arr[1][worst]:g} s at MJD {arr[0][worst]:.2f}; the leap seconds keep it "
-                       f"within ±0.9 s: check the file")  # fmt: skip
+        raise EopError(
+            f"UT1-UTC is {arr[1][worst]:g} s at MJD {arr[0][worst]:.2f}; the leap seconds keep it "
+            f"within ±0.9 s: check the file"
+        )
     for name, col in (("x", arr[2]), ("y", arr[3])):
         worst = int(np.argmax(np.abs(col)))
         if abs(col[worst]) > MAX_POLE_ARCSEC:
-            raise EopError(f"polar motion {name} is {col[worst]:g}″ at MJD {arr[0][worst]:.2f}; it stays within "
-                           f"±{MAX_POLE_ARCSEC:g}″: check the file (arcseconds expected)")  # fmt: skip
+            raise EopError(
+                f"polar motion {name} is {col[worst]:g}″ at MJD {arr[0][worst]:.2f}; it stays within "
+                f"±{MAX_POLE_ARCSEC:g}″: check the file (arcseconds expected)"
+            )
     return Eop(source, *arr, first_predicted_mjd=predicted)
 
 
@@ -226,7 +241,9 @@ def read_eop(path: str | os.PathLike) -> Eop:
     if not p.is_file():
         raise EopError("is not a file")
     if st.st_size > MAX_EOP_BYTES:
-        raise EopError(f"is {st.st_size:,} bytes; an EOP file is at most {MAX_EOP_BYTES:,} (finals2000A.all is 3.8 MB)")
+        raise EopError(
+            f"is {st.st_size:,} bytes; an EOP file is at most {MAX_EOP_BYTES:,} (finals2000A.all is 3.8 MB)"
+        )
     try:
         return _read_cached(str(p.resolve()), st.st_mtime_ns, st.st_size)
     except UnicodeDecodeError:

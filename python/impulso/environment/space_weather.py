@@ -62,20 +62,25 @@ class SpaceWeather:
         return self.first_mjd + len(self.ap) - 1
 
     def covers(self, mjd_from: float, mjd_to: float) -> bool:
-        return self.first_mjd <= math.floor(mjd_from) - DAYS_BEFORE and math.floor(mjd_to) <= self.last_mjd
+        return (
+            self.first_mjd <= math.floor(mjd_from) - DAYS_BEFORE
+            and math.floor(mjd_to) <= self.last_mjd
+        )
 
     def table_spec(self, mjd_from: float, mjd_to: float) -> dict:
         """The core's `space_weather` spec for a run from `mjd_from` to `mjd_to` (UTC MJD): the
         days it reads, from 3 days before its start."""
         if not (math.isfinite(mjd_from) and math.isfinite(mjd_to) and mjd_from <= mjd_to):
-            raise SpaceWeatherError(f"{self.source}: the run's span MJD {mjd_from} to {mjd_to} is not an interval")
+            raise SpaceWeatherError(
+                f"{self.source}: the run's span MJD {mjd_from} to {mjd_to} is not an interval"
+            )
         if not self.covers(mjd_from, mjd_to):
             first, last = math.floor(mjd_from) - DAYS_BEFORE, math.floor(mjd_to)
             raise SpaceWeatherError(
                 f"{self.source}: covers {_iso(self.first_mjd)} to {_iso(self.last_mjd)} (MJD {self.first_mjd} to {self.last_mjd}); "
                 f"the run needs {_iso(first)} to {_iso(last)} (from {DAYS_BEFORE} days before its start, for the previous "
                 "day's F10.7 and the 57 hours of Ap history)"
-            )  # fmt: skip
+            )
         a = math.floor(mjd_from) - DAYS_BEFORE - self.first_mjd
         b = math.floor(mjd_to) - self.first_mjd + 1
         return {
@@ -105,8 +110,11 @@ def parse_space_weather(text: str, source: str = "<text>") -> SpaceWeather:
 
     lines = text.splitlines()
     if not lines or lines[0].split()[:2] != ["DATATYPE", "CssiSpaceWeather"]:
-        raise fail(1, "is not a CSSI space-weather file (its first line must be 'DATATYPE CssiSpaceWeather'; "
-                      "CelesTrak's SpaceWeather-All-v1.2.txt or SW-All.txt)")  # fmt: skip
+        raise fail(
+            1,
+            "is not a CSSI space-weather file (its first line must be 'DATATYPE CssiSpaceWeather'; "
+            "CelesTrak's SpaceWeather-All-v1.2.txt or SW-All.txt)",
+        )
     rows: list[list[float]] = []
     section: str | None = None
     declared: dict[str, int] = {}
@@ -121,11 +129,15 @@ def parse_space_weather(text: str, source: str = "<text>") -> SpaceWeather:
             try:
                 declared[words[0][4:-7]] = int(words[1])
             except ValueError:
-                raise fail(n, f"{words[0]} must be followed by a whole number (got {words[1]!r})") from None
+                raise fail(
+                    n, f"{words[0]} must be followed by a whole number (got {words[1]!r})"
+                ) from None
             continue
         if words[0] == "BEGIN" and len(words) == 2:
             if section is not None:
-                raise fail(n, f"BEGIN {words[1]} inside the section {section} (no END {section} before it)")
+                raise fail(
+                    n, f"BEGIN {words[1]} inside the section {section} (no END {section} before it)"
+                )
             section, counted[words[1]] = words[1], 0
             continue
         if words[0] == "END" and len(words) == 2:
@@ -139,22 +151,29 @@ def parse_space_weather(text: str, source: str = "<text>") -> SpaceWeather:
         if section not in _DAILY_SECTIONS:
             continue
         if len(line.rstrip()) < 124:
-            raise fail(n, f"is {len(line.rstrip())} characters long; a daily line of the CSSI format has 130 "
-                          "(FORMAT(I4,I3,I3,I5,I3,8I3,I4,8I4,I4,F4.1,I2,I4,F6.1,I2,5F6.1)), observed F10.7 in columns 113-124")  # fmt: skip
+            raise fail(
+                n,
+                f"is {len(line.rstrip())} characters long; a daily line of the CSSI format has 130 "
+                "(FORMAT(I4,I3,I3,I5,I3,8I3,I4,8I4,I4,F4.1,I2,I4,F6.1,I2,5F6.1)), observed F10.7 in columns 113-124",
+            )
         values = []
         for name, a, b in _FIELDS:
             field = line[a:b].strip()
             try:
                 values.append(float(field))
             except ValueError:
-                raise fail(n, f"{name} (columns {a + 1}-{b}) must be a number (got {field!r})") from None
+                raise fail(
+                    n, f"{name} (columns {a + 1}-{b}) must be a number (got {field!r})"
+                ) from None
         year, month, day = (int(v) for v in values[:3])
         try:
             mjd = _mjd(year, month, day)
         except ValueError:
             raise fail(n, f"{year:04d}-{month:02d}-{day:02d} is not a date") from None
         if last_mjd is not None and mjd != last_mjd + 1:
-            raise fail(n, f"the days must follow one another: {_iso(last_mjd)} is followed by {_iso(mjd)}")
+            raise fail(
+                n, f"the days must follow one another: {_iso(last_mjd)} is followed by {_iso(mjd)}"
+            )
         last_mjd = mjd
         if section == "DAILY_PREDICTED" and first_predicted is None:
             first_predicted = mjd
@@ -164,15 +183,23 @@ def parse_space_weather(text: str, source: str = "<text>") -> SpaceWeather:
                 raise fail(n, f"{name} is {v:g}; ap is between 0 and {MAX_AP:g}")
         if not 0.0 <= ap_daily <= MAX_AP:
             raise fail(n, f"the daily Ap is {ap_daily:g}; it is between 0 and {MAX_AP:g}")
-        for name, v in (("the observed F10.7", f107), ("the observed F10.7's centred 81-day average", f107a)):
+        for name, v in (
+            ("the observed F10.7", f107),
+            ("the observed F10.7's centred 81-day average", f107a),
+        ):
             if not 0.0 < v <= MAX_F107:
-                raise fail(n, f"{name} is {v:g} sfu; it must be greater than 0 and at most {MAX_F107:g}")
+                raise fail(
+                    n, f"{name} is {v:g} sfu; it must be greater than 0 and at most {MAX_F107:g}"
+                )
         rows.append([mjd, f107, f107a, ap_daily, *ap3])
     if section is not None:
         raise fail(None, f"ends inside the section {section} (no END {section})")
     for name, count in counted.items():
         if name in declared and declared[name] != count:
-            raise fail(None, f"NUM_{name}_POINTS says {declared[name]} lines; the section {name} has {count}")
+            raise fail(
+                None,
+                f"NUM_{name}_POINTS says {declared[name]} lines; the section {name} has {count}",
+            )
     if not rows:
         raise fail(None, "has no OBSERVED or DAILY_PREDICTED lines")
     arr = np.array(rows, dtype=float)
@@ -201,12 +228,16 @@ def read_space_weather(path: str | os.PathLike) -> SpaceWeather:
         if not stat.S_ISREG(st.st_mode):
             raise SpaceWeatherError(f"{p}: is not a file")
         if st.st_size > MAX_BYTES:
-            raise SpaceWeatherError(f"{p}: is {st.st_size:,} bytes; a space-weather file is at most {MAX_BYTES:,} (SpaceWeather-All-v1.2.txt is 3.5 MB)")
+            raise SpaceWeatherError(
+                f"{p}: is {st.st_size:,} bytes; a space-weather file is at most {MAX_BYTES:,} (SpaceWeather-All-v1.2.txt is 3.5 MB)"
+            )
         return _read_cached(str(p.resolve()), st.st_mtime_ns, st.st_size)
     except FileNotFoundError:
         raise SpaceWeatherError(f"{p}: no such file") from None
     except UnicodeDecodeError:
-        raise SpaceWeatherError(f"{p}: is not a text file (a CSSI space-weather file is plain ASCII)") from None
+        raise SpaceWeatherError(
+            f"{p}: is not a text file (a CSSI space-weather file is plain ASCII)"
+        ) from None
     except OSError as e:
         raise SpaceWeatherError(f"{p}: cannot be read ({e.strerror})") from None
 

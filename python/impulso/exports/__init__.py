@@ -1,7 +1,7 @@
 """A run's results in the formats other tools read: CCSDS OEM and AEM (KVN) and CZML (docs/exports.md).
 
-    export(result, "oem", "run.oem")      # or Result.export("oem", "run.oem")
-    read_oem("run.oem").segments[0].states
+export(result, "oem", "run.oem")      # or Result.export("oem", "run.oem")
+read_oem("run.oem").segments[0].states
 """
 
 from __future__ import annotations

@@ -35,10 +35,36 @@ from impulso.exports.kvn import MessageError
 VERSION = "2.0"
 DECIMALS = 10  # quaternion components: 1e-10 rad of attitude
 
-META_KEYS = ("OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME_A", "REF_FRAME_B", "ATTITUDE_DIR", "TIME_SYSTEM",
-             "START_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME", "STOP_TIME", "ATTITUDE_TYPE", "QUATERNION_TYPE",
-             "EULER_ROT_SEQ", "RATE_FRAME", "ANGVEL_FRAME", "INTERPOLATION_METHOD", "INTERPOLATION_DEGREE")  # fmt: skip
-META_REQUIRED = ("OBJECT_NAME", "OBJECT_ID", "REF_FRAME_A", "REF_FRAME_B", "TIME_SYSTEM", "START_TIME", "STOP_TIME", "ATTITUDE_TYPE")
+META_KEYS = (
+    "OBJECT_NAME",
+    "OBJECT_ID",
+    "CENTER_NAME",
+    "REF_FRAME_A",
+    "REF_FRAME_B",
+    "ATTITUDE_DIR",
+    "TIME_SYSTEM",
+    "START_TIME",
+    "USEABLE_START_TIME",
+    "USEABLE_STOP_TIME",
+    "STOP_TIME",
+    "ATTITUDE_TYPE",
+    "QUATERNION_TYPE",
+    "EULER_ROT_SEQ",
+    "RATE_FRAME",
+    "ANGVEL_FRAME",
+    "INTERPOLATION_METHOD",
+    "INTERPOLATION_DEGREE",
+)
+META_REQUIRED = (
+    "OBJECT_NAME",
+    "OBJECT_ID",
+    "REF_FRAME_A",
+    "REF_FRAME_B",
+    "TIME_SYSTEM",
+    "START_TIME",
+    "STOP_TIME",
+    "ATTITUDE_TYPE",
+)
 # Values per data line by ATTITUDE_TYPE (504.0-B-2's AEM data types; version 1.0's RATE names too).
 COLUMNS = {
     "QUATERNION": 4, "QUATERNION/DERIVATIVE": 8, "QUATERNION/ANGVEL": 7, "QUATERNION/RATE": 7,
@@ -46,8 +72,10 @@ COLUMNS = {
     "SPIN": 4, "SPIN/NUTATION": 7, "SPIN/NUTATION_MOM": 7,
 }  # fmt: skip
 
-COMMENT = ("Quaternions Q1 Q2 Q3 QC (scalar last, AEM 2.0) rotate from REF_FRAME_A = GCRF to REF_FRAME_B = SC_BODY_1 "
-           "(the body axes of docs/conventions.md); epochs UTC.")  # fmt: skip
+COMMENT = (
+    "Quaternions Q1 Q2 Q3 QC (scalar last, AEM 2.0) rotate from REF_FRAME_A = GCRF to REF_FRAME_B = SC_BODY_1 "
+    "(the body axes of docs/conventions.md); epochs UTC."
+)
 
 
 def write_aem(result, stream: TextIO, *, created: datetime | None = None) -> None:
@@ -60,18 +88,25 @@ def write_aem(result, stream: TextIO, *, created: datetime | None = None) -> Non
     # (Q1, Q2, Q3, QC) = (qx, qy, qz, qw): see the module's docstring.
     q = np.column_stack([c["qx"], c["qy"], c["qz"], c["qw"]])
     head = kvn.header_lines("CCSDS_AEM_VERS", VERSION, created)
-    meta = kvn.keyword_lines([
-        ("OBJECT_NAME", kvn.value_text(s.name)),
-        ("OBJECT_ID", object_id(s)),
-        ("CENTER_NAME", "EARTH"),
-        ("REF_FRAME_A", "GCRF"),
-        ("REF_FRAME_B", "SC_BODY_1"),
-        ("TIME_SYSTEM", "UTC"),
-        ("START_TIME", epochs[0]),
-        ("STOP_TIME", epochs[-1]),
-        ("ATTITUDE_TYPE", "QUATERNION"),
-    ])  # fmt: skip
-    stream.write("\n".join(head + ["META_START", *kvn.comment_lines(COMMENT), *meta, "META_STOP", "", "DATA_START"]) + "\n")
+    meta = kvn.keyword_lines(
+        [
+            ("OBJECT_NAME", kvn.value_text(s.name)),
+            ("OBJECT_ID", object_id(s)),
+            ("CENTER_NAME", "EARTH"),
+            ("REF_FRAME_A", "GCRF"),
+            ("REF_FRAME_B", "SC_BODY_1"),
+            ("TIME_SYSTEM", "UTC"),
+            ("START_TIME", epochs[0]),
+            ("STOP_TIME", epochs[-1]),
+            ("ATTITUDE_TYPE", "QUATERNION"),
+        ]
+    )
+    stream.write(
+        "\n".join(
+            head + ["META_START", *kvn.comment_lines(COMMENT), *meta, "META_STOP", "", "DATA_START"]
+        )
+        + "\n"
+    )
     d = DECIMALS
     for k, e in enumerate(epochs):
         q1, q2, q3, qc = q[k]
@@ -92,7 +127,9 @@ class AemSegment:
 
     def elapsed_s(self, since: datetime | None = None) -> np.ndarray:
         """SI seconds of each epoch after `since` (a UTC datetime; default: the first epoch)."""
-        return utc.tai_seconds(self.epochs, self.metadata["TIME_SYSTEM"], utc.tai_jd(since) if since else None)
+        return utc.tai_seconds(
+            self.epochs, self.metadata["TIME_SYSTEM"], utc.tai_jd(since) if since else None
+        )
 
     def quaternions_a_to_b(self) -> np.ndarray:
         """(n, 4) Q1 Q2 Q3 QC, the rotation from REF_FRAME_A to REF_FRAME_B (the 2.0 meaning),
@@ -130,14 +167,28 @@ def _segment(name: str, version: str, it, start: kvn.Line) -> AemSegment:
     kvn.require(name, meta, required, line.number, "the metadata")
     kind = meta["ATTITUDE_TYPE"].upper()
     if kind not in COLUMNS:
-        raise MessageError(name, line.number, f"ATTITUDE_TYPE {meta['ATTITUDE_TYPE']} is not one of {', '.join(COLUMNS)}")
-    if version.startswith("1") and kind.startswith("QUATERNION") and meta.get("QUATERNION_TYPE") not in ("FIRST", "LAST"):
-        raise MessageError(name, line.number, "a 1.0 quaternion segment needs QUATERNION_TYPE = FIRST or LAST")
+        raise MessageError(
+            name,
+            line.number,
+            f"ATTITUDE_TYPE {meta['ATTITUDE_TYPE']} is not one of {', '.join(COLUMNS)}",
+        )
+    if (
+        version.startswith("1")
+        and kind.startswith("QUATERNION")
+        and meta.get("QUATERNION_TYPE") not in ("FIRST", "LAST")
+    ):
+        raise MessageError(
+            name, line.number, "a 1.0 quaternion segment needs QUATERNION_TYPE = FIRST or LAST"
+        )
     if meta.get("ATTITUDE_DIR", "A2B") not in ("A2B", "B2A"):
-        raise MessageError(name, line.number, f"ATTITUDE_DIR {meta['ATTITUDE_DIR']} is not A2B or B2A")
+        raise MessageError(
+            name, line.number, f"ATTITUDE_DIR {meta['ATTITUDE_DIR']} is not A2B or B2A"
+        )
     opening = next(it, None)
     if opening is None or opening.text != "DATA_START":
-        raise MessageError(name, opening.number if opening else line.number, "DATA_START expected after META_STOP")
+        raise MessageError(
+            name, opening.number if opening else line.number, "DATA_START expected after META_STOP"
+        )
     epochs: list[str] = []
     numbers: list[int] = []
     rows: list[list[float]] = []
@@ -148,7 +199,9 @@ def _segment(name: str, version: str, it, start: kvn.Line) -> AemSegment:
             raise MessageError(name, line.number, "DATA_STOP expected before the next META_START")
         if line.key == "COMMENT":
             if rows:
-                raise MessageError(name, line.number, "a COMMENT may open the data, not stand between its lines")
+                raise MessageError(
+                    name, line.number, "a COMMENT may open the data, not stand between its lines"
+                )
             comments.append(line.value)
             continue
         if line.key is not None:

@@ -40,16 +40,36 @@ def quaternion_from_dcm(m: np.ndarray) -> np.ndarray:
         i = pick[k]
         if i == 0:
             w = 0.5 * np.sqrt(1.0 + tr[k])
-            q[k] = (w, (a[2, 1] - a[1, 2]) / (4 * w), (a[0, 2] - a[2, 0]) / (4 * w), (a[1, 0] - a[0, 1]) / (4 * w))
+            q[k] = (
+                w,
+                (a[2, 1] - a[1, 2]) / (4 * w),
+                (a[0, 2] - a[2, 0]) / (4 * w),
+                (a[1, 0] - a[0, 1]) / (4 * w),
+            )
         elif i == 1:
             x = 0.5 * np.sqrt(1.0 + a[0, 0] - a[1, 1] - a[2, 2])
-            q[k] = ((a[2, 1] - a[1, 2]) / (4 * x), x, (a[0, 1] + a[1, 0]) / (4 * x), (a[0, 2] + a[2, 0]) / (4 * x))
+            q[k] = (
+                (a[2, 1] - a[1, 2]) / (4 * x),
+                x,
+                (a[0, 1] + a[1, 0]) / (4 * x),
+                (a[0, 2] + a[2, 0]) / (4 * x),
+            )
         elif i == 2:
             y = 0.5 * np.sqrt(1.0 - a[0, 0] + a[1, 1] - a[2, 2])
-            q[k] = ((a[0, 2] - a[2, 0]) / (4 * y), (a[0, 1] + a[1, 0]) / (4 * y), y, (a[1, 2] + a[2, 1]) / (4 * y))
+            q[k] = (
+                (a[0, 2] - a[2, 0]) / (4 * y),
+                (a[0, 1] + a[1, 0]) / (4 * y),
+                y,
+                (a[1, 2] + a[2, 1]) / (4 * y),
+            )
         else:
             z = 0.5 * np.sqrt(1.0 - a[0, 0] - a[1, 1] + a[2, 2])
-            q[k] = ((a[1, 0] - a[0, 1]) / (4 * z), (a[0, 2] + a[2, 0]) / (4 * z), (a[1, 2] + a[2, 1]) / (4 * z), z)
+            q[k] = (
+                (a[1, 0] - a[0, 1]) / (4 * z),
+                (a[0, 2] + a[2, 0]) / (4 * z),
+                (a[1, 2] + a[2, 1]) / (4 * z),
+                z,
+            )
     q *= np.where(q[:, :1] < 0, -1.0, 1.0)
     return q
 
@@ -58,12 +78,14 @@ def hamilton_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row-wise a ⊗ b of (n, 4) scalar-first quaternions."""
     aw, ax, ay, az = a.T
     bw, bx, by, bz = b.T
-    return np.column_stack([
-        aw * bw - ax * bx - ay * by - az * bz,
-        aw * bx + ax * bw + ay * bz - az * by,
-        aw * by - ax * bz + ay * bw + az * bx,
-        aw * bz + ax * by - ay * bx + az * bw,
-    ])  # fmt: skip
+    return np.column_stack(
+        [
+            aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+        ]
+    )
 
 
 def dcm_itrf_from_gcrf(result) -> np.ndarray:
@@ -72,7 +94,9 @@ def dcm_itrf_from_gcrf(result) -> np.ndarray:
 
     spec = json.dumps(result.problem["earth_orientation"])
     duration = float(result.scenario.duration_s)
-    return np.array([core().dcm_itrf_from_gcrf(spec, duration, float(t)) for t in result.columns["t_s"]])
+    return np.array(
+        [core().dcm_itrf_from_gcrf(spec, duration, float(t)) for t in result.columns["t_s"]]
+    )
 
 
 def q_itrf_from_b(result) -> np.ndarray:
@@ -92,8 +116,12 @@ def document(result) -> list[dict]:
     name = kvn.value_text(s.name)
     position: list[float] = []
     for k in range(len(t)):
-        position += [float(t[k]), round(float(c["lon_deg"][k]), DEG_DECIMALS), round(float(c["lat_deg"][k]), DEG_DECIMALS),
-                     round(float(c["height_m"][k]), HEIGHT_DECIMALS)]  # fmt: skip
+        position += [
+            float(t[k]),
+            round(float(c["lon_deg"][k]), DEG_DECIMALS),
+            round(float(c["lat_deg"][k]), DEG_DECIMALS),
+            round(float(c["height_m"][k]), HEIGHT_DECIMALS),
+        ]
     q = q_itrf_from_b(result)
     orientation: list[float] = []
     for k in range(len(t)):
@@ -105,22 +133,46 @@ def document(result) -> list[dict]:
             "id": "document",
             "name": name,
             "version": "1.0",
-            "clock": {"interval": f"{start}/{stop}", "currentTime": start, "multiplier": max(1.0, round(span / 60.0)),
-                      "range": "LOOP_STOP", "step": "SYSTEM_CLOCK_MULTIPLIER"},  # fmt: skip
+            "clock": {
+                "interval": f"{start}/{stop}",
+                "currentTime": start,
+                "multiplier": max(1.0, round(span / 60.0)),
+                "range": "LOOP_STOP",
+                "step": "SYSTEM_CLOCK_MULTIPLIER",
+            },
         },
         {
             "id": "spacecraft",
             "name": name,
             "description": "impulso run: WGS84 position from the ITRF; orientation body to Earth-fixed axes.",
             "availability": f"{start}/{stop}",
-            "position": {"epoch": epoch, "interpolationAlgorithm": "LAGRANGE", "interpolationDegree": 5,
-                         "cartographicDegrees": position},  # fmt: skip
-            "orientation": {"epoch": epoch, "interpolationAlgorithm": "LINEAR", "interpolationDegree": 1,
-                            "unitQuaternion": orientation},  # fmt: skip
+            "position": {
+                "epoch": epoch,
+                "interpolationAlgorithm": "LAGRANGE",
+                "interpolationDegree": 5,
+                "cartographicDegrees": position,
+            },
+            "orientation": {
+                "epoch": epoch,
+                "interpolationAlgorithm": "LINEAR",
+                "interpolationDegree": 1,
+                "unitQuaternion": orientation,
+            },
             "point": {"pixelSize": 8, "color": {"rgba": [255, 200, 0, 255]}},
-            "label": {"text": name, "pixelOffset": {"cartesian2": [12, 0]}, "horizontalOrigin": "LEFT", "scale": 0.5},
-            "path": {"show": True, "width": 2, "leadTime": 0, "trailTime": span, "resolution": 60,
-                     "material": {"solidColor": {"color": {"rgba": [255, 200, 0, 200]}}}},  # fmt: skip
+            "label": {
+                "text": name,
+                "pixelOffset": {"cartesian2": [12, 0]},
+                "horizontalOrigin": "LEFT",
+                "scale": 0.5,
+            },
+            "path": {
+                "show": True,
+                "width": 2,
+                "leadTime": 0,
+                "trailTime": span,
+                "resolution": 60,
+                "material": {"solidColor": {"color": {"rgba": [255, 200, 0, 200]}}},
+            },
         },
     ]
 

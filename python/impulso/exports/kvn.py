@@ -5,10 +5,10 @@ names the line."""
 from __future__ import annotations
 
 import re
+from collections.abc import Iterator
 from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
-from typing import Iterator
 
 MAX_LINE = 254  # KVN lines are at most 254 characters (both standards' KVN syntax)
 ORIGINATOR = "impulso"
@@ -29,11 +29,18 @@ def value_text(text: str, limit: int = 80) -> str:
 
 
 def creation_date(when: datetime | None = None) -> str:
-    return (when or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y-%m-%dT%H:%M:%S")
+    return (
+        (when or datetime.now(timezone.utc)).astimezone(timezone.utc).strftime("%Y-%m-%dT%H:%M:%S")
+    )
 
 
 def header_lines(version_key: str, version: str, created: datetime | None) -> list[str]:
-    return [f"{version_key} = {version}", f"CREATION_DATE = {creation_date(created)}", f"ORIGINATOR = {ORIGINATOR}", ""]
+    return [
+        f"{version_key} = {version}",
+        f"CREATION_DATE = {creation_date(created)}",
+        f"ORIGINATOR = {ORIGINATOR}",
+        "",
+    ]
 
 
 def keyword_lines(pairs: list[tuple[str, str]]) -> list[str]:
@@ -69,7 +76,9 @@ _UNITS = re.compile(r"\s*\[[^\]]*\]$")  # a value may end with its units, "[km]"
 
 def source_text(source: str | Path) -> tuple[str, str]:
     """(name, text) of a path or of the message's text itself."""
-    if isinstance(source, Path) or (isinstance(source, str) and "\n" not in source and len(source) < 4096):
+    if isinstance(source, Path) or (
+        isinstance(source, str) and "\n" not in source and len(source) < 4096
+    ):
         p = Path(source)
         return str(p), p.read_text(encoding="utf-8")
     return "message", str(source)
@@ -98,7 +107,11 @@ def numbers(name: str, line: Line, count: tuple[int, ...], what: str) -> tuple[s
     fields = line.text.split()
     if len(fields) - 1 not in count:
         want = " or ".join(str(c) for c in count)
-        raise MessageError(name, line.number, f"{what}: an epoch and {want} numbers expected, found {len(fields) - 1} after the epoch")
+        raise MessageError(
+            name,
+            line.number,
+            f"{what}: an epoch and {want} numbers expected, found {len(fields) - 1} after the epoch",
+        )
     try:
         return fields[0], [float(f) for f in fields[1:]]
     except ValueError:
@@ -120,7 +133,9 @@ def require(name: str, block: dict[str, str], keys: tuple[str, ...], line: int, 
         raise MessageError(name, line, f"{where} lacks the mandatory {', '.join(missing)}")
 
 
-def open_message(source: str | Path, version_key: str, versions: tuple[str, ...]) -> tuple[str, Iterator[Line], Message, Line | None]:
+def open_message(
+    source: str | Path, version_key: str, versions: tuple[str, ...]
+) -> tuple[str, Iterator[Line], Message, Line | None]:
     """(name, the lines after the header, the message without segments yet, the first such line)."""
     name, text = source_text(source)
     it = lines(name, text)
@@ -133,11 +148,17 @@ def open_message(source: str | Path, version_key: str, versions: tuple[str, ...]
 HEADER_KEYS = ("CLASSIFICATION", "CREATION_DATE", "ORIGINATOR", "MESSAGE_ID")
 
 
-def read_header(name: str, it: Iterator[Line], version_key: str, allowed: tuple[str, ...]) -> tuple[str, dict[str, str], list[str], Line | None]:
+def read_header(
+    name: str, it: Iterator[Line], version_key: str, allowed: tuple[str, ...]
+) -> tuple[str, dict[str, str], list[str], Line | None]:
     """The header: (version, keywords, comments, the first line after it)."""
     first = next(it, None)
     if first is None or first.key != version_key:
-        raise MessageError(name, first.number if first else 0, f"the message must start with {version_key} = <version>")
+        raise MessageError(
+            name,
+            first.number if first else 0,
+            f"the message must start with {version_key} = <version>",
+        )
     header: dict[str, str] = {}
     comments: list[str] = []
     for line in it:
@@ -153,7 +174,9 @@ def read_header(name: str, it: Iterator[Line], version_key: str, allowed: tuple[
     raise MessageError(name, 0, "the message ends after its header")
 
 
-def read_metadata(name: str, it: Iterator[Line], start: Line, allowed: tuple[str, ...], kind: str) -> tuple[dict[str, str], list[str], Line]:
+def read_metadata(
+    name: str, it: Iterator[Line], start: Line, allowed: tuple[str, ...], kind: str
+) -> tuple[dict[str, str], list[str], Line]:
     """A META_START … META_STOP block: (keywords, comments, the META_STOP line); its times checked."""
     meta: dict[str, str] = {}
     comments: list[str] = []
@@ -167,7 +190,9 @@ def read_metadata(name: str, it: Iterator[Line], start: Line, allowed: tuple[str
                 raise MessageError(name, line.number, f"{line.key} appears twice in the metadata")
             meta[line.key] = line.value
         else:
-            raise MessageError(name, line.number, f"{line.text[:40]!r} is not an {kind} metadata keyword")
+            raise MessageError(
+                name, line.number, f"{line.text[:40]!r} is not an {kind} metadata keyword"
+            )
     else:
         raise MessageError(name, start.number, "META_START without META_STOP")
     for key in ("START_TIME", "STOP_TIME", "USEABLE_START_TIME", "USEABLE_STOP_TIME"):
@@ -202,4 +227,6 @@ def check_order(name: str, numbers: list[int], system: str, epochs: list[str]) -
     t = np.array([((d1 - jds[0][0]) + (d2 - jds[0][1])) * 86400.0 for d1, d2 in jds])
     if np.any(np.diff(t) <= 0):
         k = int(np.argmax(np.diff(t) <= 0)) + 1
-        raise MessageError(name, numbers[k], f"epochs must increase: {epochs[k]} follows {epochs[k - 1]}")
+        raise MessageError(
+            name, numbers[k], f"epochs must increase: {epochs[k]} follows {epochs[k - 1]}"
+        )

@@ -29,9 +29,29 @@ VELOCITY_DECIMALS = 9  # km/s: 1 µm/s
 # smooth stretches between firings support at the output steps runs use.
 INTERPOLATION = ("HERMITE", 5)
 
-META_KEYS = ("OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "REF_FRAME_EPOCH", "TIME_SYSTEM", "START_TIME",
-             "USEABLE_START_TIME", "USEABLE_STOP_TIME", "STOP_TIME", "INTERPOLATION", "INTERPOLATION_DEGREE")  # fmt: skip
-META_REQUIRED = ("OBJECT_NAME", "OBJECT_ID", "CENTER_NAME", "REF_FRAME", "TIME_SYSTEM", "START_TIME", "STOP_TIME")
+META_KEYS = (
+    "OBJECT_NAME",
+    "OBJECT_ID",
+    "CENTER_NAME",
+    "REF_FRAME",
+    "REF_FRAME_EPOCH",
+    "TIME_SYSTEM",
+    "START_TIME",
+    "USEABLE_START_TIME",
+    "USEABLE_STOP_TIME",
+    "STOP_TIME",
+    "INTERPOLATION",
+    "INTERPOLATION_DEGREE",
+)
+META_REQUIRED = (
+    "OBJECT_NAME",
+    "OBJECT_ID",
+    "CENTER_NAME",
+    "REF_FRAME",
+    "TIME_SYSTEM",
+    "START_TIME",
+    "STOP_TIME",
+)
 
 
 def object_id(scenario) -> str:
@@ -53,21 +73,28 @@ def write_oem(result, stream: TextIO, *, created: datetime | None = None) -> Non
     r_km = np.column_stack([c["x_m"], c["y_m"], c["z_m"]]) / 1000.0
     v_km_s = np.column_stack([c["vx_m_s"], c["vy_m_s"], c["vz_m_s"]]) / 1000.0
     head = kvn.header_lines("CCSDS_OEM_VERS", VERSION, created)
-    meta = kvn.keyword_lines([
-        ("OBJECT_NAME", kvn.value_text(s.name)),
-        ("OBJECT_ID", object_id(s)),
-        ("CENTER_NAME", "EARTH"),
-        ("REF_FRAME", "GCRF"),
-        ("TIME_SYSTEM", "UTC"),
-        ("START_TIME", epochs[0]),
-        ("STOP_TIME", epochs[-1]),
-        ("INTERPOLATION", INTERPOLATION[0]),
-        ("INTERPOLATION_DEGREE", str(INTERPOLATION[1])),
-    ])  # fmt: skip
+    meta = kvn.keyword_lines(
+        [
+            ("OBJECT_NAME", kvn.value_text(s.name)),
+            ("OBJECT_ID", object_id(s)),
+            ("CENTER_NAME", "EARTH"),
+            ("REF_FRAME", "GCRF"),
+            ("TIME_SYSTEM", "UTC"),
+            ("START_TIME", epochs[0]),
+            ("STOP_TIME", epochs[-1]),
+            ("INTERPOLATION", INTERPOLATION[0]),
+            ("INTERPOLATION_DEGREE", str(INTERPOLATION[1])),
+        ]
+    )
     stream.write("\n".join(head + ["META_START", *meta, "META_STOP", ""]) + "\n")
-    stream.write("\n".join(kvn.comment_lines(
-        "impulso run: position (km) and velocity (km/s) in the GCRF; epochs UTC, SI seconds of the run added in TAI."
-    )) + "\n")  # fmt: skip
+    stream.write(
+        "\n".join(
+            kvn.comment_lines(
+                "impulso run: position (km) and velocity (km/s) in the GCRF; epochs UTC, SI seconds of the run added in TAI."
+            )
+        )
+        + "\n"
+    )
     p, q = POSITION_DECIMALS, VELOCITY_DECIMALS
     for k, e in enumerate(epochs):
         x, y, z = r_km[k]
@@ -88,7 +115,9 @@ class OemSegment:
 
     def elapsed_s(self, since: datetime | None = None) -> np.ndarray:
         """SI seconds of each epoch after `since` (a UTC datetime; default: the first epoch)."""
-        return utc.tai_seconds(self.epochs, self.metadata["TIME_SYSTEM"], utc.tai_jd(since) if since else None)
+        return utc.tai_seconds(
+            self.epochs, self.metadata["TIME_SYSTEM"], utc.tai_jd(since) if since else None
+        )
 
 
 Oem = kvn.Message  # version, header, comments, segments (OemSegment)
@@ -109,7 +138,11 @@ def _segment(name: str, it, start: kvn.Line) -> tuple[OemSegment, kvn.Line | Non
     meta, comments, line = kvn.read_metadata(name, it, start, META_KEYS, "OEM")
     kvn.require(name, meta, META_REQUIRED, line.number, "the metadata")
     if "INTERPOLATION_DEGREE" in meta and not meta["INTERPOLATION_DEGREE"].isdigit():
-        raise MessageError(name, line.number, f"INTERPOLATION_DEGREE {meta['INTERPOLATION_DEGREE']!r} is not a whole number")
+        raise MessageError(
+            name,
+            line.number,
+            f"INTERPOLATION_DEGREE {meta['INTERPOLATION_DEGREE']!r} is not a whole number",
+        )
     epochs: list[str] = []
     numbers: list[int] = []
     rows: list[list[float]] = []
@@ -121,7 +154,9 @@ def _segment(name: str, it, start: kvn.Line) -> tuple[OemSegment, kvn.Line | Non
             break
         if line.key == "COMMENT":
             if rows:
-                raise MessageError(name, line.number, "a COMMENT may open the data, not stand between its lines")
+                raise MessageError(
+                    name, line.number, "a COMMENT may open the data, not stand between its lines"
+                )
             comments.append(line.value)
             continue
         if line.text == "COVARIANCE_START":
@@ -132,7 +167,9 @@ def _segment(name: str, it, start: kvn.Line) -> tuple[OemSegment, kvn.Line | Non
         epoch, values = kvn.numbers(name, line, (6, 9), "an ephemeris line")
         kvn.check_epoch(name, line, epoch)
         if rows and len(values) != len(rows[0]):
-            raise MessageError(name, line.number, "every line of a block has accelerations or none has")
+            raise MessageError(
+                name, line.number, "every line of a block has accelerations or none has"
+            )
         epochs.append(epoch)
         numbers.append(line.number)
         rows.append(values)
@@ -161,13 +198,21 @@ def _covariances(name: str, it, start: kvn.Line) -> tuple[list[dict], kvn.Line |
             k = len(current["rows"])
             fields = line.text.split()
             if k >= 6 or len(fields) != k + 1:
-                raise MessageError(name, line.number, f"covariance row {k + 1} must hold {k + 1} numbers (lower triangle)")
+                raise MessageError(
+                    name,
+                    line.number,
+                    f"covariance row {k + 1} must hold {k + 1} numbers (lower triangle)",
+                )
             try:
                 current["rows"].append([float(f) for f in fields])
             except ValueError:
-                raise MessageError(name, line.number, "a covariance value is not a number") from None
+                raise MessageError(
+                    name, line.number, "a covariance value is not a number"
+                ) from None
         else:
-            raise MessageError(name, line.number, f"{line.text[:40]!r} does not belong in a covariance block")
+            raise MessageError(
+                name, line.number, f"{line.text[:40]!r} does not belong in a covariance block"
+            )
     else:
         raise MessageError(name, start.number, "COVARIANCE_START without COVARIANCE_STOP")
     for c in out:

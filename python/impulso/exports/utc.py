@@ -39,7 +39,9 @@ def utc_strings(epoch: datetime, t_s, digits: int = DIGITS) -> list[str]:
     erfa = _erfa()
     t = np.atleast_1d(np.asarray(t_s, dtype=float))
     tai1, tai2 = tai_jd(epoch)
-    days = np.floor(t / DAY_S)  # whole days into the first part, exactly: the fraction keeps its digits
+    days = np.floor(
+        t / DAY_S
+    )  # whole days into the first part, exactly: the fraction keeps its digits
     u1, u2 = quiet(erfa.taiutc, tai1 + days, tai2 + (t - days * DAY_S) / DAY_S)
     y, mo, d, hmsf = quiet(erfa.d2dtf, "UTC", digits, u1, u2)
     return [
@@ -63,7 +65,9 @@ def parse(text: str) -> tuple[int, int, int, int, int, float]:
     else:
         m = _ORDINAL.match(text)
         if not m:
-            raise ValueError(f"{text!r} is not a CCSDS epoch (YYYY-MM-DDThh:mm:ss[.d…] or YYYY-DDDThh:mm:ss[.d…])")
+            raise ValueError(
+                f"{text!r} is not a CCSDS epoch (YYYY-MM-DDThh:mm:ss[.d…] or YYYY-DDDThh:mm:ss[.d…])"
+            )
         y, doy, h, mi = (int(g) for g in m.groups()[:4])
         s = float(m.group(5))
         last = 366 if (y % 4 == 0 and (y % 100 != 0 or y % 400 == 0)) else 365
@@ -85,7 +89,9 @@ def _leap_day(y: int, mo: int, d: int) -> bool:
     """Whether UTC day y-mo-d ends with an inserted second (ERFA's TAI − UTC steps up after it)."""
     erfa = _erfa()
     nxt = datetime(y, mo, d) + timedelta(days=1)
-    return float(quiet(erfa.dat, nxt.year, nxt.month, nxt.day, 0.0)) > float(quiet(erfa.dat, y, mo, d, 0.0))
+    return float(quiet(erfa.dat, nxt.year, nxt.month, nxt.day, 0.0)) > float(
+        quiet(erfa.dat, y, mo, d, 0.0)
+    )
 
 
 def tai_jd_of(text: str, time_system: str) -> tuple[float, float]:
@@ -97,7 +103,9 @@ def tai_jd_of(text: str, time_system: str) -> tuple[float, float]:
         raise ValueError(f"TIME_SYSTEM {time_system} is not one of {', '.join(SCALES)}")
     y, mo, d, h, mi, s = parse(text)
     if s >= 60.0 and not (scale == "UTC" and h == 23 and mi == 59 and _leap_day(y, mo, d)):
-        raise ValueError(f"{text!r} is not a {scale} date: second 60 exists only in a UTC leap second")
+        raise ValueError(
+            f"{text!r} is not a {scale} date: second 60 exists only in a UTC leap second"
+        )
     try:
         # dtf2d checks a 60th second against the leap-second table (UTC only).
         d1, d2 = quiet(erfa.dtf2d, "UTC" if scale == "UTC" else "TAI", y, mo, d, h, mi, s)
@@ -109,7 +117,9 @@ def tai_jd_of(text: str, time_system: str) -> tuple[float, float]:
     return float(d1), float(d2) + _TAI_MINUS[scale] / DAY_S
 
 
-def tai_seconds(texts: list[str], time_system: str, origin: tuple[float, float] | None = None) -> np.ndarray:
+def tai_seconds(
+    texts: list[str], time_system: str, origin: tuple[float, float] | None = None
+) -> np.ndarray:
     """SI seconds from the TAI two-part date `origin` (default: the first epoch's) to each epoch."""
     jds = [tai_jd_of(t, time_system) for t in texts]
     o1, o2 = origin if origin is not None else jds[0]

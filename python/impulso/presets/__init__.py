@@ -45,7 +45,9 @@ def names() -> list[str]:
 def path(name: str) -> Path:
     p = HERE / f"{name}.yaml"
     if name not in names():
-        raise ScenarioError(FieldIssue("preset", f"unknown preset {name!r}; one of {', '.join(names())}"))
+        raise ScenarioError(
+            FieldIssue("preset", f"unknown preset {name!r}; one of {', '.join(names())}")
+        )
     return p
 
 

@@ -36,7 +36,9 @@ def load(source) -> Scenario:
         if "\n" in source or source.lstrip().startswith("{"):
             return scenario_from_text(source)
         return scenario_from_file(source)
-    raise ScenarioError(FieldIssue("", f"cannot read a scenario from {type(source).__name__}", "not_a_scenario", {}))
+    raise ScenarioError(
+        FieldIssue("", f"cannot read a scenario from {type(source).__name__}", "not_a_scenario", {})
+    )
 
 
 __all__ = [

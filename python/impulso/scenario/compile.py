@@ -37,16 +37,30 @@ def thrusters_b(s: Scenario) -> list[dict]:
     th = s.thrusters
     if th.custom is None:
         # docs/conventions.md's cube8 table, from the core's one copy of it.
-        return [dict(t) for t in _core().cube8(list(s.spacecraft.size_m), float(th.thrust_N), th.isp_s)]
+        return [
+            dict(t) for t in _core().cube8(list(s.spacecraft.size_m), float(th.thrust_N), th.isp_s)
+        ]
     by_id = {t.id: t for t in th.custom}
     out = []
     for tid in range(1, max(by_id, default=0) + 1):
         t = by_id.get(tid)
         if t is None:
-            out.append({"position_b": [0.0, 0.0, 0.0], "direction_b": [1.0, 0.0, 0.0], "thrust": 0.0, "isp": None})
+            out.append(
+                {
+                    "position_b": [0.0, 0.0, 0.0],
+                    "direction_b": [1.0, 0.0, 0.0],
+                    "thrust": 0.0,
+                    "isp": None,
+                }
+            )
         else:
             out.append(
-                {"position_b": list(t.position_m), "direction_b": t.unit_direction(), "thrust": t.thrust_N, "isp": t.isp_s}
+                {
+                    "position_b": list(t.position_m),
+                    "direction_b": t.unit_direction(),
+                    "thrust": t.thrust_N,
+                    "isp": t.isp_s,
+                }
             )
     return out
 
@@ -119,7 +133,11 @@ def compile_scenario(s: Scenario) -> dict:
         "com_b": [0.0, 0.0, 0.0],
         "thrusters": real_thrusters_b(s),
         "firings": [
-            {"thruster": f.thruster - 1, "start": snap(f.start_s), "end": min(snap(f.end_s), s.duration_s)}
+            {
+                "thruster": f.thruster - 1,
+                "start": snap(f.start_s),
+                "end": min(snap(f.end_s), s.duration_s),
+            }
             for f in sorted(s.firings, key=lambda f: (f.start_s, f.thruster))
         ],
         "r_eci": r_eci,
@@ -138,9 +156,12 @@ def compile_scenario(s: Scenario) -> dict:
         "control": _control(s),
         "valves": {"ramp_up": s.thrusters.ramp_up_s, "ramp_down": s.thrusters.ramp_down_s},
         "failures": [
-            {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck} for f in s.thrusters.failures
+            {"thruster": f.thruster - 1, "at": snap(f.at_s), "stuck": f.stuck}
+            for f in s.thrusters.failures
         ],
-        "earth_orientation": earth_orientation.tabulate(s.orbit.epoch, s.duration_s, s.environment.eop_table()),
+        "earth_orientation": earth_orientation.tabulate(
+            s.orbit.epoch, s.duration_s, s.environment.eop_table()
+        ),
         "output_times": None,  # a row every output_step; a campaign asks for a few chosen times instead
         "environment": _environment(s),
         "end_at_reentry": False,  # impulso lifetime ends its run at reentry instead
@@ -159,17 +180,29 @@ def _environment(s: Scenario) -> dict | None:
     sc = s.spacecraft
     surface = {"cd": sc.surface.cd, "specular": sc.surface.specular, "diffuse": sc.surface.diffuse}
     panels = [
-        {"area": p.area_m2, "normal_b": p.unit_normal(), "centre_b": [float(x) for x in p.centre_m], "cd": p.cd,
-         "specular": p.specular, "diffuse": p.diffuse}
+        {
+            "area": p.area_m2,
+            "normal_b": p.unit_normal(),
+            "centre_b": [float(x) for x in p.centre_m],
+            "cd": p.cd,
+            "specular": p.specular,
+            "diffuse": p.diffuse,
+        }
         for p in sc.facets
-    ]  # fmt: skip
+    ]
     return {
-        "gravity_field": None if f is None else {"name": f.field, "degree": f.degree, "order": f.order},
+        "gravity_field": None
+        if f is None
+        else {"name": f.field, "degree": f.degree, "order": f.order},
         "sun": "sun" in env.third_bodies,
         "moon": "moon" in env.third_bodies,
         "drag": _drag(s),
-        "srp": None if env.srp is None else {"shape": _shape(env.srp.shape, "cr"), "shadow": env.srp.shadow},
-        "magnetic": None if env.magnetic is None else {"dipole_b": [float(x) for x in env.magnetic.residual_dipole_A_m2]},
+        "srp": None
+        if env.srp is None
+        else {"shape": _shape(env.srp.shape, "cr"), "shadow": env.srp.shadow},
+        "magnetic": None
+        if env.magnetic is None
+        else {"dipole_b": [float(x) for x in env.magnetic.residual_dipole_A_m2]},
         "box_size": [float(x) for x in sc.size_m],
         "surface": surface,
         "panels": panels,
@@ -216,8 +249,11 @@ def _drag(s: Scenario) -> dict | None:
         atmosphere = d.atmosphere
     from impulso.environment.space_weather import compile_space_weather
 
-    return {"atmosphere": atmosphere, "space_weather": compile_space_weather(d.space_weather, s.orbit.epoch, s.duration_s),
-            "shape": _shape(d.shape, "cd")}  # fmt: skip
+    return {
+        "atmosphere": atmosphere,
+        "space_weather": compile_space_weather(d.space_weather, s.orbit.epoch, s.duration_s),
+        "shape": _shape(d.shape, "cd"),
+    }
 
 
 def _harris_priester_n(s: Scenario) -> int:
@@ -228,7 +264,7 @@ def _harris_priester_n(s: Scenario) -> int:
     r, v = initial_state(s)
     i = _core().state_to_elements(MU_EARTH, r, v)["i"]
     tilt = min(i, math.pi - i) / (math.pi / 2)
-    return int(round(2 + 4 * tilt))
+    return round(2 + 4 * tilt)
 
 
 def _control(s: Scenario) -> dict | None:
@@ -241,9 +277,13 @@ def _control(s: Scenario) -> dict | None:
         if m.mode in ("hold", "slew"):
             # The target relative to its frame, as the quaternion of a body at those 3-2-1 angles.
             q = _core().q_eci_from_b(
-                [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], "eci",
-                math.radians(m.yaw_deg), math.radians(m.pitch_deg), math.radians(m.roll_deg),
-            )  # fmt: skip
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                "eci",
+                math.radians(m.yaw_deg),
+                math.radians(m.pitch_deg),
+                math.radians(m.roll_deg),
+            )
             spec.update(reference=m.reference, q_ref_from_target=[float(x) for x in q])
         if m.mode == "slew":
             spec["max_rate"] = math.radians(m.max_rate_deg_s)
@@ -266,7 +306,13 @@ def _control(s: Scenario) -> dict | None:
         spec.update(kp=list(c.gains.kp_N_m_per_rad), kd=list(c.gains.kd_N_m_s_per_rad))
     if c.modulation.kind == "pwpf":
         m = c.modulation
-        spec["modulation"] = {"kind": "pwpf", "km": m.km, "tau": m.tau_s, "u_on": m.u_on, "u_off": m.u_off}
+        spec["modulation"] = {
+            "kind": "pwpf",
+            "km": m.km,
+            "tau": m.tau_s,
+            "u_on": m.u_on,
+            "u_off": m.u_off,
+        }
     sn = c.sensors
     spec["sensors"] = {
         "attitude_noise": math.radians(sn.attitude_noise_deg),
@@ -279,8 +325,13 @@ def _control(s: Scenario) -> dict | None:
         spec["nominal_thrusters"] = thrusters_b(s)  # the allocation flies the table
     if c.law == "external":
         e = c.external
-        spec["external"] = {"listen": e.address(), "realtime": e.realtime, "speed": e.speed,
-                            "timeout": e.timeout_s, "wait": e.wait_s}  # fmt: skip
+        spec["external"] = {
+            "listen": e.address(),
+            "realtime": e.realtime,
+            "speed": e.speed,
+            "timeout": e.timeout_s,
+            "wait": e.wait_s,
+        }
     return spec
 
 

@@ -42,6 +42,7 @@ librate at the orbit rate; it does not spin it up).
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass
 
@@ -208,7 +209,7 @@ def motion(s, spans: dict[int, list[tuple[float, float]]]) -> Motion:
     bound, dv, spin_rad, orbit_rad, peak_accel, at, mass = spin0, 0.0, 0.0, 0.0, 0.0, 0.0, m0
     w, peak, peak_at = w0, spin0, 0.0  # the exact rates (where `exact`) and their largest size
     dv_b = (0.0, 0.0, 0.0)  # ∫ F / m dt in body axes: inertial too while the body never turns
-    for a, b in zip(times[:-1], times[1:]):
+    for a, b in itertools.pairwise(times):
         for tid, starts in sorted(events[a], key=lambda e: e[1]):  # offs first, then ons
             (active.add if starts else active.discard)(tid)
         dt = b - a
@@ -249,8 +250,9 @@ def motion(s, spans: dict[int, list[tuple[float, float]]]) -> Motion:
             f"at t = {at:g} s the thrusters on push the vehicle at {peak_accel:.4g} m/s² (thrust / mass); "
             f"at most {MAX_THRUST_ACCEL_M_S2:g} m/s² (about 10 g): lower thrust_N or raise spacecraft.mass_kg",
             "firings",
-            code="thrust_accel", params={"t_s": at, "accel_m_s2": peak_accel, "limit_m_s2": MAX_THRUST_ACCEL_M_S2},
-        )  # fmt: skip
+            code="thrust_accel",
+            params={"t_s": at, "accel_m_s2": peak_accel, "limit_m_s2": MAX_THRUST_ACCEL_M_S2},
+        )
     if dv > 0:
         orbit_rad += math.pi  # a hyperbolic flyby sweeps at most π, fast, near periapsis
     net = _norm(dv_b) if exact and peak == 0.0 else None
@@ -273,8 +275,9 @@ def check(s, m: Motion) -> None:
             f"direction); at most {MAX_DELTA_V_M_S:g} m/s, ten times the most any spacecraft has made: shorten the "
             "firings or lower thrust_N",
             "firings",
-            code="delta_v", params={"delta_v_m_s": m.delta_v_net, "limit_m_s": MAX_DELTA_V_M_S},
-        )  # fmt: skip
+            code="delta_v",
+            params={"delta_v_m_s": m.delta_v_net, "limit_m_s": MAX_DELTA_V_M_S},
+        )
     it = s.integrator
     if it.method == "rk4":
         _check_rk4(s, m)
@@ -286,8 +289,9 @@ def check(s, m: Motion) -> None:
                 f"gives at least {capped:,.0f} steps over duration_s; at most {MAX_ADAPTIVE_STEPS:,}",
                 "integrator",
                 "max_step_s",
-                code="max_step_steps", params={"steps": capped, "limit": MAX_ADAPTIVE_STEPS},
-            )  # fmt: skip
+                code="max_step_steps",
+                params={"steps": capped, "limit": MAX_ADAPTIVE_STEPS},
+            )
     # Known motion only: with firings whose spin is only bounded, the run's own step limit judges.
     known = m.exact or not s.firings
     if not known or s.control is not None:
@@ -301,30 +305,38 @@ def check(s, m: Motion) -> None:
             f"spin the vehicle up to {m.spin_peak:.4g} rad/s (at t = {m.spin_peak_at:g} s): {need}; shorten the "
             "firings, fire opposite thrusters together, lower thrust_N or shorten duration_s",
             "firings",
-            code="spin_steps", params={"rate_rad_s": m.spin_peak, "t_s": m.spin_peak_at, "steps": steps},
-        )  # fmt: skip
+            code="spin_steps",
+            params={"rate_rad_s": m.spin_peak, "t_s": m.spin_peak_at, "steps": steps},
+        )
     raise Rule(
         f"turning at {m.spin_peak:.3g} rad/s for this long needs {need}: shorten duration_s, "
         "slow attitude.rate_rad_s or loosen integrator.rtol",
         "duration_s",
-        code="spin_steps_duration", params={"rate_rad_s": m.spin_peak, "steps": steps},
-    )  # fmt: skip
+        code="spin_steps_duration",
+        params={"rate_rad_s": m.spin_peak, "steps": steps},
+    )
 
 
 def _check_rk4(s, m: Motion) -> None:
     h = s.integrator.step_s
     steps = s.duration_s / h
     if steps > MAX_RK4_STEPS:
-        raise Rule(f"rk4 would take {steps:,.0f} steps; at most {MAX_RK4_STEPS:,}", "integrator", "step_s",
-                   code="rk4_steps", params={"steps": steps, "limit": MAX_RK4_STEPS})  # fmt: skip
+        raise Rule(
+            f"rk4 would take {steps:,.0f} steps; at most {MAX_RK4_STEPS:,}",
+            "integrator",
+            "step_s",
+            code="rk4_steps",
+            params={"steps": steps, "limit": MAX_RK4_STEPS},
+        )
     if m.orbit_rate * h > RK4_STABILITY:
         raise Rule(
             f"must be at most {RK4_STABILITY / m.orbit_rate:.4g} s: over a longer step the initial orbit turns more than "
             f"2√2 rad (it turns at {m.orbit_rate:.4g} rad/s), past rk4's stability",
             "integrator",
             "step_s",
-            code="rk4_unstable_orbit", params={"limit_s": RK4_STABILITY / m.orbit_rate, "rate_rad_s": m.orbit_rate},
-        )  # fmt: skip
+            code="rk4_unstable_orbit",
+            params={"limit_s": RK4_STABILITY / m.orbit_rate, "rate_rad_s": m.orbit_rate},
+        )
     spin0 = _norm(s.attitude.rate_rad_s)
     rate, when = (m.spin_peak, m.spin_peak_at) if m.exact else (spin0, 0.0)
     if rate * h > RK4_MAX_TURN_PER_STEP_RAD:
@@ -334,8 +346,9 @@ def _check_rk4(s, m: Motion) -> None:
             "the run would stop",
             "integrator",
             "step_s",
-            code="rk4_unstable_rotation", params={"limit_s": RK4_MAX_TURN_PER_STEP_RAD / rate, "rate_rad_s": rate, "t_s": when},
-        )  # fmt: skip
+            code="rk4_unstable_rotation",
+            params={"limit_s": RK4_MAX_TURN_PER_STEP_RAD / rate, "rate_rad_s": rate, "t_s": when},
+        )
 
 
 def warnings(s, m: Motion) -> list[FieldIssue]:
@@ -347,51 +360,73 @@ def warnings(s, m: Motion) -> list[FieldIssue]:
     if it.method == "rk4":
         h = it.step_s
         if m.orbit_rate * h > fraction:
-            out.append(FieldIssue(
-                "integrator.step_s",
-                f"turns the initial orbit {m.orbit_rate * h / (2 * math.pi):.3g} of a revolution a step (more than 1/100): "
-                f"rk4's error grows as the fourth power of that; {fraction / m.orbit_rate:.4g} s or less follows the orbit",
-                "rk4_coarse_orbit", {"turn": m.orbit_rate * h / (2 * math.pi), "limit_s": fraction / m.orbit_rate},
-            ))  # fmt: skip
+            out.append(
+                FieldIssue(
+                    "integrator.step_s",
+                    f"turns the initial orbit {m.orbit_rate * h / (2 * math.pi):.3g} of a revolution a step (more than 1/100): "
+                    f"rk4's error grows as the fourth power of that; {fraction / m.orbit_rate:.4g} s or less follows the orbit",
+                    "rk4_coarse_orbit",
+                    {"turn": m.orbit_rate * h / (2 * math.pi), "limit_s": fraction / m.orbit_rate},
+                )
+            )
         if m.spin_peak * h > fraction:
             turn = m.spin_peak * h / (2 * math.pi)
             if m.exact or not s.firings:
-                reason = (f"at t = {m.spin_peak_at:g} s the body turns at {m.spin_peak:.4g} rad/s, {turn:.3g} of a turn a "
-                          f"step (more than 1/100): {fraction / m.spin_peak:.4g} s or less follows the rotation")  # fmt: skip
+                reason = (
+                    f"at t = {m.spin_peak_at:g} s the body turns at {m.spin_peak:.4g} rad/s, {turn:.3g} of a turn a "
+                    f"step (more than 1/100): {fraction / m.spin_peak:.4g} s or less follows the rotation"
+                )
                 code = "rk4_coarse_rotation"
             else:
-                reason = (f"the firings could spin the body up to {m.spin_peak:.4g} rad/s if none undid another (an upper "
-                          f"bound), {turn:.3g} of a turn a step: the run warns if a step turns the body more than 1/100 "
-                          f"of a turn, and stops past rk4's stability")  # fmt: skip
+                reason = (
+                    f"the firings could spin the body up to {m.spin_peak:.4g} rad/s if none undid another (an upper "
+                    f"bound), {turn:.3g} of a turn a step: the run warns if a step turns the body more than 1/100 "
+                    f"of a turn, and stops past rk4's stability"
+                )
                 code = "rk4_spin_bound"
-            out.append(FieldIssue("integrator.step_s", reason, code,
-                                  {"rate_rad_s": m.spin_peak, "t_s": m.spin_peak_at, "turn": turn}))  # fmt: skip
+            out.append(
+                FieldIssue(
+                    "integrator.step_s",
+                    reason,
+                    code,
+                    {"rate_rad_s": m.spin_peak, "t_s": m.spin_peak_at, "turn": turn},
+                )
+            )
     elif s.control is None and not m.exact and s.firings:
         steps = _adaptive_steps(s, m.spin_radians + m.orbit_radians)
         if steps > MAX_ADAPTIVE_STEPS:
-            out.append(FieldIssue(
-                "firings",
-                f"could spin the vehicle up to {m.spin_peak:.4g} rad/s if none undid another (an upper bound); at that "
-                f"rate {it.method} would need about {steps:,.0f} steps: if the run reaches the core's limit of "
-                f"{CORE_MAX_STEPS:,} it stops there, naming the time and the rate",
-                "spin_steps_bound", {"rate_rad_s": m.spin_peak, "steps": steps, "limit": CORE_MAX_STEPS},
-            ))  # fmt: skip
+            out.append(
+                FieldIssue(
+                    "firings",
+                    f"could spin the vehicle up to {m.spin_peak:.4g} rad/s if none undid another (an upper bound); at that "
+                    f"rate {it.method} would need about {steps:,.0f} steps: if the run reaches the core's limit of "
+                    f"{CORE_MAX_STEPS:,} it stops there, naming the time and the rate",
+                    "spin_steps_bound",
+                    {"rate_rad_s": m.spin_peak, "steps": steps, "limit": CORE_MAX_STEPS},
+                )
+            )
     if s.control is not None:
         c = s.control
         segments = s.duration_s * c.rate_hz * (len(s.thrusters.ids()) + 1)
         if segments > CORE_MAX_STEPS:
-            out.append(FieldIssue(
-                "control.rate_hz",
-                f"gives up to {segments:,.0f} segments (duration_s × rate_hz × (thrusters + 1): each period and each "
-                f"valve's close), each at least one step: if the run reaches the core's limit of {CORE_MAX_STEPS:,} "
-                "steps it stops there, naming the time",
-                "control_segments_bound", {"segments": segments, "limit": CORE_MAX_STEPS},
-            ))  # fmt: skip
+            out.append(
+                FieldIssue(
+                    "control.rate_hz",
+                    f"gives up to {segments:,.0f} segments (duration_s × rate_hz × (thrusters + 1): each period and each "
+                    f"valve's close), each at least one step: if the run reaches the core's limit of {CORE_MAX_STEPS:,} "
+                    "steps it stops there, naming the time",
+                    "control_segments_bound",
+                    {"segments": segments, "limit": CORE_MAX_STEPS},
+                )
+            )
     if m.delta_v_net is None and m.delta_v > MAX_DELTA_V_M_S:
-        out.append(FieldIssue(
-            "firings",
-            f"could give a Δv of up to {m.delta_v:.4g} m/s (∫ thrust / mass dt over the thrusters on at once, an upper "
-            f"bound on the net Δv): beyond {MAX_DELTA_V_M_S:g} m/s, ten times the most any spacecraft has made",
-            "delta_v_bound", {"delta_v_m_s": m.delta_v, "limit_m_s": MAX_DELTA_V_M_S},
-        ))  # fmt: skip
+        out.append(
+            FieldIssue(
+                "firings",
+                f"could give a Δv of up to {m.delta_v:.4g} m/s (∫ thrust / mass dt over the thrusters on at once, an upper "
+                f"bound on the net Δv): beyond {MAX_DELTA_V_M_S:g} m/s, ten times the most any spacecraft has made",
+                "delta_v_bound",
+                {"delta_v_m_s": m.delta_v, "limit_m_s": MAX_DELTA_V_M_S},
+            )
+        )
     return out

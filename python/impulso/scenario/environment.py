@@ -33,16 +33,28 @@ RadiationCoefficient = Annotated[float, Field(ge=1.0, le=2.0, allow_inf_nan=Fals
 
 
 class GravityField(Strict):
-    field: Literal["egm2008"] = Field("egm2008", description="EGM2008 (NGA), fully normalised, tide-free.")
+    field: Literal["egm2008"] = Field(
+        "egm2008", description="EGM2008 (NGA), fully normalised, tide-free."
+    )
     degree: int = Field(ge=2, le=MAX_FIELD_DEGREE, description="Highest degree, 2 to 120.")
-    order: int | None = Field(None, ge=0, le=MAX_FIELD_DEGREE, description="Highest order, 0 to degree (null: the degree).")
+    order: int | None = Field(
+        None,
+        ge=0,
+        le=MAX_FIELD_DEGREE,
+        description="Highest order, 0 to degree (null: the degree).",
+    )
 
     @model_validator(mode="after")
-    def _order(self) -> "GravityField":
+    def _order(self) -> GravityField:
         if self.order is None:
             self.order = self.degree
         elif self.order > self.degree:
-            raise Rule(f"must be at most the degree ({self.degree})", "order", code="order_above_degree", params={"degree": self.degree})
+            raise Rule(
+                f"must be at most the degree ({self.degree})",
+                "order",
+                code="order_above_degree",
+                params={"degree": self.degree},
+            )
         return self
 
 
@@ -53,7 +65,9 @@ class DragBall(Strict):
 
 class SrpBall(Strict):
     area_m2: Area = Field(description="Cross-section, m².")
-    cr: RadiationCoefficient = Field(1.5, description="Radiation-pressure coefficient, 1 (black) to 2 (mirror).")
+    cr: RadiationCoefficient = Field(
+        1.5, description="Radiation-pressure coefficient, 1 (black) to 2 (mirror)."
+    )
 
 
 class DragCannonball(Strict):
@@ -124,13 +138,18 @@ class Drag(Strict):
         "diurnal bulge; nrlmsise00: the NRL empirical model with space weather.",
     )
     space_weather: SpaceWeatherConstant | SpaceWeatherFile = Field(
-        default_factory=SpaceWeatherConstant, description="{f107, f107a, ap} constants or {file: CSSI file} (nrlmsise00)."
+        default_factory=SpaceWeatherConstant,
+        description="{f107, f107a, ap} constants or {file: CSSI file} (nrlmsise00).",
     )
     shape: Literal["facets"] | DragCannonball = Field(
-        "facets", description="facets: the box of spacecraft.size_m and spacecraft.facets; or {cannonball: {area_m2, cd}}."
+        "facets",
+        description="facets: the box of spacecraft.size_m and spacecraft.facets; or {cannonball: {area_m2, cd}}.",
     )
     harris_priester_n: int | None = Field(
-        None, ge=2, le=6, description="Harris-Priester's cosine exponent: 2 low inclination to 6 polar (null: from the inclination)."
+        None,
+        ge=2,
+        le=6,
+        description="Harris-Priester's cosine exponent: 2 low inclination to 6 polar (null: from the inclination).",
     )
 
     # Each union is dispatched on its keys here, so that a message names the branch given (a
@@ -151,10 +170,12 @@ class Drag(Strict):
 
 class Srp(Strict):
     shape: Literal["facets"] | SrpCannonball = Field(
-        "facets", description="facets: the box and the panels, each with its reflection; or {cannonball: {area_m2, cr}}."
+        "facets",
+        description="facets: the box and the panels, each with its reflection; or {cannonball: {area_m2, cr}}.",
     )
     shadow: Literal["conical", "cylindrical", "none"] = Field(
-        "conical", description="The Earth's shadow: umbra and penumbra (conical), umbra only (cylindrical), or none."
+        "conical",
+        description="The Earth's shadow: umbra and penumbra (conical), umbra only (cylindrical), or none.",
     )
 
     @field_validator("shape", mode="before")
@@ -178,7 +199,11 @@ class Magnetic(Strict):
     @classmethod
     def _dipole(cls, v: list[float]) -> list[float]:
         if any(abs(x) > 100.0 for x in v):
-            raise Rule("each component must be at most 100 A·m² in size", code="component_too_large", params={"limit": 100})
+            raise Rule(
+                "each component must be at most 100 A·m² in size",
+                code="component_too_large",
+                params={"limit": 100},
+            )
         return v
 
 
@@ -187,10 +212,12 @@ class Surface(Strict):
 
     cd: DragCoefficient = Field(2.2, description="Drag coefficient of each face.")
     specular: Fraction = Field(0.1, description="Fraction of light reflected specularly.")
-    diffuse: Fraction = Field(0.2, description="Fraction reflected diffusely (the rest is absorbed).")
+    diffuse: Fraction = Field(
+        0.2, description="Fraction reflected diffusely (the rest is absorbed)."
+    )
 
     @model_validator(mode="after")
-    def _sum(self) -> "Surface":
+    def _sum(self) -> Surface:
         if self.specular + self.diffuse > 1.0:
             raise Rule("specular + diffuse must be at most 1", "diffuse", code="fractions_sum")
         return self
@@ -214,7 +241,11 @@ class Facet(Surface):
     @classmethod
     def _centre(cls, v: list[float]) -> list[float]:
         if any(abs(x) > 100.0 for x in v):
-            raise Rule("each component must be at most 100 m in size", code="component_too_large", params={"limit": 100})
+            raise Rule(
+                "each component must be at most 100 m in size",
+                code="component_too_large",
+                params={"limit": 100},
+            )
         return v
 
     def unit_normal(self) -> list[float]:
@@ -223,4 +254,7 @@ class Facet(Surface):
 
 
 class Output(Strict):
-    forces: bool = Field(False, description="Add one acceleration column triple per force and one torque triple per torque.")
+    forces: bool = Field(
+        False,
+        description="Add one acceleration column triple per force and one torque triple per torque.",
+    )

@@ -33,7 +33,11 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 # libyaml's parser, where PyYAML was built with it: the same safe constructor (ours, in Python)
 # and resolver on a C scanner and parser, about 8 times faster on a preset.
 _FastLoader = (
-    type("_UniqueKeyCLoader", (yaml.CSafeLoader,), {"__doc__": "_UniqueKeyLoader on libyaml's parser."})
+    type(
+        "_UniqueKeyCLoader",
+        (yaml.CSafeLoader,),
+        {"__doc__": "_UniqueKeyLoader on libyaml's parser."},
+    )
     if hasattr(yaml, "CSafeLoader")
     else _UniqueKeyLoader
 )
@@ -82,20 +86,22 @@ for _loader in {_UniqueKeyLoader, _FastLoader}:
 
 def load_yaml(text: str, source: str = "scenario") -> Any:
     try:
-        return yaml.load(text, Loader=_FastLoader)  # noqa: S506 (a SafeLoader subclass)
+        return yaml.load(text, Loader=_FastLoader)
     except yaml.YAMLError as fast_error:
         error = fast_error
     # The message comes from the pure-Python parser, whose wording and marks users (and tests)
     # know; libyaml words some errors differently. Only bad input pays for the second parse.
     if _FastLoader is not _UniqueKeyLoader:
         try:
-            yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506
+            yaml.load(text, Loader=_UniqueKeyLoader)
         except yaml.YAMLError as e:
             error = e
     mark = getattr(error, "problem_mark", None) or getattr(error, "context_mark", None)
     where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
     problem = getattr(error, "problem", None) or str(error)
-    raise ScenarioError(FieldIssue("", f"{source}: not valid YAML{where}: {problem}", "not_yaml", {})) from None
+    raise ScenarioError(
+        FieldIssue("", f"{source}: not valid YAML{where}: {problem}", "not_yaml", {})
+    ) from None
 
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
@@ -107,7 +113,14 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     if data is None:
         raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
+        raise ScenarioError(
+            FieldIssue(
+                "",
+                "a scenario must be a mapping of fields (name, duration_s, ...)",
+                "not_a_mapping",
+                {},
+            )
+        )
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
@@ -132,11 +145,20 @@ def _unreadable(data: Any) -> FieldIssue | None:
             stack.extend((path + (i,), v) for i, v in reversed(list(enumerate(value))))
         elif isinstance(value, LongInteger):
             digits, most = len(value.lstrip("-+")), sys.get_int_max_str_digits()
-            return FieldIssue(format_path(path), f"an integer of {digits} digits is beyond every bound (a number here "
-                              f"has at most {most} digits)", "integer_too_long", {"digits": digits, "max_digits": most})
+            return FieldIssue(
+                format_path(path),
+                f"an integer of {digits} digits is beyond every bound (a number here "
+                f"has at most {most} digits)",
+                "integer_too_long",
+                {"digits": digits, "max_digits": most},
+            )
         elif not (value is None or isinstance(value, (str, bool, int, float, datetime, date))):
-            return FieldIssue(format_path(path), f"a {type(value).__name__} is not scenario data (numbers, text, lists, "
-                              "mappings)", "not_scenario_data", {"type": type(value).__name__})
+            return FieldIssue(
+                format_path(path),
+                f"a {type(value).__name__} is not scenario data (numbers, text, lists, mappings)",
+                "not_scenario_data",
+                {"type": type(value).__name__},
+            )
     return None
 
 
@@ -156,11 +178,20 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     if data is None:
         raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
-        raise ScenarioError(FieldIssue("", "a scenario must be a mapping of fields (name, duration_s, ...)", "not_a_mapping", {}))
+        raise ScenarioError(
+            FieldIssue(
+                "",
+                "a scenario must be a mapping of fields (name, duration_s, ...)",
+                "not_a_mapping",
+                {},
+            )
+        )
     problem = _unreadable(data)
     if problem is not None:
         raise ScenarioError(problem)
-    text = json.dumps(data, default=_json_value)  # NaN and infinities as JSON5 words: refused at their field
+    text = json.dumps(
+        data, default=_json_value
+    )  # NaN and infinities as JSON5 words: refused at their field
     try:
         return Scenario.model_validate_json(text, strict=True, context={"base_dir": base_dir})
     except ValidationError as e:
@@ -169,16 +200,30 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
 
 def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:
     if len(data) > limit:
-        raise ScenarioError(FieldIssue(field, f"{where}: is larger than {limit:,} bytes, more than any {kind} file",
-                                       "file_too_large", {"limit_bytes": limit}))  # fmt: skip
+        raise ScenarioError(
+            FieldIssue(
+                field,
+                f"{where}: is larger than {limit:,} bytes, more than any {kind} file",
+                "file_too_large",
+                {"limit_bytes": limit},
+            )
+        )
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as e:
-        raise ScenarioError(FieldIssue(field, f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})",
-                                       "not_utf8", {"byte": e.start})) from None  # fmt: skip
+        raise ScenarioError(
+            FieldIssue(
+                field,
+                f"{where}: is not UTF-8 text (byte {e.start} is {data[e.start]:#04x})",
+                "not_utf8",
+                {"byte": e.start},
+            )
+        ) from None
 
 
-def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX_SCENARIO_BYTES) -> str:
+def read_text(
+    p: Path, kind: str = "scenario", field: str = "", limit: int = MAX_SCENARIO_BYTES
+) -> str:
     """A UTF-8 file's text, read to at most `limit` bytes (a device such as /dev/zero, or a huge
     file, stops there); a missing, unreadable, oversized or non-UTF-8 file is a `ScenarioError`
     at `field`."""
@@ -188,18 +233,26 @@ def read_text(p: Path, kind: str = "scenario", field: str = "", limit: int = MAX
     except FileNotFoundError:
         raise ScenarioError(FieldIssue(field, f"{p}: no such file", "no_such_file", {})) from None
     except IsADirectoryError:
-        raise ScenarioError(FieldIssue(field, f"{p}: is a directory, not a {kind} file", "is_a_directory", {})) from None
+        raise ScenarioError(
+            FieldIssue(field, f"{p}: is a directory, not a {kind} file", "is_a_directory", {})
+        ) from None
     except OSError as e:
-        raise ScenarioError(FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
+        raise ScenarioError(
+            FieldIssue(field, f"{p}: cannot be read ({e.strerror or e})", "file_unreadable", {})
+        ) from None
     return _decoded(data, str(p), kind, field, limit)
 
 
-def read_stream(stream, where: str = "<stdin>", kind: str = "scenario", limit: int = MAX_SCENARIO_BYTES) -> str:
+def read_stream(
+    stream, where: str = "<stdin>", kind: str = "scenario", limit: int = MAX_SCENARIO_BYTES
+) -> str:
     """A binary stream's UTF-8 text, to at most `limit` bytes, as `read_text` reads a file."""
     try:
         data = stream.read(limit + 1)
     except OSError as e:
-        raise ScenarioError(FieldIssue("", f"{where}: cannot be read ({e.strerror or e})", "file_unreadable", {})) from None
+        raise ScenarioError(
+            FieldIssue("", f"{where}: cannot be read ({e.strerror or e})", "file_unreadable", {})
+        ) from None
     return _decoded(data, where, kind, "", limit)
 
 
@@ -210,9 +263,18 @@ def scenario_from_file(path: Any):
         try:
             data = json.loads(text, parse_int=_integer)
         except json.JSONDecodeError as e:
-            raise ScenarioError(FieldIssue("", f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}", "not_json", {})) from None
+            raise ScenarioError(
+                FieldIssue(
+                    "",
+                    f"{p}: not valid JSON at line {e.lineno}, column {e.colno}: {e.msg}",
+                    "not_json",
+                    {},
+                )
+            ) from None
         except RecursionError:
-            raise ScenarioError(FieldIssue("", f"{p}: nested too deeply", "nested_too_deeply", {})) from None
+            raise ScenarioError(
+                FieldIssue("", f"{p}: nested too deeply", "nested_too_deeply", {})
+            ) from None
         return scenario_from_json_data(data, p.parent)
     return scenario_from_text(text, source=str(p), base_dir=p.parent)
 
@@ -222,7 +284,9 @@ class _Dumper(yaml.SafeDumper):
 
 
 def _represent_list(dumper: yaml.SafeDumper, data: list):
-    flow = all(not isinstance(x, (list, dict)) for x in data) or all(isinstance(x, list) for x in data)
+    flow = all(not isinstance(x, (list, dict)) for x in data) or all(
+        isinstance(x, list) for x in data
+    )
     return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
 
 
@@ -259,13 +323,16 @@ class _LineList(list):
 _Dumper.add_representer(
     _LineList,
     lambda d, data: yaml.SequenceNode(
-        "tag:yaml.org,2002:seq", [yaml.ScalarNode("tag:yaml.org,2002:str", x, style="'") for x in data], flow_style=False
+        "tag:yaml.org,2002:seq",
+        [yaml.ScalarNode("tag:yaml.org,2002:str", x, style="'") for x in data],
+        flow_style=False,
     ),
 )
 
 
 _Dumper.add_representer(
-    _FlowDict, lambda d, data: d.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=True)
+    _FlowDict,
+    lambda d, data: d.represent_mapping("tag:yaml.org,2002:map", data.items(), flow_style=True),
 )
 
 

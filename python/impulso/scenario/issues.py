@@ -17,7 +17,9 @@ from impulso.errors import FieldIssue
 class Rule(ValueError):
     """A broken rule at `path` below the model whose validator raised it."""
 
-    def __init__(self, reason: str, *path: str | int, code: str = "", params: dict[str, Any] | None = None):
+    def __init__(
+        self, reason: str, *path: str | int, code: str = "", params: dict[str, Any] | None = None
+    ):
         super().__init__(reason)
         self.reason = reason
         self.path = path
@@ -59,7 +61,10 @@ def _limit(x: Any, name: str) -> str:
 # pydantic's error types -> (our code, our wording); docs/web.md lists the codes
 _SIMPLE = {
     "missing": ("required", "is required"),
-    "extra_forbidden": ("unknown_field", "unknown field (check the spelling; see schema/scenario.schema.json)"),
+    "extra_forbidden": (
+        "unknown_field",
+        "unknown field (check the spelling; see schema/scenario.schema.json)",
+    ),
     "finite_number": ("not_finite", "must be a finite number"),
     "float_parsing": ("not_a_number", "must be a number"),
     "float_type": ("not_a_number", "must be a number"),
@@ -76,7 +81,10 @@ _SIMPLE = {
     "model_attributes_type": ("not_a_mapping", "must be a mapping"),
     "datetime_parsing": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
     "datetime_type": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
-    "datetime_from_date_parsing": ("not_a_date", "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)"),
+    "datetime_from_date_parsing": (
+        "not_a_date",
+        "must be an ISO 8601 date and time (2026-01-01T00:00:00Z)",
+    ),
 }
 _BOUNDS = {
     "greater_than": ("greater than", "gt"),
@@ -99,26 +107,50 @@ def _reason(err: dict) -> tuple[str, str, dict[str, Any]]:
         limit = ctx[key]
         return f"must be {words} {_limit(limit, name)}", kind, {"limit": limit}
     if kind == "literal_error":
-        return f"must be one of {ctx.get('expected', '')}", "one_of", {"expected": str(ctx.get("expected", ""))}
+        return (
+            f"must be one of {ctx.get('expected', '')}",
+            "one_of",
+            {"expected": str(ctx.get("expected", ""))},
+        )
     if kind in ("too_short", "too_long"):
-        if ctx.get("min_length") == 3 or ctx.get("max_length") == 3:  # every 3-vector of the scenario
+        if (
+            ctx.get("min_length") == 3 or ctx.get("max_length") == 3
+        ):  # every 3-vector of the scenario
             return "must be a list of 3 numbers [x, y, z]", "vector3", {}
         if kind == "too_short":
-            return f"must have at least {ctx['min_length']} item{'s' if ctx['min_length'] != 1 else ''}", "too_few_items", {"min": ctx["min_length"]}
-        return f"must have at most {ctx['max_length']} items", "too_many_items", {"max": ctx["max_length"]}
+            return (
+                f"must have at least {ctx['min_length']} item{'s' if ctx['min_length'] != 1 else ''}",
+                "too_few_items",
+                {"min": ctx["min_length"]},
+            )
+        return (
+            f"must have at most {ctx['max_length']} items",
+            "too_many_items",
+            {"max": ctx["max_length"]},
+        )
     if kind == "string_too_short":
         return "must not be empty", "required", {}
     if kind == "string_too_long":
-        return f"must be at most {ctx['max_length']} characters", "text_too_long", {"max": ctx["max_length"]}
+        return (
+            f"must be at most {ctx['max_length']} characters",
+            "text_too_long",
+            {"max": ctx["max_length"]},
+        )
     if kind == "value_error":
         e = ctx.get("error")
-        return getattr(e, "reason", None) or str(e), getattr(e, "code", "") or "invalid", dict(getattr(e, "params", {}) or {})
+        return (
+            getattr(e, "reason", None) or str(e),
+            getattr(e, "code", "") or "invalid",
+            dict(getattr(e, "params", {}) or {}),
+        )
     return err["msg"], "invalid", {}
 
 
 def _clean_loc(loc: tuple[Any, ...]) -> tuple[Any, ...]:
     # Unions and tagged choices add the branch's type name to the location: not a field.
-    return tuple(p for p in loc if not (isinstance(p, str) and ("[" in p or p.startswith("function-"))))
+    return tuple(
+        p for p in loc if not (isinstance(p, str) and ("[" in p or p.startswith("function-")))
+    )
 
 
 def issues_from_pydantic(err: ValidationError, prefix: tuple = ()) -> list[FieldIssue]:

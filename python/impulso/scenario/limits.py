@@ -52,7 +52,10 @@ MAX_POSITION_M = 100.0  # a nozzle at most a vehicle's largest size from the cen
 
 # ---------------------------------------------------------------- thrusters
 
-MIN_THRUST_N, MAX_THRUST_N = 1e-9, 1e6  # below the weakest electric thruster (0.1 µN) .. an upper stage's engine
+MIN_THRUST_N, MAX_THRUST_N = (
+    1e-9,
+    1e6,
+)  # below the weakest electric thruster (0.1 µN) .. an upper stage's engine
 MIN_ISP_S, MAX_ISP_S = 1.0, 1e5  # below any cold gas (≈ 30 s) .. above any ion engine (≈ 1e4 s)
 # What the thrusters on at once may give the (lightest) vehicle: about 10 g, beyond any
 # spacecraft's propulsion and far beyond what the step control of an orbit needs to follow.

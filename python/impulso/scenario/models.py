@@ -28,11 +28,9 @@ from typing import Annotated, Any, Literal
 import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
-from impulso.constants import MU_EARTH, R_EARTH, G0
+from impulso.constants import G0, MU_EARTH, R_EARTH
 from impulso.scenario import cost
 from impulso.scenario.control import Control
-from impulso.scenario.issues import Rule
-from impulso.scenario.strict import Strict, validate_branch
 from impulso.scenario.environment import (
     IGRF_YEARS,
     MAX_FACETS,
@@ -45,8 +43,7 @@ from impulso.scenario.environment import (
     Srp,
     Surface,
 )
-from impulso.scenario.output_rows import too_many_rows
-from impulso.scenario.thruster_faults import Failure, ThrusterError
+from impulso.scenario.issues import Rule
 from impulso.scenario.limits import (
     CORE_MAX_STEPS,
     MAX_ALTITUDE_KM,
@@ -76,6 +73,9 @@ from impulso.scenario.limits import (
     MIN_TIME_STEP_S,
     shortest_ramp_s,
 )
+from impulso.scenario.output_rows import too_many_rows
+from impulso.scenario.strict import Strict, validate_branch
+from impulso.scenario.thruster_faults import Failure, ThrusterError
 
 
 def _bounded(lo: float | None, hi: float | None, *, gt: bool = False) -> Any:
@@ -110,7 +110,8 @@ class Spacecraft(Strict):
     """The rigid vehicle: a uniform box unless `inertia_kgm2` is given."""
 
     mass_kg: Mass = Field(
-        5.0, description=f"Initial (wet) mass, kg, from {MIN_MASS_KG:g} (a chip-sat) to {MAX_MASS_KG:g}."
+        5.0,
+        description=f"Initial (wet) mass, kg, from {MIN_MASS_KG:g} (a chip-sat) to {MAX_MASS_KG:g}.",
     )
     size_m: Annotated[list[Size], Field(min_length=3, max_length=3)] = Field(
         default_factory=lambda: [0.1, 0.1, 0.1],
@@ -124,9 +125,12 @@ class Spacecraft(Strict):
         f"Principal moments from {MIN_MOMENT_KGM2:g} to {MAX_MOMENT_KGM2:g} kg·m², largest/smallest at most "
         f"{MAX_INERTIA_CONDITION:g} (the core inverts it).",
     )
-    surface: Surface = Field(default_factory=Surface, description="The box's faces' drag and reflection coefficients.")
+    surface: Surface = Field(
+        default_factory=Surface, description="The box's faces' drag and reflection coefficients."
+    )
     facets: Annotated[list[Facet], Field(max_length=MAX_FACETS)] = Field(
-        default_factory=list, description="Flat plates besides the box's six faces (deployed panels), for drag and SRP."
+        default_factory=list,
+        description="Flat plates besides the box's six faces (deployed panels), for drag and SRP.",
     )
 
     @field_validator("inertia_kgm2", mode="before")
@@ -156,30 +160,45 @@ class Spacecraft(Strict):
         m = np.diag(v) if not isinstance(v[0], list) else np.array(v, dtype=float)
         scale = float(np.max(np.abs(m)))
         if scale > MAX_MOMENT_KGM2:
-            raise Rule(f"components must be at most {MAX_MOMENT_KGM2:g} kg·m² in magnitude (got {scale:.4g})", code="inertia_too_large", params={"limit": MAX_MOMENT_KGM2})
+            raise Rule(
+                f"components must be at most {MAX_MOMENT_KGM2:g} kg·m² in magnitude (got {scale:.4g})",
+                code="inertia_too_large",
+                params={"limit": MAX_MOMENT_KGM2},
+            )
         if scale == 0 or not np.allclose(m, m.T, rtol=0, atol=1e-9 * scale):
-            raise Rule("must be symmetric with non-zero moments" if scale else "must not be zero", code="inertia_not_symmetric")
+            raise Rule(
+                "must be symmetric with non-zero moments" if scale else "must not be zero",
+                code="inertia_not_symmetric",
+            )
         eig = np.linalg.eigvalsh(m)
         if eig[0] <= 0:
-            raise Rule("must be positive definite (all principal moments greater than 0)", code="inertia_not_positive")
+            raise Rule(
+                "must be positive definite (all principal moments greater than 0)",
+                code="inertia_not_positive",
+            )
         l1, l2, l3 = eig
         if l1 + l2 < l3 * (1 - 1e-9):
             raise Rule(
                 "principal moments must satisfy the triangle inequality "
-                f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them", code="inertia_triangle",
+                f"(I1 + I2 >= I3; got {l1:.6g} + {l2:.6g} < {l3:.6g}): no rigid body has them",
+                code="inertia_triangle",
             )
         check_invertible(eig)
         return v
 
     @model_validator(mode="after")
-    def _box_invertible(self) -> "Spacecraft":
+    def _box_invertible(self) -> Spacecraft:
         # The bounds on mass and size keep the box within these limits; checked all the same,
         # since the core inverts whatever it is given.
         if self.inertia_kgm2 is None:
             try:
                 check_invertible(sorted(self.box_moments()))
             except Rule as e:
-                raise Rule(f"the box inertia of size_m and mass_kg: {e.reason}", "size_m", code="box_inertia") from None
+                raise Rule(
+                    f"the box inertia of size_m and mass_kg: {e.reason}",
+                    "size_m",
+                    code="box_inertia",
+                ) from None
         return self
 
     def box_moments(self) -> list[float]:
@@ -199,7 +218,11 @@ class Spacecraft(Strict):
         if self.inertia_kgm2 is None:
             return np.diag(self.box_moments())
         v = self.inertia_kgm2
-        return np.array(v, dtype=float) if isinstance(v[0], list) else np.diag(np.array(v, dtype=float))
+        return (
+            np.array(v, dtype=float)
+            if isinstance(v[0], list)
+            else np.diag(np.array(v, dtype=float))
+        )
 
 
 def check_invertible(eig: np.ndarray) -> None:
@@ -208,14 +231,21 @@ def check_invertible(eig: np.ndarray) -> None:
     if lo < MIN_MOMENT_KGM2:
         raise Rule(
             f"smallest principal moment {lo:.4g} kg·m² is below {MIN_MOMENT_KGM2:g} kg·m² "
-            "(a 1 g, 1 mm body has 1.7e-10): check the units", code="inertia_too_small", params={"limit": MIN_MOMENT_KGM2},
+            "(a 1 g, 1 mm body has 1.7e-10): check the units",
+            code="inertia_too_small",
+            params={"limit": MIN_MOMENT_KGM2},
         )
     if hi > MAX_MOMENT_KGM2:
-        raise Rule(f"largest principal moment {hi:.4g} kg·m² is above {MAX_MOMENT_KGM2:g} kg·m²: check the units", code="inertia_too_large", params={"limit": MAX_MOMENT_KGM2})
+        raise Rule(
+            f"largest principal moment {hi:.4g} kg·m² is above {MAX_MOMENT_KGM2:g} kg·m²: check the units",
+            code="inertia_too_large",
+            params={"limit": MAX_MOMENT_KGM2},
+        )
     if hi / lo > MAX_INERTIA_CONDITION:
         raise Rule(
             f"inertia is ill-conditioned (condition number {hi / lo:.3g}, at most {MAX_INERTIA_CONDITION:g}): "
-            "its inverse would lose every significant digit; no rigid body is that thin", code="inertia_ill_conditioned",
+            "its inverse would lose every significant digit; no rigid body is that thin",
+            code="inertia_ill_conditioned",
         )
 
 
@@ -223,7 +253,9 @@ def check_invertible(eig: np.ndarray) -> None:
 
 
 class CustomThruster(Strict):
-    id: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number used by `firings` (1..64).")
+    id: int = Field(
+        ge=1, le=MAX_THRUSTERS, description="Thruster number used by `firings` (1..64)."
+    )
     position_m: Annotated[list[Position], Field(min_length=3, max_length=3)] = Field(
         description="Nozzle position from the centre of mass, body axes, m (each within ±100)."
     )
@@ -231,7 +263,9 @@ class CustomThruster(Strict):
         description="Direction of the force on the vehicle, body axes (Basilisk's thrDir_B); normalised."
     )
     thrust_N: Thrust = Field(description="Thrust while firing, N, from 1e-9 to 1e6.")
-    isp_s: Isp | None = Field(None, description="Specific impulse, s, from 1 to 1e5; null: no propellant use.")
+    isp_s: Isp | None = Field(
+        None, description="Specific impulse, s, from 1 to 1e5; null: no propellant use."
+    )
 
     @field_validator("direction")
     @classmethod
@@ -249,10 +283,13 @@ class Thrusters(Strict):
     """Either the thesis's eight corner thrusters (`layout: cube8`) or a `custom` list."""
 
     layout: Literal["cube8"] | None = Field(
-        None, description="cube8: the thesis's eight corner thrusters (docs/conventions.md), scaled to "
-        "spacecraft.size_m (the default)."
+        None,
+        description="cube8: the thesis's eight corner thrusters (docs/conventions.md), scaled to "
+        "spacecraft.size_m (the default).",
     )
-    thrust_N: Thrust | None = Field(None, description="cube8: every thruster's thrust, N, from 1e-9 to 1e6 (default 1).")
+    thrust_N: Thrust | None = Field(
+        None, description="cube8: every thruster's thrust, N, from 1e-9 to 1e6 (default 1)."
+    )
     isp_s: Isp | None = Field(
         None, description="cube8: specific impulse, s, from 1 to 1e5; null: no propellant use."
     )
@@ -263,10 +300,12 @@ class Thrusters(Strict):
         "valves). Used by `control`; hand-written firings are taken as written.",
     )
     ramp_up_s: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] = Field(
-        0.0, description="A valve's thrust rises from 0 to full over this time after it opens, s (0: at once)."
+        0.0,
+        description="A valve's thrust rises from 0 to full over this time after it opens, s (0: at once).",
     )
     ramp_down_s: Annotated[float, Field(ge=0.0, le=10.0, allow_inf_nan=False)] = Field(
-        0.0, description="And falls from full to 0 over this time after it closes, s (from wherever it got to)."
+        0.0,
+        description="And falls from full to 0 over this time after it closes, s (from wherever it got to).",
     )
     errors: Annotated[list[ThrusterError], Field(max_length=MAX_THRUSTERS)] = Field(
         default_factory=list,
@@ -279,15 +318,26 @@ class Thrusters(Strict):
     )
 
     @model_validator(mode="after")
-    def _one_layout(self) -> "Thrusters":
+    def _one_layout(self) -> Thrusters:
         if self.custom is not None:
             for name in ("layout", "thrust_N", "isp_s"):
                 if getattr(self, name) is not None:
-                    raise Rule("give either layout (with thrust_N and isp_s) or custom, not both", name, code="layout_or_custom")
+                    raise Rule(
+                        "give either layout (with thrust_N and isp_s) or custom, not both",
+                        name,
+                        code="layout_or_custom",
+                    )
             seen: dict[int, int] = {}
             for k, t in enumerate(self.custom):
                 if t.id in seen:
-                    raise Rule(f"duplicate id {t.id} (also custom[{seen[t.id]}])", "custom", k, "id", code="duplicate_id", params={"id": t.id})
+                    raise Rule(
+                        f"duplicate id {t.id} (also custom[{seen[t.id]}])",
+                        "custom",
+                        k,
+                        "id",
+                        code="duplicate_id",
+                        params={"id": t.id},
+                    )
                 seen[t.id] = k
         else:
             if self.layout is None:
@@ -299,9 +349,23 @@ class Thrusters(Strict):
             seen: dict[int, int] = {}
             for k, item in enumerate(getattr(self, name)):
                 if item.thruster not in ids:
-                    raise Rule(f"thruster {item.thruster} does not exist ({self.describe_ids()})", name, k, "thruster", code="no_such_thruster", params={"thruster": item.thruster})
+                    raise Rule(
+                        f"thruster {item.thruster} does not exist ({self.describe_ids()})",
+                        name,
+                        k,
+                        "thruster",
+                        code="no_such_thruster",
+                        params={"thruster": item.thruster},
+                    )
                 if item.thruster in seen:
-                    raise Rule(f"thruster {item.thruster} is listed twice (also {name}[{seen[item.thruster]}])", name, k, "thruster", code="thruster_twice", params={"thruster": item.thruster})
+                    raise Rule(
+                        f"thruster {item.thruster} is listed twice (also {name}[{seen[item.thruster]}])",
+                        name,
+                        k,
+                        "thruster",
+                        code="thruster_twice",
+                        params={"thruster": item.thruster},
+                    )
                 seen[item.thruster] = k
         return self
 
@@ -317,7 +381,9 @@ class Thrusters(Strict):
         if self.custom is None:
             return "cube8 has thrusters 1..8"
         ids = self.ids()
-        return f"custom thrusters are {', '.join(map(str, ids))}" if ids else "there are no thrusters"
+        return (
+            f"custom thrusters are {', '.join(map(str, ids))}" if ids else "there are no thrusters"
+        )
 
     def by_id(self, tid: int) -> tuple[float, float | None]:
         """(thrust_N, isp_s) of thruster `tid`."""
@@ -333,11 +399,18 @@ class Firing(Strict):
     end_s: Time = Field(description="Valve closes, s (clipped to duration_s; at most 30 days).")
 
     @model_validator(mode="after")
-    def _ordered(self) -> "Firing":
+    def _ordered(self) -> Firing:
         if not self.end_s > self.start_s:
-            raise Rule("must be greater than start_s", "end_s", code="after", params={"other": "start_s"})
+            raise Rule(
+                "must be greater than start_s", "end_s", code="after", params={"other": "start_s"}
+            )
         if self.end_s - self.start_s < MIN_FIRING_S:
-            raise Rule(f"must be at least {MIN_FIRING_S:g} s after start_s", "end_s", code="after", params={"other": "start_s", "min_s": MIN_FIRING_S})
+            raise Rule(
+                f"must be at least {MIN_FIRING_S:g} s after start_s",
+                "end_s",
+                code="after",
+                params={"other": "start_s", "min_s": MIN_FIRING_S},
+            )
         return self
 
 
@@ -376,7 +449,9 @@ class StateVector(Strict):
     r_m: Annotated[list[Radius], Field(min_length=3, max_length=3)] = Field(
         description="Position, ECI, m: above the surface, |r| at most 1.5e9 (the Earth's Hill sphere)."
     )
-    v_m_s: Vec3 = Field(description="Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|.")
+    v_m_s: Vec3 = Field(
+        description="Velocity, ECI, m/s: |v| at most 3 times the escape speed at |r|."
+    )
 
 
 ORBIT_FORMS = ("circular", "keplerian", "state", "tle")
@@ -420,18 +495,24 @@ class Orbit(Strict):
         return v
 
     @model_validator(mode="after")
-    def _exactly_one(self) -> "Orbit":
+    def _exactly_one(self) -> Orbit:
         given = [k for k in ORBIT_FORMS if getattr(self, k) is not None]
         if len(given) != 1:
             what = "none" if not given else " and ".join(given)
-            raise Rule(f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})", code="one_orbit")
+            raise Rule(
+                f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})", code="one_orbit"
+            )
         if self.tle is not None:
             from impulso.scenario.tle import epoch_of, teme_at
 
             if "epoch" not in self.model_fields_set:
                 self.epoch = epoch_of(*self.tle)
                 if not MIN_EPOCH <= self.epoch <= MAX_EPOCH:
-                    raise Rule(f"the TLE's epoch {self.epoch.isoformat()} is outside {MIN_EPOCH:%Y}..{MAX_EPOCH:%Y}", "tle", code="epoch_range")
+                    raise Rule(
+                        f"the TLE's epoch {self.epoch.isoformat()} is outside {MIN_EPOCH:%Y}..{MAX_EPOCH:%Y}",
+                        "tle",
+                        code="epoch_range",
+                    )
             try:
                 self._teme = teme_at(*self.tle, self.epoch)
             except Rule as e:
@@ -443,25 +524,33 @@ class Orbit(Strict):
                 raise Rule(
                     f"periapsis a_km·(1 − e) = {rp / 1e3:.3f} km is below the Earth's surface "
                     f"({R_EARTH / 1e3:.3f} km)",
-                    "keplerian", code="periapsis_below_surface",
+                    "keplerian",
+                    code="periapsis_below_surface",
                 )
             ra = k.a_km * 1e3 * (1 + k.e)
             if ra > MAX_RADIUS_M:
                 raise Rule(
                     f"apoapsis a_km·(1 + e) = {ra / 1e3:.6g} km is beyond the Earth's Hill sphere "
                     f"({MAX_RADIUS_KM:g} km), where the Sun, not the Earth, holds the vehicle",
-                    "keplerian", code="beyond_hill_sphere",
+                    "keplerian",
+                    code="beyond_hill_sphere",
                 )
         if self.state is not None:
             rn = math.hypot(*self.state.r_m)
             if rn <= R_EARTH:
-                raise Rule(f"|r_m| = {rn:.6g} m is below the Earth's surface ({R_EARTH:.0f} m)", "state", "r_m", code="below_surface")
+                raise Rule(
+                    f"|r_m| = {rn:.6g} m is below the Earth's surface ({R_EARTH:.0f} m)",
+                    "state",
+                    "r_m",
+                    code="below_surface",
+                )
             if rn > MAX_RADIUS_M:
                 raise Rule(
                     f"|r_m| = {rn:.6g} m is beyond the Earth's Hill sphere ({MAX_RADIUS_M:g} m), "
                     "where the Sun, not the Earth, holds the vehicle",
                     "state",
-                    "r_m", code="beyond_hill_sphere",
+                    "r_m",
+                    code="beyond_hill_sphere",
                 )
             vn = math.hypot(*self.state.v_m_s)
             v_max = MAX_SPEED_PER_ESCAPE * math.sqrt(2 * MU_EARTH / rn)
@@ -470,13 +559,19 @@ class Orbit(Strict):
                     f"|v_m_s| = {vn:.6g} m/s is more than {MAX_SPEED_PER_ESCAPE:g} times the escape speed at |r_m| "
                     f"(at most {v_max:.6g} m/s): check the units (m/s)",
                     "state",
-                    "v_m_s", code="too_fast",
+                    "v_m_s",
+                    code="too_fast",
                 )
             r = np.array(self.state.r_m)
             v = np.array(self.state.v_m_s)
             h = np.linalg.norm(np.cross(r, v))
             if h <= 1e-9 * rn * max(vn, 1e-300):
-                raise Rule("must not be zero or parallel to r_m (no orbit plane, LVLH undefined)", "state", "v_m_s", code="velocity_parallel")
+                raise Rule(
+                    "must not be zero or parallel to r_m (no orbit plane, LVLH undefined)",
+                    "state",
+                    "v_m_s",
+                    code="velocity_parallel",
+                )
         return self
 
     def initial_radius(self) -> float:
@@ -500,7 +595,9 @@ class Orbit(Strict):
 
 
 class Attitude(Strict):
-    reference: Literal["lvlh", "eci"] = Field("lvlh", description="Frame the initial angles are relative to.")
+    reference: Literal["lvlh", "eci"] = Field(
+        "lvlh", description="Frame the initial angles are relative to."
+    )
     yaw_deg: Angle = 0.0
     pitch_deg: Angle = 0.0
     roll_deg: Angle = 0.0
@@ -514,7 +611,12 @@ class Attitude(Strict):
     def _bounded(cls, v: list[float]) -> list[float]:
         for k, x in enumerate(v):
             if abs(x) > MAX_RATE_RAD_S:
-                raise Rule(f"must be at most {MAX_RATE_RAD_S:g} rad/s in magnitude", k, code="less_than_equal", params={"limit": MAX_RATE_RAD_S})
+                raise Rule(
+                    f"must be at most {MAX_RATE_RAD_S:g} rad/s in magnitude",
+                    k,
+                    code="less_than_equal",
+                    params={"limit": MAX_RATE_RAD_S},
+                )
         return v
 
 
@@ -524,18 +626,25 @@ class Zonal(Strict):
 
 class Environment(Strict):
     gravity: Literal["point_mass"] | Zonal | GravityField = Field(
-        "point_mass", description="point_mass, {zonal: 2..6} (about the inertial z axis, the thesis's world), or "
-        "{field: egm2008, degree: 2..120, order: 0..degree} (in the Earth-fixed frame)."
+        "point_mass",
+        description="point_mass, {zonal: 2..6} (about the inertial z axis, the thesis's world), or "
+        "{field: egm2008, degree: 2..120, order: 0..degree} (in the Earth-fixed frame).",
     )
     gravity_gradient: bool = Field(True, description="Gravity-gradient torque.")
     third_bodies: Annotated[list[Literal["sun", "moon"]], Field(max_length=2)] = Field(
-        default_factory=list, description="The Sun and the Moon as point masses (analytic ephemerides)."
+        default_factory=list,
+        description="The Sun and the Moon as point masses (analytic ephemerides).",
     )
     drag: Drag | None = Field(None, description="Atmospheric drag, force and torque (null: none).")
-    srp: Srp | None = Field(None, description="Solar radiation pressure, force and torque (null: none).")
-    magnetic: Magnetic | None = Field(None, description="The geomagnetic field: B in body axes and the residual-dipole torque.")
+    srp: Srp | None = Field(
+        None, description="Solar radiation pressure, force and torque (null: none)."
+    )
+    magnetic: Magnetic | None = Field(
+        None, description="The geomagnetic field: B in body axes and the residual-dipole torque."
+    )
     update_s: Annotated[float, Field(ge=0.0, le=60.0, allow_inf_nan=False)] | None = Field(
-        None, description="How often the field beyond J2 is evaluated along the orbit, s (the density, Sun, Moon and B "
+        None,
+        description="How often the field beyond J2 is evaluated along the orbit, s (the density, Sun, Moon and B "
         "every 10 update_s, the attitude-dependent loads at most every update_s/10); between, they are extrapolated "
         "(docs/environment.md). null: chosen from the field's degree and the orbit (4.5 s for degree 20 at 500 km). "
         "0: every evaluation.",
@@ -547,6 +656,7 @@ class Environment(Strict):
         if len(set(v)) != len(v):
             raise Rule("must not name a body twice", code="listed_twice")
         return v
+
     eop: Annotated[str, Field(min_length=1, max_length=4096)] | None = Field(
         None,
         description="An IERS Earth orientation file (finals2000A, EOP 20 C04, or either as the IERS CSV; at most "
@@ -601,7 +711,10 @@ class Environment(Strict):
             if isinstance(n, bool) or not isinstance(n, int) or not 2 <= n <= 6:
                 raise Rule("must be an integer from 2 to 6", "zonal", code="zonal_degree")
             return v
-        raise Rule("must be point_mass, {zonal: 2..6} or {field: egm2008, degree, order}", code="gravity_choice")
+        raise Rule(
+            "must be point_mass, {zonal: 2..6} or {field: egm2008, degree, order}",
+            code="gravity_choice",
+        )
 
     def zonal_degree(self) -> int:
         return self.gravity.zonal if isinstance(self.gravity, Zonal) else 0
@@ -628,14 +741,15 @@ class Integrator(Strict):
         1e-10, description="Relative tolerance of the adaptive methods."
     )
     step_s: Step | None = Field(
-        None, description="rk4: the fixed step (required); adaptive: first step. s, from 1e-6 to 30 days."
+        None,
+        description="rk4: the fixed step (required); adaptive: first step. s, from 1e-6 to 30 days.",
     )
     max_step_s: Step | None = Field(
         None, description="Largest adaptive step, s, from 1e-6 (null: unbounded)."
     )
 
     @model_validator(mode="after")
-    def _rk4_step(self) -> "Integrator":
+    def _rk4_step(self) -> Integrator:
         if self.method == "rk4" and self.step_s is None:
             raise Rule("rk4 needs step_s (its fixed step, s)", "step_s", code="rk4_needs_step")
         return self
@@ -652,7 +766,8 @@ class Scenario(Strict):
         10.0, description="Simulated time, s, from 0.001 to 30 days."
     )
     output_step_s: Step = Field(
-        0.01, description="Time between output rows, s, from 1e-6 to duration_s (at most 200,000 rows)."
+        0.01,
+        description="Time between output rows, s, from 1e-6 to duration_s (at most 200,000 rows).",
     )
     spacecraft: Spacecraft = Field(default_factory=Spacecraft)
     thrusters: Thrusters = Field(default_factory=Thrusters)
@@ -668,20 +783,34 @@ class Scenario(Strict):
     environment: Environment = Field(default_factory=Environment)
     model: Model = Field(default_factory=Model)
     integrator: Integrator = Field(default_factory=Integrator)
-    control: Control | None = Field(None, description="Closed-loop attitude control with the thrusters (docs/control.md).")
+    control: Control | None = Field(
+        None, description="Closed-loop attitude control with the thrusters (docs/control.md)."
+    )
     output: Output = Field(default_factory=Output, description="Optional output columns.")
 
     @model_validator(mode="after")
-    def _cross_field(self) -> "Scenario":
+    def _cross_field(self) -> Scenario:
         if self.output_step_s > self.duration_s:
-            raise Rule("must not exceed duration_s", "output_step_s", code="at_most_field", params={"other": "duration_s"})
+            raise Rule(
+                "must not exceed duration_s",
+                "output_step_s",
+                code="at_most_field",
+                params={"other": "duration_s"},
+            )
         too_many = too_many_rows(self.duration_s, self.output_step_s)
         if too_many is not None:
             raise too_many
         self._check_eop_span()
         self._check_environment()
-        if (self.thrusters.ramp_up_s or self.thrusters.ramp_down_s) and self.model.attitude != "nonlinear":
-            raise Rule("valve ramps need model.attitude: nonlinear", "thrusters", "ramp_up_s", code="needs_nonlinear")
+        if (
+            self.thrusters.ramp_up_s or self.thrusters.ramp_down_s
+        ) and self.model.attitude != "nonlinear":
+            raise Rule(
+                "valve ramps need model.attitude: nonlinear",
+                "thrusters",
+                "ramp_up_s",
+                code="needs_nonlinear",
+            )
         self._check_ramps()
         spans = self._check_firings()
         # The thrust and spin bounds, then the step estimate (cost.py).
@@ -718,28 +847,44 @@ class Scenario(Strict):
                 f"holds MJD {first:.0f} to {last:.0f}; the run (orbit.epoch and duration_s) needs MJD "
                 f"{lo - 1:.0f} to {hi + 2:.0f}, a few days either side for interpolation",
                 "environment",
-                "eop", code="eop_span",
+                "eop",
+                code="eop_span",
             )
 
     def _check_environment(self) -> None:
         env, orbit_only = self.environment, self.model.attitude == "none"
         if env.is_real() and self.model.attitude == "thesis_linear":
-            raise Rule("the real environment (field, third bodies, drag, SRP, magnetic) needs model.attitude: nonlinear "
-                       "or none", "model", "attitude", code="env_needs_attitude_model")  # fmt: skip
+            raise Rule(
+                "the real environment (field, third bodies, drag, SRP, magnetic) needs model.attitude: nonlinear "
+                "or none",
+                "model",
+                "attitude",
+                code="env_needs_attitude_model",
+            )
         for name, force in (("drag", env.drag), ("srp", env.srp)):
             if orbit_only and force is not None and force.shape == "facets":
-                raise Rule("facets need the attitude: with model.attitude none give {cannonball: {...}}", "environment",
-                           name, "shape", code="facets_need_attitude")  # fmt: skip
+                raise Rule(
+                    "facets need the attitude: with model.attitude none give {cannonball: {...}}",
+                    "environment",
+                    name,
+                    "shape",
+                    code="facets_need_attitude",
+                )
         if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
-            from impulso.environment.space_weather import run_span_mjd
-
-            from impulso.environment.space_weather import SpaceWeatherError
+            from impulso.environment.space_weather import SpaceWeatherError, run_span_mjd
 
             lo, hi = run_span_mjd(self.orbit.epoch, self.duration_s)
             try:
                 env.drag.space_weather.table().table_spec(lo, hi)
             except SpaceWeatherError as e:
-                raise Rule(str(e), "environment", "drag", "space_weather", "file", code="space_weather_file") from None
+                raise Rule(
+                    str(e),
+                    "environment",
+                    "drag",
+                    "space_weather",
+                    "file",
+                    code="space_weather_file",
+                ) from None
         if env.magnetic is not None:
             from impulso.environment.time_scales import decimal_year
 
@@ -747,24 +892,46 @@ class Scenario(Strict):
             first, last = IGRF_YEARS
             mid = decimal_year(self.orbit.epoch) + 0.5 * self.duration_s / (365.25 * 86400.0)
             if not first <= mid <= last:
-                raise Rule(f"puts the run (its middle, year {mid:.2f}) outside IGRF-14's years, {first:g} to {last:g}: "
-                           "environment.magnetic has no field then", "orbit", "epoch", code="igrf_years",
-                           params={"year": round(mid, 2), "first": first, "last": last})  # fmt: skip
+                raise Rule(
+                    f"puts the run (its middle, year {mid:.2f}) outside IGRF-14's years, {first:g} to {last:g}: "
+                    "environment.magnetic has no field then",
+                    "orbit",
+                    "epoch",
+                    code="igrf_years",
+                    params={"year": round(mid, 2), "first": first, "last": last},
+                )
         if self.spacecraft.facets and not (env.drag or env.srp):
-            raise Rule("panels act only through drag or SRP: turn one on in environment", "spacecraft", "facets", code="panels_need_drag_or_srp")
+            raise Rule(
+                "panels act only through drag or SRP: turn one on in environment",
+                "spacecraft",
+                "facets",
+                code="panels_need_drag_or_srp",
+            )
         if orbit_only and self.control is not None:
-            raise Rule("needs the attitude: model.attitude none propagates the orbit alone", "control", code="control_needs_attitude")
+            raise Rule(
+                "needs the attitude: model.attitude none propagates the orbit alone",
+                "control",
+                code="control_needs_attitude",
+            )
 
     def _check_control(self) -> None:
         c = self.control
         if self.model.attitude != "nonlinear":
-            raise Rule("needs model.attitude: nonlinear (the thesis's model has no quaternion to control)", "control", code="needs_nonlinear")
+            raise Rule(
+                "needs model.attitude: nonlinear (the thesis's model has no quaternion to control)",
+                "control",
+                code="needs_nonlinear",
+            )
         c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
         if c.law != "external":
             self._check_controllable()
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
-                f"is longer than the control period (1/rate_hz = {c.period_s():g} s)", "thrusters", "min_on_time_s", code="longer_than_period", params={"period_s": c.period_s()},
+                f"is longer than the control period (1/rate_hz = {c.period_s():g} s)",
+                "thrusters",
+                "min_on_time_s",
+                code="longer_than_period",
+                params={"period_s": c.period_s()},
             )
         # Every period starts a segment, and the integrator takes at least a step a segment: more
         # periods than the core's step limit certainly stop the run (the valves' closes add up to
@@ -776,8 +943,9 @@ class Scenario(Strict):
                 f"beyond the core's limit of {CORE_MAX_STEPS:,} steps; shorten duration_s or lower rate_hz",
                 "control",
                 "rate_hz",
-                code="control_periods", params={"periods": ticks, "limit": CORE_MAX_STEPS},
-            )  # fmt: skip
+                code="control_periods",
+                params={"periods": ticks, "limit": CORE_MAX_STEPS},
+            )
 
     def _check_controllable(self) -> None:
         """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
@@ -796,7 +964,9 @@ class Scenario(Strict):
             raise Rule(
                 f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "
                 "axis (impulso layout SCENARIO shows what this layout can do)",
-                "thrusters", code="not_controllable", params={"axes": ", ".join(lost)},
+                "thrusters",
+                code="not_controllable",
+                params={"axes": ", ".join(lost)},
             )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
@@ -805,14 +975,23 @@ class Scenario(Strict):
         on: dict[int, list[tuple[float, float]]] = {}
         for k, f in sorted(enumerate(self.firings), key=lambda kf: kf[1].start_s):
             if f.thruster not in ids:
-                raise Rule(f"thruster {f.thruster} does not exist ({self.thrusters.describe_ids()})", "firings", k, "thruster", code="no_such_thruster", params={"thruster": f.thruster})
+                raise Rule(
+                    f"thruster {f.thruster} does not exist ({self.thrusters.describe_ids()})",
+                    "firings",
+                    k,
+                    "thruster",
+                    code="no_such_thruster",
+                    params={"thruster": f.thruster},
+                )
             if f.start_s > self.duration_s - MIN_FIRING_S:
                 raise Rule(
                     f"starts at or after the end of the run (duration_s = {self.duration_s:g}; "
                     f"a firing must start at least {MIN_FIRING_S:g} s before it)",
                     "firings",
                     k,
-                    "start_s", code="firing_after_end", params={"duration_s": self.duration_s, "min_s": MIN_FIRING_S},
+                    "start_s",
+                    code="firing_after_end",
+                    params={"duration_s": self.duration_s, "min_s": MIN_FIRING_S},
                 )
             # Sorted by start: a firing that starts before the last one of its thruster ends
             # extends it (overlaps merge).
@@ -833,11 +1012,15 @@ class Scenario(Strict):
             raise Rule(
                 f"would burn {propellant:.4g} kg of propellant, leaving less than {MIN_MASS_KG:g} kg of the "
                 f"spacecraft.mass_kg = {self.spacecraft.mass_kg:g} (shorten the firings or raise isp_s)",
-                "firings", code="propellant", params={"propellant_kg": propellant, "min_kg": MIN_MASS_KG},
+                "firings",
+                code="propellant",
+                params={"propellant_kg": propellant, "min_kg": MIN_MASS_KG},
             )
         return on
 
-    def _failed(self, on: dict[int, list[tuple[float, float]]]) -> dict[int, list[tuple[float, float]]]:
+    def _failed(
+        self, on: dict[int, list[tuple[float, float]]]
+    ) -> dict[int, list[tuple[float, float]]]:
         """The firing spans as failed valves deliver them: cut at a stuck-off valve's time, and
         a stuck-on valve firing from its time to the end."""
         for f in self.thrusters.failures:
@@ -862,19 +1045,19 @@ class Scenario(Strict):
     # -------------------------------------------------------------- I/O and compilation
 
     @classmethod
-    def from_dict(cls, data: Any) -> "Scenario":
+    def from_dict(cls, data: Any) -> Scenario:
         from impulso.scenario.io import scenario_from_data
 
         return scenario_from_data(data)
 
     @classmethod
-    def from_yaml(cls, text: str) -> "Scenario":
+    def from_yaml(cls, text: str) -> Scenario:
         from impulso.scenario.io import scenario_from_text
 
         return scenario_from_text(text)
 
     @classmethod
-    def from_file(cls, path: Any) -> "Scenario":
+    def from_file(cls, path: Any) -> Scenario:
         from impulso.scenario.io import scenario_from_file
 
         return scenario_from_file(path)

@@ -38,19 +38,28 @@ def fitting_step(duration_s: float, max_rows: int = MAX_OUTPUT_ROWS) -> float:
     return duration_s  # two rows: always fits
 
 
-def too_many_rows(duration_s: float, output_step_s: float, max_rows: int = MAX_OUTPUT_ROWS) -> Rule | None:
+def too_many_rows(
+    duration_s: float, output_step_s: float, max_rows: int = MAX_OUTPUT_ROWS
+) -> Rule | None:
     """The broken rule at output_step_s (a field of the scenario) when the table would exceed
     max_rows, else None."""
     rows = output_rows(duration_s, output_step_s)
     if rows <= max_rows:
         return None
     fit = fitting_step(duration_s, max_rows)
-    span = f"{duration_s:.15g} s" + (f" ({duration_words(duration_s)})" if duration_s >= 3600 else "")
+    span = f"{duration_s:.15g} s" + (
+        f" ({duration_words(duration_s)})" if duration_s >= 3600 else ""
+    )
     return Rule(
         f"gives {rows:,} output rows over {span}; at most {max_rows:,}: an output step of {fit:g} s fits "
         "(or shorten duration_s)",
         "output_step_s",
         code="output_rows",
-        params={"rows": rows, "max_rows": max_rows, "duration_s": duration_s, "output_step_s": output_step_s,
-                "fit_step_s": fit},
+        params={
+            "rows": rows,
+            "max_rows": max_rows,
+            "duration_s": duration_s,
+            "output_step_s": output_step_s,
+            "fit_step_s": fit,
+        },
     )

@@ -84,7 +84,9 @@ def _number(q, key: str, path: tuple):
     except (UnitConversionError, UnitsError):
         if unit is None:
             raise _bad(path, f"takes a plain number, not a quantity in {q.unit}") from None
-        raise _bad(path, f"must be in {unit} or a unit of the same dimension (got {q.unit})") from None
+        raise _bad(
+            path, f"must be in {unit} or a unit of the same dimension (got {q.unit})"
+        ) from None
     return value.tolist() if getattr(value, "ndim", 0) else float(value)
 
 

@@ -1,7 +1,7 @@
 """Write or check `schema/scenario.schema.json`, generated from the pydantic models.
 
-    python -m impulso.scenario.schema_export schema           # (re)write
-    python -m impulso.scenario.schema_export --check schema   # exit 1 if it is stale
+python -m impulso.scenario.schema_export schema           # (re)write
+python -m impulso.scenario.schema_export --check schema   # exit 1 if it is stale
 """
 
 from __future__ import annotations
@@ -35,11 +35,21 @@ def render(make=scenario_schema) -> str:
     return json.dumps(make(), indent=2, ensure_ascii=False, sort_keys=False) + "\n"
 
 
-def main(argv: list[str] | None = None, *, filename: str = FILENAME, make=scenario_schema, prog: str = __name__) -> int:
+def main(
+    argv: list[str] | None = None,
+    *,
+    filename: str = FILENAME,
+    make=scenario_schema,
+    prog: str = __name__,
+) -> int:
     """Write `filename` in the directory given, or with --check say whether it is stale (the
     dispersions file's schema takes the same command with its own `make`)."""
-    ap = argparse.ArgumentParser(prog=f"python -m {prog}", description=f"Write or check {filename}.")
-    ap.add_argument("--check", action="store_true", help="fail if the file differs from what would be written")
+    ap = argparse.ArgumentParser(
+        prog=f"python -m {prog}", description=f"Write or check {filename}."
+    )
+    ap.add_argument(
+        "--check", action="store_true", help="fail if the file differs from what would be written"
+    )
     ap.add_argument("directory", nargs="?", default="schema", type=Path)
     args = ap.parse_args(argv)
     path = args.directory / filename
@@ -51,7 +61,9 @@ def main(argv: list[str] | None = None, *, filename: str = FILENAME, make=scenar
                 current.splitlines(), text.splitlines(), str(path), "regenerated", lineterm="", n=1
             )
             print("\n".join(list(diff)[:40]), file=sys.stderr)
-            print(f"{path} is out of date: run `make schema` and commit the result.", file=sys.stderr)
+            print(
+                f"{path} is out of date: run `make schema` and commit the result.", file=sys.stderr
+            )
             return 1
         print(f"{path} is up to date.")
         return 0

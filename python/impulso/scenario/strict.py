@@ -27,4 +27,6 @@ def validate_branch(model: type[M], value: Any, info: ValidationInfo | None = No
     is: strictly when the parent's input is JSON text (the API's bodies, YAML and JSON files:
     `'20'` is not 20, `true` is not 1), laxly for Python data. Without `info`, laxly."""
     strict = True if info is not None and info.mode == "json" else None
-    return model.model_validate(value, strict=strict, context=info.context if info is not None else None)
+    return model.model_validate(
+        value, strict=strict, context=info.context if info is not None else None
+    )

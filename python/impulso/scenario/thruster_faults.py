@@ -12,19 +12,17 @@ from typing import Annotated, Literal
 
 from pydantic import Field
 
+from impulso.scenario.limits import MAX_THRUSTERS
 from impulso.scenario.strict import Strict
 
-from impulso.scenario.limits import MAX_THRUSTERS
-
 _Time = Annotated[float, Field(ge=0.0, le=30 * 86400.0, allow_inf_nan=False)]
-
-
 
 
 class ThrusterError(Strict):
     thruster: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number.")
     thrust_pct: Annotated[float, Field(ge=-100.0, le=100.0, allow_inf_nan=False)] = Field(
-        0.0, description="Thrust magnitude error, % of the table's thrust (the propellant flow follows it)."
+        0.0,
+        description="Thrust magnitude error, % of the table's thrust (the propellant flow follows it).",
     )
     misalignment_deg: Annotated[float, Field(ge=0.0, le=90.0, allow_inf_nan=False)] = Field(
         0.0, description="Angle between the real and the table's direction, deg."
@@ -38,14 +36,18 @@ class ThrusterError(Strict):
 
 class Failure(Strict):
     thruster: int = Field(ge=1, le=MAX_THRUSTERS, description="Thruster number.")
-    stuck: Literal["off", "on"] = Field(description="off: never opens again; on: fires at full thrust to the end.")
+    stuck: Literal["off", "on"] = Field(
+        description="off: never opens again; on: fires at full thrust to the end."
+    )
     at_s: _Time = Field(0.0, description="From when, s.")
 
 
 def tilt(direction: list[float], misalignment_deg: float, azimuth_deg: float) -> list[float]:
     """The unit direction turned by `misalignment_deg` towards the azimuth `azimuth_deg` about it."""
     d = _unit(direction)
-    e1 = _unit(_cross(d, [0.0, 0.0, 1.0]) if abs(d[2]) < 1.0 - 1e-12 else _cross(d, [1.0, 0.0, 0.0]))
+    e1 = _unit(
+        _cross(d, [0.0, 0.0, 1.0]) if abs(d[2]) < 1.0 - 1e-12 else _cross(d, [1.0, 0.0, 0.0])
+    )
     e2 = _cross(d, e1)
     a, b = math.radians(misalignment_deg), math.radians(azimuth_deg)
     side = [math.cos(b) * x + math.sin(b) * y for x, y in zip(e1, e2)]
@@ -58,7 +60,9 @@ def real_thrusters(table: list[dict], errors: list[ThrusterError]) -> list[dict]
     for e in errors:
         t = out[e.thruster - 1]
         t["thrust"] = t["thrust"] * (1.0 + e.thrust_pct / 100.0)
-        if e.misalignment_deg != 0.0:  # an untilted direction is the table's (a campaign's hot path)
+        if (
+            e.misalignment_deg != 0.0
+        ):  # an untilted direction is the table's (a campaign's hot path)
             t["direction_b"] = tilt(t["direction_b"], e.misalignment_deg, e.azimuth_deg)
     return out
 

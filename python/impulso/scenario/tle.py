@@ -36,24 +36,59 @@ def check_lines(lines: list[str]) -> tuple[str, str]:
     for k, (raw, number) in enumerate(zip(lines, "12")):
         line = raw.rstrip()
         if len(line) != LINE_LENGTH:
-            raise Rule(f"must be {LINE_LENGTH} characters long (got {len(line)})", k, code="tle_length", params={"length": LINE_LENGTH})
+            raise Rule(
+                f"must be {LINE_LENGTH} characters long (got {len(line)})",
+                k,
+                code="tle_length",
+                params={"length": LINE_LENGTH},
+            )
         if line[0] != number or line[1] != " ":
-            raise Rule(f"must start with the line number {number} and a space", k, code="tle_line_number", params={"number": number})
+            raise Rule(
+                f"must start with the line number {number} and a space",
+                k,
+                code="tle_line_number",
+                params={"number": number},
+            )
         if not line[68].isdigit():
             raise Rule("must end with its checksum digit (column 69)", k, code="tle_checksum")
         if int(line[68]) != checksum(line):
-            raise Rule(f"checksum is {line[68]} but the line's digits give {checksum(line)}: a corrupted line", k, code="tle_checksum")
+            raise Rule(
+                f"checksum is {line[68]} but the line's digits give {checksum(line)}: a corrupted line",
+                k,
+                code="tle_checksum",
+            )
         out.append(line)
     if out[0][2:7] != out[1][2:7]:
-        raise Rule(f"the two lines are of different satellites ({out[0][2:7].strip()} and {out[1][2:7].strip()})", 1, code="tle_satellites")
+        raise Rule(
+            f"the two lines are of different satellites ({out[0][2:7].strip()} and {out[1][2:7].strip()})",
+            1,
+            code="tle_satellites",
+        )
     _number(out[1], 9, 16, "inclination", 1, lo=0.0, hi=180.0)
-    _number("0." + out[1][26:33].replace(" ", "0"), 1, 9, "eccentricity (columns 27-33)", 1, lo=0.0, hi=0.9999999)
+    _number(
+        "0." + out[1][26:33].replace(" ", "0"),
+        1,
+        9,
+        "eccentricity (columns 27-33)",
+        1,
+        lo=0.0,
+        hi=0.9999999,
+    )
     _number(out[1], 53, 63, "mean motion (revolutions per day)", 1, lo=0.0, hi=20.0, strict_lo=True)
     _number(out[0], 19, 32, "epoch (columns 19-32)", 0, lo=0.0, hi=99367.0)
     return out[0], out[1]
 
 
-def _number(line: str, start: int, end: int, what: str, k: int, lo: float, hi: float, strict_lo: bool = False) -> float:
+def _number(
+    line: str,
+    start: int,
+    end: int,
+    what: str,
+    k: int,
+    lo: float,
+    hi: float,
+    strict_lo: bool = False,
+) -> float:
     try:
         x = float(line[start - 1 : end])
     except ValueError:
@@ -84,8 +119,14 @@ def teme_at(line1: str, line2: str, epoch: datetime) -> tuple[list[float], list[
     jd, fr = jday(e.year, e.month, e.day, e.hour, e.minute, e.second + e.microsecond * 1e-6)
     code, r_km, v_km_s = satrec(line1, line2).sgp4(jd, fr)
     if code != 0:
-        raise Rule(f"SGP4 cannot propagate it to orbit.epoch {e.isoformat()}: {SGP4_ERRORS.get(code, f'error {code}')}", code="sgp4_failed")
+        raise Rule(
+            f"SGP4 cannot propagate it to orbit.epoch {e.isoformat()}: {SGP4_ERRORS.get(code, f'error {code}')}",
+            code="sgp4_failed",
+        )
     r = [x * 1e3 for x in r_km]
     if sum(x * x for x in r) ** 0.5 <= R_EARTH:
-        raise Rule(f"SGP4 puts it inside the Earth at orbit.epoch {e.isoformat()} (|r| below {R_EARTH:.0f} m)", code="below_surface")
+        raise Rule(
+            f"SGP4 puts it inside the Earth at orbit.epoch {e.isoformat()} (|r| below {R_EARTH:.0f} m)",
+            code="below_surface",
+        )
     return r, [x * 1e3 for x in v_km_s]

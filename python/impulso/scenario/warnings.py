@@ -51,7 +51,9 @@ def scenario_warnings(s) -> list[FieldIssue]:
                 FieldIssue(
                     "environment.eop",
                     f"the run reaches the file's predictions (from MJD {eop.first_predicted_mjd:.0f}, flag P): "
-                    "UT1 − UTC and the pole there are forecasts, a few ms and mas off after weeks", "eop_predictions", {},
+                    "UT1 − UTC and the pole there are forecasts, a few ms and mas off after weeks",
+                    "eop_predictions",
+                    {},
                 )
             )
     from impulso.scenario import cost
@@ -66,7 +68,9 @@ def scenario_warnings(s) -> list[FieldIssue]:
                 FieldIssue(
                     "orbit.epoch",
                     f"is {age_days:.0f} days from the TLE's epoch: SGP4's error grows by kilometres a day away "
-                    "from it in low orbit, so the initial state is that uncertain", "tle_age", {},
+                    "from it in low orbit, so the initial state is that uncertain",
+                    "tle_age",
+                    {},
                 )
             )
     return out

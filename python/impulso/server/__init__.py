@@ -12,7 +12,7 @@ if TYPE_CHECKING:
     from fastapi import FastAPI
 
 
-def create_app(data_dir: Any = None, **kwargs: Any) -> "FastAPI":
+def create_app(data_dir: Any = None, **kwargs: Any) -> FastAPI:
     from impulso.server.app import create_app as _create_app
 
     return _create_app(data_dir, **kwargs)

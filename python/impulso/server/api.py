@@ -54,12 +54,15 @@ def _version() -> str:
     except Exception:
         return "0"
 
+
 router = APIRouter(prefix="/api")
 
 SSE_MIN_INTERVAL_S = 0.02
 SSE_WAIT_S = 10.0
 
-_UNPROCESSABLE = {422: {"model": ValidationFailure, "description": "invalid scenario: each entry names its field"}}
+_UNPROCESSABLE = {
+    422: {"model": ValidationFailure, "description": "invalid scenario: each entry names its field"}
+}
 _NOT_FOUND = {404: {"model": ValidationFailure, "description": "no such run"}}
 _BUSY = {429: {"model": ValidationFailure, "description": "too many runs queued or running"}}
 _CONFLICT = {409: {"model": ValidationFailure, "description": "the run is not done"}}
@@ -140,8 +143,11 @@ def _prepare(scenario: Any, limits: Limits) -> JSONResponse | None:
 
 
 def _core_missing(exc: ImportError) -> JSONResponse:
-    return errors.problem(503, f"the compiled core is not available ({exc}); build it with `make build`",
-                          type_="core_missing")
+    return errors.problem(
+        503,
+        f"the compiled core is not available ({exc}); build it with `make build`",
+        type_="core_missing",
+    )
 
 
 def _busy(exc: Busy) -> JSONResponse:
@@ -181,15 +187,22 @@ def list_presets() -> list[dict[str, Any]]:
 def get_preset(name: str) -> Any:
     presets = _presets()
     if name not in presets.names():
-        raise errors.not_found(f"no preset {name!r}; presets: {', '.join(presets.names())}", field="name")
+        raise errors.not_found(
+            f"no preset {name!r}; presets: {', '.join(presets.names())}", field="name"
+        )
     return scenario_json(presets.get(name))
 
 
 # -- runs -------------------------------------------------------------------------------------
 
 
-@router.post("/runs", status_code=202, response_model=RunCreated, responses={**_UNPROCESSABLE, **_BUSY},
-             openapi_extra=_SCENARIO_BODY)
+@router.post(
+    "/runs",
+    status_code=202,
+    response_model=RunCreated,
+    responses={**_UNPROCESSABLE, **_BUSY},
+    openapi_extra=_SCENARIO_BODY,
+)
 def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
     limits, manager, store = _limits(request), _manager(request), _store(request)
     problem = _prepare(scenario, limits)
@@ -214,11 +227,16 @@ def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) ->
 
 def _warnings(scenario: Any) -> list[dict[str, Any]]:
     """The scenario's warnings (impulso.scenario.warnings): the run goes ahead, the user is told."""
-    return [{"field": w.field, "msg": w.reason, "code": w.code, "params": w.params} for w in scenario.warnings()]
+    return [
+        {"field": w.field, "msg": w.reason, "code": w.code, "params": w.params}
+        for w in scenario.warnings()
+    ]
 
 
 @router.get("/runs", response_model=list[RunInfo])
-def list_runs(request: Request, limit: int = Query(200, ge=1, le=1000), offset: int = Query(0, ge=0)) -> Any:
+def list_runs(
+    request: Request, limit: int = Query(200, ge=1, le=1000), offset: int = Query(0, ge=0)
+) -> Any:
     manager = _manager(request)
     return [_info(r, manager) for r in _store(request).list(limit=limit, offset=offset)]
 
@@ -228,8 +246,12 @@ def get_run(run_id: str, request: Request) -> Any:
     return _info(_get(request, run_id), _manager(request))
 
 
-@router.patch("/runs/{run_id}", response_model=RunInfo, responses={**_NOT_FOUND, **_UNPROCESSABLE},
-              openapi_extra=openapi_body("RunPatch"))
+@router.patch(
+    "/runs/{run_id}",
+    response_model=RunInfo,
+    responses={**_NOT_FOUND, **_UNPROCESSABLE},
+    openapi_extra=openapi_body("RunPatch"),
+)
 def rename_run(run_id: str, request: Request, patch: RunPatch = Depends(patch_body)) -> Any:
     _get(request, run_id)
     name = patch.name.strip()
@@ -264,9 +286,16 @@ def delete_run(run_id: str, request: Request) -> Response:
 
 @router.get(
     "/runs/{run_id}/events",
-    responses={200: {"content": {"text/event-stream": {"schema": {"$ref": "#/components/schemas/ProgressEvent"}}},
-                     "description": "server-sent events named `progress`, data as ProgressEvent; "
-                                    "the stream ends after a terminal status"}, **_NOT_FOUND},
+    responses={
+        200: {
+            "content": {
+                "text/event-stream": {"schema": {"$ref": "#/components/schemas/ProgressEvent"}}
+            },
+            "description": "server-sent events named `progress`, data as ProgressEvent; "
+            "the stream ends after a terminal status",
+        },
+        **_NOT_FOUND,
+    },
 )
 async def run_events(run_id: str, request: Request) -> EventSourceResponse:
     store, manager = _store(request), _manager(request)
@@ -285,10 +314,16 @@ async def run_events(run_id: str, request: Request) -> EventSourceResponse:
                 snap = live.snapshot()
                 return snap, snap["status"] in TERMINAL
             r = store.get(run_id)  # not in this process: its last recorded state, once
-            return (None if r is None else {"id": r.id, "status": r.status, "progress": r.progress, "error": r.error}), True
+            return (
+                None
+                if r is None
+                else {"id": r.id, "status": r.status, "progress": r.progress, "error": r.error}
+            ), True
 
         try:
-            async for event in progress_events(read, wake, min_interval_s=SSE_MIN_INTERVAL_S, wait_s=SSE_WAIT_S):
+            async for event in progress_events(
+                read, wake, min_interval_s=SSE_MIN_INTERVAL_S, wait_s=SSE_WAIT_S
+            ):
                 yield event
         finally:
             if listening:
@@ -304,8 +339,13 @@ def _safe_name(name: str) -> str:
 # -- compare ----------------------------------------------------------------------------------
 
 
-@router.post("/compare", status_code=202, response_model=CompareCreated, responses={**_UNPROCESSABLE, **_BUSY},
-             openapi_extra=_SCENARIO_BODY)
+@router.post(
+    "/compare",
+    status_code=202,
+    response_model=CompareCreated,
+    responses={**_UNPROCESSABLE, **_BUSY},
+    openapi_extra=_SCENARIO_BODY,
+)
 def create_compare(request: Request, scenario: Scenario = Depends(scenario_body)) -> Any:  # type: ignore[valid-type]
     """Run the scenario twice, with model.attitude nonlinear and thesis_linear (docs/models.md)."""
     limits, manager, store = _limits(request), _manager(request), _store(request)
@@ -331,7 +371,9 @@ def create_compare(request: Request, scenario: Scenario = Depends(scenario_body)
     ids: dict[str, str] = {}
     try:
         for model, sc in variants.items():
-            ids[model] = store.create(scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group).id
+            ids[model] = store.create(
+                scenario_json(sc), name=f"{base} · {model}", model=model, group_id=group
+            ).id
             manager.submit(ids[model], sc)
     except Exception as exc:  # all or nothing: a half-made comparison is undone
         _undo(store, manager, list(ids.values()))
@@ -371,13 +413,20 @@ def _report(request: Request) -> bool:
     return request.query_params.get("report", "").lower() in ("1", "true", "yes")
 
 
-@router.post("/scenarios/validate", response_model=ValidationOk | ValidationReport, responses=_UNPROCESSABLE,
-             openapi_extra=_SCENARIO_BODY)
+@router.post(
+    "/scenarios/validate",
+    response_model=ValidationOk | ValidationReport,
+    responses=_UNPROCESSABLE,
+    openapi_extra=_SCENARIO_BODY,
+)
 def validate_scenario(
     request: Request,
     scenario: Any = Depends(scenario_or_issues),
-    report: bool = Query(False, description="answer 200 with the issues of an invalid scenario, not a 422 "
-                                            "(for a page that validates as the user types)"),
+    report: bool = Query(
+        False,
+        description="answer 200 with the issues of an invalid scenario, not a 422 "
+        "(for a page that validates as the user types)",
+    ),
 ) -> Any:
     """What POST /api/runs would say about this scenario, without running it."""
     issues = scenario if isinstance(scenario, list) else _problems(scenario, _limits(request))
@@ -387,7 +436,9 @@ def validate_scenario(
         return errors.unprocessable(issues)
     out = {
         "ok": True,
-        "output_points": output_points(scenario.duration_s, getattr(scenario, "output_step_s", None)),
+        "output_points": output_points(
+            scenario.duration_s, getattr(scenario, "output_step_s", None)
+        ),
         "warnings": _warnings(scenario),
     }
     return {**out, "issues": []} if report else out
@@ -395,8 +446,13 @@ def validate_scenario(
 
 @router.post(
     "/scenarios/export",
-    responses={200: {"content": {"application/yaml": {"schema": {"type": "string"}}}, "description": "YAML"},
-               **_UNPROCESSABLE},
+    responses={
+        200: {
+            "content": {"application/yaml": {"schema": {"type": "string"}}},
+            "description": "YAML",
+        },
+        **_UNPROCESSABLE,
+    },
     openapi_extra=_SCENARIO_BODY,
 )
 def export_yaml(scenario: Scenario = Depends(scenario_body)) -> Response:  # type: ignore[valid-type]
@@ -410,5 +466,8 @@ def export_yaml(scenario: Scenario = Depends(scenario_body)) -> Response:  # typ
         text = yaml.safe_dump(scenario_json(scenario), sort_keys=False, allow_unicode=True)
     text = f"# impulso scenario, exported {time.strftime('%Y-%m-%d %H:%M:%S')}\n" + text
     name = _safe_name(getattr(scenario, "name", None) or "scenario")
-    return Response(text, media_type="application/yaml",
-                    headers={"Content-Disposition": f'attachment; filename="{name}.yaml"'})
+    return Response(
+        text,
+        media_type="application/yaml",
+        headers={"Content-Disposition": f'attachment; filename="{name}.yaml"'},
+    )

@@ -43,16 +43,23 @@ def install(app: FastAPI) -> None:
     def swagger() -> HTMLResponse:
         if assets is None:
             return HTMLResponse(_MISSING)
-        return get_swagger_ui_html(openapi_url=app.openapi_url or "/openapi.json", title=title,
-                                   swagger_js_url=f"{ASSETS_URL}/swagger-ui-bundle.js",
-                                   swagger_css_url=f"{ASSETS_URL}/swagger-ui.css",
-                                   swagger_favicon_url=f"{ASSETS_URL}/favicon.png",
-                                   swagger_ui_parameters={"validatorUrl": None})  # no badge from validator.swagger.io
+        return get_swagger_ui_html(
+            openapi_url=app.openapi_url or "/openapi.json",
+            title=title,
+            swagger_js_url=f"{ASSETS_URL}/swagger-ui-bundle.js",
+            swagger_css_url=f"{ASSETS_URL}/swagger-ui.css",
+            swagger_favicon_url=f"{ASSETS_URL}/favicon.png",
+            swagger_ui_parameters={"validatorUrl": None},
+        )  # no badge from validator.swagger.io
 
     @app.get("/redoc", include_in_schema=False)
     def redoc() -> HTMLResponse:
         if assets is None:
             return HTMLResponse(_MISSING)
-        return get_redoc_html(openapi_url=app.openapi_url or "/openapi.json", title=title,
-                              redoc_js_url=f"{ASSETS_URL}/redoc.standalone.js",
-                              redoc_favicon_url=f"{ASSETS_URL}/favicon.png", with_google_fonts=False)
+        return get_redoc_html(
+            openapi_url=app.openapi_url or "/openapi.json",
+            title=title,
+            redoc_js_url=f"{ASSETS_URL}/redoc.standalone.js",
+            redoc_favicon_url=f"{ASSETS_URL}/favicon.png",
+            with_google_fonts=False,
+        )

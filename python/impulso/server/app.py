@@ -12,9 +12,10 @@ from __future__ import annotations
 import asyncio
 import logging
 import os
+from collections.abc import Iterable
 from contextlib import asynccontextmanager
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from fastapi import FastAPI
 from fastapi.responses import HTMLResponse
@@ -63,10 +64,16 @@ def create_app(
     try:
         store = Store(data_dir)
         recovered = recover(store)
-        manager = RunManager(store, workers=limits.worker_count(), max_active=limits.max_active_runs)
+        manager = RunManager(
+            store, workers=limits.worker_count(), max_active=limits.max_active_runs
+        )
         requeue(store, manager, limits, recovered)
-        campaigns = CampaignManager(store.data_dir, scheduler=scheduler, workers=limits.campaign_workers,
-                                    connect_timeout_s=limits.campaign_connect_timeout_s)
+        campaigns = CampaignManager(
+            store.data_dir,
+            scheduler=scheduler,
+            workers=limits.campaign_workers,
+            connect_timeout_s=limits.campaign_connect_timeout_s,
+        )
     except BaseException:
         lock.release()
         raise
@@ -145,12 +152,26 @@ def _openapi(app: FastAPI) -> dict[str, Any]:
     from impulso.server.campaign_models import CampaignCreate, CampaignEvent, CampaignSamples
     from impulso.server.models import ProgressEvent, RunPatch, Timeseries
 
-    schema = get_openapi(title=app.title, version=app.version, summary=app.summary,
-                         description=app.description, routes=app.routes)
+    schema = get_openapi(
+        title=app.title,
+        version=app.version,
+        summary=app.summary,
+        description=app.description,
+        routes=app.routes,
+    )
     comps = schema.setdefault("components", {}).setdefault("schemas", {})
-    for model in (ProgressEvent, RunPatch, Timeseries, CampaignCreate, CampaignEvent, CampaignSamples):
+    for model in (
+        ProgressEvent,
+        RunPatch,
+        Timeseries,
+        CampaignCreate,
+        CampaignEvent,
+        CampaignSamples,
+    ):
         comps[model.__name__] = model.model_json_schema(ref_template="#/components/schemas/{model}")
-        for name, sub in comps[model.__name__].pop("$defs", {}).items():  # nested models (Dispersions, ...)
+        for name, sub in (
+            comps[model.__name__].pop("$defs", {}).items()
+        ):  # nested models (Dispersions, ...)
             comps.setdefault(name, sub)
     app.openapi_schema = schema
     return schema

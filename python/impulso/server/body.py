@@ -28,13 +28,24 @@ def media_type(request: Request) -> str:
     return request.headers.get("content-type", "").split(";", 1)[0].strip().lower()
 
 
-def require_media_type(request: Request, allowed: tuple[str, ...], *, missing_ok: bool = False) -> None:
+def require_media_type(
+    request: Request, allowed: tuple[str, ...], *, missing_ok: bool = False
+) -> None:
     kind = media_type(request)
-    if (not kind and missing_ok) or kind in allowed or (kind.endswith("+json") and "application/json" in allowed):
+    if (
+        (not kind and missing_ok)
+        or kind in allowed
+        or (kind.endswith("+json") and "application/json" in allowed)
+    ):
         return
     said = f"Content-Type {kind!r}" if kind else "no Content-Type"
-    raise errors.ApiError(415, f"{said}: this endpoint takes {' or '.join(allowed)}",
-                          field="content-type", loc=["header", "content-type"], type_="unsupported_media_type")
+    raise errors.ApiError(
+        415,
+        f"{said}: this endpoint takes {' or '.join(allowed)}",
+        field="content-type",
+        loc=["header", "content-type"],
+        type_="unsupported_media_type",
+    )
 
 
 class _Object(dict):
@@ -74,17 +85,22 @@ def _first_problem(data: Any) -> tuple[str, str] | None:
             if value.twice:
                 key = value.twice[0]
                 return (f"{path}.{key}" if path else key), f"key {key!r} is given twice"
-            stack.extend((f"{path}.{k}" if path else k, v) for k, v in reversed(list(value.items())))
+            stack.extend(
+                (f"{path}.{k}" if path else k, v) for k, v in reversed(list(value.items()))
+            )
         elif isinstance(value, list):
             stack.extend((f"{path}[{i}]", v) for i, v in reversed(list(enumerate(value))))
         elif isinstance(value, _LongInteger):
-            return path, (f"an integer of {len(value.lstrip('-'))} digits is beyond every bound (a number here has "
-                          f"at most {sys.get_int_max_str_digits()} digits)")
+            return path, (
+                f"an integer of {len(value.lstrip('-'))} digits is beyond every bound (a number here has "
+                f"at most {sys.get_int_max_str_digits()} digits)"
+            )
     return None
 
 
 def loads_unique(raw: bytes) -> Any:
     """The body as JSON, refusing duplicate keys, bad UTF-8 and runaway nesting (422)."""
+
     def bad(msg: str, type_: str = "json_invalid", field: str = "") -> errors.ApiError:
         return errors.ApiError(422, msg, field=field, type_=type_, loc=errors.loc_from_path(field))
 
@@ -95,7 +111,9 @@ def loads_unique(raw: bytes) -> Any:
     except UnicodeDecodeError as exc:
         raise bad(f"the body is not UTF-8 text (byte {exc.start})") from None
     except json.JSONDecodeError as exc:
-        raise bad(f"the body is not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}") from None
+        raise bad(
+            f"the body is not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
+        ) from None
     except RecursionError:
         raise bad("the body is nested too deeply", "too_deep") from None
     problem = _first_problem(data)
@@ -109,12 +127,18 @@ def validate_strict(model: type[M], raw: bytes) -> M:
     """The model from the body: duplicate keys refused, then pydantic's strict JSON mode."""
     data = loads_unique(raw)
     if not isinstance(data, dict):
-        raise errors.ApiError(422, f"the body must be a JSON object, not {type(data).__name__}", type_="model_type",
-                              loc=["body"])
+        raise errors.ApiError(
+            422,
+            f"the body must be a JSON object, not {type(data).__name__}",
+            type_="model_type",
+            loc=["body"],
+        )
     try:
         return model.model_validate_json(raw, strict=True)
     except ValidationError as exc:
-        raise errors.ApiError(422, "invalid body", issues=errors.from_pydantic_errors(exc.errors())) from None
+        raise errors.ApiError(
+            422, "invalid body", issues=errors.from_pydantic_errors(exc.errors())
+        ) from None
     except ArithmeticError as exc:  # raised inside a validator, not wrapped by pydantic
         raise errors.out_of_range(exc) from None
 
@@ -127,5 +151,11 @@ async def strict_body(request: Request, model: type[M]) -> M:
 
 def openapi_body(schema_name: str) -> dict[str, Any]:
     """openapi_extra for a route whose body a dependency reads (FastAPI cannot see it)."""
-    return {"requestBody": {"required": True, "content": {
-        "application/json": {"schema": {"$ref": f"#/components/schemas/{schema_name}"}}}}}
+    return {
+        "requestBody": {
+            "required": True,
+            "content": {
+                "application/json": {"schema": {"$ref": f"#/components/schemas/{schema_name}"}}
+            },
+        }
+    }

@@ -19,15 +19,25 @@ class CampaignCreate(BaseModel):
     model_config = ConfigDict(extra="forbid")
 
     scenario: Scenario = Field(description="the base scenario, as POST /api/runs takes it")  # type: ignore[valid-type]
-    dispersions: Dispersions = Field(description="what to vary (docs/campaigns.md, schema/dispersions.schema.json)")
-    samples: int | None = Field(None, ge=1, description="samples (per grid point with a grid); overrides dispersions.samples")
-    seed: int | None = Field(None, ge=0, lt=2**63, description="root seed; overrides dispersions.seed (default 0)")
+    dispersions: Dispersions = Field(
+        description="what to vary (docs/campaigns.md, schema/dispersions.schema.json)"
+    )
+    samples: int | None = Field(
+        None,
+        ge=1,
+        description="samples (per grid point with a grid); overrides dispersions.samples",
+    )
+    seed: int | None = Field(
+        None, ge=0, lt=2**63, description="root seed; overrides dispersions.seed (default 0)"
+    )
 
 
 class CampaignCreated(BaseModel):
     id: str
     total: int = Field(description="samples in all (grid points × samples)")
-    warnings: list[str] = Field(default_factory=list, description="e.g. the fraction of draws that are invalid scenarios")
+    warnings: list[str] = Field(
+        default_factory=list, description="e.g. the fraction of draws that are invalid scenarios"
+    )
 
 
 class CampaignInfo(BaseModel):
@@ -36,20 +46,29 @@ class CampaignInfo(BaseModel):
     status: CampaignStatus
     done: int = Field(description="samples finished (saved)")
     total: int = Field(description="samples in all")
-    samples_per_s: float | None = Field(None, description="samples finished per second of the campaign so far")
+    samples_per_s: float | None = Field(
+        None, description="samples finished per second of the campaign so far"
+    )
     error: str | None = None
     created_at: float = Field(description="seconds since the Unix epoch")
     started_at: float | None = None
     finished_at: float | None = None
-    cluster: str = Field(description="`local` (a LocalCluster made for it) or the scheduler's address")
+    cluster: str = Field(
+        description="`local` (a LocalCluster made for it) or the scheduler's address"
+    )
     samples: int | None = Field(None, description="as requested")
     seed: int | None = Field(None, description="as requested")
-    elapsed_s: float = Field(0.0, description="what the user waited: from submission to the end (to now while it "
-                                              "runs), summed over its runs (a resume adds its own run, not the pause)")
+    elapsed_s: float = Field(
+        0.0,
+        description="what the user waited: from submission to the end (to now while it "
+        "runs), summed over its runs (a resume adds its own run, not the pause)",
+    )
     runs: int = Field(0, description="times the campaign was started: 1, plus one per resume")
     stage: Literal["starting", "sampling", "writing"] | None = Field(
-        None, description="while running: starting the cluster, running the samples, or writing the summary and "
-                          "the report once every sample is saved")
+        None,
+        description="while running: starting the cluster, running the samples, or writing the summary and "
+        "the report once every sample is saved",
+    )
 
 
 class CampaignDetail(CampaignInfo):

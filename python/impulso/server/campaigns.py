@@ -24,11 +24,12 @@ import threading
 import time
 import traceback
 import uuid
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
-from impulso.campaign.address import check_scheduler_address  # noqa: F401 (re-exported for the server's callers)
+from impulso.campaign.address import check_scheduler_address
 
 log = logging.getLogger("impulso.server")
 
@@ -36,15 +37,19 @@ RECORD = "campaign.record.json"
 RESULTS = "results"
 TERMINAL = ("done", "failed", "cancelled")
 PERSIST_EVERY_S = 0.5
-INTERRUPTED = ("interrupted: the server stopped while this campaign was {status}; its saved chunks are kept in {dir}: "
-               "resume it (POST /api/campaigns/{{id}}/resume, or `impulso mc ... --out {dir} --resume`)")
+INTERRUPTED = (
+    "interrupted: the server stopped while this campaign was {status}; its saved chunks are kept in {dir}: "
+    "resume it (POST /api/campaigns/{{id}}/resume, or `impulso mc ... --out {dir} --resume`)"
+)
 
 
 class CampaignBusy(Exception):
     """A campaign is queued or running already: the caller answers 409."""
 
     def __init__(self, active: str):
-        super().__init__(f"campaign {active} is running; this server runs one campaign at a time: wait for it or cancel it")
+        super().__init__(
+            f"campaign {active} is running; this server runs one campaign at a time: wait for it or cancel it"
+        )
         self.active = active
 
 
@@ -73,7 +78,9 @@ class Campaign:
     version: int = 0
     cancel: threading.Event = field(default_factory=threading.Event, repr=False)
     thread: threading.Thread | None = field(default=None, repr=False)
-    listeners: set[tuple[asyncio.AbstractEventLoop, asyncio.Event]] = field(default_factory=set, repr=False)
+    listeners: set[tuple[asyncio.AbstractEventLoop, asyncio.Event]] = field(
+        default_factory=set, repr=False
+    )
     last_persist: float = 0.0
 
     def waited_s(self) -> float:
@@ -85,29 +92,68 @@ class Campaign:
 
     def info(self) -> dict[str, Any]:
         """What GET /api/campaigns/{id} answers (models.CampaignInfo)."""
-        return {"id": self.id, "name": self.name, "status": self.status, "done": self.done, "total": self.total,
-                "samples_per_s": self.samples_per_s, "error": self.error, "created_at": self.created_at,
-                "started_at": self.started_at, "finished_at": self.finished_at, "cluster": self.cluster,
-                "samples": self.request.get("samples"), "seed": self.request.get("seed"),
-                "elapsed_s": self.waited_s(), "runs": self.runs, "stage": self.stage}
+        return {
+            "id": self.id,
+            "name": self.name,
+            "status": self.status,
+            "done": self.done,
+            "total": self.total,
+            "samples_per_s": self.samples_per_s,
+            "error": self.error,
+            "created_at": self.created_at,
+            "started_at": self.started_at,
+            "finished_at": self.finished_at,
+            "cluster": self.cluster,
+            "samples": self.request.get("samples"),
+            "seed": self.request.get("seed"),
+            "elapsed_s": self.waited_s(),
+            "runs": self.runs,
+            "stage": self.stage,
+        }
 
     def record(self) -> dict[str, Any]:
-        return {**self.info(), "elapsed_s": self.elapsed_s, "submitted_at": self.submitted_at, "format": 1,
-                "request": self.request}
+        return {
+            **self.info(),
+            "elapsed_s": self.elapsed_s,
+            "submitted_at": self.submitted_at,
+            "format": 1,
+            "request": self.request,
+        }
 
 
 def _from_record(d: dict[str, Any]) -> Campaign:
-    keys = ("id", "name", "request", "total", "status", "done", "error", "created_at", "started_at", "finished_at",
-            "samples_per_s", "cluster", "submitted_at", "elapsed_s", "runs")
+    keys = (
+        "id",
+        "name",
+        "request",
+        "total",
+        "status",
+        "done",
+        "error",
+        "created_at",
+        "started_at",
+        "finished_at",
+        "samples_per_s",
+        "cluster",
+        "submitted_at",
+        "elapsed_s",
+        "runs",
+    )
     return Campaign(**{k: d[k] for k in keys if k in d})
 
 
 class CampaignManager:
     """The campaigns of one data directory; at most one queued or running."""
 
-    def __init__(self, data_dir: Path, *, scheduler: str | None = None, workers: int = 0,
-                 connect_timeout_s: float = 10.0,
-                 run: Callable[..., Any] | None = None):
+    def __init__(
+        self,
+        data_dir: Path,
+        *,
+        scheduler: str | None = None,
+        workers: int = 0,
+        connect_timeout_s: float = 10.0,
+        run: Callable[..., Any] | None = None,
+    ):
         self.root = Path(data_dir) / "campaigns"
         self.root.mkdir(parents=True, exist_ok=True)
         self.scheduler = scheduler
@@ -172,22 +218,47 @@ class CampaignManager:
 
     # -- submission --------------------------------------------------------------------------
 
-    def submit(self, name: str, request: dict[str, Any], total: int, scenario: Any, dispersions: Any, *,
-               submitted_at: float | None = None) -> Campaign:
+    def submit(
+        self,
+        name: str,
+        request: dict[str, Any],
+        total: int,
+        scenario: Any,
+        dispersions: Any,
+        *,
+        submitted_at: float | None = None,
+    ) -> Campaign:
         """Start a campaign (validated by the caller) in a thread of its own; CampaignBusy when
         one is active. `submitted_at`: when the request arrived (its validation is waited for too)."""
-        c = Campaign(id=uuid.uuid4().hex, name=name, request=request, total=total, cluster=self.scheduler or "local")
+        c = Campaign(
+            id=uuid.uuid4().hex,
+            name=name,
+            request=request,
+            total=total,
+            cluster=self.scheduler or "local",
+        )
         return self._start(c, scenario, dispersions, new=True, submitted_at=submitted_at)
 
-    def resume(self, cid: str, scenario: Any, dispersions: Any, *, submitted_at: float | None = None) -> Campaign:
+    def resume(
+        self, cid: str, scenario: Any, dispersions: Any, *, submitted_at: float | None = None
+    ) -> Campaign:
         """Run a failed or cancelled campaign on: only its chunks not saved (run_campaign's resume)."""
         c = self.get(cid)
         if c is None or c.status not in ("failed", "cancelled"):
-            raise ValueError(f"campaign {cid} is {c.status if c else 'missing'}: only a failed or cancelled one resumes")
+            raise ValueError(
+                f"campaign {cid} is {c.status if c else 'missing'}: only a failed or cancelled one resumes"
+            )
         return self._start(c, scenario, dispersions, new=False, submitted_at=submitted_at)
 
-    def _start(self, c: Campaign, scenario: Any, dispersions: Any, *, new: bool,
-               submitted_at: float | None = None) -> Campaign:
+    def _start(
+        self,
+        c: Campaign,
+        scenario: Any,
+        dispersions: Any,
+        *,
+        new: bool,
+        submitted_at: float | None = None,
+    ) -> Campaign:
         with self._lock:
             if self._closed:
                 raise RuntimeError("the server is shutting down")
@@ -209,8 +280,12 @@ class CampaignManager:
                     c.status, c.error, c.finished_at, c.submitted_at, c.runs = previous
             raise
         resume = not new and (self.results_dir(c.id) / "campaign.json").is_file()
-        c.thread = threading.Thread(target=self._execute, args=(c, scenario, dispersions, resume),
-                                    name=f"impulso-campaign-{c.id[:8]}", daemon=True)
+        c.thread = threading.Thread(
+            target=self._execute,
+            args=(c, scenario, dispersions, resume),
+            name=f"impulso-campaign-{c.id[:8]}",
+            daemon=True,
+        )
         c.thread.start()
         return c
 
@@ -276,26 +351,51 @@ class CampaignManager:
 
             req = c.request
             # run_campaign makes the LocalCluster (or connects to the scheduler) and closes it at the end
-            outcome = run(scenario, dispersions, self.results_dir(c.id), samples=req.get("samples"), seed=req.get("seed"),
-                          scheduler=self.scheduler, workers=None if self.scheduler else (self.workers or None),
-                          cancel=c.cancel, progress=progress, connect_timeout_s=self.connect_timeout_s, resume=resume)
+            outcome = run(
+                scenario,
+                dispersions,
+                self.results_dir(c.id),
+                samples=req.get("samples"),
+                seed=req.get("seed"),
+                scheduler=self.scheduler,
+                workers=None if self.scheduler else (self.workers or None),
+                cancel=c.cancel,
+                progress=progress,
+                connect_timeout_s=self.connect_timeout_s,
+                resume=resume,
+            )
             c.samples_per_s = outcome.summary.get("samples_per_s")
             self._finish(c, "done")
         except KeyboardInterrupt:  # our cancel (signals reach only the main thread)
-            self._finish(c, "failed" if self._closed else "cancelled",
-                         error=INTERRUPTED.format(status="running", dir=self.results_dir(c.id)) if self._closed else None)
-        except (ImpulsoError, ValueError) as exc:  # a chunk that failed on the cluster, a dispersion rule
+            self._finish(
+                c,
+                "failed" if self._closed else "cancelled",
+                error=INTERRUPTED.format(status="running", dir=self.results_dir(c.id))
+                if self._closed
+                else None,
+            )
+        except (
+            ImpulsoError,
+            ValueError,
+        ) as exc:  # a chunk that failed on the cluster, a dispersion rule
             self._finish(c, "failed", error=_message(exc))
         except OSError as exc:  # the scheduler unreachable, the cluster gone (CommClosedError is one), a full disk
             if self.scheduler and not connected.is_set():
-                self._finish(c, "failed", error=(
-                    f"the scheduler {self.scheduler} (impulso serve --scheduler) cannot be reached within "
-                    f"{self.connect_timeout_s:g} s ({type(exc).__name__}: {_message(exc)}); is it running, and is its port open?"))
+                self._finish(
+                    c,
+                    "failed",
+                    error=(
+                        f"the scheduler {self.scheduler} (impulso serve --scheduler) cannot be reached within "
+                        f"{self.connect_timeout_s:g} s ({type(exc).__name__}: {_message(exc)}); is it running, and is its port open?"
+                    ),
+                )
             else:
                 self._finish(c, "failed", error=f"{type(exc).__name__}: {_message(exc)}")
-        except BaseException as exc:  # noqa: BLE001 - a bug must still free the slot
+        except BaseException as exc:
             log.error("campaign %s failed:\n%s", c.id, traceback.format_exc())
-            self._finish(c, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}")
+            self._finish(
+                c, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}"
+            )
 
     def _progress(self, c: Campaign, done: int, saved: int = 0) -> None:
         c.done = done

@@ -24,8 +24,10 @@ class DataDirLocked(Exception):
 
     def __init__(self, data_dir: Path, holder: str):
         who = f" (process {holder})" if holder else ""
-        super().__init__(f"the data directory {data_dir} is in use by another impulso server{who}; "
-                         "stop that server, or give this one another --data-dir")
+        super().__init__(
+            f"the data directory {data_dir} is in use by another impulso server{who}; "
+            "stop that server, or give this one another --data-dir"
+        )
         self.data_dir = data_dir
 
 
@@ -35,12 +37,13 @@ class DataDirLock:
         self.path = self.data_dir / LOCK_FILE
         self._file: IO[str] | None = None
 
-    def acquire(self) -> "DataDirLock":
+    def acquire(self) -> DataDirLock:
         """Take the lock or raise DataDirLocked; the file then holds this process's id."""
         if self._file is not None:
             return self
         self.data_dir.mkdir(parents=True, exist_ok=True)
-        f = open(self.path, "a+", encoding="utf-8")
+        # Held open while the lock is: release() closes it.
+        f = open(self.path, "a+", encoding="utf-8")  # noqa: SIM115
         if fcntl is not None:
             try:
                 fcntl.flock(f.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -61,7 +64,7 @@ class DataDirLock:
             self._file.close()  # closing the descriptor drops the flock
             self._file = None
 
-    def __enter__(self) -> "DataDirLock":
+    def __enter__(self) -> DataDirLock:
         return self.acquire()
 
     def __exit__(self, *exc: object) -> None:

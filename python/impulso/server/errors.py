@@ -14,7 +14,8 @@ from __future__ import annotations
 import logging
 import re
 import sqlite3
-from typing import Any, Iterable
+from collections.abc import Iterable
+from typing import Any
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
@@ -47,49 +48,98 @@ def field_path(loc: Iterable[Any]) -> str:
 
 
 def loc_from_path(path: str) -> list[Any]:
-    """"firings[0].end_s" -> ["body", "firings", 0, "end_s"]."""
+    """ "firings[0].end_s" -> ["body", "firings", 0, "end_s"]."""
     loc: list[Any] = ["body"]
     for name, index in _PATH_PART.findall(path or ""):
         loc.append(int(index) if index else name)
     return loc
 
 
-def issue(field: str, msg: str, type_: str = "value_error", *, code: str = "",
-          params: dict[str, Any] | None = None) -> dict[str, Any]:
+def issue(
+    field: str,
+    msg: str,
+    type_: str = "value_error",
+    *,
+    code: str = "",
+    params: dict[str, Any] | None = None,
+) -> dict[str, Any]:
     """One entry of an error answer; `code` and `params` name the rule for a client that words
     it itself (docs/web.md, "Message codes"), `msg` is the English wording."""
-    return {"loc": loc_from_path(field), "field": field, "msg": msg, "type": type_, "code": code,
-            "params": params or {}}
+    return {
+        "loc": loc_from_path(field),
+        "field": field,
+        "msg": msg,
+        "type": type_,
+        "code": code,
+        "params": params or {},
+    }
 
 
 def from_field_issue(i: Any, type_: str = "value_error") -> dict[str, Any]:
     """An impulso.errors.FieldIssue as an entry."""
-    return issue(i.field, i.reason, type_, code=getattr(i, "code", ""), params=getattr(i, "params", None))
+    return issue(
+        i.field, i.reason, type_, code=getattr(i, "code", ""), params=getattr(i, "params", None)
+    )
 
 
 def unprocessable(issues: list[dict[str, Any]]) -> JSONResponse:
     return JSONResponse(status_code=422, content={"detail": issues})
 
 
-def error_body(msg: str, *, field: str = "", type_: str = "error", loc: list[Any] | None = None) -> dict[str, Any]:
-    return {"detail": [{"loc": loc if loc is not None else ([] if not field else loc_from_path(field)),
-                        "field": field, "msg": msg, "type": type_}]}
+def error_body(
+    msg: str, *, field: str = "", type_: str = "error", loc: list[Any] | None = None
+) -> dict[str, Any]:
+    return {
+        "detail": [
+            {
+                "loc": loc if loc is not None else ([] if not field else loc_from_path(field)),
+                "field": field,
+                "msg": msg,
+                "type": type_,
+            }
+        ]
+    }
 
 
-def problem(status: int, msg: str, *, field: str = "", type_: str = "error", loc: list[Any] | None = None,
-            headers: dict[str, str] | None = None) -> JSONResponse:
-    return JSONResponse(status_code=status, content=error_body(msg, field=field, type_=type_, loc=loc),
-                        headers=headers)
+def problem(
+    status: int,
+    msg: str,
+    *,
+    field: str = "",
+    type_: str = "error",
+    loc: list[Any] | None = None,
+    headers: dict[str, str] | None = None,
+) -> JSONResponse:
+    return JSONResponse(
+        status_code=status,
+        content=error_body(msg, field=field, type_=type_, loc=loc),
+        headers=headers,
+    )
 
 
 class ApiError(Exception):
     """Raised by a handler for an answer other than 2xx: `problem(...)` with these arguments."""
 
-    def __init__(self, status: int, msg: str, *, field: str = "", type_: str = "error",
-                 loc: list[Any] | None = None, headers: dict[str, str] | None = None,
-                 issues: list[dict[str, Any]] | None = None):
+    def __init__(
+        self,
+        status: int,
+        msg: str,
+        *,
+        field: str = "",
+        type_: str = "error",
+        loc: list[Any] | None = None,
+        headers: dict[str, str] | None = None,
+        issues: list[dict[str, Any]] | None = None,
+    ):
         super().__init__(msg)
-        self.status, self.msg, self.field, self.type, self.loc, self.headers = status, msg, field, type_, loc, headers
+        self.status, self.msg, self.field, self.type, self.loc, self.headers = (
+            status,
+            msg,
+            field,
+            type_,
+            loc,
+            headers,
+        )
         self.issues = issues  # several entries (a 422 of a scenario), instead of msg and field
 
     def entries(self) -> list[dict[str, Any]]:
@@ -99,7 +149,9 @@ class ApiError(Exception):
         return error_body(self.msg, field=self.field, type_=self.type, loc=self.loc)["detail"]
 
     def response(self) -> JSONResponse:
-        return JSONResponse(status_code=self.status, content={"detail": self.entries()}, headers=self.headers)
+        return JSONResponse(
+            status_code=self.status, content={"detail": self.entries()}, headers=self.headers
+        )
 
 
 def not_found(msg: str, field: str = "run_id") -> ApiError:
@@ -109,19 +161,29 @@ def not_found(msg: str, field: str = "run_id") -> ApiError:
 def out_of_range(exc: ArithmeticError) -> ApiError:
     """A number the scenario's own checks could not handle (a date past year 9999, say): the
     input's fault, so a 422 with the reason, not a 500."""
-    return ApiError(422, f"a value is out of range ({type(exc).__name__}: {exc})", type_="out_of_range",
-                    loc=["body"])
+    return ApiError(
+        422,
+        f"a value is out of range ({type(exc).__name__}: {exc})",
+        type_="out_of_range",
+        loc=["body"],
+    )
 
 
-_STATUS_TYPES = {400: "bad_request", 404: "not_found", 405: "method_not_allowed", 409: "conflict",
-                 413: "too_large", 415: "unsupported_media_type"}
+_STATUS_TYPES = {
+    400: "bad_request",
+    404: "not_found",
+    405: "method_not_allowed",
+    409: "conflict",
+    413: "too_large",
+    415: "unsupported_media_type",
+}
 
 
 def _clean_msg(msg: str) -> str:
     # pydantic prefixes custom errors with "Value error, "; the field already says where
     for prefix in ("Value error, ", "Assertion failed, "):
         if msg.startswith(prefix):
-            return msg[len(prefix):]
+            return msg[len(prefix) :]
     return msg
 
 
@@ -146,17 +208,36 @@ def from_pydantic_errors(errors: Iterable[dict[str, Any]]) -> list[dict[str, Any
     for err in errors:
         loc = tuple(err.get("loc", ()))
         if loc and loc[0] in _LOCATIONS and loc[0] != "body":
-            out.append({"loc": list(loc), "field": ".".join(str(p) for p in loc[1:]),
-                        "msg": _clean_msg(str(err.get("msg", "invalid value"))), "type": err.get("type", "value_error")})
+            out.append(
+                {
+                    "loc": list(loc),
+                    "field": ".".join(str(p) for p in loc[1:]),
+                    "msg": _clean_msg(str(err.get("msg", "invalid value"))),
+                    "type": err.get("type", "value_error"),
+                }
+            )
             continue
         if loc and loc[0] == "body":
             loc = loc[1:]
         if err.get("type") == "json_invalid":
-            out.append({"loc": ["body"], "field": "", "type": "json_invalid",
-                        "msg": f"the body is not valid JSON: {(err.get('ctx') or {}).get('error', err.get('msg'))}"})
+            out.append(
+                {
+                    "loc": ["body"],
+                    "field": "",
+                    "type": "json_invalid",
+                    "msg": f"the body is not valid JSON: {(err.get('ctx') or {}).get('error', err.get('msg'))}",
+                }
+            )
             continue
         if err.get("type") == "missing" and not loc:
-            out.append({"loc": ["body"], "field": "", "type": "missing", "msg": "a JSON scenario body is required"})
+            out.append(
+                {
+                    "loc": ["body"],
+                    "field": "",
+                    "type": "missing",
+                    "msg": "a JSON scenario body is required",
+                }
+            )
             continue
         body.append({**err, "loc": loc})
     if body:
@@ -200,8 +281,12 @@ async def http_exception_handler(request: Request, exc: StarletteHTTPException) 
         msg = f"no such path: {request.url.path}"
     elif exc.status_code == 405 and msg == "Method Not Allowed":
         msg = f"{request.method} is not allowed on {request.url.path}"
-    return problem(exc.status_code, msg, type_=_STATUS_TYPES.get(exc.status_code, "error"),
-                   headers=getattr(exc, "headers", None))
+    return problem(
+        exc.status_code,
+        msg,
+        type_=_STATUS_TYPES.get(exc.status_code, "error"),
+        headers=getattr(exc, "headers", None),
+    )
 
 
 def internal_error(exc: BaseException) -> JSONResponse:
@@ -209,7 +294,11 @@ def internal_error(exc: BaseException) -> JSONResponse:
         return problem(507, f"{DISK_FULL_REASON} ({exc})", type_="disk_full")
     log.error("internal error", exc_info=exc)
     text = str(exc).strip()
-    return problem(500, f"internal error: {type(exc).__name__}" + (f": {text}" if text else ""), type_="internal")
+    return problem(
+        500,
+        f"internal error: {type(exc).__name__}" + (f": {text}" if text else ""),
+        type_="internal",
+    )
 
 
 async def storage_error_handler(request: Request, exc: Exception) -> JSONResponse:

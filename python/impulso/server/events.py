@@ -5,12 +5,19 @@ thread wakes the stream (an asyncio.Event set with call_soon_threadsafe), at mos
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
-from typing import Any, AsyncIterator, Callable
+from collections.abc import AsyncIterator, Callable
+from typing import Any
 
 
-async def progress_events(read: Callable[[], tuple[dict[str, Any] | None, bool]], wake: asyncio.Event, *,
-                          min_interval_s: float, wait_s: float) -> AsyncIterator[dict[str, str]]:
+async def progress_events(
+    read: Callable[[], tuple[dict[str, Any] | None, bool]],
+    wake: asyncio.Event,
+    *,
+    min_interval_s: float,
+    wait_s: float,
+) -> AsyncIterator[dict[str, str]]:
     """Events named `progress` of `read()`'s snapshots; `read` answers (snapshot, final): the
     stream ends after a final one, or at once on a None snapshot (the thing is gone)."""
     last = None
@@ -26,7 +33,5 @@ async def progress_events(read: Callable[[], tuple[dict[str, Any] | None, bool]]
             return
         await asyncio.sleep(min_interval_s)
         if not wake.is_set():
-            try:
+            with contextlib.suppress(asyncio.TimeoutError):
                 await asyncio.wait_for(wake.wait(), wait_s)
-            except asyncio.TimeoutError:
-                pass

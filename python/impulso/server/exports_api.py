@@ -23,7 +23,11 @@ from impulso.store import TMP_DIR_PREFIX
 
 router = APIRouter(prefix="/api")
 
-MEDIA = {"oem": "text/plain; charset=utf-8", "aem": "text/plain; charset=utf-8", "czml": "application/json"}
+MEDIA = {
+    "oem": "text/plain; charset=utf-8",
+    "aem": "text/plain; charset=utf-8",
+    "czml": "application/json",
+}
 
 
 def _write(request: Request, run_id: str, fmt: str) -> tuple[Path, Path, str]:
@@ -42,15 +46,24 @@ def _write(request: Request, run_id: str, fmt: str) -> tuple[Path, Path, str]:
 
 @router.get(
     "/runs/{run_id}/export/{fmt}",
-    responses={200: {"content": {"text/plain": {}, "application/json": {}},
-                     "description": "the run as a CCSDS OEM or AEM (KVN, text) or as CZML (JSON), an attachment"},
-               **_NOT_FOUND, **_CONFLICT},
-)  # fmt: skip
+    responses={
+        200: {
+            "content": {"text/plain": {}, "application/json": {}},
+            "description": "the run as a CCSDS OEM or AEM (KVN, text) or as CZML (JSON), an attachment",
+        },
+        **_NOT_FOUND,
+        **_CONFLICT,
+    },
+)
 async def run_export(run_id: str, fmt: Literal["oem", "aem", "czml"], request: Request) -> Response:
     """The trajectory (OEM: GCRF, km, km/s, UTC), the attitude (AEM: quaternions GCRF → body) or
     both for Cesium (CZML) of a done run."""
     await run_in_threadpool(_require_done, request, run_id)  # 404 / 409 before waiting for a slot
     async with request.app.state.download_slots:
         path, folder, name = await run_in_threadpool(_write, request, run_id, fmt)
-    return FileResponse(path, media_type=MEDIA[fmt], filename=name,
-                        background=BackgroundTask(shutil.rmtree, folder, ignore_errors=True))
+    return FileResponse(
+        path,
+        media_type=MEDIA[fmt],
+        filename=name,
+        background=BackgroundTask(shutil.rmtree, folder, ignore_errors=True),
+    )

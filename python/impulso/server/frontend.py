@@ -23,13 +23,17 @@ def build(web_dir: Path = WEB_DIR, *, quiet: bool = False) -> bool:
         return False
     npm = shutil.which("npm")
     if npm is None:
-        print("impulso: the web app is not built and npm is not installed (Node.js 20+); serving the API only")
+        print(
+            "impulso: the web app is not built and npm is not installed (Node.js 20+); serving the API only"
+        )
         return False
     out = subprocess.DEVNULL if quiet else None
     try:
         if not (web_dir / "node_modules").is_dir():
             print("impulso: installing the web app's packages (npm ci) ...", flush=True)
-            subprocess.run([npm, "ci", "--no-audit", "--no-fund"], cwd=web_dir, check=True, stdout=out)
+            subprocess.run(
+                [npm, "ci", "--no-audit", "--no-fund"], cwd=web_dir, check=True, stdout=out
+            )
         print("impulso: building the web app (npm run build) ...", flush=True)
         subprocess.run([npm, "run", "build"], cwd=web_dir, check=True, stdout=out)
     except subprocess.CalledProcessError as exc:

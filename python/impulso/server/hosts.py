@@ -12,7 +12,7 @@ one this server serves. The host is compared without the port, so the Vite dev s
 
 from __future__ import annotations
 
-from typing import Iterable
+from collections.abc import Iterable
 from urllib.parse import urlsplit
 
 from starlette.types import ASGIApp, Receive, Scope, Send
@@ -42,7 +42,7 @@ def host_of(header: str) -> str:
     header = header.strip()
     if header.startswith("["):
         end = header.find("]")
-        if end > 0 and _port(header[end + 1:]):
+        if end > 0 and _port(header[end + 1 :]):
             return normal(header[: end + 1])
         return header.lower()
     if header.count(":") == 1:
@@ -87,12 +87,22 @@ class HostGuard:
     def _check(self, headers: dict[str, str], method: str):
         host = host_of(headers.get("host", ""))
         if not host:
-            return errors.problem(400, "the request has no Host header", field="host", loc=["header", "host"],
-                                  type_="host_not_allowed")
+            return errors.problem(
+                400,
+                "the request has no Host header",
+                field="host",
+                loc=["header", "host"],
+                type_="host_not_allowed",
+            )
         if not self._ok(host):
-            return errors.problem(400, f"this server does not answer to the host name {host!r}; start it with "
-                                       f"--allow-host {host} to allow it", field="host", loc=["header", "host"],
-                                  type_="host_not_allowed")
+            return errors.problem(
+                400,
+                f"this server does not answer to the host name {host!r}; start it with "
+                f"--allow-host {host} to allow it",
+                field="host",
+                loc=["header", "host"],
+                type_="host_not_allowed",
+            )
         origin = headers.get("origin")
         if origin is not None and method in STATE_CHANGING:
             try:
@@ -100,7 +110,12 @@ class HostGuard:
             except ValueError:
                 origin_host = ""
             if not origin_host or not self._ok(origin_host):
-                return errors.problem(403, f"{method} from a page at {origin!r} is refused: only pages this server "
-                                           "serves may change its runs", field="origin", loc=["header", "origin"],
-                                      type_="origin_not_allowed")
+                return errors.problem(
+                    403,
+                    f"{method} from a page at {origin!r} is refused: only pages this server "
+                    "serves may change its runs",
+                    field="origin",
+                    loc=["header", "origin"],
+                    type_="origin_not_allowed",
+                )
         return None

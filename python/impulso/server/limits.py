@@ -49,7 +49,7 @@ class Limits:
 
 output_points = output_rows  # the name the API answers with (ValidationOk.output_points)
 
-__all__ = ["Limits", "BodySizeLimit", "check_scenario", "output_points"]
+__all__ = ["BodySizeLimit", "Limits", "check_scenario", "output_points"]
 
 
 def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
@@ -59,18 +59,39 @@ def check_scenario(scenario: Any, limits: Limits) -> list[dict[str, Any]]:
     out = []
     duration = float(getattr(scenario, "duration_s", 0.0) or 0.0)
     if duration > limits.max_duration_s:
-        out.append(issue("duration_s", f"must be at most {limits.max_duration_s:g} s (this server's limit)", "limit",
-                         code="less_than_equal", params={"limit": limits.max_duration_s}))
+        out.append(
+            issue(
+                "duration_s",
+                f"must be at most {limits.max_duration_s:g} s (this server's limit)",
+                "limit",
+                code="less_than_equal",
+                params={"limit": limits.max_duration_s},
+            )
+        )
     step = getattr(scenario, "output_step_s", None)
     # the scenario refuses more than its own limit already; a server may set a lower one
     too_many = too_many_rows(duration, step, limits.max_output_points) if step else None
     if too_many is not None:
-        out.append(issue("output_step_s", too_many.reason, "limit", code=too_many.code, params=too_many.params))
+        out.append(
+            issue(
+                "output_step_s",
+                too_many.reason,
+                "limit",
+                code=too_many.code,
+                params=too_many.params,
+            )
+        )
     control = getattr(scenario, "control", None)
     if control is not None and control.law == "external":
         # It would hold a worker waiting on a socket: flight software meets `impulso sil` instead.
-        out.append(issue("control.law", "external runs with `impulso sil SCENARIO --listen tcp://HOST:PORT`, "
-                                        "not on the server", "unsupported"))
+        out.append(
+            issue(
+                "control.law",
+                "external runs with `impulso sil SCENARIO --listen tcp://HOST:PORT`, "
+                "not on the server",
+                "unsupported",
+            )
+        )
     return out
 
 
@@ -117,10 +138,26 @@ class BodySizeLimit:
         await self.app(scope, limited_receive, guarded_send)
 
     async def _reject(self, send: Send, size: int) -> None:
-        body = json.dumps({"detail": [{
-            "loc": ["body"], "field": "", "type": "too_large",
-            "msg": f"request body of {size} bytes is larger than this server's limit of {self.max_bytes} bytes",
-        }]}).encode()
-        await send({"type": "http.response.start", "status": 413,
-                    "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]})
+        body = json.dumps(
+            {
+                "detail": [
+                    {
+                        "loc": ["body"],
+                        "field": "",
+                        "type": "too_large",
+                        "msg": f"request body of {size} bytes is larger than this server's limit of {self.max_bytes} bytes",
+                    }
+                ]
+            }
+        ).encode()
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 413,
+                "headers": [
+                    (b"content-type", b"application/json"),
+                    (b"content-length", str(len(body)).encode()),
+                ],
+            }
+        )
         await send({"type": "http.response.body", "body": body})

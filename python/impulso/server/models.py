@@ -23,7 +23,7 @@ class PresetInfo(BaseModel):
     title: str | None = None
 
 
-_CODE = "a stable name of the rule, for a client that words it itself (docs/web.md, \"Message codes\"); empty when it has none"
+_CODE = 'a stable name of the rule, for a client that words it itself (docs/web.md, "Message codes"); empty when it has none'
 _PARAMS = "the rule's numbers and names, by the names docs/web.md gives for its code"
 
 
@@ -36,7 +36,9 @@ class ScenarioWarning(BaseModel):
 
 class RunCreated(BaseModel):
     id: str
-    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
+    warnings: list[ScenarioWarning] = Field(
+        default_factory=list, description="valid, but worth a word (docs/scenario.md)"
+    )
 
 
 class CompareCreated(BaseModel):
@@ -60,7 +62,9 @@ class RunInfo(BaseModel):
 
 
 class RunDetail(RunInfo):
-    scenario: dict[str, Any] = Field(description="the scenario as validated (the body POST /api/runs took)")
+    scenario: dict[str, Any] = Field(
+        description="the scenario as validated (the body POST /api/runs took)"
+    )
 
 
 class RunPatch(BaseModel):
@@ -92,15 +96,21 @@ class Timeseries(BaseModel):
 class ValidationOk(BaseModel):
     ok: Literal[True] = True
     output_points: int
-    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
+    warnings: list[ScenarioWarning] = Field(
+        default_factory=list, description="valid, but worth a word (docs/scenario.md)"
+    )
 
 
 class ValidationIssue(BaseModel):
     loc: list[str | int]
-    field: str = Field(description="the path in the scenario, e.g. firings[0].end_s, or the parameter or header "
-                                   "(run_id, host); empty when msg is about the request as a whole")
+    field: str = Field(
+        description="the path in the scenario, e.g. firings[0].end_s, or the parameter or header "
+        "(run_id, host); empty when msg is about the request as a whole"
+    )
     msg: str = Field(description="the message in English")
-    type: str = Field(description="the kind of error: value_error, not_found, busy, limit, disk_full, internal, ...")
+    type: str = Field(
+        description="the kind of error: value_error, not_found, busy, limit, disk_full, internal, ..."
+    )
     code: str = Field("", description=_CODE)
     params: dict[str, Any] = Field(default_factory=dict, description=_PARAMS)
 
@@ -111,11 +121,16 @@ class ValidationFailure(BaseModel):
     detail: list[ValidationIssue]
 
 
-
 class ValidationReport(BaseModel):
     """POST /api/scenarios/validate?report=1: valid or not, a 200."""
 
     ok: bool
-    output_points: int | None = Field(description="the output table's rows; null when the scenario is invalid")
-    warnings: list[ScenarioWarning] = Field(default_factory=list, description="valid, but worth a word (docs/scenario.md)")
-    issues: list[ValidationIssue] = Field(default_factory=list, description="what a 422 would list; empty when ok")
+    output_points: int | None = Field(
+        description="the output table's rows; null when the scenario is invalid"
+    )
+    warnings: list[ScenarioWarning] = Field(
+        default_factory=list, description="valid, but worth a word (docs/scenario.md)"
+    )
+    issues: list[ValidationIssue] = Field(
+        default_factory=list, description="what a 422 would list; empty when ok"
+    )

@@ -37,8 +37,10 @@ def main(argv: list[str] | None = None) -> int:
     if args.check:
         current = target.read_text() if target.is_file() else ""
         if current != text:
-            print(f"{target} is out of date: run `python -m impulso.server.openapi_export {args.directory}`",
-                  file=sys.stderr)
+            print(
+                f"{target} is out of date: run `python -m impulso.server.openapi_export {args.directory}`",
+                file=sys.stderr,
+            )
             return 1
         print(f"{target} is up to date")
         return 0

@@ -43,10 +43,18 @@ def requeue(store: Store, manager: RunManager, limits: Limits, recovery: Recover
             why = f"its scenario is not valid on this server ({str(exc).splitlines()[0]})"
             store.set_status(rec.id, "failed", error=NOT_REQUEUED.format(why=why))
         except Busy as exc:
-            store.set_status(rec.id, "failed", error=NOT_REQUEUED.format(why=f"this server's limit is {exc.limit} runs"))
+            store.set_status(
+                rec.id,
+                "failed",
+                error=NOT_REQUEUED.format(why=f"this server's limit is {exc.limit} runs"),
+            )
         else:
             submitted.append(rec.id)
     if recovery.failed or recovery.queued or recovery.removed:
-        log.warning("previous server: %d run(s) marked failed, %d requeued, %d partial file(s) removed",
-                    len(recovery.failed), len(submitted), recovery.removed)
+        log.warning(
+            "previous server: %d run(s) marked failed, %d requeued, %d partial file(s) removed",
+            len(recovery.failed),
+            len(submitted),
+            recovery.removed,
+        )
     return submitted

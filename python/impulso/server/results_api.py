@@ -20,7 +20,14 @@ from starlette.concurrency import run_in_threadpool
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _get, _manager, _safe_name, _store
-from impulso.server.timeseries import Columns, Damaged, in_threads, json_chunks, thinning, wanted_columns
+from impulso.server.timeseries import (
+    Columns,
+    Damaged,
+    in_threads,
+    json_chunks,
+    thinning,
+    wanted_columns,
+)
 from impulso.store import TMP_DIR_PREFIX, RunRecord, clean_json
 
 router = APIRouter(prefix="/api")
@@ -34,8 +41,11 @@ def _damaged(exc: Damaged) -> errors.ApiError:
 
 
 def _missing(filename: str) -> errors.ApiError:
-    return errors.ApiError(404, f"{filename} is missing from this run's folder; delete the run and run its "
-                                "scenario again", type_="not_found")
+    return errors.ApiError(
+        404,
+        f"{filename} is missing from this run's folder; delete the run and run its scenario again",
+        type_="not_found",
+    )
 
 
 def _require_done(request: Request, run_id: str) -> RunRecord:
@@ -43,7 +53,9 @@ def _require_done(request: Request, run_id: str) -> RunRecord:
     live = _manager(request).live(run_id)
     status = live.status if live is not None else rec.status
     if status != "done":
-        raise errors.ApiError(409, f"run {run_id} is {status}: results exist once it is done", type_="conflict")
+        raise errors.ApiError(
+            409, f"run {run_id} is {status}: results exist once it is done", type_="conflict"
+        )
     return rec
 
 
@@ -67,7 +79,11 @@ def _read_summary(request: Request, run_id: str) -> dict[str, Any]:
 def run_summary(run_id: str, request: Request, download: bool = False) -> Response:
     """summary.json of a done run (docs/web.md); `download=1` makes it an attachment."""
     rec = _require_done(request, run_id)
-    headers = {"Content-Disposition": f'attachment; filename="{_safe_name(rec.name)}-summary.json"'} if download else None
+    headers = (
+        {"Content-Disposition": f'attachment; filename="{_safe_name(rec.name)}-summary.json"'}
+        if download
+        else None
+    )
     return JSONResponse(_read_summary(request, run_id), headers=headers)
 
 
@@ -113,17 +129,27 @@ def _csv_file(request: Request, run_id: str):
 
 @router.get(
     "/runs/{run_id}/timeseries",
-    responses={200: {"content": {"application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
-                                 "text/csv": {}, "application/vnd.apache.parquet": {}},
-                     "description": "the time series in the format asked for"},
-               **_NOT_FOUND, **_CONFLICT},
+    responses={
+        200: {
+            "content": {
+                "application/json": {"schema": {"$ref": "#/components/schemas/Timeseries"}},
+                "text/csv": {},
+                "application/vnd.apache.parquet": {},
+            },
+            "description": "the time series in the format asked for",
+        },
+        **_NOT_FOUND,
+        **_CONFLICT,
+    },
 )
 async def run_timeseries(
     run_id: str,
     request: Request,
     format: Literal["json", "csv", "parquet"] = "json",
     columns: str | None = Query(None, description="json only: comma-separated column names"),
-    max_points: int | None = Query(None, ge=2, le=10_000_000, description="json only: keep about this many rows"),
+    max_points: int | None = Query(
+        None, ge=2, le=10_000_000, description="json only: keep about this many rows"
+    ),
     download: bool = False,
 ) -> Response:
     rec = await run_in_threadpool(_require_done, request, run_id)
@@ -132,7 +158,9 @@ async def run_timeseries(
         path = _store(request).result_file(run_id, "timeseries.parquet")
         if path is None:
             raise _missing("timeseries.parquet")
-        return FileResponse(path, media_type="application/vnd.apache.parquet", filename=f"{stem}-timeseries.parquet")
+        return FileResponse(
+            path, media_type="application/vnd.apache.parquet", filename=f"{stem}-timeseries.parquet"
+        )
     if format == "csv":
         path = await run_in_threadpool(_csv_file, request, run_id)
         return FileResponse(path, media_type="text/csv", filename=f"{stem}-timeseries.csv")
@@ -146,9 +174,16 @@ async def run_timeseries(
         first = [await run_in_threadpool(next, chunks), await run_in_threadpool(next, chunks)]
     except Damaged as exc:
         raise _damaged(exc) from None
-    headers = {"Content-Disposition": f'attachment; filename="{stem}-timeseries.json"'} if download else None
-    return StreamingResponse(in_threads(chunks, request.app.state.download_slots, first),
-                             media_type="application/json", headers=headers)
+    headers = (
+        {"Content-Disposition": f'attachment; filename="{stem}-timeseries.json"'}
+        if download
+        else None
+    )
+    return StreamingResponse(
+        in_threads(chunks, request.app.state.download_slots, first),
+        media_type="application/json",
+        headers=headers,
+    )
 
 
 def _rebuild_result(request: Request, rec: RunRecord) -> Any:
@@ -178,8 +213,14 @@ def _rebuild_result(request: Request, rec: RunRecord) -> Any:
 
 @router.get(
     "/runs/{run_id}/report.png",
-    responses={200: {"content": {"image/png": {}}, "description": "the report figure (rates, angles, radius, speed)"},
-               **_NOT_FOUND, **_CONFLICT},
+    responses={
+        200: {
+            "content": {"image/png": {}},
+            "description": "the report figure (rates, angles, radius, speed)",
+        },
+        **_NOT_FOUND,
+        **_CONFLICT,
+    },
 )
 def run_report(run_id: str, request: Request) -> Response:
     """report.png as `impulso run` writes it, drawn on first request."""
@@ -192,7 +233,9 @@ def run_report(run_id: str, request: Request) -> Response:
             with tempfile.TemporaryDirectory(dir=store.data_dir, prefix=TMP_DIR_PREFIX) as tmp:
                 made = result.save(tmp, report=True).get("report")
                 if made is None:
-                    raise errors.ApiError(404, "no report could be drawn for this run", type_="not_found")
+                    raise errors.ApiError(
+                        404, "no report could be drawn for this run", type_="not_found"
+                    )
                 path = store.run_dir(run_id) / "report.png"
                 shutil.move(str(made), path)
     return FileResponse(path, media_type="image/png", filename=f"{_safe_name(rec.name)}-report.png")

@@ -15,10 +15,11 @@ import threading
 import time
 import traceback
 from collections import OrderedDict
+from collections.abc import Callable
 from concurrent import futures
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from typing import Any
 
 from impulso.store import DISK_FULL_REASON, INTERRUPTED_REASON, TERMINAL, Store, is_disk_full
 
@@ -33,7 +34,9 @@ class Busy(Exception):
     """Too many runs queued or running: the caller answers 429."""
 
     def __init__(self, active: int, limit: int):
-        super().__init__(f"{active} runs are queued or running; the limit is {limit}: wait for one to finish")
+        super().__init__(
+            f"{active} runs are queued or running; the limit is {limit}: wait for one to finish"
+        )
         self.active, self.limit = active, limit
 
 
@@ -51,7 +54,12 @@ class LiveRun:
     last_persist: float = 0.0
 
     def snapshot(self) -> dict[str, Any]:
-        return {"id": self.id, "status": self.status, "progress": self.progress, "error": self.error}
+        return {
+            "id": self.id,
+            "status": self.status,
+            "progress": self.progress,
+            "error": self.error,
+        }
 
 
 @dataclass
@@ -94,7 +102,9 @@ class RunManager:
 
                 from impulso.presets import get
 
-                scenario = get("thesis").model_copy(update={"duration_s": 0.1, "output_step_s": 0.05, "firings": []})
+                scenario = get("thesis").model_copy(
+                    update={"duration_s": 0.1, "output_step_s": 0.05, "firings": []}
+                )
                 result = _default_simulate()(scenario)
                 _ = result.timeseries, result.summary
             except Exception:  # only an optimisation: a real run will report any problem
@@ -170,7 +180,9 @@ class RunManager:
                 return
             self._results[run_id] = cached
             self._results.move_to_end(run_id)
-            while len(self._results) > RESULT_CACHE_SIZE or self._cached_bytes() > RESULT_CACHE_BYTES:
+            while (
+                len(self._results) > RESULT_CACHE_SIZE or self._cached_bytes() > RESULT_CACHE_BYTES
+            ):
                 self._results.popitem(last=False)
 
     def _cached_bytes(self) -> int:
@@ -208,9 +220,11 @@ class RunManager:
         """Whatever the run raises, it ends in a terminal state, so its slot is freed."""
         try:
             self._run(live, scenario)
-        except BaseException as exc:  # noqa: BLE001 - a core panic is a BaseException (PyO3)
+        except BaseException as exc:
             log.error("run %s failed:\n%s", live.id, traceback.format_exc())
-            self._finish(live, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}")
+            self._finish(
+                live, "failed", error=f"internal error: {type(exc).__name__}: {_message(exc)}"
+            )
             # in a worker thread these come from code, not from a signal; the pool keeps them
             # on the future, so re-raising stops nothing but keeps their meaning
             if isinstance(exc, (KeyboardInterrupt, SystemExit)):
@@ -242,14 +256,18 @@ class RunManager:
                 self._finish(live, "failed", error=INTERRUPTED_REASON.format(status="running"))
             else:
                 self._finish(live, "cancelled")
-        except errors.ImpulsoError as exc:  # bad input the API could not foresee, divergence, reentry
+        except (
+            errors.ImpulsoError
+        ) as exc:  # bad input the API could not foresee, divergence, reentry
             self._finish(live, "failed", error=_message(exc))
         except ValueError as exc:  # pydantic.ValidationError is a ValueError
             self._finish(live, "failed", error=_message(exc))
         except OSError as exc:
             if not is_disk_full(exc):
                 raise
-            self._finish(live, "failed", error=f"the results could not be saved: {DISK_FULL_REASON} ({exc})")
+            self._finish(
+                live, "failed", error=f"the results could not be saved: {DISK_FULL_REASON} ({exc})"
+            )
         else:
             self._finish(live, "done", progress=1.0)
 
@@ -265,7 +283,9 @@ class RunManager:
         self.store.write_json(run_id, "summary.json", summary)
         self.cache_result(run_id, CachedResult(timeseries=table, summary=summary, result=result))
 
-    def _finish(self, live: LiveRun, status: str, *, progress: float | None = None, error: str | None = None) -> None:
+    def _finish(
+        self, live: LiveRun, status: str, *, progress: float | None = None, error: str | None = None
+    ) -> None:
         with self._lock:
             if live.status in TERMINAL:
                 return

@@ -25,7 +25,14 @@ from impulso.server.models import ValidationFailure
 
 router = APIRouter(prefix="/api")
 
-MEDIA_TYPES = ("application/yaml", "application/x-yaml", "text/yaml", "text/x-yaml", "text/plain", "application/json")
+MEDIA_TYPES = (
+    "application/yaml",
+    "application/x-yaml",
+    "text/yaml",
+    "text/x-yaml",
+    "text/plain",
+    "application/json",
+)
 
 _OPEN = (yaml.MappingStartEvent, yaml.SequenceStartEvent)
 _CLOSE = (yaml.MappingEndEvent, yaml.SequenceEndEvent)
@@ -50,8 +57,11 @@ def check_structure(text: str, limits: Limits) -> None:
         for ev in yaml.parse(text, Loader=loader):
             if isinstance(ev, _OPEN):
                 if len(anchors) >= limits.max_import_depth:
-                    raise _too(f"the file nests deeper than {limits.max_import_depth} levels "
-                               f"(at line {ev.start_mark.line + 1})", "too_deep")
+                    raise _too(
+                        f"the file nests deeper than {limits.max_import_depth} levels "
+                        f"(at line {ev.start_mark.line + 1})",
+                        "too_deep",
+                    )
                 sizes.append(0)
                 anchors.append(ev.anchor)
                 continue
@@ -69,12 +79,16 @@ def check_structure(text: str, limits: Limits) -> None:
             sizes[-1] += n
             total = sizes[0] + sum(sizes[1:])
             if total > limits.max_import_values:
-                raise _too(f"the file holds more than {limits.max_import_values} values (aliases expanded); "
-                           "this server's limit is that many")
+                raise _too(
+                    f"the file holds more than {limits.max_import_values} values (aliases expanded); "
+                    "this server's limit is that many"
+                )
     except yaml.YAMLError as exc:
         # libyaml's own nesting limit (it scans ahead); any other error the loader words itself
         if "nesting depth" in str(getattr(exc, "problem", "")):
-            raise _too(f"the file nests deeper than {limits.max_import_depth} levels", "too_deep") from None
+            raise _too(
+                f"the file nests deeper than {limits.max_import_depth} levels", "too_deep"
+            ) from None
 
 
 def parse(raw: bytes, limits: Limits) -> dict[str, Any]:
@@ -84,8 +98,9 @@ def parse(raw: bytes, limits: Limits) -> dict[str, Any]:
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as exc:
-        raise errors.ApiError(422, f"the file is not UTF-8 text (byte {exc.start})", type_="value_error",
-                              loc=["body"]) from None
+        raise errors.ApiError(
+            422, f"the file is not UTF-8 text (byte {exc.start})", type_="value_error", loc=["body"]
+        ) from None
     check_structure(text, limits)
     try:
         scenario = scenario_from_text(text, source="file")
@@ -101,12 +116,23 @@ def parse(raw: bytes, limits: Limits) -> dict[str, Any]:
 @router.post(
     "/scenarios/import",
     response_model=Scenario,
-    responses={422: {"model": ValidationFailure, "description": "not a valid scenario file: the reason, "
-                                                                        "or the field"},
-               413: {"model": ValidationFailure, "description": "larger than the body limit"},
-               415: {"model": ValidationFailure, "description": "not a YAML or JSON media type"}},
-    openapi_extra={"requestBody": {"required": True, "content": {
-        "application/yaml": {"schema": {"type": "string"}}, "text/plain": {"schema": {"type": "string"}}}}},
+    responses={
+        422: {
+            "model": ValidationFailure,
+            "description": "not a valid scenario file: the reason, or the field",
+        },
+        413: {"model": ValidationFailure, "description": "larger than the body limit"},
+        415: {"model": ValidationFailure, "description": "not a YAML or JSON media type"},
+    },
+    openapi_extra={
+        "requestBody": {
+            "required": True,
+            "content": {
+                "application/yaml": {"schema": {"type": "string"}},
+                "text/plain": {"schema": {"type": "string"}},
+            },
+        }
+    },
 )
 async def import_yaml(request: Request) -> Any:
     """A scenario file (YAML or JSON text) to the JSON body POST /api/runs takes."""

@@ -10,8 +10,9 @@ from __future__ import annotations
 import os
 import socket
 import sys
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any
 
 from impulso.server import frontend
 from impulso.server.datalock import DataDirLock, DataDirLocked
@@ -72,14 +73,25 @@ def serve(
         try:
             if build and not frontend.is_built():
                 frontend.build()
-            app = create_app(where, lock=lock, allow_hosts=allow_hosts, bound_host=host, **app_kwargs)
+            app = create_app(
+                where, lock=lock, allow_hosts=allow_hosts, bound_host=host, **app_kwargs
+            )
             shown = f"[{host}]" if ":" in host else host
-            print(f"impulso is running at http://{shown}:{port}/  (data: {where}; Ctrl-C stops it)", flush=True)
+            print(
+                f"impulso is running at http://{shown}:{port}/  (data: {where}; Ctrl-C stops it)",
+                flush=True,
+            )
             if host not in ("127.0.0.1", "localhost", "::1"):
-                print("impulso: warning: listening beyond this machine; the server has no authentication", flush=True)
+                print(
+                    "impulso: warning: listening beyond this machine; the server has no authentication",
+                    flush=True,
+                )
                 if host in WILDCARDS and not list(allow_hosts):
-                    print("impulso: only loopback host names are answered: add --allow-host NAME for the names "
-                          "this machine is reached by", flush=True)
+                    print(
+                        "impulso: only loopback host names are answered: add --allow-host NAME for the names "
+                        "this machine is reached by",
+                        flush=True,
+                    )
             uvicorn.Server(uvicorn.Config(app, log_level=log_level)).run(sockets=[sock])
         finally:
             sock.close()

@@ -11,8 +11,9 @@ from __future__ import annotations
 import asyncio
 import json
 import math
+from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
-from typing import Any, AsyncIterator, Iterator
+from typing import Any
 
 import numpy as np
 from starlette.concurrency import run_in_threadpool
@@ -24,8 +25,10 @@ class Damaged(Exception):
     """A result file that cannot be read: the answer names the file and says what to do."""
 
     def __init__(self, filename: str, exc: BaseException):
-        super().__init__(f"{filename} of this run is damaged ({type(exc).__name__}: {exc}); "
-                         "delete the run and run its scenario again")
+        super().__init__(
+            f"{filename} of this run is damaged ({type(exc).__name__}: {exc}); "
+            "delete the run and run its scenario again"
+        )
 
 
 class Columns:
@@ -40,7 +43,9 @@ class Columns:
                 self._file = pq.ParquetFile(path)
             except Exception as exc:  # pyarrow raises ArrowInvalid, OSError, ...
                 raise Damaged("timeseries.parquet", exc) from None
-        self.names: list[str] = list(table.column_names if table is not None else self._file.schema_arrow.names)
+        self.names: list[str] = list(
+            table.column_names if table is not None else self._file.schema_arrow.names
+        )
         self.num_rows: int = table.num_rows if table is not None else self._file.metadata.num_rows
 
     def column(self, name: str) -> np.ndarray:
@@ -62,9 +67,18 @@ def wanted_columns(columns: str | None, names: list[str]) -> list[str]:
     wanted = [c.strip() for c in columns.split(",") if c.strip()]
     unknown = [c for c in wanted if c not in names]
     if unknown:
-        raise errors.ApiError(422, "unknown columns", issues=[{
-            "loc": ["query", "columns"], "field": "columns", "type": "value_error",
-            "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
+        raise errors.ApiError(
+            422,
+            "unknown columns",
+            issues=[
+                {
+                    "loc": ["query", "columns"],
+                    "field": "columns",
+                    "type": "value_error",
+                    "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}",
+                }
+            ],
+        )
     return wanted
 
 
@@ -86,21 +100,27 @@ def _values_json(values: np.ndarray) -> str:
 
 def json_chunks(cols: Columns, names: list[str], index: np.ndarray | None) -> Iterator[bytes]:
     """The Timeseries JSON object in pieces (models.Timeseries)."""
-    rows = int(len(index)) if index is not None else cols.num_rows
-    yield (f'{{"columns":{json.dumps(names)},"rows":{rows},"total_rows":{cols.num_rows},"data":{{').encode()
+    rows = len(index) if index is not None else cols.num_rows
+    yield (
+        f'{{"columns":{json.dumps(names)},"rows":{rows},"total_rows":{cols.num_rows},"data":{{'
+    ).encode()
     for i, name in enumerate(names):
         values = cols.column(name)
         if index is not None:
             values = values[index]
-        yield f'{"," if i else ""}{json.dumps(name)}:['.encode()
+        yield f"{',' if i else ''}{json.dumps(name)}:[".encode()
         for start in range(0, len(values), SLICE_ROWS):
-            yield (("," if start else "") + _values_json(values[start:start + SLICE_ROWS])).encode()
+            yield (
+                ("," if start else "") + _values_json(values[start : start + SLICE_ROWS])
+            ).encode()
         del values
         yield b"]"
     yield b"}}"
 
 
-async def in_threads(chunks: Iterator[bytes], slots: asyncio.Semaphore, first: list[bytes]) -> AsyncIterator[bytes]:
+async def in_threads(
+    chunks: Iterator[bytes], slots: asyncio.Semaphore, first: list[bytes]
+) -> AsyncIterator[bytes]:
     """`first` (already made), then the rest of `chunks`, each made in a worker thread while
     holding one of `slots` (held per slice, not per download: a slow reader blocks nobody)."""
     for chunk in first:

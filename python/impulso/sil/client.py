@@ -10,8 +10,8 @@ from __future__ import annotations
 import math
 import socket
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Callable
 
 from impulso.sil import wire
 
@@ -57,14 +57,24 @@ def _hello(payload: bytes) -> Hello:
     thrusters = []
     for k in range(n):
         x = wire.THRUSTER.unpack_from(payload, wire.HELLO_HEAD.size + k * wire.THRUSTER.size)
-        thrusters.append({"position_b": x[0:3], "direction_b": x[3:6], "thrust_N": x[6],
-                          "isp_s": None if math.isnan(x[7]) else x[7]})  # fmt: skip
+        thrusters.append(
+            {
+                "position_b": x[0:3],
+                "direction_b": x[3:6],
+                "thrust_N": x[6],
+                "isp_s": None if math.isnan(x[7]) else x[7],
+            }
+        )
     return Hello(period, min_on, thrusters)
 
 
 def _sensors(payload: bytes) -> Sensors:
-    seq, t, qw, qx, qy, qz, wx, wy, wz, rx, ry, rz, vx, vy, vz, bx, by, bz, m, mode = wire.SENSORS_BODY.unpack(payload)
-    return Sensors(seq, t, (qw, qx, qy, qz), (wx, wy, wz), (rx, ry, rz), (vx, vy, vz), (bx, by, bz), m, mode)
+    seq, t, qw, qx, qy, qz, wx, wy, wz, rx, ry, rz, vx, vy, vz, bx, by, bz, m, mode = (
+        wire.SENSORS_BODY.unpack(payload)
+    )
+    return Sensors(
+        seq, t, (qw, qx, qy, qz), (wx, wy, wz), (rx, ry, rz), (vx, vy, vz), (bx, by, bz), m, mode
+    )
 
 
 def connect(address: str, retry_s: float = 10.0) -> socket.socket:
@@ -83,8 +93,13 @@ def connect(address: str, retry_s: float = 10.0) -> socket.socket:
             time.sleep(0.05)
 
 
-def run(address: str, law: Callable[[Sensors], list[float]], *, setup: Callable[[Hello], None] | None = None,
-        retry_s: float = 10.0) -> int:  # fmt: skip
+def run(
+    address: str,
+    law: Callable[[Sensors], list[float]],
+    *,
+    setup: Callable[[Hello], None] | None = None,
+    retry_s: float = 10.0,
+) -> int:
     """Serve `law` to the impulso at `address` until it says BYE; the periods answered.
 
     `law(sensors)` returns each valve's on-time for the period, s (0..period); `setup(hello)`,
@@ -107,7 +122,9 @@ def run(address: str, law: Callable[[Sensors], list[float]], *, setup: Callable[
             s = _sensors(payload)
             on = [float(x) for x in law(s)]
             if len(on) != len(hello.thrusters):
-                raise ValueError(f"the law gave {len(on)} on-times for {len(hello.thrusters)} thrusters")
+                raise ValueError(
+                    f"the law gave {len(on)} on-times for {len(hello.thrusters)} thrusters"
+                )
             sock.sendall(wire.command(s.seq, on))
             answered += 1
     finally:

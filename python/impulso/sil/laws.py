@@ -19,10 +19,14 @@ from impulso.sil.client import Hello, Sensors
 def _product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     aw, ax, ay, az = a
     bw, bx, by, bz = b
-    return np.array([aw * bw - ax * bx - ay * by - az * bz,
-                     aw * bx + ax * bw + ay * bz - az * by,
-                     aw * by - ax * bz + ay * bw + az * bx,
-                     aw * bz + ax * by - ay * bx + az * bw])  # fmt: skip
+    return np.array(
+        [
+            aw * bw - ax * bx - ay * by - az * bz,
+            aw * bx + ax * bw + ay * bz - az * by,
+            aw * by - ax * bz + ay * bw + az * bx,
+            aw * bz + ax * by - ay * bx + az * bw,
+        ]
+    )
 
 
 def _conjugate(q: np.ndarray) -> np.ndarray:
@@ -32,9 +36,13 @@ def _conjugate(q: np.ndarray) -> np.ndarray:
 def _dcm(q: np.ndarray) -> np.ndarray:
     """The rotation matrix of a unit quaternion (x_to = M x_from)."""
     w, x, y, z = q
-    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-                     [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-                     [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])  # fmt: skip
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
 
 
 def _quaternion(m: np.ndarray) -> np.ndarray:
@@ -44,16 +52,36 @@ def _quaternion(m: np.ndarray) -> np.ndarray:
     k = int(np.argmax([tr, m[0, 0], m[1, 1], m[2, 2]]))
     if k == 0:
         w = math.sqrt(1.0 + tr) / 2
-        q = [w, (m[2, 1] - m[1, 2]) / (4 * w), (m[0, 2] - m[2, 0]) / (4 * w), (m[1, 0] - m[0, 1]) / (4 * w)]
+        q = [
+            w,
+            (m[2, 1] - m[1, 2]) / (4 * w),
+            (m[0, 2] - m[2, 0]) / (4 * w),
+            (m[1, 0] - m[0, 1]) / (4 * w),
+        ]
     elif k == 1:
         x = math.sqrt(1.0 + 2 * m[0, 0] - tr) / 2
-        q = [(m[2, 1] - m[1, 2]) / (4 * x), x, (m[0, 1] + m[1, 0]) / (4 * x), (m[0, 2] + m[2, 0]) / (4 * x)]
+        q = [
+            (m[2, 1] - m[1, 2]) / (4 * x),
+            x,
+            (m[0, 1] + m[1, 0]) / (4 * x),
+            (m[0, 2] + m[2, 0]) / (4 * x),
+        ]
     elif k == 2:
         y = math.sqrt(1.0 + 2 * m[1, 1] - tr) / 2
-        q = [(m[0, 2] - m[2, 0]) / (4 * y), (m[0, 1] + m[1, 0]) / (4 * y), y, (m[1, 2] + m[2, 1]) / (4 * y)]
+        q = [
+            (m[0, 2] - m[2, 0]) / (4 * y),
+            (m[0, 1] + m[1, 0]) / (4 * y),
+            y,
+            (m[1, 2] + m[2, 1]) / (4 * y),
+        ]
     else:
         z = math.sqrt(1.0 + 2 * m[2, 2] - tr) / 2
-        q = [(m[1, 0] - m[0, 1]) / (4 * z), (m[0, 2] + m[2, 0]) / (4 * z), (m[1, 2] + m[2, 1]) / (4 * z), z]
+        q = [
+            (m[1, 0] - m[0, 1]) / (4 * z),
+            (m[0, 2] + m[2, 0]) / (4 * z),
+            (m[1, 2] + m[2, 1]) / (4 * z),
+            z,
+        ]
     q = np.array(q)
     return q / np.linalg.norm(q)
 
@@ -72,7 +100,15 @@ class PdMirror:
     `inertia_b` and `mass_kg` are the vehicle's at the start (kg·m², kg): the inertia follows
     the mass as the core's does."""
 
-    def __init__(self, *, bandwidth_hz: float, damping: float, inertia_b, mass_kg: float, reference: str = "lvlh"):
+    def __init__(
+        self,
+        *,
+        bandwidth_hz: float,
+        damping: float,
+        inertia_b,
+        mass_kg: float,
+        reference: str = "lvlh",
+    ):
         from impulso.native import core
 
         self._core = core()
@@ -105,7 +141,9 @@ class PdMirror:
         theta = 2.0 * (-1.0 if qw < 0 else 1.0) * np.array([x, y, z])
         d_omega = w - _dcm(q).T @ w_target_eci
         inertia = self.inertia0 * (s.mass_kg / self.mass0)
-        tau = -(inertia @ (self.wn**2 * theta + 2 * self.zeta * self.wn * d_omega)) + np.cross(w, inertia @ w)
+        tau = -(inertia @ (self.wn**2 * theta + 2 * self.zeta * self.wn * d_omega)) + np.cross(
+            w, inertia @ w
+        )
         duty = np.asarray(self.allocator.solve(tau.tolist()))
         on = np.zeros_like(duty)
         self.remainder += duty * self.period

@@ -13,7 +13,9 @@ HELLO, SENSORS, COMMAND, BYE = 1, 2, 3, 4
 HEADER = struct.Struct("<IHHI")
 HELLO_HEAD = struct.Struct("<II2d")  # thrusters, reserved, period, min_on_time
 THRUSTER = struct.Struct("<8d")  # position_b[3], direction_b[3], thrust, isp (NaN: none)
-SENSORS_BODY = struct.Struct("<Q19d")  # seq, t, q[4], omega_b[3], r_eci[3], v_eci[3], b_field_b[3], mass, mode
+SENSORS_BODY = struct.Struct(
+    "<Q19d"
+)  # seq, t, q[4], omega_b[3], r_eci[3], v_eci[3], b_field_b[3], mass, mode
 COMMAND_HEAD = struct.Struct("<QII")  # seq, thrusters, reserved
 MAX_PAYLOAD = 4096
 
@@ -38,5 +40,7 @@ def unpack_header(data: bytes) -> tuple[int, int]:
 
 
 def command(seq: int, on_time_s: list[float]) -> bytes:
-    body = COMMAND_HEAD.pack(seq, len(on_time_s), 0) + struct.pack(f"<{len(on_time_s)}d", *on_time_s)
+    body = COMMAND_HEAD.pack(seq, len(on_time_s), 0) + struct.pack(
+        f"<{len(on_time_s)}d", *on_time_s
+    )
     return pack(COMMAND, body)

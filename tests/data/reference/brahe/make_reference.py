@@ -66,13 +66,17 @@ EGM2008_C20 = -0.484165143790815e-03
 
 def check_version() -> None:
     if bh.__version__ != BRAHE_VERSION:
-        sys.exit(f"brahe {BRAHE_VERSION} expected, found {bh.__version__}: the references would not be reproduced")
+        sys.exit(
+            f"brahe {BRAHE_VERSION} expected, found {bh.__version__}: the references would not be reproduced"
+        )
 
 
 def set_offline_providers() -> None:
     # UT1 − UTC, xp, yp, dX, dY and LOD all zero: impulso's convention without an EOP file.
     bh.set_global_eop_provider_from_static_provider(bh.StaticEOPProvider.from_zero())
-    bh.set_global_space_weather_provider(bh.StaticSpaceWeatherProvider.from_values(KP, AP, F107, F107A, SUNSPOTS))
+    bh.set_global_space_weather_provider(
+        bh.StaticSpaceWeatherProvider.from_values(KP, AP, F107, F107A, SUNSPOTS)
+    )
 
 
 def epoch() -> bh.Epoch:
@@ -83,7 +87,9 @@ def epoch() -> bh.Epoch:
 def initial_state() -> np.ndarray:
     # brahe's element set ends with the mean anomaly; the case is given by its true anomaly.
     m_deg = bh.anomaly_true_to_mean(NU_DEG, ECC, angle_format=bh.AngleFormat.DEGREES)
-    x0 = bh.state_koe_to_eci(np.array([A_M, ECC, INC_DEG, RAAN_DEG, ARGP_DEG, m_deg]), bh.AngleFormat.DEGREES)
+    x0 = bh.state_koe_to_eci(
+        np.array([A_M, ECC, INC_DEG, RAAN_DEG, ARGP_DEG, m_deg]), bh.AngleFormat.DEGREES
+    )
     # Our own elements → state (Vallado, algorithm 10) as a check of brahe's conventions.
     i, raan, argp, nu = (math.radians(v) for v in (INC_DEG, RAAN_DEG, ARGP_DEG, NU_DEG))
     p = A_M * (1 - ECC**2)
@@ -91,7 +97,10 @@ def initial_state() -> np.ndarray:
     v_pqw = math.sqrt(bh.GM_EARTH / p) * np.array([-math.sin(nu), ECC + math.cos(nu), 0.0])
     rot = rot3(-raan) @ rot1(-i) @ rot3(-argp)
     ours = np.concatenate([rot @ r_pqw, rot @ v_pqw])
-    assert np.allclose(x0[:3], ours[:3], atol=1e-6) and np.allclose(x0[3:], ours[3:], atol=1e-9), (x0, ours)
+    assert np.allclose(x0[:3], ours[:3], atol=1e-6) and np.allclose(x0[3:], ours[3:], atol=1e-9), (
+        x0,
+        ours,
+    )
     return np.asarray(x0, dtype=float)
 
 
@@ -107,26 +116,39 @@ def rot3(a: float) -> np.ndarray:
 
 def egm2008(degree: int, order: int) -> bh.GravityConfiguration:
     # Serial evaluation, so the sums are added in one order on every machine.
-    return bh.GravityConfiguration.spherical_harmonic(degree, order, bh.GravityModelType.EGM2008_120, False, bh.ParallelMode.Never)
+    return bh.GravityConfiguration.spherical_harmonic(
+        degree, order, bh.GravityModelType.EGM2008_120, False, bh.ParallelMode.Never
+    )
 
 
 def third_bodies() -> list:
     low = bh.EphemerisSource.LowPrecision
-    return [bh.ThirdBodyConfiguration(bh.ThirdBody.SUN, low), bh.ThirdBodyConfiguration(bh.ThirdBody.MOON, low)]
+    return [
+        bh.ThirdBodyConfiguration(bh.ThirdBody.SUN, low),
+        bh.ThirdBodyConfiguration(bh.ThirdBody.MOON, low),
+    ]
 
 
 def drag(model) -> bh.DragConfiguration:
-    return bh.DragConfiguration(model, bh.ParameterSource.value(AREA_M2), bh.ParameterSource.value(CD))
+    return bh.DragConfiguration(
+        model, bh.ParameterSource.value(AREA_M2), bh.ParameterSource.value(CD)
+    )
 
 
 def srp() -> bh.SolarRadiationPressureConfiguration:
-    return bh.SolarRadiationPressureConfiguration(bh.ParameterSource.value(AREA_M2), bh.ParameterSource.value(CR), bh.EclipseModel.CONICAL)
+    return bh.SolarRadiationPressureConfiguration(
+        bh.ParameterSource.value(AREA_M2), bh.ParameterSource.value(CR), bh.EclipseModel.CONICAL
+    )
 
 
 def forces(gravity, **kw) -> bh.ForceModelConfig:
     needs_mass = "drag" in kw or "srp" in kw
-    return bh.ForceModelConfig(gravity=gravity, mass=bh.ParameterSource.value(MASS_KG) if needs_mass else None,
-                               frame_transform=bh.FrameTransformationModel.FULL_EARTH_ROTATION, **kw)  # fmt: skip
+    return bh.ForceModelConfig(
+        gravity=gravity,
+        mass=bh.ParameterSource.value(MASS_KG) if needs_mass else None,
+        frame_transform=bh.FrameTransformationModel.FULL_EARTH_ROTATION,
+        **kw,
+    )
 
 
 GRAVITY_LINES = {
@@ -134,7 +156,9 @@ GRAVITY_LINES = {
         "gravity: EGM2008 (brahe's EGM2008_120.gfc, tide free, fully normalised) truncated to degree 2, order 0:",
         f"  point mass + C20 only; C20 = {EGM2008_C20:.15e}, J2 = -sqrt(5) C20 = {-math.sqrt(5) * EGM2008_C20:.15e}",
     ],
-    "20": ["gravity: EGM2008 (brahe's EGM2008_120.gfc, tide free, fully normalised) degree 20, order 20"],
+    "20": [
+        "gravity: EGM2008 (brahe's EGM2008_120.gfc, tide free, fully normalised) degree 20, order 20"
+    ],
 }
 SUN_MOON = [
     "third bodies: Sun and Moon point masses, brahe EphemerisSource.LowPrecision (analytic series of",
@@ -145,29 +169,52 @@ CORO = f"  relative wind v - omega x r in the Earth-fixed frame, omega = {bh.OME
 CASES = [
     ("j2", "point mass + J2 (EGM2008 C20)", lambda: forces(egm2008(2, 0)), GRAVITY_LINES["j2"]),
     ("egm2008_20", "EGM2008 20x20", lambda: forces(egm2008(20, 20)), GRAVITY_LINES["20"]),
-    ("egm2008_20_sun_moon", "EGM2008 20x20 + Sun + Moon", lambda: forces(egm2008(20, 20), third_body=third_bodies()), GRAVITY_LINES["20"] + SUN_MOON),
-    ("harris_priester", "EGM2008 20x20 + Harris-Priester drag",
-     lambda: forces(egm2008(20, 20), drag=drag(bh.AtmosphericModel.HARRIS_PRIESTER)),
-     GRAVITY_LINES["20"] + [
-         "drag: Harris-Priester as modified by Montenbruck & Gill 2000 (section 3.5.2), brahe's table for mean solar",
-         "  activity, 100..1000 km (zero density outside), geodetic height on WGS84; exponent n = 3 (cos^n(psi/2)),",
-         "  diurnal bulge lag 0.523599 rad (30 deg) east of the Sun's right ascension; the Sun from brahe's analytic",
-         "  low-precision series; bulge and height from the GCRF position (brahe passes it as the 'true of date' one)",
-         CANNON_DRAG, CORO]),
-    ("srp", "EGM2008 20x20 + SRP", lambda: forces(egm2008(20, 20), srp=srp()),
-     GRAVITY_LINES["20"] + [
-         f"srp: cannonball a = Cr (A/m) P0 (AU/|r - r_sun|)^2 (r - r_sun)/|r - r_sun|, P0 = 4.56e-6 N/m^2, AU = {bh.AU:.1f} m,",
-         f"  mass {MASS_KG} kg, area {AREA_M2} m^2, Cr {CR}; Sun from brahe's analytic low-precision series",
-         f"  shadow: conical (umbra and penumbra, Montenbruck & Gill 2000 section 3.4.2), Earth radius {bh.R_EARTH} m,",
-         f"  Sun radius {bh.R_SUN} m; only the Earth occults"]),
-    ("nrlmsise00", "EGM2008 20x20 + NRLMSISE-00 drag",
-     lambda: forces(egm2008(20, 20), drag=drag(bh.AtmosphericModel.NRLMSISE00)),
-     GRAVITY_LINES["20"] + [
-         "drag: NRLMSISE-00 (Picone et al. 2002), brahe's port of gtd7d (total mass density with anomalous oxygen),",
-         "  all 23 switches 1 (switch 9 = 1: daily Ap, not the 3-hour history), geodetic position on WGS84 from ITRF,",
-         f"  local solar time = UT1 seconds/3600 + lon/15; constant space weather: F10.7 (previous day) = {F107},",
-         f"  F10.7a (81-day) = {F107A}, daily Ap = every 3-hour ap = {AP} (brahe StaticSpaceWeatherProvider)",
-         CANNON_DRAG, CORO]),
+    (
+        "egm2008_20_sun_moon",
+        "EGM2008 20x20 + Sun + Moon",
+        lambda: forces(egm2008(20, 20), third_body=third_bodies()),
+        GRAVITY_LINES["20"] + SUN_MOON,
+    ),
+    (
+        "harris_priester",
+        "EGM2008 20x20 + Harris-Priester drag",
+        lambda: forces(egm2008(20, 20), drag=drag(bh.AtmosphericModel.HARRIS_PRIESTER)),
+        GRAVITY_LINES["20"]
+        + [
+            "drag: Harris-Priester as modified by Montenbruck & Gill 2000 (section 3.5.2), brahe's table for mean solar",
+            "  activity, 100..1000 km (zero density outside), geodetic height on WGS84; exponent n = 3 (cos^n(psi/2)),",
+            "  diurnal bulge lag 0.523599 rad (30 deg) east of the Sun's right ascension; the Sun from brahe's analytic",
+            "  low-precision series; bulge and height from the GCRF position (brahe passes it as the 'true of date' one)",
+            CANNON_DRAG,
+            CORO,
+        ],
+    ),
+    (
+        "srp",
+        "EGM2008 20x20 + SRP",
+        lambda: forces(egm2008(20, 20), srp=srp()),
+        GRAVITY_LINES["20"]
+        + [
+            f"srp: cannonball a = Cr (A/m) P0 (AU/|r - r_sun|)^2 (r - r_sun)/|r - r_sun|, P0 = 4.56e-6 N/m^2, AU = {bh.AU:.1f} m,",
+            f"  mass {MASS_KG} kg, area {AREA_M2} m^2, Cr {CR}; Sun from brahe's analytic low-precision series",
+            f"  shadow: conical (umbra and penumbra, Montenbruck & Gill 2000 section 3.4.2), Earth radius {bh.R_EARTH} m,",
+            f"  Sun radius {bh.R_SUN} m; only the Earth occults",
+        ],
+    ),
+    (
+        "nrlmsise00",
+        "EGM2008 20x20 + NRLMSISE-00 drag",
+        lambda: forces(egm2008(20, 20), drag=drag(bh.AtmosphericModel.NRLMSISE00)),
+        GRAVITY_LINES["20"]
+        + [
+            "drag: NRLMSISE-00 (Picone et al. 2002), brahe's port of gtd7d (total mass density with anomalous oxygen),",
+            "  all 23 switches 1 (switch 9 = 1: daily Ap, not the 3-hour history), geodetic position on WGS84 from ITRF,",
+            f"  local solar time = UT1 seconds/3600 + lon/15; constant space weather: F10.7 (previous day) = {F107},",
+            f"  F10.7a (81-day) = {F107A}, daily Ap = every 3-hour ap = {AP} (brahe StaticSpaceWeatherProvider)",
+            CANNON_DRAG,
+            CORO,
+        ],
+    ),
 ]
 
 
@@ -192,7 +239,9 @@ def header(name: str, title: str, lines: list[str], ep: bh.Epoch, x0: np.ndarray
     return ["# " + s for s in out]
 
 
-def propagate(ep: bh.Epoch, x0: np.ndarray, fm: bh.ForceModelConfig, cfg) -> tuple[np.ndarray, tuple[float, float]]:
+def propagate(
+    ep: bh.Epoch, x0: np.ndarray, fm: bh.ForceModelConfig, cfg
+) -> tuple[np.ndarray, tuple[float, float]]:
     """The rows, and the propagation's (wall-clock, CPU) seconds."""
     prop = bh.NumericalOrbitPropagator(ep, x0, cfg, fm, None)
     n = round(DURATION_S / STEP_S)
@@ -210,7 +259,9 @@ def write_csv(path: Path, head: list[str], rows: np.ndarray) -> None:
         f.write("\n".join(head) + "\n")
         f.write("t_s,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s\n")
         for r in rows:
-            f.write(f"{r[0]:.0f},{r[1]:.6f},{r[2]:.6f},{r[3]:.6f},{r[4]:.9f},{r[5]:.9f},{r[6]:.9f}\n")
+            f.write(
+                f"{r[0]:.0f},{r[1]:.6f},{r[2]:.6f},{r[3]:.6f},{r[4]:.9f},{r[5]:.9f},{r[6]:.9f}\n"
+            )
 
 
 def check_earth_orientation(ep: bh.Epoch) -> None:
@@ -221,7 +272,9 @@ def check_earth_orientation(ep: bh.Epoch) -> None:
         ours = erfa.c2t06a(jd_tt, t / 86400.0, ep.jd(), t / 86400.0, 0.0, 0.0)
         diff = np.abs(np.asarray(bh.rotation_eci_to_ecef(ep + t)) - ours).max()
         assert diff < 1e-10, (t, diff)
-    print(f"  GCRF -> ITRF: brahe's rotation equals ERFA's c2t06a (UT1 = UTC, xp = yp = 0) to {diff:.1e}")
+    print(
+        f"  GCRF -> ITRF: brahe's rotation equals ERFA's c2t06a (UT1 = UTC, xp = yp = 0) to {diff:.1e}"
+    )
 
 
 def check_densities(ep: bh.Epoch, x0: np.ndarray) -> None:
@@ -230,7 +283,9 @@ def check_densities(ep: bh.Epoch, x0: np.ndarray) -> None:
     r_ecef = bh.rotation_eci_to_ecef(ep) @ x0[:3]
     rho_msis = bh.density_nrlmsise00(ep, r_ecef)
     rho_hp = bh.density_harris_priester(x0[:3], bh.sun_position(ep))
-    print(f"  density at the initial state: NRLMSISE-00 {rho_msis:.4e} kg/m^3, Harris-Priester {rho_hp:.4e} kg/m^3")
+    print(
+        f"  density at the initial state: NRLMSISE-00 {rho_msis:.4e} kg/m^3, Harris-Priester {rho_hp:.4e} kg/m^3"
+    )
     for rho in (rho_msis, rho_hp):
         assert 1e-14 < rho < 1e-11, rho
 
@@ -252,11 +307,15 @@ def independent_j2(ep: bh.Epoch, x0: np.ndarray, pole_of_date: bool) -> np.ndarr
         k = pole(t)
         rn = np.linalg.norm(r)
         zk = r @ k / rn
-        a = -mu * r / rn**3 - 1.5 * j2 * mu * re**2 / rn**5 * ((1 - 5 * zk * zk) * r + 2 * zk * rn * k)
+        a = -mu * r / rn**3 - 1.5 * j2 * mu * re**2 / rn**5 * (
+            (1 - 5 * zk * zk) * r + 2 * zk * rn * k
+        )
         return np.concatenate([s[3:], a])
 
     t_eval = np.arange(0.0, DURATION_S + STEP_S / 2, STEP_S)
-    sol = solve_ivp(rhs, (0.0, DURATION_S), x0, method="DOP853", rtol=1e-12, atol=1e-9, t_eval=t_eval)
+    sol = solve_ivp(
+        rhs, (0.0, DURATION_S), x0, method="DOP853", rtol=1e-12, atol=1e-9, t_eval=t_eval
+    )
     assert sol.success, sol.message
     return sol.y.T
 
@@ -282,20 +341,32 @@ def ephemeris_sensitivity(ep: bh.Epoch, x0: np.ndarray) -> np.ndarray:
             r = s[:3]
             rn = np.linalg.norm(r)
             zk = r[2] / rn
-            a = -mu * r / rn**3 - 1.5 * j2 * mu * re**2 / rn**5 * ((1 - 5 * zk * zk) * r + 2 * zk * rn * np.array([0, 0, 1.0]))
+            a = -mu * r / rn**3 - 1.5 * j2 * mu * re**2 / rn**5 * (
+                (1 - 5 * zk * zk) * r + 2 * zk * rn * np.array([0, 0, 1.0])
+            )
             for rb, gm in zip(bodies(t), (bh.GM_SUN, bh.GM_MOON)):
                 d = rb - r
                 a += gm * (d / np.linalg.norm(d) ** 3 - rb / np.linalg.norm(rb) ** 3)
             return np.concatenate([s[3:], a])
 
         t_eval = np.arange(0.0, DURATION_S + STEP_S / 2, STEP_S)
-        return solve_ivp(rhs, (0.0, DURATION_S), x0, method="DOP853", rtol=1e-12, atol=1e-9, t_eval=t_eval).y.T
+        return solve_ivp(
+            rhs, (0.0, DURATION_S), x0, method="DOP853", rtol=1e-12, atol=1e-9, t_eval=t_eval
+        ).y.T
 
     s_b, m_b = brahe_bodies(0.0)
     s_e, m_e = erfa_bodies(0.0)
-    ang = lambda u, w: math.degrees(math.acos(np.clip(u @ w / np.linalg.norm(u) / np.linalg.norm(w), -1, 1))) * 60
-    print(f"  at the epoch brahe's low-precision Sun is {ang(s_b, s_e):.1f}' from ERFA's epv00, its Moon {ang(m_b, m_e):.1f}'"
-          f" and {np.linalg.norm(m_b) - np.linalg.norm(m_e):.0f} m in distance from ERFA's moon98")  # fmt: skip
+
+    def ang(u, w):
+        return (
+            math.degrees(math.acos(np.clip(u @ w / np.linalg.norm(u) / np.linalg.norm(w), -1, 1)))
+            * 60
+        )
+
+    print(
+        f"  at the epoch brahe's low-precision Sun is {ang(s_b, s_e):.1f}' from ERFA's epv00, its Moon {ang(m_b, m_e):.1f}'"
+        f" and {np.linalg.norm(m_b) - np.linalg.norm(m_e):.0f} m in distance from ERFA's moon98"
+    )
     return np.linalg.norm(solve(brahe_bodies)[:, :3] - solve(erfa_bodies)[:, :3], axis=1)
 
 
@@ -304,9 +375,19 @@ def main() -> None:
     set_offline_providers()
     ep = epoch()
     x0 = initial_state()
-    cfg = bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.DP54).with_rel_tol(RTOL).with_abs_tol(ATOL)
-    check = bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.RKF78).with_rel_tol(CHECK_RTOL).with_abs_tol(CHECK_ATOL)
-    print(f"brahe {bh.__version__}, numpy {np.__version__}, scipy {scipy.__version__}, erfa {erfa.__version__}")
+    cfg = (
+        bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.DP54)
+        .with_rel_tol(RTOL)
+        .with_abs_tol(ATOL)
+    )
+    check = (
+        bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.RKF78)
+        .with_rel_tol(CHECK_RTOL)
+        .with_abs_tol(CHECK_ATOL)
+    )
+    print(
+        f"brahe {bh.__version__}, numpy {np.__version__}, scipy {scipy.__version__}, erfa {erfa.__version__}"
+    )
     print(f"epoch {ep}; initial GCRF state {x0.tolist()}")
     check_earth_orientation(ep)
     check_densities(ep, x0)
@@ -318,23 +399,35 @@ def main() -> None:
         write_csv(path, header(name, title, lines, ep, x0, cfg), rows)
         results[name] = rows
         dr = np.linalg.norm(rows[-1, 1:4] - results["j2"][-1, 1:4])
-        print(f"  {len(rows)} rows in {wall:.2f} s ({cpu:.2f} s CPU) -> {path.name}; |r - r_j2| after one day {dr:.1f} m")
+        print(
+            f"  {len(rows)} rows in {wall:.2f} s ({cpu:.2f} s CPU) -> {path.name}; |r - r_j2| after one day {dr:.1f} m"
+        )
         other, _ = propagate(ep, x0, make(), check)
         d = np.linalg.norm(other[:, 1:4] - rows[:, 1:4], axis=1)
         print(f"  integration error estimate (RKF78 rtol {CHECK_RTOL:g}): max |dr| {d.max():.1e} m")
 
-    print("independent check of case j2 (scipy DOP853, rtol 1e-12, J2 about the pole of date from ERFA):")
+    print(
+        "independent check of case j2 (scipy DOP853, rtol 1e-12, J2 about the pole of date from ERFA):"
+    )
     ref = results["j2"]
     ours = independent_j2(ep, x0, pole_of_date=True)
     d = np.linalg.norm(ours[:, :3] - ref[:, 1:4], axis=1)
     dv = np.linalg.norm(ours[:, 3:] - ref[:, 4:7], axis=1)
-    print(f"  max |dr| over the day {d.max():.3e} m, at one day {d[-1]:.3e} m; max |dv| {dv.max():.3e} m/s")
+    print(
+        f"  max |dr| over the day {d.max():.3e} m, at one day {d[-1]:.3e} m; max |dv| {dv.max():.3e} m/s"
+    )
     gcrf_pole = independent_j2(ep, x0, pole_of_date=False)
     d_pole = np.linalg.norm(gcrf_pole[:, :3] - ref[:, 1:4], axis=1)
-    print(f"  the same with J2 about the GCRF z axis instead: |dr| at one day {d_pole[-1]:.1f} m (max {d_pole.max():.1f} m)")
-    print("sensitivity of case egm2008_20_sun_moon to the ephemerides (scipy, point mass + J2 + Sun + Moon):")
+    print(
+        f"  the same with J2 about the GCRF z axis instead: |dr| at one day {d_pole[-1]:.1f} m (max {d_pole.max():.1f} m)"
+    )
+    print(
+        "sensitivity of case egm2008_20_sun_moon to the ephemerides (scipy, point mass + J2 + Sun + Moon):"
+    )
     d_eph = ephemeris_sensitivity(ep, x0)
-    print(f"  brahe low-precision vs ERFA epv00/moon98: max |dr| {d_eph.max():.2f} m, at one day {d_eph[-1]:.2f} m")
+    print(
+        f"  brahe low-precision vs ERFA epv00/moon98: max |dr| {d_eph.max():.2f} m, at one day {d_eph[-1]:.2f} m"
+    )
 
 
 if __name__ == "__main__":
