@@ -40,7 +40,9 @@ def best(cmd: list[str], rounds: int, cwd: Path) -> float:
     times = []
     for _ in range(rounds):
         t0 = time.perf_counter()
-        done = subprocess.run(cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        done = subprocess.run(
+            cmd, cwd=cwd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True
+        )
         times.append(time.perf_counter() - t0)
         if done.returncode != 0:
             raise SystemExit(f"{' '.join(cmd)} failed ({done.returncode}): {done.stderr[-2000:]}")
@@ -53,35 +55,101 @@ def main() -> int:
     p.add_argument("--mc-samples", type=int, default=10_000)
     p.add_argument("--control-samples", type=int, default=100)
     args = p.parse_args()
-    print(f"{cpu_model()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; best of {args.rounds}")
+    print(
+        f"{cpu_model()}, {os.cpu_count()} CPUs, load average {os.getloadavg()[0]:.2f}; best of {args.rounds}"
+    )
     with tempfile.TemporaryDirectory() as tmp:
         d = Path(tmp)
         for preset, name in (("thesis", "thesis.yaml"), ("cubesat-3u-control", "control.yaml")):
-            (d / name).write_text(subprocess.run([IMPULSO, "new", "--preset", preset], capture_output=True,
-                                                 text=True, check=True).stdout)
-        open_loop = {"seed": 1, "vary": {
-            "thrusters.thrust_N": {"normal": {"sigma_pct": 5}},
-            "firings[*].start_s": {"jitter": {"sigma_s": 0.002}},
-            "attitude.rate_rad_s": {"normal": {"sigma": 0.001}},
-        }}
-        with_mass = {"seed": 1, "vary": {**open_loop["vary"], "spacecraft.mass_kg": {"normal": {"sigma_pct": 2}}}}
+            (d / name).write_text(
+                subprocess.run(
+                    [IMPULSO, "new", "--preset", preset], capture_output=True, text=True, check=True
+                ).stdout
+            )
+        open_loop = {
+            "seed": 1,
+            "vary": {
+                "thrusters.thrust_N": {"normal": {"sigma_pct": 5}},
+                "firings[*].start_s": {"jitter": {"sigma_s": 0.002}},
+                "attitude.rate_rad_s": {"normal": {"sigma": 0.001}},
+            },
+        }
+        with_mass = {
+            "seed": 1,
+            "vary": {**open_loop["vary"], "spacecraft.mass_kg": {"normal": {"sigma_pct": 2}}},
+        }
         control = {"seed": 1, "vary": {"thrusters.thrust_N": {"normal": {"sigma_pct": 5}}}}
-        for name, body in (("open.yaml", open_loop), ("mass.yaml", with_mass), ("control-d.yaml", control)):
+        for name, body in (
+            ("open.yaml", open_loop),
+            ("mass.yaml", with_mass),
+            ("control-d.yaml", control),
+        ):
             (d / name).write_text(yaml.safe_dump(body))
         rows = [
             ("python -c pass", [sys.executable, "-c", "pass"], None),
             ("impulso --version", [IMPULSO, "--version"], None),
             ("impulso presets", [IMPULSO, "presets"], None),
             ("impulso new --preset thesis", [IMPULSO, "new", "--preset", "thesis"], None),
-            ("impulso run thesis.yaml (report.png)", [IMPULSO, "run", "thesis.yaml", "--out", "o1"], None),
-            ("impulso run thesis.yaml --no-report", [IMPULSO, "run", "thesis.yaml", "--out", "o2", "--no-report"], None),
-            ("impulso run cubesat-3u-control (report.png)", [IMPULSO, "run", "control.yaml", "--out", "o3"], None),
-            (f"impulso mc thesis, {args.mc_samples} samples", [IMPULSO, "mc", "thesis.yaml", "--dispersions", "open.yaml",
-             "--samples", str(args.mc_samples), "--out", "m1"], args.mc_samples),
-            (f"impulso mc thesis + mass, {args.mc_samples} samples", [IMPULSO, "mc", "thesis.yaml", "--dispersions",
-             "mass.yaml", "--samples", str(args.mc_samples), "--out", "m2"], args.mc_samples),
-            (f"impulso mc cubesat-3u-control, {args.control_samples} samples", [IMPULSO, "mc", "control.yaml",
-             "--dispersions", "control-d.yaml", "--samples", str(args.control_samples), "--out", "m3"], args.control_samples),
+            (
+                "impulso run thesis.yaml (report.png)",
+                [IMPULSO, "run", "thesis.yaml", "--out", "o1"],
+                None,
+            ),
+            (
+                "impulso run thesis.yaml --no-report",
+                [IMPULSO, "run", "thesis.yaml", "--out", "o2", "--no-report"],
+                None,
+            ),
+            (
+                "impulso run cubesat-3u-control (report.png)",
+                [IMPULSO, "run", "control.yaml", "--out", "o3"],
+                None,
+            ),
+            (
+                f"impulso mc thesis, {args.mc_samples} samples",
+                [
+                    IMPULSO,
+                    "mc",
+                    "thesis.yaml",
+                    "--dispersions",
+                    "open.yaml",
+                    "--samples",
+                    str(args.mc_samples),
+                    "--out",
+                    "m1",
+                ],
+                args.mc_samples,
+            ),
+            (
+                f"impulso mc thesis + mass, {args.mc_samples} samples",
+                [
+                    IMPULSO,
+                    "mc",
+                    "thesis.yaml",
+                    "--dispersions",
+                    "mass.yaml",
+                    "--samples",
+                    str(args.mc_samples),
+                    "--out",
+                    "m2",
+                ],
+                args.mc_samples,
+            ),
+            (
+                f"impulso mc cubesat-3u-control, {args.control_samples} samples",
+                [
+                    IMPULSO,
+                    "mc",
+                    "control.yaml",
+                    "--dispersions",
+                    "control-d.yaml",
+                    "--samples",
+                    str(args.control_samples),
+                    "--out",
+                    "m3",
+                ],
+                args.control_samples,
+            ),
         ]
         for label, cmd, samples in rows:
             rounds = 1 if samples else args.rounds

@@ -63,15 +63,23 @@ def run_case(page, case: str, repeat: int) -> None:
     for k in range(repeat + 1):  # the first click warms caches: not counted
         t0 = time.perf_counter()
         simulate.click()
-        page.wait_for_function(f"window.__impulso.timings().length === {before + k + 1}", timeout=120000)
+        page.wait_for_function(
+            f"window.__impulso.timings().length === {before + k + 1}", timeout=120000
+        )
         outside.append((time.perf_counter() - t0) * 1000)
         page.wait_for_timeout(150)
-    timings = page.evaluate("window.__impulso.timings()")[before + 1:]
+    timings = page.evaluate("window.__impulso.timings()")[before + 1 :]
     outside = outside[1:]
 
     def row(name: str, values: list[float], total: list[float] | None = None) -> None:
-        share = f"   {100 * statistics.median(values) / statistics.median(total):4.0f} %" if total else ""
-        print(f"  {name:<36} median {statistics.median(values):7.1f} ms   p90 {p90(values):7.1f}{share}")
+        share = (
+            f"   {100 * statistics.median(values) / statistics.median(total):4.0f} %"
+            if total
+            else ""
+        )
+        print(
+            f"  {name:<36} median {statistics.median(values):7.1f} ms   p90 {p90(values):7.1f}{share}"
+        )
 
     total = [t["total_ms"] for t in timings]
     first = [t["first_plot_ms"] for t in timings if t.get("first_plot_ms") is not None]
@@ -82,8 +90,10 @@ def run_case(page, case: str, repeat: int) -> None:
     row("  fetch summary + time series", [t["fetch_ms"] for t in timings], total)
     row("  table and 3D view", [t["numbers_ms"] for t in timings], total)
     if first:
-        after_numbers = [f - t["post_ms"] - t["progress_ms"] - t["fetch_ms"] - t["numbers_ms"]
-                         for f, t in zip(first, timings)]
+        after_numbers = [
+            f - t["post_ms"] - t["progress_ms"] - t["fetch_ms"] - t["numbers_ms"]
+            for f, t in zip(first, timings)
+        ]
         row("  first plot", after_numbers, total)
         row("  the other plots", [t["total_ms"] - f for f, t in zip(first, timings)], total)
         row("click to first plot drawn", first)
@@ -98,8 +108,10 @@ def main() -> int:
     p.add_argument("--height", type=int, default=800)
     args = p.parse_args()
     require_browser()
-    print(f"Simulate -> rendered results, {args.width}x{args.height}, headless chromium (SwiftShader, no GPU); "
-          f"{cpu_model()}, load average {os.getloadavg()[0]:.2f}")
+    print(
+        f"Simulate -> rendered results, {args.width}x{args.height}, headless chromium (SwiftShader, no GPU); "
+        f"{cpu_model()}, load average {os.getloadavg()[0]:.2f}"
+    )
     with app_page(args.width, args.height) as page:
         for case in CASES if args.case == "all" else [args.case]:
             run_case(page, case, args.repeat)

@@ -14,8 +14,9 @@ import asyncio
 import io
 import json
 import math
+from collections.abc import AsyncIterator, Iterator
 from pathlib import Path
-from typing import Any, AsyncIterator, Iterator
+from typing import Any
 
 import numpy as np
 from starlette.concurrency import run_in_threadpool
@@ -27,8 +28,10 @@ class Damaged(Exception):
     """A result file that cannot be read: the answer names the file and says what to do."""
 
     def __init__(self, filename: str, exc: BaseException):
-        super().__init__(f"{filename} of this run is damaged ({type(exc).__name__}: {exc}); "
-                         "delete the run and run its scenario again")
+        super().__init__(
+            f"{filename} of this run is damaged ({type(exc).__name__}: {exc}); "
+            "delete the run and run its scenario again"
+        )
 
 
 class Columns:
@@ -43,7 +46,9 @@ class Columns:
                 self._file = pq.ParquetFile(path)
             except Exception as exc:  # pyarrow raises ArrowInvalid, OSError, ...
                 raise Damaged("timeseries.parquet", exc) from None
-        self.names: list[str] = list(table.column_names if table is not None else self._file.schema_arrow.names)
+        self.names: list[str] = list(
+            table.column_names if table is not None else self._file.schema_arrow.names
+        )
         self.num_rows: int = table.num_rows if table is not None else self._file.metadata.num_rows
 
     def batches(self, names: list[str]) -> Iterator[Any]:
@@ -75,9 +80,18 @@ def wanted_columns(columns: str | None, names: list[str]) -> list[str]:
     wanted = [c.strip() for c in columns.split(",") if c.strip()]
     unknown = [c for c in wanted if c not in names]
     if unknown:
-        raise errors.ApiError(422, "unknown columns", issues=[{
-            "loc": ["query", "columns"], "field": "columns", "type": "value_error",
-            "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}"}])
+        raise errors.ApiError(
+            422,
+            "unknown columns",
+            issues=[
+                {
+                    "loc": ["query", "columns"],
+                    "field": "columns",
+                    "type": "value_error",
+                    "msg": f"unknown column(s) {', '.join(unknown)}; columns: {', '.join(names)}",
+                }
+            ],
+        )
     return wanted
 
 
@@ -99,15 +113,19 @@ def _values_json(values: np.ndarray) -> str:
 
 def json_chunks(cols: Columns, names: list[str], index: np.ndarray | None) -> Iterator[bytes]:
     """The Timeseries JSON object in pieces (models.Timeseries)."""
-    rows = int(len(index)) if index is not None else cols.num_rows
-    yield (f'{{"columns":{json.dumps(names)},"rows":{rows},"total_rows":{cols.num_rows},"data":{{').encode()
+    rows = len(index) if index is not None else cols.num_rows
+    yield (
+        f'{{"columns":{json.dumps(names)},"rows":{rows},"total_rows":{cols.num_rows},"data":{{'
+    ).encode()
     for i, name in enumerate(names):
         values = cols.column(name)
         if index is not None:
             values = values[index]
-        yield f'{"," if i else ""}{json.dumps(name)}:['.encode()
+        yield f"{',' if i else ''}{json.dumps(name)}:[".encode()
         for start in range(0, len(values), SLICE_ROWS):
-            yield (("," if start else "") + _values_json(values[start:start + SLICE_ROWS])).encode()
+            yield (
+                ("," if start else "") + _values_json(values[start : start + SLICE_ROWS])
+            ).encode()
         del values
         yield b"]"
     yield b"}}"
@@ -119,7 +137,9 @@ def arrow_chunks(cols: Columns, names: list[str], index: np.ndarray | None) -> I
     metadata carries `total_rows`. One message per batch of SLICE_ROWS rows."""
     import pyarrow as pa
 
-    schema = pa.schema([pa.field(n, pa.float64()) for n in names], metadata={"total_rows": str(cols.num_rows)})
+    schema = pa.schema(
+        [pa.field(n, pa.float64()) for n in names], metadata={"total_rows": str(cols.num_rows)}
+    )
     sink = io.BytesIO()
     writer = pa.ipc.new_stream(sink, schema)
     yield _take(sink)
@@ -146,7 +166,9 @@ def _take(sink: io.BytesIO) -> bytes:
     return data
 
 
-async def in_threads(chunks: Iterator[bytes], slots: asyncio.Semaphore, first: list[bytes]) -> AsyncIterator[bytes]:
+async def in_threads(
+    chunks: Iterator[bytes], slots: asyncio.Semaphore, first: list[bytes]
+) -> AsyncIterator[bytes]:
     """`first` (already made), then the rest of `chunks`, each made in a worker thread while
     holding one of `slots` (held per slice, not per download: a slow reader blocks nobody)."""
     for chunk in first:
