@@ -56,10 +56,15 @@ wheel: $(STAMP)
 # The wheel before the Python tests: tests/packaging installs it and serves the page from it;
 # the site before them too: tests/docs reads site/ (IMPULSO_SITE) instead of building it again.
 test: export IMPULSO_SITE := $(CURDIR)/site
-test: build test-deps test-rust schema-check wheel docs test-python test-web
+test: build test-deps lint-rust test-rust schema-check wheel docs test-python test-web
 
 test-rust:
 	cargo test --release -p impulso-core
+
+# The Rust code as CI holds it: formatted, and no clippy finding in either crate.
+lint-rust:
+	cargo fmt --all --check
+	cargo clippy --all-targets --workspace -- -D warnings
 
 test-python: build test-deps
 	$(BIN)/python -m pytest -q tests

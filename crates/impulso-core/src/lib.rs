@@ -3,6 +3,10 @@
 //! Numbers in, numbers out: a fully resolved [`spec::Problem`] goes in, sampled time series
 //! come out. No Python here; the bindings live in `impulso-py`.
 
+// The input checks write `!(x > 0.0)`, `!(x <= bound)` on purpose: the negation rejects NaN
+// along with the out-of-range values, where `x <= 0.0` would let a NaN through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod attitude;
 pub mod batch;
 pub mod constants;

@@ -68,7 +68,9 @@ impl LinearProgramme {
         shape("a_eq", &self.a_eq, &self.b_eq)?;
         shape("a_ub", &self.a_ub, &self.b_ub)?;
         if self.lower.len() != n || self.upper.len() != n {
-            return Err(LpError::Invalid(format!("lower and upper need {n} bounds each")));
+            return Err(LpError::Invalid(format!(
+                "lower and upper need {n} bounds each"
+            )));
         }
         let finite = |name: &str, v: &[f64]| match v.iter().position(|x| !x.is_finite()) {
             Some(k) => Err(LpError::Invalid(format!("{name}[{k}] is not finite"))),
@@ -82,7 +84,9 @@ impl LinearProgramme {
         finite("lower", &self.lower)?;
         for (k, (&lo, &hi)) in self.lower.iter().zip(&self.upper).enumerate() {
             if hi.is_nan() || hi < lo {
-                return Err(LpError::Invalid(format!("upper[{k}] = {hi} is below lower[{k}] = {lo}")));
+                return Err(LpError::Invalid(format!(
+                    "upper[{k}] = {hi} is below lower[{k}] = {lo}"
+                )));
             }
         }
         Ok(())
@@ -133,7 +137,15 @@ impl LinearProgramme {
 mod tests {
     use super::*;
 
-    fn lp(c: &[f64], a_eq: &[f64], b_eq: &[f64], a_ub: &[f64], b_ub: &[f64], lo: &[f64], hi: &[f64]) -> LinearProgramme {
+    fn lp(
+        c: &[f64],
+        a_eq: &[f64],
+        b_eq: &[f64],
+        a_ub: &[f64],
+        b_ub: &[f64],
+        lo: &[f64],
+        hi: &[f64],
+    ) -> LinearProgramme {
         LinearProgramme {
             c: c.to_vec(),
             a_eq: a_eq.to_vec(),
@@ -149,22 +161,48 @@ mod tests {
     fn a_textbook_programme_has_its_vertex_optimum() {
         // max x + 2y s.t. x + y ≤ 4, x + 3y ≤ 6, x, y ≥ 0: the vertex (3, 1), objective 5.
         let inf = f64::INFINITY;
-        let r = lp(&[-1.0, -2.0], &[], &[], &[1.0, 1.0, 1.0, 3.0], &[4.0, 6.0], &[0.0, 0.0], &[inf, inf])
-            .solve()
-            .unwrap();
-        let Outcome::Optimal { x, objective } = r else { panic!("{r:?}") };
-        assert!((x[0] - 3.0).abs() < 1e-12 && (x[1] - 1.0).abs() < 1e-12, "{x:?}");
+        let r = lp(
+            &[-1.0, -2.0],
+            &[],
+            &[],
+            &[1.0, 1.0, 1.0, 3.0],
+            &[4.0, 6.0],
+            &[0.0, 0.0],
+            &[inf, inf],
+        )
+        .solve()
+        .unwrap();
+        let Outcome::Optimal { x, objective } = r else {
+            panic!("{r:?}")
+        };
+        assert!(
+            (x[0] - 3.0).abs() < 1e-12 && (x[1] - 1.0).abs() < 1e-12,
+            "{x:?}"
+        );
         assert!((objective + 5.0).abs() < 1e-12);
     }
 
     #[test]
     fn equality_rows_and_fixed_bounds_hold() {
         // min x1 + x2 + x3 s.t. x1 − x2 = 0.5, x3 fixed at 1 (lo = hi), all in [0, 1].
-        let r = lp(&[1.0, 1.0, 1.0], &[1.0, -1.0, 0.0], &[0.5], &[], &[], &[0.0, 0.0, 1.0], &[1.0, 1.0, 1.0])
-            .solve()
-            .unwrap();
-        let Outcome::Optimal { x, objective } = r else { panic!("{r:?}") };
-        assert!((x[0] - 0.5).abs() < 1e-12 && x[1].abs() < 1e-12 && (x[2] - 1.0).abs() < 1e-12, "{x:?}");
+        let r = lp(
+            &[1.0, 1.0, 1.0],
+            &[1.0, -1.0, 0.0],
+            &[0.5],
+            &[],
+            &[],
+            &[0.0, 0.0, 1.0],
+            &[1.0, 1.0, 1.0],
+        )
+        .solve()
+        .unwrap();
+        let Outcome::Optimal { x, objective } = r else {
+            panic!("{r:?}")
+        };
+        assert!(
+            (x[0] - 0.5).abs() < 1e-12 && x[1].abs() < 1e-12 && (x[2] - 1.0).abs() < 1e-12,
+            "{x:?}"
+        );
         assert!((objective - 1.5).abs() < 1e-12);
     }
 
@@ -172,9 +210,15 @@ mod tests {
     fn infeasible_and_unbounded_are_told_apart() {
         let inf = f64::INFINITY;
         // x = 2 with x in [0, 1].
-        assert_eq!(lp(&[1.0], &[1.0], &[2.0], &[], &[], &[0.0], &[1.0]).solve(), Ok(Outcome::Infeasible));
+        assert_eq!(
+            lp(&[1.0], &[1.0], &[2.0], &[], &[], &[0.0], &[1.0]).solve(),
+            Ok(Outcome::Infeasible)
+        );
         // min −x, x ≥ 0.
-        assert_eq!(lp(&[-1.0], &[], &[], &[], &[], &[0.0], &[inf]).solve(), Ok(Outcome::Unbounded));
+        assert_eq!(
+            lp(&[-1.0], &[], &[], &[], &[], &[0.0], &[inf]).solve(),
+            Ok(Outcome::Unbounded)
+        );
     }
 
     #[test]

@@ -41,7 +41,14 @@ struct Field {
 
 impl Field {
     fn accel(&self, r: &Vector3<f64>) -> Vector3<f64> {
-        accel_gravity_with(self.mu, self.radius, &self.j, self.degree, r, 1.0 / r.norm())
+        accel_gravity_with(
+            self.mu,
+            self.radius,
+            &self.j,
+            self.degree,
+            r,
+            1.0 / r.norm(),
+        )
     }
 
     fn rk4(&self, r: &Vector3<f64>, v: &Vector3<f64>, h: f64) -> (Vector3<f64>, Vector3<f64>) {
@@ -91,7 +98,12 @@ pub fn mean_semi_major_axis(
     for (d, s) in jj.iter_mut().zip(j) {
         *d = *s;
     }
-    let field = Field { mu, radius, j: jj, degree: degree.min(6) };
+    let field = Field {
+        mu,
+        radius,
+        j: jj,
+        degree: degree.min(6),
+    };
     let Some((a0, u0)) = field.a_and_u(r, v) else {
         return f64::NAN;
     };
@@ -150,7 +162,10 @@ mod tests {
     fn the_point_mass_mean_is_the_osculating_a() {
         let (r, v) = circular(500e3, 0.9);
         let a = elements::from_state(MU_EARTH, &r, &v).a;
-        assert_eq!(mean_semi_major_axis(MU_EARTH, R_EARTH, &J_EARTH, 0, &r, &v), a);
+        assert_eq!(
+            mean_semi_major_axis(MU_EARTH, R_EARTH, &J_EARTH, 0, &r, &v),
+            a
+        );
     }
 
     #[test]

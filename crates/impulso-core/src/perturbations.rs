@@ -244,7 +244,8 @@ const STEP_ANGLE: f64 = 0.05;
 enum Atmosphere {
     Exponential,
     HarrisPriester(f64),
-    Nrlmsise00(Nrlmsise00),
+    // Boxed: the model holds 400 bytes of tables, the other variants one number at most.
+    Nrlmsise00(Box<Nrlmsise00>),
 }
 
 impl Atmosphere {
@@ -260,11 +261,13 @@ impl Atmosphere {
                     "must be from 2 to 6",
                 ))
             }
-            AtmosphereSpec::Nrlmsise00 => Atmosphere::Nrlmsise00(Nrlmsise00::new()),
+            AtmosphereSpec::Nrlmsise00 => Atmosphere::Nrlmsise00(Box::new(Nrlmsise00::new())),
         })
     }
 
     /// kg/m³ at run time `t`, geodetic (lat, lon, height), inertial position and Sun position.
+    // Each model takes its own subset of the eight inputs; grouping them would only add a copy.
+    #[allow(clippy::too_many_arguments)]
     fn density(
         &self,
         t: f64,

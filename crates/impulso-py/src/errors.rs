@@ -43,11 +43,14 @@ fn any<'py, T: IntoPyObjectExt<'py>>(py: Python<'py>, v: T) -> Option<Py<PyAny>>
     v.into_py_any(py).ok()
 }
 
+/// An exception's attributes: each name with its value (None leaves the attribute out).
+type Attrs<'a> = Vec<(&'a str, Option<Py<PyAny>>)>;
+
 /// A Python exception carrying the error's fields as attributes.
 pub fn to_py(err: Error) -> PyErr {
     Python::attach(|py| {
         let msg = err.to_string();
-        let (exc, attrs): (PyErr, Vec<(&str, Option<Py<PyAny>>)>) = match &err {
+        let (exc, attrs): (PyErr, Attrs) = match &err {
             Error::InvalidSpec { field, reason } => (
                 SpecError::new_err(msg),
                 vec![

@@ -2,6 +2,10 @@
 //! is released while propagating; progress comes back through a callback; a cancel token and
 //! Ctrl-C stop a run.
 
+// The input checks write `!(x > 0.0)` on purpose: the negation rejects NaN along with zero,
+// where `x <= 0.0` would let a NaN through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 mod allocation;
 mod convert;
 mod errors;

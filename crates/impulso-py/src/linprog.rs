@@ -23,7 +23,15 @@ fn linprog<'py>(
     lower: Vec<f64>,
     upper: Vec<f64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let lp = LinearProgramme { c, a_eq, b_eq, a_ub, b_ub, lower, upper };
+    let lp = LinearProgramme {
+        c,
+        a_eq,
+        b_eq,
+        a_ub,
+        b_ub,
+        lower,
+        upper,
+    };
     let outcome = py
         .detach(|| {
             std::panic::catch_unwind(|| lp.solve())

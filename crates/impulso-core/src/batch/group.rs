@@ -45,7 +45,7 @@ impl<'p, 'c, 'a, G: FieldOf, const GG: bool> Group<'p, 'c, 'a, G, GG> {
     /// Fills lane `l` with the next problem that needs stepping (finishing those that do not).
     fn fill(&mut self, l: usize, done: &mut Done) {
         self.lanes[l] = None;
-        while let Some((k, ctl)) = self.queue.next() {
+        for (k, ctl) in self.queue.by_ref() {
             let p = self.problems[k];
             match Lane::load(k, p, ctl, &mut self.par, l, &mut self.y) {
                 Ok((lane, Next::Stepping)) => {
@@ -86,6 +86,9 @@ impl<'p, 'c, 'a, G: FieldOf, const GG: bool> Group<'p, 'c, 'a, G, GG> {
             } else {
                 advance::<G, GG>(firing, par, y, run_n, &mut ok, &mut turns, 0);
             }
+            // By index, not by iterator: the body refills lane `l` through `self.fill`, which
+            // borrows the whole group.
+            #[allow(clippy::needless_range_loop)]
             for l in 0..LANES {
                 let Some(lane) = self.lanes[l].as_mut() else {
                     continue;

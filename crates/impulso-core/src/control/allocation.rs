@@ -212,10 +212,10 @@ impl Allocator {
     /// least): what the simplex and Clarabel both minimise, to compare them.
     pub fn objective(&self, tau_b: &Vector3<f64>, u: &[f64]) -> f64 {
         let (mut t, mut f, mut c) = (-tau_b / self.torque_scale, Vector3::zeros(), 0.0);
-        for i in 0..self.n {
-            t += u[i] * self.torque_n[i];
-            f += u[i] * self.force_n[i];
-            c += u[i] * self.cost_n[i];
+        for (i, &ui) in u.iter().enumerate().take(self.n) {
+            t += ui * self.torque_n[i];
+            f += ui * self.force_n[i];
+            c += ui * self.cost_n[i];
         }
         c + SHORTFALL_WEIGHT * t.abs().sum() + FORCE_WEIGHT * f.abs().sum()
     }

@@ -295,8 +295,8 @@ impl Mpc {
                 for s in 0..6 {
                     c.push((9 * k + s, 0.0, Some((k * n + i) * 6 + s)));
                 }
-                for s in 0..3 {
-                    c.push((9 * k + 6 + s, forces_b[i][s] / force_scale, None));
+                for (s, f) in forces_b[i].iter().enumerate() {
+                    c.push((9 * k + 6 + s, f / force_scale, None));
                 }
                 c.push((ineq + i, 1.0, None));
                 c.push((ineq + n + i, -1.0, None));
@@ -549,7 +549,7 @@ impl Mpc {
                 }
                 let next_th = mu_th[s];
                 mu_th[s] = g_th + next_th;
-                mu_om[s] = g_om + t * next_th + mu_om[s];
+                mu_om[s] += g_om + t * next_th;
             }
             if !self.no_descent(&mu_th, &mu_om) {
                 return false;

@@ -174,9 +174,9 @@ impl DualSimplex {
         for i in 0..ROWS {
             let row = &self.tab[i * w..(i + 1) * w];
             let mut v: f64 = (0..ROWS).map(|k| row[cols + k] * self.b[k]).sum();
-            for j in 0..cols {
+            for (j, r) in row.iter().enumerate().take(cols) {
                 if self.at_upper[j] {
-                    v -= row[j] * self.ub[j];
+                    v -= r * self.ub[j];
                 }
             }
             self.xb[i] = v;
@@ -235,7 +235,7 @@ impl DualSimplex {
             let mut best: Option<(usize, f64)> = None;
             for j in (0..self.cols).filter(|&j| eligible(j)) {
                 let ratio = self.d[j].abs() / row[j].abs();
-                if best.map_or(true, |(_, b)| ratio < b - DUAL_TOL) {
+                if best.is_none_or(|(_, b)| ratio < b - DUAL_TOL) {
                     best = Some((j, ratio));
                 }
             }
@@ -250,7 +250,7 @@ impl DualSimplex {
         let mut best: Option<usize> = None;
         for j in (0..self.cols).filter(|&j| eligible(j)) {
             if self.d[j].abs() / row[j].abs() <= bound
-                && best.map_or(true, |b| row[j].abs() > row[b].abs())
+                && best.is_none_or(|b| row[j].abs() > row[b].abs())
             {
                 best = Some(j);
             }

@@ -297,7 +297,10 @@ mod tests {
         let days: f64 = 2400000.5 + 54388.0 - 2451545.0;
         let whole = days.floor();
         let era = earth_rotation_angle(whole, days - whole);
-        assert!((era - 0.402_283_724_002_815_810_2).abs() < 1e-12, "{era}");
+        // SOFA's figure as it prints it, digits past an f64's included.
+        #[allow(clippy::excessive_precision)]
+        let sofa = 0.402_283_724_002_815_810_2;
+        assert!((era - sofa).abs() < 1e-12, "{era}");
     }
 
     #[test]

@@ -346,7 +346,7 @@ impl<const N: usize> Integrator<N> {
                 format!("t_end = {t_end} is before t0 = {t0}"),
             ));
         }
-        let positive = |h: Option<f64>| h.map_or(true, |h| h.is_finite() && h > 0.0);
+        let positive = |h: Option<f64>| h.is_none_or(|h| h.is_finite() && h > 0.0);
         if !positive(s.step) {
             return Err(Error::invalid(
                 "integrator.step",

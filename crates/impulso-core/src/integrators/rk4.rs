@@ -104,6 +104,9 @@ struct Stages<'a, const N: usize> {
 
 /// One step from `(y, f = f(t, y))` to `(y_out, f_out = f(t + h, y_out))`; Err with the new
 /// state (in `y_out`) non-finite or outside the model's domain, before `f_out` is evaluated.
+// A numeric kernel inlined into the loop: its states and stages are separate arguments so that
+// the two buffers taking turns stay plain borrows (a struct of them would tie their lifetimes).
+#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn step<S: OdeSystem<N>, const N: usize>(
     sys: &S,

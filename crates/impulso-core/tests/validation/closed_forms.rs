@@ -3,7 +3,7 @@
 use impulso_core::constants::{J_EARTH, MU_EARTH, R_EARTH};
 use impulso_core::elements::{from_state, to_state};
 use impulso_core::output::Table;
-use impulso_core::spec::{FiringSpec, Problem};
+use impulso_core::spec::Problem;
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use std::f64::consts::TAU;
 
@@ -305,4 +305,3 @@ fn closed_form_gravity_gradient_pitch_libration() {
     // Pitch does not leak into roll or yaw.
     assert!(col(t, "roll_deg").iter().all(|x| x.abs() < 1e-8));
 }
-

@@ -2,7 +2,7 @@
 //! 10 mN, Isp 60 s, at 10 Hz, detumbling and holding LVLH.
 
 use impulso_core::constants::G0;
-use impulso_core::control::{ControlSpec, Law, ModeKind, ModeSpec, TargetFrame};
+use impulso_core::control::{ControlSpec, ModeKind, ModeSpec, TargetFrame};
 use impulso_core::spec::Problem;
 use impulso_core::thrusters::cube8;
 
@@ -237,7 +237,7 @@ fn control_points_a_body_axis_at_nadir() {
     let t = &out.table;
     let ts = col(t, "t_s");
     let mut worst: f64 = 0.0;
-    for k in 0..ts.len() {
+    for (k, &tk) in ts.iter().enumerate() {
         let q = nalgebra::UnitQuaternion::from_quaternion(nalgebra::Quaternion::new(
             col(t, "qw")[k],
             col(t, "qx")[k],
@@ -247,7 +247,7 @@ fn control_points_a_body_axis_at_nadir() {
         let r = nalgebra::Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
         let x_eci = q.transform_vector(&nalgebra::Vector3::x());
         let off = x_eci.angle(&(-r)).to_degrees();
-        if ts[k] >= 400.0 {
+        if tk >= 400.0 {
             worst = worst.max(off);
         }
         // the error column is the same angle
@@ -255,7 +255,7 @@ fn control_points_a_body_axis_at_nadir() {
         assert!(
             (e - off).abs() < 1e-6 * off.max(1.0) + 1e-9,
             "t = {}: error column {e} vs {off}",
-            ts[k]
+            tk
         );
     }
     assert!(worst < 0.5, "body x is {worst} deg off nadir after 400 s");

@@ -281,6 +281,9 @@ fn a_field_without_central_term_is_minus_the_gradient_of_its_potential() {
             }
         })
         .collect();
+    // Not Euler's number: an arbitrary multiplier that spreads the test coefficients (changing
+    // it to `consts::E` would change the field the test checks).
+    #[allow(clippy::approx_constant)]
     let s: Vec<f64> = (0..size)
         .map(|k| {
             if (0..=n).any(|d| tri(d, 0) == k) {

@@ -286,8 +286,15 @@ fn integrators_reject_a_trial_step_that_overflows_and_go_on() {
             .integrate_all(&Cubic, 0.0, &mut y, 10.0, |_| Ok(()))
             .unwrap_or_else(|e| panic!("{method:?}: {e}"));
         let exact = 1.0 / 21f64.sqrt();
-        assert!((y[0] - exact).abs() < 1e-8, "{method:?}: {} vs {exact}", y[0]);
-        assert!(integ.stats().rejected > 0, "{method:?}: the first trial overflowed");
+        assert!(
+            (y[0] - exact).abs() < 1e-8,
+            "{method:?}: {} vs {exact}",
+            y[0]
+        );
+        assert!(
+            integ.stats().rejected > 0,
+            "{method:?}: the first trial overflowed"
+        );
     }
 }
 

@@ -17,7 +17,14 @@ const DAY: f64 = 86400.0;
 
 /// An orbit of semi-major axis `a`, eccentricity `e` and inclination `i` under the zonal field
 /// to `degree`, the body held along the velocity by its initial rate (no attitude to speak of).
-fn zonal_orbit(a: f64, e: f64, i_deg: f64, degree: usize, firings: &[FiringSpec], duration: f64) -> Problem {
+fn zonal_orbit(
+    a: f64,
+    e: f64,
+    i_deg: f64,
+    degree: usize,
+    firings: &[FiringSpec],
+    duration: f64,
+) -> Problem {
     let (r, v) = to_state(MU_EARTH, a, e, i_deg.to_radians(), 0.4, 1.1, 0.3).unwrap();
     let (r, v): ([f64; 3], [f64; 3]) = (r.into(), v.into());
     let mut p = thesis(&[]);
@@ -40,7 +47,11 @@ fn mean_a_of_rows(t: &Table, degree: usize) -> Vec<f64> {
     (0..t.len())
         .map(|k| {
             let r = Vector3::new(col(t, "x_m")[k], col(t, "y_m")[k], col(t, "z_m")[k]);
-            let v = Vector3::new(col(t, "vx_m_s")[k], col(t, "vy_m_s")[k], col(t, "vz_m_s")[k]);
+            let v = Vector3::new(
+                col(t, "vx_m_s")[k],
+                col(t, "vy_m_s")[k],
+                col(t, "vz_m_s")[k],
+            );
             mean_semi_major_axis(MU_EARTH, R_EARTH, &J_EARTH, degree, &r, &v)
         })
         .collect()
@@ -66,9 +77,17 @@ fn closed_form_mean_semi_major_axis_holds_over_a_day_of_zonal_gravity() {
         let osc = col(&out.table, "a_m");
         let mean = mean_a_of_rows(&out.table, degree);
         assert!(spread(osc) > 1e3, "osculating spread {} m", spread(osc));
-        eprintln!("a {a:.0} m, e {e}, i {i}, J{degree}: osculating {:.0} m, mean {:.2e} m", spread(osc), spread(&mean));
+        eprintln!(
+            "a {a:.0} m, e {e}, i {i}, J{degree}: osculating {:.0} m, mean {:.2e} m",
+            spread(osc),
+            spread(&mean)
+        );
         assert!(mean.iter().all(|x| x.is_finite()));
-        assert!(spread(&mean) < 1e-3, "a {a}, e {e}, i {i}, J{degree}: mean spread {} m", spread(&mean));
+        assert!(
+            spread(&mean) < 1e-3,
+            "a {a}, e {e}, i {i}, J{degree}: mean spread {} m",
+            spread(&mean)
+        );
     }
 }
 
@@ -79,8 +98,19 @@ fn closed_form_mean_semi_major_axis_holds_over_a_day_of_zonal_gravity() {
 #[test]
 fn closed_form_mean_delta_a_matches_the_impulse_under_j2() {
     // 1 N on 5 kg for 5 s: Δv = 1 m/s.
-    let burn = [FiringSpec { thruster: 0, start: 100.0, end: 105.0 }];
-    let out = run(&zonal_orbit(R_EARTH + 500e3, 1e-4, 51.6, 2, &burn, 100.0 + 5700.0 / 4.0));
+    let burn = [FiringSpec {
+        thruster: 0,
+        start: 100.0,
+        end: 105.0,
+    }];
+    let out = run(&zonal_orbit(
+        R_EARTH + 500e3,
+        1e-4,
+        51.6,
+        2,
+        &burn,
+        100.0 + 5700.0 / 4.0,
+    ));
     let mean = mean_a_of_rows(&out.table, 2);
     let a0 = mean[0];
     let expected = 2.0 * a0.powf(1.5) * 1.0 / MU_EARTH.sqrt();
@@ -91,11 +121,25 @@ fn closed_form_mean_delta_a_matches_the_impulse_under_j2() {
         (mean_da - expected).abs() < 3.0 * J_EARTH[0] * expected,
         "mean Δa {mean_da} m vs {expected} m"
     );
-    assert!((osc_da - expected).abs() > 1e3, "osculating Δa {osc_da} m is not far from {expected} m");
+    assert!(
+        (osc_da - expected).abs() > 1e3,
+        "osculating Δa {osc_da} m is not far from {expected} m"
+    );
     // Before and after the burn the mean holds: the rows before 100 s and after 105 s.
     let t = col(&out.table, "t_s");
-    let before: Vec<f64> = (0..t.len()).filter(|&k| t[k] < 100.0).map(|k| mean[k]).collect();
-    let after: Vec<f64> = (0..t.len()).filter(|&k| t[k] > 105.0).map(|k| mean[k]).collect();
+    let before: Vec<f64> = (0..t.len())
+        .filter(|&k| t[k] < 100.0)
+        .map(|k| mean[k])
+        .collect();
+    let after: Vec<f64> = (0..t.len())
+        .filter(|&k| t[k] > 105.0)
+        .map(|k| mean[k])
+        .collect();
     eprintln!("mean Δa {mean_da} m, expected {expected} m");
-    assert!(spread(&before) < 1e-3 && spread(&after) < 1e-3, "{} {}", spread(&before), spread(&after));
+    assert!(
+        spread(&before) < 1e-3 && spread(&after) < 1e-3,
+        "{} {}",
+        spread(&before),
+        spread(&after)
+    );
 }

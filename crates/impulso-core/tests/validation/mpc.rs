@@ -209,7 +209,7 @@ fn mpc_duties_stay_in_their_bounds_and_push_back() {
             .unwrap()
             .to_vec();
         assert!(u.iter().all(|d| (0.0..=1.0).contains(d)), "{u:?}");
-        if u.iter().any(|&d| d == 1.0) {
+        if u.contains(&1.0) {
             saturated += 1;
         }
         let tau = ts

@@ -48,9 +48,9 @@ fn thesis_cube8_table_torques() {
     ];
     for (k, spec) in cube8([x, y, z], f, None).iter().enumerate() {
         let t = Thruster::from_spec(spec, &Vector3::zeros());
-        for i in 0..3 {
+        for (i, e) in expect[k].iter().enumerate() {
             assert!(
-                (t.torque_b[i] - expect[k][i]).abs() < 1e-15,
+                (t.torque_b[i] - e).abs() < 1e-15,
                 "thruster {}: {}",
                 k + 1,
                 t.torque_b
