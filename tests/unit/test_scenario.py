@@ -14,7 +14,7 @@ from impulso.constants import MU_EARTH, R_EARTH
 from impulso.errors import ScenarioError
 from impulso.scenario import Scenario, load
 
-SPEC_RS = Path(__file__).parents[2] / "crates/impulso-core/src/spec.rs"
+SPEC_DIR = Path(__file__).parents[2] / "crates/impulso-core/src/spec"
 
 
 def test_defaults_are_the_thesis_app():
@@ -56,7 +56,7 @@ def test_all_issues_are_reported():
 
 
 def _spec_fields(struct: str) -> set[str]:
-    text = SPEC_RS.read_text()
+    text = "".join(p.read_text() for p in sorted(SPEC_DIR.glob("*.rs")))
     body = text.split(f"pub struct {struct} {{", 1)[1].split("\n}", 1)[0]
     return {line.split(":")[0].split()[-1] for line in body.splitlines() if line.strip().startswith("pub ")}
 

@@ -3,53 +3,8 @@
 //! on the controller's pulses alike; a failure's time is a segment edge, so the impulse stays
 //! exact.
 
-use serde::{Deserialize, Serialize};
-
-use crate::error::{Error, Result};
+pub use crate::spec::thrusters::{validate_failures as validate, FailureSpec, Stuck};
 use crate::thrusters::Segment;
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Stuck {
-    Off,
-    On,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FailureSpec {
-    /// Index into `thrusters` (0-based).
-    pub thruster: usize,
-    /// From when, s.
-    pub at: f64,
-    pub stuck: Stuck,
-}
-
-pub fn validate(failures: &[FailureSpec], thrusters: usize) -> Result<()> {
-    let mut seen = 0u64;
-    for (k, f) in failures.iter().enumerate() {
-        if f.thruster >= thrusters {
-            return Err(Error::invalid(
-                format!("failures[{k}].thruster"),
-                format!("no thruster {} (there are {thrusters})", f.thruster),
-            ));
-        }
-        if seen & (1 << f.thruster) != 0 {
-            return Err(Error::invalid(
-                format!("failures[{k}].thruster"),
-                "fails twice",
-            ));
-        }
-        seen |= 1 << f.thruster;
-        if !(f.at.is_finite() && f.at >= 0.0) {
-            return Err(Error::invalid(
-                format!("failures[{k}].at"),
-                "must be a time of at least 0",
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// The masks of thrusters failed by `t`: (stuck off, stuck on).
 pub fn masks_at(failures: &[FailureSpec], t: f64) -> (u64, u64) {

@@ -23,7 +23,6 @@
 use std::cell::{Cell, RefCell};
 
 use nalgebra::{Matrix3, Vector3};
-use serde::{Deserialize, Serialize};
 
 use crate::environment::atmosphere::exponential::exponential_density;
 use crate::environment::atmosphere::harris_priester::harris_priester_density;
@@ -36,126 +35,21 @@ use crate::environment::magnetic::{Igrf, MagneticField};
 use crate::environment::moon::moon_gcrf;
 use crate::environment::shadow::{shadow_conical, shadow_cylindrical};
 use crate::environment::slow_terms::SlowTerms;
-use crate::environment::space_weather::{SpaceWeather, SpaceWeatherSpec};
+use crate::environment::space_weather::SpaceWeather;
 use crate::environment::sun::sun_gcrf;
 use crate::environment::surfaces::{
     box_facets, drag_cannonball, solar_pressure, srp_cannonball, Facet,
 };
 use crate::environment::third_body::{third_body_accel, GM_MOON, GM_SUN};
 use crate::error::{Error, Result};
+pub use crate::spec::environment::{
+    AtmosphereSpec, DragSpec, EnvironmentSpec, GravityFieldSpec, MagneticSpec, PanelSpec,
+    ShadowSpec, ShapeSpec, SrpSpec, SurfaceSpec,
+};
 
 /// Seconds per day and days per Julian century.
 const DAY: f64 = 86400.0;
 const CENTURY: f64 = 36525.0;
-
-/// What the problem asks of the environment (compiled from the scenario's `environment`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EnvironmentSpec {
-    /// A spherical-harmonic field in the Earth-fixed frame, replacing `zonal_degree`.
-    #[serde(default)]
-    pub gravity_field: Option<GravityFieldSpec>,
-    #[serde(default)]
-    pub sun: bool,
-    #[serde(default)]
-    pub moon: bool,
-    #[serde(default)]
-    pub drag: Option<DragSpec>,
-    #[serde(default)]
-    pub srp: Option<SrpSpec>,
-    #[serde(default)]
-    pub magnetic: Option<MagneticSpec>,
-    /// The box's edges, m, and its faces' coefficients; the panels besides it.
-    pub box_size: [f64; 3],
-    pub surface: SurfaceSpec,
-    #[serde(default)]
-    pub panels: Vec<PanelSpec>,
-    /// How often the slow terms are evaluated, s (0: every evaluation).
-    pub update: f64,
-    /// UTC at t = 0, modified Julian date (the atmosphere's day and time, the space weather).
-    pub utc0_mjd: f64,
-    /// The decimal year at t = 0 (the magnetic field's coefficients).
-    pub year0: f64,
-    /// Add one column triple per force and torque.
-    #[serde(default)]
-    pub force_columns: bool,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct GravityFieldSpec {
-    pub name: String,
-    pub degree: usize,
-    pub order: usize,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum AtmosphereSpec {
-    Exponential,
-    HarrisPriester { n: u32 },
-    Nrlmsise00,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum ShapeSpec {
-    Facets,
-    /// Area, m², and Cd (drag) or Cr (SRP).
-    Cannonball {
-        area: f64,
-        coefficient: f64,
-    },
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DragSpec {
-    pub atmosphere: AtmosphereSpec,
-    pub space_weather: SpaceWeatherSpec,
-    pub shape: ShapeSpec,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ShadowSpec {
-    Conical,
-    Cylindrical,
-    None,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SrpSpec {
-    pub shape: ShapeSpec,
-    pub shadow: ShadowSpec,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MagneticSpec {
-    /// Residual dipole, body axes, A·m².
-    pub dipole_b: [f64; 3],
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SurfaceSpec {
-    pub cd: f64,
-    pub specular: f64,
-    pub diffuse: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PanelSpec {
-    pub area: f64,
-    pub normal_b: [f64; 3],
-    pub centre_b: [f64; 3],
-    pub cd: f64,
-    pub specular: f64,
-    pub diffuse: f64,
-}
 
 /// What the environment adds to the rigid body's right-hand side. `()` adds nothing, and the
 /// propagator compiled with it is the thesis's world exactly as before.

@@ -15,59 +15,12 @@
 //! every stretch but a segment's last completes a ramp, so a segment takes at most 2n + 1
 //! stretches for n valves, however the edges round.
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::{Error, Result};
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub struct ValveSpec {
-    /// Time from closed to full thrust, s (0: at once).
-    #[serde(default)]
-    pub ramp_up: f64,
-    /// Time from full thrust to closed, s.
-    #[serde(default)]
-    pub ramp_down: f64,
-}
-
-/// The shortest ramp a run of `duration` s resolves: twice the width below which a stretch is
-/// merged away at its last time (8 ε max(t, 1 s)), so that a whole ramp is always a stretch.
-pub fn shortest_ramp(duration: f64) -> f64 {
-    16.0 * f64::EPSILON * duration.abs().max(1.0)
-}
+pub use crate::spec::thrusters::{shortest_ramp, ValveSpec};
 
 /// Below this a stretch starting at `t` does not advance `t` reliably.
 fn resolution(t: f64) -> f64 {
     8.0 * f64::EPSILON * t.abs().max(1.0)
-}
-
-impl ValveSpec {
-    /// The ramps of a run of `duration` s: from 0 to 10 s, and 0 or at least [`shortest_ramp`].
-    pub fn validate(&self, duration: f64) -> Result<()> {
-        let shortest = shortest_ramp(duration);
-        for (name, x) in [
-            ("valves.ramp_up", self.ramp_up),
-            ("valves.ramp_down", self.ramp_down),
-        ] {
-            if !(x.is_finite() && (0.0..=10.0).contains(&x)) {
-                return Err(Error::invalid(name, "must be from 0 to 10 s"));
-            }
-            if x > 0.0 && x < shortest {
-                return Err(Error::invalid(
-                    name,
-                    format!(
-                        "{x:e} s is shorter than a run of {duration} s resolves ({shortest:.3e} s, \
-                         16 ε × duration): give 0 (instant) or at least that"
-                    ),
-                ));
-            }
-        }
-        Ok(())
-    }
-
-    pub fn is_instant(&self) -> bool {
-        self.ramp_up == 0.0 && self.ramp_down == 0.0
-    }
 }
 
 /// The throttles of every valve, carried across the run.

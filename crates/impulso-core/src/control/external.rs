@@ -16,67 +16,13 @@ use std::net::{TcpListener, TcpStream};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
-use serde::{Deserialize, Serialize};
-
 use super::wire::{self, WireError};
 use crate::error::{Error, Result};
+pub use crate::spec::control::ExternalSpec;
 use crate::spec::ThrusterSpec;
 
 /// How often a wait looks at the cancel flag.
 const POLL: Duration = Duration::from_millis(50);
-
-fn one() -> f64 {
-    1.0
-}
-fn ten() -> f64 {
-    10.0
-}
-fn sixty() -> f64 {
-    60.0
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ExternalSpec {
-    /// `host:port` to listen on.
-    pub listen: String,
-    /// Paced to the wall clock instead of waiting for every answer.
-    #[serde(default)]
-    pub realtime: bool,
-    /// Real time: simulated seconds per wall-clock second.
-    #[serde(default = "one")]
-    pub speed: f64,
-    /// Lockstep: the longest wait for an answer, s.
-    #[serde(default = "ten")]
-    pub timeout: f64,
-    /// The longest wait for the flight software to connect, s.
-    #[serde(default = "sixty")]
-    pub wait: f64,
-}
-
-impl ExternalSpec {
-    pub fn validate(&self) -> Result<()> {
-        for (name, x) in [
-            ("speed", self.speed),
-            ("timeout", self.timeout),
-            ("wait", self.wait),
-        ] {
-            if !(x.is_finite() && x > 0.0 && x <= 1e6) {
-                return Err(Error::invalid(
-                    format!("control.external.{name}"),
-                    "must be a positive number of at most 1e6",
-                ));
-            }
-        }
-        if self.listen.is_empty() || self.listen.len() > 256 {
-            return Err(Error::invalid(
-                "control.external.listen",
-                "must be host:port",
-            ));
-        }
-        Ok(())
-    }
-}
 
 /// What the exchange did over the run.
 #[derive(Debug, Clone, Default, PartialEq)]

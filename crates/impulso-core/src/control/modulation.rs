@@ -14,51 +14,7 @@
 //! `τ ḟ = Km (u − y) − f` exactly over the period (`y` the valve, 0 or 1), the valve opens once
 //! `f ≥ u_on` and closes once `f ≤ u_off`. Duties below `u_on / Km` never fire (its dead band).
 
-use serde::{Deserialize, Serialize};
-
-use crate::error::{Error, Result};
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
-pub enum ModulationSpec {
-    /// The remainder trigger: pulses of the asked length, none shorter than the minimum.
-    #[default]
-    Remainder,
-    /// PWPF: filter gain and time constant (s), trigger on and off levels (duty units).
-    Pwpf {
-        km: f64,
-        tau: f64,
-        u_on: f64,
-        u_off: f64,
-    },
-}
-
-impl ModulationSpec {
-    pub fn validate(&self) -> Result<()> {
-        if let ModulationSpec::Pwpf {
-            km,
-            tau,
-            u_on,
-            u_off,
-        } = *self
-        {
-            let pos = |x: f64| x.is_finite() && x > 0.0;
-            if !pos(km) || !pos(tau) {
-                return Err(Error::invalid(
-                    "control.modulation",
-                    "km and tau must be positive",
-                ));
-            }
-            if !(u_off.is_finite() && u_off >= 0.0 && u_off < u_on && u_on < km) {
-                return Err(Error::invalid(
-                    "control.modulation",
-                    "needs 0 ≤ u_off < u_on < km",
-                ));
-            }
-        }
-        Ok(())
-    }
-}
+pub use crate::spec::control::ModulationSpec;
 
 pub struct Modulator {
     spec: ModulationSpec,

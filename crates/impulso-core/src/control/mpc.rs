@@ -42,19 +42,16 @@
 //! initial error and the known inputs), `A`'s input block when the inertia changes (propellant
 //! used) and `P`'s attitude weights when a mode without an attitude target (detumble) starts.
 
+use super::allocation::FORCE_WEIGHT;
+use super::law::{error_state, Goal};
+use super::ActiveMode;
+use crate::error::{Error, Result};
+pub use crate::spec::control::{Law, MpcSpec, MAX_HORIZON};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
 };
 use nalgebra::{Matrix3, UnitQuaternion, Vector3};
-use serde::{Deserialize, Serialize};
-
-use super::allocation::FORCE_WEIGHT;
-use super::law::{error_state, Goal};
-use super::ActiveMode;
-use crate::error::{Error, Result};
-
-pub const MAX_HORIZON: usize = 200;
 
 /// The PD loop's shape per body axis, whose cost-to-go closes the horizon: the bandwidth form's
 /// ωn and ζ on every axis, or those of explicit gains, `√(Kp/I)` and `Kd / (2√(Kp I))`.
@@ -81,84 +78,6 @@ impl Gains {
             g.damping[s] = kd[s] / (2.0 * (kp[s] * inertia_diagonal[s]).sqrt());
         }
         g
-    }
-}
-
-/// The attitude law.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "snake_case")]
-pub enum Law {
-    /// Quaternion-feedback PD, allocated by linear programme (law.rs, allocation.rs).
-    #[default]
-    Pd,
-    Mpc(MpcSpec),
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct MpcSpec {
-    /// Control periods predicted.
-    pub horizon: usize,
-    /// Weight of the attitude error, per rad², per period.
-    pub attitude_weight: f64,
-    /// Weight of the rate error, per (rad/s)², per period.
-    pub rate_weight: f64,
-    /// Weight of the propellant, per kg.
-    pub propellant_weight: f64,
-    /// Multiplier of the terminal cost (the PD law's cost to go).
-    pub terminal_weight: f64,
-    /// The most body rate (its magnitude, rad/s) the plan may reach; None: no limit.
-    #[serde(default)]
-    pub max_rate: Option<f64>,
-}
-
-/// The scenario's defaults (python/impulso/scenario/control.py): a gram of propellant weighs as
-/// much as a radian of error held for a period.
-impl Default for MpcSpec {
-    fn default() -> Self {
-        MpcSpec {
-            horizon: 20,
-            attitude_weight: 1.0,
-            rate_weight: 0.0,
-            propellant_weight: 1e3,
-            terminal_weight: 1.0,
-            max_rate: None,
-        }
-    }
-}
-
-impl MpcSpec {
-    pub fn validate(&self) -> Result<()> {
-        if !(1..=MAX_HORIZON).contains(&self.horizon) {
-            return Err(Error::invalid(
-                "control.mpc.horizon",
-                format!("must be from 1 to {MAX_HORIZON} control periods"),
-            ));
-        }
-        if !(self.attitude_weight.is_finite() && self.attitude_weight > 0.0) {
-            return Err(Error::invalid(
-                "control.mpc.attitude_weight",
-                "must be positive",
-            ));
-        }
-        for (name, w) in [
-            ("rate_weight", self.rate_weight),
-            ("propellant_weight", self.propellant_weight),
-            ("terminal_weight", self.terminal_weight),
-        ] {
-            if !(w.is_finite() && w >= 0.0) {
-                return Err(Error::invalid(
-                    format!("control.mpc.{name}"),
-                    "must be zero or positive",
-                ));
-            }
-        }
-        if let Some(w) = self.max_rate {
-            if !(w.is_finite() && w > 0.0) {
-                return Err(Error::invalid("control.mpc.max_rate", "must be positive"));
-            }
-        }
-        Ok(())
     }
 }
 

@@ -5,60 +5,11 @@
 //! The attitude error is a small rotation applied in body axes, `q_meas = q ⊗ exp(δθ / 2)`,
 //! `δθ = bias + σ n`; the rate is `ω_meas = ω + bias + σ n`, `n ~ N(0, 1)` per axis.
 
+pub use crate::spec::control::SensorSpec;
 use nalgebra::{UnitQuaternion, Vector3};
 use rand_chacha::rand_core::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-use serde::{Deserialize, Serialize};
-
-use crate::error::{Error, Result};
-
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields)]
-pub struct SensorSpec {
-    /// Attitude noise, rad, 1σ per body axis, and constant bias, rad (a rotation vector).
-    #[serde(default)]
-    pub attitude_noise: f64,
-    #[serde(default)]
-    pub attitude_bias: [f64; 3],
-    /// Rate noise, rad/s, 1σ per body axis, and constant bias, rad/s.
-    #[serde(default)]
-    pub rate_noise: f64,
-    #[serde(default)]
-    pub rate_bias: [f64; 3],
-    #[serde(default)]
-    pub seed: u64,
-}
-
-impl SensorSpec {
-    pub fn validate(&self) -> Result<()> {
-        for (name, x) in [
-            ("control.sensors.attitude_noise", self.attitude_noise),
-            ("control.sensors.rate_noise", self.rate_noise),
-        ] {
-            if !(x.is_finite() && x >= 0.0) {
-                return Err(Error::invalid(name, "must be at least 0"));
-            }
-        }
-        for (name, v) in [
-            ("control.sensors.attitude_bias", self.attitude_bias),
-            ("control.sensors.rate_bias", self.rate_bias),
-        ] {
-            if !v.iter().all(|x| x.is_finite()) {
-                return Err(Error::invalid(name, "must be finite"));
-            }
-        }
-        Ok(())
-    }
-
-    fn is_perfect(&self) -> bool {
-        *self
-            == SensorSpec {
-                seed: self.seed,
-                ..SensorSpec::default()
-            }
-    }
-}
 
 pub struct Sensors {
     spec: SensorSpec,

@@ -8,9 +8,8 @@
 //! Days are UTC days of MJD; a run time t is `epoch_mjd_utc + t / 86400` (a leap second inside
 //! a run shifts the interval boundaries by one second, far below the index's 3-hour resolution).
 
-use serde::{Deserialize, Serialize};
-
 use crate::error::{Error, Result};
+pub use crate::spec::environment::{SpaceWeatherSpec, SpaceWeatherTable};
 
 /// Seconds per day.
 const DAY: f64 = 86400.0;
@@ -24,33 +23,6 @@ const MAX_AP: f64 = 400.0;
 const MAX_F107: f64 = 1000.0;
 /// At most 300 years of days.
 const MAX_DAYS: usize = 110_000;
-
-/// The activity over a run: constants, or a table of days.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum SpaceWeatherSpec {
-    /// The same activity throughout, with Ap as a daily value (NRLMSISE-00's switch 9 = 1).
-    /// Below 80 km the model asks for 150, 150, 4.
-    Constant { f107: f64, f107a: f64, ap: f64 },
-    /// Daily values from `first_mjd` (a whole MJD, 0 h UTC), one entry a day in each column.
-    Table(SpaceWeatherTable),
-}
-
-/// Daily space weather, as CelesTrak's CSSI file gives it (the observed, not the 1 au adjusted,
-/// fluxes: NRLMSISE-00 wants the flux at the Earth's distance).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SpaceWeatherTable {
-    pub first_mjd: f64,
-    /// Observed F10.7 of each day, sfu (1e-22 W m⁻² Hz⁻¹).
-    pub f107: Vec<f64>,
-    /// The 81-day average of the observed F10.7 centred on each day, sfu.
-    pub f107a: Vec<f64>,
-    /// Daily Ap.
-    pub ap: Vec<f64>,
-    /// The eight 3-hourly ap of each day (0–3 h UTC first).
-    pub ap_3h: Vec<[f64; 8]>,
-}
 
 /// What NRLMSISE-00 reads at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]

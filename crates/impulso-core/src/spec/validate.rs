@@ -1,198 +1,11 @@
-//! The resolved numeric problem: what the Python layer compiles a scenario into, and all the
-//! engine needs. SI units throughout; frames in the names. Serialised as JSON across the binding.
+//! The engine's own checks of a [`Problem`] and of its control: the Python scenario checks the
+//! user's fields first; these guard the core against any caller. Each part of the problem has
+//! its check, run in the order below (the first error found is the one reported).
 
-use serde::{Deserialize, Serialize};
-
-use crate::constants;
+use super::control::{ControlSpec, Law, ModeKind, ModulationSpec, MAX_WN_PERIOD};
+use super::thrusters::validate_failures;
+use super::{AttitudeModel, Method, Problem, MAX_OUTPUT_ROWS};
 use crate::error::{Error, Result};
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum AttitudeModel {
-    /// Coupled nonlinear rigid body with quaternion kinematics (docs/models.md, "The reference model").
-    Nonlinear,
-    /// The thesis's linearised Euler-angle model, as published (docs/models.md, "The thesis's model").
-    ThesisLinear,
-    /// The orbit alone (docs/environment.md, "Orbit only"): the attitude is held at its initial
-    /// value, the rates stay zero, thrust acts along the thrusters' directions rotated by it.
-    None,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Method {
-    Rk4,
-    Dopri5,
-    Dop853,
-}
-
-impl Method {
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Rk4 => "rk4",
-            Method::Dopri5 => "dopri5",
-            Method::Dop853 => "dop853",
-        }
-    }
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct IntegratorSpec {
-    pub method: Method,
-    /// Fixed step for rk4 (required); first-step guess for the adaptive methods (optional).
-    #[serde(default)]
-    pub step: Option<f64>,
-    /// Relative tolerance of the adaptive methods.
-    #[serde(default = "default_rtol")]
-    pub rtol: f64,
-    /// Largest step of the adaptive methods (None: unbounded).
-    #[serde(default)]
-    pub max_step: Option<f64>,
-    /// A run that needs more accepted steps than this has diverged.
-    #[serde(default = "default_max_steps")]
-    pub max_steps: u64,
-}
-
-fn default_rtol() -> f64 {
-    1e-10
-}
-fn default_max_steps() -> u64 {
-    50_000_000
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct CentralBody {
-    pub mu: f64,
-    pub radius: f64,
-    /// Zonal coefficients J2, J3, ... (index 0 is J2).
-    pub j: Vec<f64>,
-}
-
-impl Default for CentralBody {
-    fn default() -> Self {
-        CentralBody {
-            mu: constants::MU_EARTH,
-            radius: constants::R_EARTH,
-            j: constants::J_EARTH.to_vec(),
-        }
-    }
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ThrusterSpec {
-    /// Nozzle position in body axes, m.
-    pub position_b: [f64; 3],
-    /// Unit vector of the force on the vehicle, body axes.
-    pub direction_b: [f64; 3],
-    /// Thrust magnitude, N.
-    pub thrust: f64,
-    /// Specific impulse, s (None: no propellant use).
-    #[serde(default)]
-    pub isp: Option<f64>,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FiringSpec {
-    /// Index into `thrusters` (0-based).
-    pub thruster: usize,
-    pub start: f64,
-    pub end: f64,
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Problem {
-    pub duration: f64,
-    pub output_step: f64,
-    #[serde(default)]
-    pub body: CentralBody,
-    /// 0 or 1: point mass; 2..=6: zonal terms up to that degree.
-    #[serde(default)]
-    pub zonal_degree: usize,
-    #[serde(default)]
-    pub gravity_gradient: bool,
-    /// Initial (wet) mass, kg.
-    pub mass: f64,
-    /// Inertia tensor about the centre of mass at `mass`, body axes, kg·m².
-    pub inertia_b: [[f64; 3]; 3],
-    /// Uniform density: the inertia scales with the mass as propellant is used.
-    #[serde(default = "yes")]
-    pub inertia_scales_with_mass: bool,
-    /// Centre of mass in body axes, m.
-    #[serde(default)]
-    pub com_b: [f64; 3],
-    #[serde(default)]
-    pub thrusters: Vec<ThrusterSpec>,
-    #[serde(default)]
-    pub firings: Vec<FiringSpec>,
-    pub r_eci: [f64; 3],
-    pub v_eci: [f64; 3],
-    /// Scalar-first unit quaternion rotating body vectors into ECI.
-    pub q_eci_from_b: [f64; 4],
-    /// Body rate relative to ECI, body axes, rad/s.
-    #[serde(default)]
-    pub omega_b: [f64; 3],
-    pub model: AttitudeModel,
-    pub integrator: IntegratorSpec,
-    /// The run stops with `Reentry` below this altitude, m.
-    #[serde(default)]
-    pub min_altitude: f64,
-    /// Closed-loop attitude control with the thrusters (on top of `firings`).
-    #[serde(default)]
-    pub control: Option<crate::control::ControlSpec>,
-    /// Valves stuck off or on from a given time (on hand-written firings and control alike).
-    #[serde(default)]
-    pub failures: Vec<crate::failures::FailureSpec>,
-    /// Valve opening and closing ramps (instant by default).
-    #[serde(default)]
-    pub valves: crate::ramps::ValveSpec,
-    /// The Earth's orientation over the run (GCRF → ITRF); without it the geodetic columns are NaN.
-    #[serde(default)]
-    pub earth_orientation: Option<EarthOrientationSpec>,
-    /// When given, rows at these times only (ascending, within 0..=duration) and always one at
-    /// `duration`, instead of every `output_step`: a campaign wants the figures, not the series.
-    #[serde(default)]
-    pub output_times: Option<Vec<f64>>,
-    /// The real environment (gravity field, third bodies, drag, SRP, magnetic field).
-    #[serde(default)]
-    pub environment: Option<crate::perturbations::EnvironmentSpec>,
-    /// Below `min_altitude`, end the run there with the rows so far (a lifetime), instead of
-    /// failing with `Reentry`. Not with `control`.
-    #[serde(default)]
-    pub end_at_reentry: bool,
-}
-
-/// The Earth's orientation over the run, tabulated at compile time (docs/models.md, "Time and
-/// Earth orientation"); `environment::earth_orientation` interpolates it and checks it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EarthOrientationSpec {
-    /// TT at t = 0: whole days since J2000.0 (JD 2451545.0 TT) and the day's fraction (0..1).
-    pub tt0_days: [f64; 2],
-    /// Run time of the first node, s (at or before 0), and the spacing of the nodes, s.
-    pub t_first: f64,
-    pub step: f64,
-    /// CIP coordinates X, Y and CIO locator s, rad (IAU 2006/2000A), at the nodes.
-    pub x: Vec<f64>,
-    pub y: Vec<f64>,
-    pub s: Vec<f64>,
-    /// UT1 − TT at the nodes, s.
-    pub ut1_minus_tt: Vec<f64>,
-    /// Polar motion xp, yp at the nodes, rad.
-    pub xp: Vec<f64>,
-    pub yp: Vec<f64>,
-}
-
-/// The most output rows a problem may ask for (4 GB of table).
-pub const MAX_OUTPUT_ROWS: usize = 20_000_000;
-
-fn yes() -> bool {
-    true
-}
 
 fn finite(field: &str, x: f64) -> Result<()> {
     if x.is_finite() {
@@ -219,13 +32,22 @@ pub(crate) fn finite_all(field: &str, xs: &[f64]) -> Result<()> {
 }
 
 impl Problem {
-    pub fn from_json(text: &str) -> Result<Self> {
-        serde_json::from_str(text).map_err(|e| Error::invalid("problem", e.to_string()))
-    }
-
     /// The engine's own checks. The Python scenario checks the user's fields first; these
     /// guard the core against any caller.
     pub fn validate(&self) -> Result<()> {
+        self.check_output()?;
+        self.check_body()?;
+        self.check_inertia()?;
+        self.check_thrusters()?;
+        self.check_firings()?;
+        self.check_initial_state()?;
+        self.check_integrator()?;
+        self.check_actuators()?;
+        Ok(())
+    }
+
+    /// Positive duration and output step, and no more rows than the table may hold.
+    fn check_output(&self) -> Result<()> {
         positive("duration", self.duration)?;
         positive("output_step", self.output_step)?;
         // The table is allocated up front: bound it (200 bytes a row) before anything else.
@@ -259,6 +81,11 @@ impl Problem {
                 }
             }
         }
+        Ok(())
+    }
+
+    /// The central body and its zonal degree.
+    fn check_body(&self) -> Result<()> {
         positive("body.mu", self.body.mu)?;
         positive("body.radius", self.body.radius)?;
         finite_all("body.j", &self.body.j)?;
@@ -271,6 +98,12 @@ impl Problem {
                 format!("needs J2..J{}", self.zonal_degree),
             ));
         }
+        Ok(())
+    }
+
+    /// The mass and the inertia: finite, symmetric, positive definite, well conditioned, a
+    /// physical body, and diagonal for the thesis's model.
+    fn check_inertia(&self) -> Result<()> {
         positive("mass", self.mass)?;
         for (i, row) in self.inertia_b.iter().enumerate() {
             finite_all(&format!("inertia_b[{i}]"), row)?;
@@ -306,6 +139,11 @@ impl Problem {
                 "thesis_linear needs principal body axes (a diagonal inertia)",
             ));
         }
+        Ok(())
+    }
+
+    /// The centre of mass and the thruster table.
+    fn check_thrusters(&self) -> Result<()> {
         finite_all("com_b", &self.com_b)?;
         for (k, t) in self.thrusters.iter().enumerate() {
             finite_all(&format!("thrusters[{k}].position_b"), &t.position_b)?;
@@ -328,6 +166,11 @@ impl Problem {
                 positive(&format!("thrusters[{k}].isp"), isp)?;
             }
         }
+        Ok(())
+    }
+
+    /// The hand-written firings: a known thruster over a forward interval from 0 on.
+    fn check_firings(&self) -> Result<()> {
         for (k, f) in self.firings.iter().enumerate() {
             if f.thruster >= self.thrusters.len() {
                 return Err(Error::invalid(
@@ -350,6 +193,11 @@ impl Problem {
                 ));
             }
         }
+        Ok(())
+    }
+
+    /// The initial state: finite, a unit quaternion, above the minimum altitude.
+    fn check_initial_state(&self) -> Result<()> {
         finite_all("r_eci", &self.r_eci)?;
         finite_all("v_eci", &self.v_eci)?;
         finite_all("q_eci_from_b", &self.q_eci_from_b)?;
@@ -363,6 +211,11 @@ impl Problem {
             return Err(Error::invalid("r_eci", "starts below the minimum altitude"));
         }
         finite("min_altitude", self.min_altitude)?;
+        Ok(())
+    }
+
+    /// The integrator's method, steps and tolerance.
+    fn check_integrator(&self) -> Result<()> {
         let it = &self.integrator;
         match it.method {
             Method::Rk4 => match it.step {
@@ -388,7 +241,12 @@ impl Problem {
                 "must be greater than 0",
             ));
         }
-        crate::failures::validate(&self.failures, self.thrusters.len())?;
+        Ok(())
+    }
+
+    /// The failures, the valves' ramps, the control and the Earth's orientation.
+    fn check_actuators(&self) -> Result<()> {
+        validate_failures(&self.failures, self.thrusters.len())?;
         self.valves.validate(self.duration)?;
         if !self.valves.is_instant() && self.model != AttitudeModel::Nonlinear {
             return Err(Error::invalid(
@@ -414,6 +272,167 @@ impl Problem {
         }
         if let Some(e) = &self.earth_orientation {
             e.validate(self.duration)?;
+        }
+        Ok(())
+    }
+}
+
+impl ControlSpec {
+    /// `inertia_diagonal`: the moments about the body axes, kg·m² (explicit gains are checked
+    /// against them).
+    pub fn validate(&self, thrusters: usize, inertia_diagonal: [f64; 3]) -> Result<()> {
+        self.check_loop()?;
+        self.check_gains(inertia_diagonal)?;
+        self.check_parts(thrusters)?;
+        self.check_modes()?;
+        if let Law::Mpc(mpc) = &self.law {
+            mpc.validate()?;
+        }
+        Ok(())
+    }
+
+    /// The period, the minimum on-time and the loop's ωn and ζ against the control rate.
+    fn check_loop(&self) -> Result<()> {
+        let finite_pos = |x: f64| x.is_finite() && x > 0.0;
+        // A run shorter than one period has one tick, whose command holds to the end.
+        if !finite_pos(self.period) {
+            return Err(Error::invalid("control.period", "must be positive"));
+        }
+        if !(self.min_on_time.is_finite()
+            && self.min_on_time >= 0.0
+            && self.min_on_time <= self.period)
+        {
+            return Err(Error::invalid(
+                "control.min_on_time",
+                "must be from 0 to the control period",
+            ));
+        }
+        if !finite_pos(self.natural_frequency) || !finite_pos(self.damping) {
+            return Err(Error::invalid(
+                "control.natural_frequency",
+                "and damping must be positive",
+            ));
+        }
+        if self.natural_frequency * self.period > MAX_WN_PERIOD {
+            return Err(Error::invalid(
+                "control.natural_frequency",
+                format!("ωn·T = {:.3} exceeds {MAX_WN_PERIOD}: the loop is too fast for the control rate", self.natural_frequency * self.period),
+            ));
+        }
+        Ok(())
+    }
+
+    /// Explicit gains come together, positive, within the same bound on every axis.
+    fn check_gains(&self, inertia_diagonal: [f64; 3]) -> Result<()> {
+        match (self.kp, self.kd) {
+            (None, None) => {}
+            (Some(kp), Some(kd)) => {
+                for k in 0..3 {
+                    if !(kp[k].is_finite() && kp[k] > 0.0 && kd[k].is_finite() && kd[k] > 0.0) {
+                        return Err(Error::invalid(
+                            "control.kp",
+                            "and kd must be positive on every axis",
+                        ));
+                    }
+                    // Each axis closes as I θ̈ + Kd θ̇ + Kp θ = 0: its ωn meets the same bound.
+                    let wn_t = (kp[k] / inertia_diagonal[k]).sqrt() * self.period;
+                    if !(wn_t <= MAX_WN_PERIOD) {
+                        return Err(Error::invalid(
+                            "control.kp",
+                            format!("about body axis {k}: ωn·T = {wn_t:.3} exceeds {MAX_WN_PERIOD}: the loop is too fast for the control rate"),
+                        ));
+                    }
+                }
+            }
+            _ => return Err(Error::invalid("control.kp", "and kd come together")),
+        }
+        Ok(())
+    }
+
+    /// The modulator, the sensors, the nominal table, the thrusters and the external law.
+    fn check_parts(&self, thrusters: usize) -> Result<()> {
+        self.modulation.validate()?;
+        if matches!(self.law, Law::Mpc(_)) && self.modulation != ModulationSpec::Remainder {
+            return Err(Error::invalid(
+                "control.modulation",
+                "law: mpc plans pulses for the remainder modulator",
+            ));
+        }
+        self.sensors.validate()?;
+        if let Some(nominal) = &self.nominal_thrusters {
+            if nominal.len() != thrusters {
+                return Err(Error::invalid(
+                    "control.nominal_thrusters",
+                    format!("must list the {thrusters} thrusters"),
+                ));
+            }
+        }
+        if thrusters == 0 {
+            return Err(Error::invalid("control", "needs thrusters"));
+        }
+        if let Some(e) = &self.external {
+            e.validate()?;
+        } else if self.modes.is_empty() {
+            return Err(Error::invalid(
+                "control.modes",
+                "must list at least one mode",
+            ));
+        }
+        Ok(())
+    }
+
+    /// The modes: in order from 0, each with what its kind needs, unit axes and quaternions.
+    fn check_modes(&self) -> Result<()> {
+        let mut last = 0.0;
+        for (k, m) in self.modes.iter().enumerate() {
+            if !(m.start.is_finite() && m.start >= last) {
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].start"),
+                    "must be at least 0 and in order",
+                ));
+            }
+            last = m.start;
+            if m.mode == ModeKind::Burn {
+                if !(m.dv.is_finite() && m.dv > 0.0) {
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].dv"),
+                        "a burn needs a positive Δv",
+                    ));
+                }
+                if !(m.align.is_finite() && m.align > 0.0 && m.align < std::f64::consts::PI) {
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].align"),
+                        "must be an angle above 0 and below π",
+                    ));
+                }
+            }
+            if m.mode == ModeKind::Slew && !(m.max_rate.is_finite() && m.max_rate > 0.0) {
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].max_rate"),
+                    "a slew needs a positive rate limit",
+                ));
+            }
+            for (name, v) in [("axis_b", m.axis_b), ("direction_eci", m.direction_eci)] {
+                let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                if !(n.is_finite() && (n - 1.0).abs() < 1e-9) {
+                    return Err(Error::invalid(
+                        format!("control.modes[{k}].{name}"),
+                        "must be a unit vector",
+                    ));
+                }
+            }
+            let n = m
+                .q_ref_from_target
+                .iter()
+                .map(|x| x * x)
+                .sum::<f64>()
+                .sqrt();
+            if !((n - 1.0).abs() < 1e-9) {
+                return Err(Error::invalid(
+                    format!("control.modes[{k}].q_ref_from_target"),
+                    "must be a unit quaternion",
+                ));
+            }
         }
         Ok(())
     }
