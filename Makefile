@@ -84,12 +84,14 @@ schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema
 	$(BIN)/python -m impulso.campaign.schema_export schema
 	$(BIN)/python -m impulso.server.openapi_export schema
+	cargo run --release -q -p impulso-core --bin problem-schema -- schema
 	$(MAKE) -C web gen
 
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
 	$(BIN)/python -m impulso.campaign.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
+	cargo run --release -q -p impulso-core --bin problem-schema -- --check schema
 
 # docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py
 # fails when they are stale).

@@ -1,6 +1,7 @@
 //! The closed-loop control a problem asks for (control/): its modes, its law (PD or model
 //! predictive control), its modulator, its sensors and the external flight software.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::ThrusterSpec;
@@ -13,7 +14,7 @@ pub const MAX_WN_PERIOD: f64 = 0.5;
 /// The longest horizon of the model predictive control, control periods.
 pub const MAX_HORIZON: usize = 200;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ModeKind {
     Detumble,
@@ -24,7 +25,7 @@ pub enum ModeKind {
 }
 
 /// `point`: the direction a body axis is turned to.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Toward {
     #[default]
@@ -38,7 +39,7 @@ pub enum Toward {
     Sun,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum TargetFrame {
     #[default]
@@ -50,7 +51,7 @@ fn identity() -> [f64; 4] {
     [1.0, 0.0, 0.0, 0.0]
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ModeSpec {
     /// When the mode starts, s.
@@ -103,7 +104,7 @@ impl ModeSpec {
     }
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ControlSpec {
     /// The control period (1 / rate), s.
@@ -142,7 +143,7 @@ pub struct ControlSpec {
 }
 
 /// The attitude law.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Law {
     /// Quaternion-feedback PD, allocated by linear programme (law.rs, allocation.rs).
@@ -151,7 +152,7 @@ pub enum Law {
     Mpc(MpcSpec),
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MpcSpec {
     /// Control periods predicted.
@@ -219,7 +220,7 @@ impl MpcSpec {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(rename_all = "snake_case", tag = "kind", deny_unknown_fields)]
 pub enum ModulationSpec {
     /// The remainder trigger: pulses of the asked length, none shorter than the minimum.
@@ -261,7 +262,7 @@ impl ModulationSpec {
     }
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(deny_unknown_fields)]
 pub struct SensorSpec {
     /// Attitude noise, rad, 1σ per body axis, and constant bias, rad (a rotation vector).
@@ -318,7 +319,7 @@ fn sixty() -> f64 {
     60.0
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ExternalSpec {
     /// `host:port` to listen on.

@@ -1,11 +1,12 @@
 //! The central body, the Earth's orientation, the real environment (perturbations.rs) and the
 //! space weather (environment/space_weather.rs) a problem asks for.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::constants;
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct CentralBody {
     pub mu: f64,
@@ -26,7 +27,7 @@ impl Default for CentralBody {
 
 /// The Earth's orientation over the run, tabulated at compile time (docs/models.md, "Time and
 /// Earth orientation"); `environment::earth_orientation` interpolates it and checks it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EarthOrientationSpec {
     /// TT at t = 0: whole days since J2000.0 (JD 2451545.0 TT) and the day's fraction (0..1).
@@ -46,7 +47,7 @@ pub struct EarthOrientationSpec {
 }
 
 /// What the problem asks of the environment (compiled from the scenario's `environment`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EnvironmentSpec {
     /// A spherical-harmonic field in the Earth-fixed frame, replacing `zonal_degree`.
@@ -78,7 +79,7 @@ pub struct EnvironmentSpec {
     pub force_columns: bool,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct GravityFieldSpec {
     pub name: String,
@@ -86,7 +87,7 @@ pub struct GravityFieldSpec {
     pub order: usize,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum AtmosphereSpec {
     Exponential,
@@ -94,7 +95,7 @@ pub enum AtmosphereSpec {
     Nrlmsise00,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum ShapeSpec {
     Facets,
@@ -105,7 +106,7 @@ pub enum ShapeSpec {
     },
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct DragSpec {
     pub atmosphere: AtmosphereSpec,
@@ -113,7 +114,7 @@ pub struct DragSpec {
     pub shape: ShapeSpec,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum ShadowSpec {
     Conical,
@@ -121,21 +122,21 @@ pub enum ShadowSpec {
     None,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SrpSpec {
     pub shape: ShapeSpec,
     pub shadow: ShadowSpec,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MagneticSpec {
     /// Residual dipole, body axes, A·m².
     pub dipole_b: [f64; 3],
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SurfaceSpec {
     pub cd: f64,
@@ -143,7 +144,7 @@ pub struct SurfaceSpec {
     pub diffuse: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct PanelSpec {
     pub area: f64,
@@ -155,7 +156,7 @@ pub struct PanelSpec {
 }
 
 /// The activity over a run: constants, or a table of days.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum SpaceWeatherSpec {
     /// The same activity throughout, with Ap as a daily value (NRLMSISE-00's switch 9 = 1).
@@ -167,7 +168,7 @@ pub enum SpaceWeatherSpec {
 
 /// Daily space weather, as CelesTrak's CSSI file gives it (the observed, not the 1 au adjusted,
 /// fluxes: NRLMSISE-00 wants the flux at the Earth's distance).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct SpaceWeatherTable {
     pub first_mjd: f64,

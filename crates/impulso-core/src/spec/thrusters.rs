@@ -1,11 +1,12 @@
 //! The thrusters, the hand-written firings, the valves' failures and their ramps
 //! (actuators: thrusters.rs, failures.rs, ramps.rs).
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ThrusterSpec {
     /// Nozzle position in body axes, m.
@@ -19,7 +20,7 @@ pub struct ThrusterSpec {
     pub isp: Option<f64>,
 }
 
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FiringSpec {
     /// Index into `thrusters` (0-based).
@@ -28,14 +29,14 @@ pub struct FiringSpec {
     pub end: f64,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum Stuck {
     Off,
     On,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct FailureSpec {
     /// Index into `thrusters` (0-based).
@@ -72,7 +73,7 @@ pub fn validate_failures(failures: &[FailureSpec], thrusters: usize) -> Result<(
     Ok(())
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema, Default)]
 #[serde(deny_unknown_fields)]
 pub struct ValveSpec {
     /// Time from closed to full thrust, s (0: at once).

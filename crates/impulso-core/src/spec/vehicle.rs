@@ -1,9 +1,10 @@
 //! The vehicle's model: which attitude dynamics a run integrates. Its mass, inertia and centre
 //! of mass are [`super::Problem`]'s own fields.
 
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
 #[serde(rename_all = "snake_case")]
 pub enum AttitudeModel {
     /// Coupled nonlinear rigid body with quaternion kinematics (docs/models.md, "The reference model").
