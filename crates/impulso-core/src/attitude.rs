@@ -96,6 +96,22 @@ pub fn quat_rate(q: [f64; 4], omega_b: &Vector3<f64>) -> [f64; 4] {
     ]
 }
 
+/// `C_eci←bᵀ v` for the unit quaternion `(w, qv)`: `v − 2w (qv × v) + 2 qv × (qv × v)`.
+#[inline(always)]
+pub fn to_body(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let t = qv.cross(v);
+    let u = qv.cross(&t);
+    v + 2.0 * (u - w * t)
+}
+
+/// `C_eci←b v`: `v + 2w (qv × v) + 2 qv × (qv × v)`.
+#[inline(always)]
+pub fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
+    let t = qv.cross(v);
+    let u = qv.cross(&t);
+    v + 2.0 * (u + w * t)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -23,7 +23,7 @@
 
 use nalgebra::Vector3;
 
-use crate::attitude::quat_rate;
+use crate::attitude::{quat_rate, to_body, to_eci};
 use crate::error::Error;
 use crate::gravity::Gravity;
 use crate::inertia::Inertia;
@@ -63,22 +63,6 @@ fn inverse_radius(r: &Vector3<f64>) -> (f64, f64) {
     let rn = r2.sqrt();
     let inv_r2 = 1.0 / r2;
     (rn * inv_r2, inv_r2)
-}
-
-/// `C_eci←bᵀ v` for the unit quaternion `(w, qv)`: `v − 2w (qv × v) + 2 qv × (qv × v)`.
-#[inline(always)]
-pub(crate) fn to_body(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    let t = qv.cross(v);
-    let u = qv.cross(&t);
-    v + 2.0 * (u - w * t)
-}
-
-/// `C_eci←b v`: `v + 2w (qv × v) + 2 qv × (qv × v)`.
-#[inline(always)]
-pub(crate) fn to_eci(w: f64, qv: &Vector3<f64>, v: &Vector3<f64>) -> Vector3<f64> {
-    let t = qv.cross(v);
-    let u = qv.cross(&t);
-    v + 2.0 * (u + w * t)
 }
 
 impl<G: Gravity, I: Inertia, P: Perturbations> Body<G, I, P> {

@@ -803,12 +803,12 @@ fn get(s: &[f64; SLOWER], at: usize) -> Vector3<f64> {
 /// `C_eci←bᵀ v` for the unit quaternion (w, x, y, z): the reference model's rotation.
 #[inline(always)]
 fn to_body(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
-    crate::coupled::to_body(q[0], &Vector3::new(q[1], q[2], q[3]), v)
+    crate::attitude::to_body(q[0], &Vector3::new(q[1], q[2], q[3]), v)
 }
 
 #[inline(always)]
 fn to_eci(q: &[f64; 4], v: &Vector3<f64>) -> Vector3<f64> {
-    crate::coupled::to_eci(q[0], &Vector3::new(q[1], q[2], q[3]), v)
+    crate::attitude::to_eci(q[0], &Vector3::new(q[1], q[2], q[3]), v)
 }
 
 fn dcm_eci_from_b(q: &[f64; 4]) -> Matrix3<f64> {
