@@ -56,7 +56,7 @@ wheel: $(STAMP)
 # The wheel before the Python tests: tests/packaging installs it and serves the page from it;
 # the site before them too: tests/docs reads site/ (IMPULSO_SITE) instead of building it again.
 test: export IMPULSO_SITE := $(CURDIR)/site
-test: build test-deps lint-python test-rust schema-check wheel docs test-python test-web
+test: build test-deps lint-python lint-rust test-rust schema-check wheel docs test-python test-web
 
 # Python style: ruff's rules and its formatter ([tool.ruff] in pyproject.toml) over the package,
 # tests, benches, examples and the docs' scripts.
@@ -66,6 +66,11 @@ lint-python: test-deps
 
 test-rust:
 	cargo test --release -p impulso-core
+
+# The Rust code as CI holds it: formatted, and no clippy finding in either crate.
+lint-rust:
+	cargo fmt --all --check
+	cargo clippy --all-targets --workspace -- -D warnings
 
 test-python: build test-deps
 	$(BIN)/python -m pytest -q tests
@@ -85,12 +90,14 @@ schema: build
 	$(BIN)/python -m impulso.scenario.schema_export schema
 	$(BIN)/python -m impulso.campaign.schema_export schema
 	$(BIN)/python -m impulso.server.openapi_export schema
+	cargo run --release -q -p impulso-core --bin problem-schema -- schema
 	$(MAKE) -C web gen
 
 schema-check: build
 	$(BIN)/python -m impulso.scenario.schema_export --check schema
 	$(BIN)/python -m impulso.campaign.schema_export --check schema
 	$(BIN)/python -m impulso.server.openapi_export --check schema
+	cargo run --release -q -p impulso-core --bin problem-schema -- --check schema
 
 # docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py
 # fails when they are stale).
