@@ -11,7 +11,7 @@ PORT    ?= 8000
 # maturin installs through pip, which lists every requirement it already has: keep that quiet.
 export PIP_QUIET := 1
 
-.PHONY: all venv test-deps build wheel test lint-python test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
+.PHONY: all venv test-deps build wheel test lint-python lint-rust test-rust test-python test-web docs notebooks schema schema-check layouts run thesis bench lock clean
 
 all: build
 
