@@ -95,7 +95,7 @@ schema-check: build
 # docs/layouts/: a page and a picture per preset, and cube8's closed forms (tests/unit/test_layout_docs.py
 # fails when they are stale).
 layouts: build
-	$(BIN)/python -m impulso.layout_docs docs/layouts
+	$(BIN)/python docs/layouts/generate.py docs/layouts
 
 # The web app on http://$(HOST):$(PORT) (builds the front end first): make run PORT=8080.
 run: build

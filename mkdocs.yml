@@ -7,6 +7,7 @@ site_dir: site
 strict: true
 exclude_docs: |
   reference/*.py
+  layouts/*.py
 theme:
   name: material
   font: false          # no Google Fonts: the system's

@@ -18,7 +18,7 @@ import json
 import time
 
 from impulso import Scenario
-from impulso.lifetime import lifetime
+from impulso.analysis.lifetime import lifetime
 from impulso.native import core
 
 

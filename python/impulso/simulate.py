@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from impulso.native import core
-from impulso.results import Comparison, Result
+from impulso.results.result import Comparison, Result
 from impulso.scenario import Scenario, load
 
 ProgressFn = Callable[[float], None]

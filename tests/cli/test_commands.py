@@ -86,7 +86,7 @@ def test_validate_passes(cli):
 
 
 def test_validate_fails_with_exit_1(cli, monkeypatch):
-    import impulso.validation as v
+    import impulso.analysis.validation as v
 
     bad = v.Check("always fails", 1.0, 2.0, 0.1)
     monkeypatch.setattr(v, "run_cases", lambda: [bad])

@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 
 from impulso import presets
-from impulso.exports import read_aem, read_oem
+from impulso.results.exports import read_aem, read_oem
 
 
 def test_run_export_writes_each_format(cli, tmp_path):

@@ -7,7 +7,7 @@ import json
 import numpy as np
 from serverkit import make_client, slow, submit, wait_for, wait_terminal
 
-from impulso.exports import read_aem, read_oem
+from impulso.results.exports import read_aem, read_oem
 
 
 def test_exports_of_a_done_run(client, thesis):

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from impulso.store import Store
+from impulso.server.store import Store
 
 
 @pytest.mark.parametrize(

@@ -10,7 +10,7 @@ import time
 import httpx
 from serverkit import free_port, make_client, slow, start_server, submit, wait_for, wait_terminal
 
-from impulso.store import Store
+from impulso.server.store import Store
 
 
 def test_killed_server_marks_running_run_failed(tmp_path, thesis):

@@ -9,7 +9,7 @@ import subprocess
 import httpx
 from serverkit import free_port, server_command, slow, start_server, stop_server, submit, wait_for
 
-from impulso.store import Store
+from impulso.server.store import Store
 
 
 def _run(data_dir, port, *extra: str) -> subprocess.CompletedProcess:

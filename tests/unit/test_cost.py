@@ -246,7 +246,7 @@ def test_closed_loop_runs_are_accepted(data):
 @settings(max_examples=25, deadline=None, derandomize=True)
 @given(st.sampled_from(CUBESATS), st.floats(250, 700), st.floats(0.5, 25.0))
 def test_lifetimes_are_accepted(sat, altitude_km, years):
-    from impulso.lifetime import lifetime_problem
+    from impulso.analysis.lifetime import lifetime_problem
 
     mass, size = sat
     s = impulso.Scenario.from_dict(

@@ -1,4 +1,4 @@
-"""impulso.exports: OEM and AEM (CCSDS KVN) written and read back, the standards' own examples,
+"""impulso.results.exports: OEM and AEM (CCSDS KVN) written and read back, the standards' own examples,
 the quaternion convention on a known attitude, epochs across a leap second, and CZML."""
 
 from __future__ import annotations
@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 import impulso
-from impulso.exports import FORMATS, MessageError, read_aem, read_oem
-from impulso.exports.utc import utc_strings
+from impulso.results.exports import FORMATS, MessageError, read_aem, read_oem
+from impulso.results.exports.utc import utc_strings
 
 DATA = Path(__file__).parents[1] / "data" / "ccsds"
 

@@ -11,9 +11,7 @@ import pytest
 from scipy.spatial import ConvexHull
 
 from impulso import presets
-from impulso.constants import G0
-from impulso.errors import ScenarioError
-from impulso.layout import (
+from impulso.analysis.layout import (
     AXES,
     Layout,
     analyse,
@@ -23,6 +21,8 @@ from impulso.layout import (
     vertices,
     volume,
 )
+from impulso.constants import G0
+from impulso.errors import ScenarioError
 
 # Figures are exact geometry or LP vertices on unit-scaled columns (feasibility 1e-10): 1e-9
 # relative leaves a margin of ten over what the solver may leave.
@@ -271,7 +271,7 @@ def test_parallel_generators_turned_add_no_false_vertex(seed):
     "rows, rank", [(PUSH_ONLY, 0), (SIX_AXIS[:2], 1), (SIX_AXIS[:3], 2), (SIX_AXIS, 3)]
 )
 def test_layout_png_for_every_rank(rows, rank, tmp_path):
-    from impulso.layout_plot import render_layout
+    from impulso.analysis.layout_plot import render_layout
 
     r = analyse(custom(rows), f"rank {rank}")
     assert r.torque.rank == rank

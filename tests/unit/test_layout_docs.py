@@ -3,12 +3,17 @@
 
 from __future__ import annotations
 
+import importlib.util
 from pathlib import Path
 
 from impulso import presets
-from impulso.layout_docs import main
 
 DOCS = Path(__file__).parents[2] / "docs" / "layouts"
+# The pages' generator is docs tooling (docs/layouts/generate.py), not part of the package.
+_spec = importlib.util.spec_from_file_location("impulso_docs_layouts", DOCS / "generate.py")
+_generate = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_generate)
+main = _generate.main
 
 
 def test_committed_layout_pages_are_up_to_date(capsys):

@@ -98,7 +98,7 @@ def test_the_batch_cancels():
 
 
 def test_a_lifetime_cancels():
-    from impulso.lifetime import lifetime, lifetime_problem
+    from impulso.analysis.lifetime import lifetime, lifetime_problem
 
     d = impulso.Scenario.from_file("examples/lifetime-3u.yaml").to_dict()
     d["orbit"]["circular"]["altitude_km"] = 700.0  # decades: the run is long

@@ -12,9 +12,11 @@ ROOT = Path(__file__).resolve().parents[2]
 SOURCES = sorted((ROOT / "python/impulso/scenario").glob("*.py"))
 SOURCES += [
     ROOT / f"python/impulso/campaign/{name}.py"
-    for name in ("dispersions", "paths", "plan", "runner")
+    for name in ("dispersions", "paths", "sampling", "runner")
 ]
-SOURCES.append(ROOT / "python/impulso/run_warnings.py")  # the run's own warnings, in summary.json
+SOURCES.append(
+    ROOT / "python/impulso/results/run_warnings.py"
+)  # the run's own warnings, in summary.json
 # The error types of the campaign's files: (their name, the position of `code` among their arguments)
 CALLS = {"Rule": None, "FieldIssue": 2, "DispersionError": 2, "CampaignDirError": 1}
 MESSAGES = [ROOT / "web/src/i18n/messages.ts", ROOT / "web/src/i18n/ruleMessages.ts"]

@@ -8,8 +8,8 @@ import math
 import pytest
 
 import impulso
+from impulso.analysis.burn_plan import Target, fly
 from impulso.errors import ScenarioError
-from impulso.plan import Target, fly
 
 BASE = {
     "name": "plan",

@@ -9,7 +9,7 @@ import yaml
 
 import impulso
 from impulso import presets
-from impulso.report import render_comparison, render_report
+from impulso.results.plots import render_comparison, render_report
 
 MATHTEXT = r"bad $\frac{$ name"  # unbalanced mathtext: matplotlib's parser raises on it
 
@@ -79,7 +79,7 @@ CONTROL_PANELS = {"commanded torque\n(mN·m)", "attitude error\n(deg, log)", "va
 def test_control_panels_appear_exactly_when_the_run_is_controlled(
     cli, tmp_path, monkeypatch, preset, controlled
 ):
-    import impulso.report as report
+    import impulso.results.plots as report
 
     drawn = []
     save = report._save
@@ -113,7 +113,7 @@ def test_control_panels_appear_exactly_when_the_run_is_controlled(
 
 
 def test_spans_merge_into_what_the_page_shows():
-    from impulso.report import merged_spans
+    from impulso.results.plots import merged_spans
 
     assert merged_spans([(3, 4), (0, 1), (0.5, 2)], 0.0) == [(0, 2), (3, 4)]
     assert merged_spans([(0, 1), (1.0005, 2)], 0.001) == [(0, 2)]  # a gap under a pixel closes
@@ -126,7 +126,7 @@ def test_ten_thousand_firings_shade_each_panel_with_one_artist(monkeypatch, tmp_
     report.png. The firings of a panel are one collection of merged spans now."""
     from matplotlib.collections import PolyCollection
 
-    import impulso.report as report
+    import impulso.results.plots as report
 
     d = presets.get("thesis").to_dict()
     d.update(

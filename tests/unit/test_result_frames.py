@@ -8,9 +8,9 @@ import sys
 import numpy as np
 import pytest
 
-from impulso.column_units import unit_of
 from impulso.errors import MissingExtraError
 from impulso.results import COLUMNS, CONTROL_COLUMNS
+from impulso.results.column_units import unit_of
 
 
 def _same(a, b) -> bool:

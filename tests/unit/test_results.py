@@ -149,7 +149,7 @@ def test_progress_and_cancel():
 
 
 def test_in_plane_impulse_angle():
-    from impulso.results import in_plane_impulse
+    from impulso.results.result import in_plane_impulse
 
     r0, v0 = np.array([7e6, 0, 0]), np.array([0, 7.5e3, 0])
     mag, out, chi = in_plane_impulse(r0, v0, np.array([0.01, 0.01, 0.002]))
@@ -181,14 +181,14 @@ def test_simulate_many_keeps_order_and_reports_failures():
 def test_save_is_all_or_nothing(tmp_path, monkeypatch):
     """A failure while saving (here the figure) leaves neither new files nor temporary ones."""
     import impulso
-    import impulso.report
+    import impulso.results.plots
 
     res = impulso.simulate(impulso.presets.get("thesis"))
 
     def broken(result, path):
         raise RuntimeError("cannot draw")
 
-    monkeypatch.setattr(impulso.report, "render_report", broken)
+    monkeypatch.setattr(impulso.results.plots, "render_report", broken)
     with pytest.raises(RuntimeError, match="cannot draw"):
         res.save(tmp_path, csv=True)
     assert list(tmp_path.iterdir()) == []
@@ -205,7 +205,7 @@ def test_a_result_displays_in_a_notebook_as_the_cli_summary():
     from html.parser import HTMLParser
 
     from impulso.cli.run import summary_table
-    from impulso.summary_rows import summary_rows
+    from impulso.results.summary_rows import summary_rows
 
     res = impulso.simulate(impulso.presets.get("thesis"))
     html = res._repr_html_()

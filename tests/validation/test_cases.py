@@ -1,10 +1,10 @@
-"""Every closed-form validation case of `impulso.validation` passes (as `impulso validate` shows)."""
+"""Every closed-form validation case of `impulso.analysis.validation` passes (as `impulso validate` shows)."""
 
 from __future__ import annotations
 
 import pytest
 
-from impulso.validation import run_cases
+from impulso.analysis.validation import run_cases
 
 
 @pytest.fixture(scope="module")

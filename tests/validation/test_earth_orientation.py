@@ -12,12 +12,12 @@ import erfa
 import numpy as np
 import pytest
 
+from impulso.analysis.validation import VALLADO_EPOCH as VALLADO_EPOCH_PARTS
+from impulso.analysis.validation import VALLADO_R_GCRF_KM, VALLADO_R_ITRF_KM, vallado_eop
 from impulso.environment import earth_orientation as eo
 from impulso.environment.eop import Eop, read_eop
 from impulso.environment.teme import gcrf_from_teme
 from impulso.native import core
-from impulso.validation import VALLADO_EPOCH as VALLADO_EPOCH_PARTS
-from impulso.validation import VALLADO_R_GCRF_KM, VALLADO_R_ITRF_KM, vallado_eop
 
 DATA = Path(__file__).parents[1] / "data" / "eop"
 MAS = math.radians(1 / 3.6e6)
@@ -93,7 +93,7 @@ def test_core_matches_erfa_c2t06a_with_an_eop_file():
     assert worst < 1e-10, worst
 
 
-# Vallado's Example 3-14 (impulso.validation has his instant, EOP and positions).
+# Vallado's Example 3-14 (impulso.analysis.validation has his instant, EOP and positions).
 VALLADO_EPOCH = datetime(*VALLADO_EPOCH_PARTS, tzinfo=timezone.utc)
 VALLADO_DUT1 = -0.4399619
 R_ITRF_KM, R_GCRF_KM = list(VALLADO_R_ITRF_KM), list(VALLADO_R_GCRF_KM)

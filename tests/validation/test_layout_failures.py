@@ -14,7 +14,7 @@ import pytest
 
 import impulso
 from impulso import presets
-from impulso.layout import analyse_scenario
+from impulso.analysis.layout import analyse_scenario
 from impulso.scenario import Scenario
 
 RATE = 0.01  # rad/s

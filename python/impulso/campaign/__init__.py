@@ -6,7 +6,7 @@ package of impulso that imports dask (and only `runner.py` does).
 """
 
 from impulso.campaign.dispersions import Dispersions, load_dispersions
-from impulso.campaign.plan import Plan, build_plan
+from impulso.campaign.sampling import Plan, build_plan
 
 __all__ = ["Dispersions", "Plan", "build_plan", "load_dispersions", "run_campaign"]
 

@@ -22,7 +22,7 @@ import pyarrow as pa
 from impulso.campaign import figures as fig
 from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.patches import Patches
-from impulso.campaign.plan import Plan, build_plan
+from impulso.campaign.sampling import Plan, build_plan
 from impulso.errors import ScenarioError
 from impulso.scenario import Scenario
 

@@ -15,7 +15,7 @@ collect: {times_s: [5.0], columns: [wx_rad_s]}
 target: {reference: lvlh, yaw_deg: 0, pitch_deg: 0, roll_deg: 0}
 ```
 This module is the one definition of the file (its JSON Schema, schema/dispersions.schema.json,
-is generated from it); `plan.py` checks it against the scenario.
+is generated from it); `sampling.py` checks it against the scenario.
 """
 
 from __future__ import annotations

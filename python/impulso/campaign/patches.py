@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from impulso.campaign.distributions import draw, draw_tilt
-from impulso.campaign.plan import Plan, _table_thrust
+from impulso.campaign.sampling import Plan, _table_thrust
 from impulso.constants import G0, R_EARTH
 from impulso.scenario import cost
 from impulso.scenario.limits import (

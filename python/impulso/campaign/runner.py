@@ -27,7 +27,7 @@ from impulso.campaign.chunk import TOKENS, CampaignSpec, run_chunk, schema
 from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.errors import CampaignDirError, ChunkError
 from impulso.campaign.interrupt import deferred_interrupt
-from impulso.campaign.plan import Plan, build_plan
+from impulso.campaign.sampling import Plan, build_plan
 from impulso.native import core
 from impulso.scenario import Scenario
 
@@ -381,7 +381,7 @@ def assemble(
     summary = summarise(table, plan, wall_time_s=wall_time_s, samples_run=samples_run)
     _write_atomic(out_dir / SUMMARY, json.dumps(summary, indent=2, allow_nan=False) + "\n")
     if report:
-        from impulso.campaign.report import render_report
+        from impulso.campaign.mc_report import render_report
 
         tmp = out_dir / f".{REPORT}.tmp.png"
         render_report(table, plan, summary, tmp)

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from impulso.campaign.plan import Plan
+from impulso.campaign.sampling import Plan
 from impulso.errors import ImpulsoError, ScenarioError
 
 

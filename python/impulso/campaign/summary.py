@@ -12,8 +12,8 @@ import numpy as np
 import pyarrow as pa
 
 from impulso.campaign import figures as fig
-from impulso.campaign.plan import Plan
-from impulso.results import jsonable
+from impulso.campaign.sampling import Plan
+from impulso.results.result import jsonable
 
 PERCENTILES = (1, 5, 25, 50, 75, 95, 99)
 MAX_LISTED_FAILURES = 100
@@ -38,7 +38,7 @@ def stats(x: np.ndarray) -> dict:
 
 
 def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: int) -> dict:
-    from impulso.results import _version
+    from impulso.results.result import _version
 
     names = fig.names(plan.scenario.control is not None, plan.collect)
     status = np.array(table.column("status").to_pylist(), dtype=object)

@@ -6,7 +6,7 @@ import sys
 
 import typer
 
-from impulso.cli import commands, layout, mc, plan, sil
+from impulso.cli import burn_plan, commands, layout, mc, sil
 from impulso.cli.lifetime import lifetime
 from impulso.cli.run import run
 
@@ -25,7 +25,7 @@ app.command("run")(run)
 app.command("maneuver")(commands.maneuver)
 app.command("validate")(commands.validate)
 app.command("layout")(layout.layout)
-app.command("plan")(plan.plan)
+app.command("plan")(burn_plan.plan)
 app.command("sil")(sil.sil)
 app.command("mc")(mc.mc)
 app.command("lifetime")(lifetime)

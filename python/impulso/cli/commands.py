@@ -112,7 +112,7 @@ def maneuver(
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
     """The orbit after an impulse (docs/models.md, corrected), beside the thesis's formulas as published."""
-    from impulso.maneuver import from_altitude
+    from impulso.analysis.maneuver import from_altitude
 
     for flag, value, ok, rule in (
         ("--altitude-km", altitude_km, altitude_km > 0, "must be greater than 0"),
@@ -173,7 +173,7 @@ def validate(
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
     """Run the closed-form validation cases; exit 1 if any fails."""
-    from impulso.validation import run_cases
+    from impulso.analysis.validation import run_cases
 
     checks = run_cases()
     if as_json:

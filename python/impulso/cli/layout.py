@@ -27,7 +27,7 @@ def _share(x: float, nominal: float) -> str:
 def tables(report) -> list[Table]:
     import numpy as np
 
-    from impulso.layout import AXES, pushing_axes
+    from impulso.analysis.layout import AXES, pushing_axes
 
     lay, t, f = report.layout, report.torque, report.force
     verdict = (
@@ -117,7 +117,7 @@ def layout(
     ),
 ) -> None:
     """What the thruster layout can do: torque and force sets, controllability, failures."""
-    from impulso.layout import analyse_scenario
+    from impulso.analysis.layout import analyse_scenario
 
     s = load_scenario(scenario)
     output_dir(out_dir)
@@ -130,7 +130,7 @@ def layout(
         for t in tables(report):
             console.print(t)
     if out_dir is not None:
-        from impulso.layout_plot import render_layout
+        from impulso.analysis.layout_plot import render_layout
 
         out_dir.mkdir(parents=True, exist_ok=True)
         (out_dir / "layout.json").write_text(json.dumps(data, indent=2) + "\n", encoding="utf-8")

@@ -31,8 +31,8 @@ def lifetime(
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON."),
 ) -> None:
     """Propagate a scenario until it reenters (or --max-years pass): the date, the days, the orbits."""
-    from impulso.lifetime import LifetimeError, lifetime_problem
-    from impulso.lifetime import lifetime as run_lifetime
+    from impulso.analysis.lifetime import LifetimeError, lifetime_problem
+    from impulso.analysis.lifetime import lifetime as run_lifetime
 
     s = load_scenario(scenario)
     output_dir(out_dir)

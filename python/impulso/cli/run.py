@@ -63,7 +63,7 @@ def run_cancellable(
 
 
 def summary_table(result) -> Table:
-    from impulso.summary_rows import summary_rows, title
+    from impulso.results.summary_rows import summary_rows, title
 
     t = Table(title=title(result), show_header=True)
     t.add_column("quantity")
@@ -74,7 +74,7 @@ def summary_table(result) -> Table:
 
 
 def comparison_table(comparison) -> Table:
-    from impulso.summary_rows import comparison_rows
+    from impulso.results.summary_rows import comparison_rows
 
     ref, other = comparison.models
     t = Table(title=f"{other} − {ref}: largest difference over the run")
@@ -87,7 +87,7 @@ def comparison_table(comparison) -> Table:
 
 def export_formats(value: str | None, out_dir: Path | None) -> list[str]:
     """The formats of `--export` (checked before the run, which may be long)."""
-    from impulso.exports import FORMATS
+    from impulso.results.exports import FORMATS
 
     if value is None:
         return []
@@ -104,7 +104,7 @@ def export_formats(value: str | None, out_dir: Path | None) -> list[str]:
 
 
 def write_exports(result, formats: list[str], out_dir: Path) -> dict[str, Path]:
-    from impulso.exports import export, file_name
+    from impulso.results.exports import export, file_name
 
     return {
         f: export(result, f, Path(out_dir) / file_name(result.scenario.name, f)) for f in formats
@@ -192,7 +192,7 @@ def run(
 def json_summary(value, paths: dict) -> dict:
     """What --json prints: the summary; with --compare, `comparison` (the models and each
     quantity's largest |difference|); with --out, `files` (what was written)."""
-    from impulso.results import Comparison, jsonable
+    from impulso.results.result import Comparison, jsonable
 
     if isinstance(value, Comparison):
         data = dict(value.reference.summary)

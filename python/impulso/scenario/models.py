@@ -950,8 +950,8 @@ class Scenario(Strict):
     def _check_controllable(self) -> None:
         """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
         without it is refused before the run, naming the axes it cannot turn."""
+        from impulso.analysis.layout import layout_of, unreached_axes
         from impulso.errors import CoreMissingError, ScenarioError
-        from impulso.layout import layout_of, unreached_axes
 
         try:
             lay = layout_of(self)

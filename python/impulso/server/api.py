@@ -37,7 +37,7 @@ from impulso.server.models import (
     ValidationReport,
 )
 from impulso.server.runner import Busy, RunManager
-from impulso.store import TERMINAL, RunRecord, Store
+from impulso.server.store import TERMINAL, RunRecord, Store
 
 
 def _presets() -> Any:

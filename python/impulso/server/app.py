@@ -1,6 +1,6 @@
 """The FastAPI application: `create_app(data_dir)` builds one; `serve()` runs it.
 
-One app owns one data directory (SQLite file and result folders, impulso.store), locked for its
+One app owns one data directory (SQLite file and result folders, impulso.server.store), locked for its
 life (server.datalock), and one worker pool. On creation it marks the runs a previous process
 left running as failed (with a reason) and submits the ones it left queued again
 (server.recovery); on shutdown it cancels the running runs, which then end the same way, and
@@ -27,7 +27,7 @@ from impulso.server.hosts import HostGuard, allowed_hosts
 from impulso.server.limits import BodySizeLimit, Limits
 from impulso.server.recovery import recover, requeue
 from impulso.server.runner import RunManager
-from impulso.store import Store, default_data_dir
+from impulso.server.store import Store, default_data_dir
 
 log = logging.getLogger("impulso.server")
 

@@ -23,7 +23,7 @@ from fastapi.responses import JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from impulso.store import DISK_FULL_REASON, is_disk_full
+from impulso.server.store import DISK_FULL_REASON, is_disk_full
 
 log = logging.getLogger("impulso.server")
 

@@ -19,7 +19,7 @@ from starlette.concurrency import run_in_threadpool
 
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _store
 from impulso.server.results_api import _rebuild_result, _require_done
-from impulso.store import TMP_DIR_PREFIX
+from impulso.server.store import TMP_DIR_PREFIX
 
 router = APIRouter(prefix="/api")
 
@@ -31,7 +31,7 @@ MEDIA = {
 
 
 def _write(request: Request, run_id: str, fmt: str) -> tuple[Path, Path, str]:
-    from impulso.exports import export, file_name
+    from impulso.results.exports import export, file_name
 
     rec = _require_done(request, run_id)
     result = _rebuild_result(request, rec)

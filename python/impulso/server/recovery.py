@@ -10,7 +10,7 @@ import sqlite3
 from impulso.scenario import Scenario
 from impulso.server.limits import Limits, check_scenario
 from impulso.server.runner import Busy, RunManager
-from impulso.store import Recovery, Store, is_disk_full
+from impulso.server.store import Recovery, Store, is_disk_full
 
 log = logging.getLogger("impulso.server")
 

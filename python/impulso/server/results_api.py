@@ -20,6 +20,7 @@ from starlette.concurrency import run_in_threadpool
 from impulso.scenario import Scenario
 from impulso.server import errors
 from impulso.server.api import _CONFLICT, _NOT_FOUND, _get, _manager, _safe_name, _store
+from impulso.server.store import TMP_DIR_PREFIX, RunRecord, clean_json
 from impulso.server.timeseries import (
     Columns,
     Damaged,
@@ -28,7 +29,6 @@ from impulso.server.timeseries import (
     thinning,
     wanted_columns,
 )
-from impulso.store import TMP_DIR_PREFIX, RunRecord, clean_json
 
 router = APIRouter(prefix="/api")
 
@@ -190,7 +190,7 @@ def _rebuild_result(request: Request, rec: RunRecord) -> Any:
     """An impulso.Result from a run's files (after a restart the worker's object is gone)."""
     import pyarrow.parquet as pq
 
-    from impulso.results import Result
+    from impulso.results.result import Result
 
     cached = _manager(request).result(rec.id)
     if cached is not None and cached.result is not None:

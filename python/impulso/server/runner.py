@@ -21,7 +21,7 @@ from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
-from impulso.store import DISK_FULL_REASON, INTERRUPTED_REASON, TERMINAL, Store, is_disk_full
+from impulso.server.store import DISK_FULL_REASON, INTERRUPTED_REASON, TERMINAL, Store, is_disk_full
 
 log = logging.getLogger("impulso.server")
 

@@ -56,7 +56,7 @@ def serve(
     import uvicorn
 
     from impulso.server.app import create_app
-    from impulso.store import default_data_dir
+    from impulso.server.store import default_data_dir
 
     where = Path(data_dir).expanduser() if data_dir else default_data_dir()
     try:

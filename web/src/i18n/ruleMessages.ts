@@ -156,7 +156,7 @@ const ES: Record<string, Words> = {
     `debe ser como máximo ${n(p.limit_s)} s: en t = ${n(p.t_s)} s el cuerpo gira a ${n(p.rate_rad_s)} rad/s, y en un paso más largo gira más allá de la estabilidad de rk4 (2√2 rad por paso), donde la simulación se detendría`,
   control_periods: (p, _, n) =>
     `da ${n(p.periods)} periodos de control (tiempo × frecuencia), cada uno al menos un paso: más que el límite del núcleo de ${n(p.limit)} pasos; acorte la simulación o baje la frecuencia`,
-  // what the run itself found (impulso/run_warnings.py)
+  // what the run itself found (impulso/results/run_warnings.py)
   fast_turn: (p, _, n) =>
     `desde t = ${n(p.t_s)} s el cuerpo gira a ${n(p.rate_rad_s)} rad/s, ${n(p.turn_rad)} rad por paso de ${n(p.step_s)} s: más de 1/100 de vuelta por paso, donde el error de actitud de rk4 crece con la quinta potencia del giro (se detiene pasados 2,83 rad por paso); un paso menor que ${n(p.fit_step_s)} s, o un método adaptativo, mantiene la actitud exacta`,
   // warnings of what it may cost (scenario/cost.py): the run follows them

@@ -20,7 +20,7 @@ from typing import TextIO
 
 import numpy as np
 
-from impulso.exports import kvn, utc
+from impulso.results.exports import kvn, utc
 
 DEG_DECIMALS = 10  # 1e-10 deg: 0.01 mm on the ground
 HEIGHT_DECIMALS = 4  # m

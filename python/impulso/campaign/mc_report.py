@@ -1,6 +1,6 @@
 """mc_report.png: histograms of the figures that vary, each figure against each varied path
 (scatter), and the worst cases and failures listed. matplotlib's object API on an Agg canvas
-(no pyplot state), as report.py."""
+(no pyplot state), as results/plots.py."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
 
 from impulso.campaign import figures as fig
-from impulso.campaign.plan import Plan
+from impulso.campaign.sampling import Plan
 
 MAX_HISTOGRAMS = 12
 MAX_SCATTER_FIGURES = 3

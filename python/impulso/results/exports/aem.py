@@ -29,8 +29,8 @@ from typing import TextIO
 
 import numpy as np
 
-from impulso.exports import kvn, utc
-from impulso.exports.kvn import MessageError
+from impulso.results.exports import kvn, utc
+from impulso.results.exports.kvn import MessageError
 
 VERSION = "2.0"
 DECIMALS = 10  # quaternion components: 1e-10 rad of attitude
@@ -80,7 +80,7 @@ COMMENT = (
 
 def write_aem(result, stream: TextIO, *, created: datetime | None = None) -> None:
     """The run's attitude as an AEM (KVN) on `stream`."""
-    from impulso.exports.oem import object_id
+    from impulso.results.exports.oem import object_id
 
     c = result.columns
     s = result.scenario

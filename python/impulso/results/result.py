@@ -163,10 +163,10 @@ class Result:
         return f"<Result {self.scenario.name!r}: {len(self)} rows, {self.stats.get('method')}>"
 
     def _repr_html_(self) -> str:
-        """In a notebook: the command line's summary table (impulso.summary_rows)."""
+        """In a notebook: the command line's summary table (impulso.results.summary_rows)."""
         from html import escape
 
-        from impulso.summary_rows import summary_rows, title
+        from impulso.results.summary_rows import summary_rows, title
 
         body = "".join(
             f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
@@ -179,7 +179,7 @@ class Result:
 
     def save_report(self, path: str | Path) -> Path:
         """report.png alone (rates, angles, radius and speed; the control panels under control)."""
-        from impulso.report import render_report
+        from impulso.results.plots import render_report
 
         return render_report(self, path)
 
@@ -219,8 +219,8 @@ class Result:
         """The time series as an xarray Dataset indexed by `t_s`, each variable's unit (parsed
         from its column name's suffix, docs/scenario.md "Results") in its `units` attribute
         (`pip install 'impulso[xarray]'`)."""
-        from impulso.column_units import column_attrs
         from impulso.extras import import_extra
+        from impulso.results.column_units import column_attrs
 
         xr = import_extra("xarray", "xarray")
         names = self.timeseries.column_names
@@ -237,7 +237,7 @@ class Result:
     def plot(self, kind: str = "rates"):
         """One panel group of report.png as a matplotlib Figure: "rates", "angles", "orbit"
         (radius and speed change) or "control" (commanded torque and attitude error)."""
-        from impulso.report import panel_figure
+        from impulso.results.plots import panel_figure
 
         return panel_figure(self, kind)
 
@@ -274,7 +274,7 @@ class Result:
 
     def analytic(self) -> dict:
         """The corrected post-impulse orbit (docs/models.md) from the accumulated Δv, as if it were one impulse at t = 0."""
-        from impulso.maneuver import post_impulse_orbit
+        from impulso.analysis.maneuver import post_impulse_orbit
 
         r0 = [float(x) for x in self.problem["r_eci"]]
         v0 = [float(x) for x in self.problem["v_eci"]]
@@ -389,7 +389,7 @@ class Result:
         out: dict = {"reentry_s": self.stats.get("reentry_s")}
         t = c["t_s"]
         if "eclipse" in c and len(t) > 1:
-            from impulso.report import eclipse_intervals
+            from impulso.results.plots import eclipse_intervals
 
             e = np.asarray(c["eclipse"])
             # Entry and exit of each passage through the shadow (penumbra or umbra), to the row.
@@ -445,8 +445,8 @@ class Result:
         )
 
     def warnings(self) -> list:
-        """What the run found worth a word (impulso.run_warnings), each naming its field."""
-        from impulso.run_warnings import run_warnings
+        """What the run found worth a word (impulso.results.run_warnings), each naming its field."""
+        from impulso.results.run_warnings import run_warnings
 
         return run_warnings(self.stats)
 
@@ -506,7 +506,7 @@ class Result:
                 pcsv.write_csv(table, staged["csv"])
             staged["summary"].write_text(summary_text, encoding="utf-8")
             if report:
-                from impulso.report import render_report
+                from impulso.results.plots import render_report
 
                 render_report(self, staged["report"])
             for k, tmp in staged.items():
@@ -519,7 +519,7 @@ class Result:
 
     def export(self, fmt: str, path: str | Path) -> Path:
         """Write the run as `fmt`: "oem" or "aem" (CCSDS, KVN) or "czml" (docs/exports.md)."""
-        from impulso.exports import export
+        from impulso.results.exports import export
 
         return export(self, fmt, path)
 
@@ -564,7 +564,7 @@ class Comparison:
         for k, p in self.other.save(sub, csv=csv, report=report).items():
             paths[f"compare_{k}"] = p
         if report:
-            from impulso.report import render_comparison
+            from impulso.results.plots import render_comparison
 
             paths["compare_report"] = render_comparison(self, d / "compare.png")
         return paths
@@ -573,14 +573,14 @@ class Comparison:
         """In a notebook: the largest difference of each quantity over the run."""
         from html import escape
 
-        from impulso.summary_rows import comparison_rows
+        from impulso.results.summary_rows import comparison_rows
 
         ref, other = self.models
         body = "".join(
             f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
             for k, v in comparison_rows(self)
         )
-        from impulso.report import render_comparison
+        from impulso.results.plots import render_comparison
 
         return (
             f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
@@ -590,6 +590,6 @@ class Comparison:
 
 
 def _run_warnings(stats: dict) -> list[dict]:
-    from impulso.run_warnings import as_json, run_warnings
+    from impulso.results.run_warnings import as_json, run_warnings
 
     return as_json(run_warnings(stats))

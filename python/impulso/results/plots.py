@@ -19,7 +19,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from impulso.results import CONTROL_COLUMNS
+from impulso.results.result import CONTROL_COLUMNS
 
 MAX_POINTS = 20_000  # per line; longer series are decimated (the files keep every row)
 FIRING_COLOR = "#f4a261"

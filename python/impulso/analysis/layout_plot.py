@@ -1,6 +1,6 @@
 """layout.png: the attainable torque set in 3D beside the largest pure torque per body axis,
 nominal and with each thruster stuck off (docs/layouts.md). matplotlib's object API on an Agg
-canvas, as report.py draws, so figures can be drawn from several threads at once."""
+canvas, as results/plots.py draws, so figures can be drawn from several threads at once."""
 
 from __future__ import annotations
 
@@ -11,8 +11,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from impulso.layout import AXES, TOL, LayoutReport, plane_normals
-from impulso.report import _save, _title
+from impulso.analysis.layout import AXES, TOL, LayoutReport, plane_normals
+from impulso.results.plots import _save, _title
 
 
 def _ring(p: np.ndarray, normal: np.ndarray) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""`impulso.lifetime`: a scenario propagated until it reenters (docs/environment.md, "Lifetime").
+"""`impulso.analysis.lifetime`: a scenario propagated until it reenters (docs/environment.md, "Lifetime").
 
 The scenario runs as written (its forces, its firings) but for up to `max_years` instead of its
 `duration_s`, with rows at a chosen spacing, and ends where the altitude first falls below

@@ -19,8 +19,8 @@ from typing import TextIO
 
 import numpy as np
 
-from impulso.exports import kvn, utc
-from impulso.exports.kvn import MessageError
+from impulso.results.exports import kvn, utc
+from impulso.results.exports.kvn import MessageError
 
 VERSION = "3.0"
 POSITION_DECIMALS = 6  # km: 1 mm

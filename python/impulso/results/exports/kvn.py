@@ -202,7 +202,7 @@ def read_metadata(
 
 
 def check_epoch(name: str, line: Line, text: str) -> None:
-    from impulso.exports.utc import parse
+    from impulso.results.exports.utc import parse
 
     try:
         parse(text)
@@ -214,7 +214,7 @@ def check_order(name: str, numbers: list[int], system: str, epochs: list[str]) -
     """Epochs must increase within a block (OEM and AEM alike); `numbers` are their lines."""
     import numpy as np
 
-    from impulso.exports import utc
+    from impulso.results.exports import utc
 
     if system.upper() not in utc.SCALES:
         return  # a scale we do not convert (TDB, UT1, ...): the order is not checked

@@ -9,9 +9,9 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from impulso.exports.aem import read_aem, write_aem
-from impulso.exports.kvn import MessageError
-from impulso.exports.oem import read_oem, write_oem
+from impulso.results.exports.aem import read_aem, write_aem
+from impulso.results.exports.kvn import MessageError
+from impulso.results.exports.oem import read_oem, write_oem
 
 FORMATS = ("oem", "aem", "czml")
 
@@ -26,7 +26,7 @@ def file_name(name: str, fmt: str) -> str:
 
 def writer(fmt: str):
     """The function `(result, stream)` that writes `fmt`; ValueError naming the formats."""
-    from impulso.exports.czml import write_czml
+    from impulso.results.exports.czml import write_czml
 
     writers = {"oem": write_oem, "aem": write_aem, "czml": write_czml}
     if fmt not in writers:

@@ -432,7 +432,7 @@ class LayoutReport:
     stuck_on: tuple[StuckOn, ...]
 
     def to_dict(self) -> dict:
-        from impulso.results import jsonable
+        from impulso.results.result import jsonable
 
         lay = self.layout
         return jsonable(

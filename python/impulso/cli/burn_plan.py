@@ -59,9 +59,9 @@ def plan(
     ),
 ) -> None:
     """Plan a burn for an orbit target, fly it with the thrusters in 6-DOF, report what it achieved."""
+    from impulso.analysis.burn_plan import Target, fly
     from impulso.cli.run import run_cancellable
-    from impulso.plan import Target, fly
-    from impulso.results import jsonable
+    from impulso.results.result import jsonable
     from impulso.scenario.io import scenario_to_yaml
     from impulso.simulate import simulate
 

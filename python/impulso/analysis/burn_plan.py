@@ -16,9 +16,9 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
+from impulso.analysis.layout import AXIS_B, Layout, layout_of, max_along
 from impulso.constants import G0, MU_EARTH, R_EARTH
 from impulso.errors import FieldIssue, ScenarioError
-from impulso.layout import AXIS_B, Layout, layout_of, max_along
 from impulso.scenario.control import BURN_MAX_DV_M_S
 
 TARGETS = {

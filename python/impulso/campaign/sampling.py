@@ -353,7 +353,7 @@ def _thruster_draw(scenario: Scenario, parts: tuple, dist: Distribution, where: 
 
 
 def _check_collect(scenario: Scenario, collect: Collect) -> None:
-    from impulso.results import COLUMNS, CONTROL_COLUMNS
+    from impulso.results.result import COLUMNS, CONTROL_COLUMNS
 
     known = [c for c in COLUMNS if c != "t_s"] + (
         list(CONTROL_COLUMNS) if scenario.control is not None else []
