@@ -435,17 +435,7 @@ def _planned_scenario(s, axis, toward, direction, dv, start, burn, rate_hz, band
 
 def achieved(p: Plan, result) -> dict:
     """The target's quantity after the run, against the asked one."""
-    c = result.columns
-    last = len(result) - 1
-
-    def state(k):
-        r = np.array([c["x_m"][k], c["y_m"][k], c["z_m"][k]], float)
-        v = np.array([c["vx_m_s"][k], c["vy_m_s"][k], c["vz_m_s"][k]], float)
-        return r, v
-
-    (r0, v0), (r1, v1) = state(0), state(last)
-    el0 = _core().state_to_elements(MU_EARTH, list(r0), list(v0))
-    el1 = _core().state_to_elements(MU_EARTH, list(r1), list(v1))
+    el0, el1 = result.elements(0), result.elements(len(result) - 1)
     kind = p.target.kind
     mean = result.mean_elements()
     note = ""

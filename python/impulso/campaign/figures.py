@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.results.elements import row_elements, row_state
 
 FINAL = (
     "attitude_error_deg", "rate_rad_s", "wx_rad_s", "wy_rad_s", "wz_rad_s",
@@ -81,13 +82,10 @@ def attitude_error_deg(q: list[float], r: list[float], v: list[float], target) -
 
 
 def figures(columns: dict, stats: dict, target, collect, has_control: bool) -> dict[str, float]:
-    from impulso.native import core
-
     last = {c: float(columns[c][-1]) for c in _READ}
-    r = [last["x_m"], last["y_m"], last["z_m"]]
-    v = [last["vx_m_s"], last["vy_m_s"], last["vz_m_s"]]
+    r, v = row_state(columns, -1)
     q = [last["qw"], last["qx"], last["qy"], last["qz"]]
-    el = core().state_to_elements(MU_EARTH, r, v)
+    el = row_elements(columns, -1, MU_EARTH)
     out = {
         k: last[k]
         for k in (

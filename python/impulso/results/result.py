@@ -19,6 +19,7 @@ import numpy as np
 import pyarrow as pa
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.results.elements import row_elements, row_state
 
 COLUMNS = (
     "t_s",
@@ -241,6 +242,22 @@ class Result:
 
         return panel_figure(self, kind)
 
+    # ------------------------------------------------------------ states and elements
+
+    def _body(self) -> tuple[float, float]:
+        """The central body's μ and radius, as the run had them."""
+        body = self.problem.get("body", {})
+        return body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
+
+    def state(self, k: int = -1) -> tuple[list[float], list[float]]:
+        """Row k's position (m) and velocity (m/s), ECI: the last row by default."""
+        return row_state(self.columns, k)
+
+    def elements(self, k: int = -1) -> dict:
+        """Row k's osculating elements about the run's body (results/elements.py: a, e, i,
+        raan, argp, nu in radians, apoapsis, periapsis, period, ...)."""
+        return row_elements(self.columns, k, self._body()[0])
+
     # ------------------------------------------------------------ summary
 
     def final_state(self) -> dict:
@@ -248,13 +265,8 @@ class Result:
             c: (int(self.columns[c][-1]) if c == "thrusters_on" else float(self.columns[c][-1]))
             for c in COLUMNS
         }
-        from impulso.native import core
-
-        mu = self.problem.get("body", {}).get("mu", MU_EARTH)
-        radius = self.problem.get("body", {}).get("radius", R_EARTH)
-        r = [row["x_m"], row["y_m"], row["z_m"]]
-        v = [row["vx_m_s"], row["vy_m_s"], row["vz_m_s"]]
-        el = core().state_to_elements(mu, r, v)
+        radius = self._body()[1]
+        el = self.elements(-1)
         row.update(
             raan_deg=math.degrees(el["raan"]),
             argp_deg=math.degrees(el["argp"]),
@@ -310,15 +322,11 @@ class Result:
             return None
         from impulso.native import core
 
-        body = self.problem.get("body", {})
-        mu, radius = body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
-        j = list(body.get("j") or core().J_EARTH)
+        mu, radius = self._body()
+        j = list(self.problem.get("body", {}).get("j") or core().J_EARTH)
 
         def mean_a(k: int) -> float:
-            c = self.columns
-            r = [float(c["x_m"][k]), float(c["y_m"][k]), float(c["z_m"][k])]
-            v = [float(c["vx_m_s"][k]), float(c["vy_m_s"][k]), float(c["vz_m_s"][k])]
-            return core().mean_semi_major_axis(mu, radius, j, degree, r, v)
+            return core().mean_semi_major_axis(mu, radius, j, degree, *self.state(k))
 
         a0, a1 = mean_a(0), mean_a(len(self) - 1)
         if not (math.isfinite(a0) and math.isfinite(a1)):
