@@ -104,3 +104,4 @@ nav:
       - Command line: reference/cli.md
       - HTTP API: reference/http.md
       - Python API: reference/python.md
+      - Architecture: architecture.md
