@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from impulso.campaign.distributions import draw, draw_tilt
-from impulso.campaign.sampling import Plan, _table_thrust
+from impulso.campaign.sampling import Plan, table_thrust
 from impulso.constants import G0, R_EARTH
 from impulso.scenario import cost
 from impulso.scenario.limits import (
@@ -67,7 +67,15 @@ def _bounds(model, name: str) -> tuple[float, float]:
 
 class Patches:
     def __init__(self, plan: Plan, ops: list[_Op]):
-        from impulso.scenario.compile import real_thrusters_b, thrusters_b
+        from impulso.scenario.compile import (
+            direction_pointers,
+            firing_order,
+            firing_pointers,
+            rate_pointer,
+            real_thrusters_b,
+            thrust_pointer,
+            thrusters_b,
+        )
 
         s = plan.scenario
         self.plan, self.ops = plan, ops
@@ -77,10 +85,7 @@ class Patches:
         real = real_thrusters_b(s)
         self.duration = s.duration_s
         # The firings in the compiled order (by start, then thruster), as positions of the list.
-        self.order = [
-            k
-            for k, _ in sorted(enumerate(s.firings), key=lambda kf: (kf[1].start_s, kf[1].thruster))
-        ]
+        self.order = firing_order(s)
         self.position = {k: p for p, k in enumerate(self.order)}
         self.fired = sorted({f.thruster for f in s.firings})
         self.thrust0 = {tid: real[tid - 1]["thrust"] for tid in s.thrusters.ids()}
@@ -94,14 +99,13 @@ class Patches:
         self.pointers: list[str] = []
         for op in ops:
             if op.kind == "thrust":
-                self.pointers.append(f"/thrusters/{op.index - 1}/thrust")
+                self.pointers.append(thrust_pointer(op.index))
             elif op.kind == "azimuth":
-                self.pointers += [f"/thrusters/{op.index - 1}/direction_b/{j}" for j in range(3)]
+                self.pointers += direction_pointers(op.index)
             elif op.kind == "firing":
-                p = self.position[op.index]
-                self.pointers += [f"/firings/{p}/start", f"/firings/{p}/end"]
+                self.pointers += firing_pointers(self.position[op.index])
             elif op.kind == "rate":
-                self.pointers.append(f"/omega_b/{op.index}")
+                self.pointers.append(rate_pointer(op.index))
 
     @classmethod
     def of(cls, plan: Plan) -> Patches | None:
@@ -124,7 +128,7 @@ class Patches:
                         ops.append(_Op("tilt", len(ops), tid, d.dist, math.nan))
                         ops.append(_Op("azimuth", len(ops), tid, d.dist, math.nan))
                         continue
-                    table = _table_thrust(base, tid)
+                    table = table_thrust(base, tid)
                     e = errors.get(tid)
                     ops.append(
                         _op(
@@ -195,7 +199,7 @@ class Patches:
         for op in self.ops:
             v = x[:, op.column]
             if op.kind == "thrust":
-                table = _table_thrust(self.plan.base, op.index)
+                table = table_thrust(self.plan.base, op.index)
                 pct = (v / table - 1.0) * 100.0
                 ok &= _within(pct, ThrusterError, "thrust_pct")
                 thrust[op.index] = self.table[op.index - 1]["thrust"] * (1.0 + pct / 100.0)

@@ -163,7 +163,7 @@ def _apply(d: Draw, data: dict, rng: np.random.Generator, values: dict[str, Any]
         for tid in d.thrusters:
             e = errors.setdefault(tid, {"thruster": tid})
             if d.kind == "thrust":
-                table = _table_thrust(data, tid)
+                table = table_thrust(data, tid)
                 x = draw(d.dist, table * (1.0 + e.get("thrust_pct", 0.0) / 100.0), rng)
                 e["thrust_pct"] = (x / table - 1.0) * 100.0
                 values[f"thrusters.thrust_N[{tid}]"] = x
@@ -183,7 +183,8 @@ def _apply(d: Draw, data: dict, rng: np.random.Generator, values: dict[str, Any]
     return data
 
 
-def _table_thrust(data: dict, tid: int) -> float:
+def table_thrust(data: dict, tid: int) -> float:
+    """Thruster `tid`'s thrust in the table of scenario data (before its magnitude error)."""
     th = data["thrusters"]
     if th.get("custom") is not None:
         return next(t["thrust_N"] for t in th["custom"] if t["id"] == tid)

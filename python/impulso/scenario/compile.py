@@ -65,6 +65,40 @@ def thrusters_b(s: Scenario) -> list[dict]:
     return out
 
 
+# ---------------------------------------------------------------- the places campaigns patch
+# A campaign compiles its base once and writes each sample's numbers into the problem at these
+# JSON pointers (campaign/patches.py): they are named here, beside the code that writes those
+# fields, so that the problem's layout and the patches cannot drift apart.
+
+
+def firing_order(s: Scenario) -> list[int]:
+    """The scenario's firings (their indices) in the order the problem lists them: by start,
+    then thruster."""
+    return [
+        k for k, _ in sorted(enumerate(s.firings), key=lambda kf: (kf[1].start_s, kf[1].thruster))
+    ]
+
+
+def thrust_pointer(tid: int) -> str:
+    """Thruster `tid`'s (1-based id) thrust, N."""
+    return f"/thrusters/{tid - 1}/thrust"
+
+
+def direction_pointers(tid: int) -> list[str]:
+    """Thruster `tid`'s unit direction, body axes."""
+    return [f"/thrusters/{tid - 1}/direction_b/{j}" for j in range(3)]
+
+
+def firing_pointers(position: int) -> list[str]:
+    """The start and end, s, of the firing at `position` of `firing_order`."""
+    return [f"/firings/{position}/start", f"/firings/{position}/end"]
+
+
+def rate_pointer(axis: int) -> str:
+    """The initial body rate about body axis `axis` (0, 1, 2), rad/s."""
+    return f"/omega_b/{axis}"
+
+
 def real_thrusters_b(s: Scenario) -> list[dict]:
     """The thrusters as the hardware has them: the table with each one's magnitude error and misalignment."""
     return real_thrusters(thrusters_b(s), s.thrusters.errors)
@@ -138,7 +172,7 @@ def compile_scenario(s: Scenario) -> dict:
                 "start": snap(f.start_s),
                 "end": min(snap(f.end_s), s.duration_s),
             }
-            for f in sorted(s.firings, key=lambda f: (f.start_s, f.thruster))
+            for f in (s.firings[k] for k in firing_order(s))
         ],
         "r_eci": r_eci,
         "v_eci": v_eci,
