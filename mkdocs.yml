@@ -7,6 +7,7 @@ site_dir: site
 strict: true
 exclude_docs: |
   reference/*.py
+  layouts/*.py
 theme:
   name: material
   font: false          # no Google Fonts: the system's
@@ -103,3 +104,4 @@ nav:
       - Command line: reference/cli.md
       - HTTP API: reference/http.md
       - Python API: reference/python.md
+      - Architecture: architecture.md

@@ -19,6 +19,7 @@ import numpy as np
 import pyarrow as pa
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.results.elements import row_elements, row_state
 
 COLUMNS = (
     "t_s",
@@ -163,10 +164,10 @@ class Result:
         return f"<Result {self.scenario.name!r}: {len(self)} rows, {self.stats.get('method')}>"
 
     def _repr_html_(self) -> str:
-        """In a notebook: the command line's summary table (impulso.summary_rows)."""
+        """In a notebook: the command line's summary table (impulso.results.summary_rows)."""
         from html import escape
 
-        from impulso.summary_rows import summary_rows, title
+        from impulso.results.summary_rows import summary_rows, title
 
         body = "".join(
             f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
@@ -179,7 +180,7 @@ class Result:
 
     def save_report(self, path: str | Path) -> Path:
         """report.png alone (rates, angles, radius and speed; the control panels under control)."""
-        from impulso.report import render_report
+        from impulso.results.plots import render_report
 
         return render_report(self, path)
 
@@ -219,8 +220,8 @@ class Result:
         """The time series as an xarray Dataset indexed by `t_s`, each variable's unit (parsed
         from its column name's suffix, docs/scenario.md "Results") in its `units` attribute
         (`pip install 'impulso[xarray]'`)."""
-        from impulso.column_units import column_attrs
         from impulso.extras import import_extra
+        from impulso.results.column_units import column_attrs
 
         xr = import_extra("xarray", "xarray")
         names = self.timeseries.column_names
@@ -237,9 +238,25 @@ class Result:
     def plot(self, kind: str = "rates"):
         """One panel group of report.png as a matplotlib Figure: "rates", "angles", "orbit"
         (radius and speed change) or "control" (commanded torque and attitude error)."""
-        from impulso.report import panel_figure
+        from impulso.results.plots import panel_figure
 
         return panel_figure(self, kind)
+
+    # ------------------------------------------------------------ states and elements
+
+    def _body(self) -> tuple[float, float]:
+        """The central body's μ and radius, as the run had them."""
+        body = self.problem.get("body", {})
+        return body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
+
+    def state(self, k: int = -1) -> tuple[list[float], list[float]]:
+        """Row k's position (m) and velocity (m/s), ECI: the last row by default."""
+        return row_state(self.columns, k)
+
+    def elements(self, k: int = -1) -> dict:
+        """Row k's osculating elements about the run's body (results/elements.py: a, e, i,
+        raan, argp, nu in radians, apoapsis, periapsis, period, ...)."""
+        return row_elements(self.columns, k, self._body()[0])
 
     # ------------------------------------------------------------ summary
 
@@ -248,13 +265,8 @@ class Result:
             c: (int(self.columns[c][-1]) if c == "thrusters_on" else float(self.columns[c][-1]))
             for c in COLUMNS
         }
-        from impulso.native import core
-
-        mu = self.problem.get("body", {}).get("mu", MU_EARTH)
-        radius = self.problem.get("body", {}).get("radius", R_EARTH)
-        r = [row["x_m"], row["y_m"], row["z_m"]]
-        v = [row["vx_m_s"], row["vy_m_s"], row["vz_m_s"]]
-        el = core().state_to_elements(mu, r, v)
+        radius = self._body()[1]
+        el = self.elements(-1)
         row.update(
             raan_deg=math.degrees(el["raan"]),
             argp_deg=math.degrees(el["argp"]),
@@ -274,7 +286,7 @@ class Result:
 
     def analytic(self) -> dict:
         """The corrected post-impulse orbit (docs/models.md) from the accumulated Δv, as if it were one impulse at t = 0."""
-        from impulso.maneuver import post_impulse_orbit
+        from impulso.analysis.maneuver import post_impulse_orbit
 
         r0 = [float(x) for x in self.problem["r_eci"]]
         v0 = [float(x) for x in self.problem["v_eci"]]
@@ -310,15 +322,11 @@ class Result:
             return None
         from impulso.native import core
 
-        body = self.problem.get("body", {})
-        mu, radius = body.get("mu", MU_EARTH), body.get("radius", R_EARTH)
-        j = list(body.get("j") or core().J_EARTH)
+        mu, radius = self._body()
+        j = list(self.problem.get("body", {}).get("j") or core().J_EARTH)
 
         def mean_a(k: int) -> float:
-            c = self.columns
-            r = [float(c["x_m"][k]), float(c["y_m"][k]), float(c["z_m"][k])]
-            v = [float(c["vx_m_s"][k]), float(c["vy_m_s"][k]), float(c["vz_m_s"][k])]
-            return core().mean_semi_major_axis(mu, radius, j, degree, r, v)
+            return core().mean_semi_major_axis(mu, radius, j, degree, *self.state(k))
 
         a0, a1 = mean_a(0), mean_a(len(self) - 1)
         if not (math.isfinite(a0) and math.isfinite(a1)):
@@ -389,7 +397,7 @@ class Result:
         out: dict = {"reentry_s": self.stats.get("reentry_s")}
         t = c["t_s"]
         if "eclipse" in c and len(t) > 1:
-            from impulso.report import eclipse_intervals
+            from impulso.results.plots import eclipse_intervals
 
             e = np.asarray(c["eclipse"])
             # Entry and exit of each passage through the shadow (penumbra or umbra), to the row.
@@ -445,8 +453,8 @@ class Result:
         )
 
     def warnings(self) -> list:
-        """What the run found worth a word (impulso.run_warnings), each naming its field."""
-        from impulso.run_warnings import run_warnings
+        """What the run found worth a word (impulso.results.run_warnings), each naming its field."""
+        from impulso.results.run_warnings import run_warnings
 
         return run_warnings(self.stats)
 
@@ -506,7 +514,7 @@ class Result:
                 pcsv.write_csv(table, staged["csv"])
             staged["summary"].write_text(summary_text, encoding="utf-8")
             if report:
-                from impulso.report import render_report
+                from impulso.results.plots import render_report
 
                 render_report(self, staged["report"])
             for k, tmp in staged.items():
@@ -519,7 +527,7 @@ class Result:
 
     def export(self, fmt: str, path: str | Path) -> Path:
         """Write the run as `fmt`: "oem" or "aem" (CCSDS, KVN) or "czml" (docs/exports.md)."""
-        from impulso.exports import export
+        from impulso.results.exports import export
 
         return export(self, fmt, path)
 
@@ -564,7 +572,7 @@ class Comparison:
         for k, p in self.other.save(sub, csv=csv, report=report).items():
             paths[f"compare_{k}"] = p
         if report:
-            from impulso.report import render_comparison
+            from impulso.results.plots import render_comparison
 
             paths["compare_report"] = render_comparison(self, d / "compare.png")
         return paths
@@ -573,14 +581,14 @@ class Comparison:
         """In a notebook: the largest difference of each quantity over the run."""
         from html import escape
 
-        from impulso.summary_rows import comparison_rows
+        from impulso.results.summary_rows import comparison_rows
 
         ref, other = self.models
         body = "".join(
             f"<tr><td>{escape(k)}</td><td style='text-align:right'>{escape(v)}</td></tr>"
             for k, v in comparison_rows(self)
         )
-        from impulso.report import render_comparison
+        from impulso.results.plots import render_comparison
 
         return (
             f"<table><caption>{escape(self.reference.scenario.name)}: {escape(other)} − {escape(ref)}, largest difference "
@@ -590,6 +598,6 @@ class Comparison:
 
 
 def _run_warnings(stats: dict) -> list[dict]:
-    from impulso.run_warnings import as_json, run_warnings
+    from impulso.results.run_warnings import as_json, run_warnings
 
     return as_json(run_warnings(stats))
