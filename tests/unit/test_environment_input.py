@@ -156,7 +156,9 @@ def test_schema_and_columns_carry_the_new_fields():
 
 
 def test_compiled_earth_orientation_keys_are_the_cores():
-    text = "".join(p.read_text() for p in sorted((ROOT / "crates/impulso-core/src/spec").glob("*.rs")))
+    text = "".join(
+        p.read_text() for p in sorted((ROOT / "crates/impulso-core/src/spec").glob("*.rs"))
+    )
     body = text.split("pub struct EarthOrientationSpec {", 1)[1].split("\n}", 1)[0]
     fields = {
         ln.split(":")[0].split()[-1] for ln in body.splitlines() if ln.strip().startswith("pub ")
