@@ -7,31 +7,28 @@
 // along with the out-of-range values, where `x <= 0.0` would let a NaN through.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod actuators;
 pub mod attitude;
 pub mod batch;
 pub mod constants;
 pub mod control;
-pub mod coupled;
 pub mod dynamics;
 pub mod elements;
 pub mod environment;
 pub mod error;
-pub mod failures;
 pub mod frames;
-pub mod gravity;
-pub mod inertia;
 pub mod integrators;
 pub mod linprog;
 pub mod mean_elements;
-pub mod model;
 pub mod output;
-pub mod perturbations;
 pub mod propagate;
-pub mod ramps;
 pub mod spec;
-pub mod thesis_linear;
-pub mod thrusters;
-pub mod torques;
+
+// The modules' paths before they moved into actuators/, dynamics/ and environment/, for the
+// bindings, the tests and the benches (the core's own code names the new paths).
+pub use actuators::{failures, ramps, thrusters};
+pub use dynamics::{coupled, gravity, inertia, model, thesis_linear, torques};
+pub use environment::perturbations;
 
 pub use error::{Error, Result};
 pub use propagate::{propagate, Control, Output};

@@ -23,8 +23,8 @@ use std::f64::consts::{PI, TAU};
 
 use nalgebra::Vector3;
 
+use crate::dynamics::gravity::accel_gravity_with;
 use crate::elements::{self, Conic};
-use crate::gravity::accel_gravity_with;
 
 /// Steps a revolution of each pass.
 const STEPS_PER_REV: usize = 2048;

@@ -11,23 +11,25 @@ use std::time::Instant;
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::actuators::failures;
+use crate::actuators::ramps::Valves;
+use crate::actuators::thrusters::{
+    segments, total_impulse, Loads, Segment, Thruster, MAX_THRUSTERS,
+};
 use crate::control::external::External;
 use crate::control::{ActiveMode, ControlReport, Controller};
-use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::dynamics::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::dynamics::gravity::{Gravity, PointMass, Zonal, J2};
+use crate::dynamics::inertia::{Diagonal, Full, Inertia};
+use crate::dynamics::model::Model;
+use crate::dynamics::thesis_linear::{self, ThesisLinear};
 use crate::environment::earth_orientation::EarthOrientation;
 use crate::environment::geodetic::geodetic_from_itrf;
+use crate::environment::perturbations::{Environment, Perturbations};
 use crate::error::{Error, Result};
-use crate::failures;
-use crate::gravity::{Gravity, PointMass, Zonal, J2};
-use crate::inertia::{Diagonal, Full, Inertia};
 use crate::integrators::{DenseStep, Integrator, Settings, Stats, Wake};
-use crate::model::Model;
 use crate::output::{Sample, Table};
-use crate::perturbations::{Environment, Perturbations};
-use crate::ramps::Valves;
 use crate::spec::{AttitudeModel, Method, Problem};
-use crate::thesis_linear::{self, ThesisLinear};
-use crate::thrusters::{segments, total_impulse, Loads, Segment, Thruster, MAX_THRUSTERS};
 
 /// Progress is reported each time the run advances this fraction of its duration.
 const PROGRESS_QUANTUM: f64 = 0.005;

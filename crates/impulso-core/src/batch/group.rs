@@ -5,7 +5,7 @@
 
 use std::sync::atomic::{AtomicBool, Ordering};
 
-use crate::coupled::N_BURN;
+use crate::dynamics::coupled::N_BURN;
 use crate::error::{Error, Result};
 use crate::integrators::POLL_STEPS;
 use crate::propagate::{Control, Output};

@@ -12,15 +12,15 @@ use std::time::Instant;
 
 use nalgebra::Vector3;
 
-use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::actuators::failures;
+use crate::actuators::thrusters::{segments, Loads, Segment, Thruster};
+use crate::dynamics::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::dynamics::gravity::{PointMass, J2};
+use crate::dynamics::inertia::Diagonal;
 use crate::error::Result;
-use crate::failures;
-use crate::gravity::{PointMass, J2};
-use crate::inertia::Diagonal;
 use crate::integrators::{shown_step, FastTurn, OdeSystem, Stats};
 use crate::propagate::{body_of, initial_state, thrusters_of, Control, Output, Recorder};
 use crate::spec::Problem;
-use crate::thrusters::{segments, Loads, Segment, Thruster};
 
 use super::lanes::{LaneGravity, Params, State};
 

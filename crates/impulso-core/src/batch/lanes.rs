@@ -13,9 +13,9 @@
 
 use nalgebra::Vector3;
 
-use crate::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
-use crate::gravity::{Gravity, PointMass, J2};
-use crate::inertia::Diagonal;
+use crate::dynamics::coupled::{Body, Burn, Coast, N_BURN, N_COAST};
+use crate::dynamics::gravity::{Gravity, PointMass, J2};
+use crate::dynamics::inertia::Diagonal;
 use crate::integrators::{turn_limit_sq, OdeSystem, TURN_STOP, TURN_WARN};
 
 /// Problems per group: one AVX-512 register of f64.

@@ -15,11 +15,11 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use crate::actuators::thrusters::MAX_THRUSTERS;
+use crate::dynamics::gravity::{PointMass, J2};
 use crate::error::{catch_panic, Error, Result};
-use crate::gravity::{PointMass, J2};
 use crate::propagate::{propagate, Control, Output};
 use crate::spec::{AttitudeModel, Method, Problem};
-use crate::thrusters::MAX_THRUSTERS;
 
 pub use lanes::LANES;
 

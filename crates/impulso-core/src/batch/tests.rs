@@ -14,10 +14,10 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use nalgebra::UnitQuaternion;
 
 use super::*;
+use crate::actuators::thrusters::cube8;
 use crate::constants::{MU_EARTH, R_EARTH};
 use crate::elements;
 use crate::spec::{CentralBody, EarthOrientationSpec, FiringSpec, IntegratorSpec};
-use crate::thrusters::cube8;
 
 thread_local! {
     /// Problems this thread ran on the scalar path (`batch::scalar`).

@@ -273,7 +273,7 @@ impl Allocator {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::thrusters::{cube8, Thruster};
+    use crate::actuators::thrusters::{cube8, Thruster};
 
     fn cube8_allocator() -> (Allocator, Vec<Thruster>) {
         let specs = cube8([0.1, 0.1, 0.34], 0.01, Some(60.0));

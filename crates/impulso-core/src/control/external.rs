@@ -201,7 +201,7 @@ impl External {
                 }
                 Err(WireError::Protocol(m)) => return Err(failed(t, m)),
             }
-            let mut answer = [0.0; crate::thrusters::MAX_THRUSTERS];
+            let mut answer = [0.0; crate::actuators::thrusters::MAX_THRUSTERS];
             let answer = &mut answer[..on.len()];
             let got = wire::parse_command(&self.buf, answer).map_err(|e| match e {
                 WireError::Protocol(m) => failed(t, m),

@@ -20,14 +20,14 @@ pub mod wire;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
+use crate::actuators::failures::{self, FailureSpec};
+use crate::actuators::thrusters::Thruster;
 use crate::environment::sun;
 use crate::error::{Error, Result};
-use crate::failures::{self, FailureSpec};
 use crate::frames::dcm_lvlh_from_eci;
 pub use crate::spec::control::{
     ControlSpec, ModeKind, ModeSpec, TargetFrame, Toward, MAX_WN_PERIOD,
 };
-use crate::thrusters::Thruster;
 use allocation::Allocator;
 use external::External;
 use law::{Gains, Goal};

@@ -11,6 +11,7 @@ pub mod lagrange;
 pub mod legendre;
 pub mod magnetic;
 pub mod moon;
+pub mod perturbations;
 pub mod shadow;
 pub mod slow_terms;
 pub mod space_weather;

@@ -1,9 +1,20 @@
-//! The central body's field and the vehicle's mass properties, as the thesis's model reads them
+//! The vehicle's dynamics: the reference model (`coupled`), the thesis's (`thesis_linear`), what
+//! both give the propagator (`model`), the gravity field (`gravity`), the inertia as Euler's
+//! equation uses it (`inertia`) and the torques' reference forms (`torques`).
+//!
+//! Here: the central body's field and the vehicle's mass properties, as the thesis's model reads them
 //! at run time (the reference model picks specialised forms once per run: `coupled`).
+
+pub mod coupled;
+pub mod gravity;
+pub mod inertia;
+pub mod model;
+pub mod thesis_linear;
+pub mod torques;
 
 use nalgebra::Vector3;
 
-use crate::gravity::accel_gravity_with;
+use crate::dynamics::gravity::accel_gravity_with;
 use crate::spec::Problem;
 
 /// The central body's field, as both models use it.

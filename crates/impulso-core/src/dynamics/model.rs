@@ -2,10 +2,10 @@
 
 use nalgebra::Vector3;
 
+use crate::actuators::thrusters::Loads;
 use crate::integrators::OdeSystem;
 use crate::output::Sample;
 use crate::spec::Problem;
-use crate::thrusters::Loads;
 
 pub trait Model<const N: usize>: OdeSystem<N> {
     fn initial_state(&self, p: &Problem) -> [f64; N];

@@ -9,7 +9,7 @@
 //! ```
 //! - [`Coast`] (13 states: r_eci, v_eci, q_eci_from_b (w, x, y, z), ω_b) between pulses: the
 //!   mass and the Δv quadratures are constant there, and with the inertia scaling with the
-//!   mass the rates do not depend on it (see [`crate::inertia`]).
+//!   mass the rates do not depend on it (see [`crate::dynamics::inertia`]).
 //! - [`Burn`] (18 states: the same, then m, ∫a_thrust dt in ECI and ∫|a_thrust| dt) while a
 //!   thruster fires.
 //!
@@ -23,14 +23,14 @@
 
 use nalgebra::Vector3;
 
+use crate::actuators::thrusters::Loads;
 use crate::attitude::{quat_rate, to_body, to_eci};
+use crate::dynamics::gravity::Gravity;
+use crate::dynamics::inertia::Inertia;
+use crate::environment::perturbations::Perturbations;
 use crate::error::Error;
-use crate::gravity::Gravity;
-use crate::inertia::Inertia;
 use crate::integrators::OdeSystem;
 use crate::output::Sample;
-use crate::perturbations::Perturbations;
-use crate::thrusters::Loads;
 
 /// Coasting state size.
 pub const N_COAST: usize = 13;
@@ -324,7 +324,7 @@ impl<G: Gravity, I: Inertia, P: Perturbations, const GG: bool> Burn<G, I, P, GG>
     }
 
     /// 1/m, and 1/k: τ/k with k = m/m0 when the inertia scales with the mass (see
-    /// `crate::inertia`), else 1.
+    /// `crate::dynamics::inertia`), else 1.
     #[inline(always)]
     fn inverse_mass_and_k(&self, y: &[f64; N_BURN]) -> (f64, f64) {
         let inv_m = match self.inv_mass_const {
@@ -439,10 +439,10 @@ mod tests {
     use super::*;
     use crate::attitude::rotation_from_quat_raw;
 
-    fn body() -> Body<crate::gravity::PointMass, crate::inertia::Diagonal, ()> {
+    fn body() -> Body<crate::dynamics::gravity::PointMass, crate::dynamics::inertia::Diagonal, ()> {
         Body {
-            gravity: crate::gravity::PointMass { mu: 3.986004418e14 },
-            inertia: crate::inertia::Diagonal::new([0.04, 0.04, 0.007]).unwrap(),
+            gravity: crate::dynamics::gravity::PointMass { mu: 3.986004418e14 },
+            inertia: crate::dynamics::inertia::Diagonal::new([0.04, 0.04, 0.007]).unwrap(),
             env: (),
             attitude_held: false,
             mu3: 3.0 * 3.986004418e14,

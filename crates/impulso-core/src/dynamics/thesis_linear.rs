@@ -15,15 +15,15 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use crate::actuators::thrusters::Loads;
 use crate::attitude::dcm_from_euler321;
+use crate::dynamics::model::Model;
 use crate::dynamics::{Environment, MassProperties};
 use crate::error::{Error, Result};
 use crate::frames::dcm_lvlh_from_eci;
 use crate::integrators::OdeSystem;
-use crate::model::Model;
 use crate::output::Sample;
 use crate::spec::Problem;
-use crate::thrusters::Loads;
 
 pub const N: usize = 17;
 

@@ -59,7 +59,7 @@ pub trait Perturbations: Copy {
     /// The acceleration, inertial axes, m/s², and the torque, body axes, N·m, at run time `t`,
     /// position and velocity (inertial), unit attitude `q` = (w, x, y, z) of `q_eci_from_b`, and 1/mass.
     /// The torque comes divided by `k = 1/inv_k` (m/m0 when the inertia scales with the mass),
-    /// as Euler's equation at the initial inertia takes it (`crate::inertia`).
+    /// as Euler's equation at the initial inertia takes it (`crate::dynamics::inertia`).
     fn loads(
         &self,
         t: f64,
@@ -702,7 +702,7 @@ impl Environment {
         let a = acc[0] + acc[1] + acc[2] + acc[3] + acc[4] + self.j2_tilt(&get(&s, POLE), r);
         let mut tau = (torque[0] + torque[1] + torque[2]) * inv_k;
         if self.gradient {
-            // Linear in the inertia like the point mass's: k cancels (`crate::inertia`).
+            // Linear in the inertia like the point mass's: k cancels (`crate::dynamics::inertia`).
             tau += self.gradient_torque(&s, q);
         }
         [a.x, a.y, a.z, tau.x, tau.y, tau.z]

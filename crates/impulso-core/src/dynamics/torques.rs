@@ -20,7 +20,7 @@ pub fn torque_gravity_gradient(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::inertia::{Full, Inertia};
+    use crate::dynamics::inertia::{Full, Inertia};
 
     /// Euler's equation's gravity-gradient term is `I⁻¹ τ_gg` for a full tensor.
     #[test]

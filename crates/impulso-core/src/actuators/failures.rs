@@ -3,8 +3,8 @@
 //! on the controller's pulses alike; a failure's time is a segment edge, so the impulse stays
 //! exact.
 
+use crate::actuators::thrusters::Segment;
 pub use crate::spec::thrusters::{validate_failures as validate, FailureSpec, Stuck};
-use crate::thrusters::Segment;
 
 /// The masks of thrusters failed by `t`: (stuck off, stuck on).
 pub fn masks_at(failures: &[FailureSpec], t: f64) -> (u64, u64) {
