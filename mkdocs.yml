@@ -83,7 +83,6 @@ nav:
       - Exports: exports.md
       - Web app and HTTP API: web.md
       - Benchmarks: benchmarks.md
-      - Architecture: architecture.md
   - Notebooks:
       - "Thesis, chapter 5": examples/thesis_chapter5.ipynb
       - A burn and its orbit: examples/burn_and_orbit.ipynb
