@@ -12,6 +12,7 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
+import impulso.engine  # noqa: F401  (installs the scenario's engine checks)
 from impulso.native import core
 from impulso.results.result import Comparison, Result
 from impulso.scenario import Scenario, load

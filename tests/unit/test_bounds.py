@@ -371,7 +371,7 @@ def test_edge_values_are_accepted_and_run(data):
 
 def test_the_estimate_keeps_accepted_spin_ups_within_the_core_step_limit():
     """The spin-up estimate is an upper bound: the run takes fewer steps than estimated."""
-    from impulso.scenario import cost
+    from impulso.engine import cost
 
     data = scenario(duration_s=34.0, output_step_s=0.1, firings=[firing(1, 0.0, 4.0)])
     s = impulso.Scenario.from_dict(data)
@@ -465,7 +465,7 @@ def anywhere(draw):
 @given(data=anywhere())
 def test_accepted_scenarios_across_the_bounds_run_within_the_step_limit(data):
     """Random scenarios over the whole range of each bound: rejected naming a field, or run."""
-    from impulso.scenario import cost
+    from impulso.engine import cost
 
     try:
         impulso.Scenario.from_dict(data)

@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 import impulso
 from impulso import _core
-from impulso.scenario.compile import compile_scenario
+from impulso.engine.compile import compile_scenario
 
 
 def test_a_panic_in_the_core_is_an_impulso_error():

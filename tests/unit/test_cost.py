@@ -12,8 +12,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import impulso
+from impulso.engine import cost
 from impulso.errors import ScenarioError
-from impulso.scenario import cost
 
 DAY = 86400.0
 SETTINGS = settings(

@@ -62,8 +62,8 @@ def test_a_planned_burn_reaches_its_target_within_one_percent(base, target):
 
 
 def test_an_apogee_burn_waits_for_apogee_on_an_elliptic_orbit():
+    from impulso.engine.compile import initial_state
     from impulso.native import core
-    from impulso.scenario.compile import initial_state
 
     p, result, _ = _fly(ELLIPTIC, "perigee_km=520")
     c = result.columns

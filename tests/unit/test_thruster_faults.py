@@ -151,7 +151,7 @@ def _controlled(**control):
 
 
 def test_the_allocation_flies_the_table_and_the_propagation_the_real_thrusters():
-    from impulso.scenario.compile import compile_scenario
+    from impulso.engine.compile import compile_scenario
 
     d = _controlled()
     d["thrusters"]["errors"] = [{"thruster": 2, "thrust_pct": 10.0, "misalignment_deg": 1.0}]

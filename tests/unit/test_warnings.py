@@ -1,7 +1,7 @@
 """Warnings: a valid scenario that the run will not model faithfully says so, naming the field."""
 
 import impulso
-from impulso.scenario.warnings import LOW_PERIGEE_M
+from impulso.engine.warnings import LOW_PERIGEE_M
 
 
 def _circular(altitude_km: float):

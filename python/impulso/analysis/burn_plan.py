@@ -260,7 +260,7 @@ def _slew_time(lay: Layout, inertia_b: np.ndarray, gains_wn: float, zeta: float)
 
 def plan(scenario, target: Target) -> Plan:
     """The manoeuvre that meets `target` from the scenario's initial orbit."""
-    from impulso.scenario.compile import initial_state
+    from impulso.engine.compile import initial_state
 
     s = scenario
     r0, v0 = (np.array(x, float) for x in initial_state(s))

@@ -105,7 +105,7 @@ def layout_of(scenario, real: bool = False) -> Layout:
     """The scenario's thrusters as the engine resolves them, gaps in custom ids left out: the
     table (compile.thrusters_b, what the allocation uses), or with `real` the hardware
     (compile.real_thrusters_b: `thrusters.errors` applied; a thruster at −100 % is left out)."""
-    from impulso.scenario.compile import real_thrusters_b, thrusters_b
+    from impulso.engine.compile import real_thrusters_b, thrusters_b
 
     resolved = (real_thrusters_b if real else thrusters_b)(scenario)
     ids = [

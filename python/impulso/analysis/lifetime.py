@@ -172,7 +172,7 @@ def lifetime_problem(
 
 
 def _compile_long(s: Scenario) -> dict:
-    from impulso.scenario.compile import compile_scenario
+    from impulso.engine.compile import compile_scenario
 
     try:
         return compile_scenario(s)

@@ -26,7 +26,7 @@ import numpy as np
 from impulso.campaign.distributions import draw, draw_tilt
 from impulso.campaign.sampling import Plan, table_thrust
 from impulso.constants import G0, R_EARTH
-from impulso.scenario import cost
+from impulso.engine import cost
 from impulso.scenario.limits import (
     CORE_MAX_STEPS,
     MAX_DELTA_V_M_S,
@@ -67,7 +67,7 @@ def _bounds(model, name: str) -> tuple[float, float]:
 
 class Patches:
     def __init__(self, plan: Plan, ops: list[_Op]):
-        from impulso.scenario.compile import (
+        from impulso.engine.compile import (
             direction_pointers,
             firing_order,
             firing_pointers,

@@ -1,6 +1,6 @@
 """What a run found that its scenario could not tell before it ran (docs/scenario.md, "Warnings").
 
-A scenario's own warnings (`impulso.scenario.warnings`) come before the run; these come from
+A scenario's own warnings (`impulso.engine.warnings`) come before the run; these come from
 the core's figures of the run itself, each naming the field to change, the time and the
 numbers. Today: an rk4 step that turned the body more than a hundredth of a turn (the core
 records the first one; past 2√2 rad a step it stops the run instead, with the time and the rate).

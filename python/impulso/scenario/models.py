@@ -4,7 +4,7 @@ This module is the one source of truth for the scenario's fields, defaults (the 
 chapter 5 of the thesis), units and rules; the JSON Schema in `schema/scenario.schema.json` is
 generated from it. Every model forbids unknown keys, every number must be finite and within a
 physical bound (`limits.py`, each with its reason), and every rule that fails names the field it
-concerns. A scenario that validates compiles; what it costs is judged by `cost.py` (certain excess
+concerns. A scenario that validates compiles; what it costs is judged by `engine/cost.py` (certain excess
 refused, bounds warned) and, during the run, by the core's checks and step limit.
 
 Decisions worth knowing:
@@ -29,7 +29,7 @@ import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
-from impulso.scenario import cost
+from impulso.scenario import checks
 from impulso.scenario.control import Control
 from impulso.scenario.environment import (
     IGRF_YEARS,
@@ -800,7 +800,7 @@ class Scenario(Strict):
         too_many = too_many_rows(self.duration_s, self.output_step_s)
         if too_many is not None:
             raise too_many
-        self._check_eop_span()
+        checks.run("eop_span", self)
         self._check_environment()
         if (
             self.thrusters.ramp_up_s or self.thrusters.ramp_down_s
@@ -813,8 +813,8 @@ class Scenario(Strict):
             )
         self._check_ramps()
         spans = self._check_firings()
-        # The thrust and spin bounds, then the step estimate (cost.py).
-        cost.check(self, cost.motion(self, spans))
+        # The thrust and spin bounds, then the step estimate (engine/cost.py).
+        checks.run("cost", self, spans)
         if self.control is not None:
             self._check_control()
         return self
@@ -833,23 +833,6 @@ class Scenario(Strict):
                     code="ramp_too_short",
                     params={"limit_s": shortest, "duration_s": self.duration_s},
                 )
-
-    def _check_eop_span(self) -> None:
-        eop = self.environment.eop_table()
-        if eop is None:
-            return
-        from impulso.environment.earth_orientation import eop_span_mjd
-
-        lo, hi = eop_span_mjd(self.orbit.epoch, self.duration_s)
-        if not eop.covers(lo, hi):
-            first, last = eop.first_last()
-            raise Rule(
-                f"holds MJD {first:.0f} to {last:.0f}; the run (orbit.epoch and duration_s) needs MJD "
-                f"{lo - 1:.0f} to {hi + 2:.0f}, a few days either side for interpolation",
-                "environment",
-                "eop",
-                code="eop_span",
-            )
 
     def _check_environment(self) -> None:
         env, orbit_only = self.environment, self.model.attitude == "none"
@@ -924,7 +907,7 @@ class Scenario(Strict):
             )
         c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
         if c.law != "external":
-            self._check_controllable()
+            checks.run("controllable", self)
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
                 f"is longer than the control period (1/rate_hz = {c.period_s():g} s)",
@@ -945,28 +928,6 @@ class Scenario(Strict):
                 "rate_hz",
                 code="control_periods",
                 params={"periods": ticks, "limit": CORE_MAX_STEPS},
-            )
-
-    def _check_controllable(self) -> None:
-        """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
-        without it is refused before the run, naming the axes it cannot turn."""
-        from impulso.analysis.layout import layout_of, unreached_axes
-        from impulso.errors import CoreMissingError, ScenarioError
-
-        try:
-            lay = layout_of(self)
-        except CoreMissingError:
-            return  # the run will say the core is missing
-        except ScenarioError:
-            return  # no usable thrusters: the thruster checks name it
-        lost = unreached_axes(lay.tau_b)
-        if lost:
-            raise Rule(
-                f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "
-                "axis (impulso layout SCENARIO shows what this layout can do)",
-                "thrusters",
-                code="not_controllable",
-                params={"axes": ", ".join(lost)},
             )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
@@ -1082,12 +1043,8 @@ class Scenario(Strict):
 
     def warnings(self) -> list:
         """What the run will not model although the scenario is valid (`FieldIssue`s)."""
-        from impulso.scenario.warnings import scenario_warnings
-
-        return scenario_warnings(self)
+        return checks.run("warnings", self)
 
     def compile(self) -> dict:
         """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec.rs)."""
-        from impulso.scenario.compile import compile_scenario
-
-        return compile_scenario(self)
+        return checks.run("compile", self)

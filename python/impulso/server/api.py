@@ -226,7 +226,7 @@ def create_run(request: Request, scenario: Scenario = Depends(scenario_body)) ->
 
 
 def _warnings(scenario: Any) -> list[dict[str, Any]]:
-    """The scenario's warnings (impulso.scenario.warnings): the run goes ahead, the user is told."""
+    """The scenario's warnings (impulso.engine.warnings): the run goes ahead, the user is told."""
     return [
         {"field": w.field, "msg": w.reason, "code": w.code, "params": w.params}
         for w in scenario.warnings()

@@ -10,7 +10,12 @@ from __future__ import annotations
 import math
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.engine import cost
+from impulso.engine.compile import initial_state
+from impulso.environment.time_scales import mjd, utc_jd
 from impulso.errors import FieldIssue
+from impulso.native import core
+from impulso.scenario.tle import epoch_of
 
 # Below this perigee height a small satellite comes down within hours (within minutes below
 # about 120 km): the US Standard Atmosphere's density there is 1e-9 kg/m³ and rising tenfold
@@ -43,8 +48,6 @@ def scenario_warnings(s) -> list[FieldIssue]:
         )
     eop = s.environment.eop_table()
     if eop is not None and eop.first_predicted_mjd is not None:
-        from impulso.environment.time_scales import mjd, utc_jd
-
         end = float(mjd(*utc_jd(s.orbit.epoch))) + s.duration_s / 86400.0
         if end >= eop.first_predicted_mjd - 1:  # the interpolation reads a day ahead
             out.append(
@@ -56,12 +59,8 @@ def scenario_warnings(s) -> list[FieldIssue]:
                     {},
                 )
             )
-    from impulso.scenario import cost
-
     out.extend(cost.warnings(s, cost.motion(s, s._check_firings())))
     if s.orbit.tle is not None:
-        from impulso.scenario.tle import epoch_of
-
         age_days = abs((s.orbit.epoch - epoch_of(*s.orbit.tle)).total_seconds()) / 86400.0
         if age_days > TLE_AGE_DAYS:
             out.append(
@@ -82,9 +81,6 @@ def _orbit_kind(s) -> str:
 
 
 def _perigee_height(s) -> float | None:
-    from impulso.native import core
-    from impulso.scenario.compile import initial_state
-
     r, v = initial_state(s)
     rn = math.sqrt(sum(x * x for x in r))
     try:

@@ -49,7 +49,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
-from impulso.errors import FieldIssue
+from impulso.engine.compile import initial_state, real_thrusters_b
+from impulso.errors import CoreMissingError, FieldIssue
 from impulso.scenario.issues import Rule
 from impulso.scenario.limits import CORE_MAX_STEPS, MAX_DELTA_V_M_S, MAX_THRUST_ACCEL_M_S2
 
@@ -138,9 +139,6 @@ def rates_are_linear(s) -> bool:
 def initial_orbit_rate(s) -> float:
     """The orbit's angular rate at the start, |r × v| / r², rad/s (the circular rate at the
     initial radius when the state needs the core and it is missing)."""
-    from impulso.errors import CoreMissingError
-    from impulso.scenario.compile import initial_state
-
     if s.orbit.circular is None:
         try:
             r, v = initial_state(s)
@@ -152,9 +150,6 @@ def initial_orbit_rate(s) -> float:
 
 def _torques_and_forces(s, ids) -> dict[int, tuple[Vec, Vec]]:
     """Per thruster id that fires: (torque about the centre of mass, N·m; force, N), body axes."""
-    from impulso.errors import CoreMissingError
-    from impulso.scenario.compile import real_thrusters_b
-
     try:
         table = real_thrusters_b(s)  # cube8 from the core's one copy of the table
     except CoreMissingError:
@@ -181,8 +176,6 @@ def motion(s, spans: dict[int, list[tuple[float, float]]]) -> Motion:
     The mass falls while thrusters with an Isp fire; the acceleration and the spin-up are taken
     at each segment's lowest mass (its end), and ∫ 1/m dt exactly (the rocket equation). Raises
     `Rule` when the thrusters on at once push the vehicle beyond MAX_THRUST_ACCEL_M_S2 (exact)."""
-    from impulso.errors import CoreMissingError
-
     sc = s.spacecraft
     w0 = tuple(float(w) for w in s.attitude.rate_rad_s)
     spin0 = _norm(w0)

@@ -11,9 +11,14 @@ import math
 
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
 from impulso.environment import earth_orientation
+from impulso.environment.space_weather import compile_space_weather
+from impulso.environment.teme import gcrf_from_teme
+from impulso.environment.time_scales import decimal_year, mjd_utc
+from impulso.native import core
 from impulso.scenario.limits import CORE_MAX_STEPS
 from impulso.scenario.models import Scenario
 from impulso.scenario.thruster_faults import real_thrusters
+from impulso.scenario.tle import teme_at
 
 MAX_STEPS = CORE_MAX_STEPS
 
@@ -25,8 +30,6 @@ def snap(t: float) -> float:
 
 
 def _core():
-    from impulso.native import core  # at call time: the scenario layer imports without the core
-
     return core()
 
 
@@ -110,9 +113,6 @@ def initial_state(s: Scenario) -> tuple[list[float], list[float]]:
     if o.state is not None:
         return [float(x) for x in o.state.r_m], [float(x) for x in o.state.v_m_s]
     if o.tle is not None:
-        from impulso.environment.teme import gcrf_from_teme
-        from impulso.scenario.tle import teme_at
-
         r_teme, v_teme = o._teme or teme_at(*o.tle, o.epoch)
         r, v = gcrf_from_teme(r_teme, v_teme, o.epoch, s.environment.eop_table())
         return [float(x) for x in r], [float(x) for x in v]
@@ -208,8 +208,6 @@ def _environment(s: Scenario) -> dict | None:
     env = s.environment
     if not env.is_real():
         return None
-    from impulso.environment.time_scales import decimal_year, mjd_utc
-
     f = env.field()
     sc = s.spacecraft
     surface = {"cd": sc.surface.cd, "specular": sc.surface.specular, "diffuse": sc.surface.diffuse}
@@ -281,8 +279,6 @@ def _drag(s: Scenario) -> dict | None:
         atmosphere: str | dict = {"harris_priester": {"n": n}}
     else:
         atmosphere = d.atmosphere
-    from impulso.environment.space_weather import compile_space_weather
-
     return {
         "atmosphere": atmosphere,
         "space_weather": compile_space_weather(d.space_weather, s.orbit.epoch, s.duration_s),
@@ -293,8 +289,6 @@ def _drag(s: Scenario) -> dict | None:
 def _harris_priester_n(s: Scenario) -> int:
     """Montenbruck & Gill §3.5.2: n = 2 for low inclinations, 6 for polar orbits; between, the
     nearest integer on a line in the inclination."""
-    from impulso.constants import MU_EARTH
-
     r, v = initial_state(s)
     i = _core().state_to_elements(MU_EARTH, r, v)["i"]
     tilt = min(i, math.pi - i) / (math.pi / 2)
