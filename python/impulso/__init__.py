@@ -27,8 +27,8 @@ _EXPORTS = {
     "Scenario": "impulso.scenario",
     "simulate_many": "impulso.simulate",
     "compare": "impulso.simulate",
-    "PostImpulseOrbit": "impulso.analysis.maneuver",
-    "post_impulse_orbit": "impulso.analysis.maneuver",
+    "PostImpulseOrbit": "impulso.engine.maneuver",
+    "post_impulse_orbit": "impulso.engine.maneuver",
     "CancelledError": "impulso.errors",
     "FieldIssue": "impulso.errors",
     "ImpulsoError": "impulso.errors",
@@ -41,6 +41,8 @@ _EXPORTS = {
 
 # Eager: the function shares its name with its module, and importing the module
 # (`from impulso.simulate import ...`) would otherwise leave `impulso.simulate` the module.
+# It also imports impulso.engine, which installs the scenario model's engine checks
+# (scenario/checks.py) before any submodule is used.
 from impulso.simulate import simulate as simulate  # noqa: E402
 
 

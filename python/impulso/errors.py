@@ -95,12 +95,6 @@ class ScenarioError(ImpulsoError, ValueError):
     def reason(self) -> str:
         return self.issues[0].reason
 
-    @classmethod
-    def from_validation_error(cls, err, prefix: tuple = ()) -> ScenarioError:
-        from impulso.scenario.issues import issues_from_pydantic
-
-        return cls(issues_from_pydantic(err, prefix))
-
 
 __all__ = [
     "CORE_AVAILABLE",

@@ -1,19 +1,18 @@
 """`impulso.simulate`: scenario in, `Result` out.
 
-Compiles the scenario, runs the core (which releases the GIL), wraps the arrays. There is no
-module state, so these functions are safe to call from worker threads (the server does), and
-several runs proceed in parallel.
+Compiles the scenario and runs the core (`impulso.engine.run`; the core releases the GIL), wraps
+the arrays (`impulso.results`). Its own room, between the analyses and the results (contract
+`layers`). There is no module state, so these functions are safe to call from worker threads
+(the server does), and several runs proceed in parallel.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
-import impulso.engine  # noqa: F401  (installs the scenario's engine checks)
-from impulso.native import core
+from impulso.engine.run import run, run_many
 from impulso.results.result import Comparison, Result
 from impulso.scenario import Scenario, load
 
@@ -30,8 +29,7 @@ def simulate(
     `cancel` is an `impulso._core.CancelToken` (`cancel.cancel()` stops the run with
     `CancelledError`)."""
     s = load(scenario)
-    problem = s.compile()
-    columns, stats = core().propagate(json.dumps(problem), progress, cancel)
+    problem, columns, stats = run(s, progress, cancel)
     return Result(s, problem, columns, stats)
 
 
@@ -47,8 +45,7 @@ def simulate_many(
     A run that fails raises its error, or with `return_exceptions` takes its place in the list
     (as in `asyncio.gather`), so one bad run does not hide the others."""
     ss = [load(x) for x in scenarios]
-    problems = [s.compile() for s in ss]
-    outs = core().propagate_many([json.dumps(p) for p in problems], progress, cancel)
+    problems, outs = run_many(ss, progress, cancel)
     results: list = []
     for s, p, out in zip(ss, problems, outs):
         if isinstance(out, BaseException):

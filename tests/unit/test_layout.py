@@ -11,17 +11,16 @@ import pytest
 from scipy.spatial import ConvexHull
 
 from impulso import presets
-from impulso.analysis.layout import (
+from impulso.analysis.layout import analyse, analyse_scenario
+from impulso.constants import G0
+from impulso.engine.layout import (
     AXES,
     Layout,
-    analyse,
-    analyse_scenario,
     inscribed_radius,
     max_along,
     vertices,
     volume,
 )
-from impulso.constants import G0
 from impulso.errors import ScenarioError
 
 # Figures are exact geometry or LP vertices on unit-scaled columns (feasibility 1e-10): 1e-9

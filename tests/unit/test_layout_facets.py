@@ -7,8 +7,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from impulso.analysis import layout as lay
 from impulso.analysis.layout_plot import facets
+from impulso.engine import layout as lay
 
 
 def _area_normal(poly: np.ndarray) -> np.ndarray:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from impulso.analysis import layout as lay
+from impulso.engine import layout as lay
 
 linprog = pytest.importorskip("scipy.optimize").linprog
 

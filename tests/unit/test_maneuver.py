@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 
 from impulso import _core
-from impulso.analysis.maneuver import from_altitude, post_impulse_orbit
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.engine.maneuver import from_altitude, post_impulse_orbit
 
 R = R_EARTH + 1e6
 

@@ -14,8 +14,8 @@ import pytest
 
 import impulso
 from impulso import presets
-from impulso.analysis.maneuver import post_impulse_orbit
 from impulso.constants import R_EARTH
+from impulso.engine.maneuver import post_impulse_orbit
 
 ROUND = 1e-12  # rad/s: zero torque between pulses leaves only rounding
 KICK = 0.3  # rad/s: 0.05 N·m × 0.05 s / 8.3333e-3 kg·m²

@@ -16,8 +16,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from impulso.analysis.layout import AXIS_B, Layout, layout_of, max_along
 from impulso.constants import G0, MU_EARTH, R_EARTH
+from impulso.engine.layout import AXIS_B, Layout, layout_of, max_along
 from impulso.errors import FieldIssue, ScenarioError
 from impulso.scenario.control import BURN_MAX_DV_M_S
 

@@ -11,7 +11,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
-from impulso.analysis.layout import AXES, TOL, LayoutReport, plane_normals
+from impulso.analysis.layout import LayoutReport
+from impulso.engine.layout import AXES, TOL, plane_normals
 from impulso.results.plots import _save, _title
 
 

@@ -15,8 +15,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from impulso.analysis.maneuver import post_impulse_orbit
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
+from impulso.engine.maneuver import post_impulse_orbit
 from impulso.scenario import Scenario
 
 RTOL = 1e-10

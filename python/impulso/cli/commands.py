@@ -112,7 +112,7 @@ def maneuver(
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
     """The orbit after an impulse (docs/models.md, corrected), beside the thesis's formulas as published."""
-    from impulso.analysis.maneuver import from_altitude
+    from impulso.engine.maneuver import from_altitude
 
     for flag, value, ok, rule in (
         ("--altitude-km", altitude_km, altitude_km > 0, "must be greater than 0"),

@@ -27,7 +27,7 @@ def _share(x: float, nominal: float) -> str:
 def tables(report) -> list[Table]:
     import numpy as np
 
-    from impulso.analysis.layout import AXES, pushing_axes
+    from impulso.engine.layout import AXES, pushing_axes
 
     lay, t, f = report.layout, report.torque, report.force
     verdict = (

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from impulso.engine import cost
 from impulso.engine.compile import compile_scenario
+from impulso.engine.layout import layout_of, unreached_axes
 from impulso.engine.warnings import scenario_warnings
 from impulso.environment.earth_orientation import eop_span_mjd
 from impulso.errors import CoreMissingError, ScenarioError
@@ -37,8 +38,6 @@ def cost_bounds(s, spans: dict[int, list[tuple[float, float]]]) -> None:
 def controllable(s) -> None:
     """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
     without it is refused before the run, naming the axes it cannot turn."""
-    from impulso.analysis.layout import layout_of, unreached_axes
-
     try:
         lay = layout_of(s)
     except CoreMissingError:

@@ -286,7 +286,7 @@ class Result:
 
     def analytic(self) -> dict:
         """The corrected post-impulse orbit (docs/models.md) from the accumulated Δv, as if it were one impulse at t = 0."""
-        from impulso.analysis.maneuver import post_impulse_orbit
+        from impulso.engine.maneuver import post_impulse_orbit
 
         r0 = [float(x) for x in self.problem["r_eci"]]
         v0 = [float(x) for x in self.problem["v_eci"]]

@@ -23,6 +23,7 @@ import yaml
 from pydantic import ValidationError
 
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.scenario.issues import format_path, issues_from_pydantic
 from impulso.scenario.limits import MAX_SCENARIO_BYTES
 
 
@@ -124,7 +125,7 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
-        raise ScenarioError.from_validation_error(e) from None
+        raise ScenarioError(issues_from_pydantic(e)) from None
 
 
 def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | None = None):
@@ -134,8 +135,6 @@ def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | Non
 def _unreadable(data: Any) -> FieldIssue | None:
     """The first value JSON has no word for (an integer too long to read, a YAML !!binary or
     !!set), or None."""
-    from impulso.scenario.issues import format_path
-
     stack: list[tuple[tuple, Any]] = [((), data)]
     while stack:
         path, value = stack.pop()
@@ -195,7 +194,7 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     try:
         return Scenario.model_validate_json(text, strict=True, context={"base_dir": base_dir})
     except ValidationError as e:
-        raise ScenarioError.from_validation_error(e) from None
+        raise ScenarioError(issues_from_pydantic(e)) from None
 
 
 def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:
