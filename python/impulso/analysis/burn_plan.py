@@ -17,9 +17,13 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
+from impulso.engine.compile import initial_state
 from impulso.engine.layout import AXIS_B, Layout, layout_of, max_along
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.native import core
+from impulso.scenario import Scenario
 from impulso.scenario.control import BURN_MAX_DV_M_S
+from impulso.simulate import simulate
 
 TARGETS = {
     "delta_a_m": "a change of the semi-major axis, m",
@@ -106,8 +110,6 @@ def _bad(where: str, why: str) -> ScenarioError:
 
 
 def _core():
-    from impulso.native import core
-
     return core()
 
 
@@ -260,8 +262,6 @@ def _slew_time(lay: Layout, inertia_b: np.ndarray, gains_wn: float, zeta: float)
 
 def plan(scenario, target: Target) -> Plan:
     """The manoeuvre that meets `target` from the scenario's initial orbit."""
-    from impulso.engine.compile import initial_state
-
     s = scenario
     r0, v0 = (np.array(x, float) for x in initial_state(s))
     el = _core().state_to_elements(MU_EARTH, list(r0), list(v0))
@@ -381,8 +381,6 @@ def fly(
     """Plan, fly in 6-DOF, and where the finite burn missed by more than `tolerance` of the
     change asked (an arc of the orbit, a slew's cosine loss), scale the Δv by what it missed and
     fly again, at most `corrections` times. Returns (plan, result, achieved figures)."""
-    from impulso.simulate import simulate
-
     run = simulate_fn or simulate
     p = plan(scenario, target)
     result = run(p.scenario)
@@ -401,8 +399,6 @@ def fly(
 
 
 def _planned_scenario(s, axis, toward, direction, dv, start, burn, rate_hz, bandwidth_hz, zeta):
-    from impulso.scenario import Scenario
-
     d = s.model_dump(mode="json")
     pointing = {"axis_b": AXIS_B[axis].tolist(), "toward": toward, "direction_eci": direction}
     d["name"] = f"{s.name} (planned)"

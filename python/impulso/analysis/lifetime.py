@@ -19,6 +19,8 @@ from typing import Any
 import numpy as np
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.engine.compile import compile_scenario
+from impulso.native import core
 from impulso.scenario import Scenario, load
 from impulso.scenario.issues import Rule
 
@@ -172,8 +174,6 @@ def lifetime_problem(
 
 
 def _compile_long(s: Scenario) -> dict:
-    from impulso.engine.compile import compile_scenario
-
     try:
         return compile_scenario(s)
     except Rule as e:
@@ -190,8 +190,6 @@ def lifetime(
     cancel: Any = None,
 ) -> Lifetime:
     """Propagate `scenario` until its altitude falls below `stop_altitude_km` or `max_years` pass."""
-    from impulso.native import core
-
     s = load(scenario)
     problem = lifetime_problem(
         s, max_years=max_years, stop_altitude_km=stop_altitude_km, row_step_s=row_step_s

@@ -15,9 +15,14 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from impulso import presets
 from impulso.constants import J_EARTH, MU_EARTH, R_EARTH
 from impulso.engine.maneuver import post_impulse_orbit
+from impulso.environment.earth_orientation import erfa_dcm_itrf_from_gcrf, tabulate
+from impulso.environment.eop import Eop
+from impulso.native import core
 from impulso.scenario import Scenario
+from impulso.simulate import simulate_many
 
 RTOL = 1e-10
 # Global error of an adaptive run over the few hundred steps of these cases: a few hundred
@@ -68,8 +73,6 @@ def scenario(name: str, **sections) -> Scenario:
 
 
 def thesis_pulse() -> Case:
-    from impulso import presets
-
     s = presets.get("thesis")
 
     def evaluate(results) -> list[Check]:
@@ -275,8 +278,6 @@ def kepler_orbit() -> Case:
     )
 
     def evaluate(results) -> list[Check]:
-        from impulso.native import core
-
         c = results[0].columns
         t = np.asarray(c["t_s"])
         ecc = kepler_solve(2 * np.pi * t / period, e)
@@ -526,8 +527,6 @@ def earth_orientation() -> Case:
     def evaluate(results) -> list[Check]:
         import erfa
 
-        from impulso.environment.earth_orientation import erfa_dcm_itrf_from_gcrf
-
         c = results[0].columns
         lat_err = lon_err = h_err = 0.0
         for k in range(len(c["t_s"])):
@@ -587,8 +586,6 @@ VALLADO_R_GCRF_KM = (5102.508958, 6123.011401, 6378.136928)
 def vallado_eop():
     """His UT1 − UTC (−0.4399619 s, falling by the LOD of 1.5563 ms a day) and pole (−0.140682″,
     0.333309″) over the days around the instant, as an EOP table."""
-    from impulso.environment.eop import Eop
-
     mjd = np.arange(53090.0, 53112.0)
     at = 53101.0 + (7 * 3600 + 51 * 60 + 28.386009) / 86400.0
     return Eop(
@@ -604,9 +601,6 @@ def _vallado_itrf_to_gcrf_error() -> float:
     """|r_gcrf − Vallado's| of his example through the core, m."""
     import json
     from datetime import datetime, timezone
-
-    from impulso.environment.earth_orientation import tabulate
-    from impulso.native import core
 
     spec = json.dumps(tabulate(datetime(*VALLADO_EPOCH, tzinfo=timezone.utc), 60.0, vallado_eop()))
     r, _ = core().state_gcrf_from_itrf(
@@ -630,8 +624,6 @@ CASES: tuple[Callable[[], Case], ...] = (
 
 def run_cases(only: list[str] | None = None) -> list[Check]:
     """Build every case, propagate all their scenarios in one parallel call, evaluate."""
-    from impulso.simulate import simulate_many
-
     cases = [make() for make in CASES]
     if only:
         cases = [c for c in cases if c.name in only]

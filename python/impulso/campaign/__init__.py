@@ -12,6 +12,8 @@ __all__ = ["Dispersions", "Plan", "build_plan", "load_dispersions", "run_campaig
 
 
 def run_campaign(*args, **kwargs):
-    from impulso.campaign.runner import run_campaign as run
+    from impulso.campaign.runner import (
+        run_campaign as run,  # dask (the campaign extra) on first use
+    )
 
     return run(*args, **kwargs)

@@ -23,7 +23,8 @@ from impulso.campaign import figures as fig
 from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.patches import Patches
 from impulso.campaign.sampling import Plan, build_plan
-from impulso.errors import ScenarioError
+from impulso.errors import CancelledError, ScenarioError
+from impulso.native import core
 from impulso.scenario import Scenario
 
 OK, INVALID, FAILED = "ok", "invalid", "failed"
@@ -91,8 +92,6 @@ def run_chunk(spec: CampaignSpec, start: int, stop: int, run: str | None = None)
     """Samples start..stop-1 of the campaign: those `Patches` accepts as patches of the base's
     problem in one call of the core, the others realised, validated and compiled each. A chunk
     whose campaign `run` is cancelled raises CancelledError (its samples are not results)."""
-    from impulso.native import core
-
     token = TOKENS.get(run) if run is not None else None
     plan = spec.plan()
     target = spec.target()
@@ -129,8 +128,6 @@ def run_chunk(spec: CampaignSpec, start: int, stop: int, run: str | None = None)
     for i, out in zip(pending, core().propagate_many(problems, None, token) if problems else []):
         outs[i] = out
     if token is not None and token.cancelled:
-        from impulso.errors import CancelledError
-
         raise CancelledError(f"cancelled: samples {start} to {stop - 1} of a campaign stopped")
     figures = {f: [math.nan] * n for f in fig.names(has_control, plan.collect)}
     for i, out in enumerate(outs):

@@ -27,6 +27,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from impulso.campaign.distributions import Distribution
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.scenario.io import load_yaml, read_text
 from impulso.scenario.issues import Rule, issues_from_pydantic
 
 MAX_SAMPLES = 10_000_000
@@ -193,8 +194,6 @@ def _check_values(value: Any) -> list[FieldIssue]:
 
 def load_dispersions(source: Any) -> Dispersions:
     """From a Dispersions, a dict, or a YAML/JSON file path."""
-    from impulso.scenario.io import load_yaml, read_text
-
     if isinstance(source, (Dispersions, dict)) or source is None:
         return dispersions_from_data(source)
     p = Path(source)

@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 
 from impulso.constants import MU_EARTH, R_EARTH
+from impulso.native import core
 from impulso.results.elements import row_elements, row_state
 
 FINAL = (
@@ -67,8 +68,6 @@ def output_times(collect) -> list[float]:
 def attitude_error_deg(q: list[float], r: list[float], v: list[float], target) -> float:
     """Angle of the rotation from the target attitude (3-2-1 angles relative to LVLH or ECI at
     the final state) to the body's, deg."""
-    from impulso.native import core
-
     qt = core().q_eci_from_b(
         r,
         v,

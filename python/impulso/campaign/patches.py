@@ -27,6 +27,15 @@ from impulso.campaign.distributions import draw, draw_tilt
 from impulso.campaign.sampling import Plan, table_thrust
 from impulso.constants import G0, R_EARTH
 from impulso.engine import cost
+from impulso.engine.compile import (
+    direction_pointers,
+    firing_order,
+    firing_pointers,
+    rate_pointer,
+    real_thrusters_b,
+    thrust_pointer,
+    thrusters_b,
+)
 from impulso.scenario.limits import (
     CORE_MAX_STEPS,
     MAX_DELTA_V_M_S,
@@ -67,16 +76,6 @@ def _bounds(model, name: str) -> tuple[float, float]:
 
 class Patches:
     def __init__(self, plan: Plan, ops: list[_Op]):
-        from impulso.engine.compile import (
-            direction_pointers,
-            firing_order,
-            firing_pointers,
-            rate_pointer,
-            real_thrusters_b,
-            thrust_pointer,
-            thrusters_b,
-        )
-
         s = plan.scenario
         self.plan, self.ops = plan, ops
         self.problem = s.compile()

@@ -28,8 +28,11 @@ from impulso.campaign.dispersions import Dispersions, Target
 from impulso.campaign.errors import CampaignDirError, ChunkError
 from impulso.campaign.interrupt import deferred_interrupt
 from impulso.campaign.sampling import Plan, build_plan
+from impulso.campaign.summary import summarise
+from impulso.errors import ImpulsoError
 from impulso.native import core
 from impulso.scenario import Scenario
+from impulso.simulate import simulate
 
 IDENTITY = "campaign.json"
 CHUNKS = "chunks"
@@ -55,9 +58,6 @@ class Outcome:
 def nominal_target(scenario: Scenario) -> Target:
     """The undispersed run's final attitude relative to LVLH; its initial attitude when that
     run fails (a campaign about reentries still measures every sample from one target)."""
-    from impulso.errors import ImpulsoError
-    from impulso.simulate import simulate
-
     s = Scenario.model_validate({**scenario.to_dict(), "output_step_s": scenario.duration_s})
     try:
         row = simulate(s).columns
@@ -365,8 +365,6 @@ def assemble(
     samples_run: int,
 ) -> dict:
     """samples.parquet, summary.json and mc_report.png from the chunk files."""
-    from impulso.campaign.summary import summarise
-
     sch = schema(plan)
     tables = [pq.read_table(chunk_path(out_dir, a, b), schema=sch) for a, b in ranges]
     table = pa.concat_tables(tables) if tables else sch.empty_table()
@@ -381,7 +379,7 @@ def assemble(
     summary = summarise(table, plan, wall_time_s=wall_time_s, samples_run=samples_run)
     _write_atomic(out_dir / SUMMARY, json.dumps(summary, indent=2, allow_nan=False) + "\n")
     if report:
-        from impulso.campaign.mc_report import render_report
+        from impulso.campaign.mc_report import render_report  # matplotlib on first use
 
         tmp = out_dir / f".{REPORT}.tmp.png"
         render_report(table, plan, summary, tmp)

@@ -31,6 +31,7 @@ from impulso.campaign.distributions import (
 )
 from impulso.campaign.errors import DispersionError
 from impulso.errors import ScenarioError
+from impulso.results.result import COLUMNS, CONTROL_COLUMNS
 from impulso.scenario import Scenario
 from impulso.scenario.issues import Rule, issues_from_pydantic
 
@@ -136,7 +137,7 @@ class Plan:
     def check_draws(self, n: int = MAX_CHECK_DRAWS) -> tuple[int, int, dict[str, int]]:
         """(invalid, checked, count by first error) over the first min(n, samples) samples:
         what fraction of the campaign's draws are scenarios that cannot run."""
-        from impulso.campaign.patches import Patches
+        from impulso.campaign.patches import Patches  # patches imports sampling
 
         checked = min(n, self.samples)
         step = max(1, self.samples // checked)
@@ -354,8 +355,6 @@ def _thruster_draw(scenario: Scenario, parts: tuple, dist: Distribution, where: 
 
 
 def _check_collect(scenario: Scenario, collect: Collect) -> None:
-    from impulso.results.result import COLUMNS, CONTROL_COLUMNS
-
     known = [c for c in COLUMNS if c != "t_s"] + (
         list(CONTROL_COLUMNS) if scenario.control is not None else []
     )

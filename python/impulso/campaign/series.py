@@ -8,12 +8,11 @@ from pathlib import Path
 
 from impulso.campaign.sampling import Plan
 from impulso.errors import ImpulsoError, ScenarioError
+from impulso.simulate import simulate
 
 
 def write_series(plan: Plan, out_dir: Path, samples: list[int]) -> list[tuple[int, str]]:
     """Write each sample's run; return (sample, why) for those that have none (invalid, failed)."""
-    from impulso.simulate import simulate
-
     skipped = []
     for k in samples:
         try:

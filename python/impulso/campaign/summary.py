@@ -13,7 +13,7 @@ import pyarrow as pa
 
 from impulso.campaign import figures as fig
 from impulso.campaign.sampling import Plan
-from impulso.results.result import jsonable
+from impulso.results.result import _version, jsonable
 
 PERCENTILES = (1, 5, 25, 50, 75, 95, 99)
 MAX_LISTED_FAILURES = 100
@@ -38,8 +38,6 @@ def stats(x: np.ndarray) -> dict:
 
 
 def summarise(table: pa.Table, plan: Plan, *, wall_time_s: float, samples_run: int) -> dict:
-    from impulso.results.result import _version
-
     names = fig.names(plan.scenario.control is not None, plan.collect)
     status = np.array(table.column("status").to_pylist(), dtype=object)
     ok = status == "ok"

@@ -23,6 +23,7 @@ from pathlib import Path
 
 import numpy as np
 
+from impulso.environment.time_scales import mjd_utc
 from impulso.errors import ImpulsoError
 
 # SpaceWeather-All-v1.2.txt, 1957 to 2026 with a century of monthly predictions, is 3.5 MB.
@@ -244,8 +245,6 @@ def read_space_weather(path: str | os.PathLike) -> SpaceWeather:
 
 def run_span_mjd(epoch, duration_s: float) -> tuple[float, float]:
     """The UTC MJD span of a run (leap seconds within it move the end by at most a few seconds)."""
-    from impulso.environment.time_scales import mjd_utc
-
     start = mjd_utc(epoch)
     return start, start + duration_s / 86400.0
 

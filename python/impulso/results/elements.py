@@ -7,6 +7,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from impulso.constants import MU_EARTH
+from impulso.native import core
 
 
 def row_state(columns: Mapping[str, Any], k: int = -1) -> tuple[list[float], list[float]]:
@@ -21,6 +22,4 @@ def row_state(columns: Mapping[str, Any], k: int = -1) -> tuple[list[float], lis
 def row_elements(columns: Mapping[str, Any], k: int = -1, mu: float = MU_EARTH) -> dict:
     """Row k's osculating elements about a body of gravitational parameter `mu` (the core's
     `state_to_elements`: a, e, i, raan, argp, nu in radians, apoapsis, periapsis, period, ...)."""
-    from impulso.native import core
-
     return core().state_to_elements(mu, *row_state(columns, k))

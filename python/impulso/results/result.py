@@ -21,6 +21,9 @@ import pyarrow as pa
 from impulso.constants import MU_EARTH, R_EARTH
 from impulso.results.elements import row_elements, row_state
 
+# The rest of impulso is imported in the methods that use it: the façade imports simulate, which
+# imports this module, and `import impulso` stays light (`impulso --version`); plots is matplotlib.
+
 COLUMNS = (
     "t_s",
     "x_m", "y_m", "z_m",

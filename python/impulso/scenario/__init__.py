@@ -23,6 +23,7 @@ def load(source) -> Scenario:
     """A Scenario from a Scenario, a dict, YAML/JSON text or a file path."""
     import os
 
+    # io (yaml) on first use: `import impulso` stays light
     from impulso.scenario.io import scenario_from_data, scenario_from_file, scenario_from_text
 
     if isinstance(source, Scenario):

@@ -13,6 +13,7 @@ from typing import Annotated, Any, Literal
 
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
+from impulso.environment.space_weather import SpaceWeatherError, read_space_weather
 from impulso.scenario.issues import Rule
 from impulso.scenario.strict import Strict, validate_branch
 
@@ -115,7 +116,6 @@ class SpaceWeatherFile(Strict):
         base = (info.context or {}).get("base_dir")
         if not p.is_absolute() and base is not None:
             p = Path(base) / p
-        from impulso.environment.space_weather import SpaceWeatherError, read_space_weather
 
         try:
             read_space_weather(p)
@@ -125,8 +125,6 @@ class SpaceWeatherFile(Strict):
 
     def table(self):
         if self._table is None:
-            from impulso.environment.space_weather import read_space_weather
-
             self._table = read_space_weather(self.file)
         return self._table
 

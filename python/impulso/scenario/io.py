@@ -25,6 +25,7 @@ from pydantic import ValidationError
 from impulso.errors import FieldIssue, ScenarioError
 from impulso.scenario.issues import format_path, issues_from_pydantic
 from impulso.scenario.limits import MAX_SCENARIO_BYTES
+from impulso.scenario.models import Scenario
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
@@ -107,8 +108,6 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
     """`base_dir`: where relative file paths in the scenario (`environment.eop`) are taken from."""
-    from impulso.scenario.models import Scenario
-
     if isinstance(data, Scenario):
         return data
     if data is None:
@@ -172,8 +171,6 @@ def _json_value(value: Any) -> str:
 def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     """A scenario from parsed text (YAML or JSON), validated as the HTTP API validates a JSON
     body (pydantic's strict JSON mode): no number from a string, no boolean for a number."""
-    from impulso.scenario.models import Scenario
-
     if data is None:
         raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):

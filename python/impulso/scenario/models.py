@@ -29,6 +29,9 @@ import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
+from impulso.environment.eop import EopError, read_eop
+from impulso.environment.space_weather import SpaceWeatherError, run_span_mjd
+from impulso.environment.time_scales import decimal_year
 from impulso.scenario import checks
 from impulso.scenario.control import Control
 from impulso.scenario.environment import (
@@ -76,6 +79,7 @@ from impulso.scenario.limits import (
 from impulso.scenario.output_rows import too_many_rows
 from impulso.scenario.strict import Strict, validate_branch
 from impulso.scenario.thruster_faults import Failure, ThrusterError
+from impulso.scenario.tle import check_lines, epoch_of, teme_at
 
 
 def _bounded(lo: float | None, hi: float | None, *, gt: bool = False) -> Any:
@@ -478,8 +482,6 @@ class Orbit(Strict):
     @field_validator("tle")
     @classmethod
     def _tle_lines(cls, v: list[str] | None) -> list[str] | None:
-        from impulso.scenario.tle import check_lines
-
         return None if v is None else list(check_lines(v))
 
     @field_validator("epoch")
@@ -503,8 +505,6 @@ class Orbit(Strict):
                 f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})", code="one_orbit"
             )
         if self.tle is not None:
-            from impulso.scenario.tle import epoch_of, teme_at
-
             if "epoch" not in self.model_fields_set:
                 self.epoch = epoch_of(*self.tle)
                 if not MIN_EPOCH <= self.epoch <= MAX_EPOCH:
@@ -673,8 +673,6 @@ class Environment(Strict):
             return v
         from pathlib import Path
 
-        from impulso.environment.eop import EopError, read_eop
-
         p = Path(v).expanduser()
         base = (info.context or {}).get("base_dir")
         if not p.is_absolute() and base is not None:
@@ -690,8 +688,6 @@ class Environment(Strict):
         if self.eop is None:
             return None
         if self._eop is None:
-            from impulso.environment.eop import read_eop
-
             self._eop = read_eop(self.eop)
         return self._eop
 
@@ -854,8 +850,6 @@ class Scenario(Strict):
                     code="facets_need_attitude",
                 )
         if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
-            from impulso.environment.space_weather import SpaceWeatherError, run_span_mjd
-
             lo, hi = run_span_mjd(self.orbit.epoch, self.duration_s)
             try:
                 env.drag.space_weather.table().table_spec(lo, hi)
@@ -869,8 +863,6 @@ class Scenario(Strict):
                     code="space_weather_file",
                 ) from None
         if env.magnetic is not None:
-            from impulso.environment.time_scales import decimal_year
-
             # The core takes the field's coefficients at the run's middle year.
             first, last = IGRF_YEARS
             mid = decimal_year(self.orbit.epoch) + 0.5 * self.duration_s / (365.25 * 86400.0)
@@ -1007,7 +999,7 @@ class Scenario(Strict):
 
     @classmethod
     def from_dict(cls, data: Any) -> Scenario:
-        from impulso.scenario.io import scenario_from_data
+        from impulso.scenario.io import scenario_from_data  # io imports models (and yaml)
 
         return scenario_from_data(data)
 

@@ -10,6 +10,7 @@ import math
 import numpy as np
 
 from impulso.constants import G0
+from impulso.native import core
 from impulso.sil.client import Hello, Sensors
 
 # Quaternions are scalar first, [w, x, y, z], Hamilton's product, as on the wire: q_eci_from_b
@@ -109,8 +110,6 @@ class PdMirror:
         mass_kg: float,
         reference: str = "lvlh",
     ):
-        from impulso.native import core
-
         self._core = core()
         self.wn, self.zeta = 2 * math.pi * bandwidth_hz, damping
         self.inertia0, self.mass0 = np.asarray(inertia_b, float), float(mass_kg)

@@ -26,7 +26,7 @@ def file_name(name: str, fmt: str) -> str:
 
 def writer(fmt: str):
     """The function `(result, stream)` that writes `fmt`; ValueError naming the formats."""
-    from impulso.results.exports.czml import write_czml
+    from impulso.results.exports.czml import write_czml  # czml imports this package
 
     writers = {"oem": write_oem, "aem": write_aem, "czml": write_czml}
     if fmt not in writers:

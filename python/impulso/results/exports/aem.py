@@ -31,6 +31,7 @@ import numpy as np
 
 from impulso.results.exports import kvn, utc
 from impulso.results.exports.kvn import MessageError
+from impulso.results.exports.oem import object_id
 
 VERSION = "2.0"
 DECIMALS = 10  # quaternion components: 1e-10 rad of attitude
@@ -80,8 +81,6 @@ COMMENT = (
 
 def write_aem(result, stream: TextIO, *, created: datetime | None = None) -> None:
     """The run's attitude as an AEM (KVN) on `stream`."""
-    from impulso.results.exports.oem import object_id
-
     c = result.columns
     s = result.scenario
     epochs = utc.utc_strings(s.orbit.epoch, c["t_s"])

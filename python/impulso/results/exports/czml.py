@@ -20,6 +20,7 @@ from typing import TextIO
 
 import numpy as np
 
+from impulso.native import core
 from impulso.results.exports import kvn, utc
 
 DEG_DECIMALS = 10  # 1e-10 deg: 0.01 mm on the ground
@@ -90,8 +91,6 @@ def hamilton_product(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 def dcm_itrf_from_gcrf(result) -> np.ndarray:
     """C_itrf←gcrf at each row, from the Earth orientation table the run itself used."""
-    from impulso.native import core
-
     spec = json.dumps(result.problem["earth_orientation"])
     duration = float(result.scenario.duration_s)
     return np.array(

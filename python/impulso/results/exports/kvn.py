@@ -10,6 +10,9 @@ from dataclasses import dataclass
 from datetime import datetime, timezone
 from pathlib import Path
 
+from impulso.results.exports import utc
+from impulso.results.exports.utc import parse
+
 MAX_LINE = 254  # KVN lines are at most 254 characters (both standards' KVN syntax)
 ORIGINATOR = "impulso"
 
@@ -202,8 +205,6 @@ def read_metadata(
 
 
 def check_epoch(name: str, line: Line, text: str) -> None:
-    from impulso.results.exports.utc import parse
-
     try:
         parse(text)
     except ValueError as exc:
@@ -213,8 +214,6 @@ def check_epoch(name: str, line: Line, text: str) -> None:
 def check_order(name: str, numbers: list[int], system: str, epochs: list[str]) -> None:
     """Epochs must increase within a block (OEM and AEM alike); `numbers` are their lines."""
     import numpy as np
-
-    from impulso.results.exports import utc
 
     if system.upper() not in utc.SCALES:
         return  # a scale we do not convert (TDB, UT1, ...): the order is not checked
