@@ -11,7 +11,7 @@ row written at `pointers`).
 
 It accepts a sample only when the full validation surely would: the drawn fields within their
 bounds, the firings in the base's order, and upper bounds on the thrust acceleration, Δv,
-propellant and step estimate (scenario/cost.py) within half their limits. Any other sample takes
+propellant and step estimate (engine/cost.py) within half their limits. Any other sample takes
 the full path (`Plan.scenario_of` and compile), which accepts or refuses it with the rule's own
 message; so the accept/refuse of a campaign is the full validation's, sample by sample.
 """
