@@ -11,7 +11,7 @@ row written at `pointers`).
 
 It accepts a sample only when the full validation surely would: the drawn fields within their
 bounds, the firings in the base's order, and upper bounds on the thrust acceleration, Δv,
-propellant and step estimate (scenario/cost.py) within half their limits. Any other sample takes
+propellant and step estimate (engine/cost.py) within half their limits. Any other sample takes
 the full path (`Plan.scenario_of` and compile), which accepts or refuses it with the rule's own
 message; so the accept/refuse of a campaign is the full validation's, sample by sample.
 """
@@ -26,7 +26,16 @@ import numpy as np
 from impulso.campaign.distributions import draw, draw_tilt
 from impulso.campaign.sampling import Plan, table_thrust
 from impulso.constants import G0, R_EARTH
-from impulso.scenario import cost
+from impulso.engine import cost
+from impulso.engine.compile import (
+    direction_pointers,
+    firing_order,
+    firing_pointers,
+    rate_pointer,
+    real_thrusters_b,
+    thrust_pointer,
+    thrusters_b,
+)
 from impulso.scenario.limits import (
     CORE_MAX_STEPS,
     MAX_DELTA_V_M_S,
@@ -67,16 +76,6 @@ def _bounds(model, name: str) -> tuple[float, float]:
 
 class Patches:
     def __init__(self, plan: Plan, ops: list[_Op]):
-        from impulso.scenario.compile import (
-            direction_pointers,
-            firing_order,
-            firing_pointers,
-            rate_pointer,
-            real_thrusters_b,
-            thrust_pointer,
-            thrusters_b,
-        )
-
         s = plan.scenario
         self.plan, self.ops = plan, ops
         self.problem = s.compile()

@@ -21,6 +21,9 @@ import pyarrow as pa
 from impulso.constants import MU_EARTH, R_EARTH
 from impulso.results.elements import row_elements, row_state
 
+# The rest of impulso is imported in the methods that use it: the façade imports simulate, which
+# imports this module, and `import impulso` stays light (`impulso --version`); plots is matplotlib.
+
 COLUMNS = (
     "t_s",
     "x_m", "y_m", "z_m",
@@ -286,7 +289,7 @@ class Result:
 
     def analytic(self) -> dict:
         """The corrected post-impulse orbit (docs/models.md) from the accumulated Δv, as if it were one impulse at t = 0."""
-        from impulso.analysis.maneuver import post_impulse_orbit
+        from impulso.engine.maneuver import post_impulse_orbit
 
         r0 = [float(x) for x in self.problem["r_eci"]]
         v0 = [float(x) for x in self.problem["v_eci"]]

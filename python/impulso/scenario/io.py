@@ -23,7 +23,9 @@ import yaml
 from pydantic import ValidationError
 
 from impulso.errors import FieldIssue, ScenarioError
+from impulso.scenario.issues import format_path, issues_from_pydantic
 from impulso.scenario.limits import MAX_SCENARIO_BYTES
+from impulso.scenario.models import Scenario
 
 
 class _UniqueKeyLoader(yaml.SafeLoader):
@@ -106,8 +108,6 @@ def load_yaml(text: str, source: str = "scenario") -> Any:
 
 def scenario_from_data(data: Any, base_dir: Path | None = None):
     """`base_dir`: where relative file paths in the scenario (`environment.eop`) are taken from."""
-    from impulso.scenario.models import Scenario
-
     if isinstance(data, Scenario):
         return data
     if data is None:
@@ -124,7 +124,7 @@ def scenario_from_data(data: Any, base_dir: Path | None = None):
     try:
         return Scenario.model_validate(data, context={"base_dir": base_dir})
     except ValidationError as e:
-        raise ScenarioError.from_validation_error(e) from None
+        raise ScenarioError(issues_from_pydantic(e)) from None
 
 
 def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | None = None):
@@ -134,8 +134,6 @@ def scenario_from_text(text: str, source: str = "scenario", base_dir: Path | Non
 def _unreadable(data: Any) -> FieldIssue | None:
     """The first value JSON has no word for (an integer too long to read, a YAML !!binary or
     !!set), or None."""
-    from impulso.scenario.issues import format_path
-
     stack: list[tuple[tuple, Any]] = [((), data)]
     while stack:
         path, value = stack.pop()
@@ -173,8 +171,6 @@ def _json_value(value: Any) -> str:
 def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     """A scenario from parsed text (YAML or JSON), validated as the HTTP API validates a JSON
     body (pydantic's strict JSON mode): no number from a string, no boolean for a number."""
-    from impulso.scenario.models import Scenario
-
     if data is None:
         raise ScenarioError(FieldIssue("", "the scenario is empty", "empty_file", {}))
     if not isinstance(data, dict):
@@ -195,7 +191,7 @@ def scenario_from_json_data(data: Any, base_dir: Path | None = None):
     try:
         return Scenario.model_validate_json(text, strict=True, context={"base_dir": base_dir})
     except ValidationError as e:
-        raise ScenarioError.from_validation_error(e) from None
+        raise ScenarioError(issues_from_pydantic(e)) from None
 
 
 def _decoded(data: bytes, where: str, kind: str, field: str, limit: int) -> str:

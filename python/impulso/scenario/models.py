@@ -4,7 +4,7 @@ This module is the one source of truth for the scenario's fields, defaults (the 
 chapter 5 of the thesis), units and rules; the JSON Schema in `schema/scenario.schema.json` is
 generated from it. Every model forbids unknown keys, every number must be finite and within a
 physical bound (`limits.py`, each with its reason), and every rule that fails names the field it
-concerns. A scenario that validates compiles; what it costs is judged by `cost.py` (certain excess
+concerns. A scenario that validates compiles; what it costs is judged by `engine/cost.py` (certain excess
 refused, bounds warned) and, during the run, by the core's checks and step limit.
 
 Decisions worth knowing:
@@ -29,7 +29,10 @@ import numpy as np
 from pydantic import Field, PrivateAttr, ValidationInfo, field_validator, model_validator
 
 from impulso.constants import G0, MU_EARTH, R_EARTH
-from impulso.scenario import cost
+from impulso.environment.eop import EopError, read_eop
+from impulso.environment.space_weather import SpaceWeatherError, run_span_mjd
+from impulso.environment.time_scales import decimal_year
+from impulso.scenario import checks
 from impulso.scenario.control import Control
 from impulso.scenario.environment import (
     IGRF_YEARS,
@@ -76,6 +79,7 @@ from impulso.scenario.limits import (
 from impulso.scenario.output_rows import too_many_rows
 from impulso.scenario.strict import Strict, validate_branch
 from impulso.scenario.thruster_faults import Failure, ThrusterError
+from impulso.scenario.tle import check_lines, epoch_of, teme_at
 
 
 def _bounded(lo: float | None, hi: float | None, *, gt: bool = False) -> Any:
@@ -478,8 +482,6 @@ class Orbit(Strict):
     @field_validator("tle")
     @classmethod
     def _tle_lines(cls, v: list[str] | None) -> list[str] | None:
-        from impulso.scenario.tle import check_lines
-
         return None if v is None else list(check_lines(v))
 
     @field_validator("epoch")
@@ -503,8 +505,6 @@ class Orbit(Strict):
                 f"give exactly one of {', '.join(ORBIT_FORMS)} (got {what})", code="one_orbit"
             )
         if self.tle is not None:
-            from impulso.scenario.tle import epoch_of, teme_at
-
             if "epoch" not in self.model_fields_set:
                 self.epoch = epoch_of(*self.tle)
                 if not MIN_EPOCH <= self.epoch <= MAX_EPOCH:
@@ -673,8 +673,6 @@ class Environment(Strict):
             return v
         from pathlib import Path
 
-        from impulso.environment.eop import EopError, read_eop
-
         p = Path(v).expanduser()
         base = (info.context or {}).get("base_dir")
         if not p.is_absolute() and base is not None:
@@ -690,8 +688,6 @@ class Environment(Strict):
         if self.eop is None:
             return None
         if self._eop is None:
-            from impulso.environment.eop import read_eop
-
             self._eop = read_eop(self.eop)
         return self._eop
 
@@ -800,7 +796,7 @@ class Scenario(Strict):
         too_many = too_many_rows(self.duration_s, self.output_step_s)
         if too_many is not None:
             raise too_many
-        self._check_eop_span()
+        checks.run("eop_span", self)
         self._check_environment()
         if (
             self.thrusters.ramp_up_s or self.thrusters.ramp_down_s
@@ -813,8 +809,8 @@ class Scenario(Strict):
             )
         self._check_ramps()
         spans = self._check_firings()
-        # The thrust and spin bounds, then the step estimate (cost.py).
-        cost.check(self, cost.motion(self, spans))
+        # The thrust and spin bounds, then the step estimate (engine/cost.py).
+        checks.run("cost", self, spans)
         if self.control is not None:
             self._check_control()
         return self
@@ -833,23 +829,6 @@ class Scenario(Strict):
                     code="ramp_too_short",
                     params={"limit_s": shortest, "duration_s": self.duration_s},
                 )
-
-    def _check_eop_span(self) -> None:
-        eop = self.environment.eop_table()
-        if eop is None:
-            return
-        from impulso.environment.earth_orientation import eop_span_mjd
-
-        lo, hi = eop_span_mjd(self.orbit.epoch, self.duration_s)
-        if not eop.covers(lo, hi):
-            first, last = eop.first_last()
-            raise Rule(
-                f"holds MJD {first:.0f} to {last:.0f}; the run (orbit.epoch and duration_s) needs MJD "
-                f"{lo - 1:.0f} to {hi + 2:.0f}, a few days either side for interpolation",
-                "environment",
-                "eop",
-                code="eop_span",
-            )
 
     def _check_environment(self) -> None:
         env, orbit_only = self.environment, self.model.attitude == "none"
@@ -871,8 +850,6 @@ class Scenario(Strict):
                     code="facets_need_attitude",
                 )
         if env.drag is not None and isinstance(env.drag.space_weather, SpaceWeatherFile):
-            from impulso.environment.space_weather import SpaceWeatherError, run_span_mjd
-
             lo, hi = run_span_mjd(self.orbit.epoch, self.duration_s)
             try:
                 env.drag.space_weather.table().table_spec(lo, hi)
@@ -886,8 +863,6 @@ class Scenario(Strict):
                     code="space_weather_file",
                 ) from None
         if env.magnetic is not None:
-            from impulso.environment.time_scales import decimal_year
-
             # The core takes the field's coefficients at the run's middle year.
             first, last = IGRF_YEARS
             mid = decimal_year(self.orbit.epoch) + 0.5 * self.duration_s / (365.25 * 86400.0)
@@ -924,7 +899,7 @@ class Scenario(Strict):
             )
         c.check_explicit_gains(list(np.diag(self.spacecraft.inertia_b())))
         if c.law != "external":
-            self._check_controllable()
+            checks.run("controllable", self)
         if self.thrusters.min_on_time_s > c.period_s():
             raise Rule(
                 f"is longer than the control period (1/rate_hz = {c.period_s():g} s)",
@@ -945,28 +920,6 @@ class Scenario(Strict):
                 "rate_hz",
                 code="control_periods",
                 params={"periods": ticks, "limit": CORE_MAX_STEPS},
-            )
-
-    def _check_controllable(self) -> None:
-        """A controller needs torque both ways about every body axis (docs/layouts.md): a layout
-        without it is refused before the run, naming the axes it cannot turn."""
-        from impulso.analysis.layout import layout_of, unreached_axes
-        from impulso.errors import CoreMissingError, ScenarioError
-
-        try:
-            lay = layout_of(self)
-        except CoreMissingError:
-            return  # the run will say the core is missing
-        except ScenarioError:
-            return  # no usable thrusters: the thruster checks name it
-        lost = unreached_axes(lay.tau_b)
-        if lost:
-            raise Rule(
-                f"cannot give a torque about body {', '.join(lost)}: control needs torque both ways about every "
-                "axis (impulso layout SCENARIO shows what this layout can do)",
-                "thrusters",
-                code="not_controllable",
-                params={"axes": ", ".join(lost)},
             )
 
     def _check_firings(self) -> dict[int, list[tuple[float, float]]]:
@@ -1046,7 +999,7 @@ class Scenario(Strict):
 
     @classmethod
     def from_dict(cls, data: Any) -> Scenario:
-        from impulso.scenario.io import scenario_from_data
+        from impulso.scenario.io import scenario_from_data  # io imports models (and yaml)
 
         return scenario_from_data(data)
 
@@ -1082,12 +1035,8 @@ class Scenario(Strict):
 
     def warnings(self) -> list:
         """What the run will not model although the scenario is valid (`FieldIssue`s)."""
-        from impulso.scenario.warnings import scenario_warnings
-
-        return scenario_warnings(self)
+        return checks.run("warnings", self)
 
     def compile(self) -> dict:
         """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec.rs)."""
-        from impulso.scenario.compile import compile_scenario
-
-        return compile_scenario(self)
+        return checks.run("compile", self)
