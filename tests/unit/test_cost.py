@@ -1,4 +1,4 @@
-"""What a scenario costs, judged before the run (scenario/cost.py, docs/scenario.md "Cost"):
+"""What a scenario costs, judged before the run (engine/cost.py, docs/scenario.md "Cost"):
 refused only where the excess is certain, warned where it rests on a bound; realistic families
 (long pulse trains, closed-loop runs, lifetimes) are accepted."""
 

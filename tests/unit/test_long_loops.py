@@ -192,7 +192,7 @@ def spin_up(step_s: float, duration_s: float):
     """A 3U at rest, thrusters 1 and 6 on from 0 to the end (a pure couple about body y, 2cF =
     3.4 mN·m on I_y = 0.0419 kg·m²: α = 0.0812 rad/s², ω = α t exactly), no gravity gradient,
     rk4 at `step_s`: (the Result, α). The firings are the compiled problem's (the scenario's
-    pre-run estimate, scenario/cost.py, would refuse the spin it leads to)."""
+    pre-run estimate, engine/cost.py, would refuse the spin it leads to)."""
     from impulso.results import Result
 
     d = get("cubesat-3u").to_dict()

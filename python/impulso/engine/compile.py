@@ -1,4 +1,4 @@
-"""Scenario -> the core's resolved numeric problem (`crates/impulso-core/src/spec.rs`).
+"""Scenario -> the core's resolved numeric problem (`crates/impulso-core/src/spec/, schema/problem.schema.json`).
 
 The one translation point between what users write (units in names, presets, layouts) and what
 the engine takes (SI, body-axis vectors, 0-based thruster indices). Everything here is a plain

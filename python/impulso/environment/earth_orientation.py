@@ -80,7 +80,7 @@ _MAX_TABLES = 64
 
 
 def tabulate(epoch: datetime, duration_s: float, eop: Eop | None) -> dict:
-    """The `earth_orientation` of the resolved problem (crates/impulso-core/src/spec.rs)."""
+    """The `earth_orientation` of the resolved problem (crates/impulso-core/src/spec/, schema/problem.schema.json)."""
     key = (epoch, float(duration_s), None if eop is None else eop.digest)
     table = _TABLES.get(key)
     if table is None:

@@ -1038,5 +1038,5 @@ class Scenario(Strict):
         return checks.run("warnings", self)
 
     def compile(self) -> dict:
-        """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec.rs)."""
+        """The resolved numeric problem `impulso-core` takes (crates/impulso-core/src/spec/, schema/problem.schema.json)."""
         return checks.run("compile", self)

@@ -139,7 +139,7 @@ const ES: Record<string, Words> = {
   out_is_a_file: () => "es un fichero, no una carpeta",
   nothing_to_resume: () => "la carpeta no tiene ninguna campaña que reanudar",
   campaign_there: () => "la carpeta ya tiene una campaña: reanúdela o elija otra",
-  // what the run will cost (scenario/cost.py): refused only where it is certain
+  // what the run will cost (engine/cost.py): refused only where it is certain
   thrust_accel: (p, _, n) =>
     `en t = ${n(p.t_s)} s los propulsores encendidos empujan el vehículo a ${n(p.accel_m_s2)} m/s² (empuje / masa); como máximo ${n(p.limit_m_s2)} m/s² (unos 10 g): baje el empuje o suba la masa`,
   delta_v: (p, _, n) =>
@@ -159,7 +159,7 @@ const ES: Record<string, Words> = {
   // what the run itself found (impulso/results/run_warnings.py)
   fast_turn: (p, _, n) =>
     `desde t = ${n(p.t_s)} s el cuerpo gira a ${n(p.rate_rad_s)} rad/s, ${n(p.turn_rad)} rad por paso de ${n(p.step_s)} s: más de 1/100 de vuelta por paso, donde el error de actitud de rk4 crece con la quinta potencia del giro (se detiene pasados 2,83 rad por paso); un paso menor que ${n(p.fit_step_s)} s, o un método adaptativo, mantiene la actitud exacta`,
-  // warnings of what it may cost (scenario/cost.py): the run follows them
+  // warnings of what it may cost (engine/cost.py): the run follows them
   rk4_coarse_orbit: (p, _, n) =>
     `cada paso recorre ${n(p.turn)} de vuelta de la órbita inicial (más de 1/100): el error de rk4 crece con la cuarta potencia; ${n(p.limit_s)} s o menos sigue la órbita`,
   rk4_coarse_rotation: (p, _, n) =>
